@@ -1,0 +1,43 @@
+# snell: one non-recursive Makefile. Each stage of the pipeline is one file
+# in src/; the groups below only say who depends on whom.
+ACLOCAL_AMFLAGS = -I m4
+AM_CFLAGS = $(AX_CFLAGS)
+AM_CPPFLAGS = -I$(top_srcdir)/src -DPOV_INCLUDE_DIR_DEFAULT='"$(POV_INCLUDE_DIR)"'
+
+bin_PROGRAMS = src/snell src/snell-compare
+noinst_LIBRARIES = src/libsnell.a
+
+# Front end: bytes -> tokens -> directives/expressions -> scene graph.
+FRONTEND_SRC = \
+	src/diag.c src/diag.h \
+	src/parser.h
+
+# Scene graph, geometry, tracer.
+TRACER_SRC = \
+	src/vec.h src/colour.h src/scene.h src/arena.h \
+	src/camera.h src/trace.h src/stats.h
+
+# Options, images, statistics output.
+IO_SRC = \
+	src/options.h src/image.h
+
+src_libsnell_a_SOURCES = $(FRONTEND_SRC) $(TRACER_SRC) $(IO_SRC)
+
+src_snell_SOURCES = src/main.c src/render.c src/render.h
+src_snell_LDADD = src/libsnell.a $(OIIO_LIBS) -lm
+src_snell_LINK = $(CXXLINK)
+
+src_snell_compare_SOURCES = src/compare.c
+src_snell_compare_LDADD = src/libsnell.a $(OIIO_LIBS) -lm
+src_snell_compare_LINK = $(CXXLINK)
+
+AM_CXXFLAGS = -std=c++17 -Wall -Wextra $(OIIO_CFLAGS)
+
+dist_man_MANS = doc/snell.1
+
+EXTRA_DIST = autogen.sh README.md grammar examples tests .ci
+
+# ---- tests ---------------------------------------------------------------
+TESTS =
+XFAIL_TESTS =
+check_PROGRAMS =

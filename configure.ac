@@ -1,0 +1,45 @@
+AC_PREREQ([2.69])
+AC_INIT([snell], [0.1.0], [], [snell])
+AC_CONFIG_SRCDIR([src/main.c])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
+AM_SILENT_RULES([yes])
+
+AC_PROG_CC
+AC_PROG_CXX
+AM_PROG_AR
+
+AX_CFLAGS="-std=c11 -Wall -Wextra"
+AC_SUBST([AX_CFLAGS])
+
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with AddressSanitizer and UndefinedBehaviorSanitizer])],
+  [], [enable_sanitizers=no])
+AS_IF([test "x$enable_sanitizers" = xyes], [
+  SAN_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  CFLAGS="$CFLAGS $SAN_FLAGS"; CXXFLAGS="$CXXFLAGS $SAN_FLAGS"; LDFLAGS="$LDFLAGS $SAN_FLAGS"
+])
+
+AX_PTHREAD_FLAGS="-pthread"
+CFLAGS="$CFLAGS -pthread"
+LDFLAGS="$LDFLAGS -pthread"
+AC_SEARCH_LIBS([sqrt], [m])
+
+PKG_CHECK_MODULES([OIIO], [OpenImageIO])
+PKG_CHECK_MODULES([CMOCKA], [cmocka], [have_cmocka=yes], [have_cmocka=no])
+AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])
+
+dnl Where POV-Ray's standard include files live (colors.inc, ...); used as
+dnl the last library path, so #include "colors.inc" works out of the box.
+AC_ARG_WITH([povray-includes],
+  [AS_HELP_STRING([--with-povray-includes=DIR], [POV-Ray include directory @<:@/usr/share/povray-3.7/include@:>@])],
+  [POV_INCLUDE_DIR="$withval"], [POV_INCLUDE_DIR=/usr/share/povray-3.7/include])
+AC_DEFINE_UNQUOTED([POV_INCLUDE_DIR], ["$POV_INCLUDE_DIR"], [POV-Ray include directory])
+
+AC_PATH_PROG([POVRAY], [povray], [povray])
+AC_PATH_PROG([OIIOTOOL], [oiiotool], [oiiotool])
+
+AC_CONFIG_HEADERS([config.h])
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT

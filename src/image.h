@@ -1,0 +1,29 @@
+/* image.h: image files, the only part of snell that talks to OpenImageIO
+ * (image_oiio.cc implements it in C++ behind this plain C interface). */
+#ifndef SNELL_IMAGE_H
+#define SNELL_IMAGE_H
+
+#include <stddef.h>
+
+typedef enum { IMG_PNG, IMG_PPM, IMG_TGA, IMG_EXR, IMG_HDR } ImgType;
+
+/* Guess the type from a file name's extension; -1 if unknown. */
+int img_type_from_name(const char *path);
+const char *img_type_extension(ImgType t);   /* ".png", ... */
+
+/* Write w*h pixels of nch (3 or 4) floats each, top row first.
+ * Integer types (PNG, PPM, TGA) take values already in file encoding and
+ * quantise them as q = floor(clamp(v,0,1)*max + 0.5) with max = 2^bits-1
+ * (bits 8 or 16); EXR and HDR store the floats as they are (linear).
+ * The file is written to a temporary name in the same folder and renamed
+ * over `path` only when complete, so a failure never leaves a partial file
+ * or clobbers an existing one. Returns 0, or -1 with a message in err. */
+int img_write(const char *path, ImgType type, int bits, int w, int h, int nch,
+              const float *pix, char *err, size_t errlen);
+
+/* Read any image OpenImageIO knows as floats (integer formats scaled to
+ * 0..1, no colour conversion). Returns a malloc'd buffer the caller frees,
+ * or NULL with a message in err. */
+float *img_read(const char *path, int *w, int *h, int *nch, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,56 @@
+/* stats.h: render statistics. Each render thread counts into its own Stats
+ * and the totals are summed at the end, so counts are the same for any
+ * thread count. The figures are those POV-Ray prints (pov-semantics §10),
+ * plus the list of effects the scene analysis switched on. */
+#ifndef SNELL_STATS_H
+#define SNELL_STATS_H
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdbool.h>
+
+enum {
+	SHAPE_SPHERE, SHAPE_PLANE, SHAPE_BOX, SHAPE_CYLINDER, SHAPE_CONE, SHAPE_TORUS,
+	SHAPE_DISC, SHAPE_TRIANGLE, SHAPE_MESH, SHAPE_POLYGON, SHAPE_QUADRIC,
+	SHAPE_CSG_UNION, SHAPE_CSG_MERGE, SHAPE_CSG_INTERSECTION,
+	SHAPE_BOUNDING_BOX,
+	SHAPE_COUNT
+};
+extern const char *const stats_shape_names[SHAPE_COUNT];
+
+/* Effect bits found live by the scene analysis. */
+enum {
+	FX_SHADOWS = 1 << 0, FX_REFLECTION = 1 << 1, FX_REFRACTION = 1 << 2,
+	FX_FRESNEL = 1 << 3, FX_FADE = 1 << 4, FX_AREA_LIGHTS = 1 << 5,
+	FX_ANTIALIASING = 1 << 6, FX_TRANSMISSION = 1 << 7,
+	FX_COUNT_BITS = 8
+};
+extern const char *const stats_effect_names[FX_COUNT_BITS];
+
+typedef struct Stats {
+	uint64_t pixels, samples;
+	uint64_t rays;                 /* every call of the ray tracer */
+	uint64_t camera_rays;
+	uint64_t saved;                /* cut by adc_bailout */
+	uint64_t shadow_rays;          /* shadow ray tests (POV: Shadow Ray Tests) */
+	uint64_t shadow_hits;          /* tests that found a blocker */
+	uint64_t reflected_rays, total_internal;
+	uint64_t refracted_rays, transmitted_rays;
+	int max_level;                 /* deepest level reached */
+	uint64_t isect_tests[SHAPE_COUNT], isect_hits[SHAPE_COUNT];
+} Stats;
+
+void stats_add(Stats *into, const Stats *from);
+
+typedef struct StatsReport {
+	int width, height, max_trace_level;
+	unsigned effects;
+	double parse_s, build_s, trace_s;
+	bool partial;
+} StatsReport;
+
+/* POV-Ray-style block to `out`; JSON to a file (written atomically). */
+void stats_print(FILE *out, const Stats *st, const StatsReport *rep);
+int stats_write_json(const char *path, const Stats *st, const StatsReport *rep);
+
+#endif

@@ -1,0 +1,32 @@
+/* trace.h: the recursive Whitted tracer (trace.c) and its scene analysis.
+ *
+ * tracer_new() looks at the built scene once and decides which effects are
+ * live; trace_camera_ray() then follows one camera ray through reflections
+ * and refractions and returns its unclipped colour (rgb) and transmit (t,
+ * for alpha output). Tracing never allocates and never writes shared state:
+ * all counting goes to the caller's Stats.
+ */
+#ifndef SNELL_TRACE_H
+#define SNELL_TRACE_H
+
+#include <stdio.h>
+#include "scene.h"
+#include "stats.h"
+
+typedef struct Tracer Tracer;
+
+typedef struct TraceOptions {
+	int quality;                   /* +Q, 9 */
+	bool alpha;                    /* +UA: background transmit kept */
+	bool schlick;                  /* snell-only: Schlick instead of exact Fresnel */
+} TraceOptions;
+
+Tracer *tracer_new(const Scene *s, const TraceOptions *opt);
+void tracer_free(Tracer *t);
+unsigned tracer_effects(const Tracer *t);        /* FX_* bits */
+
+/* Trace one camera ray; `log`, when not NULL, receives the ray tree
+ * (--trace-pixel). */
+Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log);
+
+#endif
