@@ -2,7 +2,7 @@
 # in src/; the groups below only say who depends on whom.
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = $(AX_CFLAGS)
-AM_CPPFLAGS = -I$(top_srcdir)/src -DPOV_INCLUDE_DIR_DEFAULT='"$(POV_INCLUDE_DIR)"'
+AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) -I$(top_srcdir)/src -DPOV_INCLUDE_DIR_DEFAULT='"$(POV_INCLUDE_DIR)"'
 
 bin_PROGRAMS = src/snell src/snell-compare
 noinst_LIBRARIES = src/libsnell.a
@@ -23,7 +23,7 @@ IO_SRC = \
 
 src_libsnell_a_SOURCES = $(FRONTEND_SRC) $(TRACER_SRC) $(IO_SRC)
 
-src_snell_SOURCES = src/main.c src/render.c src/render.h
+src_snell_SOURCES = src/main.c src/render.c src/render.h src/output.c src/output.h
 src_snell_LDADD = src/libsnell.a $(OIIO_LIBS) -lm
 src_snell_LINK = $(CXXLINK)
 

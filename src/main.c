@@ -1,0 +1,132 @@
+/* main.c: snell's pipeline, end to end.
+ *
+ * options -> parse the scene -> analyse it and build the tracer -> render
+ * -> write the image -> statistics. Exit status: 0 on success, 1 when the
+ * scene or the render fails, 2 for a bad command line.
+ */
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "config.h"
+#include "options.h"
+#include "output.h"
+#include "parser.h"
+#include "render.h"
+#include "stats.h"
+#include "trace.h"
+
+static double now_s(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static void on_signal(int sig)
+{
+	(void)sig;
+	render_interrupted = 1;
+}
+
+static void catch_signals(void)
+{
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_signal;
+	sigaction(SIGINT, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
+}
+
+static RenderParams render_params(const Options *o, const Settings *s)
+{
+	RenderParams p = {0};
+	p.width = o->width;
+	p.height = o->height;
+	opt_window(o, &p.x0, &p.x1, &p.y0, &p.y1);
+	p.antialias = o->antialias;
+	p.method = o->aa_method == 2 ? 2 : 1;
+	p.threshold = o->aa_threshold;
+	p.depth = o->aa_depth < 1 ? 1 : o->aa_depth > 9 ? 9 : o->aa_depth;
+	p.jitter = o->jitter;
+	p.jitter_amount = o->jitter_amount;
+	WorkingGamma g = output_working_gamma(s);
+	double gw = g.legacy ? 1.0 : g.srgb ? 2.2 : g.gamma;
+	p.aa_exponent = gw / (o->aa_gamma > 0 ? o->aa_gamma : 2.5);
+	p.threads = o->threads > 0 ? o->threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
+	p.progress = isatty(STDERR_FILENO) || o->verbose;
+	return p;
+}
+
+static int run(Options *o)
+{
+	double t0 = now_s();
+	Scene *scene = parse_scene(o);
+	if (!scene)
+		return 1;
+	double t1 = now_s();
+	TraceOptions topt = {.quality = o->quality, .alpha = o->alpha, .schlick = o->schlick};
+	Tracer *tr = tracer_new(scene, &topt);
+	RenderParams p = render_params(o, &scene->settings);
+	double t2 = now_s();
+	if (o->trace_pixel) {
+		render_trace_pixel(tr, &scene->camera, &p, o->trace_x, o->trace_y, stdout);
+		tracer_free(tr);
+		scene_free(scene);
+		return 0;
+	}
+	Stats st;
+	memset(&st, 0, sizeof st);
+	catch_signals();
+	float *img = render_image(tr, &scene->camera, &p, &st);
+	double t3 = now_s();
+	int rc = 0;
+	char err[512];
+	if (!img) {
+		fprintf(stderr, "snell: %s\n", render_interrupted ? "render interrupted; no image written"
+		                                                 : "out of memory for the image");
+		rc = 1;
+	} else if (!o->output_off &&
+	           output_write(o, &scene->settings, img, p.width, p.height, err, sizeof err) != 0) {
+		fprintf(stderr, "snell: error: %s\n", err);
+		rc = 1;
+	}
+	StatsReport rep = {p.width, p.height, scene->settings.max_trace_level, tracer_effects(tr),
+	                   t1 - t0, t2 - t1, t3 - t2,
+	                   p.x0 != 0 || p.y0 != 0 || p.x1 != p.width - 1 || p.y1 != p.height - 1};
+	if (rc == 0 && (o->verbose || isatty(STDERR_FILENO)))
+		stats_print(stderr, &st, &rep);
+	if (rc == 0 && o->stats_file && stats_write_json(o->stats_file, &st, &rep) != 0) {
+		fprintf(stderr, "snell: error: cannot write statistics to '%s'\n", o->stats_file);
+		rc = 1;
+	}
+	free(img);
+	tracer_free(tr);
+	scene_free(scene);
+	return rc;
+}
+
+int main(int argc, char **argv)
+{
+	Options o;
+	char err[1024];
+	opt_init(&o);
+	if (opt_parse_args(&o, argc, argv, err, sizeof err) != 0 ||
+	    (!o.help && !o.version_flag && opt_finish(&o, err, sizeof err) != 0)) {
+		fprintf(stderr, "snell: %s\n(snell --help lists the options)\n", err);
+		opt_free(&o);
+		return 2;
+	}
+	int rc = 0;
+	if (o.help)
+		opt_print_help(stdout);
+	else if (o.version_flag)
+		printf("snell %s\n", PACKAGE_VERSION);
+	else
+		rc = run(&o);
+	opt_free(&o);
+	return rc;
+}

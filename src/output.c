@@ -1,0 +1,89 @@
+/* output.c: from rendered values to the numbers in the file.
+ *
+ * Lighting runs on colour values as the scene writes them. What the file
+ * receives depends on the scene's gamma mode (pov-semantics §6): a scene
+ * without #version and without assumed_gamma gets its values written as
+ * they are; otherwise values are decoded from the working gamma to linear
+ * and encoded with File_Gamma (sRGB unless told otherwise). Float formats
+ * (EXR, HDR) always receive linear values. Quantisation is the image
+ * writer's job.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "image.h"
+#include "output.h"
+
+WorkingGamma output_working_gamma(const Settings *s)
+{
+	WorkingGamma g = {false, false, 1.0};
+	if (!s->assumed_gamma_set && s->version < 3.7 - 1e-9) {
+		g.legacy = true;
+		return g;
+	}
+	if (s->assumed_gamma_set) {
+		g.srgb = s->assumed_gamma_srgb;
+		g.gamma = s->assumed_gamma;
+	}
+	return g;
+}
+
+static double srgb_decode(double v)
+{
+	return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
+}
+
+static double srgb_encode(double v)
+{
+	return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1 / 2.4) - 0.055;
+}
+
+static double to_linear(const WorkingGamma *g, double v)
+{
+	if (g->legacy || (!g->srgb && g->gamma == 1.0))
+		return v;
+	if (v <= 0)
+		return 0;
+	return g->srgb ? srgb_decode(v) : pow(v, g->gamma);
+}
+
+static double to_file(const Options *o, const WorkingGamma *g, double v)
+{
+	if (g->legacy)
+		return v;
+	double lin = to_linear(g, v);
+	if (o->file_gamma_set && !o->file_gamma_srgb)
+		return lin > 0 ? pow(lin, 1.0 / o->file_gamma) : 0;
+	return lin > 0 ? srgb_encode(lin) : 0;
+}
+
+int output_write(const Options *o, const Settings *s, const float *rgbt, int w, int h,
+                 char *err, size_t errlen)
+{
+	int type = o->format >= 0 ? o->format : img_type_from_name(o->output);
+	if (type < 0)
+		type = IMG_PNG;
+	bool linear_file = type == IMG_EXR || type == IMG_HDR;
+	int nch = o->alpha ? 4 : 3;
+	float *pix = malloc((size_t)w * h * nch * sizeof *pix);
+	if (!pix) {
+		snprintf(err, errlen, "out of memory for a %dx%d image", w, h);
+		return -1;
+	}
+	WorkingGamma g = output_working_gamma(s);
+	for (size_t i = 0; i < (size_t)w * h; i++) {
+		for (int c = 0; c < 3; c++) {
+			double v = rgbt[i * 4 + c];
+			pix[i * nch + c] = (float)(linear_file ? to_linear(&g, v) : to_file(o, &g, v));
+		}
+		if (nch == 4) {
+			double a = 1.0 - rgbt[i * 4 + 3];
+			pix[i * nch + 3] = (float)(a < 0 ? 0 : a > 1 ? 1 : a);
+		}
+	}
+	int bits = o->bits ? o->bits : 8;
+	int rc = img_write(o->output, type, bits, w, h, nch, pix, err, errlen);
+	free(pix);
+	return rc;
+}

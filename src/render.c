@@ -1,0 +1,377 @@
+/* render.c: the pixel loop, antialiasing and threads.
+ *
+ * The image is cut into 32x32 blocks aligned to the image's top-left
+ * corner, and threads take blocks from a shared counter. Everything a block
+ * computes depends only on the block and the scene: each block traces its
+ * own neighbour row and column (as POV-Ray's method 1 does), jitter is a
+ * hash of the sample position, and every block is rendered whole even when
+ * only part of it lies in a partial-render window. So the picture is
+ * bit-identical for any thread count and for any window.
+ *
+ * Antialiasing follows POV-Ray 3.7 (pov-semantics §7): method 1 compares
+ * each centre sample with its left and upper neighbours and supersamples on
+ * a d x d grid, keeping the centre as one sample; method 2 traces pixel
+ * corners and subdivides recursively. Colour differences are taken on
+ * values raised to working-gamma/2.5, plus the transmit difference.
+ */
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "camera.h"
+#include "render.h"
+
+#define BLOCK 32
+
+volatile sig_atomic_t render_interrupted;
+
+typedef struct { float r, g, b, t; } Px;
+
+typedef struct {
+	const Tracer *tr;
+	const Camera *cam;
+	const RenderParams *p;
+	int bx, by;                    /* blocks across and down */
+	atomic_int next;
+	atomic_int done;
+	float *out;
+	pthread_mutex_t progress_lock;
+	double t_start;
+} Job;
+
+typedef struct {
+	Job *job;
+	Stats st;
+	Px *grid;                      /* method 2: sub-sample cache of one pixel */
+	unsigned char *have;
+	Px *blk;                       /* method 1 / 2: block values */
+	unsigned char *mark;
+} Worker;
+
+static double now_s(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+/* A well-mixed 64-bit hash (splitmix64's finaliser). */
+static uint64_t mix64(uint64_t z)
+{
+	z += 0x9e3779b97f4a7c15ULL;
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+	return z ^ (z >> 31);
+}
+
+/* Jitter offsets in [-0.5, 0.5), a pure function of the unjittered sample
+ * position, so a sample shared by two pixels or two blocks is the same
+ * sample. POV-Ray uses a table of its own here; ours is a hash. */
+static void jitter_at(double x, double y, double *jx, double *jy)
+{
+	int64_t ix = (int64_t)floor(x * 4096.0 + 0.5);
+	int64_t iy = (int64_t)floor(y * 4096.0 + 0.5);
+	uint64_t h = mix64((uint64_t)ix * 0x100000001b3ULL ^ mix64((uint64_t)iy));
+	*jx = (double)(h >> 40) / (double)(1 << 24) - 0.5;
+	*jy = (double)((h >> 16) & 0xffffff) / (double)(1 << 24) - 0.5;
+}
+
+static Px sample(Worker *w, double x, double y)
+{
+	const Job *j = w->job;
+	Ray r = camera_ray(j->cam, x, y, j->p->width, j->p->height);
+	Colour c = trace_camera_ray(j->tr, r, &w->st, NULL);
+	Px px = {(float)c.r, (float)c.g, (float)c.b, (float)c.t};
+	return px;
+}
+
+static Px sample_jittered(Worker *w, double x, double y, double scale)
+{
+	if (w->job->p->jitter && scale > 0) {
+		double jx, jy;
+		jitter_at(x, y, &jx, &jy);
+		x += jx * scale;
+		y += jy * scale;
+	}
+	return sample(w, x, y);
+}
+
+static double enc(double v, double e)
+{
+	return v > 0 ? pow(v, e) : 0;
+}
+
+static bool differs(const RenderParams *p, Px a, Px b)
+{
+	double e = p->aa_exponent;
+	double d = fabs(enc(a.r, e) - enc(b.r, e)) + fabs(enc(a.g, e) - enc(b.g, e)) +
+	           fabs(enc(a.b, e) - enc(b.b, e)) + fabs((double)a.t - b.t);
+	return d >= p->threshold;
+}
+
+static void store(Job *j, int x, int y, Px v)
+{
+	const RenderParams *p = j->p;
+	if (x < p->x0 || x > p->x1 || y < p->y0 || y > p->y1)
+		return;
+	float *o = j->out + ((size_t)y * p->width + x) * 4;
+	o[0] = v.r; o[1] = v.g; o[2] = v.b; o[3] = v.t;
+}
+
+/* ---- no antialiasing ---------------------------------------------------- */
+
+static void block_plain(Worker *w, int bx0, int by0, int bx1, int by1)
+{
+	for (int y = by0; y <= by1; y++)
+		for (int x = bx0; x <= bx1; x++) {
+			w->st.pixels++;
+			store(w->job, x, y, sample(w, x, y));
+		}
+}
+
+/* ---- method 1 ----------------------------------------------------------- */
+
+/* d x d supersamples around (x, y), averaged with the centre value. */
+static Px supersample(Worker *w, int x, int y, Px centre)
+{
+	const RenderParams *p = w->job->p;
+	int d = p->depth;
+	double step = 1.0 / d, first = -(0.5 - 0.5 / d), js = p->jitter_amount / d;
+	double r = centre.r, g = centre.g, b = centre.b, t = centre.t;
+	for (int sy = 0; sy < d; sy++)
+		for (int sx = 0; sx < d; sx++) {
+			Px s = sample_jittered(w, x + first + sx * step, y + first + sy * step, js);
+			r += s.r; g += s.g; b += s.b; t += s.t;
+		}
+	w->st.samples += (uint64_t)d * d;
+	double n = d * d + 1;
+	Px v = {(float)(r / n), (float)(g / n), (float)(b / n), (float)(t / n)};
+	return v;
+}
+
+static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
+{
+	const RenderParams *p = w->job->p;
+	int bw = bx1 - bx0 + 1, bh = by1 - by0 + 1, stride = bw + 1;
+	/* index (x+1, y+1): row and column 0 are the neighbours above and left */
+	Px *v = w->blk;
+	unsigned char *mark = w->mark;
+	memset(mark, 0, (size_t)stride * (bh + 1));
+#define AT(x, y) ((size_t)((y) + 1) * stride + (x) + 1)
+	for (int x = 0; x < bw; x++) {
+		w->st.pixels++;
+		v[AT(x, -1)] = sample(w, bx0 + x, by0 - 1);
+		mark[AT(x, -1)] = 1;
+	}
+	for (int y = 0; y < bh; y++) {
+		w->st.pixels++;
+		v[AT(-1, y)] = sample(w, bx0 - 1, by0 + y);
+		mark[AT(-1, y)] = 1;
+	}
+	for (int y = 0; y < bh; y++)
+		for (int x = 0; x < bw; x++) {
+			w->st.pixels++;
+			Px c = sample(w, bx0 + x, by0 + y);
+			v[AT(x, y)] = c;
+			bool ld = differs(p, v[AT(x - 1, y)], c);
+			bool td = differs(p, v[AT(x, y - 1)], c);
+			if (ld && !mark[AT(x - 1, y)]) {
+				v[AT(x - 1, y)] = supersample(w, bx0 + x - 1, by0 + y, v[AT(x - 1, y)]);
+				mark[AT(x - 1, y)] = 1;
+			}
+			if (td && !mark[AT(x, y - 1)]) {
+				v[AT(x, y - 1)] = supersample(w, bx0 + x, by0 + y - 1, v[AT(x, y - 1)]);
+				mark[AT(x, y - 1)] = 1;
+			}
+			if (ld || td) {
+				v[AT(x, y)] = supersample(w, bx0 + x, by0 + y, c);
+				mark[AT(x, y)] = 1;
+			}
+		}
+	for (int y = 0; y < bh; y++)
+		for (int x = 0; x < bw; x++)
+			store(w->job, bx0 + x, by0 + y, v[AT(x, y)]);
+#undef AT
+}
+
+/* ---- method 2 ----------------------------------------------------------- */
+
+/* The sub-sample grid of one pixel has n+1 points a side, n = 2^(depth-1);
+ * its four corners come from the block's corner samples. */
+static Px grid_point(Worker *w, int px, int py, int n, int i, int j)
+{
+	size_t k = (size_t)j * (n + 1) + i;
+	if (!w->have[k]) {
+		const RenderParams *p = w->job->p;
+		double js = p->jitter_amount / ((1 << p->depth) + 1);
+		w->grid[k] = sample_jittered(w, px - 0.5 + (double)i / n, py - 0.5 + (double)j / n, js);
+		w->have[k] = 1;
+		w->st.samples++;
+	}
+	return w->grid[k];
+}
+
+static Px mean4(Px a, Px b, Px c, Px d)
+{
+	Px m = {(a.r + b.r + c.r + d.r) / 4, (a.g + b.g + c.g + d.g) / 4,
+	        (a.b + b.b + c.b + d.b) / 4, (a.t + b.t + c.t + d.t) / 4};
+	return m;
+}
+
+static Px subdivide(Worker *w, int px, int py, int n, int i0, int j0, int size, int level)
+{
+	const RenderParams *p = w->job->p;
+	Px a = grid_point(w, px, py, n, i0, j0);
+	Px b = grid_point(w, px, py, n, i0 + size, j0);
+	Px c = grid_point(w, px, py, n, i0, j0 + size);
+	Px d = grid_point(w, px, py, n, i0 + size, j0 + size);
+	if (level > 0 && (differs(p, a, b) || differs(p, c, d) || differs(p, a, c) ||
+	                  differs(p, b, d) || differs(p, a, d) || differs(p, b, c))) {
+		int h = size / 2;
+		Px q0 = subdivide(w, px, py, n, i0, j0, h, level - 1);
+		Px q1 = subdivide(w, px, py, n, i0 + h, j0, h, level - 1);
+		Px q2 = subdivide(w, px, py, n, i0, j0 + h, h, level - 1);
+		Px q3 = subdivide(w, px, py, n, i0 + h, j0 + h, h, level - 1);
+		return mean4(q0, q1, q2, q3);
+	}
+	return mean4(a, b, c, d);
+}
+
+static void block_method2(Worker *w, int bx0, int by0, int bx1, int by1)
+{
+	const RenderParams *p = w->job->p;
+	int bw = bx1 - bx0 + 1, bh = by1 - by0 + 1, stride = bw + 1;
+	int n = 1 << (p->depth - 1);
+	double js = p->jitter_amount / ((1 << p->depth) + 1);
+	Px *corner = w->blk;
+	for (int y = 0; y <= bh; y++)
+		for (int x = 0; x <= bw; x++) {
+			w->st.pixels++;
+			corner[(size_t)y * stride + x] =
+				sample_jittered(w, bx0 + x - 0.5, by0 + y - 0.5, js);
+		}
+	size_t gsz = (size_t)(n + 1) * (n + 1);
+	for (int y = 0; y < bh; y++)
+		for (int x = 0; x < bw; x++) {
+			memset(w->have, 0, gsz);
+			size_t k00 = 0, k10 = n, k01 = (size_t)n * (n + 1), k11 = k01 + n;
+			w->grid[k00] = corner[(size_t)y * stride + x];
+			w->grid[k10] = corner[(size_t)y * stride + x + 1];
+			w->grid[k01] = corner[(size_t)(y + 1) * stride + x];
+			w->grid[k11] = corner[(size_t)(y + 1) * stride + x + 1];
+			w->have[k00] = w->have[k10] = w->have[k01] = w->have[k11] = 1;
+			Px v = subdivide(w, bx0 + x, by0 + y, n, 0, 0, n, p->depth - 1);
+			store(w->job, bx0 + x, by0 + y, v);
+		}
+}
+
+/* ---- threads ------------------------------------------------------------ */
+
+static void progress(Job *j)
+{
+	int done = atomic_load(&j->done), total = j->bx * j->by;
+	if (!j->p->progress || pthread_mutex_trylock(&j->progress_lock) != 0)
+		return;
+	double el = now_s() - j->t_start;
+	double left = done > 0 ? el * (total - done) / done : 0;
+	fprintf(stderr, "\rsnell: %d/%d blocks %3.0f%%  %.1fs elapsed, %.1fs left   ",
+	        done, total, 100.0 * done / total, el, left);
+	if (done == total)
+		fputc('\n', stderr);
+	fflush(stderr);
+	pthread_mutex_unlock(&j->progress_lock);
+}
+
+static void *worker_main(void *arg)
+{
+	Worker *w = arg;
+	Job *j = w->job;
+	const RenderParams *p = j->p;
+	for (;;) {
+		if (render_interrupted)
+			break;
+		int k = atomic_fetch_add(&j->next, 1);
+		if (k >= j->bx * j->by)
+			break;
+		/* block grid over the window's bounding blocks, aligned to the image */
+		int gx0 = p->x0 / BLOCK, gy0 = p->y0 / BLOCK;
+		int bx0 = (gx0 + k % j->bx) * BLOCK, by0 = (gy0 + k / j->bx) * BLOCK;
+		int bx1 = bx0 + BLOCK - 1, by1 = by0 + BLOCK - 1;
+		if (bx1 >= p->width) bx1 = p->width - 1;
+		if (by1 >= p->height) by1 = p->height - 1;
+		if (!p->antialias)
+			block_plain(w, bx0 > p->x0 ? bx0 : p->x0, by0 > p->y0 ? by0 : p->y0,
+			            bx1 < p->x1 ? bx1 : p->x1, by1 < p->y1 ? by1 : p->y1);
+		else if (p->method == 2)
+			block_method2(w, bx0, by0, bx1, by1);
+		else
+			block_method1(w, bx0, by0, bx1, by1);
+		atomic_fetch_add(&j->done, 1);
+		progress(j);
+	}
+	return NULL;
+}
+
+float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, Stats *st)
+{
+	Job j = {.tr = tr, .cam = cam, .p = p};
+	j.bx = p->x1 / BLOCK - p->x0 / BLOCK + 1;
+	j.by = p->y1 / BLOCK - p->y0 / BLOCK + 1;
+	atomic_init(&j.next, 0);
+	atomic_init(&j.done, 0);
+	pthread_mutex_init(&j.progress_lock, NULL);
+	j.t_start = now_s();
+	j.out = calloc((size_t)p->width * p->height * 4, sizeof(float));
+	int nt = p->threads < 1 ? 1 : p->threads;
+	if (nt > j.bx * j.by)
+		nt = j.bx * j.by;
+	Worker *ws = calloc(nt, sizeof *ws);
+	pthread_t *tid = calloc(nt, sizeof *tid);
+	int n = p->antialias && p->method == 2 ? 1 << (p->depth - 1) : 1;
+	size_t gsz = (size_t)(n + 1) * (n + 1), bsz = (size_t)(BLOCK + 1) * (BLOCK + 1);
+	bool ok = j.out && ws && tid;
+	for (int i = 0; ok && i < nt; i++) {
+		ws[i].job = &j;
+		ws[i].grid = malloc(gsz * sizeof(Px));
+		ws[i].have = malloc(gsz);
+		ws[i].blk = malloc(bsz * sizeof(Px));
+		ws[i].mark = malloc(bsz);
+		ok = ws[i].grid && ws[i].have && ws[i].blk && ws[i].mark;
+	}
+	int started = 0;
+	if (ok) {
+		for (started = 1; started < nt; started++)
+			if (pthread_create(&tid[started], NULL, worker_main, &ws[started]) != 0)
+				break;
+		worker_main(&ws[0]);
+		for (int i = 1; i < started; i++)
+			pthread_join(tid[i], NULL);
+	}
+	for (int i = 0; ws && i < nt; i++) {
+		stats_add(st, &ws[i].st);
+		free(ws[i].grid); free(ws[i].have); free(ws[i].blk); free(ws[i].mark);
+	}
+	free(ws);
+	free(tid);
+	pthread_mutex_destroy(&j.progress_lock);
+	if (!ok || render_interrupted) {
+		free(j.out);
+		return NULL;
+	}
+	return j.out;
+}
+
+void render_trace_pixel(const Tracer *tr, const Camera *cam, const RenderParams *p,
+                        int x, int y, FILE *log)
+{
+	Stats st;
+	memset(&st, 0, sizeof st);
+	Ray r = camera_ray(cam, x, y, p->width, p->height);
+	fprintf(log, "pixel %d,%d: camera ray\n", x, y);
+	Colour c = trace_camera_ray(tr, r, &st, log);
+	fprintf(log, "pixel %d,%d = rgb <%.6f, %.6f, %.6f> transmit %.6f\n", x, y, c.r, c.g, c.b, c.t);
+}

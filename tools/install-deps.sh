@@ -1,0 +1,12 @@
+#!/bin/sh
+# Install what snell needs to build and test on Debian/Ubuntu: the
+# toolchain, autotools, OpenImageIO (library and tools), POV-Ray with its
+# include files (the oracle), and cmocka for the unit tests.
+set -e
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends \
+	build-essential autoconf automake pkg-config \
+	libopenimageio-dev openimageio-tools \
+	povray povray-includes \
+	libcmocka-dev python3 >/dev/null
