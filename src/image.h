@@ -20,6 +20,12 @@ const char *img_type_extension(ImgType t);   /* ".png", ... */
  * or clobbers an existing one. Returns 0, or -1 with a message in err. */
 int img_write(const char *path, ImgType type, int bits, int w, int h, int nch,
               const float *pix, char *err, size_t errlen);
+/* img_write, also recording the file's transfer curve in a PNG the way
+ * POV-Ray does: gamma <= 0 means sRGB (sRGB and gAMA chunks), otherwise a
+ * power curve (gAMA 1/gamma; 1.0 = linear). Other types ignore it. path
+ * "-" writes to standard output. img_write is this with gamma 0. */
+int img_write_gamma(const char *path, ImgType type, int bits, int w, int h, int nch,
+                    const float *pix, double gamma, char *err, size_t errlen);
 
 /* Read any image OpenImageIO knows as floats (integer formats scaled to
  * 0..1, no colour conversion). Returns a malloc'd buffer the caller frees,
