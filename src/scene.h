@@ -86,6 +86,7 @@ typedef struct Interior {
 typedef struct { Vec3 o, d; } Ray;      /* d need not be unit length in local space */
 
 struct Object;
+struct Scene;
 
 /* One surface crossing along a ray. `obj` is the primitive that was hit
  * (the one whose texture and interior apply), not its CSG parent. */
@@ -110,6 +111,12 @@ typedef struct ShapeOps {
 	bool (*inside)(const struct Object *o, Vec3 p);
 	/* Local-space bounding box; false if unbounded. */
 	bool (*bounds)(const struct Object *o, Vec3 *lo, Vec3 *hi);
+	/* Optional (NULL for most shapes). hit_texture: the texture of this
+	 * particular hit when the shape carries its own (a mesh triangle's),
+	 * NULL to use the object's. transform: called by object_transform so
+	 * that such shape-private textures move with the object. */
+	const struct TextureStack *(*hit_texture)(const struct Object *o, const Isect *h);
+	void (*transform)(struct Scene *s, struct Object *o, const Transform *t);
 } ShapeOps;
 
 typedef enum { CSG_NONE, CSG_UNION, CSG_MERGE, CSG_INTERSECTION, CSG_DIFFERENCE } CsgKind;
