@@ -1,0 +1,10 @@
+// Tests: reflection exponent: block exponent 2 and 0.5, and the reflection_exponent keyword.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0.2, 2.3, -6.4> look_at <0, 0.8, 0> }
+background { rgb <0.3, 0.5, 0.8> }
+light_source { <-3.7, 6.3, -4.9> rgb 1 }
+sphere { <-2.2, 0.9, 0>, 0.9 pigment { rgb <0.6, 0.3, 0.1> } finish { reflection { 0.6 exponent 2 } }  }
+sphere { < 0.0, 0.9, 0>, 0.9 pigment { rgb <0.2, 0.5, 0.2> } finish { reflection { 0.6 exponent 0.5 } }  }
+sphere { < 2.2, 0.9, 0>, 0.9 pigment { rgb <0.2, 0.3, 0.6> } finish { reflection 0.6 reflection_exponent 3 }  }
+plane { y, 0 pigment { checker rgb 0.9 rgb 0.1 scale 1.31 translate <0.13, 0, 0.29> } }
