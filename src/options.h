@@ -39,6 +39,9 @@ typedef struct Options {
 	double start_row, end_row, start_col, end_col;
 	int quality;                   /* 9 */
 	double clock;                  /* +K, 0 */
+	bool clock_given;              /* +K seen (else clock = +KI) */
+	double clock_initial, clock_final;  /* +KI/+KF, 0/1 */
+	int frame_initial, frame_final;     /* +KFI/+KFF, 1/1: only single frames are rendered */
 	bool file_gamma_set;
 	bool file_gamma_srgb;          /* File_Gamma=sRGB (the default) */
 	double file_gamma;             /* File_Gamma=g */
