@@ -19,7 +19,8 @@ TRACER_SRC = \
 
 # Options, images, statistics output.
 IO_SRC = \
-	src/options.h src/image.h
+	src/options.h src/options.c \
+	src/image.h src/image_oiio.cc
 
 src_libsnell_a_SOURCES = $(FRONTEND_SRC) $(TRACER_SRC) $(IO_SRC)
 
