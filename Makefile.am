@@ -15,6 +15,7 @@ FRONTEND_SRC = \
 # Scene graph, geometry, tracer.
 TRACER_SRC = \
 	src/vec.h src/colour.h src/scene.h src/arena.h \
+	src/bvh.c src/bvh.h \
 	src/camera.h src/trace.h src/stats.h
 
 # Options, images, statistics output.
@@ -42,3 +43,12 @@ EXTRA_DIST = autogen.sh README.md grammar examples tests .ci
 TESTS =
 XFAIL_TESTS =
 check_PROGRAMS =
+
+# The BVH against a brute-force loop (cmocka).
+if HAVE_CMOCKA
+check_PROGRAMS += tests/unit/test_bvh
+TESTS += tests/unit/test_bvh
+tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
+tests_unit_test_bvh_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+tests_unit_test_bvh_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
+endif
