@@ -16,7 +16,10 @@ FRONTEND_SRC = \
 TRACER_SRC = \
 	src/vec.h src/colour.h src/scene.h src/arena.h \
 	src/bvh.c src/bvh.h \
-	src/camera.h src/trace.h src/stats.h
+	src/camera.h src/trace.h src/stats.h \
+	src/arena.c src/vec.c src/scene.c src/stats.c src/camera.c \
+	src/sphere.c src/plane.c src/csg.c \
+	src/pigment.c src/pigment.h src/shade.c src/shade.h src/trace.c
 
 # Options, images, statistics output.
 IO_SRC = \

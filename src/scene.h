@@ -214,4 +214,16 @@ Object *object_copy(Scene *s, const Object *o);
 void object_transform(Scene *s, Object *o, const Transform *t);
 void pigment_transform(Scene *s, Pigment *p, const Transform *t);
 
+/* Object-level geometry in world space (scene.c, csg.c), shared by the
+ * tracer, CSG and the BVH visitor: the object's transform is applied here,
+ * `inverse` is honoured, and each primitive test is counted into st (may be
+ * NULL) under its shape kind. */
+struct Stats;
+int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                     Isect *out, int max, struct Stats *st);
+bool object_inside(const Object *o, Vec3 p);
+Vec3 object_normal(const Isect *h);          /* unit, world, outward (inverse flips) */
+int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                  Isect *out, int max, struct Stats *st);
+
 #endif

@@ -1,0 +1,68 @@
+/* plane.c: plane { N, d }, the set N^.P = d.
+ *
+ * As in POV-Ray the normal is normalised but d is not divided by |N|, so
+ * plane{<0,2,0>,1} is y = 1 (pov-semantics §8.2). The inside is the side the
+ * normal points away from, the surface included (N^.P - d < 1e-10). A ray
+ * running parallel to the plane (|N^.D| < 1e-10 |D|) misses; the test is
+ * relative to |D| because local directions need not be unit length.
+ */
+#include <math.h>
+#include "scene.h"
+#include "stats.h"
+
+typedef struct { Vec3 n; double d; } Plane;
+
+static int plane_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                           Isect *out, int max)
+{
+	const Plane *p = o->data;
+	double den = v3dot(p->n, r->d);
+	if (!(fabs(den) >= 1e-10 * v3len(r->d)) || max < 1)
+		return 0;
+	double t = (p->d - v3dot(p->n, r->o)) / den;
+	if (!(t > tmin && t < tmax))
+		return 0;
+	out[0].t = t;
+	out[0].obj = o;
+	out[0].p_local = v3madd(r->o, r->d, t);
+	out[0].part = 0;
+	return 1;
+}
+
+static Vec3 plane_normal(const Object *o, const Isect *h)
+{
+	(void)h;
+	return ((const Plane *)o->data)->n;
+}
+
+static bool plane_inside(const Object *o, Vec3 q)
+{
+	const Plane *p = o->data;
+	return v3dot(p->n, q) - p->d < 1e-10;
+}
+
+static bool plane_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
+{
+	(void)o; (void)lo; (void)hi;
+	return false;
+}
+
+static const ShapeOps plane_ops = {
+	.kind = SHAPE_PLANE,
+	.intersect = plane_intersect,
+	.normal = plane_normal,
+	.inside = plane_inside,
+	.bounds = plane_bounds,
+};
+
+Object *plane_new(Scene *sc, Vec3 normal, double distance)
+{
+	Object *o = arena_alloc(&sc->arena, sizeof *o);
+	Plane *p = arena_alloc(&sc->arena, sizeof *p);
+	double l = v3len(normal);
+	p->n = l > 0 ? v3scale(normal, 1.0 / l) : v3(0, 1, 0);
+	p->d = distance;
+	o->ops = &plane_ops;
+	o->data = p;
+	return o;
+}

@@ -1,0 +1,256 @@
+/* scene.c: the scene graph's constructors, defaults and object-level
+ * geometry.
+ *
+ * Defaults are POV-Ray 3.7's (pov-semantics §1.1, §2.1, §3.1, §4.1, §9.2).
+ * Everything lives in the scene's arena except the two growable top-level
+ * arrays. A transform is composed into the object's own Transform; a CSG
+ * object never carries one itself but pushes it down to its children, so
+ * every primitive's transform maps its local space straight to the world
+ * and CSG can hand the same world ray to all of its children. Textures that
+ * are already attached move with the object; they are copied first, since
+ * object_copy() shares them between copies.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "scene.h"
+#include "stats.h"
+#include "diag.h"
+
+Scene *scene_new(void)
+{
+	Scene *s = calloc(1, sizeof *s);
+	if (!s)
+		diag_fatal("out of memory");
+	scene_default_camera(&s->camera);
+	Settings *g = &s->settings;
+	g->max_trace_level = 5;
+	g->adc_bailout = 1.0 / 255.0;
+	g->ambient_light = rgb(1, 1, 1);
+	g->assumed_gamma = 1.0;
+	g->version = 3.62;
+	g->background = (Colour){0, 0, 0, 0, 1};
+	s->default_texture = scene_new_texture(s);
+	s->default_interior = scene_new_interior(s);
+	return s;
+}
+
+void scene_free(Scene *s)
+{
+	if (!s)
+		return;
+	free(s->lights);
+	free(s->objects);
+	arena_free(&s->arena);
+	free(s);
+}
+
+void scene_add_object(Scene *s, Object *o)
+{
+	if (s->nobjects == s->capobjects) {
+		int cap = s->capobjects ? 2 * s->capobjects : 16;
+		Object **n = realloc(s->objects, (size_t)cap * sizeof *n);
+		if (!n)
+			diag_fatal("out of memory");
+		s->objects = n;
+		s->capobjects = cap;
+	}
+	s->objects[s->nobjects++] = o;
+}
+
+void scene_add_light(Scene *s, const Light *l)
+{
+	if (s->nlights == s->caplights) {
+		int cap = s->caplights ? 2 * s->caplights : 8;
+		Light *n = realloc(s->lights, (size_t)cap * sizeof *n);
+		if (!n)
+			diag_fatal("out of memory");
+		s->lights = n;
+		s->caplights = cap;
+	}
+	s->lights[s->nlights++] = *l;
+}
+
+Pigment *scene_new_pigment(Scene *s)
+{
+	Pigment *p = arena_alloc(&s->arena, sizeof *p);
+	p->kind = PAT_SOLID;
+	p->frequency = 1;
+	p->brick_size = v3(8, 3, 4.5);
+	p->mortar = 0.5;
+	p->gradient = v3(1, 0, 0);
+	return p;
+}
+
+Finish *scene_new_finish(Scene *s)
+{
+	Finish *f = arena_alloc(&s->arena, sizeof *f);
+	f->ambient = rgb(0.1, 0.1, 0.1);
+	f->diffuse = 0.6;
+	f->brilliance = 1;
+	f->phong_size = 40;
+	f->roughness_exp = 20;
+	f->refl_falloff = 1;
+	f->refl_exponent_inv = 1;
+	return f;
+}
+
+Texture *scene_new_texture(Scene *s)
+{
+	Texture *t = arena_alloc(&s->arena, sizeof *t);
+	t->pigment = scene_new_pigment(s);
+	t->finish = scene_new_finish(s);
+	return t;
+}
+
+Interior *scene_new_interior(Scene *s)
+{
+	Interior *in = arena_alloc(&s->arena, sizeof *in);
+	in->ior = 1;
+	return in;
+}
+
+void scene_default_camera(Camera *c)
+{
+	c->type = CAM_PERSPECTIVE;
+	c->location = v3(0, 0, 0);
+	c->direction = v3(0, 0, 1);
+	c->up = v3(0, 1, 0);
+	c->right = v3(1.33, 0, 0);      /* literally 1.33, not 4/3 */
+}
+
+void scene_default_light(Light *l)
+{
+	memset(l, 0, sizeof *l);
+	l->colour = rgb(0, 0, 0);      /* a light without a colour is black */
+	l->point_at = v3(0, 0, 1);
+	l->radius_cos = cos(30.0 * 3.14159265358979323846 / 180.0);
+	l->falloff_cos = cos(45.0 * 3.14159265358979323846 / 180.0);
+	l->adaptive = 100;
+}
+
+Object *object_copy(Scene *s, const Object *o)
+{
+	Object *c = arena_dup(&s->arena, o, sizeof *o);
+	if (o->xf)
+		c->xf = arena_dup(&s->arena, o->xf, sizeof *o->xf);
+	if (o->tex.nlayers)
+		c->tex.layers = arena_dup(&s->arena, o->tex.layers,
+		                          (size_t)o->tex.nlayers * sizeof *o->tex.layers);
+	c->parent = NULL;
+	if (o->nchildren) {
+		c->children = arena_alloc(&s->arena, (size_t)o->nchildren * sizeof *c->children);
+		for (int i = 0; i < o->nchildren; i++) {
+			c->children[i] = object_copy(s, o->children[i]);
+			c->children[i]->parent = c;
+		}
+	}
+	return c;
+}
+
+static Pigment *pigment_clone(Scene *s, const Pigment *p)
+{
+	Pigment *c = arena_dup(&s->arena, p, sizeof *p);
+	if (p->xf)
+		c->xf = arena_dup(&s->arena, p->xf, sizeof *p->xf);
+	if (p->nmap)
+		c->map = arena_dup(&s->arena, p->map, (size_t)p->nmap * sizeof *p->map);
+	for (int i = 0; i < 3; i++)
+		if (p->sub[i])
+			c->sub[i] = pigment_clone(s, p->sub[i]);
+	return c;
+}
+
+/* Sub-pigments are evaluated at the same world point as their parent, so
+ * the transform reaches them too (as POV-Ray transforms blend maps). They
+ * may be shared with a declared pigment, hence the clone. */
+void pigment_transform(Scene *s, Pigment *p, const Transform *t)
+{
+	if (!p)
+		return;
+	if (!p->xf) {
+		p->xf = arena_alloc(&s->arena, sizeof *p->xf);
+		*p->xf = *t;
+	} else {
+		xf_compose(p->xf, p->xf, t);
+	}
+	for (int i = 0; i < 3; i++)
+		if (p->sub[i]) {
+			p->sub[i] = pigment_clone(s, p->sub[i]);
+			pigment_transform(s, p->sub[i], t);
+		}
+}
+
+static void stack_transform(Scene *s, TextureStack *ts, const Transform *t)
+{
+	if (!ts->nlayers)
+		return;
+	Texture **layers = arena_alloc(&s->arena, (size_t)ts->nlayers * sizeof *layers);
+	for (int i = 0; i < ts->nlayers; i++) {
+		Texture *c = arena_dup(&s->arena, ts->layers[i], sizeof *c);
+		if (c->pigment) {
+			c->pigment = pigment_clone(s, c->pigment);
+			pigment_transform(s, c->pigment, t);
+		}
+		layers[i] = c;
+	}
+	ts->layers = layers;
+}
+
+void object_transform(Scene *s, Object *o, const Transform *t)
+{
+	stack_transform(s, &o->tex, t);
+	if (o->ops && o->ops->transform)
+		o->ops->transform(s, o, t);
+	if (o->csg != CSG_NONE) {
+		for (int i = 0; i < o->nchildren; i++)
+			object_transform(s, o->children[i], t);
+		return;
+	}
+	if (!o->xf) {
+		o->xf = arena_alloc(&s->arena, sizeof *o->xf);
+		*o->xf = *t;
+	} else {
+		xf_compose(o->xf, o->xf, t);
+	}
+}
+
+int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                     Isect *out, int max, struct Stats *st)
+{
+	if (o->csg != CSG_NONE)
+		return csg_intersect(o, r, tmin, tmax, out, max, st);
+	Ray lr = *r;
+	if (o->xf) {
+		/* the direction keeps its length, so t means the same in both spaces */
+		lr.o = mat_point(&o->xf->inv, r->o);
+		lr.d = mat_dir(&o->xf->inv, r->d);
+	}
+	int n = o->ops->intersect(o, &lr, tmin, tmax, out, max);
+	if (st) {
+		st->isect_tests[o->ops->kind]++;
+		if (n > 0)
+			st->isect_hits[o->ops->kind]++;
+	}
+	return n;
+}
+
+bool object_inside(const Object *o, Vec3 p)
+{
+	bool in;
+	if (o->csg != CSG_NONE)
+		in = o->ops->inside(o, p);
+	else
+		in = o->ops->inside(o, o->xf ? mat_point(&o->xf->inv, p) : p);
+	return in != o->inverse;
+}
+
+Vec3 object_normal(const Isect *h)
+{
+	const Object *o = h->obj;
+	Vec3 n = o->ops->normal(o, h);
+	if (o->xf)
+		n = mat_normal(&o->xf->inv, n);
+	n = v3norm(n);
+	return o->inverse ? v3neg(n) : n;
+}

@@ -1,0 +1,37 @@
+/* shade.h: POV-Ray 3.7's local lighting formulas, free of ray tracing.
+ * trace.c decides which terms are live and feeds them; everything here is
+ * a pure function of its arguments (pov-semantics §2, §3). */
+#ifndef SNELL_SHADE_H
+#define SNELL_SHADE_H
+
+#include <stdbool.h>
+#include "scene.h"
+
+/* Direction to the light from p (unit), the shadow-ray length and the
+ * light's colour after spotlight and distance attenuation. `offset` moves
+ * the emitting point (area-light samples); pass <0,0,0> for the centre. */
+typedef struct { Vec3 dir; double depth; RGB colour; } LightRay;
+LightRay shade_light_ray(const Light *l, Vec3 p, Vec3 offset);
+/* Only the geometry (for area-light samples): dir and depth. */
+void shade_light_geometry(const Light *l, Vec3 p, Vec3 offset, Vec3 *dir, double *depth);
+
+/* The terms of §3.2 for one light. N faces the viewer, D is the incoming
+ * direction, L the unit direction to the light, att the layer opacity. */
+RGB shade_diffuse(const Finish *f, Vec3 N, Vec3 L, RGB pig, RGB light, double att, bool back);
+RGB shade_phong(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light);
+RGB shade_specular(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light);
+
+/* POV-Ray's empirical metallic Fresnel curve for a cosine c. */
+double shade_metallic_curve(double c);
+
+/* Reflectivity of a finish (§3.4) at incidence cosine cos_i. rel_ior is
+ * POV-Ray's ratio for the Fresnel form (ignored otherwise). *weight is
+ * multiplied by the reflected ray's share. schlick selects the snell-only
+ * approximation instead of the exact unpolarised Fresnel equation. */
+RGB shade_reflectivity(const Finish *f, double cos_i, double rel_ior, bool schlick,
+                       double *weight);
+
+/* Does the finish reflect at all (min or max nonzero)? */
+bool shade_finish_reflects(const Finish *f);
+
+#endif

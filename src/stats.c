@@ -1,0 +1,171 @@
+/* stats.c: the render statistics, printed the way POV-Ray prints them
+ * (pov-semantics §10) and written as JSON for tests and benchmarks.
+ *
+ * Counting happens elsewhere, into per-thread Stats that are summed with
+ * stats_add(), so every figure is the same whatever the thread count.
+ */
+#include <stdio.h>
+#include <string.h>
+#include "stats.h"
+
+const char *const stats_shape_names[SHAPE_COUNT] = {
+	[SHAPE_SPHERE] = "Sphere", [SHAPE_PLANE] = "Plane", [SHAPE_BOX] = "Box",
+	[SHAPE_CYLINDER] = "Cone/Cylinder", [SHAPE_CONE] = "Cone", [SHAPE_TORUS] = "Torus",
+	[SHAPE_DISC] = "Disc", [SHAPE_TRIANGLE] = "Triangle", [SHAPE_MESH] = "Mesh",
+	[SHAPE_POLYGON] = "Polygon", [SHAPE_QUADRIC] = "Quadric",
+	[SHAPE_CSG_UNION] = "CSG Union", [SHAPE_CSG_MERGE] = "CSG Merge",
+	[SHAPE_CSG_INTERSECTION] = "CSG Intersection", [SHAPE_BOUNDING_BOX] = "Bounding Box",
+};
+
+const char *const stats_effect_names[FX_COUNT_BITS] = {
+	"shadows", "reflection", "refraction", "fresnel", "fade", "area_lights",
+	"antialiasing", "transmission",
+};
+
+void stats_add(Stats *into, const Stats *from)
+{
+	into->pixels += from->pixels;
+	into->samples += from->samples;
+	into->rays += from->rays;
+	into->camera_rays += from->camera_rays;
+	into->saved += from->saved;
+	into->shadow_rays += from->shadow_rays;
+	into->shadow_hits += from->shadow_hits;
+	into->reflected_rays += from->reflected_rays;
+	into->total_internal += from->total_internal;
+	into->refracted_rays += from->refracted_rays;
+	into->transmitted_rays += from->transmitted_rays;
+	if (from->max_level > into->max_level)
+		into->max_level = from->max_level;
+	for (int i = 0; i < SHAPE_COUNT; i++) {
+		into->isect_tests[i] += from->isect_tests[i];
+		into->isect_hits[i] += from->isect_hits[i];
+	}
+}
+
+static void rule(FILE *out)
+{
+	for (int i = 0; i < 76; i++)
+		fputc('-', out);
+	fputc('\n', out);
+}
+
+void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
+{
+	rule(out);
+	fprintf(out, "Render Statistics%s\n", rep->partial ? " (Partial Image Rendered)" : "");
+	fprintf(out, "Image Resolution %d x %d\n", rep->width, rep->height);
+	rule(out);
+	double spp = st->pixels ? (double)st->samples / (double)st->pixels : 0;
+	fprintf(out, "Pixels:  %15.0f   Samples: %15.0f   Smpls/Pxl: %.2f\n",
+	        (double)st->pixels, (double)st->samples, spp);
+	fprintf(out, "Rays:    %15.0f   Saved:   %15.0f   Max Level: %d/%d\n",
+	        (double)st->rays, (double)st->saved, st->max_level, rep->max_trace_level);
+	rule(out);
+	fprintf(out, "Ray->Shape Intersection          Tests       Succeeded  Percentage\n");
+	rule(out);
+	for (int i = 0; i < SHAPE_COUNT; i++) {
+		if (!st->isect_tests[i])
+			continue;
+		double pct = 100.0 * (double)st->isect_hits[i] / (double)st->isect_tests[i];
+		fprintf(out, "%-22s  %14.0f  %14.0f  %8.2f\n", stats_shape_names[i],
+		        (double)st->isect_tests[i], (double)st->isect_hits[i], pct);
+	}
+	rule(out);
+	if (st->shadow_rays)
+		fprintf(out, "Shadow Ray Tests:   %15.0f   Succeeded:       %15.0f\n",
+		        (double)st->shadow_rays, (double)st->shadow_hits);
+	if (st->reflected_rays) {
+		fprintf(out, "Reflected Rays:     %15.0f", (double)st->reflected_rays);
+		if (st->total_internal)
+			fprintf(out, "   Total Internal:  %15.0f", (double)st->total_internal);
+		fputc('\n', out);
+	}
+	if (st->refracted_rays)
+		fprintf(out, "Refracted Rays:     %15.0f\n", (double)st->refracted_rays);
+	if (st->transmitted_rays)
+		fprintf(out, "Transmitted Rays:   %15.0f\n", (double)st->transmitted_rays);
+	if (rep->effects) {
+		fprintf(out, "Effects:           ");
+		for (int i = 0; i < FX_COUNT_BITS; i++)
+			if (rep->effects & (1u << i))
+				fprintf(out, " %s", stats_effect_names[i]);
+		fputc('\n', out);
+	}
+	fprintf(out, "Time: parse %.3f s, build %.3f s, trace %.3f s\n",
+	        rep->parse_s, rep->build_s, rep->trace_s);
+	rule(out);
+}
+
+static void json_counts(FILE *f, const char *key, const uint64_t *v)
+{
+	fprintf(f, "  \"%s\": {", key);
+	int first = 1;
+	for (int i = 0; i < SHAPE_COUNT; i++) {
+		if (!v[i])
+			continue;
+		fprintf(f, "%s\"%s\": %llu", first ? "" : ", ", stats_shape_names[i],
+		        (unsigned long long)v[i]);
+		first = 0;
+	}
+	fprintf(f, "},\n");
+}
+
+int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
+{
+	char tmp[4096];
+	if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
+		return -1;
+	FILE *f = fopen(tmp, "w");
+	if (!f)
+		return -1;
+	fprintf(f, "{\n");
+	fprintf(f, "  \"width\": %d,\n  \"height\": %d,\n", rep->width, rep->height);
+	fprintf(f, "  \"partial\": %s,\n", rep->partial ? "true" : "false");
+	fprintf(f, "  \"pixels\": %llu,\n", (unsigned long long)st->pixels);
+	fprintf(f, "  \"samples\": %llu,\n", (unsigned long long)st->samples);
+	fprintf(f, "  \"rays\": %llu,\n", (unsigned long long)st->rays);
+	fprintf(f, "  \"camera_rays\": %llu,\n", (unsigned long long)st->camera_rays);
+	fprintf(f, "  \"saved\": %llu,\n", (unsigned long long)st->saved);
+	fprintf(f, "  \"shadow_rays\": %llu,\n", (unsigned long long)st->shadow_rays);
+	fprintf(f, "  \"shadow_hits\": %llu,\n", (unsigned long long)st->shadow_hits);
+	fprintf(f, "  \"reflected_rays\": %llu,\n", (unsigned long long)st->reflected_rays);
+	fprintf(f, "  \"total_internal\": %llu,\n", (unsigned long long)st->total_internal);
+	fprintf(f, "  \"refracted_rays\": %llu,\n", (unsigned long long)st->refracted_rays);
+	fprintf(f, "  \"transmitted_rays\": %llu,\n", (unsigned long long)st->transmitted_rays);
+	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
+	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
+	fprintf(f, "  \"effects\": [");
+	int first = 1;
+	for (int i = 0; i < FX_COUNT_BITS; i++)
+		if (rep->effects & (1u << i)) {
+			fprintf(f, "%s\"%s\"", first ? "" : ", ", stats_effect_names[i]);
+			first = 0;
+		}
+	fprintf(f, "],\n");
+	json_counts(f, "isect_tests", st->isect_tests);
+	/* hits are listed for the same kinds as tests */
+	fprintf(f, "  \"isect_hits\": {");
+	first = 1;
+	for (int i = 0; i < SHAPE_COUNT; i++) {
+		if (!st->isect_tests[i])
+			continue;
+		fprintf(f, "%s\"%s\": %llu", first ? "" : ", ", stats_shape_names[i],
+		        (unsigned long long)st->isect_hits[i]);
+		first = 0;
+	}
+	fprintf(f, "},\n");
+	fprintf(f, "  \"parse_s\": %.6f,\n  \"build_s\": %.6f,\n  \"trace_s\": %.6f\n",
+	        rep->parse_s, rep->build_s, rep->trace_s);
+	fprintf(f, "}\n");
+	int bad = ferror(f);
+	if (fclose(f) != 0 || bad) {
+		remove(tmp);
+		return -1;
+	}
+	if (rename(tmp, path) != 0) {
+		remove(tmp);
+		return -1;
+	}
+	return 0;
+}

@@ -1,0 +1,1036 @@
+/* trace.c: the recursive Whitted tracer, as POV-Ray 3.7 computes it
+ * (pov-semantics §2-§5), and the scene analysis that runs before it.
+ *
+ * tracer_new() looks at the scene once: it resolves, for every object, the
+ * texture, interior and flags it inherits from its CSG ancestors, marks
+ * which objects are opaque, finds which effects are live and builds the
+ * BVH. After that the Tracer is read-only, so any number of threads may
+ * trace with it; each call counts into the caller's Stats.
+ *
+ * A ray carries its trace level, its weight (for adc_bailout) and the list
+ * of interiors it is inside. A hit is shaded layer by layer (§3.3): ambient
+ * and emission, then every light (shadow rays through filtering blockers,
+ * area lights by POV-Ray's corner subdivision), then one transmitted or
+ * refracted ray for whatever the layers let through, then one mirror ray
+ * per reflective layer. Dead effects cost nothing: a finish without
+ * reflection never computes reflectivity, a light behind the surface gets
+ * no shadow ray, and a scene whose objects are all opaque stops each shadow
+ * ray at the first blocker it meets.
+ *
+ * Where snell deliberately differs from POV-Ray, for numerical robustness
+ * (issue 6), and why:
+ *  - POV-Ray starts secondary rays at the hit point and ignores every
+ *    crossing nearer than 1e-4 (shadow rays: 1e-3). That absolute epsilon
+ *    causes acne at scale 1e5 and swallows whole objects at scale 1e-5.
+ *    snell moves the origin off the surface along the geometric normal by
+ *    a bound on the error of the hit point, relative to the magnitudes it
+ *    was computed from (the pbrt approach), and accepts any crossing
+ *    beyond it.
+ *  - POV-Ray drops crossings beyond 1e7; snell has no far limit.
+ *  - A shadow ray stops short of the light by a relative 1e-9 of its
+ *    length instead of an absolute 1e-3.
+ *  - Cosines are clamped before acos/pow and refracted directions are
+ *    renormalised, so grazing angles and total internal reflection can
+ *    never produce NaN.
+ * At ordinary scales these change only what lies within 1e-4 of a surface.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include "trace.h"
+#include "bvh.h"
+#include "pigment.h"
+#include "shade.h"
+
+#define EPSILON 1e-10
+#define MAX_INTERIORS 32        /* nesting depth a ray can track */
+#define MAX_LAYERS 32           /* reflective layers remembered per hit */
+#define MAX_LIGHT_CACHE 64      /* lights whose shadow is reused across layers */
+#define MAX_AREA_GRID 1024      /* area-light samples cached per shadow test */
+#define MAX_SHADOW_STEPS 256    /* transparent blockers crossed by one shadow ray */
+#define REL_ERR 1e-12           /* relative error bound of a hit point */
+
+enum { F_NO_SHADOW = 1, F_NO_IMAGE = 2, F_NO_REFLECTION = 4, F_DOUBLE_ILLUM = 8 };
+
+typedef enum { K_CAMERA, K_REFLECT, K_REFRACT, K_TRANSMIT } RayKind;
+static const char *const kind_names[] = {"camera", "reflected", "refracted", "transmitted"};
+
+/* What an object inherits, resolved once. */
+typedef struct ObjInfo {
+	const Object *obj;
+	const TextureStack *tex;        /* effective stack (never empty) */
+	const Interior *interior;       /* effective interior */
+	const void *ikey;               /* identity of that interior for the ray's list */
+	unsigned flags;                 /* F_* of the object and its ancestors */
+	bool opaque;                    /* no filter/transmit anywhere in tex */
+	double scale;                   /* magnitude of its world box, for ray offsets */
+	int index;                      /* for --trace-pixel */
+} ObjInfo;
+
+typedef struct { const void *key; const Interior *in; } InteriorRef;
+typedef struct { InteriorRef e[MAX_INTERIORS]; int n; } InteriorList;
+
+struct Tracer {
+	const Scene *scene;
+	TraceOptions opt;
+	unsigned effects;
+	int mtl;
+	double adc;
+	bool legacy;                    /* language version < 3.7 */
+	bool q_reflect, q_refract, q_shadow, q_area, q_ambient_only;
+	bool all_opaque;                /* shadow rays may stop at any blocker */
+	bool any_caster;                /* some object casts shadows */
+	ObjInfo *info;
+	int ninfo;
+	int *hash;                      /* open addressing: Object* -> info index */
+	size_t hmask;
+	TextureStack default_stack;
+	Texture *default_layer[1];
+	Bvh *bvh;
+	Vec3 cam_loc;                   /* interiors containing the camera, cached */
+	InteriorList cam_ins;
+};
+
+typedef struct Ctx {
+	const Tracer *t;
+	Stats *st;
+	FILE *log;
+	uint64_t seed;                  /* from the camera ray: area-light jitter */
+} Ctx;
+
+typedef struct Hit {
+	Isect is;
+	Vec3 p;
+	const ObjInfo *info;
+} Hit;
+
+/* ---- object information ---------------------------------------------- */
+
+static size_t ptr_hash(const void *p)
+{
+	uint64_t x = (uint64_t)(uintptr_t)p;
+	x ^= x >> 33;
+	x *= 0xff51afd7ed558ccdULL;
+	x ^= x >> 33;
+	return (size_t)x;
+}
+
+static const ObjInfo *info_of(const Tracer *t, const Object *o)
+{
+	for (size_t i = ptr_hash(o) & t->hmask;; i = (i + 1) & t->hmask) {
+		int k = t->hash[i];
+		if (k < 0)
+			return NULL;
+		if (t->info[k].obj == o)
+			return &t->info[k];
+	}
+}
+
+static int count_objects(const Object *o)
+{
+	int n = 1;
+	for (int i = 0; i < o->nchildren; i++)
+		n += count_objects(o->children[i]);
+	return n;
+}
+
+static bool stack_can_transmit(const TextureStack *ts)
+{
+	for (int i = 0; i < ts->nlayers; i++)
+		if (ts->layers[i] && pigment_can_transmit(ts->layers[i]->pigment))
+			return true;
+	return false;
+}
+
+static double vmaxabs(Vec3 v)
+{
+	return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z)));
+}
+
+static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
+                     const Interior *in, const void *ikey, unsigned flags)
+{
+	if (o->tex.nlayers)
+		tex = &o->tex;
+	if (o->interior) {
+		in = o->interior;
+		ikey = o->interior;
+	}
+	flags |= (o->no_shadow ? F_NO_SHADOW : 0) | (o->no_image ? F_NO_IMAGE : 0) |
+	         (o->no_reflection ? F_NO_REFLECTION : 0) | (o->double_illuminate ? F_DOUBLE_ILLUM : 0);
+	ObjInfo *oi = &t->info[t->ninfo];
+	oi->obj = o;
+	oi->tex = tex;
+	oi->interior = in;
+	oi->ikey = ikey;
+	oi->flags = flags;
+	oi->opaque = !stack_can_transmit(tex) && !(o->ops && o->ops->hit_texture);
+	oi->index = t->ninfo;
+	Vec3 lo, hi;
+	oi->scale = bvh_object_bounds(o, &lo, &hi) ? fmax(vmaxabs(lo), vmaxabs(hi)) : 0;
+	if (!isfinite(oi->scale))
+		oi->scale = 0;
+	size_t i = ptr_hash(o) & t->hmask;
+	while (t->hash[i] >= 0)
+		i = (i + 1) & t->hmask;
+	t->hash[i] = t->ninfo++;
+	for (int c = 0; c < o->nchildren; c++)
+		add_info(t, o->children[c], tex, in, ikey, flags);
+	/* a CSG is opaque only if all its members are */
+	for (int c = 0; c < o->nchildren; c++)
+		if (!info_of(t, o->children[c])->opaque)
+			oi->opaque = false;
+}
+
+/* ---- scene analysis ---------------------------------------------------- */
+
+static bool light_is_area(const Light *l)
+{
+	return l->n1 > 0 && (l->n1 > 1 || l->n2 > 1);
+}
+
+static bool light_is_black(const Light *l)
+{
+	return l->colour.r == 0 && l->colour.g == 0 && l->colour.b == 0;
+}
+
+static void analyse(Tracer *t)
+{
+	const Scene *s = t->scene;
+	unsigned fx = 0;
+	t->all_opaque = true;
+	t->any_caster = false;
+	for (int i = 0; i < t->ninfo; i++) {
+		const ObjInfo *oi = &t->info[i];
+		if (oi->obj->csg != CSG_NONE)
+			continue;
+		if (!(oi->flags & F_NO_SHADOW))
+			t->any_caster = true;
+		if (!oi->opaque) {
+			t->all_opaque = false;
+			fx |= FX_TRANSMISSION;
+			double ior = oi->interior->ior;
+			if (ior != 0 && fabs(ior - 1) >= EPSILON)
+				fx |= FX_REFRACTION;
+			if (fabs(oi->interior->fade_distance) > EPSILON)
+				fx |= FX_FADE;
+		}
+		for (int k = 0; k < oi->tex->nlayers; k++) {
+			const Finish *f = oi->tex->layers[k]->finish;
+			if (f && shade_finish_reflects(f)) {
+				fx |= FX_REFLECTION;
+				if (f->refl_fresnel)
+					fx |= FX_FRESNEL;
+			}
+		}
+	}
+	bool casting_light = false;
+	for (int i = 0; i < s->nlights; i++) {
+		const Light *l = &s->lights[i];
+		if (light_is_black(l))
+			continue;
+		if (l->fade_power > 0 && fabs(l->fade_distance) > EPSILON)
+			fx |= FX_FADE;
+		if (!l->shadowless) {
+			casting_light = true;
+			if (light_is_area(l) && t->q_area)
+				fx |= FX_AREA_LIGHTS;
+		}
+	}
+	if (casting_light && t->any_caster && t->q_shadow)
+		fx |= FX_SHADOWS;
+	if (!t->q_reflect)
+		fx &= ~(unsigned)(FX_REFLECTION | FX_FRESNEL);
+	if (!t->q_refract)
+		fx &= ~(unsigned)(FX_REFRACTION | FX_TRANSMISSION);
+	t->effects = fx;
+}
+
+Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
+{
+	Tracer *t = calloc(1, sizeof *t);
+	if (!t)
+		return NULL;
+	t->scene = s;
+	if (opt)
+		t->opt = *opt;
+	else
+		t->opt.quality = 9;
+	int q = t->opt.quality;
+	t->q_reflect = q >= 8;
+	t->q_refract = q >= 6;
+	t->q_area = q >= 5;
+	t->q_shadow = q >= 4;
+	t->q_ambient_only = q <= 1;
+	int mtl = s->settings.max_trace_level;
+	t->mtl = mtl < 1 ? 1 : mtl > 256 ? 256 : mtl;
+	t->adc = s->settings.adc_bailout;
+	t->legacy = s->settings.version < 3.7 - 1e-9;
+
+	t->default_layer[0] = s->default_texture;
+	t->default_stack.layers = t->default_layer;
+	t->default_stack.nlayers = s->default_texture ? 1 : 0;
+
+	int n = 0;
+	for (int i = 0; i < s->nobjects; i++)
+		n += count_objects(s->objects[i]);
+	size_t cap = 16;
+	while (cap < 2 * (size_t)n + 1)
+		cap *= 2;
+	t->info = calloc((size_t)n + 1, sizeof *t->info);
+	t->hash = malloc(cap * sizeof *t->hash);
+	if (!t->info || !t->hash) {
+		tracer_free(t);
+		return NULL;
+	}
+	memset(t->hash, 0xff, cap * sizeof *t->hash);
+	t->hmask = cap - 1;
+	static const Interior air = {1, 0, 0, {0, 0, 0}, 0};
+	const Interior *def_in = s->default_interior ? s->default_interior : &air;
+	for (int i = 0; i < s->nobjects; i++)
+		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0);
+	analyse(t);
+	t->bvh = bvh_build(s->objects, s->nobjects);
+
+	t->cam_loc = s->camera.location;
+	for (int i = 0; i < s->nobjects && t->cam_ins.n < MAX_INTERIORS; i++) {
+		const ObjInfo *oi = info_of(t, s->objects[i]);
+		if (object_inside(s->objects[i], t->cam_loc))
+			t->cam_ins.e[t->cam_ins.n++] = (InteriorRef){oi->ikey, oi->interior};
+	}
+	return t;
+}
+
+void tracer_free(Tracer *t)
+{
+	if (!t)
+		return;
+	bvh_free(t->bvh);
+	free(t->info);
+	free(t->hash);
+	free(t);
+}
+
+unsigned tracer_effects(const Tracer *t)
+{
+	return t->effects;
+}
+
+/* ---- finding intersections ------------------------------------------- */
+
+typedef struct {
+	const Tracer *t;
+	const Ray *r;
+	double tmin;
+	unsigned skip;
+	Stats *st;
+	Hit *best;
+	bool found;
+} FindCtx;
+
+static bool visit_nearest(void *vc, const Object *o, double *tmax)
+{
+	FindCtx *c = vc;
+	const ObjInfo *top = info_of(c->t, o);
+	if (top->flags & c->skip)
+		return false;
+	Isect buf[ISECT_MAX];
+	int n = object_intersect(o, c->r, c->tmin, *tmax, buf, ISECT_MAX, c->st);
+	for (int i = 0; i < n; i++) {
+		if (!(buf[i].t > c->tmin && buf[i].t < *tmax))
+			continue;
+		const ObjInfo *oi = info_of(c->t, buf[i].obj);
+		if (oi->flags & c->skip)
+			continue;
+		c->best->is = buf[i];
+		c->best->info = oi;
+		*tmax = buf[i].t;
+		c->found = true;
+	}
+	return false;
+}
+
+/* Nearest crossing in (tmin, tmax) on objects not flagged `skip`. */
+static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax,
+                         unsigned skip, Hit *h, Stats *st)
+{
+	FindCtx c = {t, r, tmin, skip, st, h, false};
+	if (t->bvh) {
+		bvh_traverse(t->bvh, r->o, r->d, tmin, &tmax, visit_nearest, &c);
+	} else {
+		for (int i = 0; i < t->scene->nobjects; i++)
+			visit_nearest(&c, t->scene->objects[i], &tmax);
+	}
+	if (c.found)
+		h->p = v3madd(r->o, r->d, h->is.t);
+	return c.found;
+}
+
+static bool visit_any(void *vc, const Object *o, double *tmax)
+{
+	FindCtx *c = vc;
+	if (info_of(c->t, o)->flags & c->skip)
+		return false;
+	Isect buf[ISECT_MAX];
+	int n = object_intersect(o, c->r, c->tmin, *tmax, buf, ISECT_MAX, c->st);
+	for (int i = 0; i < n; i++)
+		if (buf[i].t > c->tmin && buf[i].t < *tmax &&
+		    !(info_of(c->t, buf[i].obj)->flags & c->skip)) {
+			c->found = true;
+			return true;
+		}
+	return false;
+}
+
+/* Is anything (not flagged `skip`) in (tmin, tmax)? Stops at the first. */
+static bool find_any(const Tracer *t, const Ray *r, double tmin, double tmax,
+                     unsigned skip, Stats *st)
+{
+	FindCtx c = {t, r, tmin, skip, st, NULL, false};
+	if (t->bvh)
+		return bvh_traverse(t->bvh, r->o, r->d, tmin, &tmax, visit_any, &c);
+	for (int i = 0; i < t->scene->nobjects && !c.found; i++)
+		visit_any(&c, t->scene->objects[i], &tmax);
+	return c.found;
+}
+
+/* ---- robust ray origins ---------------------------------------------- */
+
+/* A bound on the absolute error of a hit point: relative to the largest
+ * magnitude that went into it (the ray origin, the distance travelled, the
+ * point itself and the object's own size). */
+static double hit_error(const Hit *h, const Ray *r)
+{
+	double m = fmax(fmax(vmaxabs(h->p), vmaxabs(r->o)),
+	                fmax(fabs(h->is.t) * vmaxabs(r->d), h->info->scale));
+	return fmax(REL_ERR * m, DBL_MIN);
+}
+
+/* Start a new ray at p, just off the surface on the side `dir` leaves to. */
+static Vec3 offset_origin(Vec3 p, Vec3 ng, double err, Vec3 dir)
+{
+	return v3madd(p, ng, v3dot(dir, ng) >= 0 ? err : -err);
+}
+
+/* ---- interiors --------------------------------------------------------- */
+
+static int ins_find(const InteriorList *l, const void *key)
+{
+	for (int i = l->n - 1; i >= 0; i--)
+		if (l->e[i].key == key)
+			return i;
+	return -1;
+}
+
+static void ins_remove(InteriorList *l, int i)
+{
+	memmove(&l->e[i], &l->e[i + 1], (size_t)(l->n - i - 1) * sizeof l->e[0]);
+	l->n--;
+}
+
+static void ins_push(InteriorList *l, const void *key, const Interior *in)
+{
+	if (l->n < MAX_INTERIORS)
+		l->e[l->n++] = (InteriorRef){key, in};
+}
+
+static double ior_of(const Interior *in)
+{
+	return in->ior > 0 ? in->ior : 1.0;     /* 0 means "the atmosphere's" */
+}
+
+/* Distance-based absorption inside an interior (§4.4). */
+static RGB interior_fade(const Interior *in, double d)
+{
+	RGB fc = in->fade_colour;
+	if (in->fade_power >= 1000) {
+		double k = d / in->fade_distance;
+		return rgb(exp(-(1 - fc.r) * k), exp(-(1 - fc.g) * k), exp(-(1 - fc.b) * k));
+	}
+	double a = 1 + pow(d / in->fade_distance, in->fade_power);
+	return rgb(fc.r + (1 - fc.r) / a, fc.g + (1 - fc.g) / a, fc.b + (1 - fc.b) / a);
+}
+
+/* ---- logging (--trace-pixel) ------------------------------------------ */
+
+static void log_rgb(FILE *f, const char *what, RGB c)
+{
+	fprintf(f, " %s=(%.6g,%.6g,%.6g)", what, c.r, c.g, c.b);
+}
+
+static void indent(FILE *f, int level)
+{
+	for (int i = 0; i < level; i++)
+		fputs("  ", f);
+}
+
+/* ---- shadows ----------------------------------------------------------- */
+
+static const TextureStack *hit_stack(const Hit *h)
+{
+	const Object *o = h->is.obj;
+	if (o->ops && o->ops->hit_texture) {
+		const TextureStack *ts = o->ops->hit_texture(o, &h->is);
+		if (ts && ts->nlayers)
+			return ts;
+	}
+	return h->info->tex;
+}
+
+/* How much light one transparent blocker lets through (ComputeShadowTexture). */
+static RGB blocker_filter(const Hit *h, Vec3 dir, const InteriorList *ins)
+{
+	const TextureStack *ts = hit_stack(h);
+	const Interior *in = h->info->interior;
+	RGB f = rgb(1, 1, 1);
+	Vec3 n = object_normal(&h->is);
+	for (int k = 0; k < ts->nlayers; k++) {
+		Colour c = pigment_eval(ts->layers[k]->pigment, h->p);
+		f = rgb_mul(f, rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+		if (in->caustics != 0)
+			f = rgb_scale(f, 1 + pow(fabs(v3dot(n, dir)), in->caustics));
+	}
+	if (ins_find(ins, h->info->ikey) >= 0 && in->fade_power > 0 &&
+	    fabs(in->fade_distance) > EPSILON)
+		f = rgb_mul(f, interior_fade(in, h->is.t));
+	return f;
+}
+
+static bool is_dark(RGB c)
+{
+	return fabs(c.r) < EPSILON && fabs(c.g) < EPSILON && fabs(c.b) < EPSILON;
+}
+
+/* One shadow ray from p (already off the surface) toward the light, with
+ * POV-Ray's restart after each transparent blocker (TracePointLightShadowRay). */
+static RGB shadow_ray(Ctx *c, Vec3 p, Vec3 dir, double depth, RGB col, const InteriorList *in0)
+{
+	const Tracer *t = c->t;
+	if (!t->any_caster) {
+		c->st->shadow_rays++;    /* POV-Ray still counts the search */
+		return col;
+	}
+	if (t->all_opaque) {
+		c->st->shadow_rays++;
+		Ray r = {p, dir};
+		if (find_any(t, &r, 0, depth * (1 - 1e-9), F_NO_SHADOW, c->st)) {
+			c->st->shadow_hits++;
+			return rgb(0, 0, 0);
+		}
+		return col;
+	}
+	InteriorList ins = *in0;
+	for (int step = 0; step < MAX_SHADOW_STEPS; step++) {
+		c->st->shadow_rays++;
+		Ray r = {p, dir};
+		Hit h;
+		if (!find_nearest(t, &r, 0, depth * (1 - 1e-9), F_NO_SHADOW, &h, c->st))
+			break;
+		c->st->shadow_hits++;
+		if (h.info->opaque)
+			return rgb(0, 0, 0);
+		col = rgb_mul(col, blocker_filter(&h, dir, &ins));
+		int at = ins_find(&ins, h.info->ikey);
+		if (at >= 0)
+			ins_remove(&ins, at);
+		else
+			ins_push(&ins, h.info->ikey, h.info->interior);
+		Vec3 ng = object_normal(&h.is);
+		p = offset_origin(h.p, ng, hit_error(&h, &r), dir);
+		depth -= h.is.t;
+	}
+	return col;
+}
+
+/* A reproducible uniform number in [0,1) from the camera ray and the sample. */
+static double jitter01(uint64_t seed, int u, int v, int salt)
+{
+	uint64_t x = seed ^ ((uint64_t)(unsigned)u * 0x9e3779b97f4a7c15ULL) ^
+	             ((uint64_t)(unsigned)v * 0xc2b2ae3d27d4eb4fULL) ^ ((uint64_t)(unsigned)salt << 40);
+	x ^= x >> 30;
+	x *= 0xbf58476d1ce4e5b9ULL;
+	x ^= x >> 27;
+	x *= 0x94d049bb133111ebULL;
+	x ^= x >> 31;
+	return (double)(x >> 11) * (1.0 / 9007199254740992.0);
+}
+
+typedef struct {
+	Ctx *c;
+	const Light *l;
+	Vec3 p, ng;
+	double err;
+	Vec3 axis1, axis2;
+	RGB col;
+	const InteriorList *ins;
+	RGB *grid;                      /* NULL: too many samples to cache */
+	bool *done;
+	int salt;
+} AreaCtx;
+
+static RGB area_sample(AreaCtx *a, int u, int v)
+{
+	const Light *l = a->l;
+	int cell = u * l->n2 + v;
+	if (a->grid && a->done[cell])
+		return a->grid[cell];
+	double ju = u, jv = v;
+	if (l->jitter) {
+		ju += jitter01(a->c->seed, u, v, a->salt) - 0.5;
+		jv += jitter01(a->c->seed, v, u, a->salt + 1) - 0.5;
+	}
+	Vec3 off;
+	if (l->circular) {
+		ju = ju / (l->n1 - 1) - 0.5 + 0.001;
+		jv = jv / (l->n2 - 1) - 0.5 + 0.001;
+		double s = fmax(fabs(ju), fabs(jv)) / sqrt(ju * ju + jv * jv);
+		off = v3add(v3scale(a->axis1, ju * s), v3scale(a->axis2, jv * s));
+	} else {
+		Vec3 o1 = l->n1 > 1 ? v3scale(a->axis1, ju / (l->n1 - 1) - 0.5) : v3(0, 0, 0);
+		Vec3 o2 = l->n2 > 1 ? v3scale(a->axis2, jv / (l->n2 - 1) - 0.5) : v3(0, 0, 0);
+		off = v3add(o1, o2);
+	}
+	Vec3 dir;
+	double depth;
+	shade_light_geometry(l, a->p, off, &dir, &depth);
+	Vec3 o = offset_origin(a->p, a->ng, a->err, dir);
+	RGB r = shadow_ray(a->c, o, dir, depth, a->col, a->ins);
+	if (a->grid) {
+		a->grid[cell] = r;
+		a->done[cell] = true;
+	}
+	return r;
+}
+
+static double colour_distance(RGB a, RGB b)
+{
+	return fabs(a.r - b.r) + fabs(a.g - b.g) + fabs(a.b - b.b);
+}
+
+/* POV-Ray's recursive corner subdivision (§2.6): the mean of 4 corners, or
+ * of 4 sub-rectangles when the region is larger than a cell and either the
+ * adaptive depth is not reached or two neighbouring corners differ. */
+static RGB area_region(AreaCtx *a, int u1, int v1, int u2, int v2, int level)
+{
+	RGB s[4] = {area_sample(a, u1, v1), area_sample(a, u2, v1),
+	            area_sample(a, u1, v2), area_sample(a, u2, v2)};
+	if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+	    (level < a->l->adaptive || colour_distance(s[0], s[1]) > 0.1 ||
+	     colour_distance(s[1], s[3]) > 0.1 || colour_distance(s[3], s[2]) > 0.1 ||
+	     colour_distance(s[2], s[0]) > 0.1)) {
+		int um0 = (int)floor((u1 + u2) / 2.0), um1 = (int)ceil((u1 + u2) / 2.0);
+		int vm0 = (int)floor((v1 + v2) / 2.0), vm1 = (int)ceil((v1 + v2) / 2.0);
+		s[0] = area_region(a, u1, v1, um0, vm0, level + 1);
+		s[1] = area_region(a, um1, v1, u2, vm0, level + 1);
+		s[2] = area_region(a, u1, vm1, um0, v2, level + 1);
+		s[3] = area_region(a, um1, vm1, u2, v2, level + 1);
+	}
+	return rgb_scale(rgb_add(rgb_add(s[0], s[1]), rgb_add(s[2], s[3])), 0.25);
+}
+
+static RGB area_shadow(Ctx *c, const Light *l, Vec3 p, Vec3 ng, double err, Vec3 ldir,
+                       RGB col, const InteriorList *ins, int salt)
+{
+	RGB grid[MAX_AREA_GRID];
+	bool done[MAX_AREA_GRID];
+	int cells = l->n1 * l->n2;
+	AreaCtx a = {c, l, p, ng, err, l->axis1, l->axis2, col, ins,
+	             cells <= MAX_AREA_GRID ? grid : NULL, done, salt};
+	if (a.grid)
+		memset(done, 0, (size_t)cells * sizeof *done);
+	if (l->orient) {
+		double len = v3len(l->axis1);
+		Vec3 up = fabs(fabs(ldir.z) - 1) < 0.01 ? v3(0, 1, 0) : v3(0, 0, 1);
+		a.axis1 = v3scale(v3norm(v3cross(ldir, up)), len);
+		a.axis2 = v3scale(v3norm(v3cross(ldir, a.axis1)), len);
+	}
+	return area_region(&a, 0, 0, l->n1 - 1, l->n2 - 1, 0);
+}
+
+/* ---- shading ----------------------------------------------------------- */
+
+typedef struct {
+	Ctx *c;
+	const Hit *h;
+	Vec3 D, ng;                     /* incoming direction, geometric normal */
+	double err;
+	const InteriorList *ins;
+	int level;
+	RGB light_col[MAX_LIGHT_CACHE]; /* shadowed light colour, shared by layers */
+	bool light_done[MAX_LIGHT_CACHE];
+} Surface;
+
+/* The light after shadows (TraceShadowRay), computed once per hit. */
+static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
+{
+	if (li < MAX_LIGHT_CACHE && sf->light_done[li])
+		return sf->light_col[li];
+	Ctx *c = sf->c;
+	RGB col = lr->colour;
+	if (!l->shadowless && (c->t->effects & FX_SHADOWS)) {
+		if (light_is_area(l) && c->t->q_area)
+			col = area_shadow(c, l, sf->h->p, sf->ng, sf->err, lr->dir, col, sf->ins,
+			                  sf->level * 131 + li * 7);
+		else
+			col = shadow_ray(c, offset_origin(sf->h->p, sf->ng, sf->err, lr->dir),
+			                 lr->dir, lr->depth, col, sf->ins);
+	}
+	if (li < MAX_LIGHT_CACHE) {
+		sf->light_done[li] = true;
+		sf->light_col[li] = col;
+	}
+	return col;
+}
+
+/* Diffuse, phong and specular from every light (ComputeDiffuseLight). */
+static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
+{
+	const Scene *s = sf->c->t->scene;
+	FILE *log = sf->c->log;
+	RGB sum = rgb(0, 0, 0);
+	bool dbl = sf->h->info->flags & F_DOUBLE_ILLUM;
+	for (int i = 0; i < s->nlights; i++) {
+		const Light *l = &s->lights[i];
+		LightRay lr = shade_light_ray(l, sf->h->p, v3(0, 0, 0));
+		if (is_dark(lr.colour))
+			continue;
+		bool back = false;
+		if (!dbl && v3dot(N, lr.dir) < EPSILON) {
+			if (f->diffuse_back == 0)
+				continue;       /* behind the surface: no shadow ray either */
+			back = true;
+		}
+		RGB col = lit_colour(sf, i, l, &lr);
+		if (!(fabs(col.r) > EPSILON || fabs(col.g) > EPSILON || fabs(col.b) > EPSILON))
+			continue;
+		RGB d = shade_diffuse(f, N, lr.dir, pig, col, att, back);
+		RGB ph = rgb(0, 0, 0), sp = rgb(0, 0, 0);
+		if (!l->shadowless && !back) {
+			if (f->phong > 0)
+				ph = shade_phong(f, sf->D, N, lr.dir, pig, col);
+			if (f->specular > 0)
+				sp = shade_specular(f, sf->D, N, lr.dir, pig, col);
+		}
+		sum = rgb_add(sum, rgb_add(d, rgb_add(ph, sp)));
+		if (log) {
+			indent(log, sf->level);
+			fprintf(log, "light %d:", i);
+			log_rgb(log, "light", col);
+			log_rgb(log, "diffuse", d);
+			log_rgb(log, "phong", ph);
+			log_rgb(log, "specular", sp);
+			fputc('\n', log);
+		}
+	}
+	return sum;
+}
+
+static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
+                        const InteriorList *ins, bool alpha_bg);
+
+/* Mirror ray about N (ComputeReflection), traced one level deeper. */
+static Colour reflect_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight)
+{
+	Vec3 D = sf->D;
+	Vec3 M = v3madd(D, N, -2 * v3dot(D, N));
+	double n = v3dot(M, rawN);
+	if (n < 0) {
+		/* a perturbed normal sent the ray below the surface */
+		if (v3dot(M, N) < 0)
+			M = v3madd(D, rawN, -2 * v3dot(D, rawN));
+		else
+			M = v3madd(M, rawN, -2 * n);
+	}
+	M = v3norm(M);
+	sf->c->st->reflected_rays++;
+	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, M), M};
+	return trace_ray(sf->c, r, sf->level, weight, K_REFLECT, sf->ins, false);
+}
+
+/* The POV-Ray ratio used by the Fresnel reflectivity (ComputeRelativeIOR). */
+static double fresnel_ior(const InteriorList *ins, const ObjInfo *oi)
+{
+	double n = ior_of(oi->interior);
+	if (ins->n == 0)
+		return n;
+	if (ins_find(ins, oi->ikey) >= 0)
+		return ins->n == 1 ? 1.0 / n : ior_of(ins->e[ins->n - 1].in) / n;
+	return n / ior_of(ins->e[ins->n - 1].in);
+}
+
+/* Transmitted or refracted ray (ComputeRefraction); returns true on total
+ * internal reflection, with the mirror colour in *out. */
+static bool refract_ray(Surface *sf, Vec3 N, double weight, bool alpha_bg, Colour *out)
+{
+	const ObjInfo *oi = sf->h->info;
+	const InteriorList *ins = sf->ins;
+	InteriorList nins = *ins;
+	double n_I = ior_of(oi->interior), eta;
+	int at = ins_find(&nins, oi->ikey);
+	if (nins.n == 0) {
+		ins_push(&nins, oi->ikey, oi->interior);
+		eta = 1.0 / n_I;
+	} else if (at == nins.n - 1) {
+		ins_remove(&nins, at);
+		eta = nins.n == 0 ? n_I : n_I / ior_of(nins.e[nins.n - 1].in);
+	} else if (at >= 0) {
+		ins_remove(&nins, at);   /* leaving an overlap: pass straight through */
+		eta = 1.0;
+	} else {
+		eta = ior_of(nins.e[nins.n - 1].in) / n_I;
+		ins_push(&nins, oi->ikey, oi->interior);
+	}
+	Vec3 D = sf->D;
+	if (fabs(eta - 1) < EPSILON) {
+		sf->c->st->transmitted_rays++;
+		Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, D), D};
+		*out = trace_ray(sf->c, r, sf->level, weight, K_TRANSMIT, &nins, alpha_bg);
+		return false;
+	}
+	double cn = v3dot(D, N);
+	Vec3 ln = N;
+	if (cn <= 0) {
+		cn = -cn;
+	} else {
+		ln = v3neg(N);
+	}
+	double k = 1 + eta * eta * (cn * cn - 1);
+	if (k < 0) {
+		sf->c->st->total_internal++;
+		*out = reflect_ray(sf, N, N, weight);
+		return true;
+	}
+	Vec3 T = v3norm(v3add(v3scale(D, eta), v3scale(ln, eta * cn - sqrt(k))));
+	sf->c->st->refracted_rays++;
+	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, T), T};
+	*out = trace_ray(sf->c, r, sf->level, weight, K_REFRACT, &nins, alpha_bg);
+	return false;
+}
+
+/* What a layer leaves for the reflection pass: ray weight, reflectivity,
+ * 1/exponent. */
+typedef struct { double w; RGB r; double ex; } LayerRefl;
+
+/* ComputeLightedTexture: all layers, then transmission, then reflections. */
+static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
+                    const InteriorList *ins, bool alpha_bg)
+{
+	const Tracer *t = c->t;
+	const Settings *g = &t->scene->settings;
+	FILE *log = c->log;
+	Surface sf;
+	sf.c = c;
+	sf.h = h;
+	sf.D = ray->d;
+	sf.ng = object_normal(&h->is);
+	sf.err = hit_error(h, ray);
+	sf.ins = ins;
+	sf.level = level;
+	memset(sf.light_done, 0, sizeof sf.light_done);
+	Vec3 N = v3dot(sf.ng, sf.D) > 0 ? v3neg(sf.ng) : sf.ng;
+	const TextureStack *ts = hit_stack(h);
+
+	Colour res = {0, 0, 0, 0, 0};
+	RGB fil = rgb(1, 1, 1);
+	double trans = 1;
+	LayerRefl rx[MAX_LAYERS];
+	int nrx = 0, layer = 0;
+	for (; layer < ts->nlayers && trans > t->adc; layer++) {
+		const Texture *tx = ts->layers[layer];
+		const Finish *f = tx->finish ? tx->finish : t->scene->default_texture->finish;
+		Colour pc = pigment_eval(tx->pigment, h->p);
+		RGB pig = rgb_of(pc);
+		if (t->q_ambient_only) {
+			res = (Colour){pc.r, pc.g, pc.b, 0, 0};
+		} else {
+			double w = weight * trans;
+			double cos_i = -v3dot(sf.D, N);
+			RGB R = rgb(0, 0, 0);
+			if ((t->effects & FX_REFLECTION) && shade_finish_reflects(f)) {
+				double rel = f->refl_fresnel ? fresnel_ior(ins, h->info) : 1;
+				R = shade_reflectivity(f, cos_i, rel, t->opt.schlick, &w);
+				if (f->refl_metallic != 0) {
+					double k = f->refl_metallic * (1 - shade_metallic_curve(cos_i));
+					R = rgb(R.r * (1 + k * (pig.r - 1)), R.g * (1 + k * (pig.g - 1)),
+					        R.b * (1 + k * (pig.b - 1)));
+				}
+			}
+			if (nrx < MAX_LAYERS)
+				rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv};
+			double att = t->legacy ? 1 - (pc.f * rgb_max(pig) + pc.t) : 1 - pc.f - pc.t;
+			RGB amb = rgb_scale(rgb_mul(pig, rgb_mul(f->ambient, g->ambient_light)), att);
+			RGB emi = rgb_scale(rgb_mul(pig, f->emission), att);
+			RGB tmp = rgb_add(amb, emi);
+			if (log) {
+				indent(log, level);
+				fprintf(log, "layer %d: pigment=(%.6g,%.6g,%.6g,%.6g,%.6g) opacity=%.6g",
+				        layer, pc.r, pc.g, pc.b, pc.f, pc.t, att);
+				log_rgb(log, "ambient", amb);
+				log_rgb(log, "emission", emi);
+				fputc('\n', log);
+			}
+			if (f->diffuse != 0 || f->diffuse_back != 0 || f->specular != 0 || f->phong != 0)
+				tmp = rgb_add(tmp, lights(&sf, f, N, pig, att));
+			tmp = rgb_mul(tmp, fil);
+			res.r += tmp.r;
+			res.g += tmp.g;
+			res.b += tmp.b;
+		}
+		fil = rgb_mul(fil, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
+		if (f->conserve_energy && nrx > 0) {
+			RGB R = rx[nrx - 1].r;
+			fil = rgb_mul(fil, rgb(fmin(1, 1 - R.r), fmin(1, 1 - R.g), fmin(1, 1 - R.b)));
+		}
+		trans = fmin(1, fabs(rgb_grey(fil)));
+	}
+
+	bool tir = false;
+	if (trans > t->adc && t->q_refract) {
+		double w1 = fmax(fabs(fil.r), fmax(fabs(fil.g), fabs(fil.b)));
+		Colour T;
+		tir = refract_ray(&sf, N, weight * w1, alpha_bg, &T);
+		RGB A = rgb(1, 1, 1);
+		const Interior *in = h->info->interior;
+		if (ins_find(ins, h->info->ikey) >= 0 && fabs(in->fade_distance) > EPSILON)
+			A = interior_fade(in, h->is.t);
+		RGB add = tir ? rgb_mul(A, rgb_of(T)) : rgb_mul(rgb_mul(A, rgb_of(T)), fil);
+		res.r += add.r;
+		res.g += add.g;
+		res.b += add.b;
+		if (!tir)
+			res.t = rgb_grey(A) * T.t * trans;
+		if (log) {
+			indent(log, level);
+			fprintf(log, "%s:", tir ? "total internal reflection" : "transmission");
+			log_rgb(log, "colour", rgb_of(T));
+			log_rgb(log, "fade", A);
+			log_rgb(log, "filter", fil);
+			log_rgb(log, "added", add);
+			fputc('\n', log);
+		}
+	}
+
+	/* with unperturbed normals every layer shares the top normal, so total
+	 * internal reflection replaces all layer reflections */
+	if (t->q_reflect && !tir) {
+		for (int i = 0; i < nrx; i++) {
+			RGB R = rx[i].r;
+			if (R.r == 0 && R.g == 0 && R.b == 0)
+				continue;
+			Colour m = reflect_ray(&sf, N, N, rx[i].w);
+			RGB add;
+			if (rx[i].ex != 1)
+				add = rgb(R.r * pow(fmax(m.r, 0), rx[i].ex), R.g * pow(fmax(m.g, 0), rx[i].ex),
+				          R.b * pow(fmax(m.b, 0), rx[i].ex));
+			else
+				add = rgb_mul(R, rgb_of(m));
+			res.r += add.r;
+			res.g += add.g;
+			res.b += add.b;
+			if (log) {
+				indent(log, level);
+				fprintf(log, "reflection (layer %d):", i);
+				log_rgb(log, "reflectivity", R);
+				log_rgb(log, "colour", rgb_of(m));
+				log_rgb(log, "added", add);
+				fputc('\n', log);
+			}
+		}
+	}
+	return res;
+}
+
+/* ComputeSky with the background only (no sky_sphere in snell's subset). */
+static Colour sky(const Tracer *t, bool alpha_bg)
+{
+	Colour bg = t->scene->settings.background;
+	if (t->legacy) {
+		if (alpha_bg)
+			return (Colour){0, 0, 0, 0, 1};
+		return bg;
+	}
+	if (!alpha_bg)
+		bg.f = bg.t = 0;
+	double att = 1 - bg.f - bg.t;
+	RGB fil = rgb(bg.r * bg.f + bg.t, bg.g * bg.f + bg.t, bg.b * bg.f + bg.t);
+	return (Colour){bg.r * att, bg.g * att, bg.b * att, 0, fmin(1, fabs(rgb_grey(fil)))};
+}
+
+/* TraceRay: `level` is the trace level the ray is started at; the hit is
+ * shaded one level deeper unless the ray continues through an ior-1
+ * surface. Cut rays return black and still count. */
+static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
+                        const InteriorList *ins, bool alpha_bg)
+{
+	const Tracer *t = c->t;
+	c->st->rays++;
+	if (level >= t->mtl || weight < t->adc) {
+		if (weight < t->adc)
+			c->st->saved++;
+		if (c->log) {
+			indent(c->log, level);
+			fprintf(c->log, "%s ray cut (%s)\n", kind_names[kind],
+			        weight < t->adc ? "adc_bailout" : "max_trace_level");
+		}
+		return (Colour){0, 0, 0, 0, 0};
+	}
+	int shade_level = kind == K_TRANSMIT ? level : level + 1;
+	if (shade_level > c->st->max_level)
+		c->st->max_level = shade_level;
+	unsigned skip = kind == K_CAMERA ? F_NO_IMAGE : kind == K_REFLECT ? F_NO_REFLECTION : 0;
+	Hit h;
+	bool found = find_nearest(t, &ray, 0, INFINITY, skip, &h, c->st);
+	if (c->log) {
+		indent(c->log, level);
+		fprintf(c->log, "%s ray level %d weight %.6g o=(%.9g,%.9g,%.9g) d=(%.9g,%.9g,%.9g)",
+		        kind_names[kind], shade_level, weight, ray.o.x, ray.o.y, ray.o.z,
+		        ray.d.x, ray.d.y, ray.d.z);
+		if (found)
+			fprintf(c->log, " hit #%d %s t=%.9g at (%.9g,%.9g,%.9g)\n", h.info->index,
+			        stats_shape_names[h.is.obj->ops->kind], h.is.t, h.p.x, h.p.y, h.p.z);
+		else
+			fprintf(c->log, " -> background\n");
+	}
+	Colour col = found ? shade(c, &ray, &h, shade_level, weight, ins, alpha_bg) : sky(t, alpha_bg);
+	if (c->log) {
+		indent(c->log, level);
+		fprintf(c->log, "= (%.6g,%.6g,%.6g) transmit %.6g\n", col.r, col.g, col.b, col.t);
+	}
+	return col;
+}
+
+static uint64_t ray_seed(const Ray *r)
+{
+	double v[6] = {r->o.x, r->o.y, r->o.z, r->d.x, r->d.y, r->d.z};
+	uint64_t h = 0x243f6a8885a308d3ULL;
+	for (int i = 0; i < 6; i++) {
+		uint64_t b;
+		memcpy(&b, &v[i], sizeof b);
+		h = (h ^ b) * 0x100000001b3ULL;
+		h ^= h >> 29;
+	}
+	return h;
+}
+
+Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
+{
+	Ctx c = {t, st, log, ray_seed(&r)};
+	st->camera_rays++;
+	r.d = v3norm(r.d);
+	InteriorList ins;
+	if (r.o.x == t->cam_loc.x && r.o.y == t->cam_loc.y && r.o.z == t->cam_loc.z) {
+		ins = t->cam_ins;
+	} else {
+		/* orthographic cameras start every ray somewhere else */
+		ins.n = 0;
+		const Scene *s = t->scene;
+		for (int i = 0; i < s->nobjects; i++)
+			if (object_inside(s->objects[i], r.o)) {
+				const ObjInfo *oi = info_of(t, s->objects[i]);
+				ins_push(&ins, oi->ikey, oi->interior);
+			}
+	}
+	return trace_ray(&c, r, 0, 1.0, K_CAMERA, &ins, t->opt.alpha);
+}
