@@ -110,7 +110,9 @@ bool bvh_object_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 		return false;
 	if (!finite3(a) || !finite3(b) || a.x > b.x || a.y > b.y || a.z > b.z)
 		return false;
-	if (o->xf) {
+	/* A CSG's own transform has been pushed down to its members, whose
+	 * boxes its bounds hook already combined in world space. */
+	if (o->xf && o->csg == CSG_NONE) {
 		Vec3 l = v3(INFINITY, INFINITY, INFINITY), h = v3(-INFINITY, -INFINITY, -INFINITY);
 		for (int i = 0; i < 8; i++) {
 			Vec3 c = v3(i & 1 ? b.x : a.x, i & 2 ? b.y : a.y, i & 4 ? b.z : a.z);
@@ -138,11 +140,10 @@ static void box_empty(Box *b)
 
 static void box_add(Box *b, const float lo[3], const float hi[3])
 {
+	/* selects, not branches: the build spends most of its time here */
 	for (int k = 0; k < 3; k++) {
-		if (lo[k] < b->lo[k])
-			b->lo[k] = lo[k];
-		if (hi[k] > b->hi[k])
-			b->hi[k] = hi[k];
+		b->lo[k] = lo[k] < b->lo[k] ? lo[k] : b->lo[k];
+		b->hi[k] = hi[k] > b->hi[k] ? hi[k] : b->hi[k];
 	}
 }
 

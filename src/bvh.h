@@ -12,10 +12,11 @@
  * How trace.c uses it (one Bvh in the Tracer, built in tracer_new from
  * scene->objects, freed in tracer_free):
  *
- *   Nearest hit. The context holds the ray, tmin and the best Isect so far;
- *   the visitor moves the ray into o's local space, calls o->ops->intersect
- *   over (tmin, *tmax), and for the nearest crossing t < *tmax records it
- *   and sets *tmax = t. It returns false (keep going). Start with
+ *   Nearest hit. The context holds the ray, tmin, the Stats and the best
+ *   Isect so far; the visitor calls object_intersect(o, &ray, tmin, *tmax,
+ *   hits, ISECT_MAX, st) (scene.c: local space, CSG, counters), and for the
+ *   nearest crossing t < *tmax records it and sets *tmax = t. It returns
+ *   false (keep going). Start with
  *   *tmax = INFINITY (or the caller's far limit). Objects the ray type
  *   ignores (no_image for camera rays, no_reflection for mirror rays) are
  *   skipped in the visitor.
@@ -59,8 +60,10 @@ bool bvh_traverse(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax,
                   BvhVisit visit, void *ctx);
 
 /* World-space box of o: its local box (ShapeOps.bounds) through o->xf, all
- * eight corners. False if the object has no finite box (no bounds hook,
- * bounds says unbounded, an inverted shape, or a non-finite result). */
+ * eight corners (a CSG's box is taken as already in world space, as
+ * object_intersect ignores a CSG's xf). False if the object has no finite
+ * box (no bounds hook, bounds says unbounded, an inverted shape, or a
+ * non-finite result). */
 bool bvh_object_bounds(const Object *o, Vec3 *lo, Vec3 *hi);
 
 /* What the build made, for --stats and the benchmark. */
