@@ -619,6 +619,92 @@ static void test_object_bounds(void **state)
 	world_free(&w);
 }
 
+/* The same comparison with snell's own spheres, planes and CSG (sphere.c,
+ * plane.c, csg.c through scene.c's object_intersect), so that their bounds
+ * hooks and transforms are what the tree is built from. */
+typedef struct {
+	Ray r;
+	double tmin;
+	const Object *hit;
+} RealQuery;
+
+static double real_nearest(const Object *o, const Ray *r, double tmin, double tmax)
+{
+	Isect hits[ISECT_MAX];
+	int n = object_intersect(o, r, tmin, tmax, hits, ISECT_MAX, NULL);
+	double best = INFINITY;
+	for (int i = 0; i < n; i++)
+		if (hits[i].t < best)
+			best = hits[i].t;
+	return best;
+}
+
+static bool visit_real(void *ctx, const Object *o, double *tmax)
+{
+	RealQuery *q = ctx;
+	double t = real_nearest(o, &q->r, q->tmin, *tmax);
+	if (t < *tmax) {
+		*tmax = t;
+		q->hit = o;
+	}
+	return false;
+}
+
+static void test_snell_shapes_match_brute_force(void **state)
+{
+	(void)state;
+	Scene *sc = scene_new();
+	rng_state = 2024;
+	for (int i = 0; i < 2000; i++) {
+		Vec3 c = v3(rnd_in(-40, 40), rnd_in(-40, 40), rnd_in(-40, 40));
+		Object *o = sphere_new(sc, c, rnd_in(0.1, 2));
+		if (i % 4 == 0) {
+			Transform t;
+			xf_scale(&t, v3(rnd_in(0.3, 2), rnd_in(0.3, 2), rnd_in(0.3, 2)));
+			object_transform(sc, o, &t);
+			xf_rotate(&t, v3(rnd_in(0, 90), rnd_in(0, 90), rnd_in(0, 90)));
+			object_transform(sc, o, &t);
+		}
+		if (i % 50 == 0) {
+			/* a union of two spheres, moved as a whole */
+			Object *kids[2] = {o, sphere_new(sc, v3add(c, v3(1, 0, 0)), 0.5)};
+			o = csg_new(sc, CSG_UNION, kids, 2);
+			Transform t;
+			xf_translate(&t, v3(0, 3, 0));
+			object_transform(sc, o, &t);
+		}
+		scene_add_object(sc, o);
+	}
+	scene_add_object(sc, plane_new(sc, v3(0, 1, 0), -45));
+	Bvh *b = bvh_build(sc->objects, sc->nobjects);
+	assert_non_null(b);
+	BvhInfo info;
+	bvh_info(b, &info);
+	assert_int_equal(info.nunbounded, 1);
+	int hits = 0;
+	for (int i = 0; i < 30000; i++) {
+		Ray r = {v3(rnd_in(-50, 50), rnd_in(-50, 50), rnd_in(-50, 50)), rnd_dir()};
+		double bt = INFINITY;
+		const Object *bhit = NULL;
+		for (int j = 0; j < sc->nobjects; j++) {
+			double t = real_nearest(sc->objects[j], &r, 1e-4, bt);
+			if (t < bt) {
+				bt = t;
+				bhit = sc->objects[j];
+			}
+		}
+		RealQuery q = {r, 1e-4, NULL};
+		double t = INFINITY;
+		bvh_traverse(b, r.o, r.d, 1e-4, &t, visit_real, &q);
+		assert_true(t == bt);
+		assert_true(q.hit == bhit || real_nearest(q.hit, &r, 1e-4, INFINITY) == bt);
+		hits += bhit != NULL;
+	}
+	assert_true(hits > 10000);
+	bvh_free(b);
+	scene_free(sc);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -628,6 +714,7 @@ int main(void)
 		cmocka_unit_test(test_rays_touching_the_box),
 		cmocka_unit_test(test_unbounded_always_visited),
 		cmocka_unit_test(test_degenerate_scenes),
+		cmocka_unit_test(test_snell_shapes_match_brute_force),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
