@@ -1,0 +1,135 @@
+/* box.c: the axis-aligned box { A, B }.
+ *
+ * The slab method: each axis cuts the ray into an interval, and the box is
+ * their intersection. The face a crossing belongs to is the slab that set
+ * the interval's end; when two slabs end at (nearly) the same distance the
+ * ray crossed an edge, and like POV-Ray we credit the face the ray meets
+ * most head-on, which keeps corner pixels from picking a sideways normal.
+ * Hit points are snapped onto their face so that a ray leaving the surface
+ * starts exactly on it. The surface counts as inside (POV-Ray).
+ */
+#include "shapes.h"
+#include "stats.h"
+
+typedef struct { Vec3 lo, hi; double size; } Box;
+
+static double comp(Vec3 v, int i) { return i == 0 ? v.x : i == 1 ? v.y : v.z; }
+
+static void set_comp(Vec3 *v, int i, double x)
+{
+	if (i == 0) v->x = x;
+	else if (i == 1) v->y = x;
+	else v->z = x;
+}
+
+/* part encodes the face: axis*2 + (1 for the high side). */
+static int box_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                         Isect *out, int max)
+{
+	const Box *b = o->data;
+	double ta[3], tb[3], ad[3];
+	int fa[3], fb[3];
+	double t0 = -INFINITY, t1 = INFINITY;
+
+	for (int i = 0; i < 3; i++) {
+		double d = comp(r->d, i), p = comp(r->o, i);
+		double lo = comp(b->lo, i), hi = comp(b->hi, i);
+		ad[i] = fabs(d);
+		if (d == 0) {
+			if (p < lo || p > hi) return 0;
+			ta[i] = -INFINITY;
+			tb[i] = INFINITY;
+			fa[i] = fb[i] = -1;
+			continue;
+		}
+		double inv = 1.0 / d;
+		ta[i] = (lo - p) * inv;
+		tb[i] = (hi - p) * inv;
+		fa[i] = 2 * i;
+		fb[i] = 2 * i + 1;
+		if (ta[i] > tb[i]) {
+			double tt = ta[i]; ta[i] = tb[i]; tb[i] = tt;
+			fa[i] = 2 * i + 1;
+			fb[i] = 2 * i;
+		}
+		if (ta[i] > t0) t0 = ta[i];
+		if (tb[i] < t1) t1 = tb[i];
+	}
+	if (!(t0 <= t1)) return 0;
+
+	/* Slab ends closer than `tie` mean the ray crossed an edge: pick the
+	 * face it meets most head-on. */
+	double tie = 1e-12 * (b->size + shape_maxabs(r->o)) / (v3len(r->d) + 1e-300);
+	int f0 = -1, f1 = -1;
+	double w0 = -1, w1 = -1;
+	for (int i = 0; i < 3; i++) {
+		if (fa[i] < 0) continue;
+		if (ta[i] >= t0 - tie && ad[i] > w0) { f0 = fa[i]; w0 = ad[i]; }
+		if (tb[i] <= t1 + tie && ad[i] > w1) { f1 = fb[i]; w1 = ad[i]; }
+	}
+	if (f1 < 0) return 0;
+
+	double lim = tmin;
+	double self = shape_self_t(r, b->size);
+	if (self > lim) lim = self;
+	int n = 0;
+	double ts[2] = {t0, t1};
+	int fs[2] = {f0, f1};
+	for (int k = 0; k < 2 && n < max; k++) {
+		if (fs[k] < 0 || !(ts[k] > lim) || !(ts[k] < tmax)) continue;
+		Isect *h = &out[n++];
+		h->t = ts[k];
+		h->obj = o;
+		h->part = fs[k];
+		h->p_local = v3madd(r->o, r->d, ts[k]);
+		int axis = fs[k] / 2;
+		set_comp(&h->p_local, axis, (fs[k] & 1) ? comp(b->hi, axis) : comp(b->lo, axis));
+	}
+	return n;
+}
+
+static Vec3 box_normal(const Object *o, const Isect *h)
+{
+	(void)o;
+	double s = (h->part & 1) ? 1.0 : -1.0;
+	switch (h->part / 2) {
+	case 0: return v3(s, 0, 0);
+	case 1: return v3(0, s, 0);
+	default: return v3(0, 0, s);
+	}
+}
+
+static bool box_inside(const Object *o, Vec3 p)
+{
+	const Box *b = o->data;
+	return p.x >= b->lo.x && p.x <= b->hi.x && p.y >= b->lo.y && p.y <= b->hi.y &&
+	       p.z >= b->lo.z && p.z <= b->hi.z;
+}
+
+static bool box_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
+{
+	const Box *b = o->data;
+	*lo = b->lo;
+	*hi = b->hi;
+	return true;
+}
+
+static const ShapeOps box_ops = {
+	.kind = SHAPE_BOX,
+	.intersect = box_intersect,
+	.normal = box_normal,
+	.inside = box_inside,
+	.bounds = box_bounds,
+};
+
+Object *box_new(Scene *s, Vec3 a, Vec3 b)
+{
+	Box *bx = arena_alloc(&s->arena, sizeof *bx);
+	bx->lo = v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
+	bx->hi = v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
+	bx->size = fmax(shape_maxabs(bx->lo), shape_maxabs(bx->hi));
+	Object *o = arena_alloc(&s->arena, sizeof *o);
+	o->ops = &box_ops;
+	o->data = bx;
+	return o;
+}

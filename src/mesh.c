@@ -1,0 +1,412 @@
+/* mesh.c: mesh { triangle {...} smooth_triangle {...} ... [inside_vector V] },
+ * many triangles that act as one object.
+ *
+ * The triangles sit under their own bounding volume hierarchy: a flat array
+ * of nodes in depth-first order (the left child follows its parent, the
+ * right child's index is stored), built by splitting at the median centroid
+ * along the widest axis, and walked with a small explicit stack. The
+ * ray/triangle test is the watertight one from triangle.c, so rays never
+ * slip through the edges between neighbouring triangles.
+ *
+ * A mesh is a solid only when it has an inside_vector: then a point is
+ * inside when a ray from it along that vector crosses the mesh an odd
+ * number of times (POV-Ray's rule; the mesh should be closed). We take the
+ * vector in the mesh's local space, so it turns with the mesh; POV-Ray
+ * keeps it in world space, which for a closed mesh gives the same answer.
+ * Each triangle may carry its own texture, handed to the tracer through the
+ * hit_texture hook.
+ */
+#include <stdlib.h>
+#include <string.h>
+#include "shapes.h"
+#include "stats.h"
+#include "diag.h"
+
+typedef struct {
+	Vec3 p[3], n[3];
+	Vec3 fn;
+	bool smooth;
+	int tex;             /* index into Mesh.texs, -1 = the object's texture */
+} MeshTri;
+
+typedef struct {
+	Vec3 lo, hi;
+	int start, count;    /* count > 0: a leaf over order[start .. start+count) */
+	int right;           /* inner node: index of the right child */
+} Node;
+
+typedef struct {
+	MeshTri *tris;
+	int ntris;
+	const TextureStack **texs;   /* distinct per-triangle textures */
+	int ntexs;
+	Node *nodes;
+	int nnodes;
+	bool has_inside;
+	Vec3 inside_dir;
+	double size;
+	Vec3 lo, hi;
+} Mesh;
+
+struct MeshBuilder {
+	Scene *scene;
+	MeshTri *tris;
+	int n, cap;
+	const TextureStack **texs;
+	int ntexs, captexs;
+	int degenerate;
+	bool has_inside;
+	Vec3 inside_dir;
+};
+
+#ifndef LEAF_MAX
+#define LEAF_MAX 4
+#endif
+#define STACK_MAX 64
+
+MeshBuilder *mesh_begin(Scene *s)
+{
+	MeshBuilder *mb = calloc(1, sizeof *mb);
+	if (!mb) diag_fatal("out of memory building a mesh");
+	mb->scene = s;
+	return mb;
+}
+
+/* Triangles usually come in runs with the same texture, so the last one is
+ * checked first. */
+static int tex_index(MeshBuilder *mb, const TextureStack *tex)
+{
+	for (int i = mb->ntexs - 1; i >= 0; i--)
+		if (mb->texs[i] == tex) return i;
+	if (mb->ntexs == mb->captexs) {
+		int cap = mb->captexs ? 2 * mb->captexs : 8;
+		const TextureStack **t = realloc(mb->texs, sizeof *t * (size_t)cap);
+		if (!t) diag_fatal("out of memory building a mesh");
+		mb->texs = t;
+		mb->captexs = cap;
+	}
+	mb->texs[mb->ntexs] = tex;
+	return mb->ntexs++;
+}
+
+void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStack *tex)
+{
+	/* POV-Ray's face normal for mesh triangles, (P3-P1) x (P2-P1) */
+	Vec3 fn = v3cross(v3sub(p[2], p[0]), v3sub(p[1], p[0]));
+	double l = v3len(fn);
+	if (!(l > 0)) {
+		mb->degenerate++;
+		return;
+	}
+	if (mb->n == mb->cap) {
+		int cap = mb->cap ? 2 * mb->cap : 64;
+		MeshTri *t = realloc(mb->tris, sizeof *t * (size_t)cap);
+		if (!t) diag_fatal("out of memory building a mesh");
+		mb->tris = t;
+		mb->cap = cap;
+	}
+	MeshTri *t = &mb->tris[mb->n++];
+	memset(t, 0, sizeof *t);
+	for (int i = 0; i < 3; i++) t->p[i] = p[i];
+	t->fn = v3scale(fn, 1.0 / l);
+	t->tex = tex ? tex_index(mb, tex) : -1;
+	if (n) {
+		t->smooth = true;
+		for (int i = 0; i < 3; i++) {
+			double nl = v3len(n[i]);
+			if (!(nl > 0)) { t->smooth = false; break; }
+			t->n[i] = v3scale(n[i], 1.0 / nl);
+		}
+	}
+}
+
+void mesh_inside_vector(MeshBuilder *mb, Vec3 v)
+{
+	if (v3dot(v, v) > 0) {
+		mb->has_inside = true;
+		mb->inside_dir = v3norm(v);
+	}
+}
+
+static Vec3 tri_lo(const MeshTri *t)
+{
+	return v3(fmin(t->p[0].x, fmin(t->p[1].x, t->p[2].x)), fmin(t->p[0].y, fmin(t->p[1].y, t->p[2].y)),
+	          fmin(t->p[0].z, fmin(t->p[1].z, t->p[2].z)));
+}
+
+static Vec3 tri_hi(const MeshTri *t)
+{
+	return v3(fmax(t->p[0].x, fmax(t->p[1].x, t->p[2].x)), fmax(t->p[0].y, fmax(t->p[1].y, t->p[2].y)),
+	          fmax(t->p[0].z, fmax(t->p[1].z, t->p[2].z)));
+}
+
+typedef struct { Vec3 lo, hi, c; int idx; } BuildItem;
+
+static int cmp_x(const void *a, const void *b)
+{
+	double x = ((const BuildItem *)a)->c.x, y = ((const BuildItem *)b)->c.x;
+	return (x > y) - (x < y);
+}
+
+static int cmp_y(const void *a, const void *b)
+{
+	double x = ((const BuildItem *)a)->c.y, y = ((const BuildItem *)b)->c.y;
+	return (x > y) - (x < y);
+}
+
+static int cmp_z(const void *a, const void *b)
+{
+	double x = ((const BuildItem *)a)->c.z, y = ((const BuildItem *)b)->c.z;
+	return (x > y) - (x < y);
+}
+
+/* Builds the subtree over items[0..n) at nodes[*nn]; returns its index. */
+static int build(BuildItem *items, int n, int offset, Node *nodes, int *nn, int depth)
+{
+	int me = (*nn)++;
+	Node *nd = &nodes[me];
+	Vec3 lo = items[0].lo, hi = items[0].hi, clo = items[0].c, chi = items[0].c;
+	for (int i = 1; i < n; i++) {
+		lo = v3(fmin(lo.x, items[i].lo.x), fmin(lo.y, items[i].lo.y), fmin(lo.z, items[i].lo.z));
+		hi = v3(fmax(hi.x, items[i].hi.x), fmax(hi.y, items[i].hi.y), fmax(hi.z, items[i].hi.z));
+		clo = v3(fmin(clo.x, items[i].c.x), fmin(clo.y, items[i].c.y), fmin(clo.z, items[i].c.z));
+		chi = v3(fmax(chi.x, items[i].c.x), fmax(chi.y, items[i].c.y), fmax(chi.z, items[i].c.z));
+	}
+	nd->lo = lo;
+	nd->hi = hi;
+	Vec3 ext = v3sub(chi, clo);
+	/* depth is bounded so the traversal stack cannot overflow */
+	if (n <= LEAF_MAX || depth >= STACK_MAX - 2 || (ext.x == 0 && ext.y == 0 && ext.z == 0)) {
+		nd->start = offset;
+		nd->count = n;
+		nd->right = -1;
+		return me;
+	}
+	int axis = ext.x >= ext.y ? (ext.x >= ext.z ? 0 : 2) : (ext.y >= ext.z ? 1 : 2);
+	qsort(items, (size_t)n, sizeof *items, axis == 0 ? cmp_x : axis == 1 ? cmp_y : cmp_z);
+	int half = n / 2;
+	nd->count = 0;
+	build(items, half, offset, nodes, nn, depth + 1);
+	int r = build(items + half, n - half, offset + half, nodes, nn, depth + 1);
+	nodes[me].right = r;
+	return me;
+}
+
+static bool slab(const Node *nd, Vec3 o, Vec3 inv, double tmax)
+{
+	double t0 = 0, t1 = tmax;
+	double a, b;
+	a = (nd->lo.x - o.x) * inv.x; b = (nd->hi.x - o.x) * inv.x;
+	if (a > b) { double t = a; a = b; b = t; }
+	if (a > t0) t0 = a;
+	if (b < t1) t1 = b;
+	a = (nd->lo.y - o.y) * inv.y; b = (nd->hi.y - o.y) * inv.y;
+	if (a > b) { double t = a; a = b; b = t; }
+	if (a > t0) t0 = a;
+	if (b < t1) t1 = b;
+	a = (nd->lo.z - o.z) * inv.z; b = (nd->hi.z - o.z) * inv.z;
+	if (a > b) { double t = a; a = b; b = t; }
+	if (a > t0) t0 = a;
+	if (b < t1) t1 = b;
+	/* pbrt's guard: grow the far end by a few ulps so rounding in the
+	 * slab distances never culls a box the ray grazes */
+	return t0 <= t1 * (1 + 8e-16);
+}
+
+/* Walks the tree; with out == NULL only counts crossings (inside test). */
+static int walk(const Mesh *m, const Object *o, const Ray *r, double lim, double tmax,
+                Isect *out, int max)
+{
+	TriRay tr;
+	triangle_ray_setup(&tr, r);
+	Vec3 inv = v3(1.0 / r->d.x, 1.0 / r->d.y, 1.0 / r->d.z);
+	int stack[STACK_MAX], sp = 0, n = 0;
+	if (m->nnodes == 0) return 0;
+	stack[sp++] = 0;
+	double tcut = tmax;
+	while (sp > 0) {
+		const Node *nd = &m->nodes[stack[--sp]];
+		if (!slab(nd, r->o, inv, tcut)) continue;
+		if (nd->count == 0) {
+			stack[sp++] = nd->right;
+			stack[sp++] = (int)(nd - m->nodes) + 1;
+			continue;
+		}
+		for (int i = nd->start; i < nd->start + nd->count; i++) {
+			const MeshTri *t = &m->tris[i];
+			double th, b[3];
+			if (!triangle_ray_hit(&tr, t->p[0], t->p[1], t->p[2], &th, b)) continue;
+			if (!(th > lim && th < tcut)) continue;
+			if (!out) { n++; continue; }
+			int slot = n;
+			if (n < max) {
+				n++;
+			} else {
+				/* full: keep the nearest `max`, dropping the farthest */
+				slot = 0;
+				for (int k = 1; k < n; k++)
+					if (out[k].t > out[slot].t) slot = k;
+				if (!(th < out[slot].t)) continue;
+			}
+			out[slot].t = th;
+			out[slot].obj = o;
+			out[slot].part = i;
+			out[slot].p_local = v3add(v3add(v3scale(t->p[0], b[0]), v3scale(t->p[1], b[1])),
+			                          v3scale(t->p[2], b[2]));
+			if (n == max) {
+				double far = out[0].t;
+				for (int k = 1; k < n; k++) far = fmax(far, out[k].t);
+				tcut = far;
+			}
+		}
+	}
+	return n;
+}
+
+static int mesh_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                          Isect *out, int max)
+{
+	const Mesh *m = o->data;
+	if (max < 1) return 0;
+	double lim = fmax(tmin, shape_self_t(r, m->size));
+	return walk(m, o, r, lim, tmax, out, max);
+}
+
+static Vec3 mesh_normal(const Object *o, const Isect *h)
+{
+	const Mesh *m = o->data;
+	const MeshTri *t = &m->tris[h->part];
+	if (!t->smooth) return t->fn;
+	Vec3 v0 = v3sub(t->p[1], t->p[0]), v1 = v3sub(t->p[2], t->p[0]);
+	Vec3 v2 = v3sub(h->p_local, t->p[0]);
+	double d00 = v3dot(v0, v0), d01 = v3dot(v0, v1), d11 = v3dot(v1, v1);
+	double d20 = v3dot(v2, v0), d21 = v3dot(v2, v1);
+	double den = d00 * d11 - d01 * d01;
+	double b1 = (d11 * d20 - d01 * d21) / den, b2 = (d00 * d21 - d01 * d20) / den;
+	Vec3 n = v3add(v3add(v3scale(t->n[0], 1 - b1 - b2), v3scale(t->n[1], b1)), v3scale(t->n[2], b2));
+	double l = v3len(n);
+	return l > 0 ? v3scale(n, 1.0 / l) : t->fn;
+}
+
+static bool mesh_inside(const Object *o, Vec3 p)
+{
+	const Mesh *m = o->data;
+	if (!m->has_inside) return false;
+	Ray r = {p, m->inside_dir};
+	return (walk(m, o, &r, shape_self_t(&r, m->size), INFINITY, NULL, 0) & 1) != 0;
+}
+
+static bool mesh_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
+{
+	const Mesh *m = o->data;
+	*lo = m->lo;
+	*hi = m->hi;
+	return m->ntris > 0;
+}
+
+static const TextureStack *mesh_hit_texture(const Object *o, const Isect *h)
+{
+	const Mesh *m = o->data;
+	if (h->part < 0 || h->part >= m->ntris) return NULL;
+	int k = m->tris[h->part].tex;
+	return k < 0 ? NULL : m->texs[k];
+}
+
+/* Per-triangle textures move with the mesh. The mesh data may be shared
+ * with copies of the object (object_copy), so the transformed textures go
+ * into a fresh table on a fresh Mesh header; triangles and tree stay shared. */
+static void mesh_transform(Scene *s, Object *o, const Transform *t)
+{
+	const Mesh *old = o->data;
+	if (old->ntexs == 0) return;
+	Mesh *m = arena_dup(&s->arena, old, sizeof *old);
+	const TextureStack **texs = arena_alloc(&s->arena, sizeof *texs * (size_t)old->ntexs);
+	for (int i = 0; i < old->ntexs; i++) {
+		const TextureStack *src = old->texs[i];
+		TextureStack *ts = arena_dup(&s->arena, src, sizeof *src);
+		if (src->nlayers) {
+			ts->layers = arena_alloc(&s->arena, sizeof *ts->layers * (size_t)src->nlayers);
+			for (int k = 0; k < src->nlayers; k++) {
+				Texture *tx = arena_dup(&s->arena, src->layers[k], sizeof *tx);
+				if (tx->pigment) {
+					tx->pigment = arena_dup(&s->arena, tx->pigment, sizeof *tx->pigment);
+					if (tx->pigment->xf)
+						tx->pigment->xf = arena_dup(&s->arena, tx->pigment->xf, sizeof *tx->pigment->xf);
+					pigment_transform(s, tx->pigment, t);
+				}
+				ts->layers[k] = tx;
+			}
+		}
+		texs[i] = ts;
+	}
+	m->texs = texs;
+	o->data = m;
+}
+
+static const ShapeOps mesh_ops = {
+	.kind = SHAPE_MESH,
+	.intersect = mesh_intersect,
+	.normal = mesh_normal,
+	.inside = mesh_inside,
+	.bounds = mesh_bounds,
+	.hit_texture = mesh_hit_texture,
+	.transform = mesh_transform,
+};
+
+Object *mesh_end(MeshBuilder *mb, int *ndegenerate)
+{
+	Scene *s = mb->scene;
+	Mesh *m = arena_alloc(&s->arena, sizeof *m);
+	int n = mb->n;
+	m->ntris = n;
+	m->has_inside = mb->has_inside;
+	m->inside_dir = mb->inside_dir;
+	if (ndegenerate) *ndegenerate = mb->degenerate;
+	m->ntexs = mb->ntexs;
+	if (mb->ntexs)
+		m->texs = arena_dup(&s->arena, mb->texs, sizeof *m->texs * (size_t)mb->ntexs);
+	m->tris = arena_alloc(&s->arena, sizeof *m->tris * (size_t)(n > 0 ? n : 1));
+	if (n > 0) {
+		BuildItem *items = malloc(sizeof *items * (size_t)n);
+		Node *nodes = malloc(sizeof *nodes * (size_t)(2 * n));
+		if (!items || !nodes) diag_fatal("out of memory building a mesh");
+		for (int i = 0; i < n; i++) {
+			items[i].lo = tri_lo(&mb->tris[i]);
+			items[i].hi = tri_hi(&mb->tris[i]);
+			items[i].c = v3scale(v3add(items[i].lo, items[i].hi), 0.5);
+			items[i].idx = i;
+		}
+		int nn = 0;
+		build(items, n, 0, nodes, &nn, 0);
+		/* store the triangles in leaf order so leaves index them directly */
+		for (int i = 0; i < n; i++) m->tris[i] = mb->tris[items[i].idx];
+		m->nodes = arena_dup(&s->arena, nodes, sizeof *nodes * (size_t)nn);
+		m->nnodes = nn;
+		m->lo = nodes[0].lo;
+		m->hi = nodes[0].hi;
+		m->size = fmax(shape_maxabs(m->lo), shape_maxabs(m->hi));
+		/* the same whisker as single triangles, for flat meshes */
+		double pad = 1e-9 * m->size;
+		for (int i = 0; i < nn; i++) {
+			m->nodes[i].lo = v3(m->nodes[i].lo.x - pad, m->nodes[i].lo.y - pad, m->nodes[i].lo.z - pad);
+			m->nodes[i].hi = v3(m->nodes[i].hi.x + pad, m->nodes[i].hi.y + pad, m->nodes[i].hi.z + pad);
+		}
+		m->lo = m->nodes[0].lo;
+		m->hi = m->nodes[0].hi;
+		free(items);
+		free(nodes);
+	}
+	free(mb->tris);
+	free(mb->texs);
+	free(mb);
+	Object *o = arena_alloc(&s->arena, sizeof *o);
+	o->ops = &mesh_ops;
+	o->data = m;
+	return o;
+}
+
+int mesh_triangle_count(const Object *o)
+{
+	const Mesh *m = o->data;
+	return m->ntris;
+}

@@ -1,0 +1,128 @@
+/* shapes.h: constructors for snell's everyday shapes beyond sphere and
+ * plane: box, cylinder, cone, torus, disc, triangle, smooth_triangle, mesh,
+ * polygon and quadric. Each lives in its own file with a private ShapeOps.
+ *
+ * Every constructor allocates from s->arena and returns an Object whose
+ * ops and data are set; transforms, textures and CSG are the tracer's
+ * business. Arguments are exactly what the POV-Ray statement gives, after
+ * the parser has evaluated them. A NULL result means the statement is
+ * invalid and the parser must report the named error at its location.
+ *
+ * The small inline helpers at the bottom are shared numerics: a
+ * scale-relative self-intersection distance (POV-Ray uses absolute depth
+ * tolerances that break at very large or very small scales) and a quadratic
+ * solver that avoids cancellation.
+ */
+#ifndef SNELL_SHAPES_H
+#define SNELL_SHAPES_H
+
+#include <stdbool.h>
+#include <math.h>
+#include "scene.h"
+
+/* box { A, B }: corners are sorted per axis. */
+Object *box_new(Scene *s, Vec3 a, Vec3 b);
+
+/* cylinder { A, B, r [open] }. NULL when A = B ("Degenerate cone/cylinder"). */
+Object *cylinder_new(Scene *s, Vec3 a, Vec3 b, double r, bool open);
+/* cone { A, rA, B, rB [open] }; radii equal within 1e-10 give a cylinder.
+ * NULL when A = B ("Degenerate cone/cylinder"). */
+Object *cone_new(Scene *s, Vec3 a, double ra, Vec3 b, double rb, bool open);
+
+/* torus { R, r [sturm] }: in the x-z plane around the y axis. `sturm`
+ * changes nothing here (the solver is always the careful one). */
+Object *torus_new(Scene *s, double major, double minor);
+
+/* disc { C, N, r [, hole] }. NULL when N is the zero vector. */
+Object *disc_new(Scene *s, Vec3 centre, Vec3 normal, double radius, double hole);
+
+/* triangle { P1, P2, P3 }. A degenerate triangle (zero area) is still
+ * returned but never hit; *degenerate (if not NULL) tells the parser to
+ * warn as POV-Ray does. */
+Object *triangle_new(Scene *s, Vec3 p1, Vec3 p2, Vec3 p3, bool *degenerate);
+/* smooth_triangle { P1, N1, P2, N2, P3, N3 }: normals are normalised and
+ * interpolated. Degenerate (never hit) also when a vertex normal is zero or
+ * the three normals do not all lie on one side of the face, as in POV-Ray. */
+Object *smooth_triangle_new(Scene *s, const Vec3 p[3], const Vec3 n[3], bool *degenerate);
+
+/* mesh { triangle {...} smooth_triangle {...} ... [inside_vector V] }.
+ * Build with mesh_begin, one mesh_add per triangle (n == NULL for a flat
+ * triangle; tex == NULL when the triangle has no texture of its own), then
+ * mesh_end. Degenerate triangles are dropped and counted. The builder uses
+ * malloc'ed scratch that mesh_end frees; the mesh itself is in the arena. */
+typedef struct MeshBuilder MeshBuilder;
+MeshBuilder *mesh_begin(Scene *s);
+void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStack *tex);
+void mesh_inside_vector(MeshBuilder *mb, Vec3 v);
+/* *ndegenerate (if not NULL) gets the number of dropped triangles. */
+Object *mesh_end(MeshBuilder *mb, int *ndegenerate);
+int mesh_triangle_count(const Object *o);
+
+/* polygon { n, P1, ..., Pn }: sub-polygons are closed by repeating their
+ * first point; the interior is even-odd over all of them. If the last point
+ * does not close the last outline it is closed and *closed_it is set (POV-Ray
+ * warns). NULL if n < 3. A polygon whose points are collinear or not
+ * coplanar is returned but never hit, with *degenerate set. */
+Object *polygon_new(Scene *s, const Vec3 *pts, int n, bool *closed_it, bool *degenerate);
+
+/* quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }:
+ * A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0,
+ * inside where the value is <= 0. */
+Object *quadric_new(Scene *s, Vec3 abc, Vec3 def, Vec3 ghi, double j);
+
+/* ---- numerics shared by the shape files ------------------------------- */
+
+static inline double shape_maxabs(Vec3 v)
+{
+	double m = fabs(v.x);
+	if (fabs(v.y) > m) m = fabs(v.y);
+	if (fabs(v.z) > m) m = fabs(v.z);
+	return m;
+}
+
+/* Roots nearer than this to the ray origin belong to the surface the ray
+ * starts on. POV-Ray drops roots below an absolute 1e-6 (1e-4 for tori),
+ * which eats every hit on a 1e-8-sized object and is far too small at 1e8.
+ * Here it is a few hundred ulps of the coordinates involved: `size` is the
+ * shape's own extent, so the cut scales with the scene. */
+#define SHAPE_SELF_EPS 1e-13
+
+static inline double shape_self_t(const Ray *r, double size)
+{
+	double dl = v3len(r->d);
+	if (!(dl > 0)) return INFINITY;
+	return SHAPE_SELF_EPS * (shape_maxabs(r->o) + size) / dl;
+}
+
+/* Real roots of a t² + 2 b t + c = 0 in increasing order; returns how many
+ * (0, 1 when a = 0, else 2; a double root is reported twice so that crossing
+ * parity survives tangent rays). The product form avoids the cancellation
+ * of the textbook formula. */
+static inline int shape_quadratic(double a, double b, double c, double *t0, double *t1)
+{
+	if (a == 0) {
+		if (b == 0) return 0;
+		*t0 = *t1 = -0.5 * c / b;
+		return 1;
+	}
+	double disc = b * b - a * c;
+	if (disc < 0) return 0;
+	double q = -(b + copysign(sqrt(disc), b));
+	double r0, r1;
+	if (q == 0) { r0 = r1 = 0; }
+	else { r0 = q / a; r1 = c / q; }
+	if (r0 > r1) { double tmp = r0; r0 = r1; r1 = tmp; }
+	*t0 = r0;
+	*t1 = r1;
+	return 2;
+}
+
+/* The watertight ray/triangle test of Woop, Benthin and Wald (JCGT 2013),
+ * shared by triangle.c and mesh.c: edges shared by two triangles are never
+ * missed by both, so meshes have no pinholes. Set up once per ray. */
+typedef struct { Vec3 o; int kx, ky, kz; double sx, sy, sz; } TriRay;
+void triangle_ray_setup(TriRay *tr, const Ray *r);
+/* On a hit: *t along the ray and b[0..2] the barycentric weights of p0..p2. */
+bool triangle_ray_hit(const TriRay *tr, Vec3 p0, Vec3 p1, Vec3 p2, double *t, double b[3]);
+
+#endif
