@@ -19,6 +19,8 @@ TRACER_SRC = \
 	src/camera.h src/trace.h src/stats.h \
 	src/arena.c src/vec.c src/scene.c src/stats.c src/camera.c \
 	src/sphere.c src/plane.c src/csg.c \
+	src/shapes.h src/box.c src/cylinder.c src/torus.c src/disc.c \
+	src/triangle.c src/mesh.c src/polygon.c src/quadric.c \
 	src/pigment.c src/pigment.h src/shade.c src/shade.h src/trace.c
 
 # Options, images, statistics output.
@@ -54,4 +56,13 @@ TESTS += tests/unit/test_bvh
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
 tests_unit_test_bvh_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 tests_unit_test_bvh_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
+endif
+
+# Shape properties over scales 1e-8..1e8 and exact POV-Ray definitions (cmocka).
+if HAVE_CMOCKA
+check_PROGRAMS += tests/unit/test_shapes
+TESTS += tests/unit/test_shapes
+tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c
+tests_unit_test_shapes_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+tests_unit_test_shapes_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
 endif
