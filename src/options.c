@@ -78,6 +78,7 @@ static bool ends_with_ci(const char *s, const char *suffix)
 static bool to_double(const char *s, double *v)
 {
 	char *end;
+	*v = 0;
 	if (!*s || isspace((unsigned char)*s))
 		return false;
 	errno = 0;
@@ -89,6 +90,7 @@ static bool to_double(const char *s, double *v)
 static bool to_int(const char *s, int *v)
 {
 	double d;
+	*v = 0;
 	if (!to_double(s, &d) || d < -1e9 || d > 1e9)
 		return false;
 	*v = (int)d;
