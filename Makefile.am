@@ -10,7 +10,10 @@ noinst_LIBRARIES = src/libsnell.a
 # Front end: bytes -> tokens -> directives/expressions -> scene graph.
 FRONTEND_SRC = \
 	src/diag.c src/diag.h \
-	src/parser.h
+	src/lexer.c src/lexer.h src/keywords.c src/keywords.h \
+	src/symtab.c src/symtab.h src/directive.c src/directive.h \
+	src/expr.c src/expr.h src/parse_api.h \
+	src/parser.c src/parse_texture.c src/parser.h
 
 # Scene graph, geometry, tracer.
 TRACER_SRC = \

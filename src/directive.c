@@ -1,0 +1,961 @@
+/* directive.c: the language layer between the lexer and the parser.
+ *
+ * Every file is lexed once into a token array. The stream the parser reads
+ * is a stack of token sources: the main file, included files and macro
+ * bodies, each an index range into one of those arrays. Directives are run
+ * here as they come up, so the parser never sees a `#`: a false #if branch
+ * is skipped by walking indices, a #while or #for jumps back to a
+ * remembered index, and a macro call pushes its body with a fresh scope.
+ * Expressions inside directives are parsed by expr.c reading this same
+ * stream, so directives may nest anywhere, as in POV-Ray.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "directive.h"
+#include "expr.h"
+#include "keywords.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+
+/* The build passes POV_INCLUDE_DIR_DEFAULT; configure's POV_INCLUDE_DIR
+ * (config.h) backs it up when that expands to an empty string. */
+static const char *pov_include_dir(void)
+{
+#ifdef POV_INCLUDE_DIR_DEFAULT
+	if (POV_INCLUDE_DIR_DEFAULT[0])
+		return POV_INCLUDE_DIR_DEFAULT;
+#endif
+#ifdef POV_INCLUDE_DIR
+	if (POV_INCLUDE_DIR[0])
+		return POV_INCLUDE_DIR;
+#endif
+	return "/usr/share/povray-3.7/include";
+}
+
+enum { MAX_INCLUDE_DEPTH = 32, MAX_FRAMES = 1000, MAX_MACRO_PARAMS = 55 };
+
+static void ctl_push(Parse *p, CtlKind kind, SrcLoc loc)
+{
+	if (p->nctl == p->capctl) {
+		p->capctl = p->capctl ? p->capctl * 2 : 32;
+		p->ctl = realloc(p->ctl, (size_t)p->capctl * sizeof *p->ctl);
+		if (!p->ctl)
+			diag_fatal("out of memory");
+	}
+	Ctl *c = &p->ctl[p->nctl++];
+	memset(c, 0, sizeof *c);
+	c->kind = kind;
+	c->loc = loc;
+}
+
+static Frame *top(Parse *p) { return &p->frames[p->nframes - 1]; }
+
+static Frame *frame_push(Parse *p, FrameKind kind, const TokFile *f, int pos, int end, SrcLoc call)
+{
+	if (p->nframes >= MAX_FRAMES)
+		diag_error(call, "macro calls nested more than %d deep (runaway recursion?)", MAX_FRAMES);
+	if (p->nframes == p->capframes) {
+		p->capframes = p->capframes ? p->capframes * 2 : 16;
+		p->frames = realloc(p->frames, (size_t)p->capframes * sizeof *p->frames);
+		if (!p->frames)
+			diag_fatal("out of memory");
+	}
+	Frame *fr = &p->frames[p->nframes++];
+	memset(fr, 0, sizeof *fr);
+	fr->kind = kind;
+	fr->file = f;
+	fr->pos = pos;
+	fr->end = end;
+	fr->ctl_base = p->nctl;
+	fr->call = call;
+	return fr;
+}
+
+static const char *ctl_name(CtlKind k)
+{
+	switch (k) {
+	case CTL_IF: return "#if";
+	case CTL_WHILE: return "#while";
+	case CTL_FOR: return "#for";
+	case CTL_SWITCH: return "#switch";
+	}
+	return "#if";
+}
+
+/* Leave the finished top frame. Only the main file's end stays: it is the
+ * parser's end of file. */
+static bool frame_pop(Parse *p)
+{
+	Frame *fr = top(p);
+	if (p->nctl > fr->ctl_base) {
+		Ctl *c = &p->ctl[p->nctl - 1];
+		diag_error(c->loc, "%s has no matching #end before the end of this %s",
+		           ctl_name(c->kind), fr->kind == FR_MACRO ? "macro" : "file");
+	}
+	if (p->nframes == 1)
+		return false;
+	if (fr->kind == FR_FILE)
+		p->lang_version = fr->saved_version;
+	sym_pop(&p->syms);
+	p->nframes--;
+	return true;
+}
+
+/* The raw token at the current position, leaving finished sources. */
+static const Token *raw_peek(Parse *p)
+{
+	for (;;) {
+		Frame *fr = top(p);
+		if (fr->pos < fr->end && fr->file->toks.tok[fr->pos].kind != TK_EOF)
+			return &fr->file->toks.tok[fr->pos];
+		if (!frame_pop(p))
+			return &fr->file->toks.tok[fr->file->toks.n - 1];
+	}
+}
+
+const Token *tok_raw_peek(Parse *p) { return raw_peek(p); }
+
+Token tok_raw_next(Parse *p)
+{
+	const Token *t = raw_peek(p);
+	Token r = *t;
+	if (t->kind != TK_EOF)
+		top(p)->pos++;
+	p->prev = r;
+	return r;
+}
+
+bool tok_raw_is(Parse *p, int c)
+{
+	if (p->have_look)
+		return p->look.t.kind == TK_PUNCT && p->look.t.code == c;
+	/* Do not leave a macro or file here: its end may still hold a ';'
+	 * for an outer #declare, which raw_peek would find correctly anyway. */
+	const Token *t = raw_peek(p);
+	return t->kind == TK_PUNCT && t->code == c;
+}
+
+_Noreturn void parse_expected(Parse *p, const PTok *found, const char *what)
+{
+	char buf[128];
+	(void)p;
+	if (found->t.kind == TK_KEYWORD && !kw_supported(found->t.code))
+		parse_unsupported(p, &found->t);
+	if (found->t.kind == TK_IDENT && !found->sym)
+		diag_error(found->t.loc, "expected %s, found undeclared identifier `%.*s`", what,
+		           found->t.len, found->t.text);
+	if (found->t.kind == TK_IDENT)
+		diag_error(found->t.loc, "expected %s, found identifier `%.*s` (a %s)", what,
+		           found->t.len, found->t.text, val_kind_name(found->sym->val.kind));
+	diag_error(found->t.loc, "expected %s, found %s", what, lex_describe(&found->t, buf, sizeof buf));
+}
+
+_Noreturn void parse_unsupported(Parse *p, const Token *t)
+{
+	if (p->lazy_jmp) {
+		p->lazy_loc = t->loc;
+		p->lazy_kw = t->code;
+		longjmp(*p->lazy_jmp, 1);
+	}
+	if (t->kind == TK_DIRECTIVE)
+		diag_error(t->loc, "`#%.*s` is not supported yet", t->len, t->text);
+	diag_error(t->loc, "`%.*s` is not supported yet", t->len, t->text);
+}
+
+/* ---- reading and lexing files ---- */
+
+static char *read_file(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return NULL;
+	size_t cap = 65536, n = 0;
+	char *buf = malloc(cap + 1);
+	for (;;) {
+		if (n == cap) {
+			cap *= 2;
+			buf = realloc(buf, cap + 1);
+		}
+		size_t got = fread(buf + n, 1, cap - n, f);
+		if (got == 0)
+			break;
+		n += got;
+	}
+	fclose(f);
+	buf[n] = 0;
+	*len = n;
+	return buf;
+}
+
+static const TokFile *load(Parse *p, const char *path, const char *shown)
+{
+	for (int i = 0; i < p->nfiles; i++)
+		if (strcmp(p->files[i]->path, path) == 0)
+			return p->files[i];
+	size_t len;
+	char *text = read_file(path, &len);
+	if (!text)
+		return NULL;
+	TokFile *f = calloc(1, sizeof *f);
+	f->path = strdup(path);
+	f->text = text;
+	f->len = len;
+	f->name = diag_register_source(shown, text, len);
+	p->files = realloc(p->files, (size_t)(p->nfiles + 1) * sizeof *p->files);
+	p->files[p->nfiles++] = f;
+	lex_file(f->name, f->text, f->len, &f->toks);
+	return f;
+}
+
+static bool file_exists(const char *path)
+{
+	return access(path, R_OK) == 0;
+}
+
+/* §12.3: each candidate name in the working directory, then each library
+ * path, then the installed include directory, and (snell's addition, as a
+ * last resort) the folder of the main scene file. */
+static char *find_include(Parse *p, const char *name)
+{
+	char cand[3][1024];
+	if (strlen(name) > 1000)
+		return NULL;
+	int ncand = 0;
+	size_t n = strlen(name);
+	bool has_ext = n > 4 && (strcmp(name + n - 4, ".inc") == 0 || strcmp(name + n - 4, ".INC") == 0);
+	if (has_ext) {
+		snprintf(cand[ncand++], sizeof cand[0], "%s", name);
+	} else {
+		snprintf(cand[ncand++], sizeof cand[0], "%s.inc", name);
+		snprintf(cand[ncand++], sizeof cand[0], "%s.INC", name);
+		snprintf(cand[ncand++], sizeof cand[0], "%s", name);
+	}
+	char path[4096];
+	for (int c = 0; c < ncand; c++) {
+		if (file_exists(cand[c]))
+			return strdup(cand[c]);
+		if (cand[c][0] == '/')
+			continue;
+		for (int i = 0; i < p->opt->nlib; i++) {
+			const char *lp = p->opt->lib_paths[i];
+			size_t l = strlen(lp);
+			snprintf(path, sizeof path, "%.2000s%s%.1020s", lp, l && lp[l - 1] == '/' ? "" : "/", cand[c]);
+			if (file_exists(path))
+				return strdup(path);
+		}
+		snprintf(path, sizeof path, "%s/%.1020s", pov_include_dir(), cand[c]);
+		if (file_exists(path))
+			return strdup(path);
+	}
+	const char *main_path = p->files[0]->path;
+	const char *slash = strrchr(main_path, '/');
+	if (slash) {
+		for (int c = 0; c < ncand; c++) {
+			snprintf(path, sizeof path, "%.*s/%.1020s", (int)(slash - main_path) > 2000 ? 2000 : (int)(slash - main_path), main_path, cand[c]);
+			if (file_exists(path))
+				return strdup(path);
+		}
+	}
+	return NULL;
+}
+
+void dir_init(Parse *p, const Options *opt, Scene *scene)
+{
+	memset(p, 0, sizeof *p);
+	p->opt = opt;
+	p->scene = scene;
+	sym_init(&p->syms, &p->arena);
+	p->max_iterations = opt->max_iterations > 0 ? opt->max_iterations : 10000000L;
+	p->lang_version = opt->version > 0 ? opt->version : 3.7;
+	p->version_seen = opt->version > 0;
+}
+
+void dir_free(Parse *p)
+{
+	for (int i = 0; i < p->nfiles; i++) {
+		lex_free(&p->files[i]->toks);
+		free(p->files[i]->text);
+		free(p->files[i]->path);
+		free(p->files[i]);
+	}
+	free(p->files);
+	free(p->frames);
+	free(p->ctl);
+	free(p->rng);
+	arena_free(&p->arena);
+	p->files = NULL;
+	p->frames = NULL;
+	p->ctl = NULL;
+	p->rng = NULL;
+}
+
+void dir_open_main(Parse *p, const char *path)
+{
+	const TokFile *f = load(p, path, path);
+	if (!f) {
+		char alt[1100];
+		snprintf(alt, sizeof alt, "%s.pov", path);
+		f = load(p, alt, alt);
+	}
+	if (!f)
+		diag_fatal("cannot open input file '%s'", path);
+	SrcLoc none = {NULL, 0, 0};
+	frame_push(p, FR_FILE, f, 0, f->toks.n, none);
+}
+
+/* ---- skipping ---- */
+
+static bool opens_block(int kw)
+{
+	return kw == KW_IF || kw == KW_IFDEF || kw == KW_IFNDEF || kw == KW_WHILE ||
+	       kw == KW_FOR || kw == KW_SWITCH || kw == KW_MACRO;
+}
+
+/* Skip raw tokens of the current source up to a directive that closes the
+ * innermost open block or (when stop_at_else) one that starts another
+ * branch of it. Returns that directive (consumed). */
+static Token skip_block(Parse *p, bool stop_at_else, bool stop_at_case, SrcLoc opened, const char *what)
+{
+	Frame *fr = top(p);
+	int depth = 0;
+	const Token *toks = fr->file->toks.tok;
+	for (; fr->pos < fr->end && toks[fr->pos].kind != TK_EOF; fr->pos++) {
+		const Token *t = &toks[fr->pos];
+		if (t->kind != TK_DIRECTIVE)
+			continue;
+		if (opens_block(t->code)) {
+			depth++;
+		} else if (t->code == KW_END) {
+			if (depth == 0) {
+				fr->pos++;
+				return *t;
+			}
+			depth--;
+		} else if (depth == 0 && stop_at_else && (t->code == KW_ELSE || t->code == KW_ELSEIF)) {
+			fr->pos++;
+			return *t;
+		} else if (depth == 0 && stop_at_case &&
+		           (t->code == KW_CASE || t->code == KW_RANGE || t->code == KW_ELSE)) {
+			fr->pos++;
+			return *t;
+		}
+	}
+	diag_error(opened, "%s has no matching #end before the end of this %s", what,
+	           fr->kind == FR_MACRO ? "macro" : "file");
+}
+
+/* Skip a balanced ( ... ) of raw tokens: the condition of a #case met while
+ * falling through. */
+static void skip_parens(Parse *p)
+{
+	Frame *fr = top(p);
+	const Token *toks = fr->file->toks.tok;
+	int depth = 0;
+	for (; fr->pos < fr->end && toks[fr->pos].kind != TK_EOF; fr->pos++) {
+		const Token *t = &toks[fr->pos];
+		if (t->kind == TK_PUNCT && t->code == '(')
+			depth++;
+		else if (t->kind == TK_PUNCT && t->code == ')' && --depth <= 0) {
+			fr->pos++;
+			return;
+		}
+	}
+}
+
+void dir_count_iteration(Parse *p, SrcLoc at)
+{
+	if (++p->iterations > p->max_iterations)
+		diag_error(at, "more than %ld loop iterations (raise the bound with --max-loop=N)",
+		           p->max_iterations);
+}
+
+/* ---- the directives ---- */
+
+static void expect_punct(Parse *p, int c, const char *ctx)
+{
+	PTok t = tok_next(p);
+	if (t.t.kind != TK_PUNCT || t.t.code != c) {
+		char what[64];
+		snprintf(what, sizeof what, "'%c' %s", c, ctx);
+		parse_expected(p, &t, what);
+	}
+}
+
+static Token raw_ident(Parse *p, const char *ctx)
+{
+	Token t = tok_raw_next(p);
+	if (t.kind == TK_KEYWORD)
+		diag_error(t.loc, "`%.*s` is a reserved word and cannot be used as %s", t.len, t.text, ctx);
+	if (t.kind != TK_IDENT) {
+		char buf[96];
+		diag_error(t.loc, "expected an identifier as %s, found %s", ctx, lex_describe(&t, buf, sizeof buf));
+	}
+	return t;
+}
+
+static bool truth(double v) { return fabs(v) > 1e-10; }
+
+static void do_if(Parse *p, const Token *d, bool cond)
+{
+	for (;;) {
+		if (cond) {
+			ctl_push(p, CTL_IF, d->loc);
+			return;
+		}
+		Token t = skip_block(p, true, false, d->loc, "#if");
+		if (t.code == KW_END)
+			return;
+		if (t.code == KW_ELSE) {
+			ctl_push(p, CTL_IF, d->loc);
+			return;
+		}
+		cond = truth(expr_paren_float(p));
+	}
+}
+
+static void do_ifdef(Parse *p, const Token *d, bool want)
+{
+	Token paren = tok_raw_next(p);
+	if (paren.kind != TK_PUNCT || paren.code != '(')
+		diag_error(paren.loc, "expected '(' after #%.*s", d->len, d->text);
+	Token id = tok_raw_next(p);
+	bool defined = false;
+	if (id.kind == TK_IDENT) {
+		Sym *s = sym_lookup(&p->syms, id.text, id.len);
+		defined = s && s->val.kind != VAL_NONE;
+	} else if (id.kind != TK_KEYWORD) {
+		char buf[96];
+		diag_error(id.loc, "expected an identifier in #%.*s, found %s", d->len, d->text,
+		           lex_describe(&id, buf, sizeof buf));
+	}
+	Token close = tok_raw_next(p);
+	if (close.kind != TK_PUNCT || close.code != ')')
+		diag_error(close.loc, "expected ')' to close #%.*s", d->len, d->text);
+	do_if(p, d, defined == want);
+}
+
+static void do_while(Parse *p, const Token *d)
+{
+	int cond_pos = top(p)->pos;
+	if (truth(expr_paren_float(p))) {
+		ctl_push(p, CTL_WHILE, d->loc);
+		p->ctl[p->nctl - 1].loop_pos = cond_pos;
+	} else {
+		skip_block(p, false, false, d->loc, "#while");
+	}
+}
+
+static bool for_continues(const Ctl *c)
+{
+	double v = c->var->val.v[0];
+	return c->step > 0 ? v <= c->end + 1e-10 : v >= c->end - 1e-10;
+}
+
+static void do_for(Parse *p, const Token *d)
+{
+	expect_punct(p, '(', "after #for");
+	Token id = raw_ident(p, "the #for loop variable");
+	expect_punct(p, ',', "after the #for loop variable");
+	double start = expr_float(p);
+	expect_punct(p, ',', "after the #for start value");
+	double end = expr_float(p);
+	double step = 1;
+	PTok t = tok_next(p);
+	if (t.t.kind == TK_PUNCT && t.t.code == ',') {
+		step = expr_float(p);
+		t = tok_next(p);
+	}
+	if (t.t.kind != TK_PUNCT || t.t.code != ')')
+		parse_expected(p, &t, "')' to close #for");
+	if (fabs(step) < 1e-10)
+		diag_error(d->loc, "#for step must not be zero");
+	Sym *var = sym_define(&p->syms, p->syms.inner, id.text, id.len);
+	memset(&var->val, 0, sizeof var->val);
+	var->val.kind = VAL_FLOAT;
+	var->val.n = 1;
+	var->val.v[0] = start;
+	ctl_push(p, CTL_FOR, d->loc);
+	Ctl *c = &p->ctl[p->nctl - 1];
+	c->var = var;
+	c->end = end;
+	c->step = step;
+	c->loop_pos = top(p)->pos;
+	if (!for_continues(c)) {
+		p->nctl--;
+		skip_block(p, false, false, d->loc, "#for");
+	}
+}
+
+static bool case_matches(Parse *p, const Token *t, double v)
+{
+	if (t->code == KW_ELSE)
+		return true;
+	if (t->code == KW_CASE)
+		return fabs(expr_paren_float(p) - v) < 1e-10;
+	expect_punct(p, '(', "after #range");
+	double lo = expr_float(p);
+	expect_punct(p, ',', "between the #range limits");
+	double hi = expr_float(p);
+	expect_punct(p, ')', "to close #range");
+	return lo <= v && v <= hi;
+}
+
+static void do_switch(Parse *p, const Token *d)
+{
+	double v = expr_paren_float(p);
+	for (;;) {
+		Token t = skip_block(p, false, true, d->loc, "#switch");
+		if (t.code == KW_END)
+			return;
+		if (case_matches(p, &t, v)) {
+			ctl_push(p, CTL_SWITCH, d->loc);
+			p->ctl[p->nctl - 1].value = v;
+			return;
+		}
+	}
+}
+
+static void do_end(Parse *p, const Token *d)
+{
+	Frame *fr = top(p);
+	if (p->nctl <= fr->ctl_base)
+		diag_error(d->loc, "#end without an open #if, #while, #for, #switch or #macro");
+	Ctl *c = &p->ctl[p->nctl - 1];
+	switch (c->kind) {
+	case CTL_IF:
+	case CTL_SWITCH:
+		p->nctl--;
+		return;
+	case CTL_WHILE: {
+		/* The condition may call macros, which can grow (move) the frame
+		 * and control stacks: keep indices, not pointers, across it. */
+		int fi = p->nframes - 1, ci = p->nctl - 1;
+		dir_count_iteration(p, c->loc);
+		int after = fr->pos;
+		fr->pos = c->loop_pos;
+		if (!truth(expr_paren_float(p))) {
+			p->frames[fi].pos = after;
+			p->nctl = ci;
+		}
+		return;
+	}
+	case CTL_FOR:
+		dir_count_iteration(p, c->loc);
+		c->var->val.v[0] += c->step;
+		if (for_continues(c))
+			fr->pos = c->loop_pos;
+		else
+			p->nctl--;
+		return;
+	}
+}
+
+/* #else/#elseif reached while running a branch: the rest of the #if is
+ * skipped. In a #switch, #else (like #case) is simply fallen through. */
+static void do_else(Parse *p, const Token *d)
+{
+	Frame *fr = top(p);
+	if (p->nctl <= fr->ctl_base)
+		diag_error(d->loc, "#%.*s without an open #if", d->len, d->text);
+	Ctl *c = &p->ctl[p->nctl - 1];
+	if (c->kind == CTL_SWITCH && d->code == KW_ELSE)
+		return;
+	if (c->kind != CTL_IF)
+		diag_error(d->loc, "#%.*s inside %s (opened at %d:%d) without an #if", d->len, d->text,
+		           ctl_name(c->kind), c->loc.line, c->loc.col);
+	skip_block(p, false, false, c->loc, "#if");
+	p->nctl--;
+}
+
+static void do_case(Parse *p, const Token *d)
+{
+	Frame *fr = top(p);
+	if (p->nctl <= fr->ctl_base || p->ctl[p->nctl - 1].kind != CTL_SWITCH)
+		diag_error(d->loc, "#%.*s outside a #switch", d->len, d->text);
+	skip_parens(p);
+}
+
+static void do_break(Parse *p, const Token *d)
+{
+	Frame *fr = top(p);
+	int levels = 0;
+	while (p->nctl > fr->ctl_base) {
+		Ctl *c = &p->ctl[p->nctl - 1];
+		levels++;
+		p->nctl--;
+		if (c->kind != CTL_IF) {
+			for (int i = 0; i < levels; i++)
+				skip_block(p, false, false, c->loc, ctl_name(c->kind));
+			return;
+		}
+	}
+	if (fr->kind == FR_MACRO) {
+		fr->pos = fr->end;
+		return;
+	}
+	diag_error(d->loc, "#break outside #switch, #while, #for or a macro");
+}
+
+static void do_macro(Parse *p, const Token *d)
+{
+	Token name = raw_ident(p, "a macro name");
+	Token t = tok_raw_next(p);
+	if (t.kind != TK_PUNCT || t.code != '(')
+		diag_error(t.loc, "expected '(' after the macro name `%.*s`", name.len, name.text);
+	Macro *m = arena_alloc(&p->arena, sizeof *m);
+	m->name = arena_alloc(&p->arena, (size_t)name.len + 1);
+	memcpy(m->name, name.text, (size_t)name.len);
+	m->loc = d->loc;
+	m->params = arena_alloc(&p->arena, MAX_MACRO_PARAMS * sizeof *m->params);
+	t = tok_raw_next(p);
+	if (!(t.kind == TK_PUNCT && t.code == ')')) {
+		for (;;) {
+			if (t.kind != TK_IDENT) {
+				char buf[96];
+				diag_error(t.loc, "expected a parameter name in macro `%s`, found %s", m->name,
+				           lex_describe(&t, buf, sizeof buf));
+			}
+			if (m->nparams == MAX_MACRO_PARAMS)
+				diag_error(t.loc, "a macro takes at most %d parameters", MAX_MACRO_PARAMS);
+			m->params[m->nparams] = arena_alloc(&p->arena, (size_t)t.len + 1);
+			memcpy(m->params[m->nparams++], t.text, (size_t)t.len);
+			t = tok_raw_next(p);
+			if (t.kind == TK_PUNCT && t.code == ')')
+				break;
+			if (t.kind != TK_PUNCT || t.code != ',')
+				diag_error(t.loc, "expected ',' or ')' in the parameters of macro `%s`", m->name);
+			t = tok_raw_next(p);
+		}
+	}
+	Frame *fr = top(p);
+	m->file = fr->file;
+	m->body = fr->pos;
+	skip_block(p, false, false, d->loc, "#macro");
+	m->end = fr->pos - 1;
+	Sym *s = sym_define(&p->syms, p->syms.global, name.text, name.len);
+	memset(&s->val, 0, sizeof s->val);
+	s->val.kind = VAL_MACRO;
+	s->val.ptr = m;
+}
+
+static void call_macro(Parse *p, const Token *name, Macro *m)
+{
+	expect_punct(p, '(', "to start the arguments of a macro call");
+	Sym *ref[MAX_MACRO_PARAMS];
+	Value val[MAX_MACRO_PARAMS];
+	int n = 0;
+	if (tok_raw_is(p, ')')) {
+		tok_next(p);
+	} else {
+		for (;;) {
+			if (n == m->nparams)
+				diag_error(name->loc, "too many arguments for macro `%s` (it takes %d)", m->name,
+				           m->nparams);
+			ref[n] = NULL;
+			const Token *a = raw_peek(p);
+			const Token *b = a + 1;
+			if (!p->have_look && a->kind == TK_IDENT && b->kind == TK_PUNCT &&
+			    (b->code == ',' || b->code == ')')) {
+				Token id = tok_raw_next(p);
+				Sym *s = sym_lookup(&p->syms, id.text, id.len);
+				if (!s || s->val.kind == VAL_NONE)
+					diag_error(id.loc, "cannot pass the uninitialised identifier `%.*s` as a macro parameter",
+					           id.len, id.text);
+				ref[n] = s;
+			} else {
+				parse_rvalue(p, &val[n]);
+			}
+			n++;
+			PTok t = tok_next(p);
+			if (t.t.kind == TK_PUNCT && t.t.code == ')')
+				break;
+			if (t.t.kind != TK_PUNCT || t.t.code != ',')
+				parse_expected(p, &t, "',' or ')' in a macro call");
+		}
+	}
+	if (n != m->nparams)
+		diag_error(name->loc, "macro `%s` takes %d argument%s, %d given (defined at %s:%d)", m->name,
+		           m->nparams, m->nparams == 1 ? "" : "s", n, m->loc.file, m->loc.line);
+	Frame *fr = frame_push(p, FR_MACRO, m->file, m->body, m->end, name->loc);
+	fr->mac = m;
+	sym_push(&p->syms);
+	for (int i = 0; i < n; i++) {
+		Sym *s = sym_define(&p->syms, p->syms.inner, m->params[i], (int)strlen(m->params[i]));
+		if (ref[i])
+			s->ref = ref[i];
+		else
+			s->val = val[i];
+	}
+}
+
+static void do_include(Parse *p, const Token *d)
+{
+	char *name;
+	const Token *t = raw_peek(p);
+	SrcLoc at = t->loc;
+	if (!p->have_look && t->kind == TK_STRING) {
+		Token s = tok_raw_next(p);
+		name = arena_alloc(&p->arena, (size_t)s.len + 1);
+		memcpy(name, s.text, (size_t)s.len);   /* file names are not escape-decoded */
+	} else {
+		name = expr_string(p);
+	}
+	int depth = 0;
+	for (int i = 0; i < p->nframes; i++)
+		depth += p->frames[i].kind == FR_FILE;
+	if (depth > MAX_INCLUDE_DEPTH)
+		diag_error(d->loc, "includes nested more than %d deep", MAX_INCLUDE_DEPTH);
+	char *path = find_include(p, name);
+	if (!path)
+		diag_error(at, "cannot find include file '%s' (searched the working directory, the library "
+		           "paths and %s)", name, pov_include_dir());
+	const TokFile *f = load(p, path, path);
+	free(path);
+	if (!f)
+		diag_error(at, "cannot read include file '%s'", name);
+	Frame *fr = frame_push(p, FR_FILE, f, 0, f->toks.n, d->loc);
+	fr->saved_version = p->lang_version;
+	sym_push(&p->syms);
+}
+
+/* An lvalue: an identifier, or an element of an existing array. */
+static Value *declare_target(Parse *p, bool local, Token *name)
+{
+	*name = raw_ident(p, "the name in a #declare");
+	Sym *s = NULL;
+	if (local) {
+		s = sym_define(&p->syms, p->syms.inner, name->text, name->len);
+	} else {
+		for (Scope *sc = p->syms.inner; sc && !s; sc = sc->outer) {
+			Sym *in = sym_find_in(sc, name->text, name->len);
+			if (in && in->ref)
+				s = sym_lookup(&p->syms, name->text, name->len);
+		}
+		if (!s)
+			s = sym_define(&p->syms, p->syms.global, name->text, name->len);
+	}
+	if (!tok_raw_is(p, '['))
+		return &s->val;
+	if (s->val.kind != VAL_ARRAY)
+		diag_error(name->loc, "`%.*s` is not an array", name->len, name->text);
+	Array *a = s->val.ptr;
+	int idx = 0;
+	for (int d = 0; d < a->ndim; d++) {
+		tok_raw_next(p);
+		double v = expr_float(p);
+		expect_punct(p, ']', "to close an array index");
+		int i = (int)v;
+		if (i < 0 || i >= a->dims[d])
+			diag_error(p->prev.loc, "array index %d out of range 0..%d", i, a->dims[d] - 1);
+		idx = idx * a->dims[d] + i;
+		if (d + 1 < a->ndim && !tok_raw_is(p, '['))
+			diag_error(p->prev.loc, "array `%.*s` needs %d indices", name->len, name->text, a->ndim);
+	}
+	return &a->elem[idx];
+}
+
+static void do_declare(Parse *p, const Token *d, bool local)
+{
+	Token name;
+	Value *dst = declare_target(p, local, &name);
+	PTok eq = tok_next(p);
+	if (eq.t.kind != TK_PUNCT || eq.t.code != '=')
+		parse_expected(p, &eq, "'=' after the name in #declare");
+	Value v;
+	parse_rvalue(p, &v);
+	bool numeric = v.kind == VAL_FLOAT || v.kind == VAL_VECTOR || v.kind == VAL_COLOUR;
+	if (p->have_look) {
+		if (p->look.t.kind == TK_PUNCT && p->look.t.code == ';') {
+			p->have_look = false;
+		} else if (numeric && p->lang_version >= 3.5) {
+			diag_error(p->look.t.loc, "expected ';' after the %s #declare of `%.*s` (required since "
+			           "#version 3.5)", val_kind_name(v.kind), name.len, name.text);
+		}
+	} else if (tok_raw_is(p, ';')) {
+		tok_raw_next(p);
+	} else if (numeric && p->lang_version >= 3.5) {
+		const Token *t = raw_peek(p);
+		diag_error(t->loc, "expected ';' after the %s #declare of `%.*s` (required since #version 3.5)",
+		           val_kind_name(v.kind), name.len, name.text);
+	}
+	(void)d;
+	*dst = v;
+}
+
+static void do_undef(Parse *p)
+{
+	Token id = raw_ident(p, "the name in #undef");
+	if (!sym_undef(&p->syms, id.text, id.len))
+		diag_warning(id.loc, "#undef of `%.*s`, which is not declared", id.len, id.text);
+}
+
+static void do_version(Parse *p, const Token *d)
+{
+	const Token *t = raw_peek(p);
+	if (!p->have_look && t->kind == TK_IDENT && t->len == 10 && memcmp(t->text, "unofficial", 10) == 0) {
+		tok_raw_next(p);
+		tok_raw_next(p);
+	}
+	double v = expr_float(p);
+	if (p->have_look && p->look.t.kind == TK_PUNCT && p->look.t.code == ';')
+		p->have_look = false;
+	else if (tok_raw_is(p, ';'))
+		tok_raw_next(p);
+	if (v > 3.7 + 1e-9)
+		diag_error(d->loc, "this scene requires POV-Ray version %g or later", v);
+	if (p->nframes == 1 && p->statement_seen && !p->version_seen)
+		diag_warning(d->loc, "this scene had other declarations before the first #version directive; "
+		             "those are read as #version 3.7");
+	p->lang_version = floor(v * 100 + 0.5) / 100;
+	if (p->nframes == 1)
+		p->version_seen = true;
+}
+
+static void do_message(Parse *p, const Token *d)
+{
+	char *s = expr_string(p);
+	if (d->code == KW_DEBUG) {
+		fputs(s, stderr);
+	} else if (d->code == KW_WARNING) {
+		diag_warning(d->loc, "%s", s);
+	} else {
+		diag_error(d->loc, "parse halted by #error directive: %s", s);
+	}
+}
+
+static void run_directive(Parse *p, const Token *d)
+{
+	if (d->code != KW_VERSION && d->code != KW_DEBUG)
+		p->statement_seen = true;
+	switch (d->code) {
+	case KW_DECLARE: do_declare(p, d, false); return;
+	case KW_LOCAL: do_declare(p, d, true); return;
+	case KW_UNDEF: do_undef(p); return;
+	case KW_IF: do_if(p, d, truth(expr_paren_float(p))); return;
+	case KW_IFDEF: do_ifdef(p, d, true); return;
+	case KW_IFNDEF: do_ifdef(p, d, false); return;
+	case KW_ELSE:
+	case KW_ELSEIF: do_else(p, d); return;
+	case KW_END: do_end(p, d); return;
+	case KW_WHILE: do_while(p, d); return;
+	case KW_FOR: do_for(p, d); return;
+	case KW_SWITCH: do_switch(p, d); return;
+	case KW_CASE:
+	case KW_RANGE: do_case(p, d); return;
+	case KW_BREAK: do_break(p, d); return;
+	case KW_MACRO: do_macro(p, d); return;
+	case KW_INCLUDE: do_include(p, d); return;
+	case KW_VERSION: do_version(p, d); return;
+	case KW_DEBUG:
+	case KW_WARNING:
+	case KW_ERROR: do_message(p, d); return;
+	case KW_DEFAULT: parse_default(p); return;
+	}
+	if (d->code >= 0)
+		parse_unsupported(p, d);
+	diag_error(d->loc, "unknown directive `#%.*s`", d->len, d->text);
+}
+
+/* Fill the one-token lookahead: run directives, expand macros. */
+static void fill(Parse *p)
+{
+	while (!p->have_look) {
+		const Token *rt = raw_peek(p);
+		Token t = *rt;
+		if (t.kind != TK_EOF)
+			top(p)->pos++;
+		if (t.kind == TK_DIRECTIVE) {
+			run_directive(p, &t);
+			continue;
+		}
+		Sym *s = NULL;
+		if (t.kind == TK_IDENT) {
+			s = sym_lookup(&p->syms, t.text, t.len);
+			if (s && s->val.kind == VAL_MACRO) {
+				call_macro(p, &t, s->val.ptr);
+				continue;
+			}
+			if (s && s->val.kind == VAL_NONE)
+				s = NULL;
+		}
+		if (t.kind == TK_KEYWORD && t.code == KW_DECLARE) {
+			diag_warning(t.loc, "should have '#' before 'declare'");
+			run_directive(p, &t);
+			continue;
+		}
+		p->look.t = t;
+		p->look.sym = s;
+		p->have_look = true;
+	}
+}
+
+const PTok *tok_peek(Parse *p)
+{
+	fill(p);
+	return &p->look;
+}
+
+PTok tok_next(Parse *p)
+{
+	fill(p);
+	p->have_look = false;
+	p->prev = p->look.t;
+	return p->look;
+}
+
+TokMark dir_mark(Parse *p)
+{
+	TokMark m = {p->nframes, top(p)->pos, p->nctl, p->syms.depth, top(p)->file};
+	return m;
+}
+
+bool dir_rewind(Parse *p, TokMark m)
+{
+	if (p->nframes < m.nframes)
+		return false;
+	while (p->nframes > m.nframes) {
+		sym_pop(&p->syms);
+		if (top(p)->kind == FR_FILE)
+			p->lang_version = top(p)->saved_version;
+		p->nframes--;
+	}
+	if (top(p)->file != m.file)
+		return false;
+	while (p->syms.depth > m.scope_depth)
+		sym_pop(&p->syms);
+	top(p)->pos = m.pos;
+	p->nctl = m.nctl;
+	p->have_look = false;
+	return true;
+}
+
+void dir_skip_value(Parse *p)
+{
+	Frame *fr = top(p);
+	const Token *toks = fr->file->toks.tok;
+	int depth = 0;
+	if (fr->pos + 1 < fr->end && toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '{')
+		fr->pos++;
+	for (; fr->pos < fr->end && toks[fr->pos].kind != TK_EOF; fr->pos++) {
+		const Token *t = &toks[fr->pos];
+		if (t->kind == TK_PUNCT && (t->code == '{' || t->code == '(' || t->code == '[')) {
+			depth++;
+		} else if (t->kind == TK_PUNCT && (t->code == '}' || t->code == ')' || t->code == ']')) {
+			if (--depth <= 0 && t->code == '}') {
+				fr->pos++;
+				return;
+			}
+		} else if (depth == 0 && t->kind == TK_PUNCT && t->code == ';') {
+			return;
+		} else if (depth == 0 && t->kind == TK_DIRECTIVE) {
+			return;
+		}
+	}
+}

@@ -1,0 +1,124 @@
+/* directive.h: the token stream the parser reads, with the language's
+ * directives (#declare, #if, #while, #macro, #include, ...) already run.
+ *
+ * Parse is the whole front end's state; directive.c owns the token-source
+ * stack (files and macro bodies), the control stack (#if/#while/#for/
+ * #switch) and the symbol tables, expr.c and parser.c read through
+ * tok_peek()/tok_next(). */
+#ifndef SNELL_DIRECTIVE_H
+#define SNELL_DIRECTIVE_H
+
+#include <setjmp.h>
+#include <stdbool.h>
+#include "lexer.h"
+#include "symtab.h"
+#include "options.h"
+#include "scene.h"
+
+struct TokFile {
+	const char *name;              /* as registered with diag */
+	char *path;                    /* where it was read from */
+	char *text;
+	size_t len;
+	TokArray toks;
+};
+
+typedef enum { FR_FILE, FR_MACRO } FrameKind;
+
+typedef struct {
+	FrameKind kind;
+	const TokFile *file;
+	int pos, end;                  /* next token; the frame ends at `end` */
+	int ctl_base;                  /* control entries below this belong to outer frames */
+	double saved_version;          /* FR_FILE: the includer's #version */
+	const Macro *mac;
+	SrcLoc call;                   /* where the include or macro call was */
+} Frame;
+
+typedef enum { CTL_IF, CTL_WHILE, CTL_FOR, CTL_SWITCH } CtlKind;
+
+typedef struct {
+	CtlKind kind;
+	int loop_pos;                  /* WHILE: its '('; FOR: first body token */
+	Sym *var;                      /* FOR */
+	double end, step;
+	double value;                  /* SWITCH */
+	SrcLoc loc;
+} Ctl;
+
+/* A token as the parser sees it: identifiers come with their symbol,
+ * resolved when the token was read (so later scope changes cannot affect
+ * it). */
+typedef struct {
+	Token t;
+	Sym *sym;
+} PTok;
+
+typedef struct Parse {
+	const Options *opt;
+	Scene *scene;
+	Arena arena;                   /* the parse's own memory: values, symbols */
+	SymTab syms;
+	TokFile **files;
+	int nfiles;
+	Frame *frames;
+	int nframes, capframes;
+	Ctl *ctl;
+	int nctl, capctl;
+	PTok look;
+	bool have_look;
+	Token prev;                    /* the last token consumed, for messages */
+	long iterations, max_iterations;
+	unsigned *rng;
+	int nrng;
+	double lang_version;           /* #version in force (3.7 when none) */
+	bool version_seen;
+	bool statement_seen;           /* anything before the first #version? */
+	int depth;                     /* nesting guard for the recursive parsers */
+	/* the parser's own state (parser.c) */
+	int ncameras;
+	CameraSpec camera;
+	bool camera_set;
+	SrcLoc camera_loc;
+	bool assumed_gamma_seen;
+	jmp_buf *lazy_jmp;             /* set while a #declare may fall back to lazy */
+	SrcLoc lazy_loc;
+	int lazy_kw;
+} Parse;
+
+void dir_init(Parse *p, const Options *opt, Scene *scene);
+void dir_free(Parse *p);
+/* Open the main scene file (errors are diag_fatal). */
+void dir_open_main(Parse *p, const char *path);
+
+/* The next parser-level token, directives run and macros expanded. */
+const PTok *tok_peek(Parse *p);
+PTok tok_next(Parse *p);
+/* Is the next raw token of the current source the punctuation c? Reads no
+ * further, so no directive after it runs yet (used for optional ';'). */
+bool tok_raw_is(Parse *p, int c);
+/* Consume one raw token (no directive processing, no macro expansion). */
+Token tok_raw_next(Parse *p);
+const Token *tok_raw_peek(Parse *p);
+
+/* Where the stream is, for a #declare that may be rewound and kept lazy. */
+typedef struct { int nframes, pos, nctl, scope_depth; const TokFile *file; } TokMark;
+TokMark dir_mark(Parse *p);
+bool dir_rewind(Parse *p, TokMark m);
+/* Skip raw tokens of one value starting at the mark position: a block
+ * `word {...}` or anything up to a ';' at nesting level 0. */
+void dir_skip_value(Parse *p);
+
+/* Count one loop iteration against the --max-loop bound. */
+void dir_count_iteration(Parse *p, SrcLoc at);
+
+/* Messages that name the token found. */
+_Noreturn void parse_expected(Parse *p, const PTok *found, const char *what);
+_Noreturn void parse_unsupported(Parse *p, const Token *t);
+
+/* Provided by parser.c: any value a #declare or a macro argument can hold. */
+void parse_rvalue(Parse *p, Value *out);
+/* Provided by parser.c: the block after #default. */
+void parse_default(Parse *p);
+
+#endif

@@ -1,0 +1,973 @@
+/* expr.c: expressions, by precedence climbing over one operator table.
+ *
+ * A value is a float, a vector of 2 to 5 components, a colour (always 5:
+ * r g b f t) or a string. Binary operators promote as POV-Ray does: a float
+ * is copied into every component and a shorter vector is padded with zeros.
+ * POV-Ray parses #declare right-hand sides and keyword arguments only at
+ * the `add` level, so comparisons there need parentheses; expr_add() stops
+ * where POV-Ray stops. Colour contexts add the bare-float quirk: a float
+ * written where a colour is expected fills all five channels.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "expr.h"
+#include "keywords.h"
+
+#include <ctype.h>
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+/* math.h in strict C11 has no M_PI */
+static const double POV_PI = 3.14159265358979323846;
+
+enum { MAX_DEPTH = 400 };
+
+static void primary(Parse *p, Value *out);
+static void unary(Parse *p, Value *out);
+
+static void set_float(Value *v, double f)
+{
+	memset(v, 0, sizeof *v);
+	v->kind = VAL_FLOAT;
+	v->n = 1;
+	v->v[0] = f;
+}
+
+static bool is_punct(const PTok *t, int c) { return t->t.kind == TK_PUNCT && t->t.code == c; }
+static bool is_kw(const PTok *t, int kw) { return t->t.kind == TK_KEYWORD && t->t.code == kw; }
+static bool is_numeric(const Value *v)
+{
+	return v->kind == VAL_FLOAT || v->kind == VAL_VECTOR || v->kind == VAL_COLOUR;
+}
+
+static void expect(Parse *p, int c, const char *ctx)
+{
+	PTok t = tok_next(p);
+	if (!is_punct(&t, c)) {
+		char what[80];
+		snprintf(what, sizeof what, "'%c' %s", c, ctx);
+		parse_expected(p, &t, what);
+	}
+}
+
+static void enter(Parse *p, SrcLoc at)
+{
+	if (++p->depth > MAX_DEPTH)
+		diag_error(at, "expression nested too deeply");
+}
+
+static void need_numeric(const Value *v, SrcLoc at, const char *what)
+{
+	if (!is_numeric(v))
+		diag_error(at, "%s needs a numeric operand, found a %s", what, val_kind_name(v->kind));
+}
+
+static double need_float(const Value *v, SrcLoc at, const char *what)
+{
+	if (v->kind != VAL_FLOAT)
+		diag_error(at, "%s expects a float, found a %s", what, val_kind_name(v->kind));
+	return v->v[0];
+}
+
+/* Bring a and b to the same component count (§9.5). */
+static void promote(Value *a, Value *b)
+{
+	int n = a->n > b->n ? a->n : b->n;
+	Value *vs[2] = {a, b};
+	for (int k = 0; k < 2; k++) {
+		Value *v = vs[k];
+		if (v->n == 1)
+			for (int i = 1; i < n; i++)
+				v->v[i] = v->v[0];
+		else
+			for (int i = v->n; i < n; i++)
+				v->v[i] = 0;
+		v->n = n;
+	}
+	ValKind k = (a->kind == VAL_COLOUR || b->kind == VAL_COLOUR) ? VAL_COLOUR
+	          : n > 1 ? VAL_VECTOR : VAL_FLOAT;
+	a->kind = b->kind = k;
+}
+
+static void arith(Parse *p, Value *a, Value *b, int op, SrcLoc at)
+{
+	char name[2] = {(char)op, 0};
+	need_numeric(a, at, name);
+	need_numeric(b, at, name);
+	promote(a, b);
+	for (int i = 0; i < a->n; i++) {
+		switch (op) {
+		case '+': a->v[i] += b->v[i]; break;
+		case '-': a->v[i] -= b->v[i]; break;
+		case '*': a->v[i] *= b->v[i]; break;
+		case '/':
+			if (b->v[i] == 0) {
+				diag_warning(at, "divide by zero");
+				a->v[i] = a->v[i] < 0 ? -HUGE_VAL : HUGE_VAL;
+			} else {
+				a->v[i] /= b->v[i];
+			}
+			break;
+		}
+	}
+	(void)p;
+}
+
+static void mul_level(Parse *p, Value *out)
+{
+	unary(p, out);
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (!is_punct(t, '*') && !is_punct(t, '/'))
+			return;
+		PTok op = tok_next(p);
+		Value r;
+		unary(p, &r);
+		arith(p, out, &r, op.t.code, op.t.loc);
+	}
+}
+
+void expr_add(Parse *p, Value *out)
+{
+	mul_level(p, out);
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (!is_punct(t, '+') && !is_punct(t, '-'))
+			return;
+		PTok op = tok_next(p);
+		Value r;
+		mul_level(p, &r);
+		arith(p, out, &r, op.t.code, op.t.loc);
+	}
+}
+
+static int rel_op(const PTok *t)
+{
+	if (t->t.kind != TK_PUNCT)
+		return 0;
+	switch (t->t.code) {
+	case '<': case '>': case '=': case PUNCT_LE: case PUNCT_GE: case PUNCT_NE:
+		return t->t.code;
+	}
+	return 0;
+}
+
+static void rel_level(Parse *p, Value *out)
+{
+	expr_add(p, out);
+	for (;;) {
+		int op = rel_op(tok_peek(p));
+		if (!op)
+			return;
+		PTok o = tok_next(p);
+		Value r;
+		expr_add(p, &r);
+		double a = need_float(out, o.t.loc, "a comparison");
+		double b = need_float(&r, o.t.loc, "a comparison");
+		bool res = false;
+		switch (op) {
+		case '<': res = a < b; break;
+		case '>': res = a > b; break;
+		case PUNCT_LE: res = a <= b; break;
+		case PUNCT_GE: res = a >= b; break;
+		case '=': res = fabs(a - b) <= 1e-10; break;
+		case PUNCT_NE: res = fabs(a - b) > 1e-10; break;
+		}
+		set_float(out, res);
+	}
+}
+
+static void logic_level(Parse *p, Value *out)
+{
+	rel_level(p, out);
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (!is_punct(t, '&') && !is_punct(t, '|'))
+			return;
+		PTok o = tok_next(p);
+		Value r;
+		rel_level(p, &r);
+		bool a = fabs(need_float(out, o.t.loc, "'&' and '|'")) > 1e-10;
+		bool b = fabs(need_float(&r, o.t.loc, "'&' and '|'")) > 1e-10;
+		set_float(out, o.t.code == '&' ? (a && b) : (a || b));
+	}
+}
+
+void expr_full(Parse *p, Value *out)
+{
+	SrcLoc at = tok_peek(p)->t.loc;
+	enter(p, at);
+	logic_level(p, out);
+	if (is_punct(tok_peek(p), '?')) {
+		PTok q = tok_next(p);
+		bool c = fabs(need_float(out, q.t.loc, "'?'")) > 1e-10;
+		Value a, b;
+		expr_full(p, &a);
+		expect(p, ':', "in a conditional expression");
+		expr_full(p, &b);
+		*out = c ? a : b;
+	}
+	p->depth--;
+}
+
+static void unary(Parse *p, Value *out)
+{
+	const PTok *t = tok_peek(p);
+	if (is_punct(t, '-') || is_punct(t, '+') || is_punct(t, '!')) {
+		PTok o = tok_next(p);
+		enter(p, o.t.loc);
+		unary(p, out);
+		p->depth--;
+		if (o.t.code == '-') {
+			need_numeric(out, o.t.loc, "unary '-'");
+			for (int i = 0; i < out->n; i++)
+				out->v[i] = -out->v[i];
+		} else if (o.t.code == '!') {
+			set_float(out, fabs(need_float(out, o.t.loc, "'!'")) <= 1e-10);
+		} else {
+			need_numeric(out, o.t.loc, "unary '+'");
+		}
+		return;
+	}
+	primary(p, out);
+}
+
+/* ---- helpers for the built-in functions ---- */
+
+static double float_arg(Parse *p)
+{
+	Value v;
+	SrcLoc at = tok_peek(p)->t.loc;
+	expr_full(p, &v);
+	return need_float(&v, at, "this argument");
+}
+
+static Vec3 vec_arg(Parse *p)
+{
+	Value v;
+	SrcLoc at = tok_peek(p)->t.loc;
+	expr_full(p, &v);
+	need_numeric(&v, at, "a vector argument");
+	if (v.n == 1)
+		return v3(v.v[0], v.v[0], v.v[0]);
+	if (v.n == 2)
+		v.v[2] = 0;
+	return v3(v.v[0], v.v[1], v.v[2]);
+}
+
+static char *str_arg(Parse *p)
+{
+	Value v;
+	SrcLoc at = tok_peek(p)->t.loc;
+	expr_full(p, &v);
+	if (v.kind != VAL_STRING)
+		diag_error(at, "expected a string, found a %s", val_kind_name(v.kind));
+	return v.str;
+}
+
+static void comma(Parse *p) { expect(p, ',', "between function arguments"); }
+
+static void set_vec(Value *v, Vec3 a)
+{
+	memset(v, 0, sizeof *v);
+	v->kind = VAL_VECTOR;
+	v->n = 3;
+	v->v[0] = a.x;
+	v->v[1] = a.y;
+	v->v[2] = a.z;
+}
+
+static void set_str(Parse *p, Value *v, const char *s, size_t n)
+{
+	memset(v, 0, sizeof *v);
+	v->kind = VAL_STRING;
+	v->str = arena_alloc(&p->arena, n + 1);
+	memcpy(v->str, s, n);
+}
+
+static Vec3 rotate_vec(Vec3 v, Vec3 deg)
+{
+	Transform t;
+	xf_identity(&t);
+	xf_rotate(&t, deg);
+	return mat_dir(&t.fwd, v);
+}
+
+/* Rotation of v by angle degrees about axis (left-handed, as POV-Ray). */
+static Vec3 axis_rotate(Vec3 v, Vec3 axis, double deg)
+{
+	Vec3 a = v3norm(axis);
+	double th = deg * POV_PI / 180, c = cos(th), s = sin(th);
+	/* POV-Ray's rotation sense: a positive angle turns x toward y about z,
+	 * matching `rotate z*angle`, i.e. Rodrigues' formula as written. */
+	Vec3 r = v3add(v3add(v3scale(v, c), v3scale(v3cross(a, v), s)), v3scale(a, v3dot(a, v) * (1 - c)));
+	return r;
+}
+
+int expr_seed(Parse *p, int seed)
+{
+	p->rng = realloc(p->rng, (size_t)(p->nrng + 1) * sizeof *p->rng);
+	p->rng[p->nrng] = (unsigned)seed;
+	return p->nrng++;
+}
+
+/* POV-Ray's rand(): a 32-bit linear congruential step, scaled to [0,1]. */
+double expr_rand(Parse *p, int stream, SrcLoc at)
+{
+	if (stream < 0 || stream >= p->nrng)
+		diag_error(at, "illegal random number generator %d (use a value returned by seed())", stream);
+	p->rng[stream] = p->rng[stream] * 1812433253u + 12345u;
+	return (double)p->rng[stream] / 4294967295.0;
+}
+
+char *expr_decode_string(Parse *p, const Token *t)
+{
+	char *out = arena_alloc(&p->arena, (size_t)t->len * 3 + 1);
+	int o = 0;
+	if (t->len > 255)
+		diag_error(t->loc, "string longer than 255 characters");
+	for (int i = 0; i < t->len; i++) {
+		char c = t->text[i];
+		if (c != '\\') {
+			out[o++] = c;
+			continue;
+		}
+		if (++i >= t->len)
+			diag_error(t->loc, "illegal escape sequence at the end of the string");
+		switch (t->text[i]) {
+		case 'a': out[o++] = '\a'; break;
+		case 'b': out[o++] = '\b'; break;
+		case 'f': out[o++] = '\f'; break;
+		case 'n': out[o++] = '\n'; break;
+		case 'r': out[o++] = '\r'; break;
+		case 't': out[o++] = '\t'; break;
+		case 'v': out[o++] = '\v'; break;
+		case '\'': out[o++] = '\''; break;
+		case '"': out[o++] = '"'; break;
+		case '\\': out[o++] = '\\'; break;
+		case 'u': {
+			if (i + 4 > t->len - 1)
+				diag_error(t->loc, "illegal escape sequence in string: \\u needs 4 hex digits");
+			char hex[5];
+			memcpy(hex, t->text + i + 1, 4);
+			hex[4] = 0;
+			for (int k = 0; k < 4; k++)
+				if (!isxdigit((unsigned char)hex[k]))
+					diag_error(t->loc, "illegal escape sequence in string: \\u needs 4 hex digits");
+			unsigned cp = (unsigned)strtoul(hex, NULL, 16);
+			i += 4;
+			if (cp < 0x80) {
+				out[o++] = (char)cp;
+			} else if (cp < 0x800) {
+				out[o++] = (char)(0xC0 | (cp >> 6));
+				out[o++] = (char)(0x80 | (cp & 0x3F));
+			} else {
+				out[o++] = (char)(0xE0 | (cp >> 12));
+				out[o++] = (char)(0x80 | ((cp >> 6) & 0x3F));
+				out[o++] = (char)(0x80 | (cp & 0x3F));
+			}
+			break;
+		}
+		default:
+			diag_error(t->loc, "illegal escape sequence in string: \\%c", t->text[i]);
+		}
+	}
+	out[o] = 0;
+	return out;
+}
+
+/* str(v, L, P): like printf's %L.Pf, zero-padded for negative L, default
+ * precision for negative P. */
+static void fmt_str(char *buf, size_t n, double v, int l, int prec)
+{
+	char fmt[32];
+	if (prec < 0)
+		prec = 6;
+	if (l < 0)
+		snprintf(fmt, sizeof fmt, "%%0%d.%df", -l, prec);
+	else
+		snprintf(fmt, sizeof fmt, "%%%d.%df", l, prec);
+	snprintf(buf, n, fmt, v);
+}
+
+static bool file_readable(Parse *p, const char *name)
+{
+	if (access(name, R_OK) == 0)
+		return true;
+	char path[2048];
+	for (int i = 0; i < p->opt->nlib; i++) {
+		snprintf(path, sizeof path, "%s/%s", p->opt->lib_paths[i], name);
+		if (access(path, R_OK) == 0)
+			return true;
+	}
+	return false;
+}
+
+static Array *array_of(Parse *p, const PTok *t)
+{
+	if (t->t.kind != TK_IDENT || !t->sym || t->sym->val.kind != VAL_ARRAY)
+		parse_expected(p, t, "an array identifier");
+	return t->sym->val.ptr;
+}
+
+/* A built-in function or constant keyword. */
+static void builtin(Parse *p, PTok kw, Value *out)
+{
+	SrcLoc at = kw.t.loc;
+	int code = kw.t.code;
+	double a, b;
+	Vec3 va, vb;
+	switch (code) {
+	case KW_PI: set_float(out, POV_PI); return;
+	case KW_TRUE: case KW_YES: case KW_ON: set_float(out, 1); return;
+	case KW_FALSE: case KW_NO: case KW_OFF: set_float(out, 0); return;
+	case KW_CLOCK: set_float(out, p->opt->clock); return;
+	case KW_CLOCK_ON: set_float(out, 0); return;
+	case KW_VERSION: set_float(out, p->lang_version); return;
+	case KW_X: set_vec(out, v3(1, 0, 0)); return;
+	case KW_Y: set_vec(out, v3(0, 1, 0)); return;
+	case KW_Z: set_vec(out, v3(0, 0, 1)); return;
+	case KW_U: case KW_V:
+		memset(out, 0, sizeof *out);
+		out->kind = VAL_VECTOR;
+		out->n = 2;
+		out->v[code == KW_U ? 0 : 1] = 1;
+		return;
+	case KW_T:
+		memset(out, 0, sizeof *out);
+		out->kind = VAL_VECTOR;
+		out->n = 4;
+		out->v[3] = 1;
+		return;
+	}
+	expect(p, '(', "after a function name");
+	switch (code) {
+	case KW_ABS: set_float(out, fabs(float_arg(p))); break;
+	case KW_ACOS: case KW_ASIN:
+		a = float_arg(p);
+		if (a < -1 || a > 1) {
+			diag_warning(at, "argument of %s outside [-1,1], clamped", kw_name(code));
+			a = a < -1 ? -1 : 1;
+		}
+		set_float(out, code == KW_ACOS ? acos(a) : asin(a));
+		break;
+	case KW_ACOSH: set_float(out, acosh(float_arg(p))); break;
+	case KW_ASINH: set_float(out, asinh(float_arg(p))); break;
+	case KW_ATAN: set_float(out, atan(float_arg(p))); break;
+	case KW_ATANH: set_float(out, atanh(float_arg(p))); break;
+	case KW_ATAN2:
+		a = float_arg(p); comma(p); b = float_arg(p);
+		if (a == 0 && b == 0)
+			diag_error(at, "domain error in atan2(0, 0)");
+		set_float(out, atan2(a, b));
+		break;
+	case KW_CEIL: set_float(out, ceil(float_arg(p))); break;
+	case KW_FLOOR: set_float(out, floor(float_arg(p))); break;
+	case KW_INT: set_float(out, trunc(float_arg(p))); break;
+	case KW_COS: set_float(out, cos(float_arg(p))); break;
+	case KW_COSH: set_float(out, cosh(float_arg(p))); break;
+	case KW_SIN: set_float(out, sin(float_arg(p))); break;
+	case KW_SINH: set_float(out, sinh(float_arg(p))); break;
+	case KW_TAN: set_float(out, tan(float_arg(p))); break;
+	case KW_TANH: set_float(out, tanh(float_arg(p))); break;
+	case KW_DEGREES: set_float(out, float_arg(p) * 180 / POV_PI); break;
+	case KW_RADIANS: set_float(out, float_arg(p) * POV_PI / 180); break;
+	case KW_EXP: set_float(out, exp(float_arg(p))); break;
+	case KW_LN: case KW_LOG:
+		a = float_arg(p);
+		if (a <= 0)
+			diag_error(at, "%s of %g is not defined", kw_name(code), a);
+		set_float(out, code == KW_LN ? log(a) : log10(a));
+		break;
+	case KW_SQRT:
+		a = float_arg(p);
+		if (a < 0)
+			diag_error(at, "sqrt of the negative number %g", a);
+		set_float(out, sqrt(a));
+		break;
+	case KW_SQR: a = float_arg(p); set_float(out, a * a); break;
+	case KW_DIV:
+		a = float_arg(p); comma(p); b = float_arg(p);
+		if (b == 0) {
+			diag_warning(at, "divide by zero");
+			set_float(out, HUGE_VAL);
+		} else {
+			set_float(out, trunc(a / b));
+		}
+		break;
+	case KW_MOD:
+		a = float_arg(p); comma(p); b = float_arg(p);
+		if (b == 0) {
+			diag_warning(at, "divide by zero");
+			set_float(out, HUGE_VAL);
+		} else {
+			set_float(out, fmod(a, b));
+		}
+		break;
+	case KW_POW:
+		a = float_arg(p); comma(p); b = float_arg(p);
+		if (a == 0 && b == 0)
+			diag_error(at, "pow(0, 0) is not defined");
+		set_float(out, pow(a, b));
+		break;
+	case KW_MAX: case KW_MIN: {
+		a = float_arg(p);
+		int n = 1;
+		while (is_punct(tok_peek(p), ',')) {
+			tok_next(p);
+			b = float_arg(p);
+			a = code == KW_MAX ? fmax(a, b) : fmin(a, b);
+			n++;
+		}
+		if (n < 2)
+			diag_error(at, "%s needs at least two arguments", kw_name(code));
+		set_float(out, a);
+		break;
+	}
+	case KW_SEED: set_float(out, expr_seed(p, (int)float_arg(p))); break;
+	case KW_RAND: set_float(out, expr_rand(p, (int)float_arg(p), at)); break;
+	case KW_SELECT: {
+		double c = float_arg(p);
+		Value v1, v2, v3v;
+		comma(p); expr_full(p, &v1);
+		comma(p); expr_full(p, &v2);
+		if (is_punct(tok_peek(p), ',')) {
+			tok_next(p);
+			expr_full(p, &v3v);
+			*out = c < 0 ? v1 : c == 0 ? v2 : v3v;
+		} else {
+			*out = c < 0 ? v1 : v2;
+		}
+		break;
+	}
+	case KW_DEFINED: {
+		Token id = tok_raw_next(p);
+		Sym *s = id.kind == TK_IDENT ? sym_lookup(&p->syms, id.text, id.len) : NULL;
+		set_float(out, s && s->val.kind != VAL_NONE);
+		break;
+	}
+	case KW_DIMENSIONS: {
+		PTok t = tok_next(p);
+		set_float(out, array_of(p, &t)->ndim);
+		break;
+	}
+	case KW_DIMENSION_SIZE: {
+		PTok t = tok_next(p);
+		Array *arr = array_of(p, &t);
+		comma(p);
+		int d = (int)float_arg(p) - 1;
+		set_float(out, d >= 0 && d < arr->ndim ? arr->dims[d] : 0);
+		break;
+	}
+	case KW_FILE_EXISTS: set_float(out, file_readable(p, str_arg(p))); break;
+	case KW_STRCMP: {
+		char *s1 = str_arg(p);
+		comma(p);
+		int c = strcmp(s1, str_arg(p));
+		set_float(out, c < 0 ? -1 : c > 0);
+		break;
+	}
+	case KW_STRLEN: set_float(out, (double)strlen(str_arg(p))); break;
+	case KW_ASC: set_float(out, (unsigned char)str_arg(p)[0]); break;
+	case KW_VAL: set_float(out, atof(str_arg(p))); break;
+	case KW_VDOT: va = vec_arg(p); comma(p); vb = vec_arg(p); set_float(out, v3dot(va, vb)); break;
+	case KW_VLENGTH: set_float(out, v3len(vec_arg(p))); break;
+	case KW_VCROSS: va = vec_arg(p); comma(p); vb = vec_arg(p); set_vec(out, v3cross(va, vb)); break;
+	case KW_VNORMALIZE:
+		va = vec_arg(p);
+		if (v3len(va) == 0) {
+			diag_warning(at, "normalizing a zero-length vector");
+			set_vec(out, va);
+		} else {
+			set_vec(out, v3norm(va));
+		}
+		break;
+	case KW_VROTATE: va = vec_arg(p); comma(p); vb = vec_arg(p); set_vec(out, rotate_vec(va, vb)); break;
+	case KW_VAXIS_ROTATE:
+		va = vec_arg(p); comma(p); vb = vec_arg(p); comma(p); a = float_arg(p);
+		set_vec(out, axis_rotate(va, vb, a));
+		break;
+	case KW_CHR: {
+		char c = (char)(int)float_arg(p);
+		set_str(p, out, &c, 1);
+		break;
+	}
+	case KW_STR: {
+		a = float_arg(p); comma(p);
+		int l = (int)float_arg(p); comma(p);
+		int pr = (int)float_arg(p);
+		char buf[512];
+		fmt_str(buf, sizeof buf, a, l, pr);
+		set_str(p, out, buf, strlen(buf));
+		break;
+	}
+	case KW_VSTR: {
+		Value v;
+		expr_full(p, &v);
+		need_numeric(&v, at, "vstr");
+		comma(p);
+		int n = (int)float_arg(p);
+		comma(p);
+		char *sep = str_arg(p);
+		comma(p);
+		int l = (int)float_arg(p); comma(p);
+		int pr = (int)float_arg(p);
+		if (n < 1) n = 1;
+		if (n > 5) n = 5;
+		char buf[2048] = "";
+		for (int i = 0; i < n; i++) {
+			char one[256];
+			fmt_str(one, sizeof one, v.n == 1 ? v.v[0] : (i < v.n ? v.v[i] : 0), l, pr);
+			if (i)
+				strncat(buf, sep, sizeof buf - strlen(buf) - 1);
+			strncat(buf, one, sizeof buf - strlen(buf) - 1);
+		}
+		set_str(p, out, buf, strlen(buf));
+		break;
+	}
+	case KW_CONCAT: {
+		char buf[4096] = "";
+		for (;;) {
+			strncat(buf, str_arg(p), sizeof buf - strlen(buf) - 1);
+			if (!is_punct(tok_peek(p), ','))
+				break;
+			tok_next(p);
+		}
+		set_str(p, out, buf, strlen(buf));
+		break;
+	}
+	case KW_SUBSTR: {
+		char *s = str_arg(p);
+		comma(p);
+		int st = (int)float_arg(p);
+		comma(p);
+		int len = (int)float_arg(p);
+		int sl = (int)strlen(s);
+		if (st < 1 || len < 0 || st - 1 + len > sl)
+			diag_error(at, "substr(\"%s\", %d, %d) reaches outside the string", s, st, len);
+		set_str(p, out, s + st - 1, (size_t)len);
+		break;
+	}
+	case KW_STRUPR: case KW_STRLWR: {
+		char *s = str_arg(p);
+		set_str(p, out, s, strlen(s));
+		for (char *c = out->str; *c; c++)
+			*c = (char)(code == KW_STRUPR ? toupper((unsigned char)*c) : tolower((unsigned char)*c));
+		break;
+	}
+	default:
+		parse_unsupported(p, &kw.t);
+	}
+	expect(p, ')', "to close the function's arguments");
+}
+
+static Value *index_array(Parse *p, const PTok *id)
+{
+	Array *a = id->sym->val.ptr;
+	int idx = 0;
+	for (int d = 0; d < a->ndim; d++) {
+		expect(p, '[', "to index an array");
+		double v = float_arg(p);
+		expect(p, ']', "to close an array index");
+		int i = (int)v;
+		if (i < 0 || i >= a->dims[d])
+			diag_error(p->prev.loc, "array index %d out of range 0..%d for `%.*s`", i, a->dims[d] - 1,
+			           id->t.len, id->t.text);
+		idx = idx * a->dims[d] + i;
+	}
+	Value *v = &a->elem[idx];
+	if (v->kind == VAL_NONE)
+		diag_error(id->t.loc, "array element of `%.*s` used before it was given a value", id->t.len,
+		           id->t.text);
+	return v;
+}
+
+/* The value an identifier token names, arrays indexed. */
+static Value *ident_value(Parse *p, const PTok *id)
+{
+	if (!id->sym)
+		diag_error(id->t.loc, "undeclared identifier `%.*s`", id->t.len, id->t.text);
+	Value *v = &id->sym->val;
+	if (v->kind == VAL_ARRAY && is_punct(tok_peek(p), '['))
+		v = index_array(p, id);
+	return v;
+}
+
+/* The unevaluated #declare is used: now it is an error. */
+static _Noreturn void lazy_used(Parse *p, const Lazy *lz, const Token *use)
+{
+	(void)p;
+	diag_error(use->loc, "`%.*s` uses `%s` (declared at %s:%d:%d), which is not supported yet", use->len,
+	           use->text, lz->what >= 0 ? kw_name(lz->what) : "a value", lz->loc.file, lz->loc.line, lz->loc.col);
+}
+
+static int component(Parse *p, const Value *v, const PTok *name)
+{
+	int idx = -1;
+	if (name->t.kind == TK_KEYWORD) {
+		switch (name->t.code) {
+		case KW_X: case KW_U: case KW_RED: idx = 0; break;
+		case KW_Y: case KW_V: case KW_GREEN: idx = 1; break;
+		case KW_Z: case KW_BLUE: idx = 2; break;
+		case KW_T: case KW_FILTER: idx = 3; break;
+		case KW_TRANSMIT: idx = 4; break;
+		case KW_GRAY: idx = 5; break;
+		}
+	}
+	if (idx < 0)
+		parse_expected(p, name, "a component name (x y z t u v red green blue filter transmit gray) after '.'");
+	if (v->kind == VAL_COLOUR && name->t.code == KW_T)
+		idx = 4;
+	if (idx < 5 && (idx >= v->n || v->n == 1))
+		diag_error(name->t.loc, "bad operands for period operator: a %d-component value has no .%.*s",
+		           v->n, name->t.len, name->t.text);
+	return idx;
+}
+
+static void colour_keyword(Parse *p, PTok kw, Value *out);
+
+static void primary(Parse *p, Value *out)
+{
+	PTok t = tok_next(p);
+	memset(out, 0, sizeof *out);
+	switch (t.t.kind) {
+	case TK_NUMBER:
+		set_float(out, t.t.num);
+		break;
+	case TK_STRING:
+		out->kind = VAL_STRING;
+		out->str = expr_decode_string(p, &t.t);
+		break;
+	case TK_IDENT: {
+		Value *v = ident_value(p, &t);
+		if (v->kind == VAL_LAZY)
+			lazy_used(p, v->ptr, &t.t);
+		if (!is_numeric(v) && v->kind != VAL_STRING)
+			parse_expected(p, &t, "a numeric expression");
+		*out = *v;
+		break;
+	}
+	case TK_PUNCT:
+		if (t.t.code == '(') {
+			expr_full(p, out);
+			expect(p, ')', "to close the parenthesis");
+		} else if (t.t.code == '<') {
+			int n = 0;
+			for (;;) {
+				Value c;
+				SrcLoc at = tok_peek(p)->t.loc;
+				expr_add(p, &c);
+				if (n == 5)
+					diag_error(at, "a vector has at most 5 components");
+				out->v[n++] = need_float(&c, at, "a vector component");
+				PTok s = tok_next(p);
+				if (is_punct(&s, '>'))
+					break;
+				if (!is_punct(&s, ','))
+					parse_expected(p, &s, "',' or '>' in a vector");
+			}
+			if (n < 2)
+				diag_error(t.t.loc, "a vector needs at least 2 components");
+			out->kind = VAL_VECTOR;
+			out->n = n;
+		} else {
+			parse_expected(p, &t, "a numeric expression");
+		}
+		break;
+	case TK_KEYWORD:
+		switch (t.t.code) {
+		case KW_RGB: case KW_RGBF: case KW_RGBT: case KW_RGBFT:
+		case KW_SRGB: case KW_SRGBF: case KW_SRGBT: case KW_SRGBFT:
+		case KW_COLOR: case KW_COLOUR:
+		case KW_RED: case KW_GREEN: case KW_BLUE: case KW_FILTER: case KW_TRANSMIT:
+			colour_keyword(p, t, out);
+			return;
+		}
+		builtin(p, t, out);
+		break;
+	default:
+		parse_expected(p, &t, "a numeric expression");
+	}
+	if (is_punct(tok_peek(p), '.') && is_numeric(out)) {
+		tok_next(p);
+		PTok name = tok_next(p);
+		int idx = component(p, out, &name);
+		double c = idx == 5 ? 0.297 * out->v[0] + 0.589 * out->v[1] + 0.114 * out->v[2] : out->v[idx];
+		set_float(out, c);
+	}
+}
+
+/* sRGB -> the scene's working space (§6.3). */
+static double srgb_decode(Parse *p, double v)
+{
+	double lin = v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
+	const Settings *s = &p->scene->settings;
+	if (!s->assumed_gamma_srgb && s->assumed_gamma > 0 && fabs(s->assumed_gamma - 1) > 1e-9)
+		return pow(lin, 1 / s->assumed_gamma);
+	return lin;
+}
+
+/* rgb/rgbf/rgbt/rgbft/srgb... and the single-channel keywords. */
+static void colour_keyword(Parse *p, PTok kw, Value *out)
+{
+	int code = kw.t.code;
+	memset(out, 0, sizeof *out);
+	out->kind = VAL_COLOUR;
+	out->n = 5;
+	if (code == KW_COLOR || code == KW_COLOUR) {
+		Colour c = expr_colour(p);
+		double v[5] = {c.r, c.g, c.b, c.f, c.t};
+		memcpy(out->v, v, sizeof v);
+		return;
+	}
+	if (code == KW_RED || code == KW_GREEN || code == KW_BLUE || code == KW_FILTER || code == KW_TRANSMIT) {
+		double f = expr_float(p);
+		int idx = code == KW_RED ? 0 : code == KW_GREEN ? 1 : code == KW_BLUE ? 2 : code == KW_FILTER ? 3 : 4;
+		out->v[idx] = f;
+		return;
+	}
+	bool srgb = code == KW_SRGB || code == KW_SRGBF || code == KW_SRGBT || code == KW_SRGBFT;
+	if (srgb && !p->assumed_gamma_seen)
+		diag_error(kw.t.loc, "cannot parse sRGB colours before assumed_gamma has been set");
+	int n = (code == KW_RGB || code == KW_SRGB) ? 3 : (code == KW_RGBFT || code == KW_SRGBFT) ? 5 : 4;
+	double v[5] = {0};
+	expr_vector_n(p, v, n);
+	out->v[0] = v[0];
+	out->v[1] = v[1];
+	out->v[2] = v[2];
+	if (code == KW_RGBF || code == KW_SRGBF)
+		out->v[3] = v[3];
+	else if (code == KW_RGBT || code == KW_SRGBT)
+		out->v[4] = v[3];
+	else if (n == 5) {
+		out->v[3] = v[3];
+		out->v[4] = v[4];
+	}
+	if (srgb)
+		for (int i = 0; i < 3; i++)
+			out->v[i] = srgb_decode(p, out->v[i]);
+}
+
+Colour val_to_colour(const Value *v)
+{
+	Colour c = {0, 0, 0, 0, 0};
+	double x[5] = {0};
+	if (v->n == 1) {
+		for (int i = 0; i < 5; i++)
+			x[i] = v->v[0];
+	} else {
+		for (int i = 0; i < v->n && i < 5; i++)
+			x[i] = v->v[i];
+	}
+	c.r = x[0];
+	c.g = x[1];
+	c.b = x[2];
+	c.f = x[3];
+	c.t = x[4];
+	return c;
+}
+
+bool expr_starts_colour(Parse *p)
+{
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_KEYWORD) {
+		switch (t->t.code) {
+		case KW_RGB: case KW_RGBF: case KW_RGBT: case KW_RGBFT:
+		case KW_SRGB: case KW_SRGBF: case KW_SRGBT: case KW_SRGBFT:
+		case KW_COLOR: case KW_COLOUR:
+		case KW_RED: case KW_GREEN: case KW_BLUE: case KW_FILTER: case KW_TRANSMIT:
+			return true;
+		}
+		return false;
+	}
+	return t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_COLOUR;
+}
+
+Colour expr_colour(Parse *p)
+{
+	const PTok *t = tok_peek(p);
+	if (is_kw(t, KW_COLOR) || is_kw(t, KW_COLOUR))
+		tok_next(p);
+	Colour c = {0, 0, 0, 0, 0};
+	t = tok_peek(p);
+	bool channel_first = t->t.kind == TK_KEYWORD &&
+	        (t->t.code == KW_RED || t->t.code == KW_GREEN || t->t.code == KW_BLUE ||
+	         t->t.code == KW_FILTER || t->t.code == KW_TRANSMIT);
+	if (!channel_first) {
+		Value v;
+		SrcLoc at = t->t.loc;
+		expr_add(p, &v);
+		need_numeric(&v, at, "a colour");
+		c = val_to_colour(&v);
+	}
+	for (;;) {
+		t = tok_peek(p);
+		if (t->t.kind != TK_KEYWORD)
+			break;
+		double *dst;
+		switch (t->t.code) {
+		case KW_RED: dst = &c.r; break;
+		case KW_GREEN: dst = &c.g; break;
+		case KW_BLUE: dst = &c.b; break;
+		case KW_FILTER: dst = &c.f; break;
+		case KW_TRANSMIT: dst = &c.t; break;
+		default: return c;
+		}
+		tok_next(p);
+		*dst = expr_float(p);
+	}
+	return c;
+}
+
+double expr_float(Parse *p)
+{
+	Value v;
+	SrcLoc at = tok_peek(p)->t.loc;
+	expr_add(p, &v);
+	if (v.kind == VAL_FLOAT)
+		return v.v[0];
+	if (is_numeric(&v))
+		diag_error(at, "expected a float, found a %d-component %s", v.n, val_kind_name(v.kind));
+	diag_error(at, "expected a float, found a %s", val_kind_name(v.kind));
+}
+
+void expr_vector_n(Parse *p, double *out, int n)
+{
+	Value v;
+	SrcLoc at = tok_peek(p)->t.loc;
+	expr_add(p, &v);
+	need_numeric(&v, at, "a vector");
+	for (int i = 0; i < n; i++)
+		out[i] = v.n == 1 ? v.v[0] : i < v.n ? v.v[i] : 0;
+}
+
+Vec3 expr_vector(Parse *p)
+{
+	double v[3];
+	expr_vector_n(p, v, 3);
+	return v3(v[0], v[1], v[2]);
+}
+
+char *expr_string(Parse *p)
+{
+	Value v;
+	SrcLoc at = tok_peek(p)->t.loc;
+	expr_add(p, &v);
+	if (v.kind != VAL_STRING)
+		diag_error(at, "expected a string, found a %s", val_kind_name(v.kind));
+	return v.str;
+}
+
+double expr_paren_float(Parse *p)
+{
+	expect(p, '(', "before the condition");
+	Value v;
+	SrcLoc at = tok_peek(p)->t.loc;
+	expr_full(p, &v);
+	expect(p, ')', "after the condition");
+	return need_float(&v, at, "a condition");
+}

@@ -1,0 +1,34 @@
+/* expr.h: numeric, vector, colour and string expressions (pov-semantics
+ * §12.2, §9.1, §9.5). */
+#ifndef SNELL_EXPR_H
+#define SNELL_EXPR_H
+
+#include "directive.h"
+
+/* The whole grammar (conditional, logical, relational): inside parentheses
+ * and #if/#while/#switch conditions. */
+void expr_full(Parse *p, Value *out);
+/* The `add` level only: #declare right-hand sides and keyword arguments. */
+void expr_add(Parse *p, Value *out);
+
+double expr_float(Parse *p);                 /* add level, must be a float */
+Vec3 expr_vector(Parse *p);                  /* add level, float or vector promoted to 3 */
+void expr_vector_n(Parse *p, double *v, int n);  /* promoted/padded to n components */
+Colour expr_colour(Parse *p);                /* colour context: keywords, overrides, bare float quirk */
+char *expr_string(Parse *p);                 /* parse-arena string */
+/* '(' full expression ')' as a float, for directives. */
+double expr_paren_float(Parse *p);
+
+/* Is the next token the start of a colour (keyword or colour-valued identifier)? */
+bool expr_starts_colour(Parse *p);
+
+/* Promote a numeric value to a colour the POV-Ray way (float -> all 5). */
+Colour val_to_colour(const Value *v);
+/* Decode a string literal's escapes (§12.1) into the parse arena. */
+char *expr_decode_string(Parse *p, const Token *t);
+
+/* POV-Ray's seed()/rand() streams. */
+int expr_seed(Parse *p, int seed);
+double expr_rand(Parse *p, int stream, SrcLoc at);
+
+#endif

@@ -1,0 +1,253 @@
+/* lexer.c: POV-Ray scene text -> an array of located tokens.
+ *
+ * The lexer is pure: it knows comments, numbers, strings, words and
+ * punctuation, and nothing of what they mean. A `#` followed by a word
+ * becomes one directive token; running it is directive.c's business. A file
+ * is lexed once, whole, so that loops and macros can later jump back to a
+ * token index instead of re-reading text.
+ */
+#include "lexer.h"
+#include "keywords.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+	const char *name, *p, *end;
+	int line, col;
+	TokArray *out;
+} Lexer;
+
+static SrcLoc here(const Lexer *lx)
+{
+	SrcLoc l = {lx->name, lx->line, lx->col};
+	return l;
+}
+
+static void advance(Lexer *lx)
+{
+	if (*lx->p == '\n') {
+		lx->line++;
+		lx->col = 1;
+	} else {
+		lx->col++;
+	}
+	lx->p++;
+}
+
+static Token *push(Lexer *lx, TokKind kind, SrcLoc loc, const char *text, int len)
+{
+	TokArray *a = lx->out;
+	if (a->n == a->cap) {
+		a->cap = a->cap ? a->cap * 2 : 1024;
+		Token *nt = realloc(a->tok, (size_t)a->cap * sizeof *nt);
+		if (!nt)
+			diag_fatal("out of memory lexing %s", lx->name);
+		a->tok = nt;
+	}
+	Token *t = &a->tok[a->n++];
+	memset(t, 0, sizeof *t);
+	t->kind = kind;
+	t->loc = loc;
+	t->text = text;
+	t->len = len;
+	return t;
+}
+
+/* Whitespace per POV-Ray: anything isspace, plus NUL and Ctrl-Z, which
+ * old DOS files carry. Comments nest for the block form. */
+static void skip_space(Lexer *lx)
+{
+	while (lx->p < lx->end) {
+		unsigned char c = (unsigned char)*lx->p;
+		if (isspace(c) || c == 0 || c == 26) {
+			advance(lx);
+		} else if (c == '/' && lx->p + 1 < lx->end && lx->p[1] == '/') {
+			while (lx->p < lx->end && *lx->p != '\n')
+				advance(lx);
+		} else if (c == '/' && lx->p + 1 < lx->end && lx->p[1] == '*') {
+			SrcLoc open = here(lx);
+			int depth = 0;
+			do {
+				if (lx->p + 1 < lx->end && lx->p[0] == '/' && lx->p[1] == '*') {
+					depth++;
+					advance(lx);
+					advance(lx);
+				} else if (lx->p + 1 < lx->end && lx->p[0] == '*' && lx->p[1] == '/') {
+					depth--;
+					advance(lx);
+					advance(lx);
+				} else if (lx->p < lx->end) {
+					advance(lx);
+				} else {
+					diag_error(open, "no '*/' closing this comment");
+				}
+			} while (depth > 0);
+		} else {
+			return;
+		}
+	}
+}
+
+static int is_word_start(int c) { return isalpha(c) || c == '_'; }
+static int is_word_char(int c) { return isalnum(c) || c == '_'; }
+
+static void lex_number(Lexer *lx)
+{
+	SrcLoc loc = here(lx);
+	const char *s = lx->p;
+	while (lx->p < lx->end && isdigit((unsigned char)*lx->p))
+		advance(lx);
+	if (lx->p < lx->end && *lx->p == '.')
+		advance(lx);
+	while (lx->p < lx->end && isdigit((unsigned char)*lx->p))
+		advance(lx);
+	if (lx->p < lx->end && (*lx->p == 'e' || *lx->p == 'E')) {
+		const char *q = lx->p + 1;
+		if (q < lx->end && (*q == '+' || *q == '-'))
+			q++;
+		if (q < lx->end && isdigit((unsigned char)*q)) {
+			while (lx->p < q)
+				advance(lx);
+			while (lx->p < lx->end && isdigit((unsigned char)*lx->p))
+				advance(lx);
+		}
+	}
+	int len = (int)(lx->p - s);
+	if (len > 255)
+		diag_error(loc, "numeric literal longer than 255 characters");
+	char buf[256];
+	memcpy(buf, s, (size_t)len);
+	buf[len] = 0;
+	Token *t = push(lx, TK_NUMBER, loc, s, len);
+	t->num = strtod(buf, NULL);
+}
+
+/* Only \" matters here: it must not end the string. Other escapes are
+ * decoded where the string is used (file names are never decoded). */
+static void lex_string(Lexer *lx)
+{
+	SrcLoc loc = here(lx);
+	advance(lx);
+	const char *s = lx->p;
+	while (lx->p < lx->end && *lx->p != '"') {
+		if (*lx->p == '\n')
+			diag_error(loc, "string not closed on its line (strings cannot span lines)");
+		if (*lx->p == '\\' && lx->p + 1 < lx->end && lx->p[1] != '\n')
+			advance(lx);
+		advance(lx);
+	}
+	if (lx->p >= lx->end)
+		diag_error(loc, "string not closed before the end of the file");
+	int len = (int)(lx->p - s);
+	advance(lx);
+	push(lx, TK_STRING, loc, s, len);
+}
+
+static void lex_word(Lexer *lx, TokKind as, SrcLoc loc)
+{
+	const char *s = lx->p;
+	while (lx->p < lx->end && is_word_char((unsigned char)*lx->p))
+		advance(lx);
+	int len = (int)(lx->p - s);
+	if (len > 255)
+		diag_error(loc, "identifier longer than 255 characters");
+	int kw = kw_lookup(s, len);
+	if (as == TK_DIRECTIVE) {
+		Token *t = push(lx, TK_DIRECTIVE, loc, s, len);
+		t->code = kw;
+		return;
+	}
+	Token *t = push(lx, kw >= 0 ? TK_KEYWORD : TK_IDENT, loc, s, len);
+	t->code = kw;
+}
+
+static int two_char(const char *p, const char *end)
+{
+	if (p + 1 >= end || p[1] != '=')
+		return 0;
+	switch (p[0]) {
+	case '<': return PUNCT_LE;
+	case '>': return PUNCT_GE;
+	case '!': return PUNCT_NE;
+	}
+	return 0;
+}
+
+void lex_file(const char *name, const char *text, size_t len, TokArray *out)
+{
+	Lexer lx = {name, text, text + len, 1, 1, out};
+	out->n = 0;
+	if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
+		lx.p += 3;
+	for (;;) {
+		skip_space(&lx);
+		if (lx.p >= lx.end)
+			break;
+		unsigned char c = (unsigned char)*lx.p;
+		SrcLoc loc = here(&lx);
+		if (isdigit(c) || (c == '.' && lx.p + 1 < lx.end && isdigit((unsigned char)lx.p[1]))) {
+			lex_number(&lx);
+		} else if (c == '"') {
+			lex_string(&lx);
+		} else if (is_word_start(c)) {
+			lex_word(&lx, TK_IDENT, loc);
+		} else if (c == '#') {
+			advance(&lx);
+			while (lx.p < lx.end && (*lx.p == ' ' || *lx.p == '\t'))
+				advance(&lx);
+			if (lx.p >= lx.end || !is_word_start((unsigned char)*lx.p))
+				diag_error(loc, "'#' must be followed by a directive name");
+			lex_word(&lx, TK_DIRECTIVE, loc);
+		} else if (two_char(lx.p, lx.end)) {
+			Token *t = push(&lx, TK_PUNCT, loc, lx.p, 2);
+			t->code = two_char(lx.p, lx.end);
+			advance(&lx);
+			advance(&lx);
+		} else if (strchr("{}()[]<>=+-*/,;.?:!&|", c) && c) {
+			Token *t = push(&lx, TK_PUNCT, loc, lx.p, 1);
+			t->code = c;
+			advance(&lx);
+		} else {
+			diag_error(loc, "illegal character in input file, value is %02x", c);
+		}
+	}
+	push(&lx, TK_EOF, here(&lx), lx.end, 0);
+}
+
+void lex_free(TokArray *a)
+{
+	free(a->tok);
+	a->tok = NULL;
+	a->n = a->cap = 0;
+}
+
+const char *lex_describe(const Token *t, char *buf, size_t n)
+{
+	switch (t->kind) {
+	case TK_EOF:
+		snprintf(buf, n, "end of file");
+		break;
+	case TK_NUMBER:
+		snprintf(buf, n, "number %.*s", t->len, t->text);
+		break;
+	case TK_STRING:
+		snprintf(buf, n, "string \"%.*s\"", t->len > 40 ? 40 : t->len, t->text);
+		break;
+	case TK_IDENT:
+		snprintf(buf, n, "identifier `%.*s`", t->len, t->text);
+		break;
+	case TK_KEYWORD:
+		snprintf(buf, n, "`%.*s`", t->len, t->text);
+		break;
+	case TK_DIRECTIVE:
+		snprintf(buf, n, "`#%.*s`", t->len, t->text);
+		break;
+	case TK_PUNCT:
+		snprintf(buf, n, "'%.*s'", t->len, t->text);
+		break;
+	}
+	return buf;
+}

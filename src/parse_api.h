@@ -1,0 +1,63 @@
+/* parse_api.h: what the statement parsers share (parser.c, parse_texture.c,
+ * parse_shapes.c). Each parse function is named after its grammar rule in
+ * grammar/pov.ebnf. */
+#ifndef SNELL_PARSE_API_H
+#define SNELL_PARSE_API_H
+
+#include "directive.h"
+#include "expr.h"
+#include "keywords.h"
+
+/* Token tests and consumption. */
+bool parse_at_kw(Parse *p, int kw);
+bool parse_take_kw(Parse *p, int kw);
+bool parse_at_punct(Parse *p, int c);
+bool parse_take_punct(Parse *p, int c);
+PTok parse_expect_punct(Parse *p, int c, const char *ctx);
+void parse_optional_comma(Parse *p);
+/* '{' after a block keyword; returns the opener for the closing message. */
+PTok parse_open_block(Parse *p, const PTok *kw);
+/* A '}' is required here: reports "expected '}' to close 'kw' opened at L:C". */
+_Noreturn void parse_block_error(Parse *p, const PTok *kw, const PTok *found);
+/* Does a float expression start here? (for optional values like `metallic [f]`) */
+bool parse_at_float(Parse *p);
+/* An optional boolean after a flag keyword: `hollow`, `hollow on`, `hollow 0`. */
+bool parse_flag_value(Parse *p);
+/* RGB-only colour contexts (§9.1): a float is grey; f/t warn if nonzero. */
+RGB parse_rgb(Parse *p);
+/* The value an identifier names, with array indexing; NULL if not that kind
+ * (lazy values are reported as unsupported). */
+Value *parse_ident_value(Parse *p, const PTok *id, ValKind want);
+
+/* Transform items (translate, rotate, scale, matrix, transform): true and
+ * *t filled if the next token was one. */
+bool parse_transform_item(Parse *p, Transform *t);
+void parse_transform_block(Parse *p, Transform *out);
+
+/* Textures (parse_texture.c). Each starts from a copy of `base` (NULL =
+ * the scene's default) and returns a new value; declared values are never
+ * modified in place. */
+Pigment *parse_pigment(Parse *p, const Pigment *base);
+Finish *parse_finish(Parse *p, const Finish *base);
+Interior *parse_interior(Parse *p, const Interior *base);
+Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered);
+void parse_material(Parse *p, Material *m);
+ColourMap *parse_colour_map(Parse *p);
+Pigment *parse_pigment_copy(Parse *p, const Pigment *src);
+Texture *parse_texture_copy(Parse *p, const Texture *src);
+
+/* Object modifiers common to all shapes; true if the token was one. */
+bool parse_object_modifier(Parse *p, Object *o);
+
+/* A shape statement: after `kw {` the shape's own arguments; modifiers and
+ * the closing '}' are handled by the caller. `modifier` (may be NULL)
+ * takes shape-specific keywords such as `open` or `sturm`. */
+typedef struct {
+	int kw;
+	Object *(*parse)(Parse *p, const PTok *kw);
+	bool (*modifier)(Parse *p, Object *o, const PTok *t);
+} ShapeParser;
+
+const ShapeParser *parse_find_shape(int kw);
+
+#endif

@@ -1,0 +1,525 @@
+/* parse_texture.c: pigment, finish, interior, texture and material blocks.
+ *
+ * Every block starts from a copy of what it modifies (a declared value, the
+ * object's current texture or the scene default) and returns a new value,
+ * so a declared pigment or finish is never changed by a later use. The
+ * storage rules of pov-semantics §3.1 and §3.4 (albedo forms, 1/roughness,
+ * reflection min/max, caustics × 45) are applied here, once, so the tracer
+ * reads final numbers.
+ */
+#include "parse_api.h"
+
+#include <math.h>
+#include <string.h>
+
+static PTok block_kw(Parse *p)
+{
+	PTok kw = {p->prev, NULL};
+	return kw;
+}
+
+static void close_block(Parse *p, const PTok *kw)
+{
+	PTok t = tok_next(p);
+	if (t.t.kind != TK_PUNCT || t.t.code != '}')
+		parse_block_error(p, kw, &t);
+	p->depth--;
+}
+
+Pigment *parse_pigment_copy(Parse *p, const Pigment *src)
+{
+	Scene *s = p->scene;
+	Pigment *c = arena_dup(&s->arena, src, sizeof *src);
+	if (src->xf)
+		c->xf = arena_dup(&s->arena, src->xf, sizeof *src->xf);
+	if (src->nmap)
+		c->map = arena_dup(&s->arena, src->map, (size_t)src->nmap * sizeof *src->map);
+	for (int i = 0; i < 3; i++)
+		if (src->sub[i])
+			c->sub[i] = parse_pigment_copy(p, src->sub[i]);
+	return c;
+}
+
+Texture *parse_texture_copy(Parse *p, const Texture *src)
+{
+	Texture *t = arena_dup(&p->scene->arena, src, sizeof *src);
+	if (src->pigment)
+		t->pigment = parse_pigment_copy(p, src->pigment);
+	if (src->finish)
+		t->finish = arena_dup(&p->scene->arena, src->finish, sizeof *src->finish);
+	return t;
+}
+
+static Pigment *solid(Parse *p, Colour c)
+{
+	Pigment *pg = scene_new_pigment(p->scene);
+	pg->kind = PAT_SOLID;
+	pg->colour = c;
+	return pg;
+}
+
+/* colour_map = ("colour_map" | "color_map") "{" ( IDENT | { map_entry } ) "}" ;
+ * map_entry = "[" float [","] colour "]" | "[" float [","] float colour colour "]" ; */
+ColourMap *parse_colour_map(Parse *p)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	ColourMap *m = arena_alloc(&p->scene->arena, sizeof *m);
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_IDENT) {
+		PTok id = tok_next(p);
+		Value *v = parse_ident_value(p, &id, VAL_COLOUR_MAP);
+		if (!v)
+			parse_expected(p, &id, "a colour_map identifier or '['");
+		*m = *(ColourMap *)v->ptr;
+		close_block(p, &kw);
+		return m;
+	}
+	int cap = 16;
+	m->e = arena_alloc(&p->scene->arena, (size_t)cap * sizeof *m->e);
+	while (parse_at_punct(p, '[')) {
+		PTok open = tok_next(p);
+		if (m->n + 2 > 256)
+			diag_error(open.t.loc, "a colour_map has at most 256 entries");
+		if (m->n + 2 > cap) {
+			MapEntry *ne = arena_alloc(&p->scene->arena, (size_t)cap * 2 * sizeof *ne);
+			memcpy(ne, m->e, (size_t)m->n * sizeof *ne);
+			m->e = ne;
+			cap *= 2;
+		}
+		double v1 = expr_float(p);
+		parse_optional_comma(p);
+		if (tok_peek(p)->t.kind == TK_NUMBER) {
+			/* the old two-value form: [v1, v2 colour c1 colour c2] */
+			double v2 = expr_float(p);
+			Colour c1 = expr_colour(p);
+			parse_optional_comma(p);
+			Colour c2 = expr_colour(p);
+			m->e[m->n].value = v1;
+			m->e[m->n++].colour = c1;
+			m->e[m->n].value = v2;
+			m->e[m->n++].colour = c2;
+		} else {
+			m->e[m->n].value = v1;
+			m->e[m->n++].colour = expr_colour(p);
+		}
+		parse_expect_punct(p, ']', "to close a colour_map entry");
+	}
+	close_block(p, &kw);
+	if (m->n == 0)
+		diag_error(kw.t.loc, "a colour_map needs at least one entry");
+	return m;
+}
+
+static bool starts_list_item(Parse *p)
+{
+	const PTok *t = tok_peek(p);
+	if (expr_starts_colour(p) || t->t.kind == TK_NUMBER)
+		return true;
+	if (t->t.kind == TK_KEYWORD && t->t.code == KW_PIGMENT)
+		return true;
+	if (t->t.kind == TK_PUNCT && t->t.code == '<')
+		return true;
+	return t->t.kind == TK_IDENT && t->sym &&
+	       (t->sym->val.kind == VAL_COLOUR || t->sym->val.kind == VAL_VECTOR || t->sym->val.kind == VAL_FLOAT);
+}
+
+/* list_item = colour | "pigment" "{" pigment_body "}" ; up to n of them */
+static void parse_list(Parse *p, Pigment *pg, int n)
+{
+	pg->nsub = n;
+	for (int i = 0; i < n; i++)
+		pg->sub[i] = NULL;
+	for (int i = 0; i < n && starts_list_item(p); i++) {
+		if (parse_take_kw(p, KW_PIGMENT))
+			pg->sub[i] = parse_pigment(p, NULL);
+		else
+			pg->sub[i] = solid(p, expr_colour(p));
+		if (i + 1 < n)
+			parse_optional_comma(p);
+	}
+}
+
+static void reset_pattern(Pigment *pg)
+{
+	pg->nsub = 0;
+	for (int i = 0; i < 3; i++)
+		pg->sub[i] = NULL;
+}
+
+/* pigment = "pigment" "{" [ IDENT | colour | pattern ] { pigment_modifier } "}" ;
+ * pattern = "checker" list | "hexagon" list | "brick" list | "gradient" vector ;
+ * pigment_modifier = colour_map | "frequency" float | "phase" float
+ *                  | "brick_size" vector | "mortar" float | "quick_color" colour
+ *                  | transform_item ; */
+Pigment *parse_pigment(Parse *p, const Pigment *base)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	Pigment *pg = base ? parse_pigment_copy(p, base) : parse_pigment_copy(p, p->scene->default_texture->pigment);
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_PIGMENT) {
+		PTok id = tok_next(p);
+		pg = parse_pigment_copy(p, parse_ident_value(p, &id, VAL_PIGMENT)->ptr);
+	} else if (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_FLOAT) {
+		diag_warning(t->t.loc, "pigment type unspecified or not first item");
+		PTok id = tok_next(p);
+		parse_expected(p, &id, "a pigment or colour");
+	} else if (expr_starts_colour(p) || t->t.kind == TK_NUMBER ||
+	           (t->t.kind == TK_PUNCT && t->t.code == '<') ||
+	           (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_VECTOR)) {
+		Colour c = expr_colour(p);
+		pg = solid(p, c);
+	} else if (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_LAZY) {
+		PTok id = tok_next(p);
+		parse_ident_value(p, &id, VAL_PIGMENT);
+	}
+	for (;;) {
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			pigment_transform(p->scene, pg, &xf);
+			continue;
+		}
+		t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind != TK_KEYWORD)
+			parse_block_error(p, &kw, &k);
+		switch (k.t.code) {
+		case KW_CHECKER:
+			reset_pattern(pg);
+			pg->kind = PAT_CHECKER;
+			parse_list(p, pg, 2);
+			break;
+		case KW_HEXAGON:
+			reset_pattern(pg);
+			pg->kind = PAT_HEXAGON;
+			parse_list(p, pg, 3);
+			break;
+		case KW_BRICK:
+			reset_pattern(pg);
+			pg->kind = PAT_BRICK;
+			parse_list(p, pg, 2);
+			break;
+		case KW_GRADIENT: {
+			reset_pattern(pg);
+			pg->kind = PAT_GRADIENT;
+			Vec3 g = expr_vector(p);
+			if (v3len(g) == 0)
+				diag_error(k.t.loc, "gradient with a zero vector");
+			pg->gradient = v3norm(g);
+			break;
+		}
+		case KW_COLOR_MAP:
+		case KW_COLOUR_MAP: {
+			ColourMap *m = parse_colour_map(p);
+			pg->map = m->e;
+			pg->nmap = m->n;
+			break;
+		}
+		case KW_FREQUENCY: pg->frequency = expr_float(p); break;
+		case KW_PHASE: pg->phase = expr_float(p); break;
+		case KW_BRICK_SIZE: pg->brick_size = expr_vector(p); break;
+		case KW_MORTAR: pg->mortar = expr_float(p); break;
+		case KW_QUICK_COLOR:
+		case KW_QUICK_COLOUR: expr_colour(p); break;
+		default:
+			if (!kw_supported(k.t.code))
+				parse_unsupported(p, &k.t);
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	close_block(p, &kw);
+	return pg;
+}
+
+/* reflection = "reflection" ( colour | "{" colour ["," colour] { reflection_item } "}" ) ;
+ * reflection_item = "fresnel" [bool] | "falloff" float | "exponent" float | "metallic" [float] ; */
+static void parse_reflection(Parse *p, Finish *f)
+{
+	PTok kw = block_kw(p);
+	f->refl_fresnel = false;
+	if (!parse_at_punct(p, '{')) {
+		RGB c = parse_rgb(p);
+		f->refl_min = f->refl_max = c;
+		f->refl_falloff = 1;
+		return;
+	}
+	parse_open_block(p, &kw);
+	RGB a = parse_rgb(p), b = a;
+	bool two = false;
+	if (parse_take_punct(p, ',')) {
+		b = parse_rgb(p);
+		two = true;
+	}
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind != TK_KEYWORD)
+			parse_block_error(p, &kw, &k);
+		switch (k.t.code) {
+		case KW_FRESNEL: {
+			SrcLoc at = tok_peek(p)->t.loc;
+			double v = parse_at_float(p) ? expr_float(p) : 1;
+			if (v != 0 && v != 1)
+				diag_error(at, "fresnel takes on/off (1 or 0)");
+			f->refl_fresnel = v != 0;
+			break;
+		}
+		case KW_FALLOFF: f->refl_falloff = expr_float(p); break;
+		case KW_EXPONENT: {
+			double e = expr_float(p);
+			if (e == 0)
+				diag_error(k.t.loc, "reflection exponent must not be zero");
+			f->refl_exponent_inv = 1 / e;
+			break;
+		}
+		case KW_METALLIC: f->refl_metallic = parse_at_float(p) ? expr_float(p) : 1; break;
+		default:
+			if (!kw_supported(k.t.code))
+				parse_unsupported(p, &k.t);
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	close_block(p, &kw);
+	if (two) {
+		f->refl_min = a;
+		f->refl_max = b;
+	} else if (f->refl_fresnel) {
+		f->refl_min = rgb(0, 0, 0);
+		f->refl_max = a;
+	} else {
+		f->refl_min = f->refl_max = a;
+	}
+}
+
+/* finish = "finish" "{" [ IDENT ] { finish_item } "}" ;
+ * finish_item = "ambient" colour | "emission" colour | "diffuse" ["albedo"] float ["," float]
+ *             | "brilliance" float | "phong" ["albedo"] float | "phong_size" float
+ *             | "specular" ["albedo"] float | "roughness" float | "metallic" [float]
+ *             | reflection | "reflection_exponent" float | "conserve_energy" [bool] ; */
+Finish *parse_finish(Parse *p, const Finish *base)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	const Finish *from = base ? base : p->scene->default_texture->finish;
+	Finish *f = arena_dup(&p->scene->arena, from, sizeof *from);
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_IDENT) {
+		PTok id = tok_next(p);
+		Value *v = parse_ident_value(p, &id, VAL_FINISH);
+		if (!v)
+			parse_expected(p, &id, "a finish identifier or finish item");
+		*f = *(Finish *)v->ptr;
+	}
+	bool diffuse_albedo = false, phong_albedo = false, specular_albedo = false;
+	double roughness = -1;
+	for (;;) {
+		t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind != TK_KEYWORD)
+			parse_block_error(p, &kw, &k);
+		switch (k.t.code) {
+		case KW_AMBIENT: f->ambient = parse_rgb(p); break;
+		case KW_EMISSION: f->emission = parse_rgb(p); break;
+		case KW_DIFFUSE:
+			diffuse_albedo = parse_take_kw(p, KW_ALBEDO);
+			f->diffuse = expr_float(p);
+			if (parse_take_punct(p, ','))
+				f->diffuse_back = expr_float(p);
+			break;
+		case KW_BRILLIANCE: f->brilliance = expr_float(p); break;
+		case KW_PHONG:
+			phong_albedo = parse_take_kw(p, KW_ALBEDO);
+			f->phong = expr_float(p);
+			break;
+		case KW_PHONG_SIZE: f->phong_size = expr_float(p); break;
+		case KW_SPECULAR:
+			specular_albedo = parse_take_kw(p, KW_ALBEDO);
+			f->specular = expr_float(p);
+			break;
+		case KW_ROUGHNESS:
+			roughness = expr_float(p);
+			if (roughness == 0) {
+				diag_warning(k.t.loc, "zero roughness used");
+				f->roughness_exp = 0;
+			} else {
+				f->roughness_exp = 1 / roughness;
+			}
+			break;
+		case KW_METALLIC: f->metallic = parse_at_float(p) ? expr_float(p) : 1; break;
+		case KW_REFLECTION: parse_reflection(p, f); break;
+		case KW_REFLECTION_EXPONENT: {
+			double e = expr_float(p);
+			if (e == 0)
+				diag_error(k.t.loc, "reflection_exponent must not be zero");
+			f->refl_exponent_inv = 1 / e;
+			break;
+		}
+		case KW_CONSERVE_ENERGY: f->conserve_energy = parse_flag_value(p); break;
+		default:
+			if (!kw_supported(k.t.code))
+				parse_unsupported(p, &k.t);
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	close_block(p, &kw);
+	if (diffuse_albedo)
+		f->diffuse *= (f->brilliance + 1) / 2;
+	if (phong_albedo)
+		f->phong *= (f->phong_size + 1) / 2;
+	if (specular_albedo) {
+		double r = f->roughness_exp;
+		f->specular *= (r + 2) / (4 * (2 - pow(2, -r / 2)));
+	}
+	return f;
+}
+
+/* interior = "interior" "{" [ IDENT ] { interior_item } "}" ;
+ * interior_item = "ior" float | "fade_distance" float | "fade_power" float
+ *               | ("fade_color" | "fade_colour") colour | "caustics" float ; */
+Interior *parse_interior(Parse *p, const Interior *base)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	Interior *in = base ? arena_dup(&p->scene->arena, base, sizeof *base) : scene_new_interior(p->scene);
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_IDENT) {
+		PTok id = tok_next(p);
+		Value *v = parse_ident_value(p, &id, VAL_INTERIOR);
+		if (!v)
+			parse_expected(p, &id, "an interior identifier or interior item");
+		*in = *(Interior *)v->ptr;
+	}
+	for (;;) {
+		t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind != TK_KEYWORD)
+			parse_block_error(p, &kw, &k);
+		switch (k.t.code) {
+		case KW_IOR: in->ior = expr_float(p); break;
+		case KW_FADE_DISTANCE: in->fade_distance = expr_float(p); break;
+		case KW_FADE_POWER: in->fade_power = expr_float(p); break;
+		case KW_FADE_COLOR:
+		case KW_FADE_COLOUR: in->fade_colour = parse_rgb(p); break;
+		case KW_CAUSTICS: in->caustics = expr_float(p) * 45; break;
+		default:
+			if (!kw_supported(k.t.code))
+				parse_unsupported(p, &k.t);
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	close_block(p, &kw);
+	return in;
+}
+
+static void push_top(Parse *p, TextureStack *ts, Texture *t)
+{
+	Texture **l = arena_alloc(&p->scene->arena, (size_t)(ts->nlayers + 1) * sizeof *l);
+	l[0] = t;
+	for (int i = 0; i < ts->nlayers; i++)
+		l[i + 1] = ts->layers[i];
+	ts->layers = l;
+	ts->nlayers++;
+}
+
+/* texture = "texture" "{" [ IDENT ] { texture_item } "}" ;
+ * texture_item = pigment | finish | transform_item ;
+ * The parsed layer goes on top of *layered (a layered identifier pushes
+ * all of its layers). */
+Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	Texture *tx = parse_texture_copy(p, base ? base : p->scene->default_texture);
+	TextureStack ident_layers = {0};
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_IDENT) {
+		PTok id = tok_next(p);
+		Value *v = parse_ident_value(p, &id, VAL_TEXTURE);
+		if (!v)
+			parse_expected(p, &id, "a texture identifier or texture item");
+		const TextureStack *src = v->ptr;
+		for (int i = src->nlayers - 1; i >= 1; i--)
+			push_top(p, &ident_layers, parse_texture_copy(p, src->layers[i]));
+		tx = parse_texture_copy(p, src->layers[0]);
+	}
+	for (;;) {
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			pigment_transform(p->scene, tx->pigment, &xf);
+			for (int i = 0; i < ident_layers.nlayers; i++)
+				pigment_transform(p->scene, ident_layers.layers[i]->pigment, &xf);
+			continue;
+		}
+		t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind != TK_KEYWORD)
+			parse_block_error(p, &kw, &k);
+		switch (k.t.code) {
+		case KW_PIGMENT: tx->pigment = parse_pigment(p, tx->pigment); break;
+		case KW_FINISH: tx->finish = parse_finish(p, tx->finish); break;
+		default:
+			if (!kw_supported(k.t.code))
+				parse_unsupported(p, &k.t);
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	close_block(p, &kw);
+	if (layered) {
+		for (int i = ident_layers.nlayers - 1; i >= 0; i--)
+			push_top(p, layered, ident_layers.layers[i]);
+		push_top(p, layered, tx);
+	}
+	return tx;
+}
+
+/* material = "material" "{" [ IDENT ] { texture | interior | transform_item } "}" ; */
+void parse_material(Parse *p, Material *m)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_IDENT) {
+		PTok id = tok_next(p);
+		Value *v = parse_ident_value(p, &id, VAL_MATERIAL);
+		if (!v)
+			parse_expected(p, &id, "a material identifier or material item");
+		*m = *(Material *)v->ptr;
+	}
+	for (;;) {
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			for (int i = 0; i < m->tex.nlayers; i++) {
+				m->tex.layers[i] = parse_texture_copy(p, m->tex.layers[i]);
+				pigment_transform(p->scene, m->tex.layers[i]->pigment, &xf);
+			}
+			continue;
+		}
+		t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind == TK_KEYWORD && k.t.code == KW_TEXTURE) {
+			TextureStack ts = m->tex;
+			parse_texture(p, NULL, &ts);
+			m->tex = ts;
+		} else if (k.t.kind == TK_KEYWORD && k.t.code == KW_INTERIOR) {
+			m->interior = parse_interior(p, m->interior);
+		} else {
+			if (k.t.kind == TK_KEYWORD && !kw_supported(k.t.code))
+				parse_unsupported(p, &k.t);
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	close_block(p, &kw);
+}

@@ -1,0 +1,1461 @@
+/* parser.c: the scene statements -> the Scene graph.
+ *
+ * A recursive-descent parser over the directive layer's token stream; each
+ * function is named after its rule in grammar/pov.ebnf and headed by it.
+ * Shapes are found through one table (parse_find_shape) so that a new shape
+ * is one row and one small parse function. Errors never return: diag
+ * unwinds to parse_scene's single recovery point, which frees everything.
+ * A #declare whose value snell cannot build yet is not an error: the value
+ * is rewound, skipped and kept as a token range, and only a use of it is
+ * reported (lazy declarations).
+ */
+#include "parser.h"
+#include "parse_api.h"
+#include "shapes.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* math.h in strict C11 has no M_PI */
+static const double POV_PI = 3.14159265358979323846;
+
+enum { MAX_NESTING = 500 };
+
+/* ---- small token helpers ---- */
+
+bool parse_at_kw(Parse *p, int kw)
+{
+	const PTok *t = tok_peek(p);
+	return t->t.kind == TK_KEYWORD && t->t.code == kw;
+}
+
+bool parse_take_kw(Parse *p, int kw)
+{
+	if (!parse_at_kw(p, kw))
+		return false;
+	tok_next(p);
+	return true;
+}
+
+bool parse_at_punct(Parse *p, int c)
+{
+	const PTok *t = tok_peek(p);
+	return t->t.kind == TK_PUNCT && t->t.code == c;
+}
+
+bool parse_take_punct(Parse *p, int c)
+{
+	if (!parse_at_punct(p, c))
+		return false;
+	tok_next(p);
+	return true;
+}
+
+PTok parse_expect_punct(Parse *p, int c, const char *ctx)
+{
+	PTok t = tok_next(p);
+	if (t.t.kind != TK_PUNCT || t.t.code != c) {
+		char what[96];
+		snprintf(what, sizeof what, "'%c' %s", c, ctx);
+		parse_expected(p, &t, what);
+	}
+	return t;
+}
+
+void parse_optional_comma(Parse *p)
+{
+	parse_take_punct(p, ',');
+}
+
+PTok parse_open_block(Parse *p, const PTok *kw)
+{
+	PTok t = tok_next(p);
+	if (t.t.kind != TK_PUNCT || t.t.code != '{') {
+		char what[96];
+		snprintf(what, sizeof what, "'{' after `%.*s`", kw->t.len, kw->t.text);
+		parse_expected(p, &t, what);
+	}
+	if (++p->depth > MAX_NESTING)
+		diag_error(t.t.loc, "blocks nested more than %d deep", MAX_NESTING);
+	return t;
+}
+
+_Noreturn void parse_block_error(Parse *p, const PTok *kw, const PTok *found)
+{
+	char what[160];
+	snprintf(what, sizeof what, "'}' to close '%.*s' opened at %d:%d", kw->t.len, kw->t.text,
+	         kw->t.loc.line, kw->t.loc.col);
+	parse_expected(p, found, what);
+}
+
+/* The closing '}' of a block, or the located error naming the opener. */
+static void close_block(Parse *p, const PTok *kw)
+{
+	PTok t = tok_next(p);
+	if (t.t.kind != TK_PUNCT || t.t.code != '}')
+		parse_block_error(p, kw, &t);
+	p->depth--;
+}
+
+bool parse_at_float(Parse *p)
+{
+	const PTok *t = tok_peek(p);
+	switch (t->t.kind) {
+	case TK_NUMBER:
+		return true;
+	case TK_PUNCT:
+		return t->t.code == '(' || t->t.code == '-' || t->t.code == '+' || t->t.code == '!';
+	case TK_IDENT:
+		return t->sym && t->sym->val.kind == VAL_FLOAT;
+	case TK_KEYWORD:
+		switch (t->t.code) {
+		case KW_ABS: case KW_ACOS: case KW_ASIN: case KW_ATAN: case KW_ATAN2: case KW_CEIL:
+		case KW_COS: case KW_DIV: case KW_EXP: case KW_FLOOR: case KW_INT: case KW_LN:
+		case KW_LOG: case KW_MAX: case KW_MIN: case KW_MOD: case KW_PI: case KW_POW:
+		case KW_RAND: case KW_SIN: case KW_SQRT: case KW_TAN: case KW_TRUE: case KW_FALSE:
+		case KW_YES: case KW_NO: case KW_ON: case KW_OFF: case KW_CLOCK: case KW_VDOT:
+		case KW_VLENGTH: case KW_SELECT: case KW_DEGREES: case KW_RADIANS: case KW_VERSION:
+		case KW_SQR: case KW_STRLEN: case KW_STRCMP: case KW_VAL: case KW_ASC: case KW_DEFINED:
+			return true;
+		}
+		return false;
+	default:
+		return false;
+	}
+}
+
+bool parse_flag_value(Parse *p)
+{
+	if (parse_at_float(p))
+		return fabs(expr_float(p)) > 1e-10;
+	return true;
+}
+
+RGB parse_rgb(Parse *p)
+{
+	SrcLoc at = tok_peek(p)->t.loc;
+	bool kw_colour = expr_starts_colour(p);
+	Value v;
+	if (kw_colour) {
+		Colour c = expr_colour(p);
+		if (c.f != 0 || c.t != 0)
+			diag_warning(at, "filter and transmit are ignored here (an RGB-only colour)");
+		return rgb(c.r, c.g, c.b);
+	}
+	expr_add(p, &v);
+	if (v.kind == VAL_FLOAT)
+		return rgb(v.v[0], v.v[0], v.v[0]);
+	if (v.kind != VAL_VECTOR && v.kind != VAL_COLOUR)
+		diag_error(at, "expected a colour, found a %s", val_kind_name(v.kind));
+	Colour c = val_to_colour(&v);
+	if (v.n > 3 && (c.f != 0 || c.t != 0))
+		diag_warning(at, "filter and transmit are ignored here (an RGB-only colour)");
+	return rgb(c.r, c.g, c.b);
+}
+
+Value *parse_ident_value(Parse *p, const PTok *id, ValKind want)
+{
+	if (id->t.kind != TK_IDENT || !id->sym)
+		return NULL;
+	Value *v = &id->sym->val;
+	if (v->kind == VAL_ARRAY && parse_at_punct(p, '[')) {
+		Array *a = v->ptr;
+		int idx = 0;
+		for (int d = 0; d < a->ndim; d++) {
+			parse_expect_punct(p, '[', "to index an array");
+			SrcLoc at = tok_peek(p)->t.loc;
+			Value iv;
+			expr_full(p, &iv);
+			parse_expect_punct(p, ']', "to close an array index");
+			int i = (int)iv.v[0];
+			if (iv.kind != VAL_FLOAT || i < 0 || i >= a->dims[d])
+				diag_error(at, "array index out of range 0..%d", a->dims[d] - 1);
+			idx = idx * a->dims[d] + i;
+		}
+		v = &a->elem[idx];
+		if (v->kind == VAL_NONE)
+			diag_error(id->t.loc, "array element used before it was given a value");
+	}
+	if (v->kind == VAL_LAZY) {
+		const Lazy *lz = v->ptr;
+		diag_error(id->t.loc, "`%.*s` is a %s declared at %s:%d:%d; `%s` is not supported yet",
+		           id->t.len, id->t.text, lz->what >= 0 ? kw_name(lz->what) : "value",
+		           lz->loc.file, lz->loc.line, lz->loc.col, lz->what >= 0 ? kw_name(lz->what) : "it");
+	}
+	return v->kind == want ? v : NULL;
+}
+
+/* ---- transforms ---- */
+
+static Vec3 scale_vector(Parse *p, SrcLoc at)
+{
+	Vec3 s = expr_vector(p);
+	double *c[3] = {&s.x, &s.y, &s.z};
+	for (int i = 0; i < 3; i++) {
+		if (*c[i] == 0) {
+			diag_warning(at, "illegal value: scale %c by 0.0, changed to 1.0", "XYZ"[i]);
+			*c[i] = 1;
+		}
+	}
+	return s;
+}
+
+/* transform_item = "translate" vector | "rotate" vector | "scale" vector
+ *                | "matrix" vector12 | "transform" (IDENT | transform_block) ; */
+bool parse_transform_item(Parse *p, Transform *t)
+{
+	const PTok *pk = tok_peek(p);
+	if (pk->t.kind != TK_KEYWORD)
+		return false;
+	int code = pk->t.code;
+	if (code != KW_TRANSLATE && code != KW_ROTATE && code != KW_SCALE && code != KW_MATRIX &&
+	    code != KW_TRANSFORM)
+		return false;
+	PTok kw = tok_next(p);
+	xf_identity(t);
+	switch (code) {
+	case KW_TRANSLATE: xf_translate(t, expr_vector(p)); break;
+	case KW_ROTATE: xf_rotate(t, expr_vector(p)); break;
+	case KW_SCALE: xf_scale(t, scale_vector(p, kw.t.loc)); break;
+	case KW_MATRIX: {
+		PTok open = parse_expect_punct(p, '<', "to start the 12 matrix values");
+		double m[12];
+		for (int i = 0; i < 12; i++) {
+			m[i] = expr_float(p);
+			if (i < 11)
+				parse_expect_punct(p, ',', "between matrix values");
+		}
+		parse_expect_punct(p, '>', "after the 12th matrix value");
+		for (int col = 0; col < 3; col++) {
+			if (m[col] == 0 && m[3 + col] == 0 && m[6 + col] == 0) {
+				diag_warning(open.t.loc, "matrix column %d is all zero; its diagonal entry set to 1", col);
+				m[col * 3 + col] = 1;
+			}
+		}
+		if (!xf_matrix(t, m))
+			diag_error(open.t.loc, "singular matrix");
+		break;
+	}
+	case KW_TRANSFORM: {
+		const PTok *n = tok_peek(p);
+		if (n->t.kind == TK_IDENT) {
+			PTok id = tok_next(p);
+			Value *v = parse_ident_value(p, &id, VAL_TRANSFORM);
+			if (!v)
+				parse_expected(p, &id, "a transform identifier or '{'");
+			*t = *(Transform *)v->ptr;
+		} else {
+			PTok open = parse_open_block(p, &kw);
+			(void)open;
+			parse_transform_block(p, t);
+			close_block(p, &kw);
+		}
+		break;
+	}
+	}
+	return true;
+}
+
+/* transform_block = [ IDENT ] { transform_item | "inverse" } ; */
+void parse_transform_block(Parse *p, Transform *out)
+{
+	xf_identity(out);
+	const PTok *n = tok_peek(p);
+	if (n->t.kind == TK_IDENT) {
+		PTok id = tok_next(p);
+		Value *v = parse_ident_value(p, &id, VAL_TRANSFORM);
+		if (!v)
+			parse_expected(p, &id, "a transform identifier");
+		*out = *(Transform *)v->ptr;
+	}
+	for (;;) {
+		Transform t;
+		if (parse_transform_item(p, &t)) {
+			xf_compose(out, out, &t);
+		} else if (parse_take_kw(p, KW_INVERSE)) {
+			Transform inv;
+			xf_inverse(&inv, out);
+			*out = inv;
+		} else {
+			return;
+		}
+	}
+}
+
+/* ---- objects ---- */
+
+static Texture *own_top_texture(Parse *p, Object *o)
+{
+	Scene *s = p->scene;
+	if (o->tex.nlayers == 0) {
+		o->tex.layers = arena_alloc(&s->arena, sizeof *o->tex.layers);
+		o->tex.layers[0] = parse_texture_copy(p, s->default_texture);
+		o->tex.nlayers = 1;
+		return o->tex.layers[0];
+	}
+	Texture **layers = arena_dup(&s->arena, o->tex.layers, (size_t)o->tex.nlayers * sizeof *layers);
+	layers[0] = parse_texture_copy(p, layers[0]);
+	o->tex.layers = layers;
+	return layers[0];
+}
+
+static void push_layers(Parse *p, TextureStack *dst, const TextureStack *add)
+{
+	Scene *s = p->scene;
+	int n = dst->nlayers + add->nlayers;
+	Texture **layers = arena_alloc(&s->arena, (size_t)n * sizeof *layers);
+	for (int i = 0; i < add->nlayers; i++)
+		layers[i] = add->layers[i];
+	for (int i = 0; i < dst->nlayers; i++)
+		layers[add->nlayers + i] = dst->layers[i];
+	dst->layers = layers;
+	dst->nlayers = n;
+}
+
+/* object_modifier = transform_item | texture | pigment | finish | interior
+ *                 | material | "no_shadow" | "no_image" | "no_reflection"
+ *                 | "double_illuminate" | "hollow" [bool] | "inverse" ; */
+bool parse_object_modifier(Parse *p, Object *o)
+{
+	Transform t;
+	if (parse_transform_item(p, &t)) {
+		object_transform(p->scene, o, &t);
+		return true;
+	}
+	const PTok *pk = tok_peek(p);
+	if (pk->t.kind != TK_KEYWORD)
+		return false;
+	switch (pk->t.code) {
+	case KW_TEXTURE: {
+		TextureStack add = {0};
+		tok_next(p);
+		parse_texture(p, NULL, &add);
+		push_layers(p, &o->tex, &add);
+		return true;
+	}
+	case KW_PIGMENT: {
+		tok_next(p);
+		Texture *tx = own_top_texture(p, o);
+		tx->pigment = parse_pigment(p, tx->pigment);
+		return true;
+	}
+	case KW_FINISH: {
+		tok_next(p);
+		Texture *tx = own_top_texture(p, o);
+		tx->finish = parse_finish(p, tx->finish);
+		return true;
+	}
+	case KW_INTERIOR:
+		tok_next(p);
+		o->interior = parse_interior(p, o->interior);
+		return true;
+	case KW_MATERIAL: {
+		tok_next(p);
+		Material m = {{0}, o->interior};
+		parse_material(p, &m);
+		if (m.tex.nlayers)
+			push_layers(p, &o->tex, &m.tex);
+		o->interior = m.interior;
+		return true;
+	}
+	case KW_NO_SHADOW: tok_next(p); o->no_shadow = parse_flag_value(p); return true;
+	case KW_NO_IMAGE: tok_next(p); o->no_image = parse_flag_value(p); return true;
+	case KW_NO_REFLECTION: tok_next(p); o->no_reflection = parse_flag_value(p); return true;
+	case KW_DOUBLE_ILLUMINATE: tok_next(p); o->double_illuminate = parse_flag_value(p); return true;
+	case KW_HOLLOW: tok_next(p); o->hollow = parse_flag_value(p); return true;
+	case KW_INVERSE: tok_next(p); o->inverse = !o->inverse; return true;
+	}
+	return false;
+}
+
+static Object *parse_object_item(Parse *p, const PTok *kw);
+
+/* sphere = "sphere" "{" vector [","] float object_modifiers "}" ; */
+static Object *parse_sphere(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	Vec3 c = expr_vector(p);
+	parse_optional_comma(p);
+	double r = expr_float(p);
+	return sphere_new(p->scene, c, r);
+}
+
+/* plane = "plane" "{" vector [","] float object_modifiers "}" ; */
+static Object *parse_plane(Parse *p, const PTok *kw)
+{
+	Vec3 n = expr_vector(p);
+	parse_optional_comma(p);
+	double d = expr_float(p);
+	if (v3len(n) < 1e-10)
+		diag_error(kw->t.loc, "plane with a zero normal");
+	return plane_new(p->scene, n, d);
+}
+
+/* box = "box" "{" vector [","] vector object_modifiers "}" ; */
+static Object *parse_box(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	Vec3 a = expr_vector(p);
+	parse_optional_comma(p);
+	Vec3 b = expr_vector(p);
+	return box_new(p->scene, a, b);
+}
+
+/* The `open` flag of cylinders and cones lives in the shape's data, so it
+ * is read before the modifiers only when written there; POV-Ray allows it
+ * anywhere among the modifiers, which parse_cyl_modifier handles by
+ * rebuilding the shape. */
+typedef struct { int kind; Vec3 a, b; double ra, rb; } CylArgs;
+
+/* cylinder = "cylinder" "{" vector "," vector "," float ["open"] object_modifiers "}" ; */
+static Object *parse_cylinder(Parse *p, const PTok *kw)
+{
+	Vec3 a = expr_vector(p);
+	parse_optional_comma(p);
+	Vec3 b = expr_vector(p);
+	parse_optional_comma(p);
+	double r = expr_float(p);
+	bool open = parse_take_kw(p, KW_OPEN);
+	Object *o = cylinder_new(p->scene, a, b, r, open);
+	if (!o)
+		diag_error(kw->t.loc, "degenerate cylinder (both ends at the same point)");
+	return o;
+}
+
+/* cone = "cone" "{" vector "," float "," vector "," float ["open"] object_modifiers "}" ; */
+static Object *parse_cone(Parse *p, const PTok *kw)
+{
+	Vec3 a = expr_vector(p);
+	parse_optional_comma(p);
+	double ra = expr_float(p);
+	parse_optional_comma(p);
+	Vec3 b = expr_vector(p);
+	parse_optional_comma(p);
+	double rb = expr_float(p);
+	bool open = parse_take_kw(p, KW_OPEN);
+	Object *o = cone_new(p->scene, a, ra, b, rb, open);
+	if (!o)
+		diag_error(kw->t.loc, "degenerate cone (both ends at the same point)");
+	return o;
+}
+
+/* torus = "torus" "{" float "," float ["sturm"] object_modifiers "}" ; */
+static Object *parse_torus(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	double R = expr_float(p);
+	parse_optional_comma(p);
+	double r = expr_float(p);
+	parse_take_kw(p, KW_STURM);
+	return torus_new(p->scene, R, r);
+}
+
+static bool sturm_modifier(Parse *p, Object *o, const PTok *t)
+{
+	(void)o;
+	if (t->t.kind == TK_KEYWORD && t->t.code == KW_STURM) {
+		tok_next(p);
+		parse_flag_value(p);
+		return true;
+	}
+	return false;
+}
+
+/* disc = "disc" "{" vector "," vector "," float ["," float] object_modifiers "}" ; */
+static Object *parse_disc(Parse *p, const PTok *kw)
+{
+	Vec3 c = expr_vector(p);
+	parse_optional_comma(p);
+	Vec3 n = expr_vector(p);
+	parse_optional_comma(p);
+	double r = expr_float(p);
+	double hole = 0;
+	if (parse_take_punct(p, ','))
+		hole = expr_float(p);
+	Object *o = disc_new(p->scene, c, n, r, hole);
+	if (!o)
+		diag_error(kw->t.loc, "disc with a zero normal");
+	return o;
+}
+
+/* triangle = "triangle" "{" vector "," vector "," vector object_modifiers "}" ; */
+static Object *parse_triangle(Parse *p, const PTok *kw)
+{
+	Vec3 v[3];
+	for (int i = 0; i < 3; i++) {
+		v[i] = expr_vector(p);
+		if (i < 2)
+			parse_optional_comma(p);
+	}
+	bool degenerate = false;
+	Object *o = triangle_new(p->scene, v[0], v[1], v[2], &degenerate);
+	if (degenerate)
+		diag_warning(kw->t.loc, "degenerate triangle (zero area): it is never hit");
+	return o;
+}
+
+/* smooth_triangle = "smooth_triangle" "{" vector "," vector "," vector ","
+ *                   vector "," vector "," vector object_modifiers "}" ; */
+static Object *parse_smooth_triangle(Parse *p, const PTok *kw)
+{
+	Vec3 pt[3], n[3];
+	for (int i = 0; i < 3; i++) {
+		pt[i] = expr_vector(p);
+		parse_optional_comma(p);
+		n[i] = expr_vector(p);
+		if (i < 2)
+			parse_optional_comma(p);
+	}
+	bool degenerate = false;
+	Object *o = smooth_triangle_new(p->scene, pt, n, &degenerate);
+	if (degenerate)
+		diag_warning(kw->t.loc, "degenerate smooth_triangle: it is never hit");
+	return o;
+}
+
+/* polygon = "polygon" "{" float { "," vector } object_modifiers "}" ; */
+static Object *parse_polygon(Parse *p, const PTok *kw)
+{
+	SrcLoc at = tok_peek(p)->t.loc;
+	int n = (int)expr_float(p);
+	if (n < 3)
+		diag_error(at, "a polygon needs at least 3 points");
+	Vec3 *pts = arena_alloc(&p->arena, (size_t)n * sizeof *pts);
+	for (int i = 0; i < n; i++) {
+		parse_optional_comma(p);
+		pts[i] = expr_vector(p);
+	}
+	bool closed_it = false, degenerate = false;
+	Object *o = polygon_new(p->scene, pts, n, &closed_it, &degenerate);
+	if (!o)
+		diag_error(kw->t.loc, "invalid polygon");
+	if (closed_it)
+		diag_warning(kw->t.loc, "polygon not closed: closing it");
+	if (degenerate)
+		diag_warning(kw->t.loc, "degenerate polygon: it is never hit");
+	return o;
+}
+
+/* quadric = "quadric" "{" vector "," vector "," vector "," float object_modifiers "}" ; */
+static Object *parse_quadric(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	Vec3 a = expr_vector(p);
+	parse_optional_comma(p);
+	Vec3 b = expr_vector(p);
+	parse_optional_comma(p);
+	Vec3 c = expr_vector(p);
+	parse_optional_comma(p);
+	double j = expr_float(p);
+	return quadric_new(p->scene, a, b, c, j);
+}
+
+/* mesh = "mesh" "{" { mesh_triangle } [ "inside_vector" vector ] object_modifiers "}" ;
+ * mesh_triangle = ("triangle" | "smooth_triangle") "{" vectors [ "texture" "{" texture_body "}" ] "}" ; */
+static Object *parse_mesh(Parse *p, const PTok *kw)
+{
+	MeshBuilder *mb = mesh_begin(p->scene);
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		bool smooth = t->t.kind == TK_KEYWORD && t->t.code == KW_SMOOTH_TRIANGLE;
+		if (t->t.kind == TK_KEYWORD && t->t.code == KW_INSIDE_VECTOR) {
+			tok_next(p);
+			mesh_inside_vector(mb, expr_vector(p));
+			continue;
+		}
+		if (!smooth && !(t->t.kind == TK_KEYWORD && t->t.code == KW_TRIANGLE))
+			break;
+		PTok tk = tok_next(p);
+		parse_open_block(p, &tk);
+		Vec3 pt[3], n[3];
+		for (int i = 0; i < 3; i++) {
+			pt[i] = expr_vector(p);
+			parse_optional_comma(p);
+			if (smooth) {
+				n[i] = expr_vector(p);
+				parse_optional_comma(p);
+			}
+		}
+		TextureStack ts = {0}, *tex = NULL;
+		if (parse_take_kw(p, KW_TEXTURE)) {
+			parse_texture(p, NULL, &ts);
+			tex = arena_dup(&p->scene->arena, &ts, sizeof ts);
+		}
+		close_block(p, &tk);
+		mesh_add(mb, pt, smooth ? n : NULL, tex);
+	}
+	int ndeg = 0;
+	Object *o = mesh_end(mb, &ndeg);
+	if (ndeg)
+		diag_warning(kw->t.loc, "%d degenerate triangle%s dropped from the mesh", ndeg, ndeg == 1 ? "" : "s");
+	return o;
+}
+
+static bool open_modifier(Parse *p, Object *o, const PTok *t)
+{
+	(void)o;
+	if (t->t.kind == TK_KEYWORD && t->t.code == KW_OPEN)
+		diag_error(t->t.loc, "`open` must come straight after the radius in snell");
+	(void)p;
+	return false;
+}
+
+static const ShapeParser shapes[] = {
+	{KW_SPHERE, parse_sphere, NULL},
+	{KW_PLANE, parse_plane, NULL},
+	{KW_BOX, parse_box, NULL},
+	{KW_CYLINDER, parse_cylinder, open_modifier},
+	{KW_CONE, parse_cone, open_modifier},
+	{KW_TORUS, parse_torus, sturm_modifier},
+	{KW_DISC, parse_disc, NULL},
+	{KW_TRIANGLE, parse_triangle, NULL},
+	{KW_SMOOTH_TRIANGLE, parse_smooth_triangle, NULL},
+	{KW_POLYGON, parse_polygon, NULL},
+	{KW_QUADRIC, parse_quadric, NULL},
+	{KW_MESH, parse_mesh, NULL},
+};
+
+const ShapeParser *parse_find_shape(int kw)
+{
+	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)
+		if (shapes[i].kw == kw)
+			return &shapes[i];
+	return NULL;
+}
+
+static void object_modifiers(Parse *p, Object *o, const PTok *kw, const ShapeParser *sp)
+{
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}') {
+			close_block(p, kw);
+			return;
+		}
+		if (parse_object_modifier(p, o))
+			continue;
+		if (sp && sp->modifier && sp->modifier(p, o, t))
+			continue;
+		PTok bad = tok_next(p);
+		parse_block_error(p, kw, &bad);
+	}
+}
+
+static void copy_textures(Parse *p, Object *o)
+{
+	if (o->tex.nlayers) {
+		Texture **l = arena_alloc(&p->scene->arena, (size_t)o->tex.nlayers * sizeof *l);
+		for (int i = 0; i < o->tex.nlayers; i++)
+			l[i] = parse_texture_copy(p, o->tex.layers[i]);
+		o->tex.layers = l;
+	}
+	for (int i = 0; i < o->nchildren; i++)
+		copy_textures(p, o->children[i]);
+}
+
+static void transform_light(Light *l, const Transform *t)
+{
+	l->location = mat_point(&t->fwd, l->location);
+	l->point_at = mat_point(&t->fwd, l->point_at);
+	l->axis1 = mat_dir(&t->fwd, l->axis1);
+	l->axis2 = mat_dir(&t->fwd, l->axis2);
+}
+
+/* light_source = "light_source" "{" ( IDENT | vector [","] [colour] ) { light_modifier } "}" ; */
+static Light *parse_light_source(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	Light *l = arena_alloc(&p->arena, sizeof *l);
+	scene_default_light(l);
+	const PTok *t = tok_peek(p);
+	Value *lv = NULL;
+	if (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_LIGHT) {
+		PTok id = tok_next(p);
+		lv = parse_ident_value(p, &id, VAL_LIGHT);
+		*l = *(Light *)lv->ptr;
+	} else {
+		l->location = expr_vector(p);
+		parse_optional_comma(p);
+		t = tok_peek(p);
+		bool colour = expr_starts_colour(p) || t->t.kind == TK_NUMBER ||
+		              (t->t.kind == TK_PUNCT && (t->t.code == '<' || t->t.code == '(')) ||
+		              (t->t.kind == TK_IDENT && t->sym &&
+		               (t->sym->val.kind == VAL_FLOAT || t->sym->val.kind == VAL_VECTOR));
+		if (colour)
+			l->colour = parse_rgb(p);
+	}
+	SrcLoc spot_only = {0}, point_at = {0};
+	double radius = -1, falloff = -1;
+	bool was_spot = l->spotlight;
+	for (;;) {
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			transform_light(l, &xf);
+			continue;
+		}
+		t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		if (t->t.kind != TK_KEYWORD) {
+			PTok bad = tok_next(p);
+			parse_block_error(p, kw, &bad);
+		}
+		PTok k = tok_next(p);
+		switch (k.t.code) {
+		case KW_SHADOWLESS: l->shadowless = true; break;
+		case KW_PARALLEL: l->parallel = true; break;
+		case KW_SPOTLIGHT:
+			l->spotlight = true;
+			if (!was_spot) {
+				l->radius_cos = cos(30 * POV_PI / 180);
+				l->falloff_cos = cos(45 * POV_PI / 180);
+				l->tightness = 0;
+			}
+			break;
+		case KW_POINT_AT: point_at = k.t.loc; l->point_at = expr_vector(p); break;
+		case KW_RADIUS: spot_only = k.t.loc; radius = expr_float(p); break;
+		case KW_FALLOFF: spot_only = k.t.loc; falloff = expr_float(p); break;
+		case KW_TIGHTNESS: spot_only = k.t.loc; l->tightness = expr_float(p); break;
+		case KW_FADE_DISTANCE: l->fade_distance = expr_float(p); break;
+		case KW_FADE_POWER: l->fade_power = expr_float(p); break;
+		case KW_AREA_LIGHT: {
+			l->axis1 = expr_vector(p);
+			parse_optional_comma(p);
+			l->axis2 = expr_vector(p);
+			parse_optional_comma(p);
+			SrcLoc at = tok_peek(p)->t.loc;
+			l->n1 = (int)expr_float(p);
+			parse_optional_comma(p);
+			l->n2 = (int)expr_float(p);
+			if (l->n1 < 1 || l->n2 < 1)
+				diag_error(at, "area_light needs at least one light in each direction");
+			break;
+		}
+		case KW_ADAPTIVE: l->adaptive = (int)expr_float(p); break;
+		case KW_JITTER: l->jitter = parse_flag_value(p); break;
+		case KW_CIRCULAR: l->circular = parse_flag_value(p); break;
+		case KW_ORIENT: l->orient = parse_flag_value(p); break;
+		default:
+			parse_block_error(p, kw, &k);
+		}
+	}
+	close_block(p, kw);
+	if (radius >= 0)
+		l->radius_cos = cos(radius * POV_PI / 180);
+	if (falloff >= 0)
+		l->falloff_cos = cos(falloff * POV_PI / 180);
+	if (spot_only.file && !l->spotlight)
+		diag_error(spot_only, "radius, falloff and tightness need a spotlight");
+	if (point_at.file && !l->spotlight && !l->parallel)
+		diag_error(point_at, "point_at needs a spotlight or a parallel light");
+	if (l->orient)
+		l->circular = true;
+	if (l->circular && l->n1 > 0 && (l->n1 < 2 || l->n2 < 2)) {
+		diag_warning(kw->t.loc, "circular area_light needs at least 2 lights in each direction; "
+		             "circular dropped");
+		l->circular = l->orient = false;
+	}
+	if (l->orient && l->n1 > 0) {
+		if (fabs(v3len(l->axis1) - v3len(l->axis2)) > 1e-10)
+			diag_warning(kw->t.loc, "orient area_light: axis vectors should have the same length");
+		if (l->n1 != l->n2)
+			diag_warning(kw->t.loc, "orient area_light: the two sizes should be equal");
+	}
+	return l;
+}
+
+/* csg = ("union" | "merge" | "intersection" | "difference") "{" { object | object_modifier } "}" ; */
+static Object *parse_csg(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	CsgKind kind = kw->t.code == KW_UNION ? CSG_UNION : kw->t.code == KW_MERGE ? CSG_MERGE
+	             : kw->t.code == KW_INTERSECTION ? CSG_INTERSECTION : CSG_DIFFERENCE;
+	Object **kids = NULL;
+	int n = 0, cap = 0;
+	int first_light = p->scene->nlights;
+	Object *o = NULL;
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		bool starts = t->t.kind == TK_KEYWORD &&
+		              (parse_find_shape(t->t.code) || t->t.code == KW_OBJECT || t->t.code == KW_UNION ||
+		               t->t.code == KW_MERGE || t->t.code == KW_INTERSECTION ||
+		               t->t.code == KW_DIFFERENCE || t->t.code == KW_LIGHT_SOURCE);
+		if (starts && !o) {
+			PTok ck = tok_next(p);
+			Object *c = parse_object_item(p, &ck);
+			if (c) {
+				if (n == cap) {
+					cap = cap ? cap * 2 : 8;
+					Object **nk = arena_alloc(&p->arena, (size_t)cap * sizeof *nk);
+					if (n)
+						memcpy(nk, kids, (size_t)n * sizeof *nk);
+					kids = nk;
+				}
+				kids[n++] = c;
+			}
+			continue;
+		}
+		if (!o) {
+			if (n == 0)
+				diag_error(kw->t.loc, "'%.*s' needs at least one object", kw->t.len, kw->t.text);
+			if (n == 1 && kind != CSG_DIFFERENCE)
+				diag_warning(kw->t.loc, "should have at least 2 objects in csg");
+			o = csg_new(p->scene, kind, kids, n);
+		}
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			object_transform(p->scene, o, &xf);
+			for (int i = first_light; i < p->scene->nlights; i++)
+				transform_light(&p->scene->lights[i], &xf);
+			continue;
+		}
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		if (parse_object_modifier(p, o))
+			continue;
+		PTok bad = tok_next(p);
+		parse_block_error(p, kw, &bad);
+	}
+	close_block(p, kw);
+	return o;
+}
+
+/* object = "object" "{" IDENT object_modifiers "}" ; */
+static Object *parse_object_ref(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	PTok id = tok_next(p);
+	if (id.t.kind == TK_KEYWORD) {
+		/* POV-Ray allows a shape inside object{} too */
+		const ShapeParser *sp = parse_find_shape(id.t.code);
+		bool csg = id.t.code == KW_UNION || id.t.code == KW_MERGE || id.t.code == KW_INTERSECTION ||
+		           id.t.code == KW_DIFFERENCE;
+		if (sp || csg || id.t.code == KW_OBJECT || id.t.code == KW_LIGHT_SOURCE) {
+			Object *o = parse_object_item(p, &id);
+			if (!o)
+				diag_error(id.t.loc, "a light_source inside object{} is not supported yet");
+			object_modifiers(p, o, kw, NULL);
+			return o;
+		}
+	}
+	Value *v = parse_ident_value(p, &id, VAL_OBJECT);
+	if (!v) {
+		Value *lv = parse_ident_value(p, &id, VAL_LIGHT);
+		if (lv) {
+			Light l = *(Light *)lv->ptr;
+			for (;;) {
+				Transform xf;
+				if (!parse_transform_item(p, &xf))
+					break;
+				transform_light(&l, &xf);
+			}
+			close_block(p, kw);
+			scene_add_light(p->scene, &l);
+			return NULL;
+		}
+		parse_expected(p, &id, "an object identifier");
+	}
+	Object *o = object_copy(p->scene, v->ptr);
+	copy_textures(p, o);
+	object_modifiers(p, o, kw, NULL);
+	return o;
+}
+
+/* object_item = shape | csg | object | light_source ; (a light is added to
+ * the scene directly and yields no object) */
+static Object *parse_object_item(Parse *p, const PTok *kw)
+{
+	if (kw->t.kind != TK_KEYWORD)
+		parse_expected(p, kw, "an object");
+	switch (kw->t.code) {
+	case KW_OBJECT:
+		return parse_object_ref(p, kw);
+	case KW_UNION: case KW_MERGE: case KW_INTERSECTION: case KW_DIFFERENCE:
+		return parse_csg(p, kw);
+	case KW_LIGHT_SOURCE: {
+		Light *l = parse_light_source(p, kw);
+		scene_add_light(p->scene, l);
+		return NULL;
+	}
+	}
+	const ShapeParser *sp = parse_find_shape(kw->t.code);
+	if (!sp)
+		parse_expected(p, kw, "an object");
+	parse_open_block(p, kw);
+	Object *o = sp->parse(p, kw);
+	object_modifiers(p, o, kw, sp);
+	return o;
+}
+
+/* ---- camera ---- */
+
+/* camera = "camera" "{" [ IDENT ] { camera_item } "}" ; */
+static void parse_camera(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	CameraSpec cs;
+	memset(&cs, 0, sizeof cs);
+	scene_default_camera(&cs.cam);
+	cs.sky = v3(0, 1, 0);
+	cs.look_at = v3(0, 0, 1);
+	xf_identity(&cs.xf);
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_IDENT) {
+		PTok id = tok_next(p);
+		Value *v = parse_ident_value(p, &id, VAL_CAMERA);
+		if (!v)
+			parse_expected(p, &id, "a camera identifier or camera item");
+		cs = *(CameraSpec *)v->ptr;
+		for (;;) {
+			Transform xf;
+			if (!parse_transform_item(p, &xf))
+				break;
+			xf_compose(&cs.xf, &cs.xf, &xf);
+			cs.have_xf = true;
+		}
+	} else {
+		SrcLoc angle_at = {0};
+		for (;;) {
+			Transform xf;
+			if (parse_transform_item(p, &xf)) {
+				xf_compose(&cs.xf, &cs.xf, &xf);
+				cs.have_xf = true;
+				continue;
+			}
+			t = tok_peek(p);
+			if (t->t.kind == TK_PUNCT && t->t.code == '}')
+				break;
+			if (t->t.kind != TK_KEYWORD) {
+				PTok bad = tok_next(p);
+				parse_block_error(p, kw, &bad);
+			}
+			PTok k = tok_next(p);
+			switch (k.t.code) {
+			case KW_PERSPECTIVE: cs.cam.type = CAM_PERSPECTIVE; break;
+			case KW_ORTHOGRAPHIC: cs.cam.type = CAM_ORTHOGRAPHIC; break;
+			case KW_LOCATION: cs.cam.location = expr_vector(p); break;
+			case KW_DIRECTION: cs.cam.direction = expr_vector(p); break;
+			case KW_RIGHT: cs.cam.right = expr_vector(p); cs.have_right = true; break;
+			case KW_UP: cs.cam.up = expr_vector(p); cs.have_up = true; break;
+			case KW_SKY: cs.sky = expr_vector(p); break;
+			case KW_LOOK_AT: cs.look_at = expr_vector(p); cs.have_look_at = true; break;
+			case KW_ANGLE:
+				angle_at = k.t.loc;
+				cs.angle = expr_float(p);
+				cs.have_angle = true;
+				if (cs.angle >= 180)
+					diag_error(angle_at, "camera angle must be less than 180 degrees");
+				if (cs.angle < 0)
+					diag_error(angle_at, "camera angle must not be negative");
+				break;
+			default:
+				parse_block_error(p, kw, &k);
+			}
+		}
+	}
+	close_block(p, kw);
+	if (++p->ncameras > 1)
+		diag_warning(kw->t.loc, "more than one camera in scene; ignoring previous camera(s)");
+	p->camera = cs;
+	p->camera_set = true;
+	p->camera_loc = kw->t.loc;
+}
+
+/* POV-Ray's fixed order (§1.2), whatever order the scene wrote. */
+static void camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
+{
+	Camera c = cs->cam;
+	if (cs->have_angle && cs->angle > 0) {
+		double rl = v3len(c.right);
+		c.direction = v3scale(v3norm(c.direction), (rl / 2) / tan(cs->angle * POV_PI / 360));
+	}
+	if (cs->have_look_at) {
+		double dl = v3len(c.direction), ul = v3len(c.up), rl = v3len(c.right);
+		double h = v3dot(v3cross(c.up, c.direction), c.right);
+		Vec3 d = v3sub(cs->look_at, c.location);
+		if (v3dot(d, d) < 1e-10)
+			diag_error(at, "camera location and look_at are the same point");
+		d = v3norm(d);
+		Vec3 r = v3cross(cs->sky, d);
+		if (v3len(r) < 1e-10) {
+			diag_warning(at, "camera location to look_at direction and sky direction should be different");
+			r = v3norm(c.right);
+		} else {
+			r = v3norm(r);
+		}
+		Vec3 u = v3cross(d, r);
+		c.direction = v3scale(d, dl);
+		c.right = v3scale(r, rl * (h < 0 ? -1 : 1));
+		c.up = v3scale(u, ul);
+	}
+	if (c.type == CAM_ORTHOGRAPHIC && ((!cs->have_up && !cs->have_right) || cs->have_angle)) {
+		double k = v3len(v3sub(cs->look_at, c.location)) / v3len(c.direction);
+		c.right = v3scale(c.right, k);
+		c.up = v3scale(c.up, k);
+	}
+	if (cs->have_xf) {
+		c.location = mat_point(&cs->xf.fwd, c.location);
+		c.direction = mat_dir(&cs->xf.fwd, c.direction);
+		c.up = mat_dir(&cs->xf.fwd, c.up);
+		c.right = mat_dir(&cs->xf.fwd, c.right);
+	}
+	*out = c;
+}
+
+/* ---- global settings, background ---- */
+
+/* global_settings = "global_settings" "{" { global_item } "}" ; */
+static void parse_global_settings(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	Settings *s = &p->scene->settings;
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind != TK_KEYWORD)
+			parse_block_error(p, kw, &k);
+		switch (k.t.code) {
+		case KW_MAX_TRACE_LEVEL: {
+			int n = (int)expr_float(p);
+			if (n < 1)
+				n = 1;
+			if (n > 256) {
+				diag_warning(k.t.loc, "max_trace_level %d is too large; set to 256", n);
+				n = 256;
+			}
+			s->max_trace_level = n;
+			break;
+		}
+		case KW_ADC_BAILOUT: s->adc_bailout = expr_float(p); break;
+		case KW_AMBIENT_LIGHT: s->ambient_light = parse_rgb(p); break;
+		case KW_ASSUMED_GAMMA:
+			if (p->assumed_gamma_seen) {
+				diag_warning(k.t.loc, "new instance of assumed_gamma ignored");
+				if (!parse_take_kw(p, KW_SRGB))
+					expr_float(p);
+				break;
+			}
+			p->assumed_gamma_seen = true;
+			s->assumed_gamma_set = true;
+			if (parse_take_kw(p, KW_SRGB)) {
+				s->assumed_gamma_srgb = true;
+				s->assumed_gamma = 1.0;
+			} else {
+				s->assumed_gamma = expr_float(p);
+				s->assumed_gamma_srgb = false;
+			}
+			break;
+		case KW_CHARSET:
+			tok_next(p);
+			break;
+		case KW_NOISE_GENERATOR:
+		case KW_MAX_INTERSECTIONS:
+		case KW_NUMBER_OF_WAVES:
+			expr_float(p);
+			break;
+		default:
+			parse_block_error(p, kw, &k);
+		}
+	}
+	close_block(p, kw);
+}
+
+/* background = "background" "{" colour "}" ; */
+static void parse_background(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	p->scene->settings.background = expr_colour(p);
+	close_block(p, kw);
+}
+
+/* ---- declarations ---- */
+
+static void *keep(Parse *p, const void *v, size_t n)
+{
+	return arena_dup(&p->scene->arena, v, n);
+}
+
+/* array = "array" "[" float "]" { "[" float "]" } [ "{" rvalue { "," rvalue } "}" ] ; */
+static void parse_array(Parse *p, Value *out, const PTok *kw)
+{
+	Array *a = arena_alloc(&p->arena, sizeof *a);
+	int total = 1;
+	while (parse_at_punct(p, '[')) {
+		PTok open = tok_next(p);
+		if (a->ndim == 5)
+			diag_error(open.t.loc, "arrays have at most 5 dimensions");
+		int n = (int)expr_float(p);
+		parse_expect_punct(p, ']', "to close the array size");
+		if (n < 1)
+			diag_error(open.t.loc, "array size must be at least 1");
+		a->dims[a->ndim++] = n;
+		total *= n;
+		if (total > 50000000)
+			diag_error(open.t.loc, "array too large");
+	}
+	if (a->ndim == 0)
+		diag_error(kw->t.loc, "expected '[' and a size after `array`");
+	a->elem = arena_alloc(&p->arena, (size_t)total * sizeof *a->elem);
+	if (tok_raw_is(p, '{')) {
+		/* Nested braces, one level per dimension. */
+		int idx = 0;
+		int level = 0;
+		int count[5] = {0};
+		PTok open = tok_next(p);
+		level = 1;
+		while (level > 0) {
+			if (parse_at_punct(p, '{')) {
+				tok_next(p);
+				if (level >= a->ndim)
+					diag_error(open.t.loc, "too many braces in an array initialiser");
+				count[level] = 0;
+				level++;
+				continue;
+			}
+			if (parse_at_punct(p, '}')) {
+				PTok c = tok_next(p);
+				if (count[level - 1] != a->dims[level - 1])
+					diag_error(c.t.loc, "array initialiser has %d elements where %d are needed",
+					           count[level - 1], a->dims[level - 1]);
+				level--;
+				if (level > 0) {
+					count[level - 1]++;
+					if (!parse_at_punct(p, '}'))
+						parse_optional_comma(p);
+				}
+				continue;
+			}
+			if (level != a->ndim)
+				diag_error(tok_peek(p)->t.loc, "expected '{' in a multi-dimensional array initialiser");
+			if (idx >= total)
+				diag_error(tok_peek(p)->t.loc, "too many elements in the array initialiser");
+			parse_rvalue(p, &a->elem[idx++]);
+			count[level - 1]++;
+			if (!parse_at_punct(p, '}'))
+				parse_optional_comma(p);
+		}
+	}
+	memset(out, 0, sizeof *out);
+	out->kind = VAL_ARRAY;
+	out->ptr = a;
+}
+
+static void parse_rvalue_now(Parse *p, Value *out)
+{
+	memset(out, 0, sizeof *out);
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_KEYWORD) {
+		int code = t->t.code;
+		if (parse_find_shape(code) || code == KW_OBJECT || code == KW_UNION || code == KW_MERGE ||
+		    code == KW_INTERSECTION || code == KW_DIFFERENCE) {
+			PTok kw = tok_next(p);
+			Object *o = parse_object_item(p, &kw);
+			out->kind = VAL_OBJECT;
+			out->ptr = o;
+			return;
+		}
+		switch (code) {
+		case KW_LIGHT_SOURCE: {
+			PTok kw = tok_next(p);
+			out->kind = VAL_LIGHT;
+			out->ptr = parse_light_source(p, &kw);
+			return;
+		}
+		case KW_CAMERA: {
+			PTok kw = tok_next(p);
+			int nc = p->ncameras;
+			CameraSpec saved = p->camera;
+			bool set = p->camera_set;
+			parse_camera(p, &kw);
+			out->kind = VAL_CAMERA;
+			out->ptr = keep(p, &p->camera, sizeof p->camera);
+			p->ncameras = nc;
+			p->camera = saved;
+			p->camera_set = set;
+			return;
+		}
+		case KW_PIGMENT:
+			tok_next(p);
+			out->kind = VAL_PIGMENT;
+			out->ptr = parse_pigment(p, NULL);
+			return;
+		case KW_FINISH:
+			tok_next(p);
+			out->kind = VAL_FINISH;
+			out->ptr = parse_finish(p, NULL);
+			return;
+		case KW_INTERIOR:
+			tok_next(p);
+			out->kind = VAL_INTERIOR;
+			out->ptr = parse_interior(p, NULL);
+			return;
+		case KW_TEXTURE: {
+			TextureStack *ts = arena_alloc(&p->scene->arena, sizeof *ts);
+			tok_next(p);
+			parse_texture(p, NULL, ts);
+			while (tok_raw_peek(p)->kind == TK_KEYWORD && tok_raw_peek(p)->code == KW_TEXTURE) {
+				tok_next(p);
+				parse_texture(p, NULL, ts);
+			}
+			out->kind = VAL_TEXTURE;
+			out->ptr = ts;
+			return;
+		}
+		case KW_MATERIAL: {
+			tok_next(p);
+			Material *m = arena_alloc(&p->scene->arena, sizeof *m);
+			parse_material(p, m);
+			out->kind = VAL_MATERIAL;
+			out->ptr = m;
+			return;
+		}
+		case KW_COLOR_MAP:
+		case KW_COLOUR_MAP:
+			tok_next(p);
+			out->kind = VAL_COLOUR_MAP;
+			out->ptr = parse_colour_map(p);
+			return;
+		case KW_TRANSFORM: {
+			PTok kw = tok_next(p);
+			Transform *xf = arena_alloc(&p->scene->arena, sizeof *xf);
+			if (tok_peek(p)->t.kind == TK_IDENT) {
+				parse_transform_block(p, xf);
+			} else {
+				parse_open_block(p, &kw);
+				parse_transform_block(p, xf);
+				close_block(p, &kw);
+			}
+			out->kind = VAL_TRANSFORM;
+			out->ptr = xf;
+			return;
+		}
+		case KW_ARRAY: {
+			PTok kw = tok_next(p);
+			parse_array(p, out, &kw);
+			return;
+		}
+		}
+		if (!kw_supported(code) && tok_raw_is(p, '{'))
+			parse_unsupported(p, &t->t);
+	}
+	if (t->t.kind == TK_IDENT && t->sym) {
+		ValKind k = t->sym->val.kind;
+		if (k != VAL_FLOAT && k != VAL_VECTOR && k != VAL_COLOUR && k != VAL_STRING && k != VAL_ARRAY) {
+			PTok id = tok_next(p);
+			*out = id.sym->val;
+			return;
+		}
+		if (k == VAL_ARRAY) {
+			/* Elements of one array share a kind in practice: numeric ones
+			 * may start an expression (A[1]*2), others are copied. */
+			const Array *a = t->sym->val.ptr;
+			ValKind ek = a->elem[0].kind;
+			bool numeric = ek == VAL_FLOAT || ek == VAL_VECTOR || ek == VAL_COLOUR || ek == VAL_STRING;
+			const Token *after = tok_raw_peek(p);
+			bool indexed = after->kind == TK_PUNCT && after->code == '[';
+			if (!indexed || !numeric) {
+				PTok id = tok_next(p);
+				Value *v = indexed ? parse_ident_value(p, &id, ek) : &id.sym->val;
+				if (!v)
+					parse_expected(p, &id, "a value");
+				*out = *v;
+				return;
+			}
+		}
+	}
+	expr_add(p, out);
+}
+
+/* rvalue = object_item | light_source | camera | pigment | finish | interior
+ *        | texture { texture } | material | colour_map | transform | array
+ *        | expression ;
+ * A value built with something snell lacks is kept unevaluated (lazy). */
+void parse_rvalue(Parse *p, Value *out)
+{
+	if (p->lazy_jmp) {
+		parse_rvalue_now(p, out);
+		return;
+	}
+	/* An identifier naming a whole value (not an element) is copied as is. */
+	jmp_buf jb;
+	TokMark m = dir_mark(p);
+	if (p->have_look) {
+		/* the value's first token is already read: cannot rewind to it */
+		parse_rvalue_now(p, out);
+		return;
+	}
+	const Token *first = tok_raw_peek(p);
+	SrcLoc first_loc = first->loc;
+	int saved_depth = p->depth;
+	p->lazy_jmp = &jb;
+	if (setjmp(jb) == 0) {
+		parse_rvalue_now(p, out);
+		p->lazy_jmp = NULL;
+		return;
+	}
+	p->lazy_jmp = NULL;
+	p->depth = saved_depth;
+	int what = p->lazy_kw;
+	SrcLoc where = p->lazy_loc;
+	if (!dir_rewind(p, m)) {
+		Token t = {TK_KEYWORD, what, kw_name(what), (int)strlen(kw_name(what)), 0, where};
+		parse_unsupported(p, &t);
+	}
+	Lazy *lz = arena_alloc(&p->arena, sizeof *lz);
+	lz->file = m.file;
+	lz->start = m.pos;
+	dir_skip_value(p);
+	lz->end = p->frames[p->nframes - 1].pos;
+	lz->what = what;
+	lz->loc = first_loc;
+	(void)where;
+	memset(out, 0, sizeof *out);
+	out->kind = VAL_LAZY;
+	out->ptr = lz;
+}
+
+/* default = "#default" "{" { texture | pigment | finish } "}" ; */
+void parse_default(Parse *p)
+{
+	PTok kw = {p->prev, NULL};
+	parse_open_block(p, &kw);
+	Scene *s = p->scene;
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		PTok k = tok_next(p);
+		Texture *dt = parse_texture_copy(p, s->default_texture);
+		if (k.t.kind == TK_KEYWORD && k.t.code == KW_PIGMENT) {
+			dt->pigment = parse_pigment(p, dt->pigment);
+		} else if (k.t.kind == TK_KEYWORD && k.t.code == KW_FINISH) {
+			dt->finish = parse_finish(p, dt->finish);
+		} else if (k.t.kind == TK_KEYWORD && k.t.code == KW_TEXTURE) {
+			TextureStack ts = {0};
+			parse_texture(p, dt, &ts);
+			dt = ts.layers[0];
+		} else {
+			parse_block_error(p, &kw, &k);
+		}
+		s->default_texture = dt;
+	}
+	close_block(p, &kw);
+}
+
+/* ---- the scene ---- */
+
+/* statement = object_item | camera | background | global_settings ; */
+static void parse_statement(Parse *p)
+{
+	PTok t = tok_next(p);
+	if (t.t.kind == TK_KEYWORD) {
+		p->statement_seen = true;
+		switch (t.t.code) {
+		case KW_CAMERA: parse_camera(p, &t); return;
+		case KW_BACKGROUND: parse_background(p, &t); return;
+		case KW_GLOBAL_SETTINGS: parse_global_settings(p, &t); return;
+		}
+		const ShapeParser *sp = parse_find_shape(t.t.code);
+		int c = t.t.code;
+		if (sp || c == KW_OBJECT || c == KW_UNION || c == KW_MERGE || c == KW_INTERSECTION ||
+		    c == KW_DIFFERENCE || c == KW_LIGHT_SOURCE) {
+			Object *o = parse_object_item(p, &t);
+			if (o)
+				scene_add_object(p->scene, o);
+			return;
+		}
+	}
+	parse_expected(p, &t, "an object, camera, light_source or directive");
+}
+
+static void predeclare_float(Parse *p, const char *name, double v)
+{
+	Sym *s = sym_define(&p->syms, p->syms.global, name, (int)strlen(name));
+	s->val.kind = VAL_FLOAT;
+	s->val.n = 1;
+	s->val.v[0] = v;
+}
+
+static void apply_declares(Parse *p)
+{
+	for (int i = 0; i < p->opt->ndeclares; i++) {
+		const Declare *d = &p->opt->declares[i];
+		Sym *s = sym_define(&p->syms, p->syms.global, d->name, (int)strlen(d->name));
+		char *end;
+		double v = strtod(d->value, &end);
+		if (*end == 0 && end != d->value) {
+			s->val.kind = VAL_FLOAT;
+			s->val.n = 1;
+			s->val.v[0] = v;
+		} else {
+			s->val.kind = VAL_STRING;
+			s->val.str = arena_strdup(&p->arena, d->value);
+		}
+	}
+}
+
+static void finish_settings(Parse *p)
+{
+	Settings *s = &p->scene->settings;
+	s->version_seen = p->version_seen;
+	s->version = p->version_seen ? p->lang_version : 3.62;
+	SrcLoc none = {NULL, 0, 0};
+	if (!s->assumed_gamma_set) {
+		if (!p->version_seen || p->lang_version < 3.7)
+			diag_warning(none, "assumed_gamma not specified, so gamma_correction is turned off for "
+			             "compatibility with this pre POV-Ray 3.7 scene");
+		else
+			diag_warning(none, "assumed_gamma not specified in this POV-Ray 3.7 or later scene; "
+			             "future versions may require 'assumed_gamma 1.0'");
+	}
+	if (!p->version_seen)
+		diag_warning(none, "this scene did not contain a #version directive; it is read as a "
+		             "pre-3.7 scene for gamma (add '#version 3.7;' as the first line)");
+}
+
+Scene *parse_scene(const Options *opt)
+{
+	Scene *volatile scene = scene_new();
+	Parse *volatile p = calloc(1, sizeof *p);
+	jmp_buf jb;
+	jmp_buf *saved = diag_recovery;
+	diag_set_quiet(opt->quiet_all);
+	if (setjmp(jb)) {
+		diag_recovery = saved;
+		dir_free(p);
+		free(p);
+		scene_free(scene);
+		return NULL;
+	}
+	diag_recovery = &jb;
+	dir_init(p, opt, scene);
+	predeclare_float(p, "image_width", opt->width);
+	predeclare_float(p, "image_height", opt->height);
+	predeclare_float(p, "clock_delta", 0);
+	predeclare_float(p, "frame_number", 0);
+	predeclare_float(p, "initial_frame", 1);
+	predeclare_float(p, "final_frame", 1);
+	predeclare_float(p, "initial_clock", 0);
+	predeclare_float(p, "final_clock", 1);
+	{
+		Sym *s = sym_define(&p->syms, p->syms.global, "input_file_name", 15);
+		s->val.kind = VAL_STRING;
+		s->val.str = arena_strdup(&p->arena, opt->input ? opt->input : "");
+	}
+	apply_declares(p);
+	if (!opt->input)
+		diag_fatal("no input file given");
+	dir_open_main(p, opt->input);
+	while (tok_peek(p)->t.kind != TK_EOF)
+		parse_statement(p);
+	if (p->camera_set)
+		camera_finish(&p->camera, &scene->camera, p->camera_loc);
+	finish_settings(p);
+	diag_recovery = saved;
+	dir_free(p);
+	free(p);
+	return scene;
+}
