@@ -69,3 +69,16 @@ tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c
 tests_unit_test_shapes_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 tests_unit_test_shapes_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
 endif
+
+# The tracer: shape properties over scales, and shading against closed
+# forms and POV-Ray's measured values (cmocka).
+if HAVE_CMOCKA
+check_PROGRAMS += tests/unit/test_geometry tests/unit/test_tracer
+TESTS += tests/unit/test_geometry tests/unit/test_tracer
+tests_unit_test_geometry_SOURCES = tests/unit/test_geometry.c
+tests_unit_test_geometry_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+tests_unit_test_geometry_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
+tests_unit_test_tracer_SOURCES = tests/unit/test_tracer.c
+tests_unit_test_tracer_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+tests_unit_test_tracer_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
+endif

@@ -2,10 +2,11 @@
  *
  * As in POV-Ray the normal is normalised but d is not divided by |N|, so
  * plane{<0,2,0>,1} is y = 1 (pov-semantics §8.2). The inside is the side the
- * normal points away from, the surface included (N^.P - d < 1e-10). A ray
+ * normal points away from, the surface included. A ray
  * running parallel to the plane (|N^.D| < 1e-10 |D|) misses; the test is
  * relative to |D| because local directions need not be unit length.
  */
+#include <float.h>
 #include <math.h>
 #include "scene.h"
 #include "stats.h"
@@ -35,10 +36,16 @@ static Vec3 plane_normal(const Object *o, const Isect *h)
 	return ((const Plane *)o->data)->n;
 }
 
+/* POV-Ray's tolerance is an absolute 1e-10, which at scale 1e-8 puts a
+ * whole slab of the outside "inside". Ours is relative to the magnitudes in
+ * the sum, which is the rounding error of a point computed on the surface;
+ * at ordinary scales the two agree for every point off the surface by more
+ * than 1e-10. */
 static bool plane_inside(const Object *o, Vec3 q)
 {
 	const Plane *p = o->data;
-	return v3dot(p->n, q) - p->d < 1e-10;
+	double m = fmax(fmax(fabs(q.x), fabs(q.y)), fmax(fabs(q.z), fabs(p->d)));
+	return v3dot(p->n, q) - p->d < 1e-12 * m + DBL_MIN;
 }
 
 static bool plane_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
