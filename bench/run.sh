@@ -1,0 +1,211 @@
+#!/usr/bin/env bash
+# bench/run.sh: snell against POV-Ray 3.7, same scenes, same switches, same run.
+#
+# Four parts, each printed as a table by bench/report.py:
+#   scenes    every bench/scenes/*.pov except the scaling scene, rendered by
+#             both at the same resolution with +A0.3 -J and the same thread
+#             count, --runs times each: median wall time, ratio, peak memory
+#             (/usr/bin/time %M) and the PSNR / pixels-off between the two
+#             pictures (linear 16-bit PNGs, compared with idiff).
+#   scaling   bench/scenes/spheres.pov with Declare=N=1e3..1e6: parse, build
+#             and render time and peak memory per size, for both (snell's
+#             from --stats JSON, POV-Ray's from its own statistics).
+#   threads   snell on one scene with 1 thread and with --threads threads.
+#   startup   snell (and POV-Ray) on an empty scene at 1x1, median wall.
+# Wall times include process start-up and writing the image, as a user sees
+# them; the separate parse/build/trace figures do not.
+#
+# Usage: bench/run.sh [--quick] [--res WxH] [--runs N] [--threads N]
+#          [--sizes "1000 10000 ..."] [--scale-res WxH] [--scale-runs N]
+#          [--only scenes,scaling,threads,startup] [--snell PATH]
+#          [--povray PATH] [--keep DIR] [--markdown]
+# --quick is a smoke run of about a minute (320x240, one run, 1k and 10k
+# spheres). Without a built snell (src/snell) only POV-Ray's columns are
+# filled. Needs povray, idiff (openimageio-tools), /usr/bin/time, python3.
+set -u
+
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/.." && pwd)
+
+res=1024x768
+runs=3
+threads=2
+sizes="1000 10000 100000 1000000"
+scale_res=640x480
+scale_runs=1
+only=scenes,scaling,threads,startup
+snell=${SNELL:-$top/src/snell}
+povray=${POVRAY:-povray}
+keep=
+markdown=
+threads_scene=field.pov
+aa="+A0.3 -J"
+
+die() { echo "bench/run.sh: $*" >&2; exit 2; }
+
+while [ $# -gt 0 ]; do
+	case $1 in
+	--quick) res=320x240; runs=1; sizes="1000 10000"; scale_res=320x240; scale_runs=1 ;;
+	--res) res=$2; shift ;;
+	--runs) runs=$2; shift ;;
+	--threads) threads=$2; shift ;;
+	--sizes) sizes=$2; shift ;;
+	--scale-res) scale_res=$2; shift ;;
+	--scale-runs) scale_runs=$2; shift ;;
+	--only) only=$2; shift ;;
+	--snell) snell=$2; shift ;;
+	--povray) povray=$2; shift ;;
+	--keep) keep=$2; shift ;;
+	--markdown) markdown=--markdown ;;
+	-h|--help) sed -n '2,/^set -u/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+	*) die "unknown option '$1' (see --help)" ;;
+	esac
+	shift
+done
+
+[[ $res =~ ^[0-9]+x[0-9]+$ ]] || die "--res wants WxH, got '$res'"
+[[ $scale_res =~ ^[0-9]+x[0-9]+$ ]] || die "--scale-res wants WxH, got '$scale_res'"
+[[ $runs =~ ^[1-9][0-9]*$ && $scale_runs =~ ^[1-9][0-9]*$ && $threads =~ ^[1-9][0-9]*$ ]] ||
+	die "--runs, --scale-runs and --threads want positive integers"
+for tool in "$povray" idiff /usr/bin/time python3; do
+	command -v "$tool" >/dev/null || die "'$tool' not found (apt install povray openimageio-tools time python3)"
+done
+have_snell=1
+if [ ! -x "$snell" ]; then
+	have_snell=0
+	echo "note: no snell at $snell (build it, or pass --snell); only POV-Ray is measured" >&2
+fi
+
+if [ -n "$keep" ]; then
+	work=$keep
+	mkdir -p "$work" || die "cannot create $work"
+else
+	work=$(mktemp -d "${TMPDIR:-/tmp}/snell-bench.XXXXXX") || die "mktemp failed"
+	trap 'rm -rf "$work"' EXIT
+fi
+raw=$work/results.tsv
+: >"$raw"
+
+want() { [[ ,$only, == *,$1,* ]]; }
+
+# One render; the part names the configuration, so part-scene-renderer-run
+# names its files. Appends a line to results.tsv:
+#   part  scene  renderer  run  wall_s  peak_kb  parse_s  build_s  trace_s  status  image
+# POV-Ray's own switches first, so the same list serves both renderers
+# (snell accepts POV-Ray's switches; -D is accepted and ignored).
+render() {
+	local part=$1 scene=$2 who=$3 run=$4 w=$5 h=$6 nthreads=$7
+	shift 7
+	local name
+	name=$(basename "$scene" .pov)
+	local tag=$part-$name-$who-$run
+	local png=$work/$tag.png log=$work/$tag
+	local args=("+I$scene" "+O$png" "+W$w" "+H$h" -D "+WT$nthreads" +FN16 File_Gamma=1.0 "$@")
+	local cmd
+	if [ "$who" = povray ]; then
+		cmd=("$povray" "${args[@]}")
+	else
+		cmd=("$snell" "${args[@]}" "--stats=$log.json")
+	fi
+	local t0=$EPOCHREALTIME
+	/usr/bin/time -f %M -o "$log.mem" "${cmd[@]}" >"$log.out" 2>"$log.err" </dev/null
+	local rc=$?
+	local t1=$EPOCHREALTIME
+	local status=ok
+	[ $rc -eq 0 ] && [ -s "$png" ] || status=failed:$rc
+	python3 - "$part" "$name" "$who" "$run" "$t0" "$t1" "$log" "$status" "$png" >>"$raw" <<'EOF'
+import json, re, sys
+part, name, who, run, t0, t1, log, status, png = sys.argv[1:]
+wall = float(t1) - float(t0)
+try:
+    # /usr/bin/time writes a "Command exited with non-zero status" line first on failure
+    peak = open(log + ".mem").read().split()[-1]
+except (OSError, IndexError):
+    peak = "nan"
+parse = build = trace = "nan"
+if who == "snell":
+    try:
+        js = json.load(open(log + ".json"))
+        parse, build, trace = (str(js.get(k, "nan")) for k in ("parse_s", "build_s", "trace_s"))
+    except (OSError, ValueError):
+        pass
+else:
+    err = open(log + ".err", errors="replace").read()
+    def secs(label):
+        m = re.search(label + r" Time:.*?\(([0-9.]+) seconds\)", err)
+        return m.group(1) if m else "nan"
+    parse, build, trace = secs("Parse"), secs("Bounding"), secs("Trace")
+print("\t".join([part, name, who, run, "%.6f" % wall, peak, parse, build, trace, status, png]))
+EOF
+	[ "$status" = ok ] || echo "  $who failed on $name (exit $rc): see $log.err" >&2
+}
+
+# PSNR and pixels off by more than 0.02, snell's image against POV-Ray's.
+compare() {
+	local part=$1 name=$2 pov=$3 sn=$4
+	[ -s "$pov" ] && [ -s "$sn" ] || return 0
+	idiff -v -fail 0.02 -warn 0.02 "$pov" "$sn" >"$work/$part-$name.idiff" 2>&1
+	python3 - "$part" "$name" "$work/$part-$name.idiff" >>"$work/compare.tsv" <<'EOF'
+import re, sys
+part, name, path = sys.argv[1:]
+text = open(path).read()
+m = re.search(r"Peak SNR = (\S+)", text)
+off = re.findall(r"pixels \(([0-9.e+-]+)%\) over 0.02", text)
+print("\t".join([part, name, m.group(1) if m else "nan", off[-1] if off else "nan"]))
+EOF
+}
+
+: >"$work/compare.tsv"
+IFS=x read -r W H <<<"$res"
+IFS=x read -r SW SH <<<"$scale_res"
+renderers=(povray)
+[ $have_snell = 1 ] && renderers+=(snell)
+echo "snell bench: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) CPUs ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')), $("$povray" --version 2>&1 | grep -m1 POV-Ray), snell at $snell$([ $have_snell = 1 ] || echo ' (missing)')"
+echo "settings: $res $aa +WT$threads, $runs runs; scaling $scale_res, sizes $sizes, $scale_runs run(s)"
+
+if want scenes; then
+	for scene in "$here"/scenes/*.pov; do
+		name=$(basename "$scene" .pov)
+		case $name in spheres|empty) continue ;; esac
+		echo "scene $name ..." >&2
+		for run in $(seq 1 "$runs"); do
+			for who in "${renderers[@]}"; do
+				render scenes "$scene" "$who" "$run" "$W" "$H" "$threads" $aa
+			done
+		done
+		compare scenes "$name" "$work/scenes-$name-povray-1.png" "$work/scenes-$name-snell-1.png"
+	done
+fi
+
+if want scaling; then
+	for n in $sizes; do
+		echo "spheres N=$n ..." >&2
+		for run in $(seq 1 "$scale_runs"); do
+			for who in "${renderers[@]}"; do
+				render scaling-$n "$here/scenes/spheres.pov" "$who" "$run" "$SW" "$SH" "$threads" $aa "Declare=N=$n"
+			done
+		done
+		compare scaling-$n spheres "$work/scaling-$n-spheres-povray-1.png" "$work/scaling-$n-spheres-snell-1.png"
+	done
+fi
+
+if want threads && [ $have_snell = 1 ]; then
+	echo "threads ..." >&2
+	for run in $(seq 1 "$runs"); do
+		render threads-1 "$here/scenes/$threads_scene" snell "$run" "$W" "$H" 1 $aa
+		render threads-$threads "$here/scenes/$threads_scene" snell "$run" "$W" "$H" "$threads" $aa
+	done
+fi
+
+if want startup; then
+	echo "startup ..." >&2
+	for run in $(seq 1 11); do
+		for who in "${renderers[@]}"; do
+			render startup "$here/scenes/empty.pov" "$who" "$run" 1 1 1
+		done
+	done
+fi
+
+python3 "$here/report.py" $markdown "$raw" "$work/compare.tsv"
+[ -n "$keep" ] && echo "images, logs and raw figures kept in $work"
+exit 0
