@@ -728,6 +728,16 @@ static void do_include(Parse *p, const Token *d)
 /* An lvalue: an identifier, or an element of an existing array. */
 static Value *declare_target(Parse *p, bool local, Token *name)
 {
+	const Token *dep = raw_peek(p);
+	if (dep->kind == TK_KEYWORD && dep->code == KW_DEPRECATED) {
+		/* `#declare deprecated [once] "message" Name = ...`: snell does not
+		 * track uses of deprecated names; the words are read and dropped. */
+		tok_raw_next(p);
+		if (raw_peek(p)->kind == TK_KEYWORD && raw_peek(p)->code == KW_ONCE)
+			tok_raw_next(p);
+		if (raw_peek(p)->kind == TK_STRING)
+			tok_raw_next(p);
+	}
 	*name = raw_ident(p, "the name in a #declare");
 	Sym *s = NULL;
 	if (local) {
@@ -936,9 +946,26 @@ bool dir_rewind(Parse *p, TokMark m)
 	return true;
 }
 
+static bool skip_one_value(Frame *fr);
+
 void dir_skip_value(Parse *p)
 {
 	Frame *fr = top(p);
+	const Token *toks = fr->file->toks.tok;
+	int first = fr->pos;
+	if (!skip_one_value(fr))
+		return;
+	/* layered textures: `texture {...} texture {...}` is one value */
+	while (toks[first].kind == TK_KEYWORD && toks[first].code == KW_TEXTURE &&
+	       fr->pos + 1 < fr->end && toks[fr->pos].kind == TK_KEYWORD && toks[fr->pos].code == KW_TEXTURE &&
+	       toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '{')
+		skip_one_value(fr);
+}
+
+/* One raw value: a block `word {...}` (true) or tokens up to a ';' or a
+ * directive at nesting level 0 (false). */
+static bool skip_one_value(Frame *fr)
+{
 	const Token *toks = fr->file->toks.tok;
 	int depth = 0;
 	if (fr->pos + 1 < fr->end && toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '{')
@@ -950,12 +977,13 @@ void dir_skip_value(Parse *p)
 		} else if (t->kind == TK_PUNCT && (t->code == '}' || t->code == ')' || t->code == ']')) {
 			if (--depth <= 0 && t->code == '}') {
 				fr->pos++;
-				return;
+				return true;
 			}
 		} else if (depth == 0 && t->kind == TK_PUNCT && t->code == ';') {
-			return;
+			return false;
 		} else if (depth == 0 && t->kind == TK_DIRECTIVE) {
-			return;
+			return false;
 		}
 	}
+	return false;
 }

@@ -700,7 +700,12 @@ static Value *ident_value(Parse *p, const PTok *id)
 /* The unevaluated #declare is used: now it is an error. */
 static _Noreturn void lazy_used(Parse *p, const Lazy *lz, const Token *use)
 {
-	(void)p;
+	if (p->lazy_jmp) {
+		/* inside a #declare that can itself be kept lazy */
+		p->lazy_loc = use->loc;
+		p->lazy_kw = lz->what;
+		longjmp(*p->lazy_jmp, 1);
+	}
 	diag_error(use->loc, "`%.*s` uses `%s` (declared at %s:%d:%d), which is not supported yet", use->len,
 	           use->text, lz->what >= 0 ? kw_name(lz->what) : "a value", lz->loc.file, lz->loc.line, lz->loc.col);
 }

@@ -180,6 +180,11 @@ Value *parse_ident_value(Parse *p, const PTok *id, ValKind want)
 	}
 	if (v->kind == VAL_LAZY) {
 		const Lazy *lz = v->ptr;
+		if (p->lazy_jmp) {
+			p->lazy_loc = id->t.loc;
+			p->lazy_kw = lz->what;
+			longjmp(*p->lazy_jmp, 1);
+		}
 		diag_error(id->t.loc, "`%.*s` is a %s declared at %s:%d:%d; `%s` is not supported yet",
 		           id->t.len, id->t.text, lz->what >= 0 ? kw_name(lz->what) : "value",
 		           lz->loc.file, lz->loc.line, lz->loc.col, lz->what >= 0 ? kw_name(lz->what) : "it");
@@ -1238,7 +1243,7 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			return;
 		}
 		}
-		if (!kw_supported(code) && tok_raw_is(p, '{'))
+		if (!kw_supported(code))
 			parse_unsupported(p, &t->t);
 	}
 	if (t->t.kind == TK_IDENT && t->sym) {
