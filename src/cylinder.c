@@ -71,7 +71,7 @@ static int cone_intersect(const Object *o, const Ray *r, double tmin, double tma
 	double qa = v3dot(dq, dq) - c->k * c->k * dz * dz;
 	double qb = v3dot(wq, dq) - c->k * dz * rho;
 	double qc = v3dot(wq, wq) - rho * rho;
-	double t0, t1;
+	double t0 = 0, t1 = 0;
 	int nr = shape_quadratic(qa, qb, qc, &t0, &t1);
 	double roots[2] = {t0, t1};
 	for (int i = 0; i < nr; i++) {
@@ -218,4 +218,12 @@ Object *cylinder_new(Scene *s, Vec3 a, Vec3 b, double r, bool open)
 Object *cone_new(Scene *s, Vec3 a, double ra, Vec3 b, double rb, bool open)
 {
 	return make(s, a, ra, b, rb, open, false);
+}
+
+void cone_set_open(Scene *s, Object *o, bool open)
+{
+	if (o->ops != &cone_ops && o->ops != &cylinder_ops) return;
+	Cone *c = arena_dup(&s->arena, o->data, sizeof(Cone));
+	c->open = open;
+	o->data = c;
 }

@@ -22,6 +22,7 @@ static int disc_intersect(const Object *o, const Ray *r, double tmin, double tma
 	double t = v3dot(v3sub(dc->c, r->o), dc->n) / dn;
 	double lim = fmax(tmin, shape_self_t(r, dc->size));
 	if (!(t > lim && t < tmax)) return 0;
+	if (shape_starts_on_plane(r->o, dc->n, dc->c)) return 0;
 	Vec3 p = v3madd(r->o, r->d, t);
 	p = v3madd(p, dc->n, -v3dot(v3sub(p, dc->c), dc->n));
 	Vec3 q = v3sub(p, dc->c);

@@ -98,6 +98,22 @@ void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStac
 		mb->degenerate++;
 		return;
 	}
+	/* POV-Ray's mesh parser drops a smooth triangle with a zero normal
+	 * outright, and flattens one whose three normals agree */
+	Vec3 un[3];
+	bool smooth = n != NULL;
+	if (n) {
+		for (int i = 0; i < 3; i++) {
+			double nl = v3len(n[i]);
+			if (!(nl > 0)) {
+				mb->degenerate++;
+				return;
+			}
+			un[i] = v3scale(n[i], 1.0 / nl);
+		}
+		Vec3 d1 = v3sub(un[0], un[1]), d2 = v3sub(un[0], un[2]);
+		smooth = v3dot(d1, d1) > 1e-10 || v3dot(d2, d2) > 1e-10;
+	}
 	if (mb->n == mb->cap) {
 		int cap = mb->cap ? 2 * mb->cap : 64;
 		MeshTri *t = realloc(mb->tris, sizeof *t * (size_t)cap);
@@ -110,14 +126,9 @@ void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStac
 	for (int i = 0; i < 3; i++) t->p[i] = p[i];
 	t->fn = v3scale(fn, 1.0 / l);
 	t->tex = tex ? tex_index(mb, tex) : -1;
-	if (n) {
-		t->smooth = true;
-		for (int i = 0; i < 3; i++) {
-			double nl = v3len(n[i]);
-			if (!(nl > 0)) { t->smooth = false; break; }
-			t->n[i] = v3scale(n[i], 1.0 / nl);
-		}
-	}
+	t->smooth = smooth;
+	if (smooth)
+		for (int i = 0; i < 3; i++) t->n[i] = un[i];
 }
 
 void mesh_inside_vector(MeshBuilder *mb, Vec3 v)
@@ -237,6 +248,7 @@ static int walk(const Mesh *m, const Object *o, const Ray *r, double lim, double
 			double th, b[3];
 			if (!triangle_ray_hit(&tr, t->p[0], t->p[1], t->p[2], &th, b)) continue;
 			if (!(th > lim && th < tcut)) continue;
+			if (shape_starts_on_plane(r->o, t->fn, t->p[0])) continue;
 			if (!out) { n++; continue; }
 			int slot = n;
 			if (n < max) {

@@ -58,6 +58,7 @@ static int polygon_intersect(const Object *o, const Ray *r, double tmin, double 
 	double t = v3dot(v3sub(pg->o, r->o), pg->w) / dn;
 	double lim = fmax(tmin, shape_self_t(r, pg->size));
 	if (!(t > lim && t < tmax)) return 0;
+	if (shape_starts_on_plane(r->o, pg->w, pg->o)) return 0;
 	Vec3 p = v3madd(r->o, r->d, t);
 	Vec3 q = v3sub(p, pg->o);
 	q = v3madd(q, pg->w, -v3dot(q, pg->w));

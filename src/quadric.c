@@ -42,7 +42,7 @@ static int quadric_intersect(const Object *o, const Ray *r, double tmin, double 
 	double a = qform(q, r->d);
 	double b = 0.5 * v3dot(qgrad(q, os), r->d);
 	double c = qval(q, os);
-	double t0, t1;
+	double t0 = 0, t1 = 0;
 	int nr = shape_quadratic(a, b, c, &t0, &t1);
 	double roots[2] = {t0, t1};
 	double lim = fmax(tmin, shape_self_t(r, 0));

@@ -29,6 +29,11 @@ Object *cylinder_new(Scene *s, Vec3 a, Vec3 b, double r, bool open);
  * NULL when A = B ("Degenerate cone/cylinder"). */
 Object *cone_new(Scene *s, Vec3 a, double ra, Vec3 b, double rb, bool open);
 
+/* `open` written among the modifiers, after the statement was built (POV-Ray
+ * accepts it anywhere in the block). The shape data is copied first, since
+ * object_copy shares it. No effect on other shapes. */
+void cone_set_open(Scene *s, Object *o, bool open);
+
 /* torus { R, r [sturm] }: in the x-z plane around the y axis. `sturm`
  * changes nothing here (the solver is always the careful one). */
 Object *torus_new(Scene *s, double major, double minor);
@@ -92,6 +97,17 @@ static inline double shape_self_t(const Ray *r, double size)
 	double dl = v3len(r->d);
 	if (!(dl > 0)) return INFINITY;
 	return SHAPE_SELF_EPS * (shape_maxabs(r->o) + size) / dl;
+}
+
+/* A ray that starts on a plane (to within the rounding of the numbers
+ * involved) cannot cross it again, so a flat shape skips it outright. This
+ * catches the self-hit the distance cut cannot: a mirror ray bent by a
+ * smooth normal to nearly graze the face meets it again at (rounding error
+ * / sin angle), which can be far beyond the cut. n must be unit length. */
+static inline bool shape_starts_on_plane(Vec3 o, Vec3 n, Vec3 p0)
+{
+	double d = n.x * (o.x - p0.x) + n.y * (o.y - p0.y) + n.z * (o.z - p0.z);
+	return fabs(d) <= SHAPE_SELF_EPS * (shape_maxabs(o) + shape_maxabs(p0));
 }
 
 /* Real roots of a t² + 2 b t + c = 0 in increasing order; returns how many

@@ -88,6 +88,7 @@ static int tri_intersect(const Object *o, const Ray *r, double tmin, double tmax
 	if (!triangle_ray_hit(&tr, tri->p[0], tri->p[1], tri->p[2], &t, b)) return 0;
 	double lim = fmax(tmin, shape_self_t(r, tri->size));
 	if (!(t > lim && t < tmax)) return 0;
+	if (shape_starts_on_plane(r->o, tri->fn, tri->p[0])) return 0;
 	out[0].t = t;
 	out[0].obj = o;
 	out[0].part = 0;

@@ -14,6 +14,11 @@
  *     differ exactly when the segment a-b crosses the surface an odd number
  *     of times (solids; for a disc the half-space behind it; triangles and
  *     polygons are never inside).
+ * Directions within 3 degrees of the tangent plane are left out of the
+ * leaving-ray check: there a hit point that is off the surface by one
+ * rounding error re-meets it at a distance of that error over sin(angle),
+ * which no absolute-free cut can tell from a genuine near hit; the tracer
+ * guards that case with its own offsets.
  * The exact tests pin POV-Ray's definitions: corner order, caps, open
  * shapes, the degenerate cases the parser must report, mesh textures.
  */
@@ -249,9 +254,12 @@ static int all_hits(const Object *o, Ray r, double tmax, Isect *buf)
 	return o->ops->intersect(o, &r, 0, tmax, buf, ISECT_MAX);
 }
 
-/* a ray leaving `from` along dir must not meet the surface again at ~0 */
-static void check_leave(Tally *ty, const Case *cs, const Object *o, Vec3 from, Vec3 dir, double s,
-                        double off)
+/* a ray leaving `from` along dir must not meet the same surface (the same
+ * face, cap or mesh triangle: `part`) again at ~0. Another part may be
+ * legitimately close: near a box edge, or a mesh neighbour when a smooth
+ * normal bends the mirror ray below the face. */
+static void check_leave(Tally *ty, const Case *cs, const Object *o, Vec3 from, int part, Vec3 dir,
+                        double s, double off)
 {
 	Isect buf[ISECT_MAX];
 	Ray r = {from, v3scale(dir, s * (0.5 + urand()))};   /* any length */
@@ -260,7 +268,7 @@ static void check_leave(Tally *ty, const Case *cs, const Object *o, Vec3 from, V
 	for (int i = 0; i < n; i++) {
 		ty->checks++;
 		double dist = buf[i].t * v3len(r.d);
-		if (dist < near) report(ty, "re-hit at ~0 distance", cs, s, off, dist / s);
+		if (dist < near && buf[i].part == part) report(ty, "re-hit at ~0 distance", cs, s, off, dist / s);
 	}
 }
 
@@ -307,14 +315,14 @@ static void sweep_one(Tally *ty, const Case *cs, double s, double off, double fa
 
 			Vec3 d = v3norm(r.d);
 			double cosi = v3dot(d, nn);
-			if (fabs(cosi) < 0.05) continue;        /* grazing: see the header */
+			if (fabs(cosi) < 0.05) continue;        /* grazing: see the top of the file */
 			Vec3 face = cosi < 0 ? nn : v3neg(nn);   /* facing the ray */
 			Vec3 refl = v3sub(d, v3scale(face, 2 * v3dot(d, face)));
-			check_leave(ty, cs, o, p, refl, s, off);
+			check_leave(ty, cs, o, p, h->part, refl, s, off);
 			bool tir;
 			Vec3 refr = refract_dir(d, face, cosi < 0 ? 1 / 1.5 : 1.5, &tir);
-			if (!tir) check_leave(ty, cs, o, p, refr, s, off);
-			check_leave(ty, cs, o, p, d, s, off);    /* straight through */
+			if (!tir) check_leave(ty, cs, o, p, h->part, refr, s, off);
+			check_leave(ty, cs, o, p, h->part, d, s, off);    /* straight through */
 		}
 
 		if (cs->inside_kind == IN_SKIP) continue;
@@ -357,7 +365,7 @@ static void test_properties(void **state)
 			for (size_t oi = 0; oi < 3; oi++)
 				for (size_t fi = 0; fi < 3; fi++) {
 					if (cases[ci].centred && oi > 0) continue;
-					sweep_one(&ty, &cases[ci], scales[si], offsets[oi], fars[fi], 300);
+					sweep_one(&ty, &cases[ci], scales[si], offsets[oi], fars[fi], 1000);
 				}
 		printf("%-20s hits %7ld  checks %8ld  failures %ld\n", cases[ci].name, ty.hits, ty.checks, ty.fails);
 		if (ty.hits < 100) {
@@ -445,6 +453,12 @@ static void test_cylinder_cone(void **state)
 	/* closed: a 1e-10 skin is outside; open: inside */
 	assert_false(c->ops->inside(c, v3(1, 1, 0)));
 	assert_true(co->ops->inside(co, v3(1, 1, 0)));
+
+	/* `open` set afterwards: a copy of the data, the original stays closed */
+	Object *cc = object_copy(&sc, c);
+	cone_set_open(&sc, cc, true);
+	assert_int_equal(hits(cc, v3(0, 5, 0), v3(0, -1, 0), b), 0);
+	assert_int_equal(hits(c, v3(0, 5, 0), v3(0, -1, 0), b), 2);
 
 	/* equal radii within 1e-10: a cylinder */
 	Object *e = cone_new(&sc, v3(0, 0, 0), 1, v3(0, 1, 0), 1 + 1e-11, false);
@@ -592,9 +606,13 @@ static void test_mesh(void **state)
 	}
 	Vec3 deg[3] = {v3(0, 0, 0), v3(1, 1, 1), v3(2, 2, 2)};
 	mesh_add(mb, deg, NULL, NULL);
+	/* a smooth triangle with a zero normal is dropped too (POV-Ray) */
+	Vec3 zn[3] = {v3(0, 0, 1), v3(0, 0, 0), v3(0, 0, 1)};
+	Vec3 far3[3] = {v3(5, 5, 5), v3(6, 5, 5), v3(5, 6, 5)};
+	mesh_add(mb, far3, zn, NULL);
 	int ndeg = 0;
 	Object *m = mesh_end(mb, &ndeg);
-	assert_int_equal(ndeg, 1);
+	assert_int_equal(ndeg, 2);
 	assert_int_equal(mesh_triangle_count(m), 12);
 	assert_int_equal(hits(m, v3(0.3, 0.2, -1), v3(0, 0, 1), b), 2);
 	sort_hits(b, 2);
@@ -604,11 +622,36 @@ static void test_mesh(void **state)
 	sort_hits(b, 2);
 	assert_null(m->ops->hit_texture(m, &b[0]));           /* the other half of that face */
 	assert_ptr_equal(m->ops->hit_texture(m, &b[1]), &blue);
+	/* a transform gives the mesh its own transformed copies of the
+	 * triangle textures (textures here have no layers, so only the table
+	 * is new) */
+	Transform xf;
+	xf_translate(&xf, v3(1, 0, 0));
+	const void *before = m->data;
+	m->ops->transform(&sc, m, &xf);
+	assert_ptr_not_equal(m->data, before);
+	assert_int_equal(hits(m, v3(0.3, 0.2, -1), v3(0, 0, 1), b), 2);
+	sort_hits(b, 2);
+	assert_non_null(m->ops->hit_texture(m, &b[0]));
+	assert_ptr_not_equal(m->ops->hit_texture(m, &b[0]), &red);
 	/* no inside_vector: never inside */
 	assert_false(m->ops->inside(m, v3(0.5, 0.5, 0.5)));
 	/* through a shared edge (the face diagonal): exactly one triangle */
 	assert_int_equal(hits(m, v3(0.5, 0.5, -1), v3(0, 0, 1), b), 2);
 	arena_free(&sc.arena);
+
+	/* three equal normals make a flat triangle: the face normal is used,
+	 * not the given one (POV-Ray) */
+	Scene sc3 = {0};
+	mb = mesh_begin(&sc3);
+	Vec3 ft[3] = {v3(0, 0, 0), v3(1, 0, 0), v3(0, 1, 0)};
+	Vec3 tilted[3] = {v3(1, 0, 1), v3(2, 0, 2), v3(1, 0, 1)};
+	mesh_add(mb, ft, tilted, NULL);
+	Object *fm = mesh_end(mb, NULL);
+	assert_int_equal(hits(fm, v3(0.2, 0.2, -1), v3(0, 0, 1), b), 1);
+	Vec3 fnm = fm->ops->normal(fm, &b[0]);
+	assert_true(fabs(fabs(fnm.z) - 1) < 1e-15);
+	arena_free(&sc3.arena);
 
 	Scene sc2 = {0};
 	Object *ms = mk_mesh(&sc2, 1, v3(0, 0, 0));
