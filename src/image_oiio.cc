@@ -6,7 +6,9 @@
  * dithering or alpha handling. Writes are atomic: the image goes to a
  * temporary file created beside the target (same extension, format named
  * explicitly) and is renamed over the target only once it is complete, so a
- * failed write never clobbers or truncates an existing picture.
+ * failed write never clobbers or truncates an existing picture. OIIO
+ * encodes into memory and snell writes the bytes itself, because some of
+ * OIIO's writers (PNG, TGA) do not report a failed write to the disk.
  *
  * This is the only C++ file in snell; nothing C++ crosses the interface.
  */
@@ -14,6 +16,7 @@
 #include "config.h"
 #endif
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cerrno>
@@ -135,8 +138,10 @@ bool write_ppm(const std::string &file, int bits, int w, int h, int nch,
 	return ok;
 }
 
-bool write_with_oiio(const std::string &file, ImgType type, int bits, int w, int h,
-                     int nch, const float *pix, double gamma, std::string &why)
+/* Encode into `bytes` through OIIO's in-memory I/O proxy. */
+bool encode_with_oiio(std::vector<unsigned char> &bytes, const std::string &file, ImgType type,
+                      int bits, int w, int h, int nch, const float *pix, double gamma,
+                      std::string &why)
 {
 	auto out = ImageOutput::create(types[type].oiio);
 	if (!out) {
@@ -175,6 +180,9 @@ bool write_with_oiio(const std::string &file, ImgType type, int bits, int w, int
 	}
 	if (type == IMG_EXR)
 		spec.attribute("compression", "zip");
+	Filesystem::IOVecOutput memory(bytes);
+	Filesystem::IOProxy *proxy = &memory;
+	spec.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy);
 	if (!out->open(file, spec)) {
 		why = out->geterror();
 		return false;
@@ -215,6 +223,33 @@ bool write_with_oiio(const std::string &file, ImgType type, int bits, int w, int
 	return ok;
 }
 
+/* Every byte reaches the disk or the caller hears about it. */
+bool write_bytes(const std::string &file, const std::vector<unsigned char> &bytes,
+                 std::string &why)
+{
+	FILE *f = fopen(file.c_str(), "wb");
+	if (!f) {
+		why = strerror(errno);
+		return false;
+	}
+	bool ok = fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+	ok = fflush(f) == 0 && ok;
+	if (!ok)
+		why = strerror(errno);
+	if (fclose(f) != 0 && ok) {
+		why = strerror(errno);
+		ok = false;
+	}
+	return ok;
+}
+
+bool write_with_oiio(const std::string &file, ImgType type, int bits, int w, int h,
+                     int nch, const float *pix, double gamma, std::string &why)
+{
+	std::vector<unsigned char> bytes;
+	bool encoded = encode_with_oiio(bytes, file, type, bits, w, h, nch, pix, gamma, why);
+	return encoded && write_bytes(file, bytes, why);
+}
 /* "-" means standard output: write a temporary file and copy it out. */
 bool copy_to_stdout(const std::string &file, std::string &why)
 {
