@@ -606,11 +606,12 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		break;
 	}
 	case KW_VSTR: {
+		/* vstr(N, V, separator, L, P) */
+		int n = (int)float_arg(p);
+		comma(p);
 		Value v;
 		expr_full(p, &v);
 		need_numeric(&v, at, "vstr");
-		comma(p);
-		int n = (int)float_arg(p);
 		comma(p);
 		char *sep = str_arg(p);
 		comma(p);
@@ -797,7 +798,9 @@ static void primary(Parse *p, Value *out)
 	default:
 		parse_expected(p, &t, "a numeric expression");
 	}
-	if (is_punct(tok_peek(p), '.') && is_numeric(out)) {
+	/* Strings take no postfix: not peeking after them keeps a #debug from
+	 * running the directive that follows it before it prints. */
+	if (is_numeric(out) && is_punct(tok_peek(p), '.')) {
 		tok_next(p);
 		PTok name = tok_next(p);
 		int idx = component(p, out, &name);
@@ -814,6 +817,27 @@ static double srgb_decode(Parse *p, double v)
 	if (!s->assumed_gamma_srgb && s->assumed_gamma > 0 && fabs(s->assumed_gamma - 1) > 1e-9)
 		return pow(lin, 1 / s->assumed_gamma);
 	return lin;
+}
+
+/* `red f`, `green f`, ... after a colour replace single channels. */
+static void channel_overrides(Parse *p, double *c)
+{
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind != TK_KEYWORD)
+			return;
+		int idx;
+		switch (t->t.code) {
+		case KW_RED: idx = 0; break;
+		case KW_GREEN: idx = 1; break;
+		case KW_BLUE: idx = 2; break;
+		case KW_FILTER: idx = 3; break;
+		case KW_TRANSMIT: idx = 4; break;
+		default: return;
+		}
+		tok_next(p);
+		c[idx] = expr_float(p);
+	}
 }
 
 /* rgb/rgbf/rgbt/rgbft/srgb... and the single-channel keywords. */
@@ -833,6 +857,7 @@ static void colour_keyword(Parse *p, PTok kw, Value *out)
 		double f = expr_float(p);
 		int idx = code == KW_RED ? 0 : code == KW_GREEN ? 1 : code == KW_BLUE ? 2 : code == KW_FILTER ? 3 : 4;
 		out->v[idx] = f;
+		channel_overrides(p, out->v);
 		return;
 	}
 	bool srgb = code == KW_SRGB || code == KW_SRGBF || code == KW_SRGBT || code == KW_SRGBFT;
@@ -855,6 +880,7 @@ static void colour_keyword(Parse *p, PTok kw, Value *out)
 	if (srgb)
 		for (int i = 0; i < 3; i++)
 			out->v[i] = srgb_decode(p, out->v[i]);
+	channel_overrides(p, out->v);
 }
 
 Colour val_to_colour(const Value *v)
@@ -874,6 +900,23 @@ Colour val_to_colour(const Value *v)
 	c.f = x[3];
 	c.t = x[4];
 	return c;
+}
+
+bool expr_starts_string(Parse *p)
+{
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_STRING)
+		return true;
+	if (t->t.kind == TK_IDENT)
+		return t->sym && t->sym->val.kind == VAL_STRING;
+	if (t->t.kind != TK_KEYWORD)
+		return false;
+	switch (t->t.code) {
+	case KW_STR: case KW_CONCAT: case KW_CHR: case KW_SUBSTR: case KW_STRUPR: case KW_STRLWR:
+	case KW_VSTR: case KW_DATETIME:
+		return true;
+	}
+	return false;
 }
 
 bool expr_starts_colour(Parse *p)
@@ -909,23 +952,10 @@ Colour expr_colour(Parse *p)
 		need_numeric(&v, at, "a colour");
 		c = val_to_colour(&v);
 	}
-	for (;;) {
-		t = tok_peek(p);
-		if (t->t.kind != TK_KEYWORD)
-			break;
-		double *dst;
-		switch (t->t.code) {
-		case KW_RED: dst = &c.r; break;
-		case KW_GREEN: dst = &c.g; break;
-		case KW_BLUE: dst = &c.b; break;
-		case KW_FILTER: dst = &c.f; break;
-		case KW_TRANSMIT: dst = &c.t; break;
-		default: return c;
-		}
-		tok_next(p);
-		*dst = expr_float(p);
-	}
-	return c;
+	double v[5] = {c.r, c.g, c.b, c.f, c.t};
+	channel_overrides(p, v);
+	Colour r = {v[0], v[1], v[2], v[3], v[4]};
+	return r;
 }
 
 double expr_float(Parse *p)
@@ -957,11 +987,13 @@ Vec3 expr_vector(Parse *p)
 	return v3(v[0], v[1], v[2]);
 }
 
+/* Strings have no operators, so a string expression is one primary and
+ * nothing after it is read. */
 char *expr_string(Parse *p)
 {
 	Value v;
 	SrcLoc at = tok_peek(p)->t.loc;
-	expr_add(p, &v);
+	primary(p, &v);
 	if (v.kind != VAL_STRING)
 		diag_error(at, "expected a string, found a %s", val_kind_name(v.kind));
 	return v.str;

@@ -19,6 +19,8 @@ char *expr_string(Parse *p);                 /* parse-arena string */
 /* '(' full expression ')' as a float, for directives. */
 double expr_paren_float(Parse *p);
 
+/* Does a string expression start here? */
+bool expr_starts_string(Parse *p);
 /* Is the next token the start of a colour (keyword or colour-valued identifier)? */
 bool expr_starts_colour(Parse *p);
 

@@ -1271,6 +1271,11 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			}
 		}
 	}
+	if (expr_starts_string(p)) {
+		out->kind = VAL_STRING;
+		out->str = expr_string(p);
+		return;
+	}
 	expr_add(p, out);
 }
 
