@@ -10,7 +10,7 @@
 #include "shapes.h"
 #include "stats.h"
 
-typedef struct { Vec3 c, n; double r2, h2, r, size; } Disc;
+typedef struct { Vec3 c, n; double r2, h2, r, size; Vec3 blo, bhi; } Disc;
 
 static int disc_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                           Isect *out, int max)
@@ -48,17 +48,56 @@ static bool disc_inside(const Object *o, Vec3 p)
 	return v3dot(v3sub(p, dc->c), dc->n) < 0;
 }
 
+/* POV-Ray's box, not the tightest one, because here the box shows: the
+ * disc's solid is a half-space, and CSG intersects its members' boxes, so
+ * intersection { sphere {0, 0.8} disc {<0,0.1,0>, <0.3,1,0>, 0.5} } is cut
+ * to the disc's box in POV-Ray (verified by rendering; the lower part of the
+ * sphere is clipped on one side). POV-Ray's box is the square [-r, r]^2 of
+ * its canonical disc, SMALL_TOLERANCE (1e-3) thick, turned by the shortest
+ * rotation from +z to N, then boxed again. Copied for the picture's sake;
+ * the 1e-3 is absolute as in POV-Ray (too thick only errs on the safe side
+ * for tiny discs; for huge ones it is still far above the hit precision). */
 static bool disc_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 {
 	const Disc *dc = o->data;
-	Vec3 n = dc->n;
-	/* a whisker of thickness keeps slab tests on a flat box well defined */
-	double pad = 1e-9 * dc->size;
-	Vec3 e = v3(dc->r * sqrt(fmax(0, 1 - n.x * n.x)) + pad, dc->r * sqrt(fmax(0, 1 - n.y * n.y)) + pad,
-	            dc->r * sqrt(fmax(0, 1 - n.z * n.z)) + pad);
-	*lo = v3sub(dc->c, e);
-	*hi = v3add(dc->c, e);
+	*lo = dc->blo;
+	*hi = dc->bhi;
 	return true;
+}
+
+static void pov_box(Disc *dc)
+{
+	Vec3 n = dc->n, ex, ey;
+	double sxy = sqrt(n.x * n.x + n.y * n.y);
+	if (fabs(n.z) > 1.0 - 1e-10 || !(sxy > 0)) {
+		/* POV-Ray rotates about x by 0 or 180 degrees */
+		ex = v3(1, 0, 0);
+		ey = v3(0, n.z < 0 ? -1 : 1, 0);
+		n = v3(0, 0, n.z < 0 ? -1 : 1);
+	} else {
+		/* Rodrigues' rotation about k = (z x N)/|z x N| by acos(N.z) */
+		Vec3 k = v3(-n.y / sxy, n.x / sxy, 0);
+		double c = n.z, sn = sxy;
+		Vec3 axes[2] = {v3(1, 0, 0), v3(0, 1, 0)};
+		for (int i = 0; i < 2; i++) {
+			Vec3 v = axes[i];
+			axes[i] = v3add(v3add(v3scale(v, c), v3scale(v3cross(k, v), sn)),
+			                v3scale(k, v3dot(k, v) * (1 - c)));
+		}
+		ex = axes[0];
+		ey = axes[1];
+	}
+	double r = dc->r, th = 1e-3;
+	for (int i = 0; i < 8; i++) {
+		Vec3 q = v3add(dc->c, v3add(v3add(v3scale(ex, i & 1 ? r : -r), v3scale(ey, i & 2 ? r : -r)),
+		                            v3scale(n, i & 4 ? th : -th)));
+		if (i == 0) {
+			dc->blo = dc->bhi = q;
+		} else {
+			dc->blo = v3(fmin(dc->blo.x, q.x), fmin(dc->blo.y, q.y), fmin(dc->blo.z, q.z));
+			dc->bhi = v3(fmax(dc->bhi.x, q.x), fmax(dc->bhi.y, q.y), fmax(dc->bhi.z, q.z));
+		}
+	}
 }
 
 static const ShapeOps disc_ops = {
@@ -79,6 +118,7 @@ Object *disc_new(Scene *s, Vec3 centre, Vec3 normal, double radius, double hole)
 	dc->r2 = radius * radius;
 	dc->h2 = hole * hole;
 	dc->size = fmax(shape_maxabs(centre), dc->r);
+	pov_box(dc);
 	Object *o = arena_alloc(&s->arena, sizeof *o);
 	o->ops = &disc_ops;
 	o->data = dc;
