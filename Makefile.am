@@ -48,9 +48,21 @@ dist_man_MANS = doc/snell.1
 EXTRA_DIST = autogen.sh README.md grammar examples tests .ci
 
 # ---- tests ---------------------------------------------------------------
+# Test cases are data files; the extension picks the driver:
+#   .pov  an oracle scene, rendered with povray and snell and compared
+#   .cnt  a scene whose ray counts (snell --stats) are checked exactly
+TEST_EXTENSIONS = .pov .cnt
 TESTS =
 XFAIL_TESTS =
 check_PROGRAMS =
+
+# Oracle scenes: each tests/oracle/*.pov is one test, run through
+# snell-compare against povray. The list is generated (see list.am).
+include $(top_srcdir)/tests/oracle/list.am
+POV_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/oracle-driver.sh
+AM_POV_LOG_FLAGS = $(top_builddir)
+TESTS += $(ORACLE_TESTS)
+XFAIL_TESTS += $(ORACLE_XFAIL)
 
 # The BVH against a brute-force loop (cmocka).
 if HAVE_CMOCKA
@@ -81,4 +93,19 @@ tests_unit_test_geometry_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
 tests_unit_test_tracer_SOURCES = tests/unit/test_tracer.c
 tests_unit_test_tracer_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 tests_unit_test_tracer_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
+endif
+
+# Options (every switch and key, order, INI sections, bad options) and
+# image files (round trips, 16 bits, rounding, failed writes) (cmocka).
+if HAVE_CMOCKA
+check_PROGRAMS += tests/unit/test_options tests/unit/test_image
+TESTS += tests/unit/test_options tests/unit/test_image
+tests_unit_test_options_SOURCES = tests/unit/test_options.c
+tests_unit_test_options_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+tests_unit_test_options_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
+tests_unit_test_options_LINK = $(CXXLINK)
+tests_unit_test_image_SOURCES = tests/unit/test_image.c
+tests_unit_test_image_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+tests_unit_test_image_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
+tests_unit_test_image_LINK = $(CXXLINK)
 endif

@@ -1231,6 +1231,7 @@ void opt_print_help(FILE *out)
 "  --max-loop=N          bound on #while/#for iterations (default 10000000)\n"
 "\n"
 "Exit status: 0 success, 1 scene or render failure, 2 bad command line.\n"
-"See snell(1) for details and snell-compare(1) to compare with POV-Ray.\n",
+"snell(1) has the details, and describes snell-compare, which checks a scene\n"
+"against POV-Ray.\n",
 	      out);
 }
