@@ -11,7 +11,10 @@
 #include "shapes.h"
 #include "stats.h"
 
-typedef struct { double A, B, C, D, E, F, G, H, I, J; } Quadric;
+typedef struct {
+	double A, B, C, D, E, F, G, H, I, J;
+	double size;         /* a length the shape is made on, for the self-hit cut */
+} Quadric;
 
 static double qform(const Quadric *q, Vec3 v)
 {
@@ -45,7 +48,7 @@ static int quadric_intersect(const Object *o, const Ray *r, double tmin, double 
 	double t0 = 0, t1 = 0;
 	int nr = shape_quadratic(a, b, c, &t0, &t1);
 	double roots[2] = {t0, t1};
-	double lim = fmax(tmin, shape_self_t(r, 0));
+	double lim = fmax(tmin, shape_self_t(r, q->size));
 	int n = 0;
 	for (int i = 0; i < nr && n < max; i++) {
 		double t = ts + roots[i];
@@ -98,6 +101,15 @@ Object *quadric_new(Scene *s, Vec3 abc, Vec3 def, Vec3 ghi, double j)
 	q->D = def.x; q->E = def.y; q->F = def.z;
 	q->G = ghi.x; q->H = ghi.y; q->I = ghi.z;
 	q->J = j;
+	/* The coefficients' own length: sqrt(J/A)-like for ellipsoids, G/A-like
+	 * for paraboloids, J/G for a plane. Without it a ray leaving the vertex
+	 * of a paraboloid at the local origin would have no cut at all. */
+	double qm = fmax(fmax(fabs(q->A), fabs(q->B)), fmax(fmax(fabs(q->C), fabs(q->D)), fmax(fabs(q->E), fabs(q->F))));
+	double lm = fmax(fabs(q->G), fmax(fabs(q->H), fabs(q->I)));
+	if (qm > 0)
+		q->size = fmax(sqrt(fabs(q->J) / qm), lm / qm);
+	else if (lm > 0)
+		q->size = fabs(q->J) / lm;
 	Object *o = arena_alloc(&s->arena, sizeof *o);
 	o->ops = &quadric_ops;
 	o->data = q;

@@ -208,6 +208,13 @@ static Object *mk_hyperboloid(Scene *sc, double s, Vec3 c)
 	return quadric_new(sc, v3(1, -1, 1), v3(0.2, 0, 0), v3(0, 0, 0), -s * s);
 }
 
+/* paraboloid y = (x² + z²)/s, vertex at the origin: unbounded, open */
+static Object *mk_paraboloid(Scene *sc, double s, Vec3 c)
+{
+	(void)c;
+	return quadric_new(sc, v3(1 / s, 0, 1 / s), v3(0, 0, 0), v3(0, -1, 0), 0);
+}
+
 static const Case cases[] = {
 	{"box", mk_box, IN_SOLID, false},
 	{"cylinder", mk_cyl, IN_SOLID, false},
@@ -225,6 +232,7 @@ static const Case cases[] = {
 	{"polygon", mk_polygon, IN_NEVER, false},
 	{"quadric ellipsoid", mk_quadric, IN_SOLID, true},
 	{"quadric hyperboloid", mk_hyperboloid, IN_SOLID, true},
+	{"quadric paraboloid", mk_paraboloid, IN_SOLID, true},
 };
 
 /* ---- the property sweep ------------------------------------------------- */
