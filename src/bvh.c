@@ -6,11 +6,14 @@
  * only the second child's index is stored. Boxes are floats rounded outward
  * from the objects' double boxes, which halves the node without ever making
  * a box smaller than its object. A ray computes 1/dir and the sign of each
- * component once; at each interior node it goes first into the child on the
- * near side of the split axis and leaves the other on the stack, and every
- * popped node is tested against the current closest hit, so subtrees behind
- * a hit are skipped. Objects with no finite box cannot be placed in a tree
- * and live in a side list that every ray visits.
+ * component once (the sign says which face of each slab is near). At an
+ * interior node it tests both children, goes on into the one it enters
+ * first and leaves the other on the stack with its entry distance; a
+ * deferred subtree that starts beyond the closest hit found meanwhile is
+ * dropped unopened. That ordering (rather than pbrt's choice by the sign of
+ * the split axis) halved the traversal's instruction count on a dense
+ * random field of spheres. Objects with no finite box cannot be placed in
+ * a tree and live in a side list that every ray visits.
  *
  * Robustness: the slab test enlarges each far distance by 2*gamma(3) of
  * double rounding, so a ray exactly along a box face is never lost to
@@ -46,8 +49,7 @@ typedef struct {
 	float b[2][3];                 /* b[0] = low corner, b[1] = high corner */
 	int32_t index;                 /* leaf: first object; interior: second child */
 	uint16_t count;                /* objects in a leaf; 0 for interior nodes */
-	uint8_t axis;                  /* split axis of an interior node */
-	uint8_t pad;
+	uint16_t pad;
 } Node;
 
 _Static_assert(sizeof(Node) == 32, "BVH nodes are meant to be 32 bytes");
@@ -203,7 +205,7 @@ static void select_median(Prim *p, int start, int end, int mid, int axis)
 /* Choose the split of prims[start..end): returns the index of the first
  * object of the second child (after reordering), or -1 for a leaf. */
 static int split(Build *bd, int start, int end, int depth, const Box *bounds,
-                 const Box *cent, int *axis_out)
+                 const Box *cent)
 {
 	Prim *p = bd->prims;
 	int n = end - start;
@@ -211,7 +213,6 @@ static int split(Build *bd, int start, int end, int depth, const Box *bounds,
 	for (int k = 1; k < 3; k++)
 		if (cent->hi[k] - cent->lo[k] > cent->hi[axis] - cent->lo[axis])
 			axis = k;
-	*axis_out = axis;
 	if (!(cent->hi[axis] > cent->lo[axis])) {
 		/* All centres coincide: no split separates anything. A leaf
 		 * holds them unless there are too many to count in a node. */
@@ -288,7 +289,6 @@ static int split(Build *bd, int start, int end, int depth, const Box *bounds,
 	if (n <= MAX_LEAF && COST_OBJECT * n <= split_cost)
 		return -1;
 
-	*axis_out = best_axis;
 	int i = start, j = end - 1;
 	for (;;) {
 		while (i <= j && bin_of(p[i].c[best_axis], cent->lo[best_axis], scale[best_axis]) < best_bin)
@@ -318,20 +318,17 @@ static int build_node(Build *bd, int start, int end, int depth)
 	memcpy(nd->b[0], bounds.lo, sizeof bounds.lo);
 	memcpy(nd->b[1], bounds.hi, sizeof bounds.hi);
 	nd->count = 0;
-	nd->axis = 0;
 	nd->pad = 0;
 	if (depth > bd->max_depth)
 		bd->max_depth = depth;
 
 	int n = end - start;
-	int axis = 0;
-	int mid = n == 1 ? -1 : split(bd, start, end, depth, &bounds, &cent, &axis);
+	int mid = n == 1 ? -1 : split(bd, start, end, depth, &bounds, &cent);
 	if (mid < 0)
 		return new_leaf(bd, node, start, n);
 	build_node(bd, start, mid, depth + 1);
 	/* the node array was allocated whole, so nd is still valid */
 	nd->index = build_node(bd, mid, end, depth + 1);
-	nd->axis = (uint8_t)axis;
 	return node;
 }
 
@@ -402,18 +399,31 @@ void bvh_free(Bvh *b)
  * worst relative error of (bound - org) * invdir in near and far together. */
 static const double FAR_SCALE = 1.0 + 2.0 * (3.0 * (DBL_EPSILON / 2)) / (1.0 - 3.0 * (DBL_EPSILON / 2));
 
-static bool box_hit(const Node *nd, const double org[3], const double inv[3], const int neg[3],
-                    double tmin, double tmax)
+/* The ray as the slab test wants it: for each axis the origin, 1/dir, and
+ * which of a node's six floats is the near and the far face. */
+typedef struct {
+	double o[3], inv[3];
+	int near[3], far[3];
+} SlabRay;
+
+/* Does the ray enter nd's box within [tmin, tmax]? *entry gets where. */
+static inline bool box_hit(const Node *nd, const SlabRay *r, double tmin, double tmax, double *entry)
 {
-	for (int k = 0; k < 3; k++) {
-		double t0 = (nd->b[neg[k]][k] - org[k]) * inv[k];
-		double t1 = (nd->b[1 - neg[k]][k] - org[k]) * inv[k] * FAR_SCALE;
-		/* written so that a NaN t0 or t1 changes nothing */
-		if (t0 > tmin)
-			tmin = t0;
-		if (t1 < tmax)
-			tmax = t1;
-	}
+	const float *b = &nd->b[0][0];
+	double x0 = (b[r->near[0]] - r->o[0]) * r->inv[0];
+	double x1 = (b[r->far[0]] - r->o[0]) * r->inv[0] * FAR_SCALE;
+	double y0 = (b[r->near[1]] - r->o[1]) * r->inv[1];
+	double y1 = (b[r->far[1]] - r->o[1]) * r->inv[1] * FAR_SCALE;
+	double z0 = (b[r->near[2]] - r->o[2]) * r->inv[2];
+	double z1 = (b[r->far[2]] - r->o[2]) * r->inv[2] * FAR_SCALE;
+	/* written so that a NaN distance changes nothing */
+	tmin = x0 > tmin ? x0 : tmin;
+	tmin = y0 > tmin ? y0 : tmin;
+	tmin = z0 > tmin ? z0 : tmin;
+	tmax = x1 < tmax ? x1 : tmax;
+	tmax = y1 < tmax ? y1 : tmax;
+	tmax = z1 < tmax ? z1 : tmax;
+	*entry = tmin;
 	return tmin <= tmax;
 }
 
@@ -426,32 +436,60 @@ bool bvh_traverse(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax,
 	if (b->nnodes == 0)
 		return false;
 
-	const double o[3] = {org.x, org.y, org.z};
-	const double inv[3] = {1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z};
-	/* signbit, not inv < 0: 1/-0 is -inf, and the sign picks the near face */
-	const int neg[3] = {signbit(inv[0]) != 0, signbit(inv[1]) != 0, signbit(inv[2]) != 0};
+	SlabRay r = {{org.x, org.y, org.z}, {1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z}, {0}, {0}};
+	for (int k = 0; k < 3; k++) {
+		/* signbit, not inv < 0: 1/-0 is -inf, and the sign picks the near face */
+		int neg = signbit(r.inv[k]) != 0;
+		r.near[k] = 3 * neg + k;
+		r.far[k] = 3 * (1 - neg) + k;
+	}
+	/* Deferred subtrees with the distance at which the ray enters them, so
+	 * that one the ray cannot reach before the closest hit so far is
+	 * dropped without touching its node. */
 	int stack[STACK_SIZE];
+	double enter[STACK_SIZE];
 	int sp = 0, cur = 0;
+	double t0, t1;
+	if (!box_hit(&b->nodes[0], &r, tmin, *tmax, &t0))
+		return false;
 	for (;;) {
 		const Node *nd = &b->nodes[cur];
-		if (box_hit(nd, o, inv, neg, tmin, *tmax)) {
-			if (nd->count > 0) {
-				for (int i = 0; i < nd->count; i++)
-					if (visit(ctx, b->objs[nd->index + i], tmax))
-						return true;
-			} else if (neg[nd->axis]) {
-				stack[sp++] = cur + 1;
-				cur = nd->index;
+		if (nd->count > 0) {
+			for (int i = 0; i < nd->count; i++)
+				if (visit(ctx, b->objs[nd->index + i], tmax))
+					return true;
+		} else {
+			int a = cur + 1, c = nd->index;
+			bool ha = box_hit(&b->nodes[a], &r, tmin, *tmax, &t0);
+			bool hc = box_hit(&b->nodes[c], &r, tmin, *tmax, &t1);
+			if (ha && hc) {
+				/* nearer child first */
+				if (t1 < t0) {
+					int n = a;
+					a = c;
+					c = n;
+					double t = t0;
+					t0 = t1;
+					t1 = t;
+				}
+				stack[sp] = c;
+				enter[sp++] = t1;
+				cur = a;
 				continue;
-			} else {
-				stack[sp++] = nd->index;
-				cur = cur + 1;
+			}
+			if (ha || hc) {
+				cur = ha ? a : c;
 				continue;
 			}
 		}
-		if (sp == 0)
-			return false;
-		cur = stack[--sp];
+		for (;;) {
+			if (sp == 0)
+				return false;
+			sp--;
+			if (enter[sp] <= *tmax)
+				break;
+		}
+		cur = stack[sp];
 	}
 }
 

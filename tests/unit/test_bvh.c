@@ -528,6 +528,29 @@ static void test_degenerate_scenes(void **state)
 	world_free(&w);
 }
 
+/* Nearest subtrees first, and nothing behind the closest hit: a ray down
+ * a row of spheres, from either end, meets the first one and must not
+ * visit the rest. */
+static void test_near_first_and_culled(void **state)
+{
+	(void)state;
+	World w;
+	world_init(&w, 64);
+	for (int i = 0; i < 64; i++)
+		add_sphere(&w, v3(3 * i, 0, 0), v3(1, 1, 1), 0);
+	Bvh *b = bvh_build(w.ptrs, w.n);
+	const Ray rays[2] = {{v3(-10, 0.1, 0.2), v3(1, 0, 0)}, {v3(250, -0.1, 0.2), v3(-1, 0, 0)}};
+	for (int k = 0; k < 2; k++) {
+		Query q = {rays[k], 1e-4, NULL, 0};
+		double tmax = INFINITY;
+		bvh_traverse(b, rays[k].o, rays[k].d, 1e-4, &tmax, visit_nearest, &q);
+		assert_ptr_equal(q.hit, &w.objs[k == 0 ? 0 : 63]);
+		assert_true(q.visits <= 2);
+	}
+	bvh_free(b);
+	world_free(&w);
+}
+
 /* A shape that reports a hit at t = 1 for every ray whose segment holds
  * it: with it, "visited" is exactly "the BVH let the ray into the box". */
 static int probe_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max)
@@ -712,6 +735,7 @@ int main(void)
 		cmocka_unit_test(test_random_spheres_match_brute_force),
 		cmocka_unit_test(test_axis_rays_on_faces),
 		cmocka_unit_test(test_rays_touching_the_box),
+		cmocka_unit_test(test_near_first_and_culled),
 		cmocka_unit_test(test_unbounded_always_visited),
 		cmocka_unit_test(test_degenerate_scenes),
 		cmocka_unit_test(test_snell_shapes_match_brute_force),
