@@ -4,7 +4,9 @@
  * The triangles sit under their own bounding volume hierarchy: a flat array
  * of nodes in depth-first order (the left child follows its parent, the
  * right child's index is stored), built by splitting at the median centroid
- * along the widest axis, and walked with a small explicit stack. The
+ * along the widest axis, and walked nearest child first with a small
+ * explicit stack, so that a caller asking for one crossing gets a true
+ * nearest-hit search (the cut shrinks as soon as its slots are full). The
  * ray/triangle test is the watertight one from triangle.c, so rays never
  * slip through the edges between neighbouring triangles.
  *
@@ -153,22 +155,35 @@ static Vec3 tri_hi(const MeshTri *t)
 
 typedef struct { Vec3 lo, hi, c; int idx; } BuildItem;
 
-static int cmp_x(const void *a, const void *b)
+static double centre_on(const BuildItem *it, int axis)
 {
-	double x = ((const BuildItem *)a)->c.x, y = ((const BuildItem *)b)->c.x;
-	return (x > y) - (x < y);
+	return axis == 0 ? it->c.x : axis == 1 ? it->c.y : it->c.z;
 }
 
-static int cmp_y(const void *a, const void *b)
+/* Reorders items so that items[k] is the one a full sort on `axis` would
+ * put there, with nothing greater before it and nothing smaller after it
+ * (quickselect: linear on average, which keeps the build O(n log n)). */
+static void select_nth(BuildItem *items, int n, int k, int axis)
 {
-	double x = ((const BuildItem *)a)->c.y, y = ((const BuildItem *)b)->c.y;
-	return (x > y) - (x < y);
-}
-
-static int cmp_z(const void *a, const void *b)
-{
-	double x = ((const BuildItem *)a)->c.z, y = ((const BuildItem *)b)->c.z;
-	return (x > y) - (x < y);
+	int lo = 0, hi = n - 1;
+	while (lo < hi) {
+		double pivot = centre_on(&items[lo + (hi - lo) / 2], axis);
+		int i = lo, j = hi;
+		while (i <= j) {
+			while (centre_on(&items[i], axis) < pivot) i++;
+			while (centre_on(&items[j], axis) > pivot) j--;
+			if (i <= j) {
+				BuildItem t = items[i];
+				items[i] = items[j];
+				items[j] = t;
+				i++;
+				j--;
+			}
+		}
+		if (k <= j) hi = j;
+		else if (k >= i) lo = i;
+		else return;
+	}
 }
 
 /* Builds the subtree over items[0..n) at nodes[*nn]; returns its index. */
@@ -194,8 +209,8 @@ static int build(BuildItem *items, int n, int offset, Node *nodes, int *nn, int 
 		return me;
 	}
 	int axis = ext.x >= ext.y ? (ext.x >= ext.z ? 0 : 2) : (ext.y >= ext.z ? 1 : 2);
-	qsort(items, (size_t)n, sizeof *items, axis == 0 ? cmp_x : axis == 1 ? cmp_y : cmp_z);
 	int half = n / 2;
+	select_nth(items, n, half, axis);
 	nd->count = 0;
 	build(items, half, offset, nodes, nn, depth + 1);
 	int r = build(items + half, n - half, offset + half, nodes, nn, depth + 1);
@@ -203,7 +218,8 @@ static int build(BuildItem *items, int n, int offset, Node *nodes, int *nn, int 
 	return me;
 }
 
-static bool slab(const Node *nd, Vec3 o, Vec3 inv, double tmax)
+/* Ray against a node's box over [0, tmax]; *tnear gets the entry distance. */
+static bool slab(const Node *nd, Vec3 o, Vec3 inv, double tmax, double *tnear)
 {
 	double t0 = 0, t1 = tmax;
 	double a, b;
@@ -219,6 +235,7 @@ static bool slab(const Node *nd, Vec3 o, Vec3 inv, double tmax)
 	if (a > b) { double t = a; a = b; b = t; }
 	if (a > t0) t0 = a;
 	if (b < t1) t1 = b;
+	*tnear = t0;
 	/* pbrt's guard: grow the far end by a few ulps so rounding in the
 	 * slab distances never culls a box the ray grazes */
 	return t0 <= t1 * (1 + 8e-16);
@@ -232,15 +249,36 @@ static int walk(const Mesh *m, const Object *o, const Ray *r, double lim, double
 	triangle_ray_setup(&tr, r);
 	Vec3 inv = v3(1.0 / r->d.x, 1.0 / r->d.y, 1.0 / r->d.z);
 	int stack[STACK_MAX], sp = 0, n = 0;
+	double entry[STACK_MAX];      /* each stacked node's entry distance */
 	if (m->nnodes == 0) return 0;
-	stack[sp++] = 0;
-	double tcut = tmax;
+	double tcut = tmax, tn;
+	if (!slab(&m->nodes[0], r->o, inv, tcut, &tn)) return 0;
+	stack[sp] = 0;
+	entry[sp++] = tn;
 	while (sp > 0) {
-		const Node *nd = &m->nodes[stack[--sp]];
-		if (!slab(nd, r->o, inv, tcut)) continue;
+		sp--;
+		if (entry[sp] > tcut) continue;   /* the cut moved past it meanwhile */
+		const Node *nd = &m->nodes[stack[sp]];
 		if (nd->count == 0) {
-			stack[sp++] = nd->right;
-			stack[sp++] = (int)(nd - m->nodes) + 1;
+			/* children nearest first, so that once the caller's slots are
+			 * full the shrinking cut prunes the far side */
+			int l = (int)(nd - m->nodes) + 1, rc = nd->right;
+			double tl, tr2;
+			bool hl = slab(&m->nodes[l], r->o, inv, tcut, &tl);
+			bool hr = slab(&m->nodes[rc], r->o, inv, tcut, &tr2);
+			if (hl && hr) {
+				bool lnear = tl <= tr2;
+				stack[sp] = lnear ? rc : l;        /* the far one first */
+				entry[sp++] = lnear ? tr2 : tl;
+				stack[sp] = lnear ? l : rc;
+				entry[sp++] = lnear ? tl : tr2;
+			} else if (hl) {
+				stack[sp] = l;
+				entry[sp++] = tl;
+			} else if (hr) {
+				stack[sp] = rc;
+				entry[sp++] = tr2;
+			}
 			continue;
 		}
 		for (int i = nd->start; i < nd->start + nd->count; i++) {
