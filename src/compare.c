@@ -388,8 +388,8 @@ static void hash_file_tree(Hash *h, IncludeSearch *is, const char *path)
 	if (!text)
 		return;
 	is->seen[is->nseen++] = strdup(path);
-	hash_str(h, path);
 	hash_bytes(h, text, len);
+	hash_bytes(h, "", 1);
 	for (char *p = text; (p = strstr(p, "#include")) != NULL;) {
 		p += 8;
 		while (*p == ' ' || *p == '\t')
@@ -438,8 +438,12 @@ static char *cache_key(const Config *c, char **pov_args, int nargs, const char *
 	}
 	free(log);
 
+	/* the switches, but not where the scene lives: the same scene in
+	 * another checkout should find its picture */
 	for (int i = 0; i < nargs; i++)
-		hash_str(&h, pov_args[i]);
+		if (pov_args[i] != c->scene &&
+		    !(is_switch(pov_args[i], 'I') && pov_args[i] + 2 == c->scene))
+			hash_str(&h, pov_args[i]);
 
 	IncludeSearch is = {.ndirs = 0};
 	char *scene_dir = strdup(c->scene);
