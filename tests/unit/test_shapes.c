@@ -385,6 +385,47 @@ static void test_properties(void **state)
 	assert_int_equal(total_fails, 0);
 }
 
+/* Awkward rays never give NaN, infinite t, NaN normals or more crossings
+ * than asked for: a zero direction, axis-aligned directions (zeros in the
+ * slab divisions), origins at the shape's centre, on its axis and exactly
+ * on a hit point, and a max of 1. */
+static void test_degenerate_rays(void **state)
+{
+	(void)state;
+	long bad = 0, tried = 0;
+	Vec3 dirs[] = {{0, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, -1}, {1e-300, 0, 1},
+	               {1e300, 1, 0}, {0.3, 0.4, 0.5}};
+	for (size_t ci = 0; ci < sizeof cases / sizeof cases[0]; ci++) {
+		Scene sc = {0};
+		Object *o = cases[ci].make(&sc, 1, v3(0, 0, 0));
+		Vec3 orgs[6] = {{0, 0, 0}, {0, 5, 0}, {5, 0, 0}, {0, 0, -5}, {-0.3, -1, 0.2}, {0, 0, 0}};
+		Isect first[ISECT_MAX];
+		Ray probe = {v3(0.1, 0.2, -7), v3(0, 0, 1)};
+		if (o->ops->intersect(o, &probe, 0, INFINITY, first, ISECT_MAX) > 0) orgs[5] = first[0].p_local;
+		for (int oi = 0; oi < 6; oi++)
+			for (size_t di = 0; di < sizeof dirs / sizeof dirs[0]; di++)
+				for (int max = 1; max <= ISECT_MAX; max += ISECT_MAX - 1) {
+					Isect buf[ISECT_MAX];
+					Ray r = {orgs[oi], dirs[di]};
+					int n = o->ops->intersect(o, &r, 0, INFINITY, buf, max);
+					tried++;
+					if (n < 0 || n > max) bad++;
+					for (int i = 0; i < n && i < max; i++) {
+						Vec3 nn = o->ops->normal(o, &buf[i]);
+						if (!isfinite(buf[i].t) || !(buf[i].t > 0) || !isfinite(nn.x) || !isfinite(nn.y) ||
+						    !isfinite(nn.z) || !isfinite(buf[i].p_local.x)) {
+							bad++;
+							fprintf(stderr, "  %s: bad hit from origin %d dir %zu\n", cases[ci].name, oi, di);
+						}
+					}
+					(void)o->ops->inside(o, r.o);
+				}
+		arena_free(&sc.arena);
+	}
+	printf("degenerate rays: %ld tried, %ld bad\n", tried, bad);
+	assert_int_equal(bad, 0);
+}
+
 /* ---- exact values -------------------------------------------------------- */
 
 static int hits(const Object *o, Vec3 org, Vec3 dir, Isect *buf)
@@ -682,6 +723,7 @@ int main(void)
 		cmocka_unit_test(test_disc_triangle_polygon),
 		cmocka_unit_test(test_quadric),
 		cmocka_unit_test(test_mesh),
+		cmocka_unit_test(test_degenerate_rays),
 		cmocka_unit_test(test_properties),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
