@@ -349,9 +349,10 @@ static bool mesh_inside(const Object *o, Vec3 p)
 static bool mesh_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 {
 	const Mesh *m = o->data;
+	/* an empty mesh keeps its zero box: it bounds nothing, which is true */
 	*lo = m->lo;
 	*hi = m->hi;
-	return m->ntris > 0;
+	return true;
 }
 
 static const TextureStack *mesh_hit_texture(const Object *o, const Isect *h)

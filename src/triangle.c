@@ -9,6 +9,12 @@
  * weights, which puts it on the triangle's plane to within rounding of the
  * vertices rather than of the ray origin. Triangles are not solids: their
  * inside test is always false, as in POV-Ray.
+ *
+ * POV-Ray instead intersects the plane and tests the point against the
+ * edges in the plane of the dominant axis, edges included. Away from edges
+ * both agree exactly; on an edge shared by two triangles POV-Ray may count
+ * the hit twice or (through rounding) not at all, where this test counts
+ * it once, by a fixed tie-break (see triangle_ray_hit).
  */
 #include "shapes.h"
 #include "stats.h"
