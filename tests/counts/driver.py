@@ -8,7 +8,7 @@ to expect; the counts are deterministic, so the expectations are exact:
   // expect: reflected_rays == 0    a JSON key compared with a number or a key
   // expect: camera_rays == pixels
   // expect: effects has shadows    / effects lacks reflection
-  // base: other.pov                render another case with the same switches
+  // base: other.cnt                render another case (with its own switches)
   // same-as-base: camera_rays shadow_rays       these counts must be equal
   // more-than-base: reflected_rays              these must be larger
   // threads-agree: 1 2             every count equal for +WT1 and +WT2
@@ -36,6 +36,18 @@ def directives(path):
     return out
 
 
+def case_switches(d):
+    """A case's own snell-test switches; -A unless it asks for antialiasing."""
+    switches = []
+    for k, v in d:
+        if k == "snell-test":
+            switches += v.split()
+    if not any(s.lower().startswith(("+a", "-a")) and not s.lower().startswith(("+am", "+ag"))
+               for s in switches):
+        switches.append("-A")
+    return switches
+
+
 def render(snell, scene, switches, extra=()):
     with tempfile.TemporaryDirectory() as tmp:
         stats = os.path.join(tmp, "stats.json")
@@ -61,13 +73,7 @@ def value(stats, word):
 def main():
     snell, scene = sys.argv[1], sys.argv[2]
     d = directives(scene)
-    switches = []
-    for k, v in d:
-        if k == "snell-test":
-            switches += v.split()
-    if not any(s.lower().startswith(("+a", "-a")) and not s.lower().startswith(("+am", "+ag"))
-               for s in switches):
-        switches.append("-A")
+    switches = case_switches(d)
     stats = render(snell, scene, switches)
     failures = []
     base = None
@@ -89,7 +95,8 @@ def main():
             if not ok:
                 failures.append("%s: got %s %s %s" % (v, a, op, b))
         elif k == "base":
-            base = render(snell, os.path.join(os.path.dirname(scene), v), switches)
+            path = os.path.join(os.path.dirname(scene), v)
+            base = render(snell, path, case_switches(directives(path)))
         elif k in ("same-as-base", "more-than-base"):
             if base is None:
                 failures.append(k + " without base")
