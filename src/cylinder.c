@@ -186,9 +186,12 @@ static Object *make(Scene *s, Vec3 a, double ra, Vec3 b, double rb, bool open, b
 		/* POV-Ray's two tests for "really a cylinder": equal radii, and a
 		 * taper so slight that it vanishes in canonical space */
 		double big = fmax(ra, rb), small = fmin(ra, rb);
-		if (fabs(ra - rb) < 1e-10 || (big - small) * (big - small) / big < 1e-10) {
+		if (fabs(ra - rb) < 1e-10) {
 			cyl = true;
 			ra = rb;      /* POV-Ray keeps the second (apex) radius */
+		} else if ((big - small) * (big - small) / big < 1e-10) {
+			cyl = true;
+			ra = rb = big;  /* tested after its swap: the apex is the big end */
 		}
 	}
 	c->cylinder = cyl;
