@@ -2,7 +2,7 @@
 """bench/report.py: turn bench/run.sh's raw measurements into tables.
 
 Input: results.tsv (one line per render: part, scene, renderer, run, wall
-seconds, peak KB, parse/build/trace seconds, status, image) and compare.tsv
+seconds, peak KB, CPU seconds, parse/build/trace seconds, status, image) and compare.tsv
 (part, scene, PSNR dB, percent of pixels off by more than 0.02). Every
 figure is the median over the runs that succeeded; a failed run is left
 out and counted. The goals of issue 5 are checked at the end; they are
@@ -23,9 +23,9 @@ failed = defaultdict(int)
 order = []
 for line in open(paths[0]):
     f = line.rstrip("\n").split("\t")
-    if len(f) < 11:
+    if len(f) < 12:
         continue
-    part, scene, who, run, wall, peak, parse, build, trace, status, _ = f
+    part, scene, who, run, wall, peak, cpu, parse, build, trace, status, _ = f
     key = (part, scene, who)
     if key not in runs and key not in failed:
         order.append(key)
@@ -33,7 +33,7 @@ for line in open(paths[0]):
         failed[key] += 1
         runs.setdefault(key, [])
         continue
-    runs[key].append({"wall": float(wall), "peak": float(peak), "parse": float(parse),
+    runs[key].append({"wall": float(wall), "peak": float(peak), "cpu": float(cpu), "parse": float(parse),
                       "build": float(build), "trace": float(trace)})
 
 quality = {}
@@ -85,17 +85,18 @@ for s in scene_names:
     pw, sw = med(("scenes", s, "povray"), "wall"), med(("scenes", s, "snell"), "wall")
     pt, st = med(("scenes", s, "povray"), "trace"), med(("scenes", s, "snell"), "trace")
     pm, sm = med(("scenes", s, "povray"), "peak"), med(("scenes", s, "snell"), "peak")
+    pc, sc = med(("scenes", s, "povray"), "cpu"), med(("scenes", s, "snell"), "cpu")
     q = quality.get(("scenes", s), (float("nan"), float("nan")))
     ratio = pw / sw if sw > 0 else float("nan")
     rows.append([s + note_failures("scenes", s), fmt(pw), fmt(sw), fmt(ratio, ".2f", "x"),
-                 fmt(pt), fmt(st), fmt(pm / 1024, ".1f"), fmt(sm / 1024, ".1f"),
+                 fmt(pt), fmt(st), fmt(pc), fmt(sc), fmt(pm / 1024, ".1f"), fmt(sm / 1024, ".1f"),
                  fmt(q[0], ".1f"), fmt(q[1], ".2f")])
     if not math.isnan(ratio):
         goals.append(("%s: snell >= 3x faster than POV-Ray at >= 40 dB" % s,
                       ratio >= 3 and q[0] >= 40, "%.2fx, %s dB" % (ratio, fmt(q[0], ".1f"))))
 if rows:
-    table("Scenes (median wall s; trace s = render loop only; peak MB; PSNR of snell vs POV-Ray)",
-          ["scene", "povray s", "snell s", "speed-up", "pov trace", "snell trace",
+    table("Scenes (median wall s; trace s = render loop only; CPU s = user+sys; peak MB; PSNR of snell vs POV-Ray)",
+          ["scene", "povray s", "snell s", "speed-up", "pov trace", "snell trace", "pov CPU", "snell CPU",
            "pov MB", "snell MB", "PSNR dB", "% off>0.02"], rows)
 
 # scaling
@@ -110,11 +111,11 @@ for n in sizes:
             continue
         rows.append([str(n), who + note_failures(part, "spheres") if who == "povray" else who,
                      fmt(med(key, "parse")), fmt(med(key, "build")), fmt(med(key, "trace")),
-                     fmt(med(key, "wall")), fmt(med(key, "peak") / 1024, ".1f"),
+                     fmt(med(key, "wall")), fmt(med(key, "cpu")), fmt(med(key, "peak") / 1024, ".1f"),
                      fmt(q[0], ".1f") if who == "snell" else ""])
 if rows:
     table("Scaling: bench/scenes/spheres.pov, Declare=N=... (parse/build/render/wall s, peak MB)",
-          ["N", "renderer", "parse", "build", "render", "wall", "peak MB", "PSNR dB"], rows)
+          ["N", "renderer", "parse", "build", "render", "wall", "CPU", "peak MB", "PSNR dB"], rows)
     if len(sizes) >= 2:
         lo, hi = sizes[0], sizes[-1]
         for who in ("povray", "snell"):
@@ -133,8 +134,8 @@ if len(parts) == 2:
     rows = []
     for p in parts:
         key = (p, scene, "snell")
-        rows.append([p.split("-")[1], fmt(med(key, "wall")), fmt(med(key, "trace"))])
-    table("Threads: snell on %s" % scene, ["threads", "wall s", "trace s"], rows)
+        rows.append([p.split("-")[1], fmt(med(key, "wall")), fmt(med(key, "trace")), fmt(med(key, "cpu"))])
+    table("Threads: snell on %s" % scene, ["threads", "wall s", "trace s", "CPU s"], rows)
     t1, tn = med((one, scene, "snell"), "trace"), med((many, scene, "snell"), "trace")
     if tn > 0:
         k = int(many.split("-")[1])

@@ -12,12 +12,14 @@
 #             from --stats JSON, POV-Ray's from its own statistics).
 #   threads   snell on one scene with 1 thread and with --threads threads.
 #   startup   snell (and POV-Ray) on an empty scene at 1x1, median wall.
+#   bvh       bench/bvh_bench.c, the tree
+#             alone at the --sizes, compiled against src/libsnell.a.
 # Wall times include process start-up and writing the image, as a user sees
 # them; the separate parse/build/trace figures do not.
 #
 # Usage: bench/run.sh [--quick] [--res WxH] [--runs N] [--threads N]
 #          [--sizes "1000 10000 ..."] [--scale-res WxH] [--scale-runs N]
-#          [--only scenes,scaling,threads,startup] [--snell PATH]
+#          [--only scenes,scaling,threads,startup,bvh] [--snell PATH]
 #          [--povray PATH] [--keep DIR] [--markdown]
 # --quick is a smoke run of about a minute (320x240, one run, 1k and 10k
 # spheres). Without a built snell (src/snell) only POV-Ray's columns are
@@ -33,7 +35,7 @@ threads=2
 sizes="1000 10000 100000 1000000"
 scale_res=640x480
 scale_runs=1
-only=scenes,scaling,threads,startup
+only=scenes,scaling,threads,startup,bvh
 snell=${SNELL:-$top/src/snell}
 povray=${POVRAY:-povray}
 keep=
@@ -90,7 +92,8 @@ want() { [[ ,$only, == *,$1,* ]]; }
 
 # One render; the part names the configuration, so part-scene-renderer-run
 # names its files. Appends a line to results.tsv:
-#   part  scene  renderer  run  wall_s  peak_kb  parse_s  build_s  trace_s  status  image
+#   part scene renderer run wall_s peak_kb cpu_s parse_s build_s trace_s status image
+# (cpu_s = user + system seconds: steadier than wall time on a busy machine)
 # POV-Ray's own switches first, so the same list serves both renderers
 # (snell accepts POV-Ray's switches; -D is accepted and ignored).
 render() {
@@ -108,7 +111,7 @@ render() {
 		cmd=("$snell" "${args[@]}" "--stats=$log.json")
 	fi
 	local t0=$EPOCHREALTIME
-	/usr/bin/time -f %M -o "$log.mem" "${cmd[@]}" >"$log.out" 2>"$log.err" </dev/null
+	/usr/bin/time -f '%M %U %S' -o "$log.mem" "${cmd[@]}" >"$log.out" 2>"$log.err" </dev/null
 	local rc=$?
 	local t1=$EPOCHREALTIME
 	local status=ok
@@ -119,9 +122,10 @@ part, name, who, run, t0, t1, log, status, png = sys.argv[1:]
 wall = float(t1) - float(t0)
 try:
     # /usr/bin/time writes a "Command exited with non-zero status" line first on failure
-    peak = open(log + ".mem").read().split()[-1]
-except (OSError, IndexError):
-    peak = "nan"
+    peak, user, system = open(log + ".mem").read().splitlines()[-1].split()
+    cpu = "%.3f" % (float(user) + float(system))
+except (OSError, IndexError, ValueError):
+    peak = cpu = "nan"
 parse = build = trace = "nan"
 if who == "snell":
     try:
@@ -135,7 +139,7 @@ else:
         m = re.search(label + r" Time:.*?\(([0-9.]+) seconds\)", err)
         return m.group(1) if m else "nan"
     parse, build, trace = secs("Parse"), secs("Bounding"), secs("Trace")
-print("\t".join([part, name, who, run, "%.6f" % wall, peak, parse, build, trace, status, png]))
+print("\t".join([part, name, who, run, "%.6f" % wall, peak, cpu, parse, build, trace, status, png]))
 EOF
 	[ "$status" = ok ] || echo "  $who failed on $name (exit $rc): see $log.err" >&2
 }
@@ -162,6 +166,8 @@ renderers=(povray)
 [ $have_snell = 1 ] && renderers+=(snell)
 echo "snell bench: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) CPUs ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')), $("$povray" --version 2>&1 | grep -m1 POV-Ray), snell at $snell$([ $have_snell = 1 ] || echo ' (missing)')"
 echo "settings: $res $aa +WT$threads, $runs runs; scaling $scale_res, sizes $sizes, $scale_runs run(s)"
+# Other work on the machine skews every figure; say how much there was.
+echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 if want scenes; then
 	for scene in "$here"/scenes/*.pov; do
@@ -197,6 +203,18 @@ if want threads && [ $have_snell = 1 ]; then
 	done
 fi
 
+if want bvh; then
+	lib=$(dirname "$snell")/libsnell.a
+	if [ ! -f "$lib" ]; then
+		echo "note: no $lib, so no BVH-only figures" >&2
+	elif ${CC:-cc} -std=c11 -O2 -D_POSIX_C_SOURCE=200809L -I"$top/src" -I"$(dirname "$snell")/.." \
+	        "$here/bvh_bench.c" "$lib" -lm -o "$work/bvh_bench"; then
+		echo
+		echo "BVH alone (bench/bvh_bench.c: random unit spheres at constant density, rays across the cube)"
+		"$work/bvh_bench" -r 200000 $sizes
+	fi
+fi
+
 if want startup; then
 	echo "startup ..." >&2
 	for run in $(seq 1 11); do
@@ -206,6 +224,7 @@ if want startup; then
 	done
 fi
 
+echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
 python3 "$here/report.py" $markdown "$raw" "$work/compare.tsv"
 [ -n "$keep" ] && echo "images, logs and raw figures kept in $work"
 exit 0
