@@ -109,3 +109,77 @@ tests_unit_test_image_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 tests_unit_test_image_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
 tests_unit_test_image_LINK = $(CXXLINK)
 endif
+
+# Front end: exact token and diagnostic cases, one data file each (input,
+# then "==== expect exit N ====" and the exact output), run through
+# tests/frontcheck; the grammar check; lexer and expression unit tests.
+TEST_EXTENSIONS += .tok .diag
+TOK_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/front-driver.sh
+AM_TOK_LOG_FLAGS = $(top_builddir)/tests/frontcheck
+DIAG_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/front-driver.sh
+AM_DIAG_LOG_FLAGS = $(top_builddir)/tests/frontcheck
+check_PROGRAMS += tests/frontcheck
+tests_frontcheck_SOURCES = tests/frontcheck.c
+tests_frontcheck_LDADD = src/libsnell.a $(OIIO_LIBS) -lm
+tests_frontcheck_LINK = $(CXXLINK)
+FRONT_TESTS = \
+	tests/lexer/bom-words.tok \
+	tests/lexer/comments.tok \
+	tests/lexer/directives.tok \
+	tests/lexer/illegal-char.tok \
+	tests/lexer/numbers.tok \
+	tests/lexer/open-comment.tok \
+	tests/lexer/open-string.tok \
+	tests/lexer/punct.tok \
+	tests/lexer/strings.tok \
+	tests/lexer/whitespace.tok \
+	tests/parse/array-bounds.diag \
+	tests/parse/bad-component.diag \
+	tests/parse/camera-angle.diag \
+	tests/parse/camera-order-mirror.diag \
+	tests/parse/camera-ortho-quirk.diag \
+	tests/parse/camera-twice.diag \
+	tests/parse/case-sensitive.diag \
+	tests/parse/declare-reserved.diag \
+	tests/parse/deep-nesting.diag \
+	tests/parse/directives.diag \
+	tests/parse/endless-loop.diag \
+	tests/parse/error-directive.diag \
+	tests/parse/expr-colours.diag \
+	tests/parse/expr-functions.diag \
+	tests/parse/expr-operators.diag \
+	tests/parse/expr-strings.diag \
+	tests/parse/extra-brace.diag \
+	tests/parse/global-settings.diag \
+	tests/parse/keyword-in-block.diag \
+	tests/parse/lazy-used.diag \
+	tests/parse/light-radius-no-spot.diag \
+	tests/parse/lights.diag \
+	tests/parse/macro-arity.diag \
+	tests/parse/macro-recursion.diag \
+	tests/parse/missing-brace.diag \
+	tests/parse/missing-include.diag \
+	tests/parse/missing-semicolon.diag \
+	tests/parse/no-version.diag \
+	tests/parse/semicolon-in-block.diag \
+	tests/parse/srgb-before-gamma.diag \
+	tests/parse/unclosed-if.diag \
+	tests/parse/undeclared.diag \
+	tests/parse/unknown-in-block.diag \
+	tests/parse/unsupported-shape.diag \
+	tests/parse/version-late.diag \
+	tests/parse/version-too-new.diag \
+	tests/parse/version36.diag
+TESTS += $(FRONT_TESTS) tests/grammar-check.sh
+if HAVE_CMOCKA
+check_PROGRAMS += tests/unit/test_lexer tests/unit/test_expr
+TESTS += tests/unit/test_lexer tests/unit/test_expr
+tests_unit_test_lexer_SOURCES = tests/unit/test_lexer.c
+tests_unit_test_lexer_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+tests_unit_test_lexer_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
+tests_unit_test_lexer_LINK = $(CXXLINK)
+tests_unit_test_expr_SOURCES = tests/unit/test_expr.c
+tests_unit_test_expr_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+tests_unit_test_expr_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
+tests_unit_test_expr_LINK = $(CXXLINK)
+endif

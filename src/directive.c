@@ -296,6 +296,21 @@ void dir_free(Parse *p)
 	p->rng = NULL;
 }
 
+void dir_open_text(Parse *p, const char *name, const char *text)
+{
+	TokFile *f = calloc(1, sizeof *f);
+	f->len = strlen(text);
+	f->text = malloc(f->len + 1);
+	memcpy(f->text, text, f->len + 1);
+	f->path = strdup(name);
+	f->name = diag_register_source(name, f->text, f->len);
+	p->files = realloc(p->files, (size_t)(p->nfiles + 1) * sizeof *p->files);
+	p->files[p->nfiles++] = f;
+	lex_file(f->name, f->text, f->len, &f->toks);
+	SrcLoc none = {NULL, 0, 0};
+	frame_push(p, FR_FILE, f, 0, f->toks.n, none);
+}
+
 void dir_open_main(Parse *p, const char *path)
 {
 	const TokFile *f = load(p, path, path);
@@ -402,6 +417,8 @@ static Token raw_ident(Parse *p, const char *ctx)
 
 static bool truth(double v) { return fabs(v) > 1e-10; }
 
+/* if = "#if" "(" expr ")" tokens { "#elseif" "(" expr ")" tokens } [ "#else" tokens ]
+ *     "#end" ; */
 static void do_if(Parse *p, const Token *d, bool cond)
 {
 	for (;;) {
@@ -420,6 +437,7 @@ static void do_if(Parse *p, const Token *d, bool cond)
 	}
 }
 
+/* ifdef = ("#ifdef" | "#ifndef") "(" IDENT ")" tokens [ "#else" tokens ] "#end" ; */
 static void do_ifdef(Parse *p, const Token *d, bool want)
 {
 	Token paren = tok_raw_next(p);
@@ -441,6 +459,7 @@ static void do_ifdef(Parse *p, const Token *d, bool want)
 	do_if(p, d, defined == want);
 }
 
+/* while = "#while" "(" expr ")" tokens "#end" ; */
 static void do_while(Parse *p, const Token *d)
 {
 	int cond_pos = top(p)->pos;
@@ -458,6 +477,7 @@ static bool for_continues(const Ctl *c)
 	return c->step > 0 ? v <= c->end + 1e-10 : v >= c->end - 1e-10;
 }
 
+/* for = "#for" "(" IDENT "," float "," float [ "," float ] ")" tokens "#end" ; */
 static void do_for(Parse *p, const Token *d)
 {
 	expect_punct(p, '(', "after #for");
@@ -493,6 +513,7 @@ static void do_for(Parse *p, const Token *d)
 	}
 }
 
+/* case = ( "#case" "(" expr ")" | "#range" "(" float "," float ")" ) tokens ; */
 static bool case_matches(Parse *p, const Token *t, double v)
 {
 	if (t->code == KW_ELSE)
@@ -507,6 +528,7 @@ static bool case_matches(Parse *p, const Token *t, double v)
 	return lo <= v && v <= hi;
 }
 
+/* switch = "#switch" "(" expr ")" { case } [ "#else" tokens ] "#end" ; */
 static void do_switch(Parse *p, const Token *d)
 {
 	double v = expr_paren_float(p);
@@ -603,6 +625,7 @@ static void do_break(Parse *p, const Token *d)
 	diag_error(d->loc, "#break outside #switch, #while, #for or a macro");
 }
 
+/* macro = "#macro" IDENT "(" [ IDENT { "," IDENT } ] ")" tokens "#end" ; */
 static void do_macro(Parse *p, const Token *d)
 {
 	Token name = raw_ident(p, "a macro name");
@@ -645,6 +668,8 @@ static void do_macro(Parse *p, const Token *d)
 	s->val.ptr = m;
 }
 
+/* macro_call = IDENT "(" [ argument { "," argument } ] ")" ;
+ * argument = IDENT | rvalue ; */
 static void call_macro(Parse *p, const Token *name, Macro *m)
 {
 	expect_punct(p, '(', "to start the arguments of a macro call");
@@ -695,6 +720,7 @@ static void call_macro(Parse *p, const Token *name, Macro *m)
 	}
 }
 
+/* include = "#include" string_expr ; */
 static void do_include(Parse *p, const Token *d)
 {
 	char *name;
@@ -771,6 +797,9 @@ static Value *declare_target(Parse *p, bool local, Token *name)
 	return &a->elem[idx];
 }
 
+/* declare = "#declare" declare_body ;
+ * declare_body = [ "deprecated" [ "once" ] STRING ] IDENT { "[" float "]" } "=" rvalue [
+ *     ";" ] ; */
 static void do_declare(Parse *p, const Token *d, bool local)
 {
 	Token name;
@@ -779,7 +808,13 @@ static void do_declare(Parse *p, const Token *d, bool local)
 	if (eq.t.kind != TK_PUNCT || eq.t.code != '=')
 		parse_expected(p, &eq, "'=' after the name in #declare");
 	Value v;
+	int saved_frame = p->declare_frame;
+	Token saved_name = p->declare_name;
+	p->declare_frame = p->nframes;
+	p->declare_name = name;
 	parse_rvalue(p, &v);
+	p->declare_frame = saved_frame;
+	p->declare_name = saved_name;
 	bool numeric = v.kind == VAL_FLOAT || v.kind == VAL_VECTOR || v.kind == VAL_COLOUR;
 	if (p->have_look) {
 		if (p->look.t.kind == TK_PUNCT && p->look.t.code == ';') {
@@ -796,6 +831,12 @@ static void do_declare(Parse *p, const Token *d, bool local)
 		           val_kind_name(v.kind), name.len, name.text);
 	}
 	(void)d;
+	if (v.kind == VAL_COLOUR) {
+		/* POV-Ray keeps declared colours in single precision; so do we, so
+		 * that str() of a component prints what povray prints. */
+		for (int i = 0; i < 5; i++)
+			v.v[i] = (float)v.v[i];
+	}
 	*dst = v;
 }
 
@@ -806,6 +847,7 @@ static void do_undef(Parse *p)
 		diag_warning(id.loc, "#undef of `%.*s`, which is not declared", id.len, id.text);
 }
 
+/* version = "#version" [ "unofficial" ] float [ ";" ] ; */
 static void do_version(Parse *p, const Token *d)
 {
 	const Token *t = raw_peek(p);
@@ -840,6 +882,9 @@ static void do_message(Parse *p, const Token *d)
 	}
 }
 
+/* directive = declare | "#local" declare_body | "#undef" IDENT | if | ifdef | while |
+ *     for | switch | "#break" | macro | include | "#default" default | version |
+ *     ("#debug" | "#warning" | "#error") string_expr ; */
 static void run_directive(Parse *p, const Token *d)
 {
 	if (d->code != KW_VERSION && d->code != KW_DEBUG)
@@ -882,6 +927,13 @@ static void fill(Parse *p)
 		if (t.kind != TK_EOF)
 			top(p)->pos++;
 		if (t.kind == TK_DIRECTIVE) {
+			/* A #declare meeting the next #declare of the same source before
+			 * its value ended: the ';' is missing. Saying so here points at
+			 * the right place instead of wherever the value would end. */
+			if ((t.code == KW_DECLARE || t.code == KW_LOCAL) && p->declare_frame == p->nframes &&
+			    p->lang_version >= 3.5)
+				diag_error(t.loc, "expected ';' to end the #declare of `%.*s` (line %d) before this "
+				           "directive", p->declare_name.len, p->declare_name.text, p->declare_name.loc.line);
 			run_directive(p, &t);
 			continue;
 		}

@@ -75,6 +75,8 @@ typedef struct Parse {
 	bool version_seen;
 	bool statement_seen;           /* anything before the first #version? */
 	int depth;                     /* nesting guard for the recursive parsers */
+	int declare_frame;             /* frame of the #declare whose value is being read, 0 = none */
+	Token declare_name;
 	/* the parser's own state (parser.c) */
 	int ncameras;
 	CameraSpec camera;
@@ -90,6 +92,9 @@ void dir_init(Parse *p, const Options *opt, Scene *scene);
 void dir_free(Parse *p);
 /* Open the main scene file (errors are diag_fatal). */
 void dir_open_main(Parse *p, const char *path);
+
+/* Read scene text from memory instead (unit tests). */
+void dir_open_text(Parse *p, const char *name, const char *text);
 
 /* The next parser-level token, directives run and macros expanded. */
 const PTok *tok_peek(Parse *p);

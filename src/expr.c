@@ -117,6 +117,7 @@ static void arith(Parse *p, Value *a, Value *b, int op, SrcLoc at)
 	(void)p;
 }
 
+/* mul = unary { ( "*" | "/" ) unary } ; */
 static void mul_level(Parse *p, Value *out)
 {
 	unary(p, out);
@@ -131,6 +132,7 @@ static void mul_level(Parse *p, Value *out)
 	}
 }
 
+/* add = mul { ( "+" | "-" ) mul } ; */
 void expr_add(Parse *p, Value *out)
 {
 	mul_level(p, out);
@@ -156,6 +158,7 @@ static int rel_op(const PTok *t)
 	return 0;
 }
 
+/* rel = add { ( "<" | "<=" | "=" | "!=" | ">=" | ">" ) add } ; */
 static void rel_level(Parse *p, Value *out)
 {
 	expr_add(p, out);
@@ -181,6 +184,7 @@ static void rel_level(Parse *p, Value *out)
 	}
 }
 
+/* logical = rel { ( "&" | "|" ) rel } ; */
 static void logic_level(Parse *p, Value *out)
 {
 	rel_level(p, out);
@@ -197,6 +201,7 @@ static void logic_level(Parse *p, Value *out)
 	}
 }
 
+/* full = logical [ "?" full ":" full ] ; */
 void expr_full(Parse *p, Value *out)
 {
 	SrcLoc at = tok_peek(p)->t.loc;
@@ -214,6 +219,7 @@ void expr_full(Parse *p, Value *out)
 	p->depth--;
 }
 
+/* unary = ( "-" | "+" | "!" ) unary | primary ; */
 static void unary(Parse *p, Value *out)
 {
 	const PTok *t = tok_peek(p);
@@ -414,6 +420,20 @@ static Array *array_of(Parse *p, const PTok *t)
 	return t->sym->val.ptr;
 }
 
+/* builtin = constant | function ;
+ * constant = "pi" | "true" | "false" | "yes" | "no" | "on" | "off" | "clock" |
+ *     "clock_on" | "version" | "x" | "y" | "z" | "t" | "u" | "v" ;
+ * function = ( "abs" | "acos" | "acosh" | "asin" | "asinh" | "atan" | "atanh" | "ceil" |
+ *     "cos" | "cosh" | "degrees" | "exp" | "floor" | "int" | "ln" | "log" | "radians" |
+ *     "sin" | "sinh" | "sqrt" | "tan" | "tanh" | "seed" | "rand" | "chr" | "strlen" |
+ *     "asc" | "val" | "strupr" | "strlwr" | "file_exists" | "vlength" | "vnormalize" )
+ *     "(" full ")" | ( "atan2" | "div" | "mod" | "pow" | "strcmp" | "vdot" | "vcross" |
+ *     "vrotate" ) "(" full "," full ")" | ( "max" | "min" | "concat" ) "(" full { ","
+ *     full } ")" | "select" "(" full "," full "," full [ "," full ] ")" | "vaxis_rotate"
+ *     "(" full "," full "," full ")" | "str" "(" full "," full "," full ")" | "vstr" "("
+ *     full "," full "," full "," full "," full ")" | "substr" "(" full "," full "," full
+ *     ")" | "defined" "(" IDENT ")" | "dimensions" "(" IDENT ")" | "dimension_size" "("
+ *     IDENT "," full ")" ; */
 /* A built-in function or constant keyword. */
 static void builtin(Parse *p, PTok kw, Value *out)
 {
@@ -425,7 +445,7 @@ static void builtin(Parse *p, PTok kw, Value *out)
 	case KW_PI: set_float(out, POV_PI); return;
 	case KW_TRUE: case KW_YES: case KW_ON: set_float(out, 1); return;
 	case KW_FALSE: case KW_NO: case KW_OFF: set_float(out, 0); return;
-	case KW_CLOCK: set_float(out, p->opt->clock); return;
+	case KW_CLOCK: set_float(out, p->opt->clock_given ? p->opt->clock : p->opt->clock_initial); return;
 	case KW_CLOCK_ON: set_float(out, 0); return;
 	case KW_VERSION: set_float(out, p->lang_version); return;
 	case KW_X: set_vec(out, v3(1, 0, 0)); return;
@@ -489,7 +509,6 @@ static void builtin(Parse *p, PTok kw, Value *out)
 			diag_error(at, "sqrt of the negative number %g", a);
 		set_float(out, sqrt(a));
 		break;
-	case KW_SQR: a = float_arg(p); set_float(out, a * a); break;
 	case KW_DIV:
 		a = float_arg(p); comma(p); b = float_arg(p);
 		if (b == 0) {
@@ -666,6 +685,7 @@ static void builtin(Parse *p, PTok kw, Value *out)
 	expect(p, ')', "to close the function's arguments");
 }
 
+/* index = "[" full "]" { "[" full "]" } ; */
 static Value *index_array(Parse *p, const PTok *id)
 {
 	Array *a = id->sym->val.ptr;
@@ -711,6 +731,8 @@ static _Noreturn void lazy_used(Parse *p, const Lazy *lz, const Token *use)
 	           use->text, lz->what >= 0 ? kw_name(lz->what) : "a value", lz->loc.file, lz->loc.line, lz->loc.col);
 }
 
+/* component = "x" | "y" | "z" | "t" | "u" | "v" | "red" | "green" | "blue" | "filter" |
+ *     "transmit" | "gray" ; */
 static int component(Parse *p, const Value *v, const PTok *name)
 {
 	int idx = -1;
@@ -736,6 +758,8 @@ static int component(Parse *p, const Value *v, const PTok *name)
 
 static void colour_keyword(Parse *p, PTok kw, Value *out);
 
+/* primary = ( NUMBER | STRING | IDENT [ index ] | "(" full ")" | "<" add "," add [ ","
+ *     add [ "," add [ "," add ] ] ] ">" | colour_keyword | builtin ) [ "." component ] ; */
 static void primary(Parse *p, Value *out)
 {
 	PTok t = tok_next(p);
@@ -819,6 +843,7 @@ static double srgb_decode(Parse *p, double v)
 	return lin;
 }
 
+/* channel = ( "red" | "green" | "blue" | "filter" | "transmit" ) add ; */
 /* `red f`, `green f`, ... after a colour replace single channels. */
 static void channel_overrides(Parse *p, double *c)
 {
@@ -840,6 +865,8 @@ static void channel_overrides(Parse *p, double *c)
 	}
 }
 
+/* colour_keyword = ( "rgb" | "rgbf" | "rgbt" | "rgbft" | "srgb" | "srgbf" | "srgbt" |
+ *     "srgbft" ) add { channel } | ( "color" | "colour" ) colour | channel { channel } ; */
 /* rgb/rgbf/rgbt/rgbft/srgb... and the single-channel keywords. */
 static void colour_keyword(Parse *p, PTok kw, Value *out)
 {
@@ -935,6 +962,7 @@ bool expr_starts_colour(Parse *p)
 	return t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_COLOUR;
 }
 
+/* colour = [ "color" | "colour" ] ( channel { channel } | add { channel } ) ; */
 Colour expr_colour(Parse *p)
 {
 	const PTok *t = tok_peek(p);
@@ -958,6 +986,7 @@ Colour expr_colour(Parse *p)
 	return r;
 }
 
+/* float = add ; */
 double expr_float(Parse *p)
 {
 	Value v;
@@ -980,6 +1009,7 @@ void expr_vector_n(Parse *p, double *out, int n)
 		out[i] = v.n == 1 ? v.v[0] : i < v.n ? v.v[i] : 0;
 }
 
+/* vector = add ; */
 Vec3 expr_vector(Parse *p)
 {
 	double v[3];
@@ -987,6 +1017,7 @@ Vec3 expr_vector(Parse *p)
 	return v3(v[0], v[1], v[2]);
 }
 
+/* string_expr = primary ; */
 /* Strings have no operators, so a string expression is one primary and
  * nothing after it is read. */
 char *expr_string(Parse *p)

@@ -410,7 +410,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"split_union", false},
 	{"spotlight", true},
 	{"spotted", false},
-	{"sqr", true},
+	{"sqr", false},
 	{"sqrt", true},
 	{"square", false},
 	{"srgb", true},

@@ -124,7 +124,8 @@ static bool starts_list_item(Parse *p)
 	       (t->sym->val.kind == VAL_COLOUR || t->sym->val.kind == VAL_VECTOR || t->sym->val.kind == VAL_FLOAT);
 }
 
-/* list_item = colour | "pigment" "{" pigment_body "}" ; up to n of them */
+/* list = [ list_item { [","] list_item } ] ;  (up to n items)
+ * list_item = colour | "pigment" pigment_body ; */
 static void parse_list(Parse *p, Pigment *pg, int n)
 {
 	pg->nsub = n;
@@ -147,7 +148,8 @@ static void reset_pattern(Pigment *pg)
 		pg->sub[i] = NULL;
 }
 
-/* pigment = "pigment" "{" [ IDENT | colour | pattern ] { pigment_modifier } "}" ;
+/* pigment = "pigment" pigment_body ;
+ * pigment_body = "{" [ IDENT | colour | pattern ] { pigment_modifier } "}" ;
  * pattern = "checker" list | "hexagon" list | "brick" list | "gradient" vector ;
  * pigment_modifier = colour_map | "frequency" float | "phase" float
  *                  | "brick_size" vector | "mortar" float | "quick_color" colour
@@ -296,7 +298,8 @@ static void parse_reflection(Parse *p, Finish *f)
 	}
 }
 
-/* finish = "finish" "{" [ IDENT ] { finish_item } "}" ;
+/* finish = "finish" finish_body ;
+ * finish_body = "{" [ IDENT ] { finish_item } "}" ;
  * finish_item = "ambient" colour | "emission" colour | "diffuse" ["albedo"] float ["," float]
  *             | "brilliance" float | "phong" ["albedo"] float | "phong_size" float
  *             | "specular" ["albedo"] float | "roughness" float | "metallic" [float]
@@ -380,7 +383,8 @@ Finish *parse_finish(Parse *p, const Finish *base)
 	return f;
 }
 
-/* interior = "interior" "{" [ IDENT ] { interior_item } "}" ;
+/* interior = "interior" interior_body ;
+ * interior_body = "{" [ IDENT ] { interior_item } "}" ;
  * interior_item = "ior" float | "fade_distance" float | "fade_power" float
  *               | ("fade_color" | "fade_colour") colour | "caustics" float ; */
 Interior *parse_interior(Parse *p, const Interior *base)
@@ -430,8 +434,8 @@ static void push_top(Parse *p, TextureStack *ts, Texture *t)
 	ts->nlayers++;
 }
 
-/* texture = "texture" "{" [ IDENT ] { texture_item } "}" ;
- * texture_item = pigment | finish | transform_item ;
+/* texture = "texture" texture_body ;
+ * texture_body = "{" [ IDENT ] { "pigment" pigment_body | "finish" finish_body | transform_item } "}" ;
  * The parsed layer goes on top of *layered (a layered identifier pushes
  * all of its layers). */
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
@@ -483,7 +487,8 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 	return tx;
 }
 
-/* material = "material" "{" [ IDENT ] { texture | interior | transform_item } "}" ; */
+/* material = "material" material_body ;
+ * material_body = "{" [ IDENT ] { "texture" texture_body | "interior" interior_body | transform_item } "}" ; */
 void parse_material(Parse *p, Material *m)
 {
 	PTok kw = block_kw(p);

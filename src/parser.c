@@ -117,7 +117,7 @@ bool parse_at_float(Parse *p)
 		case KW_RAND: case KW_SIN: case KW_SQRT: case KW_TAN: case KW_TRUE: case KW_FALSE:
 		case KW_YES: case KW_NO: case KW_ON: case KW_OFF: case KW_CLOCK: case KW_VDOT:
 		case KW_VLENGTH: case KW_SELECT: case KW_DEGREES: case KW_RADIANS: case KW_VERSION:
-		case KW_SQR: case KW_STRLEN: case KW_STRCMP: case KW_VAL: case KW_ASC: case KW_DEFINED:
+		case KW_STRLEN: case KW_STRCMP: case KW_VAL: case KW_ASC: case KW_DEFINED:
 			return true;
 		}
 		return false;
@@ -208,7 +208,8 @@ static Vec3 scale_vector(Parse *p, SrcLoc at)
 }
 
 /* transform_item = "translate" vector | "rotate" vector | "scale" vector
- *                | "matrix" vector12 | "transform" (IDENT | transform_block) ; */
+ *     | "matrix" "<" float { "," float } ">" | "transform" transform_body ;
+ * transform_body = IDENT | "{" transform_block "}" ; */
 bool parse_transform_item(Parse *p, Transform *t)
 {
 	const PTok *pk = tok_peek(p);
@@ -408,11 +409,6 @@ static Object *parse_box(Parse *p, const PTok *kw)
 	return box_new(p->scene, a, b);
 }
 
-/* The `open` flag of cylinders and cones lives in the shape's data, so it
- * is read before the modifiers only when written there; POV-Ray allows it
- * anywhere among the modifiers, which parse_cyl_modifier handles by
- * rebuilding the shape. */
-typedef struct { int kind; Vec3 a, b; double ra, rb; } CylArgs;
 
 /* cylinder = "cylinder" "{" vector "," vector "," float ["open"] object_modifiers "}" ; */
 static Object *parse_cylinder(Parse *p, const PTok *kw)
@@ -598,13 +594,14 @@ static Object *parse_mesh(Parse *p, const PTok *kw)
 	return o;
 }
 
+/* POV-Ray accepts `open` anywhere among a cylinder's or cone's modifiers. */
 static bool open_modifier(Parse *p, Object *o, const PTok *t)
 {
-	(void)o;
-	if (t->t.kind == TK_KEYWORD && t->t.code == KW_OPEN)
-		diag_error(t->t.loc, "`open` must come straight after the radius in snell");
-	(void)p;
-	return false;
+	if (t->t.kind != TK_KEYWORD || t->t.code != KW_OPEN)
+		return false;
+	tok_next(p);
+	cone_set_open(p->scene, o, parse_flag_value(p));
+	return true;
 }
 
 static const ShapeParser shapes[] = {
@@ -622,6 +619,8 @@ static const ShapeParser shapes[] = {
 	{KW_MESH, parse_mesh, NULL},
 };
 
+/* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
+ *     smooth_triangle | polygon | quadric | mesh ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)
@@ -630,6 +629,7 @@ const ShapeParser *parse_find_shape(int kw)
 	return NULL;
 }
 
+/* object_modifiers = { object_modifier | "open" [ float ] | "sturm" [ float ] } ; */
 static void object_modifiers(Parse *p, Object *o, const PTok *kw, const ShapeParser *sp)
 {
 	for (;;) {
@@ -667,7 +667,12 @@ static void transform_light(Light *l, const Transform *t)
 	l->axis2 = mat_dir(&t->fwd, l->axis2);
 }
 
-/* light_source = "light_source" "{" ( IDENT | vector [","] [colour] ) { light_modifier } "}" ; */
+/* light_source = "light_source" "{" ( IDENT | vector [","] [ colour ] ) { light_item } "}" ;
+ * light_item = "shadowless" | "parallel" | "spotlight" | "point_at" vector
+ *     | "radius" float | "falloff" float | "tightness" float
+ *     | "fade_distance" float | "fade_power" float
+ *     | "area_light" vector [","] vector [","] float [","] float
+ *     | "adaptive" float | ( "jitter" | "circular" | "orient" ) [ float ] | transform_item ; */
 static Light *parse_light_source(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -827,7 +832,7 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 }
 
 /* object = "object" "{" IDENT object_modifiers "}" ; */
-static Object *parse_object_ref(Parse *p, const PTok *kw)
+static Object *parse_object(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
 	PTok id = tok_next(p);
@@ -875,7 +880,7 @@ static Object *parse_object_item(Parse *p, const PTok *kw)
 		parse_expected(p, kw, "an object");
 	switch (kw->t.code) {
 	case KW_OBJECT:
-		return parse_object_ref(p, kw);
+		return parse_object(p, kw);
 	case KW_UNION: case KW_MERGE: case KW_INTERSECTION: case KW_DIFFERENCE:
 		return parse_csg(p, kw);
 	case KW_LIGHT_SOURCE: {
@@ -895,7 +900,10 @@ static Object *parse_object_item(Parse *p, const PTok *kw)
 
 /* ---- camera ---- */
 
-/* camera = "camera" "{" [ IDENT ] { camera_item } "}" ; */
+/* camera = "camera" "{" ( IDENT { transform_item } | { camera_item } ) "}" ;
+ * camera_item = "perspective" | "orthographic" | "location" vector | "direction" vector
+ *     | "right" vector | "up" vector | "sky" vector | "look_at" vector
+ *     | "angle" float | transform_item ; */
 static void parse_camera(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -979,7 +987,10 @@ static void camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
 		double dl = v3len(c.direction), ul = v3len(c.up), rl = v3len(c.right);
 		double h = v3dot(v3cross(c.up, c.direction), c.right);
 		Vec3 d = v3sub(cs->look_at, c.location);
-		if (v3dot(d, d) < 1e-10)
+		/* POV-Ray refuses |d|^2 < 1e-10, which rejects any scene scaled
+		 * below ~1e-5; the same point means the same to 12 digits here. */
+		double m = fmax(v3dot(c.location, c.location), v3dot(cs->look_at, cs->look_at));
+		if (v3dot(d, d) == 0 || v3dot(d, d) <= 1e-24 * m)
 			diag_error(at, "camera location and look_at are the same point");
 		d = v3norm(d);
 		Vec3 r = v3cross(cs->sky, d);
@@ -1010,7 +1021,10 @@ static void camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
 
 /* ---- global settings, background ---- */
 
-/* global_settings = "global_settings" "{" { global_item } "}" ; */
+/* global_settings = "global_settings" "{" { global_item } "}" ;
+ * global_item = "max_trace_level" float | "adc_bailout" float | "ambient_light" colour
+ *     | "assumed_gamma" ( float | "srgb" ) | "charset" IDENT
+ *     | ( "noise_generator" | "max_intersections" | "number_of_waves" ) float ; */
 static void parse_global_settings(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -1083,7 +1097,8 @@ static void *keep(Parse *p, const void *v, size_t n)
 	return arena_dup(&p->scene->arena, v, n);
 }
 
-/* array = "array" "[" float "]" { "[" float "]" } [ "{" rvalue { "," rvalue } "}" ] ; */
+/* array = "array" "[" float "]" { "[" float "]" } [ array_init ] ;
+ * array_init = "{" ( rvalue | array_init ) { "," ( rvalue | array_init ) } "}" ; */
 static void parse_array(Parse *p, Value *out, const PTok *kw)
 {
 	Array *a = arena_alloc(&p->arena, sizeof *a);
@@ -1248,6 +1263,19 @@ static void parse_rvalue_now(Parse *p, Value *out)
 	}
 	if (t->t.kind == TK_IDENT && t->sym) {
 		ValKind k = t->sym->val.kind;
+		if (k == VAL_LAZY) {
+			/* Copied when it stands alone; anything after it means it is
+			 * used in an expression, which is a use. */
+			PTok id = tok_next(p);
+			const Token *n = tok_raw_peek(p);
+			bool alone = n->kind == TK_DIRECTIVE || n->kind == TK_EOF ||
+			             (n->kind == TK_PUNCT && (n->code == ';' || n->code == ',' || n->code == ')' ||
+			                                      n->code == '}'));
+			if (!alone)
+				parse_ident_value(p, &id, VAL_LAZY);
+			*out = id.sym->val;
+			return;
+		}
 		if (k != VAL_FLOAT && k != VAL_VECTOR && k != VAL_COLOUR && k != VAL_STRING && k != VAL_ARRAY) {
 			PTok id = tok_next(p);
 			*out = id.sym->val;
@@ -1414,7 +1442,7 @@ static void finish_settings(Parse *p)
 	s->version = p->version_seen ? p->lang_version : 3.62;
 	SrcLoc none = {NULL, 0, 0};
 	if (!s->assumed_gamma_set) {
-		if (!p->version_seen || p->lang_version < 3.7)
+		if (!p->version_seen || p->lang_version < 3.7 - 1e-9)
 			diag_warning(none, "assumed_gamma not specified, so gamma_correction is turned off for "
 			             "compatibility with this pre POV-Ray 3.7 scene");
 		else
@@ -1426,6 +1454,7 @@ static void finish_settings(Parse *p)
 		             "pre-3.7 scene for gamma (add '#version 3.7;' as the first line)");
 }
 
+/* scene = { statement } ; */
 Scene *parse_scene(const Options *opt)
 {
 	Scene *volatile scene = scene_new();
@@ -1446,10 +1475,10 @@ Scene *parse_scene(const Options *opt)
 	predeclare_float(p, "image_height", opt->height);
 	predeclare_float(p, "clock_delta", 0);
 	predeclare_float(p, "frame_number", 0);
-	predeclare_float(p, "initial_frame", 1);
-	predeclare_float(p, "final_frame", 1);
-	predeclare_float(p, "initial_clock", 0);
-	predeclare_float(p, "final_clock", 1);
+	predeclare_float(p, "initial_frame", opt->frame_initial);
+	predeclare_float(p, "final_frame", opt->frame_final);
+	predeclare_float(p, "initial_clock", opt->clock_initial);
+	predeclare_float(p, "final_clock", opt->clock_final);
 	{
 		Sym *s = sym_define(&p->syms, p->syms.global, "input_file_name", 15);
 		s->val.kind = VAL_STRING;
@@ -1463,6 +1492,8 @@ Scene *parse_scene(const Options *opt)
 		parse_statement(p);
 	if (p->camera_set)
 		camera_finish(&p->camera, &scene->camera, p->camera_loc);
+	if (scene->nobjects == 0)
+		diag_warning(p->prev.loc, "no objects in scene");
 	finish_settings(p);
 	diag_recovery = saved;
 	dir_free(p);

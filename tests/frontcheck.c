@@ -1,0 +1,131 @@
+/* frontcheck: the front end on its own, for the data-file tests.
+ *
+ *   frontcheck tokens FILE   one line per token: line:col kind text
+ *   frontcheck parse FILE    parse the scene and print a summary of it
+ *
+ * Diagnostics go to stderr as snell prints them; the exit status is 1 when
+ * the file did not lex or parse. tests/front-driver.sh compares both
+ * streams with the expectation written in each case file.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "diag.h"
+#include "lexer.h"
+#include "options.h"
+#include "parser.h"
+
+static const char *kind_name(TokKind k)
+{
+	switch (k) {
+	case TK_EOF: return "eof";
+	case TK_NUMBER: return "number";
+	case TK_STRING: return "string";
+	case TK_IDENT: return "ident";
+	case TK_KEYWORD: return "keyword";
+	case TK_DIRECTIVE: return "directive";
+	case TK_PUNCT: return "punct";
+	}
+	return "?";
+}
+
+static int tokens(const char *path)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f) {
+		fprintf(stderr, "frontcheck: cannot open %s\n", path);
+		return 2;
+	}
+	static char text[1 << 20];
+	size_t n = fread(text, 1, sizeof text - 1, f);
+	fclose(f);
+	jmp_buf jb;
+	TokArray a = {0};
+	if (setjmp(jb))
+		return 1;
+	diag_recovery = &jb;
+	const char *name = diag_register_source(path, text, n);
+	lex_file(name, text, n, &a);
+	for (int i = 0; i < a.n; i++) {
+		const Token *t = &a.tok[i];
+		printf("%d:%d %s", t->loc.line, t->loc.col, kind_name(t->kind));
+		if (t->kind == TK_NUMBER)
+			printf(" %.*s = %.17g", t->len, t->text, t->num);
+		else if (t->kind != TK_EOF)
+			printf(" %.*s", t->len, t->text);
+		putchar('\n');
+	}
+	lex_free(&a);
+	return 0;
+}
+
+static void vec(const char *name, Vec3 v)
+{
+	/* + 0.0 prints -0 as 0 */
+	printf(" %s <%.6g,%.6g,%.6g>", name, v.x + 0.0, v.y + 0.0, v.z + 0.0);
+}
+
+static int parse(const char *path)
+{
+	Options o;
+	opt_init(&o);
+	o.input = strdup(path);
+	Scene *s = parse_scene(&o);
+	if (!s) {
+		opt_free(&o);
+		return 1;
+	}
+	const Camera *c = &s->camera;
+	printf("camera %s", c->type == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+	vec("location", c->location);
+	vec("direction", c->direction);
+	vec("up", c->up);
+	vec("right", c->right);
+	putchar('\n');
+	for (int i = 0; i < s->nlights; i++) {
+		const Light *l = &s->lights[i];
+		printf("light");
+		vec("at", l->location);
+		printf(" rgb <%.6g,%.6g,%.6g>%s%s%s", l->colour.r, l->colour.g, l->colour.b,
+		       l->shadowless ? " shadowless" : "", l->parallel ? " parallel" : "",
+		       l->spotlight ? " spotlight" : "");
+		if (l->spotlight || l->parallel)
+			vec("point_at", l->point_at);
+		if (l->spotlight)
+			printf(" radius_cos %.6g falloff_cos %.6g tightness %.6g", l->radius_cos, l->falloff_cos,
+			       l->tightness);
+		if (l->n1)
+			printf(" area %dx%d adaptive %d", l->n1, l->n2, l->adaptive);
+		putchar('\n');
+	}
+	printf("objects %d\n", s->nobjects);
+	const Settings *g = &s->settings;
+	printf("settings version %.2f%s max_trace_level %d adc_bailout %.6g", g->version,
+	       g->version_seen ? " (seen)" : "", g->max_trace_level, g->adc_bailout);
+	if (g->assumed_gamma_set)
+		printf(" assumed_gamma %s", g->assumed_gamma_srgb ? "srgb" : "");
+	if (g->assumed_gamma_set && !g->assumed_gamma_srgb)
+		printf("%.6g", g->assumed_gamma);
+	putchar('\n');
+	scene_free(s);
+	opt_free(&o);
+	return 0;
+}
+
+int main(int argc, char **argv)
+{
+	/* unbuffered, so that stdout and stderr interleave in program order */
+	setvbuf(stdout, NULL, _IONBF, 0);
+	if (argc != 3) {
+		fprintf(stderr, "usage: frontcheck tokens|parse FILE\n");
+		return 2;
+	}
+	if (strcmp(argv[1], "tokens") == 0)
+		return tokens(argv[2]);
+	if (strcmp(argv[1], "parse") == 0)
+		return parse(argv[2]);
+	fprintf(stderr, "frontcheck: unknown mode %s\n", argv[1]);
+	return 2;
+}
