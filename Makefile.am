@@ -56,6 +56,15 @@ TESTS =
 XFAIL_TESTS =
 check_PROGRAMS =
 
+CNT_LOG_COMPILER = python3 $(top_srcdir)/tests/counts/driver.py
+AM_CNT_LOG_FLAGS = $(top_builddir)/src/snell
+COUNT_TESTS = \
+	tests/counts/base.cnt tests/counts/shadowless.cnt \
+	tests/counts/reflection.cnt tests/counts/refraction.cnt \
+	tests/counts/transmission.cnt tests/counts/area-light.cnt \
+	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt
+TESTS += $(COUNT_TESTS)
+
 # Oracle scenes: each tests/oracle/*.pov is one test, run through
 # snell-compare against povray. The list is generated (see list.am).
 include $(top_srcdir)/tests/oracle/list.am
@@ -63,6 +72,14 @@ POV_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/oracle-driver.sh
 AM_POV_LOG_FLAGS = $(top_builddir)
 TESTS += $(ORACLE_TESTS)
 XFAIL_TESTS += $(ORACLE_XFAIL)
+
+# (EXTRA_DIST carries the whole tests/ folder.)
+
+# Numerical stability (issue 6): each .test runs one check of check.py.
+STABILITY_TESTS = \
+	tests/stability/invariance.test tests/stability/finite.test \
+	tests/stability/vanish.test tests/stability/mirrors.test
+TESTS += $(STABILITY_TESTS)
 
 # The BVH against a brute-force loop (cmocka).
 if HAVE_CMOCKA
@@ -183,3 +200,6 @@ tests_unit_test_expr_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 tests_unit_test_expr_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
 tests_unit_test_expr_LINK = $(CXXLINK)
 endif
+
+# Threads and partial renders give identical pixels (issue 5).
+TESTS += tests/render/determinism.test
