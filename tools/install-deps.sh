@@ -1,8 +1,12 @@
 #!/bin/sh
 # Install what snell needs to build and test on Debian/Ubuntu: the
 # toolchain, autotools, OpenImageIO (library and tools), POV-Ray with its
-# include files (the oracle), and cmocka for the unit tests.
+# include files (the oracle), cmocka for the unit tests, python3 for the
+# test drivers. Run it as root, or as a user who may sudo.
 set -e
+if [ "$(id -u)" -ne 0 ]; then
+	exec sudo "$0" "$@"
+fi
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends \
