@@ -19,7 +19,6 @@
  * hit_texture hook.
  */
 #include <stdlib.h>
-#include <string.h>
 #include "shapes.h"
 #include "stats.h"
 #include "diag.h"
@@ -37,8 +36,16 @@ typedef struct {
 	int right;           /* inner node: index of the right child */
 } Node;
 
+/* Triangles live in fixed-size chunks from the scene arena, so building a
+ * mesh needs no malloc'ed scratch that a parse error (which unwinds past
+ * mesh_end) would leak. mesh_end then permutes them in place into leaf
+ * order, so a leaf's triangles sit together in memory. */
+#define CHUNK_BITS 10
+#define CHUNK (1 << CHUNK_BITS)
+typedef struct TriChunk { struct TriChunk *next; MeshTri t[CHUNK]; } TriChunk;
+
 typedef struct {
-	MeshTri *tris;
+	MeshTri **chunks;    /* triangle k is chunks[k / CHUNK][k % CHUNK], in leaf order */
 	int ntris;
 	const TextureStack **texs;   /* distinct per-triangle textures */
 	int ntexs;
@@ -52,8 +59,8 @@ typedef struct {
 
 struct MeshBuilder {
 	Scene *scene;
-	MeshTri *tris;
-	int n, cap;
+	TriChunk *head, *tail;
+	int n;
 	const TextureStack **texs;
 	int ntexs, captexs;
 	int degenerate;
@@ -66,10 +73,14 @@ struct MeshBuilder {
 #endif
 #define STACK_MAX 64
 
+static MeshTri *tri_at(const Mesh *m, int k)
+{
+	return &m->chunks[k >> CHUNK_BITS][k & (CHUNK - 1)];
+}
+
 MeshBuilder *mesh_begin(Scene *s)
 {
-	MeshBuilder *mb = calloc(1, sizeof *mb);
-	if (!mb) diag_fatal("out of memory building a mesh");
+	MeshBuilder *mb = arena_alloc(&s->arena, sizeof *mb);
 	mb->scene = s;
 	return mb;
 }
@@ -81,9 +92,10 @@ static int tex_index(MeshBuilder *mb, const TextureStack *tex)
 	for (int i = mb->ntexs - 1; i >= 0; i--)
 		if (mb->texs[i] == tex) return i;
 	if (mb->ntexs == mb->captexs) {
+		/* the old table stays in the arena; textures are few */
 		int cap = mb->captexs ? 2 * mb->captexs : 8;
-		const TextureStack **t = realloc(mb->texs, sizeof *t * (size_t)cap);
-		if (!t) diag_fatal("out of memory building a mesh");
+		const TextureStack **t = arena_alloc(&mb->scene->arena, sizeof *t * (size_t)cap);
+		for (int i = 0; i < mb->ntexs; i++) t[i] = mb->texs[i];
 		mb->texs = t;
 		mb->captexs = cap;
 	}
@@ -116,15 +128,14 @@ void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStac
 		Vec3 d1 = v3sub(un[0], un[1]), d2 = v3sub(un[0], un[2]);
 		smooth = v3dot(d1, d1) > 1e-10 || v3dot(d2, d2) > 1e-10;
 	}
-	if (mb->n == mb->cap) {
-		int cap = mb->cap ? 2 * mb->cap : 64;
-		MeshTri *t = realloc(mb->tris, sizeof *t * (size_t)cap);
-		if (!t) diag_fatal("out of memory building a mesh");
-		mb->tris = t;
-		mb->cap = cap;
+	if ((mb->n & (CHUNK - 1)) == 0) {
+		TriChunk *c = arena_alloc(&mb->scene->arena, sizeof *c);
+		if (mb->tail) mb->tail->next = c;
+		else mb->head = c;
+		mb->tail = c;
 	}
-	MeshTri *t = &mb->tris[mb->n++];
-	memset(t, 0, sizeof *t);
+	MeshTri *t = &mb->tail->t[mb->n & (CHUNK - 1)];
+	mb->n++;
 	for (int i = 0; i < 3; i++) t->p[i] = p[i];
 	t->fn = v3scale(fn, 1.0 / l);
 	t->tex = tex ? tex_index(mb, tex) : -1;
@@ -282,7 +293,7 @@ static int walk(const Mesh *m, const Object *o, const Ray *r, double lim, double
 			continue;
 		}
 		for (int i = nd->start; i < nd->start + nd->count; i++) {
-			const MeshTri *t = &m->tris[i];
+			const MeshTri *t = tri_at(m, i);
 			double th, b[3];
 			if (!triangle_ray_hit(&tr, t->p[0], t->p[1], t->p[2], &th, b)) continue;
 			if (!(th > lim && th < tcut)) continue;
@@ -325,7 +336,7 @@ static int mesh_intersect(const Object *o, const Ray *r, double tmin, double tma
 static Vec3 mesh_normal(const Object *o, const Isect *h)
 {
 	const Mesh *m = o->data;
-	const MeshTri *t = &m->tris[h->part];
+	const MeshTri *t = tri_at(m, h->part);
 	if (!t->smooth) return t->fn;
 	Vec3 v0 = v3sub(t->p[1], t->p[0]), v1 = v3sub(t->p[2], t->p[0]);
 	Vec3 v2 = v3sub(h->p_local, t->p[0]);
@@ -359,7 +370,7 @@ static const TextureStack *mesh_hit_texture(const Object *o, const Isect *h)
 {
 	const Mesh *m = o->data;
 	if (h->part < 0 || h->part >= m->ntris) return NULL;
-	int k = m->tris[h->part].tex;
+	int k = tri_at(m, h->part)->tex;
 	return k < 0 ? NULL : m->texs[k];
 }
 
@@ -414,28 +425,53 @@ Object *mesh_end(MeshBuilder *mb, int *ndegenerate)
 	m->inside_dir = mb->inside_dir;
 	if (ndegenerate) *ndegenerate = mb->degenerate;
 	m->ntexs = mb->ntexs;
-	if (mb->ntexs)
-		m->texs = arena_dup(&s->arena, mb->texs, sizeof *m->texs * (size_t)mb->ntexs);
-	m->tris = arena_alloc(&s->arena, sizeof *m->tris * (size_t)(n > 0 ? n : 1));
+	m->texs = mb->texs;
+	int nchunks = (n + CHUNK - 1) / CHUNK;
+	m->chunks = arena_alloc(&s->arena, sizeof *m->chunks * (size_t)(nchunks > 0 ? nchunks : 1));
+	int ci = 0;
+	for (TriChunk *c = mb->head; c; c = c->next) m->chunks[ci++] = c->t;
 	if (n > 0) {
+		/* build scratch: malloc'ed, but nothing between here and the frees
+		 * can raise a parse error */
 		BuildItem *items = malloc(sizeof *items * (size_t)n);
 		Node *nodes = malloc(sizeof *nodes * (size_t)(2 * n));
-		if (!items || !nodes) diag_fatal("out of memory building a mesh");
+		int *perm = malloc(sizeof *perm * (size_t)n);
+		if (!items || !nodes || !perm) {
+			free(items);
+			free(nodes);
+			free(perm);
+			diag_fatal("out of memory building a mesh");
+		}
 		for (int i = 0; i < n; i++) {
-			items[i].lo = tri_lo(&mb->tris[i]);
-			items[i].hi = tri_hi(&mb->tris[i]);
+			items[i].lo = tri_lo(tri_at(m, i));
+			items[i].hi = tri_hi(tri_at(m, i));
 			items[i].c = v3scale(v3add(items[i].lo, items[i].hi), 0.5);
 			items[i].idx = i;
 		}
 		int nn = 0;
 		build(items, n, 0, nodes, &nn, 0);
-		/* store the triangles in leaf order so leaves index them directly */
-		for (int i = 0; i < n; i++) m->tris[i] = mb->tris[items[i].idx];
+		/* position j of the leaf order takes triangle perm[j]: follow each
+		 * cycle of the permutation once, marking done slots with -1 */
+		for (int i = 0; i < n; i++) perm[i] = items[i].idx;
+		for (int j = 0; j < n; j++) {
+			if (perm[j] < 0 || perm[j] == j) continue;
+			MeshTri first = *tri_at(m, j);
+			int k = j;
+			while (perm[k] != j) {
+				int from = perm[k];
+				*tri_at(m, k) = *tri_at(m, from);
+				perm[k] = -1;
+				k = from;
+			}
+			*tri_at(m, k) = first;
+			perm[k] = -1;
+		}
 		m->nodes = arena_dup(&s->arena, nodes, sizeof *nodes * (size_t)nn);
 		m->nnodes = nn;
-		m->lo = nodes[0].lo;
-		m->hi = nodes[0].hi;
-		m->size = fmax(shape_maxabs(m->lo), shape_maxabs(m->hi));
+		free(items);
+		free(nodes);
+		free(perm);
+		m->size = fmax(shape_maxabs(m->nodes[0].lo), shape_maxabs(m->nodes[0].hi));
 		/* the same whisker as single triangles, for flat meshes */
 		double pad = 1e-9 * m->size;
 		for (int i = 0; i < nn; i++) {
@@ -444,12 +480,7 @@ Object *mesh_end(MeshBuilder *mb, int *ndegenerate)
 		}
 		m->lo = m->nodes[0].lo;
 		m->hi = m->nodes[0].hi;
-		free(items);
-		free(nodes);
 	}
-	free(mb->tris);
-	free(mb->texs);
-	free(mb);
 	Object *o = arena_alloc(&s->arena, sizeof *o);
 	o->ops = &mesh_ops;
 	o->data = m;

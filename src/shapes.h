@@ -53,8 +53,9 @@ Object *smooth_triangle_new(Scene *s, const Vec3 p[3], const Vec3 n[3], bool *de
 /* mesh { triangle {...} smooth_triangle {...} ... [inside_vector V] }.
  * Build with mesh_begin, one mesh_add per triangle (n == NULL for a flat
  * triangle; tex == NULL when the triangle has no texture of its own), then
- * mesh_end. Degenerate triangles are dropped and counted. The builder uses
- * malloc'ed scratch that mesh_end frees; the mesh itself is in the arena. */
+ * mesh_end. Degenerate triangles are dropped and counted. The builder and
+ * the triangles live in the scene arena, so a parse error between
+ * mesh_begin and mesh_end leaks nothing. */
 typedef struct MeshBuilder MeshBuilder;
 MeshBuilder *mesh_begin(Scene *s);
 void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStack *tex);
