@@ -88,6 +88,8 @@ TESTS += tests/unit/test_bvh
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
 tests_unit_test_bvh_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 tests_unit_test_bvh_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
+# the test counts allocations to show that a traversal makes none
+tests_unit_test_bvh_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
 endif
 
 # Shape properties over scales 1e-8..1e8 and exact POV-Ray definitions (cmocka).

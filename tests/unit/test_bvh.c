@@ -20,6 +20,32 @@
 #include "bvh.h"
 #include "stats.h"
 
+/* The test is linked with -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
+ * (Makefile.am), so every allocation made by bvh.c goes through these and
+ * a traversal can be shown to make none. */
+void *__real_malloc(size_t n);
+void *__real_calloc(size_t n, size_t m);
+void *__real_realloc(void *p, size_t n);
+static long allocations;
+
+void *__wrap_malloc(size_t n)
+{
+	allocations++;
+	return __real_malloc(n);
+}
+
+void *__wrap_calloc(size_t n, size_t m)
+{
+	allocations++;
+	return __real_calloc(n, m);
+}
+
+void *__wrap_realloc(void *p, size_t n)
+{
+	allocations++;
+	return __real_realloc(p, n);
+}
+
 /* ---- shapes of the test's own ------------------------------------------ */
 
 static int sphere_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max)
@@ -354,11 +380,16 @@ static void test_random_spheres_match_brute_force(void **state)
 	int hits = 0;
 	long visits = 0;
 	const int nrays = 100000;
+	long before = allocations;
 	for (int i = 0; i < nrays; i++) {
 		Ray r = random_ray(&w);
 		double tmax = i % 4 == 0 ? rnd_in(0, 100) : INFINITY;
 		hits += check_ray(&w, b, r, 1e-4, tmax, &visits);
 	}
+	/* the per-ray path never allocates (the build did, so the wrappers
+	 * are live) */
+	assert_true(before > 0);
+	assert_int_equal(allocations, before);
 	/* the comparison means little if hardly anything is hit */
 	assert_true(hits > nrays / 4);
 	/* and the tree must actually cull: a loop would visit 3000 per ray */
