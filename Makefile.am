@@ -99,6 +99,7 @@ TESTS += tests/unit/test_shapes
 tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c
 tests_unit_test_shapes_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 tests_unit_test_shapes_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
+tests_unit_test_shapes_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
 endif
 
 # The tracer: shape properties over scales, and shading against closed

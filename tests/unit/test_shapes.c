@@ -32,6 +32,37 @@
 #include "shapes.h"
 #include "stats.h"
 
+/* ---- allocation count ---------------------------------------------------- */
+
+/* Linked with -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc (Makefile.am):
+ * every allocation passes here, so the sweep can show that intersect,
+ * normal and inside never allocate (the per-ray path must not). */
+void *__real_malloc(size_t n);
+void *__real_calloc(size_t n, size_t m);
+void *__real_realloc(void *p, size_t n);
+static long allocations;
+
+void *__wrap_malloc(size_t n)
+{
+	allocations++;
+	return __real_malloc(n);
+}
+
+void *__wrap_calloc(size_t n, size_t m)
+{
+	allocations++;
+	return __real_calloc(n, m);
+}
+
+void *__wrap_realloc(void *p, size_t n)
+{
+	allocations++;
+	return __real_realloc(p, n);
+}
+
+/* allocations made inside shape queries during the sweep */
+static long query_allocations;
+
 /* ---- deterministic randomness ------------------------------------------ */
 
 static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
@@ -259,7 +290,10 @@ static Vec3 refract_dir(Vec3 d, Vec3 n, double eta, bool *tir)
 
 static int all_hits(const Object *o, Ray r, double tmax, Isect *buf)
 {
-	return o->ops->intersect(o, &r, 0, tmax, buf, ISECT_MAX);
+	long before = allocations;
+	int n = o->ops->intersect(o, &r, 0, tmax, buf, ISECT_MAX);
+	query_allocations += allocations - before;
+	return n;
 }
 
 /* a ray leaving `from` along dir must not meet the same surface (the same
@@ -309,7 +343,9 @@ static void sweep_one(Tally *ty, const Case *cs, double s, double off, double fa
 			ty->hits++;
 			ty->checks += 3;
 			if (!(h->t > 0)) report(ty, "t not positive", cs, s, off, h->t);
+			long before = allocations;
 			Vec3 nn = o->ops->normal(o, h);
+			query_allocations += allocations - before;
 			double nl = v3len(nn);
 			if (!(fabs(nl - 1) < 1e-12)) report(ty, "normal not unit", cs, s, off, nl);
 			Vec3 p = h->p_local;
@@ -342,7 +378,9 @@ static void sweep_one(Tally *ty, const Case *cs, double s, double off, double fa
 		                       (2 * urand() - 1) * 1.3 * half.z));
 		Ray seg = {a, v3sub(b, a)};
 		int cross = all_hits(o, seg, 1.0, buf);
+		long before = allocations;
 		bool ia = o->ops->inside(o, a), ib = o->ops->inside(o, b);
+		query_allocations += allocations - before;
 		ty->checks++;
 		switch (cs->inside_kind) {
 		case IN_SOLID:
@@ -383,6 +421,9 @@ static void test_properties(void **state)
 		total_fails += ty.fails;
 	}
 	assert_int_equal(total_fails, 0);
+	/* building the shapes allocated (the wrappers are live); no query did */
+	assert_true(allocations > 0);
+	assert_int_equal(query_allocations, 0);
 }
 
 /* Awkward rays never give NaN, infinite t, NaN normals or more crossings
