@@ -29,16 +29,17 @@ TRACER_SRC = \
 # Options, images, statistics output.
 IO_SRC = \
 	src/options.h src/options.c \
-	src/image.h src/image_oiio.cc
+	src/image.h src/image.c src/image_oiio.cc
 
 src_libsnell_a_SOURCES = $(FRONTEND_SRC) $(TRACER_SRC) $(IO_SRC)
 
 src_snell_SOURCES = src/main.c src/render.c src/render.h src/output.c src/output.h
-src_snell_LDADD = src/libsnell.a $(OIIO_LIBS) -lm
-src_snell_LINK = $(CXXLINK)
+# snell writes its images itself (image.c, on zlib) and must not link
+# OpenImageIO: loading Debian's build of it costs about a second at start-up.
+src_snell_LDADD = src/libsnell.a -lz -lm
 
 src_snell_compare_SOURCES = src/compare.c
-src_snell_compare_LDADD = src/libsnell.a $(OIIO_LIBS) -lm
+src_snell_compare_LDADD = src/libsnell.a $(OIIO_LIBS) -lz -lm
 src_snell_compare_LINK = $(CXXLINK)
 
 AM_CXXFLAGS = -std=c++17 -Wall -Wextra $(OIIO_CFLAGS)
@@ -78,7 +79,14 @@ XFAIL_TESTS += $(ORACLE_XFAIL)
 # Numerical stability (issue 6): each .test runs one check of check.py.
 STABILITY_TESTS = \
 	tests/stability/invariance.test tests/stability/finite.test \
-	tests/stability/vanish.test tests/stability/mirrors.test
+	tests/stability/vanish.test tests/stability/mirrors.test \
+	tests/stability/analytic.test
+# The hard cases POV-Ray gets right are oracle scenes like any other.
+STABILITY_TESTS += \
+	tests/stability/grazing.pov tests/stability/touching.pov \
+	tests/stability/inside_mirror.pov tests/stability/light_in_glass.pov \
+	tests/stability/bubble.pov tests/stability/huge_ground.pov \
+	tests/stability/facing_mirrors.pov
 TESTS += $(STABILITY_TESTS)
 
 # The BVH against a brute-force loop (cmocka).
@@ -122,11 +130,10 @@ check_PROGRAMS += tests/unit/test_options tests/unit/test_image
 TESTS += tests/unit/test_options tests/unit/test_image
 tests_unit_test_options_SOURCES = tests/unit/test_options.c
 tests_unit_test_options_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
-tests_unit_test_options_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
-tests_unit_test_options_LINK = $(CXXLINK)
+tests_unit_test_options_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lz -lm
 tests_unit_test_image_SOURCES = tests/unit/test_image.c
 tests_unit_test_image_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
-tests_unit_test_image_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
+tests_unit_test_image_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lz -lm
 tests_unit_test_image_LINK = $(CXXLINK)
 endif
 

@@ -10,6 +10,8 @@
                         leaves the image identical to the scene without it
   check.py mirrors      facing mirrors end at max_trace_level with the value
                         POV-Ray's rules predict: a*(1 + r + ... + r^(m-1))
+  check.py analytic     tiny_and_huge.pov, beyond POV-Ray's tolerances, matches
+                        POV-Ray's picture of the same view at 1e5 times the size
   check.py doc FILE     run everything for snell and povray and write the
                         table of docs/stability.md
 
@@ -163,7 +165,36 @@ def mirrors(renderer, tmp, rows):
     return good
 
 
-CHECKS = {"invariance": invariance, "finite": finite, "vanish": vanish, "mirrors": mirrors}
+def off_fraction(a, b, tol=0.02):
+    r = subprocess.run(["idiff", "-fail", str(tol), "-failpercent", "100", a, b],
+                       capture_output=True, text=True)
+    m = re.search(r"([0-9]+) pixels \(([0-9.]+)%\) over " + re.escape(str(tol)), r.stdout)
+    return float(m.group(2)) / 100 if m else 0.0
+
+
+def analytic(renderer, tmp, rows):
+    """tiny_and_huge.pov (a 1e-5 ball on a 1e5 ground, seen from 4e-5) is
+    beyond POV-Ray's tolerances, so its expected picture is POV-Ray's render
+    of tiny_and_huge_ref.pov: the same view at 1e5 times the size, with the
+    ground as a plane. The reference differs in geometry only where the
+    ground's curvature shows (the horizon, the terminator of the ball's
+    shadow: about 0.2% of the pixels), hence 35 dB with the oracle's pixel
+    bar rather than 40 dB."""
+    ref = os.path.join(tmp, "tiny-ref.exr")
+    out = os.path.join(tmp, renderer + "-tiny.exr")
+    ok1, _ = render("povray", os.path.join(HERE, "tiny_and_huge_ref.pov"), ref)
+    ok2, _ = render(renderer, os.path.join(HERE, "tiny_and_huge.pov"), out)
+    if not (ok1 and ok2):
+        rows.append(("analytic", renderer, "tiny_and_huge", "render failed", False))
+        return False
+    db, off = psnr(out, ref), off_fraction(out, ref)
+    passed = db >= 35.0 and off <= 0.005
+    rows.append(("analytic", renderer, "tiny_and_huge vs 1e5x reference",
+                 "%.1f dB, %.2f%% of pixels off" % (db, 100 * off), passed))
+    return passed
+
+
+CHECKS = {"invariance": invariance, "analytic": analytic, "finite": finite, "vanish": vanish, "mirrors": mirrors}
 
 
 def main():
