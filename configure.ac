@@ -26,6 +26,9 @@ AX_PTHREAD_FLAGS="-pthread"
 CFLAGS="$CFLAGS -pthread"
 LDFLAGS="$LDFLAGS -pthread"
 AC_SEARCH_LIBS([sqrt], [m])
+dnl image.c writes PNGs with zlib (snell does not link OpenImageIO).
+AC_CHECK_HEADER([zlib.h], [], [AC_MSG_ERROR([zlib (zlib.h) is required])])
+AC_SEARCH_LIBS([compress2], [z], [], [AC_MSG_ERROR([zlib is required])])
 
 PKG_CHECK_MODULES([OIIO], [OpenImageIO])
 PKG_CHECK_MODULES([CMOCKA], [cmocka], [have_cmocka=yes], [have_cmocka=no])
