@@ -169,8 +169,15 @@ static void rel_level(Parse *p, Value *out)
 		PTok o = tok_next(p);
 		Value r;
 		expr_add(p, &r);
-		double a = need_float(out, o.t.loc, "a comparison");
-		double b = need_float(&r, o.t.loc, "a comparison");
+		double a, b;
+		if (out->kind == VAL_STRING && r.kind == VAL_STRING) {
+			/* strings compare like strcmp(), against 0 */
+			a = strcmp(out->str, r.str);
+			b = 0;
+		} else {
+			a = need_float(out, o.t.loc, "a comparison");
+			b = need_float(&r, o.t.loc, "a comparison");
+		}
 		bool res = false;
 		switch (op) {
 		case '<': res = a < b; break;
@@ -760,7 +767,7 @@ static void colour_keyword(Parse *p, PTok kw, Value *out);
 
 /* primary = ( NUMBER | STRING | IDENT [ index ] | "(" full ")" | "<" add "," add [ ","
  *     add [ "," add [ "," add ] ] ] ">" | colour_keyword | builtin ) [ "." component ] ; */
-static void primary(Parse *p, Value *out)
+static void primary_body(Parse *p, Value *out)
 {
 	PTok t = tok_next(p);
 	memset(out, 0, sizeof *out);
@@ -831,6 +838,16 @@ static void primary(Parse *p, Value *out)
 		double c = idx == 5 ? 0.297 * out->v[0] + 0.589 * out->v[1] + 0.114 * out->v[2] : out->v[idx];
 		set_float(out, c);
 	}
+}
+
+/* Every nesting -- parentheses, vector components, function arguments,
+ * string functions -- passes through here, so one depth count bounds them
+ * all before the C stack runs out. */
+static void primary(Parse *p, Value *out)
+{
+	enter(p, tok_peek(p)->t.loc);
+	primary_body(p, out);
+	p->depth--;
 }
 
 /* sRGB -> the scene's working space (§6.3). */
@@ -959,7 +976,23 @@ bool expr_starts_colour(Parse *p)
 		}
 		return false;
 	}
-	return t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_COLOUR;
+	return expr_ident_kind(p) == VAL_COLOUR;
+}
+
+ValKind expr_ident_kind(Parse *p)
+{
+	const PTok *t = tok_peek(p);
+	if (t->t.kind != TK_IDENT || !t->sym)
+		return VAL_NONE;
+	const Value *v = &t->sym->val;
+	if (v->kind == VAL_ARRAY) {
+		/* an element's kind, if the array is indexed here */
+		const Token *n = tok_raw_peek(p);
+		const Array *a = v->ptr;
+		if (n->kind == TK_PUNCT && n->code == '[')
+			return a->elem[0].kind;
+	}
+	return v->kind;
 }
 
 /* colour = [ "color" | "colour" ] ( channel { channel } | add { channel } ) ; */

@@ -19,6 +19,9 @@ char *expr_string(Parse *p);                 /* parse-arena string */
 /* '(' full expression ')' as a float, for directives. */
 double expr_paren_float(Parse *p);
 
+/* The kind of value the identifier at the next token names (an array's
+ * element kind when it is indexed there); VAL_NONE if not an identifier. */
+ValKind expr_ident_kind(Parse *p);
 /* Does a string expression start here? */
 bool expr_starts_string(Parse *p);
 /* Is the next token the start of a colour (keyword or colour-valued identifier)? */

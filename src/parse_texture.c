@@ -120,8 +120,8 @@ static bool starts_list_item(Parse *p)
 		return true;
 	if (t->t.kind == TK_PUNCT && t->t.code == '<')
 		return true;
-	return t->t.kind == TK_IDENT && t->sym &&
-	       (t->sym->val.kind == VAL_COLOUR || t->sym->val.kind == VAL_VECTOR || t->sym->val.kind == VAL_FLOAT);
+	ValKind k = expr_ident_kind(p);
+	return k == VAL_COLOUR || k == VAL_VECTOR || k == VAL_FLOAT;
 }
 
 /* list = [ list_item { [","] list_item } ] ;  (up to n items)
@@ -160,19 +160,19 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 	parse_open_block(p, &kw);
 	Pigment *pg = base ? parse_pigment_copy(p, base) : parse_pigment_copy(p, p->scene->default_texture->pigment);
 	const PTok *t = tok_peek(p);
-	if (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_PIGMENT) {
+	ValKind ik = expr_ident_kind(p);
+	if (ik == VAL_PIGMENT) {
 		PTok id = tok_next(p);
 		pg = parse_pigment_copy(p, parse_ident_value(p, &id, VAL_PIGMENT)->ptr);
-	} else if (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_FLOAT) {
+	} else if (ik == VAL_FLOAT) {
 		diag_warning(t->t.loc, "pigment type unspecified or not first item");
 		PTok id = tok_next(p);
 		parse_expected(p, &id, "a pigment or colour");
 	} else if (expr_starts_colour(p) || t->t.kind == TK_NUMBER ||
-	           (t->t.kind == TK_PUNCT && t->t.code == '<') ||
-	           (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_VECTOR)) {
+	           (t->t.kind == TK_PUNCT && t->t.code == '<') || ik == VAL_VECTOR) {
 		Colour c = expr_colour(p);
 		pg = solid(p, c);
-	} else if (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_LAZY) {
+	} else if (ik == VAL_LAZY) {
 		PTok id = tok_next(p);
 		parse_ident_value(p, &id, VAL_PIGMENT);
 	}

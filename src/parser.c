@@ -108,7 +108,7 @@ bool parse_at_float(Parse *p)
 	case TK_PUNCT:
 		return t->t.code == '(' || t->t.code == '-' || t->t.code == '+' || t->t.code == '!';
 	case TK_IDENT:
-		return t->sym && t->sym->val.kind == VAL_FLOAT;
+		return expr_ident_kind(p) == VAL_FLOAT;
 	case TK_KEYWORD:
 		switch (t->t.code) {
 		case KW_ABS: case KW_ACOS: case KW_ASIN: case KW_ATAN: case KW_ATAN2: case KW_CEIL:
@@ -690,8 +690,7 @@ static Light *parse_light_source(Parse *p, const PTok *kw)
 		t = tok_peek(p);
 		bool colour = expr_starts_colour(p) || t->t.kind == TK_NUMBER ||
 		              (t->t.kind == TK_PUNCT && (t->t.code == '<' || t->t.code == '(')) ||
-		              (t->t.kind == TK_IDENT && t->sym &&
-		               (t->sym->val.kind == VAL_FLOAT || t->sym->val.kind == VAL_VECTOR));
+		              expr_ident_kind(p) == VAL_FLOAT || expr_ident_kind(p) == VAL_VECTOR;
 		if (colour)
 			l->colour = parse_rgb(p);
 	}
