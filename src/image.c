@@ -9,7 +9,7 @@
  * of every file written here.
  *
  * snell decides every stored value itself: integer formats are quantised
- * with POV-Ray's rule, float formats store the floats. Writes are atomic:
+ * with POV-Ray's rule, float formats store the floats as they are. Writes are atomic:
  * the file is assembled in memory, written to a temporary name beside the
  * target and renamed over it only once every byte is on disk, so a failed
  * write never clobbers or truncates an existing picture.
@@ -312,13 +312,33 @@ static bool encode_tga(Buf *b, int w, int h, int nch, const float *pix)
 	return true;
 }
 
-/* Uncompressed scanline OpenEXR with 32-bit float channels, one scanline
- * per block; channels are stored in name order (A, B, G, R). */
+/* Scanline OpenEXR with 32-bit float channels and ZIP compression: blocks
+ * of 16 scanlines, each channel's row in turn and the channels in name
+ * order (A, B, G, R); a block's bytes are split into even and odd halves
+ * and delta-coded before zlib, as the format prescribes. A block that does
+ * not shrink is stored as it is, which readers recognise by its size. */
+enum { EXR_LINES = 16 };
+
 static void exr_attr(Buf *b, const char *name, const char *type, uint32_t size)
 {
 	put_str(b, name);
 	put_str(b, type);
 	put_le32(b, size);
+}
+
+static void exr_block(Buf *b, const unsigned char *raw, size_t n, int y, unsigned char *tmp,
+                      unsigned char *z, uLongf zcap)
+{
+	size_t half = (n + 1) / 2;
+	for (size_t i = 0; i < n; i++)
+		tmp[i % 2 ? half + i / 2 : i / 2] = raw[i];
+	for (size_t i = n - 1; i > 0; i--)
+		tmp[i] = (unsigned char)(tmp[i] - tmp[i - 1] + 128);
+	uLongf zn = zcap;
+	bool packed = compress2(z, &zn, tmp, (uLong)n, 6) == Z_OK && zn < n;
+	put_le32(b, (uint32_t)y);
+	put_le32(b, (uint32_t)(packed ? zn : n));
+	put(b, packed ? z : raw, packed ? zn : n);
 }
 
 static bool encode_exr(Buf *b, int w, int h, int nch, const float *pix)
@@ -329,7 +349,7 @@ static bool encode_exr(Buf *b, int w, int h, int nch, const float *pix)
 
 	put_le32(b, 20000630);             /* magic 76 2f 31 01 */
 	put_le32(b, 2);                    /* version 2, single-part scanline */
-	exr_attr(b, "channels", "chlist", (uint32_t)((nch) * 18 + 1));
+	exr_attr(b, "channels", "chlist", (uint32_t)(nch * 18 + 1));
 	for (int c = first; c < 4; c++) {
 		put(b, names[c], 2);           /* name and its NUL */
 		put_le32(b, 2);                /* FLOAT */
@@ -342,7 +362,7 @@ static bool encode_exr(Buf *b, int w, int h, int nch, const float *pix)
 	}
 	put8(b, 0);
 	exr_attr(b, "compression", "compression", 1);
-	put8(b, 0);                        /* none */
+	put8(b, 3);                        /* ZIP, 16 scanlines per block */
 	for (int k = 0; k < 2; k++) {
 		exr_attr(b, k ? "displayWindow" : "dataWindow", "box2i", 16);
 		put_le32(b, 0);
@@ -361,18 +381,38 @@ static bool encode_exr(Buf *b, int w, int h, int nch, const float *pix)
 	put_float(b, 1.0f);
 	put8(b, 0);                        /* end of header */
 
-	uint64_t block = 8 + (uint64_t)w * nch * 4;
-	uint64_t table_end = b->n + (uint64_t)h * 8;
-	for (int y = 0; y < h; y++)
-		put_le64(b, table_end + (uint64_t)y * block);
-	for (int y = 0; y < h; y++) {
-		put_le32(b, (uint32_t)y);
-		put_le32(b, (uint32_t)(w * nch * 4));
-		for (int c = first; c < 4; c++)
-			for (int x = 0; x < w; x++)
-				put_float(b, pix[((size_t)y * w + x) * nch + rgba_index[c]]);
+	/* the offset table is filled in once the blocks' sizes are known */
+	int nblocks = (h + EXR_LINES - 1) / EXR_LINES;
+	size_t table = b->n;
+	for (int i = 0; i < nblocks; i++)
+		put_le64(b, 0);
+	size_t cap = (size_t)EXR_LINES * w * nch * 4;
+	uLongf zcap = compressBound((uLong)cap);
+	unsigned char *raw = malloc(cap), *tmp = malloc(cap), *z = malloc(zcap);
+	bool ok = raw && tmp && z;
+	for (int i = 0; ok && i < nblocks; i++) {
+		int y0 = i * EXR_LINES, y1 = y0 + EXR_LINES < h ? y0 + EXR_LINES : h;
+		size_t n = 0;
+		for (int y = y0; y < y1; y++)
+			for (int c = first; c < 4; c++)
+				for (int x = 0; x < w; x++) {
+					float f = pix[((size_t)y * w + x) * nch + rgba_index[c]];
+					uint32_t u;
+					memcpy(&u, &f, 4);
+					unsigned char le[4] = {u, u >> 8, u >> 16, u >> 24};
+					memcpy(raw + n, le, 4);
+					n += 4;
+				}
+		uint64_t at = b->n;
+		exr_block(b, raw, n, y0, tmp, z, zcap);
+		if (!b->failed)
+			for (int k = 0; k < 8; k++)
+				b->p[table + (size_t)i * 8 + k] = (unsigned char)(at >> (8 * k));
 	}
-	return true;
+	free(raw);
+	free(tmp);
+	free(z);
+	return ok;
 }
 
 /* Radiance RGBE: a shared exponent per pixel. Scanlines of legal width

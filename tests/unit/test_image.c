@@ -250,8 +250,8 @@ static void test_png_gamma_tags(void **state)
 	free(b);
 }
 
-/* EXR keeps full floats (not half), out-of-range values included, and
- * oiiotool reads it. HDR is RGBE (8-bit mantissas), without alpha. */
+/* EXR keeps full floats (not half), out-of-range values included, through
+ * its compression, and oiiotool reads it. HDR is RGBE (8-bit mantissas), without alpha. */
 static void test_float_formats(void **state)
 {
 	(void)state;
@@ -265,6 +265,20 @@ static void test_float_formats(void **state)
 	for (int i = 0; i < w * h * 4; i++)
 		assert_float_equal(r[i], p[i], 0);
 	free(r);
+
+	/* several compressed blocks, the last one short, smooth and noisy data */
+	const int bw = 97, bh = 41;
+	float *big = ramp(bw, bh, 3, 65535);
+	for (int i = 0; i < bw * bh * 3 / 2; i++)
+		big[i] = (float)(i % bw) * 0.01f + 2.0f;
+	assert_int_equal(img_write(path_in("big.exr"), IMG_EXR, 0, bw, bh, 3, big, err, sizeof err),
+	                 0);
+	r = read_back(path_in("big.exr"), bw, bh, 3);
+	for (int i = 0; i < bw * bh * 3; i++)
+		if (r[i] != big[i])
+			fail_msg("EXR sample %d: wrote %.9g, read %.9g", i, big[i], r[i]);
+	free(r);
+	free(big);
 
 	char cmd[400];
 	snprintf(cmd, sizeof cmd, "oiiotool '%s' --printstats > '%s' 2>&1", path_in("f.exr"),
