@@ -64,7 +64,8 @@ typedef struct ObjInfo {
 	const Interior *interior;       /* effective interior */
 	const void *ikey;               /* identity of that interior for the ray's list */
 	unsigned flags;                 /* F_* of the object and its ancestors */
-	bool opaque;                    /* no filter/transmit anywhere in tex */
+	bool opaque;                    /* POV-Ray's OPAQUE flag: some layer lets nothing through */
+	bool shadow_stop;               /* a shadow ray blocked here ends (see add_info) */
 	double scale;                   /* magnitude of its world box, for ray offsets */
 	int index;                      /* for --trace-pixel */
 } ObjInfo;
@@ -136,10 +137,11 @@ static int count_objects(const Object *o)
 	return n;
 }
 
-static bool stack_can_transmit(const TextureStack *ts)
+/* One layer without filter or transmit anywhere hides everything below. */
+static bool stack_opaque(const TextureStack *ts)
 {
 	for (int i = 0; i < ts->nlayers; i++)
-		if (ts->layers[i] && pigment_can_transmit(ts->layers[i]->pigment))
+		if (ts->layers[i] && !pigment_can_transmit(ts->layers[i]->pigment))
 			return true;
 	return false;
 }
@@ -149,8 +151,15 @@ static double vmaxabs(Vec3 v)
 	return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z)));
 }
 
+/* Opacity follows POV-Ray's bookkeeping, which decides how many shadow
+ * tests a blocked ray costs (and so the statistics): a primitive is opaque
+ * if one of its layers is; a CSG only if it has a texture of its own (or
+ * inherited from a CSG parent) that is; and a shadow ray blocked by a member
+ * of an intersection, merge or difference stops only if the outermost such
+ * CSG is opaque, otherwise it goes on (in black) to the next crossing.
+ * `stop` carries that outermost CSG's flag down, -1 if there is none. */
 static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
-                     const Interior *in, const void *ikey, unsigned flags)
+                     const Interior *in, const void *ikey, unsigned flags, int stop)
 {
 	if (o->tex.nlayers)
 		tex = &o->tex;
@@ -166,7 +175,13 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 	oi->interior = in;
 	oi->ikey = ikey;
 	oi->flags = flags;
-	oi->opaque = !stack_can_transmit(tex) && !(o->ops && o->ops->hit_texture);
+	if (o->csg == CSG_NONE)
+		oi->opaque = stack_opaque(tex) && !(o->ops && o->ops->hit_texture);
+	else
+		oi->opaque = tex != &t->default_stack && stack_opaque(tex);
+	if (o->csg != CSG_NONE && o->csg != CSG_UNION && stop < 0)
+		stop = oi->opaque;
+	oi->shadow_stop = stop >= 0 ? stop : oi->opaque;
 	oi->index = t->ninfo;
 	Vec3 lo, hi;
 	oi->scale = bvh_object_bounds(o, &lo, &hi) ? fmax(vmaxabs(lo), vmaxabs(hi)) : 0;
@@ -177,11 +192,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 		i = (i + 1) & t->hmask;
 	t->hash[i] = t->ninfo++;
 	for (int c = 0; c < o->nchildren; c++)
-		add_info(t, o->children[c], tex, in, ikey, flags);
-	/* a CSG is opaque only if all its members are */
-	for (int c = 0; c < o->nchildren; c++)
-		if (!info_of(t, o->children[c])->opaque)
-			oi->opaque = false;
+		add_info(t, o->children[c], tex, in, ikey, flags, stop);
 }
 
 /* ---- scene analysis ---------------------------------------------------- */
@@ -208,6 +219,8 @@ static void analyse(Tracer *t)
 			continue;
 		if (!(oi->flags & F_NO_SHADOW))
 			t->any_caster = true;
+		if (!oi->shadow_stop)
+			t->all_opaque = false;
 		if (!oi->opaque) {
 			t->all_opaque = false;
 			fx |= FX_TRANSMISSION;
@@ -290,7 +303,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	static const Interior air = {1, 0, 0, {0, 0, 0}, 0};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
-		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0);
+		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1);
 	analyse(t);
 	t->bvh = bvh_build(s->objects, s->nobjects);
 
@@ -529,9 +542,9 @@ static RGB shadow_ray(Ctx *c, Vec3 p, Vec3 dir, double depth, RGB col, const Int
 		if (!find_nearest(t, &r, 0, depth * (1 - 1e-9), F_NO_SHADOW, &h, c->st))
 			break;
 		c->st->shadow_hits++;
-		if (h.info->opaque)
+		col = h.info->opaque ? rgb(0, 0, 0) : rgb_mul(col, blocker_filter(&h, dir, &ins));
+		if (is_dark(col) && h.info->shadow_stop)
 			return rgb(0, 0, 0);
-		col = rgb_mul(col, blocker_filter(&h, dir, &ins));
 		int at = ins_find(&ins, h.info->ikey);
 		if (at >= 0)
 			ins_remove(&ins, at);
