@@ -9,7 +9,6 @@
  * repeats its outline's first point; the next point starts a new outline
  * and no edge joins the two. Polygons are not solids: inside is false.
  */
-#include <stdlib.h>
 #include "shapes.h"
 #include "stats.h"
 
@@ -38,7 +37,7 @@ static bool in_outlines(const Polygon *pg, double tx, double ty)
 				double x = a.x + (ty - a.y) * (b.x - a.x) / (b.y - a.y);
 				if (x >= tx) inside = !inside;
 			}
-			if (b.x == pg->pts[first].x && b.y == pg->pts[first].y && k + 1 > first) {
+			if (b.x == pg->pts[first].x && b.y == pg->pts[first].y) {
 				k++;
 				break;
 			}
