@@ -213,3 +213,11 @@ endif
 
 # Threads and partial renders give identical pixels (issue 5).
 TESTS += tests/render/determinism.test
+
+# Shape and CSG scenes against POV-Ray (issue 5).
+SHAPE_TESTS = \
+	tests/shapes/shapes_csg.pov tests/shapes/shapes_disc_box.pov \
+	tests/shapes/shapes_each.pov tests/shapes/shapes_invariance.pov \
+	tests/shapes/shapes_merge_glass.pov tests/shapes/shapes_mesh_open.pov \
+	tests/shapes/shapes_textured_mesh.pov
+TESTS += $(SHAPE_TESTS)
