@@ -55,6 +55,7 @@
 enum { F_NO_SHADOW = 1, F_NO_IMAGE = 2, F_NO_REFLECTION = 4, F_DOUBLE_ILLUM = 8 };
 
 typedef enum { K_CAMERA, K_REFLECT, K_REFRACT, K_TRANSMIT } RayKind;
+enum { H_REFL = 1, H_REFR = 2 };  /* what a ray's ancestry has done */
 static const char *const kind_names[] = {"camera", "reflected", "refracted", "transmitted"};
 
 /* What an object inherits, resolved once. */
@@ -671,6 +672,7 @@ typedef struct {
 	double err;
 	const InteriorList *ins;
 	int level;
+	unsigned hist;                  /* H_* of the incoming ray */
 	RGB light_col[MAX_LIGHT_CACHE]; /* shadowed light colour, shared by layers */
 	bool light_done[MAX_LIGHT_CACHE];
 } Surface;
@@ -741,7 +743,7 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 }
 
 static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
-                        const InteriorList *ins, bool alpha_bg);
+                        unsigned hist, const InteriorList *ins, bool alpha_bg);
 
 /* Mirror ray about N (ComputeReflection), traced one level deeper. */
 static Colour reflect_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight)
@@ -759,7 +761,8 @@ static Colour reflect_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight)
 	M = v3norm(M);
 	sf->c->st->reflected_rays++;
 	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, M), M};
-	return trace_ray(sf->c, r, sf->level, weight, K_REFLECT, sf->ins, false);
+	return trace_ray(sf->c, r, sf->level, weight, K_REFLECT, H_REFL | (sf->hist & H_REFR),
+	                 sf->ins, false);
 }
 
 /* The POV-Ray ratio used by the Fresnel reflectivity (ComputeRelativeIOR). */
@@ -799,7 +802,8 @@ static bool refract_ray(Surface *sf, Vec3 N, double weight, bool alpha_bg, Colou
 	if (fabs(eta - 1) < EPSILON) {
 		sf->c->st->transmitted_rays++;
 		Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, D), D};
-		*out = trace_ray(sf->c, r, sf->level, weight, K_TRANSMIT, &nins, alpha_bg);
+		*out = trace_ray(sf->c, r, sf->level, weight, K_TRANSMIT, H_REFR | (sf->hist & H_REFL),
+		                 &nins, alpha_bg);
 		return false;
 	}
 	double cn = v3dot(D, N);
@@ -818,7 +822,8 @@ static bool refract_ray(Surface *sf, Vec3 N, double weight, bool alpha_bg, Colou
 	Vec3 T = v3norm(v3add(v3scale(D, eta), v3scale(ln, eta * cn - sqrt(k))));
 	sf->c->st->refracted_rays++;
 	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, T), T};
-	*out = trace_ray(sf->c, r, sf->level, weight, K_REFRACT, &nins, alpha_bg);
+	*out = trace_ray(sf->c, r, sf->level, weight, K_REFRACT, H_REFR | (sf->hist & H_REFL),
+	                 &nins, alpha_bg);
 	return false;
 }
 
@@ -828,7 +833,7 @@ typedef struct { double w; RGB r; double ex; } LayerRefl;
 
 /* ComputeLightedTexture: all layers, then transmission, then reflections. */
 static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
-                    const InteriorList *ins, bool alpha_bg)
+                    unsigned hist, const InteriorList *ins, bool alpha_bg)
 {
 	const Tracer *t = c->t;
 	const Settings *g = &t->scene->settings;
@@ -841,6 +846,7 @@ static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weig
 	sf.err = hit_error(h, ray);
 	sf.ins = ins;
 	sf.level = level;
+	sf.hist = hist;
 	memset(sf.light_done, 0, sizeof sf.light_done);
 	Vec3 N = v3dot(sf.ng, sf.D) > 0 ? v3neg(sf.ng) : sf.ng;
 	const TextureStack *ts = hit_stack(h);
@@ -975,7 +981,7 @@ static Colour sky(const Tracer *t, bool alpha_bg)
  * shaded one level deeper unless the ray continues through an ior-1
  * surface. Cut rays return black and still count. */
 static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
-                        const InteriorList *ins, bool alpha_bg)
+                        unsigned hist, const InteriorList *ins, bool alpha_bg)
 {
 	const Tracer *t = c->t;
 	c->st->rays++;
@@ -992,7 +998,10 @@ static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
 	int shade_level = kind == K_TRANSMIT ? level : level + 1;
 	if (shade_level > c->st->max_level)
 		c->st->max_level = shade_level;
-	unsigned skip = kind == K_CAMERA ? F_NO_IMAGE : kind == K_REFLECT ? F_NO_REFLECTION : 0;
+	/* POV-Ray's ray flags: a ray is an "image" ray while it has only been
+	 * refracted since the camera, and a "reflection" ray once reflected */
+	bool image = kind == K_CAMERA || ((hist & H_REFR) && !(hist & H_REFL));
+	unsigned skip = (image ? F_NO_IMAGE : 0) | ((hist & H_REFL) ? F_NO_REFLECTION : 0);
 	Hit h;
 	bool found = find_nearest(t, &ray, 0, INFINITY, skip, &h, c->st);
 	if (c->log) {
@@ -1006,7 +1015,8 @@ static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
 		else
 			fprintf(c->log, " -> background\n");
 	}
-	Colour col = found ? shade(c, &ray, &h, shade_level, weight, ins, alpha_bg) : sky(t, alpha_bg);
+	Colour col = found ? shade(c, &ray, &h, shade_level, weight, hist, ins, alpha_bg)
+	                   : sky(t, alpha_bg);
 	if (c->log) {
 		indent(c->log, level);
 		fprintf(c->log, "= (%.6g,%.6g,%.6g) transmit %.6g\n", col.r, col.g, col.b, col.t);
@@ -1045,5 +1055,5 @@ Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 				ins_push(&ins, oi->ikey, oi->interior);
 			}
 	}
-	return trace_ray(&c, r, 0, 1.0, K_CAMERA, &ins, t->opt.alpha);
+	return trace_ray(&c, r, 0, 1.0, K_CAMERA, 0, &ins, t->opt.alpha);
 }

@@ -403,6 +403,64 @@ static void test_spotlight(void **state)
 	scene_free(s);
 }
 
+/* POV-Ray's ray flags: no_image hides an object from camera rays and from
+ * rays only refracted since the camera; no_reflection hides it from every
+ * ray with a reflection in its ancestry. */
+static void test_ray_flags(void **state)
+{
+	(void)state;
+	for (int glass = 0; glass < 2; glass++) {
+		Scene *s = new_scene();
+		s->settings.background = col(0, 0, 1, 0, 0);
+		Object *hidden = sphere_new(s, v3(0, 0, 5), 1);
+		Texture *t = texture(s, hidden, col(1, 0, 0, 0, 0));
+		t->finish->ambient = rgb(1, 1, 1);
+		hidden->no_image = true;
+		scene_add_object(s, hidden);
+		if (glass) {
+			Object *p = plane_new(s, v3(0, 0, -1), -1);      /* z = 1, see-through */
+			Texture *pt = texture(s, p, col(1, 1, 1, 0, 1));
+			pt->finish->ambient = rgb(0, 0, 0);
+			scene_add_object(s, p);
+		}
+		/* a mirror below, seen looking down, reflects toward the sphere */
+		Object *m = plane_new(s, v3(0, 1, 0), -1);
+		Texture *mt = texture(s, m, col(0, 0, 0, 0, 0));
+		mt->finish->ambient = rgb(0, 0, 0);
+		mt->finish->refl_min = mt->finish->refl_max = rgb(1, 1, 1);
+		scene_add_object(s, m);
+		Stats st;
+		Ray straight = {v3(0, 0, 0), v3(0, 0, 1)};
+		Colour c = trace1(s, straight, &st);
+		assert_close(c.r, 0);
+		assert_close(c.b, 1);
+		/* down to the mirror y = -1 at z = 3.25, then up into the sphere */
+		Ray bounce = {v3(0, 0, 1.5), v3norm(v3(0, -1, 1.75))};
+		c = trace1(s, bounce, &st);
+		assert_true(c.r > 0.5);
+		scene_free(s);
+	}
+	/* no_reflection: seen straight on, gone in the mirror */
+	Scene *s = new_scene();
+	s->settings.background = col(0, 0, 1, 0, 0);
+	Object *o = sphere_new(s, v3(0, 0, 5), 1);
+	Texture *t = texture(s, o, col(1, 0, 0, 0, 0));
+	t->finish->ambient = rgb(1, 1, 1);
+	o->no_reflection = true;
+	scene_add_object(s, o);
+	Object *m = plane_new(s, v3(0, 1, 0), -1);
+	Texture *mt = texture(s, m, col(0, 0, 0, 0, 0));
+	mt->finish->ambient = rgb(0, 0, 0);
+	mt->finish->refl_min = mt->finish->refl_max = rgb(1, 1, 1);
+	scene_add_object(s, m);
+	Stats st;
+	Ray straight = {v3(0, 0, 0), v3(0, 0, 1)};
+	assert_close(trace1(s, straight, &st).r, 1);
+	Ray bounce = {v3(0, 0, 1.5), v3norm(v3(0, -1, 1.75))};
+	assert_close(trace1(s, bounce, &st).r, 0);
+	scene_free(s);
+}
+
 /* A refracting sphere and TIR never produce NaN, at any scale. */
 static void test_glass_finite(void **state)
 {
@@ -527,6 +585,7 @@ int main(void)
 		cmocka_unit_test(test_shadowless),
 		cmocka_unit_test(test_parallel),
 		cmocka_unit_test(test_spotlight),
+		cmocka_unit_test(test_ray_flags),
 		cmocka_unit_test(test_glass_finite),
 		cmocka_unit_test(test_scale_invariance),
 	};
