@@ -221,3 +221,14 @@ SHAPE_TESTS = \
 	tests/shapes/shapes_merge_glass.pov tests/shapes/shapes_mesh_open.pov \
 	tests/shapes/shapes_textured_mesh.pov
 TESTS += $(SHAPE_TESTS)
+
+# The finished examples must match POV-Ray at the oracle bar too.
+EXAMPLE_TESTS = \
+	examples/csg.pov \
+	examples/glass.pov \
+	examples/metals.pov \
+	examples/mirror.pov \
+	examples/nested.pov \
+	examples/spiral.pov \
+	examples/spotlights.pov
+TESTS += $(EXAMPLE_TESTS)
