@@ -1,4 +1,4 @@
-// Tests: inverse in CSG: a slab of two planes minus nothing but an inverse sphere (intersection with inverse = difference), and an inverse plane.
+// Tests: inverse in CSG: a sphere intersected with an inverse sphere (a bite, like difference) and with an inverse plane (only the cap above it is kept).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0.3, 3.1, -5.9> look_at <0, 0.7, 0> }
