@@ -1,4 +1,4 @@
-// Tests: a large adc_bailout (0.1) cuts reflection and transmission rays of low weight early (mirrors of 0.3, stacked transparent shells).
+// Tests: a large adc_bailout (0.1) cuts low-weight rays early: mirrors of reflection 0.6 (the 5th bounce weighs 0.08), two nested rgbt 0.3 shells, and a filter of 0.08 that counts as opaque.
 #version 3.7;
 global_settings { assumed_gamma 1.0 adc_bailout 0.1 max_trace_level 30 }
 camera { location <1.1, 1.6, -2.9> look_at <-0.2, 1.1, 2.5> angle 62 }
