@@ -73,6 +73,15 @@ POV_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/oracle-driver.sh
 AM_POV_LOG_FLAGS = $(top_builddir)
 TESTS += $(ORACLE_TESTS)
 XFAIL_TESTS += $(ORACLE_XFAIL)
+# The report is rebuilt by every check; POV-Ray's cached pictures depend
+# only on the scenes and POV-Ray, so they survive `make clean`.
+clean-local: clean-oracle-report
+distclean-local: distclean-oracle-cache
+clean-oracle-report:
+	rm -rf tests/report
+distclean-oracle-cache:
+	rm -rf tests/oracle-cache
+.PHONY: clean-oracle-report distclean-oracle-cache
 
 # (EXTRA_DIST carries the whole tests/ folder.)
 
