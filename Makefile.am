@@ -46,7 +46,14 @@ AM_CXXFLAGS = -std=c++17 -Wall -Wextra $(OIIO_CFLAGS)
 
 dist_man_MANS = doc/snell.1
 
-EXTRA_DIST = autogen.sh README.md grammar examples tests .ci
+EXTRA_DIST = autogen.sh README.md grammar examples tests tools bench docs .ci
+
+# tests/ is distributed whole; leave out what an in-tree build put there.
+dist-hook:
+	cd $(distdir) && rm -rf tests/oracle-cache tests/report && \
+	find tests examples -name '*.o' -o -name '*.log' -o -name '*.trs' \
+		-o -name '.dirstamp' -o -name '.deps' -o -name '__pycache__' | xargs rm -rf
+	for p in $(check_PROGRAMS); do rm -f $(distdir)/$$p; done
 
 # ---- tests ---------------------------------------------------------------
 # Test cases are data files; the extension picks the driver:
@@ -82,6 +89,9 @@ clean-oracle-report:
 distclean-oracle-cache:
 	rm -rf tests/oracle-cache
 .PHONY: clean-oracle-report distclean-oracle-cache
+# snell-compare against stand-in renderers: a pass, a miss, each exit
+# status, the bar options, the cache and the report.
+TESTS += tests/compare/selftest.sh
 
 # (EXTRA_DIST carries the whole tests/ folder.)
 
