@@ -1,0 +1,112 @@
+#!/bin/sh
+# selftest.sh: snell-compare itself must tell a pass from a miss. Every
+# oracle test trusts it, so a comparator that passed everything would hide
+# every bug; here stand-in renderers with known behaviour check each exit
+# status, the bar options, the cache and the report.
+#
+# Run by make check from the top build folder (automake exports $srcdir).
+set -u
+POVRAY_REAL=${POVRAY:-povray}
+if ! command -v "$POVRAY_REAL" >/dev/null 2>&1 || ! command -v oiiotool >/dev/null 2>&1; then
+	echo "SKIP: needs povray and oiiotool"
+	exit 77
+fi
+compare=$(pwd)/src/snell-compare
+scene_src=${srcdir:-.}/tests/oracle/harness_sphere_plane.pov
+work=$(mktemp -d "${TMPDIR:-/tmp}/compare-selftest.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 99
+cp "$scene_src" scene.pov
+printf 'sphere { 0, 1 pigment { rgb 1 }\n' >broken.pov
+
+# povray, counting the renders (not the --version queries)
+cat >povray-counting <<EOS
+#!/bin/sh
+case "\$1" in --version) ;; *) echo x >>"$work/renders" ;; esac
+exec "$POVRAY_REAL" "\$@"
+EOS
+# snell stand-ins: POV-Ray itself (identical), POV-Ray 10% darker (a miss),
+# and one that fails
+cat >snell-same <<EOS
+#!/bin/sh
+exec "$POVRAY_REAL" "\$@"
+EOS
+cat >snell-dark <<EOS
+#!/bin/sh
+for a; do case "\$a" in +O*) out=\${a#+O} ;; esac; done
+"$POVRAY_REAL" "\$@" || exit 1
+oiiotool "\$out" --mulc 0.9 -d uint16 -o "\$out"
+EOS
+printf '#!/bin/sh\necho "cannot parse" >&2\nexit 1\n' >snell-fails
+chmod +x povray-counting snell-same snell-dark snell-fails
+export POVRAY="$work/povray-counting"
+
+failures=0
+expect() {   # expect STATUS DESCRIPTION -- command...
+	want=$1 what=$2
+	shift 3
+	"$@" >out.txt 2>err.txt
+	got=$?
+	if [ "$got" -ne "$want" ]; then
+		echo "FAIL: $what: exit $got, expected $want"
+		sed 's/^/  out: /' out.txt
+		sed 's/^/  err: /' err.txt
+		failures=$((failures + 1))
+	else
+		echo "ok: $what (exit $got)"
+	fi
+}
+renders() { [ -f renders ] && wc -l <renders | tr -d ' ' || echo 0; }
+
+expect 0 "identical images pass" -- env SNELL=./snell-same "$compare" scene.pov +W40 +H30
+grep -q 'PSNR inf' out.txt || { echo "FAIL: identical images should give PSNR inf"; failures=$((failures + 1)); }
+
+expect 1 "10% darker misses" -- env SNELL=./snell-dark "$compare" scene.pov +W40 +H30
+grep -q 'MISS' out.txt || { echo "FAIL: a miss should say MISS"; failures=$((failures + 1)); }
+
+expect 0 "the bar can be lowered" -- env SNELL=./snell-dark "$compare" --psnr 15 --max-off 100 \
+	scene.pov +W40 +H30
+expect 1 "the PSNR bar alone decides" -- env SNELL=./snell-dark "$compare" --psnr 60 --max-off 100 \
+	scene.pov +W40 +H30
+expect 1 "the pixel bar alone decides" -- env SNELL=./snell-dark "$compare" --psnr 0 --max-off 0 \
+	scene.pov +W40 +H30
+expect 0 "8-bit mode" -- env SNELL=./snell-same "$compare" --png8 scene.pov +W40 +H30
+expect 1 "snell failing is a miss" -- env SNELL=./snell-fails "$compare" scene.pov +W40 +H30
+grep -q 'snell failed' err.txt || { echo "FAIL: should say snell failed"; failures=$((failures + 1)); }
+expect 3 "POV-Ray failing is exit 3" -- env SNELL=./snell-same "$compare" broken.pov +W40 +H30
+expect 2 "bad usage is exit 2" -- "$compare" --no-such-option scene.pov
+expect 2 "no scene is exit 2" -- "$compare" +W40
+
+# the cache: a second run renders nothing with POV-Ray; a changed scene,
+# or changed switches, render again
+before=$(renders)
+expect 0 "first cached run" -- env SNELL=./snell-same "$compare" --cache cache scene.pov +W40 +H30
+first=$(renders)
+expect 0 "second cached run" -- env SNELL=./snell-same "$compare" --cache cache scene.pov +W40 +H30
+second=$(renders)
+echo "// changed" >>scene.pov
+expect 0 "changed scene" -- env SNELL=./snell-same "$compare" --cache cache scene.pov +W40 +H30
+third=$(renders)
+expect 0 "changed switches" -- env SNELL=./snell-same "$compare" --cache cache scene.pov +W40 +H32
+fourth=$(renders)
+if [ "$first" -ne $((before + 1)) ] || [ "$second" -ne "$first" ] ||
+	[ "$third" -ne $((second + 1)) ] || [ "$fourth" -ne $((third + 1)) ]; then
+	echo "FAIL: POV-Ray renders $before $first $second $third $fourth (want n, n+1, n+1, n+2, n+3)"
+	failures=$((failures + 1))
+fi
+
+# the report: one entry per name, images present, counts in the index
+env SNELL=./snell-same "$compare" --report rep --name good scene.pov +W40 +H30 >/dev/null 2>&1
+env SNELL=./snell-dark "$compare" --report rep --name bad scene.pov +W40 +H30 >/dev/null 2>&1
+env SNELL=./snell-same "$compare" --report rep --name broken broken.pov +W40 +H30 >/dev/null 2>&1
+for f in rep/index.html rep/good/povray.png rep/good/snell.png rep/good/diff.png rep/bad/diff.png; do
+	[ -s "$f" ] || { echo "FAIL: report file $f missing"; failures=$((failures + 1)); }
+done
+grep -q '3 scenes: 1 pass, 1 miss, 1 POV-Ray failed' rep/index.html ||
+	{ echo "FAIL: report index counts"; failures=$((failures + 1)); }
+
+if [ "$failures" -ne 0 ]; then
+	echo "$failures check(s) failed"
+	exit 1
+fi
+echo "all snell-compare checks passed"
