@@ -1,5 +1,7 @@
-/* image.h: image files, the only part of snell that talks to OpenImageIO
- * (image_oiio.cc implements it in C++ behind this plain C interface). */
+/* image.h: image files. image.c writes them (its own encoders on zlib, so
+ * that snell never loads OpenImageIO); image_oiio.cc reads them through
+ * OpenImageIO, in C++ behind this plain C interface, for snell-compare and
+ * the tests. */
 #ifndef SNELL_IMAGE_H
 #define SNELL_IMAGE_H
 
