@@ -177,5 +177,9 @@ Object *csg_new(Scene *s, CsgKind kind, Object **children, int n)
 		children[i]->parent = o;
 	}
 	o->nchildren = n;
+	int deep = 0;
+	for (int i = 0; i < n; i++)
+		deep = children[i]->depth > deep ? children[i]->depth : deep;
+	o->depth = deep + 1;
 	return o;
 }

@@ -21,7 +21,7 @@
 /* math.h in strict C11 has no M_PI */
 static const double POV_PI = 3.14159265358979323846;
 
-enum { MAX_NESTING = 500 };
+enum { MAX_NESTING = 500, MAX_CSG_DEPTH = 1000 };
 
 /* ---- small token helpers ---- */
 
@@ -775,6 +775,9 @@ static Light *parse_light_source(Parse *p, const PTok *kw)
 }
 
 /* csg = ("union" | "merge" | "intersection" | "difference") "{" { object | object_modifier } "}" ; */
+/* Declared objects nest without any braces (`#declare O = union { object
+ * { O } ... }` in a loop) and the tracer descends each CSG level on the C
+ * stack, so the depth (kept in each Object by csg_new) is checked here. */
 static Object *parse_csg(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -810,6 +813,11 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 				diag_error(kw->t.loc, "'%.*s' needs at least one object", kw->t.len, kw->t.text);
 			if (n == 1 && kind != CSG_DIFFERENCE)
 				diag_warning(kw->t.loc, "should have at least 2 objects in csg");
+			int deep = 0;
+			for (int i = 0; i < n; i++)
+				deep = kids[i]->depth > deep ? kids[i]->depth : deep;
+			if (deep >= MAX_CSG_DEPTH)
+				diag_error(kw->t.loc, "CSG nested more than %d deep", MAX_CSG_DEPTH);
 			o = csg_new(p->scene, kind, kids, n);
 		}
 		Transform xf;

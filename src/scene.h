@@ -132,6 +132,7 @@ typedef struct Object {
 	CsgKind csg;
 	struct Object **children;
 	int nchildren;
+	int depth;                     /* CSG levels below and including this one; 0 = shape */
 	struct Object *parent;
 } Object;
 
