@@ -42,9 +42,11 @@ static int tokens(const char *path)
 	size_t n = fread(text, 1, sizeof text - 1, f);
 	fclose(f);
 	jmp_buf jb;
-	TokArray a = {0};
-	if (setjmp(jb))
+	static TokArray a;
+	if (setjmp(jb)) {
+		lex_free(&a);
 		return 1;
+	}
 	diag_recovery = &jb;
 	const char *name = diag_register_source(path, text, n);
 	lex_file(name, text, n, &a);
