@@ -12,11 +12,11 @@ if ! command -v "$POVRAY_REAL" >/dev/null 2>&1 || ! command -v oiiotool >/dev/nu
 	exit 77
 fi
 compare=$(pwd)/src/snell-compare
-scene_src=${srcdir:-.}/tests/oracle/harness_sphere_plane.pov
+scene_src=$(cd "${srcdir:-.}" && pwd)/tests/oracle/harness_sphere_plane.pov
 work=$(mktemp -d "${TMPDIR:-/tmp}/compare-selftest.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 99
-cp "$scene_src" scene.pov
+cp "$scene_src" scene.pov || exit 99
 printf 'sphere { 0, 1 pigment { rgb 1 }\n' >broken.pov
 
 # povray, counting the renders (not the --version queries)
