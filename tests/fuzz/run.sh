@@ -1,0 +1,78 @@
+#!/bin/sh
+# tests/fuzz/run.sh TARGET SECONDS [libFuzzer options...]
+#
+# Builds the libFuzzer target TARGET (parse: lexer, directives and parser;
+# render: the whole pipeline at 8x6) with clang, ASan and UBSan, gathers a
+# seed corpus from examples/ and the scenes under tests/, a dictionary
+# from the keyword table, and fuzzes for SECONDS of wall time. Findings go
+# to $FUZZ_DIR/TARGET/crashes; the corpus grows in $FUZZ_DIR/TARGET/corpus.
+# Needs clang and libclang-rt-14-dev (Debian) for -fsanitize=fuzzer.
+set -eu
+target=${1:?usage: run.sh parse|render SECONDS [libFuzzer options]}
+secs=${2:?usage: run.sh parse|render SECONDS [libFuzzer options]}
+shift 2
+case $target in parse|render) ;; *) echo "run.sh: unknown target '$target'" >&2; exit 2;; esac
+
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+work=${FUZZ_DIR:-$top/build-fuzz}
+CC=${CC:-clang}
+CXX=${CXX:-clang++}
+mkdir -p "$work/obj" "$work/$target/corpus" "$work/$target/crashes" "$work/seeds"
+
+# config.h: from a configured tree if there is one, else a minimal one.
+if [ -f "$top/config.h" ]; then
+	cp "$top/config.h" "$work/config.h"
+elif [ ! -f "$work/config.h" ]; then
+	printf '#define PACKAGE_VERSION "fuzz"\n#define POV_INCLUDE_DIR "/usr/share/povray-3.7/include"\n' >"$work/config.h"
+fi
+
+san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
+cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -I$work -I$top/src -DPOV_INCLUDE_DIR_DEFAULT=\"/usr/share/povray-3.7/include\" $san -fsanitize=fuzzer-no-link"
+objs=
+for src in "$top"/src/*.c; do
+	case $(basename "$src") in main.c|compare.c) continue;; esac
+	o="$work/obj/$(basename "$src" .c).o"
+	if [ ! -f "$o" ] || [ "$src" -nt "$o" ] || [ "$here/run.sh" -nt "$o" ]; then
+		$CC $cflags -c "$src" -o "$o"
+	fi
+	objs="$objs $o"
+done
+oo="$work/obj/image_oiio.o"
+if [ ! -f "$oo" ] || [ "$top/src/image_oiio.cc" -nt "$oo" ]; then
+	$CXX -std=c++17 -I$work -I$top/src $san $(pkg-config --cflags OpenImageIO) -c "$top/src/image_oiio.cc" -o "$oo"
+fi
+$CC $cflags -c "$here/fuzz_$target.c" -o "$work/obj/fuzz_$target.o"
+$CXX $san -fsanitize=fuzzer -o "$work/fuzz_$target" "$work/obj/fuzz_$target.o" $objs "$oo" \
+	$(pkg-config --libs OpenImageIO) -lz -lm -pthread
+
+# Seeds: every scene we have, plus the inputs of the front end's data-file
+# cases (the part before the "==== expect" line) and earlier findings.
+for f in "$top"/examples/*.pov "$top"/tests/*/*.pov "$here"/seeds/* "$here"/regress/*; do
+	[ -f "$f" ] || continue
+	cp "$f" "$work/seeds/$(echo "$f" | sed "s|$top/||; s|/|_|g")"
+done
+for f in "$top"/tests/parse/*.diag "$top"/tests/lexer/*.tok "$top"/tests/errors/*.err; do
+	[ -f "$f" ] || continue
+	sed '/^==== /,$d' "$f" >"$work/seeds/$(echo "$f" | sed "s|$top/||; s|/|_|g").pov"
+done
+
+# Dictionary: every reserved word and the punctuation and directives.
+dict="$work/pov.dict"
+sed -n 's/^	{"\([a-z_0-9]*\)", \(true\|false\)},$/"\1"/p' "$top/src/keywords.c" >"$dict"
+for w in '#declare' '#local' '#macro' '#end' '#if' '#else' '#while' '#for' '#switch' '#case' \
+         '#break' '#include' '#version' '#undef' '#ifdef' '#ifndef' '#range' '#default' \
+         '#error' '#warning' '#debug' '#elseif' '#array' '/*' '*/' '//' '{' '}' '<' '>' \
+         '"' '1e308' '1e-308' '0.0'; do
+	printf '"%s"\n' "$(printf '%s' "$w" | sed 's/"/\\"/g')" >>"$dict"
+done
+
+# Run from a scratch folder: a scene may name files relative to the
+# working directory.
+mkdir -p "$work/$target/cwd"
+cd "$work/$target/cwd"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:allocator_may_return_null=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+exec "$work/fuzz_$target" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+	-dict="$dict" -close_fd_mask=3 -artifact_prefix="$work/$target/crashes/" \
+	-print_final_stats=1 "$@" "$work/$target/corpus" "$work/seeds"
