@@ -233,6 +233,9 @@ endif
 # Threads and partial renders give identical pixels (issue 5).
 TESTS += tests/render/determinism.test
 
+# every input a fuzzer crashed on (issue 9)
+TESTS += tests/fuzz/regress.test
+
 # Shape and CSG scenes against POV-Ray (issue 5).
 SHAPE_TESTS = \
 	tests/shapes/shapes_csg.pov tests/shapes/shapes_disc_box.pov \

@@ -162,8 +162,8 @@ static double box_area(const Box *b)
  * partitioning both call this, so they agree exactly. */
 static int bin_of(float c, float cmin, float scale)
 {
-	int k = (int)((c - cmin) * scale);
-	return k < 0 ? 0 : k >= NBINS ? NBINS - 1 : k;
+	float f = (c - cmin) * scale;      /* compared first: NaN or huge is no int */
+	return !(f >= 0) ? 0 : f >= NBINS ? NBINS - 1 : (int)f;
 }
 
 static int new_leaf(Build *bd, int node, int start, int n)

@@ -787,7 +787,7 @@ static Value *declare_target(Parse *p, bool local, Token *name)
 		tok_raw_next(p);
 		double v = expr_float(p);
 		expect_punct(p, ']', "to close an array index");
-		int i = (int)v;
+		int i = expr_to_int(v);
 		if (i < 0 || i >= a->dims[d])
 			diag_error(p->prev.loc, "array index %d out of range 0..%d", i, a->dims[d] - 1);
 		idx = idx * a->dims[d] + i;

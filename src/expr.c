@@ -14,6 +14,7 @@
 
 #include <ctype.h>
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -554,8 +555,14 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		set_float(out, a);
 		break;
 	}
-	case KW_SEED: set_float(out, expr_seed(p, (int)float_arg(p))); break;
-	case KW_RAND: set_float(out, expr_rand(p, (int)float_arg(p), at)); break;
+	case KW_SEED: {
+		/* POV-Ray converts the seed as x86 does: outside int's range the
+		 * result is INT_MIN (and seeds that far out are rare) */
+		a = float_arg(p);
+		set_float(out, expr_seed(p, a > -2147483649.0 && a < 2147483648.0 ? (int)a : INT_MIN));
+		break;
+	}
+	case KW_RAND: set_float(out, expr_rand(p, expr_to_int(float_arg(p)), at)); break;
 	case KW_SELECT: {
 		double c = float_arg(p);
 		Value v1, v2, v3v;
@@ -585,7 +592,7 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		PTok t = tok_next(p);
 		Array *arr = array_of(p, &t);
 		comma(p);
-		int d = (int)float_arg(p) - 1;
+		int d = expr_to_int(float_arg(p)) - 1;
 		set_float(out, d >= 0 && d < arr->ndim ? arr->dims[d] : 0);
 		break;
 	}
@@ -618,14 +625,14 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		set_vec(out, axis_rotate(va, vb, a));
 		break;
 	case KW_CHR: {
-		char c = (char)(int)float_arg(p);
+		char c = (char)expr_to_int(float_arg(p));
 		set_str(p, out, &c, 1);
 		break;
 	}
 	case KW_STR: {
 		a = float_arg(p); comma(p);
-		int l = (int)float_arg(p); comma(p);
-		int pr = (int)float_arg(p);
+		int l = expr_to_int(float_arg(p)); comma(p);
+		int pr = expr_to_int(float_arg(p));
 		char buf[512];
 		fmt_str(buf, sizeof buf, a, l, pr);
 		set_str(p, out, buf, strlen(buf));
@@ -633,7 +640,7 @@ static void builtin(Parse *p, PTok kw, Value *out)
 	}
 	case KW_VSTR: {
 		/* vstr(N, V, separator, L, P) */
-		int n = (int)float_arg(p);
+		int n = expr_to_int(float_arg(p));
 		comma(p);
 		Value v;
 		expr_full(p, &v);
@@ -641,8 +648,8 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		comma(p);
 		char *sep = str_arg(p);
 		comma(p);
-		int l = (int)float_arg(p); comma(p);
-		int pr = (int)float_arg(p);
+		int l = expr_to_int(float_arg(p)); comma(p);
+		int pr = expr_to_int(float_arg(p));
 		if (n < 1) n = 1;
 		if (n > 5) n = 5;
 		char buf[2048] = "";
@@ -670,9 +677,9 @@ static void builtin(Parse *p, PTok kw, Value *out)
 	case KW_SUBSTR: {
 		char *s = str_arg(p);
 		comma(p);
-		int st = (int)float_arg(p);
+		int st = expr_to_int(float_arg(p));
 		comma(p);
-		int len = (int)float_arg(p);
+		int len = expr_to_int(float_arg(p));
 		int sl = (int)strlen(s);
 		if (st < 1 || len < 0 || st - 1 + len > sl)
 			diag_error(at, "substr(\"%s\", %d, %d) reaches outside the string", s, st, len);
@@ -701,7 +708,7 @@ static Value *index_array(Parse *p, const PTok *id)
 		expect(p, '[', "to index an array");
 		double v = float_arg(p);
 		expect(p, ']', "to close an array index");
-		int i = (int)v;
+		int i = expr_to_int(v);
 		if (i < 0 || i >= a->dims[d])
 			diag_error(p->prev.loc, "array index %d out of range 0..%d for `%.*s`", i, a->dims[d] - 1,
 			           id->t.len, id->t.text);

@@ -11,6 +11,21 @@ void expr_full(Parse *p, Value *out);
 /* The `add` level only: #declare right-hand sides and keyword arguments. */
 void expr_add(Parse *p, Value *out);
 
+/* A float used as a count, index or length: truncated toward zero and held
+ * inside +-2^30 (NaN gives 0), so that 1e60 or inf is a large number that
+ * fails a range check later, never an undefined conversion or an overflow
+ * in the arithmetic that follows. */
+static inline int expr_to_int(double v)
+{
+	if (!(v == v))
+		return 0;
+	if (v > 1073741823.0)
+		return 1073741823;
+	if (v < -1073741824.0)
+		return -1073741824;
+	return (int)v;
+}
+
 double expr_float(Parse *p);                 /* add level, must be a float */
 Vec3 expr_vector(Parse *p);                  /* add level, float or vector promoted to 3 */
 void expr_vector_n(Parse *p, double *v, int n);  /* promoted/padded to n components */

@@ -18,6 +18,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -1049,7 +1050,7 @@ static int window_start(double v, int size)
 		return 0;
 	if (v < 1.0)
 		return (int)((double)(float)v * size);
-	return (int)v - 1;
+	return v > INT_MAX ? INT_MAX : (int)v - 1;
 }
 
 static int window_end(double v, int size)
@@ -1058,7 +1059,7 @@ static int window_end(double v, int size)
 		return size - 1;
 	if (v <= 1.0)
 		return (int)((double)(float)v * size) - 1;
-	return (int)v - 1;
+	return v > INT_MAX ? INT_MAX : (int)v - 1;
 }
 
 void opt_window(const Options *o, int *x0, int *x1, int *y0, int *y1)

@@ -169,7 +169,7 @@ Value *parse_ident_value(Parse *p, const PTok *id, ValKind want)
 			Value iv;
 			expr_full(p, &iv);
 			parse_expect_punct(p, ']', "to close an array index");
-			int i = (int)iv.v[0];
+			int i = expr_to_int(iv.v[0]);
 			if (iv.kind != VAL_FLOAT || i < 0 || i >= a->dims[d])
 				diag_error(at, "array index out of range 0..%d", a->dims[d] - 1);
 			idx = idx * a->dims[d] + i;
@@ -520,7 +520,7 @@ static Object *parse_smooth_triangle(Parse *p, const PTok *kw)
 static Object *parse_polygon(Parse *p, const PTok *kw)
 {
 	SrcLoc at = tok_peek(p)->t.loc;
-	int n = (int)expr_float(p);
+	int n = expr_to_int(expr_float(p));
 	if (n < 3)
 		diag_error(at, "a polygon needs at least 3 points");
 	Vec3 *pts = arena_alloc(&p->arena, (size_t)n * sizeof *pts);
@@ -647,18 +647,6 @@ static void object_modifiers(Parse *p, Object *o, const PTok *kw, const ShapePar
 	}
 }
 
-static void copy_textures(Parse *p, Object *o)
-{
-	if (o->tex.nlayers) {
-		Texture **l = arena_alloc(&p->scene->arena, (size_t)o->tex.nlayers * sizeof *l);
-		for (int i = 0; i < o->tex.nlayers; i++)
-			l[i] = parse_texture_copy(p, o->tex.layers[i]);
-		o->tex.layers = l;
-	}
-	for (int i = 0; i < o->nchildren; i++)
-		copy_textures(p, o->children[i]);
-}
-
 static void transform_light(Light *l, const Transform *t)
 {
 	l->location = mat_point(&t->fwd, l->location);
@@ -734,14 +722,14 @@ static Light *parse_light_source(Parse *p, const PTok *kw)
 			l->axis2 = expr_vector(p);
 			parse_optional_comma(p);
 			SrcLoc at = tok_peek(p)->t.loc;
-			l->n1 = (int)expr_float(p);
+			l->n1 = expr_to_int(expr_float(p));
 			parse_optional_comma(p);
-			l->n2 = (int)expr_float(p);
+			l->n2 = expr_to_int(expr_float(p));
 			if (l->n1 < 1 || l->n2 < 1)
 				diag_error(at, "area_light needs at least one light in each direction");
 			break;
 		}
-		case KW_ADAPTIVE: l->adaptive = (int)expr_float(p); break;
+		case KW_ADAPTIVE: l->adaptive = expr_to_int(expr_float(p)); break;
 		case KW_JITTER: l->jitter = parse_flag_value(p); break;
 		case KW_CIRCULAR: l->circular = parse_flag_value(p); break;
 		case KW_ORIENT: l->orient = parse_flag_value(p); break;
@@ -873,8 +861,8 @@ static Object *parse_object(Parse *p, const PTok *kw)
 		}
 		parse_expected(p, &id, "an object identifier");
 	}
+	/* the copy shares the declared object's textures (copy-on-write) */
 	Object *o = object_copy(p->scene, v->ptr);
-	copy_textures(p, o);
 	object_modifiers(p, o, kw, NULL);
 	return o;
 }
@@ -1045,7 +1033,7 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 			parse_block_error(p, kw, &k);
 		switch (k.t.code) {
 		case KW_MAX_TRACE_LEVEL: {
-			int n = (int)expr_float(p);
+			int n = expr_to_int(expr_float(p));
 			if (n < 1)
 				n = 1;
 			if (n > 256) {
@@ -1114,7 +1102,7 @@ static void parse_array(Parse *p, Value *out, const PTok *kw)
 		PTok open = tok_next(p);
 		if (a->ndim == 5)
 			diag_error(open.t.loc, "arrays have at most 5 dimensions");
-		int n = (int)expr_float(p);
+		int n = expr_to_int(expr_float(p));
 		parse_expect_punct(p, ']', "to close the array size");
 		if (n < 1)
 			diag_error(open.t.loc, "array size must be at least 1");

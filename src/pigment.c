@@ -26,10 +26,17 @@ static double frac(double a)
 	return a - floor(a);
 }
 
+/* Parity of the cell: fmod keeps it exact at any coordinate (beyond 2^53
+ * every double is an even integer), where a conversion to an integer type
+ * would overflow far from the origin. */
+static int odd(double a)
+{
+	return fabs(fmod(floor(a + EPS), 2.0)) == 1.0;
+}
+
 static int checker(Vec3 p)
 {
-	long s = (long)floor(p.x + EPS) + (long)floor(p.y + EPS) + (long)floor(p.z + EPS);
-	return (int)(s & 1);
+	return odd(p.x) ^ odd(p.y) ^ odd(p.z);
 }
 
 /* Tiling of the x-z plane with unit-side hexagons, three colours (0, 1, 2). */
@@ -38,6 +45,8 @@ static int hexagon(Vec3 p)
 	const double root3x3 = 5.196152424;     /* 3 sqrt 3 */
 	double x = fabs(p.x);
 	double z = p.z >= 0 ? p.z : root3x3 - fabs(p.z);
+	if (!isfinite(x) || !isfinite(z))
+		return 0;
 	double xs = fmod(x / 0.5, 6.0);
 	double zs = fmod(z / 0.866025404, 6.0);
 	if (xs < 0) xs += 6;
