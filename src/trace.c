@@ -48,7 +48,8 @@
 #define MAX_INTERIORS 32        /* nesting depth a ray can track */
 #define MAX_LAYERS 32           /* reflective layers remembered per hit */
 #define MAX_LIGHT_CACHE 64      /* lights whose shadow is reused across layers */
-#define MAX_AREA_GRID 1024      /* area-light samples cached per shadow test */
+#define MAX_AREA_GRID 1024      /* area-light samples cached on the stack per shadow test */
+#define MAX_AREA_HEAP (1 << 18) /* ... and on the heap, for larger lights */
 #define MAX_SHADOW_STEPS 256    /* transparent blockers crossed by one shadow ray */
 #define REL_ERR 1e-12           /* relative error bound of a hit point */
 
@@ -649,18 +650,37 @@ static RGB area_shadow(Ctx *c, const Light *l, Vec3 p, Vec3 ng, double err, Vec3
 {
 	RGB grid[MAX_AREA_GRID];
 	bool done[MAX_AREA_GRID];
-	int cells = l->n1 * l->n2;
-	AreaCtx a = {c, l, p, ng, err, l->axis1, l->axis2, col, ins,
-	             cells <= MAX_AREA_GRID ? grid : NULL, done, salt};
-	if (a.grid)
-		memset(done, 0, (size_t)cells * sizeof *done);
+	size_t cells = (size_t)l->n1 * (size_t)l->n2;
+	AreaCtx a = {c, l, p, ng, err, l->axis1, l->axis2, col, ins, grid, done, salt};
+	/* Without a cache the subdivision traces the corners it shares several
+	 * times over (about five shadow rays per sample at 33x33), so a larger
+	 * light gets its cache on the heap. */
+	bool heap = cells > MAX_AREA_GRID && cells <= MAX_AREA_HEAP;
+	if (heap) {
+		a.grid = malloc(cells * sizeof *a.grid);
+		a.done = calloc(cells, sizeof *a.done);
+		if (!a.grid || !a.done) {
+			free(a.grid);
+			free(a.done);
+			heap = false;
+		}
+	}
+	if (!heap && cells > MAX_AREA_GRID)
+		a.grid = NULL;              /* too many samples to cache */
+	else if (!heap)
+		memset(done, 0, cells * sizeof *done);
 	if (l->orient) {
 		double len = v3len(l->axis1);
 		Vec3 up = fabs(fabs(ldir.z) - 1) < 0.01 ? v3(0, 1, 0) : v3(0, 0, 1);
 		a.axis1 = v3scale(v3norm(v3cross(ldir, up)), len);
 		a.axis2 = v3scale(v3norm(v3cross(ldir, a.axis1)), len);
 	}
-	return area_region(&a, 0, 0, l->n1 - 1, l->n2 - 1, 0);
+	RGB r = area_region(&a, 0, 0, l->n1 - 1, l->n2 - 1, 0);
+	if (heap) {
+		free(a.grid);
+		free(a.done);
+	}
+	return r;
 }
 
 /* ---- shading ----------------------------------------------------------- */

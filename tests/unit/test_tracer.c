@@ -172,6 +172,27 @@ static void test_area_light_weights(void **state)
 	assert_close(area_case(1, 1, 0), 1.0);
 }
 
+/* Full subdivision shares corners between regions: each sample is traced
+ * once, on the stack's cache (17x17) and on the heap's (33x33). */
+static void test_area_light_samples_once(void **state)
+{
+	(void)state;
+	for (int n = 17; n <= 33; n += 16) {
+		Scene *s = new_scene();
+		floor_plane(s);
+		Light *l = add_light(s, v3(0, 10, 0), rgb(1, 1, 1));
+		l->axis1 = v3(4, 0, 0);
+		l->axis2 = v3(0, 0, 4);
+		l->n1 = l->n2 = n;
+		l->adaptive = 100;
+		Stats st;
+		Colour c = trace1(s, down(0, 0), &st);
+		assert_close(c.r, 1.0);
+		assert_int_equal(st.shadow_rays, (uint64_t)(n * n));
+		scene_free(s);
+	}
+}
+
 /* §2.7: light through an rgbf slab is filtered once per surface. */
 static void test_filtered_shadow(void **state)
 {
@@ -575,6 +596,7 @@ int main(void)
 		cmocka_unit_test(test_lit_plane),
 		cmocka_unit_test(test_trace_levels),
 		cmocka_unit_test(test_area_light_weights),
+		cmocka_unit_test(test_area_light_samples_once),
 		cmocka_unit_test(test_filtered_shadow),
 		cmocka_unit_test(test_opacity_versions),
 		cmocka_unit_test(test_light_fade),
