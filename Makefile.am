@@ -233,6 +233,9 @@ endif
 # Threads and partial renders give identical pixels (issue 5).
 TESTS += tests/render/determinism.test
 
+# issue 2's done-when, end to end
+TESTS += tests/cli/done-when.test
+
 # every input a fuzzer crashed on (issue 9)
 TESTS += tests/fuzz/regress.test
 
