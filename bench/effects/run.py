@@ -1,19 +1,33 @@
 #!/usr/bin/env python3
 """snell pays only for the effects a scene uses: measure it.
 
-Renders bench/effects/effects.pov with each effect switched on alone
-(Declare=FX=n), and with "dead" variants whose coefficient is present but
-zero, with snell and with povray in the same run. For each: median wall
-time of --runs runs, snell's ray counts (--stats) and live effects, and
-povray's time. Writes docs/effects.md.
+Renders bench/effects/effects.pov once plain (the base) and then with one
+effect switched on at a time, and with "dead" variants in which the
+effect's coefficient is written but zero, with snell and with povray. Every
+row names the row it adds to (its reference): a dead row must cast exactly
+the rays of its reference, draw the same picture and cost the same time.
 
-Usage: bench/effects/run.py [--size 480x360] [--runs 3] [--threads 2]
+For each row: the median CPU time over --runs runs less the renderer's
+start-up (the runs go round all rows in turn, so a change of machine load
+touches every row alike), snell's ray counts and live effects (--stats),
+POV-Ray's own counts from its statistics, and whether a dead row drew its
+reference's picture. Writes docs/effects.md; every figure in it comes from
+this run. Exits 1 when a dead row's rays or picture differ from its
+reference's.
+
+Usage (from anywhere; the snell binary defaults to ./src/snell, as in a
+build folder, then to the source tree's src/snell):
+
+    bench/effects/run.py [--snell PATH] [--size 640x480] [--runs 5] [--threads 2]
 """
 import argparse
 import json
 import os
+import platform
+import re
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
@@ -21,84 +35,395 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 SCENE = os.path.join(HERE, "effects.pov")
 
-# (label, FX code, extra switches, kind) -- kind "base", "on" or "dead"
+# (key, label, declares, extra switches, kind, reference key)
+# kind: "base", "on" (an effect switched on) or "dead" (present but zero)
 CASES = [
-    ("base (shadowless light, matte)", 0, [], "base"),
-    ("shadows", 1, [], "on"),
-    ("area light 4x4", 2, [], "on"),
-    ("area light 1x1 (dead)", 3, [], "dead"),
-    ("reflection 0.4", 4, [], "on"),
-    ("reflection 0 (dead)", 5, [], "dead"),
-    ("fresnel reflection", 6, [], "on"),
-    ("phong", 8, [], "on"),
-    ("phong 0, specular 0 (dead)", 9, [], "dead"),
-    ("specular", 10, [], "on"),
-    ("metallic phong", 11, [], "on"),
-    ("brilliance 3", 12, [], "on"),
-    ("refraction (filter 0.8, ior 1.5)", 13, [], "on"),
-    ("filter 0, ior 1.5 (dead)", 14, [], "dead"),
-    ("transmission (transmit 0.6)", 15, [], "on"),
-    ("transmit 0 (dead)", 16, [], "dead"),
-    ("interior fade", 17, [], "on"),
-    ("antialiasing +A0.3", 0, ["+A0.3", "-J"], "on"),
+    ("base", "base: shadowless light, matte", {}, [], "base", None),
+    ("shadows", "shadows (point light)", {"Shadows": 1}, [], "on", "base"),
+    ("shadows0", "point light, every object no_shadow", {"Shadows": 1, "NoShadow": 1}, [],
+     "dead", "base"),
+    ("area", "area light 4x4", {"Shadows": 1, "Area": 4}, [], "on", "shadows"),
+    ("area0", "area light 1x1", {"Shadows": 1, "Area": 1}, [], "dead", "shadows"),
+    ("refl", "reflection 0.4", {"Reflection": 0.4}, [], "on", "base"),
+    ("refl0", "reflection 0", {"Reflection": 0}, [], "dead", "base"),
+    ("fresnel", "reflection { 0, 1 fresnel }, ior 1.5", {"Fresnel": 1, "Ior": 1.5}, [], "on",
+     "base"),
+    ("fresnel0", "reflection { 0, 0 fresnel }, ior 1.5", {"Fresnel": 0, "Ior": 1.5}, [], "dead",
+     "base"),
+    ("refr", "refraction: filter 0.8, ior 1.5", {"Filter": 0.8, "Ior": 1.5}, [], "on", "base"),
+    ("refr0", "filter 0, ior 1.5", {"Filter": 0, "Ior": 1.5}, [], "dead", "base"),
+    ("trans", "transmission: transmit 0.6", {"Transmit": 0.6}, [], "on", "base"),
+    ("trans0", "transmit 0", {"Transmit": 0}, [], "dead", "base"),
+    ("fade", "interior fade: fade_distance 1", {"Filter": 0.8, "Ior": 1.5, "Fade": 1}, [], "on",
+     "refr"),
+    ("fade0", "fade_distance 0", {"Filter": 0.8, "Ior": 1.5, "Fade": 0}, [], "dead", "refr"),
+    ("phong", "phong 0.8", {"Shadows": 1, "Phong": 0.8}, [], "on", "shadows"),
+    ("phong0", "phong 0", {"Shadows": 1, "Phong": 0}, [], "dead", "shadows"),
+    ("spec", "specular 0.6", {"Shadows": 1, "Specular": 0.6}, [], "on", "shadows"),
+    ("spec0", "specular 0", {"Shadows": 1, "Specular": 0}, [], "dead", "shadows"),
+    ("metal", "metallic 1 (with phong 0.8)", {"Shadows": 1, "Phong": 0.8, "Metallic": 1}, [], "on",
+     "phong"),
+    ("metal0", "metallic 0 (with phong 0.8)", {"Shadows": 1, "Phong": 0.8, "Metallic": 0}, [],
+     "dead", "phong"),
+    ("brill", "brilliance 3", {"Brilliance": 3}, [], "on", "base"),
+    ("brill0", "brilliance 1", {"Brilliance": 1}, [], "dead", "base"),
+    ("emis", "emission 0.4", {"Emission": 0.4}, [], "on", "base"),
+    ("emis0", "emission 0", {"Emission": 0}, [], "dead", "base"),
+    ("aa", "antialiasing +A0.3", {}, ["+A0.3", "-J"], "on", "base"),
 ]
 COUNTS = ("camera_rays", "shadow_rays", "reflected_rays", "refracted_rays", "transmitted_rays")
+SHORT = {"camera_rays": "camera", "shadow_rays": "shadow", "reflected_rays": "reflected",
+         "refracted_rays": "refracted", "transmitted_rays": "transmitted"}
+# POV-Ray's statistics lines for the same counts (absent lines mean 0)
+POV_LINES = {"rays": r"^Rays:\s+(\d+)", "shadow_rays": r"^Shadow Ray Tests:\s+(\d+)",
+             "reflected_rays": r"^Reflected Rays:\s+(\d+)",
+             "refracted_rays": r"^Refracted Rays:\s+(\d+)",
+             "transmitted_rays": r"^Transmitted Rays:\s+(\d+)"}
+# a dead row's time is "within noise" when its median differs from its
+# reference's by no more than the larger spread (max - min) of the two
+# rows' runs, or by less than this share of the reference
+NOISE_FLOOR = 0.03
 
 
-def run(cmd, runs):
-    times = []
-    for _ in range(runs):
-        t0 = time.monotonic()
-        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        times.append(time.monotonic() - t0)
-        if r.returncode != 0:
-            raise RuntimeError("failed: %s\n%s" % (" ".join(cmd), r.stderr[-2000:]))
-    return statistics.median(times)
+def sh(cmd):
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True).stdout.strip()
+    except OSError:
+        return ""
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def load():
+    try:
+        return "%.2f" % os.getloadavg()[0]
+    except OSError:
+        return "?"
+
+
+def timed(cmd):
+    """Run cmd; its wall time, its CPU time (user + system, all threads) and
+    its output."""
+    t0 = time.monotonic()
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    out = p.stdout.read().decode(errors="replace")
+    p.stdout.close()
+    _, status, ru = os.wait4(p.pid, 0)
+    wall = time.monotonic() - t0
+    p.returncode = os.waitstatus_to_exitcode(status)
+    if p.returncode != 0:
+        raise RuntimeError("failed (%d): %s\n%s" % (p.returncode, " ".join(cmd), out[-2000:]))
+    return wall, ru.ru_utime + ru.ru_stime, out
+
+
+def pov_stats(text):
+    out = {}
+    for key, pat in POV_LINES.items():
+        m = re.search(pat, text, re.M)
+        out[key] = int(m.group(1)) if m else 0
+    m = re.search(r"Trace Time:.*\(([0-9.]+) seconds\)", text)
+    if not m:
+        raise RuntimeError("no Trace Time in POV-Ray's output")
+    out["trace_s"] = float(m.group(1))
+    return out
+
+
+def ppm_pixels(path):
+    """(width, height, maxval, pixel bytes) of a binary PPM, comments skipped
+    (POV-Ray writes its render time into one)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    fields, i = [], 0
+    while len(fields) < 4:
+        while data[i:i + 1].isspace():
+            i += 1
+        if data[i:i + 1] == b"#":
+            i = data.index(b"\n", i) + 1
+            continue
+        j = i
+        while not data[j:j + 1].isspace():
+            j += 1
+        fields.append(data[i:j])
+        i = j
+    if fields[0] != b"P6":
+        raise RuntimeError("%s: not a binary PPM" % path)
+    return tuple(fields[1:]) + (data[i + 1:],)
+
+
+def same_picture(a, b):
+    return ppm_pixels(a) == ppm_pixels(b)
+
+
+def spread(v):
+    return max(v) - min(v)
+
+
+def within_noise(row, ref, key):
+    d, r = row[key], ref[key]
+    md, mr = statistics.median(d), statistics.median(r)
+    return abs(md - mr) <= max(spread(d), spread(r), NOISE_FLOOR * mr)
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--size", default="480x360")
-    ap.add_argument("--runs", type=int, default=3)
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--snell", default=os.environ.get("SNELL"))
+    ap.add_argument("--size", default="640x480")
+    ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out", default=os.path.join(TOP, "docs", "effects.md"))
     a = ap.parse_args()
+    snell = a.snell
+    if not snell:
+        snell = next((p for p in ("src/snell", os.path.join(TOP, "src", "snell"))
+                      if os.access(p, os.X_OK)), None)
+    if not snell:
+        sys.exit("no snell binary: build one and pass --snell PATH")
+    shown = a.snell or os.path.relpath(snell)
+    snell = os.path.abspath(snell)
     w, h = (int(v) for v in a.size.lower().split("x"))
-    rows = []
+    keys = [c[0] for c in CASES]
+    assert len(set(keys)) == len(keys)
+    for c in CASES:
+        assert c[5] is None or keys.index(c[5]) < keys.index(c[0]), c[0]
+
+    started = time.monotonic()
+    load0 = load()
+    measures = ("s_cpu", "s_trace", "s_wall", "p_cpu", "p_trace", "p_wall")
+    res = {c[0]: {m: [] for m in measures} for c in CASES}
+    startup = {"s": [], "p": []}
     with tempfile.TemporaryDirectory() as tmp:
-        for label, fx, extra, kind in CASES:
-            common = ["+I" + SCENE, "Declare=FX=%d" % fx, "+W%d" % w, "+H%d" % h, "-D",
-                      "+WT%d" % a.threads, "-GA"] + (extra or ["-A"])
-            stats = os.path.join(tmp, "s.json")
-            ts = run([os.path.join(TOP, "src", "snell")] + common +
-                     ["+O" + os.path.join(tmp, "s.png"), "--stats=" + stats], a.runs)
-            with open(stats) as f:
-                st = json.load(f)
-            tp = run(["povray"] + common + ["+O" + os.path.join(tmp, "p.png")], a.runs)
-            rows.append((label, kind, ts, tp, st))
-            print("%-36s snell %.3fs povray %.3fs %s %s" %
-                  (label, ts, tp, " ".join("%s=%s" % (k, st.get(k)) for k in COUNTS),
-                   ",".join(st.get("effects", []))), flush=True)
-    base = rows[0][2]
+        for rnd in range(a.runs):
+            # start-up: the base scene at 1x1, so that only the per-pixel work is left
+            tiny = ["+I" + SCENE, "+W1", "+H1", "-D", "+WT%d" % a.threads, "+FP", "-A"]
+            startup["s"].append(timed([snell] + tiny + ["+O" + os.path.join(tmp, "t.ppm")])[1])
+            startup["p"].append(timed(["povray"] + tiny + ["+O" + os.path.join(tmp, "t.ppm")])[1])
+            for key, label, dec, extra, kind, ref in CASES:
+                common = ["+I" + SCENE, "+W%d" % w, "+H%d" % h, "-D", "+WT%d" % a.threads,
+                          "+FP"] + ["Declare=%s=%g" % kv for kv in dec.items()] + (extra or ["-A"])
+                r = res[key]
+                simg = os.path.join(tmp, "s-%s.ppm" % key)
+                stats = os.path.join(tmp, "s-%s.json" % key)
+                wall, cpu, _ = timed([snell] + common + ["+O" + simg, "--stats=" + stats])
+                with open(stats) as f:
+                    st = json.load(f)
+                r["s_wall"].append(wall)
+                r["s_cpu"].append(cpu)
+                r["s_trace"].append(st["trace_s"])
+                r["stats"] = st
+                pimg = os.path.join(tmp, "p-%s.ppm" % key)
+                wall, cpu, text = timed(["povray"] + common + ["+O" + pimg])
+                ps = pov_stats(text)
+                r["p_wall"].append(wall)
+                r["p_cpu"].append(cpu)
+                r["p_trace"].append(ps["trace_s"])
+                r["pov"] = ps
+                if rnd == 0 and ref:
+                    r["s_same_image"] = same_picture(simg, os.path.join(tmp, "s-%s.ppm" % ref))
+                    r["p_same_image"] = same_picture(pimg, os.path.join(tmp, "p-%s.ppm" % ref))
+                if rnd == a.runs - 1:
+                    print("%-42s snell %.3fs povray %.3fs CPU  %s  [%s]" %
+                          (label, statistics.median(r["s_cpu"]), statistics.median(r["p_cpu"]),
+                           " ".join("%s=%d" % (SHORT[k], st[k]) for k in COUNTS),
+                           ",".join(st["effects"])), flush=True)
+            print("round %d of %d done, %.0f s" % (rnd + 1, a.runs, time.monotonic() - started),
+                  flush=True)
+    elapsed = time.monotonic() - started
+
+    s0, p0 = statistics.median(startup["s"]), statistics.median(startup["p"])
+    med = {k: {m: statistics.median(v[m]) for m in measures} for k, v in res.items()}
+    for m in med.values():
+        # render CPU: the whole process's CPU time less the renderer's start-up
+        m["s"] = max(m["s_cpu"] - s0, 1e-9)
+        m["p"] = max(m["p_cpu"] - p0, 1e-9)
+    base = med["base"]
+    label_of = {c[0]: c[1] for c in CASES}
+
+    def x(key, ref, who):
+        return "%.2f" % (med[key][who] / med[ref][who]) if ref else "-"
+
+    def noise(key, ref, who):
+        """The larger spread of the two rows' CPU times, as a share of the reference's."""
+        m = who + "_cpu"
+        return max(spread(res[key][m]), spread(res[ref][m])) / med[ref][who]
+
+    def pov_diff(st, ps):
+        """'same' when POV-Ray counted the rays snell did, else what POV-Ray counted."""
+        diffs = []
+        if ps["rays"] != st["rays"]:
+            diffs.append("rays %d" % ps["rays"])
+        for k in COUNTS[1:]:
+            if ps[k] != st[k]:
+                diffs.append("%s %d" % (SHORT[k], ps[k]))
+        return "same" if not diffs else ", ".join(diffs)
+
+    # the dead-effect checks, from the data
+    dead = []
+    for key, label, dec, extra, kind, ref in CASES:
+        if kind != "dead":
+            continue
+        r, rr = res[key], res[ref]
+        dead.append({
+            "key": key, "label": label, "ref": ref,
+            "counts": all(r["stats"][k] == rr["stats"][k] for k in COUNTS + ("rays", "samples"))
+                      and r["stats"]["effects"] == rr["stats"]["effects"],
+            "s_img": r["s_same_image"], "p_img": r["p_same_image"],
+            "s_time": within_noise(r, rr, "s_cpu"), "p_time": within_noise(r, rr, "p_cpu"),
+            "s_ratio": med[key]["s"] / med[ref]["s"], "p_ratio": med[key]["p"] / med[ref]["p"],
+            "p_counts": all(r["pov"][k] == rr["pov"][k] for k in POV_LINES),
+        })
+
+    cmd = "bench/effects/run.py --snell %s --size %dx%d --runs %d --threads %d" % (
+        shown, w, h, a.runs, a.threads)
+    commit = sh(["git", "-C", TOP, "rev-parse", "--short", "HEAD"]) or "unknown"
+    dirty = sh(["git", "-C", TOP, "status", "--porcelain", "--", "src"]) != ""
+    pov_ver = (re.search(r"POV-Ray (\d\S*)", sh_all(["povray", "--version"])) or [None, "?"])[1]
+
+    L = []
+    L.append("# What each effect costs\n")
+    L.append("Generated by `bench/effects/run.py`; every figure below comes from one run of it, "
+             "and the next run overwrites this file: do not edit it by hand. From a build "
+             "folder:\n")
+    L.append("    %s\n" % cmd)
+    L.append("Run on %s: %s, %d logical CPUs, %s; load average %s at the start and %s at the "
+             "end (the machine is shared); the whole run took %.0f s. snell at commit %s%s; "
+             "POV-Ray %s.\n"
+             % (time.strftime("%Y-%m-%d %H:%M %Z"), cpu_model(), os.cpu_count() or 0,
+                platform.system() + " " + platform.machine(), load0, load(), elapsed, commit,
+                " (with uncommitted changes under src/)" if dirty else "", pov_ver))
+    L.append("## How\n")
+    L.append(
+        "One scene, `bench/effects/effects.pov`: nine spheres on a checker floor, one light, "
+        "matte finishes (`ambient 0.15 diffuse 0.7` everywhere). The base row has a shadowless "
+        "light and nothing else. Each other row writes one or two coefficients into that scene "
+        "(`Declare=Name=value`; the names are listed at the top of the scene) and names the row "
+        "it adds to, its *reference*: highlights need a light that is not shadowless, so they "
+        "add to the shadow row; metallic adds to phong; interior fade adds to refraction. A "
+        "*dead* row writes the effect's keyword with a value that does nothing "
+        "(`reflection 0`, `phong 0`, `transmit 0`, an `area_light` of 1x1 lights, "
+        "`brilliance 1`, ...): it must draw its reference's picture, cast exactly its "
+        "reference's rays and cost its reference's time.\n")
+    L.append(
+        "Each row was rendered %d times by each renderer at %dx%d with %d threads, `-A` unless "
+        "the row says otherwise, output PPM; the runs go round all rows in turn, so a change "
+        "of load touches every row alike. The cost measured is *render CPU*: the median CPU "
+        "time (user + system, all threads) of the whole process, less the renderer's start-up, "
+        "which is the median CPU time of rendering the base scene at 1x1 (snell %.3f s, POV-Ray "
+        "%.3f s). CPU time is used because on a shared machine a process's wall-clock time "
+        "mostly measures how long it waited for a core. Ratios are of render CPU. *trace s* is "
+        "the renderer's own median wall-clock trace time (snell's `trace_s` from `--stats`, "
+        "POV-Ray's \"Trace Time\"), for reference only. Ray counts are snell's, exact and the "
+        "same on every run; *POV-Ray's counts* says `same` when POV-Ray's statistics report "
+        "the same total, shadow, reflected, refracted and transmitted rays, and otherwise what "
+        "POV-Ray counted.\n" % (a.runs, w, h, a.threads, s0, p0))
+
+    L.append("## Effects switched on\n")
+    L.append("| row | adds to | snell CPU s | x ref | x base | POV-Ray CPU s | x ref | x base | "
+             "snell trace s | POV-Ray trace s | "
+             + " | ".join(SHORT[k] for k in COUNTS) + " | live effects | POV-Ray's counts |")
+    L.append("|---|---|" + "---:|" * 8 + "---:|" * len(COUNTS) + "---|---|")
+    for key, label, dec, extra, kind, ref in CASES:
+        if kind == "dead":
+            continue
+        m, st = med[key], res[key]["stats"]
+        L.append("| %s | %s | %.3f | %s | %s | %.3f | %s | %s | %.3f | %.3f | %s | %s | %s |" % (
+            label, ref or "-", m["s"], x(key, ref, "s"), x(key, "base", "s"),
+            m["p"], x(key, ref, "p"), x(key, "base", "p"), m["s_trace"], m["p_trace"],
+            " | ".join(str(st[k]) for k in COUNTS), ", ".join(st["effects"]) or "-",
+            pov_diff(st, res[key]["pov"])))
+    L.append("")
+    L.append("*x ref* divides by the row named in *adds to* (`shadows` is the point-light row, "
+             "`refr` the refraction row), *x base* by the base row.\n")
+
+    L.append("## Dead effects\n")
+    L.append("| row | reference | snell CPU s | x ref | noise | POV-Ray CPU s | x ref | noise | "
+             + " | ".join(SHORT[k] for k in COUNTS) + " | live effects | "
+             "rays as reference | picture as reference (snell / POV-Ray) | "
+             "time within noise (snell / POV-Ray) | POV-Ray's counts |")
+    L.append("|---|---|" + "---:|" * 6 + "---:|" * len(COUNTS) + "---|---|---|---|---|")
+    yn = {True: "yes", False: "**no**"}
+    for d in dead:
+        k, ref = d["key"], d["ref"]
+        m, st = med[k], res[k]["stats"]
+        L.append("| %s | %s | %.3f | %.2f | %.0f%% | %.3f | %.2f | %.0f%% | %s | %s | %s | "
+                 "%s / %s | %s / %s | %s |"
+                 % (d["label"], label_of[ref], m["s"], d["s_ratio"], 100 * noise(k, ref, "s"),
+                    m["p"], d["p_ratio"], 100 * noise(k, ref, "p"),
+                    " | ".join(str(st[c]) for c in COUNTS), ", ".join(st["effects"]) or "-",
+                    yn[d["counts"]], yn[d["s_img"]], yn[d["p_img"]],
+                    yn[d["s_time"]], yn[d["p_time"]], pov_diff(st, res[k]["pov"])))
+    L.append("")
+    L.append("*Rays as reference*: the total, camera, shadow, reflected, refracted and "
+             "transmitted rays, the antialiasing samples and the list of live effects all equal "
+             "the reference row's. *Picture as reference*: every pixel of the PPM file is byte "
+             "for byte the reference's. *Noise*: the larger spread (slowest minus fastest run) "
+             "of the row's and its reference's CPU times, as a share of the reference's render "
+             "CPU. *Time within noise*: the medians differ by no more than that spread, or by "
+             "less than %d%% of the reference's whole CPU time.\n" % round(NOISE_FLOOR * 100))
+
+    outcome = len(L)
+    L.append("## Outcome\n")
+    bad_counts = [d for d in dead if not d["counts"]]
+    if not bad_counts:
+        L.append("- Every one of the %d dead rows cast exactly the rays of its reference and "
+                 "switched on no effect that the reference lacks." % len(dead))
+    else:
+        L.append("- **%d dead row(s) cast other rays than their reference**: %s." % (
+            len(bad_counts), "; ".join(d["label"] for d in bad_counts)))
+    for who, k in (("snell", "s_img"), ("POV-Ray", "p_img")):
+        bad = [d for d in dead if not d[k]]
+        if not bad:
+            L.append("- %s drew every dead row's picture identical to its reference's." % who)
+        else:
+            L.append("- **%s's picture differs from the reference** for: %s." %
+                     (who, "; ".join(d["label"] for d in bad)))
+    bad_time = [d for d in dead if not d["s_time"]]
+    rng = (min(d["s_ratio"] for d in dead), max(d["s_ratio"] for d in dead)) if dead else (0, 0)
+    if not bad_time:
+        L.append("- snell's CPU time for every dead row is its reference's within noise "
+                 "(x ref from %.2f to %.2f)." % rng)
+    else:
+        L.append("- **snell's CPU time is outside noise** for: %s (x ref of all dead rows from "
+                 "%.2f to %.2f)." % (("; ".join("%s (x%.2f)" % (d["label"], d["s_ratio"])
+                                                for d in bad_time),) + rng))
+    pov_more = [d for d in dead if not d["p_counts"]]
+    if pov_more:
+        L.append("- POV-Ray casts other rays than for the reference in: %s." %
+                 "; ".join("%s (%s)" % (d["label"], pov_diff(res[d["ref"]]["stats"],
+                                                           res[d["key"]]["pov"]))
+                           for d in pov_more))
+    on = [c for c in CASES if c[4] == "on"]
+    ranked = sorted(on, key=lambda c: -med[c[0]]["s"] / med[c[5]]["s"])
+    L.append("- Against its reference, by snell's render CPU: " + "; ".join(
+        "%s x%.2f (POV-Ray x%.2f)" % (c[1], med[c[0]]["s"] / med[c[5]]["s"],
+                                      med[c[0]]["p"] / med[c[5]]["p"]) for c in ranked) + ".")
+    L.append("- snell's base render CPU is %.2f of POV-Ray's (whole process, start-up "
+             "included: %.2f)." % (base["s"] / base["p"], base["s_cpu"] / base["p_cpu"]))
+    L.append("")
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w") as f:
-        f.write("# What each effect costs\n\n")
-        f.write("Generated by `bench/effects/run.py --size %dx%d --runs %d --threads %d` on %s; "
-                "this file is overwritten by each run. One base scene (`bench/effects/effects.pov`: "
-                "nine spheres on a checker floor under a shadowless light, matte finishes), then the "
-                "same scene with one effect switched on, and *dead* variants in which the effect's "
-                "coefficient is written but zero. snell's scene analysis switches an effect on only "
-                "when something in the scene can show it, so a dead variant must cost what the base "
-                "costs (within noise) and cast no extra ray. Times are median wall-clock seconds of "
-                "whole runs; ray counts are snell's (`--stats`), exact and deterministic.\n\n" %
-                (w, h, a.runs, a.threads, time.strftime("%Y-%m-%d")))
-        f.write("| variant | kind | snell s | x base | povray s | povray/snell | live effects | "
-                + " | ".join(COUNTS) + " |\n|" + "---|" * (6 + len(COUNTS)) + "\n")
-        for label, kind, ts, tp, st in rows:
-            f.write("| %s | %s | %.3f | %.2f | %.3f | %.2f | %s | %s |\n" %
-                    (label, kind, ts, ts / base, tp, tp / ts, ", ".join(st.get("effects", [])) or "-",
-                     " | ".join(str(st.get(k, "?")) for k in COUNTS)))
-    print("wrote " + a.out)
+        f.write("\n".join(L))
+    print("\n".join(L[outcome:]))
+    print("wrote %s in %.0f s" % (a.out, elapsed))
+    # exit status: the exact checks only (times are reported, not judged by it)
+    return 1 if bad_counts or any(not d["s_img"] for d in dead) else 0
+
+
+def sh_all(cmd):
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        return r.stdout + r.stderr
+    except OSError:
+        return ""
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
