@@ -48,8 +48,7 @@
 #define MAX_INTERIORS 32        /* nesting depth a ray can track */
 #define MAX_LAYERS 32           /* reflective layers remembered per hit */
 #define MAX_LIGHT_CACHE 64      /* lights whose shadow is reused across layers */
-#define MAX_AREA_GRID 1024      /* area-light samples cached on the stack per shadow test */
-#define MAX_AREA_HEAP (1 << 18) /* ... and on the heap, for larger lights */
+#define MAX_AREA_GRID 1024      /* area-light samples cached per shadow test */
 #define MAX_SHADOW_STEPS 256    /* transparent blockers crossed by one shadow ray */
 #define REL_ERR 1e-12           /* relative error bound of a hit point */
 
@@ -580,17 +579,17 @@ typedef struct {
 	Vec3 axis1, axis2;
 	RGB col;
 	const InteriorList *ins;
-	RGB *grid;                      /* NULL: too many samples to cache */
-	bool *done;
+	RGB *grid;                      /* MAX_AREA_GRID cached samples ... */
+	int *key;                       /* ... and the cell + 1 of each (0 = none) */
 	int salt;
 } AreaCtx;
 
 static RGB area_sample(AreaCtx *a, int u, int v)
 {
 	const Light *l = a->l;
-	int cell = u * l->n2 + v;
-	if (a->grid && a->done[cell])
-		return a->grid[cell];
+	int cell = u * l->n2 + v, slot = cell % MAX_AREA_GRID;
+	if (a->key[slot] == cell + 1)
+		return a->grid[slot];
 	double ju = u, jv = v;
 	if (l->jitter) {
 		ju += jitter01(a->c->seed, u, v, a->salt) - 0.5;
@@ -612,10 +611,8 @@ static RGB area_sample(AreaCtx *a, int u, int v)
 	shade_light_geometry(l, a->p, off, &dir, &depth);
 	Vec3 o = offset_origin(a->p, a->ng, a->err, dir);
 	RGB r = shadow_ray(a->c, o, dir, depth, a->col, a->ins);
-	if (a->grid) {
-		a->grid[cell] = r;
-		a->done[cell] = true;
-	}
+	a->grid[slot] = r;
+	a->key[slot] = cell + 1;
 	return r;
 }
 
@@ -648,39 +645,21 @@ static RGB area_region(AreaCtx *a, int u1, int v1, int u2, int v2, int level)
 static RGB area_shadow(Ctx *c, const Light *l, Vec3 p, Vec3 ng, double err, Vec3 ldir,
                        RGB col, const InteriorList *ins, int salt)
 {
+	/* A sample shared by neighbouring regions is traced once. A light of
+	 * more cells shares slots (cell mod MAX_AREA_GRID); the subdivision is
+	 * depth-first, so the samples it reuses are recent and few are lost. */
 	RGB grid[MAX_AREA_GRID];
-	bool done[MAX_AREA_GRID];
-	size_t cells = (size_t)l->n1 * (size_t)l->n2;
-	AreaCtx a = {c, l, p, ng, err, l->axis1, l->axis2, col, ins, grid, done, salt};
-	/* Without a cache the subdivision traces the corners it shares several
-	 * times over (about five shadow rays per sample at 33x33), so a larger
-	 * light gets its cache on the heap. */
-	bool heap = cells > MAX_AREA_GRID && cells <= MAX_AREA_HEAP;
-	if (heap) {
-		a.grid = malloc(cells * sizeof *a.grid);
-		a.done = calloc(cells, sizeof *a.done);
-		if (!a.grid || !a.done) {
-			free(a.grid);
-			free(a.done);
-			heap = false;
-		}
-	}
-	if (!heap && cells > MAX_AREA_GRID)
-		a.grid = NULL;              /* too many samples to cache */
-	else if (!heap)
-		memset(done, 0, cells * sizeof *done);
+	int key[MAX_AREA_GRID];
+	int cells = l->n1 * l->n2;
+	AreaCtx a = {c, l, p, ng, err, l->axis1, l->axis2, col, ins, grid, key, salt};
+	memset(key, 0, (size_t)(cells < MAX_AREA_GRID ? cells : MAX_AREA_GRID) * sizeof *key);
 	if (l->orient) {
 		double len = v3len(l->axis1);
 		Vec3 up = fabs(fabs(ldir.z) - 1) < 0.01 ? v3(0, 1, 0) : v3(0, 0, 1);
 		a.axis1 = v3scale(v3norm(v3cross(ldir, up)), len);
 		a.axis2 = v3scale(v3norm(v3cross(ldir, a.axis1)), len);
 	}
-	RGB r = area_region(&a, 0, 0, l->n1 - 1, l->n2 - 1, 0);
-	if (heap) {
-		free(a.grid);
-		free(a.done);
-	}
-	return r;
+	return area_region(&a, 0, 0, l->n1 - 1, l->n2 - 1, 0);
 }
 
 /* ---- shading ----------------------------------------------------------- */

@@ -172,23 +172,27 @@ static void test_area_light_weights(void **state)
 	assert_close(area_case(1, 1, 0), 1.0);
 }
 
-/* Full subdivision shares corners between regions: each sample is traced
- * once, on the stack's cache (17x17) and on the heap's (33x33). */
+/* Full subdivision shares corners between regions, and each sample is
+ * traced once (without a cache, about five times). Lights of more cells
+ * than the cache holds lose a few. */
 static void test_area_light_samples_once(void **state)
 {
 	(void)state;
-	for (int n = 17; n <= 33; n += 16) {
+	const int n[] = {17, 33, 65};
+	const double most[] = {1.0, 1.01, 1.1};
+	for (int i = 0; i < 3; i++) {
 		Scene *s = new_scene();
 		floor_plane(s);
 		Light *l = add_light(s, v3(0, 10, 0), rgb(1, 1, 1));
 		l->axis1 = v3(4, 0, 0);
 		l->axis2 = v3(0, 0, 4);
-		l->n1 = l->n2 = n;
+		l->n1 = l->n2 = n[i];
 		l->adaptive = 100;
 		Stats st;
 		Colour c = trace1(s, down(0, 0), &st);
 		assert_close(c.r, 1.0);
-		assert_int_equal(st.shadow_rays, (uint64_t)(n * n));
+		assert_true(st.shadow_rays >= (uint64_t)(n[i] * n[i]));
+		assert_true(st.shadow_rays <= (uint64_t)(most[i] * n[i] * n[i]));
 		scene_free(s);
 	}
 }
