@@ -10,9 +10,11 @@
 #include "diag.h"
 
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 
 typedef struct {
 	char *name;
@@ -147,4 +149,27 @@ void diag_reset(void)
 	sources = NULL;
 	nsources = capsources = 0;
 	nerrors = nwarnings = 0;
+}
+
+static uintptr_t stack_base;
+static size_t stack_budget;
+
+void diag_stack_mark(void)
+{
+	char here;
+	struct rlimit r;
+	size_t limit = 8u << 20;
+	if (getrlimit(RLIMIT_STACK, &r) == 0 && r.rlim_cur != RLIM_INFINITY && r.rlim_cur < limit)
+		limit = (size_t)r.rlim_cur;
+	stack_base = (uintptr_t)&here;
+	stack_budget = limit / 2;
+}
+
+void diag_stack_check(SrcLoc loc)
+{
+	char here;
+	uintptr_t now = (uintptr_t)&here;
+	/* the stack grows down on every machine snell targets */
+	if (stack_base && now < stack_base && stack_base - now > stack_budget)
+		diag_error(loc, "nested too deeply: the recursion here has used more than %zu KiB of stack (runaway recursion?)", stack_budget >> 10);
 }

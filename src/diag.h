@@ -34,4 +34,13 @@ int diag_warning_count(void);
 void diag_reset(void);         /* forget sources and counts */
 void diag_set_quiet(int quiet);  /* -GA: suppress warnings */
 
+/* The C stack. Recursion in the front end (blocks, expressions, macros
+ * expanded inside directives) is bounded by counts, but a count cannot know
+ * how big each level's frames are (a sanitizer build makes them several
+ * times larger), so the recursive paths also stop with an error at `loc`
+ * once they have used half of the stack's limit. diag_stack_mark() records
+ * where the stack is at the start of a parse. */
+void diag_stack_mark(void);
+void diag_stack_check(SrcLoc loc);
+
 #endif

@@ -934,6 +934,7 @@ static void fill(Parse *p)
 			    p->lang_version >= 3.5)
 				diag_error(t.loc, "expected ';' to end the #declare of `%.*s` (line %d) before this "
 				           "directive", p->declare_name.len, p->declare_name.text, p->declare_name.loc.line);
+			diag_stack_check(t.loc);
 			run_directive(p, &t);
 			continue;
 		}
@@ -941,6 +942,7 @@ static void fill(Parse *p)
 		if (t.kind == TK_IDENT) {
 			s = sym_lookup(&p->syms, t.text, t.len);
 			if (s && s->val.kind == VAL_MACRO) {
+				diag_stack_check(t.loc);
 				call_macro(p, &t, s->val.ptr);
 				continue;
 			}

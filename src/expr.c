@@ -59,6 +59,7 @@ static void enter(Parse *p, SrcLoc at)
 {
 	if (++p->depth > MAX_DEPTH)
 		diag_error(at, "expression nested too deeply");
+	diag_stack_check(at);
 }
 
 static void need_numeric(const Value *v, SrcLoc at, const char *what)

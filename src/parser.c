@@ -79,6 +79,7 @@ PTok parse_open_block(Parse *p, const PTok *kw)
 	}
 	if (++p->depth > MAX_NESTING)
 		diag_error(t.t.loc, "blocks nested more than %d deep", MAX_NESTING);
+	diag_stack_check(t.t.loc);
 	return t;
 }
 
@@ -1457,6 +1458,7 @@ Scene *parse_scene(const Options *opt)
 	jmp_buf jb;
 	jmp_buf *saved = diag_recovery;
 	diag_set_quiet(opt->quiet_all);
+	diag_stack_mark();
 	if (setjmp(jb)) {
 		diag_recovery = saved;
 		dir_free(p);

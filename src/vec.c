@@ -127,7 +127,8 @@ static void sincos_deg(double deg, double *s, double *c)
 {
 	double q = deg / 90.0;
 	if (q == floor(q)) {
-		long k = ((long)q % 4 + 4) % 4;
+		double r4 = fmod(q, 4.0);          /* exact, and defined for any q */
+		int k = (int)(r4 < 0 ? r4 + 4 : r4);
 		static const double S[4] = {0, 1, 0, -1}, C[4] = {1, 0, -1, 0};
 		*s = S[k];
 		*c = C[k];
