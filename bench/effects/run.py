@@ -18,7 +18,8 @@ reference's.
 Usage (from anywhere; the snell binary defaults to ./src/snell, as in a
 build folder, then to the source tree's src/snell):
 
-    bench/effects/run.py [--snell PATH] [--size 640x480] [--runs 5] [--threads 2]
+    bench/effects/run.py [--snell PATH] [--size 640x480] [--runs 5] [--pov-runs 3]
+                         [--threads 2] [--out docs/effects.md]
 """
 import argparse
 import json
@@ -79,10 +80,12 @@ POV_LINES = {"rays": r"^Rays:\s+(\d+)", "shadow_rays": r"^Shadow Ray Tests:\s+(\
              "reflected_rays": r"^Reflected Rays:\s+(\d+)",
              "refracted_rays": r"^Refracted Rays:\s+(\d+)",
              "transmitted_rays": r"^Transmitted Rays:\s+(\d+)"}
-# a dead row's time is "within noise" when its median differs from its
-# reference's by no more than the larger spread (max - min) of the two
-# rows' runs, or by less than this share of the reference
-NOISE_FLOOR = 0.03
+# A row's cost against another is the median, over the rounds, of the ratio
+# of their render CPU in the same round (paired, so that load which changes
+# from round to round cancels). A dead row's time is "within noise" when that
+# median ratio is within 1 +- the interquartile range of the ratios, and at
+# least 1 +- NOISE_FLOOR.
+NOISE_FLOOR = 0.05
 
 
 def sh(cmd):
@@ -163,21 +166,35 @@ def same_picture(a, b):
     return ppm_pixels(a) == ppm_pixels(b)
 
 
-def spread(v):
-    return max(v) - min(v)
+def paired(num, den, zero):
+    """Per-round ratios of two rows' CPU times, less `zero` (the start-up)."""
+    return [max(n - zero, 1e-9) / max(d - zero, 1e-9) for n, d in zip(num, den)]
 
 
-def within_noise(row, ref, key):
-    d, r = row[key], ref[key]
-    md, mr = statistics.median(d), statistics.median(r)
-    return abs(md - mr) <= max(spread(d), spread(r), NOISE_FLOOR * mr)
+def iqr(v):
+    if len(v) < 2:
+        return 0.0
+    q = statistics.quantiles(v, n=4, method="inclusive")
+    return q[2] - q[0]
+
+
+def run_order():
+    """CASES with each dead row run right after its reference."""
+    order = []
+    for c in CASES:
+        if c[4] != "dead":
+            order.append(c)
+            order += [d for d in CASES if d[4] == "dead" and d[5] == c[0]]
+    assert len(order) == len(CASES)
+    return order
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--snell", default=os.environ.get("SNELL"))
     ap.add_argument("--size", default="640x480")
-    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--runs", type=int, default=5, help="snell runs per row")
+    ap.add_argument("--pov-runs", type=int, default=3, help="POV-Ray runs per row")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out", default=os.path.join(TOP, "docs", "effects.md"))
     a = ap.parse_args()
@@ -194,66 +211,71 @@ def main():
     assert len(set(keys)) == len(keys)
     for c in CASES:
         assert c[5] is None or keys.index(c[5]) < keys.index(c[0]), c[0]
+    rounds = max(a.runs, a.pov_runs)
 
     started = time.monotonic()
     load0 = load()
-    measures = ("s_cpu", "s_trace", "s_wall", "p_cpu", "p_trace", "p_wall")
-    res = {c[0]: {m: [] for m in measures} for c in CASES}
+    res = {c[0]: {"s_cpu": [], "s_trace": [], "p_cpu": [], "p_trace": []} for c in CASES}
     startup = {"s": [], "p": []}
     with tempfile.TemporaryDirectory() as tmp:
-        for rnd in range(a.runs):
+        for rnd in range(rounds):
+            do_s, do_p = rnd < a.runs, rnd < a.pov_runs
             # start-up: the base scene at 1x1, so that only the per-pixel work is left
-            tiny = ["+I" + SCENE, "+W1", "+H1", "-D", "+WT%d" % a.threads, "+FP", "-A"]
-            startup["s"].append(timed([snell] + tiny + ["+O" + os.path.join(tmp, "t.ppm")])[1])
-            startup["p"].append(timed(["povray"] + tiny + ["+O" + os.path.join(tmp, "t.ppm")])[1])
-            for key, label, dec, extra, kind, ref in CASES:
+            tiny = ["+I" + SCENE, "+W1", "+H1", "-D", "+WT%d" % a.threads, "+FP", "-A",
+                    "+O" + os.path.join(tmp, "t.ppm")]
+            if do_s:
+                startup["s"].append(timed([snell] + tiny)[1])
+            if do_p:
+                startup["p"].append(timed(["povray"] + tiny)[1])
+            for key, label, dec, extra, kind, ref in run_order():
                 common = ["+I" + SCENE, "+W%d" % w, "+H%d" % h, "-D", "+WT%d" % a.threads,
                           "+FP"] + ["Declare=%s=%g" % kv for kv in dec.items()] + (extra or ["-A"])
                 r = res[key]
                 simg = os.path.join(tmp, "s-%s.ppm" % key)
-                stats = os.path.join(tmp, "s-%s.json" % key)
-                wall, cpu, _ = timed([snell] + common + ["+O" + simg, "--stats=" + stats])
-                with open(stats) as f:
-                    st = json.load(f)
-                r["s_wall"].append(wall)
-                r["s_cpu"].append(cpu)
-                r["s_trace"].append(st["trace_s"])
-                r["stats"] = st
                 pimg = os.path.join(tmp, "p-%s.ppm" % key)
-                wall, cpu, text = timed(["povray"] + common + ["+O" + pimg])
-                ps = pov_stats(text)
-                r["p_wall"].append(wall)
-                r["p_cpu"].append(cpu)
-                r["p_trace"].append(ps["trace_s"])
-                r["pov"] = ps
+                if do_s:
+                    stats = os.path.join(tmp, "s-%s.json" % key)
+                    _, cpu, _ = timed([snell] + common + ["+O" + simg, "--stats=" + stats])
+                    with open(stats) as f:
+                        st = json.load(f)
+                    if "stats" in r and any(r["stats"][k] != st[k] for k in COUNTS):
+                        raise RuntimeError("%s: snell's counts changed between runs" % key)
+                    r["s_cpu"].append(cpu)
+                    r["s_trace"].append(st["trace_s"])
+                    r["stats"] = st
+                if do_p:
+                    _, cpu, text = timed(["povray"] + common + ["+O" + pimg])
+                    ps = pov_stats(text)
+                    r["p_cpu"].append(cpu)
+                    r["p_trace"].append(ps["trace_s"])
+                    r["pov"] = ps
                 if rnd == 0 and ref:
                     r["s_same_image"] = same_picture(simg, os.path.join(tmp, "s-%s.ppm" % ref))
                     r["p_same_image"] = same_picture(pimg, os.path.join(tmp, "p-%s.ppm" % ref))
-                if rnd == a.runs - 1:
-                    print("%-42s snell %.3fs povray %.3fs CPU  %s  [%s]" %
-                          (label, statistics.median(r["s_cpu"]), statistics.median(r["p_cpu"]),
-                           " ".join("%s=%d" % (SHORT[k], st[k]) for k in COUNTS),
-                           ",".join(st["effects"])), flush=True)
-            print("round %d of %d done, %.0f s" % (rnd + 1, a.runs, time.monotonic() - started),
+            print("round %d of %d done, %.0f s, load %s" % (rnd + 1, rounds,
+                                                          time.monotonic() - started, load()),
                   flush=True)
     elapsed = time.monotonic() - started
+    load1 = load()
 
-    s0, p0 = statistics.median(startup["s"]), statistics.median(startup["p"])
-    med = {k: {m: statistics.median(v[m]) for m in measures} for k, v in res.items()}
-    for m in med.values():
-        # render CPU: the whole process's CPU time less the renderer's start-up
-        m["s"] = max(m["s_cpu"] - s0, 1e-9)
-        m["p"] = max(m["p_cpu"] - p0, 1e-9)
-    base = med["base"]
+    zero = {"s": statistics.median(startup["s"]), "p": statistics.median(startup["p"])}
     label_of = {c[0]: c[1] for c in CASES}
 
-    def x(key, ref, who):
-        return "%.2f" % (med[key][who] / med[ref][who]) if ref else "-"
+    def cpu(key, who):
+        """Median render CPU: the process's CPU time less the renderer's start-up."""
+        return max(statistics.median(res[key][who + "_cpu"]) - zero[who], 0.0)
 
-    def noise(key, ref, who):
-        """The larger spread of the two rows' CPU times, as a share of the reference's."""
-        m = who + "_cpu"
-        return max(spread(res[key][m]), spread(res[ref][m])) / med[ref][who]
+    def trace(key, who):
+        return statistics.median(res[key][who + "_trace"])
+
+    def ratios(key, ref, who):
+        return paired(res[key][who + "_cpu"], res[ref][who + "_cpu"], zero[who])
+
+    def x(key, ref, who):
+        return statistics.median(ratios(key, ref, who))
+
+    def xs(key, ref, who):
+        return "%.2f" % x(key, ref, who) if ref else "-"
 
     def pov_diff(st, ps):
         """'same' when POV-Ray counted the rays snell did, else what POV-Ray counted."""
@@ -271,20 +293,22 @@ def main():
         if kind != "dead":
             continue
         r, rr = res[key], res[ref]
-        dead.append({
-            "key": key, "label": label, "ref": ref,
-            "counts": all(r["stats"][k] == rr["stats"][k] for k in COUNTS + ("rays", "samples"))
-                      and r["stats"]["effects"] == rr["stats"]["effects"],
-            "s_img": r["s_same_image"], "p_img": r["p_same_image"],
-            "s_time": within_noise(r, rr, "s_cpu"), "p_time": within_noise(r, rr, "p_cpu"),
-            "s_ratio": med[key]["s"] / med[ref]["s"], "p_ratio": med[key]["p"] / med[ref]["p"],
-            "p_counts": all(r["pov"][k] == rr["pov"][k] for k in POV_LINES),
-        })
+        d = {"key": key, "label": label, "ref": ref,
+             "counts": all(r["stats"][k] == rr["stats"][k] for k in COUNTS + ("rays", "samples"))
+                       and r["stats"]["effects"] == rr["stats"]["effects"],
+             "s_img": r["s_same_image"], "p_img": r["p_same_image"],
+             "p_counts": all(r["pov"][k] == rr["pov"][k] for k in POV_LINES)}
+        for who in ("s", "p"):
+            q = ratios(key, ref, who)
+            d[who + "_x"] = statistics.median(q)
+            d[who + "_noise"] = max(iqr(q), NOISE_FLOOR)
+            d[who + "_time"] = abs(d[who + "_x"] - 1) <= d[who + "_noise"]
+        dead.append(d)
 
-    cmd = "bench/effects/run.py --snell %s --size %dx%d --runs %d --threads %d" % (
-        shown, w, h, a.runs, a.threads)
+    cmd = "bench/effects/run.py --snell %s --size %dx%d --runs %d --pov-runs %d --threads %d" % (
+        shown, w, h, a.runs, a.pov_runs, a.threads)
     commit = sh(["git", "-C", TOP, "rev-parse", "--short", "HEAD"]) or "unknown"
-    dirty = sh(["git", "-C", TOP, "status", "--porcelain", "--", "src"]) != ""
+    dirty = sh(["git", "-C", TOP, "status", "--porcelain", "--untracked-files=no", "--", "src"])
     pov_ver = (re.search(r"POV-Ray (\d\S*)", sh_all(["povray", "--version"])) or [None, "?"])[1]
 
     L = []
@@ -294,10 +318,10 @@ def main():
              "folder:\n")
     L.append("    %s\n" % cmd)
     L.append("Run on %s: %s, %d logical CPUs, %s; load average %s at the start and %s at the "
-             "end (the machine is shared); the whole run took %.0f s. snell at commit %s%s; "
-             "POV-Ray %s.\n"
+             "end (the machine is shared); the whole run took %.0f s. snell built from commit "
+             "%s%s; POV-Ray %s.\n"
              % (time.strftime("%Y-%m-%d %H:%M %Z"), cpu_model(), os.cpu_count() or 0,
-                platform.system() + " " + platform.machine(), load0, load(), elapsed, commit,
+                platform.system() + " " + platform.machine(), load0, load1, elapsed, commit,
                 " (with uncommitted changes under src/)" if dirty else "", pov_ver))
     L.append("## How\n")
     L.append(
@@ -312,18 +336,20 @@ def main():
         "`brilliance 1`, ...): it must draw its reference's picture, cast exactly its "
         "reference's rays and cost its reference's time.\n")
     L.append(
-        "Each row was rendered %d times by each renderer at %dx%d with %d threads, `-A` unless "
-        "the row says otherwise, output PPM; the runs go round all rows in turn, so a change "
-        "of load touches every row alike. The cost measured is *render CPU*: the median CPU "
-        "time (user + system, all threads) of the whole process, less the renderer's start-up, "
-        "which is the median CPU time of rendering the base scene at 1x1 (snell %.3f s, POV-Ray "
-        "%.3f s). CPU time is used because on a shared machine a process's wall-clock time "
-        "mostly measures how long it waited for a core. Ratios are of render CPU. *trace s* is "
-        "the renderer's own median wall-clock trace time (snell's `trace_s` from `--stats`, "
-        "POV-Ray's \"Trace Time\"), for reference only. Ray counts are snell's, exact and the "
-        "same on every run; *POV-Ray's counts* says `same` when POV-Ray's statistics report "
-        "the same total, shadow, reflected, refracted and transmitted rays, and otherwise what "
-        "POV-Ray counted.\n" % (a.runs, w, h, a.threads, s0, p0))
+        "Every row is rendered at %dx%d with %d threads, `-A` unless the row says otherwise, "
+        "output PPM: %d times by snell and %d times by POV-Ray, in rounds that go through all "
+        "rows, each dead row straight after its reference. The cost is *render CPU*: the CPU "
+        "time (user + system, all threads) of the whole process less the renderer's start-up, "
+        "the median CPU time of rendering the base scene at 1x1 (snell %.3f s, POV-Ray "
+        "%.3f s). CPU time, because on a shared machine a process's wall-clock time mostly "
+        "measures how long it waited for a core. *CPU s* is the median render CPU; *x ref* and "
+        "*x base* are medians of the ratio of render CPU to the reference's or the base's in "
+        "the same round. *trace s* is the renderer's own median wall-clock trace time (snell's "
+        "`trace_s` from `--stats`, POV-Ray's \"Trace Time\"), for reference only. Ray counts "
+        "are snell's, exact and the same on every run; *POV-Ray's counts* says `same` when "
+        "POV-Ray's statistics report the same total, shadow, reflected, refracted and "
+        "transmitted rays, and otherwise what POV-Ray counted.\n"
+        % (w, h, a.threads, a.runs, a.pov_runs, zero["s"], zero["p"]))
 
     L.append("## Effects switched on\n")
     L.append("| row | adds to | snell CPU s | x ref | x base | POV-Ray CPU s | x ref | x base | "
@@ -333,15 +359,15 @@ def main():
     for key, label, dec, extra, kind, ref in CASES:
         if kind == "dead":
             continue
-        m, st = med[key], res[key]["stats"]
+        st = res[key]["stats"]
         L.append("| %s | %s | %.3f | %s | %s | %.3f | %s | %s | %.3f | %.3f | %s | %s | %s |" % (
-            label, ref or "-", m["s"], x(key, ref, "s"), x(key, "base", "s"),
-            m["p"], x(key, ref, "p"), x(key, "base", "p"), m["s_trace"], m["p_trace"],
-            " | ".join(str(st[k]) for k in COUNTS), ", ".join(st["effects"]) or "-",
-            pov_diff(st, res[key]["pov"])))
+            label, ref or "-", cpu(key, "s"), xs(key, ref, "s"), xs(key, "base", "s"),
+            cpu(key, "p"), xs(key, ref, "p"), xs(key, "base", "p"), trace(key, "s"),
+            trace(key, "p"), " | ".join(str(st[k]) for k in COUNTS),
+            ", ".join(st["effects"]) or "-", pov_diff(st, res[key]["pov"])))
     L.append("")
-    L.append("*x ref* divides by the row named in *adds to* (`shadows` is the point-light row, "
-             "`refr` the refraction row), *x base* by the base row.\n")
+    L.append("*x ref* is against the row named in *adds to* (`shadows` is the point-light row, "
+             "`refr` the refraction row), *x base* against the base row.\n")
 
     L.append("## Dead effects\n")
     L.append("| row | reference | snell CPU s | x ref | noise | POV-Ray CPU s | x ref | noise | "
@@ -352,11 +378,11 @@ def main():
     yn = {True: "yes", False: "**no**"}
     for d in dead:
         k, ref = d["key"], d["ref"]
-        m, st = med[k], res[k]["stats"]
+        st = res[k]["stats"]
         L.append("| %s | %s | %.3f | %.2f | %.0f%% | %.3f | %.2f | %.0f%% | %s | %s | %s | "
                  "%s / %s | %s / %s | %s |"
-                 % (d["label"], label_of[ref], m["s"], d["s_ratio"], 100 * noise(k, ref, "s"),
-                    m["p"], d["p_ratio"], 100 * noise(k, ref, "p"),
+                 % (d["label"], label_of[ref], cpu(k, "s"), d["s_x"], 100 * d["s_noise"],
+                    cpu(k, "p"), d["p_x"], 100 * d["p_noise"],
                     " | ".join(str(st[c]) for c in COUNTS), ", ".join(st["effects"]) or "-",
                     yn[d["counts"]], yn[d["s_img"]], yn[d["p_img"]],
                     yn[d["s_time"]], yn[d["p_time"]], pov_diff(st, res[k]["pov"])))
@@ -364,10 +390,9 @@ def main():
     L.append("*Rays as reference*: the total, camera, shadow, reflected, refracted and "
              "transmitted rays, the antialiasing samples and the list of live effects all equal "
              "the reference row's. *Picture as reference*: every pixel of the PPM file is byte "
-             "for byte the reference's. *Noise*: the larger spread (slowest minus fastest run) "
-             "of the row's and its reference's CPU times, as a share of the reference's render "
-             "CPU. *Time within noise*: the medians differ by no more than that spread, or by "
-             "less than %d%% of the reference's whole CPU time.\n" % round(NOISE_FLOOR * 100))
+             "for byte the reference's. *Noise*: the interquartile range of the per-round "
+             "ratios behind *x ref*, at least %d%%. *Time within noise*: *x ref* is within 1 "
+             "plus or minus the noise.\n" % round(NOISE_FLOOR * 100))
 
     outcome = len(L)
     L.append("## Outcome\n")
@@ -385,15 +410,17 @@ def main():
         else:
             L.append("- **%s's picture differs from the reference** for: %s." %
                      (who, "; ".join(d["label"] for d in bad)))
-    bad_time = [d for d in dead if not d["s_time"]]
-    rng = (min(d["s_ratio"] for d in dead), max(d["s_ratio"] for d in dead)) if dead else (0, 0)
-    if not bad_time:
-        L.append("- snell's CPU time for every dead row is its reference's within noise "
-                 "(x ref from %.2f to %.2f)." % rng)
-    else:
-        L.append("- **snell's CPU time is outside noise** for: %s (x ref of all dead rows from "
-                 "%.2f to %.2f)." % (("; ".join("%s (x%.2f)" % (d["label"], d["s_ratio"])
-                                                for d in bad_time),) + rng))
+    for who, name in (("s", "snell"), ("p", "POV-Ray")):
+        bad = [d for d in dead if not d[who + "_time"]]
+        lo, hi = min(d[who + "_x"] for d in dead), max(d[who + "_x"] for d in dead)
+        if not bad:
+            L.append("- %s's time for every dead row is its reference's within noise "
+                     "(x ref from %.2f to %.2f)." % (name, lo, hi))
+        else:
+            L.append("- %s's time is **outside noise** for %s (x ref of all dead rows from "
+                     "%.2f to %.2f)." % (name, "; ".join("%s: x%.2f, noise %.0f%%" % (
+                         d["label"], d[who + "_x"], 100 * d[who + "_noise"]) for d in bad),
+                         lo, hi))
     pov_more = [d for d in dead if not d["p_counts"]]
     if pov_more:
         L.append("- POV-Ray casts other rays than for the reference in: %s." %
@@ -401,12 +428,13 @@ def main():
                                                            res[d["key"]]["pov"]))
                            for d in pov_more))
     on = [c for c in CASES if c[4] == "on"]
-    ranked = sorted(on, key=lambda c: -med[c[0]]["s"] / med[c[5]]["s"])
-    L.append("- Against its reference, by snell's render CPU: " + "; ".join(
-        "%s x%.2f (POV-Ray x%.2f)" % (c[1], med[c[0]]["s"] / med[c[5]]["s"],
-                                      med[c[0]]["p"] / med[c[5]]["p"]) for c in ranked) + ".")
-    L.append("- snell's base render CPU is %.2f of POV-Ray's (whole process, start-up "
-             "included: %.2f)." % (base["s"] / base["p"], base["s_cpu"] / base["p_cpu"]))
+    ranked = sorted(on, key=lambda c: -x(c[0], c[5], "s"))
+    L.append("- Cost of each effect against its reference, snell (POV-Ray): " + "; ".join(
+        "%s x%.2f (x%.2f)" % (c[1], x(c[0], c[5], "s"), x(c[0], c[5], "p")) for c in ranked)
+        + ".")
+    L.append("- snell's base render CPU is %.2f of POV-Ray's; with start-up, %.2f."
+             % (cpu("base", "s") / cpu("base", "p"),
+                statistics.median(res["base"]["s_cpu"]) / statistics.median(res["base"]["p_cpu"])))
     L.append("")
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w") as f:
