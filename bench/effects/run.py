@@ -277,6 +277,13 @@ def main():
     def xs(key, ref, who):
         return "%.2f" % x(key, ref, who) if ref else "-"
 
+    def xn(key, ref, who):
+        """x ref with its noise (see NOISE_FLOOR)."""
+        if not ref:
+            return "-"
+        return "%.2f ±%.0f%%" % (x(key, ref, who),
+                                 100 * max(iqr(ratios(key, ref, who)), NOISE_FLOOR))
+
     def pov_diff(st, ps):
         """'same' when POV-Ray counted the rays snell did, else what POV-Ray counted."""
         diffs = []
@@ -361,13 +368,14 @@ def main():
             continue
         st = res[key]["stats"]
         L.append("| %s | %s | %.3f | %s | %s | %.3f | %s | %s | %.3f | %.3f | %s | %s | %s |" % (
-            label, ref or "-", cpu(key, "s"), xs(key, ref, "s"), xs(key, "base", "s"),
-            cpu(key, "p"), xs(key, ref, "p"), xs(key, "base", "p"), trace(key, "s"),
+            label, ref or "-", cpu(key, "s"), xn(key, ref, "s"), xs(key, "base", "s"),
+            cpu(key, "p"), xn(key, ref, "p"), xs(key, "base", "p"), trace(key, "s"),
             trace(key, "p"), " | ".join(str(st[k]) for k in COUNTS),
             ", ".join(st["effects"]) or "-", pov_diff(st, res[key]["pov"])))
     L.append("")
     L.append("*x ref* is against the row named in *adds to* (`shadows` is the point-light row, "
-             "`refr` the refraction row), *x base* against the base row.\n")
+             "`refr` the refraction row), with its noise as defined under the next table; "
+             "*x base* is against the base row.\n")
 
     L.append("## Dead effects\n")
     L.append("| row | reference | snell CPU s | x ref | noise | POV-Ray CPU s | x ref | noise | "
