@@ -34,9 +34,11 @@ Value *parse_ident_value(Parse *p, const PTok *id, ValKind want);
 bool parse_transform_item(Parse *p, Transform *t);
 void parse_transform_block(Parse *p, Transform *out);
 
-/* Textures (parse_texture.c). Each starts from a copy of `base` (NULL =
- * the scene's default) and returns a new value; declared values are never
- * modified in place. */
+/* Textures (parse_texture.c). Each starts from `base` (NULL = the scene's
+ * default) and returns it as it is when the block changes nothing, or a
+ * new value: they are copy-on-write, and nothing that may be shared (a
+ * declared value, the default, another object's texture) is ever modified
+ * in place. The _copy functions are shallow copies to modify. */
 Pigment *parse_pigment(Parse *p, const Pigment *base);
 Finish *parse_finish(Parse *p, const Finish *base);
 Interior *parse_interior(Parse *p, const Interior *base);

@@ -1,8 +1,13 @@
 /* parse_texture.c: pigment, finish, interior, texture and material blocks.
  *
- * Every block starts from a copy of what it modifies (a declared value, the
- * object's current texture or the scene default) and returns a new value,
- * so a declared pigment or finish is never changed by a later use. The
+ * Pigments, finishes and textures are copy-on-write: a block starts from
+ * what it modifies (a declared value, the object's current texture or the
+ * scene default) and shares it until the first item that changes something,
+ * which takes a shallow copy of its own first. So `texture { Ball }` costs
+ * nothing per object, and a declared pigment or finish is never changed by
+ * a later use. What a pigment points to (sub-pigments, colour map,
+ * transform) is never changed in place either (pigment_transform makes new
+ * ones), which is what makes the shallow copies safe. The
  * storage rules of pov-semantics §3.1 and §3.4 (albedo forms, 1/roughness,
  * reflection min/max, caustics × 45) are applied here, once, so the tracer
  * reads final numbers.
@@ -26,28 +31,15 @@ static void close_block(Parse *p, const PTok *kw)
 	p->depth--;
 }
 
+/* Shallow copies: the copy may be changed; what it points to is shared. */
 Pigment *parse_pigment_copy(Parse *p, const Pigment *src)
 {
-	Scene *s = p->scene;
-	Pigment *c = arena_dup(&s->arena, src, sizeof *src);
-	if (src->xf)
-		c->xf = arena_dup(&s->arena, src->xf, sizeof *src->xf);
-	if (src->nmap)
-		c->map = arena_dup(&s->arena, src->map, (size_t)src->nmap * sizeof *src->map);
-	for (int i = 0; i < 3; i++)
-		if (src->sub[i])
-			c->sub[i] = parse_pigment_copy(p, src->sub[i]);
-	return c;
+	return arena_dup(&p->scene->arena, src, sizeof *src);
 }
 
 Texture *parse_texture_copy(Parse *p, const Texture *src)
 {
-	Texture *t = arena_dup(&p->scene->arena, src, sizeof *src);
-	if (src->pigment)
-		t->pigment = parse_pigment_copy(p, src->pigment);
-	if (src->finish)
-		t->finish = arena_dup(&p->scene->arena, src->finish, sizeof *src->finish);
-	return t;
+	return arena_dup(&p->scene->arena, src, sizeof *src);
 }
 
 static Pigment *solid(Parse *p, Colour c)
@@ -158,12 +150,16 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 {
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
-	Pigment *pg = base ? parse_pigment_copy(p, base) : parse_pigment_copy(p, p->scene->default_texture->pigment);
+	/* shared until an item changes it; then `own` is our copy */
+	const Pigment *pg = base ? base : p->scene->default_texture->pigment;
+	Pigment *own = NULL;
+#define OWN() (own ? own : (own = parse_pigment_copy(p, pg), pg = own, own))
 	const PTok *t = tok_peek(p);
 	ValKind ik = expr_ident_kind(p);
 	if (ik == VAL_PIGMENT) {
 		PTok id = tok_next(p);
-		pg = parse_pigment_copy(p, parse_ident_value(p, &id, VAL_PIGMENT)->ptr);
+		pg = parse_ident_value(p, &id, VAL_PIGMENT)->ptr;
+		own = NULL;
 	} else if (ik == VAL_FLOAT) {
 		diag_warning(t->t.loc, "pigment type unspecified or not first item");
 		PTok id = tok_next(p);
@@ -171,7 +167,7 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 	} else if (expr_starts_colour(p) || t->t.kind == TK_NUMBER ||
 	           (t->t.kind == TK_PUNCT && t->t.code == '<') || ik == VAL_VECTOR) {
 		Colour c = expr_colour(p);
-		pg = solid(p, c);
+		pg = own = solid(p, c);
 	} else if (ik == VAL_LAZY) {
 		PTok id = tok_next(p);
 		parse_ident_value(p, &id, VAL_PIGMENT);
@@ -179,7 +175,7 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 	for (;;) {
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {
-			pigment_transform(p->scene, pg, &xf);
+			pigment_transform(p->scene, OWN(), &xf);
 			continue;
 		}
 		t = tok_peek(p);
@@ -190,40 +186,40 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 			parse_block_error(p, &kw, &k);
 		switch (k.t.code) {
 		case KW_CHECKER:
-			reset_pattern(pg);
-			pg->kind = PAT_CHECKER;
-			parse_list(p, pg, 2);
+			reset_pattern(OWN());
+			own->kind = PAT_CHECKER;
+			parse_list(p, own, 2);
 			break;
 		case KW_HEXAGON:
-			reset_pattern(pg);
-			pg->kind = PAT_HEXAGON;
-			parse_list(p, pg, 3);
+			reset_pattern(OWN());
+			own->kind = PAT_HEXAGON;
+			parse_list(p, own, 3);
 			break;
 		case KW_BRICK:
-			reset_pattern(pg);
-			pg->kind = PAT_BRICK;
-			parse_list(p, pg, 2);
+			reset_pattern(OWN());
+			own->kind = PAT_BRICK;
+			parse_list(p, own, 2);
 			break;
 		case KW_GRADIENT: {
-			reset_pattern(pg);
-			pg->kind = PAT_GRADIENT;
+			reset_pattern(OWN());
+			own->kind = PAT_GRADIENT;
 			Vec3 g = expr_vector(p);
 			if (v3len(g) == 0)
 				diag_error(k.t.loc, "gradient with a zero vector");
-			pg->gradient = v3norm(g);
+			own->gradient = v3norm(g);
 			break;
 		}
 		case KW_COLOR_MAP:
 		case KW_COLOUR_MAP: {
 			ColourMap *m = parse_colour_map(p);
-			pg->map = m->e;
-			pg->nmap = m->n;
+			OWN()->map = m->e;
+			own->nmap = m->n;
 			break;
 		}
-		case KW_FREQUENCY: pg->frequency = expr_float(p); break;
-		case KW_PHASE: pg->phase = expr_float(p); break;
-		case KW_BRICK_SIZE: pg->brick_size = expr_vector(p); break;
-		case KW_MORTAR: pg->mortar = expr_float(p); break;
+		case KW_FREQUENCY: { double v = expr_float(p); OWN()->frequency = v; break; }
+		case KW_PHASE: { double v = expr_float(p); OWN()->phase = v; break; }
+		case KW_BRICK_SIZE: { Vec3 v = expr_vector(p); OWN()->brick_size = v; break; }
+		case KW_MORTAR: { double v = expr_float(p); OWN()->mortar = v; break; }
 		case KW_QUICK_COLOR:
 		case KW_QUICK_COLOUR: expr_colour(p); break;
 		default:
@@ -232,8 +228,9 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 			parse_block_error(p, &kw, &k);
 		}
 	}
+#undef OWN
 	close_block(p, &kw);
-	return pg;
+	return (Pigment *)pg;
 }
 
 /* reflection = "reflection" ( colour | "{" colour ["," colour] { reflection_item } "}" ) ;
@@ -308,16 +305,17 @@ Finish *parse_finish(Parse *p, const Finish *base)
 {
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
+	/* shared until the first item, which takes a copy */
 	const Finish *from = base ? base : p->scene->default_texture->finish;
-	Finish *f = arena_dup(&p->scene->arena, from, sizeof *from);
 	const PTok *t = tok_peek(p);
 	if (t->t.kind == TK_IDENT) {
 		PTok id = tok_next(p);
 		Value *v = parse_ident_value(p, &id, VAL_FINISH);
 		if (!v)
 			parse_expected(p, &id, "a finish identifier or finish item");
-		*f = *(Finish *)v->ptr;
+		from = v->ptr;
 	}
+	Finish *f = NULL;
 	bool diffuse_albedo = false, phong_albedo = false, specular_albedo = false;
 	double roughness = -1;
 	for (;;) {
@@ -327,6 +325,8 @@ Finish *parse_finish(Parse *p, const Finish *base)
 		PTok k = tok_next(p);
 		if (k.t.kind != TK_KEYWORD)
 			parse_block_error(p, &kw, &k);
+		if (!f)
+			f = arena_dup(&p->scene->arena, from, sizeof *from);
 		switch (k.t.code) {
 		case KW_AMBIENT: f->ambient = parse_rgb(p); break;
 		case KW_EMISSION: f->emission = parse_rgb(p); break;
@@ -372,6 +372,8 @@ Finish *parse_finish(Parse *p, const Finish *base)
 		}
 	}
 	close_block(p, &kw);
+	if (!f)
+		return (Finish *)from;
 	if (diffuse_albedo)
 		f->diffuse *= (f->brilliance + 1) / 2;
 	if (phong_albedo)
@@ -438,11 +440,23 @@ static void push_top(Parse *p, TextureStack *ts, Texture *t)
  * texture_body = "{" [ IDENT ] { "pigment" pigment_body | "finish" finish_body | transform_item } "}" ;
  * The parsed layer goes on top of *layered (a layered identifier pushes
  * all of its layers). */
+/* A layer whose pigment is about to be transformed in place: a copy of it
+ * with a copy of its pigment (the shared ones stay as they were). */
+static Texture *own_pigment(Parse *p, const Texture *tx)
+{
+	Texture *c = parse_texture_copy(p, tx);
+	if (c->pigment)
+		c->pigment = parse_pigment_copy(p, c->pigment);
+	return c;
+}
+
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 {
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
-	Texture *tx = parse_texture_copy(p, base ? base : p->scene->default_texture);
+	/* shared until an item changes it; then tx is our copy */
+	const Texture *shared = base ? base : p->scene->default_texture;
+	Texture *tx = NULL;
 	TextureStack ident_layers = {0};
 	const PTok *t = tok_peek(p);
 	if (t->t.kind == TK_IDENT) {
@@ -452,15 +466,21 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 			parse_expected(p, &id, "a texture identifier or texture item");
 		const TextureStack *src = v->ptr;
 		for (int i = src->nlayers - 1; i >= 1; i--)
-			push_top(p, &ident_layers, parse_texture_copy(p, src->layers[i]));
-		tx = parse_texture_copy(p, src->layers[0]);
+			push_top(p, &ident_layers, src->layers[i]);
+		shared = src->layers[0];
 	}
 	for (;;) {
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {
+			if (!tx)
+				tx = parse_texture_copy(p, shared);
+			if (tx->pigment)
+				tx->pigment = parse_pigment_copy(p, tx->pigment);
 			pigment_transform(p->scene, tx->pigment, &xf);
-			for (int i = 0; i < ident_layers.nlayers; i++)
+			for (int i = 0; i < ident_layers.nlayers; i++) {
+				ident_layers.layers[i] = own_pigment(p, ident_layers.layers[i]);
 				pigment_transform(p->scene, ident_layers.layers[i]->pigment, &xf);
+			}
 			continue;
 		}
 		t = tok_peek(p);
@@ -470,8 +490,16 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 		if (k.t.kind != TK_KEYWORD)
 			parse_block_error(p, &kw, &k);
 		switch (k.t.code) {
-		case KW_PIGMENT: tx->pigment = parse_pigment(p, tx->pigment); break;
-		case KW_FINISH: tx->finish = parse_finish(p, tx->finish); break;
+		case KW_PIGMENT:
+			if (!tx)
+				tx = parse_texture_copy(p, shared);
+			tx->pigment = parse_pigment(p, tx->pigment);
+			break;
+		case KW_FINISH:
+			if (!tx)
+				tx = parse_texture_copy(p, shared);
+			tx->finish = parse_finish(p, tx->finish);
+			break;
 		default:
 			if (!kw_supported(k.t.code))
 				parse_unsupported(p, &k.t);
@@ -479,12 +507,13 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 		}
 	}
 	close_block(p, &kw);
+	Texture *result = tx ? tx : (Texture *)shared;
 	if (layered) {
 		for (int i = ident_layers.nlayers - 1; i >= 0; i--)
 			push_top(p, layered, ident_layers.layers[i]);
-		push_top(p, layered, tx);
+		push_top(p, layered, result);
 	}
-	return tx;
+	return result;
 }
 
 /* material = "material" material_body ;
@@ -504,10 +533,13 @@ void parse_material(Parse *p, Material *m)
 	for (;;) {
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {
+			/* the layer array may be a declared material's: a new one */
+			Texture **l = arena_alloc(&p->scene->arena, (size_t)(m->tex.nlayers ? m->tex.nlayers : 1) * sizeof *l);
 			for (int i = 0; i < m->tex.nlayers; i++) {
-				m->tex.layers[i] = parse_texture_copy(p, m->tex.layers[i]);
-				pigment_transform(p->scene, m->tex.layers[i]->pigment, &xf);
+				l[i] = own_pigment(p, m->tex.layers[i]);
+				pigment_transform(p->scene, l[i]->pigment, &xf);
 			}
+			m->tex.layers = l;
 			continue;
 		}
 		t = tok_peek(p);

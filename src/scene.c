@@ -8,7 +8,7 @@
  * every primitive's transform maps its local space straight to the world
  * and CSG can hand the same world ray to all of its children. Textures that
  * are already attached move with the object; they are copied first, since
- * object_copy() shares them between copies.
+ * textures are shared between objects (copy-on-write).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -148,35 +148,24 @@ Object *object_copy(Scene *s, const Object *o)
 	return c;
 }
 
-static Pigment *pigment_clone(Scene *s, const Pigment *p)
-{
-	Pigment *c = arena_dup(&s->arena, p, sizeof *p);
-	if (p->xf)
-		c->xf = arena_dup(&s->arena, p->xf, sizeof *p->xf);
-	if (p->nmap)
-		c->map = arena_dup(&s->arena, p->map, (size_t)p->nmap * sizeof *p->map);
-	for (int i = 0; i < 3; i++)
-		if (p->sub[i])
-			c->sub[i] = pigment_clone(s, p->sub[i]);
-	return c;
-}
-
 /* Sub-pigments are evaluated at the same world point as their parent, so
- * the transform reaches them too (as POV-Ray transforms blend maps). They
- * may be shared with a declared pigment, hence the clone. */
+ * the transform reaches them too (as POV-Ray transforms blend maps). p must
+ * be the caller's own; what it points to may be shared (pigments are
+ * copy-on-write, see parse_texture.c), so the transform and the
+ * sub-pigments are replaced by new ones, never changed in place. */
 void pigment_transform(Scene *s, Pigment *p, const Transform *t)
 {
 	if (!p)
 		return;
-	if (!p->xf) {
-		p->xf = arena_alloc(&s->arena, sizeof *p->xf);
-		*p->xf = *t;
-	} else {
-		xf_compose(p->xf, p->xf, t);
-	}
+	Transform *xf = arena_alloc(&s->arena, sizeof *xf);
+	if (!p->xf)
+		*xf = *t;
+	else
+		xf_compose(xf, p->xf, t);
+	p->xf = xf;
 	for (int i = 0; i < 3; i++)
 		if (p->sub[i]) {
-			p->sub[i] = pigment_clone(s, p->sub[i]);
+			p->sub[i] = arena_dup(&s->arena, p->sub[i], sizeof *p->sub[i]);
 			pigment_transform(s, p->sub[i], t);
 		}
 }
@@ -189,7 +178,7 @@ static void stack_transform(Scene *s, TextureStack *ts, const Transform *t)
 	for (int i = 0; i < ts->nlayers; i++) {
 		Texture *c = arena_dup(&s->arena, ts->layers[i], sizeof *c);
 		if (c->pigment) {
-			c->pigment = pigment_clone(s, c->pigment);
+			c->pigment = arena_dup(&s->arena, c->pigment, sizeof *c->pigment);
 			pigment_transform(s, c->pigment, t);
 		}
 		layers[i] = c;
