@@ -642,6 +642,12 @@ static RGB area_region(AreaCtx *a, int u1, int v1, int u2, int v2, int level)
 	return rgb_scale(rgb_add(rgb_add(s[0], s[1]), rgb_add(s[2], s[3])), 0.25);
 }
 
+/* Never inlined: its cache is 28 KB of stack, which inlined into shade()
+ * every recursion level would carry, light or no light (at
+ * max_trace_level 256 that overflowed a thread's 8 MB stack). */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
 static RGB area_shadow(Ctx *c, const Light *l, Vec3 p, Vec3 ng, double err, Vec3 ldir,
                        RGB col, const InteriorList *ins, int salt)
 {
