@@ -402,6 +402,11 @@ static void fmt_str(char *buf, size_t n, double v, int l, int prec)
 	char fmt[32];
 	if (prec < 0)
 		prec = 6;
+	/* the result is cut to the buffer anyway: larger widths would only make
+	 * printf allocate gigabytes for digits that are then dropped */
+	int most = (int)n;
+	prec = prec > most ? most : prec;
+	l = l > most ? most : l < -most ? -most : l;
 	if (l < 0)
 		snprintf(fmt, sizeof fmt, "%%0%d.%df", -l, prec);
 	else

@@ -1107,10 +1107,10 @@ static void parse_array(Parse *p, Value *out, const PTok *kw)
 		parse_expect_punct(p, ']', "to close the array size");
 		if (n < 1)
 			diag_error(open.t.loc, "array size must be at least 1");
+		if (n > 50000000 / total)
+			diag_error(open.t.loc, "array too large (more than 50000000 elements in all)");
 		a->dims[a->ndim++] = n;
 		total *= n;
-		if (total > 50000000)
-			diag_error(open.t.loc, "array too large");
 	}
 	if (a->ndim == 0)
 		diag_error(kw->t.loc, "expected '[' and a size after `array`");

@@ -126,7 +126,7 @@ void xf_scale(Transform *t, Vec3 v)
 static void sincos_deg(double deg, double *s, double *c)
 {
 	double q = deg / 90.0;
-	if (q == floor(q)) {
+	if (isfinite(q) && q == floor(q)) {
 		double r4 = fmod(q, 4.0);          /* exact, and defined for any q */
 		int k = (int)(r4 < 0 ? r4 + 4 : r4);
 		static const double S[4] = {0, 1, 0, -1}, C[4] = {1, 0, -1, 0};
