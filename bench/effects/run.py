@@ -227,31 +227,35 @@ def main():
                 startup["s"].append(timed([snell] + tiny)[1])
             if do_p:
                 startup["p"].append(timed(["povray"] + tiny)[1])
-            for key, label, dec, extra, kind, ref in run_order():
-                common = ["+I" + SCENE, "+W%d" % w, "+H%d" % h, "-D", "+WT%d" % a.threads,
-                          "+FP"] + ["Declare=%s=%g" % kv for kv in dec.items()] + (extra or ["-A"])
-                r = res[key]
-                simg = os.path.join(tmp, "s-%s.ppm" % key)
-                pimg = os.path.join(tmp, "p-%s.ppm" % key)
-                if do_s:
-                    stats = os.path.join(tmp, "s-%s.json" % key)
-                    _, cpu, _ = timed([snell] + common + ["+O" + simg, "--stats=" + stats])
-                    with open(stats) as f:
-                        st = json.load(f)
-                    if "stats" in r and any(r["stats"][k] != st[k] for k in COUNTS):
-                        raise RuntimeError("%s: snell's counts changed between runs" % key)
-                    r["s_cpu"].append(cpu)
-                    r["s_trace"].append(st["trace_s"])
-                    r["stats"] = st
-                if do_p:
-                    _, cpu, text = timed(["povray"] + common + ["+O" + pimg])
-                    ps = pov_stats(text)
-                    r["p_cpu"].append(cpu)
-                    r["p_trace"].append(ps["trace_s"])
-                    r["pov"] = ps
-                if rnd == 0 and ref:
-                    r["s_same_image"] = same_picture(simg, os.path.join(tmp, "s-%s.ppm" % ref))
-                    r["p_same_image"] = same_picture(pimg, os.path.join(tmp, "p-%s.ppm" % ref))
+            # snell goes through every row, then POV-Ray: a dead row and its
+            # reference are then close in time for each renderer
+            for who, on in (("s", do_s), ("p", do_p)):
+                if not on:
+                    continue
+                for key, label, dec, extra, kind, ref in run_order():
+                    common = ["+I" + SCENE, "+W%d" % w, "+H%d" % h, "-D", "+WT%d" % a.threads,
+                              "+FP"] + ["Declare=%s=%g" % kv for kv in dec.items()] + \
+                             (extra or ["-A"])
+                    r = res[key]
+                    img = os.path.join(tmp, "%s-%s.ppm" % (who, key))
+                    if who == "s":
+                        stats = os.path.join(tmp, "s-%s.json" % key)
+                        _, cpu, _ = timed([snell] + common + ["+O" + img, "--stats=" + stats])
+                        with open(stats) as f:
+                            st = json.load(f)
+                        if "stats" in r and any(r["stats"][k] != st[k] for k in COUNTS):
+                            raise RuntimeError("%s: snell's counts changed between runs" % key)
+                        r["s_trace"].append(st["trace_s"])
+                        r["stats"] = st
+                    else:
+                        _, cpu, text = timed(["povray"] + common + ["+O" + img])
+                        ps = pov_stats(text)
+                        r["p_trace"].append(ps["trace_s"])
+                        r["pov"] = ps
+                    r[who + "_cpu"].append(cpu)
+                    if rnd == 0 and ref:
+                        r[who + "_same_image"] = same_picture(
+                            img, os.path.join(tmp, "%s-%s.ppm" % (who, ref)))
             print("round %d of %d done, %.0f s, load %s" % (rnd + 1, rounds,
                                                           time.monotonic() - started, load()),
                   flush=True)
@@ -310,6 +314,8 @@ def main():
             d[who + "_x"] = statistics.median(q)
             d[who + "_noise"] = max(iqr(q), NOISE_FLOOR)
             d[who + "_time"] = abs(d[who + "_x"] - 1) <= d[who + "_noise"]
+            d[who + "_dir"] = "" if d[who + "_time"] else (
+                " (slower)" if d[who + "_x"] > 1 else " (faster)")
         dead.append(d)
 
     cmd = "bench/effects/run.py --snell %s --size %dx%d --runs %d --pov-runs %d --threads %d" % (
@@ -344,8 +350,8 @@ def main():
         "reference's rays and cost its reference's time.\n")
     L.append(
         "Every row is rendered at %dx%d with %d threads, `-A` unless the row says otherwise, "
-        "output PPM: %d times by snell and %d times by POV-Ray, in rounds that go through all "
-        "rows, each dead row straight after its reference. The cost is *render CPU*: the CPU "
+        "output PPM: %d times by snell and %d times by POV-Ray, in rounds; in each round snell "
+        "renders every row and then POV-Ray does, each dead row straight after its reference. The cost is *render CPU*: the CPU "
         "time (user + system, all threads) of the whole process less the renderer's start-up, "
         "the median CPU time of rendering the base scene at 1x1 (snell %.3f s, POV-Ray "
         "%.3f s). CPU time, because on a shared machine a process's wall-clock time mostly "
@@ -393,7 +399,8 @@ def main():
                     cpu(k, "p"), d["p_x"], 100 * d["p_noise"],
                     " | ".join(str(st[c]) for c in COUNTS), ", ".join(st["effects"]) or "-",
                     yn[d["counts"]], yn[d["s_img"]], yn[d["p_img"]],
-                    yn[d["s_time"]], yn[d["p_time"]], pov_diff(st, res[k]["pov"])))
+                    yn[d["s_time"]] + d["s_dir"], yn[d["p_time"]] + d["p_dir"],
+                    pov_diff(st, res[k]["pov"])))
     L.append("")
     L.append("*Rays as reference*: the total, camera, shadow, reflected, refracted and "
              "transmitted rays, the antialiasing samples and the list of live effects all equal "
@@ -419,16 +426,26 @@ def main():
             L.append("- **%s's picture differs from the reference** for: %s." %
                      (who, "; ".join(d["label"] for d in bad)))
     for who, name in (("s", "snell"), ("p", "POV-Ray")):
-        bad = [d for d in dead if not d[who + "_time"]]
         lo, hi = min(d[who + "_x"] for d in dead), max(d[who + "_x"] for d in dead)
-        if not bad:
+        slow = [d for d in dead if not d[who + "_time"] and d[who + "_x"] > 1]
+        fast = [d for d in dead if not d[who + "_time"] and d[who + "_x"] < 1]
+
+        def listed(rows):
+            return "; ".join("%s (x%.2f, noise %.0f%%)" % (d["label"], d[who + "_x"],
+                                                            100 * d[who + "_noise"]) for d in rows)
+        if not slow and not fast:
             L.append("- %s's time for every dead row is its reference's within noise "
                      "(x ref from %.2f to %.2f)." % (name, lo, hi))
+            continue
+        text = "- %s's time (x ref from %.2f to %.2f): " % (name, lo, hi)
+        if slow:
+            text += "**slower than the reference beyond noise**: %s. " % listed(slow)
         else:
-            L.append("- %s's time is **outside noise** for %s (x ref of all dead rows from "
-                     "%.2f to %.2f)." % (name, "; ".join("%s: x%.2f, noise %.0f%%" % (
-                         d["label"], d[who + "_x"], 100 * d[who + "_noise"]) for d in bad),
-                         lo, hi))
+            text += "no dead row is slower than its reference beyond noise. "
+        if fast:
+            text += ("Faster than the reference beyond noise, which no dead effect can cause, "
+                     "so the noise is larger than its estimate: %s." % listed(fast))
+        L.append(text.rstrip())
     pov_more = [d for d in dead if not d["p_counts"]]
     if pov_more:
         L.append("- POV-Ray casts other rays than for the reference in: %s." %
