@@ -70,7 +70,9 @@ COUNT_TESTS = \
 	tests/counts/base.cnt tests/counts/shadowless.cnt \
 	tests/counts/reflection.cnt tests/counts/refraction.cnt \
 	tests/counts/transmission.cnt tests/counts/area-light.cnt \
-	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt
+	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
+	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
+	tests/counts/dead-highlights.cnt
 TESTS += $(COUNT_TESTS)
 
 # Oracle scenes: each tests/oracle/*.pov is one test, run through
