@@ -90,6 +90,12 @@ static void *xmalloc(size_t n)
 	return p;
 }
 
+static char *xstrdup(const char *s)
+{
+	size_t n = strlen(s) + 1;
+	return memcpy(xmalloc(n), s, n);
+}
+
 static char *xasprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 static char *xasprintf(const char *fmt, ...)
@@ -240,11 +246,12 @@ static void parse_args(Config *c, int argc, char **argv)
 }
 
 /* snell beside this executable (the build tree or the install bin/), else
- * whatever "snell" the PATH finds. */
-static const char *find_snell(const Config *c)
+ * whatever "snell" the PATH finds; newly allocated either way, so main()
+ * frees it like its other strings. */
+static char *find_snell(const Config *c)
 {
 	if (c->snell && *c->snell)
-		return c->snell;
+		return xstrdup(c->snell);
 	char self[PATH_MAX];
 	ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
 	if (n > 0) {
@@ -257,7 +264,7 @@ static const char *find_snell(const Config *c)
 			free(p);
 		}
 	}
-	return "snell";
+	return xstrdup("snell");
 }
 
 /* Run argv with stdout and stderr going to `log`. The alarm survives
@@ -312,7 +319,7 @@ static void print_tail(const char *log, int lines)
 		lines = 64;
 	while (getline(&line, &cap, f) >= 0) {
 		free(buf[n % lines]);
-		buf[n % lines] = strdup(line);
+		buf[n % lines] = xstrdup(line);
 		n++;
 	}
 	for (int i = n > lines ? n - lines : 0; i < n; i++) {
@@ -387,7 +394,7 @@ static void hash_file_tree(Hash *h, IncludeSearch *is, const char *path)
 	char *text = read_file(path, &len);
 	if (!text)
 		return;
-	is->seen[is->nseen++] = strdup(path);
+	is->seen[is->nseen++] = xstrdup(path);
 	hash_bytes(h, text, len);
 	hash_bytes(h, "", 1);
 	for (char *p = text; (p = strstr(p, "#include")) != NULL;) {
@@ -401,7 +408,7 @@ static void hash_file_tree(Hash *h, IncludeSearch *is, const char *path)
 			continue;
 		char *name = strndup(p + 1, (size_t)(end - p - 1));
 		for (int d = 0; d < is->ndirs; d++) {
-			char *cand = name[0] == '/' ? strdup(name) : xasprintf("%s/%s", is->dirs[d], name);
+			char *cand = name[0] == '/' ? xstrdup(name) : xasprintf("%s/%s", is->dirs[d], name);
 			bool found = access(cand, R_OK) == 0;
 			if (found)
 				hash_file_tree(h, is, cand);
@@ -446,7 +453,7 @@ static char *cache_key(const Config *c, char **pov_args, int nargs, const char *
 			hash_str(&h, pov_args[i]);
 
 	IncludeSearch is = {.ndirs = 0};
-	char *scene_dir = strdup(c->scene);
+	char *scene_dir = xstrdup(c->scene);
 	char *slash = strrchr(scene_dir, '/');
 	if (slash)
 		*slash = '\0';
@@ -499,7 +506,7 @@ static int copy_file(const char *from, const char *to)
 
 static int make_dirs(const char *path)
 {
-	char *p = strdup(path);
+	char *p = xstrdup(path);
 	for (char *s = p + 1; *s; s++)
 		if (*s == '/') {
 			*s = '\0';
@@ -616,12 +623,12 @@ static char *entry_name(const Config *c)
 	char *base = NULL;
 	if (!src) {
 		const char *slash = strrchr(c->scene, '/');
-		base = strdup(slash ? slash + 1 : c->scene);
+		base = xstrdup(slash ? slash + 1 : c->scene);
 		if (ends_with_ci(base, ".pov"))
 			base[strlen(base) - 4] = '\0';
 		src = base;
 	}
-	char *name = strdup(*src ? src : "scene");
+	char *name = xstrdup(*src ? src : "scene");
 	for (char *p = name; *p; p++)
 		if (!isalnum((unsigned char)*p) && *p != '-' && *p != '_' && *p != '.')
 			*p = '_';
@@ -661,7 +668,7 @@ static void rebuild_index(const char *dir)
 				die(EXIT_MISS, "out of memory");
 			names = nn;
 		}
-		names[n++] = strdup(e->d_name);
+		names[n++] = xstrdup(e->d_name);
 	}
 	closedir(d);
 	qsort(names, (size_t)n, sizeof *names, by_name);
@@ -803,7 +810,7 @@ int main(int argc, char **argv)
 {
 	Config c = {0};
 	parse_args(&c, argc, argv);
-	const char *snell = find_snell(&c);
+	char *snell = find_snell(&c);
 	char *name = entry_name(&c);
 
 	const char *tmpdir = getenv("TMPDIR");
@@ -969,5 +976,15 @@ int main(int argc, char **argv)
 		free(v);
 		rmdir(workdir);
 	}
+	free(cached);
+	free(pov_png);
+	free(snell_png);
+	free(pov_log);
+	free(snell_log);
+	free(args);
+	free(workdir);
+	free(name);
+	free(snell);
+	free(c.pass);
 	return out.status;
 }
