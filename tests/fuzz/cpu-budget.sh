@@ -25,13 +25,19 @@ n=0
 while kill -0 "$pid" 2>/dev/null; do
 	used=$(cpu)
 	if [ "$used" -ge "$budget" ]; then
-		kill -INT "$pid" 2>/dev/null || true
+		# fork mode goes on after SIGINT while a job runs: stop the
+		# parent, then the jobs (each a shell and its fuzzer)
+		kids=$(pgrep -P "$pid" || true)
+		kill -KILL "$pid" 2>/dev/null || true
+		for k in $kids; do
+			pkill -KILL -P "$k" 2>/dev/null || true
+			kill -KILL "$k" 2>/dev/null || true
+		done
 		break
 	fi
 	n=$((n + 1))
 	[ $((n % 6)) -eq 0 ] && echo "cpu-budget: $target ${used}s of ${budget}s" >&2
 	sleep 10
 done
-used=$(cpu)
 wait "$pid" 2>/dev/null || true
-echo "cpu-budget: $target used ${used}s CPU (budget ${budget}s)" >&2
+echo "cpu-budget: $target used at least ${used}s CPU (budget ${budget}s)" >&2
