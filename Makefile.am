@@ -37,6 +37,12 @@ src_snell_SOURCES = src/main.c src/render.c src/render.h src/output.c src/output
 # snell writes its images itself (image.c, on zlib) and must not link
 # OpenImageIO: loading Debian's build of it costs about a second at start-up.
 src_snell_LDADD = src/libsnell.a -lz -lm
+# A test build (--enable-alloc-inject) routes every allocation snell's own
+# code makes through alloc_inject.c, which can fail the N-th one.
+if ALLOC_INJECT
+src_snell_SOURCES += src/alloc_inject.c
+src_snell_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=strndup,--wrap=asprintf
+endif
 
 src_snell_compare_SOURCES = src/compare.c
 src_snell_compare_LDADD = src/libsnell.a $(OIIO_LIBS) -lz -lm
