@@ -81,6 +81,62 @@ COUNT_TESTS = \
 	tests/counts/dead-highlights.cnt
 TESTS += $(COUNT_TESTS)
 
+# The error catalogue (issue 9): each tests/errors/*.err case runs snell on
+# a scene and checks the exact message, the exit status and that an existing
+# output file is left alone (tests/errors/README).
+TEST_EXTENSIONS += .err
+ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
+AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
+ERROR_TESTS = \
+	tests/errors/array-negative-index.err \
+	tests/errors/array-out-of-range.err \
+	tests/errors/array-size-zero.err \
+	tests/errors/array-too-large.err \
+	tests/errors/array-unset.err \
+	tests/errors/bad-component.err \
+	tests/errors/bom.err \
+	tests/errors/bom-only.err \
+	tests/errors/braces-20000.err \
+	tests/errors/break-outside.err \
+	tests/errors/csg-too-deep.err \
+	tests/errors/degenerate-cylinder.err \
+	tests/errors/division-by-zero.err \
+	tests/errors/empty.err \
+	tests/errors/error-directive.err \
+	tests/errors/extra-brace.err \
+	tests/errors/for-step-zero.err \
+	tests/errors/if-depth.err \
+	tests/errors/include-depth.err \
+	tests/errors/look-at-location.err \
+	tests/errors/macro-depth.err \
+	tests/errors/macro-too-few-args.err \
+	tests/errors/macro-too-many-args.err \
+	tests/errors/missing-comma.err \
+	tests/errors/missing-include.err \
+	tests/errors/nul-and-ctrl-z.err \
+	tests/errors/open-comment.err \
+	tests/errors/open-if.err \
+	tests/errors/open-macro.err \
+	tests/errors/open-string.err \
+	tests/errors/output-read-only.err \
+	tests/errors/plane-zero-normal.err \
+	tests/errors/size-huge.err \
+	tests/errors/sqrt-negative.err \
+	tests/errors/stray-else.err \
+	tests/errors/stray-end.err \
+	tests/errors/trace-depth.err \
+	tests/errors/undeclared-in-if.err \
+	tests/errors/unknown-directive.err \
+	tests/errors/unsupported-isosurface.err \
+	tests/errors/vector-empty-component.err \
+	tests/errors/vector-six-components.err \
+	tests/errors/while-runaway.err \
+	tests/errors/width-negative.err \
+	tests/errors/width-zero.err \
+	tests/errors/wrong-type-string.err \
+	tests/errors/zero-scale.err
+TESTS += $(ERROR_TESTS)
+
 # Oracle scenes: each tests/oracle/*.pov is one test, run through
 # snell-compare against povray. The list is generated (see list.am).
 include $(top_srcdir)/tests/oracle/list.am
