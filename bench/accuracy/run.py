@@ -1,21 +1,35 @@
 #!/usr/bin/env python3
 """What accuracy costs in time: sweep each quality knob, for snell and povray.
 
-For every knob (antialiasing threshold, depth and method, max_trace_level,
-adc_bailout, area-light samples, and snell's Fresnel approximation) and each
-of its settings, render the knob's scene with both renderers in the same run,
-take the median wall time of --runs runs, and measure the error against a
-converged reference rendered by the same renderer at extreme settings (RMSE
-and PSNR on linear float EXR images, computed by idiff). Writes
-bench/accuracy/results.csv, docs/accuracy.png (gnuplot) and docs/accuracy.md.
+Each knob (antialiasing method 1 and 2 with their threshold and depth,
+jitter amount, max_trace_level, adc_bailout, area-light samples and
+adaptive, and snell's --fresnel) is swept over its settings on a scene
+chosen to stress it, everything else at POV-Ray's defaults. Every setting
+is rendered by snell and, where the knob exists there, by povray in the
+same run; the runs go round all settings in turn, so a change of machine
+load touches every setting alike. For each setting: the median CPU time
+(user + system, all threads) less the renderer's start-up on that scene,
+the median wall time, and the error against a converged reference of the
+same scene rendered by the same renderer at extreme settings, as RMSE and
+PSNR of linear 16-bit images (idiff). Writes docs/accuracy.csv,
+docs/accuracy.png (gnuplot) and docs/accuracy.md; every figure and every
+sentence of advice in the doc is computed by this run.
 
-Usage: bench/accuracy/run.py [--size 480x360] [--runs 3] [--threads 2] [--quick]
-Run from the top of a built tree (src/snell must exist).
+Usage (from anywhere; povray is taken from PATH, snell from --snell, else
+$SNELL, else ./src/snell as in a build folder, else the source tree's
+src/snell):
+
+    bench/accuracy/run.py [--snell PATH] [--size 320x240] [--runs 3] [--threads 2]
+                          [--long 3] [--renderers povray,snell] [--out docs] [--quick]
+
+--quick renders the first and last setting of each knob once at 160x120 and
+writes its files to a temporary folder unless --out is given: a smoke test.
 """
 import argparse
 import csv
 import math
 import os
+import platform
 import re
 import shutil
 import statistics
@@ -27,91 +41,258 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 SCENES = os.path.join(HERE, "scenes")
+RENDERERS = ("povray", "snell")
 
-AA = ["-J"]
-# knob, scene, [(label, switches)], reference switches, renderers
+# Every render writes a linear 16-bit PNG: the same format for both renderers
+# (POV-Ray's EXR is half float, which would cap its PSNR near 75 dB), values
+# clipped to [0, 1] as in any 8- or 16-bit output.
+OUTPUT = ["+FN16", "File_Gamma=1.0"]
+
+AA_M1 = ["+R3", "-J"]
+THRESHOLDS = ("0.9", "0.6", "0.3", "0.1", "0.03", "0.0")
+
+# The converged references, one per scene: (switches, supersampling factor).
+# With a factor k the scene is rendered at k times the size and reduced with
+# a box filter, so each pixel is the mean over its own square.
+REFERENCES = {
+    "checker.pov": (["+A0.0", "+R9", "+J"], 2),
+    "highlights.pov": (["+A0.0", "+R9", "+J"], 2),
+    "glass.pov": (["-A", "Declare=MTL=64", "Declare=BAIL=0.00001"], 1),
+    "softshadow.pov": (["-A", "Declare=AL=65"], 1),
+}
+REF_WORDS = {
+    "checker.pov": "`+A0.0 +R9 +J` at twice the width and height, reduced 2x2 to 1 with a box filter",
+    "highlights.pov": "`+A0.0 +R9 +J` at twice the width and height, reduced 2x2 to 1 with a box filter",
+    "glass.pov": "`max_trace_level 64`, `adc_bailout 0.00001`, `-A`",
+    "softshadow.pov": "a 65x65 area light, fully subdivided, `-A`",
+}
+
+
+def threshold_sweep(method):
+    am = [] if method == 1 else ["+AM2"]
+    lab = "" if method == 1 else "+AM2 "
+    return [("-A", ["-A"])] + [(lab + "+A" + t, am + ["+A" + t] + AA_M1) for t in THRESHOLDS]
+
+
+# Each knob: name, title, scene, [(label, switches)], the default's label,
+# renderers, monotone (later settings should cost more and err less), and
+# what is held fixed.
 KNOBS = [
-    ("aa_threshold", "checker.pov",
-     [("off", ["-A"])] + [("+A%s" % t, ["+A%s" % t, "+R3"] + AA)
-                          for t in ("0.9", "0.6", "0.3", "0.15", "0.05")],
-     ["+A0.0", "+R6"] + AA, ("povray", "snell")),
-    ("aa_depth", "checker.pov",
-     [("+R%d" % r, ["+A0.1", "+R%d" % r] + AA) for r in (1, 2, 3, 4, 5)],
-     ["+A0.0", "+R6"] + AA, ("povray", "snell")),
-    ("aa_method2", "highlights.pov",
-     [("off", ["-A"])] + [("+AM2 +A%s" % t, ["+AM2", "+A%s" % t, "+R3"] + AA)
-                          for t in ("0.9", "0.5", "0.3", "0.1", "0.03")],
-     ["+A0.0", "+R6"] + AA, ("povray", "snell")),
-    ("max_trace_level", "glass.pov",
-     [("%d" % m, ["Declare=MTL=%d" % m, "-A"]) for m in (1, 2, 3, 4, 6, 8, 12)],
-     ["Declare=MTL=40", "Declare=BAIL=0", "-A"], ("povray", "snell")),
-    ("adc_bailout", "glass.pov",
-     [("%g" % b, ["Declare=MTL=40", "Declare=BAIL=%g" % b, "-A"])
-      for b in (0.3, 0.1, 0.03, 0.01, 1 / 255.0, 0.001)],
-     ["Declare=MTL=40", "Declare=BAIL=0", "-A"], ("povray", "snell")),
-    ("area_light_samples", "softshadow.pov",
-     [("%dx%d" % (n, n), ["Declare=AL=%d" % n, "-A"]) for n in (2, 3, 4, 6, 9, 13, 17)],
-     ["Declare=AL=33", "-A"], ("povray", "snell")),
-    ("fresnel", "glass.pov",
-     [("exact", ["--fresnel=exact", "-A"]), ("schlick", ["--fresnel=schlick", "-A"])],
-     ["Declare=MTL=40", "Declare=BAIL=0", "-A"], ("snell",)),
+    dict(name="aa_threshold_m1", title="+A threshold, method 1", scene="checker.pov",
+         settings=threshold_sweep(1), default="+A0.3", renderers=RENDERERS, monotone=True,
+         fixed="+R3 -J"),
+    dict(name="aa_threshold_m2", title="+A threshold, method 2", scene="checker.pov",
+         settings=threshold_sweep(2), default="+AM2 +A0.3", renderers=RENDERERS, monotone=True,
+         fixed="+AM2 +R3 -J"),
+    dict(name="aa_depth_m1", title="+R depth, method 1", scene="checker.pov",
+         settings=[("+R%d" % r, ["+A0.3", "+R%d" % r, "-J"]) for r in range(1, 7)],
+         default="+R3", renderers=RENDERERS, monotone=True, fixed="+A0.3 -J"),
+    dict(name="aa_depth_m2", title="+R depth, method 2", scene="checker.pov",
+         settings=[("+AM2 +R%d" % r, ["+AM2", "+A0.3", "+R%d" % r, "-J"]) for r in range(1, 6)],
+         default="+AM2 +R3", renderers=RENDERERS, monotone=True, fixed="+AM2 +A0.3 -J"),
+    dict(name="jitter", title="+J jitter amount, method 1", scene="checker.pov",
+         settings=[("-J", ["+A0.3", "+R3", "-J"])] +
+                  [("+J%s" % j, ["+A0.3", "+R3", "+J%s" % j]) for j in ("0.25", "0.5", "0.75", "1.0")],
+         default="+J1.0", renderers=RENDERERS, monotone=False, fixed="+A0.3 +R3"),
+    dict(name="hl_threshold_m1", title="+A threshold, method 1", scene="highlights.pov",
+         settings=threshold_sweep(1), default="+A0.3", renderers=RENDERERS, monotone=True,
+         fixed="+R3 -J"),
+    dict(name="hl_threshold_m2", title="+A threshold, method 2", scene="highlights.pov",
+         settings=threshold_sweep(2), default="+AM2 +A0.3", renderers=RENDERERS, monotone=True,
+         fixed="+AM2 +R3 -J"),
+    dict(name="max_trace_level", title="max_trace_level", scene="glass.pov",
+         settings=[("%d" % m, ["-A", "Declare=MTL=%d" % m]) for m in (1, 2, 3, 5, 8, 12, 20, 40)],
+         default="5", renderers=RENDERERS, monotone=True, fixed="adc_bailout 1/255, -A"),
+    dict(name="adc_bailout", title="adc_bailout", scene="glass.pov",
+         settings=[(lab, ["-A", "Declare=MTL=64", "Declare=BAIL=%s" % v])
+                   for lab, v in (("0.3", "0.3"), ("0.1", "0.1"), ("0.03", "0.03"), ("0.01", "0.01"),
+                                  ("1/255", "0.0039215686"), ("0.001", "0.001"), ("0.0001", "0.0001"))],
+         default="1/255", renderers=RENDERERS, monotone=True, fixed="max_trace_level 64, -A"),
+    dict(name="fresnel", title="--fresnel (snell only)", scene="glass.pov",
+         settings=[(f, ["-A", "Declare=MTL=64", "Declare=BAIL=0.00001", "--fresnel=" + f])
+                   for f in ("schlick", "exact")],
+         default="exact", renderers=("snell",), monotone=True,
+         fixed="the reference's max_trace_level 64 and adc_bailout 0.00001, -A"),
+    dict(name="area_samples", title="area_light samples", scene="softshadow.pov",
+         settings=[("%dx%d" % (n, n), ["-A", "Declare=AL=%d" % n]) for n in (2, 3, 5, 9, 17, 33)],
+         default="5x5", renderers=RENDERERS, monotone=True, fixed="no adaptive (POV-Ray's 100), -A"),
+    dict(name="area_adaptive", title="area_light adaptive, 33x33", scene="softshadow.pov",
+         settings=[("adaptive %d" % a, ["-A", "Declare=AL=33", "Declare=AD=%d" % a]) for a in range(5)]
+                  + [("none", ["-A", "Declare=AL=33"])],
+         default="none", renderers=RENDERERS, monotone=True, fixed="33x33 samples, -A"),
 ]
 
 
-def renderer_cmd(renderer, scene, out, size, threads, switches):
-    w, h = size
-    if renderer == "povray":
-        exe = [shutil.which("povray") or "povray"]
-        switches = [s for s in switches if not s.startswith("--")]
-    else:
-        exe = [os.path.join(TOP, "src", "snell")]
-    return exe + ["+I" + scene, "+O" + out, "+FE", "+W%d" % w, "+H%d" % h, "-D",
-                  "+WT%d" % threads, "-GA"] + switches
+def find_snell(arg):
+    for cand in ([arg] if arg else []) + [os.environ.get("SNELL"), "src/snell",
+                                          os.path.join(TOP, "src", "snell")]:
+        if not cand:
+            continue
+        if os.path.isdir(cand):
+            cand = os.path.join(cand, "src", "snell")
+        if os.access(cand, os.X_OK):
+            return os.path.abspath(cand)
+        if cand == arg:
+            sys.exit("--snell %s: no snell binary there" % arg)
+    sys.exit("no snell binary: build one (out of tree) and pass --snell BUILD_DIR/src/snell "
+             "or set SNELL")
 
 
-def render(renderer, scene, out, size, threads, switches, runs):
-    times = []
-    for _ in range(runs):
-        t0 = time.monotonic()
-        r = subprocess.run(renderer_cmd(renderer, scene, out, size, threads, switches),
-                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        times.append(time.monotonic() - t0)
-        if r.returncode != 0:
-            raise RuntimeError("%s failed on %s %s:\n%s" % (renderer, scene, switches, r.stderr[-2000:]))
-    return statistics.median(times)
+def timed(cmd):
+    """Run cmd: its wall time and its CPU time (user + system, all threads)."""
+    t0 = time.monotonic()
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    err = p.stderr.read().decode(errors="replace")
+    p.stderr.close()
+    _, status, ru = os.wait4(p.pid, 0)
+    wall = time.monotonic() - t0
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0:
+        raise RuntimeError("failed (%d): %s\n%s" % (code, " ".join(cmd), err[-2000:]))
+    return wall, ru.ru_utime + ru.ru_stime
 
 
-def error(img, ref):
-    r = subprocess.run(["idiff", img, ref], capture_output=True, text=True)
-    rms = re.search(r"RMS error = ([0-9.eE+-]+|inf|nan)", r.stdout)
-    psnr = re.search(r"Peak SNR = ([0-9.eE+-]+|inf|nan)", r.stdout)
-    rmse = float(rms.group(1)) if rms else 0.0
-    db = float(psnr.group(1)) if psnr else float("inf")
-    if rmse == 0.0:
-        db = float("inf")
-    return rmse, db
+class Job:
+    """One render: a renderer, a scene, its switches and a size."""
+
+    def __init__(self, renderer, scene, switches, size):
+        self.renderer, self.scene, self.switches, self.size = renderer, scene, switches, size
+        self.walls, self.cpus = [], []
+        self.path = None
+
+    def key(self):
+        return (self.renderer, self.scene, tuple(self.switches), self.size)
+
+
+class Bench:
+    def __init__(self, args, tmp):
+        self.a, self.tmp = args, tmp
+        self.jobs = {}
+        self.count = 0
+
+    def job(self, renderer, scene, switches, size):
+        j = Job(renderer, scene, switches, size)
+        return self.jobs.setdefault(j.key(), j)
+
+    def cmd(self, j, out):
+        exe = self.a.povray if j.renderer == "povray" else self.a.snell
+        return [exe, "+I" + os.path.join(SCENES, j.scene), "+O" + out, "+W%d" % j.size[0],
+                "+H%d" % j.size[1], "-D", "-GA", "+WT%d" % self.a.threads] + OUTPUT + j.switches
+
+    def run(self, j):
+        if j.path is None:
+            self.count += 1
+            j.path = os.path.join(self.tmp, "r%d.png" % self.count)
+        wall, cpu = timed(self.cmd(j, j.path))
+        j.walls.append(wall)
+        j.cpus.append(cpu)
+
+    def run_all(self, jobs, runs):
+        """Rounds over all jobs; a job whose first run took over --long CPU
+        seconds runs once (its relative noise is small)."""
+        jobs = list(dict.fromkeys(jobs))
+        for rnd in range(runs):
+            todo = [j for j in jobs if len(j.cpus) <= rnd and (rnd == 0 or j.cpus[0] <= self.a.long)]
+            if not todo:
+                break
+            print("round %d: %d renders" % (rnd + 1, len(todo)), flush=True)
+            for j in todo:
+                self.run(j)
+
+
+def median(v):
+    return statistics.median(v) if v else float("nan")
+
+
+def rmse(img, ref):
+    r = subprocess.run(["idiff", "-v", img, ref], capture_output=True, text=True)
+    m = re.search(r"RMS error = ([0-9.eE+-]+)", r.stdout)
+    if not m:
+        raise RuntimeError("idiff %s %s:\n%s%s" % (img, ref, r.stdout, r.stderr))
+    return float(m.group(1))
+
+
+def psnr(e):
+    return float("inf") if e <= 0 else 20 * math.log10(1.0 / e)
+
+
+def reduce_box(src, size, dst):
+    subprocess.run(["oiiotool", src, "--resize:filter=box", "%dx%d" % size, "-d", "float",
+                    "-o", dst], check=True, capture_output=True)
 
 
 def sweep(args, tmp):
-    rows = []
-    knobs = KNOBS
-    for knob, scene_name, settings, ref_switches, renderers in knobs:
-        scene = os.path.join(SCENES, scene_name)
+    b = Bench(args, tmp)
+    size = args.size
+    knobs = []
+    for k in KNOBS:
+        k = dict(k)
+        rs = [r for r in k["renderers"] if r in args.renderers]
+        if not rs:
+            continue
+        k["renderers"] = rs
         if args.quick:
-            settings = settings[:2]
-        for renderer in [r for r in renderers if r in args.renderers]:
-            ref = os.path.join(tmp, "%s-%s-ref.exr" % (knob, renderer))
-            render(renderer, scene, ref, args.size, args.threads, ref_switches, 1)
-            for label, switches in settings:
-                out = os.path.join(tmp, "%s-%s-%s.exr" % (knob, renderer, re.sub(r"\W", "_", label)))
-                t = render(renderer, scene, out, args.size, args.threads, switches, args.runs)
-                rmse, db = error(out, ref)
-                rows.append({"knob": knob, "scene": scene_name, "setting": label,
-                             "renderer": renderer, "median_s": round(t, 4),
-                             "rmse": "%.6g" % rmse, "psnr_db": "%.2f" % db})
-                print("%-18s %-7s %-14s %8.3fs  RMSE %.5f  PSNR %6.2f dB" %
-                      (knob, renderer, label, t, rmse, db), flush=True)
-    return rows
+            k["settings"] = [k["settings"][0], k["settings"][-1]]
+        knobs.append(k)
+    scenes = list(dict.fromkeys(k["scene"] for k in knobs))
+    used = {s: sorted({r for k in knobs if k["scene"] == s for r in k["renderers"]}) for s in scenes}
+    # the references and the start-up (the scene at 1x1) first, then the sweep
+    refs, start = {}, {}
+    for s in scenes:
+        sw, f = REFERENCES[s]
+        for r in used[s]:
+            refs[(s, r)] = b.job(r, s, sw, (size[0] * f, size[1] * f))
+            start[(s, r)] = b.job(r, s, ["-A"], (1, 1))
+    t0 = time.monotonic()
+    print("references: %d renders" % len(refs), flush=True)
+    b.run_all(list(refs.values()), 1)
+    print("references took %.0f s" % (time.monotonic() - t0), flush=True)
+    for (s, r), j in refs.items():
+        f = REFERENCES[s][1]
+        if f != 1:
+            small = os.path.join(tmp, "ref-%s-%s.exr" % (s[:-4], r))
+            reduce_box(j.path, size, small)
+            j.ref_path = small
+        else:
+            j.ref_path = j.path
+    sweep_jobs = list(start.values())
+    for k in knobs:
+        for lab, sw in k["settings"]:
+            for r in k["renderers"]:
+                sweep_jobs.append(b.job(r, k["scene"], sw, size))
+    b.run_all(sweep_jobs, args.runs)
+    args.render_cpu = sum(sum(j.cpus) for j in b.jobs.values())
+
+    rows = []
+    for k in knobs:
+        for r in k["renderers"]:
+            st = median(start[(k["scene"], r)].cpus)
+            ref = refs[(k["scene"], r)]
+            for lab, sw in k["settings"]:
+                j = b.job(r, k["scene"], sw, size)
+                e = rmse(j.path, ref.ref_path)
+                cpu = median(j.cpus)
+                rows.append({
+                    "knob": k["name"], "scene": k["scene"], "setting": lab,
+                    "default": "yes" if lab == k["default"] else "",
+                    "renderer": r, "runs": len(j.cpus),
+                    "cpu_s": "%.4f" % cpu, "startup_cpu_s": "%.4f" % st,
+                    "net_cpu_s": "%.4f" % max(cpu - st, 0.001),
+                    "wall_s": "%.4f" % median(j.walls),
+                    "rmse": "%.6g" % e, "psnr_db": "%.2f" % psnr(e),
+                    "switches": " ".join(sw)})
+                print("%-16s %-6s %-14s cpu %7.3fs  RMSE %.6f  PSNR %6.2f dB" %
+                      (k["name"], r, lab, cpu - st, e, psnr(e)), flush=True)
+    refinfo = []
+    for s in scenes:
+        entry = {"scene": s}
+        for r in used[s]:
+            j = refs[(s, r)]
+            entry[r] = (median(j.cpus), median(j.walls))
+        if len(used[s]) == 2:
+            entry["agree"] = psnr(rmse(refs[(s, "snell")].ref_path, refs[(s, "povray")].ref_path))
+        refinfo.append(entry)
+    return knobs, rows, refinfo
 
 
 def write_csv(rows, path):
@@ -121,110 +302,299 @@ def write_csv(rows, path):
         w.writerows(rows)
 
 
-def plot(rows, png, tmp):
+def num(r, key):
+    return float(r[key])
+
+
+def series(rows):
+    out = {}
+    for r in rows:
+        out.setdefault((r["knob"], r["renderer"]), []).append(r)
+    return out
+
+
+def plot(knobs, rows, png, tmp):
     if not shutil.which("gnuplot"):
         print("gnuplot not found: no plot", file=sys.stderr)
         return False
-    series = {}
-    for r in rows:
-        db = float(r["psnr_db"])
-        series.setdefault((r["knob"], r["renderer"]), []).append(
-            (r["median_s"], 80.0 if math.isinf(db) else db))
-    datafiles = []
-    for i, ((knob, renderer), pts) in enumerate(sorted(series.items())):
-        fn = os.path.join(tmp, "series%d.dat" % i)
-        with open(fn, "w") as f:
-            for t, db in sorted(pts):
-                f.write("%g %g\n" % (t, db))
-        style = "lines lw 2" if renderer == "snell" else "lines dt 2 lw 2"
-        datafiles.append("'%s' using 1:2 with %s title '%s (%s)'" % (fn, style.replace("lines", "linespoints"),
-                                                                       knob.replace("_", " "), renderer))
-    script = """set terminal pngcairo size 1000,650 font ',10'
+    ser = series(rows)
+    scenes = list(dict.fromkeys(k["scene"] for k in knobs))
+    colours = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
+    panels = []
+    for s in scenes:
+        plots = []
+        ks = [k for k in knobs if k["scene"] == s]
+        for ci, k in enumerate(ks):
+            for r in k["renderers"]:
+                pts = [(num(x, "net_cpu_s"), num(x, "psnr_db")) for x in ser[(k["name"], r)]
+                       if not math.isinf(num(x, "psnr_db"))]
+                if not pts:
+                    continue
+                fn = os.path.join(tmp, "%s-%s.dat" % (k["name"], r))
+                with open(fn, "w") as f:
+                    for t, db in pts:
+                        f.write("%g %g\n" % (t, db))
+                plots.append("'%s' using 1:2 with linespoints lw 2 pt %d ps 0.8 dt %d lc rgb '%s' "
+                             "title '%s, %s'" % (fn, 7 if r == "snell" else 6, 1 if r == "snell" else 2,
+                                                colours[ci % len(colours)], k["title"], r))
+        if plots:
+            panels.append("set title '%s'\nplot %s\n" % (s, ", \\\n  ".join(plots)))
+    cols = 2 if len(panels) > 1 else 1
+    rowsn = (len(panels) + cols - 1) // cols
+    script = """set terminal pngcairo size %d,%d font ',9' noenhanced
 set output '%s'
 set logscale x
-set xlabel 'median wall time per render (s, log scale)'
-set ylabel 'PSNR against the converged reference (dB; 80 = identical)'
-set key outside right
+set xlabel 'CPU seconds per render, less start-up (log scale)'
+set ylabel 'PSNR against the converged reference (dB)'
+set key top left font ',8' opaque
 set grid
-plot %s
-""" % (png, ", \\\n  ".join(datafiles))
+set multiplot layout %d,%d title 'Error against time: solid snell, dashed POV-Ray'
+%sunset multiplot
+""" % (600 * cols, 450 * rowsn + 30, png, rowsn, cols, "".join(panels))
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
     return True
 
 
-def advice(rows):
-    """One line per knob and renderer: what each step costs and buys."""
-    lines = []
-    groups = {}
-    for r in rows:
-        groups.setdefault((r["knob"], r["renderer"]), []).append(r)
-    for (knob, renderer), rs in groups.items():
-        if len(rs) < 2:
+def fmt_ratio(x):
+    return "%.1f×" % x if x >= 1.95 else "%.2f×" % x
+
+
+def fmt_db(x):
+    return "%.1f dB" % x if not math.isinf(x) else "everything left (it is the reference)"
+
+
+def knob_advice(k, rs):
+    """Sentences on one knob for one renderer, from its rows in order."""
+    t = [max(num(r, "net_cpu_s"), 1e-3) for r in rs]
+    db = [num(r, "psnr_db") for r in rs]
+    lab = [r["setting"] for r in rs]
+    d = lab.index(k["default"]) if k["default"] in lab else 0
+    out = []
+    if d > 0:
+        out.append("`%s` (the default) costs %s and buys %s over `%s`" %
+                   (lab[d], fmt_ratio(t[d] / t[0]), fmt_db(db[d] - db[0]), lab[0]))
+        if d - 1 > 0:
+            out.append("`%s` costs %s of the default's time and loses %s" %
+                       (lab[d - 1], fmt_ratio(t[d - 1] / t[d]), fmt_db(db[d] - db[d - 1])))
+    if d + 1 < len(rs):
+        out.append("`%s` beyond `%s` buys %s for %s" %
+                   (lab[d + 1], lab[d], fmt_db(db[d + 1] - db[d]), fmt_ratio(t[d + 1] / t[d])))
+    if d + 2 < len(rs):
+        out.append("`%s` beyond `%s` buys %s for %s" %
+                   (lab[-1], lab[-2], fmt_db(db[-1] - db[-2]), fmt_ratio(t[-1] / t[-2])))
+    finite = [x for x in db if not math.isinf(x)]
+    if finite and len(rs) > 2:
+        best = max(finite)
+        i = next(i for i, x in enumerate(db) if x >= best - 1.0)
+        out.append("the cheapest setting within 1 dB of the best (%.1f dB) is `%s`, at %s the default's "
+                   "time" % (best, lab[i], fmt_ratio(t[i] / t[d])))
+    return "; ".join(out) + "."
+
+
+def oddities(knobs, rows):
+    """Steps of a monotone knob where a costlier setting errs more, or a
+    setting meant to be costlier takes less time."""
+    ser = series(rows)
+    out = []
+    for k in knobs:
+        if not k["monotone"]:
             continue
-        base = rs[0]
-        best = max(float(r["psnr_db"]) for r in rs)
-        good = next(r for r in rs if float(r["psnr_db"]) >= min(best, 40.0) - 1e-9 or float(r["psnr_db"]) == best)
-        steps = []
-        for prev, cur in zip(rs, rs[1:]):
-            cost = cur["median_s"] / prev["median_s"] if prev["median_s"] > 0 else float("nan")
-            gain = float(cur["psnr_db"]) - float(prev["psnr_db"])
-            steps.append("%s -> %s costs %.2fx and buys %s dB" %
-                         (prev["setting"], cur["setting"], cost,
-                          "%.1f" % gain if not math.isinf(gain) else "all remaining"))
-        lines.append("- **%s, %s** (%s): the cheapest setting within reach of 40 dB (or the best) is "
-                     "`%s` at %.2fx the time of `%s`. %s." %
-                     (knob.replace("_", " "), renderer, base["scene"], good["setting"],
-                      good["median_s"] / base["median_s"] if base["median_s"] else float("nan"),
-                      base["setting"], "; ".join(steps)))
-    return lines
+        for r in k["renderers"]:
+            rs = ser[(k["name"], r)]
+            for a, b in zip(rs, rs[1:]):
+                da, db_ = num(a, "psnr_db"), num(b, "psnr_db")
+                ta, tb = num(a, "net_cpu_s"), num(b, "net_cpu_s")
+                if db_ < da - 0.5:
+                    out.append("%s, %s: `%s` after `%s` loses %.1f dB" %
+                               (k["title"], r, b["setting"], a["setting"], da - db_))
+                if tb < 0.85 * ta and ta - tb > 0.02:
+                    out.append("%s, %s: `%s` takes %.2f× the time of the cheaper `%s`" %
+                               (k["title"], r, b["setting"], tb / ta, a["setting"]))
+    return out
 
 
-def write_doc(rows, path, args, plotted):
+def write_doc(knobs, rows, refinfo, path, args, plotted, took):
+    ser = series(rows)
+    w, h = args.size
     with open(path, "w") as f:
         f.write("# What accuracy costs in time\n\n")
-        f.write("Generated by `bench/accuracy/run.py --size %dx%d --runs %d --threads %d` on %s "
-                "(this file is overwritten by each run; machines are noisy, so compare ratios, not "
-                "seconds).\n\n" % (args.size[0], args.size[1], args.runs, args.threads,
-                                   time.strftime("%Y-%m-%d")))
-        f.write("Each knob is swept on a scene chosen to stress it (`bench/accuracy/scenes/`). The "
-                "error of each setting is measured against a converged reference rendered by the "
-                "*same* renderer at extreme settings (antialiasing `+A0.0 +R6`, `max_trace_level 40` "
-                "with `adc_bailout 0`, 33x33 area-light samples), as RMSE and PSNR of linear float EXR "
-                "images. Times are median wall-clock times of whole runs, start-up included, with "
-                "both renderers on the same machine in the same run.\n\n")
+        f.write("Generated by `bench/accuracy/run.py --size %dx%d --runs %d --threads %d --long %g` "
+                "on %s, %s, load average %.1f at the start; the whole run took %.1f minutes of wall "
+                "time, its renders %.1f CPU minutes. Every figure and every sentence of advice below is computed by that run and "
+                "overwritten by the next; the CSV is [accuracy.csv](accuracy.csv).\n\n" %
+                (w, h, args.runs, args.threads, args.long, time.strftime("%Y-%m-%d"),
+                 args.cpu, args.load, took / 60, args.render_cpu / 60))
+        f.write("## How it is measured\n\n")
+        f.write(
+            "Each knob is swept on a scene chosen to stress it (`bench/accuracy/scenes/`), with "
+            "everything else at POV-Ray's defaults (antialiasing, where it is on, at `+A0.3 +R3` "
+            "and `-J` unless jitter is the knob). Each setting is rendered by snell and, where the "
+            "knob exists there, by POV-Ray %s in the same run, at %dx%d with `+WT%d`, as linear "
+            "16-bit PNG (`+FN16 File_Gamma=1.0`).\n\n"
+            "- **Time** is the median over %d runs (a render whose first run takes more than %g CPU "
+            "seconds runs once) of the renderer's CPU time, user plus system over all threads, less "
+            "its start-up: the same scene rendered at 1x1. CPU time rather than wall time because "
+            "the machine is shared: wall time measures the waiting as well. The runs go round all "
+            "settings in turn, so a change of load touches every setting alike. Median wall times "
+            "are in the CSV.\n"
+            "- **Error** is the RMSE over all pixels and channels (values in [0, 1]) against a "
+            "converged reference, and PSNR = 20·log10(1/RMSE). **Each renderer is measured "
+            "against its own reference**, the same scene rendered by the same renderer at extreme "
+            "settings, so the figures say what a knob buys in that renderer, not how far the two "
+            "renderers are apart (that is the last table).\n\n" %
+            (args.pov_version, w, h, args.threads, args.runs, args.long))
+        f.write("| scene | what it stresses | reference |\n|---|---|---|\n")
+        what = {"checker.pov": "a fine checker to the horizon: aliasing",
+                "highlights.pov": "small hard highlights: antialiasing of highlights",
+                "glass.pov": "nested glass spheres between two facing mirrors: deep recursion",
+                "softshadow.pov": "soft shadows from a 3x3-unit area light"}
+        for e in refinfo:
+            f.write("| `%s` | %s | %s |\n" % (e["scene"], what.get(e["scene"], ""), REF_WORDS[e["scene"]]))
+        f.write("\n")
         if plotted:
-            f.write("![error against time](accuracy.png)\n\n")
+            f.write("![error against time, one curve per knob and renderer](accuracy.png)\n\n")
         f.write("## Advice, in numbers\n\n")
-        f.write("\n".join(advice(rows)) + "\n\n")
-        f.write("## All figures\n\n| knob | scene | setting | renderer | median s | RMSE | PSNR dB |\n"
+        f.write("Times are ratios of CPU time less start-up; dB are PSNR differences. POV-Ray's "
+                "figures follow snell's where the knob exists there.\n\n")
+        for k in knobs:
+            parts = []
+            for r in k["renderers"]:
+                rs = ser[(k["name"], r)]
+                parts.append("%s: %s" % ("snell" if r == "snell" else "POV-Ray", knob_advice(k, rs)))
+            parts.sort(key=lambda p: not p.startswith("snell"))
+            f.write("- **%s** on `%s` (%s): %s\n" % (k["title"], k["scene"], k["fixed"],
+                                                     " ".join(parts)))
+        f.write("\n")
+        both = [k for k in knobs if len(k["renderers"]) == 2]
+        if both:
+            f.write("**snell against POV-Ray at equal settings**: median, over each knob's "
+                    "settings, of snell's time over POV-Ray's, and snell's PSNR less POV-Ray's "
+                    "(each against its own reference).\n\n| knob | scene | time, snell/POV-Ray | "
+                    "PSNR, snell − POV-Ray |\n|---|---|---|---|\n")
+            for k in both:
+                sn, po = ser[(k["name"], "snell")], ser[(k["name"], "povray")]
+                rt = [max(num(a, "net_cpu_s"), 1e-3) / max(num(b, "net_cpu_s"), 1e-3)
+                      for a, b in zip(sn, po)]
+                dd = [num(a, "psnr_db") - num(b, "psnr_db") for a, b in zip(sn, po)
+                      if not math.isinf(num(a, "psnr_db")) and not math.isinf(num(b, "psnr_db"))]
+                f.write("| %s | `%s` | %.2f | %s |\n" % (k["title"], k["scene"], median(rt),
+                                                        "%+.1f dB" % median(dd) if dd else "–"))
+            f.write("\n")
+        odd = oddities(knobs, rows)
+        f.write("## What does not behave as it should\n\n")
+        if odd:
+            f.write("Steps of a knob where a setting meant to be more accurate loses more than "
+                    "0.5 dB, or one meant to cost more takes less than 0.85× the time (found by the "
+                    "script; see the notes below):\n\n")
+            f.write("".join("- %s\n" % o for o in odd) + "\n")
+        else:
+            f.write("No knob step lost more than 0.5 dB with a costlier setting or took less than "
+                    "0.85× the time of a cheaper one.\n\n")
+        f.write(NOTES)
+        f.write("## The references\n\nCPU and wall time of each reference render (one run), and "
+                "how far the two renderers' references are apart (PSNR of snell's against "
+                "POV-Ray's).\n\n| scene | snell CPU s | POV-Ray CPU s | snell vs POV-Ray |\n"
+                "|---|---|---|---|\n")
+        for e in refinfo:
+            sn = e.get("snell")
+            po = e.get("povray")
+            f.write("| `%s` | %s | %s | %s |\n" % (
+                e["scene"], "%.2f" % sn[0] if sn else "–", "%.2f" % po[0] if po else "–",
+                "%.1f dB" % e["agree"] if "agree" in e else "–"))
+        f.write("\n## All figures\n\nCPU seconds less start-up (median), PSNR in dB; "
+                "* marks the default.\n\n"
+                "| knob | scene | setting | snell s | snell dB | POV-Ray s | POV-Ray dB |\n"
                 "|---|---|---|---|---|---|---|\n")
-        for r in rows:
-            f.write("| %s | %s | %s | %s | %.3f | %s | %s |\n" %
-                    (r["knob"], r["scene"], r["setting"], r["renderer"], r["median_s"],
-                     r["rmse"], r["psnr_db"]))
+        for k in knobs:
+            sn = {r["setting"]: r for r in ser.get((k["name"], "snell"), [])}
+            po = {r["setting"]: r for r in ser.get((k["name"], "povray"), [])}
+            for lab, _ in k["settings"]:
+                cells = []
+                for d in (sn, po):
+                    r = d.get(lab)
+                    cells += (["%.3f" % num(r, "net_cpu_s"), r["psnr_db"]] if r else ["–", "–"])
+                f.write("| %s | `%s` | `%s`%s | %s |\n" % (k["title"], k["scene"], lab,
+                                                         " *" if lab == k["default"] else "",
+                                                         " | ".join(cells)))
+
+
+NOTES = """## Notes
+
+- **Jitter is not the same in the two renderers.** Both move each
+  antialiasing sample by an offset in [−0.5, 0.5) times the jitter amount
+  over the grid size, and both are deterministic (the same picture on every
+  run and for any thread count). snell's offset is a hash of the sample's
+  unjittered position, that is of the pixel and the sample's index in it;
+  POV-Ray looks its offset up in a fixed table of its own, indexed through
+  its permutation table by the sample position. So the two renderers jitter
+  the same sample differently, and the jitter curves of the two may differ
+  even where everything else matches; the other antialiasing knobs are run
+  with `-J`, where both trace exactly the same sample positions.
+- **adaptive** is POV-Ray's recursive corner subdivision of the light: at
+  level below `adaptive` a region is always split, past it only where two
+  neighbouring corners differ by more than 0.1. Without `adaptive` (POV-Ray's
+  default of 100) every sample is traced, once.
+- `--fresnel` is snell's only quality knob of its own and has two settings,
+  so it is compared at the reference's depth, where the formula is the only
+  difference.
+- A PSNR of `inf` means the picture is the reference's, bit for bit.
+
+"""
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--size", default="480x360")
-    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--snell", help="snell binary or build folder (default $SNELL, ./src/snell)")
+    ap.add_argument("--povray", default=shutil.which("povray") or "povray")
+    ap.add_argument("--size", help="WxH (default 320x240; --quick 160x120)")
+    ap.add_argument("--runs", type=int, default=3, help="runs per setting (median)")
+    ap.add_argument("--long", type=float, default=3.0,
+                    help="a setting whose first run takes more CPU seconds runs once")
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--quick", action="store_true", help="two settings per knob, one run")
+    ap.add_argument("--quick", action="store_true",
+                    help="first and last setting of each knob, one run, 160x120")
     ap.add_argument("--renderers", default="povray,snell", help="comma-separated subset")
-    ap.add_argument("--out", default=os.path.join(TOP, "docs"))
+    ap.add_argument("--out", help="folder for accuracy.md, .png, .csv (default docs/; "
+                                  "--quick: a temporary folder)")
     args = ap.parse_args()
-    args.renderers = args.renderers.split(",")
-    args.size = tuple(int(v) for v in args.size.lower().split("x"))
+    args.renderers = [r for r in args.renderers.split(",") if r]
+    for r in args.renderers:
+        if r not in RENDERERS:
+            sys.exit("--renderers: unknown renderer '%s'" % r)
+    args.size = tuple(int(v) for v in (args.size or ("160x120" if args.quick else "320x240"))
+                      .lower().split("x"))
     if args.quick:
         args.runs = 1
-    os.makedirs(args.out, exist_ok=True)
+    if "snell" in args.renderers:
+        args.snell = find_snell(args.snell)
+    for tool in ["idiff", "oiiotool"] + (["povray"] if "povray" in args.renderers else []):
+        if not shutil.which(tool if tool != "povray" else args.povray):
+            sys.exit("%s not found on PATH" % tool)
+    args.pov_version = "?"
+    if "povray" in args.renderers:
+        v = subprocess.run([args.povray, "--version"], capture_output=True, text=True)
+        m = re.search(r"POV-Ray (\S+)", v.stdout + v.stderr)
+        args.pov_version = m.group(1) if m else "?"
+    args.load = os.getloadavg()[0]
+    args.cpu = "?"
+    try:
+        with open("/proc/cpuinfo") as f:
+            names = [l.split(":", 1)[1].strip() for l in f if l.startswith("model name")]
+        args.cpu = "%d x %s" % (len(names), names[0]) if names else platform.processor()
+    except OSError:
+        pass
+    out = args.out or (tempfile.mkdtemp(prefix="accuracy-") if args.quick
+                       else os.path.join(TOP, "docs"))
+    os.makedirs(out, exist_ok=True)
+    t0 = time.monotonic()
     with tempfile.TemporaryDirectory() as tmp:
-        rows = sweep(args, tmp)
-        write_csv(rows, os.path.join(HERE, "results.csv"))
-        plotted = plot(rows, os.path.join(args.out, "accuracy.png"), tmp)
-        write_doc(rows, os.path.join(args.out, "accuracy.md"), args, plotted)
-    print("wrote bench/accuracy/results.csv, %s/accuracy.md%s" %
-          (args.out, " and accuracy.png" if plotted else ""))
+        knobs, rows, refinfo = sweep(args, tmp)
+        took = time.monotonic() - t0
+        write_csv(rows, os.path.join(out, "accuracy.csv"))
+        plotted = plot(knobs, rows, os.path.join(out, "accuracy.png"), tmp)
+        write_doc(knobs, rows, refinfo, os.path.join(out, "accuracy.md"), args, plotted, took)
+    print("wrote %s/accuracy.md, accuracy.csv%s in %.1f min" %
+          (out, " and accuracy.png" if plotted else "", took / 60))
 
 
 if __name__ == "__main__":

@@ -1,5 +1,7 @@
-// Glass with deep recursion: nested glass spheres between two mirrors.
-// Knobs: MTL (max_trace_level), BAIL (adc_bailout).
+// Glass with deep recursion: nested glass spheres between two facing mirrors
+// (one behind the camera), so rays bounce until max_trace_level or
+// adc_bailout stops them. Knobs: MTL (max_trace_level), BAIL (adc_bailout);
+// not declared, POV-Ray's defaults 5 and 1/255.
 #version 3.7;
 #ifndef (MTL) #declare MTL = 5; #end
 #ifndef (BAIL) #declare BAIL = 1/255; #end
@@ -10,6 +12,7 @@ light_source { <5, 6, -3>, rgb 0.5 }
 background { rgb <0.2, 0.3, 0.5> }
 plane { y, 0 pigment { checker rgb 0.9, rgb <0.2, 0.2, 0.25> } finish { reflection 0.2 } }
 plane { z, 4 pigment { rgb 0.8 } finish { reflection 0.8 ambient 0 diffuse 0.2 } }
+plane { z, -9 pigment { rgb 0.8 } finish { reflection 0.8 ambient 0 diffuse 0.2 } }
 #declare Glass = material {
   texture { pigment { rgbf <0.95, 0.98, 1, 0.95> } finish { ambient 0 diffuse 0 phong 0.8 reflection { 0, 1 fresnel } conserve_energy } }
   interior { ior 1.5 }
