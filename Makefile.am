@@ -94,10 +94,13 @@ ERROR_TESTS = \
 	tests/errors/array-too-large.err \
 	tests/errors/array-unset.err \
 	tests/errors/bad-component.err \
+	tests/errors/binary-garbage.err \
 	tests/errors/bom.err \
+	tests/errors/bom-error.err \
 	tests/errors/bom-only.err \
 	tests/errors/braces-20000.err \
 	tests/errors/break-outside.err \
+	tests/errors/cr-line-ends.err \
 	tests/errors/csg-too-deep.err \
 	tests/errors/degenerate-cylinder.err \
 	tests/errors/division-by-zero.err \
@@ -105,15 +108,19 @@ ERROR_TESTS = \
 	tests/errors/error-directive.err \
 	tests/errors/extra-brace.err \
 	tests/errors/for-step-zero.err \
+	tests/errors/identifier-too-long.err \
 	tests/errors/if-depth.err \
 	tests/errors/include-depth.err \
+	tests/errors/long-line.err \
 	tests/errors/look-at-location.err \
 	tests/errors/macro-depth.err \
 	tests/errors/macro-too-few-args.err \
 	tests/errors/macro-too-many-args.err \
 	tests/errors/missing-comma.err \
 	tests/errors/missing-include.err \
+	tests/errors/non-ascii-name.err \
 	tests/errors/nul-and-ctrl-z.err \
+	tests/errors/number-overflow.err \
 	tests/errors/open-comment.err \
 	tests/errors/open-if.err \
 	tests/errors/open-macro.err \
@@ -124,10 +131,14 @@ ERROR_TESTS = \
 	tests/errors/sqrt-negative.err \
 	tests/errors/stray-else.err \
 	tests/errors/stray-end.err \
+	tests/errors/string-too-long.err \
 	tests/errors/trace-depth.err \
+	tests/errors/unclosed-brace.err \
 	tests/errors/undeclared-in-if.err \
 	tests/errors/unknown-directive.err \
 	tests/errors/unsupported-isosurface.err \
+	tests/errors/utf16.err \
+	tests/errors/utf8-before-error.err \
 	tests/errors/vector-empty-component.err \
 	tests/errors/vector-six-components.err \
 	tests/errors/while-runaway.err \

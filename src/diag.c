@@ -10,6 +10,7 @@
 #include "diag.h"
 
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -63,25 +64,79 @@ static const Source *find_source(const char *name)
 	return NULL;
 }
 
-/* Quote the line and put a caret under the column. Tabs before the column
- * are copied so that the caret lines up whatever the terminal's tab width. */
+/* Is t[0..n) well-formed UTF-8 (lead bytes followed by their continuation
+ * bytes)? Overlong forms are not worth telling apart here. */
+static bool utf8_ok(const unsigned char *t, size_t n)
+{
+	for (size_t i = 0; i < n;) {
+		int more = t[i] < 0x80 ? 0 : (t[i] & 0xE0) == 0xC0 ? 1 : (t[i] & 0xF0) == 0xE0 ? 2
+		         : (t[i] & 0xF8) == 0xF0 ? 3 : -1;
+		if (more < 0 || i + (size_t)more >= n)
+			return false;
+		for (int k = 1; k <= more; k++)
+			if ((t[i + (size_t)k] & 0xC0) != 0x80)
+				return false;
+		i += (size_t)more + 1;
+	}
+	return true;
+}
+
+enum { QUOTE_WIDTH = 160, QUOTE_BEFORE = 100 };
+
+/* Quote the line and put a caret under the column. Columns count bytes; on
+ * the caret line tabs are copied and UTF-8 continuation bytes take no room,
+ * so the caret lines up on a terminal whatever its tab width. Control bytes
+ * (and every non-ASCII byte of a line that is not UTF-8) print as '?', and a
+ * line longer than QUOTE_WIDTH is cut to a window around the column. */
 static void quote_line(SrcLoc loc)
 {
 	const Source *s = find_source(loc.file);
 	if (!s || loc.line < 1)
 		return;
+	const unsigned char *t = (const unsigned char *)s->text;
 	size_t i = 0;
 	for (int line = 1; line < loc.line && i < s->len; i++)
-		if (s->text[i] == '\n')
+		if (t[i] == '\n' || (t[i] == '\r' && (i + 1 >= s->len || t[i + 1] != '\n')))
 			line++;
 	if (i >= s->len && loc.line > 1)
 		return;
 	size_t end = i;
-	while (end < s->len && s->text[end] != '\n' && s->text[end] != '\r')
+	while (end < s->len && t[end] != '\n' && t[end] != '\r')
 		end++;
-	fprintf(stderr, "%.*s\n", (int)(end - i), s->text + i);
-	for (int c = 1; c < loc.col && i + (size_t)(c - 1) < end; c++)
-		fputc(s->text[i + (size_t)(c - 1)] == '\t' ? '\t' : ' ', stderr);
+	size_t at = loc.col > 1 ? i + (size_t)(loc.col - 1) : i;
+	if (at > end)
+		at = end;
+	/* the lexer skips a UTF-8 byte order mark without counting it */
+	if (loc.line == 1 && end - i >= 3 && memcmp(t, "\xEF\xBB\xBF", 3) == 0) {
+		i += 3;
+		at = at + 3 > end ? end : at + 3;
+	}
+	size_t from = i, to = end;
+	if (end - i > QUOTE_WIDTH) {
+		from = at - i > QUOTE_BEFORE ? at - QUOTE_BEFORE : i;
+		to = end - from > QUOTE_WIDTH ? from + QUOTE_WIDTH : end;
+		while (from > i && (t[from] & 0xC0) == 0x80)
+			from--;
+		while (to < end && (t[to] & 0xC0) == 0x80)
+			to++;
+	}
+	bool utf8 = utf8_ok(t + from, to - from);
+	if (from > i)
+		fputs("...", stderr);
+	for (size_t k = from; k < to; k++) {
+		unsigned char c = t[k];
+		bool shown = c == '\t' || (c >= ' ' && c != 127 && (c < 0x80 || utf8));
+		fputc(shown ? c : '?', stderr);
+	}
+	fputs(to < end ? "...\n" : "\n", stderr);
+	if (from > i)
+		fputs("   ", stderr);
+	for (size_t k = from; k < at; k++) {
+		if (t[k] == '\t')
+			fputc('\t', stderr);
+		else if (!utf8 || (t[k] & 0xC0) != 0x80)
+			fputc(' ', stderr);
+	}
 	fputs("^\n", stderr);
 }
 

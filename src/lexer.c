@@ -10,6 +10,8 @@
 #include "keywords.h"
 
 #include <ctype.h>
+#include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,9 +28,16 @@ static SrcLoc here(const Lexer *lx)
 	return l;
 }
 
+/* A line ends at LF, CRLF or a lone CR (old Mac files); POV-Ray counts
+ * lines the same way. */
+static bool at_line_end(const Lexer *lx)
+{
+	return *lx->p == '\n' || (*lx->p == '\r' && (lx->p + 1 >= lx->end || lx->p[1] != '\n'));
+}
+
 static void advance(Lexer *lx)
 {
-	if (*lx->p == '\n') {
+	if (at_line_end(lx)) {
 		lx->line++;
 		lx->col = 1;
 	} else {
@@ -65,7 +74,7 @@ static void skip_space(Lexer *lx)
 		if (isspace(c) || c == 0 || c == 26) {
 			advance(lx);
 		} else if (c == '/' && lx->p + 1 < lx->end && lx->p[1] == '/') {
-			while (lx->p < lx->end && *lx->p != '\n')
+			while (lx->p < lx->end && *lx->p != '\n' && *lx->p != '\r')
 				advance(lx);
 		} else if (c == '/' && lx->p + 1 < lx->end && lx->p[1] == '*') {
 			SrcLoc open = here(lx);
@@ -123,6 +132,8 @@ static void lex_number(Lexer *lx)
 	buf[len] = 0;
 	Token *t = push(lx, TK_NUMBER, loc, s, len);
 	t->num = strtod(buf, NULL);
+	if (isinf(t->num))
+		diag_warning(loc, "number %s is beyond the range of a double; it is read as infinity", buf);
 }
 
 /* Only \" matters here: it must not end the string. Other escapes are
@@ -133,9 +144,9 @@ static void lex_string(Lexer *lx)
 	advance(lx);
 	const char *s = lx->p;
 	while (lx->p < lx->end && *lx->p != '"') {
-		if (*lx->p == '\n')
+		if (*lx->p == '\n' || *lx->p == '\r')
 			diag_error(loc, "string not closed on its line (strings cannot span lines)");
-		if (*lx->p == '\\' && lx->p + 1 < lx->end && lx->p[1] != '\n')
+		if (*lx->p == '\\' && lx->p + 1 < lx->end && lx->p[1] != '\n' && lx->p[1] != '\r')
 			advance(lx);
 		advance(lx);
 	}
@@ -176,12 +187,29 @@ static int two_char(const char *p, const char *end)
 	return 0;
 }
 
+/* POV-Ray only says which byte it met; say what kind of byte it is. */
+_Noreturn static void illegal(SrcLoc loc, unsigned char c)
+{
+	if (c > ' ' && c < 127)
+		diag_error(loc, "illegal character '%c' (0x%02x) in input file", c, c);
+	if (c < ' ' || c == 127)
+		diag_error(loc, "illegal control character 0x%02x in input file (is this a binary file?)", c);
+	diag_error(loc, "illegal byte 0x%02x in input file: outside strings and comments a scene must be "
+	           "plain ASCII", c);
+}
+
 void lex_file(const char *name, const char *text, size_t len, TokArray *out)
 {
 	Lexer lx = {name, text, text + len, 1, 1, out};
 	out->n = 0;
 	if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
 		lx.p += 3;
+	else if (len >= 2 && (memcmp(text, "\xFF\xFE", 2) == 0 || memcmp(text, "\xFE\xFF", 2) == 0))
+		diag_error(here(&lx), "the file is UTF-16 (it starts with a UTF-16 byte order mark); scene "
+		           "files must be ASCII or UTF-8");
+	/* End of file is placed just after the last token, so that "found end
+	 * of file" quotes the line where the text stopped. */
+	SrcLoc last_end = here(&lx);
 	for (;;) {
 		skip_space(&lx);
 		if (lx.p >= lx.end)
@@ -211,10 +239,11 @@ void lex_file(const char *name, const char *text, size_t len, TokArray *out)
 			t->code = c;
 			advance(&lx);
 		} else {
-			diag_error(loc, "illegal character in input file, value is %02x", c);
+			illegal(loc, c);
 		}
+		last_end = here(&lx);
 	}
-	push(&lx, TK_EOF, here(&lx), lx.end, 0);
+	push(&lx, TK_EOF, last_end, lx.end, 0);
 }
 
 void lex_free(TokArray *a)

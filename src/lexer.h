@@ -28,7 +28,7 @@ typedef struct Token {
 } Token;
 
 typedef struct {
-	Token *tok;                    /* ends with one TK_EOF token */
+	Token *tok;                    /* ends with one TK_EOF token, located just after the last token */
 	int n, cap;
 } TokArray;
 
