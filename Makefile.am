@@ -88,6 +88,7 @@ TEST_EXTENSIONS += .err
 ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
+	tests/errors/array-huge-index.err \
 	tests/errors/array-negative-index.err \
 	tests/errors/array-out-of-range.err \
 	tests/errors/array-size-zero.err \
@@ -110,10 +111,16 @@ ERROR_TESTS = \
 	tests/errors/for-step-zero.err \
 	tests/errors/identifier-too-long.err \
 	tests/errors/if-depth.err \
+	tests/errors/if-too-deep.err \
 	tests/errors/include-depth.err \
+	tests/errors/include-folder.err \
+	tests/errors/include-too-deep.err \
+	tests/errors/input-folder.err \
+	tests/errors/input-missing.err \
 	tests/errors/long-line.err \
 	tests/errors/look-at-location.err \
 	tests/errors/macro-depth.err \
+	tests/errors/macro-recursion.err \
 	tests/errors/macro-too-few-args.err \
 	tests/errors/macro-too-many-args.err \
 	tests/errors/missing-comma.err \
@@ -127,7 +134,9 @@ ERROR_TESTS = \
 	tests/errors/open-string.err \
 	tests/errors/output-read-only.err \
 	tests/errors/plane-zero-normal.err \
+	tests/errors/self-include.err \
 	tests/errors/size-huge.err \
+	tests/errors/skipped-if-too-deep.err \
 	tests/errors/sqrt-negative.err \
 	tests/errors/stray-else.err \
 	tests/errors/stray-end.err \
@@ -144,6 +153,7 @@ ERROR_TESTS = \
 	tests/errors/while-runaway.err \
 	tests/errors/width-negative.err \
 	tests/errors/width-zero.err \
+	tests/errors/wrong-type-object.err \
 	tests/errors/wrong-type-string.err \
 	tests/errors/zero-scale.err
 TESTS += $(ERROR_TESTS)

@@ -14,10 +14,12 @@
 #include "expr.h"
 #include "keywords.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #ifdef HAVE_CONFIG_H
@@ -39,10 +41,31 @@ static const char *pov_include_dir(void)
 	return "/usr/share/povray-3.7/include";
 }
 
-enum { MAX_INCLUDE_DEPTH = 32, MAX_FRAMES = 1000, MAX_MACRO_PARAMS = 55 };
+/* POV-Ray's own limits, so that a scene one accepts the other accepts too:
+ * at most 32 files open at once, the scene included; at most 98 macro calls
+ * and include files (each opens one of its 100 symbol tables, two of which
+ * it keeps for itself); and at most 199 #if, #while, #for, #switch and macro
+ * calls open at once, counting those inside a skipped branch. */
+enum { MAX_FILES = 32, MAX_TABLES = 98, MAX_OPEN = 199, MAX_MACRO_PARAMS = 55 };
+
+static int open_macros(const Parse *p)
+{
+	int n = 0;
+	for (int i = 0; i < p->nframes; i++)
+		n += p->frames[i].kind == FR_MACRO;
+	return n;
+}
+
+/* `more` blocks are about to open on top of the control stack. */
+static void check_open(Parse *p, int more, SrcLoc at)
+{
+	if (p->nctl + open_macros(p) + more > MAX_OPEN)
+		diag_error(at, "#if, #while, #for, #switch and macro calls nested more than %d deep", MAX_OPEN);
+}
 
 static void ctl_push(Parse *p, CtlKind kind, SrcLoc loc)
 {
+	check_open(p, 1, loc);
 	if (p->nctl == p->capctl) {
 		p->capctl = p->capctl ? p->capctl * 2 : 32;
 		p->ctl = realloc(p->ctl, (size_t)p->capctl * sizeof *p->ctl);
@@ -59,8 +82,12 @@ static Frame *top(Parse *p) { return &p->frames[p->nframes - 1]; }
 
 static Frame *frame_push(Parse *p, FrameKind kind, const TokFile *f, int pos, int end, SrcLoc call)
 {
-	if (p->nframes >= MAX_FRAMES)
-		diag_error(call, "macro calls nested more than %d deep (runaway recursion?)", MAX_FRAMES);
+	/* the main file's frame is not counted */
+	if (p->nframes > MAX_TABLES)
+		diag_error(call, "macro calls and include files nested more than %d deep (runaway recursion?)",
+		           MAX_TABLES);
+	if (kind == FR_MACRO)
+		check_open(p, 1, call);
 	if (p->nframes == p->capframes) {
 		p->capframes = p->capframes ? p->capframes * 2 : 16;
 		p->frames = realloc(p->frames, (size_t)p->capframes * sizeof *p->frames);
@@ -152,8 +179,9 @@ _Noreturn void parse_expected(Parse *p, const PTok *found, const char *what)
 		diag_error(found->t.loc, "expected %s, found undeclared identifier `%.*s`", what,
 		           found->t.len, found->t.text);
 	if (found->t.kind == TK_IDENT)
-		diag_error(found->t.loc, "expected %s, found identifier `%.*s` (a %s)", what,
-		           found->t.len, found->t.text, val_kind_name(found->sym->val.kind));
+		diag_error(found->t.loc, "expected %s, found identifier `%.*s` (%s %s)", what,
+		           found->t.len, found->t.text, val_kind_article(found->sym->val.kind),
+		           val_kind_name(found->sym->val.kind));
 	diag_error(found->t.loc, "expected %s, found %s", what, lex_describe(&found->t, buf, sizeof buf));
 }
 
@@ -171,27 +199,57 @@ _Noreturn void parse_unsupported(Parse *p, const Token *t)
 
 /* ---- reading and lexing files ---- */
 
+/* The whole file, NUL-terminated, or NULL with errno set. A folder opens
+ * like a file here and reads as nothing, so it is refused by name. */
 static char *read_file(const char *path, size_t *len)
 {
 	FILE *f = fopen(path, "rb");
 	if (!f)
 		return NULL;
+	struct stat st;
+	if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+		fclose(f);
+		errno = EISDIR;
+		return NULL;
+	}
 	size_t cap = 65536, n = 0;
 	char *buf = malloc(cap + 1);
-	for (;;) {
+	int e = ENOMEM;
+	while (buf) {
 		if (n == cap) {
+			char *nb = realloc(buf, cap * 2 + 1);
+			if (!nb) {
+				free(buf);
+				buf = NULL;
+				break;
+			}
+			buf = nb;
 			cap *= 2;
-			buf = realloc(buf, cap + 1);
 		}
 		size_t got = fread(buf + n, 1, cap - n, f);
-		if (got == 0)
+		if (got == 0) {
+			if (ferror(f)) {
+				e = errno;
+				free(buf);
+				buf = NULL;
+			}
 			break;
+		}
 		n += got;
 	}
 	fclose(f);
+	if (!buf) {
+		errno = e;
+		return NULL;
+	}
 	buf[n] = 0;
 	*len = n;
 	return buf;
+}
+
+static const char *read_error(int e)
+{
+	return e == EISDIR ? "it is a folder, not a file" : strerror(e);
 }
 
 static const TokFile *load(Parse *p, const char *path, const char *shown)
@@ -314,13 +372,14 @@ void dir_open_text(Parse *p, const char *name, const char *text)
 void dir_open_main(Parse *p, const char *path)
 {
 	const TokFile *f = load(p, path, path);
-	if (!f) {
+	int e = errno;
+	if (!f && e == ENOENT) {
 		char alt[1100];
 		snprintf(alt, sizeof alt, "%s.pov", path);
 		f = load(p, alt, alt);
 	}
 	if (!f)
-		diag_fatal("cannot open input file '%s'", path);
+		diag_fatal("cannot open input file '%s': %s", path, read_error(e));
 	SrcLoc none = {NULL, 0, 0};
 	frame_push(p, FR_FILE, f, 0, f->toks.n, none);
 }
@@ -335,18 +394,21 @@ static bool opens_block(int kw)
 
 /* Skip raw tokens of the current source up to a directive that closes the
  * innermost open block or (when stop_at_else) one that starts another
- * branch of it. Returns that directive (consumed). */
+ * branch of it. Returns that directive (consumed). The block being skipped
+ * is not on the control stack. */
 static Token skip_block(Parse *p, bool stop_at_else, bool stop_at_case, SrcLoc opened, const char *what)
 {
 	Frame *fr = top(p);
 	int depth = 0;
 	const Token *toks = fr->file->toks.tok;
+	check_open(p, 1, opened);
 	for (; fr->pos < fr->end && toks[fr->pos].kind != TK_EOF; fr->pos++) {
 		const Token *t = &toks[fr->pos];
 		if (t->kind != TK_DIRECTIVE)
 			continue;
 		if (opens_block(t->code)) {
 			depth++;
+			check_open(p, depth + 1, t->loc);
 		} else if (t->code == KW_END) {
 			if (depth == 0) {
 				fr->pos++;
@@ -592,8 +654,9 @@ static void do_else(Parse *p, const Token *d)
 	if (c->kind != CTL_IF)
 		diag_error(d->loc, "#%.*s inside %s (opened at %d:%d) without an #if", d->len, d->text,
 		           ctl_name(c->kind), c->loc.line, c->loc.col);
-	skip_block(p, false, false, c->loc, "#if");
+	SrcLoc opened = c->loc;
 	p->nctl--;
+	skip_block(p, false, false, opened, "#if");
 }
 
 static void do_case(Parse *p, const Token *d)
@@ -733,19 +796,28 @@ static void do_include(Parse *p, const Token *d)
 	} else {
 		name = expr_string(p);
 	}
-	int depth = 0;
-	for (int i = 0; i < p->nframes; i++)
-		depth += p->frames[i].kind == FR_FILE;
-	if (depth > MAX_INCLUDE_DEPTH)
-		diag_error(d->loc, "includes nested more than %d deep", MAX_INCLUDE_DEPTH);
 	char *path = find_include(p, name);
 	if (!path)
 		diag_error(at, "cannot find include file '%s' (searched the working directory, the library "
 		           "paths and %s)", name, pov_include_dir());
+	int files = 0;
+	bool again = false;
+	for (int i = 0; i < p->nframes; i++) {
+		files += p->frames[i].kind == FR_FILE;
+		again = again || (p->frames[i].kind == FR_FILE && strcmp(p->frames[i].file->path, path) == 0);
+	}
+	if (files >= MAX_FILES) {
+		char *arena_path = arena_strdup(&p->arena, path);
+		free(path);
+		diag_error(d->loc, "includes nested more than %d deep (at most %d files open at once)%s%s%s",
+		           MAX_FILES - 1, MAX_FILES, again ? "; '" : "", again ? arena_path : "",
+		           again ? "' is already open: does it include itself?" : "");
+	}
 	const TokFile *f = load(p, path, path);
+	int e = errno;
 	free(path);
 	if (!f)
-		diag_error(at, "cannot read include file '%s'", name);
+		diag_error(at, "cannot read include file '%s': %s", name, read_error(e));
 	Frame *fr = frame_push(p, FR_FILE, f, 0, f->toks.n, d->loc);
 	fr->saved_version = p->lang_version;
 	sym_push(&p->syms);
@@ -788,8 +860,9 @@ static Value *declare_target(Parse *p, bool local, Token *name)
 		double v = expr_float(p);
 		expect_punct(p, ']', "to close an array index");
 		int i = expr_to_int(v);
-		if (i < 0 || i >= a->dims[d])
-			diag_error(p->prev.loc, "array index %d out of range 0..%d", i, a->dims[d] - 1);
+		if (v != v || i < 0 || i >= a->dims[d])
+			diag_error(p->prev.loc, "array index %.15g out of range 0..%d for `%.*s`", v, a->dims[d] - 1,
+			           name->len, name->text);
 		idx = idx * a->dims[d] + i;
 		if (d + 1 < a->ndim && !tok_raw_is(p, '['))
 			diag_error(p->prev.loc, "array `%.*s` needs %d indices", name->len, name->text, a->ndim);

@@ -105,6 +105,11 @@ bool sym_undef(SymTab *st, const char *name, int len)
 	return false;
 }
 
+const char *val_kind_article(ValKind k)
+{
+	return strchr("aeiou", val_kind_name(k)[0]) ? "an" : "a";
+}
+
 const char *val_kind_name(ValKind k)
 {
 	switch (k) {

@@ -107,5 +107,7 @@ Sym *sym_define(SymTab *st, Scope *sc, const char *name, int len);
 bool sym_undef(SymTab *st, const char *name, int len);
 
 const char *val_kind_name(ValKind k);
+/* "a" or "an", to go before val_kind_name(k) in a message. */
+const char *val_kind_article(ValKind k);
 
 #endif
