@@ -101,6 +101,7 @@ ERROR_TESTS = \
 	tests/errors/bom-only.err \
 	tests/errors/braces-20000.err \
 	tests/errors/break-outside.err \
+	tests/errors/chr-out-of-range.err \
 	tests/errors/cr-line-ends.err \
 	tests/errors/csg-too-deep.err \
 	tests/errors/degenerate-cylinder.err \
@@ -117,6 +118,7 @@ ERROR_TESTS = \
 	tests/errors/include-too-deep.err \
 	tests/errors/input-folder.err \
 	tests/errors/input-missing.err \
+	tests/errors/keyword-as-value.err \
 	tests/errors/long-line.err \
 	tests/errors/look-at-location.err \
 	tests/errors/macro-depth.err \
@@ -138,6 +140,7 @@ ERROR_TESTS = \
 	tests/errors/size-huge.err \
 	tests/errors/skipped-if-too-deep.err \
 	tests/errors/sqrt-negative.err \
+	tests/errors/str-too-wide.err \
 	tests/errors/stray-else.err \
 	tests/errors/stray-end.err \
 	tests/errors/string-too-long.err \

@@ -65,13 +65,15 @@ static void enter(Parse *p, SrcLoc at)
 static void need_numeric(const Value *v, SrcLoc at, const char *what)
 {
 	if (!is_numeric(v))
-		diag_error(at, "%s needs a numeric operand, found a %s", what, val_kind_name(v->kind));
+		diag_error(at, "%s needs a numeric operand, found %s %s", what, val_kind_article(v->kind),
+		           val_kind_name(v->kind));
 }
 
 static double need_float(const Value *v, SrcLoc at, const char *what)
 {
 	if (v->kind != VAL_FLOAT)
-		diag_error(at, "%s expects a float, found a %s", what, val_kind_name(v->kind));
+		diag_error(at, "%s expects a float, found %s %s", what, val_kind_article(v->kind),
+		           val_kind_name(v->kind));
 	return v->v[0];
 }
 
@@ -280,7 +282,7 @@ static char *str_arg(Parse *p)
 	SrcLoc at = tok_peek(p)->t.loc;
 	expr_full(p, &v);
 	if (v.kind != VAL_STRING)
-		diag_error(at, "expected a string, found a %s", val_kind_name(v.kind));
+		diag_error(at, "expected a string, found %s %s", val_kind_article(v.kind), val_kind_name(v.kind));
 	return v.str;
 }
 
@@ -396,21 +398,32 @@ char *expr_decode_string(Parse *p, const Token *t)
 }
 
 /* str(v, L, P): like printf's %L.Pf, zero-padded for negative L, default
- * precision for negative P. */
+ * precision for negative P. As in POV-Ray the result holds at most 254
+ * characters: a wider L gives "<invalid>", a precision that would not fit
+ * falls back to none, and a number too long even then is written as %g.
+ * Nothing larger ever reaches printf, which would allocate for the digits.
+ * n must be more than 254. */
 static void fmt_str(char *buf, size_t n, double v, int l, int prec)
 {
-	char fmt[32];
+	enum { MAX_STR = 254 };
+	if (l > MAX_STR || l < -MAX_STR) {
+		snprintf(buf, n, "<invalid>");
+		return;
+	}
 	if (prec < 0)
 		prec = 6;
-	/* the result is cut to the buffer anyway: larger widths would only make
-	 * printf allocate gigabytes for digits that are then dropped */
-	int most = (int)n;
-	prec = prec > most ? most : prec;
-	l = l > most ? most : l < -most ? -most : l;
-	if (l < 0)
-		snprintf(fmt, sizeof fmt, "%%0%d.%df", -l, prec);
-	else
-		snprintf(fmt, sizeof fmt, "%%%d.%df", l, prec);
+	if (prec > MAX_STR)
+		prec = 0;
+	const char *pad = l < 0 ? "0" : "";
+	int w = l < 0 ? -l : l;
+	char fmt[32];
+	snprintf(fmt, sizeof fmt, "%%%s%d.%df", pad, w, prec);
+	if (snprintf(buf, n, fmt, v) <= MAX_STR)
+		return;
+	snprintf(fmt, sizeof fmt, "%%%s%d.0f", pad, w);
+	if (snprintf(buf, n, fmt, v) <= MAX_STR)
+		return;
+	snprintf(fmt, sizeof fmt, "%%%s%dg", pad, w);
 	snprintf(buf, n, fmt, v);
 }
 
@@ -448,6 +461,24 @@ static Array *array_of(Parse *p, const PTok *t)
  *     full "," full "," full "," full "," full ")" | "substr" "(" full "," full "," full
  *     ")" | "defined" "(" IDENT ")" | "dimensions" "(" IDENT ")" | "dimension_size" "("
  *     IDENT "," full ")" ; */
+/* The function keywords builtin() knows (each needs its '('). */
+static bool is_function(int code)
+{
+	switch (code) {
+	case KW_ABS: case KW_ACOS: case KW_ACOSH: case KW_ASC: case KW_ASIN: case KW_ASINH:
+	case KW_ATAN: case KW_ATAN2: case KW_ATANH: case KW_CEIL: case KW_CHR: case KW_CONCAT:
+	case KW_COS: case KW_COSH: case KW_DEFINED: case KW_DEGREES: case KW_DIMENSIONS:
+	case KW_DIMENSION_SIZE: case KW_DIV: case KW_EXP: case KW_FILE_EXISTS: case KW_FLOOR:
+	case KW_INT: case KW_LN: case KW_LOG: case KW_MAX: case KW_MIN: case KW_MOD: case KW_POW:
+	case KW_RADIANS: case KW_RAND: case KW_SEED: case KW_SELECT: case KW_SIN: case KW_SINH:
+	case KW_SQRT: case KW_STR: case KW_STRCMP: case KW_STRLEN: case KW_STRLWR: case KW_STRUPR:
+	case KW_SUBSTR: case KW_TAN: case KW_TANH: case KW_VAL: case KW_VAXIS_ROTATE: case KW_VCROSS:
+	case KW_VDOT: case KW_VLENGTH: case KW_VNORMALIZE: case KW_VROTATE: case KW_VSTR:
+		return true;
+	}
+	return false;
+}
+
 /* A built-in function or constant keyword. */
 static void builtin(Parse *p, PTok kw, Value *out)
 {
@@ -477,6 +508,13 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		out->n = 4;
 		out->v[3] = 1;
 		return;
+	}
+	if (!is_punct(tok_peek(p), '(') && !is_function(code)) {
+		/* `sphere { 0, pigment {...} }`: not a call, but a keyword that
+		 * has no value */
+		if (!kw_supported(code))
+			parse_unsupported(p, &kw.t);
+		parse_expected(p, &kw, "a numeric expression");
 	}
 	expect(p, '(', "after a function name");
 	switch (code) {
@@ -631,7 +669,10 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		set_vec(out, axis_rotate(va, vb, a));
 		break;
 	case KW_CHR: {
-		char c = (char)expr_to_int(float_arg(p));
+		a = float_arg(p);
+		if (!(a >= 0 && a < 65536))
+			diag_error(at, "chr(%g): a character code must be from 0 to 65535", a);
+		char c = (char)(int)a;
 		set_str(p, out, &c, 1);
 		break;
 	}
@@ -715,8 +756,8 @@ static Value *index_array(Parse *p, const PTok *id)
 		double v = float_arg(p);
 		expect(p, ']', "to close an array index");
 		int i = expr_to_int(v);
-		if (i < 0 || i >= a->dims[d])
-			diag_error(p->prev.loc, "array index %d out of range 0..%d for `%.*s`", i, a->dims[d] - 1,
+		if (v != v || i < 0 || i >= a->dims[d])
+			diag_error(p->prev.loc, "array index %.15g out of range 0..%d for `%.*s`", v, a->dims[d] - 1,
 			           id->t.len, id->t.text);
 		idx = idx * a->dims[d] + i;
 	}
@@ -1042,7 +1083,7 @@ double expr_float(Parse *p)
 		return v.v[0];
 	if (is_numeric(&v))
 		diag_error(at, "expected a float, found a %d-component %s", v.n, val_kind_name(v.kind));
-	diag_error(at, "expected a float, found a %s", val_kind_name(v.kind));
+	diag_error(at, "expected a float, found %s %s", val_kind_article(v.kind), val_kind_name(v.kind));
 }
 
 void expr_vector_n(Parse *p, double *out, int n)
@@ -1072,7 +1113,7 @@ char *expr_string(Parse *p)
 	SrcLoc at = tok_peek(p)->t.loc;
 	primary(p, &v);
 	if (v.kind != VAL_STRING)
-		diag_error(at, "expected a string, found a %s", val_kind_name(v.kind));
+		diag_error(at, "expected a string, found %s %s", val_kind_article(v.kind), val_kind_name(v.kind));
 	return v.str;
 }
 

@@ -149,7 +149,7 @@ RGB parse_rgb(Parse *p)
 	if (v.kind == VAL_FLOAT)
 		return rgb(v.v[0], v.v[0], v.v[0]);
 	if (v.kind != VAL_VECTOR && v.kind != VAL_COLOUR)
-		diag_error(at, "expected a colour, found a %s", val_kind_name(v.kind));
+		diag_error(at, "expected a colour, found %s %s", val_kind_article(v.kind), val_kind_name(v.kind));
 	Colour c = val_to_colour(&v);
 	if (v.n > 3 && (c.f != 0 || c.t != 0))
 		diag_warning(at, "filter and transmit are ignored here (an RGB-only colour)");
