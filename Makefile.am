@@ -125,6 +125,7 @@ ERROR_TESTS = \
 	tests/errors/macro-recursion.err \
 	tests/errors/macro-too-few-args.err \
 	tests/errors/macro-too-many-args.err \
+	tests/errors/memory-too-big.err \
 	tests/errors/missing-comma.err \
 	tests/errors/missing-include.err \
 	tests/errors/non-ascii-name.err \
@@ -134,7 +135,9 @@ ERROR_TESTS = \
 	tests/errors/open-if.err \
 	tests/errors/open-macro.err \
 	tests/errors/open-string.err \
+	tests/errors/output-no-folder.err \
 	tests/errors/output-read-only.err \
+	tests/errors/output-under-file.err \
 	tests/errors/plane-zero-normal.err \
 	tests/errors/self-include.err \
 	tests/errors/size-huge.err \

@@ -63,6 +63,11 @@ static RenderParams render_params(const Options *o, const Settings *s)
 
 static int run(Options *o)
 {
+	char why[1024];
+	if (!o->trace_pixel && output_preflight(o, why, sizeof why) != 0) {
+		fprintf(stderr, "snell: error: %s\n", why);
+		return 1;
+	}
 	double t0 = now_s();
 	Scene *scene = parse_scene(o);
 	if (!scene)

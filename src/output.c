@@ -8,9 +8,14 @@
  * (EXR, HDR) always receive linear values. Quantisation is the image
  * writer's job.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "image.h"
 #include "output.h"
@@ -86,4 +91,66 @@ int output_write(const Options *o, const Settings *s, const float *rgbt, int w, 
 	int rc = img_write(o->output, type, bits, w, h, nch, pix, err, errlen);
 	free(pix);
 	return rc;
+}
+
+/* Bytes the run will hold at its peak: the render buffer (r, g, b, t
+ * floats), and when a file is written the encoded copy, the raw rows, the
+ * compressed rows and the file in memory. */
+static double bytes_needed(const Options *o)
+{
+	double px = (double)o->width * o->height, need = px * 4 * sizeof(float);
+	if (!o->output_off) {
+		int type = o->format >= 0 ? o->format : img_type_from_name(o->output);
+		int nch = o->alpha ? 4 : 3;
+		int sample = type == IMG_EXR || type == IMG_HDR ? 4 : o->bits > 8 ? 2 : 1;
+		need += px * nch * (sizeof(float) + 3.0 * sample);
+	}
+	return need;
+}
+
+/* What the process may have: the machine's memory, or less if a limit on
+ * its address space says so. 0 if unknown. */
+static double bytes_available(void)
+{
+	long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+	double have = pages > 0 && size > 0 ? (double)pages * size : 0;
+	struct rlimit r;
+	if (getrlimit(RLIMIT_AS, &r) == 0 && r.rlim_cur != RLIM_INFINITY &&
+	    (have == 0 || (double)r.rlim_cur < have))
+		have = (double)r.rlim_cur;
+	return have;
+}
+
+int output_preflight(const Options *o, char *err, size_t errlen)
+{
+	double need = bytes_needed(o), have = bytes_available();
+	if (have > 0 && need > have) {
+		snprintf(err, errlen, "a %dx%d render needs about %.1f GiB of memory, more than this "
+		         "machine has", o->width, o->height, need / (1 << 30));
+		return -1;
+	}
+	if (o->output_off || !o->output || strcmp(o->output, "-") == 0)
+		return 0;
+	const char *slash = strrchr(o->output, '/');
+	char dir[4096];
+	if (!slash)
+		snprintf(dir, sizeof dir, ".");
+	else
+		snprintf(dir, sizeof dir, "%.*s", slash == o->output ? 1 : (int)(slash - o->output), o->output);
+	struct stat st;
+	if (stat(dir, &st) != 0) {
+		snprintf(err, errlen, "cannot write '%s': folder '%s' %s", o->output, dir,
+		         errno == ENOENT ? "does not exist" : strerror(errno));
+		return -1;
+	}
+	if (!S_ISDIR(st.st_mode)) {
+		snprintf(err, errlen, "cannot write '%s': '%s' is not a folder", o->output, dir);
+		return -1;
+	}
+	if (access(dir, W_OK) != 0) {
+		snprintf(err, errlen, "cannot write '%s': folder '%s' is not writable (%s)", o->output, dir,
+		         strerror(errno));
+		return -1;
+	}
+	return 0;
 }

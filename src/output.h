@@ -21,4 +21,9 @@ WorkingGamma output_working_gamma(const Settings *s);
 int output_write(const Options *o, const Settings *s, const float *rgbt, int w, int h,
                  char *err, size_t errlen);
 
+/* Before the scene is read: will the machine hold the render, and can the
+ * output file be created where it is to go? Either failing would otherwise
+ * show only after the render. Returns 0 or -1 with a message in err. */
+int output_preflight(const Options *o, char *err, size_t errlen);
+
 #endif
