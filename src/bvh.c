@@ -23,6 +23,7 @@
  */
 #include <float.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,6 +45,8 @@
  * uses 2e10 for its own): it would swallow the tree's root, so its object
  * goes to the side list with the truly unbounded ones. */
 #define HUGE_COORD 1e10
+/* A subtree is worth a thread of its own from this many objects on. */
+#define PAR_MIN_OBJECTS 20000
 
 typedef struct {
 	float b[2][3];                 /* b[0] = low corner, b[1] = high corner */
@@ -64,15 +67,17 @@ struct Bvh {
 	int max_depth;
 };
 
-/* One object during the build: its box and the box's centre. */
+/* Boxes during the build are four floats wide (the fourth is 0 and never
+ * read), so that growing one is a vector min and max. */
 typedef struct {
-	float lo[3], hi[3], c[3];
+	float lo[4], hi[4];
+} Box;
+
+/* One object during the build: its box (centre computed when needed). */
+typedef struct {
+	Box b;
 	int index;
 } Prim;
-
-typedef struct {
-	float lo[3], hi[3];
-} Box;
 
 typedef struct {
 	Node *nodes;
@@ -81,22 +86,43 @@ typedef struct {
 	int max_depth;
 } Build;
 
+/* The next float below / above a finite f (nextafterf without the call:
+ * the build rounds six of them per object). */
+static inline float float_down(float f)
+{
+	uint32_t u;
+	memcpy(&u, &f, sizeof u);
+	if (f > 0)
+		u--;
+	else if (f < 0)
+		u++;
+	else
+		u = 0x80000001u;               /* -0 and +0 both go to -FLT_TRUE_MIN */
+	memcpy(&f, &u, sizeof f);
+	return f;
+}
+
+static inline float float_up(float f)
+{
+	return -float_down(-f);
+}
+
 static float round_down(double x)
 {
 	float f = (float)x;
 	if ((double)f > x)
-		f = nextafterf(f, -INFINITY);
+		f = float_down(f);
 	/* one more step: the double box itself carries rounding from the
 	 * object's transform */
-	return nextafterf(f, -INFINITY);
+	return float_down(f);
 }
 
 static float round_up(double x)
 {
 	float f = (float)x;
 	if ((double)f < x)
-		f = nextafterf(f, INFINITY);
-	return nextafterf(f, INFINITY);
+		f = float_up(f);
+	return float_up(f);
 }
 
 static bool finite3(Vec3 v)
@@ -134,19 +160,31 @@ bool bvh_object_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 
 static void box_empty(Box *b)
 {
-	for (int k = 0; k < 3; k++) {
+	for (int k = 0; k < 4; k++) {
 		b->lo[k] = INFINITY;
 		b->hi[k] = -INFINITY;
 	}
 }
 
-static void box_add(Box *b, const float lo[3], const float hi[3])
+static inline void box_add(Box *b, const Box *a)
 {
-	/* selects, not branches: the build spends most of its time here */
-	for (int k = 0; k < 3; k++) {
-		b->lo[k] = lo[k] < b->lo[k] ? lo[k] : b->lo[k];
-		b->hi[k] = hi[k] > b->hi[k] ? hi[k] : b->hi[k];
+	/* selects, not branches, over four lanes: vector min/max */
+	for (int k = 0; k < 4; k++) {
+		b->lo[k] = a->lo[k] < b->lo[k] ? a->lo[k] : b->lo[k];
+		b->hi[k] = a->hi[k] > b->hi[k] ? a->hi[k] : b->hi[k];
 	}
+}
+
+/* The centre of a prim's box, as a point box (lo = hi). */
+static inline void box_centre(Box *c, const Box *a)
+{
+	for (int k = 0; k < 4; k++)
+		c->lo[k] = c->hi[k] = 0.5f * a->lo[k] + 0.5f * a->hi[k];
+}
+
+static inline float centre(const Prim *p, int k)
+{
+	return 0.5f * p->b.lo[k] + 0.5f * p->b.hi[k];
 }
 
 /* Half the surface area; only ratios of areas are used. */
@@ -178,12 +216,12 @@ static int new_leaf(Build *bd, int node, int start, int n)
 static void select_median(Prim *p, int start, int end, int mid, int axis)
 {
 	while (end - start > 1) {
-		float pivot = p[start + (end - start) / 2].c[axis];
+		float pivot = centre(&p[start + (end - start) / 2], axis);
 		int i = start, j = end - 1;
 		while (i <= j) {
-			while (p[i].c[axis] < pivot)
+			while (centre(&p[i], axis) < pivot)
 				i++;
-			while (p[j].c[axis] > pivot)
+			while (centre(&p[j], axis) > pivot)
 				j--;
 			if (i <= j) {
 				Prim t = p[i];
@@ -229,50 +267,59 @@ static int split(Build *bd, int start, int end, int depth, const Box *bounds,
 	for (int k = 0; k < 3; k++) {
 		float ext = cent->hi[k] - cent->lo[k];
 		scale[k] = ext > 0 ? NBINS / ext : 0;
-		for (int i = 0; i < NBINS; i++) {
-			box_empty(&bins[k][i].box);
+		for (int i = 0; i < NBINS; i++)
 			bins[k][i].count = 0;
+	}
+	/* a bin's box is set by its first object, grown by the others */
+	for (int i = start; i < end; i++) {
+		Box c;
+		box_centre(&c, &p[i].b);
+		for (int k = 0; k < 3; k++) {
+			int bi = bin_of(c.lo[k], cent->lo[k], scale[k]);
+			if (bins[k][bi].count++)
+				box_add(&bins[k][bi].box, &p[i].b);
+			else
+				bins[k][bi].box = p[i].b;
 		}
 	}
-	for (int i = start; i < end; i++)
-		for (int k = 0; k < 3; k++) {
-			int bi = bin_of(p[i].c[k], cent->lo[k], scale[k]);
-			bins[k][bi].count++;
-			box_add(&bins[k][bi].box, p[i].lo, p[i].hi);
-		}
 
+	/* Candidate k, i puts bins < i on the left. Between two full bins
+	 * every i gives the same two sets and cost, so only the first of
+	 * them (just past a full bin) is costed: the sweeps run over the
+	 * full bins alone (few, in the many small nodes). */
 	double area = box_area(bounds);
 	double best = INFINITY;
 	int best_axis = -1, best_bin = 0;
 	for (int k = 0; k < 3; k++) {
 		if (scale[k] == 0)
 			continue;
-		/* right[i]: cost share of bins i.. ; swept from the right once */
-		double right[NBINS];
-		int nright[NBINS];
-		Box acc;
-		box_empty(&acc);
-		int cnt = 0;
-		for (int i = NBINS - 1; i > 0; i--) {
-			cnt += bins[k][i].count;
+		int full[NBINS], m = 0;
+		for (int i = 0; i < NBINS; i++)
 			if (bins[k][i].count)
-				box_add(&acc, bins[k][i].box.lo, bins[k][i].box.hi);
-			nright[i] = cnt;
-			right[i] = cnt ? cnt * box_area(&acc) : 0;
+				full[m++] = i;
+		/* right[j]: count times area of full bins j..m-1 */
+		double right[NBINS];
+		Box acc = bins[k][full[m - 1]].box;
+		int cnt = bins[k][full[m - 1]].count;
+		for (int j = m - 1; j > 0; j--) {
+			if (j < m - 1) {
+				cnt += bins[k][full[j]].count;
+				box_add(&acc, &bins[k][full[j]].box);
+			}
+			right[j] = cnt * box_area(&acc);
 		}
-		box_empty(&acc);
-		cnt = 0;
-		for (int i = 1; i < NBINS; i++) {
-			cnt += bins[k][i - 1].count;
-			if (bins[k][i - 1].count)
-				box_add(&acc, bins[k][i - 1].box.lo, bins[k][i - 1].box.hi);
-			if (cnt == 0 || nright[i] == 0)
-				continue;
-			double cost = cnt * box_area(&acc) + right[i];
+		acc = bins[k][full[0]].box;
+		cnt = bins[k][full[0]].count;
+		for (int j = 1; j < m; j++) {
+			if (j > 1) {
+				cnt += bins[k][full[j - 1]].count;
+				box_add(&acc, &bins[k][full[j - 1]].box);
+			}
+			double cost = cnt * box_area(&acc) + right[j];
 			if (cost < best) {
 				best = cost;
 				best_axis = k;
-				best_bin = i;
+				best_bin = full[j - 1] + 1;
 			}
 		}
 	}
@@ -291,9 +338,9 @@ static int split(Build *bd, int start, int end, int depth, const Box *bounds,
 
 	int i = start, j = end - 1;
 	for (;;) {
-		while (i <= j && bin_of(p[i].c[best_axis], cent->lo[best_axis], scale[best_axis]) < best_bin)
+		while (i <= j && bin_of(centre(&p[i], best_axis), cent->lo[best_axis], scale[best_axis]) < best_bin)
 			i++;
-		while (i <= j && bin_of(p[j].c[best_axis], cent->lo[best_axis], scale[best_axis]) >= best_bin)
+		while (i <= j && bin_of(centre(&p[j], best_axis), cent->lo[best_axis], scale[best_axis]) >= best_bin)
 			j--;
 		if (i >= j)
 			break;
@@ -304,35 +351,108 @@ static int split(Build *bd, int start, int end, int depth, const Box *bounds,
 	return i;
 }
 
-static int build_node(Build *bd, int start, int end, int depth)
+/* A node's box and the box of its objects' centres. */
+static void node_bounds(const Build *bd, int start, int end, Box *bounds, Box *cent)
 {
-	int node = bd->nnodes++;
+	box_empty(bounds);
+	box_empty(cent);
+	for (int i = start; i < end; i++) {
+		Box c;
+		box_add(bounds, &bd->prims[i].b);
+		box_centre(&c, &bd->prims[i].b);
+		box_add(cent, &c);
+	}
+}
+
+/* Start node `node` over prims[start..end): its box; returns the split
+ * (the first object of the second child) or -1 for a leaf. */
+static int open_node(Build *bd, int node, int start, int end, int depth)
+{
 	Node *nd = &bd->nodes[node];
 	Box bounds, cent;
-	box_empty(&bounds);
-	box_empty(&cent);
-	for (int i = start; i < end; i++) {
-		box_add(&bounds, bd->prims[i].lo, bd->prims[i].hi);
-		box_add(&cent, bd->prims[i].c, bd->prims[i].c);
-	}
-	memcpy(nd->b[0], bounds.lo, sizeof bounds.lo);
-	memcpy(nd->b[1], bounds.hi, sizeof bounds.hi);
+	node_bounds(bd, start, end, &bounds, &cent);
+	memcpy(nd->b[0], bounds.lo, sizeof nd->b[0]);
+	memcpy(nd->b[1], bounds.hi, sizeof nd->b[1]);
 	nd->count = 0;
 	nd->pad = 0;
 	if (depth > bd->max_depth)
 		bd->max_depth = depth;
-
 	int n = end - start;
-	int mid = n == 1 ? -1 : split(bd, start, end, depth, &bounds, &cent);
+	return n == 1 ? -1 : split(bd, start, end, depth, &bounds, &cent);
+}
+
+static int build_node(Build *bd, int start, int end, int depth)
+{
+	int node = bd->nnodes++;
+	int mid = open_node(bd, node, start, end, depth);
 	if (mid < 0)
-		return new_leaf(bd, node, start, n);
+		return new_leaf(bd, node, start, end - start);
 	build_node(bd, start, mid, depth + 1);
-	/* the node array was allocated whole, so nd is still valid */
-	nd->index = build_node(bd, mid, end, depth + 1);
+	/* the node array was allocated whole, so the node is still there */
+	bd->nodes[node].index = build_node(bd, mid, end, depth + 1);
+	return node;
+}
+
+/* A subtree built by another thread, into nodes of its own. */
+typedef struct {
+	Build bd;
+	int start, end, depth, threads;
+} Job;
+
+static int build_par(Build *bd, int start, int end, int depth, int threads);
+
+static void *job_run(void *arg)
+{
+	Job *j = arg;
+	build_par(&j->bd, j->start, j->end, j->depth, j->threads);
+	return NULL;
+}
+
+/* build_node, with the two children of large nodes built at the same time
+ * while there are threads to spare. The tree is the same node for node:
+ * the second child's nodes are built apart and appended after the first
+ * child's, where build_node would have put them. */
+static int build_par(Build *bd, int start, int end, int depth, int threads)
+{
+	if (threads < 2 || end - start < PAR_MIN_OBJECTS)
+		return build_node(bd, start, end, depth);
+	int node = bd->nnodes++;
+	int mid = open_node(bd, node, start, end, depth);
+	if (mid < 0)
+		return new_leaf(bd, node, start, end - start);
+	Job j = {{0}, mid, end, depth + 1, threads / 2};
+	j.bd.prims = bd->prims;
+	j.bd.nodes = malloc((size_t)(2 * (end - mid) - 1) * sizeof *j.bd.nodes);
+	pthread_t th;
+	bool par = j.bd.nodes && pthread_create(&th, NULL, job_run, &j) == 0;
+	build_par(bd, start, mid, depth + 1, threads - threads / 2);
+	if (!par) {
+		free(j.bd.nodes);
+		bd->nodes[node].index = build_node(bd, mid, end, depth + 1);
+		return node;
+	}
+	pthread_join(th, NULL);
+	int base = bd->nnodes;
+	for (int i = 0; i < j.bd.nnodes; i++) {
+		Node nd = j.bd.nodes[i];
+		if (nd.count == 0)
+			nd.index += base;
+		bd->nodes[base + i] = nd;
+	}
+	bd->nnodes += j.bd.nnodes;
+	if (j.bd.max_depth > bd->max_depth)
+		bd->max_depth = j.bd.max_depth;
+	free(j.bd.nodes);
+	bd->nodes[node].index = base;
 	return node;
 }
 
 Bvh *bvh_build(Object *const *objs, int n)
+{
+	return bvh_build_mt(objs, n, 1);
+}
+
+Bvh *bvh_build_mt(Object *const *objs, int n, int threads)
 {
 	Bvh *b = calloc(1, sizeof *b);
 	if (!b)
@@ -353,10 +473,9 @@ Bvh *bvh_build(Object *const *objs, int n)
 			continue;
 		}
 		Prim *p = &prims[np++];
-		p->lo[0] = round_down(lo.x), p->lo[1] = round_down(lo.y), p->lo[2] = round_down(lo.z);
-		p->hi[0] = round_up(hi.x), p->hi[1] = round_up(hi.y), p->hi[2] = round_up(hi.z);
-		for (int k = 0; k < 3; k++)
-			p->c[k] = 0.5f * p->lo[k] + 0.5f * p->hi[k];
+		p->b.lo[0] = round_down(lo.x), p->b.lo[1] = round_down(lo.y), p->b.lo[2] = round_down(lo.z);
+		p->b.hi[0] = round_up(hi.x), p->b.hi[1] = round_up(hi.y), p->b.hi[2] = round_up(hi.z);
+		p->b.lo[3] = p->b.hi[3] = 0;
 		p->index = i;
 	}
 	if (np > 0) {
@@ -368,7 +487,7 @@ Bvh *bvh_build(Object *const *objs, int n)
 			free(bd.nodes);
 			goto fail;
 		}
-		build_node(&bd, 0, np, 0);
+		build_par(&bd, 0, np, 0, threads);
 		Node *shrunk = realloc(bd.nodes, (size_t)bd.nnodes * sizeof *bd.nodes);
 		b->nodes = shrunk ? shrunk : bd.nodes;
 		b->nnodes = bd.nnodes;
@@ -502,16 +621,16 @@ void bvh_info(const Bvh *b, BvhInfo *info)
 	info->max_depth = b->max_depth;
 	if (b->nnodes == 0)
 		return;
-	Box root;
-	memcpy(root.lo, b->nodes[0].b[0], sizeof root.lo);
-	memcpy(root.hi, b->nodes[0].b[1], sizeof root.hi);
+	Box root = {{0}, {0}};
+	memcpy(root.lo, b->nodes[0].b[0], sizeof b->nodes[0].b[0]);
+	memcpy(root.hi, b->nodes[0].b[1], sizeof b->nodes[0].b[1]);
 	double ra = box_area(&root);
 	double cost = 0;
 	for (int i = 0; i < b->nnodes; i++) {
 		const Node *nd = &b->nodes[i];
-		Box bx;
-		memcpy(bx.lo, nd->b[0], sizeof bx.lo);
-		memcpy(bx.hi, nd->b[1], sizeof bx.hi);
+		Box bx = {{0}, {0}};
+		memcpy(bx.lo, nd->b[0], sizeof nd->b[0]);
+		memcpy(bx.hi, nd->b[1], sizeof nd->b[1]);
 		double p = ra > 0 ? box_area(&bx) / ra : 1;
 		cost += p * (1.0 + COST_OBJECT * nd->count);
 		if (nd->count > 0) {

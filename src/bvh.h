@@ -51,6 +51,9 @@ typedef bool (*BvhVisit)(void *ctx, const Object *o, double *tmax);
 /* Copies the n object pointers; the objects themselves must outlive the
  * Bvh. Returns NULL only when out of memory. n may be 0. */
 Bvh *bvh_build(Object *const *objs, int n);
+/* The same tree, built with up to `threads` threads (large subtrees are
+ * built side by side). */
+Bvh *bvh_build_mt(Object *const *objs, int n, int threads);
 void bvh_free(Bvh *b);
 
 /* Visit every unbounded object, then every object whose box the segment

@@ -73,9 +73,10 @@ static int run(Options *o)
 	if (!scene)
 		return 1;
 	double t1 = now_s();
-	TraceOptions topt = {.quality = o->quality, .alpha = o->alpha, .schlick = o->schlick};
-	Tracer *tr = tracer_new(scene, &topt);
 	RenderParams p = render_params(o, &scene->settings);
+	TraceOptions topt = {.quality = o->quality, .alpha = o->alpha, .schlick = o->schlick,
+	                     .threads = p.threads};
+	Tracer *tr = tracer_new(scene, &topt);
 	double t2 = now_s();
 	if (o->trace_pixel) {
 		render_trace_pixel(tr, &scene->camera, &p, o->trace_x, o->trace_y, stdout);

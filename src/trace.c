@@ -306,7 +306,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	for (int i = 0; i < s->nobjects; i++)
 		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1);
 	analyse(t);
-	t->bvh = bvh_build(s->objects, s->nobjects);
+	t->bvh = bvh_build_mt(s->objects, s->nobjects, t->opt.threads);
 
 	t->cam_loc = s->camera.location;
 	for (int i = 0; i < s->nobjects && t->cam_ins.n < MAX_INTERIORS; i++) {

@@ -19,6 +19,7 @@ typedef struct TraceOptions {
 	int quality;                   /* +Q, 9 */
 	bool alpha;                    /* +UA: background transmit kept */
 	bool schlick;                  /* snell-only: Schlick instead of exact Fresnel */
+	int threads;                   /* tracer_new may use this many (0 = 1) */
 } TraceOptions;
 
 Tracer *tracer_new(const Scene *s, const TraceOptions *opt);

@@ -400,6 +400,44 @@ static void test_random_spheres_match_brute_force(void **state)
 	world_free(&w);
 }
 
+/* The threaded build makes the same tree as the serial one, node for
+ * node: same shape and figures, and every ray visits the same objects in
+ * the same order. 90k objects, so that subtrees on two levels are large
+ * enough to get threads of their own. */
+static void test_threaded_build_same_tree(void **state)
+{
+	(void)state;
+	rng_state = 0x2545f4914f6cdd1dull;
+	World w;
+	world_init(&w, 90000);
+	random_spheres(&w, 90000);
+	Bvh *b1 = bvh_build(w.ptrs, w.n);
+	Bvh *b4 = bvh_build_mt(w.ptrs, w.n, 4);
+	assert_non_null(b1);
+	assert_non_null(b4);
+	BvhInfo i1, i4;
+	bvh_info(b1, &i1);
+	bvh_info(b4, &i4);
+	assert_int_equal(i1.nnodes, i4.nnodes);
+	assert_int_equal(i1.nleaves, i4.nleaves);
+	assert_int_equal(i1.max_depth, i4.max_depth);
+	assert_int_equal(i1.max_leaf, i4.max_leaf);
+	assert_true(i1.sah_cost == i4.sah_cost);
+	for (int i = 0; i < 20000; i++) {
+		Ray r = random_ray(&w);
+		Query q1 = {r, 1e-4, NULL, 0}, q4 = {r, 1e-4, NULL, 0};
+		double t1 = INFINITY, t4 = INFINITY;
+		bvh_traverse(b1, r.o, r.d, 1e-4, &t1, visit_nearest, &q1);
+		bvh_traverse(b4, r.o, r.d, 1e-4, &t4, visit_nearest, &q4);
+		assert_true(t1 == t4);
+		assert_ptr_equal(q1.hit, q4.hit);
+		assert_int_equal(q1.visits, q4.visits);
+	}
+	bvh_free(b1);
+	bvh_free(b4);
+	world_free(&w);
+}
+
 /* Unit cubes on an integer lattice with gaps, hit by axis-parallel rays
  * whose origins lie exactly on face planes (and an ulp either side). */
 static void test_axis_rays_on_faces(void **state)
@@ -764,6 +802,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_object_bounds),
 		cmocka_unit_test(test_random_spheres_match_brute_force),
+		cmocka_unit_test(test_threaded_build_same_tree),
 		cmocka_unit_test(test_axis_rays_on_faces),
 		cmocka_unit_test(test_rays_touching_the_box),
 		cmocka_unit_test(test_near_first_and_culled),

@@ -63,7 +63,7 @@ static Object *floor_plane(Scene *s)
 
 static Colour trace1(Scene *s, Ray r, Stats *st)
 {
-	TraceOptions opt = {9, false, false};
+	TraceOptions opt = {9, false, false, 0};
 	Tracer *t = tracer_new(s, &opt);
 	memset(st, 0, sizeof *st);
 	Colour c = trace_camera_ray(t, r, st, NULL);
@@ -509,7 +509,7 @@ static void test_glass_finite(void **state)
 		Camera cam;
 		scene_default_camera(&cam);
 		cam.location = v3(0, 0, 0);
-		TraceOptions opt = {9, false, false};
+		TraceOptions opt = {9, false, false, 0};
 		Tracer *tr = tracer_new(s, &opt);
 		Stats st = {0};
 		for (int y = 0; y < 24; y++)
@@ -557,7 +557,7 @@ static void render_scaled(double sc, Vec3 off, float *out, int W, int H)
 	s->camera.location = v3add(off, v3(0, sc, -5 * sc));
 	s->camera.direction = v3(0, -0.2, 1);
 	s->settings.max_trace_level = 8;
-	TraceOptions opt = {9, false, false};
+	TraceOptions opt = {9, false, false, 0};
 	Tracer *tr = tracer_new(s, &opt);
 	Stats st = {0};
 	for (int y = 0; y < H; y++)
