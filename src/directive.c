@@ -992,7 +992,7 @@ static void run_directive(Parse *p, const Token *d)
 }
 
 /* Fill the one-token lookahead: run directives, expand macros. */
-static void fill(Parse *p)
+void dir_fill(Parse *p)
 {
 	while (!p->have_look) {
 		const Token *rt = raw_peek(p);
@@ -1031,20 +1031,6 @@ static void fill(Parse *p)
 		p->look.sym = s;
 		p->have_look = true;
 	}
-}
-
-const PTok *tok_peek(Parse *p)
-{
-	fill(p);
-	return &p->look;
-}
-
-PTok tok_next(Parse *p)
-{
-	fill(p);
-	p->have_look = false;
-	p->prev = p->look.t;
-	return p->look;
 }
 
 TokMark dir_mark(Parse *p)

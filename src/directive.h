@@ -96,9 +96,24 @@ void dir_open_main(Parse *p, const char *path);
 /* Read scene text from memory instead (unit tests). */
 void dir_open_text(Parse *p, const char *name, const char *text);
 
-/* The next parser-level token, directives run and macros expanded. */
-const PTok *tok_peek(Parse *p);
-PTok tok_next(Parse *p);
+/* The next parser-level token, directives run and macros expanded.
+ * Inline: the parser peeks about twice per token, and the lookahead is
+ * usually full already. dir_fill() fills it. */
+void dir_fill(Parse *p);
+static inline const PTok *tok_peek(Parse *p)
+{
+	if (!p->have_look)
+		dir_fill(p);
+	return &p->look;
+}
+static inline PTok tok_next(Parse *p)
+{
+	if (!p->have_look)
+		dir_fill(p);
+	p->have_look = false;
+	p->prev = p->look.t;
+	return p->look;
+}
 /* Is the next raw token of the current source the punctuation c? Reads no
  * further, so no directive after it runs yet (used for optional ';'). */
 bool tok_raw_is(Parse *p, int c);
