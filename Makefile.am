@@ -108,6 +108,7 @@ ERROR_TESTS = \
 	tests/errors/division-by-zero.err \
 	tests/errors/empty.err \
 	tests/errors/error-directive.err \
+	tests/errors/error-in-include.err \
 	tests/errors/extra-brace.err \
 	tests/errors/for-step-zero.err \
 	tests/errors/identifier-too-long.err \
@@ -121,6 +122,7 @@ ERROR_TESTS = \
 	tests/errors/keyword-as-value.err \
 	tests/errors/long-line.err \
 	tests/errors/look-at-location.err \
+	tests/errors/macro-body-error.err \
 	tests/errors/macro-depth.err \
 	tests/errors/macro-recursion.err \
 	tests/errors/macro-too-few-args.err \
@@ -143,14 +145,17 @@ ERROR_TESTS = \
 	tests/errors/size-huge.err \
 	tests/errors/skipped-if-too-deep.err \
 	tests/errors/sqrt-negative.err \
+	tests/errors/stats-no-folder.err \
 	tests/errors/str-too-wide.err \
 	tests/errors/stray-else.err \
 	tests/errors/stray-end.err \
 	tests/errors/string-too-long.err \
+	tests/errors/tab-before-error.err \
 	tests/errors/trace-depth.err \
 	tests/errors/unclosed-brace.err \
 	tests/errors/undeclared-in-if.err \
 	tests/errors/unknown-directive.err \
+	tests/errors/unknown-option.err \
 	tests/errors/unsupported-isosurface.err \
 	tests/errors/utf16.err \
 	tests/errors/utf8-before-error.err \
@@ -323,6 +328,11 @@ endif
 
 # Threads and partial renders give identical pixels (issue 5).
 TESTS += tests/render/determinism.test
+
+# Out of memory at each allocation of a small scene: a clean message, no
+# leak, the output left alone (issue 9; runs in --enable-alloc-inject
+# builds, skips in others).
+TESTS += tests/render/alloc-fail.test
 
 # issue 2's done-when, end to end
 TESTS += tests/cli/done-when.test

@@ -121,6 +121,34 @@ static double bytes_available(void)
 	return have;
 }
 
+/* Can a file be created at path: does its folder exist, and may we write
+ * there? */
+static int creatable(const char *path, char *err, size_t errlen)
+{
+	const char *slash = strrchr(path, '/');
+	char dir[4096];
+	if (!slash)
+		snprintf(dir, sizeof dir, ".");
+	else
+		snprintf(dir, sizeof dir, "%.*s", slash == path ? 1 : (int)(slash - path), path);
+	struct stat st;
+	if (stat(dir, &st) != 0) {
+		snprintf(err, errlen, "cannot write '%s': folder '%s' %s", path, dir,
+		         errno == ENOENT ? "does not exist" : strerror(errno));
+		return -1;
+	}
+	if (!S_ISDIR(st.st_mode)) {
+		snprintf(err, errlen, "cannot write '%s': '%s' is not a folder", path, dir);
+		return -1;
+	}
+	if (access(dir, W_OK) != 0) {
+		snprintf(err, errlen, "cannot write '%s': folder '%s' is not writable (%s)", path, dir,
+		         strerror(errno));
+		return -1;
+	}
+	return 0;
+}
+
 int output_preflight(const Options *o, char *err, size_t errlen)
 {
 	double need = bytes_needed(o), have = bytes_available();
@@ -129,28 +157,10 @@ int output_preflight(const Options *o, char *err, size_t errlen)
 		         "machine has", o->width, o->height, need / (1 << 30));
 		return -1;
 	}
-	if (o->output_off || !o->output || strcmp(o->output, "-") == 0)
-		return 0;
-	const char *slash = strrchr(o->output, '/');
-	char dir[4096];
-	if (!slash)
-		snprintf(dir, sizeof dir, ".");
-	else
-		snprintf(dir, sizeof dir, "%.*s", slash == o->output ? 1 : (int)(slash - o->output), o->output);
-	struct stat st;
-	if (stat(dir, &st) != 0) {
-		snprintf(err, errlen, "cannot write '%s': folder '%s' %s", o->output, dir,
-		         errno == ENOENT ? "does not exist" : strerror(errno));
+	if (!o->output_off && o->output && strcmp(o->output, "-") != 0 &&
+	    creatable(o->output, err, errlen) != 0)
 		return -1;
-	}
-	if (!S_ISDIR(st.st_mode)) {
-		snprintf(err, errlen, "cannot write '%s': '%s' is not a folder", o->output, dir);
+	if (o->stats_file && creatable(o->stats_file, err, errlen) != 0)
 		return -1;
-	}
-	if (access(dir, W_OK) != 0) {
-		snprintf(err, errlen, "cannot write '%s': folder '%s' is not writable (%s)", o->output, dir,
-		         strerror(errno));
-		return -1;
-	}
 	return 0;
 }

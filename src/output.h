@@ -22,8 +22,9 @@ int output_write(const Options *o, const Settings *s, const float *rgbt, int w, 
                  char *err, size_t errlen);
 
 /* Before the scene is read: will the machine hold the render, and can the
- * output file be created where it is to go? Either failing would otherwise
- * show only after the render. Returns 0 or -1 with a message in err. */
+ * image and statistics files be created where they are to go? Either
+ * failing would otherwise show only after the render (with the image
+ * already written). Returns 0 or -1 with a message in err. */
 int output_preflight(const Options *o, char *err, size_t errlen);
 
 #endif
