@@ -255,7 +255,8 @@ def sweep(args, tmp):
             j.ref_path = small
         else:
             j.ref_path = j.path
-    sweep_jobs = list(start.values())
+    b.run_all(list(start.values()), max(args.runs, 5))
+    sweep_jobs = []
     for k in knobs:
         for lab, sw in k["settings"]:
             for r in k["renderers"]:
@@ -363,6 +364,15 @@ def fmt_db(x):
     return "%.1f dB" % x if not math.isinf(x) else "everything left (it is the reference)"
 
 
+def buys(x):
+    """'buys 2.1 dB', or 'loses 0.3 dB' when the step made things worse."""
+    return "buys " + fmt_db(x) if x >= 0 else "loses " + fmt_db(-x)
+
+
+def loses(x):
+    return "loses " + fmt_db(x) if x >= 0 else "gains " + fmt_db(-x)
+
+
 def knob_advice(k, rs):
     """Sentences on one knob for one renderer, from its rows in order."""
     t = [max(num(r, "net_cpu_s"), 1e-3) for r in rs]
@@ -371,17 +381,17 @@ def knob_advice(k, rs):
     d = lab.index(k["default"]) if k["default"] in lab else 0
     out = []
     if d > 0:
-        out.append("`%s` (the default) costs %s and buys %s over `%s`" %
-                   (lab[d], fmt_ratio(t[d] / t[0]), fmt_db(db[d] - db[0]), lab[0]))
+        out.append("`%s` (the default) costs %s and %s over `%s`" %
+                   (lab[d], fmt_ratio(t[d] / t[0]), buys(db[d] - db[0]), lab[0]))
         if d - 1 > 0:
-            out.append("`%s` costs %s of the default's time and loses %s" %
-                       (lab[d - 1], fmt_ratio(t[d - 1] / t[d]), fmt_db(db[d] - db[d - 1])))
+            out.append("`%s` takes %s the default's time and %s" %
+                       (lab[d - 1], fmt_ratio(t[d - 1] / t[d]), loses(db[d] - db[d - 1])))
     if d + 1 < len(rs):
-        out.append("`%s` beyond `%s` buys %s for %s" %
-                   (lab[d + 1], lab[d], fmt_db(db[d + 1] - db[d]), fmt_ratio(t[d + 1] / t[d])))
+        out.append("`%s` beyond `%s` %s for %s" %
+                   (lab[d + 1], lab[d], buys(db[d + 1] - db[d]), fmt_ratio(t[d + 1] / t[d])))
     if d + 2 < len(rs):
-        out.append("`%s` beyond `%s` buys %s for %s" %
-                   (lab[-1], lab[-2], fmt_db(db[-1] - db[-2]), fmt_ratio(t[-1] / t[-2])))
+        out.append("`%s` beyond `%s` %s for %s" %
+                   (lab[-1], lab[-2], buys(db[-1] - db[-2]), fmt_ratio(t[-1] / t[-2])))
     finite = [x for x in db if not math.isinf(x)]
     if finite and len(rs) > 2:
         best = max(finite)
@@ -433,7 +443,7 @@ def write_doc(knobs, rows, refinfo, path, args, plotted, took):
             "16-bit PNG (`+FN16 File_Gamma=1.0`).\n\n"
             "- **Time** is the median over %d runs (a render whose first run takes more than %g CPU "
             "seconds runs once) of the renderer's CPU time, user plus system over all threads, less "
-            "its start-up: the same scene rendered at 1x1. CPU time rather than wall time because "
+            "its start-up: the same scene rendered at 1x1 (median of at least 5 runs). CPU time rather than wall time because "
             "the machine is shared: wall time measures the waiting as well. The runs go round all "
             "settings in turn, so a change of load touches every setting alike. Median wall times "
             "are in the CSV.\n"
@@ -485,7 +495,8 @@ def write_doc(knobs, rows, refinfo, path, args, plotted, took):
         if odd:
             f.write("Steps of a knob where a setting meant to be more accurate loses more than "
                     "0.5 dB, or one meant to cost more takes less than 0.85× the time (found by the "
-                    "script; see the notes below):\n\n")
+                    "script; a time step among renders of a few tenths of a CPU second is as likely "
+                    "the shared machine's noise as the knob):\n\n")
             f.write("".join("- %s\n" % o for o in odd) + "\n")
         else:
             f.write("No knob step lost more than 0.5 dB with a costlier setting or took less than "
