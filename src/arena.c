@@ -20,9 +20,11 @@ struct ArenaBlock {
 	max_align_t data[];
 };
 
-void *arena_alloc(Arena *a, size_t n)
+void *arena_try_alloc(Arena *a, size_t n)
 {
 	const size_t align = sizeof(max_align_t);
+	if (n > SIZE_MAX - sizeof(ArenaBlock) - align)
+		return NULL;
 	n = (n + align - 1) / align * align;
 	if (n == 0)
 		n = align;
@@ -31,7 +33,7 @@ void *arena_alloc(Arena *a, size_t n)
 		size_t cap = n > ARENA_BLOCK ? n : ARENA_BLOCK;
 		b = calloc(1, sizeof(ArenaBlock) + cap);
 		if (!b)
-			diag_fatal("out of memory (arena block of %zu bytes)", cap);
+			return NULL;
 		b->cap = cap;
 		b->next = a->head;
 		a->head = b;
@@ -39,6 +41,14 @@ void *arena_alloc(Arena *a, size_t n)
 	void *p = (char *)b->data + b->used;
 	b->used += n;
 	a->total += n;
+	return p;
+}
+
+void *arena_alloc(Arena *a, size_t n)
+{
+	void *p = arena_try_alloc(a, n);
+	if (!p)
+		diag_fatal("out of memory");
 	return p;
 }
 

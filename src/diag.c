@@ -33,20 +33,18 @@ jmp_buf *diag_recovery;
 const char *diag_register_source(const char *name, const char *text, size_t len)
 {
 	if (nsources == capsources) {
-		capsources = capsources ? capsources * 2 : 16;
-		Source *ns = realloc(sources, (size_t)capsources * sizeof *ns);
-		if (!ns) {
-			fputs("snell: error: out of memory\n", stderr);
-			exit(1);
-		}
+		int cap = capsources ? capsources * 2 : 16;
+		Source *ns = realloc(sources, (size_t)cap * sizeof *ns);
+		if (!ns)
+			diag_fatal("out of memory");
 		sources = ns;
+		capsources = cap;
 	}
+	char *copy = strdup(name);
+	if (!copy)
+		diag_fatal("out of memory");
 	Source *s = &sources[nsources++];
-	s->name = strdup(name);
-	if (!s->name) {
-		fputs("snell: error: out of memory\n", stderr);
-		exit(1);
-	}
+	s->name = copy;
 	s->text = text;
 	s->len = len;
 	return s->name;

@@ -67,10 +67,12 @@ static void ctl_push(Parse *p, CtlKind kind, SrcLoc loc)
 {
 	check_open(p, 1, loc);
 	if (p->nctl == p->capctl) {
-		p->capctl = p->capctl ? p->capctl * 2 : 32;
-		p->ctl = realloc(p->ctl, (size_t)p->capctl * sizeof *p->ctl);
-		if (!p->ctl)
+		int cap = p->capctl ? p->capctl * 2 : 32;
+		Ctl *n = realloc(p->ctl, (size_t)cap * sizeof *n);
+		if (!n)
 			diag_fatal("out of memory");
+		p->ctl = n;
+		p->capctl = cap;
 	}
 	Ctl *c = &p->ctl[p->nctl++];
 	memset(c, 0, sizeof *c);
@@ -89,10 +91,12 @@ static Frame *frame_push(Parse *p, FrameKind kind, const TokFile *f, int pos, in
 	if (kind == FR_MACRO)
 		check_open(p, 1, call);
 	if (p->nframes == p->capframes) {
-		p->capframes = p->capframes ? p->capframes * 2 : 16;
-		p->frames = realloc(p->frames, (size_t)p->capframes * sizeof *p->frames);
-		if (!p->frames)
+		int cap = p->capframes ? p->capframes * 2 : 16;
+		Frame *n = realloc(p->frames, (size_t)cap * sizeof *n);
+		if (!n)
 			diag_fatal("out of memory");
+		p->frames = n;
+		p->capframes = cap;
 	}
 	Frame *fr = &p->frames[p->nframes++];
 	memset(fr, 0, sizeof *fr);
@@ -252,6 +256,30 @@ static const char *read_error(int e)
 	return e == EISDIR ? "it is a folder, not a file" : strerror(e);
 }
 
+/* Take `text` (malloc'ed) as a file of the parse and lex it. The file
+ * joins p->files before anything else can fail, so that dir_free() owns
+ * every piece whatever error unwinds the parse. */
+static TokFile *add_file(Parse *p, const char *path, const char *shown, char *text, size_t len)
+{
+	TokFile **files = realloc(p->files, (size_t)(p->nfiles + 1) * sizeof *files);
+	TokFile *f = files ? calloc(1, sizeof *f) : NULL;
+	if (files)
+		p->files = files;
+	if (!f) {
+		free(text);
+		diag_fatal("out of memory reading '%s'", shown);
+	}
+	p->files[p->nfiles++] = f;
+	f->text = text;
+	f->len = len;
+	f->path = strdup(path);
+	if (!f->path)
+		diag_fatal("out of memory reading '%s'", shown);
+	f->name = diag_register_source(shown, text, len);
+	lex_file(f->name, f->text, f->len, &f->toks);
+	return f;
+}
+
 static const TokFile *load(Parse *p, const char *path, const char *shown)
 {
 	for (int i = 0; i < p->nfiles; i++)
@@ -259,17 +287,11 @@ static const TokFile *load(Parse *p, const char *path, const char *shown)
 			return p->files[i];
 	size_t len;
 	char *text = read_file(path, &len);
+	if (!text && errno == ENOMEM)
+		diag_fatal("out of memory reading '%s'", shown);
 	if (!text)
 		return NULL;
-	TokFile *f = calloc(1, sizeof *f);
-	f->path = strdup(path);
-	f->text = text;
-	f->len = len;
-	f->name = diag_register_source(shown, text, len);
-	p->files = realloc(p->files, (size_t)(p->nfiles + 1) * sizeof *p->files);
-	p->files[p->nfiles++] = f;
-	lex_file(f->name, f->text, f->len, &f->toks);
-	return f;
+	return add_file(p, path, shown, text, len);
 }
 
 static bool file_exists(const char *path)
@@ -279,7 +301,8 @@ static bool file_exists(const char *path)
 
 /* §12.3: each candidate name in the working directory, then each library
  * path, then the installed include directory, and (snell's addition, as a
- * last resort) the folder of the main scene file. */
+ * last resort) the folder of the main scene file. The path found is in the
+ * parse arena, so an error after this cannot leak it. */
 static char *find_include(Parse *p, const char *name)
 {
 	char cand[3][1024];
@@ -298,7 +321,7 @@ static char *find_include(Parse *p, const char *name)
 	char path[4096];
 	for (int c = 0; c < ncand; c++) {
 		if (file_exists(cand[c]))
-			return strdup(cand[c]);
+			return arena_strdup(&p->arena, cand[c]);
 		if (cand[c][0] == '/')
 			continue;
 		for (int i = 0; i < p->opt->nlib; i++) {
@@ -306,11 +329,11 @@ static char *find_include(Parse *p, const char *name)
 			size_t l = strlen(lp);
 			snprintf(path, sizeof path, "%.2000s%s%.1020s", lp, l && lp[l - 1] == '/' ? "" : "/", cand[c]);
 			if (file_exists(path))
-				return strdup(path);
+				return arena_strdup(&p->arena, path);
 		}
 		snprintf(path, sizeof path, "%s/%.1020s", pov_include_dir(), cand[c]);
 		if (file_exists(path))
-			return strdup(path);
+			return arena_strdup(&p->arena, path);
 	}
 	const char *main_path = p->files[0]->path;
 	const char *slash = strrchr(main_path, '/');
@@ -318,7 +341,7 @@ static char *find_include(Parse *p, const char *name)
 		for (int c = 0; c < ncand; c++) {
 			snprintf(path, sizeof path, "%.*s/%.1020s", (int)(slash - main_path) > 2000 ? 2000 : (int)(slash - main_path), main_path, cand[c]);
 			if (file_exists(path))
-				return strdup(path);
+				return arena_strdup(&p->arena, path);
 		}
 	}
 	return NULL;
@@ -356,15 +379,12 @@ void dir_free(Parse *p)
 
 void dir_open_text(Parse *p, const char *name, const char *text)
 {
-	TokFile *f = calloc(1, sizeof *f);
-	f->len = strlen(text);
-	f->text = malloc(f->len + 1);
-	memcpy(f->text, text, f->len + 1);
-	f->path = strdup(name);
-	f->name = diag_register_source(name, f->text, f->len);
-	p->files = realloc(p->files, (size_t)(p->nfiles + 1) * sizeof *p->files);
-	p->files[p->nfiles++] = f;
-	lex_file(f->name, f->text, f->len, &f->toks);
+	size_t len = strlen(text);
+	char *copy = malloc(len + 1);
+	if (!copy)
+		diag_fatal("out of memory reading '%s'", name);
+	memcpy(copy, text, len + 1);
+	TokFile *f = add_file(p, name, name, copy, len);
 	SrcLoc none = {NULL, 0, 0};
 	frame_push(p, FR_FILE, f, 0, f->toks.n, none);
 }
@@ -806,16 +826,12 @@ static void do_include(Parse *p, const Token *d)
 		files += p->frames[i].kind == FR_FILE;
 		again = again || (p->frames[i].kind == FR_FILE && strcmp(p->frames[i].file->path, path) == 0);
 	}
-	if (files >= MAX_FILES) {
-		char *arena_path = arena_strdup(&p->arena, path);
-		free(path);
+	if (files >= MAX_FILES)
 		diag_error(d->loc, "includes nested more than %d deep (at most %d files open at once)%s%s%s",
-		           MAX_FILES - 1, MAX_FILES, again ? "; '" : "", again ? arena_path : "",
+		           MAX_FILES - 1, MAX_FILES, again ? "; '" : "", again ? path : "",
 		           again ? "' is already open: does it include itself?" : "");
-	}
 	const TokFile *f = load(p, path, path);
 	int e = errno;
-	free(path);
 	if (!f)
 		diag_error(at, "cannot read include file '%s': %s", name, read_error(e));
 	Frame *fr = frame_push(p, FR_FILE, f, 0, f->toks.n, d->loc);

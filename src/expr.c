@@ -327,7 +327,10 @@ static Vec3 axis_rotate(Vec3 v, Vec3 axis, double deg)
 
 int expr_seed(Parse *p, int seed)
 {
-	p->rng = realloc(p->rng, (size_t)(p->nrng + 1) * sizeof *p->rng);
+	unsigned *rng = realloc(p->rng, (size_t)(p->nrng + 1) * sizeof *rng);
+	if (!rng)
+		diag_fatal("out of memory");
+	p->rng = rng;
 	p->rng[p->nrng] = (unsigned)seed;
 	return p->nrng++;
 }

@@ -158,6 +158,55 @@ static void png_chunk(Buf *b, const char *type, const unsigned char *data, size_
 	put_be32(b, (uint32_t)crc);
 }
 
+/* zlib's allocations go through malloc here, so that a test build's
+ * injected failures reach them too (alloc_inject.c). */
+static voidpf z_alloc(voidpf opaque, uInt n, uInt size)
+{
+	(void)opaque;
+	return calloc(n, size);
+}
+
+static void z_free(voidpf opaque, voidpf p)
+{
+	(void)opaque;
+	free(p);
+}
+
+/* compress2() with z_alloc: deflate `n` bytes of `src` into `dst`, whose
+ * room is *dn (compressBound(n) is enough); *dn gets the size. zlib counts
+ * in uInt, so more than 4 GiB goes in and comes out in several pieces.
+ * Returns zlib's status. */
+static int deflate_all(unsigned char *dst, uLongf *dn, const unsigned char *src, uLong n)
+{
+	const uInt most = (uInt)-1;
+	z_stream zs;
+	memset(&zs, 0, sizeof zs);
+	zs.zalloc = z_alloc;
+	zs.zfree = z_free;
+	int rc = deflateInit(&zs, 6);
+	if (rc != Z_OK)
+		return rc;
+	zs.next_in = (Bytef *)src;
+	zs.next_out = dst;
+	uLong in_left = n, out_left = *dn;
+	do {
+		if (zs.avail_in == 0) {
+			zs.avail_in = in_left > most ? most : (uInt)in_left;
+			in_left -= zs.avail_in;
+		}
+		if (zs.avail_out == 0) {
+			zs.avail_out = out_left > most ? most : (uInt)out_left;
+			out_left -= zs.avail_out;
+		}
+		rc = deflate(&zs, in_left ? Z_NO_FLUSH : Z_FINISH);
+	} while (rc == Z_OK && (zs.avail_out || out_left));
+	*dn = zs.total_out;
+	deflateEnd(&zs);
+	return rc == Z_STREAM_END ? Z_OK : rc == Z_OK ? Z_BUF_ERROR : rc;
+}
+
+static const char out_of_memory[] = "out of memory";
+
 /* PNG, rows filtered by the usual heuristic (of the five filters, the one
  * whose output has the smallest sum of magnitudes), deflated by zlib. The
  * colour tags follow POV-Ray: sRGB output gets gAMA 1/2.2 and an sRGB
@@ -224,7 +273,7 @@ static bool encode_png(Buf *b, int bits, int w, int h, int nch, const float *pix
 	if (!raw || !z) {
 		free(raw);
 		free(z);
-		*why = "out of memory";
+		*why = out_of_memory;
 		return false;
 	}
 	unsigned max = bits == 16 ? 65535u : 255u;
@@ -236,7 +285,7 @@ static bool encode_png(Buf *b, int bits, int w, int h, int nch, const float *pix
 		free(scratch);
 		free(raw);
 		free(z);
-		*why = "out of memory";
+		*why = out_of_memory;
 		return false;
 	}
 	for (int y = 0; y < h; y++) {
@@ -256,14 +305,16 @@ static bool encode_png(Buf *b, int bits, int w, int h, int nch, const float *pix
 	free(cur);
 	free(prev);
 	free(scratch);
-	int zrc = compress2(z, &z_n, raw, (uLong)raw_n, 6);
+	int zrc = deflate_all(z, &z_n, raw, (uLong)raw_n);
 	free(raw);
 	if (zrc != Z_OK) {
 		free(z);
-		*why = "deflate failed";
+		*why = zrc == Z_MEM_ERROR ? out_of_memory : "deflate failed";
 		return false;
 	}
-	png_chunk(b, "IDAT", z, z_n);
+	/* a chunk holds less than 2 GiB; readers take IDAT in any pieces */
+	for (uLongf at = 0; at < z_n; at += 1u << 30)
+		png_chunk(b, "IDAT", z + at, z_n - at < 1u << 30 ? z_n - at : 1u << 30);
 	free(z);
 	png_chunk(b, "IEND", NULL, 0);
 	return true;
@@ -335,7 +386,7 @@ static void exr_block(Buf *b, const unsigned char *raw, size_t n, int y, unsigne
 	for (size_t i = n - 1; i > 0; i--)
 		tmp[i] = (unsigned char)(tmp[i] - tmp[i - 1] + 128);
 	uLongf zn = zcap;
-	bool packed = compress2(z, &zn, tmp, (uLong)n, 6) == Z_OK && zn < n;
+	bool packed = deflate_all(z, &zn, tmp, (uLong)n) == Z_OK && zn < n;
 	put_le32(b, (uint32_t)y);
 	put_le32(b, (uint32_t)(packed ? zn : n));
 	put(b, packed ? z : raw, packed ? zn : n);
@@ -519,7 +570,7 @@ int img_write_gamma(const char *path, ImgType type, int bits, int w, int h, int 
 		bits = 8;
 
 	Buf b = {0};
-	const char *why = "out of memory";
+	const char *why = out_of_memory;
 	bool ok;
 	switch (type) {
 	case IMG_PNG: ok = encode_png(&b, bits, w, h, nch, pix, gamma, &why); break;
@@ -530,6 +581,8 @@ int img_write_gamma(const char *path, ImgType type, int bits, int w, int h, int 
 	}
 	if (!ok || b.failed) {
 		free(b.p);
+		if (b.failed || why == out_of_memory)
+			return fail(err, errlen, "out of memory writing '%s'", path);
 		return fail(err, errlen, "cannot write '%s': %s", path, why);
 	}
 
@@ -549,7 +602,7 @@ int img_write_gamma(const char *path, ImgType type, int bits, int w, int h, int 
 	char *tmp = NULL;
 	if (asprintf(&tmp, "%.*s.%s.tmpXXXXXX%s", dirlen, path, path + dirlen, ext) < 0) {
 		free(b.p);
-		return fail(err, errlen, "cannot write '%s': out of memory", path);
+		return fail(err, errlen, "out of memory writing '%s'", path);
 	}
 	int fd = mkstemps(tmp, (int)strlen(ext));
 	if (fd < 0) {

@@ -2,7 +2,8 @@
  *
  * options -> parse the scene -> analyse it and build the tracer -> render
  * -> write the image -> statistics. Exit status: 0 on success, 1 when the
- * scene or the render fails, 2 for a bad command line.
+ * scene or the render fails, 2 for a bad command line, 128 + the signal's
+ * number when SIGINT or SIGTERM stopped the render (doc/snell.1, SIGNALS).
  */
 #include <signal.h>
 #include <stdio.h>
@@ -28,8 +29,7 @@ static double now_s(void)
 
 static void on_signal(int sig)
 {
-	(void)sig;
-	render_interrupted = 1;
+	render_interrupted = sig;
 }
 
 static void catch_signals(void)
@@ -78,6 +78,11 @@ static int run(Options *o)
 	                     .threads = p.threads};
 	Tracer *tr = tracer_new(scene, &topt);
 	double t2 = now_s();
+	if (!tr) {
+		fprintf(stderr, "snell: error: out of memory preparing the scene for tracing\n");
+		scene_free(scene);
+		return 1;
+	}
 	if (o->trace_pixel) {
 		render_trace_pixel(tr, &scene->camera, &p, o->trace_x, o->trace_y, stdout);
 		tracer_free(tr);
@@ -91,14 +96,28 @@ static int run(Options *o)
 	double t3 = now_s();
 	int rc = 0;
 	char err[512];
-	if (!img) {
-		fprintf(stderr, "snell: %s\n", render_interrupted ? "render interrupted; no image written"
-		                                                 : "out of memory for the image");
+	/* A signal stops the render and its picture is thrown away; one that
+	 * comes while the file is written lets the (atomic) write finish. */
+	bool written = false;
+	if (render_interrupted) {
+		rc = 128 + render_interrupted;
+	} else if (!img) {
+		fprintf(stderr, "snell: error: out of memory for the %dx%d image\n", p.width, p.height);
 		rc = 1;
 	} else if (!o->output_off &&
 	           output_write(o, &scene->settings, img, p.width, p.height, err, sizeof err) != 0) {
 		fprintf(stderr, "snell: error: %s\n", err);
 		rc = 1;
+	} else {
+		written = !o->output_off;
+	}
+	int sig = render_interrupted;
+	if (sig) {
+		if (p.progress)
+			fputc('\n', stderr);
+		fprintf(stderr, "snell: stopped by %s; %s\n", sig == SIGINT ? "SIGINT" : "SIGTERM",
+		        written ? "the image had already been written" : "no image written");
+		rc = 128 + sig;
 	}
 	/* antialiasing is the sampler's effect, not the tracer's */
 	unsigned effects = tracer_effects(tr) | (p.antialias ? FX_ANTIALIASING : 0);

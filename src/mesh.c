@@ -19,6 +19,7 @@
  * hit_texture hook.
  */
 #include <stdlib.h>
+#include <string.h>
 #include "shapes.h"
 #include "stats.h"
 #include "diag.h"
@@ -431,8 +432,9 @@ Object *mesh_end(MeshBuilder *mb, int *ndegenerate)
 	int ci = 0;
 	for (TriChunk *c = mb->head; c; c = c->next) m->chunks[ci++] = c->t;
 	if (n > 0) {
-		/* build scratch: malloc'ed, but nothing between here and the frees
-		 * can raise a parse error */
+		/* build scratch: malloc'ed, so nothing between here and the frees
+		 * may raise a parse error (the nodes' arena copy is tried, not
+		 * demanded) */
 		BuildItem *items = malloc(sizeof *items * (size_t)n);
 		Node *nodes = malloc(sizeof *nodes * (size_t)(2 * n));
 		int *perm = malloc(sizeof *perm * (size_t)n);
@@ -466,11 +468,15 @@ Object *mesh_end(MeshBuilder *mb, int *ndegenerate)
 			*tri_at(m, k) = first;
 			perm[k] = -1;
 		}
-		m->nodes = arena_dup(&s->arena, nodes, sizeof *nodes * (size_t)nn);
+		m->nodes = arena_try_alloc(&s->arena, sizeof *nodes * (size_t)nn);
+		if (m->nodes)
+			memcpy(m->nodes, nodes, sizeof *nodes * (size_t)nn);
 		m->nnodes = nn;
 		free(items);
 		free(nodes);
 		free(perm);
+		if (!m->nodes)
+			diag_fatal("out of memory building a mesh");
 		m->size = fmax(shape_maxabs(m->nodes[0].lo), shape_maxabs(m->nodes[0].hi));
 		/* the same whisker as single triangles, for flat meshes */
 		double pad = 1e-9 * m->size;

@@ -46,14 +46,17 @@ static int fail(char *err, size_t errlen, const char *fmt, ...)
 	return -1;
 }
 
+/* Options are read before anything else is allocated or written, and what
+ * they hold is still reachable from the caller's Options, so running out of
+ * memory here may simply end the program. */
 static void *xrealloc(void *p, size_t n)
 {
-	p = realloc(p, n ? n : 1);
-	if (!p) {
-		fputs("snell: out of memory\n", stderr);
+	void *q = realloc(p, n ? n : 1);
+	if (!q) {
+		fputs("snell: error: out of memory reading the options\n", stderr);
 		exit(1);
 	}
-	return p;
+	return q;
 }
 
 static char *xstrdup(const char *s)

@@ -1453,20 +1453,25 @@ static void finish_settings(Parse *p)
 /* scene = { statement } ; */
 Scene *parse_scene(const Options *opt)
 {
-	Scene *volatile scene = scene_new();
-	Parse *volatile p = calloc(1, sizeof *p);
+	Scene *volatile scene = NULL;
+	Parse *volatile p = NULL;
 	jmp_buf jb;
 	jmp_buf *saved = diag_recovery;
 	diag_set_quiet(opt->quiet_all);
 	diag_stack_mark();
 	if (setjmp(jb)) {
 		diag_recovery = saved;
-		dir_free(p);
+		if (p)
+			dir_free(p);
 		free(p);
 		scene_free(scene);
 		return NULL;
 	}
 	diag_recovery = &jb;
+	scene = scene_new();
+	p = calloc(1, sizeof *p);
+	if (!p)
+		diag_fatal("out of memory");
 	dir_init(p, opt, scene);
 	predeclare_float(p, "image_width", opt->width);
 	predeclare_float(p, "image_height", opt->height);

@@ -20,6 +20,13 @@
 Scene *scene_new(void)
 {
 	Scene *s = calloc(1, sizeof *s);
+	/* The defaults below are the arena's first allocations, small enough
+	 * for its first block: once that exists they cannot fail, so no error
+	 * can unwind past a half-made Scene. */
+	if (s && !arena_try_alloc(&s->arena, 1)) {
+		free(s);
+		s = NULL;
+	}
 	if (!s)
 		diag_fatal("out of memory");
 	scene_default_camera(&s->camera);

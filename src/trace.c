@@ -308,6 +308,10 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	analyse(t);
 	t->bvh = bvh_build_mt(s->objects, s->nobjects, t->opt.threads);
 
+	if (!t->bvh) {
+		tracer_free(t);
+		return NULL;
+	}
 	t->cam_loc = s->camera.location;
 	for (int i = 0; i < s->nobjects && t->cam_ins.n < MAX_INTERIORS; i++) {
 		const ObjInfo *oi = info_of(t, s->objects[i]);
