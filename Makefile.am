@@ -334,6 +334,10 @@ TESTS += tests/render/determinism.test
 # builds, skips in others).
 TESTS += tests/render/alloc-fail.test
 
+# SIGINT and SIGTERM stop a long render within a second, exit 128 + the
+# signal and leave the existing output file alone (issue 9).
+TESTS += tests/render/signals.test
+
 # issue 2's done-when, end to end
 TESTS += tests/cli/done-when.test
 

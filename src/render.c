@@ -26,6 +26,11 @@
 #include "render.h"
 
 #define BLOCK 32
+/* Every worker runs on a thread of its own with this much stack: the
+ * tracer recurses once per trace level (up to 256), and the main thread's
+ * stack is whatever `ulimit -s` left it. The size is reserved, not used;
+ * pages are touched only as deep as rays go. */
+#define WORKER_STACK ((size_t)16 << 20)
 
 volatile sig_atomic_t render_interrupted;
 
@@ -83,6 +88,11 @@ static void jitter_at(double x, double y, double *jx, double *jy)
 static Px sample(Worker *w, double x, double y)
 {
 	const Job *j = w->job;
+	/* after a signal the rest of the block costs nothing; it is thrown away */
+	if (render_interrupted) {
+		Px none = {0, 0, 0, 0};
+		return none;
+	}
 	Ray r = camera_ray(j->cam, x, y, j->p->width, j->p->height);
 	Colour c = trace_camera_ray(j->tr, r, &w->st, NULL);
 	Px px = {(float)c.r, (float)c.g, (float)c.b, (float)c.t};
@@ -344,11 +354,21 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 	}
 	int started = 0;
 	if (ok) {
-		for (started = 1; started < nt; started++)
-			if (pthread_create(&tid[started], NULL, worker_main, &ws[started]) != 0)
+		pthread_attr_t attr;
+		bool sized = pthread_attr_init(&attr) == 0;
+		if (sized && pthread_attr_setstacksize(&attr, WORKER_STACK) != 0) {
+			pthread_attr_destroy(&attr);
+			sized = false;
+		}
+		/* workers that do not start leave their blocks to the others */
+		for (started = 0; started < nt; started++)
+			if (pthread_create(&tid[started], sized ? &attr : NULL, worker_main, &ws[started]) != 0)
 				break;
-		worker_main(&ws[0]);
-		for (int i = 1; i < started; i++)
+		if (sized)
+			pthread_attr_destroy(&attr);
+		if (started == 0)
+			worker_main(&ws[0]);
+		for (int i = 0; i < started; i++)
 			pthread_join(tid[i], NULL);
 	}
 	for (int i = 0; ws && i < nt; i++) {
