@@ -113,7 +113,7 @@ static double bytes_needed(const Options *o)
 static double bytes_available(void)
 {
 	long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
-	double have = pages > 0 && size > 0 ? (double)pages * size : 0;
+	double have = pages > 0 && size > 0 ? (double)pages * (double)size : 0;
 	struct rlimit r;
 	if (getrlimit(RLIMIT_AS, &r) == 0 && r.rlim_cur != RLIM_INFINITY &&
 	    (have == 0 || (double)r.rlim_cur < have))
