@@ -45,6 +45,10 @@
  * uses 2e10 for its own): it would swallow the tree's root, so its object
  * goes to the side list with the truly unbounded ones. */
 #define HUGE_COORD 1e10
+/* Up to this many objects a ray tests every object's box in turn instead
+ * of walking the tree: no stack, no ordering, fewer boxes (a tree of n
+ * has 2n - 1). */
+#define FLAT_MAX 8
 /* A subtree is worth a thread of its own from this many objects on. */
 #define PAR_MIN_OBJECTS 20000
 
@@ -60,6 +64,8 @@ _Static_assert(sizeof(Node) == 32, "BVH nodes are meant to be 32 bytes");
 struct Bvh {
 	Node *nodes;
 	int nnodes;
+	Node *flat;                    /* small trees: one box per object, in objs order */
+	int *leaf;                     /* objs[i] is in leaf node leaf[i] (no flat) */
 	const Object **objs;           /* tree objects in leaf order */
 	int nobjs;
 	const Object **unbounded;
@@ -495,6 +501,22 @@ Bvh *bvh_build_mt(Object *const *objs, int n, int threads)
 		for (int i = 0; i < np; i++)
 			b->objs[i] = objs[prims[i].index];
 		b->nobjs = np;
+		if (np <= FLAT_MAX) {
+			if (!(b->flat = calloc((size_t)np, sizeof *b->flat)))
+				goto fail;
+			for (int i = 0; i < np; i++) {
+				memcpy(b->flat[i].b[0], prims[i].b.lo, sizeof b->flat[i].b[0]);
+				memcpy(b->flat[i].b[1], prims[i].b.hi, sizeof b->flat[i].b[1]);
+				b->flat[i].index = i;
+				b->flat[i].count = 1;
+			}
+		} else {
+			if (!(b->leaf = malloc((size_t)np * sizeof *b->leaf)))
+				goto fail;
+			for (int i = 0; i < b->nnodes; i++)
+				for (int j = 0; j < b->nodes[i].count; j++)
+					b->leaf[b->nodes[i].index + j] = i;
+		}
 	}
 	free(prims);
 	return b;
@@ -509,6 +531,8 @@ void bvh_free(Bvh *b)
 	if (!b)
 		return;
 	free(b->nodes);
+	free(b->flat);
+	free(b->leaf);
 	free(b->objs);
 	free(b->unbounded);
 	free(b);
@@ -518,10 +542,12 @@ void bvh_free(Bvh *b)
  * worst relative error of (bound - org) * invdir in near and far together. */
 static const double FAR_SCALE = 1.0 + 2.0 * (3.0 * (DBL_EPSILON / 2)) / (1.0 - 3.0 * (DBL_EPSILON / 2));
 
-/* The ray as the slab test wants it: for each axis the origin, 1/dir, and
- * which of a node's six floats is the near and the far face. */
+/* The ray as the slab test wants it: for each axis the origin, 1/dir,
+ * 1/dir * FAR_SCALE (the far distances' bound, folded in once per ray:
+ * the same four roundings as scaling each far distance), and which of a
+ * node's six floats is the near and the far face. */
 typedef struct {
-	double o[3], inv[3];
+	double o[3], inv[3], invf[3];
 	int near[3], far[3];
 } SlabRay;
 
@@ -530,11 +556,11 @@ static inline bool box_hit(const Node *nd, const SlabRay *r, double tmin, double
 {
 	const float *b = &nd->b[0][0];
 	double x0 = (b[r->near[0]] - r->o[0]) * r->inv[0];
-	double x1 = (b[r->far[0]] - r->o[0]) * r->inv[0] * FAR_SCALE;
+	double x1 = (b[r->far[0]] - r->o[0]) * r->invf[0];
 	double y0 = (b[r->near[1]] - r->o[1]) * r->inv[1];
-	double y1 = (b[r->far[1]] - r->o[1]) * r->inv[1] * FAR_SCALE;
+	double y1 = (b[r->far[1]] - r->o[1]) * r->invf[1];
 	double z0 = (b[r->near[2]] - r->o[2]) * r->inv[2];
-	double z1 = (b[r->far[2]] - r->o[2]) * r->inv[2] * FAR_SCALE;
+	double z1 = (b[r->far[2]] - r->o[2]) * r->invf[2];
 	/* written so that a NaN distance changes nothing */
 	tmin = x0 > tmin ? x0 : tmin;
 	tmin = y0 > tmin ? y0 : tmin;
@@ -546,21 +572,60 @@ static inline bool box_hit(const Node *nd, const SlabRay *r, double tmin, double
 	return tmin <= tmax;
 }
 
+/* The box the traversal tests before visiting the tree object at
+ * position i: its own (flat) or its leaf's. */
+static const Node *box_of(const Bvh *b, int i)
+{
+	return b->flat ? &b->flat[i] : &b->nodes[b->leaf[i]];
+}
+
 bool bvh_traverse(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax,
                   BvhVisit visit, void *ctx)
 {
+	return bvh_traverse_hint(b, org, dir, tmin, tmax, visit, ctx, NULL);
+}
+
+bool bvh_traverse_hint(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax,
+                       BvhVisit visit, void *ctx, int *hint)
+{
+	/* the hinted object first, under the same box test the traversal
+	 * would give it (so an object is never seen outside its box) */
+	int first = hint ? *hint : -1;
+	if (first >= b->nunbounded + b->nobjs)
+		first = -1;
+	if (first >= 0 && first < b->nunbounded && visit(ctx, b->unbounded[first], tmax))
+		return true;
 	for (int i = 0; i < b->nunbounded; i++)
-		if (visit(ctx, b->unbounded[i], tmax))
+		if (i != first && visit(ctx, b->unbounded[i], tmax)) {
+			if (hint)
+				*hint = i;
 			return true;
+		}
 	if (b->nnodes == 0)
 		return false;
 
-	SlabRay r = {{org.x, org.y, org.z}, {1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z}, {0}, {0}};
+	SlabRay r = {{org.x, org.y, org.z}, {1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z}, {0}, {0}, {0}};
 	for (int k = 0; k < 3; k++) {
+		r.invf[k] = r.inv[k] * FAR_SCALE;
 		/* signbit, not inv < 0: 1/-0 is -inf, and the sign picks the near face */
 		int neg = signbit(r.inv[k]) != 0;
 		r.near[k] = 3 * neg + k;
 		r.far[k] = 3 * (1 - neg) + k;
+	}
+	double t;
+	first -= b->nunbounded;
+	if (first >= 0 && box_hit(box_of(b, first), &r, tmin, *tmax, &t) && visit(ctx, b->objs[first], tmax))
+		return true;
+	/* (an object the hint tried is visited again if the tree reaches it:
+	 * a visit must not change anything when it finds nothing) */
+	if (b->flat) {
+		for (int i = 0; i < b->nobjs; i++)
+			if (box_hit(&b->flat[i], &r, tmin, *tmax, &t) && visit(ctx, b->objs[i], tmax)) {
+				if (hint)
+					*hint = b->nunbounded + i;
+				return true;
+			}
+		return false;
 	}
 	/* Deferred subtrees with the distance at which the ray enters them, so
 	 * that one the ray cannot reach before the closest hit so far is
@@ -575,8 +640,11 @@ bool bvh_traverse(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax,
 		const Node *nd = &b->nodes[cur];
 		if (nd->count > 0) {
 			for (int i = 0; i < nd->count; i++)
-				if (visit(ctx, b->objs[nd->index + i], tmax))
+				if (visit(ctx, b->objs[nd->index + i], tmax)) {
+					if (hint)
+						*hint = b->nunbounded + nd->index + i;
 					return true;
+				}
 		} else {
 			int a = cur + 1, c = nd->index;
 			bool ha = box_hit(&b->nodes[a], &r, tmin, *tmax, &t0);

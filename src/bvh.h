@@ -62,6 +62,15 @@ void bvh_free(Bvh *b);
 bool bvh_traverse(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax,
                   BvhVisit visit, void *ctx);
 
+/* bvh_traverse for any-hit queries that tend to stop at the same object
+ * (shadow rays toward one light): *hint, when hint is not NULL and *hint
+ * >= 0, names an object to visit first (under the box test the traversal
+ * would give it); when a visit stops the traversal, *hint is set to that
+ * object. Start with *hint = -1. The answer is the same as bvh_traverse's;
+ * the hinted object may be visited twice when it finds nothing. */
+bool bvh_traverse_hint(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax,
+                       BvhVisit visit, void *ctx, int *hint);
+
 /* World-space box of o: its local box (ShapeOps.bounds) through o->xf, all
  * eight corners (a CSG's box is taken as already in world space, as
  * object_intersect ignores a CSG's xf). False if the object has no finite

@@ -240,6 +240,10 @@ typedef struct {
 	long visits;
 } Query;
 
+/* bvh_traverse_hint's hint, carried from ray to ray (and from tree to
+ * tree: a hint from another tree must be harmless) by check_ray. */
+static int any_hint = -1;
+
 static double nearest_on(const Object *o, const Ray *world, double tmin, double tmax)
 {
 	Ray r = *world;
@@ -321,6 +325,17 @@ static bool check_ray(const World *w, const Bvh *b, Ray r, double tmin, double t
 		bool got = bvh_traverse(b, r.o, r.d, tmin, &e, visit_any, &qa);
 		assert_int_equal(got, expect);
 		assert_int_equal(qa.hit != NULL, expect);
+		/* the same answer when the last blocker (of any earlier ray: a
+		 * stale hint) is tried first, and the hint follows the blocker */
+		Query qh = {r, tmin, NULL, 0};
+		e = ends[k];
+		int before = any_hint;
+		got = bvh_traverse_hint(b, r.o, r.d, tmin, &e, visit_any, &qh, &any_hint);
+		assert_int_equal(got, expect);
+		if (!got)
+			assert_int_equal(any_hint, before);
+		else
+			assert_true(any_hint >= 0);
 	}
 	return bhit != NULL;
 }
