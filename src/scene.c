@@ -216,13 +216,14 @@ int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
 {
 	if (o->csg != CSG_NONE)
 		return csg_intersect(o, r, tmin, tmax, out, max, st);
-	Ray lr = *r;
+	Ray lr;
 	if (o->xf) {
 		/* the direction keeps its length, so t means the same in both spaces */
 		lr.o = mat_point(&o->xf->inv, r->o);
 		lr.d = mat_dir(&o->xf->inv, r->d);
+		r = &lr;
 	}
-	int n = o->ops->intersect(o, &lr, tmin, tmax, out, max);
+	int n = o->ops->intersect(o, r, tmin, tmax, out, max);
 	if (st) {
 		st->isect_tests[o->ops->kind]++;
 		if (n > 0)

@@ -36,6 +36,7 @@
  */
 #include <float.h>
 #include <math.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -50,6 +51,7 @@
 #define MAX_LIGHT_CACHE 64      /* lights whose shadow is reused across layers */
 #define MAX_AREA_GRID 1024      /* area-light samples cached per shadow test */
 #define MAX_SHADOW_STEPS 256    /* transparent blockers crossed by one shadow ray */
+#define MAX_SHADOW_CACHE 64     /* lights whose last blocker is remembered */
 #define REL_ERR 1e-12           /* relative error bound of a hit point */
 
 enum { F_NO_SHADOW = 1, F_NO_IMAGE = 2, F_NO_REFLECTION = 4, F_DOUBLE_ILLUM = 8 };
@@ -57,6 +59,26 @@ enum { F_NO_SHADOW = 1, F_NO_IMAGE = 2, F_NO_REFLECTION = 4, F_DOUBLE_ILLUM = 8 
 typedef enum { K_CAMERA, K_REFLECT, K_REFRACT, K_TRANSMIT } RayKind;
 enum { H_REFL = 1, H_REFR = 2 };  /* what a ray's ancestry has done */
 static const char *const kind_names[] = {"camera", "reflected", "refracted", "transmitted"};
+
+/* fmax and fmin as glibc computes them (NaN yields the other argument,
+ * otherwise a > b ? a : b), inline: gcc calls libm for them. */
+static inline double maxd(double a, double b)
+{
+	if (a != a)
+		return b;
+	if (b != b)
+		return a;
+	return a > b ? a : b;
+}
+
+static inline double mind(double a, double b)
+{
+	if (a != a)
+		return b;
+	if (b != b)
+		return a;
+	return a < b ? a : b;
+}
 
 /* What an object inherits, resolved once. */
 typedef struct ObjInfo {
@@ -76,6 +98,8 @@ typedef struct { InteriorRef e[MAX_INTERIORS]; int n; } InteriorList;
 
 struct Tracer {
 	const Scene *scene;
+	unsigned long id;               /* unique per tracer, keys the shadow cache */
+	unsigned flag_mask;             /* F_* set on some object (0: no skips ever) */
 	TraceOptions opt;
 	unsigned effects;
 	int mtl;
@@ -149,7 +173,7 @@ static bool stack_opaque(const TextureStack *ts)
 
 static double vmaxabs(Vec3 v)
 {
-	return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z)));
+	return maxd(fabs(v.x), maxd(fabs(v.y), fabs(v.z)));
 }
 
 /* Opacity follows POV-Ray's bookkeeping, which decides how many shadow
@@ -171,6 +195,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 	flags |= (o->no_shadow ? F_NO_SHADOW : 0) | (o->no_image ? F_NO_IMAGE : 0) |
 	         (o->no_reflection ? F_NO_REFLECTION : 0) | (o->double_illuminate ? F_DOUBLE_ILLUM : 0);
 	ObjInfo *oi = &t->info[t->ninfo];
+	t->flag_mask |= flags;
 	oi->obj = o;
 	oi->tex = tex;
 	oi->interior = in;
@@ -185,7 +210,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 	oi->shadow_stop = stop >= 0 ? stop : oi->opaque;
 	oi->index = t->ninfo;
 	Vec3 lo, hi;
-	oi->scale = bvh_object_bounds(o, &lo, &hi) ? fmax(vmaxabs(lo), vmaxabs(hi)) : 0;
+	oi->scale = bvh_object_bounds(o, &lo, &hi) ? maxd(vmaxabs(lo), vmaxabs(hi)) : 0;
 	if (!isfinite(oi->scale))
 		oi->scale = 0;
 	size_t i = ptr_hash(o) & t->hmask;
@@ -267,7 +292,9 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	Tracer *t = calloc(1, sizeof *t);
 	if (!t)
 		return NULL;
+	static atomic_ulong next_id = 1;
 	t->scene = s;
+	t->id = atomic_fetch_add(&next_id, 1);
 	if (opt)
 		t->opt = *opt;
 	else
@@ -342,28 +369,27 @@ typedef struct {
 	const Tracer *t;
 	const Ray *r;
 	double tmin;
-	unsigned skip;
+	unsigned skip;                  /* F_* to skip, already masked by flag_mask */
 	Stats *st;
 	Hit *best;
 	bool found;
 } FindCtx;
 
+/* Objects are only looked up (info_of) when some object carries a flag
+ * this ray skips; the hit's information is found once, at the end. */
 static bool visit_nearest(void *vc, const Object *o, double *tmax)
 {
 	FindCtx *c = vc;
-	const ObjInfo *top = info_of(c->t, o);
-	if (top->flags & c->skip)
+	if (c->skip && (info_of(c->t, o)->flags & c->skip))
 		return false;
 	Isect buf[ISECT_MAX];
 	int n = object_intersect(o, c->r, c->tmin, *tmax, buf, ISECT_MAX, c->st);
 	for (int i = 0; i < n; i++) {
 		if (!(buf[i].t > c->tmin && buf[i].t < *tmax))
 			continue;
-		const ObjInfo *oi = info_of(c->t, buf[i].obj);
-		if (oi->flags & c->skip)
+		if (c->skip && (info_of(c->t, buf[i].obj)->flags & c->skip))
 			continue;
 		c->best->is = buf[i];
-		c->best->info = oi;
 		*tmax = buf[i].t;
 		c->found = true;
 	}
@@ -374,41 +400,45 @@ static bool visit_nearest(void *vc, const Object *o, double *tmax)
 static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax,
                          unsigned skip, Hit *h, Stats *st)
 {
-	FindCtx c = {t, r, tmin, skip, st, h, false};
+	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, h, false};
 	if (t->bvh) {
 		bvh_traverse(t->bvh, r->o, r->d, tmin, &tmax, visit_nearest, &c);
 	} else {
 		for (int i = 0; i < t->scene->nobjects; i++)
 			visit_nearest(&c, t->scene->objects[i], &tmax);
 	}
-	if (c.found)
+	if (c.found) {
 		h->p = v3madd(r->o, r->d, h->is.t);
+		h->info = info_of(t, h->is.obj);
+	}
 	return c.found;
 }
 
 static bool visit_any(void *vc, const Object *o, double *tmax)
 {
 	FindCtx *c = vc;
-	if (info_of(c->t, o)->flags & c->skip)
+	if (c->skip && (info_of(c->t, o)->flags & c->skip))
 		return false;
 	Isect buf[ISECT_MAX];
 	int n = object_intersect(o, c->r, c->tmin, *tmax, buf, ISECT_MAX, c->st);
 	for (int i = 0; i < n; i++)
 		if (buf[i].t > c->tmin && buf[i].t < *tmax &&
-		    !(info_of(c->t, buf[i].obj)->flags & c->skip)) {
+		    !(c->skip && (info_of(c->t, buf[i].obj)->flags & c->skip))) {
 			c->found = true;
 			return true;
 		}
 	return false;
 }
 
-/* Is anything (not flagged `skip`) in (tmin, tmax)? Stops at the first. */
+/* Is anything (not flagged `skip`) in (tmin, tmax)? Stops at the first.
+ * hint (may be NULL): the BVH position of the blocker found last time,
+ * tried first and updated (bvh_traverse_hint). */
 static bool find_any(const Tracer *t, const Ray *r, double tmin, double tmax,
-                     unsigned skip, Stats *st)
+                     unsigned skip, Stats *st, int *hint)
 {
-	FindCtx c = {t, r, tmin, skip, st, NULL, false};
+	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, NULL, false};
 	if (t->bvh)
-		return bvh_traverse(t->bvh, r->o, r->d, tmin, &tmax, visit_any, &c);
+		return bvh_traverse_hint(t->bvh, r->o, r->d, tmin, &tmax, visit_any, &c, hint);
 	for (int i = 0; i < t->scene->nobjects && !c.found; i++)
 		visit_any(&c, t->scene->objects[i], &tmax);
 	return c.found;
@@ -421,9 +451,9 @@ static bool find_any(const Tracer *t, const Ray *r, double tmin, double tmax,
  * point itself and the object's own size). */
 static double hit_error(const Hit *h, const Ray *r)
 {
-	double m = fmax(fmax(vmaxabs(h->p), vmaxabs(r->o)),
-	                fmax(fabs(h->is.t) * vmaxabs(r->d), h->info->scale));
-	return fmax(REL_ERR * m, DBL_MIN);
+	double m = maxd(maxd(vmaxabs(h->p), vmaxabs(r->o)),
+	                maxd(fabs(h->is.t) * vmaxabs(r->d), h->info->scale));
+	return maxd(REL_ERR * m, DBL_MIN);
 }
 
 /* Start a new ray at p, just off the surface on the side `dir` leaves to. */
@@ -523,7 +553,31 @@ static bool is_dark(RGB c)
 
 /* One shadow ray from p (already off the surface) toward the light, with
  * POV-Ray's restart after each transparent blocker (TracePointLightShadowRay). */
-static RGB shadow_ray(Ctx *c, Vec3 p, Vec3 dir, double depth, RGB col, const InteriorList *in0)
+/* The last opaque blocker of each light's shadow rays, per thread: the
+ * blocker of the previous shadow ray toward the same light is tried
+ * first, as POV-Ray does (neighbouring points mostly share their
+ * shadows). The answer is the same with or without it. */
+typedef struct {
+	unsigned long tracer;           /* Tracer.id the entries belong to */
+	int last[MAX_SHADOW_CACHE];     /* BVH positions, -1 = none */
+} ShadowCache;
+static _Thread_local ShadowCache shadow_cache;
+
+static int *shadow_slot(const Tracer *t, const Light *l)
+{
+	int li = (int)(l - t->scene->lights);
+	if (li < 0 || li >= MAX_SHADOW_CACHE)
+		return NULL;
+	if (shadow_cache.tracer != t->id) {
+		for (int i = 0; i < MAX_SHADOW_CACHE; i++)
+			shadow_cache.last[i] = -1;
+		shadow_cache.tracer = t->id;
+	}
+	return &shadow_cache.last[li];
+}
+
+static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
+                      const InteriorList *in0)
 {
 	const Tracer *t = c->t;
 	if (!t->any_caster) {
@@ -533,7 +587,7 @@ static RGB shadow_ray(Ctx *c, Vec3 p, Vec3 dir, double depth, RGB col, const Int
 	if (t->all_opaque) {
 		c->st->shadow_rays++;
 		Ray r = {p, dir};
-		if (find_any(t, &r, 0, depth * (1 - 1e-9), F_NO_SHADOW, c->st)) {
+		if (find_any(t, &r, 0, depth * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l))) {
 			c->st->shadow_hits++;
 			return rgb(0, 0, 0);
 		}
@@ -603,7 +657,7 @@ static RGB area_sample(AreaCtx *a, int u, int v)
 	if (l->circular) {
 		ju = ju / (l->n1 - 1) - 0.5 + 0.001;
 		jv = jv / (l->n2 - 1) - 0.5 + 0.001;
-		double s = fmax(fabs(ju), fabs(jv)) / sqrt(ju * ju + jv * jv);
+		double s = maxd(fabs(ju), fabs(jv)) / sqrt(ju * ju + jv * jv);
 		off = v3add(v3scale(a->axis1, ju * s), v3scale(a->axis2, jv * s));
 	} else {
 		Vec3 o1 = l->n1 > 1 ? v3scale(a->axis1, ju / (l->n1 - 1) - 0.5) : v3(0, 0, 0);
@@ -614,7 +668,7 @@ static RGB area_sample(AreaCtx *a, int u, int v)
 	double depth;
 	shade_light_geometry(l, a->p, off, &dir, &depth);
 	Vec3 o = offset_origin(a->p, a->ng, a->err, dir);
-	RGB r = shadow_ray(a->c, o, dir, depth, a->col, a->ins);
+	RGB r = shadow_ray(a->c, l, o, dir, depth, a->col, a->ins);
 	a->grid[slot] = r;
 	a->key[slot] = cell + 1;
 	return r;
@@ -698,7 +752,7 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 			col = area_shadow(c, l, sf->h->p, sf->ng, sf->err, lr->dir, col, sf->ins,
 			                  sf->level * 131 + li * 7);
 		else
-			col = shadow_ray(c, offset_origin(sf->h->p, sf->ng, sf->err, lr->dir),
+			col = shadow_ray(c, l, offset_origin(sf->h->p, sf->ng, sf->err, lr->dir),
 			                 lr->dir, lr->depth, col, sf->ins);
 	}
 	if (li < MAX_LIGHT_CACHE) {
@@ -909,14 +963,14 @@ static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weig
 		fil = rgb_mul(fil, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
 		if (f->conserve_energy && nrx > 0) {
 			RGB R = rx[nrx - 1].r;
-			fil = rgb_mul(fil, rgb(fmin(1, 1 - R.r), fmin(1, 1 - R.g), fmin(1, 1 - R.b)));
+			fil = rgb_mul(fil, rgb(mind(1, 1 - R.r), mind(1, 1 - R.g), mind(1, 1 - R.b)));
 		}
-		trans = fmin(1, fabs(rgb_grey(fil)));
+		trans = mind(1, fabs(rgb_grey(fil)));
 	}
 
 	bool tir = false;
 	if (trans > t->adc && t->q_refract) {
-		double w1 = fmax(fabs(fil.r), fmax(fabs(fil.g), fabs(fil.b)));
+		double w1 = maxd(fabs(fil.r), maxd(fabs(fil.g), fabs(fil.b)));
 		Colour T;
 		tir = refract_ray(&sf, N, weight * w1, alpha_bg, &T);
 		RGB A = rgb(1, 1, 1);
@@ -950,8 +1004,8 @@ static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weig
 			Colour m = reflect_ray(&sf, N, N, rx[i].w);
 			RGB add;
 			if (rx[i].ex != 1)
-				add = rgb(R.r * pow(fmax(m.r, 0), rx[i].ex), R.g * pow(fmax(m.g, 0), rx[i].ex),
-				          R.b * pow(fmax(m.b, 0), rx[i].ex));
+				add = rgb(R.r * pow(maxd(m.r, 0), rx[i].ex), R.g * pow(maxd(m.g, 0), rx[i].ex),
+				          R.b * pow(maxd(m.b, 0), rx[i].ex));
 			else
 				add = rgb_mul(R, rgb_of(m));
 			res.r += add.r;
@@ -983,7 +1037,7 @@ static Colour sky(const Tracer *t, bool alpha_bg)
 		bg.f = bg.t = 0;
 	double att = 1 - bg.f - bg.t;
 	RGB fil = rgb(bg.r * bg.f + bg.t, bg.g * bg.f + bg.t, bg.b * bg.f + bg.t);
-	return (Colour){bg.r * att, bg.g * att, bg.b * att, 0, fmin(1, fabs(rgb_grey(fil)))};
+	return (Colour){bg.r * att, bg.g * att, bg.b * att, 0, mind(1, fabs(rgb_grey(fil)))};
 }
 
 /* TraceRay: `level` is the trace level the ray is started at; the hit is
