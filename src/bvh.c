@@ -30,6 +30,10 @@
 
 #include "bvh.h"
 
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+#include <emmintrin.h>
+#endif
+
 /* Box tests a ray may defer; the build keeps the depth below this. */
 #define STACK_SIZE 128
 /* Beyond this depth the SAH gives way to median splits, which halve the
@@ -572,6 +576,34 @@ static inline bool box_hit(const Node *nd, const SlabRay *r, double tmin, double
 	return tmin <= tmax;
 }
 
+/* box_hit for two nodes at once, a in the low lane and c in the high one:
+ * the same operations on each lane in the same order, so the same
+ * answers and entry distances to the bit (maxpd/minpd keep the second
+ * operand on NaN, as the scalar selects do). Returns bit 0 for a and bit 1
+ * for c. */
+static inline int box_hit2(const Node *na, const Node *nc, const SlabRay *r, double tmin,
+                           double tmax, double *ea, double *ec)
+{
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+	const float *fa = &na->b[0][0], *fc = &nc->b[0][0];
+	__m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
+	for (int k = 0; k < 3; k++) {
+		__m128d o = _mm_set1_pd(r->o[k]);
+		__m128d n = _mm_set_pd(fc[r->near[k]], fa[r->near[k]]);
+		__m128d f = _mm_set_pd(fc[r->far[k]], fa[r->far[k]]);
+		__m128d t0 = _mm_mul_pd(_mm_sub_pd(n, o), _mm_set1_pd(r->inv[k]));
+		__m128d t1 = _mm_mul_pd(_mm_sub_pd(f, o), _mm_set1_pd(r->invf[k]));
+		lo = _mm_max_pd(t0, lo);
+		hi = _mm_min_pd(t1, hi);
+	}
+	_mm_storel_pd(ea, lo);
+	_mm_storeh_pd(ec, lo);
+	return _mm_movemask_pd(_mm_cmple_pd(lo, hi));
+#else
+	return box_hit(na, r, tmin, tmax, ea) | box_hit(nc, r, tmin, tmax, ec) << 1;
+#endif
+}
+
 /* The box the traversal tests before visiting the tree object at
  * position i: its own (flat) or its leaf's. */
 static const Node *box_of(const Bvh *b, int i)
@@ -647,8 +679,8 @@ bool bvh_traverse_hint(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tm
 				}
 		} else {
 			int a = cur + 1, c = nd->index;
-			bool ha = box_hit(&b->nodes[a], &r, tmin, *tmax, &t0);
-			bool hc = box_hit(&b->nodes[c], &r, tmin, *tmax, &t1);
+			int m = box_hit2(&b->nodes[a], &b->nodes[c], &r, tmin, *tmax, &t0, &t1);
+			bool ha = m & 1, hc = m >> 1;
 			if (ha && hc) {
 				/* nearer child first */
 				if (t1 < t0) {
