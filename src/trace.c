@@ -1105,18 +1105,17 @@ Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 	Ctx c = {t, st, log, ray_seed(&r)};
 	st->camera_rays++;
 	r.d = v3norm(r.d);
+	/* the interiors holding the camera, found once (not copied per ray) */
+	if (r.o.x == t->cam_loc.x && r.o.y == t->cam_loc.y && r.o.z == t->cam_loc.z)
+		return trace_ray(&c, r, 0, 1.0, K_CAMERA, 0, &t->cam_ins, t->opt.alpha);
+	/* orthographic cameras start every ray somewhere else */
 	InteriorList ins;
-	if (r.o.x == t->cam_loc.x && r.o.y == t->cam_loc.y && r.o.z == t->cam_loc.z) {
-		ins = t->cam_ins;
-	} else {
-		/* orthographic cameras start every ray somewhere else */
-		ins.n = 0;
-		const Scene *s = t->scene;
-		for (int i = 0; i < s->nobjects; i++)
-			if (object_inside(s->objects[i], r.o)) {
-				const ObjInfo *oi = info_of(t, s->objects[i]);
-				ins_push(&ins, oi->ikey, oi->interior);
-			}
-	}
+	ins.n = 0;
+	const Scene *s = t->scene;
+	for (int i = 0; i < s->nobjects; i++)
+		if (object_inside(s->objects[i], r.o)) {
+			const ObjInfo *oi = info_of(t, s->objects[i]);
+			ins_push(&ins, oi->ikey, oi->interior);
+		}
 	return trace_ray(&c, r, 0, 1.0, K_CAMERA, 0, &ins, t->opt.alpha);
 }
