@@ -6,12 +6,18 @@ AC_CONFIG_MACRO_DIR([m4])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
 AM_SILENT_RULES([yes])
 
+dnl Default optimisation (CFLAGS given to configure replace it): -O3
+dnl renders the bench scenes 6-10% faster than the usual -O2, with
+dnl bit-identical pictures.
+AS_IF([test "x${CFLAGS+set}" != xset], [CFLAGS="-g -O3"])
 AC_PROG_CC
 AC_PROG_CXX
 AM_PROG_AR
 AC_PROG_RANLIB
 
-AX_CFLAGS="-std=c11 -Wall -Wextra"
+dnl -fno-math-errno: nothing reads errno after a maths call, and without
+dnl the errno path sqrt and friends inline (same results).
+AX_CFLAGS="-std=c11 -Wall -Wextra -fno-math-errno"
 AC_SUBST([AX_CFLAGS])
 
 AC_ARG_ENABLE([sanitizers],
