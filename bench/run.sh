@@ -20,10 +20,14 @@
 # Usage: bench/run.sh [--quick] [--res WxH] [--runs N] [--threads N]
 #          [--sizes "1000 10000 ..."] [--scale-res WxH] [--scale-runs N]
 #          [--only scenes,scaling,threads,startup,bvh] [--snell PATH]
-#          [--povray PATH] [--keep DIR] [--markdown]
+#          [--build DIR] [--povray PATH] [--keep DIR] [--markdown]
 # --quick is a smoke run of about a minute (320x240, one run, 1k and 10k
-# spheres). Without a built snell (src/snell) only POV-Ray's columns are
-# filled. Needs povray, idiff (openimageio-tools), /usr/bin/time, python3.
+# spheres). The snell measured is --snell PATH, or DIR/src/snell for
+# --build DIR, or $SNELL; else src/snell under the current folder (so run
+# it from a build folder: cd build && ../snell/bench/run.sh); else
+# src/snell in the source tree (an in-tree build). Without a built snell only POV-Ray's columns
+# are filled. Needs povray, idiff (openimageio-tools), /usr/bin/time,
+# python3 (and a C compiler for the BVH part).
 set -u
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -36,7 +40,7 @@ sizes="1000 10000 100000 1000000"
 scale_res=640x480
 scale_runs=1
 only=scenes,scaling,threads,startup,bvh
-snell=${SNELL:-$top/src/snell}
+snell=${SNELL:-}
 povray=${POVRAY:-povray}
 keep=
 markdown=
@@ -56,6 +60,7 @@ while [ $# -gt 0 ]; do
 	--scale-runs) scale_runs=$2; shift ;;
 	--only) only=$2; shift ;;
 	--snell) snell=$2; shift ;;
+	--build) snell=$2/src/snell; shift ;;
 	--povray) povray=$2; shift ;;
 	--keep) keep=$2; shift ;;
 	--markdown) markdown=--markdown ;;
@@ -72,10 +77,20 @@ done
 for tool in "$povray" idiff /usr/bin/time python3; do
 	command -v "$tool" >/dev/null || die "'$tool' not found (apt install povray openimageio-tools time python3)"
 done
+if [ -z "$snell" ]; then
+	# a build folder (out of tree) first, then an in-tree build
+	for cand in "$PWD/src/snell" "$top/src/snell"; do
+		if [ -x "$cand" ]; then
+			snell=$cand
+			break
+		fi
+	done
+	[ -n "$snell" ] || snell="$PWD/src/snell"
+fi
 have_snell=1
 if [ ! -x "$snell" ]; then
 	have_snell=0
-	echo "note: no snell at $snell (build it, or pass --snell); only POV-Ray is measured" >&2
+	echo "note: no snell at $snell (run from a build folder, or pass --build DIR or --snell PATH); only POV-Ray is measured" >&2
 fi
 
 if [ -n "$keep" ]; then
