@@ -11,7 +11,8 @@
 #             and render time and peak memory per size, for both (snell's
 #             from --stats JSON, POV-Ray's from its own statistics).
 #   threads   snell on one scene with 1 thread and with --threads threads.
-#   startup   snell (and POV-Ray) on an empty scene at 1x1, median wall.
+#   startup   snell (and POV-Ray) on an empty scene at 1x1, median wall
+#             of 11 (10 of them timed without /usr/bin/time around them).
 #   bvh       bench/bvh_bench.c, the tree
 #             alone at the --sizes, compiled against src/libsnell.a.
 # Wall times include process start-up and writing the image, as a user sees
@@ -125,10 +126,22 @@ render() {
 	else
 		cmd=("$snell" "${args[@]}" "--stats=$log.json")
 	fi
-	local t0=$EPOCHREALTIME
-	/usr/bin/time -f '%M %U %S' -o "$log.mem" "${cmd[@]}" >"$log.out" 2>"$log.err" </dev/null
-	local rc=$?
-	local t1=$EPOCHREALTIME
+	local t0 t1 rc
+	if [ "$part" = startup ] && [ "$run" -gt 1 ]; then
+		# /usr/bin/time is a process of its own and adds ~10 ms of fork
+		# and exec (it reports /bin/true at 13 ms): start-up runs after
+		# the first (which gives the peak memory) are timed bare
+		rm -f "$log.mem"
+		t0=$EPOCHREALTIME
+		"${cmd[@]}" >"$log.out" 2>"$log.err" </dev/null
+		rc=$?
+		t1=$EPOCHREALTIME
+	else
+		t0=$EPOCHREALTIME
+		/usr/bin/time -f '%M %U %S' -o "$log.mem" "${cmd[@]}" >"$log.out" 2>"$log.err" </dev/null
+		rc=$?
+		t1=$EPOCHREALTIME
+	fi
 	local status=ok
 	[ $rc -eq 0 ] && [ -s "$png" ] || status=failed:$rc
 	python3 - "$part" "$name" "$who" "$run" "$t0" "$t1" "$log" "$status" "$png" >>"$raw" <<'EOF'
