@@ -14,9 +14,16 @@ import sys
 from collections import defaultdict
 
 markdown = "--markdown" in sys.argv
-paths = [a for a in sys.argv[1:] if a != "--markdown"]
+args = [a for a in sys.argv[1:] if a != "--markdown"]
+# --res WxH: the scenes' resolution; the speed goal is set at 1024x768
+res = None
+if "--res" in args:
+    i = args.index("--res")
+    res = args[i + 1] if i + 1 < len(args) else None
+    del args[i:i + 2]
+paths = args
 if len(paths) != 2:
-    sys.exit("usage: report.py [--markdown] results.tsv compare.tsv")
+    sys.exit("usage: report.py [--markdown] [--res WxH] results.tsv compare.tsv")
 
 runs = defaultdict(list)          # (part, scene, renderer) -> [row dict]
 failed = defaultdict(int)
@@ -92,7 +99,8 @@ for s in scene_names:
                  fmt(pt), fmt(st), fmt(pc), fmt(sc), fmt(pm / 1024, ".1f"), fmt(sm / 1024, ".1f"),
                  fmt(q[0], ".1f"), fmt(q[1], ".2f")])
     if not math.isnan(ratio):
-        goals.append(("%s: snell >= 3x faster than POV-Ray at >= 40 dB" % s,
+        where = "" if res in (None, "1024x768") else " (here at %s; the goal is at 1024x768)" % res
+        goals.append(("%s: snell >= 3x faster than POV-Ray at >= 40 dB%s" % (s, where),
                       ratio >= 3 and q[0] >= 40, "%.2fx, %s dB" % (ratio, fmt(q[0], ".1f"))))
 if rows:
     table("Scenes (median wall s; trace s = render loop only; CPU s = user+sys; peak MB; PSNR of snell vs POV-Ray)",

@@ -253,6 +253,6 @@ if want startup; then
 fi
 
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
-python3 "$here/report.py" $markdown "$raw" "$work/compare.tsv"
+python3 "$here/report.py" $markdown --res "$res" "$raw" "$work/compare.tsv"
 [ -n "$keep" ] && echo "images, logs and raw figures kept in $work"
 exit 0
