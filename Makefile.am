@@ -2,7 +2,8 @@
 # in src/; the groups below only say who depends on whom.
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = $(AX_CFLAGS)
-AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) -I$(top_srcdir)/src -DPOV_INCLUDE_DIR_DEFAULT='"$(POV_INCLUDE_DIR)"'
+AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) -I$(top_srcdir)/src -DPOV_INCLUDE_DIR_DEFAULT='"$(POV_INCLUDE_DIR)"' \
+	-DSNELL_MODULE_DIR='"$(modulesdir)"'
 
 bin_PROGRAMS = src/snell src/snell-compare
 noinst_LIBRARIES = src/libsnell.a
@@ -29,14 +30,25 @@ TRACER_SRC = \
 # Options, images, statistics output.
 IO_SRC = \
 	src/options.h src/options.c \
-	src/image.h src/image.c src/image_oiio.cc
+	src/image.h src/image.c src/image_bridge.h
 
 src_libsnell_a_SOURCES = $(FRONTEND_SRC) $(TRACER_SRC) $(IO_SRC)
 
+# Image files go through OpenImageIO, whose Debian build loads ~260 shared
+# libraries (~0.4 s) -- too slow to link into a renderer that must start in
+# milliseconds. So image_oiio.cc, the only C++, is a shared module that
+# image.c opens with dlopen when a picture is to be written or read. It is
+# installed in $(pkglibdir); in the build tree image.c finds it beside the
+# program.
+modulesdir = $(pkglibdir)
+modules_PROGRAMS = src/snell-oiio.so
+src_snell_oiio_so_SOURCES = src/image_oiio.cc src/image_bridge.h src/image.h
+src_snell_oiio_so_CXXFLAGS = $(AM_CXXFLAGS) -fPIC -fvisibility=hidden
+src_snell_oiio_so_LDFLAGS = -shared
+src_snell_oiio_so_LDADD = $(OIIO_LIBS)
+
 src_snell_SOURCES = src/main.c src/render.c src/render.h src/output.c src/output.h
-# snell writes its images itself (image.c, on zlib) and must not link
-# OpenImageIO: loading Debian's build of it costs about a second at start-up.
-src_snell_LDADD = src/libsnell.a -lz -lm
+src_snell_LDADD = src/libsnell.a -lm
 # A test build (--enable-alloc-inject) routes every allocation snell's own
 # code makes through alloc_inject.c, which can fail the N-th one.
 if ALLOC_INJECT
@@ -45,8 +57,7 @@ src_snell_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup
 endif
 
 src_snell_compare_SOURCES = src/compare.c
-src_snell_compare_LDADD = src/libsnell.a $(OIIO_LIBS) -lz -lm
-src_snell_compare_LINK = $(CXXLINK)
+src_snell_compare_LDADD = src/libsnell.a -lm
 
 AM_CXXFLAGS = -std=c++17 -Wall -Wextra $(OIIO_CFLAGS)
 
@@ -245,11 +256,12 @@ check_PROGRAMS += tests/unit/test_options tests/unit/test_image
 TESTS += tests/unit/test_options tests/unit/test_image
 tests_unit_test_options_SOURCES = tests/unit/test_options.c
 tests_unit_test_options_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
-tests_unit_test_options_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lz -lm
+tests_unit_test_options_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
+# the test is not beside the module, so it is told where it is
 tests_unit_test_image_SOURCES = tests/unit/test_image.c
+tests_unit_test_image_CPPFLAGS = $(AM_CPPFLAGS) -DTEST_MODULE='"$(abs_top_builddir)/src/snell-oiio.so"'
 tests_unit_test_image_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
-tests_unit_test_image_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lz -lm
-tests_unit_test_image_LINK = $(CXXLINK)
+tests_unit_test_image_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
 endif
 
 # Front end: exact token and diagnostic cases, one data file each (input,
@@ -262,8 +274,7 @@ DIAG_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/front-driver.sh
 AM_DIAG_LOG_FLAGS = $(top_builddir)/tests/frontcheck
 check_PROGRAMS += tests/frontcheck
 tests_frontcheck_SOURCES = tests/frontcheck.c
-tests_frontcheck_LDADD = src/libsnell.a $(OIIO_LIBS) -lm
-tests_frontcheck_LINK = $(CXXLINK)
+tests_frontcheck_LDADD = src/libsnell.a -lm
 FRONT_TESTS = \
 	tests/lexer/bom-words.tok \
 	tests/lexer/comments.tok \
@@ -318,12 +329,10 @@ check_PROGRAMS += tests/unit/test_lexer tests/unit/test_expr
 TESTS += tests/unit/test_lexer tests/unit/test_expr
 tests_unit_test_lexer_SOURCES = tests/unit/test_lexer.c
 tests_unit_test_lexer_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
-tests_unit_test_lexer_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
-tests_unit_test_lexer_LINK = $(CXXLINK)
+tests_unit_test_lexer_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
 tests_unit_test_expr_SOURCES = tests/unit/test_expr.c
 tests_unit_test_expr_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
-tests_unit_test_expr_LDADD = src/libsnell.a $(OIIO_LIBS) $(CMOCKA_LIBS) -lm
-tests_unit_test_expr_LINK = $(CXXLINK)
+tests_unit_test_expr_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
 endif
 
 # Threads and partial renders give identical pixels (issue 5).

@@ -37,10 +37,9 @@ AX_PTHREAD_FLAGS="-pthread"
 CFLAGS="$CFLAGS -pthread"
 LDFLAGS="$LDFLAGS -pthread"
 AC_SEARCH_LIBS([sqrt], [m])
-dnl image.c writes PNGs with zlib (snell does not link OpenImageIO).
-AC_CHECK_HEADER([zlib.h], [], [AC_MSG_ERROR([zlib (zlib.h) is required])])
-AC_SEARCH_LIBS([compress2], [z], [], [AC_MSG_ERROR([zlib is required])])
-
+dnl Images go through OpenImageIO, in a module (snell-oiio.so) that image.c
+dnl loads with dlopen when it is needed, so snell does not link it.
+AC_SEARCH_LIBS([dlopen], [dl], [], [AC_MSG_ERROR([dlopen is required])])
 PKG_CHECK_MODULES([OIIO], [OpenImageIO])
 PKG_CHECK_MODULES([CMOCKA], [cmocka], [have_cmocka=yes], [have_cmocka=no])
 AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])

@@ -4,8 +4,9 @@
  * default with --enable-sanitizers). The link wraps malloc, calloc,
  * realloc, strdup, strndup and asprintf for snell's own objects, so every
  * allocation any file in src/ makes comes through here, whoever wrote the
- * call and whether or not it goes through a helper; the C library's and
- * zlib's internal allocations do not.
+ * call and whether or not it goes through a helper; the C library's
+ * internal allocations and OpenImageIO's (in the snell-oiio.so module, which
+ * is linked on its own) do not.
  *
  * SNELL_FAIL_ALLOC=N makes the N-th allocation (counting from 1) return
  * NULL, once; the ones after it succeed, so the cleanup that follows runs

@@ -1,7 +1,8 @@
-/* image.h: image files. image.c writes them (its own encoders on zlib, so
- * that snell never loads OpenImageIO); image_oiio.cc reads them through
- * OpenImageIO, in C++ behind this plain C interface, for snell-compare and
- * the tests. */
+/* image.h: image files, written and read through OpenImageIO. The C++ that
+ * talks to it (image_oiio.cc) is a module of its own, snell-oiio.so, which
+ * image.c loads only when a picture is written or read, so that a program
+ * using this plain C interface does not pay OpenImageIO's load time at
+ * start-up. */
 #ifndef SNELL_IMAGE_H
 #define SNELL_IMAGE_H
 

@@ -94,8 +94,8 @@ int output_write(const Options *o, const Settings *s, const float *rgbt, int w, 
 }
 
 /* Bytes the run will hold at its peak: the render buffer (r, g, b, t
- * floats), and when a file is written the encoded copy, the raw rows, the
- * compressed rows and the file in memory. */
+ * floats), and when a file is written the encoded copy, the quantised
+ * samples and the file in memory (in a buffer that grows by doubling). */
 static double bytes_needed(const Options *o)
 {
 	double px = (double)o->width * o->height, need = px * 4 * sizeof(float);

@@ -28,7 +28,8 @@ elif [ ! -f "$work/config.h" ]; then
 fi
 
 san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
-cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -I$work -I$top/src -DPOV_INCLUDE_DIR_DEFAULT=\"/usr/share/povray-3.7/include\" $san -fsanitize=fuzzer-no-link"
+# (the targets write no pictures, so image.c's module folder is moot)
+cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -I$work -I$top/src -DPOV_INCLUDE_DIR_DEFAULT=\"/usr/share/povray-3.7/include\" -DSNELL_MODULE_DIR=\"$work\" $san -fsanitize=fuzzer-no-link"
 objs=
 for src in "$top"/src/*.c; do
 	case $(basename "$src") in main.c|compare.c|alloc_inject.c) continue;; esac
@@ -38,13 +39,9 @@ for src in "$top"/src/*.c; do
 	fi
 	objs="$objs $o"
 done
-oo="$work/obj/image_oiio.o"
-if [ ! -f "$oo" ] || [ "$top/src/image_oiio.cc" -nt "$oo" ]; then
-	$CXX -std=c++17 -I$work -I$top/src $san $(pkg-config --cflags OpenImageIO) -c "$top/src/image_oiio.cc" -o "$oo"
-fi
 $CC $cflags -c "$here/fuzz_$target.c" -o "$work/obj/fuzz_$target.o"
-$CXX $san -fsanitize=fuzzer -o "$work/fuzz_$target" "$work/obj/fuzz_$target.o" $objs "$oo" \
-	$(pkg-config --libs OpenImageIO) -lz -lm -pthread
+$CXX $san -fsanitize=fuzzer -o "$work/fuzz_$target" "$work/obj/fuzz_$target.o" $objs \
+	-lm -pthread
 
 # Seeds: every scene we have, plus the inputs of the front end's data-file
 # cases (the part before the "==== expect" line) and earlier findings.

@@ -451,6 +451,7 @@ static void test_names(void **state)
 
 int main(void)
 {
+	setenv("SNELL_OIIO_MODULE", TEST_MODULE, 0);
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_png_round_trips),
 		cmocka_unit_test(test_ppm_tga_round_trips),
