@@ -4,11 +4,17 @@
  * built as a module of its own (snell-oiio.so) rather than linked: loading
  * Debian's OpenImageIO and its ~260 shared libraries takes ~0.4 s of CPU
  * and ~130 MB, which a renderer that must start in milliseconds cannot
- * pay before main(). The first img_write or img_read loads it.
+ * pay before main(). snell calls img_preload once it knows it will write a
+ * picture, so the module loads on a thread of its own while the scene is
+ * built and rendered; img_write then waits for it. Other programs (the
+ * compare tool, the tests) just call img_write or img_read, which load it
+ * on the spot.
  *
  * The module is looked for in $SNELL_OIIO_MODULE if set, else beside the
  * running program (the build tree: src/snell and src/snell-oiio.so are
- * siblings), else in the folder it is installed in.
+ * siblings), else in the folder it is installed in. The search uses
+ * fixed buffers only, so an allocation failure cannot happen half way
+ * through on the loading thread.
  *
  * What stays here is putting the encoded bytes on disk: written to a
  * temporary name beside the target and renamed over it only once every
@@ -22,6 +28,8 @@
 #include <dlfcn.h>
 #include <errno.h>
 #include <limits.h>
+#include <pthread.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -77,6 +85,9 @@ static int fail(char *err, size_t errlen, const char *fmt, ...)
 
 /* ---- loading the module ------------------------------------------------ */
 
+static pthread_mutex_t load_lock = PTHREAD_MUTEX_INITIALIZER;
+static pthread_cond_t load_done = PTHREAD_COND_INITIALIZER;
+static enum { NOT_LOADED, LOADING, LOADED } load_state;
 static const ImgBridge *the_bridge;           /* NULL if loading failed */
 static char load_error[PATH_MAX + 640];
 
@@ -138,14 +149,75 @@ static void load_module(void)
 		         path, why);
 }
 
-/* The module's table, loaded on first use; NULL with the reason in err. */
+static void *loader_main(void *arg)
+{
+	(void)arg;
+	load_module();
+	pthread_mutex_lock(&load_lock);
+	load_state = LOADED;
+	pthread_cond_broadcast(&load_done);
+	pthread_mutex_unlock(&load_lock);
+	return NULL;
+}
+
+/* Waits for a background load in progress. exit() would wait for it
+ * anyway (the dynamic loader's lock), but would meanwhile run the exit
+ * handlers, a leak checker's among them, beside a half-loaded library. */
+static void wait_for_loader(void)
+{
+	pthread_mutex_lock(&load_lock);
+	while (load_state == LOADING)
+		pthread_cond_wait(&load_done, &load_lock);
+	pthread_mutex_unlock(&load_lock);
+}
+
+void img_preload(void)
+{
+	pthread_mutex_lock(&load_lock);
+	bool idle = load_state == NOT_LOADED;
+	if (idle)
+		load_state = LOADING;
+	pthread_mutex_unlock(&load_lock);
+	if (!idle)
+		return;
+	/* SIGINT and SIGTERM are for the threads that render */
+	sigset_t block, old;
+	sigemptyset(&block);
+	sigaddset(&block, SIGINT);
+	sigaddset(&block, SIGTERM);
+	pthread_sigmask(SIG_BLOCK, &block, &old);
+	pthread_attr_t attr;
+	pthread_t th;
+	bool started = false;
+	if (pthread_attr_init(&attr) == 0) {
+		pthread_attr_setdetachstate(&attr, PTHREAD_CREATE_DETACHED);
+		started = atexit(wait_for_loader) == 0 &&
+		          pthread_create(&th, &attr, loader_main, NULL) == 0;
+		pthread_attr_destroy(&attr);
+	}
+	pthread_sigmask(SIG_SETMASK, &old, NULL);
+	if (!started) {
+		/* img_write will load it itself */
+		pthread_mutex_lock(&load_lock);
+		load_state = NOT_LOADED;
+		pthread_mutex_unlock(&load_lock);
+	}
+}
+
+/* The module's table, loading it here if no thread is; NULL with the
+ * reason in err. */
 static const ImgBridge *bridge(char *err, size_t errlen)
 {
-	static bool tried;
-	if (!tried) {
-		tried = true;
-		load_module();
+	pthread_mutex_lock(&load_lock);
+	if (load_state == NOT_LOADED) {
+		load_state = LOADING;
+		pthread_mutex_unlock(&load_lock);
+		loader_main(NULL);
+		pthread_mutex_lock(&load_lock);
 	}
+	while (load_state == LOADING)
+		pthread_cond_wait(&load_done, &load_lock);
+	pthread_mutex_unlock(&load_lock);
 	if (!the_bridge)
 		fail(err, errlen, "%s", load_error);
 	return the_bridge;

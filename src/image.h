@@ -30,6 +30,14 @@ int img_write(const char *path, ImgType type, int bits, int w, int h, int nch,
 int img_write_gamma(const char *path, ImgType type, int bits, int w, int h, int nch,
                     const float *pix, double gamma, char *err, size_t errlen);
 
+/* Start loading OpenImageIO on a thread of its own, for an img_write to
+ * come; it overlaps whatever the caller does next, and img_write waits for
+ * it. Without this, the first img_write or img_read loads it on the spot.
+ * A failure to load is reported by img_write/img_read ("cannot load the
+ * OpenImageIO bridge (PATH: reason)"). The process's exit waits for a load
+ * in progress. */
+void img_preload(void);
+
 /* Read any image OpenImageIO knows as floats (integer formats scaled to
  * 0..1, no colour conversion). Returns a malloc'd buffer the caller frees,
  * or NULL with a message in err. */

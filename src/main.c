@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "config.h"
+#include "image.h"
 #include "options.h"
 #include "output.h"
 #include "parser.h"
@@ -73,6 +74,11 @@ static int run(Options *o)
 	if (!scene)
 		return 1;
 	double t1 = now_s();
+	/* OpenImageIO takes ~0.4 s to load: from here it loads beside the
+	 * build and the render. Not before the parse, so that a scene with an
+	 * error still fails at once (exit waits for a load under way). */
+	if (!o->output_off && !o->trace_pixel)
+		img_preload();
 	RenderParams p = render_params(o, &scene->settings);
 	TraceOptions topt = {.quality = o->quality, .alpha = o->alpha, .schlick = o->schlick,
 	                     .threads = p.threads};
