@@ -37,9 +37,9 @@ src_libsnell_a_SOURCES = $(FRONTEND_SRC) $(TRACER_SRC) $(IO_SRC)
 # Image files go through OpenImageIO, whose Debian build loads ~260 shared
 # libraries (~0.4 s) -- too slow to link into a renderer that must start in
 # milliseconds. So image_oiio.cc, the only C++, is a shared module that
-# image.c opens with dlopen when a picture is to be written or read. It is
-# installed in $(pkglibdir); in the build tree image.c finds it beside the
-# program.
+# image.c opens with dlopen when a picture is to be written or read (snell
+# starts that on a thread of its own while it renders). It is installed in
+# $(pkglibdir); in the build tree image.c finds it beside the program.
 modulesdir = $(pkglibdir)
 modules_PROGRAMS = src/snell-oiio.so
 src_snell_oiio_so_SOURCES = src/image_oiio.cc src/image_bridge.h src/image.h
@@ -346,6 +346,10 @@ TESTS += tests/render/alloc-fail.test
 # SIGINT and SIGTERM stop a long render within a second, exit 128 + the
 # signal and leave the existing output file alone (issue 9).
 TESTS += tests/render/signals.test
+
+# OpenImageIO is loaded only to write a picture, and a module that will
+# not load is a clean error.
+TESTS += tests/render/bridge.test
 
 # issue 2's done-when, end to end
 TESTS += tests/cli/done-when.test
