@@ -31,6 +31,7 @@
 #include <pthread.h>
 #include <signal.h>
 #include <stdarg.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -85,11 +86,14 @@ static int fail(char *err, size_t errlen, const char *fmt, ...)
 
 /* ---- loading the module ------------------------------------------------ */
 
-static pthread_mutex_t load_lock = PTHREAD_MUTEX_INITIALIZER;
-static pthread_cond_t load_done = PTHREAD_COND_INITIALIZER;
-static enum { NOT_LOADED, LOADING, LOADED } load_state;
+static pthread_once_t load_once = PTHREAD_ONCE_INIT;
 static const ImgBridge *the_bridge;           /* NULL if loading failed */
 static char load_error[PATH_MAX + 640];
+/* The thread img_preload started and nobody has joined yet; only the
+ * thread that called img_preload touches these. */
+static pthread_t loader;
+static bool loader_running;
+static atomic_bool loader_done;               /* set by the thread itself */
 
 /* dlopen `path` and check what it holds; false with the reason in why. */
 static bool open_module(const char *path, char *why, size_t whylen)
@@ -152,33 +156,14 @@ static void load_module(void)
 static void *loader_main(void *arg)
 {
 	(void)arg;
-	load_module();
-	pthread_mutex_lock(&load_lock);
-	load_state = LOADED;
-	pthread_cond_broadcast(&load_done);
-	pthread_mutex_unlock(&load_lock);
+	pthread_once(&load_once, load_module);
+	atomic_store(&loader_done, true);
 	return NULL;
-}
-
-/* Waits for a background load in progress. exit() would wait for it
- * anyway (the dynamic loader's lock), but would meanwhile run the exit
- * handlers, a leak checker's among them, beside a half-loaded library. */
-static void wait_for_loader(void)
-{
-	pthread_mutex_lock(&load_lock);
-	while (load_state == LOADING)
-		pthread_cond_wait(&load_done, &load_lock);
-	pthread_mutex_unlock(&load_lock);
 }
 
 void img_preload(void)
 {
-	pthread_mutex_lock(&load_lock);
-	bool idle = load_state == NOT_LOADED;
-	if (idle)
-		load_state = LOADING;
-	pthread_mutex_unlock(&load_lock);
-	if (!idle)
+	if (loader_running)
 		return;
 	/* SIGINT and SIGTERM are for the threads that render */
 	sigset_t block, old;
@@ -186,38 +171,33 @@ void img_preload(void)
 	sigaddset(&block, SIGINT);
 	sigaddset(&block, SIGTERM);
 	pthread_sigmask(SIG_BLOCK, &block, &old);
-	pthread_attr_t attr;
-	pthread_t th;
-	bool started = false;
-	if (pthread_attr_init(&attr) == 0) {
-		pthread_attr_setdetachstate(&attr, PTHREAD_CREATE_DETACHED);
-		started = atexit(wait_for_loader) == 0 &&
-		          pthread_create(&th, &attr, loader_main, NULL) == 0;
-		pthread_attr_destroy(&attr);
-	}
+	/* if there is no thread, img_write loads the module itself */
+	loader_running = pthread_create(&loader, NULL, loader_main, NULL) == 0;
 	pthread_sigmask(SIG_SETMASK, &old, NULL);
-	if (!started) {
-		/* img_write will load it itself */
-		pthread_mutex_lock(&load_lock);
-		load_state = NOT_LOADED;
-		pthread_mutex_unlock(&load_lock);
+}
+
+/* A join, not just word that the module is there: the thread's exit also
+ * runs the libraries' destructors of its thread-local data, which a leak
+ * checker at exit would otherwise catch half done. */
+void img_preload_wait(void)
+{
+	if (loader_running) {
+		pthread_join(loader, NULL);
+		loader_running = false;
 	}
 }
 
-/* The module's table, loading it here if no thread is; NULL with the
+bool img_preload_busy(void)
+{
+	return loader_running && !atomic_load(&loader_done);
+}
+
+/* The module's table, loading it here unless a thread did; NULL with the
  * reason in err. */
 static const ImgBridge *bridge(char *err, size_t errlen)
 {
-	pthread_mutex_lock(&load_lock);
-	if (load_state == NOT_LOADED) {
-		load_state = LOADING;
-		pthread_mutex_unlock(&load_lock);
-		loader_main(NULL);
-		pthread_mutex_lock(&load_lock);
-	}
-	while (load_state == LOADING)
-		pthread_cond_wait(&load_done, &load_lock);
-	pthread_mutex_unlock(&load_lock);
+	img_preload_wait();
+	pthread_once(&load_once, load_module);
 	if (!the_bridge)
 		fail(err, errlen, "%s", load_error);
 	return the_bridge;

@@ -6,6 +6,7 @@
 #ifndef SNELL_IMAGE_H
 #define SNELL_IMAGE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 typedef enum { IMG_PNG, IMG_PPM, IMG_TGA, IMG_EXR, IMG_HDR } ImgType;
@@ -31,12 +32,19 @@ int img_write_gamma(const char *path, ImgType type, int bits, int w, int h, int 
                     const float *pix, double gamma, char *err, size_t errlen);
 
 /* Start loading OpenImageIO on a thread of its own, for an img_write to
- * come; it overlaps whatever the caller does next, and img_write waits for
- * it. Without this, the first img_write or img_read loads it on the spot.
+ * come; it overlaps whatever the caller does next, and img_write (called
+ * from the same thread) joins it. Without this, the first img_write or
+ * img_read loads it on the spot.
  * A failure to load is reported by img_write/img_read ("cannot load the
- * OpenImageIO bridge (PATH: reason)"). The process's exit waits for a load
- * in progress. */
+ * OpenImageIO bridge (PATH: reason)"). */
 void img_preload(void);
+/* Join the thread img_preload started, if no img_write has. A program
+ * that called img_preload must call this before it exits: exit() would
+ * run the exit handlers that the libraries loaded so far have registered,
+ * destructors among them, while the rest are still being initialised. */
+void img_preload_wait(void);
+/* Whether that thread is still loading (so img_preload_wait would block). */
+bool img_preload_busy(void);
 
 /* Read any image OpenImageIO knows as floats (integer formats scaled to
  * 0..1, no colour conversion). Returns a malloc'd buffer the caller frees,

@@ -76,7 +76,7 @@ static int run(Options *o)
 	double t1 = now_s();
 	/* OpenImageIO takes ~0.4 s to load: from here it loads beside the
 	 * build and the render. Not before the parse, so that a scene with an
-	 * error still fails at once (exit waits for a load under way). */
+	 * error still fails at once (exit has to wait for a load under way). */
 	if (!o->output_off && !o->trace_pixel)
 		img_preload();
 	RenderParams p = render_params(o, &scene->settings);
@@ -161,5 +161,14 @@ int main(int argc, char **argv)
 	else
 		rc = run(&o);
 	opt_free(&o);
+	if (rc > 128 && img_preload_busy()) {
+		/* Stopped by a signal while OpenImageIO is still loading: leave
+		 * now, as the signal's own default action would, rather than
+		 * wait for the load (up to a second); exit() cannot overlap it. */
+		fflush(stdout);
+		fflush(stderr);
+		_exit(rc);
+	}
+	img_preload_wait();   /* exit must not overlap loading OpenImageIO (image.h) */
 	return rc;
 }
