@@ -17,7 +17,8 @@ PTok parse_expect_punct(Parse *p, int c, const char *ctx);
 void parse_optional_comma(Parse *p);
 /* '{' after a block keyword; returns the opener for the closing message. */
 PTok parse_open_block(Parse *p, const PTok *kw);
-/* A '}' is required here: reports "expected '}' to close 'kw' opened at L:C". */
+/* A '}' is required here: reports "expected '}' to close 'kw' opened at L:C"
+ * (or that `found` is a keyword snell does not support yet). */
 _Noreturn void parse_block_error(Parse *p, const PTok *kw, const PTok *found);
 /* Does a float expression start here? (for optional values like `metallic [f]`) */
 bool parse_at_float(Parse *p);

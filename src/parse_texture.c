@@ -223,8 +223,6 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 		case KW_QUICK_COLOR:
 		case KW_QUICK_COLOUR: expr_colour(p); break;
 		default:
-			if (!kw_supported(k.t.code))
-				parse_unsupported(p, &k.t);
 			parse_block_error(p, &kw, &k);
 		}
 	}
@@ -278,8 +276,6 @@ static void parse_reflection(Parse *p, Finish *f)
 		}
 		case KW_METALLIC: f->refl_metallic = parse_at_float(p) ? expr_float(p) : 1; break;
 		default:
-			if (!kw_supported(k.t.code))
-				parse_unsupported(p, &k.t);
 			parse_block_error(p, &kw, &k);
 		}
 	}
@@ -366,8 +362,6 @@ Finish *parse_finish(Parse *p, const Finish *base)
 		}
 		case KW_CONSERVE_ENERGY: f->conserve_energy = parse_flag_value(p); break;
 		default:
-			if (!kw_supported(k.t.code))
-				parse_unsupported(p, &k.t);
 			parse_block_error(p, &kw, &k);
 		}
 	}
@@ -417,8 +411,6 @@ Interior *parse_interior(Parse *p, const Interior *base)
 		case KW_FADE_COLOUR: in->fade_colour = parse_rgb(p); break;
 		case KW_CAUSTICS: in->caustics = expr_float(p) * 45; break;
 		default:
-			if (!kw_supported(k.t.code))
-				parse_unsupported(p, &k.t);
 			parse_block_error(p, &kw, &k);
 		}
 	}
@@ -501,8 +493,6 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 			tx->finish = parse_finish(p, tx->finish);
 			break;
 		default:
-			if (!kw_supported(k.t.code))
-				parse_unsupported(p, &k.t);
 			parse_block_error(p, &kw, &k);
 		}
 	}
@@ -553,8 +543,6 @@ void parse_material(Parse *p, Material *m)
 		} else if (k.t.kind == TK_KEYWORD && k.t.code == KW_INTERIOR) {
 			m->interior = parse_interior(p, m->interior);
 		} else {
-			if (k.t.kind == TK_KEYWORD && !kw_supported(k.t.code))
-				parse_unsupported(p, &k.t);
 			parse_block_error(p, &kw, &k);
 		}
 	}
