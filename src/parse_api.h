@@ -20,6 +20,14 @@ PTok parse_open_block(Parse *p, const PTok *kw);
 /* A '}' is required here: reports "expected '}' to close 'kw' opened at L:C"
  * (or that `found` is a keyword snell does not support yet). */
 _Noreturn void parse_block_error(Parse *p, const PTok *kw, const PTok *found);
+/* The '}' that closes the block opened after `kw`, or parse_block_error. */
+void parse_close_block(Parse *p, const PTok *kw);
+/* The items of a keyword block, one per call: at the closing '}' (left for
+ * parse_close_block) false; else the next token, which must be a keyword
+ * (anything else, the end of the file too, is parse_block_error), consumed
+ * into *k. A block parser switches on k->t.code and sends any keyword it
+ * does not take to parse_block_error. */
+bool parse_block_keyword(Parse *p, const PTok *kw, PTok *k);
 /* Does a float expression start here? (for optional values like `metallic [f]`) */
 bool parse_at_float(Parse *p);
 /* An optional boolean after a flag keyword: `hollow`, `hollow on`, `hollow 0`. */

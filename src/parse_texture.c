@@ -23,14 +23,6 @@ static PTok block_kw(Parse *p)
 	return kw;
 }
 
-static void close_block(Parse *p, const PTok *kw)
-{
-	PTok t = tok_next(p);
-	if (t.t.kind != TK_PUNCT || t.t.code != '}')
-		parse_block_error(p, kw, &t);
-	p->depth--;
-}
-
 /* Shallow copies: the copy may be changed; what it points to is shared. */
 Pigment *parse_pigment_copy(Parse *p, const Pigment *src)
 {
@@ -64,7 +56,7 @@ ColourMap *parse_colour_map(Parse *p)
 		if (!v)
 			parse_expected(p, &id, "a colour_map identifier or '['");
 		*m = *(ColourMap *)v->ptr;
-		close_block(p, &kw);
+		parse_close_block(p, &kw);
 		return m;
 	}
 	int cap = 16;
@@ -97,7 +89,7 @@ ColourMap *parse_colour_map(Parse *p)
 		}
 		parse_expect_punct(p, ']', "to close a colour_map entry");
 	}
-	close_block(p, &kw);
+	parse_close_block(p, &kw);
 	if (m->n == 0)
 		diag_error(kw.t.loc, "a colour_map needs at least one entry");
 	return m;
@@ -178,12 +170,9 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 			pigment_transform(p->scene, OWN(), &xf);
 			continue;
 		}
-		t = tok_peek(p);
-		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+		PTok k;
+		if (!parse_block_keyword(p, &kw, &k))
 			break;
-		PTok k = tok_next(p);
-		if (k.t.kind != TK_KEYWORD)
-			parse_block_error(p, &kw, &k);
 		switch (k.t.code) {
 		case KW_CHECKER:
 			reset_pattern(OWN());
@@ -227,7 +216,7 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 		}
 	}
 #undef OWN
-	close_block(p, &kw);
+	parse_close_block(p, &kw);
 	return (Pigment *)pg;
 }
 
@@ -250,13 +239,8 @@ static void parse_reflection(Parse *p, Finish *f)
 		b = parse_rgb(p);
 		two = true;
 	}
-	for (;;) {
-		const PTok *t = tok_peek(p);
-		if (t->t.kind == TK_PUNCT && t->t.code == '}')
-			break;
-		PTok k = tok_next(p);
-		if (k.t.kind != TK_KEYWORD)
-			parse_block_error(p, &kw, &k);
+	PTok k;
+	while (parse_block_keyword(p, &kw, &k)) {
 		switch (k.t.code) {
 		case KW_FRESNEL: {
 			SrcLoc at = tok_peek(p)->t.loc;
@@ -279,7 +263,7 @@ static void parse_reflection(Parse *p, Finish *f)
 			parse_block_error(p, &kw, &k);
 		}
 	}
-	close_block(p, &kw);
+	parse_close_block(p, &kw);
 	if (two) {
 		f->refl_min = a;
 		f->refl_max = b;
@@ -314,13 +298,8 @@ Finish *parse_finish(Parse *p, const Finish *base)
 	Finish *f = NULL;
 	bool diffuse_albedo = false, phong_albedo = false, specular_albedo = false;
 	double roughness = -1;
-	for (;;) {
-		t = tok_peek(p);
-		if (t->t.kind == TK_PUNCT && t->t.code == '}')
-			break;
-		PTok k = tok_next(p);
-		if (k.t.kind != TK_KEYWORD)
-			parse_block_error(p, &kw, &k);
+	PTok k;
+	while (parse_block_keyword(p, &kw, &k)) {
 		if (!f)
 			f = arena_dup(&p->scene->arena, from, sizeof *from);
 		switch (k.t.code) {
@@ -365,7 +344,7 @@ Finish *parse_finish(Parse *p, const Finish *base)
 			parse_block_error(p, &kw, &k);
 		}
 	}
-	close_block(p, &kw);
+	parse_close_block(p, &kw);
 	if (!f)
 		return (Finish *)from;
 	if (diffuse_albedo)
@@ -396,13 +375,8 @@ Interior *parse_interior(Parse *p, const Interior *base)
 			parse_expected(p, &id, "an interior identifier or interior item");
 		*in = *(Interior *)v->ptr;
 	}
-	for (;;) {
-		t = tok_peek(p);
-		if (t->t.kind == TK_PUNCT && t->t.code == '}')
-			break;
-		PTok k = tok_next(p);
-		if (k.t.kind != TK_KEYWORD)
-			parse_block_error(p, &kw, &k);
+	PTok k;
+	while (parse_block_keyword(p, &kw, &k)) {
 		switch (k.t.code) {
 		case KW_IOR: in->ior = expr_float(p); break;
 		case KW_FADE_DISTANCE: in->fade_distance = expr_float(p); break;
@@ -414,7 +388,7 @@ Interior *parse_interior(Parse *p, const Interior *base)
 			parse_block_error(p, &kw, &k);
 		}
 	}
-	close_block(p, &kw);
+	parse_close_block(p, &kw);
 	return in;
 }
 
@@ -475,12 +449,9 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 			}
 			continue;
 		}
-		t = tok_peek(p);
-		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+		PTok k;
+		if (!parse_block_keyword(p, &kw, &k))
 			break;
-		PTok k = tok_next(p);
-		if (k.t.kind != TK_KEYWORD)
-			parse_block_error(p, &kw, &k);
 		switch (k.t.code) {
 		case KW_PIGMENT:
 			if (!tx)
@@ -496,7 +467,7 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 			parse_block_error(p, &kw, &k);
 		}
 	}
-	close_block(p, &kw);
+	parse_close_block(p, &kw);
 	Texture *result = tx ? tx : (Texture *)shared;
 	if (layered) {
 		for (int i = ident_layers.nlayers - 1; i >= 0; i--)
@@ -532,19 +503,20 @@ void parse_material(Parse *p, Material *m)
 			m->tex.layers = l;
 			continue;
 		}
-		t = tok_peek(p);
-		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+		PTok k;
+		if (!parse_block_keyword(p, &kw, &k))
 			break;
-		PTok k = tok_next(p);
-		if (k.t.kind == TK_KEYWORD && k.t.code == KW_TEXTURE) {
+		switch (k.t.code) {
+		case KW_TEXTURE: {
 			TextureStack ts = m->tex;
 			parse_texture(p, NULL, &ts);
 			m->tex = ts;
-		} else if (k.t.kind == TK_KEYWORD && k.t.code == KW_INTERIOR) {
-			m->interior = parse_interior(p, m->interior);
-		} else {
+			break;
+		}
+		case KW_INTERIOR: m->interior = parse_interior(p, m->interior); break;
+		default:
 			parse_block_error(p, &kw, &k);
 		}
 	}
-	close_block(p, &kw);
+	parse_close_block(p, &kw);
 }

@@ -91,13 +91,22 @@ _Noreturn void parse_block_error(Parse *p, const PTok *kw, const PTok *found)
 	parse_expected(p, found, what);
 }
 
-/* The closing '}' of a block, or the located error naming the opener. */
-static void close_block(Parse *p, const PTok *kw)
+void parse_close_block(Parse *p, const PTok *kw)
 {
 	PTok t = tok_next(p);
 	if (t.t.kind != TK_PUNCT || t.t.code != '}')
 		parse_block_error(p, kw, &t);
 	p->depth--;
+}
+
+bool parse_block_keyword(Parse *p, const PTok *kw, PTok *k)
+{
+	if (parse_at_punct(p, '}'))
+		return false;
+	*k = tok_next(p);
+	if (k->t.kind != TK_KEYWORD)
+		parse_block_error(p, kw, k);
+	return true;
 }
 
 bool parse_at_float(Parse *p)
@@ -257,7 +266,7 @@ bool parse_transform_item(Parse *p, Transform *t)
 			PTok open = parse_open_block(p, &kw);
 			(void)open;
 			parse_transform_block(p, t);
-			close_block(p, &kw);
+			parse_close_block(p, &kw);
 		}
 		break;
 	}
@@ -585,7 +594,7 @@ static Object *parse_mesh(Parse *p, const PTok *kw)
 			parse_texture(p, NULL, &ts);
 			tex = arena_dup(&p->scene->arena, &ts, sizeof ts);
 		}
-		close_block(p, &tk);
+		parse_close_block(p, &tk);
 		mesh_add(mb, pt, smooth ? n : NULL, tex);
 	}
 	int ndeg = 0;
@@ -636,7 +645,7 @@ static void object_modifiers(Parse *p, Object *o, const PTok *kw, const ShapePar
 	for (;;) {
 		const PTok *t = tok_peek(p);
 		if (t->t.kind == TK_PUNCT && t->t.code == '}') {
-			close_block(p, kw);
+			parse_close_block(p, kw);
 			return;
 		}
 		if (parse_object_modifier(p, o))
@@ -692,14 +701,9 @@ static Light *parse_light_source(Parse *p, const PTok *kw)
 			transform_light(l, &xf);
 			continue;
 		}
-		t = tok_peek(p);
-		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+		PTok k;
+		if (!parse_block_keyword(p, kw, &k))
 			break;
-		if (t->t.kind != TK_KEYWORD) {
-			PTok bad = tok_next(p);
-			parse_block_error(p, kw, &bad);
-		}
-		PTok k = tok_next(p);
 		switch (k.t.code) {
 		case KW_SHADOWLESS: l->shadowless = true; break;
 		case KW_PARALLEL: l->parallel = true; break;
@@ -738,7 +742,7 @@ static Light *parse_light_source(Parse *p, const PTok *kw)
 			parse_block_error(p, kw, &k);
 		}
 	}
-	close_block(p, kw);
+	parse_close_block(p, kw);
 	if (radius >= 0)
 		l->radius_cos = cos(radius * POV_PI / 180);
 	if (falloff >= 0)
@@ -823,7 +827,7 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 		PTok bad = tok_next(p);
 		parse_block_error(p, kw, &bad);
 	}
-	close_block(p, kw);
+	parse_close_block(p, kw);
 	return o;
 }
 
@@ -856,7 +860,7 @@ static Object *parse_object(Parse *p, const PTok *kw)
 					break;
 				transform_light(&l, &xf);
 			}
-			close_block(p, kw);
+			parse_close_block(p, kw);
 			scene_add_light(p->scene, &l);
 			return NULL;
 		}
@@ -932,14 +936,9 @@ static void parse_camera(Parse *p, const PTok *kw)
 				cs.have_xf = true;
 				continue;
 			}
-			t = tok_peek(p);
-			if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			PTok k;
+			if (!parse_block_keyword(p, kw, &k))
 				break;
-			if (t->t.kind != TK_KEYWORD) {
-				PTok bad = tok_next(p);
-				parse_block_error(p, kw, &bad);
-			}
-			PTok k = tok_next(p);
 			switch (k.t.code) {
 			case KW_PERSPECTIVE: cs.cam.type = CAM_PERSPECTIVE; break;
 			case KW_ORTHOGRAPHIC: cs.cam.type = CAM_ORTHOGRAPHIC; break;
@@ -963,7 +962,7 @@ static void parse_camera(Parse *p, const PTok *kw)
 			}
 		}
 	}
-	close_block(p, kw);
+	parse_close_block(p, kw);
 	if (++p->ncameras > 1)
 		diag_warning(kw->t.loc, "more than one camera in scene; ignoring previous camera(s)");
 	p->camera = cs;
@@ -1025,13 +1024,8 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
 	Settings *s = &p->scene->settings;
-	for (;;) {
-		const PTok *t = tok_peek(p);
-		if (t->t.kind == TK_PUNCT && t->t.code == '}')
-			break;
-		PTok k = tok_next(p);
-		if (k.t.kind != TK_KEYWORD)
-			parse_block_error(p, kw, &k);
+	PTok k;
+	while (parse_block_keyword(p, kw, &k)) {
 		switch (k.t.code) {
 		case KW_MAX_TRACE_LEVEL: {
 			int n = expr_to_int(expr_float(p));
@@ -1075,7 +1069,7 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 			parse_block_error(p, kw, &k);
 		}
 	}
-	close_block(p, kw);
+	parse_close_block(p, kw);
 }
 
 /* background = "background" "{" colour "}" ; */
@@ -1083,7 +1077,7 @@ static void parse_background(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
 	p->scene->settings.background = expr_colour(p);
-	close_block(p, kw);
+	parse_close_block(p, kw);
 }
 
 /* ---- declarations ---- */
@@ -1242,7 +1236,7 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			} else {
 				parse_open_block(p, &kw);
 				parse_transform_block(p, xf);
-				close_block(p, &kw);
+				parse_close_block(p, &kw);
 			}
 			out->kind = VAL_TRANSFORM;
 			out->ptr = xf;
@@ -1357,26 +1351,24 @@ void parse_default(Parse *p)
 	PTok kw = {p->prev, NULL};
 	parse_open_block(p, &kw);
 	Scene *s = p->scene;
-	for (;;) {
-		const PTok *t = tok_peek(p);
-		if (t->t.kind == TK_PUNCT && t->t.code == '}')
-			break;
-		PTok k = tok_next(p);
+	PTok k;
+	while (parse_block_keyword(p, &kw, &k)) {
 		Texture *dt = parse_texture_copy(p, s->default_texture);
-		if (k.t.kind == TK_KEYWORD && k.t.code == KW_PIGMENT) {
-			dt->pigment = parse_pigment(p, dt->pigment);
-		} else if (k.t.kind == TK_KEYWORD && k.t.code == KW_FINISH) {
-			dt->finish = parse_finish(p, dt->finish);
-		} else if (k.t.kind == TK_KEYWORD && k.t.code == KW_TEXTURE) {
+		switch (k.t.code) {
+		case KW_PIGMENT: dt->pigment = parse_pigment(p, dt->pigment); break;
+		case KW_FINISH: dt->finish = parse_finish(p, dt->finish); break;
+		case KW_TEXTURE: {
 			TextureStack ts = {0};
 			parse_texture(p, dt, &ts);
 			dt = ts.layers[0];
-		} else {
+			break;
+		}
+		default:
 			parse_block_error(p, &kw, &k);
 		}
 		s->default_texture = dt;
 	}
-	close_block(p, &kw);
+	parse_close_block(p, &kw);
 }
 
 /* ---- the scene ---- */
