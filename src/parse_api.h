@@ -28,6 +28,10 @@ void parse_close_block(Parse *p, const PTok *kw);
  * into *k. A block parser switches on k->t.code and sends any keyword it
  * does not take to parse_block_error. */
 bool parse_block_keyword(Parse *p, const PTok *kw, PTok *k);
+/* A block that may start with an identifier (`finish { F ... }`): its
+ * value, which must be of kind `want` or "expected <what>" is reported;
+ * NULL if the next token is not an identifier. */
+Value *parse_leading_ident(Parse *p, ValKind want, const char *what);
 /* Does a float expression start here? (for optional values like `metallic [f]`) */
 bool parse_at_float(Parse *p);
 /* An optional boolean after a flag keyword: `hollow`, `hollow on`, `hollow 0`. */

@@ -49,12 +49,8 @@ ColourMap *parse_colour_map(Parse *p)
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
 	ColourMap *m = arena_alloc(&p->scene->arena, sizeof *m);
-	const PTok *t = tok_peek(p);
-	if (t->t.kind == TK_IDENT) {
-		PTok id = tok_next(p);
-		Value *v = parse_ident_value(p, &id, VAL_COLOUR_MAP);
-		if (!v)
-			parse_expected(p, &id, "a colour_map identifier or '['");
+	Value *v = parse_leading_ident(p, VAL_COLOUR_MAP, "a colour_map identifier or '['");
+	if (v) {
 		*m = *(ColourMap *)v->ptr;
 		parse_close_block(p, &kw);
 		return m;
@@ -287,14 +283,9 @@ Finish *parse_finish(Parse *p, const Finish *base)
 	parse_open_block(p, &kw);
 	/* shared until the first item, which takes a copy */
 	const Finish *from = base ? base : p->scene->default_texture->finish;
-	const PTok *t = tok_peek(p);
-	if (t->t.kind == TK_IDENT) {
-		PTok id = tok_next(p);
-		Value *v = parse_ident_value(p, &id, VAL_FINISH);
-		if (!v)
-			parse_expected(p, &id, "a finish identifier or finish item");
+	Value *v = parse_leading_ident(p, VAL_FINISH, "a finish identifier or finish item");
+	if (v)
 		from = v->ptr;
-	}
 	Finish *f = NULL;
 	bool diffuse_albedo = false, phong_albedo = false, specular_albedo = false;
 	double roughness = -1;
@@ -367,14 +358,9 @@ Interior *parse_interior(Parse *p, const Interior *base)
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
 	Interior *in = base ? arena_dup(&p->scene->arena, base, sizeof *base) : scene_new_interior(p->scene);
-	const PTok *t = tok_peek(p);
-	if (t->t.kind == TK_IDENT) {
-		PTok id = tok_next(p);
-		Value *v = parse_ident_value(p, &id, VAL_INTERIOR);
-		if (!v)
-			parse_expected(p, &id, "an interior identifier or interior item");
+	Value *v = parse_leading_ident(p, VAL_INTERIOR, "an interior identifier or interior item");
+	if (v)
 		*in = *(Interior *)v->ptr;
-	}
 	PTok k;
 	while (parse_block_keyword(p, &kw, &k)) {
 		switch (k.t.code) {
@@ -424,12 +410,8 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 	const Texture *shared = base ? base : p->scene->default_texture;
 	Texture *tx = NULL;
 	TextureStack ident_layers = {0};
-	const PTok *t = tok_peek(p);
-	if (t->t.kind == TK_IDENT) {
-		PTok id = tok_next(p);
-		Value *v = parse_ident_value(p, &id, VAL_TEXTURE);
-		if (!v)
-			parse_expected(p, &id, "a texture identifier or texture item");
+	Value *v = parse_leading_ident(p, VAL_TEXTURE, "a texture identifier or texture item");
+	if (v) {
 		const TextureStack *src = v->ptr;
 		for (int i = src->nlayers - 1; i >= 1; i--)
 			push_top(p, &ident_layers, src->layers[i]);
@@ -483,14 +465,9 @@ void parse_material(Parse *p, Material *m)
 {
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
-	const PTok *t = tok_peek(p);
-	if (t->t.kind == TK_IDENT) {
-		PTok id = tok_next(p);
-		Value *v = parse_ident_value(p, &id, VAL_MATERIAL);
-		if (!v)
-			parse_expected(p, &id, "a material identifier or material item");
+	Value *v = parse_leading_ident(p, VAL_MATERIAL, "a material identifier or material item");
+	if (v)
 		*m = *(Material *)v->ptr;
-	}
 	for (;;) {
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {

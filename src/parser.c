@@ -109,6 +109,17 @@ bool parse_block_keyword(Parse *p, const PTok *kw, PTok *k)
 	return true;
 }
 
+Value *parse_leading_ident(Parse *p, ValKind want, const char *what)
+{
+	if (tok_peek(p)->t.kind != TK_IDENT)
+		return NULL;
+	PTok id = tok_next(p);
+	Value *v = parse_ident_value(p, &id, want);
+	if (!v)
+		parse_expected(p, &id, what);
+	return v;
+}
+
 bool parse_at_float(Parse *p)
 {
 	const PTok *t = tok_peek(p);
@@ -255,12 +266,8 @@ bool parse_transform_item(Parse *p, Transform *t)
 		break;
 	}
 	case KW_TRANSFORM: {
-		const PTok *n = tok_peek(p);
-		if (n->t.kind == TK_IDENT) {
-			PTok id = tok_next(p);
-			Value *v = parse_ident_value(p, &id, VAL_TRANSFORM);
-			if (!v)
-				parse_expected(p, &id, "a transform identifier or '{'");
+		Value *v = parse_leading_ident(p, VAL_TRANSFORM, "a transform identifier or '{'");
+		if (v) {
 			*t = *(Transform *)v->ptr;
 		} else {
 			PTok open = parse_open_block(p, &kw);
@@ -278,14 +285,9 @@ bool parse_transform_item(Parse *p, Transform *t)
 void parse_transform_block(Parse *p, Transform *out)
 {
 	xf_identity(out);
-	const PTok *n = tok_peek(p);
-	if (n->t.kind == TK_IDENT) {
-		PTok id = tok_next(p);
-		Value *v = parse_ident_value(p, &id, VAL_TRANSFORM);
-		if (!v)
-			parse_expected(p, &id, "a transform identifier");
+	Value *v = parse_leading_ident(p, VAL_TRANSFORM, "a transform identifier");
+	if (v)
 		*out = *(Transform *)v->ptr;
-	}
 	for (;;) {
 		Transform t;
 		if (parse_transform_item(p, &t)) {
@@ -913,12 +915,8 @@ static void parse_camera(Parse *p, const PTok *kw)
 	cs.sky = v3(0, 1, 0);
 	cs.look_at = v3(0, 0, 1);
 	xf_identity(&cs.xf);
-	const PTok *t = tok_peek(p);
-	if (t->t.kind == TK_IDENT) {
-		PTok id = tok_next(p);
-		Value *v = parse_ident_value(p, &id, VAL_CAMERA);
-		if (!v)
-			parse_expected(p, &id, "a camera identifier or camera item");
+	Value *v = parse_leading_ident(p, VAL_CAMERA, "a camera identifier or camera item");
+	if (v) {
 		cs = *(CameraSpec *)v->ptr;
 		for (;;) {
 			Transform xf;
