@@ -353,6 +353,8 @@ TESTS += tests/render/bridge.test
 
 # issue 2's done-when, end to end
 TESTS += tests/cli/done-when.test
+# PNG transfer tags (gAMA, sRGB) as POV-Ray writes them
+TESTS += tests/cli/gamma-tags.test
 
 # every input a fuzzer crashed on (issue 9)
 TESTS += tests/fuzz/regress.test

@@ -88,7 +88,12 @@ int output_write(const Options *o, const Settings *s, const float *rgbt, int w, 
 		}
 	}
 	int bits = o->bits ? o->bits : 8;
-	int rc = img_write(o->output, type, bits, w, h, nch, pix, err, errlen);
+	/* The PNG's transfer tags say what to_file did, as POV-Ray's do: a
+	 * File_Gamma power curve is tagged gAMA 1/gamma alone; sRGB (the
+	 * default), and every legacy-mode scene, whose values POV-Ray writes
+	 * untouched under an sRGB tag whatever File_Gamma says, get sRGB. */
+	double tag = !g.legacy && o->file_gamma_set && !o->file_gamma_srgb ? o->file_gamma : 0;
+	int rc = img_write_gamma(o->output, type, bits, w, h, nch, pix, tag, err, errlen);
 	free(pix);
 	return rc;
 }
