@@ -2,7 +2,7 @@
 # in src/; the groups below only say who depends on whom.
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = $(AX_CFLAGS)
-AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) -I$(top_srcdir)/src -DPOV_INCLUDE_DIR_DEFAULT='"$(POV_INCLUDE_DIR)"' \
+AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) -I$(top_srcdir)/src \
 	-DSNELL_MODULE_DIR='"$(modulesdir)"'
 
 bin_PROGRAMS = src/snell src/snell-compare

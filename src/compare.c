@@ -41,8 +41,9 @@
 #include "config.h"
 #include "image.h"
 
-#ifndef POV_INCLUDE_DIR_DEFAULT
-#define POV_INCLUDE_DIR_DEFAULT "/usr/share/povray-3.7/include"
+/* configure's --with-povray-includes: where POV-Ray finds colors.inc. */
+#ifndef POV_INCLUDE_DIR
+#define POV_INCLUDE_DIR "/usr/share/povray-3.7/include"
 #endif
 
 enum { EXIT_PASS = 0, EXIT_MISS = 1, EXIT_USAGE = 2, EXIT_POVRAY = 3 };
@@ -372,6 +373,18 @@ static char *read_file(const char *path, size_t *len)
 	return buf;
 }
 
+/* POV-Ray's message when its render threads did not start in time. */
+#define POV_STARTUP_TIMEOUT "Timed out waiting for worker thread startup"
+
+static bool log_has(const char *path, const char *needle)
+{
+	size_t len;
+	char *text = read_file(path, &len);
+	bool has = text && strstr(text, needle) != NULL;
+	free(text);
+	return has;
+}
+
 typedef struct {
 	const char *dirs[64];
 	int ndirs;
@@ -406,7 +419,7 @@ static void hash_file_tree(Hash *h, IncludeSearch *is, const char *path)
 		char *end = strchr(p + 1, '"');
 		if (!end || end - p > 1000)
 			continue;
-		char *name = strndup(p + 1, (size_t)(end - p - 1));
+		char *name = xasprintf("%.*s", (int)(end - p - 1), p + 1);
 		for (int d = 0; d < is->ndirs; d++) {
 			char *cand = name[0] == '/' ? xstrdup(name) : xasprintf("%s/%s", is->dirs[d], name);
 			bool found = access(cand, R_OK) == 0;
@@ -468,7 +481,7 @@ static char *cache_key(const Config *c, char **pov_args, int nargs, const char *
 		else if (strncasecmp(a, "Library_Path=", 13) == 0)
 			is.dirs[is.ndirs++] = a + 13;
 	}
-	is.dirs[is.ndirs++] = POV_INCLUDE_DIR_DEFAULT;
+	is.dirs[is.ndirs++] = POV_INCLUDE_DIR;
 	const char *scene = c->scene;
 	char *with_ext = NULL;
 	if (access(scene, R_OK) != 0 && !ends_with_ci(scene, ".pov"))
@@ -864,6 +877,14 @@ int main(int argc, char **argv)
 		argv_pov[k + 2] = NULL;
 		double t0 = now_s();
 		int rc = run(argv_pov, pov_log, c.timeout, &why);
+		/* POV-Ray 3.7 gives up when its worker threads are slow to start,
+		 * which a loaded machine can cause; that says nothing about the
+		 * scene, so try again (twice at most) rather than fail the test. */
+		for (int retry = 0; rc != 0 && retry < 2 && log_has(pov_log, POV_STARTUP_TIMEOUT); retry++) {
+			fprintf(stderr, "%s: POV-Ray timed out starting its threads; running it again\n", prog);
+			t0 = now_s();
+			rc = run(argv_pov, pov_log, c.timeout, &why);
+		}
 		out.t_pov = now_s() - t0;
 		free(argv_pov[k + 1]);
 		free(argv_pov);

@@ -26,14 +26,9 @@
 #include "config.h"
 #endif
 
-/* The build passes POV_INCLUDE_DIR_DEFAULT; configure's POV_INCLUDE_DIR
- * (config.h) backs it up when that expands to an empty string. */
+/* configure's --with-povray-includes (config.h's POV_INCLUDE_DIR). */
 static const char *pov_include_dir(void)
 {
-#ifdef POV_INCLUDE_DIR_DEFAULT
-	if (POV_INCLUDE_DIR_DEFAULT[0])
-		return POV_INCLUDE_DIR_DEFAULT;
-#endif
 #ifdef POV_INCLUDE_DIR
 	if (POV_INCLUDE_DIR[0])
 		return POV_INCLUDE_DIR;
