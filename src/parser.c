@@ -390,13 +390,27 @@ bool parse_object_modifier(Parse *p, Object *o)
 
 static Object *parse_object_item(Parse *p, const PTok *kw);
 
+/* A shape's arguments after the first, each with the optional comma before
+ * it (`[","] vector` in the rules below). Only the commas between arguments
+ * are optional ones: a comma after the last is an error. */
+static Vec3 comma_vector(Parse *p)
+{
+	parse_optional_comma(p);
+	return expr_vector(p);
+}
+
+static double comma_float(Parse *p)
+{
+	parse_optional_comma(p);
+	return expr_float(p);
+}
+
 /* sphere = "sphere" "{" vector [","] float object_modifiers "}" ; */
 static Object *parse_sphere(Parse *p, const PTok *kw)
 {
 	(void)kw;
 	Vec3 c = expr_vector(p);
-	parse_optional_comma(p);
-	double r = expr_float(p);
+	double r = comma_float(p);
 	return sphere_new(p->scene, c, r);
 }
 
@@ -404,8 +418,7 @@ static Object *parse_sphere(Parse *p, const PTok *kw)
 static Object *parse_plane(Parse *p, const PTok *kw)
 {
 	Vec3 n = expr_vector(p);
-	parse_optional_comma(p);
-	double d = expr_float(p);
+	double d = comma_float(p);
 	if (v3len(n) < 1e-10)
 		diag_error(kw->t.loc, "plane with a zero normal");
 	return plane_new(p->scene, n, d);
@@ -416,8 +429,7 @@ static Object *parse_box(Parse *p, const PTok *kw)
 {
 	(void)kw;
 	Vec3 a = expr_vector(p);
-	parse_optional_comma(p);
-	Vec3 b = expr_vector(p);
+	Vec3 b = comma_vector(p);
 	return box_new(p->scene, a, b);
 }
 
@@ -426,10 +438,8 @@ static Object *parse_box(Parse *p, const PTok *kw)
 static Object *parse_cylinder(Parse *p, const PTok *kw)
 {
 	Vec3 a = expr_vector(p);
-	parse_optional_comma(p);
-	Vec3 b = expr_vector(p);
-	parse_optional_comma(p);
-	double r = expr_float(p);
+	Vec3 b = comma_vector(p);
+	double r = comma_float(p);
 	bool open = parse_take_kw(p, KW_OPEN);
 	Object *o = cylinder_new(p->scene, a, b, r, open);
 	if (!o)
@@ -441,12 +451,9 @@ static Object *parse_cylinder(Parse *p, const PTok *kw)
 static Object *parse_cone(Parse *p, const PTok *kw)
 {
 	Vec3 a = expr_vector(p);
-	parse_optional_comma(p);
-	double ra = expr_float(p);
-	parse_optional_comma(p);
-	Vec3 b = expr_vector(p);
-	parse_optional_comma(p);
-	double rb = expr_float(p);
+	double ra = comma_float(p);
+	Vec3 b = comma_vector(p);
+	double rb = comma_float(p);
 	bool open = parse_take_kw(p, KW_OPEN);
 	Object *o = cone_new(p->scene, a, ra, b, rb, open);
 	if (!o)
@@ -459,8 +466,7 @@ static Object *parse_torus(Parse *p, const PTok *kw)
 {
 	(void)kw;
 	double R = expr_float(p);
-	parse_optional_comma(p);
-	double r = expr_float(p);
+	double r = comma_float(p);
 	parse_take_kw(p, KW_STURM);
 	return torus_new(p->scene, R, r);
 }
@@ -480,10 +486,8 @@ static bool sturm_modifier(Parse *p, Object *o, const PTok *t)
 static Object *parse_disc(Parse *p, const PTok *kw)
 {
 	Vec3 c = expr_vector(p);
-	parse_optional_comma(p);
-	Vec3 n = expr_vector(p);
-	parse_optional_comma(p);
-	double r = expr_float(p);
+	Vec3 n = comma_vector(p);
+	double r = comma_float(p);
 	double hole = 0;
 	if (parse_take_punct(p, ','))
 		hole = expr_float(p);
@@ -497,11 +501,9 @@ static Object *parse_disc(Parse *p, const PTok *kw)
 static Object *parse_triangle(Parse *p, const PTok *kw)
 {
 	Vec3 v[3];
-	for (int i = 0; i < 3; i++) {
-		v[i] = expr_vector(p);
-		if (i < 2)
-			parse_optional_comma(p);
-	}
+	v[0] = expr_vector(p);
+	v[1] = comma_vector(p);
+	v[2] = comma_vector(p);
 	bool degenerate = false;
 	Object *o = triangle_new(p->scene, v[0], v[1], v[2], &degenerate);
 	if (degenerate)
@@ -514,12 +516,11 @@ static Object *parse_triangle(Parse *p, const PTok *kw)
 static Object *parse_smooth_triangle(Parse *p, const PTok *kw)
 {
 	Vec3 pt[3], n[3];
-	for (int i = 0; i < 3; i++) {
-		pt[i] = expr_vector(p);
-		parse_optional_comma(p);
-		n[i] = expr_vector(p);
-		if (i < 2)
-			parse_optional_comma(p);
+	pt[0] = expr_vector(p);
+	n[0] = comma_vector(p);
+	for (int i = 1; i < 3; i++) {
+		pt[i] = comma_vector(p);
+		n[i] = comma_vector(p);
 	}
 	bool degenerate = false;
 	Object *o = smooth_triangle_new(p->scene, pt, n, &degenerate);
@@ -536,10 +537,8 @@ static Object *parse_polygon(Parse *p, const PTok *kw)
 	if (n < 3)
 		diag_error(at, "a polygon needs at least 3 points");
 	Vec3 *pts = arena_alloc(&p->arena, (size_t)n * sizeof *pts);
-	for (int i = 0; i < n; i++) {
-		parse_optional_comma(p);
-		pts[i] = expr_vector(p);
-	}
+	for (int i = 0; i < n; i++)
+		pts[i] = comma_vector(p);
 	bool closed_it = false, degenerate = false;
 	Object *o = polygon_new(p->scene, pts, n, &closed_it, &degenerate);
 	if (!o)
@@ -556,12 +555,9 @@ static Object *parse_quadric(Parse *p, const PTok *kw)
 {
 	(void)kw;
 	Vec3 a = expr_vector(p);
-	parse_optional_comma(p);
-	Vec3 b = expr_vector(p);
-	parse_optional_comma(p);
-	Vec3 c = expr_vector(p);
-	parse_optional_comma(p);
-	double j = expr_float(p);
+	Vec3 b = comma_vector(p);
+	Vec3 c = comma_vector(p);
+	double j = comma_float(p);
 	return quadric_new(p->scene, a, b, c, j);
 }
 
@@ -725,13 +721,11 @@ static Light *parse_light_source(Parse *p, const PTok *kw)
 		case KW_FADE_POWER: l->fade_power = expr_float(p); break;
 		case KW_AREA_LIGHT: {
 			l->axis1 = expr_vector(p);
-			parse_optional_comma(p);
-			l->axis2 = expr_vector(p);
+			l->axis2 = comma_vector(p);
 			parse_optional_comma(p);
 			SrcLoc at = tok_peek(p)->t.loc;
 			l->n1 = expr_to_int(expr_float(p));
-			parse_optional_comma(p);
-			l->n2 = expr_to_int(expr_float(p));
+			l->n2 = expr_to_int(comma_float(p));
 			if (l->n1 < 1 || l->n2 < 1)
 				diag_error(at, "area_light needs at least one light in each direction");
 			break;
