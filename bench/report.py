@@ -151,17 +151,19 @@ if len(parts) == 2:
         if k == 2:
             goals.append(("2 threads >= 1.9x one (render loop)", t1 / tn >= 1.9, "%.2fx" % (t1 / tn)))
 
-# startup
+# startup: writing a 1x1 PNG, and with -F (no output file)
 rows = []
-for who in ("povray", "snell"):
-    key = ("startup", "empty", who)
-    if key in runs:
-        rows.append([who, fmt(med(key, "wall") * 1000, ".1f"), fmt(med(key, "peak") / 1024, ".1f")])
-        if who == "snell":
+for part, what in (("startup", "PNG"), ("startup-nofile", "-F")):
+    for who in ("povray", "snell"):
+        key = (part, "empty", who)
+        if key in runs:
             w = med(key, "wall") * 1000
-            goals.append(("start-up under 10 ms", w < 10, "%.1f ms" % w))
+            rows.append([who, what, fmt(w, ".1f"), fmt(med(key, "peak") / 1024, ".1f")])
+            if who == "snell":
+                goals.append(("start-up under 10 ms (%s)" % what, w < 10, "%.1f ms" % w))
 if rows:
-    table("Start-up: empty scene at 1x1 (median of 11, ms; peak MB)", ["renderer", "wall ms", "peak MB"], rows)
+    table("Start-up: empty scene at 1x1 (median of 11, ms; peak MB)",
+          ["renderer", "output", "wall ms", "peak MB"], rows)
 
 if goals:
     table("Goals (benchmarks, not tests)", ["goal", "met", "figure"],

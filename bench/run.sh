@@ -12,7 +12,8 @@
 #             from --stats JSON, POV-Ray's from its own statistics).
 #   threads   snell on one scene with 1 thread and with --threads threads.
 #   startup   snell (and POV-Ray) on an empty scene at 1x1, median wall
-#             of 11 (10 of them timed without /usr/bin/time around them).
+#             of 11 (10 of them timed without /usr/bin/time around them),
+#             writing a PNG, and again with -F (no output file).
 #   bvh       bench/bvh_bench.c, the tree
 #             alone at the --sizes, compiled against src/libsnell.a.
 # Wall times include process start-up and writing the image, as a user sees
@@ -127,7 +128,7 @@ render() {
 		cmd=("$snell" "${args[@]}" "--stats=$log.json")
 	fi
 	local t0 t1 rc
-	if [ "$part" = startup ] && [ "$run" -gt 1 ]; then
+	if [[ $part == startup* ]] && [ "$run" -gt 1 ]; then
 		# /usr/bin/time is a process of its own and adds ~10 ms of fork
 		# and exec (it reports /bin/true at 13 ms): start-up runs after
 		# the first (which gives the peak memory) are timed bare
@@ -143,7 +144,8 @@ render() {
 		t1=$EPOCHREALTIME
 	fi
 	local status=ok
-	[ $rc -eq 0 ] && [ -s "$png" ] || status=failed:$rc
+	# startup-nofile renders with -F: no picture to look for
+	[ $rc -eq 0 ] && { [ "$part" = startup-nofile ] || [ -s "$png" ]; } || status=failed:$rc
 	python3 - "$part" "$name" "$who" "$run" "$t0" "$t1" "$log" "$status" "$png" >>"$raw" <<'EOF'
 import json, re, sys
 part, name, who, run, t0, t1, log, status, png = sys.argv[1:]
@@ -248,6 +250,9 @@ if want startup; then
 	for run in $(seq 1 11); do
 		for who in "${renderers[@]}"; do
 			render startup "$here/scenes/empty.pov" "$who" "$run" 1 1 1
+			# the same without an output file (-F): snell then never
+			# loads OpenImageIO, its image library
+			render startup-nofile "$here/scenes/empty.pov" "$who" "$run" 1 1 1 -F
 		done
 	done
 fi
