@@ -434,7 +434,7 @@ static Object *parse_box(Parse *p, const PTok *kw)
 }
 
 
-/* cylinder = "cylinder" "{" vector "," vector "," float ["open"] object_modifiers "}" ; */
+/* cylinder = "cylinder" "{" vector [","] vector [","] float [ "open" ] object_modifiers "}" ; */
 static Object *parse_cylinder(Parse *p, const PTok *kw)
 {
 	Vec3 a = expr_vector(p);
@@ -447,7 +447,7 @@ static Object *parse_cylinder(Parse *p, const PTok *kw)
 	return o;
 }
 
-/* cone = "cone" "{" vector "," float "," vector "," float ["open"] object_modifiers "}" ; */
+/* cone = "cone" "{" vector [","] float [","] vector [","] float [ "open" ] object_modifiers "}" ; */
 static Object *parse_cone(Parse *p, const PTok *kw)
 {
 	Vec3 a = expr_vector(p);
@@ -461,7 +461,7 @@ static Object *parse_cone(Parse *p, const PTok *kw)
 	return o;
 }
 
-/* torus = "torus" "{" float "," float ["sturm"] object_modifiers "}" ; */
+/* torus = "torus" "{" float [","] float [ "sturm" ] object_modifiers "}" ; */
 static Object *parse_torus(Parse *p, const PTok *kw)
 {
 	(void)kw;
@@ -482,7 +482,7 @@ static bool sturm_modifier(Parse *p, Object *o, const PTok *t)
 	return false;
 }
 
-/* disc = "disc" "{" vector "," vector "," float ["," float] object_modifiers "}" ; */
+/* disc = "disc" "{" vector [","] vector [","] float [ "," float ] object_modifiers "}" ; */
 static Object *parse_disc(Parse *p, const PTok *kw)
 {
 	Vec3 c = expr_vector(p);
@@ -497,7 +497,7 @@ static Object *parse_disc(Parse *p, const PTok *kw)
 	return o;
 }
 
-/* triangle = "triangle" "{" vector "," vector "," vector object_modifiers "}" ; */
+/* triangle = "triangle" "{" vector [","] vector [","] vector object_modifiers "}" ; */
 static Object *parse_triangle(Parse *p, const PTok *kw)
 {
 	Vec3 v[3];
@@ -511,8 +511,8 @@ static Object *parse_triangle(Parse *p, const PTok *kw)
 	return o;
 }
 
-/* smooth_triangle = "smooth_triangle" "{" vector "," vector "," vector ","
- *                   vector "," vector "," vector object_modifiers "}" ; */
+/* smooth_triangle = "smooth_triangle" "{" vector [","] vector [","] vector [","] vector [","]
+ *                   vector [","] vector object_modifiers "}" ; */
 static Object *parse_smooth_triangle(Parse *p, const PTok *kw)
 {
 	Vec3 pt[3], n[3];
@@ -550,7 +550,7 @@ static Object *parse_polygon(Parse *p, const PTok *kw)
 	return o;
 }
 
-/* quadric = "quadric" "{" vector "," vector "," vector "," float object_modifiers "}" ; */
+/* quadric = "quadric" "{" vector [","] vector [","] vector [","] float object_modifiers "}" ; */
 static Object *parse_quadric(Parse *p, const PTok *kw)
 {
 	(void)kw;
