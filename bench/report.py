@@ -134,22 +134,25 @@ if rows:
                 if who == "snell" and lo == 1000 and hi == 1000000:
                     goals.append(("1M spheres in < 3x the time of 1k", b / a < 3, "%.2fx" % (b / a)))
 
-# threads
-parts = sorted({p for (p, s, w) in order if p.startswith("threads-")}, key=lambda p: int(p.split("-")[1]))
-if len(parts) == 2:
+# threads: writing the picture, and with -F (no OpenImageIO load beside the render)
+for prefix, what in (("threads", ""), ("threadsnofile", ", -F")):
+    parts = sorted({p for (p, s, w) in order if p.startswith(prefix + "-")},
+                   key=lambda p: int(p.split("-")[1]))
+    if len(parts) != 2:
+        continue
     one, many = parts
     scene = next(s for (p, s, w) in order if p == one)
     rows = []
     for p in parts:
         key = (p, scene, "snell")
         rows.append([p.split("-")[1], fmt(med(key, "wall")), fmt(med(key, "trace")), fmt(med(key, "cpu"))])
-    table("Threads: snell on %s" % scene, ["threads", "wall s", "trace s", "CPU s"], rows)
+    table("Threads: snell on %s%s" % (scene, what), ["threads", "wall s", "trace s", "CPU s"], rows)
     t1, tn = med((one, scene, "snell"), "trace"), med((many, scene, "snell"), "trace")
     if tn > 0:
         k = int(many.split("-")[1])
         print("  speed-up of the render loop with %d threads: %.2fx" % (k, t1 / tn))
         if k == 2:
-            goals.append(("2 threads >= 1.9x one (render loop)", t1 / tn >= 1.9, "%.2fx" % (t1 / tn)))
+            goals.append(("2 threads >= 1.9x one (render loop%s)" % what, t1 / tn >= 1.9, "%.2fx" % (t1 / tn)))
 
 # startup: writing a 1x1 PNG, and with -F (no output file)
 rows = []

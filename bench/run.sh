@@ -144,8 +144,8 @@ render() {
 		t1=$EPOCHREALTIME
 	fi
 	local status=ok
-	# startup-nofile renders with -F: no picture to look for
-	[ $rc -eq 0 ] && { [ "$part" = startup-nofile ] || [ -s "$png" ]; } || status=failed:$rc
+	# the *nofile parts render with -F: no picture to look for
+	[ $rc -eq 0 ] && { [[ $part == *nofile* ]] || [ -s "$png" ]; } || status=failed:$rc
 	python3 - "$part" "$name" "$who" "$run" "$t0" "$t1" "$log" "$status" "$png" >>"$raw" <<'EOF'
 import json, re, sys
 part, name, who, run, t0, t1, log, status, png = sys.argv[1:]
@@ -230,6 +230,10 @@ if want threads && [ $have_snell = 1 ]; then
 	for run in $(seq 1 "$runs"); do
 		render threads-1 "$here/scenes/$threads_scene" snell "$run" "$W" "$H" 1 $aa
 		render threads-$threads "$here/scenes/$threads_scene" snell "$run" "$W" "$H" "$threads" $aa
+		# again with -F: no output file, so no OpenImageIO loading on a
+		# thread of its own beside the render threads
+		render threadsnofile-1 "$here/scenes/$threads_scene" snell "$run" "$W" "$H" 1 $aa -F
+		render threadsnofile-$threads "$here/scenes/$threads_scene" snell "$run" "$W" "$H" "$threads" $aa -F
 	done
 fi
 
