@@ -38,6 +38,7 @@
 #include <string.h>
 #include <strings.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #ifdef HAVE_CONFIG_H
@@ -94,6 +95,9 @@ static char load_error[PATH_MAX + 640];
 static pthread_t loader;
 static bool loader_running;
 static atomic_bool loader_done;               /* set by the thread itself */
+/* CPU seconds the load took, on whichever thread did it (read only after
+ * load_once has run, which orders it). */
+static double load_cpu_s;
 
 /* dlopen `path` and check what it holds; false with the reason in why. */
 static bool open_module(const char *path, char *why, size_t whylen)
@@ -122,8 +126,15 @@ static bool open_module(const char *path, char *why, size_t whylen)
 	return true;
 }
 
+static double thread_cpu_s(void)
+{
+	struct timespec ts;
+	return clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0 ? ts.tv_sec + ts.tv_nsec * 1e-9 : 0;
+}
+
 static void load_module(void)
 {
+	double cpu0 = thread_cpu_s();
 	const char *env = getenv("SNELL_OIIO_MODULE");
 	char path[PATH_MAX + 32];
 	bool found = false;
@@ -151,6 +162,7 @@ static void load_module(void)
 	if (!open_module(path, why, sizeof why))
 		snprintf(load_error, sizeof load_error, "cannot load the OpenImageIO bridge (%s: %s)",
 		         path, why);
+	load_cpu_s = thread_cpu_s() - cpu0;
 }
 
 static void *loader_main(void *arg)
@@ -185,6 +197,12 @@ void img_preload_wait(void)
 		pthread_join(loader, NULL);
 		loader_running = false;
 	}
+}
+
+double img_load_cpu_s(void)
+{
+	img_preload_wait();
+	return the_bridge || load_error[0] ? load_cpu_s : 0;
 }
 
 bool img_preload_busy(void)

@@ -43,6 +43,9 @@ void img_preload(void);
  * run the exit handlers that the libraries loaded so far have registered,
  * destructors among them, while the rest are still being initialised. */
 void img_preload_wait(void);
+/* CPU seconds spent loading OpenImageIO so far (0 if it was not loaded):
+ * benchmarks take it off a render's CPU time (after img_preload_wait). */
+double img_load_cpu_s(void);
 /* Whether that thread is still loading (so img_preload_wait would block). */
 bool img_preload_busy(void);
 

@@ -128,7 +128,7 @@ static int run(Options *o)
 	/* antialiasing is the sampler's effect, not the tracer's */
 	unsigned effects = tracer_effects(tr) | (p.antialias ? FX_ANTIALIASING : 0);
 	StatsReport rep = {p.width, p.height, scene->settings.max_trace_level, effects,
-	                   t1 - t0, t2 - t1, t3 - t2,
+	                   t1 - t0, t2 - t1, t3 - t2, img_load_cpu_s(),
 	                   p.x0 != 0 || p.y0 != 0 || p.x1 != p.width - 1 || p.y1 != p.height - 1};
 	if (rc == 0 && (o->verbose || isatty(STDERR_FILENO)))
 		stats_print(stderr, &st, &rep);

@@ -155,8 +155,9 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 		first = 0;
 	}
 	fprintf(f, "},\n");
-	fprintf(f, "  \"parse_s\": %.6f,\n  \"build_s\": %.6f,\n  \"trace_s\": %.6f\n",
+	fprintf(f, "  \"parse_s\": %.6f,\n  \"build_s\": %.6f,\n  \"trace_s\": %.6f,\n",
 	        rep->parse_s, rep->build_s, rep->trace_s);
+	fprintf(f, "  \"image_load_cpu_s\": %.6f\n", rep->image_load_cpu_s);
 	fprintf(f, "}\n");
 	int bad = ferror(f);
 	if (fclose(f) != 0 || bad) {

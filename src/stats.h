@@ -46,6 +46,7 @@ typedef struct StatsReport {
 	int width, height, max_trace_level;
 	unsigned effects;
 	double parse_s, build_s, trace_s;
+	double image_load_cpu_s;   /* CPU time spent loading OpenImageIO */
 	bool partial;
 } StatsReport;
 
