@@ -27,6 +27,7 @@ writes its files to a temporary folder unless --out is given: a smoke test.
 """
 import argparse
 import csv
+import json
 import math
 import os
 import platform
@@ -183,7 +184,17 @@ class Bench:
         if j.path is None:
             self.count += 1
             j.path = os.path.join(self.tmp, "r%d.png" % self.count)
-        wall, cpu = timed(self.cmd(j, j.path))
+        cmd = self.cmd(j, j.path)
+        stats = j.path + ".json"
+        if j.renderer == "snell":
+            cmd.append("--stats=" + stats)
+        wall, cpu = timed(cmd)
+        if j.renderer == "snell":
+            # snell loads its image library, OpenImageIO (~0.4 s CPU), on a
+            # thread of its own while it renders: that is not the render's
+            # cost and its run-to-run spread would swamp short renders
+            with open(stats) as f:
+                cpu -= json.load(f).get("image_load_cpu_s", 0.0)
         j.walls.append(wall)
         j.cpus.append(cpu)
 
@@ -443,7 +454,11 @@ def write_doc(knobs, rows, refinfo, path, args, plotted, took):
             "16-bit PNG (`+FN16 File_Gamma=1.0`).\n\n"
             "- **Time** is the median over %d runs (a render whose first run takes more than %g CPU "
             "seconds runs once) of the renderer's CPU time, user plus system over all threads, less "
-            "its start-up: the same scene rendered at 1x1 (median of at least 5 runs). CPU time rather than wall time because "
+            "its start-up: the same scene rendered at 1x1 (median of at least 5 runs). snell's "
+            "CPU time is also taken without the loading of OpenImageIO, its image library, which it "
+            "does on a thread of its own while it renders (about 0.4 s of CPU, from `--stats`' "
+            "`image_load_cpu_s`; its spread from run to run would swamp the short renders). "
+            "CPU time rather than wall time because "
             "the machine is shared: wall time measures the waiting as well. The runs go round all "
             "settings in turn, so a change of load touches every setting alike. Median wall times "
             "are in the CSV.\n"

@@ -95,6 +95,15 @@ def sh(cmd):
         return ""
 
 
+def image_load_cpu(stats):
+    """snell's CPU seconds loading OpenImageIO, its image library: it does
+    that on a thread of its own while it renders, ~0.4 s whose spread from
+    run to run would swamp the short renders, so every snell CPU figure here
+    is taken without it."""
+    with open(stats) as f:
+        return json.load(f).get("image_load_cpu_s", 0.0)
+
+
 def cpu_model():
     try:
         with open("/proc/cpuinfo") as f:
@@ -224,7 +233,9 @@ def main():
             tiny = ["+I" + SCENE, "+W1", "+H1", "-D", "+WT%d" % a.threads, "+FP", "-A",
                     "+O" + os.path.join(tmp, "t.ppm")]
             if do_s:
-                startup["s"].append(timed([snell] + tiny)[1])
+                tstats = os.path.join(tmp, "t.json")
+                cpu = timed([snell] + tiny + ["--stats=" + tstats])[1]
+                startup["s"].append(cpu - image_load_cpu(tstats))
             if do_p:
                 startup["p"].append(timed(["povray"] + tiny)[1])
             # snell goes through every row, then POV-Ray: a dead row and its
@@ -243,6 +254,7 @@ def main():
                         _, cpu, _ = timed([snell] + common + ["+O" + img, "--stats=" + stats])
                         with open(stats) as f:
                             st = json.load(f)
+                        cpu -= st.get("image_load_cpu_s", 0.0)
                         if "stats" in r and any(r["stats"][k] != st[k] for k in COUNTS):
                             raise RuntimeError("%s: snell's counts changed between runs" % key)
                         r["s_trace"].append(st["trace_s"])
@@ -352,7 +364,9 @@ def main():
         "Every row is rendered at %dx%d with %d threads, `-A` unless the row says otherwise, "
         "output PPM: %d times by snell and %d times by POV-Ray, in rounds; in each round snell "
         "renders every row and then POV-Ray does, each dead row straight after its reference. The cost is *render CPU*: the CPU "
-        "time (user + system, all threads) of the whole process less the renderer's start-up, "
+        "time (user + system, all threads) of the whole process (for snell without the loading "
+        "of OpenImageIO, its image library, which it does on a thread of its own: `--stats`' "
+        "`image_load_cpu_s`, about 0.4 s) less the renderer's start-up, "
         "the median CPU time of rendering the base scene at 1x1 (snell %.3f s, POV-Ray "
         "%.3f s). CPU time, because on a shared machine a process's wall-clock time mostly "
         "measures how long it waited for a core. *CPU s* is the median render CPU; *x ref* and "
