@@ -226,3 +226,13 @@ void diag_stack_check(SrcLoc loc)
 	if (stack_base && now < stack_base && stack_base - now > stack_budget)
 		diag_error(loc, "nested too deeply: the recursion here has used more than %zu KiB of stack (runaway recursion?)", stack_budget >> 10);
 }
+
+int diag_errbuf(char *err, size_t errlen, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	if (err && errlen)
+		vsnprintf(err, errlen, fmt, ap);
+	va_end(ap);
+	return -1;
+}

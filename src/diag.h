@@ -43,4 +43,9 @@ void diag_set_quiet(int quiet);  /* -GA: suppress warnings */
 void diag_stack_mark(void);
 void diag_stack_check(SrcLoc loc);
 
+/* For the stages that report to a caller's buffer (options, images):
+ * format the message into err (if errlen > 0) and return -1. */
+int diag_errbuf(char *err, size_t errlen, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
 #endif

@@ -22,6 +22,7 @@
  * existing picture.
  */
 #define _GNU_SOURCE
+#include "diag.h"
 #include "image.h"
 #include "image_bridge.h"
 
@@ -72,18 +73,6 @@ const char *img_type_extension(ImgType t)
 	return extensions[t];
 }
 
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
-
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	if (err && errlen)
-		vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-	return -1;
-}
 
 /* ---- loading the module ------------------------------------------------ */
 
@@ -217,7 +206,7 @@ static const ImgBridge *bridge(char *err, size_t errlen)
 	img_preload_wait();
 	pthread_once(&load_once, load_module);
 	if (!the_bridge)
-		fail(err, errlen, "%s", load_error);
+		diag_errbuf(err, errlen, "%s", load_error);
 	return the_bridge;
 }
 
@@ -261,8 +250,8 @@ static int write_to(Destination *d, const void *bytes, size_t n)
 	const char *path = d->path;
 	if (strcmp(path, "-") == 0) {
 		if (fwrite(bytes, 1, n, stdout) != n || fflush(stdout) != 0)
-			return fail(d->err, d->errlen, "cannot write the image to standard output: %s",
-			            strerror(errno));
+			return diag_errbuf(d->err, d->errlen, "cannot write the image to standard output: %s",
+			                   strerror(errno));
 		return 0;
 	}
 
@@ -272,13 +261,13 @@ static int write_to(Destination *d, const void *bytes, size_t n)
 	const char *ext = extensions[d->type];
 	char *tmp = NULL;
 	if (asprintf(&tmp, "%.*s.%s.tmpXXXXXX%s", dirlen, path, path + dirlen, ext) < 0)
-		return fail(d->err, d->errlen, "out of memory writing '%s'", path);
+		return diag_errbuf(d->err, d->errlen, "out of memory writing '%s'", path);
 	int fd = mkstemps(tmp, (int)strlen(ext));
 	if (fd < 0) {
 		int e = errno;
 		free(tmp);
-		return fail(d->err, d->errlen, "cannot write '%s': cannot create a file in '%.*s': %s",
-		            path, dirlen ? dirlen : 1, dirlen ? path : ".", strerror(e));
+		return diag_errbuf(d->err, d->errlen, "cannot write '%s': cannot create a file in '%.*s': %s",
+		                   path, dirlen ? dirlen : 1, dirlen ? path : ".", strerror(e));
 	}
 	fchmod(fd, creation_mode());
 	bool ok = write_all(fd, bytes, n);
@@ -295,7 +284,7 @@ static int write_to(Destination *d, const void *bytes, size_t n)
 		unlink(tmp);
 	free(tmp);
 	if (!ok)
-		return fail(d->err, d->errlen, "cannot write '%s': %s", path, strerror(e));
+		return diag_errbuf(d->err, d->errlen, "cannot write '%s': %s", path, strerror(e));
 	return 0;
 }
 
@@ -311,10 +300,10 @@ int img_write_gamma(const char *path, ImgType type, int bits, int w, int h, int 
                     const float *pix, double gamma, char *err, size_t errlen)
 {
 	if ((int)type < 0 || (int)type >= NTYPES)
-		return fail(err, errlen, "unknown image type");
+		return diag_errbuf(err, errlen, "unknown image type");
 	if (!path || !*path || w <= 0 || h <= 0 || w > 65535 || h > 65535 ||
 	    (nch != 3 && nch != 4) || !pix)
-		return fail(err, errlen, "bad image parameters");
+		return diag_errbuf(err, errlen, "bad image parameters");
 	if (bits != 8 && bits != 16)
 		bits = 8;
 	const ImgBridge *b = bridge(err, errlen);
@@ -327,8 +316,8 @@ int img_write_gamma(const char *path, ImgType type, int bits, int w, int h, int 
 	if (rc == 0 || d.failed)
 		return rc == 0 ? 0 : -1;
 	if (rc == IMG_OUT_OF_MEMORY)
-		return fail(err, errlen, "out of memory writing '%s'", path);
-	return fail(err, errlen, "cannot write '%s': %s", path, why);
+		return diag_errbuf(err, errlen, "out of memory writing '%s'", path);
+	return diag_errbuf(err, errlen, "cannot write '%s': %s", path, why);
 }
 
 int img_write(const char *path, ImgType type, int bits, int w, int h, int nch,

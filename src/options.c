@@ -14,6 +14,7 @@
  * render window) and checks what can only be checked at the end.
  */
 #define _POSIX_C_SOURCE 200809L
+#include "diag.h"
 #include "options.h"
 
 #include <ctype.h>
@@ -32,19 +33,6 @@
 #define MAX_INI_DEPTH 16
 
 static int ini_depth;
-
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
-
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	if (err && errlen)
-		vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-	return -1;
-}
 
 /* Options are read before anything else is allocated or written, and what
  * they hold is still reachable from the caller's Options, so running out of
@@ -128,8 +116,8 @@ static int bad_value(const char *name, const char *val, const char *want, char *
                      size_t errlen)
 {
 	if (!*val)
-		return fail(err, errlen, "option '%s' needs %s", name, want);
-	return fail(err, errlen, "option '%s': '%s' is not %s", name, val, want);
+		return diag_errbuf(err, errlen, "option '%s' needs %s", name, want);
+	return diag_errbuf(err, errlen, "option '%s': '%s' is not %s", name, val, want);
 }
 
 static int need_int(const char *name, const char *val, int *v, char *err, size_t errlen)
@@ -149,7 +137,7 @@ static int need_double(const char *name, const char *val, double *v, char *err, 
 static int no_value(const char *name, const char *val, char *err, size_t errlen)
 {
 	if (*val)
-		return fail(err, errlen, "option '%s' takes no value (found '%s')", name, val);
+		return diag_errbuf(err, errlen, "option '%s' takes no value (found '%s')", name, val);
 	return 0;
 }
 
@@ -188,7 +176,7 @@ static int set_size(int *dst, const char *name, const char *val, char *err, size
 	if (need_int(name, val, &v, err, errlen))
 		return -1;
 	if (v < 1 || v > 65535)
-		return fail(err, errlen, "option '%s': size %s is out of range (1..65535)", name, val);
+		return diag_errbuf(err, errlen, "option '%s': size %s is out of range (1..65535)", name, val);
 	*dst = v;
 	return 0;
 }
@@ -241,7 +229,7 @@ static int set_aa_method(Options *o, const char *name, bool on, const char *val,
 	if (need_int(name, val, &m, err, errlen))
 		return -1;
 	if (m < 1 || m > 2)
-		return fail(err, errlen, "option '%s': sampling method %s is not 1 or 2", name, val);
+		return diag_errbuf(err, errlen, "option '%s': sampling method %s is not 1 or 2", name, val);
 	o->aa_method = m;
 	return 0;
 }
@@ -289,7 +277,7 @@ static int set_aa_gamma(Options *o, const char *name, bool on, const char *val, 
 	if (need_double(name, val, &g, err, errlen))
 		return -1;
 	if (g <= 0)
-		return fail(err, errlen, "option '%s': gamma must be positive", name);
+		return diag_errbuf(err, errlen, "option '%s': gamma must be positive", name);
 	o->aa_gamma = g;
 	return 0;
 }
@@ -319,8 +307,8 @@ static int set_threads(Options *o, const char *name, bool on, const char *val, c
 	if (need_int(name, val, &n, err, errlen))
 		return -1;
 	if (n < 0 || n > 4096)
-		return fail(err, errlen, "option '%s': thread count %s is out of range (0..4096)",
-		            name, val);
+		return diag_errbuf(err, errlen, "option '%s': thread count %s is out of range (0..4096)",
+		                   name, val);
 	o->threads = n;
 	return 0;
 }
@@ -344,20 +332,20 @@ static int set_format(Options *o, const char *name, bool on, const char *val, ch
 	case 'e': type = IMG_EXR; break;
 	case 'h': type = IMG_HDR; break;
 	case 'j': case 'b': case 's':
-		return fail(err, errlen, "option '%s': output type '%c' is not supported by snell "
-		            "(use N, P, T, C, E or H)", name, val[0]);
+		return diag_errbuf(err, errlen, "option '%s': output type '%c' is not supported by snell "
+		                   "(use N, P, T, C, E or H)", name, val[0]);
 	default:
-		return fail(err, errlen, "option '%s': unknown output type '%c' "
-		            "(N, P, T, C, E or H)", name, val[0]);
+		return diag_errbuf(err, errlen, "option '%s': unknown output type '%c' "
+		                   "(N, P, T, C, E or H)", name, val[0]);
 	}
 	const char *rest = val + 1;
 	if (*rest) {
 		int bits;
 		if (tolower((unsigned char)*rest) == 'g')
-			return fail(err, errlen, "option '%s': greyscale output is not supported by snell",
-			            name);
+			return diag_errbuf(err, errlen, "option '%s': greyscale output is not supported by snell",
+			                   name);
 		if (!to_int(rest, &bits) || (bits != 8 && bits != 16))
-			return fail(err, errlen, "option '%s': bit depth '%s' is not 8 or 16", name, rest);
+			return diag_errbuf(err, errlen, "option '%s': bit depth '%s' is not 8 or 16", name, rest);
 		o->bits = bits;
 	}
 	o->format = type;
@@ -372,8 +360,8 @@ static int set_bits(Options *o, const char *name, bool on, const char *val, char
 	if (need_int(name, val, &b, err, errlen))
 		return -1;
 	if (b < 1 || b > 16)
-		return fail(err, errlen, "option '%s': %s bits per colour is out of range (1..16)",
-		            name, val);
+		return diag_errbuf(err, errlen, "option '%s': %s bits per colour is out of range (1..16)",
+		                   name, val);
 	o->bits = b > 8 ? 16 : 8;
 	return 0;
 }
@@ -408,13 +396,13 @@ static int set_declare(Options *o, const char *name, bool on, const char *val, c
 		return bad_value(name, val, "of the form NAME=VALUE", err, errlen);
 	size_t n = (size_t)(eq - val);
 	if (!isalpha((unsigned char)val[0]) && val[0] != '_')
-		return fail(err, errlen, "option '%s': '%.*s' is not an identifier", name, (int)n, val);
+		return diag_errbuf(err, errlen, "option '%s': '%.*s' is not an identifier", name, (int)n, val);
 	for (size_t i = 0; i < n; i++)
 		if (!isalnum((unsigned char)val[i]) && val[i] != '_')
-			return fail(err, errlen, "option '%s': '%.*s' is not an identifier", name,
-			            (int)n, val);
+			return diag_errbuf(err, errlen, "option '%s': '%.*s' is not an identifier", name,
+			                   (int)n, val);
 	if (!eq[1])
-		return fail(err, errlen, "option '%s': no value for '%.*s'", name, (int)n, val);
+		return diag_errbuf(err, errlen, "option '%s': no value for '%.*s'", name, (int)n, val);
 	char *id = xrealloc(NULL, n + 1);
 	memcpy(id, val, n);
 	id[n] = '\0';
@@ -438,7 +426,7 @@ static int set_window_value(double *dst, const char *name, const char *val, char
 	if (need_double(name, val, &v, err, errlen))
 		return -1;
 	if (v < 0)
-		return fail(err, errlen, "option '%s': %s is negative", name, val);
+		return diag_errbuf(err, errlen, "option '%s': %s is negative", name, val);
 	*dst = v;
 	return 0;
 }
@@ -546,7 +534,7 @@ static int set_version(Options *o, const char *name, bool on, const char *val, c
 	if (need_double(name, val, &v, err, errlen))
 		return -1;
 	if (v < 1.0 || v > 100)
-		return fail(err, errlen, "option '%s': '%s' is not a language version", name, val);
+		return diag_errbuf(err, errlen, "option '%s': '%s' is not a language version", name, val);
 	o->version = v;
 	return 0;
 }
@@ -629,7 +617,7 @@ static int unsupported(Options *o, const char *name, bool on, const char *val, c
 	(void)o, (void)val;
 	if (!on)
 		return 0;
-	return fail(err, errlen, "option '%s' is not supported by snell", name);
+	return diag_errbuf(err, errlen, "option '%s' is not supported by snell", name);
 }
 
 /* `key` settings whose value is a boolean word; the others take a value. */
@@ -756,7 +744,7 @@ static int apply_switch(Options *o, const char *item, char *err, size_t errlen)
 {
 	const OptDef *d = find_switch(item + 1);
 	if (!d)
-		return fail(err, errlen, "unknown option '%s'", item);
+		return diag_errbuf(err, errlen, "unknown option '%s'", item);
 	return d->set(o, item, item[0] == '+', item + 1 + strlen(d->sw), err, errlen);
 }
 
@@ -779,7 +767,7 @@ static int apply_key(Options *o, const char *key, size_t keylen, const char *val
 		}
 		return d->set(o, d->key, on, "", err, errlen);
 	}
-	return fail(err, errlen, "unknown option '%.*s'", (int)keylen, key);
+	return diag_errbuf(err, errlen, "unknown option '%.*s'", (int)keylen, key);
 }
 
 /* Strip surrounding white space and one pair of double quotes, in place. */
@@ -809,19 +797,19 @@ static int apply_long(Options *o, const char *item, const char *next, char *err,
 
 	if (n == 6 && strncmp(item, "--help", n) == 0) {
 		o->help = true;
-		return eq ? fail(err, errlen, "option '--help' takes no value") : 0;
+		return eq ? diag_errbuf(err, errlen, "option '--help' takes no value") : 0;
 	}
 	if (n == 9 && strncmp(item, "--version", n) == 0) {
 		o->version_flag = true;
-		return eq ? fail(err, errlen, "option '--version' takes no value") : 0;
+		return eq ? diag_errbuf(err, errlen, "option '--version' takes no value") : 0;
 	}
 	if (!((n == 7 && strncmp(item, "--stats", n) == 0) ||
 	      (n == 13 && strncmp(item, "--trace-pixel", n) == 0) ||
 	      (n == 9 && strncmp(item, "--fresnel", n) == 0) ||
 	      (n == 10 && strncmp(item, "--max-loop", n) == 0)))
-		return fail(err, errlen, "unknown option '%.*s'", (int)n, item);
+		return diag_errbuf(err, errlen, "unknown option '%.*s'", (int)n, item);
 	if (!val || !*val)
-		return fail(err, errlen, "option '%.*s' needs a value", (int)n, item);
+		return diag_errbuf(err, errlen, "option '%.*s' needs a value", (int)n, item);
 
 	if (item[2] == 's') {
 		set_string(&o->stats_file, val);
@@ -829,8 +817,8 @@ static int apply_long(Options *o, const char *item, const char *next, char *err,
 		int x, y;
 		char tail;
 		if (sscanf(val, "%d,%d%c", &x, &y, &tail) != 2 || x < 0 || y < 0)
-			return fail(err, errlen, "option '--trace-pixel': '%s' is not X,Y "
-			            "(0-based pixel column and row)", val);
+			return diag_errbuf(err, errlen, "option '--trace-pixel': '%s' is not X,Y "
+			                   "(0-based pixel column and row)", val);
 		o->trace_pixel = true;
 		o->trace_x = x;
 		o->trace_y = y;
@@ -840,13 +828,13 @@ static int apply_long(Options *o, const char *item, const char *next, char *err,
 		else if (strcmp(val, "exact") == 0)
 			o->schlick = false;
 		else
-			return fail(err, errlen, "option '--fresnel': '%s' is not schlick or exact", val);
+			return diag_errbuf(err, errlen, "option '--fresnel': '%s' is not schlick or exact", val);
 	} else {
 		char *end;
 		errno = 0;
 		long m = strtol(val, &end, 10);
 		if (*end || errno || m < 1 || m > 2000000000)
-			return fail(err, errlen, "option '--max-loop': '%s' is not a positive count", val);
+			return diag_errbuf(err, errlen, "option '--max-loop': '%s' is not a positive count", val);
 		o->max_iterations = (int)m;
 	}
 	return used;
@@ -884,7 +872,7 @@ int opt_apply(Options *o, const char *item, char *err, size_t errlen)
 		return apply_long(o, item, NULL, err, errlen) < 0 ? -1 : 0;
 	if (item[0] == '+' || item[0] == '-') {
 		if (!item[1])
-			return fail(err, errlen, "unknown option '%s'", item);
+			return diag_errbuf(err, errlen, "unknown option '%s'", item);
 		return apply_switch(o, item, err, errlen);
 	}
 	const char *eq = strchr(item, '=');
@@ -959,13 +947,13 @@ int opt_parse_ini(Options *o, const char *path, const char *section, char *err, 
 	if (!f) {
 		int e = errno;
 		free(tried);
-		return fail(err, errlen, "cannot open INI file '%s': %s", path, strerror(e));
+		return diag_errbuf(err, errlen, "cannot open INI file '%s': %s", path, strerror(e));
 	}
 	if (ini_depth >= MAX_INI_DEPTH) {
 		fclose(f);
 		free(tried);
-		return fail(err, errlen, "INI files nested more than %d deep (at '%s')",
-		            MAX_INI_DEPTH, path);
+		return diag_errbuf(err, errlen, "INI files nested more than %d deep (at '%s')",
+		                   MAX_INI_DEPTH, path);
 	}
 	ini_depth++;
 
@@ -986,7 +974,7 @@ int opt_parse_ini(Options *o, const char *path, const char *section, char *err, 
 		if (s[0] == '[') {
 			char *close = strchr(s, ']');
 			if (!close) {
-				rc = fail(err, errlen, "%s:%d: '[' without ']'", path, lineno);
+				rc = diag_errbuf(err, errlen, "%s:%d: '[' without ']'", path, lineno);
 				break;
 			}
 			*close = '\0';
@@ -1136,7 +1124,7 @@ static void resolve_output(Options *o)
 int opt_finish(Options *o, char *err, size_t errlen)
 {
 	if (!o->input)
-		return fail(err, errlen, "no scene file given (name it as scene.pov or +Iscene.pov)");
+		return diag_errbuf(err, errlen, "no scene file given (name it as scene.pov or +Iscene.pov)");
 	if (!file_exists(o->input) && !ends_with_ci(o->input, ".pov")) {
 		char *p = concat(o->input, ".pov");
 		if (file_exists(p)) {
@@ -1147,8 +1135,8 @@ int opt_finish(Options *o, char *err, size_t errlen)
 		}
 	}
 	if (o->frame_final > o->frame_initial)
-		return fail(err, errlen, "animation (+KFI%d +KFF%d) is not supported by snell: render "
-		            "one frame at a time with +K<clock>", o->frame_initial, o->frame_final);
+		return diag_errbuf(err, errlen, "animation (+KFI%d +KFF%d) is not supported by snell: render "
+		                   "one frame at a time with +K<clock>", o->frame_initial, o->frame_final);
 	if (!o->clock_given)
 		o->clock = o->clock_initial;
 	resolve_output(o);
@@ -1158,11 +1146,11 @@ int opt_finish(Options *o, char *err, size_t errlen)
 	int x0, x1, y0, y1;
 	opt_window(o, &x0, &x1, &y0, &y1);
 	if (x0 < 0 || x0 >= o->width || y0 < 0 || y0 >= o->height)
-		return fail(err, errlen, "invalid start column or row (+SC/+SR) for a %dx%d image",
-		            o->width, o->height);
+		return diag_errbuf(err, errlen, "invalid start column or row (+SC/+SR) for a %dx%d image",
+		                   o->width, o->height);
 	if (x1 < 0 || x1 >= o->width || y1 < 0 || y1 >= o->height)
-		return fail(err, errlen, "invalid end column or row (+EC/+ER) for a %dx%d image",
-		            o->width, o->height);
+		return diag_errbuf(err, errlen, "invalid end column or row (+EC/+ER) for a %dx%d image",
+		                   o->width, o->height);
 	return 0;
 }
 
