@@ -95,15 +95,6 @@ def sh(cmd):
         return ""
 
 
-def image_load_cpu(stats):
-    """snell's CPU seconds loading OpenImageIO, its image library: it does
-    that on a thread of its own while it renders, ~0.4 s whose spread from
-    run to run would swamp the short renders, so every snell CPU figure here
-    is taken without it."""
-    with open(stats) as f:
-        return json.load(f).get("image_load_cpu_s", 0.0)
-
-
 def cpu_model():
     try:
         with open("/proc/cpuinfo") as f:
@@ -230,12 +221,9 @@ def main():
         for rnd in range(rounds):
             do_s, do_p = rnd < a.runs, rnd < a.pov_runs
             # start-up: the base scene at 1x1, so that only the per-pixel work is left
-            tiny = ["+I" + SCENE, "+W1", "+H1", "-D", "+WT%d" % a.threads, "+FP", "-A",
-                    "+O" + os.path.join(tmp, "t.ppm")]
+            tiny = ["+I" + SCENE, "+W1", "+H1", "-D", "+WT%d" % a.threads, "-A", "-F"]
             if do_s:
-                tstats = os.path.join(tmp, "t.json")
-                cpu = timed([snell] + tiny + ["--stats=" + tstats])[1]
-                startup["s"].append(cpu - image_load_cpu(tstats))
+                startup["s"].append(timed([snell] + tiny)[1])
             if do_p:
                 startup["p"].append(timed(["povray"] + tiny)[1])
             # snell goes through every row, then POV-Ray: a dead row and its
@@ -249,18 +237,25 @@ def main():
                              (extra or ["-A"])
                     r = res[key]
                     img = os.path.join(tmp, "%s-%s.ppm" % (who, key))
+                    # timed without an output file (-F): snell would load
+                    # its image library, OpenImageIO, beside the render
+                    # threads, and its interference is larger than many
+                    # of the differences measured here; the pictures come
+                    # from one more, untimed render of each row
+                    exe = [snell] if who == "s" else ["povray"]
+                    if rnd == 0:
+                        timed(exe + common + ["+O" + img])
                     if who == "s":
                         stats = os.path.join(tmp, "s-%s.json" % key)
-                        _, cpu, _ = timed([snell] + common + ["+O" + img, "--stats=" + stats])
+                        _, cpu, _ = timed([snell] + common + ["-F", "--stats=" + stats])
                         with open(stats) as f:
                             st = json.load(f)
-                        cpu -= st.get("image_load_cpu_s", 0.0)
                         if "stats" in r and any(r["stats"][k] != st[k] for k in COUNTS):
                             raise RuntimeError("%s: snell's counts changed between runs" % key)
                         r["s_trace"].append(st["trace_s"])
                         r["stats"] = st
                     else:
-                        _, cpu, text = timed(["povray"] + common + ["+O" + img])
+                        _, cpu, text = timed(["povray"] + common + ["-F"])
                         ps = pov_stats(text)
                         r["p_trace"].append(ps["trace_s"])
                         r["pov"] = ps
@@ -362,14 +357,16 @@ def main():
         "reference's rays and cost its reference's time.\n")
     L.append(
         "Every row is rendered at %dx%d with %d threads, `-A` unless the row says otherwise, "
-        "output PPM: %d times by snell and %d times by POV-Ray, in rounds; in each round snell "
+        "without an output file (`-F`): %d times by snell and %d times by POV-Ray, in rounds; in each round snell "
         "renders every row and then POV-Ray does, each dead row straight after its reference. The cost is *render CPU*: the CPU "
-        "time (user + system, all threads) of the whole process (for snell without the loading "
-        "of OpenImageIO, its image library, which it does on a thread of its own: `--stats`' "
-        "`image_load_cpu_s`, about 0.4 s) less the renderer's start-up, "
+        "time (user + system, all threads) of the whole process less the renderer's start-up, "
         "the median CPU time of rendering the base scene at 1x1 (snell %.3f s, POV-Ray "
         "%.3f s). CPU time, because on a shared machine a process's wall-clock time mostly "
-        "measures how long it waited for a core. *CPU s* is the median render CPU; *x ref* and "
+        "measures how long it waited for a core. No timed render writes a file: snell would load "
+        "OpenImageIO, its image library (about 0.4 s of CPU), on a thread beside the render "
+        "threads, which disturbs them more than many of the differences measured here; the "
+        "pictures compared come from one more, untimed render of each row, written as PPM. "
+        "*CPU s* is the median render CPU; *x ref* and "
         "*x base* are medians of the ratio of render CPU to the reference's or the base's in "
         "the same round. *trace s* is the renderer's own median wall-clock trace time (snell's "
         "`trace_s` from `--stats`, POV-Ray's \"Trace Time\"), for reference only. Ray counts "
