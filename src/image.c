@@ -84,8 +84,8 @@ static char load_error[PATH_MAX + 640];
 static pthread_t loader;
 static bool loader_running;
 static atomic_bool loader_done;               /* set by the thread itself */
-/* CPU seconds the load took, on whichever thread did it (read only after
- * load_once has run, which orders it). */
+/* CPU seconds the load took, on whichever thread did it; 0 until then
+ * (read after img_preload_wait's join, or on the thread that loaded). */
 static double load_cpu_s;
 
 /* dlopen `path` and check what it holds; false with the reason in why. */
@@ -191,7 +191,7 @@ void img_preload_wait(void)
 double img_load_cpu_s(void)
 {
 	img_preload_wait();
-	return the_bridge || load_error[0] ? load_cpu_s : 0;
+	return load_cpu_s;             /* still 0 if load_module never ran */
 }
 
 bool img_preload_busy(void)
