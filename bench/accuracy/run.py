@@ -75,16 +75,20 @@ def threshold_sweep(method):
     return [("-A", ["-A"])] + [(lab + "+A" + t, am + ["+A" + t] + AA_M1) for t in THRESHOLDS]
 
 
+def threshold_knobs(prefix, scene):
+    """The +A threshold sweeps of both antialiasing methods on one scene."""
+    return [dict(name="%s_threshold_m%d" % (prefix, m), title="+A threshold, method %d" % m,
+                 scene=scene, settings=threshold_sweep(m),
+                 default=("+AM2 " if m == 2 else "") + "+A0.3", renderers=RENDERERS,
+                 monotone=True, fixed=("+AM2 " if m == 2 else "") + "+R3 -J")
+            for m in (1, 2)]
+
+
 # Each knob: name, title, scene, [(label, switches)], the default's label,
 # renderers, monotone (later settings should cost more and err less), and
 # what is held fixed.
 KNOBS = [
-    dict(name="aa_threshold_m1", title="+A threshold, method 1", scene="checker.pov",
-         settings=threshold_sweep(1), default="+A0.3", renderers=RENDERERS, monotone=True,
-         fixed="+R3 -J"),
-    dict(name="aa_threshold_m2", title="+A threshold, method 2", scene="checker.pov",
-         settings=threshold_sweep(2), default="+AM2 +A0.3", renderers=RENDERERS, monotone=True,
-         fixed="+AM2 +R3 -J"),
+    *threshold_knobs("aa", "checker.pov"),
     dict(name="aa_depth_m1", title="+R depth, method 1", scene="checker.pov",
          settings=[("+R%d" % r, ["+A0.3", "+R%d" % r, "-J"]) for r in range(1, 7)],
          default="+R3", renderers=RENDERERS, monotone=True, fixed="+A0.3 -J"),
@@ -95,12 +99,7 @@ KNOBS = [
          settings=[("-J", ["+A0.3", "+R3", "-J"])] +
                   [("+J%s" % j, ["+A0.3", "+R3", "+J%s" % j]) for j in ("0.25", "0.5", "0.75", "1.0")],
          default="+J1.0", renderers=RENDERERS, monotone=False, fixed="+A0.3 +R3"),
-    dict(name="hl_threshold_m1", title="+A threshold, method 1", scene="highlights.pov",
-         settings=threshold_sweep(1), default="+A0.3", renderers=RENDERERS, monotone=True,
-         fixed="+R3 -J"),
-    dict(name="hl_threshold_m2", title="+A threshold, method 2", scene="highlights.pov",
-         settings=threshold_sweep(2), default="+AM2 +A0.3", renderers=RENDERERS, monotone=True,
-         fixed="+AM2 +R3 -J"),
+    *threshold_knobs("hl", "highlights.pov"),
     dict(name="max_trace_level", title="max_trace_level", scene="glass.pov",
          settings=[("%d" % m, ["-A", "Declare=MTL=%d" % m]) for m in (1, 2, 3, 5, 8, 12, 20, 40)],
          default="5", renderers=RENDERERS, monotone=True, fixed="adc_bailout 1/255, -A"),

@@ -247,7 +247,7 @@ def main():
                         timed(exe + common + ["+O" + img])
                     if who == "s":
                         stats = os.path.join(tmp, "s-%s.json" % key)
-                        _, cpu, _ = timed([snell] + common + ["-F", "--stats=" + stats])
+                        _, cpu, _ = timed(exe + common + ["-F", "--stats=" + stats])
                         with open(stats) as f:
                             st = json.load(f)
                         if "stats" in r and any(r["stats"][k] != st[k] for k in COUNTS):
@@ -255,7 +255,7 @@ def main():
                         r["s_trace"].append(st["trace_s"])
                         r["stats"] = st
                     else:
-                        _, cpu, text = timed(["povray"] + common + ["-F"])
+                        _, cpu, text = timed(exe + common + ["-F"])
                         ps = pov_stats(text)
                         r["p_trace"].append(ps["trace_s"])
                         r["pov"] = ps
