@@ -74,6 +74,29 @@ expect 0 "8-bit mode" -- env SNELL=./snell-same "$compare" --png8 scene.pov +W40
 expect 1 "snell failing is a miss" -- env SNELL=./snell-fails "$compare" scene.pov +W40 +H30
 grep -q 'snell failed' err.txt || { echo "FAIL: should say snell failed"; failures=$((failures + 1)); }
 expect 3 "POV-Ray failing is exit 3" -- env SNELL=./snell-same "$compare" broken.pov +W40 +H30
+# POV-Ray's own start-up timeout is not the scene's fault: snell-compare
+# runs it again, twice at most
+cat >povray-slow-start <<EOS
+#!/bin/sh
+case "\$1" in --version) exec "$POVRAY_REAL" "\$@" ;; esac
+n=\$(cat "$work/slow-starts" 2>/dev/null || echo 0)
+echo \$((n + 1)) >"$work/slow-starts"
+if [ "\$n" -lt "\${SLOW_STARTS:-1}" ]; then
+	echo "Timed out waiting for worker thread startup" >&2
+	exit 1
+fi
+exec "$POVRAY_REAL" "\$@"
+EOS
+chmod +x povray-slow-start
+rm -f slow-starts
+expect 0 "a POV-Ray start-up timeout is run again" -- env SNELL=./snell-same POVRAY=./povray-slow-start \
+	"$compare" scene.pov +W40 +H30
+grep -q 'running it again' err.txt || { echo "FAIL: should say it runs POV-Ray again"; failures=$((failures + 1)); }
+[ "$(cat slow-starts)" = 2 ] || { echo "FAIL: POV-Ray ran $(cat slow-starts) times, want 2"; failures=$((failures + 1)); }
+rm -f slow-starts
+expect 3 "three start-up timeouts are a POV-Ray failure" -- env SNELL=./snell-same POVRAY=./povray-slow-start \
+	SLOW_STARTS=9 "$compare" scene.pov +W40 +H30
+[ "$(cat slow-starts)" = 3 ] || { echo "FAIL: POV-Ray ran $(cat slow-starts) times, want 3"; failures=$((failures + 1)); }
 expect 2 "bad usage is exit 2" -- "$compare" --no-such-option scene.pov
 expect 2 "no scene is exit 2" -- "$compare" +W40
 
