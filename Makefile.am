@@ -1,38 +1,54 @@
-# snell: one non-recursive Makefile. Each stage of the pipeline is one file
-# in src/; the groups below only say who depends on whom.
+# snell: one non-recursive Makefile. src/ has one folder per stage of the
+# pipeline (src/README.md); the groups below follow those folders.
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = $(AX_CFLAGS)
-AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) -I$(top_srcdir)/src \
+AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) \
+	-I$(top_srcdir)/src/base -I$(top_srcdir)/src/geometry \
+	-I$(top_srcdir)/src/appearance -I$(top_srcdir)/src/lang \
+	-I$(top_srcdir)/src/trace -I$(top_srcdir)/src/io \
 	-DSNELL_MODULE_DIR='"$(modulesdir)"'
 
 bin_PROGRAMS = src/snell src/snell-compare
 noinst_LIBRARIES = src/libsnell.a
 
-# Front end: bytes -> tokens -> directives/expressions -> scene graph.
-FRONTEND_SRC = \
-	src/diag.c src/diag.h \
-	src/lexer.c src/lexer.h src/keywords.c src/keywords.h \
-	src/symtab.c src/symtab.h src/directive.c src/directive.h \
-	src/expr.c src/expr.h src/parse_api.h \
-	src/parser.c src/parse_texture.c src/parser.h
+# base: vectors, arena, diagnostics, statistics.
+BASE_SRC = \
+	src/base/vec.c src/base/vec.h src/base/colour.h \
+	src/base/arena.c src/base/arena.h src/base/diag.c src/base/diag.h \
+	src/base/stats.c src/base/stats.h
 
-# Scene graph, geometry, tracer.
-TRACER_SRC = \
-	src/vec.h src/colour.h src/scene.h src/arena.h \
-	src/bvh.c src/bvh.h \
-	src/camera.h src/trace.h src/stats.h \
-	src/arena.c src/vec.c src/scene.c src/stats.c src/camera.c \
-	src/sphere.c src/plane.c src/csg.c \
-	src/shapes.h src/box.c src/cylinder.c src/torus.c src/disc.c \
-	src/triangle.c src/mesh.c src/polygon.c src/quadric.c \
-	src/pigment.c src/pigment.h src/shade.c src/shade.h src/trace.c
+# geometry: the scene graph, one file per shape, CSG, the BVH.
+GEOMETRY_SRC = \
+	src/geometry/scene.c src/geometry/scene.h src/geometry/shapes.h \
+	src/geometry/sphere.c src/geometry/plane.c src/geometry/box.c \
+	src/geometry/cylinder.c src/geometry/torus.c src/geometry/disc.c \
+	src/geometry/triangle.c src/geometry/mesh.c src/geometry/polygon.c \
+	src/geometry/quadric.c src/geometry/csg.c \
+	src/geometry/bvh.c src/geometry/bvh.h
 
-# Options, images, statistics output.
+# appearance: pigments.
+APPEARANCE_SRC = \
+	src/appearance/pigment.c src/appearance/pigment.h
+
+# lang: bytes -> tokens -> directives/expressions -> scene graph.
+LANG_SRC = \
+	src/lang/lexer.c src/lang/lexer.h src/lang/keywords.c src/lang/keywords.h \
+	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
+	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
+	src/lang/parser.c src/lang/parse_texture.c src/lang/parser.h
+
+# trace: lighting, the tracer, the camera, the pixel loop.
+TRACE_SRC = \
+	src/trace/shade.c src/trace/shade.h src/trace/trace.c src/trace/trace.h \
+	src/trace/camera.c src/trace/camera.h
+
+# io: options and INI files, image files, the output file.
 IO_SRC = \
-	src/options.h src/options.c \
-	src/image.h src/image.c src/image_bridge.h
+	src/io/options.h src/io/options.c \
+	src/io/image.h src/io/image.c src/io/image_bridge.h
 
-src_libsnell_a_SOURCES = $(FRONTEND_SRC) $(TRACER_SRC) $(IO_SRC)
+src_libsnell_a_SOURCES = $(BASE_SRC) $(GEOMETRY_SRC) $(APPEARANCE_SRC) \
+	$(LANG_SRC) $(TRACE_SRC) $(IO_SRC)
 
 # Image files go through OpenImageIO, whose Debian build loads ~260 shared
 # libraries (~0.4 s) -- too slow to link into a renderer that must start in
@@ -42,21 +58,25 @@ src_libsnell_a_SOURCES = $(FRONTEND_SRC) $(TRACER_SRC) $(IO_SRC)
 # $(pkglibdir); in the build tree image.c finds it beside the program.
 modulesdir = $(pkglibdir)
 modules_PROGRAMS = src/snell-oiio.so
-src_snell_oiio_so_SOURCES = src/image_oiio.cc src/image_bridge.h src/image.h
+src_snell_oiio_so_SOURCES = src/io/image_oiio.cc src/io/image_bridge.h src/io/image.h
 src_snell_oiio_so_CXXFLAGS = $(AM_CXXFLAGS) -fPIC -fvisibility=hidden
 src_snell_oiio_so_LDFLAGS = -shared
 src_snell_oiio_so_LDADD = $(OIIO_LIBS)
 
-src_snell_SOURCES = src/main.c src/render.c src/render.h src/output.c src/output.h
+# The program: main, the pixel loop and the output file, which the tests'
+# programs do not link.
+src_snell_SOURCES = src/main.c src/trace/render.c src/trace/render.h \
+	src/io/output.c src/io/output.h
 src_snell_LDADD = src/libsnell.a -lm
 # A test build (--enable-alloc-inject) routes every allocation snell's own
 # code makes through alloc_inject.c, which can fail the N-th one.
 if ALLOC_INJECT
-src_snell_SOURCES += src/alloc_inject.c
+src_snell_SOURCES += src/base/alloc_inject.c
 src_snell_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=strndup,--wrap=asprintf
 endif
 
-src_snell_compare_SOURCES = src/compare.c
+# snell-compare: a tool of its own, which uses only the image files of io/.
+src_snell_compare_SOURCES = tools/compare/compare.c
 src_snell_compare_LDADD = src/libsnell.a -lm
 
 AM_CXXFLAGS = -std=c++17 -Wall -Wextra $(OIIO_CFLAGS)

@@ -27,7 +27,7 @@ AS_IF([test "x$enable_sanitizers" = xyes], [
   SAN_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
   CFLAGS="$CFLAGS $SAN_FLAGS"; CXXFLAGS="$CXXFLAGS $SAN_FLAGS"; LDFLAGS="$LDFLAGS $SAN_FLAGS"
 ])
-dnl A test build: SNELL_FAIL_ALLOC=N fails snell's N-th allocation (src/alloc_inject.c).
+dnl A test build: SNELL_FAIL_ALLOC=N fails snell's N-th allocation (src/base/alloc_inject.c).
 AC_ARG_ENABLE([alloc-inject],
   [AS_HELP_STRING([--enable-alloc-inject], [honour SNELL_FAIL_ALLOC=N, failing the N-th allocation (default: with --enable-sanitizers)])],
   [], [enable_alloc_inject=$enable_sanitizers])

@@ -1,5 +1,5 @@
 #!/bin/sh
-# grammar-check.sh: grammar/pov.ebnf, src/keywords.c and the parser agree.
+# grammar-check.sh: grammar/pov.ebnf, src/lang/keywords.c and the parser agree.
 #
 # 1. The quoted keywords of the EBNF are exactly the words keywords.c marks
 #    as supported (a supported word the grammar does not name, or a named
@@ -11,8 +11,8 @@
 set -u
 top=${srcdir:-.}
 ebnf=$top/grammar/pov.ebnf
-kw=$top/src/keywords.c
-front="$top/src/parser.c $top/src/parse_texture.c $top/src/expr.c $top/src/directive.c"
+kw=$top/src/lang/keywords.c
+front="$top/src/lang/parser.c $top/src/lang/parse_texture.c $top/src/lang/expr.c $top/src/lang/directive.c"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/snell-grammar.XXXXXX") || exit 99
 trap 'rm -rf "$tmp"' EXIT
 fail=0

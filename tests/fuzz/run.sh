@@ -56,7 +56,7 @@ done
 
 # Dictionary: every reserved word and the punctuation and directives.
 dict="$work/pov.dict"
-sed -n 's/^	{"\([a-z_0-9]*\)", \(true\|false\)},$/"\1"/p' "$top/src/keywords.c" >"$dict"
+sed -n 's/^	{"\([a-z_0-9]*\)", \(true\|false\)},$/"\1"/p' "$top/src/lang/keywords.c" >"$dict"
 for w in '#declare' '#local' '#macro' '#end' '#if' '#else' '#while' '#for' '#switch' '#case' \
          '#break' '#include' '#version' '#undef' '#ifdef' '#ifndef' '#range' '#default' \
          '#error' '#warning' '#debug' '#elseif' '#array' '/*' '*/' '//' '{' '}' '<' '>' \
