@@ -2,10 +2,7 @@
 # pipeline (src/README.md); the groups below follow those folders.
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = $(AX_CFLAGS)
-AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) \
-	-I$(top_srcdir)/src/base -I$(top_srcdir)/src/geometry \
-	-I$(top_srcdir)/src/appearance -I$(top_srcdir)/src/lang \
-	-I$(top_srcdir)/src/trace -I$(top_srcdir)/src/io \
+AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) -I$(top_srcdir)/src \
 	-DSNELL_MODULE_DIR='"$(modulesdir)"'
 
 bin_PROGRAMS = src/snell src/snell-compare

@@ -17,7 +17,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "bvh.h"
+#include "geometry/bvh.h"
 
 static double now_s(void)
 {

@@ -13,13 +13,13 @@
 #include <unistd.h>
 
 #include "config.h"
-#include "image.h"
-#include "options.h"
-#include "output.h"
-#include "parser.h"
-#include "render.h"
-#include "stats.h"
-#include "trace.h"
+#include "io/image.h"
+#include "io/options.h"
+#include "io/output.h"
+#include "lang/parser.h"
+#include "trace/render.h"
+#include "base/stats.h"
+#include "trace/trace.h"
 
 static double now_s(void)
 {

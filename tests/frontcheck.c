@@ -12,10 +12,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "diag.h"
-#include "lexer.h"
-#include "options.h"
-#include "parser.h"
+#include "base/diag.h"
+#include "lang/lexer.h"
+#include "io/options.h"
+#include "lang/parser.h"
 
 static const char *kind_name(TokKind k)
 {

@@ -9,7 +9,7 @@
  * sub-pigment falls back to the pattern's default colour.
  */
 #include <math.h>
-#include "pigment.h"
+#include "appearance/pigment.h"
 
 #define EPS 1e-10
 

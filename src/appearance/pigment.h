@@ -3,7 +3,7 @@
 #define SNELL_PIGMENT_H
 
 #include <stdbool.h>
-#include "scene.h"
+#include "geometry/scene.h"
 
 /* The five-channel colour of p at world point wp (NULL p = black). */
 Colour pigment_eval(const Pigment *p, Vec3 wp);

@@ -7,7 +7,7 @@
  * the cleanup, so no parse function has to unwind by hand.
  */
 #define _POSIX_C_SOURCE 200809L
-#include "diag.h"
+#include "base/diag.h"
 
 #include <stdarg.h>
 #include <stdbool.h>

@@ -6,7 +6,7 @@
  */
 #include <stdio.h>
 #include <string.h>
-#include "stats.h"
+#include "base/stats.h"
 
 const char *const stats_shape_names[SHAPE_COUNT] = {
 	[SHAPE_SPHERE] = "Sphere", [SHAPE_PLANE] = "Plane", [SHAPE_BOX] = "Box",

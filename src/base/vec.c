@@ -8,7 +8,7 @@
  */
 #include <math.h>
 #include <string.h>
-#include "vec.h"
+#include "base/vec.h"
 
 void mat_identity(Mat4 *m)
 {

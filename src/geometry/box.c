@@ -8,8 +8,8 @@
  * Hit points are snapped onto their face so that a ray leaving the surface
  * starts exactly on it. The surface counts as inside (POV-Ray).
  */
-#include "shapes.h"
-#include "stats.h"
+#include "geometry/shapes.h"
+#include "base/stats.h"
 
 typedef struct { Vec3 lo, hi; double size; } Box;
 

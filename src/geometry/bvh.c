@@ -28,7 +28,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "bvh.h"
+#include "geometry/bvh.h"
 
 #if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
 #include <emmintrin.h>

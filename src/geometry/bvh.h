@@ -41,7 +41,7 @@
 #define SNELL_BVH_H
 
 #include <stdbool.h>
-#include "scene.h"
+#include "geometry/scene.h"
 
 typedef struct Bvh Bvh;
 

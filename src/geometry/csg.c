@@ -12,8 +12,8 @@
  * parent is resolved by the tracer.
  */
 #include <math.h>
-#include "scene.h"
-#include "stats.h"
+#include "geometry/scene.h"
+#include "base/stats.h"
 
 /* Keep the nearest `max` crossings when a union reports more than fit. */
 static void keep(Isect *out, int *n, int max, const Isect *h)

@@ -14,8 +14,8 @@
  * the answer away, and every side hit is projected back onto the surface by
  * one Newton step so that secondary rays start on it.
  */
-#include "shapes.h"
-#include "stats.h"
+#include "geometry/shapes.h"
+#include "base/stats.h"
 
 enum { PART_SIDE, PART_CAP_A, PART_CAP_B };
 

@@ -7,8 +7,8 @@
  * "inside", as if the disc were a plane. The hit point is projected onto the
  * plane so secondary rays start exactly on it.
  */
-#include "shapes.h"
-#include "stats.h"
+#include "geometry/shapes.h"
+#include "base/stats.h"
 
 typedef struct { Vec3 c, n; double r2, h2, r, size; Vec3 blo, bhi; } Disc;
 

@@ -20,9 +20,9 @@
  */
 #include <stdlib.h>
 #include <string.h>
-#include "shapes.h"
-#include "stats.h"
-#include "diag.h"
+#include "geometry/shapes.h"
+#include "base/stats.h"
+#include "base/diag.h"
 
 typedef struct {
 	Vec3 p[3], n[3];

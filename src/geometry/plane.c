@@ -8,8 +8,8 @@
  */
 #include <float.h>
 #include <math.h>
-#include "scene.h"
-#include "stats.h"
+#include "geometry/scene.h"
+#include "base/stats.h"
 
 typedef struct { Vec3 n; double d; } Plane;
 

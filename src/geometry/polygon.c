@@ -9,8 +9,8 @@
  * repeats its outline's first point; the next point starts a new outline
  * and no edge joins the two. Polygons are not solids: inside is false.
  */
-#include "shapes.h"
-#include "stats.h"
+#include "geometry/shapes.h"
+#include "base/stats.h"
 
 typedef struct { double x, y; } P2;
 

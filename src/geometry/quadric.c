@@ -8,8 +8,8 @@
  * Newton step along the gradient. Inside is f <= 0 (POV-Ray); the surface
  * is unbounded in general, so no bounding box is claimed.
  */
-#include "shapes.h"
-#include "stats.h"
+#include "geometry/shapes.h"
+#include "base/stats.h"
 
 typedef struct {
 	double A, B, C, D, E, F, G, H, I, J;

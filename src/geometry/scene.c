@@ -13,9 +13,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "scene.h"
-#include "stats.h"
-#include "diag.h"
+#include "geometry/scene.h"
+#include "base/stats.h"
+#include "base/diag.h"
 
 Scene *scene_new(void)
 {

@@ -11,9 +11,9 @@
 #define SNELL_SCENE_H
 
 #include <stdbool.h>
-#include "vec.h"
-#include "colour.h"
-#include "arena.h"
+#include "base/vec.h"
+#include "base/colour.h"
+#include "base/arena.h"
 
 /* ---- pigments ---------------------------------------------------------- */
 

@@ -18,7 +18,7 @@
 
 #include <stdbool.h>
 #include <math.h>
-#include "scene.h"
+#include "geometry/scene.h"
 
 /* box { A, B }: corners are sorted per axis. */
 Object *box_new(Scene *s, Vec3 a, Vec3 b);

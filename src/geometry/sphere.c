@@ -16,8 +16,8 @@
  * caller (the tracer uses relative ray offsets and no far limit).
  */
 #include <math.h>
-#include "scene.h"
-#include "stats.h"
+#include "geometry/scene.h"
+#include "base/stats.h"
 
 typedef struct { Vec3 c; double r; } Sphere;
 

@@ -17,8 +17,8 @@
  * `sturm` is accepted by the parser and changes nothing: this solver is
  * always the careful one.
  */
-#include "shapes.h"
-#include "stats.h"
+#include "geometry/shapes.h"
+#include "base/stats.h"
 
 typedef struct { double R, r; } Torus;
 

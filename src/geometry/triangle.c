@@ -16,8 +16,8 @@
  * the hit twice or (through rounding) not at all, where this test counts
  * it once, by a fixed tie-break (see triangle_ray_hit).
  */
-#include "shapes.h"
-#include "stats.h"
+#include "geometry/shapes.h"
+#include "base/stats.h"
 
 typedef struct {
 	Vec3 p[3], n[3];

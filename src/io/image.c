@@ -22,9 +22,9 @@
  * existing picture.
  */
 #define _GNU_SOURCE
-#include "diag.h"
-#include "image.h"
-#include "image_bridge.h"
+#include "base/diag.h"
+#include "io/image.h"
+#include "io/image_bridge.h"
 
 #include <dlfcn.h>
 #include <errno.h>

@@ -11,7 +11,7 @@
 #define SNELL_IMAGE_BRIDGE_H
 
 #include <stddef.h>
-#include "image.h"
+#include "io/image.h"
 
 #define IMG_BRIDGE_VERSION 1
 #define IMG_BRIDGE_SYMBOL "snell_oiio_bridge"

@@ -34,7 +34,7 @@
 #include <vector>
 
 extern "C" {
-#include "image_bridge.h"
+#include "io/image_bridge.h"
 }
 
 using namespace OIIO;

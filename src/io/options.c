@@ -14,8 +14,8 @@
  * render window) and checks what can only be checked at the end.
  */
 #define _POSIX_C_SOURCE 200809L
-#include "diag.h"
-#include "options.h"
+#include "base/diag.h"
+#include "io/options.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -27,7 +27,7 @@
 #include <strings.h>
 #include <unistd.h>
 
-#include "image.h"
+#include "io/image.h"
 
 /* INI files may name INI files; this stops a file that names itself. */
 #define MAX_INI_DEPTH 16

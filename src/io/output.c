@@ -17,8 +17,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "image.h"
-#include "output.h"
+#include "io/image.h"
+#include "io/output.h"
 
 WorkingGamma output_working_gamma(const Settings *s)
 {

@@ -3,8 +3,8 @@
 #define SNELL_OUTPUT_H
 
 #include <stddef.h>
-#include "options.h"
-#include "scene.h"
+#include "io/options.h"
+#include "geometry/scene.h"
 
 /* The working gamma a scene renders in, and whether its file output is
  * gamma-encoded at all (pov-semantics §6.1). */

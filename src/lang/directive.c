@@ -10,9 +10,9 @@
  * stream, so directives may nest anywhere, as in POV-Ray.
  */
 #define _POSIX_C_SOURCE 200809L
-#include "directive.h"
-#include "expr.h"
-#include "keywords.h"
+#include "lang/directive.h"
+#include "lang/expr.h"
+#include "lang/keywords.h"
 
 #include <errno.h>
 #include <math.h>

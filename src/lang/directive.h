@@ -10,10 +10,10 @@
 
 #include <setjmp.h>
 #include <stdbool.h>
-#include "lexer.h"
-#include "symtab.h"
-#include "options.h"
-#include "scene.h"
+#include "lang/lexer.h"
+#include "lang/symtab.h"
+#include "io/options.h"
+#include "geometry/scene.h"
 
 struct TokFile {
 	const char *name;              /* as registered with diag */

@@ -9,8 +9,8 @@
  * written where a colour is expected fills all five channels.
  */
 #define _POSIX_C_SOURCE 200809L
-#include "expr.h"
-#include "keywords.h"
+#include "lang/expr.h"
+#include "lang/keywords.h"
 
 #include <ctype.h>
 #include <float.h>

@@ -3,7 +3,7 @@
 #ifndef SNELL_EXPR_H
 #define SNELL_EXPR_H
 
-#include "directive.h"
+#include "lang/directive.h"
 
 /* The whole grammar (conditional, logical, relational): inside parentheses
  * and #if/#while/#switch conditions. */

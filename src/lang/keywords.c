@@ -6,7 +6,7 @@
  * words snell implements; tests/grammar-check.sh keeps it honest against
  * grammar/pov.ebnf and the parser sources.
  */
-#include "keywords.h"
+#include "lang/keywords.h"
 
 #include <string.h>
 

@@ -6,8 +6,8 @@
  * is lexed once, whole, so that loops and macros can later jump back to a
  * token index instead of re-reading text.
  */
-#include "lexer.h"
-#include "keywords.h"
+#include "lang/lexer.h"
+#include "lang/keywords.h"
 
 #include <ctype.h>
 #include <math.h>

@@ -4,7 +4,7 @@
 #define SNELL_LEXER_H
 
 #include <stddef.h>
-#include "diag.h"
+#include "base/diag.h"
 
 typedef enum {
 	TK_EOF,

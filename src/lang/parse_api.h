@@ -4,9 +4,9 @@
 #ifndef SNELL_PARSE_API_H
 #define SNELL_PARSE_API_H
 
-#include "directive.h"
-#include "expr.h"
-#include "keywords.h"
+#include "lang/directive.h"
+#include "lang/expr.h"
+#include "lang/keywords.h"
 
 /* Token tests and consumption. */
 bool parse_at_kw(Parse *p, int kw);

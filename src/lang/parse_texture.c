@@ -12,7 +12,7 @@
  * reflection min/max, caustics × 45) are applied here, once, so the tracer
  * reads final numbers.
  */
-#include "parse_api.h"
+#include "lang/parse_api.h"
 
 #include <math.h>
 #include <string.h>

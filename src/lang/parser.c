@@ -9,9 +9,9 @@
  * is rewound, skipped and kept as a token range, and only a use of it is
  * reported (lazy declarations).
  */
-#include "parser.h"
-#include "parse_api.h"
-#include "shapes.h"
+#include "lang/parser.h"
+#include "lang/parse_api.h"
+#include "geometry/shapes.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -3,8 +3,8 @@
 #ifndef SNELL_PARSER_H
 #define SNELL_PARSER_H
 
-#include "scene.h"
-#include "options.h"
+#include "geometry/scene.h"
+#include "io/options.h"
 
 /* Parse the scene named by opt->input, with opt's library paths,
  * declares, clock and image size visible to the scene. On a syntax or

@@ -7,7 +7,7 @@
  * Everything is allocated from the parse arena; a popped scope's symbols
  * are simply forgotten with it.
  */
-#include "symtab.h"
+#include "lang/symtab.h"
 
 #include <string.h>
 

@@ -5,9 +5,9 @@
 #define SNELL_SYMTAB_H
 
 #include <stdbool.h>
-#include "scene.h"
-#include "lexer.h"
-#include "arena.h"
+#include "geometry/scene.h"
+#include "lang/lexer.h"
+#include "base/arena.h"
 
 typedef enum {
 	VAL_NONE,

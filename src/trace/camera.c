@@ -6,7 +6,7 @@
  * unnormalised; only the resulting direction is made unit length, which the
  * tracer relies on (t is then a distance).
  */
-#include "camera.h"
+#include "trace/camera.h"
 
 Ray camera_ray(const Camera *c, double x, double y, int w, int h)
 {

@@ -2,7 +2,7 @@
 #ifndef SNELL_CAMERA_H
 #define SNELL_CAMERA_H
 
-#include "scene.h"
+#include "geometry/scene.h"
 
 /* x, y are sample positions in pixels (the centre of pixel i is i), for an
  * image w by h; row 0 is the top. The direction is normalised. */

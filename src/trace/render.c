@@ -22,8 +22,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "camera.h"
-#include "render.h"
+#include "trace/camera.h"
+#include "trace/render.h"
 
 #define BLOCK 32
 /* Every worker runs on a thread of its own with this much stack: the

@@ -5,9 +5,9 @@
 
 #include <signal.h>
 #include <stdbool.h>
-#include "scene.h"
-#include "stats.h"
-#include "trace.h"
+#include "geometry/scene.h"
+#include "base/stats.h"
+#include "trace/trace.h"
 
 typedef struct RenderParams {
 	int width, height;

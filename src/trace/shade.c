@@ -9,7 +9,7 @@
  * [-1, 1] before acos and square roots never see a negative argument.
  */
 #include <math.h>
-#include "shade.h"
+#include "trace/shade.h"
 
 #define EPSILON 1e-10
 #define HALF_PI 1.57079632679489661923

@@ -5,7 +5,7 @@
 #define SNELL_SHADE_H
 
 #include <stdbool.h>
-#include "scene.h"
+#include "geometry/scene.h"
 
 /* Direction to the light from p (unit), the shadow-ray length and the
  * light's colour after spotlight and distance attenuation. `offset` moves

@@ -40,10 +40,10 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include "trace.h"
-#include "bvh.h"
-#include "pigment.h"
-#include "shade.h"
+#include "trace/trace.h"
+#include "geometry/bvh.h"
+#include "appearance/pigment.h"
+#include "trace/shade.h"
 
 #define EPSILON 1e-10
 #define MAX_INTERIORS 32        /* nesting depth a ray can track */

@@ -10,8 +10,8 @@
 #define SNELL_TRACE_H
 
 #include <stdio.h>
-#include "scene.h"
-#include "stats.h"
+#include "geometry/scene.h"
+#include "base/stats.h"
 
 typedef struct Tracer Tracer;
 

@@ -15,9 +15,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "diag.h"
-#include "options.h"
-#include "parser.h"
+#include "base/diag.h"
+#include "io/options.h"
+#include "lang/parser.h"
 
 static char fuzz_path[64];
 

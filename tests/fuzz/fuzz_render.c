@@ -3,8 +3,8 @@
  * trace depth is capped at 4 so that a deep mirror box cannot make one
  * input slow; everything else is what snell does with the file. */
 #include "fuzz_common.h"
-#include "render.h"
-#include "trace.h"
+#include "trace/render.h"
+#include "trace/trace.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

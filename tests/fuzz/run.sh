@@ -31,7 +31,7 @@ san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fram
 # (the targets write no pictures, so image.c's module folder is moot)
 cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -I$work -I$top/src -DPOV_INCLUDE_DIR_DEFAULT=\"/usr/share/povray-3.7/include\" -DSNELL_MODULE_DIR=\"$work\" $san -fsanitize=fuzzer-no-link"
 objs=
-for src in "$top"/src/*.c; do
+for src in "$top"/src/*.c "$top"/src/*/*.c; do
 	case $(basename "$src") in main.c|compare.c|alloc_inject.c) continue;; esac
 	o="$work/obj/$(basename "$src" .c).o"
 	if [ ! -f "$o" ] || [ "$src" -nt "$o" ] || [ "$here/run.sh" -nt "$o" ]; then

@@ -17,8 +17,8 @@
 #include <math.h>
 #include <cmocka.h>
 
-#include "bvh.h"
-#include "stats.h"
+#include "geometry/bvh.h"
+#include "base/stats.h"
 
 /* The test is linked with -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
  * (Makefile.am), so every allocation made by bvh.c goes through these and

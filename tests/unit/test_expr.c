@@ -17,11 +17,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "diag.h"
-#include "directive.h"
-#include "expr.h"
-#include "options.h"
-#include "scene.h"
+#include "base/diag.h"
+#include "lang/directive.h"
+#include "lang/expr.h"
+#include "io/options.h"
+#include "geometry/scene.h"
 
 static const struct { const char *expr; double want; } cases[] = {
 	{"2+3*4-1/2", 13.500000000000},

@@ -15,8 +15,8 @@
 #include <stdlib.h>
 #include <math.h>
 #include <cmocka.h>
-#include "scene.h"
-#include "stats.h"
+#include "geometry/scene.h"
+#include "base/stats.h"
 
 static uint64_t rng = 88172645463325252ULL;
 

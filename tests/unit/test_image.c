@@ -25,7 +25,7 @@
 #include <unistd.h>
 #include <cmocka.h>
 
-#include "image.h"
+#include "io/image.h"
 
 static char scratch[64];
 static char err[512];

@@ -10,9 +10,9 @@
 #include <cmocka.h>
 #include <string.h>
 
-#include "diag.h"
-#include "keywords.h"
-#include "lexer.h"
+#include "base/diag.h"
+#include "lang/keywords.h"
+#include "lang/lexer.h"
 
 static TokArray toks;
 

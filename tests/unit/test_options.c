@@ -16,8 +16,8 @@
 #include <unistd.h>
 #include <cmocka.h>
 
-#include "image.h"
-#include "options.h"
+#include "io/image.h"
+#include "io/options.h"
 
 static char scratch[64];
 static char err[512];

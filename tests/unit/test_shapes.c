@@ -29,8 +29,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <cmocka.h>
-#include "shapes.h"
-#include "stats.h"
+#include "geometry/shapes.h"
+#include "base/stats.h"
 
 /* ---- allocation count ---------------------------------------------------- */
 

@@ -11,10 +11,10 @@
 #include <string.h>
 #include <math.h>
 #include <cmocka.h>
-#include "scene.h"
-#include "trace.h"
-#include "camera.h"
-#include "stats.h"
+#include "geometry/scene.h"
+#include "trace/trace.h"
+#include "trace/camera.h"
+#include "base/stats.h"
 
 static Colour col(double r, double g, double b, double f, double t)
 {

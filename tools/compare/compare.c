@@ -39,7 +39,7 @@
 #include <unistd.h>
 
 #include "config.h"
-#include "image.h"
+#include "io/image.h"
 
 /* configure's --with-povray-includes: where POV-Ray finds colors.inc. */
 #ifndef POV_INCLUDE_DIR
