@@ -341,6 +341,8 @@ FRONT_TESTS = \
 	tests/parse/version-too-new.diag \
 	tests/parse/version36.diag
 TESTS += $(FRONT_TESTS) tests/grammar-check.sh
+# src/'s folders include only what their READMEs allow, with no cycle.
+TESTS += tests/layout-check.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/unit/test_lexer tests/unit/test_expr
 TESTS += tests/unit/test_lexer tests/unit/test_expr
