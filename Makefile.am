@@ -32,7 +32,7 @@ LANG_SRC = \
 	src/lang/lexer.c src/lang/lexer.h src/lang/keywords.c src/lang/keywords.h \
 	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
-	src/lang/parser.c src/lang/parse_texture.c src/lang/parser.h
+	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c src/lang/parser.h
 
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \

@@ -211,6 +211,14 @@ void object_transform(Scene *s, Object *o, const Transform *t)
 	}
 }
 
+void light_transform(Light *l, const Transform *t)
+{
+	l->location = mat_point(&t->fwd, l->location);
+	l->point_at = mat_point(&t->fwd, l->point_at);
+	l->axis1 = mat_dir(&t->fwd, l->axis1);
+	l->axis2 = mat_dir(&t->fwd, l->axis2);
+}
+
 int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                      Isect *out, int max, struct Stats *st)
 {

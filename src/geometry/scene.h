@@ -214,6 +214,8 @@ Object *object_copy(Scene *s, const Object *o);
 /* Apply a transform to an object and to any textures already attached. */
 void object_transform(Scene *s, Object *o, const Transform *t);
 void pigment_transform(Scene *s, Pigment *p, const Transform *t);
+/* Move a light's position, target and area-light axes by t. */
+void light_transform(Light *l, const Transform *t);
 
 /* Object-level geometry in world space (scene.c, csg.c), shared by the
  * tracer, CSG and the BVH visitor: the object's transform is applied here,

@@ -15,6 +15,9 @@ bool parse_at_punct(Parse *p, int c);
 bool parse_take_punct(Parse *p, int c);
 PTok parse_expect_punct(Parse *p, int c, const char *ctx);
 void parse_optional_comma(Parse *p);
+/* An argument after the first: the optional comma before it, then the value. */
+Vec3 parse_comma_vector(Parse *p);
+double parse_comma_float(Parse *p);
 /* '{' after a block keyword; returns the opener for the closing message. */
 PTok parse_open_block(Parse *p, const PTok *kw);
 /* A '}' is required here: reports "expected '}' to close 'kw' opened at L:C"
@@ -74,5 +77,12 @@ typedef struct {
 } ShapeParser;
 
 const ShapeParser *parse_find_shape(int kw);
+
+/* object_item (parse_shapes.c): a shape, CSG, `object { }` or a light
+ * source after its keyword `kw`; a light is added to the scene and NULL
+ * returned. */
+Object *parse_object_item(Parse *p, const PTok *kw);
+/* light_source (parser.c), after its keyword; the caller adds it. */
+Light *parse_light_source(Parse *p, const PTok *kw);
 
 #endif

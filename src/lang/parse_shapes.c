@@ -1,0 +1,481 @@
+/* parse_shapes.c: objects -> the Scene graph: the shapes, CSG, `object { }`
+ * and the modifiers every object takes.
+ *
+ * Shapes are found through one table (parse_find_shape) so that a new shape
+ * is one row and one small parse function; the statements around them
+ * (camera, lights, settings, declarations) are parser.c's.
+ */
+#include "lang/parse_api.h"
+#include "geometry/shapes.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_CSG_DEPTH = 1000 };
+/* ---- objects ---- */
+
+static Texture *own_top_texture(Parse *p, Object *o)
+{
+	Scene *s = p->scene;
+	if (o->tex.nlayers == 0) {
+		o->tex.layers = arena_alloc(&s->arena, sizeof *o->tex.layers);
+		o->tex.layers[0] = parse_texture_copy(p, s->default_texture);
+		o->tex.nlayers = 1;
+		return o->tex.layers[0];
+	}
+	Texture **layers = arena_dup(&s->arena, o->tex.layers, (size_t)o->tex.nlayers * sizeof *layers);
+	layers[0] = parse_texture_copy(p, layers[0]);
+	o->tex.layers = layers;
+	return layers[0];
+}
+
+static void push_layers(Parse *p, TextureStack *dst, const TextureStack *add)
+{
+	Scene *s = p->scene;
+	int n = dst->nlayers + add->nlayers;
+	Texture **layers = arena_alloc(&s->arena, (size_t)n * sizeof *layers);
+	for (int i = 0; i < add->nlayers; i++)
+		layers[i] = add->layers[i];
+	for (int i = 0; i < dst->nlayers; i++)
+		layers[add->nlayers + i] = dst->layers[i];
+	dst->layers = layers;
+	dst->nlayers = n;
+}
+
+/* object_modifier = transform_item | texture | pigment | finish | interior
+ *                 | material | "no_shadow" | "no_image" | "no_reflection"
+ *                 | "double_illuminate" | "hollow" [bool] | "inverse" ; */
+bool parse_object_modifier(Parse *p, Object *o)
+{
+	Transform t;
+	if (parse_transform_item(p, &t)) {
+		object_transform(p->scene, o, &t);
+		return true;
+	}
+	const PTok *pk = tok_peek(p);
+	if (pk->t.kind != TK_KEYWORD)
+		return false;
+	switch (pk->t.code) {
+	case KW_TEXTURE: {
+		TextureStack add = {0};
+		tok_next(p);
+		parse_texture(p, NULL, &add);
+		push_layers(p, &o->tex, &add);
+		return true;
+	}
+	case KW_PIGMENT: {
+		tok_next(p);
+		Texture *tx = own_top_texture(p, o);
+		tx->pigment = parse_pigment(p, tx->pigment);
+		return true;
+	}
+	case KW_FINISH: {
+		tok_next(p);
+		Texture *tx = own_top_texture(p, o);
+		tx->finish = parse_finish(p, tx->finish);
+		return true;
+	}
+	case KW_INTERIOR:
+		tok_next(p);
+		o->interior = parse_interior(p, o->interior);
+		return true;
+	case KW_MATERIAL: {
+		tok_next(p);
+		Material m = {{0}, o->interior};
+		parse_material(p, &m);
+		if (m.tex.nlayers)
+			push_layers(p, &o->tex, &m.tex);
+		o->interior = m.interior;
+		return true;
+	}
+	case KW_NO_SHADOW: tok_next(p); o->no_shadow = parse_flag_value(p); return true;
+	case KW_NO_IMAGE: tok_next(p); o->no_image = parse_flag_value(p); return true;
+	case KW_NO_REFLECTION: tok_next(p); o->no_reflection = parse_flag_value(p); return true;
+	case KW_DOUBLE_ILLUMINATE: tok_next(p); o->double_illuminate = parse_flag_value(p); return true;
+	case KW_HOLLOW: tok_next(p); o->hollow = parse_flag_value(p); return true;
+	case KW_INVERSE: tok_next(p); o->inverse = !o->inverse; return true;
+	}
+	return false;
+}
+
+/* sphere = "sphere" "{" vector [","] float object_modifiers "}" ; */
+static Object *parse_sphere(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	Vec3 c = expr_vector(p);
+	double r = parse_comma_float(p);
+	return sphere_new(p->scene, c, r);
+}
+
+/* plane = "plane" "{" vector [","] float object_modifiers "}" ; */
+static Object *parse_plane(Parse *p, const PTok *kw)
+{
+	Vec3 n = expr_vector(p);
+	double d = parse_comma_float(p);
+	if (v3len(n) < 1e-10)
+		diag_error(kw->t.loc, "plane with a zero normal");
+	return plane_new(p->scene, n, d);
+}
+
+/* box = "box" "{" vector [","] vector object_modifiers "}" ; */
+static Object *parse_box(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	Vec3 a = expr_vector(p);
+	Vec3 b = parse_comma_vector(p);
+	return box_new(p->scene, a, b);
+}
+
+
+/* cylinder = "cylinder" "{" vector [","] vector [","] float [ "open" ] object_modifiers "}" ; */
+static Object *parse_cylinder(Parse *p, const PTok *kw)
+{
+	Vec3 a = expr_vector(p);
+	Vec3 b = parse_comma_vector(p);
+	double r = parse_comma_float(p);
+	bool open = parse_take_kw(p, KW_OPEN);
+	Object *o = cylinder_new(p->scene, a, b, r, open);
+	if (!o)
+		diag_error(kw->t.loc, "degenerate cylinder (both ends at the same point)");
+	return o;
+}
+
+/* cone = "cone" "{" vector [","] float [","] vector [","] float [ "open" ] object_modifiers "}" ; */
+static Object *parse_cone(Parse *p, const PTok *kw)
+{
+	Vec3 a = expr_vector(p);
+	double ra = parse_comma_float(p);
+	Vec3 b = parse_comma_vector(p);
+	double rb = parse_comma_float(p);
+	bool open = parse_take_kw(p, KW_OPEN);
+	Object *o = cone_new(p->scene, a, ra, b, rb, open);
+	if (!o)
+		diag_error(kw->t.loc, "degenerate cone (both ends at the same point)");
+	return o;
+}
+
+/* torus = "torus" "{" float [","] float [ "sturm" ] object_modifiers "}" ; */
+static Object *parse_torus(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	double R = expr_float(p);
+	double r = parse_comma_float(p);
+	parse_take_kw(p, KW_STURM);
+	return torus_new(p->scene, R, r);
+}
+
+static bool sturm_modifier(Parse *p, Object *o, const PTok *t)
+{
+	(void)o;
+	if (t->t.kind == TK_KEYWORD && t->t.code == KW_STURM) {
+		tok_next(p);
+		parse_flag_value(p);
+		return true;
+	}
+	return false;
+}
+
+/* disc = "disc" "{" vector [","] vector [","] float [ "," float ] object_modifiers "}" ; */
+static Object *parse_disc(Parse *p, const PTok *kw)
+{
+	Vec3 c = expr_vector(p);
+	Vec3 n = parse_comma_vector(p);
+	double r = parse_comma_float(p);
+	double hole = 0;
+	if (parse_take_punct(p, ','))
+		hole = expr_float(p);
+	Object *o = disc_new(p->scene, c, n, r, hole);
+	if (!o)
+		diag_error(kw->t.loc, "disc with a zero normal");
+	return o;
+}
+
+/* triangle = "triangle" "{" vector [","] vector [","] vector object_modifiers "}" ; */
+static Object *parse_triangle(Parse *p, const PTok *kw)
+{
+	Vec3 v[3];
+	v[0] = expr_vector(p);
+	v[1] = parse_comma_vector(p);
+	v[2] = parse_comma_vector(p);
+	bool degenerate = false;
+	Object *o = triangle_new(p->scene, v[0], v[1], v[2], &degenerate);
+	if (degenerate)
+		diag_warning(kw->t.loc, "degenerate triangle (zero area): it is never hit");
+	return o;
+}
+
+/* smooth_triangle = "smooth_triangle" "{" vector [","] vector [","] vector [","] vector [","]
+ *                   vector [","] vector object_modifiers "}" ; */
+static Object *parse_smooth_triangle(Parse *p, const PTok *kw)
+{
+	Vec3 pt[3], n[3];
+	pt[0] = expr_vector(p);
+	n[0] = parse_comma_vector(p);
+	for (int i = 1; i < 3; i++) {
+		pt[i] = parse_comma_vector(p);
+		n[i] = parse_comma_vector(p);
+	}
+	bool degenerate = false;
+	Object *o = smooth_triangle_new(p->scene, pt, n, &degenerate);
+	if (degenerate)
+		diag_warning(kw->t.loc, "degenerate smooth_triangle: it is never hit");
+	return o;
+}
+
+/* polygon = "polygon" "{" float { "," vector } object_modifiers "}" ; */
+static Object *parse_polygon(Parse *p, const PTok *kw)
+{
+	SrcLoc at = tok_peek(p)->t.loc;
+	int n = expr_to_int(expr_float(p));
+	if (n < 3)
+		diag_error(at, "a polygon needs at least 3 points");
+	Vec3 *pts = arena_alloc(&p->arena, (size_t)n * sizeof *pts);
+	for (int i = 0; i < n; i++)
+		pts[i] = parse_comma_vector(p);
+	bool closed_it = false, degenerate = false;
+	Object *o = polygon_new(p->scene, pts, n, &closed_it, &degenerate);
+	if (!o)
+		diag_error(kw->t.loc, "invalid polygon");
+	if (closed_it)
+		diag_warning(kw->t.loc, "polygon not closed: closing it");
+	if (degenerate)
+		diag_warning(kw->t.loc, "degenerate polygon: it is never hit");
+	return o;
+}
+
+/* quadric = "quadric" "{" vector [","] vector [","] vector [","] float object_modifiers "}" ; */
+static Object *parse_quadric(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	Vec3 a = expr_vector(p);
+	Vec3 b = parse_comma_vector(p);
+	Vec3 c = parse_comma_vector(p);
+	double j = parse_comma_float(p);
+	return quadric_new(p->scene, a, b, c, j);
+}
+
+/* mesh = "mesh" "{" { mesh_triangle } [ "inside_vector" vector ] object_modifiers "}" ;
+ * mesh_triangle = ("triangle" | "smooth_triangle") "{" vectors [ "texture" "{" texture_body "}" ] "}" ; */
+static Object *parse_mesh(Parse *p, const PTok *kw)
+{
+	MeshBuilder *mb = mesh_begin(p->scene);
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		bool smooth = t->t.kind == TK_KEYWORD && t->t.code == KW_SMOOTH_TRIANGLE;
+		if (t->t.kind == TK_KEYWORD && t->t.code == KW_INSIDE_VECTOR) {
+			tok_next(p);
+			mesh_inside_vector(mb, expr_vector(p));
+			continue;
+		}
+		if (!smooth && !(t->t.kind == TK_KEYWORD && t->t.code == KW_TRIANGLE))
+			break;
+		PTok tk = tok_next(p);
+		parse_open_block(p, &tk);
+		Vec3 pt[3], n[3];
+		for (int i = 0; i < 3; i++) {
+			pt[i] = expr_vector(p);
+			parse_optional_comma(p);
+			if (smooth) {
+				n[i] = expr_vector(p);
+				parse_optional_comma(p);
+			}
+		}
+		TextureStack ts = {0}, *tex = NULL;
+		if (parse_take_kw(p, KW_TEXTURE)) {
+			parse_texture(p, NULL, &ts);
+			tex = arena_dup(&p->scene->arena, &ts, sizeof ts);
+		}
+		parse_close_block(p, &tk);
+		mesh_add(mb, pt, smooth ? n : NULL, tex);
+	}
+	int ndeg = 0;
+	Object *o = mesh_end(mb, &ndeg);
+	if (ndeg)
+		diag_warning(kw->t.loc, "%d degenerate triangle%s dropped from the mesh", ndeg, ndeg == 1 ? "" : "s");
+	return o;
+}
+
+/* POV-Ray accepts `open` anywhere among a cylinder's or cone's modifiers. */
+static bool open_modifier(Parse *p, Object *o, const PTok *t)
+{
+	if (t->t.kind != TK_KEYWORD || t->t.code != KW_OPEN)
+		return false;
+	tok_next(p);
+	cone_set_open(p->scene, o, parse_flag_value(p));
+	return true;
+}
+
+static const ShapeParser shapes[] = {
+	{KW_SPHERE, parse_sphere, NULL},
+	{KW_PLANE, parse_plane, NULL},
+	{KW_BOX, parse_box, NULL},
+	{KW_CYLINDER, parse_cylinder, open_modifier},
+	{KW_CONE, parse_cone, open_modifier},
+	{KW_TORUS, parse_torus, sturm_modifier},
+	{KW_DISC, parse_disc, NULL},
+	{KW_TRIANGLE, parse_triangle, NULL},
+	{KW_SMOOTH_TRIANGLE, parse_smooth_triangle, NULL},
+	{KW_POLYGON, parse_polygon, NULL},
+	{KW_QUADRIC, parse_quadric, NULL},
+	{KW_MESH, parse_mesh, NULL},
+};
+
+/* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
+ *     smooth_triangle | polygon | quadric | mesh ; */
+const ShapeParser *parse_find_shape(int kw)
+{
+	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)
+		if (shapes[i].kw == kw)
+			return &shapes[i];
+	return NULL;
+}
+
+/* object_modifiers = { object_modifier | "open" [ float ] | "sturm" [ float ] } ; */
+static void object_modifiers(Parse *p, Object *o, const PTok *kw, const ShapeParser *sp)
+{
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}') {
+			parse_close_block(p, kw);
+			return;
+		}
+		if (parse_object_modifier(p, o))
+			continue;
+		if (sp && sp->modifier && sp->modifier(p, o, t))
+			continue;
+		PTok bad = tok_next(p);
+		parse_block_error(p, kw, &bad);
+	}
+}
+
+/* csg = ("union" | "merge" | "intersection" | "difference") "{" { object | object_modifier } "}" ; */
+/* Declared objects nest without any braces (`#declare O = union { object
+ * { O } ... }` in a loop) and the tracer descends each CSG level on the C
+ * stack, so the depth (kept in each Object by csg_new) is checked here. */
+static Object *parse_csg(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	CsgKind kind = kw->t.code == KW_UNION ? CSG_UNION : kw->t.code == KW_MERGE ? CSG_MERGE
+	             : kw->t.code == KW_INTERSECTION ? CSG_INTERSECTION : CSG_DIFFERENCE;
+	Object **kids = NULL;
+	int n = 0, cap = 0;
+	int first_light = p->scene->nlights;
+	Object *o = NULL;
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		bool starts = t->t.kind == TK_KEYWORD &&
+		              (parse_find_shape(t->t.code) || t->t.code == KW_OBJECT || t->t.code == KW_UNION ||
+		               t->t.code == KW_MERGE || t->t.code == KW_INTERSECTION ||
+		               t->t.code == KW_DIFFERENCE || t->t.code == KW_LIGHT_SOURCE);
+		if (starts && !o) {
+			PTok ck = tok_next(p);
+			Object *c = parse_object_item(p, &ck);
+			if (c) {
+				if (n == cap) {
+					cap = cap ? cap * 2 : 8;
+					Object **nk = arena_alloc(&p->arena, (size_t)cap * sizeof *nk);
+					if (n)
+						memcpy(nk, kids, (size_t)n * sizeof *nk);
+					kids = nk;
+				}
+				kids[n++] = c;
+			}
+			continue;
+		}
+		if (!o) {
+			if (n == 0)
+				diag_error(kw->t.loc, "'%.*s' needs at least one object", kw->t.len, kw->t.text);
+			if (n == 1 && kind != CSG_DIFFERENCE)
+				diag_warning(kw->t.loc, "should have at least 2 objects in csg");
+			int deep = 0;
+			for (int i = 0; i < n; i++)
+				deep = kids[i]->depth > deep ? kids[i]->depth : deep;
+			if (deep >= MAX_CSG_DEPTH)
+				diag_error(kw->t.loc, "CSG nested more than %d deep", MAX_CSG_DEPTH);
+			o = csg_new(p->scene, kind, kids, n);
+		}
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			object_transform(p->scene, o, &xf);
+			for (int i = first_light; i < p->scene->nlights; i++)
+				light_transform(&p->scene->lights[i], &xf);
+			continue;
+		}
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		if (parse_object_modifier(p, o))
+			continue;
+		PTok bad = tok_next(p);
+		parse_block_error(p, kw, &bad);
+	}
+	parse_close_block(p, kw);
+	return o;
+}
+
+/* object = "object" "{" IDENT object_modifiers "}" ; */
+static Object *parse_object(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	PTok id = tok_next(p);
+	if (id.t.kind == TK_KEYWORD) {
+		/* POV-Ray allows a shape inside object{} too */
+		const ShapeParser *sp = parse_find_shape(id.t.code);
+		bool csg = id.t.code == KW_UNION || id.t.code == KW_MERGE || id.t.code == KW_INTERSECTION ||
+		           id.t.code == KW_DIFFERENCE;
+		if (sp || csg || id.t.code == KW_OBJECT || id.t.code == KW_LIGHT_SOURCE) {
+			Object *o = parse_object_item(p, &id);
+			if (!o)
+				diag_error(id.t.loc, "a light_source inside object{} is not supported yet");
+			object_modifiers(p, o, kw, NULL);
+			return o;
+		}
+	}
+	Value *v = parse_ident_value(p, &id, VAL_OBJECT);
+	if (!v) {
+		Value *lv = parse_ident_value(p, &id, VAL_LIGHT);
+		if (lv) {
+			Light l = *(Light *)lv->ptr;
+			for (;;) {
+				Transform xf;
+				if (!parse_transform_item(p, &xf))
+					break;
+				light_transform(&l, &xf);
+			}
+			parse_close_block(p, kw);
+			scene_add_light(p->scene, &l);
+			return NULL;
+		}
+		parse_expected(p, &id, "an object identifier");
+	}
+	/* the copy shares the declared object's textures (copy-on-write) */
+	Object *o = object_copy(p->scene, v->ptr);
+	object_modifiers(p, o, kw, NULL);
+	return o;
+}
+
+/* object_item = shape | csg | object | light_source ; (a light is added to
+ * the scene directly and yields no object) */
+Object *parse_object_item(Parse *p, const PTok *kw)
+{
+	if (kw->t.kind != TK_KEYWORD)
+		parse_expected(p, kw, "an object");
+	switch (kw->t.code) {
+	case KW_OBJECT:
+		return parse_object(p, kw);
+	case KW_UNION: case KW_MERGE: case KW_INTERSECTION: case KW_DIFFERENCE:
+		return parse_csg(p, kw);
+	case KW_LIGHT_SOURCE: {
+		Light *l = parse_light_source(p, kw);
+		scene_add_light(p->scene, l);
+		return NULL;
+	}
+	}
+	const ShapeParser *sp = parse_find_shape(kw->t.code);
+	if (!sp)
+		parse_expected(p, kw, "an object");
+	parse_open_block(p, kw);
+	Object *o = sp->parse(p, kw);
+	object_modifiers(p, o, kw, sp);
+	return o;
+}
