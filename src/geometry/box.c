@@ -24,8 +24,9 @@ static void set_comp(Vec3 *v, int i, double x)
 
 /* part encodes the face: axis*2 + (1 for the high side). */
 static int box_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                         Isect *out, int max)
+                         Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Box *b = o->data;
 	double ta[3], tb[3], ad[3];
 	int fa[3], fb[3];

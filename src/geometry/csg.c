@@ -55,8 +55,11 @@ static bool accept(const Object *o, int i, Vec3 p)
 	}
 }
 
-int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                  Isect *out, int max, struct Stats *st)
+/* The children's crossings that lie on the combined surface; each child's
+ * test is counted into st under its own kind (object_intersect counts this
+ * one under the CSG's). */
+static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                         Isect *out, int max, struct Stats *st)
 {
 	Isect buf[ISECT_MAX];
 	int n = 0;
@@ -66,17 +69,7 @@ int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax,
 			if (accept(o, i, v3madd(r->o, r->d, buf[m].t)))
 				keep(out, &n, max, &buf[m]);
 	}
-	if (st && n > 0)
-		st->isect_hits[o->ops->kind]++;
-	if (st)
-		st->isect_tests[o->ops->kind]++;
 	return n;
-}
-
-static int csg_ops_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                             Isect *out, int max)
-{
-	return csg_intersect(o, r, tmin, tmax, out, max, NULL);
 }
 
 static Vec3 csg_normal(const Object *o, const Isect *h)
@@ -152,16 +145,16 @@ static bool csg_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 }
 
 static const ShapeOps union_ops = {
-	.kind = SHAPE_CSG_UNION, .intersect = csg_ops_intersect, .normal = csg_normal,
+	.kind = SHAPE_CSG_UNION, .intersect = csg_intersect, .normal = csg_normal,
 	.inside = csg_inside, .bounds = csg_bounds,
 };
 static const ShapeOps merge_ops = {
-	.kind = SHAPE_CSG_MERGE, .intersect = csg_ops_intersect, .normal = csg_normal,
+	.kind = SHAPE_CSG_MERGE, .intersect = csg_intersect, .normal = csg_normal,
 	.inside = csg_inside, .bounds = csg_bounds,
 };
 /* POV-Ray counts a difference as an intersection */
 static const ShapeOps intersection_ops = {
-	.kind = SHAPE_CSG_INTERSECTION, .intersect = csg_ops_intersect, .normal = csg_normal,
+	.kind = SHAPE_CSG_INTERSECTION, .intersect = csg_intersect, .normal = csg_normal,
 	.inside = csg_inside, .bounds = csg_bounds,
 };
 

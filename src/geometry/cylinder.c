@@ -53,8 +53,9 @@ static int push(Isect *out, int n, int max, const Object *o, double t, int part,
 }
 
 static int cone_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                          Isect *out, int max)
+                          Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Cone *c = o->data;
 	double lim = fmax(tmin, shape_self_t(r, c->size));
 	double dd = v3dot(r->d, r->d);

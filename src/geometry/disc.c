@@ -13,8 +13,9 @@
 typedef struct { Vec3 c, n; double r2, h2, r, size; Vec3 blo, bhi; } Disc;
 
 static int disc_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                          Isect *out, int max)
+                          Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Disc *dc = o->data;
 	double dn = v3dot(r->d, dc->n);
 	/* POV-Ray's parallel test is on the cosine (1e-10), which is scale-free */

@@ -326,8 +326,9 @@ static int walk(const Mesh *m, const Object *o, const Ray *r, double lim, double
 }
 
 static int mesh_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                          Isect *out, int max)
+                          Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Mesh *m = o->data;
 	if (max < 1) return 0;
 	double lim = fmax(tmin, shape_self_t(r, m->size));

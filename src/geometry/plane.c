@@ -14,8 +14,9 @@
 typedef struct { Vec3 n; double d; } Plane;
 
 static int plane_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                           Isect *out, int max)
+                           Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Plane *p = o->data;
 	double den = v3dot(p->n, r->d);
 	if (!(fabs(den) >= 1e-10 * v3len(r->d)) || max < 1)

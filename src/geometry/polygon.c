@@ -48,8 +48,9 @@ static bool in_outlines(const Polygon *pg, double tx, double ty)
 }
 
 static int polygon_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                             Isect *out, int max)
+                             Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Polygon *pg = o->data;
 	if (pg->degenerate || max < 1) return 0;
 	double dn = v3dot(r->d, pg->w);

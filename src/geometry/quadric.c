@@ -35,8 +35,9 @@ static double qval(const Quadric *q, Vec3 p)
 }
 
 static int quadric_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                             Isect *out, int max)
+                             Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Quadric *q = o->data;
 	double dd = v3dot(r->d, r->d);
 	if (!(dd > 0)) return 0;

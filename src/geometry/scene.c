@@ -222,16 +222,14 @@ void light_transform(Light *l, const Transform *t)
 int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                      Isect *out, int max, struct Stats *st)
 {
-	if (o->csg != CSG_NONE)
-		return csg_intersect(o, r, tmin, tmax, out, max, st);
 	Ray lr;
-	if (o->xf) {
+	if (o->xf) {                   /* (a CSG has none: its children carry it) */
 		/* the direction keeps its length, so t means the same in both spaces */
 		lr.o = mat_point(&o->xf->inv, r->o);
 		lr.d = mat_dir(&o->xf->inv, r->d);
 		r = &lr;
 	}
-	int n = o->ops->intersect(o, r, tmin, tmax, out, max);
+	int n = o->ops->intersect(o, r, tmin, tmax, out, max, st);
 	if (st) {
 		st->isect_tests[o->ops->kind]++;
 		if (n > 0)

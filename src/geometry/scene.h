@@ -99,12 +99,16 @@ typedef struct {
 
 #define ISECT_MAX 64                   /* crossings one shape may report per ray */
 
+struct Stats;                          /* base/stats.h */
+
 typedef struct ShapeOps {
 	int kind;                      /* SHAPE_* from stats.h, for the statistics */
 	/* All crossings with t in (tmin, tmax), in any order; returns the count
-	 * (at most max). `r` is already in the object's local space. */
+	 * (at most max). `r` is already in the object's local space. A shape
+	 * made of objects (CSG) tests them with object_intersect, which counts
+	 * each into st (may be NULL); a primitive ignores st. */
 	int (*intersect)(const struct Object *o, const Ray *r, double tmin, double tmax,
-	                 Isect *out, int max);
+	                 Isect *out, int max, struct Stats *st);
 	/* Unit outward normal at a hit, in local space. */
 	Vec3 (*normal)(const struct Object *o, const Isect *h);
 	/* Point strictly inside the (local-space) solid? */
@@ -217,16 +221,13 @@ void pigment_transform(Scene *s, Pigment *p, const Transform *t);
 /* Move a light's position, target and area-light axes by t. */
 void light_transform(Light *l, const Transform *t);
 
-/* Object-level geometry in world space (scene.c, csg.c), shared by the
+/* Object-level geometry in world space (scene.c), shared by the
  * tracer, CSG and the BVH visitor: the object's transform is applied here,
  * `inverse` is honoured, and each primitive test is counted into st (may be
  * NULL) under its shape kind. */
-struct Stats;
 int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                      Isect *out, int max, struct Stats *st);
 bool object_inside(const Object *o, Vec3 p);
 Vec3 object_normal(const Isect *h);          /* unit, world, outward (inverse flips) */
-int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                  Isect *out, int max, struct Stats *st);
 
 #endif

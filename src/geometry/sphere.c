@@ -22,8 +22,9 @@
 typedef struct { Vec3 c; double r; } Sphere;
 
 static int sphere_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                            Isect *out, int max)
+                            Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Sphere *s = o->data;
 	double len = v3len(r->d);
 	if (!(len > 0) || max < 1)

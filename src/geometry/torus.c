@@ -106,8 +106,9 @@ static Vec3 core_point(const Torus *tr, Vec3 p)
 }
 
 static int torus_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                           Isect *out, int max)
+                           Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Torus *tr = o->data;
 	double R = tr->R, rr = tr->r, size = R + rr;
 	double dl = v3len(r->d);

@@ -84,8 +84,9 @@ bool triangle_ray_hit(const TriRay *tr, Vec3 p0, Vec3 p1, Vec3 p2, double *t, do
 }
 
 static int tri_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                         Isect *out, int max)
+                         Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	const Tri *tri = o->data;
 	if (tri->degenerate || max < 1) return 0;
 	TriRay tr;

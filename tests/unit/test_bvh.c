@@ -48,8 +48,9 @@ void *__wrap_realloc(void *p, size_t n)
 
 /* ---- shapes of the test's own ------------------------------------------ */
 
-static int sphere_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max)
+static int sphere_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	(void)max;
 	double a = v3dot(r->d, r->d), b = v3dot(r->o, r->d), c = v3dot(r->o, r->o) - 1.0;
 	double disc = b * b - a * c;
@@ -74,8 +75,9 @@ static bool sphere_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 
 typedef struct { Vec3 lo, hi; } BoxData;
 
-static int box_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max)
+static int box_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	(void)max;
 	const BoxData *b = o->data;
 	double o3[3] = {r->o.x, r->o.y, r->o.z}, d3[3] = {r->d.x, r->d.y, r->d.z};
@@ -115,8 +117,9 @@ static bool box_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 }
 
 /* the plane y = 0 */
-static int plane_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max)
+static int plane_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	(void)max;
 	if (r->d.y == 0)
 		return 0;
@@ -252,7 +255,7 @@ static double nearest_on(const Object *o, const Ray *world, double tmin, double 
 		r.d = mat_dir(&o->xf->inv, world->d);
 	}
 	Isect hits[ISECT_MAX];
-	int n = o->ops->intersect(o, &r, tmin, tmax, hits, ISECT_MAX);
+	int n = o->ops->intersect(o, &r, tmin, tmax, hits, ISECT_MAX, NULL);
 	double best = INFINITY;
 	for (int i = 0; i < n; i++)
 		if (hits[i].t < best)
@@ -637,8 +640,9 @@ static void test_near_first_and_culled(void **state)
 
 /* A shape that reports a hit at t = 1 for every ray whose segment holds
  * it: with it, "visited" is exactly "the BVH let the ray into the box". */
-static int probe_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max)
+static int probe_isect(const Object *o, const Ray *r, double tmin, double tmax, Isect *out, int max, struct Stats *st)
 {
+	(void)st;
 	(void)r, (void)max;
 	if (1.0 > tmin && 1.0 < tmax) {
 		out[0] = (Isect){.t = 1.0, .obj = o};

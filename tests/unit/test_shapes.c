@@ -291,7 +291,7 @@ static Vec3 refract_dir(Vec3 d, Vec3 n, double eta, bool *tir)
 static int all_hits(const Object *o, Ray r, double tmax, Isect *buf)
 {
 	long before = allocations;
-	int n = o->ops->intersect(o, &r, 0, tmax, buf, ISECT_MAX);
+	int n = o->ops->intersect(o, &r, 0, tmax, buf, ISECT_MAX, NULL);
 	query_allocations += allocations - before;
 	return n;
 }
@@ -442,13 +442,13 @@ static void test_degenerate_rays(void **state)
 		Vec3 orgs[6] = {{0, 0, 0}, {0, 5, 0}, {5, 0, 0}, {0, 0, -5}, {-0.3, -1, 0.2}, {0, 0, 0}};
 		Isect first[ISECT_MAX];
 		Ray probe = {v3(0.1, 0.2, -7), v3(0, 0, 1)};
-		if (o->ops->intersect(o, &probe, 0, INFINITY, first, ISECT_MAX) > 0) orgs[5] = first[0].p_local;
+		if (o->ops->intersect(o, &probe, 0, INFINITY, first, ISECT_MAX, NULL) > 0) orgs[5] = first[0].p_local;
 		for (int oi = 0; oi < 6; oi++)
 			for (size_t di = 0; di < sizeof dirs / sizeof dirs[0]; di++)
 				for (int max = 1; max <= ISECT_MAX; max += ISECT_MAX - 1) {
 					Isect buf[ISECT_MAX];
 					Ray r = {orgs[oi], dirs[di]};
-					int n = o->ops->intersect(o, &r, 0, INFINITY, buf, max);
+					int n = o->ops->intersect(o, &r, 0, INFINITY, buf, max, NULL);
 					tried++;
 					if (n < 0 || n > max) bad++;
 					for (int i = 0; i < n && i < max; i++) {
@@ -472,7 +472,7 @@ static void test_degenerate_rays(void **state)
 static int hits(const Object *o, Vec3 org, Vec3 dir, Isect *buf)
 {
 	Ray r = {org, dir};
-	return o->ops->intersect(o, &r, 0, INFINITY, buf, ISECT_MAX);
+	return o->ops->intersect(o, &r, 0, INFINITY, buf, ISECT_MAX, NULL);
 }
 
 static void sort_hits(Isect *b, int n)
@@ -750,7 +750,7 @@ static void test_mesh(void **state)
 	/* more crossings than a caller can take: the nearest are kept */
 	Ray r = {v3(0, 0, -5), v3(0, 0, 1)};
 	Isect one[1];
-	assert_int_equal(ms->ops->intersect(ms, &r, 0, INFINITY, one, 1), 1);
+	assert_int_equal(ms->ops->intersect(ms, &r, 0, INFINITY, one, 1, NULL), 1);
 	assert_true(fabs(one[0].t - 4) < 0.05);
 	arena_free(&sc2.arena);
 }
