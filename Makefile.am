@@ -42,15 +42,17 @@ TRACE_SRC = \
 # io: options and INI files, image files, the output file.
 IO_SRC = \
 	src/io/options.h src/io/options.c \
-	src/io/image.h src/io/image.c src/io/image_bridge.h
+	src/io/image.h src/io/image.c src/io/image_bridge.h src/io/image_codec.h \
+	src/io/image_png.c src/io/image_pnm.c
 
 src_libsnell_a_SOURCES = $(BASE_SRC) $(GEOMETRY_SRC) $(APPEARANCE_SRC) \
 	$(LANG_SRC) $(TRACE_SRC) $(IO_SRC)
 
-# Image files go through OpenImageIO, whose Debian build loads ~260 shared
+# PNG goes through libpng and PPM through image_pnm.c. Every other image
+# format goes through OpenImageIO, whose Debian build loads ~260 shared
 # libraries (~0.4 s) -- too slow to link into a renderer that must start in
 # milliseconds. So image_oiio.cc, the only C++, is a shared module that
-# image.c opens with dlopen when a picture is to be written or read (snell
+# image.c opens with dlopen when such a file is to be written or read (snell
 # starts that on a thread of its own while it renders). It is installed in
 # $(pkglibdir); in the build tree image.c finds it beside the program.
 modulesdir = $(pkglibdir)
@@ -366,14 +368,16 @@ TESTS += tests/render/alloc-fail.test
 # signal and leave the existing output file alone (issue 9).
 TESTS += tests/render/signals.test
 
-# OpenImageIO is loaded only to write a picture, and a module that will
-# not load is a clean error.
+# OpenImageIO is loaded only for a file libpng and image_pnm.c do not
+# handle, and a module that will not load is a clean error.
 TESTS += tests/render/bridge.test
 
 # issue 2's done-when, end to end
 TESTS += tests/cli/done-when.test
 # PNG transfer tags (gAMA, sRGB) as POV-Ray writes them
 TESTS += tests/cli/gamma-tags.test
+# +FNg: grey PNG output as POV-Ray writes it
+TESTS += tests/cli/grey-output.test
 
 # every input a fuzzer crashed on (issue 9)
 TESTS += tests/fuzz/regress.test

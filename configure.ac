@@ -37,7 +37,13 @@ AX_PTHREAD_FLAGS="-pthread"
 CFLAGS="$CFLAGS -pthread"
 LDFLAGS="$LDFLAGS -pthread"
 AC_SEARCH_LIBS([sqrt], [m])
-dnl Images go through OpenImageIO, in a module (snell-oiio.so) that image.c
+dnl PNG, what nearly every render writes, goes through libpng, linked into
+dnl every program (it loads in a millisecond; everything that links
+dnl libsnell.a may read or write a PNG).
+PKG_CHECK_MODULES([PNG], [libpng >= 1.6])
+CPPFLAGS="$CPPFLAGS $PNG_CFLAGS"
+LIBS="$LIBS $PNG_LIBS"
+dnl Other image formats go through OpenImageIO, in a module (snell-oiio.so) that image.c
 dnl loads with dlopen when it is needed, so snell does not link it.
 AC_SEARCH_LIBS([dlopen], [dl], [], [AC_MSG_ERROR([dlopen is required])])
 PKG_CHECK_MODULES([OIIO], [OpenImageIO])

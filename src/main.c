@@ -74,10 +74,11 @@ static int run(Options *o)
 	if (!scene)
 		return 1;
 	double t1 = now_s();
-	/* OpenImageIO takes ~0.4 s to load: from here it loads beside the
-	 * build and the render. Not before the parse, so that a scene with an
-	 * error still fails at once (exit has to wait for a load under way). */
-	if (!o->output_off && !o->trace_pixel)
+	/* OpenImageIO takes ~0.4 s to load: when the output type needs it, it
+	 * loads from here beside the build and the render. Not before the
+	 * parse, so that a scene with an error still fails at once (exit has
+	 * to wait for a load under way). */
+	if (!o->output_off && !o->trace_pixel && img_type_needs_module(output_type(o)))
 		img_preload();
 	RenderParams p = render_params(o, &scene->settings);
 	TraceOptions topt = {.quality = o->quality, .alpha = o->alpha, .schlick = o->schlick,

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Install what snell needs to build and test on Debian/Ubuntu: the
-# toolchain, autotools, OpenImageIO (library and tools), POV-Ray with its
+# toolchain, autotools, libpng, OpenImageIO (library and tools), POV-Ray with its
 # include files (the oracle), cmocka for the unit tests, python3 for the
 # test drivers. Run it as root, or as a user who may sudo.
 set -e
@@ -10,7 +10,7 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends \
-	build-essential autoconf automake pkg-config \
+	build-essential autoconf automake pkg-config libpng-dev \
 	libopenimageio-dev openimageio-tools \
 	povray povray-includes \
 	libcmocka-dev python3 >/dev/null

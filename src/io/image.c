@@ -1,14 +1,17 @@
-/* image.c: image files, with OpenImageIO loaded only when one is needed.
+/* image.c: image files, each format through the module that suits it.
  *
- * Encoding and reading are OpenImageIO's, in image_oiio.cc, which is
- * built as a module of its own (snell-oiio.so) rather than linked: loading
- * Debian's OpenImageIO and its ~260 shared libraries takes ~0.4 s of CPU
- * and ~130 MB, which a renderer that must start in milliseconds cannot
- * pay before main(). snell calls img_preload once it knows it will write a
- * picture, so the module loads on a thread of its own while the scene is
+ * PNG goes through libpng (image_png.c) and PPM/PGM through snell's own
+ * code (image_pnm.c): both load in no time. Everything else (TGA,
+ * OpenEXR, Radiance HDR on output; JPEG, TIFF, GIF, IFF and the rest on
+ * input) goes through OpenImageIO, in image_oiio.cc, which is built as a
+ * module of its own (snell-oiio.so) rather than linked: loading Debian's
+ * OpenImageIO and its ~260 shared libraries takes ~0.4 s of CPU and
+ * ~130 MB, which a renderer that must start in milliseconds cannot pay
+ * for a PNG. snell calls img_preload once it knows it will write such a
+ * file, so the module loads on a thread of its own while the scene is
  * built and rendered; img_write then waits for it. Other programs (the
  * compare tool, the tests) just call img_write or img_read, which load it
- * on the spot.
+ * on the spot if the file needs it.
  *
  * The module is looked for in $SNELL_OIIO_MODULE if set, else beside the
  * running program (the build tree: src/snell and src/snell-oiio.so are
@@ -25,10 +28,13 @@
 #include "base/diag.h"
 #include "io/image.h"
 #include "io/image_bridge.h"
+#include "io/image_codec.h"
 
 #include <dlfcn.h>
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
+#include <stdint.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -49,6 +55,54 @@
 
 static const char *const extensions[] = {".png", ".ppm", ".tga", ".exr", ".hdr"};
 enum { NTYPES = sizeof extensions / sizeof extensions[0] };
+
+/* Whether a type is OpenImageIO's to write. */
+static bool needs_oiio(ImgType t)
+{
+	return t != IMG_PNG && t != IMG_PPM;
+}
+
+bool img_type_needs_module(int type)
+{
+	return type >= 0 && type < NTYPES && needs_oiio((ImgType)type);
+}
+
+unsigned img_quantise(float v, unsigned max)
+{
+	double x = v;
+	if (!(x > 0.0))
+		return 0;
+	if (x > 1.0)
+		x = 1.0;
+	return (unsigned)floor(x * max + 0.5);
+}
+
+bool imgbytes_put(ImgBytes *b, const void *bytes, size_t n)
+{
+	if (n > b->cap - b->n) {
+		size_t cap = b->cap ? b->cap : 4096;
+		while (cap - b->n < n) {
+			if (cap > SIZE_MAX / 2)
+				return false;
+			cap *= 2;
+		}
+		unsigned char *p = realloc(b->p, cap);
+		if (!p)
+			return false;
+		b->p = p;
+		b->cap = cap;
+	}
+	memcpy(b->p + b->n, bytes, n);
+	b->n += n;
+	return true;
+}
+
+void imgbytes_free(ImgBytes *b)
+{
+	free(b->p);
+	b->p = NULL;
+	b->n = b->cap = 0;
+}
 
 int img_type_from_name(const char *path)
 {
@@ -302,14 +356,31 @@ int img_write_gamma(const char *path, ImgType type, int bits, int w, int h, int 
 	if ((int)type < 0 || (int)type >= NTYPES)
 		return diag_errbuf(err, errlen, "unknown image type");
 	if (!path || !*path || w <= 0 || h <= 0 || w > 65535 || h > 65535 ||
-	    (nch != 3 && nch != 4) || !pix)
+	    nch < 1 || nch > 4 || !pix)
 		return diag_errbuf(err, errlen, "bad image parameters");
 	if (bits != 8 && bits != 16)
 		bits = 8;
+	Destination d = {path, type, err, errlen, false};
+	if (!needs_oiio(type)) {
+		ImgBytes bytes = {0};
+		char why[256] = "";
+		int rc = type == IMG_PNG ? img_png_encode(&bytes, bits, w, h, nch, pix, gamma, why, sizeof why)
+		                         : img_pnm_encode(&bytes, bits, w, h, nch, pix);
+		if (rc == 0)
+			rc = write_to(&d, bytes.p, bytes.n);
+		else if (rc == IMGC_OUT_OF_MEMORY)
+			rc = diag_errbuf(err, errlen, "out of memory writing '%s'", path);
+		else
+			rc = diag_errbuf(err, errlen, "cannot write '%s': %s", path, why);
+		imgbytes_free(&bytes);
+		return rc;
+	}
+	if (nch < 3)
+		return diag_errbuf(err, errlen, "cannot write '%s': grey images are written as PNG only",
+		                   path);
 	const ImgBridge *b = bridge(err, errlen);
 	if (!b)
 		return -1;
-	Destination d = {path, type, err, errlen, false};
 	char why[512] = "OpenImageIO gave no reason";
 	int rc = b->encode(type, bits, w, h, nch, pix, gamma, write_destination, &d, why,
 	                   sizeof why);
@@ -326,8 +397,58 @@ int img_write(const char *path, ImgType type, int bits, int w, int h, int nch,
 	return img_write_gamma(path, type, bits, w, h, nch, pix, 0.0, err, errlen);
 }
 
+void img_image_free(ImgImage *im)
+{
+	free(im->pix);
+	free(im->index);
+	free(im->pal);
+	memset(im, 0, sizeof *im);
+}
+
+static bool starts_with(const char *path, const unsigned char *magic, size_t n)
+{
+	unsigned char buf[8];
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return false;
+	bool yes = fread(buf, 1, n, f) == n && memcmp(buf, magic, n) == 0;
+	fclose(f);
+	return yes;
+}
+
+int img_load(const char *path, ImgImage *im, char *err, size_t errlen)
+{
+	static const unsigned char png_magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+	memset(im, 0, sizeof *im);
+	if (access(path, R_OK) != 0)
+		return diag_errbuf(err, errlen, "cannot read '%s': %s", path, strerror(errno));
+	if (starts_with(path, png_magic, 8))
+		return img_png_read(path, im, err, errlen);
+	int rc = img_pnm_read(path, im, err, errlen);
+	if (rc <= 0)
+		return rc;
+	const ImgBridge *b = bridge(err, errlen);
+	if (!b)
+		return -1;
+	im->pix = b->read(path, &im->w, &im->h, &im->nch, err, errlen);
+	if (!im->pix)
+		return -1;
+	int t = img_type_from_name(path);
+	im->linear = t == IMG_EXR || t == IMG_HDR;
+	im->bits = im->linear ? 32 : 8;
+	return 0;
+}
+
 float *img_read(const char *path, int *w, int *h, int *nch, char *err, size_t errlen)
 {
-	const ImgBridge *b = bridge(err, errlen);
-	return b ? b->read(path, w, h, nch, err, errlen) : NULL;
+	ImgImage im;
+	if (img_load(path, &im, err, errlen) != 0)
+		return NULL;
+	float *pix = im.pix;
+	*w = im.w;
+	*h = im.h;
+	*nch = im.nch;
+	im.pix = NULL;
+	img_image_free(&im);
+	return pix;
 }

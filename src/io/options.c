@@ -341,9 +341,17 @@ static int set_format(Options *o, const char *name, bool on, const char *val, ch
 	const char *rest = val + 1;
 	if (*rest) {
 		int bits;
-		if (tolower((unsigned char)*rest) == 'g')
-			return diag_errbuf(err, errlen, "option '%s': greyscale output is not supported by snell",
-			                   name);
+		if (tolower((unsigned char)*rest) == 'g') {
+			if (type != IMG_PNG)
+				return diag_errbuf(err, errlen, "option '%s': greyscale output is supported for "
+				                   "PNG only (+FNg)", name);
+			if (rest[1])
+				return diag_errbuf(err, errlen, "option '%s': unexpected '%s' after the greyscale "
+				                   "flag", name, rest + 1);
+			o->grey = true;
+			o->format = type;
+			return 0;
+		}
 		if (!to_int(rest, &bits) || (bits != 8 && bits != 16))
 			return diag_errbuf(err, errlen, "option '%s': bit depth '%s' is not 8 or 16", name, rest);
 		o->bits = bits;
@@ -372,6 +380,15 @@ static int set_alpha(Options *o, const char *name, bool on, const char *val, cha
 	if (no_value(name, val, err, errlen))
 		return -1;
 	o->alpha = on;
+	return 0;
+}
+
+static int set_grey(Options *o, const char *name, bool on, const char *val, char *err,
+                    size_t errlen)
+{
+	if (no_value(name, val, err, errlen))
+		return -1;
+	o->grey = on;
 	return 0;
 }
 
@@ -651,6 +668,7 @@ static const OptDef optdefs[] = {
 	{"F", "Output_File_Type", VALUE, set_format},
 	{NULL, "Bits_Per_Color", VALUE, set_bits},
 	{"UA", "Output_Alpha", BOOL, set_alpha},
+	{NULL, "Grayscale_Output", BOOL, set_grey},
 	{"L", "Library_Path", VALUE, set_lib_path},
 	{NULL, "Declare", VALUE, set_declare},
 	{"SR", "Start_Row", VALUE, set_start_row},
@@ -1142,6 +1160,13 @@ int opt_finish(Options *o, char *err, size_t errlen)
 	resolve_output(o);
 	if (o->bits == 0)
 		o->bits = 8;
+	/* POV-Ray writes grey PNGs at 16 bits whatever else it is told */
+	if (o->grey && !o->output_off) {
+		if (o->format != IMG_PNG)
+			return diag_errbuf(err, errlen, "Grayscale_Output: greyscale output is supported for "
+			                   "PNG only");
+		o->bits = 16;
+	}
 
 	int x0, x1, y0, y1;
 	opt_window(o, &x0, &x1, &y0, &y1);
@@ -1171,7 +1196,8 @@ void opt_print_help(FILE *out)
 "                        a name ending in / is a folder)\n"
 "  +F<t>[bits]           output type: N PNG (default), P PPM, T TGA, C TGA,\n"
 "                        E OpenEXR (float, linear), H Radiance HDR;\n"
-"                        bits 8 or 16 (+FN16). Without +F the output name's\n"
+"                        bits 8 or 16 (+FN16); +FNg a 16-bit grey PNG\n"
+"                        (Grayscale_Output). Without +F the output name's\n"
 "                        extension picks the type. -F writes no file\n"
 "  +UA / -UA             write an alpha channel\n"
 "  File_Gamma=g|sRGB     output encoding (default sRGB; 1.0 = linear)\n"
@@ -1207,7 +1233,7 @@ void opt_print_help(FILE *out)
 "INI keys: Input_File_Name Output_File_Name Output_To_File Width Height\n"
 "  Antialias Antialias_Threshold Sampling_Method Antialias_Depth Jitter\n"
 "  Jitter_Amount Antialias_Gamma Verbose Display Work_Threads Output_File_Type\n"
-"  Bits_Per_Color Output_Alpha Library_Path Declare Start_Row End_Row\n"
+"  Bits_Per_Color Output_Alpha Grayscale_Output Library_Path Declare Start_Row End_Row\n"
 "  Start_Column End_Column Quality Clock Initial_Clock Final_Clock\n"
 "  Initial_Frame Final_Frame File_Gamma Version All_Console (and the other\n"
 "  *_Console keys). ';' starts a comment; [Section] starts a section; lines\n"

@@ -31,6 +31,7 @@ typedef struct Options {
 	int format;                    /* -1 = from the output name, else ImgType */
 	int bits;                      /* 8 or 16 (0 = default for the type) */
 	bool alpha;                    /* +UA */
+	bool grey;                     /* +FNg, Grayscale_Output: grey PNG, 16 bits */
 	char **lib_paths;
 	int nlib;
 	Declare *declares;

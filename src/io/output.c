@@ -63,14 +63,18 @@ static double to_file(const Options *o, const WorkingGamma *g, double v)
 	return lin > 0 ? srgb_encode(lin) : 0;
 }
 
+int output_type(const Options *o)
+{
+	int type = o->format >= 0 ? o->format : img_type_from_name(o->output);
+	return type < 0 ? IMG_PNG : type;
+}
+
 int output_write(const Options *o, const Settings *s, const float *rgbt, int w, int h,
                  char *err, size_t errlen)
 {
-	int type = o->format >= 0 ? o->format : img_type_from_name(o->output);
-	if (type < 0)
-		type = IMG_PNG;
+	int type = output_type(o);
 	bool linear_file = type == IMG_EXR || type == IMG_HDR;
-	int nch = o->alpha ? 4 : 3;
+	int ncol = o->grey ? 1 : 3, nch = ncol + (o->alpha ? 1 : 0);
 	float *pix = malloc((size_t)w * h * nch * sizeof *pix);
 	if (!pix) {
 		snprintf(err, errlen, "out of memory for a %dx%d image", w, h);
@@ -78,13 +82,20 @@ int output_write(const Options *o, const Settings *s, const float *rgbt, int w, 
 	}
 	WorkingGamma g = output_working_gamma(s);
 	for (size_t i = 0; i < (size_t)w * h; i++) {
-		for (int c = 0; c < 3; c++) {
-			double v = rgbt[i * 4 + c];
-			pix[i * nch + c] = (float)(linear_file ? to_linear(&g, v) : to_file(o, &g, v));
+		if (o->grey) {
+			/* POV-Ray's weights, on the rendered values */
+			const float *v = rgbt + i * 4;
+			double y = 0.297 * v[0] + 0.589 * v[1] + 0.114 * v[2];
+			pix[i * nch] = (float)to_file(o, &g, y);
+		} else {
+			for (int c = 0; c < 3; c++) {
+				double v = rgbt[i * 4 + c];
+				pix[i * nch + c] = (float)(linear_file ? to_linear(&g, v) : to_file(o, &g, v));
+			}
 		}
-		if (nch == 4) {
+		if (o->alpha) {
 			double a = 1.0 - rgbt[i * 4 + 3];
-			pix[i * nch + 3] = (float)(a < 0 ? 0 : a > 1 ? 1 : a);
+			pix[i * nch + ncol] = (float)(a < 0 ? 0 : a > 1 ? 1 : a);
 		}
 	}
 	int bits = o->bits ? o->bits : 8;
@@ -105,7 +116,7 @@ static double bytes_needed(const Options *o)
 {
 	double px = (double)o->width * o->height, need = px * 4 * sizeof(float);
 	if (!o->output_off) {
-		int type = o->format >= 0 ? o->format : img_type_from_name(o->output);
+		int type = output_type(o);
 		int nch = o->alpha ? 4 : 3;
 		int sample = type == IMG_EXR || type == IMG_HDR ? 4 : o->bits > 8 ? 2 : 1;
 		need += px * nch * (sizeof(float) + 3.0 * sample);

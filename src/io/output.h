@@ -16,6 +16,9 @@ typedef struct {
 
 WorkingGamma output_working_gamma(const Settings *s);
 
+/* The ImgType the options write: +F's, else the output name's, else PNG. */
+int output_type(const Options *o);
+
 /* Encode `rgbt` (w*h pixels of r, g, b, transmit) for the options' file
  * type and write it atomically. Returns 0 or -1 with a message in err. */
 int output_write(const Options *o, const Settings *s, const float *rgbt, int w, int h,
