@@ -116,6 +116,11 @@ static void test_png_round_trips(void **state)
 	round_trip_exact(IMG_PNG, "a16.png", 16, 3);
 	round_trip_exact(IMG_PNG, "alpha8.png", 8, 4);
 	round_trip_exact(IMG_PNG, "alpha16.png", 16, 4);
+	/* grey, and grey with alpha (+FNg) */
+	round_trip_exact(IMG_PNG, "grey8.png", 8, 1);
+	round_trip_exact(IMG_PNG, "grey16.png", 16, 1);
+	round_trip_exact(IMG_PNG, "greya8.png", 8, 2);
+	round_trip_exact(IMG_PNG, "greya16.png", 16, 2);
 }
 
 static void test_ppm_tga_round_trips(void **state)
@@ -402,8 +407,14 @@ static void test_failed_write_keeps_old_file(void **state)
 	/* bad parameters are refused before anything is created */
 	assert_int_equal(img_write(path_in("bad.png"), IMG_PNG, 8, 0, 1, 3, small, err, sizeof err),
 	                 -1);
-	assert_int_equal(img_write(path_in("bad.png"), IMG_PNG, 8, 1, 1, 2, small, err, sizeof err),
+	assert_int_equal(img_write(path_in("bad.png"), IMG_PNG, 8, 1, 1, 5, small, err, sizeof err),
 	                 -1);
+	assert_int_equal(img_write(path_in("bad.png"), IMG_PNG, 8, 1, 1, 0, small, err, sizeof err),
+	                 -1);
+	/* grey is PNG's alone */
+	assert_int_equal(img_write(path_in("bad.tga"), IMG_TGA, 8, 1, 1, 1, small, err, sizeof err),
+	                 -1);
+	assert_int_equal(access(path_in("bad.tga"), F_OK), -1);
 	assert_int_equal(access(path_in("bad.png"), F_OK), -1);
 }
 
