@@ -25,14 +25,15 @@ GEOMETRY_SRC = \
 
 # appearance: pigments.
 APPEARANCE_SRC = \
-	src/appearance/pigment.c src/appearance/pigment.h
+	src/appearance/pigment.c src/appearance/pigment.h \
+	src/appearance/image_map.c src/appearance/image_map.h
 
 # lang: bytes -> tokens -> directives/expressions -> scene graph.
 LANG_SRC = \
 	src/lang/lexer.c src/lang/lexer.h src/lang/keywords.c src/lang/keywords.h \
 	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
-	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c src/lang/parser.h
+	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c src/lang/parse_image.c src/lang/parser.h
 
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \
@@ -378,6 +379,27 @@ TESTS += tests/cli/done-when.test
 TESTS += tests/cli/gamma-tags.test
 # +FNg: grey PNG output as POV-Ray writes it
 TESTS += tests/cli/grey-output.test
+
+# Image files in (issue 15): oracle scenes reading the small pictures that
+# tests/images/make-images.py writes into tests/image-files/ of the build
+# tree (the scenes name them relative to it, where the tests run), the
+# errors a bad image file gives, and the one-load-per-file cache.
+IMAGE_TESTS = \
+	tests/images/image_png.pov tests/images/image_formats.pov \
+	tests/images/image_formats_oiio.pov tests/images/image_alpha.pov \
+	tests/images/image_interpolate.pov tests/images/image_maptypes.pov \
+	tests/images/image_gamma.pov tests/images/image_legacy.pov
+TESTS += $(IMAGE_TESTS) tests/images/cache.test \
+	tests/errors/image-missing.err tests/errors/image-not-png.err \
+	tests/errors/image-sys.err tests/errors/image-filter-not-mapped.err \
+	tests/errors/image-bad-extension.err tests/errors/image-map-type.err
+check_DATA = tests/image-files/stamp
+tests/image-files/stamp: $(top_srcdir)/tests/images/make-images.py
+	$(AM_V_GEN)python3 $(top_srcdir)/tests/images/make-images.py tests/image-files
+clean-local: clean-image-files
+clean-image-files:
+	rm -rf tests/image-files
+.PHONY: clean-image-files
 
 # every input a fuzzer crashed on (issue 9)
 TESTS += tests/fuzz/regress.test

@@ -9,6 +9,7 @@
  * sub-pigment falls back to the pattern's default colour.
  */
 #include <math.h>
+#include "appearance/image_map.h"
 #include "appearance/pigment.h"
 
 #define EPS 1e-10
@@ -157,6 +158,8 @@ Colour pigment_eval(const Pigment *p, Vec3 wp)
 			v -= floor(v);
 		return colour_map(p, v);
 	}
+	case PAT_IMAGE_MAP:
+		return image_map_eval(p->image, q);
 	default:
 		return p->colour;
 	}
@@ -179,6 +182,8 @@ bool pigment_can_transmit(const Pigment *p)
 			if (colour_transmits(p->map[i].colour))
 				return true;
 		return false;
+	case PAT_IMAGE_MAP:
+		return image_map_can_transmit(p->image);
 	default:
 		for (int i = 0; i < 3; i++)
 			if (p->sub[i] && pigment_can_transmit(p->sub[i]))

@@ -23,7 +23,10 @@ typedef enum {
 	PAT_HEXAGON,    /* list pattern: sub[0..2] */
 	PAT_BRICK,      /* list pattern: sub[0] mortar, sub[1] brick */
 	PAT_GRADIENT,   /* colour_map over P.gradient */
+	PAT_IMAGE_MAP,  /* image: appearance/image_map.h */
 } PatternKind;
+
+struct ImageMap;
 
 typedef struct { double value; Colour colour; } MapEntry;
 
@@ -38,6 +41,7 @@ typedef struct Pigment {
 	double frequency, phase;       /* defaults 1, 0 */
 	Vec3 brick_size;               /* default <8,3,4.5> */
 	double mortar;                 /* default 0.5 */
+	const struct ImageMap *image;  /* PAT_IMAGE_MAP */
 	Transform *xf;                 /* pattern space; NULL = identity */
 } Pigment;
 

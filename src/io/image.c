@@ -416,17 +416,22 @@ static bool starts_with(const char *path, const unsigned char *magic, size_t n)
 	return yes;
 }
 
-int img_load(const char *path, ImgImage *im, char *err, size_t errlen)
+int img_load(const char *path, int type, ImgImage *im, char *err, size_t errlen)
 {
 	static const unsigned char png_magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 	memset(im, 0, sizeof *im);
-	if (access(path, R_OK) != 0)
+	struct stat st;
+	if (access(path, R_OK) != 0 || stat(path, &st) != 0)
 		return diag_errbuf(err, errlen, "cannot read '%s': %s", path, strerror(errno));
-	if (starts_with(path, png_magic, 8))
+	if (S_ISDIR(st.st_mode))
+		return diag_errbuf(err, errlen, "cannot read '%s': it is a folder", path);
+	if (type == IMG_PNG || (type < 0 && starts_with(path, png_magic, 8)))
 		return img_png_read(path, im, err, errlen);
 	int rc = img_pnm_read(path, im, err, errlen);
 	if (rc <= 0)
 		return rc;
+	if (type == IMG_PPM)
+		return diag_errbuf(err, errlen, "cannot read '%s': not a PPM or PGM file", path);
 	const ImgBridge *b = bridge(err, errlen);
 	if (!b)
 		return -1;
@@ -442,7 +447,7 @@ int img_load(const char *path, ImgImage *im, char *err, size_t errlen)
 float *img_read(const char *path, int *w, int *h, int *nch, char *err, size_t errlen)
 {
 	ImgImage im;
-	if (img_load(path, &im, err, errlen) != 0)
+	if (img_load(path, -1, &im, err, errlen) != 0)
 		return NULL;
 	float *pix = im.pix;
 	*w = im.w;

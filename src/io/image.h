@@ -73,11 +73,12 @@ typedef struct {
 	double file_gamma;
 } ImgImage;
 
-/* Read an image file of the given type (-1: by its name, else by its
- * contents). PNG goes through libpng, PPM/PGM through snell's own reader,
- * everything else through OpenImageIO (loaded then). Returns 0, or -1
- * with "cannot read 'PATH': why" in err (*im then empty). */
-int img_load(const char *path, ImgImage *im, char *err, size_t errlen);
+/* Read an image file. `type` IMG_PNG reads it through libpng and IMG_PPM
+ * (PPM or PGM) through snell's own reader, and nothing else is tried; -1
+ * goes by the contents: PNG and PNM as those, anything else through
+ * OpenImageIO (loaded then). Returns 0, or -1 with "cannot read 'PATH':
+ * why" in err (*im then empty). */
+int img_load(const char *path, int type, ImgImage *im, char *err, size_t errlen);
 void img_image_free(ImgImage *im);
 
 /* Read any image as floats (integer formats scaled to 0..1, no colour

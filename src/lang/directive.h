@@ -77,6 +77,7 @@ typedef struct Parse {
 	int depth;                     /* nesting guard for the recursive parsers */
 	int declare_frame;             /* frame of the #declare whose value is being read, 0 = none */
 	Token declare_name;
+	struct CachedImage *images;    /* image files read so far (parse_image.c) */
 	/* the parser's own state (parser.c) */
 	int ncameras;
 	CameraSpec camera;

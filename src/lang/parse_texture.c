@@ -130,7 +130,7 @@ static void reset_pattern(Pigment *pg)
 
 /* pigment = "pigment" pigment_body ;
  * pigment_body = "{" [ IDENT | colour | pattern ] { pigment_modifier } "}" ;
- * pattern = "checker" list | "hexagon" list | "brick" list | "gradient" vector ;
+ * pattern = "checker" list | "hexagon" list | "brick" list | "gradient" vector | image_map ;
  * pigment_modifier = colour_map | "frequency" float | "phase" float
  *                  | "brick_size" vector | "mortar" float | "quick_color" colour
  *                  | transform_item ; */
@@ -194,6 +194,10 @@ Pigment *parse_pigment(Parse *p, const Pigment *base)
 			own->gradient = v3norm(g);
 			break;
 		}
+		case KW_IMAGE_MAP:
+			reset_pattern(OWN());
+			parse_image_map(p, own);
+			break;
 		case KW_COLOR_MAP:
 		case KW_COLOUR_MAP: {
 			ColourMap *m = parse_colour_map(p);

@@ -392,10 +392,26 @@ typedef struct {
 	int nseen;
 } IncludeSearch;
 
+/* Does a quoted name look like an image file a scene reads? */
+static bool image_name(const char *name)
+{
+	static const char *const ext[] = {".png", ".ppm", ".pgm", ".tga", ".tif", ".tiff", ".jpg",
+	                                  ".jpeg", ".gif", ".exr", ".hdr", ".iff", ".bmp"};
+	const char *dot = strrchr(name, '.');
+	if (!dot)
+		return false;
+	for (size_t i = 0; i < sizeof ext / sizeof ext[0]; i++)
+		if (strcasecmp(dot, ext[i]) == 0)
+			return true;
+	return false;
+}
+
 /* Hash a file's bytes, then every file it names in #include "..." that
  * can be found (scene folder, current folder, +L paths, POV-Ray's own
- * include folder), depth first. Missing files are just skipped: the key
- * only has to change when something that exists changes. */
+ * include folder), depth first, and every image file it names in a
+ * string (image_map { png "x.png" }), so that a changed picture renders
+ * POV-Ray again. Missing files are just skipped: the key only has to
+ * change when something that exists changes. */
 static void hash_file_tree(Hash *h, IncludeSearch *is, const char *path)
 {
 	if (is->nseen >= MAX_HASHED_FILES)
@@ -410,6 +426,27 @@ static void hash_file_tree(Hash *h, IncludeSearch *is, const char *path)
 	is->seen[is->nseen++] = xstrdup(path);
 	hash_bytes(h, text, len);
 	hash_bytes(h, "", 1);
+	for (char *p = text; (p = strchr(p, '"')) != NULL;) {
+		char *end = strchr(p + 1, '"');
+		if (!end)
+			break;
+		if (end - p < 1000) {
+			char *name = xasprintf("%.*s", (int)(end - p - 1), p + 1);
+			for (int d = 0; image_name(name) && d < is->ndirs; d++) {
+				char *cand = name[0] == '/' ? xstrdup(name) : xasprintf("%s/%s", is->dirs[d], name);
+				size_t ilen;
+				char *bytes = read_file(cand, &ilen);
+				free(cand);
+				if (bytes) {
+					hash_bytes(h, bytes, ilen);
+					free(bytes);
+					break;
+				}
+			}
+			free(name);
+		}
+		p = end + 1;
+	}
 	for (char *p = text; (p = strstr(p, "#include")) != NULL;) {
 		p += 8;
 		while (*p == ' ' || *p == '\t')

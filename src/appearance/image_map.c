@@ -1,0 +1,221 @@
+/* image_map.c: looking a point up in an image, POV-Ray 3.7's way.
+ *
+ * A point is first mapped to image coordinates u, v in pixels (planar:
+ * x and y over the unit square, one image per unit, repeating; spherical,
+ * cylindrical and torus: angles around the y axis), nudged by 1e-10 as
+ * POV-Ray does, then wrapped into the image with v flipped (an image's
+ * first row is its top). `once` makes everything outside the unit square
+ * (or outside the image after mapping) clear white, rgbt <1,1,1,1>.
+ * Interpolation takes the four (bilinear, normalised distance) or sixteen
+ * (bicubic) pixels around u+0.5, v+0.5 with POV-Ray's weights; with `once`
+ * the neighbours clamp to the edge instead of wrapping. Premultiplied data
+ * is interpolated as stored and divided by its alpha afterwards.
+ */
+#include <math.h>
+#include "appearance/image_map.h"
+
+#define IMAP_EPS 1e-10
+#define PI 3.14159265358979323846264338327950288
+#define TWO_PI (2 * PI)
+
+static const Colour clear_white = {1, 1, 1, 0, 1};
+
+static double wrap(double v, double n)
+{
+	double t = fmod(v, n);
+	if (t < 0)
+		t += n;
+	return t >= n ? 0 : t;
+}
+
+/* Angle of (x, z) from +x towards +z, in [0, 2 pi). */
+static double around_y(double x, double z, double len)
+{
+	if (z == 0)
+		return x > 0 ? 0 : PI;
+	double th = acos(x / len);
+	return z < 0 ? TWO_PI - th : th;
+}
+
+/* Pattern point -> pixel coordinates before wrapping; false when the point
+ * maps to nothing (once, or a point on the axis). */
+static bool map_uv(const ImageMap *m, Vec3 p, double *u, double *v)
+{
+	double W = m->img->w, H = m->img->h;
+	double x = p.x, y = p.y, z = p.z;
+	*u = *v = 0;
+	switch (m->map_type) {
+	case IMAP_SPHERICAL: {
+		double len = sqrt(x * x + y * y + z * z);
+		if (len == 0)
+			return false;
+		x /= len, y /= len, z /= len;
+		double phi = 0.5 + asin(y) / PI;
+		double r = sqrt(x * x + z * z);
+		double th = r == 0 ? 0 : around_y(x, z, r) / TWO_PI;
+		*u = th * W;
+		*v = phi * H;
+		return true;
+	}
+	case IMAP_CYLINDRICAL: {
+		if (m->once && (y < 0 || y > 1))
+			return false;
+		*v = fmod(y * H, H);
+		double len = sqrt(x * x + y * y + z * z);
+		if (len == 0)
+			return false;
+		x /= len, z /= len;
+		double r = sqrt(x * x + z * z);
+		if (r == 0)
+			return false;
+		*u = around_y(x, z, r) / TWO_PI * W;
+		return true;
+	}
+	case IMAP_TORUS: {
+		double len = sqrt(x * x + z * z);
+		if (len == 0)
+			return false;
+		double th = -around_y(x, z, len);
+		double dx = len - 1.0;         /* major radius 1 */
+		double l2 = sqrt(dx * dx + y * y);
+		double phi = acos(-dx / l2);
+		if (y > 0)
+			phi = TWO_PI - phi;
+		*u = -th / TWO_PI * W;
+		*v = phi / TWO_PI * H;
+		return true;
+	}
+	default:
+		if (m->once && (x < 0 || x > 1 || y < 0 || y > 1))
+			return false;
+		*u = fmod(x * W, W);
+		*v = fmod(y * H, H);
+		return true;
+	}
+}
+
+/* Pixel (ix, iy), wrapped or clamped to the edge. */
+static Colour pixel(const ImageMap *m, double fx, double fy)
+{
+	const ImagePixels *im = m->img;
+	int ix, iy;
+	if (m->once) {
+		ix = fx < 0 ? 0 : fx >= im->w ? im->w - 1 : (int)fx;
+		iy = fy < 0 ? 0 : fy >= im->h ? im->h - 1 : (int)fy;
+	} else {
+		ix = (int)wrap(fx, im->w);
+		iy = (int)wrap(fy, im->h);
+		if (ix >= im->w) ix = im->w - 1;
+		if (iy >= im->h) iy = im->h - 1;
+	}
+	const float *q = im->px + ((size_t)iy * im->w + ix) * 5;
+	Colour c = {q[0], q[1], q[2], q[3], q[4]};
+	return c;
+}
+
+static void add(Colour *a, Colour c, double k)
+{
+	a->r += c.r * k;
+	a->g += c.g * k;
+	a->b += c.b * k;
+	a->f += c.f * k;
+	a->t += c.t * k;
+}
+
+static Colour four(const ImageMap *m, double x, double y)
+{
+	x += 0.5;
+	y += 0.5;
+	int ix = (int)x, iy = (int)y;
+	double p = x - ix, q = y - iy, w[4];
+	if (m->interpolate == IMAP_BILINEAR) {
+		w[0] = p * q;
+		w[1] = (1 - p) * q;
+		w[2] = p * (1 - q);
+		w[3] = (1 - p) * (1 - q);
+	} else {
+		double d[4] = {(1 - p) * (1 - p) + (1 - q) * (1 - q), p * p + (1 - q) * (1 - q),
+		               (1 - p) * (1 - p) + q * q, p * p + q * q};
+		double sum = 0;
+		for (int i = 0; i < 4; i++)
+			sum += (w[i] = 1.0 / d[i]);
+		for (int i = 0; i < 4; i++)
+			w[i] /= sum;
+	}
+	Colour c = {0, 0, 0, 0, 0};
+	add(&c, pixel(m, ix, iy), w[0]);
+	add(&c, pixel(m, ix - 1, iy), w[1]);
+	add(&c, pixel(m, ix, iy - 1), w[2]);
+	add(&c, pixel(m, ix - 1, iy - 1), w[3]);
+	return c;
+}
+
+static void cubic(double *f, double x)
+{
+	double p = x - (int)x, q = 1 - p;
+	f[0] = -0.5 * p * q * q;
+	f[1] = 0.5 * q * (q * (3 * p + 1) + 1);
+	f[2] = 0.5 * p * (p * (3 * q + 1) + 1);
+	f[3] = -0.5 * q * p * p;
+}
+
+static Colour sixteen(const ImageMap *m, double x, double y)
+{
+	x += 0.5;
+	y += 0.5;
+	int ix = (int)x, iy = (int)y;
+	double fx[4], fy[4];
+	cubic(fx, x);
+	cubic(fy, y);
+	Colour c = {0, 0, 0, 0, 0};
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			add(&c, pixel(m, ix + i - 2, iy + j - 2), fx[i] * fy[j]);
+	return c;
+}
+
+Colour image_map_eval(const ImageMap *m, Vec3 p)
+{
+	const ImagePixels *im = m->img;
+	double u, v;
+	if (!map_uv(m, p, &u, &v))
+		return clear_white;
+	u += IMAP_EPS;
+	v += IMAP_EPS;
+	if (m->once && (u >= im->w || v >= im->h || u < 0 || v < 0))
+		return clear_white;
+	double x = wrap(u, im->w), y = wrap(-v, im->h);
+	Colour c;
+	switch (m->interpolate) {
+	case IMAP_BILINEAR:
+	case IMAP_NORMDIST:
+		c = four(m, x, y);
+		break;
+	case IMAP_BICUBIC:
+		c = sixteen(m, x, y);
+		break;
+	default:
+		c = pixel(m, x, y);
+	}
+	if (im->premultiplied) {
+		double a = 1.0 - c.t;
+		if (a > IMAP_EPS) {
+			c.r /= a;
+			c.g /= a;
+			c.b /= a;
+		}
+	}
+	return c;
+}
+
+bool image_map_can_transmit(const ImageMap *m)
+{
+	if (m->once)
+		return true;
+	const ImagePixels *im = m->img;
+	size_t n = (size_t)im->w * im->h;
+	for (size_t i = 0; i < n; i++)
+		if (im->px[i * 5 + 3] != 0 || im->px[i * 5 + 4] != 0)
+			return true;
+	return false;
+}

@@ -1,0 +1,446 @@
+/* parse_image.c: image_map, and the image files behind it.
+ *
+ * The file is found as POV-Ray finds it (the working directory, then each
+ * library path; snell also tries the main scene's folder last), read once
+ * per parse through io's image.h whatever number of pigments name it, and
+ * turned here, at parse time, into what the renderer reads: one r, g, b,
+ * filter, transmit value per pixel in the scene's working gamma
+ * (appearance/image_map.h). Doing the conversion here keeps appearance
+ * free of files and gamma curves.
+ *
+ * The gamma rules are POV-Ray 3.7's for image files (the readers in base/image/):
+ * in a legacy scene (no #version 3.7, no assumed_gamma) values are taken
+ * as stored; otherwise a `gamma` keyword decodes the file with that curve,
+ * and without it PNG follows its sRGB or gAMA chunk (sRGB if neither),
+ * JPEG, GIF and TGA are sRGB, OpenEXR and HDR linear, and PPM, PGM, TIFF
+ * and IFF are taken as stored; decoded values are then encoded with the
+ * working gamma (assumed_gamma). A pre-3.7 scene with assumed_gamma
+ * decodes files without chunks with the working gamma itself, so they too
+ * pass unchanged. Alpha is never gamma-coded: transmit = 1 - alpha.
+ *
+ * Palette images (PNG with a PLTE; POV-Ray reads grey PNGs through a
+ * table of greys too, but not as colour-mapped images) take `filter N, v`
+ * and `transmit N, v` per palette entry, and `filter all v`/`transmit all v` set every entry;
+ * other images add the `all` amounts to every pixel, as POV-Ray does.
+ */
+#include "lang/parse_api.h"
+#include "appearance/image_map.h"
+#include "io/image.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <unistd.h>
+
+/* A file read during this parse (in the parse arena). */
+typedef struct CachedImage {
+	struct CachedImage *next;
+	char *path;
+	ImgImage im;                   /* buffers in the parse arena */
+	int type;                      /* the type the scene named it with */
+} CachedImage;
+
+typedef enum { FT_NONE = -1, FT_GIF, FT_TGA, FT_IFF, FT_PPM, FT_PGM, FT_PNG, FT_JPEG, FT_TIFF,
+               FT_SYS, FT_EXR, FT_HDR, FT_BMP } FileType;
+
+static const struct { int kw; FileType type; const char *ext; } file_types[] = {
+	{KW_GIF, FT_GIF, "gif"}, {KW_TGA, FT_TGA, "tga"}, {KW_IFF, FT_IFF, "iff"},
+	{KW_PPM, FT_PPM, "ppm"}, {KW_PGM, FT_PGM, "pgm"}, {KW_PNG, FT_PNG, "png"},
+	{KW_JPEG, FT_JPEG, "jpeg"}, {KW_TIFF, FT_TIFF, "tiff"}, {KW_SYS, FT_SYS, NULL},
+	{KW_EXR, FT_EXR, "exr"}, {KW_HDR, FT_HDR, "hdr"}, {KW_BMP, FT_BMP, "bmp"},
+};
+
+/* The type POV-Ray infers from a name's extension (its table has these). */
+static FileType type_from_name(const char *name)
+{
+	static const struct { const char *ext; FileType t; } ext[] = {
+		{"gif", FT_GIF}, {"tga", FT_TGA}, {"iff", FT_IFF}, {"ppm", FT_PPM}, {"pgm", FT_PGM},
+		{"png", FT_PNG}, {"jpg", FT_JPEG}, {"jpeg", FT_JPEG}, {"tif", FT_TIFF},
+		{"tiff", FT_TIFF}, {"exr", FT_EXR}, {"hdr", FT_HDR}, {"bmp", FT_BMP},
+	};
+	const char *dot = strrchr(name, '.'), *slash = strrchr(name, '/');
+	if (!dot || (slash && dot < slash))
+		return FT_NONE;
+	for (size_t i = 0; i < sizeof ext / sizeof ext[0]; i++)
+		if (strcasecmp(dot + 1, ext[i].ext) == 0)
+			return ext[i].t;
+	return FT_NONE;
+}
+
+/* Where the file is: as named, in each library path, beside the scene;
+ * then all that again with the type's extension appended, as POV-Ray
+ * does. */
+static char *find_image_as(Parse *p, const char *name)
+{
+	if (access(name, F_OK) == 0 || name[0] == '/')
+		return arena_strdup(&p->arena, name);
+	char path[4096];
+	for (int i = 0; i < p->opt->nlib; i++) {
+		const char *lp = p->opt->lib_paths[i];
+		size_t l = strlen(lp);
+		snprintf(path, sizeof path, "%.2000s%s%.2000s", lp, l && lp[l - 1] == '/' ? "" : "/", name);
+		if (access(path, F_OK) == 0)
+			return arena_strdup(&p->arena, path);
+	}
+	const char *main_path = p->files[0]->path;
+	const char *slash = strrchr(main_path, '/');
+	if (slash) {
+		snprintf(path, sizeof path, "%.*s/%.2000s", (int)(slash - main_path) > 2000 ? 2000
+		         : (int)(slash - main_path), main_path, name);
+		if (access(path, F_OK) == 0)
+			return arena_strdup(&p->arena, path);
+	}
+	return NULL;
+}
+
+static void *arena_copy(Parse *p, const void *src, size_t n)
+{
+	return src && n ? arena_dup(&p->arena, src, n) : NULL;
+}
+
+static char *find_image(Parse *p, const char *name, FileType type)
+{
+	char *path = find_image_as(p, name);
+	for (size_t i = 0; !path && i < sizeof file_types / sizeof file_types[0]; i++)
+		if (file_types[i].type == type && file_types[i].ext && strlen(name) < 2000) {
+			char with[2100];
+			snprintf(with, sizeof with, "%s.%s", name, file_types[i].ext);
+			path = find_image_as(p, with);
+		}
+	return path;
+}
+
+/* The file's pixels, read on first use and kept for the rest of the parse. */
+static const ImgImage *load_image(Parse *p, SrcLoc at, const char *name, FileType type)
+{
+	char *path = find_image(p, name, type);
+	if (!path)
+		diag_error(at, "cannot find image file '%s' (searched the working directory, the "
+		           "library paths and the scene's folder)", name);
+	for (CachedImage *c = p->images; c; c = c->next)
+		if (strcmp(c->path, path) == 0)
+			return &c->im;
+	ImgImage im;
+	char err[1024];
+	int as = type == FT_PNG ? IMG_PNG : type == FT_PPM || type == FT_PGM ? IMG_PPM : -1;
+	if (img_load(path, as, &im, err, sizeof err) != 0)
+		diag_error(at, "%s", err);
+	CachedImage *c = arena_alloc(&p->arena, sizeof *c);
+	c->path = path;
+	c->im = im;
+	size_t n = (size_t)im.w * im.h;
+	c->im.pix = arena_copy(p, im.pix, n * im.nch * sizeof *im.pix);
+	c->im.index = arena_copy(p, im.index, im.index ? n : 0);
+	c->im.pal = arena_copy(p, im.pal, im.pal ? 256 * sizeof *im.pal : 0);
+	img_image_free(&im);
+	c->next = p->images;
+	p->images = c;
+	return &c->im;
+}
+
+/* ---- gamma -------------------------------------------------------------- */
+
+/* A transfer curve: sRGB, a power law with decoding gamma g, or none. */
+typedef struct {
+	enum { CURVE_NONE, CURVE_SRGB, CURVE_POWER } kind;
+	double g;
+} Curve;
+
+static double decode(Curve c, double v)
+{
+	switch (c.kind) {
+	case CURVE_SRGB:
+		return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
+	case CURVE_POWER:
+		return v > 0 ? pow(v, c.g) : v;
+	default:
+		return v;
+	}
+}
+
+static double encode(Curve c, double v)
+{
+	switch (c.kind) {
+	case CURVE_SRGB:
+		return v <= 0.0031308 ? v * 12.92 : 1.055 * pow(v, 1 / 2.4) - 0.055;
+	case CURVE_POWER:
+		return v > 0 ? pow(v, 1 / c.g) : v;
+	default:
+		return v;
+	}
+}
+
+/* How a file's stored values become working-space values: decode with
+ * `file`, encode with `work`; `raw` means neither. */
+typedef struct {
+	bool raw;
+	Curve file, work;
+} Transcode;
+
+static double transcode(const Transcode *t, double v)
+{
+	return t->raw ? v : encode(t->work, decode(t->file, v));
+}
+
+static Transcode choose_transcode(Parse *p, FileType type, const ImgImage *im, bool have_override,
+                                  Curve override)
+{
+	const Settings *s = &p->scene->settings;
+	double version = p->version_seen ? p->lang_version : 3.62;
+	bool legacy = !s->assumed_gamma_set && version < 3.7 - 1e-9;
+	Curve work = {CURVE_POWER, 1.0};
+	if (s->assumed_gamma_set) {
+		work.kind = s->assumed_gamma_srgb ? CURVE_SRGB : CURVE_POWER;
+		work.g = s->assumed_gamma;
+	}
+	Transcode t = {false, {CURVE_NONE, 1}, work};
+	if (legacy) {
+		/* POV-Ray has no working gamma here: a gamma keyword decodes only */
+		t.raw = !have_override;
+		t.file = override;
+		t.work.kind = CURVE_NONE;
+		return t;
+	}
+	if (have_override) {
+		t.file = override;
+		return t;
+	}
+	bool v36 = version < 3.7 - 1e-9;
+	Curve srgb = {CURVE_SRGB, 2.2};
+	switch (type) {
+	case FT_PNG:
+		if (im->transfer == IMG_TRANSFER_SRGB) {
+			t.file = srgb;
+		} else if (im->transfer == IMG_TRANSFER_POWER) {
+			t.file.kind = CURVE_POWER;
+			t.file.g = im->file_gamma;
+		} else if (v36) {
+			t.raw = true;
+		} else {
+			t.file = srgb;
+		}
+		return t;
+	case FT_JPEG: case FT_GIF: case FT_TGA: case FT_BMP:
+		if (v36)
+			t.raw = true;
+		else
+			t.file = srgb;
+		return t;
+	case FT_EXR: case FT_HDR:
+		t.file.kind = CURVE_NONE;     /* linear, then to the working gamma */
+		return t;
+	default:                          /* PPM, PGM, TIFF, IFF: as stored */
+		t.raw = true;
+		return t;
+	}
+}
+
+/* ---- the pixels the renderer reads ------------------------------------- */
+
+typedef struct {
+	double filter[256], transmit[256];
+	bool filter_set[256], transmit_set[256];
+	bool all_filter_set, all_transmit_set;
+	double all_filter, all_transmit;
+} Overrides;
+
+static void sample(const ImgImage *im, size_t i, float out[4])
+{
+	const float *s = im->pix + i * im->nch;
+	switch (im->nch) {
+	case 1: out[0] = out[1] = out[2] = s[0]; out[3] = 1; break;
+	case 2: out[0] = out[1] = out[2] = s[0]; out[3] = s[1]; break;
+	case 3: out[0] = s[0]; out[1] = s[1]; out[2] = s[2]; out[3] = 1; break;
+	default: out[0] = s[0]; out[1] = s[1]; out[2] = s[2]; out[3] = s[3]; break;
+	}
+}
+
+static ImagePixels *build_pixels(Parse *p, const ImgImage *im, const Transcode *tc,
+                                 const Overrides *ov, bool premultiplied)
+{
+	ImagePixels *px = arena_alloc(&p->scene->arena, sizeof *px);
+	size_t n = (size_t)im->w * im->h;
+	px->w = im->w;
+	px->h = im->h;
+	px->premultiplied = premultiplied;
+	px->px = arena_alloc(&p->scene->arena, n * 5 * sizeof *px->px);
+	if (im->index) {
+		float pal[256][5];
+		for (int k = 0; k < 256; k++) {
+			pal[k][0] = (float)transcode(tc, im->pal[k][0]);
+			pal[k][1] = (float)transcode(tc, im->pal[k][1]);
+			pal[k][2] = (float)transcode(tc, im->pal[k][2]);
+			pal[k][3] = 0;
+			pal[k][4] = 1 - im->pal[k][3];
+			if (ov->all_filter_set)
+				pal[k][3] = (float)ov->all_filter;
+			if (ov->all_transmit_set)
+				pal[k][4] = (float)ov->all_transmit;
+			if (ov->filter_set[k])
+				pal[k][3] = (float)ov->filter[k];
+			if (ov->transmit_set[k])
+				pal[k][4] = (float)ov->transmit[k];
+		}
+		for (size_t i = 0; i < n; i++)
+			memcpy(px->px + i * 5, pal[im->index[i]], sizeof pal[0]);
+		return px;
+	}
+	/* grey and colour: the curve per distinct 8- or 16-bit value would be
+	 * quicker, but an image is converted once per scene */
+	for (size_t i = 0; i < n; i++) {
+		float s[4];
+		sample(im, i, s);
+		float *d = px->px + i * 5;
+		for (int c = 0; c < 3; c++)
+			d[c] = (float)transcode(tc, s[c]);
+		d[3] = (float)ov->all_filter;
+		d[4] = (float)(1 - s[3] + ov->all_transmit);
+	}
+	return px;
+}
+
+/* ---- the syntax ---------------------------------------------------------- */
+
+/* file_gamma = "gamma" ( float | "srgb" ) ; (after the keyword) */
+static Curve parse_gamma(Parse *p, SrcLoc at)
+{
+	Curve c = {CURVE_SRGB, 2.2};
+	if (parse_take_kw(p, KW_SRGB))
+		return c;
+	double g = expr_float(p);
+	if (!(g > 0))
+		diag_error(at, "gamma value must be positive");
+	c.kind = CURVE_POWER;
+	c.g = g;
+	return c;
+}
+
+/* filter/transmit argument: "all" float | float "," float */
+static void parse_palette_amount(Parse *p, const PTok *k, const ImgImage *im, bool is_filter,
+                                 Overrides *ov)
+{
+	if (parse_take_kw(p, KW_ALL)) {
+		double v = expr_float(p);
+		if (is_filter) {
+			ov->all_filter_set = true;
+			ov->all_filter = v;
+		} else {
+			ov->all_transmit_set = true;
+			ov->all_transmit = v;
+		}
+		return;
+	}
+	const char *what = is_filter ? "filter" : "transmit";
+	int reg = (int)(expr_float(p) + 0.01);
+	if (!im->index)
+		diag_error(k->t.loc, "'%s' with a palette index needs a colour-mapped image "
+		           "(a palette PNG)", what);
+	if (reg < 0 || reg >= (im->npal > 0 ? im->npal : 256))
+		diag_error(k->t.loc, "%s palette index %d is out of range (the image has %d entries)",
+		           what, reg, im->npal);
+	parse_optional_comma(p);
+	double v = expr_float(p);
+	if (is_filter) {
+		ov->filter_set[reg] = true;
+		ov->filter[reg] = v;
+	} else {
+		ov->transmit_set[reg] = true;
+		ov->transmit[reg] = v;
+	}
+}
+
+/* image_map = "image_map" "{" image_file { image_map_modifier } "}" ;
+ * image_file = [ file_type ] string [ file_gamma ] [ "premultiplied" float ] ;
+ * file_type = "gif" | "tga" | "iff" | "ppm" | "pgm" | "png" | "jpeg" | "tiff" | "sys"
+ *           | "exr" | "hdr" ;
+ * image_map_modifier = "once" | "interpolate" float | "map_type" float
+ *                    | "use_color" | "use_colour" | "use_index"
+ *                    | ( "filter" | "transmit" ) ( "all" float | float [","] float ) ; */
+void parse_image_map(Parse *p, Pigment *pg)
+{
+	PTok kw = {p->prev, NULL};
+	parse_open_block(p, &kw);
+	FileType type = FT_NONE;
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_KEYWORD)
+		for (size_t i = 0; i < sizeof file_types / sizeof file_types[0]; i++)
+			if (t->t.code == file_types[i].kw) {
+				type = file_types[i].type;
+				tok_next(p);
+				break;
+			}
+	SrcLoc name_at = tok_peek(p)->t.loc;
+	const char *name = expr_string(p);
+	if (type == FT_NONE) {
+		type = type_from_name(name);
+		if (type == FT_NONE) {
+			const char *dot = strrchr(name, '.');
+			if (dot && !strchr(dot, '/'))
+				diag_error(name_at, "cannot tell the image file type from the extension of '%s'; "
+				           "name it (png, jpeg, tga, ...)", name);
+			type = FT_PNG;           /* no extension: the output type, PNG */
+		}
+	}
+	if (type == FT_SYS)              /* as Debian's POV-Ray 3.7 says */
+		diag_error(name_at, "this platform has not defined a sys file type");
+	if (type == FT_BMP)
+		diag_error(name_at, "bmp image files are not supported yet");
+	const ImgImage *im = load_image(p, name_at, name, type);
+
+	bool have_gamma = false, premultiplied = false;
+	Curve override = {CURVE_NONE, 1};
+	if (parse_at_kw(p, KW_GAMMA)) {
+		PTok g = tok_next(p);
+		override = parse_gamma(p, g.t.loc);
+		have_gamma = true;
+	}
+	if (parse_take_kw(p, KW_PREMULTIPLIED))
+		premultiplied = expr_float(p) != 0;
+
+	ImageMap *m = arena_alloc(&p->scene->arena, sizeof *m);
+	memset(m, 0, sizeof *m);
+	Overrides *ov = arena_alloc(&p->arena, sizeof *ov);
+	memset(ov, 0, sizeof *ov);
+	PTok k;
+	while (parse_block_keyword(p, &kw, &k)) {
+		switch (k.t.code) {
+		case KW_ONCE:
+			m->once = true;
+			break;
+		case KW_INTERPOLATE: {
+			int v = (int)expr_float(p);
+			if (v != IMAP_BILINEAR && v != IMAP_NORMDIST && v != IMAP_BICUBIC)
+				diag_error(k.t.loc, "invalid interpolate value %d (2 bilinear, 3 bicubic, 4 normalised "
+				           "distance)", v);
+			m->interpolate = v;
+			break;
+		}
+		case KW_MAP_TYPE: {
+			int v = (int)expr_float(p);
+			if (v != IMAP_PLANAR && v != IMAP_SPHERICAL && v != IMAP_CYLINDRICAL &&
+			    v != IMAP_TORUS)
+				diag_error(k.t.loc, "invalid map_type value %d (0 planar, 1 spherical, "
+				           "2 cylindrical, 5 torus)", v);
+			m->map_type = v;
+			break;
+		}
+		case KW_USE_COLOR:
+		case KW_USE_COLOUR:
+		case KW_USE_INDEX:
+			break;                   /* they choose for material maps and bumps only */
+		case KW_FILTER:
+		case KW_TRANSMIT:
+			parse_palette_amount(p, &k, im, k.t.code == KW_FILTER, ov);
+			break;
+		default:
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	parse_close_block(p, &kw);
+	Transcode tc = choose_transcode(p, type, im, have_gamma, override);
+	m->img = build_pixels(p, im, &tc, ov, premultiplied);
+	pg->kind = PAT_IMAGE_MAP;
+	pg->image = m;
+}

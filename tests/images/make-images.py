@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""Write the small image files the image scenes read (tests/images/*.pov).
+
+Usage: make-images.py OUTDIR
+
+PNG (every colour type and depth the scenes need, with and without gAMA
+and sRGB chunks), PPM and PGM are written here byte by byte, so what each
+file holds is exactly what this script says; and so is GIF (OpenImageIO's GIFs are
+refused by POV-Ray's reader); JPEG, TGA, TIFF, OpenEXR and Radiance HDR
+are converted from the colour PNG with oiiotool, when it
+is there. Every picture is small (8x6 or less) with a different colour in
+each pixel, so that a wrong row, column, channel or flip shows.
+"""
+import os
+import struct
+import subprocess
+import sys
+import zlib
+
+W, H = 8, 6
+
+
+def colour(x, y):
+    """A distinct, smooth-ish colour per pixel (0..1)."""
+    return ((x + 0.5) / W, (y + 0.5) / H, ((x * 3 + y * 5) % 7) / 6.0)
+
+
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+
+
+def png(path, w, h, depth, ctype, rows, extra=()):
+    """rows: one bytes object per row, samples already packed."""
+    body = b"".join(b"\0" + r for r in rows)
+    data = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, depth, ctype, 0, 0, 0))
+    for kind, payload in extra:
+        data += chunk(kind, payload)
+    data += chunk(b"IDAT", zlib.compress(body)) + chunk(b"IEND", b"")
+    with open(path, "wb") as f:
+        f.write(data)
+
+
+def q(v, top):
+    return int(v * top + 0.5)
+
+
+def rows_rgb(depth, alpha=False):
+    top = (1 << depth) - 1
+    rows = []
+    for y in range(H):
+        r = b""
+        for x in range(W):
+            c = list(colour(x, y))
+            if alpha:
+                c.append(((x + y) % 4) / 3.0)       # 0, 1/3, 2/3, 1
+            for v in c:
+                r += struct.pack(">H", q(v, top)) if depth == 16 else bytes([q(v, top)])
+        rows.append(r)
+    return rows
+
+
+def grey(x, y):
+    return (x * H + y) / float(W * H - 1)
+
+
+def rows_grey(depth, alpha=False):
+    top = (1 << depth) - 1
+    rows = []
+    for y in range(H):
+        if depth < 8:
+            bits = "".join(format(q(grey(x, y), top), "0%db" % depth) for x in range(W))
+            bits += "0" * (-len(bits) % 8)
+            rows.append(bytes(int(bits[i:i + 8], 2) for i in range(0, len(bits), 8)))
+            continue
+        r = b""
+        for x in range(W):
+            vals = [grey(x, y)] + ([((x + y) % 4) / 3.0] if alpha else [])
+            for v in vals:
+                r += struct.pack(">H", q(v, top)) if depth == 16 else bytes([q(v, top)])
+        rows.append(r)
+    return rows
+
+
+SRGB = (b"sRGB", b"\0")
+GAMA22 = (b"gAMA", struct.pack(">I", 45455))
+GAMA10 = (b"gAMA", struct.pack(">I", 100000))
+GAMA18 = (b"gAMA", struct.pack(">I", 55556))
+
+# a palette of 6 colours, index = (x + 2y) mod 6; entries 1 and 4 half and fully transparent
+PALETTE = [(230, 40, 40), (40, 200, 60), (50, 70, 220), (240, 220, 30), (200, 60, 210), (250, 250, 250)]
+
+
+def palette_png(path, trns):
+    rows = [bytes((x + 2 * y) % 6 for x in range(W)) for y in range(H)]
+    extra = [GAMA22, SRGB, (b"PLTE", b"".join(bytes(c) for c in PALETTE))]
+    if trns:
+        extra.append((b"tRNS", bytes([255, 128, 255, 255, 0, 255])))
+    png(path, W, H, 8, 3, rows, extra)
+
+
+def pnm(path, magic, depth, grey_only, plain=False):
+    top = (1 << depth) - 1
+    samples = []
+    for y in range(H):
+        for x in range(W):
+            samples += [grey(x, y)] if grey_only else list(colour(x, y))
+    head = "%s\n# snell test image\n%d %d\n%d\n" % (magic, W, H, top)
+    with open(path, "wb") as f:
+        f.write(head.encode())
+        if plain:
+            f.write(" ".join(str(q(v, top)) for v in samples).encode() + b"\n")
+        elif depth == 16:
+            f.write(b"".join(struct.pack(">H", q(v, top)) for v in samples))
+        else:
+            f.write(bytes(q(v, top) for v in samples))
+
+
+def gif(path):
+    """The colour image as a GIF: one palette entry per pixel, LZW codes
+    kept at 9 bits (a clear code before the table could grow)."""
+    pal, idx = [], []
+    for y in range(H):
+        for x in range(W):
+            c = tuple(q(v, 255) for v in colour(x, y))
+            if c not in pal:
+                pal.append(c)
+            idx.append(pal.index(c))
+    pal += [(0, 0, 0)] * (256 - len(pal))
+    codes = [256]
+    for n, k in enumerate(idx):
+        if n and n % 200 == 0:
+            codes.append(256)
+        codes.append(k)
+    codes.append(257)
+    acc, nbits, out = 0, 0, bytearray()
+    for c in codes:
+        acc |= c << nbits
+        nbits += 9
+        while nbits >= 8:
+            out.append(acc & 0xFF)
+            acc >>= 8
+            nbits -= 8
+    if nbits:
+        out.append(acc & 0xFF)
+    data = b"GIF89a" + struct.pack("<HHBBB", W, H, 0xF7, 0, 0) + b"".join(bytes(c) for c in pal)
+    data += b"\x2c" + struct.pack("<HHHHB", 0, 0, W, H, 0) + b"\x08"
+    for i in range(0, len(out), 255):
+        block = bytes(out[i:i + 255])
+        data += bytes([len(block)]) + block
+    data += b"\x00\x3b"
+    with open(path, "wb") as f:
+        f.write(data)
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else "."
+    os.makedirs(out, exist_ok=True)
+    p = lambda n: os.path.join(out, n)
+    png(p("rgb8.png"), W, H, 8, 2, rows_rgb(8), [GAMA22, SRGB])
+    png(p("rgb16.png"), W, H, 16, 2, rows_rgb(16), [GAMA22, SRGB])
+    png(p("rgb8-notag.png"), W, H, 8, 2, rows_rgb(8))
+    png(p("rgb8-linear.png"), W, H, 8, 2, rows_rgb(8), [GAMA10])
+    png(p("rgb8-gamma18.png"), W, H, 8, 2, rows_rgb(8), [GAMA18])
+    png(p("rgba8.png"), W, H, 8, 6, rows_rgb(8, alpha=True), [GAMA22, SRGB])
+    png(p("rgba16.png"), W, H, 16, 6, rows_rgb(16, alpha=True), [GAMA22, SRGB])
+    png(p("grey8.png"), W, H, 8, 0, rows_grey(8), [GAMA22, SRGB])
+    png(p("grey16.png"), W, H, 16, 0, rows_grey(16), [GAMA22, SRGB])
+    png(p("grey4.png"), W, H, 4, 0, rows_grey(4), [GAMA22, SRGB])
+    png(p("greya8.png"), W, H, 8, 4, rows_grey(8, alpha=True), [GAMA22, SRGB])
+    palette_png(p("palette.png"), trns=False)
+    palette_png(p("palette-alpha.png"), trns=True)
+    pnm(p("rgb8.ppm"), "P6", 8, False)
+    pnm(p("rgb16.ppm"), "P6", 16, False)
+    pnm(p("plain.ppm"), "P3", 8, False, plain=True)
+    pnm(p("grey8.pgm"), "P5", 8, True)
+    pnm(p("grey16.pgm"), "P5", 16, True)
+    gif(p("rgb8.gif"))
+    # the other formats from the colour PNG, through oiiotool
+    conversions = [("rgb8.tga", []), ("rgb8.tif", []), ("rgb8.jpg", ["--attrib", "Compression", "jpeg:100"]),
+                   ("rgb.exr", ["-d", "half"]), ("rgb.hdr", [])]
+    for name, opts in conversions:
+        src = p("rgb8-linear.png") if name.endswith((".exr", ".hdr")) else p("rgb8.png")
+        try:
+            subprocess.run(["oiiotool", src] + opts + ["-o", p(name)], check=True,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        except (OSError, subprocess.CalledProcessError):
+            print("make-images: oiiotool could not write %s" % name, file=sys.stderr)
+    with open(p("stamp"), "w") as f:
+        f.write("written by make-images.py\n")
+
+
+if __name__ == "__main__":
+    main()
