@@ -388,11 +388,14 @@ IMAGE_TESTS = \
 	tests/images/image_png.pov tests/images/image_formats.pov \
 	tests/images/image_formats_oiio.pov tests/images/image_alpha.pov \
 	tests/images/image_interpolate.pov tests/images/image_maptypes.pov \
-	tests/images/image_gamma.pov tests/images/image_legacy.pov
+	tests/images/image_gamma.pov tests/images/image_legacy.pov \
+	tests/images/image_gamma36.pov tests/images/image_working22.pov \
+	tests/images/image_working_srgb.pov
 TESTS += $(IMAGE_TESTS) tests/images/cache.test \
 	tests/errors/image-missing.err tests/errors/image-not-png.err \
 	tests/errors/image-sys.err tests/errors/image-filter-not-mapped.err \
-	tests/errors/image-bad-extension.err tests/errors/image-map-type.err
+	tests/errors/image-bad-extension.err tests/errors/image-map-type.err \
+	tests/errors/image-iff.err
 check_DATA = tests/image-files/stamp
 tests/image-files/stamp: $(top_srcdir)/tests/images/make-images.py
 	$(AM_V_GEN)python3 $(top_srcdir)/tests/images/make-images.py tests/image-files

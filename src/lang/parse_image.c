@@ -385,8 +385,9 @@ void parse_image_map(Parse *p, Pigment *pg)
 	}
 	if (type == FT_SYS)              /* as Debian's POV-Ray 3.7 says */
 		diag_error(name_at, "this platform has not defined a sys file type");
-	if (type == FT_BMP)
-		diag_error(name_at, "bmp image files are not supported yet");
+	/* POV-Ray's IFF is Amiga ILBM, which OpenImageIO (Maya IFF) does not read */
+	if (type == FT_BMP || type == FT_IFF)
+		diag_error(name_at, "%s image files are not supported yet", type == FT_BMP ? "bmp" : "iff");
 	const ImgImage *im = load_image(p, name_at, name, type);
 
 	bool have_gamma = false, premultiplied = false;
