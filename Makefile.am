@@ -21,7 +21,8 @@ GEOMETRY_SRC = \
 	src/geometry/cylinder.c src/geometry/torus.c src/geometry/disc.c \
 	src/geometry/triangle.c src/geometry/mesh.c src/geometry/polygon.c \
 	src/geometry/quadric.c src/geometry/csg.c \
-	src/geometry/bvh.c src/geometry/bvh.h
+	src/geometry/bvh.c src/geometry/bvh.h \
+	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c
 
 # appearance: pigments.
 APPEARANCE_SRC = \
@@ -33,6 +34,7 @@ LANG_SRC = \
 	src/lang/lexer.c src/lang/lexer.h src/lang/keywords.c src/lang/keywords.h \
 	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
+	src/lang/func_compile.c src/lang/func_compile.h \
 	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c src/lang/parse_image.c src/lang/parser.h
 
 # trace: lighting, the tracer, the camera, the pixel loop.
@@ -120,6 +122,12 @@ ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
 	tests/errors/array-huge-index.err \
+	tests/errors/function-args-in-function.err \
+	tests/errors/function-pigment-used.err \
+	tests/errors/function-not.err \
+	tests/errors/function-div-zero.err \
+	tests/errors/function-arg-count.err \
+	tests/errors/function-undeclared.err \
 	tests/errors/array-negative-index.err \
 	tests/errors/array-out-of-range.err \
 	tests/errors/array-size-zero.err \
@@ -307,6 +315,8 @@ FRONT_TESTS = \
 	tests/lexer/strings.tok \
 	tests/lexer/whitespace.tok \
 	tests/parse/array-bounds.diag \
+	tests/parse/functions-inc.diag \
+	tests/parse/functions.diag \
 	tests/parse/bad-component.diag \
 	tests/parse/camera-angle.diag \
 	tests/parse/camera-order-mirror.diag \

@@ -11,6 +11,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "lang/expr.h"
 #include "lang/keywords.h"
+#include "lang/func_compile.h"
 
 #include <ctype.h>
 #include <float.h>
@@ -840,6 +841,10 @@ static void primary_body(Parse *p, Value *out)
 		Value *v = ident_value(p, &t);
 		if (v->kind == VAL_LAZY)
 			lazy_used(p, v->ptr, &t.t);
+		if (v->kind == VAL_FUNCTION) {
+			fnc_call(p, &t, v->ptr, out);
+			break;
+		}
 		if (!is_numeric(v) && v->kind != VAL_STRING)
 			parse_expected(p, &t, "a numeric expression");
 		*out = *v;

@@ -11,6 +11,7 @@
  */
 #include "lang/parser.h"
 #include "lang/parse_api.h"
+#include "lang/func_compile.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -763,6 +764,17 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			parse_array(p, out, &kw);
 			return;
 		}
+		case KW_FUNCTION: {
+			PTok kw = tok_next(p);
+			char *name = NULL;
+			if (p->declare_frame) {
+				name = arena_alloc(&p->scene->arena, (size_t)p->declare_name.len + 1);
+				memcpy(name, p->declare_name.text, (size_t)p->declare_name.len);
+			}
+			out->kind = VAL_FUNCTION;
+			out->ptr = (void *)fnc_parse(p, &kw, name);
+			return;
+		}
 		}
 		if (!kw_supported(code))
 			parse_unsupported(p, &t->t);
@@ -782,7 +794,9 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			*out = id.sym->val;
 			return;
 		}
-		if (k != VAL_FLOAT && k != VAL_VECTOR && k != VAL_COLOUR && k != VAL_STRING && k != VAL_ARRAY) {
+		bool call = k == VAL_FUNCTION && tok_raw_peek(p)->kind == TK_PUNCT && tok_raw_peek(p)->code == '(';
+		if (k != VAL_FLOAT && k != VAL_VECTOR && k != VAL_COLOUR && k != VAL_STRING && k != VAL_ARRAY &&
+		    !call) {
 			PTok id = tok_next(p);
 			*out = id.sym->val;
 			return;

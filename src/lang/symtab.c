@@ -130,6 +130,7 @@ const char *val_kind_name(ValKind k)
 	case VAL_COLOUR_MAP: return "colour_map";
 	case VAL_ARRAY: return "array";
 	case VAL_MACRO: return "macro";
+	case VAL_FUNCTION: return "function";
 	case VAL_LAZY: return "unsupported declaration";
 	}
 	return "value";

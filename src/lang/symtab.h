@@ -27,6 +27,7 @@ typedef enum {
 	VAL_COLOUR_MAP,
 	VAL_ARRAY,
 	VAL_MACRO,
+	VAL_FUNCTION,     /* ptr: a compiled FnProg (geometry/function.h) */
 	VAL_LAZY,         /* kept unevaluated: snell cannot build it yet */
 } ValKind;
 

@@ -1,0 +1,165 @@
+/* function.c: the machine that runs compiled functions (function.h).
+ *
+ * A program is a straight list of stack instructions with jumps for
+ * select() and sum()/prod(); the stack and the variables (parameters, then
+ * loop counters) live in this frame, so an evaluation allocates nothing.
+ * The compiler has already checked the stack depth and the call nesting
+ * (FN_MAX_STACK, FN_MAX_CALL_DEPTH), so nothing is checked per instruction.
+ *
+ * Run-time domain errors (ln(0), x/0, acos(2)) give what C's maths give, as
+ * POV-Ray 3.7's VM does: it reports nothing either.
+ */
+#include "geometry/function.h"
+
+#include <math.h>
+#include <string.h>
+
+static _Thread_local bool loop_overrun;
+
+double fn_math1(int which, double a)
+{
+	switch (which) {
+	case FM_SIN: return sin(a);
+	case FM_COS: return cos(a);
+	case FM_TAN: return tan(a);
+	case FM_ASIN: return asin(a);
+	case FM_ACOS: return acos(a);
+	case FM_ATAN: return atan(a);
+	case FM_SINH: return sinh(a);
+	case FM_COSH: return cosh(a);
+	case FM_TANH: return tanh(a);
+	case FM_ASINH: return asinh(a);
+	case FM_ACOSH: return acosh(a);
+	case FM_ATANH: return atanh(a);
+	case FM_FLOOR: return floor(a);
+	case FM_CEIL: return ceil(a);
+	case FM_SQRT: return sqrt(a);
+	case FM_EXP: return exp(a);
+	case FM_LN: return log(a);
+	case FM_LOG: return log10(a);
+	case FM_INT:
+		/* POV-Ray casts to a 32-bit int; out of that range the cast is
+		 * undefined in C, so truncate there instead */
+		if (a > -2147483648.0 && a < 2147483648.0)
+			return (double)(int)a;
+		return trunc(a);
+	}
+	return 0;
+}
+
+double fn_math2(int which, double a, double b)
+{
+	switch (which) {
+	case FM2_POW: return pow(a, b);
+	case FM2_ATAN2: return atan2(a, b);
+	case FM2_MOD: return fmod(a, b);
+	case FM2_DIV: return fn_math1(FM_INT, a / b);
+	}
+	return 0;
+}
+
+static double run(const FnProg *f, double *vars)
+{
+	double st[FN_MAX_STACK];
+	int sp = -1;
+	const FnInstr *code = f->code;
+	int pc = 0;
+	long rounds = 0;
+	for (;;) {
+		const FnInstr *in = &code[pc++];
+		switch (in->op) {
+		case FOP_K: st[++sp] = in->k; break;
+		case FOP_VAR: st[++sp] = vars[in->a]; break;
+		case FOP_STORE: vars[in->a] = st[sp--]; break;
+		case FOP_ADD: sp--; st[sp] += st[sp + 1]; break;
+		case FOP_SUB: sp--; st[sp] -= st[sp + 1]; break;
+		case FOP_MUL: sp--; st[sp] *= st[sp + 1]; break;
+		case FOP_DIV: sp--; st[sp] /= st[sp + 1]; break;
+		case FOP_ADDK: st[sp] += in->k; break;
+		case FOP_MULK: st[sp] *= in->k; break;
+		case FOP_KSUB: st[sp] = in->k - st[sp]; break;
+		case FOP_KDIV: st[sp] = in->k / st[sp]; break;
+		case FOP_VADDK: st[++sp] = vars[in->a] + in->k; break;
+		case FOP_VMULK: st[++sp] = vars[in->a] * in->k; break;
+		case FOP_NEG: st[sp] = -st[sp]; break;
+		case FOP_ABS: st[sp] = fabs(st[sp]); break;
+		case FOP_SQR: st[sp] *= st[sp]; break;
+		case FOP_LT: sp--; st[sp] = st[sp] < st[sp + 1]; break;
+		case FOP_LE: sp--; st[sp] = st[sp] <= st[sp + 1]; break;
+		case FOP_GT: sp--; st[sp] = st[sp] > st[sp + 1]; break;
+		case FOP_GE: sp--; st[sp] = st[sp] >= st[sp + 1]; break;
+		case FOP_EQ: sp--; st[sp] = st[sp] == st[sp + 1]; break;
+		case FOP_NE: sp--; st[sp] = st[sp] != st[sp + 1]; break;
+		case FOP_AND: sp--; st[sp] = (st[sp] != 0) && (st[sp + 1] != 0); break;
+		case FOP_OR: sp--; st[sp] = (st[sp] != 0) || (st[sp + 1] != 0); break;
+		case FOP_MIN: sp--; if (st[sp + 1] < st[sp]) st[sp] = st[sp + 1]; break;
+		case FOP_MAX: sp--; if (st[sp + 1] > st[sp]) st[sp] = st[sp + 1]; break;
+		case FOP_MATH1: st[sp] = fn_math1(in->a, st[sp]); break;
+		case FOP_MATH2: sp--; st[sp] = fn_math2(in->a, st[sp], st[sp + 1]); break;
+		case FOP_JMP: pc = in->a; break;
+		case FOP_SEL: {
+			double c = st[sp--];
+			if (c < 0)
+				pc = in->a;
+			else if (c > 0)
+				pc = in->b;
+			break;
+		}
+		case FOP_LOOP:
+			if (vars[in->a] > vars[in->a + 1] || ++rounds > FN_MAX_LOOP) {
+				if (rounds > FN_MAX_LOOP)
+					loop_overrun = true;
+				pc = in->b;
+			}
+			break;
+		case FOP_CALL: {
+			const FnProg *g = f->callee[in->a];
+			sp -= in->b;
+			st[sp + 1] = fn_eval(g, &st[sp + 1]);
+			sp++;
+			break;
+		}
+		case FOP_CALLV: {
+			const FnProg *g = f->callee[in->a];
+			double o[5];
+			sp -= in->b;
+			fn_eval_vec(g, &st[sp + 1], o);
+			st[++sp] = o[(int)in->k];
+			break;
+		}
+		case FOP_NATIVE: return f->native(vars, f);
+		case FOP_RET: return st[sp];
+		}
+	}
+}
+
+double fn_eval(const FnProg *f, const double *args)
+{
+	double vars[FN_MAX_VARS];
+	memcpy(vars, args, sizeof(double) * (size_t)f->nparams);
+	return run(f, vars);
+}
+
+double fn_eval3(const FnProg *f, double x, double y, double z)
+{
+	double vars[FN_MAX_VARS];
+	vars[0] = x;
+	vars[1] = y;
+	vars[2] = z;
+	return run(f, vars);
+}
+
+void fn_eval_vec(const FnProg *f, const double *args, double *out)
+{
+	Vec3 q = mat_point(f->xform, v3(args[0], args[1], args[2]));
+	out[0] = q.x;
+	out[1] = q.y;
+	out[2] = q.z;
+}
+
+bool fn_loop_overrun(void)
+{
+	bool o = loop_overrun;
+	loop_overrun = false;
+	return o;
+}

@@ -1,0 +1,94 @@
+/* function.h: POV-Ray's user functions (`function { ... }`) as compiled
+ * programs, and the machine that runs them.
+ *
+ * The language (lang/func_compile.c) compiles a function body into an FnProg
+ * in the scene arena; the parser calls it for F(1, 2) in scene expressions,
+ * and shapes (isosurface) and patterns call it per point while rendering. A
+ * program is a flat array of stack-machine instructions with the constants
+ * inline; running it allocates nothing and touches nothing but its
+ * arguments and a stack on the caller's C stack, so any thread may run any
+ * program at any time.
+ *
+ * POV-Ray 3.7's internal functions (`internal(N)`, functions.inc's f_sphere,
+ * f_torus, ...) are FnProgs too, whose one instruction calls native code.
+ */
+#ifndef SNELL_FUNCTION_H
+#define SNELL_FUNCTION_H
+
+#include <stdbool.h>
+#include "base/vec.h"
+
+/* At most this many parameters (POV-Ray's MAX_PARAMETER_LIST is 56) and
+ * locals (sum/prod counters) per function, and this much stack. */
+enum { FN_MAX_PARAMS = 56, FN_MAX_VARS = 64, FN_MAX_STACK = 256, FN_MAX_CALL_DEPTH = 64 };
+/* sum() and prod() loops stop after this many rounds in one evaluation. */
+#define FN_MAX_LOOP 10000000L
+
+typedef enum {
+	FOP_K,          /* push k */
+	FOP_VAR,        /* push vars[a] */
+	FOP_STORE,      /* vars[a] = pop */
+	FOP_ADD, FOP_SUB, FOP_MUL, FOP_DIV,
+	FOP_ADDK, FOP_MULK, FOP_KSUB, FOP_KDIV,   /* top op k; k - top; k / top */
+	FOP_VADDK, FOP_VMULK,                     /* push vars[a] + k, vars[a] * k */
+	FOP_NEG, FOP_ABS, FOP_SQR,
+	FOP_LT, FOP_LE, FOP_GT, FOP_GE, FOP_EQ, FOP_NE,
+	FOP_AND, FOP_OR,
+	FOP_MIN, FOP_MAX,
+	FOP_MATH1,      /* top = fn_math1[a](top) */
+	FOP_MATH2,      /* b = pop, top = fn_math2[a](top, b) */
+	FOP_JMP,        /* goto a */
+	FOP_SEL,        /* c = pop: c < 0 goto a, c > 0 goto b, else next */
+	FOP_LOOP,       /* vars[a] > vars[a+1] goto b (sum/prod loop test) */
+	FOP_CALL,       /* call callee[a] with the top b values as arguments */
+	FOP_CALLV,      /* the same for a vector function: its component (int)k */
+	FOP_NATIVE,     /* return native(vars) */
+	FOP_RET,        /* return top */
+} FnOp;
+
+typedef struct {
+	int op, a, b;
+	double k;
+} FnInstr;
+
+typedef struct FnProg FnProg;
+/* An internal function: vars holds its parameters (x, y, z first). */
+typedef double (*FnNative)(const double *vars, const FnProg *self);
+
+struct FnProg {
+	const char *name;          /* as declared, for messages; may be NULL */
+	int nparams;               /* arguments a call must give */
+	int nvars;                 /* parameters + locals */
+	int depth;                 /* nesting of calls, 1 = calls no other */
+	int ninstr;
+	FnInstr *code;
+	const FnProg **callee;
+	FnNative native;
+	int nret;                  /* 1, or 3 for a transform function (a vector) */
+	const Mat4 *xform;         /* transform functions: the point's transform */
+	const double *native_args; /* extra constants for a native (unused = NULL) */
+};
+
+/* Built-in one- and two-argument maths, indexed by FOP_MATH1/FOP_MATH2's a. */
+enum { FM_SIN, FM_COS, FM_TAN, FM_ASIN, FM_ACOS, FM_ATAN, FM_SINH, FM_COSH, FM_TANH,
+       FM_ASINH, FM_ACOSH, FM_ATANH, FM_FLOOR, FM_CEIL, FM_SQRT, FM_EXP, FM_LN, FM_LOG,
+       FM_INT, FM_N1 };
+enum { FM2_POW, FM2_ATAN2, FM2_MOD, FM2_DIV, FM_N2 };
+double fn_math1(int which, double a);
+double fn_math2(int which, double a, double b);
+
+/* Run f with its nparams arguments. Thread-safe, allocation-free. */
+double fn_eval(const FnProg *f, const double *args);
+/* A vector function (nret > 1): its components into out[0..nret-1]. */
+void fn_eval_vec(const FnProg *f, const double *args, double *out);
+/* fn_eval for the common x, y, z call. */
+double fn_eval3(const FnProg *f, double x, double y, double z);
+/* Did a sum()/prod() loop in this thread hit FN_MAX_LOOP since the last
+ * call? (cleared by the call) */
+bool fn_loop_overrun(void);
+
+/* POV-Ray's internal functions by number (internal(N)); NULL where snell
+ * has none yet. *nparams gets the parameter count (x, y, z included). */
+FnNative fn_internal(int n, int *nparams);
+
+#endif
