@@ -22,7 +22,8 @@ GEOMETRY_SRC = \
 	src/geometry/triangle.c src/geometry/mesh.c src/geometry/polygon.c \
 	src/geometry/quadric.c src/geometry/csg.c \
 	src/geometry/bvh.c src/geometry/bvh.h \
-	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c
+	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
+	src/geometry/isosurface.c
 
 # appearance: pigments.
 APPEARANCE_SRC = \
@@ -34,7 +35,7 @@ LANG_SRC = \
 	src/lang/lexer.c src/lang/lexer.h src/lang/keywords.c src/lang/keywords.h \
 	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
-	src/lang/func_compile.c src/lang/func_compile.h \
+	src/lang/func_compile.c src/lang/func_compile.h src/lang/parse_iso.c \
 	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c src/lang/parse_image.c src/lang/parser.h
 
 # trace: lighting, the tracer, the camera, the pixel loop.
@@ -111,7 +112,7 @@ COUNT_TESTS = \
 	tests/counts/transmission.cnt tests/counts/area-light.cnt \
 	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
 	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
-	tests/counts/dead-highlights.cnt
+	tests/counts/dead-highlights.cnt tests/counts/isosurface.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -122,6 +123,7 @@ ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
 	tests/errors/array-huge-index.err \
+	tests/errors/iso-max-gradient.err \
 	tests/errors/function-args-in-function.err \
 	tests/errors/function-pigment-used.err \
 	tests/errors/function-not.err \
@@ -195,7 +197,7 @@ ERROR_TESTS = \
 	tests/errors/undeclared-in-if.err \
 	tests/errors/unknown-directive.err \
 	tests/errors/unknown-option.err \
-	tests/errors/unsupported-isosurface.err \
+	tests/errors/unsupported-parametric.err \
 	tests/errors/utf16.err \
 	tests/errors/utf8-before-error.err \
 	tests/errors/vector-empty-component.err \
@@ -240,7 +242,7 @@ STABILITY_TESTS += \
 	tests/stability/grazing.pov tests/stability/touching.pov \
 	tests/stability/inside_mirror.pov tests/stability/light_in_glass.pov \
 	tests/stability/bubble.pov tests/stability/huge_ground.pov \
-	tests/stability/facing_mirrors.pov
+	tests/stability/facing_mirrors.pov tests/stability/iso_inside.pov
 TESTS += $(STABILITY_TESTS)
 
 # The BVH against a brute-force loop (cmocka).
@@ -315,6 +317,8 @@ FRONT_TESTS = \
 	tests/lexer/strings.tok \
 	tests/lexer/whitespace.tok \
 	tests/parse/array-bounds.diag \
+	tests/parse/lazy-macro-arg.diag \
+	tests/parse/functions-internal.diag \
 	tests/parse/functions-inc.diag \
 	tests/parse/functions.diag \
 	tests/parse/bad-component.diag \

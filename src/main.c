@@ -20,6 +20,7 @@
 #include "trace/render.h"
 #include "base/stats.h"
 #include "trace/trace.h"
+#include "geometry/shapes.h"
 
 static double now_s(void)
 {
@@ -40,6 +41,16 @@ static void catch_signals(void)
 	sa.sa_handler = on_signal;
 	sigaction(SIGINT, &sa, NULL);
 	sigaction(SIGTERM, &sa, NULL);
+}
+
+/* What a shape found out while rendering (isosurface max_gradient). The
+ * scene's text is gone by now, so the location is printed without the
+ * quoted line diag_warning would look for. */
+static bool shape_warnings_quiet;
+static void shape_warning(SrcLoc at, const char *msg)
+{
+	if (!shape_warnings_quiet)
+		fprintf(stderr, "%s:%d:%d: warning: %s\n", at.file ? at.file : "snell", at.line, at.col, msg);
 }
 
 static RenderParams render_params(const Options *o, const Settings *s)
@@ -100,6 +111,9 @@ static int run(Options *o)
 	memset(&st, 0, sizeof st);
 	catch_signals();
 	float *img = render_image(tr, &scene->camera, &p, &st);
+	shape_warnings_quiet = o->quiet_all;
+	if (img && !render_interrupted)
+		isosurface_report(scene, shape_warning);
 	double t3 = now_s();
 	int rc = 0;
 	char err[512];

@@ -12,7 +12,7 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 	[SHAPE_SPHERE] = "Sphere", [SHAPE_PLANE] = "Plane", [SHAPE_BOX] = "Box",
 	[SHAPE_CYLINDER] = "Cone/Cylinder", [SHAPE_CONE] = "Cone", [SHAPE_TORUS] = "Torus",
 	[SHAPE_DISC] = "Disc", [SHAPE_TRIANGLE] = "Triangle", [SHAPE_MESH] = "Mesh",
-	[SHAPE_POLYGON] = "Polygon", [SHAPE_QUADRIC] = "Quadric",
+	[SHAPE_POLYGON] = "Polygon", [SHAPE_QUADRIC] = "Quadric", [SHAPE_ISOSURFACE] = "Isosurface",
 	[SHAPE_CSG_UNION] = "CSG Union", [SHAPE_CSG_MERGE] = "CSG Merge",
 	[SHAPE_CSG_INTERSECTION] = "CSG Intersection", [SHAPE_BOUNDING_BOX] = "Bounding Box",
 };
@@ -41,6 +41,7 @@ void stats_add(Stats *into, const Stats *from)
 		into->isect_tests[i] += from->isect_tests[i];
 		into->isect_hits[i] += from->isect_hits[i];
 	}
+	into->function_evals += from->function_evals;
 }
 
 static void rule(FILE *out)
@@ -85,6 +86,8 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		fprintf(out, "Refracted Rays:     %15.0f\n", (double)st->refracted_rays);
 	if (st->transmitted_rays)
 		fprintf(out, "Transmitted Rays:   %15.0f\n", (double)st->transmitted_rays);
+	if (st->function_evals)
+		fprintf(out, "Function evaluations: %13.0f\n", (double)st->function_evals);
 	if (rep->effects) {
 		fprintf(out, "Effects:           ");
 		for (int i = 0; i < FX_COUNT_BITS; i++)
@@ -133,6 +136,7 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"total_internal\": %llu,\n", (unsigned long long)st->total_internal);
 	fprintf(f, "  \"refracted_rays\": %llu,\n", (unsigned long long)st->refracted_rays);
 	fprintf(f, "  \"transmitted_rays\": %llu,\n", (unsigned long long)st->transmitted_rays);
+	fprintf(f, "  \"function_evals\": %llu,\n", (unsigned long long)st->function_evals);
 	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
 	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
 	fprintf(f, "  \"effects\": [");

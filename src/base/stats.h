@@ -11,7 +11,7 @@
 
 enum {
 	SHAPE_SPHERE, SHAPE_PLANE, SHAPE_BOX, SHAPE_CYLINDER, SHAPE_CONE, SHAPE_TORUS,
-	SHAPE_DISC, SHAPE_TRIANGLE, SHAPE_MESH, SHAPE_POLYGON, SHAPE_QUADRIC,
+	SHAPE_DISC, SHAPE_TRIANGLE, SHAPE_MESH, SHAPE_POLYGON, SHAPE_QUADRIC, SHAPE_ISOSURFACE,
 	SHAPE_CSG_UNION, SHAPE_CSG_MERGE, SHAPE_CSG_INTERSECTION,
 	SHAPE_BOUNDING_BOX,
 	SHAPE_COUNT
@@ -38,6 +38,7 @@ typedef struct Stats {
 	uint64_t refracted_rays, transmitted_rays;
 	int max_level;                 /* deepest level reached */
 	uint64_t isect_tests[SHAPE_COUNT], isect_hits[SHAPE_COUNT];
+	uint64_t function_evals;       /* user-function runs by shapes' root finders (isosurface) */
 } Stats;
 
 void stats_add(Stats *into, const Stats *from);

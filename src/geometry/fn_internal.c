@@ -17,6 +17,8 @@
 #define Z (v[2])
 #define P(i) (v[3 + (i)])
 
+static const double FN_PI = 3.14159265358979323846;
+
 static double clamp10(double strength, double r)
 {
 	double s = strength * r;
@@ -194,24 +196,390 @@ static double f_witch_of_agnesi(const double *v, const FnProg *f)
 	return clamp10(P(0), -(P(1) * (Y - 1) + (X * X + Z * Z) * Y));
 }
 
+static double f_blob(const double *v, const FnProg *f)
+{
+	(void)f;
+	double y2 = Y * Y, z2 = Z * Z, h = P(0) * 0.5;
+	double a = ((X + h) * (X + h) + y2 + z2) * P(2) * P(2);
+	double b = ((X - h) * (X - h) + y2 + z2) * P(4) * P(4);
+	if (a > 1)
+		a = 1;
+	if (b > 1)
+		b = 1;
+	return -(P(1) * (1 - a) * (1 - a) + P(3) * (1 - b) * (1 - b));
+}
+
+static double f_comma(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x = X, a = P(0);
+	if (x == 0 && Z == 0)
+		x = 0.0001;
+	double th = atan2(Z, x);
+	double r = sqrt((x + a * 0.25) * (x + a * 0.25) + Z * Z);
+	double t = cos(th * 0.5) * a * 0.5 - sqrt((r - a * 0.75) * (r - a * 0.75) + Y * Y);
+	if (Z < t)
+		t = Z;
+	double s = a * 0.5 - sqrt((x - a * 0.5) * (x - a * 0.5) + Z * Z + Y * Y);
+	return -(t > s ? t : s);
+}
+
+/* the three axis-stretched Gaussians of f_cross_ellipsoids and friends */
+static void three_gauss(const double *v, double g[3])
+{
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z;
+	g[0] = exp(-(x2 * P(0) + y2 * P(0) + z2) * P(1));
+	g[1] = exp(-(x2 * P(0) + y2 + z2 * P(0)) * P(1));
+	g[2] = exp(-(x2 + y2 * P(0) + z2 * P(0)) * P(1));
+}
+
+static double f_cross_ellipsoids(const double *v, const FnProg *f)
+{
+	(void)f;
+	double g[3];
+	three_gauss(v, g);
+	double r = g[0] > g[1] ? g[0] : g[1];
+	r = r > g[2] ? r : g[2];
+	return P(3) - r * P(2);
+}
+
+static double f_flange_cover(const double *v, const FnProg *f)
+{
+	(void)f;
+	double g[3];
+	three_gauss(v, g);
+	return P(3) - (g[0] + g[1] + g[2]) * P(2);
+}
+
+static double f_isect_ellipsoids(const double *v, const FnProg *f)
+{
+	(void)f;
+	double g[3];
+	three_gauss(v, g);
+	double r = g[0] < g[1] ? g[0] : g[1];
+	r = r < g[2] ? r : g[2];
+	return P(3) - r * P(2);
+}
+
+static double cushion_odd(const double *v)
+{
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z;
+	return z2 * x2 - z2 * z2 - 2 * Z * x2 + 2 * z2 * Z + x2 - z2 - (x2 - Z) * (x2 - Z) - y2 * y2 -
+	       2 * x2 * y2 - y2 * z2 + 2 * y2 * Z + y2;
+}
+
+static double f_cushion(const double *v, const FnProg *f)
+{
+	(void)f;
+	return clamp10(P(0), cushion_odd(v));
+}
+
+static double f_odd(const double *v, const FnProg *f)
+{
+	(void)f;
+	return clamp10(P(0), cushion_odd(v));
+}
+
+static double f_devils_curve(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z;
+	return clamp10(P(0), -(x2 * x2 + 2 * x2 * z2 - 0.36 * x2 - y2 * y2 + 0.25 * y2 + z2 * z2));
+}
+
+static double f_dupin_cyclid(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z, d2 = P(5) * P(5);
+	double b2 = P(2) * P(2), c2 = P(4) * P(4);
+	double p1 = b2 - c2 - (P(3) + P(1)) * (P(3) + P(1));
+	double p2 = b2 - c2 - (P(3) - P(1)) * (P(3) - P(1));
+	double m2 = P(3) * P(3), a2 = P(1) * P(1), s = x2 + y2 + z2;
+	double r = p1 * p2 * (x2 * x2 + y2 * y2 + z2 * z2) + 2 * (p1 * p2 * (x2 * y2 + x2 * z2 + y2 * z2)) +
+	           2 * d2 * ((-c2 - m2 + b2 + a2) * (2 * X * P(3) + 2 * Y * P(4) - d2) - 4 * P(4) * b2 * Y) * s +
+	           4 * d2 * d2 * (P(3) * X + P(4) * Y) * (-d2 + P(4) * Y + P(3) * X) + 4 * d2 * d2 * a2 * y2 +
+	           d2 * d2 * d2 * d2;
+	return clamp10(P(0), -r);
+}
+
+static double f_enneper(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z = Z;
+	if (fabs(z) < 0.2)
+		z = 0.2;
+	double z2 = z * z;
+	/* POV-Ray's constants 2/3, 1/4, 8/9 and 2/9 are integer divisions: 0 */
+	double r = (y2 - x2) / (2 * z) + 2 * z2 / 9;
+	double r2 = (y2 - x2) / (4 * z);
+	return clamp10(P(0), -(r * r * r - 6 * r2 * r2));
+}
+
+static double f_folium_surface(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z;
+	return clamp10(P(0), (y2 + z2) * (1 + (P(2) - 4 * P(1)) * X) + x2 * (1 + P(2)));
+}
+
+static double f_helix1(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x = X, z = Z, r = sqrt(x * x + z * z), r2;
+	if (x == 0 && z == 0)
+		x = 0.000001;
+	double th = fmod(atan2(z, x) * P(0) + Y * P(1) * P(0), 2 * FN_PI);
+	if (th < 0)
+		th += 2 * FN_PI;
+	z = (th - FN_PI) / P(4) / (P(1) * P(0));
+	x = r - P(3);
+	if (P(5) == 1) {
+		r2 = sqrt(x * x + z * z);
+	} else {
+		if (P(6) != 0) {
+			double c = cos(P(6) * FN_PI / 180), s = sin(P(6) * FN_PI / 180), xr = x * c - z * s;
+			z = x * s + z * c;
+			x = xr;
+		}
+		if (P(5) != 0) {
+			double e = 2.0 / P(5);
+			r2 = pow(pow(fabs(x), e) + pow(fabs(z), e), P(5) * 0.5);
+		} else {
+			r2 = fabs(x) > fabs(z) ? fabs(x) : fabs(z);
+		}
+	}
+	double m = P(3) + r;
+	return -P(2) + (m < r2 ? m : r2);
+}
+
+static double f_helix2(const double *v, const FnProg *f)
+{
+	(void)f;
+	double th = Y * P(1), c = cos(th), s = sin(th);
+	double x2 = X - P(3) * c, z2 = Z - P(3) * s;
+	double x = x2 * c + z2 * s, z = -x2 * s + z2 * c;
+	if (P(5) == 1)
+		return sqrt(x * x + z * z) - P(2);
+	double r2;
+	if (P(5) != 0) {
+		double e = 2.0 / P(5);
+		r2 = pow(pow(fabs(x), e) + pow(fabs(z), e), P(5) * 0.5);
+	} else {
+		r2 = fabs(x) > fabs(z) ? fabs(x) : fabs(z);
+	}
+	return r2 - P(2);
+}
+
+static double f_hunt_surface(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z, a = x2 + y2 + z2 - 13, b = 3 * x2 + y2 - 4 * z2 - 12;
+	return clamp10(P(0), -(4 * a * a * a + 27 * b * b));
+}
+
+static double f_hyperbolic_torus(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z, a = P(1) * P(1), b = P(2) * P(2);
+	double r = x2 * x2 + 2 * x2 * y2 - 2 * x2 * z2 - 2 * (a + b) * x2 + y2 * y2 - 2 * y2 * z2 +
+	           2 * (a - b) * y2 + z2 * z2 + 2 * (a + b) * z2 + (a - b) * (a - b);
+	return clamp10(P(0), -r);
+}
+
+static double f_kampyle_of_eudoxus(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, c2 = P(2) * P(2);
+	return clamp10(P(0), -((Y * Y + Z * Z) - c2 * x2 * x2 + c2 * P(1) * P(1) * x2));
+}
+
+static double f_klein_bottle(const double *v, const FnProg *f)
+{
+	(void)f;
+	double s = X * X + Y * Y + Z * Z, m = s - 2 * Y - 1;
+	return clamp10(P(0), -((s + 2 * Y - 1) * (m * m - 8 * Z * Z) + 16 * X * Z * m));
+}
+
+static double f_kummer_surface_v1(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z;
+	return clamp10(P(0), -(x2 * x2 + y2 * y2 + z2 * z2 - x2 - y2 - z2 - x2 * y2 - x2 * z2 - y2 * z2 + 1));
+}
+
+static double f_kummer_surface_v2(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z;
+	return clamp10(P(0), -(x2 * x2 + y2 * y2 + z2 * z2 + P(1) * (x2 + y2 + z2) +
+	                       P(2) * (x2 * y2 + x2 * z2 + y2 * z2) + P(3) * X * Y * Z - 1));
+}
+
+static double f_lemniscate_of_gerono(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X;
+	return clamp10(P(0), -(x2 * x2 - x2 + Y * Y + Z * Z));
+}
+
+static double f_mitre(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z;
+	return clamp10(P(0), -(4 * x2 * (x2 + y2 + z2) - y2 * (1 - y2 - z2)));
+}
+
+static double f_nodal_cubic(const double *v, const FnProg *f)
+{
+	(void)f;
+	return clamp10(P(0), -(Y * Y * Y + Z * Z * Z - 6 * Y * Z));
+}
+
+static double f_ovals_of_cassini(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, z2 = Z * Z, s = x2 + Y * Y + z2 + P(1) * P(1);
+	return clamp10(P(0), -(s * s - P(3) * P(1) * P(1) * (x2 + z2) - P(2) * P(2)));
+}
+
+static double f_parabolic_torus(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z, a = P(1) * P(1), b = P(2) * P(2);
+	double r = x2 * x2 + 2 * x2 * y2 - 2 * x2 * Z - (a + b) * x2 + y2 * y2 - 2 * y2 * Z + (a - b) * y2 +
+	           z2 + (a + b) * Z + (a - b) * (a - b);
+	return clamp10(P(0), -r);
+}
+
+static double f_piriform(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X;
+	return -clamp10(P(0), -((x2 * x2 - x2 * X) + Y * Y + Z * Z));
+}
+
+static double f_poly4(const double *v, const FnProg *f)
+{
+	(void)f;
+	double y2 = Y * Y, t = P(0) + P(1) * Y + P(2) * y2 + P(3) * y2 * Y + P(4) * y2 * y2;
+	if (t < -5)
+		t = -5;
+	return -t + sqrt(X * X + Z * Z);
+}
+
+static double f_quantum(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x = X;
+	if (x == 0 && Z == 0)
+		x = 1e-6;
+	double r = sqrt(x * x + Z * Z), th = cos(atan2(r, Y));
+	r = sqrt(r * r + Y * Y) * 2;
+	double t = r * r * exp(-r * 0.33333333) * (3 * th * th - 1);
+	return (t * t - 12.0) * -0.1;
+}
+
+static double f_quartic_paraboloid(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, z2 = Z * Z;
+	return clamp10(P(0), -(x2 * x2 + z2 * z2 - Y));
+}
+
+static double f_quartic_saddle(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, z2 = Z * Z;
+	return clamp10(P(0), -(x2 * x2 - z2 * z2 - Y));
+}
+
+static double f_spikes(const double *v, const FnProg *f)
+{
+	(void)f;
+	double g[3];
+	three_gauss(v, g);
+	double r = exp(-(X * X + Y * Y + Z * Z) * P(3)) * P(4) - g[0] - g[1] - g[2];
+	return -r * P(2);
+}
+
+static double f_spiral(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x = X, r = sqrt(X * X + Z * Z);
+	if (x == 0 && Z == 0)
+		x = 0.000001;
+	r += P(0) * atan2(Z, x) / (2 * FN_PI);
+	double r2 = fmod(r, P(0)) - P(0) * 0.5;
+	if (P(5) == 1) {
+		r2 = sqrt(r2 * r2 + Y * Y);
+	} else if (P(5) != 0) {
+		double e = 2 / P(5);
+		r2 = pow(pow(fabs(r2), e) + pow(fabs(Y), e), 1.0 / e);
+	} else {
+		r2 = fabs(r2) > fabs(Y) ? fabs(r2) : fabs(Y);
+	}
+	r = sqrt(x * x + Y * Y + Z * Z);
+	double a = P(2) - r, b = P(1) - (r2 < r ? r2 : r);
+	return -(a < b ? a : b);
+}
+
+static double f_strophoid(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, c2 = P(3) * P(3);
+	return clamp10(P(0), -((P(2) - X) * (Y * Y + Z * Z) - c2 * P(1) * x2 - c2 * x2 * X));
+}
+
 static const struct { int n; FnNative fn; int nparams; } table[] = {
 	{4, f_bicorn, 2},
 	{5, f_bifolia, 2},
+	{6, f_blob, 5},
 	{7, f_blob2, 4},
+	{9, f_comma, 1},
+	{10, f_cross_ellipsoids, 4},
 	{11, f_crossed_trough, 1},
 	{12, f_cubic_saddle, 1},
+	{13, f_cushion, 1},
+	{14, f_devils_curve, 1},
+	{16, f_dupin_cyclid, 6},
 	{17, f_ellipsoid, 3},
+	{18, f_enneper, 1},
+	{19, f_flange_cover, 4},
+	{20, f_folium_surface, 3},
 	{22, f_glob, 1},
 	{23, f_heart, 1},
+	{25, f_helix1, 7},
+	{26, f_helix2, 7},
+	{30, f_hunt_surface, 1},
+	{31, f_hyperbolic_torus, 3},
+	{32, f_isect_ellipsoids, 4},
+	{33, f_kampyle_of_eudoxus, 3},
+	{35, f_klein_bottle, 1},
+	{36, f_kummer_surface_v1, 1},
+	{37, f_kummer_surface_v2, 4},
+	{38, f_lemniscate_of_gerono, 1},
+	{41, f_mitre, 1},
+	{42, f_nodal_cubic, 1},
+	{43, f_odd, 1},
+	{44, f_ovals_of_cassini, 4},
 	{45, f_paraboloid, 1},
+	{46, f_parabolic_torus, 3},
 	{47, f_ph, 0},
 	{48, f_pillow, 1},
+	{49, f_piriform, 1},
+	{51, f_poly4, 5},
+	{53, f_quantum, 1},
+	{54, f_quartic_paraboloid, 1},
+	{55, f_quartic_saddle, 1},
 	{56, f_quartic_cylinder, 3},
 	{57, f_r, 0},
 	{60, f_rounded_box, 4},
 	{61, f_sphere, 1},
+	{62, f_spikes, 5},
 	{63, f_spikes_2d, 4},
+	{64, f_spiral, 6},
 	{65, f_steiners_roman, 1},
+	{66, f_strophoid, 4},
 	{68, f_superellipsoid, 2},
 	{69, f_th, 0},
 	{70, f_torus, 2},

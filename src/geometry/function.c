@@ -115,7 +115,8 @@ static double run(const FnProg *f, double *vars)
 		case FOP_CALL: {
 			const FnProg *g = f->callee[in->a];
 			sp -= in->b;
-			st[sp + 1] = fn_eval(g, &st[sp + 1]);
+			/* an internal function reads its arguments where they are */
+			st[sp + 1] = g->native ? g->native(&st[sp + 1], g) : fn_eval(g, &st[sp + 1]);
 			sp++;
 			break;
 		}

@@ -60,6 +60,7 @@ struct FnProg {
 	int nparams;               /* arguments a call must give */
 	int nvars;                 /* parameters + locals */
 	int depth;                 /* nesting of calls, 1 = calls no other */
+	int maxstack;              /* stack places its code needs */
 	int ninstr;
 	FnInstr *code;
 	const FnProg **callee;

@@ -19,6 +19,7 @@
 #include <stdbool.h>
 #include <math.h>
 #include "geometry/scene.h"
+#include "base/diag.h"
 
 /* box { A, B }: corners are sorted per axis. */
 Object *box_new(Scene *s, Vec3 a, Vec3 b);
@@ -141,5 +142,25 @@ typedef struct { Vec3 o; int kx, ky, kz; double sx, sy, sz; } TriRay;
 void triangle_ray_setup(TriRay *tr, const Ray *r);
 /* On a hit: *t along the ray and b[0..2] the barycentric weights of p0..p2. */
 bool triangle_ray_hit(const TriRay *tr, Vec3 p0, Vec3 p1, Vec3 p2, double *t, double b[3]);
+
+/* isosurface { function { F } ... }: the surface F = threshold inside the
+ * container (a box lo..hi, or a sphere), solid where F < threshold
+ * (isosurface.c). fn takes x, y, z and lives at least as long as the scene. */
+struct FnProg;
+typedef struct {
+	bool sphere;                   /* container: sphere (centre, radius) or box (lo, hi) */
+	Vec3 lo, hi, centre;
+	double radius;
+	double threshold, accuracy, max_gradient;
+	bool eval;                     /* evaluate P0, P1, P2 */
+	double eval_param[3];
+	bool closed;                   /* false: `open` */
+	int max_trace;                 /* 1..10 */
+	SrcLoc loc;                    /* where the max_gradient report points */
+} IsoParams;
+Object *isosurface_new(Scene *s, const struct FnProg *fn, const IsoParams *prm);
+/* After the render: POV-Ray's "max_gradient too low / too high" report for
+ * each isosurface of the scene whose gradient was misjudged. */
+void isosurface_report(const Scene *s, void (*warn)(SrcLoc at, const char *msg));
 
 #endif

@@ -566,6 +566,13 @@ static int emit(Fc *c, int op, int a, int b, double k)
 	return c->n++;
 }
 
+/* Append without the pairing emit() does (copied code keeps its jumps). */
+static void emit_raw(Fc *c, FnInstr in)
+{
+	emit(c, FOP_RET, 0, 0, 0);
+	c->code[c->n - 1] = in;
+}
+
 static int label(Fc *c)
 {
 	c->barrier = c->n;
@@ -597,6 +604,47 @@ static int callee_index(Fc *c, const FnProg *f)
 	}
 	c->callee[c->ncallee] = f;
 	return c->ncallee++;
+}
+
+static int callee_index(Fc *c, const FnProg *f);
+
+/* A small function called with its arguments on the stack: copy its code
+ * here, its variables moved to fresh slots of ours, so that the call costs
+ * nothing. */
+static bool inline_call(Fc *c, const Node *n)
+{
+	const FnProg *g = n->fn;
+	enum { INLINE_MAX = 96 };
+	if (g->native || g->nret != 1 || g->ninstr > INLINE_MAX ||
+	    c->nparams + c->nslots + g->nvars > FN_MAX_VARS)
+		return false;
+	int base = c->nparams + c->nslots;
+	c->nslots += g->nvars;
+	if (c->nslots > c->maxslots)
+		c->maxslots = c->nslots;
+	for (int i = g->nparams - 1; i >= 0; i--)
+		emit(c, FOP_STORE, base + i, 0, 0);
+	c->sp -= g->nparams;
+	int start = c->n;
+	for (int i = 0; i < g->ninstr; i++) {
+		FnInstr in = g->code[i];
+		switch (in.op) {
+		case FOP_RET: continue;       /* only its last instruction */
+		case FOP_VAR: case FOP_STORE: case FOP_VADDK: case FOP_VMULK: in.a += base; break;
+		case FOP_LOOP: in.a += base; in.b += start; break;
+		case FOP_JMP: in.a += start; break;
+		case FOP_SEL: in.a += start; in.b += start; break;
+		case FOP_CALL: case FOP_CALLV: in.a = callee_index(c, g->callee[in.a]); break;
+		}
+		emit_raw(c, in);
+	}
+	label(c);
+	push(c, g->maxstack, n->loc);
+	c->sp -= g->maxstack - 1;
+	c->nslots -= g->nvars;
+	if (g->depth > c->depth)
+		c->depth = g->depth;
+	return true;
 }
 
 static void gen(Fc *c, const Node *n)
@@ -673,6 +721,8 @@ static void gen(Fc *c, const Node *n)
 	case N_CALL: {
 		for (int i = 0; i < n->nargs; i++)
 			gen(c, n->arg[i]);
+		if (n->var < 0 && inline_call(c, n))
+			return;
 		if (n->fn->depth + 1 > c->depth)
 			c->depth = n->fn->depth + 1;
 		if (c->depth > FN_MAX_CALL_DEPTH)
@@ -862,6 +912,7 @@ static const FnProg *parse_function(Parse *p, const PTok *kw, const char *name, 
 	f->nparams = c.nparams;
 	f->nvars = c.nparams + c.maxslots;
 	f->depth = c.depth;
+	f->maxstack = c.maxsp;
 	f->ninstr = c.n;
 	f->code = arena_dup(sa, c.code, (size_t)c.n * sizeof *c.code);
 	if (c.ncallee)

@@ -79,6 +79,8 @@ typedef struct {
 } ShapeParser;
 
 const ShapeParser *parse_find_shape(int kw);
+/* isosurface (parse_iso.c), after `isosurface {`. */
+Object *parse_isosurface(Parse *p, const PTok *kw);
 
 /* object_item (parse_shapes.c): a shape, CSG, `object { }` or a light
  * source after its keyword `kw`; a light is added to the scene and NULL

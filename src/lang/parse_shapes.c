@@ -319,10 +319,11 @@ static const ShapeParser shapes[] = {
 	{KW_POLYGON, parse_polygon, NULL},
 	{KW_QUADRIC, parse_quadric, NULL},
 	{KW_MESH, parse_mesh, NULL},
+	{KW_ISOSURFACE, parse_isosurface, NULL},
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
- *     smooth_triangle | polygon | quadric | mesh ; */
+ *     smooth_triangle | polygon | quadric | mesh | isosurface ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)

@@ -221,9 +221,9 @@ Value *parse_ident_value(Parse *p, const PTok *id, ValKind want)
 			p->lazy_kw = lz->what;
 			longjmp(*p->lazy_jmp, 1);
 		}
-		diag_error(id->t.loc, "`%.*s` is a %s declared at %s:%d:%d; `%s` is not supported yet",
-		           id->t.len, id->t.text, lz->what >= 0 ? kw_name(lz->what) : "value",
-		           lz->loc.file, lz->loc.line, lz->loc.col, lz->what >= 0 ? kw_name(lz->what) : "it");
+		diag_error(id->t.loc, "`%.*s` uses `%s` (declared at %s:%d:%d), which is not supported yet",
+		           id->t.len, id->t.text, lz->what >= 0 ? kw_name(lz->what) : "a value",
+		           lz->loc.file, lz->loc.line, lz->loc.col);
 	}
 	return v->kind == want ? v : NULL;
 }
@@ -833,7 +833,9 @@ static void parse_rvalue_now(Parse *p, Value *out)
  * A value built with something snell lacks is kept unevaluated (lazy). */
 void parse_rvalue(Parse *p, Value *out)
 {
-	if (p->lazy_jmp) {
+	/* Only a #declare's value is kept lazy: a macro argument outside one
+	 * is used at once, so what it lacks is reported where it is. */
+	if (p->lazy_jmp || !p->declare_frame) {
 		parse_rvalue_now(p, out);
 		return;
 	}

@@ -23,7 +23,7 @@ import sys
 import tempfile
 
 COUNTS = ("pixels", "samples", "camera_rays", "shadow_rays", "reflected_rays",
-          "refracted_rays", "transmitted_rays", "rays")
+          "refracted_rays", "transmitted_rays", "rays", "function_evals")
 
 
 def directives(path):

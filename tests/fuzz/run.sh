@@ -2,16 +2,17 @@
 # tests/fuzz/run.sh TARGET SECONDS [libFuzzer options...]
 #
 # Builds the libFuzzer target TARGET (parse: lexer, directives and parser;
-# render: the whole pipeline at 8x6) with clang, ASan and UBSan, gathers a
+# render: the whole pipeline at 8x6; func: the function compiler and
+# machine, the input being a function body) with clang, ASan and UBSan, gathers a
 # seed corpus from examples/ and the scenes under tests/, a dictionary
 # from the keyword table, and fuzzes for SECONDS of wall time. Findings go
 # to $FUZZ_DIR/TARGET/crashes; the corpus grows in $FUZZ_DIR/TARGET/corpus.
 # Needs clang and libclang-rt-14-dev (Debian) for -fsanitize=fuzzer.
 set -eu
-target=${1:?usage: run.sh parse|render SECONDS [libFuzzer options]}
-secs=${2:?usage: run.sh parse|render SECONDS [libFuzzer options]}
+target=${1:?usage: run.sh parse|render|func SECONDS [libFuzzer options]}
+secs=${2:?usage: run.sh parse|render|func SECONDS [libFuzzer options]}
 shift 2
-case $target in parse|render) ;; *) echo "run.sh: unknown target '$target'" >&2; exit 2;; esac
+case $target in parse|render|func) ;; *) echo "run.sh: unknown target '$target'" >&2; exit 2;; esac
 
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
