@@ -95,6 +95,10 @@ static double run(const FnProg *f, double *vars)
 		case FOP_MIN: sp--; if (st[sp + 1] < st[sp]) st[sp] = st[sp + 1]; break;
 		case FOP_MAX: sp--; if (st[sp + 1] > st[sp]) st[sp] = st[sp + 1]; break;
 		case FOP_MATH1: st[sp] = fn_math1(in->a, st[sp]); break;
+		case FOP_SIN: st[sp] = sin(st[sp]); break;
+		case FOP_COS: st[sp] = cos(st[sp]); break;
+		case FOP_SQRT: st[sp] = sqrt(st[sp]); break;
+		case FOP_EXP: st[sp] = exp(st[sp]); break;
 		case FOP_MATH2: sp--; st[sp] = fn_math2(in->a, st[sp], st[sp + 1]); break;
 		case FOP_JMP: pc = in->a; break;
 		case FOP_SEL: {

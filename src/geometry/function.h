@@ -36,6 +36,7 @@ typedef enum {
 	FOP_AND, FOP_OR,
 	FOP_MIN, FOP_MAX,
 	FOP_MATH1,      /* top = fn_math1[a](top) */
+	FOP_SIN, FOP_COS, FOP_SQRT, FOP_EXP,      /* the commonest of them, without the call */
 	FOP_MATH2,      /* b = pop, top = fn_math2[a](top, b) */
 	FOP_JMP,        /* goto a */
 	FOP_SEL,        /* c = pop: c < 0 goto a, c > 0 goto b, else next */

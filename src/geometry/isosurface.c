@@ -47,6 +47,7 @@ typedef struct {
 	double maxg;
 	double found_gradient;
 	uint64_t evals;
+	double last_t, last_f;         /* the latest evaluation: the entry point is asked for up to 3 times */
 } Search;
 
 static double field(const Iso *s, Vec3 p)
@@ -56,8 +57,12 @@ static double field(const Iso *s, Vec3 p)
 
 static double at_t(Search *s, double t)
 {
+	if (t == s->last_t)
+		return s->last_f;
 	s->evals++;
-	return field(s->iso, v3madd(s->o, s->d, t));
+	s->last_t = t;
+	s->last_f = field(s->iso, v3madd(s->o, s->d, t));
+	return s->last_f;
 }
 
 static double along(Search *s, double t)
@@ -188,7 +193,7 @@ static int iso_intersect(const Object *o, const Ray *r, double tmin, double tmax
 		return 0;
 	if (t1 < 0)
 		t1 = 0;
-	Search s = {iso, r->o, r->d, v3len(r->d), 1, q->max_gradient, 0, 0};
+	Search s = {iso, r->o, r->d, v3len(r->d), 1, q->max_gradient, 0, 0, NAN, 0};
 	if (!(s.vlen > 0))
 		return 0;
 	double found_t[ISECT_MAX];

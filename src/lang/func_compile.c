@@ -681,11 +681,19 @@ static void gen(Fc *c, const Node *n)
 		c->sp--;
 		return;
 	}
-	case N_NEG: case N_ABS: case N_SQR: case N_MATH1:
+	case N_NEG: case N_ABS: case N_SQR: case N_MATH1: {
 		gen(c, n->arg[0]);
-		emit(c, n->kind == N_NEG ? FOP_NEG : n->kind == N_ABS ? FOP_ABS : n->kind == N_SQR ? FOP_SQR : FOP_MATH1,
-		     n->op, 0, 0);
+		int op = n->kind == N_NEG ? FOP_NEG : n->kind == N_ABS ? FOP_ABS : n->kind == N_SQR ? FOP_SQR : FOP_MATH1;
+		if (op == FOP_MATH1)
+			switch (n->op) {
+			case FM_SIN: op = FOP_SIN; break;
+			case FM_COS: op = FOP_COS; break;
+			case FM_SQRT: op = FOP_SQRT; break;
+			case FM_EXP: op = FOP_EXP; break;
+			}
+		emit(c, op, n->op, 0, 0);
 		return;
+	}
 	case N_MATH2:
 		gen(c, n->arg[0]);
 		gen(c, n->arg[1]);
