@@ -112,7 +112,8 @@ COUNT_TESTS = \
 	tests/counts/transmission.cnt tests/counts/area-light.cnt \
 	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
 	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
-	tests/counts/dead-highlights.cnt tests/counts/isosurface.cnt
+	tests/counts/dead-highlights.cnt tests/counts/isosurface.cnt \
+	tests/counts/union-split.cnt tests/counts/union-split-all.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -137,9 +138,9 @@ ERROR_TESTS = \
 	tests/errors/array-unset.err \
 	tests/errors/bad-component.err \
 	tests/errors/binary-garbage.err \
-	tests/errors/bom.err \
 	tests/errors/bom-error.err \
 	tests/errors/bom-only.err \
+	tests/errors/bom.err \
 	tests/errors/braces-20000.err \
 	tests/errors/break-outside.err \
 	tests/errors/chr-out-of-range.err \
@@ -185,6 +186,7 @@ ERROR_TESTS = \
 	tests/errors/self-include.err \
 	tests/errors/size-huge.err \
 	tests/errors/skipped-if-too-deep.err \
+	tests/errors/split-union-intersection.err \
 	tests/errors/sqrt-negative.err \
 	tests/errors/stats-no-folder.err \
 	tests/errors/str-too-wide.err \

@@ -211,6 +211,51 @@ void object_transform(Scene *s, Object *o, const Transform *t)
 	}
 }
 
+/* A union splits unless it says `split_union off` or is inverted (POV-Ray
+ * turns an inverted union into an intersection of inverted children, which
+ * stays whole). POV-Ray also keeps a clipped union whole, and a bounded one
+ * unless the INI option Split_Unions is on and every child is finite:
+ * clipped_by and bounded_by add those conditions here when they land. A
+ * merge never splits (its inner surfaces must stay hidden). */
+bool scene_union_splits(const Object *o)
+{
+	return o->csg == CSG_UNION && !o->no_split && !o->inverse;
+}
+
+static int link_count(const Object *o)
+{
+	if (!scene_union_splits(o))
+		return 1;
+	int n = 0;
+	for (int i = 0; i < o->nchildren; i++)
+		n += link_count(o->children[i]);
+	return n;
+}
+
+static void link_into(Object **out, int *n, Object *o)
+{
+	if (!scene_union_splits(o)) {
+		out[(*n)++] = o;
+		return;
+	}
+	for (int i = 0; i < o->nchildren; i++)
+		link_into(out, n, o->children[i]);
+}
+
+Object **scene_link(const Scene *s, int *n)
+{
+	size_t total = 0;
+	for (int i = 0; i < s->nobjects; i++)
+		total += (size_t)link_count(s->objects[i]);
+	Object **out = malloc((total ? total : 1) * sizeof *out);
+	*n = 0;
+	if (!out)
+		return NULL;
+	for (int i = 0; i < s->nobjects; i++)
+		link_into(out, n, s->objects[i]);
+	return out;
+}
+
 void light_transform(Light *l, const Transform *t)
 {
 	l->location = mat_point(&t->fwd, l->location);

@@ -136,6 +136,7 @@ typedef struct Object {
 	TextureStack tex;              /* nlayers 0 = inherit (then default texture) */
 	Interior *interior;            /* NULL = inherit (then default interior) */
 	bool no_shadow, no_image, no_reflection, inverse, hollow, double_illuminate;
+	bool no_split;                 /* union: `split_union off` */
 	/* CSG */
 	CsgKind csg;
 	struct Object **children;
@@ -224,6 +225,16 @@ void object_transform(Scene *s, Object *o, const Transform *t);
 void pigment_transform(Scene *s, Pigment *p, const Transform *t);
 /* Move a light's position, target and area-light axes by t. */
 void light_transform(Light *l, const Transform *t);
+
+/* Union splitting, as POV-Ray links objects into its scene (Link_To_Frame
+ * in parse.cpp of 3.7): scene_link() returns, in scene order, the objects
+ * the bounding hierarchy holds, with every union that splits replaced by
+ * its children, recursively; *n gets the count, and the array (malloc'd,
+ * NULL only when out of memory) is the caller's to free. The tree in
+ * s->objects stays as it is: what a child inherits from the unions above
+ * it (texture, interior, flags) is still read from there. */
+bool scene_union_splits(const Object *o);
+Object **scene_link(const Scene *s, int *n);
 
 /* Object-level geometry in world space (scene.c), shared by the
  * tracer, CSG and the BVH visitor: the object's transform is applied here,

@@ -407,7 +407,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"spiral1", false},
 	{"spiral2", false},
 	{"spline", false},
-	{"split_union", false},
+	{"split_union", true},
 	{"spotlight", true},
 	{"spotted", false},
 	{"sqr", false},

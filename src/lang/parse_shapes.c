@@ -45,7 +45,8 @@ static void push_layers(Parse *p, TextureStack *dst, const TextureStack *add)
 
 /* object_modifier = transform_item | texture | pigment | finish | interior
  *                 | material | "no_shadow" | "no_image" | "no_reflection"
- *                 | "double_illuminate" | "hollow" [bool] | "inverse" ; */
+ *                 | "double_illuminate" | "hollow" [bool] | "inverse"
+ *                 | "split_union" float ; */
 bool parse_object_modifier(Parse *p, Object *o)
 {
 	Transform t;
@@ -95,6 +96,15 @@ bool parse_object_modifier(Parse *p, Object *o)
 	case KW_DOUBLE_ILLUMINATE: tok_next(p); o->double_illuminate = parse_flag_value(p); return true;
 	case KW_HOLLOW: tok_next(p); o->hollow = parse_flag_value(p); return true;
 	case KW_INVERSE: tok_next(p); o->inverse = !o->inverse; return true;
+	case KW_SPLIT_UNION: {
+		/* POV-Ray's merge is a kind of union: it takes the keyword (and
+		 * never splits anyway) */
+		PTok kw = tok_next(p);
+		if (o->csg != CSG_UNION && o->csg != CSG_MERGE)
+			diag_error(kw.t.loc, "split_union found in non-union object");
+		o->no_split = fabs(expr_float(p)) <= 1e-10;
+		return true;
+	}
 	}
 	return false;
 }

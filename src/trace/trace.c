@@ -333,7 +333,11 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	for (int i = 0; i < s->nobjects; i++)
 		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1);
 	analyse(t);
-	t->bvh = bvh_build_mt(s->objects, s->nobjects, t->opt.threads);
+	/* the tree holds the objects as POV-Ray links them: unions split */
+	int nlinked;
+	Object **linked = scene_link(s, &nlinked);
+	t->bvh = linked ? bvh_build_mt(linked, nlinked, t->opt.threads) : NULL;
+	free(linked);
 
 	if (!t->bvh) {
 		tracer_free(t);

@@ -7,6 +7,8 @@ to expect; the counts are deterministic, so the expectations are exact:
   // snell-test: +W40 +H30          switches for snell (always -D -A unless given)
   // expect: reflected_rays == 0    a JSON key compared with a number or a key
   // expect: camera_rays == pixels
+  // expect: isect_tests.CSG_Union == 0   one entry of a table (_ for space;
+                                    an entry the table omits counts 0)
   // expect: effects has shadows    / effects lacks reflection
   // base: other.cnt                render another case (with its own switches)
   // same-as-base: camera_rays shadow_rays       these counts must be equal
@@ -65,6 +67,11 @@ def render(snell, scene, switches, extra=()):
 def value(stats, word):
     if re.fullmatch(r"-?[0-9.]+", word):
         return float(word)
+    if "." in word:
+        table, entry = word.split(".", 1)
+        if table not in stats:
+            raise KeyError("no key %r in the statistics" % table)
+        return stats[table].get(entry.replace("_", " "), 0)
     if word not in stats:
         raise KeyError("no key %r in the statistics" % word)
     return stats[word]
@@ -79,7 +86,7 @@ def main():
     base = None
     for k, v in d:
         if k == "expect":
-            m = re.fullmatch(r"(\w+)\s+(==|!=|>|<|>=|<=|has|lacks)\s+(\S+)", v)
+            m = re.fullmatch(r"([\w.]+)\s+(==|!=|>|<|>=|<=|has|lacks)\s+(\S+)", v)
             if not m:
                 failures.append("bad expectation: " + v)
                 continue
