@@ -10,10 +10,22 @@
  * to them), so every child sees the same ray. The reported Isect names the
  * primitive that was hit; texture and interior inheritance from the CSG
  * parent is resolved by the tracer.
+ *
+ * A CSG of many children gets a bounding hierarchy of its own over them
+ * (built by its prepare hook once the scene is final, kept in o->data), so
+ * that a ray tests only the children whose boxes it enters, and the inside
+ * tests that decide which crossings count ask only the children whose
+ * boxes hold the point: a point query is a ray segment of length zero.
+ * Without the tree (few children, or before prepare) the children are
+ * walked in turn; both ways give the same crossings.
  */
 #include <math.h>
 #include "geometry/scene.h"
+#include "geometry/bvh.h"
 #include "base/stats.h"
+
+/* From this many children on a CSG builds its tree. */
+#define TREE_MIN 8
 
 /* Keep the nearest `max` crossings when a union reports more than fit. */
 static void keep(Isect *out, int *n, int max, const Isect *h)
@@ -30,29 +42,81 @@ static void keep(Isect *out, int *n, int max, const Isect *h)
 		out[far] = *h;
 }
 
-/* Is p inside child j as the combination sees it? */
-static bool child_in(const Object *o, int j, Vec3 p)
+static const Bvh *tree_of(const Object *o)
 {
-	bool in = object_inside(o->children[j], p);
-	return (o->csg == CSG_DIFFERENCE && j > 0) ? !in : in;
+	return o->nchildren >= TREE_MIN ? o->data : NULL;
 }
 
-static bool accept(const Object *o, int i, Vec3 p)
+/* A point query: is p inside some child other than skip and skip2? */
+typedef struct {
+	const Object *skip, *skip2;
+	Vec3 p;
+} PointQuery;
+
+static bool visit_point(void *ctx, const Object *c, double *tmax)
 {
+	(void)tmax;
+	const PointQuery *q = ctx;
+	return c != q->skip && c != q->skip2 && object_inside(c, q->p);
+}
+
+static bool inside_other(const Object *o, const Object *skip, const Object *skip2, Vec3 p)
+{
+	const Bvh *b = tree_of(o);
+	if (b) {
+		PointQuery q = {skip, skip2, p};
+		double tmax = 0;
+		return bvh_traverse(b, p, v3(1, 1, 1), 0, &tmax, visit_point, &q);
+	}
+	for (int j = 0; j < o->nchildren; j++) {
+		const Object *c = o->children[j];
+		if (c != skip && c != skip2 && object_inside(c, p))
+			return true;
+	}
+	return false;
+}
+
+/* Does child c's crossing at p lie on the combined surface? */
+static bool accept(const Object *o, const Object *c, Vec3 p)
+{
+	const Object *a = o->children[0];
 	switch (o->csg) {
 	case CSG_UNION:
 		return true;
 	case CSG_MERGE:
+		return !inside_other(o, c, NULL, p);
+	case CSG_DIFFERENCE:
+		/* inside A (unless this is A's own crossing) and in no other part */
+		if (c != a && !object_inside(a, p))
+			return false;
+		return !inside_other(o, c, a, p);
+	default:                 /* intersection: inside every other child */
 		for (int j = 0; j < o->nchildren; j++)
-			if (j != i && object_inside(o->children[j], p))
-				return false;
-		return true;
-	default:                 /* intersection, difference */
-		for (int j = 0; j < o->nchildren; j++)
-			if (j != i && !child_in(o, j, p))
+			if (o->children[j] != c && !object_inside(o->children[j], p))
 				return false;
 		return true;
 	}
+}
+
+typedef struct {
+	const Object *o;
+	const Ray *r;
+	double tmin, tmax;
+	Isect *out;
+	int n, max;
+	struct Stats *st;
+} RayQuery;
+
+static bool visit_child(void *ctx, const Object *c, double *tmax)
+{
+	(void)tmax;                /* every crossing counts, not only the nearest */
+	RayQuery *q = ctx;
+	Isect buf[ISECT_MAX];
+	int k = object_intersect(c, q->r, q->tmin, q->tmax, buf, ISECT_MAX, q->st);
+	for (int m = 0; m < k; m++)
+		if (accept(q->o, c, v3madd(q->r->o, q->r->d, buf[m].t)))
+			keep(q->out, &q->n, q->max, &buf[m]);
+	return false;
 }
 
 /* The children's crossings that lie on the combined surface; each child's
@@ -61,15 +125,16 @@ static bool accept(const Object *o, int i, Vec3 p)
 static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                          Isect *out, int max, struct Stats *st)
 {
-	Isect buf[ISECT_MAX];
-	int n = 0;
-	for (int i = 0; i < o->nchildren; i++) {
-		int k = object_intersect(o->children[i], r, tmin, tmax, buf, ISECT_MAX, st);
-		for (int m = 0; m < k; m++)
-			if (accept(o, i, v3madd(r->o, r->d, buf[m].t)))
-				keep(out, &n, max, &buf[m]);
+	RayQuery q = {o, r, tmin, tmax, out, 0, max, st};
+	const Bvh *b = tree_of(o);
+	if (b) {
+		double t = tmax;
+		bvh_traverse(b, r->o, r->d, tmin, &t, visit_child, &q);
+	} else {
+		for (int i = 0; i < o->nchildren; i++)
+			visit_child(&q, o->children[i], NULL);
 	}
-	return n;
+	return q.n;
 }
 
 static Vec3 csg_normal(const Object *o, const Isect *h)
@@ -80,16 +145,36 @@ static Vec3 csg_normal(const Object *o, const Isect *h)
 
 static bool csg_inside(const Object *o, Vec3 p)
 {
-	if (o->csg == CSG_UNION || o->csg == CSG_MERGE) {
-		for (int j = 0; j < o->nchildren; j++)
-			if (object_inside(o->children[j], p))
-				return true;
+	if (o->nchildren == 0)
 		return false;
+	switch (o->csg) {
+	case CSG_UNION:
+	case CSG_MERGE:
+		return inside_other(o, NULL, NULL, p);
+	case CSG_DIFFERENCE:
+		return object_inside(o->children[0], p) && !inside_other(o, o->children[0], NULL, p);
+	default:
+		for (int j = 0; j < o->nchildren; j++)
+			if (!object_inside(o->children[j], p))
+				return false;
+		return true;
 	}
-	for (int j = 0; j < o->nchildren; j++)
-		if (!child_in(o, j, p))
-			return false;
-	return o->nchildren > 0;
+}
+
+static bool csg_prepare(Object *o)
+{
+	if (o->nchildren < TREE_MIN || o->data)
+		return true;
+	o->data = bvh_build(o->children, o->nchildren);
+	return o->data != NULL;
+}
+
+static void csg_release(Object *o)
+{
+	if (o->nchildren >= TREE_MIN) {
+		bvh_free(o->data);
+		o->data = NULL;
+	}
 }
 
 /* World box of a child: its local box through its own transform. */
@@ -147,15 +232,18 @@ static bool csg_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 static const ShapeOps union_ops = {
 	.kind = SHAPE_CSG_UNION, .intersect = csg_intersect, .normal = csg_normal,
 	.inside = csg_inside, .bounds = csg_bounds,
+	.prepare = csg_prepare, .release = csg_release,
 };
 static const ShapeOps merge_ops = {
 	.kind = SHAPE_CSG_MERGE, .intersect = csg_intersect, .normal = csg_normal,
 	.inside = csg_inside, .bounds = csg_bounds,
+	.prepare = csg_prepare, .release = csg_release,
 };
 /* POV-Ray counts a difference as an intersection */
 static const ShapeOps intersection_ops = {
 	.kind = SHAPE_CSG_INTERSECTION, .intersect = csg_intersect, .normal = csg_normal,
 	.inside = csg_inside, .bounds = csg_bounds,
+	.prepare = csg_prepare, .release = csg_release,
 };
 
 Object *csg_new(Scene *s, CsgKind kind, Object **children, int n)

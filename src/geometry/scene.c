@@ -42,10 +42,20 @@ Scene *scene_new(void)
 	return s;
 }
 
+static void release_tree(Object *o)
+{
+	for (int i = 0; i < o->nchildren; i++)
+		release_tree(o->children[i]);
+	if (o->ops && o->ops->release)
+		o->ops->release(o);
+}
+
 void scene_free(Scene *s)
 {
 	if (!s)
 		return;
+	for (int i = 0; i < s->nobjects; i++)
+		release_tree(s->objects[i]);
 	free(s->lights);
 	free(s->objects);
 	arena_free(&s->arena);
@@ -145,6 +155,8 @@ Object *object_copy(Scene *s, const Object *o)
 		c->tex.layers = arena_dup(&s->arena, o->tex.layers,
 		                          (size_t)o->tex.nlayers * sizeof *o->tex.layers);
 	c->parent = NULL;
+	if (o->csg != CSG_NONE)
+		c->data = NULL;         /* a CSG's data is its prepared tree: never shared */
 	if (o->nchildren) {
 		c->children = arena_alloc(&s->arena, (size_t)o->nchildren * sizeof *c->children);
 		for (int i = 0; i < o->nchildren; i++) {
@@ -254,6 +266,24 @@ Object **scene_link(const Scene *s, int *n)
 	for (int i = 0; i < s->nobjects; i++)
 		link_into(out, n, s->objects[i]);
 	return out;
+}
+
+static bool prepare_tree(Object *o)
+{
+	for (int i = 0; i < o->nchildren; i++)
+		if (!prepare_tree(o->children[i]))
+			return false;
+	if (scene_union_splits(o) || !o->ops || !o->ops->prepare)
+		return true;
+	return o->ops->prepare(o);
+}
+
+bool scene_prepare(const Scene *s)
+{
+	for (int i = 0; i < s->nobjects; i++)
+		if (!prepare_tree(s->objects[i]))
+			return false;
+	return true;
 }
 
 void light_transform(Light *l, const Transform *t)

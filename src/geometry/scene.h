@@ -125,6 +125,12 @@ typedef struct ShapeOps {
 	 * that such shape-private textures move with the object. */
 	const struct TextureStack *(*hit_texture)(const struct Object *o, const Isect *h);
 	void (*transform)(struct Scene *s, struct Object *o, const Transform *t);
+	/* Optional. prepare: called once the scene is final (scene_prepare),
+	 * to build what speeds up the object's tests (CSG: a tree over its
+	 * children); false when out of memory. It may be called again and
+	 * then does nothing. release: frees what prepare made (scene_free). */
+	bool (*prepare)(struct Object *o);
+	void (*release)(struct Object *o);
 } ShapeOps;
 
 typedef enum { CSG_NONE, CSG_UNION, CSG_MERGE, CSG_INTERSECTION, CSG_DIFFERENCE } CsgKind;
@@ -235,6 +241,10 @@ void light_transform(Light *l, const Transform *t);
  * it (texture, interior, flags) is still read from there. */
 bool scene_union_splits(const Object *o);
 Object **scene_link(const Scene *s, int *n);
+/* Run every object's prepare hook (unions that split are skipped: their
+ * children are tested on their own). Call it once the scene is final,
+ * before rendering and from one thread; false when out of memory. */
+bool scene_prepare(const Scene *s);
 
 /* Object-level geometry in world space (scene.c), shared by the
  * tracer, CSG and the BVH visitor: the object's transform is applied here,

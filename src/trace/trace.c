@@ -335,7 +335,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	analyse(t);
 	/* the tree holds the objects as POV-Ray links them: unions split */
 	int nlinked;
-	Object **linked = scene_link(s, &nlinked);
+	Object **linked = scene_prepare(s) ? scene_link(s, &nlinked) : NULL;
 	t->bvh = linked ? bvh_build_mt(linked, nlinked, t->opt.threads) : NULL;
 	free(linked);
 
