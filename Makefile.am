@@ -441,3 +441,12 @@ EXAMPLE_TESTS = \
 	examples/spiral.pov \
 	examples/spotlights.pov
 TESTS += $(EXAMPLE_TESTS)
+
+# The performance regression check (issue 22): instruction counts on small
+# bench scenes against tests/perf/baseline.txt (tests/perf/README.md).
+TEST_EXTENSIONS += .perf
+PERF_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/perf/driver.sh
+AM_PERF_LOG_FLAGS = $(top_builddir)/src/snell
+PERF_TESTS = tests/perf/sombrero.perf tests/perf/difference200.perf \
+	tests/perf/nested.perf tests/perf/field.perf
+TESTS += $(PERF_TESTS)

@@ -13,4 +13,4 @@ apt-get install -y -qq --no-install-recommends \
 	build-essential autoconf automake pkg-config libpng-dev \
 	libopenimageio-dev openimageio-tools \
 	povray povray-includes \
-	libcmocka-dev python3 >/dev/null
+	libcmocka-dev python3 valgrind >/dev/null
