@@ -215,6 +215,8 @@ void object_transform(Scene *s, Object *o, const Transform *t)
 			object_transform(s, o->children[i], t);
 		return;
 	}
+	if (!o->xf && o->ops && o->ops->absorb && o->ops->absorb(s, o, t))
+		return;
 	if (!o->xf) {
 		o->xf = arena_alloc(&s->arena, sizeof *o->xf);
 		*o->xf = *t;
@@ -327,8 +329,8 @@ Vec3 object_normal(const Isect *h)
 {
 	const Object *o = h->obj;
 	Vec3 n = o->ops->normal(o, h);
+	/* the shape's normal is unit already; only a transform changes that */
 	if (o->xf)
-		n = mat_normal(&o->xf->inv, n);
-	n = v3norm(n);
+		n = v3norm(mat_normal(&o->xf->inv, n));
 	return o->inverse ? v3neg(n) : n;
 }

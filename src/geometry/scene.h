@@ -113,7 +113,8 @@ typedef struct ShapeOps {
 	 * each into st (may be NULL); a primitive ignores st. */
 	int (*intersect)(const struct Object *o, const Ray *r, double tmin, double tmax,
 	                 Isect *out, int max, struct Stats *st);
-	/* Unit outward normal at a hit, in local space. */
+	/* Unit outward normal at a hit, in local space (unit: object_normal
+	 * normalises again only after a transform). */
 	Vec3 (*normal)(const struct Object *o, const Isect *h);
 	/* Point strictly inside the (local-space) solid? */
 	bool (*inside)(const struct Object *o, Vec3 p);
@@ -131,6 +132,11 @@ typedef struct ShapeOps {
 	 * then does nothing. release: frees what prepare made (scene_free). */
 	bool (*prepare)(struct Object *o);
 	void (*release)(struct Object *o);
+	/* Optional: take t into the shape's own parameters (a sphere's centre
+	 * and radius under a similarity) instead of into o->xf, so that its
+	 * tests transform no ray; false leaves t to o->xf. Only asked while
+	 * o->xf is NULL; o->data may be shared with copies (replace it). */
+	bool (*absorb)(struct Scene *s, struct Object *o, const Transform *t);
 } ShapeOps;
 
 typedef enum { CSG_NONE, CSG_UNION, CSG_MERGE, CSG_INTERSECTION, CSG_DIFFERENCE } CsgKind;

@@ -14,6 +14,12 @@
  * would swallow a sphere of radius 1e-5 whole. POV-Ray also drops roots
  * at or below 1e-6 and beyond 1e7; we leave near and far limits to the
  * caller (the tracer uses relative ray offsets and no far limit).
+ *
+ * A rotation, translation or uniform scale is taken into the centre and
+ * radius (as POV-Ray does for a sphere without a transform of its own), so
+ * that the sphere of `object { Ball scale s translate p }` tests the world
+ * ray directly. The direction's length is divided out once, through
+ * a = d.d: the perpendicular part uses b/a, and the roots c/q and q/a.
  */
 #include <math.h>
 #include "geometry/scene.h"
@@ -26,28 +32,28 @@ static int sphere_intersect(const Object *o, const Ray *r, double tmin, double t
 {
 	(void)st;
 	const Sphere *s = o->data;
-	double len = v3len(r->d);
-	if (!(len > 0) || max < 1)
+	double a = v3dot(r->d, r->d);
+	if (!(a > 0) || max < 1)
 		return 0;
-	Vec3 d = v3scale(r->d, 1.0 / len);
+	double ia = 1.0 / a;
 	Vec3 f = v3sub(r->o, s->c);
-	double b = v3dot(f, d);                  /* -t_ca */
-	Vec3 perp = v3madd(f, d, -b);
+	double b = v3dot(f, r->d);               /* -t_ca * a */
+	Vec3 perp = v3madd(f, r->d, -b * ia);
 	double r2 = s->r * s->r;
 	double disc = r2 - v3dot(perp, perp);
 	double tie = r2 < 1 ? 1e-10 * r2 : 1e-10;
 	if (!(disc > tie))
 		return 0;
 	double c = v3dot(f, f) - r2;
-	double q = -(b + copysign(sqrt(disc), b));
-	double t0 = q != 0 ? c / q : 0, t1 = q;
+	double q = -(b + copysign(sqrt(a * disc), b));
+	double t0 = q != 0 ? c / q : 0, t1 = q * ia;
 	if (t0 > t1) {
 		double tmp = t0;
 		t0 = t1;
 		t1 = tmp;
 	}
 	int n = 0;
-	double ts[2] = {t0 / len, t1 / len};
+	double ts[2] = {t0, t1};
 	for (int i = 0; i < 2 && n < max; i++)
 		if (ts[i] > tmin && ts[i] < tmax) {
 			out[n].t = ts[i];
@@ -81,12 +87,43 @@ static bool sphere_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return true;
 }
 
+/* The scale of t if its linear part is a rotation times a uniform scale
+ * (to rounding), else 0. */
+static double similarity_scale(const Mat4 *m)
+{
+	Vec3 c[3];
+	for (int j = 0; j < 3; j++)
+		c[j] = v3(m->m[0][j], m->m[1][j], m->m[2][j]);
+	double s2 = v3dot(c[0], c[0]);
+	if (!(s2 > 0) || !isfinite(s2))
+		return 0;
+	double tol = 1e-12 * s2;
+	if (fabs(v3dot(c[1], c[1]) - s2) > tol || fabs(v3dot(c[2], c[2]) - s2) > tol ||
+	    fabs(v3dot(c[0], c[1])) > tol || fabs(v3dot(c[0], c[2])) > tol ||
+	    fabs(v3dot(c[1], c[2])) > tol)
+		return 0;
+	return sqrt(s2);
+}
+
+static bool sphere_absorb(Scene *sc, Object *o, const Transform *t)
+{
+	double k = similarity_scale(&t->fwd);
+	if (k == 0)
+		return false;
+	Sphere *s = arena_dup(&sc->arena, o->data, sizeof *s);
+	s->c = mat_point(&t->fwd, s->c);
+	s->r *= k;
+	o->data = s;
+	return true;
+}
+
 static const ShapeOps sphere_ops = {
 	.kind = SHAPE_SPHERE,
 	.intersect = sphere_intersect,
 	.normal = sphere_normal,
 	.inside = sphere_inside,
 	.bounds = sphere_bounds,
+	.absorb = sphere_absorb,
 };
 
 Object *sphere_new(Scene *sc, Vec3 centre, double radius)
