@@ -94,13 +94,33 @@ static RGB metallic_tint(double m, Vec3 N, Vec3 L, RGB pig, RGB light)
 	           light.b * (1 + k * (pig.b - 1)));
 }
 
+/* c^e for the highlight exponents (phong_size, 1/roughness), which are
+ * mostly whole numbers: those by repeated squaring (a few multiplications
+ * instead of pow's log and exp, within a few ulps of it), others by pow. */
+static double pow_exponent(double c, double e)
+{
+	if (e >= 1 && e <= 1024 && e == (double)(int)e) {
+		unsigned n = (unsigned)e;
+		double r = 1, x = c;
+		for (;;) {
+			if (n & 1)
+				r *= x;
+			n >>= 1;
+			if (!n)
+				return r;
+			x *= x;
+		}
+	}
+	return pow(c, e);
+}
+
 RGB shade_phong(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light)
 {
 	Vec3 R = v3madd(D, N, -2 * v3dot(D, N));
 	double c = v3dot(R, L);
 	if (!(c > 0))
 		return rgb(0, 0, 0);
-	double i = (f->phong_size < 60 || c > 0.0008) ? f->phong * pow(c, f->phong_size) : 0;
+	double i = (f->phong_size < 60 || c > 0.0008) ? f->phong * pow_exponent(c, f->phong_size) : 0;
 	RGB col = f->metallic > 0 ? metallic_tint(f->metallic, N, L, pig, light) : light;
 	return rgb_scale(col, i);
 }
@@ -114,7 +134,7 @@ RGB shade_specular(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light)
 	double c = v3dot(H, N) / hl;
 	if (!(c > 0))
 		return rgb(0, 0, 0);
-	double i = f->specular * pow(c, f->roughness_exp);
+	double i = f->specular * pow_exponent(c, f->roughness_exp);
 	RGB col = f->metallic > 0 ? metallic_tint(f->metallic, N, L, pig, light) : light;
 	return rgb_scale(col, i);
 }
