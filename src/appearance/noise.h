@@ -1,0 +1,41 @@
+/* noise.h: POV-Ray 3.7's solid noise, vector noise and turbulence. */
+#ifndef SNELL_NOISE_H
+#define SNELL_NOISE_H
+
+#include <stddef.h>
+#include "base/vec.h"
+
+/* Builds the tables once (idempotent, thread-safe). Every other function
+ * here assumes it has run; parse_scene and the unit tests call it. */
+void noise_init(void);
+
+/* Scalar noise in [0,1] at p for noise_generator 1, 2 or 3. */
+double noise(Vec3 p, int generator);
+
+/* Vector noise at p (the same for every generator, as in POV-Ray). */
+Vec3 noise_vec(Vec3 p);
+
+/* Fractal sums of octaves (POV-Ray's Turbulence and DTurbulence): octave i
+ * is taken at lambda^(i-1) p with weight omega^(i-1). */
+double noise_turb(Vec3 p, int octaves, double omega, double lambda, int generator);
+Vec3 noise_turb_vec(Vec3 p, int octaves, double omega, double lambda);
+
+/* POV-Ray's wave helpers: sin(2 pi v) taken through a 1/50000 grid, and the
+ * 0-1-0 triangle of period 1. */
+double noise_cycloidal(double v);
+double noise_triangle(double v);
+
+/* The 8192-entry hash table (4096 entries, shuffled, stored twice) that the
+ * cell patterns and black_hole hash lattice points with. */
+extern unsigned short noise_hash[8192];
+
+/* POV-Ray's table of random numbers in [0,1), indexed modulo its size. */
+double noise_rand(size_t seed);
+
+/* Hash of a lattice cell, as POV-Ray's Hash3d. */
+static inline int noise_hash3(int a, int b, int c)
+{
+	return noise_hash[noise_hash[noise_hash[a & 0xfff] ^ (b & 0xfff)] ^ (c & 0xfff)];
+}
+
+#endif
