@@ -25,10 +25,12 @@ GEOMETRY_SRC = \
 	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
 	src/geometry/isosurface.c
 
-# appearance: pigments.
+# appearance: pigments, patterns and warps, POV-Ray's noise.
 APPEARANCE_SRC = \
 	src/appearance/pigment.c src/appearance/pigment.h \
-	src/appearance/image_map.c src/appearance/image_map.h
+	src/appearance/image_map.c src/appearance/image_map.h \
+	src/appearance/pattern.c src/appearance/pattern.h \
+	src/appearance/noise.c src/appearance/noise.h src/appearance/noise_rtable.inc
 
 # lang: bytes -> tokens -> directives/expressions -> scene graph.
 LANG_SRC = \
@@ -36,7 +38,8 @@ LANG_SRC = \
 	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
 	src/lang/func_compile.c src/lang/func_compile.h src/lang/parse_iso.c \
-	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c src/lang/parse_image.c src/lang/parser.h
+	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c \
+	src/lang/parse_pattern.c src/lang/parse_image.c src/lang/parser.h
 
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \
@@ -339,17 +342,23 @@ FRONT_TESTS = \
 	tests/parse/expr-operators.diag \
 	tests/parse/expr-strings.diag \
 	tests/parse/extra-brace.diag \
+	tests/parse/fractal-exponent.diag \
 	tests/parse/global-settings.diag \
 	tests/parse/keyword-in-block.diag \
 	tests/parse/lazy-used.diag \
 	tests/parse/light-radius-no-spot.diag \
 	tests/parse/lights.diag \
+	tests/parse/list-colour-map.diag \
 	tests/parse/macro-arity.diag \
 	tests/parse/macro-recursion.diag \
 	tests/parse/missing-brace.diag \
 	tests/parse/missing-include.diag \
 	tests/parse/missing-semicolon.diag \
+	tests/parse/mortar-not-brick.diag \
 	tests/parse/no-version.diag \
+	tests/parse/pattern-facets-pigment.diag \
+	tests/parse/pattern-magnet-julia.diag \
+	tests/parse/repeat-two-axes.diag \
 	tests/parse/semicolon-in-block.diag \
 	tests/parse/srgb-before-gamma.diag \
 	tests/parse/unclosed-if.diag \
@@ -358,7 +367,8 @@ FRONT_TESTS = \
 	tests/parse/unsupported-shape.diag \
 	tests/parse/version-late.diag \
 	tests/parse/version-too-new.diag \
-	tests/parse/version36.diag
+	tests/parse/version36.diag \
+	tests/parse/warp-cubic.diag
 TESTS += $(FRONT_TESTS) tests/grammar-check.sh
 # src/'s folders include only what their READMEs allow, with no cycle.
 TESTS += tests/layout-check.sh

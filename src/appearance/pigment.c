@@ -1,133 +1,109 @@
-/* pigment.c: pigment patterns (pov-semantics §9.3, §9.4).
+/* pigment.c: a pigment at a point (pov-semantics §9.3).
  *
- * A pigment maps a point to a five-channel colour. The point is taken into
- * pattern space by the pigment's own transform (which already includes the
- * transforms of the object it is attached to); list patterns (checker,
- * hexagon, brick) pick one of their sub-pigments, each evaluated again at
- * the world point with its own transform, and gradient runs its value
- * through POV-Ray's frequency/phase step and then a colour map. A missing
- * sub-pigment falls back to the pattern's default colour.
+ * A solid pigment is its colour. Any other pigment takes the world point
+ * through its warps and transforms into pattern space, asks pattern.c for
+ * the pattern's value there and looks the value up in its map: a
+ * colour_map (or a list pattern's colours) blends the two neighbouring
+ * entries in all five channels; a pigment_map (or a list pattern's
+ * pigments) evaluates the neighbouring pigments at the pattern-space point,
+ * each through its own warps, and blends those. A pattern without a map
+ * uses POV-Ray's default map for it.
  */
 #include <math.h>
 #include "appearance/image_map.h"
 #include "appearance/pigment.h"
-
-#define EPS 1e-10
+#include "appearance/pattern.h"
 
 static const Colour black = {0, 0, 0, 0, 0};
 
-static Colour solid(double r, double g, double b)
-{
-	Colour c = {r, g, b, 0, 0};
-	return c;
-}
+#define E(v, r, g, b) {v, {r, g, b, 0, 0}, NULL}
+static const MapEntry gray_map[] = {E(0, 0, 0, 0), E(1, 1, 1, 1)};
+static const MapEntry bozo_map[] = {
+	E(0.4, 1, 1, 1), E(0.4, 0, 1, 0), E(0.6, 0, 1, 0),
+	E(0.6, 0, 0, 1), E(0.8, 0, 0, 1), E(0.8, 1, 0, 0)};
+static const MapEntry wood_map[] = {E(0.6, 0.666, 0.312, 0.2), E(0.6, 0.4, 0.1333, 0.066)};
+static const MapEntry mandel_map[] = {
+	E(0.001, 0, 0, 0), E(0.001, 0, 1, 1), E(0.012, 1, 1, 0),
+	E(0.015, 1, 0, 1), E(0.1, 0, 1, 1)};
+static const MapEntry agate_map[] = {
+	E(0.0, 1, 1, 1), E(0.5, 0.95, 0.75, 0.5), E(0.5, 0.9, 0.7, 0.5),
+	E(0.6, 0.9, 0.7, 0.4), E(0.6, 1, 0.7, 0.4), E(1.0, 0.6, 0.3, 0)};
+static const MapEntry radial_map[] = {
+	E(0, 0, 1, 1), E(0.333, 1, 1, 0), E(0.666, 1, 0, 1), E(1, 0, 1, 1)};
+static const MapEntry marble_map[] = {E(0, 0.9, 0.8, 0.8), E(0.9, 0.9, 0.08, 0.08), E(0.9, 0, 0, 0)};
+static const MapEntry brick_map[] = {E(0, 0.5, 0.5, 0.5), E(1, 0.6, 0.15, 0.15)};
+static const MapEntry hex_map[] = {E(0, 0, 0, 1), E(1, 0, 1, 0), E(2, 1, 0, 0)};
+static const MapEntry cubic_map[] = {
+	E(0, 1, 0, 0), E(1, 0, 1, 0), E(1, 0, 0, 1), E(1, 1, 1, 0), E(1, 0, 1, 1), E(2, 1, 0, 1)};
+#undef E
 
-static double frac(double a)
+/* POV-Ray's Post_Pigment: the map a pattern gets when it has none. (Its
+ * default maps for the list patterns really are these, values and all.) */
+static const MapEntry *default_map(PatternKind k, int *n)
 {
-	return a - floor(a);
-}
-
-/* Parity of the cell: fmod keeps it exact at any coordinate (beyond 2^53
- * every double is an even integer), where a conversion to an integer type
- * would overflow far from the origin. */
-static int odd(double a)
-{
-	return fabs(fmod(floor(a + EPS), 2.0)) == 1.0;
-}
-
-static int checker(Vec3 p)
-{
-	return odd(p.x) ^ odd(p.y) ^ odd(p.z);
-}
-
-/* Tiling of the x-z plane with unit-side hexagons, three colours (0, 1, 2). */
-static int hexagon(Vec3 p)
-{
-	const double root3x3 = 5.196152424;     /* 3 sqrt 3 */
-	double x = fabs(p.x);
-	double z = p.z >= 0 ? p.z : root3x3 - fabs(p.z);
-	if (!isfinite(x) || !isfinite(z))
-		return 0;
-	double xs = fmod(x / 0.5, 6.0);
-	double zs = fmod(z / 0.866025404, 6.0);
-	if (xs < 0) xs += 6;
-	if (zs < 0) zs += 6;
-	int xm = (int)floor(xs), zm = (int)floor(zs);
-	if (xm > 5) xm = 5;
-	if (zm > 5) zm = 5;
-	if (xm == 0 || xm == 5) {
-		if (zm == 0 || zm == 5) return 0;
-		if (zm == 1 || zm == 2) return 1;
-		return 2;
+#define M(a) (*n = (int)(sizeof a / sizeof a[0]), a)
+	switch (k) {
+	case PAT_BOZO: return M(bozo_map);
+	case PAT_BRICK: return M(brick_map);
+	case PAT_WOOD: return M(wood_map);
+	case PAT_MANDEL: return M(mandel_map);
+	case PAT_RADIAL: return M(radial_map);
+	case PAT_AGATE: return M(agate_map);
+	case PAT_MARBLE: return M(marble_map);
+	case PAT_HEXAGON: return M(hex_map);
+	case PAT_CHECKER: *n = 2; return hex_map;
+	case PAT_SQUARE: *n = 4; return cubic_map;
+	case PAT_TRIANGULAR: case PAT_CUBIC: return M(cubic_map);
+	default: return M(gray_map);
 	}
-	if (xm == 2 || xm == 3) {
-		if (zm == 0 || zm == 1) return 2;
-		if (zm == 2 || zm == 3) return 0;
-		return 1;
-	}
-	/* xm 1 or 4: the cell is split by a diagonal */
-	double xl = xs - xm, zl = zs - zm;
-	if ((xm + zm) & 1)
-		xl = 1 - xl;
-	if (xl == 0)
-		xl = 0.0001;
-	if (zl / xl < 1) {
-		if (zm == 0 || zm == 3) return 0;
-		if (zm == 2 || zm == 5) return 1;
-		return 2;
-	}
-	if (zm == 0 || zm == 3) return 2;
-	if (zm == 2 || zm == 5) return 0;
-	return 1;
-}
-
-/* 0 = mortar, 1 = brick */
-static int brick(const Pigment *pg, Vec3 p)
-{
-	double m = pg->mortar - 2 * EPS;
-	double w = pg->brick_size.x, h = pg->brick_size.y, d = pg->brick_size.z;
-	double x = p.x + EPS + m, y = p.y + EPS + m, z = p.z + EPS + m;
-	if (frac(y / h) <= m / h)
-		return 0;
-	double row = frac(y / (2 * h));
-	if (frac(x / w) <= m / w && row <= 0.5) return 0;
-	if (frac(x / w + 0.5) <= m / w && row > 0.5) return 0;
-	if (frac(z / d) <= m / d && row > 0.5) return 0;
-	if (frac(z / d + 0.5) <= m / d && row <= 0.5) return 0;
-	return 1;
+#undef M
 }
 
 static Colour lerp(Colour a, Colour b, double f)
 {
-	Colour c = {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f,
-	            a.f + (b.f - a.f) * f, a.t + (b.t - a.t) * f};
+	Colour c = {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b),
+	            a.f + f * (b.f - a.f), a.t + f * (b.t - a.t)};
 	return c;
 }
 
-static Colour colour_map(const Pigment *p, double v)
+static Colour entry_colour(const MapEntry *e, Vec3 tp)
 {
-	if (!p->map || p->nmap == 0) {
-		double g = v < 0 ? 0 : v > 1 ? 1 : v;
-		return solid(g, g, g);
-	}
-	const MapEntry *m = p->map;
-	int n = p->nmap;
-	if (v <= m[0].value)
-		return m[0].colour;
-	if (v >= m[n - 1].value)
-		return m[n - 1].colour;
-	for (int i = 1; i < n; i++)
-		if (v < m[i].value) {
-			double span = m[i].value - m[i - 1].value;
-			double f = span > 0 ? (v - m[i - 1].value) / span : 1;
-			return lerp(m[i - 1].colour, m[i].colour, f);
-		}
-	return m[n - 1].colour;
+	return e->pigment ? pigment_eval(e->pigment, tp) : e->colour;
 }
 
-static Colour sub(const Pigment *p, int i, Vec3 wp, Colour fallback)
+/* Search_Blend_Map: the first entry at or above v and the one before it */
+static Colour lookup(const MapEntry *m, int n, double v, Vec3 tp)
 {
-	return (i < 3 && p->sub[i]) ? pigment_eval(p->sub[i], wp) : fallback;
+	const MapEntry *prev, *cur;
+	if (v >= m[n - 1].value) {
+		prev = cur = &m[n - 1];
+	} else {
+		prev = cur = &m[0];
+		while (v > cur->value)
+			prev = cur++;
+	}
+	if (v == cur->value)
+		prev = cur;
+	Colour c = entry_colour(cur, tp);
+	if (prev == cur)
+		return c;
+	Colour pc = entry_colour(prev, tp);
+	return lerp(pc, c, (v - prev->value) / (cur->value - prev->value));
+}
+
+static Colour average(const Pigment *p, Vec3 tp)
+{
+	Colour sum = black;
+	float total = 0;
+	for (int i = 0; i < p->nmap; i++) {
+		float w = (float)p->map[i].value;
+		Colour c = entry_colour(&p->map[i], tp);
+		sum.r += c.r * w; sum.g += c.g * w; sum.b += c.b * w;
+		sum.f += c.f * w; sum.t += c.t * w;
+		total += w;
+	}
+	sum.r /= total; sum.g /= total; sum.b /= total; sum.f /= total; sum.t /= total;
+	return sum;
 }
 
 Colour pigment_eval(const Pigment *p, Vec3 wp)
@@ -136,58 +112,35 @@ Colour pigment_eval(const Pigment *p, Vec3 wp)
 		return black;
 	if (p->kind == PAT_SOLID)
 		return p->colour;
-	Vec3 q = p->xf ? mat_point(&p->xf->inv, wp) : wp;
-	switch (p->kind) {
-	case PAT_CHECKER:
-		return checker(q) ? sub(p, 1, wp, solid(0, 1, 0)) : sub(p, 0, wp, solid(0, 0, 1));
-	case PAT_HEXAGON: {
-		static const Colour def[3] = {{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}, {1, 0, 0, 0, 0}};
-		int k = hexagon(q);
-		return sub(p, k, wp, def[k]);
-	}
-	case PAT_BRICK:
-		return brick(p, q) ? sub(p, 1, wp, solid(0.6, 0.15, 0.15))
-		                   : sub(p, 0, wp, solid(0.5, 0.5, 0.5));
-	case PAT_GRADIENT: {
-		double v = v3dot(q, p->gradient);
-		if (v > 1)
-			v = fmod(v, 1.0);
-		/* POV-Ray's frequency step wraps with 1.00001, so 1.0 stays 1.0 */
-		v = fmod(v * p->frequency + p->phase, 1.00001);
-		if (v < 0)
-			v -= floor(v);
-		return colour_map(p, v);
-	}
-	case PAT_IMAGE_MAP:
-		return image_map_eval(p->image, q);
-	default:
-		return p->colour;
-	}
+	Vec3 tp = pattern_warp(p, wp);
+	if (p->kind == PAT_IMAGE_MAP)
+		return image_map_eval(p->image, tp);
+	if (p->kind == PAT_AVERAGE)
+		return average(p, tp);
+	int n = p->nmap;
+	const MapEntry *m = p->map;
+	if (!m || n == 0)
+		m = default_map(p->kind, &n);
+	return lookup(m, n, pattern_eval(p, tp), tp);
 }
 
 static bool colour_transmits(Colour c)
 {
-	return c.f != 0 || c.t != 0;
+	return fabs(c.f) > 1e-10 || fabs(c.t) > 1e-10;
 }
 
 bool pigment_can_transmit(const Pigment *p)
 {
 	if (!p)
 		return false;
-	switch (p->kind) {
-	case PAT_SOLID:
+	if (p->kind == PAT_SOLID)
 		return colour_transmits(p->colour);
-	case PAT_GRADIENT:
-		for (int i = 0; i < p->nmap; i++)
-			if (colour_transmits(p->map[i].colour))
-				return true;
-		return false;
-	case PAT_IMAGE_MAP:
+	if (p->kind == PAT_IMAGE_MAP)
 		return image_map_can_transmit(p->image);
-	default:
-		for (int i = 0; i < 3; i++)
-			if (p->sub[i] && pigment_can_transmit(p->sub[i]))
-				return true;
-		return false;
+	for (int i = 0; i < p->nmap; i++) {
+		if (p->map[i].pigment ? pigment_can_transmit(p->map[i].pigment)
+		                      : colour_transmits(p->map[i].colour))
+			return true;
 	}
+	return false;
 }

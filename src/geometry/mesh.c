@@ -394,8 +394,6 @@ static void mesh_transform(Scene *s, Object *o, const Transform *t)
 				Texture *tx = arena_dup(&s->arena, src->layers[k], sizeof *tx);
 				if (tx->pigment) {
 					tx->pigment = arena_dup(&s->arena, tx->pigment, sizeof *tx->pigment);
-					if (tx->pigment->xf)
-						tx->pigment->xf = arena_dup(&s->arena, tx->pigment->xf, sizeof *tx->pigment->xf);
 					pigment_transform(s, tx->pigment, t);
 				}
 				ts->layers[k] = tx;

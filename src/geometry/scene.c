@@ -31,6 +31,8 @@ Scene *scene_new(void)
 		diag_fatal("out of memory");
 	scene_default_camera(&s->camera);
 	Settings *g = &s->settings;
+	g->noise_generator = 2;
+	g->number_of_waves = 10;
 	g->max_trace_level = 5;
 	g->adc_bailout = 1.0 / 255.0;
 	g->ambient_light = rgb(1, 1, 1);
@@ -93,9 +95,14 @@ Pigment *scene_new_pigment(Scene *s)
 	Pigment *p = arena_alloc(&s->arena, sizeof *p);
 	p->kind = PAT_SOLID;
 	p->frequency = 1;
+	p->exponent = 1;
 	p->brick_size = v3(8, 3, 4.5);
 	p->mortar = 0.5;
 	p->gradient = v3(1, 0, 0);
+	p->agate_turb = 1;
+	p->crackle_form = v3(-1, 1, 0);
+	p->crackle_metric = 2;
+	p->control0 = p->control1 = 1;
 	return p;
 }
 
@@ -172,21 +179,53 @@ Object *object_copy(Scene *s, const Object *o)
  * be the caller's own; what it points to may be shared (pigments are
  * copy-on-write, see parse_texture.c), so the transform and the
  * sub-pigments are replaced by new ones, never changed in place. */
+/* POV-Ray's Transform_Tpattern: a transform joins the outermost warp when
+ * that is a transform, else goes in front as a new one. The warp array is
+ * shared between copies of a pigment, so it is never changed in place.
+ * Sub-pigments are not touched: they see the point their parent made. */
 void pigment_transform(Scene *s, Pigment *p, const Transform *t)
 {
 	if (!p)
 		return;
 	Transform *xf = arena_alloc(&s->arena, sizeof *xf);
-	if (!p->xf)
-		*xf = *t;
-	else
-		xf_compose(xf, p->xf, t);
-	p->xf = xf;
-	for (int i = 0; i < 3; i++)
-		if (p->sub[i]) {
-			p->sub[i] = arena_dup(&s->arena, p->sub[i], sizeof *p->sub[i]);
-			pigment_transform(s, p->sub[i], t);
-		}
+	if (p->nwarps && p->warps[0].kind == WARP_TRANSFORM) {
+		xf_compose(xf, p->warps[0].xf, t);
+		Warp *w = arena_alloc(&s->arena, sizeof *w * (size_t)p->nwarps);
+		memcpy(w, p->warps, sizeof *w * (size_t)p->nwarps);
+		w[0].xf = xf;
+		p->warps = w;
+		return;
+	}
+	*xf = *t;
+	Warp nw = {.kind = WARP_TRANSFORM, .xf = xf};
+	pigment_add_warp(s, p, &nw);
+}
+
+void pigment_add_warp(Scene *s, Pigment *p, const Warp *w)
+{
+	Warp *nw = arena_alloc(&s->arena, sizeof *nw * (size_t)(p->nwarps + 1));
+	nw[0] = *w;
+	if (p->nwarps)
+		memcpy(nw + 1, p->warps, sizeof *nw * (size_t)p->nwarps);
+	p->warps = nw;
+	p->nwarps++;
+}
+
+Warp *pigment_classic_turb(Scene *s, Pigment *p)
+{
+	if (p->nwarps && p->warps[p->nwarps - 1].kind == WARP_CLASSIC_TURB) {
+		Warp *nw = arena_alloc(&s->arena, sizeof *nw * (size_t)p->nwarps);
+		memcpy(nw, p->warps, sizeof *nw * (size_t)p->nwarps);
+		p->warps = nw;
+		return &nw[p->nwarps - 1];
+	}
+	Warp *nw = arena_alloc(&s->arena, sizeof *nw * (size_t)(p->nwarps + 1));
+	if (p->nwarps)
+		memcpy(nw, p->warps, sizeof *nw * (size_t)p->nwarps);
+	nw[p->nwarps] = (Warp){.kind = WARP_CLASSIC_TURB, .octaves = 6, .omega = 0.5, .lambda = 2};
+	p->warps = nw;
+	p->nwarps++;
+	return &nw[p->nwarps - 1];
 }
 
 static void stack_transform(Scene *s, TextureStack *ts, const Transform *t)

@@ -19,30 +19,84 @@
 
 typedef enum {
 	PAT_SOLID,      /* colour */
-	PAT_CHECKER,    /* list pattern: sub[0], sub[1] */
-	PAT_HEXAGON,    /* list pattern: sub[0..2] */
-	PAT_BRICK,      /* list pattern: sub[0] mortar, sub[1] brick */
-	PAT_GRADIENT,   /* colour_map over P.gradient */
+	/* list patterns: map entries 0, 1, ... hold the colours or pigments */
+	PAT_CHECKER, PAT_HEXAGON, PAT_BRICK, PAT_SQUARE, PAT_TRIANGULAR, PAT_CUBIC,
+	/* patterns with a colour_map or pigment_map */
+	PAT_GRADIENT, PAT_AGATE, PAT_BOXED, PAT_BOZO, PAT_BUMPS, PAT_CELLS,
+	PAT_CRACKLE, PAT_CYLINDRICAL, PAT_DENTS, PAT_GRANITE, PAT_LEOPARD,
+	PAT_MARBLE, PAT_ONION, PAT_PLANAR, PAT_QUILTED, PAT_RADIAL, PAT_RIPPLES,
+	PAT_SPHERICAL, PAT_SPIRAL1, PAT_SPIRAL2, PAT_SPOTTED, PAT_WAVES, PAT_WOOD,
+	PAT_WRINKLES, PAT_MANDEL, PAT_JULIA, PAT_MAGNET1M, PAT_MAGNET1J,
+	PAT_MAGNET2M, PAT_MAGNET2J,
+	PAT_AVERAGE,    /* the weighted mean of the pigment_map's pigments */
 	PAT_IMAGE_MAP,  /* image: appearance/image_map.h */
 } PatternKind;
 
 struct ImageMap;
 
-typedef struct { double value; Colour colour; } MapEntry;
+typedef enum { WAVE_RAMP, WAVE_TRIANGLE, WAVE_SINE, WAVE_SCALLOP, WAVE_CUBIC, WAVE_POLY } WaveKind;
+
+/* A warp, or a transform, applied to the point before the pattern. */
+typedef enum {
+	WARP_TRANSFORM,      /* xf (its inverse is applied) */
+	WARP_TURB,           /* warp { turbulence } */
+	WARP_CLASSIC_TURB,   /* the pigment's own turbulence: always the innermost */
+	WARP_REPEAT, WARP_BLACK_HOLE, WARP_PLANAR, WARP_CYLINDRICAL,
+	WARP_SPHERICAL, WARP_TOROIDAL, WARP_CUBIC,
+} WarpKind;
+
+typedef struct {
+	WarpKind kind;
+	const Transform *xf;           /* WARP_TRANSFORM */
+	Vec3 turb;                     /* turbulence amount */
+	int octaves;                   /* 6 */
+	double omega, lambda;          /* 0.5, 2 */
+	int axis;                      /* repeat: 0..2 */
+	double width;                  /* repeat */
+	Vec3 offset, flip;             /* repeat (flip: +-1 per axis) */
+	Vec3 centre;                   /* black_hole */
+	double radius, strength, falloff;
+	bool inverse, bh_repeat, uncertain;
+	Vec3 repeat_vec, uncertainty;
+	Vec3 orientation;              /* mapping warps, default <0,0,1> */
+	double dist_exp, major_radius, plane_offset;
+} Warp;
+
+/* One entry of a colour_map, pigment_map or list pattern. */
+typedef struct MapEntry {
+	double value;
+	Colour colour;
+	const struct Pigment *pigment; /* non-NULL: a pigment_map entry */
+} MapEntry;
 
 typedef struct Pigment {
 	PatternKind kind;
 	Colour colour;                 /* PAT_SOLID */
-	struct Pigment *sub[3];        /* list patterns */
-	int nsub;
-	MapEntry *map;                 /* colour_map, NULL = black->white */
+	/* the point's way into pattern space, outermost first (POV-Ray's list
+	 * order): each new transform or warp goes in front */
+	const Warp *warps;
+	int nwarps;
+	const MapEntry *map;           /* NULL = the pattern's default map */
 	int nmap;
+	int nsub;                      /* list patterns: how many entries */
+	double frequency, phase;       /* defaults 1, 0; frequency 0 skips the step */
+	WaveKind wave;
+	double exponent;               /* poly_wave, default 1 */
+	int noise_generator;           /* 0 = global_settings' */
 	Vec3 gradient;                 /* normalised */
-	double frequency, phase;       /* defaults 1, 0 */
 	Vec3 brick_size;               /* default <8,3,4.5> */
 	double mortar;                 /* default 0.5 */
+	double agate_turb;             /* default 1 */
+	Vec3 crackle_form;             /* default <-1,1,0> */
+	double crackle_metric, crackle_offset;
+	bool crackle_solid;
+	double control0, control1;     /* quilted, 1 and 1 */
+	int arms;                      /* spiral1/2 */
+	int iterations, fractal_exponent;
+	int interior_type, exterior_type;
+	double ifactor, efactor;
+	double julia_x, julia_y;
 	const struct ImageMap *image;  /* PAT_IMAGE_MAP */
-	Transform *xf;                 /* pattern space; NULL = identity */
 } Pigment;
 
 /* ---- finish, texture, interior ---------------------------------------- */
@@ -198,6 +252,8 @@ typedef struct Settings {
 	double version;                /* effective language version, e.g. 3.7 (3.62 without #version) */
 	bool version_seen;
 	Colour background;             /* default black, transmit 1 */
+	int noise_generator;           /* default 2 */
+	int number_of_waves;           /* default 10 */
 } Settings;
 
 typedef struct Scene {
@@ -235,6 +291,11 @@ Object *object_copy(Scene *s, const Object *o);
 /* Apply a transform to an object and to any textures already attached. */
 void object_transform(Scene *s, Object *o, const Transform *t);
 void pigment_transform(Scene *s, Pigment *p, const Transform *t);
+/* Put w in front of p's warps (it becomes the outermost). */
+void pigment_add_warp(Scene *s, Pigment *p, const Warp *w);
+/* p's classic turbulence (the innermost warp), made if p has none; p's
+ * warp array is copied first, so the result may be changed. */
+Warp *pigment_classic_turb(Scene *s, Pigment *p);
 /* Move a light's position, target and area-light axes by t. */
 void light_transform(Light *l, const Transform *t);
 

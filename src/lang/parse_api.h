@@ -1,6 +1,6 @@
-/* parse_api.h: what the statement parsers share (parser.c, parse_texture.c,
- * parse_shapes.c). Each parse function is named after its grammar rule in
- * grammar/pov.ebnf. */
+/* parse_api.h: what the statement parsers share (parser.c, parse_shapes.c,
+ * parse_texture.c, parse_pattern.c). Each parse function is named after its
+ * grammar rule in grammar/pov.ebnf. */
 #ifndef SNELL_PARSE_API_H
 #define SNELL_PARSE_API_H
 
@@ -50,11 +50,11 @@ Value *parse_ident_value(Parse *p, const PTok *id, ValKind want);
 bool parse_transform_item(Parse *p, Transform *t);
 void parse_transform_block(Parse *p, Transform *out);
 
-/* Textures (parse_texture.c). Each starts from `base` (NULL = the scene's
- * default) and returns it as it is when the block changes nothing, or a
- * new value: they are copy-on-write, and nothing that may be shared (a
- * declared value, the default, another object's texture) is ever modified
- * in place. The _copy functions are shallow copies to modify. */
+/* Textures (parse_texture.c; pigments and colour maps: parse_pattern.c).
+ * Each starts from `base` (NULL = the scene's default) and returns it as
+ * it is when the block changes nothing, or a new value: they are
+ * copy-on-write, and nothing that may be shared (a declared value, the
+ * default, another object's texture) is ever modified in place. The _copy functions are shallow copies to modify. */
 Pigment *parse_pigment(Parse *p, const Pigment *base);
 Finish *parse_finish(Parse *p, const Finish *base);
 Interior *parse_interior(Parse *p, const Interior *base);

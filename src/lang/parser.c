@@ -12,6 +12,7 @@
 #include "lang/parser.h"
 #include "lang/parse_api.h"
 #include "lang/func_compile.h"
+#include "appearance/pattern.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -577,9 +578,23 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 		case KW_CHARSET:
 			tok_next(p);
 			break;
-		case KW_NOISE_GENERATOR:
+		case KW_NOISE_GENERATOR: {
+			SrcLoc at = tok_peek(p)->t.loc;
+			int g = expr_to_int(expr_float(p));
+			if (g < 1 || g > 3)
+				diag_error(at, "noise_generator must be 1, 2 or 3");
+			s->noise_generator = g;
+			break;
+		}
+		case KW_NUMBER_OF_WAVES: {
+			SrcLoc at = tok_peek(p)->t.loc;
+			int n = expr_to_int(expr_float(p));
+			if (n < 1)
+				diag_error(at, "number_of_waves must be at least 1");
+			s->number_of_waves = n;
+			break;
+		}
 		case KW_MAX_INTERSECTIONS:
-		case KW_NUMBER_OF_WAVES:
 			expr_float(p);
 			break;
 		default:
@@ -1022,6 +1037,7 @@ Scene *parse_scene(const Options *opt)
 	if (scene->nobjects == 0)
 		diag_warning(p->prev.loc, "no objects in scene");
 	finish_settings(p);
+	pattern_set_globals(scene->settings.noise_generator, scene->settings.number_of_waves);
 	diag_recovery = saved;
 	dir_free(p);
 	free(p);

@@ -1,0 +1,737 @@
+/* pattern.c: POV-Ray 3.7's patterns, warps and wave shapes.
+ *
+ * A pattern turns a point into a number, usually in [0,1], in three steps
+ * (pov-semantics §9.3): the point goes through the pigment's warps and
+ * transforms, outermost first, into pattern space (pattern_warp); the
+ * pattern function gives a raw value; frequency, phase and the wave type
+ * shape it (pattern_eval). The colour map lookup is pigment.c's.
+ *
+ * Each pattern is written from POV-Ray's definition, keeping the order of
+ * its arithmetic where the picture depends on the last bit (noise-based
+ * patterns feed colour maps with sharp steps). A pigment's own turbulence
+ * is its innermost warp; marble, wood, agate and the spirals also read it
+ * to add turbulence to their value instead of (marble, wood) or besides
+ * displacing the point, as POV-Ray does. Everything here is a pure
+ * function of the point and the pigment.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include "appearance/pattern.h"
+#include "appearance/noise.h"
+
+#define EPS 1e-10
+#define PI 3.1415926535897932384626
+#define COORD_LIMIT 1.0e17
+#define MAX_WAVES 1000
+
+static int default_noise = 2;
+static int nwaves = 10;
+static Vec3 wave_src[MAX_WAVES];
+static double wave_freq[MAX_WAVES];
+
+void pattern_set_globals(int noise_generator, int number_of_waves)
+{
+	noise_init();
+	default_noise = noise_generator >= 1 && noise_generator <= 3 ? noise_generator : 2;
+	if (number_of_waves < 1)
+		number_of_waves = 1;
+	if (number_of_waves > MAX_WAVES)
+		number_of_waves = MAX_WAVES;
+	nwaves = number_of_waves;
+	/* POV-Ray's Initialize_Waves: sources from the vector noise along x,
+	 * frequencies from its linear congruential sequence */
+	unsigned s = (unsigned)-560851967;
+	for (int i = 0; i < nwaves; i++) {
+		wave_src[i] = v3norm(noise_vec(v3((double)i, 0, 0)));
+		s = s * 1812433253u + 12345u;
+		wave_freq[i] = (double)((int)(s >> 16) & 0x7FFF) * 0.000030518509476 + 0.01;
+	}
+}
+
+static int gen(const Pigment *p)
+{
+	return p->noise_generator ? p->noise_generator : default_noise;
+}
+
+/* ---- warps ------------------------------------------------------------ */
+
+/* The mapping warps put their (u, v, distance) either as (x, y, z) or, for
+ * another orientation, rotated the way POV-Ray's warps do. */
+static Vec3 orient(Vec3 o, double x, double y, double z)
+{
+	if (o.x == 0.0 && o.y == 0.0 && o.z == 1.0)
+		return v3(x, y, z);
+	return v3(o.x * z + o.y * x + o.z * x,
+	          o.x * y + o.y * -z + o.z * y,
+	          o.x * -x + o.y * y + o.z * z);
+}
+
+/* angle of (x, z) from +x, in turns [0,1) */
+static double turns(double x, double z, double len)
+{
+	double theta;
+	if (z == 0.0)
+		theta = x > 0 ? 0.0 : PI;
+	else {
+		theta = acos(x / len);
+		if (z < 0.0)
+			theta = 2 * PI - theta;
+	}
+	return theta;
+}
+
+static Vec3 warp_planar(const Warp *w, Vec3 p)
+{
+	return orient(w->orientation, p.x, p.y, w->plane_offset);
+}
+
+static Vec3 warp_cylindrical(const Warp *w, Vec3 p)
+{
+	double len = sqrt(p.x * p.x + p.z * p.z);
+	if (len == 0.0)
+		return p;
+	double theta = turns(p.x, p.z, len) / (2 * PI);
+	if (w->dist_exp == 1.0)
+		theta *= len;
+	else if (w->dist_exp != 0.0)
+		theta *= pow(len, w->dist_exp);
+	return orient(w->orientation, theta, p.y, len);
+}
+
+static Vec3 warp_spherical(const Warp *w, Vec3 p)
+{
+	double dist = sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+	if (dist == 0.0)
+		return p;
+	double x = p.x / dist, y = p.y / dist, z = p.z / dist;
+	double phi = 0.5 + asin(y) / PI;
+	double len = sqrt(x * x + z * z), theta = 0;
+	if (len != 0.0)
+		theta = turns(x, z, len) / (2 * PI);
+	if (w->dist_exp == 1.0) {
+		theta *= dist;
+		phi *= dist;
+	} else if (w->dist_exp != 0.0) {
+		theta *= pow(dist, w->dist_exp);
+		phi *= pow(dist, w->dist_exp);
+	}
+	return orient(w->orientation, theta, phi, dist);
+}
+
+static Vec3 warp_toroidal(const Warp *w, Vec3 p)
+{
+	double x = p.x, y = p.y, z = p.z;
+	double len = sqrt(x * x + z * z);
+	if (len == 0.0)
+		return p;
+	double theta = 0.0 - turns(x, z, len);
+	x = len - w->major_radius;
+	len = sqrt(x * x + y * y);
+	double phi = acos(-x / len);
+	if (y > 0.0)
+		phi = 2 * PI - phi;
+	theta /= -(2 * PI);
+	phi /= 2 * PI;
+	if (w->dist_exp == 1.0) {
+		theta *= len;
+		phi *= len;
+	} else if (w->dist_exp != 0.0) {
+		theta *= pow(len, w->dist_exp);
+		phi *= pow(len, w->dist_exp);
+	}
+	return orient(w->orientation, theta, phi, len);
+}
+
+static double comp(Vec3 v, int i)
+{
+	return i == 0 ? v.x : i == 1 ? v.y : v.z;
+}
+
+static void set_comp(Vec3 *v, int i, double a)
+{
+	if (i == 0) v->x = a;
+	else if (i == 1) v->y = a;
+	else v->z = a;
+}
+
+static Vec3 warp_repeat(const Warp *w, Vec3 p)
+{
+	/* POV-Ray keeps the block number in single precision */
+	float blk = (float)floor(comp(p, w->axis) / w->width);
+	Vec3 r = p;
+	set_comp(&r, w->axis, comp(p, w->axis) - blk * w->width);
+	if ((int)blk & 1) {
+		r = v3(r.x * w->flip.x, r.y * w->flip.y, r.z * w->flip.z);
+		if (comp(w->flip, w->axis) < 0)
+			set_comp(&r, w->axis, w->width + comp(r, w->axis));
+	}
+	return v3(r.x + blk * w->offset.x, r.y + blk * w->offset.y, r.z + blk * w->offset.z);
+}
+
+static int block(double a, double rep)
+{
+	return rep >= EPS ? (int)floor(a / rep) : 0;
+}
+
+static Vec3 warp_black_hole(const Warp *w, Vec3 p)
+{
+	Vec3 c = w->centre;
+	if (w->bh_repeat) {
+		int bx = block(p.x, w->repeat_vec.x), by = block(p.y, w->repeat_vec.y),
+		    bz = block(p.z, w->repeat_vec.z);
+		if (w->uncertain) {
+			int seed = noise_hash3(bx, by, bz);
+			c.x += noise_rand((size_t)seed) * w->uncertainty.x;
+			c.y += noise_rand((size_t)seed + 1) * w->uncertainty.y;
+			c.z += noise_rand((size_t)seed + 2) * w->uncertainty.z;
+		}
+		c.x += w->repeat_vec.x * bx;
+		c.y += w->repeat_vec.y * by;
+		c.z += w->repeat_vec.z * bz;
+	}
+	Vec3 d = v3sub(p, c);
+	double len = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+	if (len >= w->radius)
+		return p;
+	len = (w->radius - len) / w->radius;
+	double s = pow(len, w->falloff) * w->strength;
+	if (s > 1.0)
+		s = 1.0;
+	d = v3scale(d, w->inverse ? -s : s);
+	return v3add(p, d);
+}
+
+static Vec3 warp_turb(const Warp *w, Vec3 p)
+{
+	/* agate's turbulence holds only octaves, omega and lambda */
+	if (w->turb.x == 0 && w->turb.y == 0 && w->turb.z == 0)
+		return p;
+	Vec3 t = noise_turb_vec(p, w->octaves, w->omega, w->lambda);
+	return v3(p.x + t.x * w->turb.x, p.y + t.y * w->turb.y, p.z + t.z * w->turb.z);
+}
+
+static double clampc(double a)
+{
+	return a > COORD_LIMIT ? COORD_LIMIT : a < -COORD_LIMIT ? -COORD_LIMIT : a;
+}
+
+Vec3 pattern_warp(const Pigment *p, Vec3 wp)
+{
+	Vec3 q = wp;
+	for (int i = 0; i < p->nwarps; i++) {
+		const Warp *w = &p->warps[i];
+		switch (w->kind) {
+		case WARP_TRANSFORM: q = mat_point(&w->xf->inv, q); break;
+		case WARP_CLASSIC_TURB:
+			/* marble and wood add their turbulence to the value instead */
+			if (p->kind == PAT_MARBLE || p->kind == PAT_WOOD)
+				break;
+			q = warp_turb(w, q);
+			break;
+		case WARP_TURB: q = warp_turb(w, q); break;
+		case WARP_REPEAT: q = warp_repeat(w, q); break;
+		case WARP_BLACK_HOLE: q = warp_black_hole(w, q); break;
+		case WARP_PLANAR: q = warp_planar(w, q); break;
+		case WARP_CYLINDRICAL: q = warp_cylindrical(w, q); break;
+		case WARP_SPHERICAL: q = warp_spherical(w, q); break;
+		case WARP_TOROIDAL: q = warp_toroidal(w, q); break;
+		case WARP_CUBIC: break;
+		}
+	}
+	return v3(clampc(q.x), clampc(q.y), clampc(q.z));
+}
+
+/* ---- patterns --------------------------------------------------------- */
+
+/* the classic turbulence, when it is the innermost warp */
+static const Warp *classic(const Pigment *p)
+{
+	if (p->nwarps && p->warps[p->nwarps - 1].kind == WARP_CLASSIC_TURB)
+		return &p->warps[p->nwarps - 1];
+	return NULL;
+}
+
+static double turb_value(const Pigment *p, Vec3 q)
+{
+	const Warp *t = classic(p);
+	return t ? t->turb.x * noise_turb(q, t->octaves, t->omega, t->lambda, gen(p)) : 0.0;
+}
+
+/* POV-Ray's density clip: 1 - r inside [0,1], 1 below, 0 above */
+static double clip_density(double r)
+{
+	return r < 0.0 ? 1.0 : r > 1.0 ? 0.0 : 1.0 - r;
+}
+
+/* floor(a) as an int the way POV-Ray converts it (x86: INT_MIN out of range) */
+static int ifloor(double a)
+{
+	double f = floor(a);
+	if (!(f > -2147483649.0 && f < 2147483648.0))
+		return (int)0x80000000u;
+	return (int)f;
+}
+
+static double agate(const Pigment *p, Vec3 q)
+{
+	const Warp *t = classic(p);
+	double turb = p->agate_turb * (t ? noise_turb(q, t->octaves, t->omega, t->lambda, gen(p))
+	                                 : noise_turb(q, 6, 0.5, 2, gen(p)));
+	double v = 0.5 * (noise_cycloidal(1.3 * turb + 1.1 * q.z) + 1.0);
+	if (v < 0.0)
+		return 0.0;
+	v = v < 1.0 ? v : 1.0;
+	return pow(v, 0.77);
+}
+
+static double frac_pos(double a)
+{
+	/* a - (int)a, wrapped into [0,1) as POV-Ray's brick does */
+	double f = a - (double)(long long)a;
+	return f < 0.0 ? f + 1.0 : f;
+}
+
+static double brick(const Pigment *p, Vec3 q)
+{
+	/* POV-Ray stores the mortar less 2e-10 in single precision */
+	double m = (double)(float)(p->mortar - EPS * 2.0);
+	double fudge = EPS + m;
+	double x = q.x + fudge, y = q.y + fudge, z = q.z + fudge;
+	double w = p->brick_size.x, h = p->brick_size.y, d = p->brick_size.z;
+	if (frac_pos(y / h) <= m / h)
+		return 0.0;
+	double row = frac_pos((y / h) * 0.5);
+	if (frac_pos(x / w) <= m / w && row <= 0.5) return 0.0;
+	if (frac_pos(x / w + 0.5) <= m / w && row > 0.5) return 0.0;
+	if (frac_pos(z / d) <= m / d && row > 0.5) return 0.0;
+	if (frac_pos(z / d + 0.5) <= m / d && row <= 0.5) return 0.0;
+	return 1.0;
+}
+
+static double checker(Vec3 q)
+{
+	/* the parity of a sum of floors, exact far from the origin too */
+	double s = floor(q.x + EPS) + floor(q.y + EPS) + floor(q.z + EPS);
+	return fabs(fmod(s, 2.0)) == 1.0 ? 1.0 : 0.0;
+}
+
+static double hexagon(Vec3 q)
+{
+	double x = fabs(q.x);
+	double z = q.z < 0.0 ? 5.196152424 - fabs(q.z) : q.z;
+	if (!isfinite(x) || !isfinite(z))
+		return 0;
+	double xs = x / 0.5, zs = z / 0.866025404;
+	xs -= floor(xs / 6.0) * 6.0;
+	zs -= floor(zs / 6.0) * 6.0;
+	int xm = (int)floor(xs) % 6, zm = (int)floor(zs) % 6;
+	switch (xm) {
+	case 0: case 5:
+		return zm == 0 || zm == 5 ? 0 : zm <= 2 ? 1 : 2;
+	case 2: case 3:
+		return zm <= 1 ? 2 : zm <= 3 ? 0 : 1;
+	default: {
+		double xl = xs - xm, zl = zs - zm;
+		if ((xm + zm) % 2 == 1)
+			xl = 1.0 - xl;
+		if (xl == 0.0)
+			xl = 0.0001;
+		if (zl / xl < 1.0)
+			return zm == 0 || zm == 3 ? 0 : zm == 2 || zm == 5 ? 1 : 2;
+		return zm == 0 || zm == 3 ? 2 : zm == 2 || zm == 5 ? 0 : 1;
+	}
+	}
+}
+
+static double square(Vec3 q)
+{
+	int x = ifloor(q.x) & 1, z = ifloor(q.z) & 1;
+	return x ? (z ? 2.0 : 3.0) : (z ? 1.0 : 0.0);
+}
+
+static double cubic(Vec3 q)
+{
+	double x = q.x, y = q.y, z = q.z, ax = fabs(x), ay = fabs(y), az = fabs(z);
+	if (x >= 0 && x >= ay && x >= az) return 0.0;
+	if (y >= 0 && y >= ax && y >= az) return 1.0;
+	if (z >= 0 && z >= ax && z >= ay) return 2.0;
+	if (x < 0 && x <= -ay && x <= -az) return 3.0;
+	if (y < 0 && y <= -ax && y <= -az) return 4.0;
+	return 5.0;
+}
+
+static double triangular(Vec3 q)
+{
+	const double r3 = 1.7320508075688772935274463415059, r3_2 = 0.86602540378443864676372317075294;
+	double xs = q.x - 3.0 * floor(q.x / 3.0);
+	double zs = q.z - r3 * floor(q.z / r3);
+	int a = (int)floor(xs);
+	xs -= a;
+	int b = zs < r3_2 ? 0 : 1;
+	if (b)
+		zs = r3 - zs;
+	double k = 1.0 - xs, v = 1.0;
+	if (xs != 0.0 && k != 0.0) {
+		int c = (zs / xs < r3 ? 1 : 0) + (zs / k < r3 ? 2 : 0);
+		v = c == 3 ? 0.0 : c == 2 ? 1.0 : 3.0;
+	}
+	int mask = (int)v;
+	v = (mask & 1) ? fmod(v + 2.0 * a, 6.0) : fmod(6.0 + v - 2.0 * a, 6.0);
+	if (b)
+		v = 5.0 - v;
+	return v;
+}
+
+static double cells(Vec3 q)
+{
+	int h = noise_hash3(ifloor(q.x + EPS), ifloor(q.y + EPS), ifloor(q.z + EPS));
+	double v = noise_rand((size_t)h);
+	return v < 1.0 ? v : 1.0;
+}
+
+/* crackle: the 81 cells within a "knight move" of the point's cell */
+static double crackle_dist(const Pigment *p, Vec3 d)
+{
+	double m = p->crackle_metric;
+	if (m == 2)
+		return d.x * d.x + d.y * d.y + d.z * d.z;
+	if (m == 1)
+		return fabs(d.x) + fabs(d.y) + fabs(d.z);
+	return pow(fabs(d.x), m) + pow(fabs(d.y), m) + pow(fabs(d.z), m);
+}
+
+static double crackle(const Pigment *p, Vec3 q)
+{
+	int fx = ifloor(q.x - EPS), fy = ifloor(q.y - EPS), fz = ifloor(q.z - EPS);
+	Vec3 pts[81];
+	int n = 0;
+	for (int ax = -2; ax <= 2; ax++)
+		for (int ay = -2; ay <= 2; ay++)
+			for (int az = -2; az <= 2; az++) {
+				if ((abs(ax) == 2) + (abs(ay) == 2) + (abs(az) == 2) > 1)
+					continue;
+				int cx = fx + ax, cy = fy + ay, cz = fz + az;
+				size_t seed = (size_t)noise_hash3(cx, cy, cz);
+				pts[n++] = v3(cx + noise_rand(seed), cy + noise_rand(seed + 1),
+				              cz + noise_rand(seed + 2));
+			}
+	/* the three nearest, kept sorted: m1 <= m2 <= m3 */
+	double m1 = crackle_dist(p, v3sub(pts[0], q));
+	double m2 = crackle_dist(p, v3sub(pts[1], q));
+	double m3 = crackle_dist(p, v3sub(pts[2], q)), t;
+	int best = 0;
+	if (m2 < m1) { t = m1; m1 = m2; m2 = t; best = 1; }
+	if (m3 < m1) { t = m1; m1 = m3; m3 = t; best = 2; }
+	if (m3 < m2) { t = m2; m2 = m3; m3 = t; }
+	for (int i = 3; i < 81; i++) {
+		double s = crackle_dist(p, v3sub(pts[i], q));
+		if (s < m1) {
+			m3 = m2;
+			m2 = m1;
+			m1 = s;
+			best = i;
+		} else if (s < m2) {
+			m3 = m2;
+			m2 = s;
+		} else if (s < m3) {
+			m3 = s;
+		}
+	}
+	double metric = p->crackle_metric, off = p->crackle_offset;
+	if (off != 0) {
+		double o = metric == 2 ? off * off : metric == 1 ? off : pow(off, metric);
+		m1 += o;
+		m2 += o;
+		m3 += o;
+	}
+	Vec3 f = p->crackle_form;
+	if (p->crackle_solid)
+		t = noise(pts[best], gen(p));
+	else if (metric == 2)
+		t = f.x * sqrt(m1) + f.y * sqrt(m2) + f.z * sqrt(m3);
+	else if (metric == 1)
+		t = f.x * m1 + f.y * m2 + f.z * m3;
+	else
+		t = f.x * pow(m1, 1.0 / metric) + f.y * pow(m2, 1.0 / metric) + f.z * pow(m3, 1.0 / metric);
+	return t > 1.0 ? 1.0 : t < 0.0 ? 0.0 : t;
+}
+
+static double granite(const Pigment *p, Vec3 q)
+{
+	int g = gen(p);
+	double sum = 0.0, freq = 1.0;
+	Vec3 t1 = v3scale(q, 4.0);
+	for (int i = 0; i < 6; freq *= 2.0, i++) {
+		Vec3 t2 = v3scale(t1, freq);
+		double t;
+		if (g == 1) {
+			t = fabs(0.5 - noise(t2, g));
+		} else {
+			t = fabs(1.0 - 2.0 * noise(t2, g));
+			if (t > 0.5)
+				t = 0.5;
+		}
+		sum += t / freq;
+	}
+	return sum;
+}
+
+static double leopard(Vec3 q)
+{
+	double v = (sin(q.x) + sin(q.y) + sin(q.z)) / 3.0;
+	return v * v;
+}
+
+static double quilt_cubic(double t, double p1, double p2)
+{
+	double it = 1 - t, it2 = it * it, t2 = t * t, t3 = t * t2;
+	return (t3 + 3.0 * t * it2 * p1 + 3.0 * t2 * it * p2) * 1.154700538;
+}
+
+/* POV-Ray's FLOOR: floor mirrored so that -0.5 gives -1 */
+static double pfloor(double a)
+{
+	return a >= 0.0 ? floor(a) : (0.0 - floor(0.0 - a) - 1.0);
+}
+
+static double quilted(const Pigment *p, Vec3 q)
+{
+	Vec3 v = v3(q.x - pfloor(q.x) - 0.5, q.y - pfloor(q.y) - 0.5, q.z - pfloor(q.z) - 0.5);
+	double t = sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+	t = quilt_cubic(t, p->control0, p->control1);
+	v = v3scale(v, t);
+	return (fabs(v.x) + fabs(v.y) + fabs(v.z)) / 3.0;
+}
+
+static double radial(Vec3 q)
+{
+	if (fabs(q.x) < 0.001 && fabs(q.z) < 0.001)
+		return 0.25;
+	return 0.25 + (atan2(q.x, q.z) + PI) / (2 * PI);
+}
+
+static double ripples(const Pigment *p, Vec3 q)
+{
+	double sum = 0.0;
+	for (int i = 0; i < nwaves; i++) {
+		Vec3 d = v3sub(q, wave_src[i]);
+		double len = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+		if (len == 0.0)
+			len = 1.0;
+		sum += noise_cycloidal(len * p->frequency + p->phase);
+	}
+	return 0.5 * (1.0 + sum / (double)nwaves);
+}
+
+static double waves(const Pigment *p, Vec3 q)
+{
+	double sum = 0.0;
+	for (int i = 0; i < nwaves; i++) {
+		Vec3 d = v3sub(q, wave_src[i]);
+		double len = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+		if (len == 0.0)
+			len = 1.0;
+		sum += noise_cycloidal(len * p->frequency * wave_freq[i] + p->phase) / wave_freq[i];
+	}
+	return 0.2 * (2.5 + sum / (double)nwaves);
+}
+
+static double spiral_angle(double x, double y, double rad)
+{
+	if (rad == 0.0)
+		return 0.0;
+	return x < 0.0 ? 3.0 * (PI / 2) - asin(y / rad) : (PI / 2) + asin(y / rad);
+}
+
+static double spiral1(const Pigment *p, Vec3 q)
+{
+	double turb = turb_value(p, q);
+	double rad = sqrt(q.x * q.x + q.y * q.y);
+	double phi = spiral_angle(q.x, q.y, rad);
+	return q.z + rad + (double)p->arms * phi / (2 * PI) + turb;
+}
+
+static double spiral2(const Pigment *p, Vec3 q)
+{
+	double turb = turb_value(p, q);
+	double rad = sqrt(q.x * q.x + q.y * q.y);
+	double phi = spiral_angle(q.x, q.y, rad);
+	turb = noise_triangle(q.z + rad + (double)p->arms * phi / (2 * PI) + turb);
+	return noise_triangle(rad) + turb;
+}
+
+static double wood(const Pigment *p, Vec3 q)
+{
+	const Warp *t = classic(p);
+	double px = 0, py = 0;
+	if (t) {
+		Vec3 wt = noise_turb_vec(q, t->octaves, t->omega, t->lambda);
+		px = noise_cycloidal((q.x + wt.x) * t->turb.x);
+		py = noise_cycloidal((q.y + wt.y) * t->turb.y);
+	}
+	px += q.x;
+	py += q.y;
+	return sqrt(px * px + py * py);
+}
+
+static double wrinkles(const Pigment *p, Vec3 q)
+{
+	int g = gen(p);
+	double lambda = 2.0, omega = 0.5, v;
+	if (g > 1) {
+		double n = noise(q, g) * 2.0 - 0.5;
+		v = n < 0 ? 0 : n > 1 ? 1 : n;
+	} else {
+		v = noise(q, g);
+	}
+	for (int i = 1; i < 10; i++) {
+		Vec3 t = v3scale(q, lambda);
+		if (g > 1) {
+			double n = noise(t, g) * 2.0 - 0.5;
+			v += omega * (n < 0 ? 0 : n > 1 ? 1 : n);
+		} else {
+			v += omega * noise(t, g);
+		}
+		lambda *= 2.0;
+		omega *= 0.5;
+	}
+	return v / 2.0;
+}
+
+/* fractals: the colour of an escaping or of a captured orbit */
+static double fractal_exterior(const Pigment *p, int iters, double a, double b)
+{
+	double f = p->efactor;
+	switch (p->exterior_type) {
+	case 0: return f;
+	case 1: return (double)iters / (double)p->iterations;
+	case 2: return a * f;
+	case 3: return b * f;
+	case 4: return a * a * f;
+	case 5: return b * b * f;
+	case 6: return sqrt(a * a + b * b) * f;
+	case 7: return (double)(iters % (unsigned)f) / f;
+	case 8: return (double)(iters % (unsigned)(1 + f)) / f;
+	}
+	return 0;
+}
+
+static double fractal_interior(const Pigment *p, double a, double b, double mindist2)
+{
+	double f = p->ifactor;
+	switch (p->interior_type) {
+	case 0: return f;
+	case 1: return sqrt(mindist2) * f;
+	case 2: return a * f;
+	case 3: return b * f;
+	case 4: return a * a * f;
+	case 5: return b * b * f;
+	case 6: return a * a + b * b * f;   /* sic: POV-Ray's precedence */
+	}
+	return 0;
+}
+
+static double mandel_julia(const Pigment *p, Vec3 q, bool julia)
+{
+	double a = q.x, b = q.y, a2 = a * a, b2 = b * b;
+	double cr = julia ? p->julia_x : q.x, ci = julia ? p->julia_y : q.y;
+	double mindist2 = a2 + b2;
+	for (int col = 0; col < p->iterations; col++) {
+		b = 2.0 * a * b + ci;
+		a = a2 - b2 + cr;
+		a2 = a * a;
+		b2 = b * b;
+		double d2 = a2 + b2;
+		if (d2 < mindist2)
+			mindist2 = d2;
+		if (d2 > 4.0)
+			return fractal_exterior(p, col, a, b);
+	}
+	return fractal_interior(p, a, b, mindist2);
+}
+
+static double magnet1m(const Pigment *p, Vec3 q)
+{
+	double x = q.x, y = q.y, a = 0, b = 0, a2 = 0, b2 = 0, mindist2 = 10000;
+	for (int col = 0; col < p->iterations; col++) {
+		double t1r = a2 - b2 + x - 1, t1i = 2 * a * b + y;
+		double t2r = 2 * a + x - 2, t2i = 2 * b + y;
+		double t = t2r * t2r + t2i * t2i;
+		a = (t1r * t2r + t1i * t2i) / t;
+		b = (t1i * t2r - t1r * t2i) / t;
+		b2 = b * b;
+		b = 2 * a * b;
+		a = a * a - b2;
+		a2 = a * a;
+		b2 = b * b;
+		double d2 = a2 + b2;
+		if (d2 < mindist2)
+			mindist2 = d2;
+		t1r = a - 1;
+		if (d2 > 10000.0 || t1r * t1r + b2 < 1 / 10000.0)
+			return fractal_exterior(p, col, a, b);
+	}
+	return fractal_interior(p, a, b, mindist2);
+}
+
+static double raw(const Pigment *p, Vec3 q)
+{
+	switch (p->kind) {
+	case PAT_AGATE: return agate(p, q);
+	case PAT_BOZO: case PAT_SPOTTED: case PAT_BUMPS: return noise(q, gen(p));
+	case PAT_BRICK: return brick(p, q);
+	case PAT_CELLS: return cells(q);
+	case PAT_CHECKER: return checker(q);
+	case PAT_CRACKLE: return crackle(p, q);
+	case PAT_GRADIENT: {
+		double v = v3dot(q, p->gradient);
+		return v > 1.0 ? fmod(v, 1.0) : v;
+	}
+	case PAT_GRANITE: return granite(p, q);
+	case PAT_HEXAGON: return hexagon(q);
+	case PAT_SQUARE: return square(q);
+	case PAT_TRIANGULAR: return triangular(q);
+	case PAT_CUBIC: return cubic(q);
+	case PAT_JULIA: return mandel_julia(p, q, true);
+	case PAT_MANDEL: return mandel_julia(p, q, false);
+	case PAT_MAGNET1M: return magnet1m(p, q);
+	case PAT_LEOPARD: return leopard(q);
+	case PAT_MARBLE: return q.x + turb_value(p, q);
+	case PAT_ONION: return fmod(sqrt(q.x * q.x + q.y * q.y + q.z * q.z), 1.0);
+	case PAT_RADIAL: return radial(q);
+	case PAT_SPIRAL1: return spiral1(p, q);
+	case PAT_SPIRAL2: return spiral2(p, q);
+	case PAT_WOOD: return wood(p, q);
+	case PAT_WAVES: return waves(p, q);
+	case PAT_RIPPLES: return ripples(p, q);
+	case PAT_WRINKLES: return wrinkles(p, q);
+	case PAT_DENTS: {
+		double n = noise(q, gen(p));
+		return n * n * n;
+	}
+	case PAT_QUILTED: return quilted(p, q);
+	case PAT_PLANAR: return clip_density(fabs(q.y));
+	case PAT_BOXED: return clip_density(fmax(fabs(q.x), fmax(fabs(q.y), fabs(q.z))));
+	case PAT_SPHERICAL: return clip_density(sqrt(q.x * q.x + q.y * q.y + q.z * q.z));
+	case PAT_CYLINDRICAL: return clip_density(sqrt(q.x * q.x + q.z * q.z));
+	default: return 0.0;
+	}
+}
+
+double pattern_eval(const Pigment *p, Vec3 q)
+{
+	double v = raw(p, q);
+	if (p->frequency != 0.0)
+		v = fmod(v * p->frequency + p->phase, 1.00001);
+	if (v < 0.0)
+		v -= floor(v);
+	switch (p->wave) {
+	case WAVE_RAMP: break;
+	case WAVE_SINE: v = (1.0 + noise_cycloidal(v)) * 0.5; break;
+	case WAVE_TRIANGLE: v = noise_triangle(v); break;
+	case WAVE_SCALLOP: v = fabs(noise_cycloidal(v * 0.5)); break;
+	case WAVE_CUBIC: v = v * v * ((-2.0 * v) + 3.0); break;
+	case WAVE_POLY: v = pow(v, p->exponent); break;
+	}
+	return v;
+}

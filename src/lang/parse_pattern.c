@@ -1,0 +1,599 @@
+/* parse_pattern.c: pigments, their patterns, warps and maps.
+ *
+ * A pigment block starts from what it modifies (a declared pigment, the
+ * texture's pigment or the scene default) and shares it until the first
+ * item that changes something, which takes a shallow copy (pigments are
+ * copy-on-write, see parse_texture.c). What a pigment points to, its warp
+ * list and map, is never changed in place: a transform or warp makes a new
+ * list (pigment_transform, pigment_add_warp), a map is replaced whole.
+ *
+ * The modifiers follow POV-Ray's Parse_Pattern: a transform or `warp {}`
+ * goes in front of the warp list (it applies to everything written before
+ * it), while the pigment's own `turbulence`, `octaves`, `omega` and
+ * `lambda` set one classic turbulence kept at the end of the list, so it
+ * acts in pattern space wherever it is written. List patterns (checker,
+ * hexagon, brick, square, triangular, cubic) keep their colours or
+ * pigments as map entries 0, 1, 2, ... as POV-Ray's blend lists do.
+ */
+#include "lang/parse_api.h"
+
+#include <math.h>
+#include <string.h>
+
+#define MAX_MAP 256
+
+/* POV-Ray keeps these in single precision (SNGL): frequency, phase,
+ * poly_wave's exponent, map values, omega, lambda, mortar, agate_turb,
+ * control0/1 and repeat's width. Rounding them here as it does keeps the
+ * sharp steps of a map where POV-Ray has them. */
+static double sngl(double v)
+{
+	return (double)(float)v;
+}
+
+static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *kw);
+
+static PTok block_kw(Parse *p)
+{
+	PTok kw = {p->prev, NULL};
+	return kw;
+}
+
+Pigment *parse_pigment_copy(Parse *p, const Pigment *src)
+{
+	return arena_dup(&p->scene->arena, src, sizeof *src);
+}
+
+static Pigment *solid(Parse *p, Colour c)
+{
+	Pigment *pg = scene_new_pigment(p->scene);
+	pg->kind = PAT_SOLID;
+	pg->colour = c;
+	return pg;
+}
+
+/* colour_map = ( "color_map" | "colour_map" ) "{" ( IDENT | { map_entry } ) "}" ;
+ * map_entry = "[" float [","] ( colour | float colour [","] colour ) "]" ; */
+ColourMap *parse_colour_map(Parse *p)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	ColourMap *m = arena_alloc(&p->scene->arena, sizeof *m);
+	Value *v = parse_leading_ident(p, VAL_COLOUR_MAP, "a colour_map identifier or '['");
+	if (v) {
+		*m = *(ColourMap *)v->ptr;
+		parse_close_block(p, &kw);
+		return m;
+	}
+	int cap = 16;
+	m->e = arena_alloc(&p->scene->arena, (size_t)cap * sizeof *m->e);
+	while (parse_at_punct(p, '[')) {
+		PTok open = tok_next(p);
+		if (m->n + 2 > MAX_MAP)
+			diag_error(open.t.loc, "a colour_map has at most 256 entries");
+		if (m->n + 2 > cap) {
+			MapEntry *ne = arena_alloc(&p->scene->arena, (size_t)cap * 2 * sizeof *ne);
+			memcpy(ne, m->e, (size_t)m->n * sizeof *ne);
+			m->e = ne;
+			cap *= 2;
+		}
+		double v1 = expr_float(p);
+		parse_optional_comma(p);
+		if (tok_peek(p)->t.kind == TK_NUMBER) {
+			/* the old two-value form: [v1, v2 colour c1 colour c2] */
+			double v2 = expr_float(p);
+			Colour c1 = expr_colour(p);
+			parse_optional_comma(p);
+			Colour c2 = expr_colour(p);
+			m->e[m->n++] = (MapEntry){sngl(v1), c1, NULL};
+			m->e[m->n++] = (MapEntry){sngl(v2), c2, NULL};
+		} else {
+			Colour c = expr_colour(p);
+			m->e[m->n++] = (MapEntry){sngl(v1), c, NULL};
+		}
+		parse_expect_punct(p, ']', "to close a colour_map entry");
+	}
+	parse_close_block(p, &kw);
+	if (m->n == 0)
+		diag_error(kw.t.loc, "a colour_map needs at least one entry");
+	return m;
+}
+
+/* pigment_map = "pigment_map" "{" { "[" float [","] pigment_body "]" } "}" ;
+ * (for `average` the value may be left out and is 1) */
+static void parse_pigment_map(Parse *p, Pigment *pg)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	MapEntry *e = arena_alloc(&p->scene->arena, MAX_MAP * sizeof *e);
+	int n = 0;
+	while (parse_at_punct(p, '[')) {
+		PTok open = tok_next(p);
+		if (n >= MAX_MAP)
+			diag_error(open.t.loc, "a pigment_map has at most 256 entries");
+		double v = 1.0;
+		if (pg->kind != PAT_AVERAGE || parse_at_float(p)) {
+			v = expr_float(p);
+			parse_optional_comma(p);
+		}
+		e[n++] = (MapEntry){sngl(v), {0, 0, 0, 0, 0}, pigment_items(p, NULL, &kw)};
+		parse_expect_punct(p, ']', "to close a pigment_map entry");
+	}
+	parse_close_block(p, &kw);
+	if (n == 0)
+		diag_error(kw.t.loc, "a pigment_map needs at least one entry");
+	pg->map = e;
+	pg->nmap = n;
+}
+
+static bool starts_list_item(Parse *p)
+{
+	const PTok *t = tok_peek(p);
+	if (expr_starts_colour(p) || t->t.kind == TK_NUMBER)
+		return true;
+	if (t->t.kind == TK_KEYWORD && t->t.code == KW_PIGMENT)
+		return true;
+	if (t->t.kind == TK_PUNCT && (t->t.code == '<' || t->t.code == '(' || t->t.code == '-'))
+		return true;
+	ValKind k = expr_ident_kind(p);
+	return k == VAL_COLOUR || k == VAL_VECTOR || k == VAL_FLOAT;
+}
+
+/* list = [ list_item { [","] list_item } ] ;
+ * list_item = colour | "pigment" pigment_body ;
+ * Up to n items, taken as map entries 0 .. n-1; the ones left out keep the
+ * pattern's default colours. */
+static void parse_list(Parse *p, Pigment *pg, int n, const MapEntry *defaults)
+{
+	MapEntry *e = arena_alloc(&p->scene->arena, (size_t)n * sizeof *e);
+	for (int i = 0; i < n; i++)
+		e[i] = (MapEntry){i, defaults[i].colour, NULL};
+	for (int i = 0; i < n && starts_list_item(p); i++) {
+		if (parse_take_kw(p, KW_PIGMENT))
+			e[i].pigment = parse_pigment(p, NULL);
+		else
+			e[i].colour = expr_colour(p);
+		if (i + 1 < n)
+			parse_optional_comma(p);
+	}
+	pg->map = e;
+	pg->nmap = n;
+	pg->nsub = n;
+	pg->frequency = 0;
+}
+
+#define C(r, g, b) {0, {r, g, b, 0, 0}, NULL}
+static const MapEntry checker_def[] = {C(0, 0, 1), C(0, 1, 0)};
+static const MapEntry hexagon_def[] = {C(0, 0, 1), C(0, 1, 0), C(1, 0, 0)};
+static const MapEntry brick_def[] = {C(0.5, 0.5, 0.5), C(0.6, 0.15, 0.15)};
+static const MapEntry six_def[] = {C(1, 0, 0), C(0, 1, 0), C(0, 0, 1), C(1, 1, 0), C(0, 1, 1), C(1, 0, 1)};
+#undef C
+
+static void set_turb_vec(Vec3 *dst, Parse *p)
+{
+	*dst = expr_vector(p);
+}
+
+static int parse_octaves(Parse *p)
+{
+	int o = expr_to_int(expr_float(p));
+	return o < 1 ? 1 : o > 10 ? 10 : o;
+}
+
+static Vec3 unit_vector(Parse *p, const PTok *k)
+{
+	Vec3 v = expr_vector(p);
+	if (v3len(v) == 0)
+		diag_error(k->t.loc, "`%.*s` needs a nonzero vector", k->t.len, k->t.text);
+	return v3norm(v);
+}
+
+/* warp = "warp" "{" warp_body "}" ;
+ * warp_body = "turbulence" vector { "octaves" float | "omega" float | "lambda" float }
+ *           | "repeat" vector { "offset" vector | "flip" vector }
+ *           | "black_hole" vector [","] float { "strength" float | "falloff" float
+ *             | "inverse" | "repeat" vector | "turbulence" vector }
+ *           | ( "cylindrical" | "spherical" | "toroidal" ) { "orientation" vector
+ *             | "dist_exp" float | "major_radius" float }
+ *           | "planar" [ vector [","] float ] ; */
+static void parse_warp(Parse *p, Pigment *pg)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	Warp w = {.octaves = 6, .omega = 0.5, .lambda = 2, .flip = {1, 1, 1},
+	          .orientation = {0, 0, 1}, .radius = 1, .strength = 1, .falloff = 2,
+	          .major_radius = 1};
+	PTok k = tok_next(p);
+	if (k.t.kind != TK_KEYWORD)
+		parse_expected(p, &k, "a warp type");
+	switch (k.t.code) {
+	case KW_TURBULENCE:
+		w.kind = WARP_TURB;
+		set_turb_vec(&w.turb, p);
+		for (;;) {
+			if (parse_take_kw(p, KW_OCTAVES)) w.octaves = parse_octaves(p);
+			else if (parse_take_kw(p, KW_OMEGA)) w.omega = sngl(expr_float(p));
+			else if (parse_take_kw(p, KW_LAMBDA)) w.lambda = sngl(expr_float(p));
+			else break;
+		}
+		break;
+	case KW_REPEAT: {
+		w.kind = WARP_REPEAT;
+		Vec3 v = expr_vector(p);
+		int n = (v.x != 0) + (v.y != 0) + (v.z != 0);
+		if (n == 0)
+			diag_error(k.t.loc, "no axis given in repeat");
+		if (n > 1)
+			diag_error(k.t.loc, "repeat goes along one axis only");
+		w.axis = v.x != 0 ? 0 : v.y != 0 ? 1 : 2;
+		w.width = sngl(v.x != 0 ? v.x : v.y != 0 ? v.y : v.z);
+		for (;;) {
+			if (parse_take_kw(p, KW_OFFSET)) {
+				w.offset = expr_vector(p);
+			} else if (parse_take_kw(p, KW_FLIP)) {
+				Vec3 f = expr_vector(p);
+				w.flip = v3(f.x != 0 ? -1 : 1, f.y != 0 ? -1 : 1, f.z != 0 ? -1 : 1);
+			} else {
+				break;
+			}
+		}
+		break;
+	}
+	case KW_BLACK_HOLE:
+		w.kind = WARP_BLACK_HOLE;
+		w.centre = expr_vector(p);
+		w.radius = parse_comma_float(p);
+		for (;;) {
+			if (parse_take_kw(p, KW_STRENGTH)) w.strength = expr_float(p);
+			else if (parse_take_kw(p, KW_FALLOFF)) w.falloff = expr_float(p);
+			else if (parse_take_kw(p, KW_INVERSE)) w.inverse = true;
+			else if (parse_take_kw(p, KW_REPEAT)) { w.repeat_vec = expr_vector(p); w.bh_repeat = true; }
+			else if (parse_take_kw(p, KW_TURBULENCE)) { w.uncertainty = expr_vector(p); w.uncertain = true; }
+			else break;
+		}
+		if (w.bh_repeat) {
+			/* POV-Ray's Check_BH_Parameters, once all is read */
+			double *c[3] = {&w.centre.x, &w.centre.y, &w.centre.z};
+			double *r[3] = {&w.repeat_vec.x, &w.repeat_vec.y, &w.repeat_vec.z};
+			double u[3] = {w.uncertainty.x, w.uncertainty.y, w.uncertainty.z};
+			for (int i = 0; i < 3; i++) {
+				if (*r[i] <= 0)
+					continue;
+				if (*c[i] < w.radius)
+					*c[i] = w.radius;
+				if (*r[i] < *c[i] + w.radius + u[i])
+					*r[i] = *c[i] + w.radius + u[i];
+				if (*r[i] < 1e-10)
+					*r[i] = 0;
+			}
+		}
+		break;
+	case KW_CYLINDRICAL:
+	case KW_SPHERICAL:
+	case KW_TOROIDAL:
+		w.kind = k.t.code == KW_CYLINDRICAL ? WARP_CYLINDRICAL
+		       : k.t.code == KW_SPHERICAL ? WARP_SPHERICAL : WARP_TOROIDAL;
+		for (;;) {
+			PTok at = *tok_peek(p);
+			if (parse_take_kw(p, KW_ORIENTATION)) w.orientation = unit_vector(p, &at);
+			else if (parse_take_kw(p, KW_DIST_EXP)) w.dist_exp = expr_float(p);
+			else if (w.kind == WARP_TOROIDAL && parse_take_kw(p, KW_MAJOR_RADIUS))
+				w.major_radius = expr_float(p);
+			else break;
+		}
+		break;
+	case KW_PLANAR:
+		w.kind = WARP_PLANAR;
+		if (!parse_at_punct(p, '}')) {
+			w.orientation = unit_vector(p, &k);
+			w.plane_offset = parse_comma_float(p);
+		}
+		break;
+	case KW_CUBIC:
+		diag_error(k.t.loc, "`warp { cubic }` is not supported yet");
+	default:
+		parse_expected(p, &k, "a warp type");
+	}
+	parse_close_block(p, &kw);
+	pigment_add_warp(p->scene, pg, &w);
+}
+
+static void set_kind(Pigment *pg, PatternKind k)
+{
+	/* a list pattern's entries are not a map for the next pattern */
+	if (pg->nsub) {
+		pg->map = NULL;
+		pg->nmap = 0;
+		pg->nsub = 0;
+		pg->frequency = 1;
+	}
+	pg->kind = k;
+}
+
+static bool is_list(PatternKind k)
+{
+	return k == PAT_CHECKER || k == PAT_HEXAGON || k == PAT_BRICK || k == PAT_SQUARE ||
+	       k == PAT_TRIANGULAR || k == PAT_CUBIC;
+}
+
+static bool is_fractal(PatternKind k)
+{
+	return k == PAT_MANDEL || k == PAT_JULIA || k == PAT_MAGNET1M;
+}
+
+static void fractal_defaults(Pigment *pg)
+{
+	pg->interior_type = 0;
+	pg->exterior_type = 1;
+	pg->ifactor = pg->efactor = 1;
+	pg->fractal_exponent = 2;
+}
+
+static void only_with(const PTok *k, bool ok, const char *what)
+{
+	if (!ok)
+		diag_error(k->t.loc, "`%.*s` can only be used with %s", k->t.len, k->t.text, what);
+}
+
+/* A pattern keyword: true if k was one (its arguments are read). */
+static bool pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
+{
+	switch (k->t.code) {
+	case KW_CHECKER: set_kind(pg, PAT_CHECKER); parse_list(p, pg, 2, checker_def); return true;
+	case KW_HEXAGON: set_kind(pg, PAT_HEXAGON); parse_list(p, pg, 3, hexagon_def); return true;
+	case KW_BRICK:
+		if (pg->kind != PAT_BRICK) {
+			pg->brick_size = v3(8, 3, 4.5);
+			pg->mortar = 0.5;
+		}
+		set_kind(pg, PAT_BRICK);
+		parse_list(p, pg, 2, brick_def);
+		return true;
+	case KW_SQUARE: set_kind(pg, PAT_SQUARE); parse_list(p, pg, 4, six_def); return true;
+	case KW_TRIANGULAR: set_kind(pg, PAT_TRIANGULAR); parse_list(p, pg, 6, six_def); return true;
+	case KW_CUBIC: set_kind(pg, PAT_CUBIC); parse_list(p, pg, 6, six_def); return true;
+	case KW_GRADIENT: {
+		set_kind(pg, PAT_GRADIENT);
+		Vec3 g = expr_vector(p);
+		if (v3len(g) == 0)
+			diag_error(k->t.loc, "gradient with a zero vector");
+		pg->gradient = v3norm(g);
+		return true;
+	}
+	case KW_AGATE:
+		set_kind(pg, PAT_AGATE);
+		pigment_classic_turb(p->scene, pg);
+		pg->agate_turb = 1;
+		return true;
+	case KW_BOZO: set_kind(pg, PAT_BOZO); return true;
+	case KW_SPOTTED: set_kind(pg, PAT_SPOTTED); return true;
+	case KW_BUMPS: set_kind(pg, PAT_BUMPS); return true;
+	case KW_DENTS: set_kind(pg, PAT_DENTS); return true;
+	case KW_GRANITE: set_kind(pg, PAT_GRANITE); return true;
+	case KW_LEOPARD: set_kind(pg, PAT_LEOPARD); return true;
+	case KW_ONION: set_kind(pg, PAT_ONION); return true;
+	case KW_RADIAL: set_kind(pg, PAT_RADIAL); return true;
+	case KW_CELLS: set_kind(pg, PAT_CELLS); return true;
+	case KW_WAVES: set_kind(pg, PAT_WAVES); return true;
+	case KW_RIPPLES: set_kind(pg, PAT_RIPPLES); return true;
+	case KW_WRINKLES: set_kind(pg, PAT_WRINKLES); return true;
+	case KW_PLANAR: set_kind(pg, PAT_PLANAR); return true;
+	case KW_BOXED: set_kind(pg, PAT_BOXED); return true;
+	case KW_SPHERICAL: set_kind(pg, PAT_SPHERICAL); return true;
+	case KW_CYLINDRICAL: set_kind(pg, PAT_CYLINDRICAL); return true;
+	case KW_AVERAGE: set_kind(pg, PAT_AVERAGE); return true;
+	case KW_IMAGE_MAP:
+		set_kind(pg, PAT_IMAGE_MAP);
+		pg->frequency = 0;
+		parse_image_map(p, pg);
+		return true;
+	case KW_MARBLE: set_kind(pg, PAT_MARBLE); pg->wave = WAVE_TRIANGLE; return true;
+	case KW_WOOD: set_kind(pg, PAT_WOOD); pg->wave = WAVE_TRIANGLE; return true;
+	case KW_SPIRAL1:
+	case KW_SPIRAL2:
+		set_kind(pg, k->t.code == KW_SPIRAL1 ? PAT_SPIRAL1 : PAT_SPIRAL2);
+		pg->arms = (short)expr_to_int(expr_float(p));
+		pg->wave = WAVE_TRIANGLE;
+		return true;
+	case KW_QUILTED:
+		set_kind(pg, PAT_QUILTED);
+		pg->control0 = pg->control1 = 1;
+		pg->frequency = 0;
+		return true;
+	case KW_CRACKLE:
+		set_kind(pg, PAT_CRACKLE);
+		pg->crackle_solid = false;
+		pg->crackle_form = v3(-1, 1, 0);
+		pg->crackle_metric = 2;
+		pg->crackle_offset = 0;
+		return true;
+	case KW_MANDEL:
+		set_kind(pg, PAT_MANDEL);
+		pg->iterations = expr_to_int(expr_float(p));
+		fractal_defaults(pg);
+		return true;
+	case KW_JULIA: {
+		set_kind(pg, PAT_JULIA);
+		Vec3 c = expr_vector(p);
+		pg->julia_x = c.x;
+		pg->julia_y = c.y;
+		pg->iterations = expr_to_int(parse_comma_float(p));
+		fractal_defaults(pg);
+		return true;
+	}
+	case KW_MAGNET: {
+		SrcLoc at = tok_peek(p)->t.loc;
+		int type = expr_to_int(expr_float(p));
+		PTok t = tok_next(p);
+		if (t.t.kind != TK_KEYWORD || (t.t.code != KW_MANDEL && t.t.code != KW_JULIA))
+			parse_expected(p, &t, "`mandel` or `julia` after magnet");
+		if (type != 1 && type != 2)
+			diag_error(at, "magnet pattern types are 1 and 2");
+		if (type != 1 || t.t.code != KW_MANDEL)
+			diag_error(at, "`magnet %d %.*s` is not supported yet", type, t.t.len, t.t.text);
+		set_kind(pg, PAT_MAGNET1M);
+		pg->iterations = expr_to_int(expr_float(p));
+		fractal_defaults(pg);
+		pg->fractal_exponent = 0;
+		return true;
+	}
+	default:
+		return false;
+	}
+}
+
+/* pigment = "pigment" pigment_body ;
+ * pigment_body = "{" [ IDENT | colour ] { pattern | pigment_modifier } "}" ;
+ * pattern = "checker" list | "hexagon" list | "brick" list | "square" list
+ *         | "triangular" list | "cubic" list | "gradient" vector
+ *         | "agate" | "bozo" | "spotted" | "bumps" | "dents" | "granite" | "leopard"
+ *         | "onion" | "radial" | "cells" | "waves" | "ripples" | "wrinkles" | "planar"
+ *         | "boxed" | "spherical" | "cylindrical" | "average" | "marble" | "wood"
+ *         | ( "spiral1" | "spiral2" ) float | "quilted" | "crackle"
+ *         | "mandel" float | "julia" vector [","] float | "magnet" float "mandel" float
+ *         | image_map ;
+ * pigment_modifier = colour_map | pigment_map | "frequency" float | "phase" float
+ *         | "ramp_wave" | "triangle_wave" | "sine_wave" | "scallop_wave" | "cubic_wave"
+ *         | "poly_wave" [ float ] | "turbulence" vector | "octaves" float | "omega" float
+ *         | "lambda" float | "noise_generator" float | "agate_turb" float
+ *         | "brick_size" vector | "mortar" float | "control0" float | "control1" float
+ *         | "form" vector | "metric" vector | "offset" float | "solid"
+ *         | "interior" float [","] float | "exterior" float [","] float | "exponent" float
+ *         | warp | ( "quick_color" | "quick_colour" ) colour | transform_item ; */
+Pigment *parse_pigment(Parse *p, const Pigment *base)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	const Pigment *pg = pigment_items(p, base, &kw);
+	parse_close_block(p, &kw);
+	return (Pigment *)pg;
+}
+
+static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *kw)
+{
+	/* shared until an item changes it; then `own` is our copy */
+	const Pigment *pg = base ? base : p->scene->default_texture->pigment;
+	Pigment *own = NULL;
+#define OWN() (own ? own : (own = parse_pigment_copy(p, pg), pg = own, own))
+	const PTok *t = tok_peek(p);
+	ValKind ik = expr_ident_kind(p);
+	if (ik == VAL_PIGMENT) {
+		PTok id = tok_next(p);
+		pg = parse_ident_value(p, &id, VAL_PIGMENT)->ptr;
+		own = NULL;
+	} else if (ik == VAL_FLOAT) {
+		diag_warning(t->t.loc, "pigment type unspecified or not first item");
+		PTok id = tok_next(p);
+		parse_expected(p, &id, "a pigment or colour");
+	} else if (expr_starts_colour(p) || t->t.kind == TK_NUMBER ||
+	           (t->t.kind == TK_PUNCT && t->t.code == '<') || ik == VAL_VECTOR) {
+		Colour c = expr_colour(p);
+		pg = own = solid(p, c);
+	} else if (ik == VAL_LAZY) {
+		PTok id = tok_next(p);
+		parse_ident_value(p, &id, VAL_PIGMENT);
+	}
+	for (;;) {
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			pigment_transform(p->scene, OWN(), &xf);
+			continue;
+		}
+		if (parse_at_punct(p, '}') || parse_at_punct(p, ']'))
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind != TK_KEYWORD)
+			parse_block_error(p, kw, &k);
+		if (pattern_keyword(p, OWN(), &k))
+			continue;
+		PatternKind pk = pg->kind;
+		switch (k.t.code) {
+		case KW_COLOR_MAP:
+		case KW_COLOUR_MAP: {
+			if (is_list(pk) || pk == PAT_AVERAGE)
+				diag_error(k.t.loc, "a colour_map cannot be used with this pattern");
+			ColourMap *m = parse_colour_map(p);
+			own->map = m->e;
+			own->nmap = m->n;
+			break;
+		}
+		case KW_PIGMENT_MAP:
+			if (is_list(pk))
+				diag_error(k.t.loc, "a pigment_map cannot be used with this pattern");
+			parse_pigment_map(p, own);
+			break;
+		case KW_FREQUENCY: own->frequency = sngl(expr_float(p)); break;
+		case KW_PHASE: own->phase = sngl(expr_float(p)); break;
+		case KW_RAMP_WAVE: own->wave = WAVE_RAMP; break;
+		case KW_TRIANGLE_WAVE: own->wave = WAVE_TRIANGLE; break;
+		case KW_SINE_WAVE: own->wave = WAVE_SINE; break;
+		case KW_SCALLOP_WAVE: own->wave = WAVE_SCALLOP; break;
+		case KW_CUBIC_WAVE: own->wave = WAVE_CUBIC; break;
+		case KW_POLY_WAVE:
+			own->wave = WAVE_POLY;
+			if (parse_at_float(p))
+				own->exponent = sngl(expr_float(p));
+			break;
+		case KW_TURBULENCE: set_turb_vec(&pigment_classic_turb(p->scene, own)->turb, p); break;
+		case KW_OCTAVES: {
+			int o = parse_octaves(p);
+			pigment_classic_turb(p->scene, own)->octaves = o;
+			break;
+		}
+		case KW_OMEGA: { double v = sngl(expr_float(p)); pigment_classic_turb(p->scene, own)->omega = v; break; }
+		case KW_LAMBDA: { double v = sngl(expr_float(p)); pigment_classic_turb(p->scene, own)->lambda = v; break; }
+		case KW_NOISE_GENERATOR: {
+			SrcLoc at = tok_peek(p)->t.loc;
+			int g = expr_to_int(expr_float(p));
+			if (g < 0 || g > 3)
+				diag_error(at, "noise_generator must be 0, 1, 2 or 3");
+			own->noise_generator = g;
+			break;
+		}
+		case KW_AGATE_TURB:
+			only_with(&k, pk == PAT_AGATE, "agate");
+			own->agate_turb = sngl(expr_float(p));
+			pigment_classic_turb(p->scene, own);
+			break;
+		case KW_BRICK_SIZE: only_with(&k, pk == PAT_BRICK, "brick"); own->brick_size = expr_vector(p); break;
+		case KW_MORTAR: only_with(&k, pk == PAT_BRICK, "brick"); own->mortar = expr_float(p); break;
+		case KW_CONTROL0: only_with(&k, pk == PAT_QUILTED, "quilted"); own->control0 = sngl(expr_float(p)); break;
+		case KW_CONTROL1: only_with(&k, pk == PAT_QUILTED, "quilted"); own->control1 = sngl(expr_float(p)); break;
+		case KW_FORM: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_form = expr_vector(p); break;
+		case KW_METRIC: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_metric = expr_vector(p).x; break;
+		case KW_OFFSET: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_offset = expr_float(p); break;
+		case KW_SOLID: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_solid = true; break;
+		case KW_INTERIOR:
+		case KW_EXTERIOR: {
+			only_with(&k, is_fractal(pk), "mandel, julia or magnet");
+			SrcLoc at = tok_peek(p)->t.loc;
+			int type = expr_to_int(expr_float(p));
+			double f = parse_comma_float(p);
+			bool ext = k.t.code == KW_EXTERIOR;
+			if (type < 0 || type > (ext ? 8 : 6))
+				diag_error(at, "fractal %s types are 0 to %d", ext ? "exterior" : "interior", ext ? 8 : 6);
+			if (ext) { own->exterior_type = type; own->efactor = f; }
+			else { own->interior_type = type; own->ifactor = f; }
+			break;
+		}
+		case KW_EXPONENT: {
+			only_with(&k, pk == PAT_MANDEL || pk == PAT_JULIA, "mandel or julia");
+			SrcLoc at = tok_peek(p)->t.loc;
+			int e = expr_to_int(expr_float(p));
+			if (e != 2)
+				diag_error(at, "a fractal exponent other than 2 is not supported yet");
+			own->fractal_exponent = e;
+			break;
+		}
+		case KW_WARP: parse_warp(p, own); break;
+		case KW_QUICK_COLOR:
+		case KW_QUICK_COLOUR: expr_colour(p); break;
+		default:
+			parse_block_error(p, kw, &k);
+		}
+	}
+#undef OWN
+	if (pg->kind == PAT_AVERAGE && pg->nmap == 0)
+		diag_error(kw->t.loc, "an average pigment needs a pigment_map");
+	return pg;
+}
