@@ -367,6 +367,7 @@ FRONT_TESTS = \
 	tests/parse/unsupported-shape.diag \
 	tests/parse/version-late.diag \
 	tests/parse/version-too-new.diag \
+	tests/parse/vector-no-commas.diag \
 	tests/parse/version36.diag \
 	tests/parse/warp-cubic.diag
 TESTS += $(FRONT_TESTS) tests/grammar-check.sh

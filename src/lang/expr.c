@@ -863,11 +863,18 @@ static void primary_body(Parse *p, Value *out)
 				if (n == 5)
 					diag_error(at, "a vector has at most 5 components");
 				out->v[n++] = need_float(&c, at, "a vector component");
-				PTok s = tok_next(p);
-				if (is_punct(&s, '>'))
+				/* POV-Ray takes the commas as optional: woods.inc
+				 * writes `translate < -1 0 0 >` */
+				const PTok *s = tok_peek(p);
+				if (is_punct(s, '>')) {
+					tok_next(p);
 					break;
-				if (!is_punct(&s, ','))
-					parse_expected(p, &s, "',' or '>' in a vector");
+				}
+				if (is_punct(s, ','))
+					tok_next(p);
+				else if (s->t.kind == TK_EOF || (s->t.kind == TK_PUNCT && s->t.code != '-' &&
+				         s->t.code != '+' && s->t.code != '(' && s->t.code != '<' && s->t.code != '!'))
+					parse_expected(p, s, "',' or '>' in a vector");
 			}
 			if (n < 2)
 				diag_error(t.t.loc, "a vector needs at least 2 components");
