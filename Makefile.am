@@ -182,6 +182,8 @@ ERROR_TESTS = \
 	tests/errors/output-no-folder.err \
 	tests/errors/output-read-only.err \
 	tests/errors/output-under-file.err \
+	tests/errors/parse-only-error.err \
+	tests/errors/parse-only.err \
 	tests/errors/plane-zero-normal.err \
 	tests/errors/self-include.err \
 	tests/errors/size-huge.err \
@@ -204,6 +206,7 @@ ERROR_TESTS = \
 	tests/errors/utf8-before-error.err \
 	tests/errors/vector-empty-component.err \
 	tests/errors/vector-six-components.err \
+	tests/errors/version-include-kept.err \
 	tests/errors/while-runaway.err \
 	tests/errors/width-negative.err \
 	tests/errors/width-zero.err \
@@ -356,6 +359,7 @@ FRONT_TESTS = \
 	tests/parse/undeclared.diag \
 	tests/parse/unknown-in-block.diag \
 	tests/parse/unsupported-shape.diag \
+	tests/parse/version-from-include.diag \
 	tests/parse/version-late.diag \
 	tests/parse/version-too-new.diag \
 	tests/parse/version36.diag

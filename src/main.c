@@ -80,7 +80,7 @@ static RenderParams render_params(const Options *o, const Settings *s)
 static int render_frame(Options *o)
 {
 	char why[1024];
-	if (!o->trace_pixel && output_preflight(o, why, sizeof why) != 0) {
+	if (!o->trace_pixel && !o->parse_only && output_preflight(o, why, sizeof why) != 0) {
 		fprintf(stderr, "snell: error: %s\n", why);
 		return 1;
 	}
@@ -89,6 +89,10 @@ static int render_frame(Options *o)
 	if (!scene)
 		return 1;
 	double t1 = now_s();
+	if (o->parse_only) {
+		scene_free(scene);
+		return 0;
+	}
 	/* OpenImageIO takes ~0.4 s to load: when the output type needs it, it
 	 * loads from here beside the build and the render. Not before the
 	 * parse, so that a scene with an error still fails at once (exit has

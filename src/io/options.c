@@ -871,6 +871,10 @@ static int apply_long(Options *o, const char *item, const char *next, char *err,
 		o->version_flag = true;
 		return eq ? diag_errbuf(err, errlen, "option '--version' takes no value") : 0;
 	}
+	if (n == 12 && strncmp(item, "--parse-only", n) == 0) {
+		o->parse_only = true;
+		return eq ? diag_errbuf(err, errlen, "option '--parse-only' takes no value") : 0;
+	}
 	if (!((n == 7 && strncmp(item, "--stats", n) == 0) ||
 	      (n == 13 && strncmp(item, "--trace-pixel", n) == 0) ||
 	      (n == 9 && strncmp(item, "--fresnel", n) == 0) ||
@@ -1305,8 +1309,14 @@ void opt_print_help(FILE *out)
 "snell's own options\n"
 "  --help                this text\n"
 "  --version             print the version\n"
-"  --stats=FILE          write the render statistics to FILE as JSON (in an\n"
-"                        animation one file per frame, numbered as the images)\n"
+"  --parse-only          parse the scene, report its errors and warnings,
+"
+"                        render and write nothing (exit 0 if it parsed)
+"
+"  --stats=FILE          write the render statistics to FILE as JSON (in an
+"
+"                        animation one file per frame, numbered as the images)
+"
 "  --trace-pixel=X,Y     print the ray tree of one pixel (0-based) and stop\n"
 "  --fresnel=schlick|exact  Fresnel weighting formula (default exact, as\n"
 "                        POV-Ray; schlick is snell's faster approximation)\n"

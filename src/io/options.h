@@ -71,6 +71,7 @@ typedef struct Options {
 	bool trace_pixel;              /* --trace-pixel X,Y */
 	int trace_x, trace_y;
 	bool help, version_flag;       /* --help, --version */
+	bool parse_only;               /* --parse-only: parse, report, render nothing */
 	bool schlick;                  /* --fresnel=schlick (snell-only) */
 	int max_iterations;            /* --max-loop=N: #while/#for bound (default 10,000,000) */
 	bool tile;                     /* --tile: write only the window, placed (io/tile.h) */

@@ -101,8 +101,12 @@ def main():
         if r.returncode != 0 and out != SENTINEL:
             print('the existing out.png was changed by a failed run')
             ok = False
-        if r.returncode == 0 and out == SENTINEL and '-F' not in (args or []):
+        quiet = '-F' in (args or []) or '--parse-only' in (args or [])
+        if r.returncode == 0 and out == SENTINEL and not quiet:
             print('snell succeeded but did not write out.png')
+            ok = False
+        if '--parse-only' in (args or []) and out != SENTINEL:
+            print('--parse-only wrote out.png')
             ok = False
         extra = sorted(set(os.listdir(d)) - before)
         if extra:
