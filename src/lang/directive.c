@@ -127,8 +127,6 @@ static bool frame_pop(Parse *p)
 	}
 	if (p->nframes == 1)
 		return false;
-	if (fr->kind == FR_FILE)
-		p->lang_version = fr->saved_version;
 	sym_pop(&p->syms);
 	p->nframes--;
 	return true;
@@ -829,8 +827,7 @@ static void do_include(Parse *p, const Token *d)
 	int e = errno;
 	if (!f)
 		diag_error(at, "cannot read include file '%s': %s", name, read_error(e));
-	Frame *fr = frame_push(p, FR_FILE, f, 0, f->toks.n, d->loc);
-	fr->saved_version = p->lang_version;
+	frame_push(p, FR_FILE, f, 0, f->toks.n, d->loc);
 	sym_push(&p->syms);
 }
 
@@ -931,7 +928,12 @@ static void do_undef(Parse *p)
 		diag_warning(id.loc, "#undef of `%.*s`, which is not declared", id.len, id.text);
 }
 
-/* version = "#version" [ "unofficial" ] float [ ";" ] ; */
+/* version = "#version" [ "unofficial" ] float [ ";" ] ;
+ * As in POV-Ray, a #version holds until the next one, whichever file it is
+ * in: an include is not given back its includer's version at its end. The
+ * first #version anywhere, an include's too, makes the version "seen" for
+ * gamma (§6.1 of the notes): a scene with none of its own that includes
+ * colors.inc, which sets 3.5 and then restores `version`, is a 3.7 scene. */
 static void do_version(Parse *p, const Token *d)
 {
 	const Token *t = raw_peek(p);
@@ -946,12 +948,17 @@ static void do_version(Parse *p, const Token *d)
 		tok_raw_next(p);
 	if (v > 3.7 + 1e-9)
 		diag_error(d->loc, "this scene requires POV-Ray version %g or later", v);
-	if (p->nframes == 1 && p->statement_seen && !p->version_seen)
-		diag_warning(d->loc, "this scene had other declarations before the first #version directive; "
-		             "those are read as #version 3.7");
+	if (!p->version_seen) {
+		/* the include case is told at the end, when the version that
+		 * decides gamma is known (parser.c, finish_settings) */
+		p->version_from_include = d->loc.file != p->frames[0].file->name;
+		if (!p->version_from_include && p->statement_seen)
+			diag_warning(d->loc, "this scene had other declarations before the first #version "
+			             "directive; those are read as #version 3.7");
+		p->first_version = d->loc;
+	}
 	p->lang_version = floor(v * 100 + 0.5) / 100;
-	if (p->nframes == 1)
-		p->version_seen = true;
+	p->version_seen = true;
 }
 
 static void do_message(Parse *p, const Token *d)
@@ -1046,7 +1053,7 @@ void dir_fill(Parse *p)
 
 TokMark dir_mark(Parse *p)
 {
-	TokMark m = {p->nframes, top(p)->pos, p->nctl, p->syms.depth, top(p)->file};
+	TokMark m = {p->nframes, top(p)->pos, p->nctl, p->syms.depth, top(p)->file, p->lang_version};
 	return m;
 }
 
@@ -1056,8 +1063,6 @@ bool dir_rewind(Parse *p, TokMark m)
 		return false;
 	while (p->nframes > m.nframes) {
 		sym_pop(&p->syms);
-		if (top(p)->kind == FR_FILE)
-			p->lang_version = top(p)->saved_version;
 		p->nframes--;
 	}
 	if (top(p)->file != m.file)
@@ -1066,6 +1071,7 @@ bool dir_rewind(Parse *p, TokMark m)
 		sym_pop(&p->syms);
 	top(p)->pos = m.pos;
 	p->nctl = m.nctl;
+	p->lang_version = m.version;
 	p->have_look = false;
 	return true;
 }

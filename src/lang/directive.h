@@ -30,7 +30,6 @@ typedef struct {
 	const TokFile *file;
 	int pos, end;                  /* next token; the frame ends at `end` */
 	int ctl_base;                  /* control entries below this belong to outer frames */
-	double saved_version;          /* FR_FILE: the includer's #version */
 	const Macro *mac;
 	SrcLoc call;                   /* where the include or macro call was */
 } Frame;
@@ -72,7 +71,9 @@ typedef struct Parse {
 	unsigned *rng;
 	int nrng;
 	double lang_version;           /* #version in force (3.7 when none) */
-	bool version_seen;
+	bool version_seen;             /* a #version anywhere, includes too (+MV counts) */
+	bool version_from_include;     /* ... and the first one was in an included file */
+	SrcLoc first_version;          /* where that first one was */
 	bool statement_seen;           /* anything before the first #version? */
 	int depth;                     /* nesting guard for the recursive parsers */
 	int declare_frame;             /* frame of the #declare whose value is being read, 0 = none */
@@ -123,7 +124,7 @@ Token tok_raw_next(Parse *p);
 const Token *tok_raw_peek(Parse *p);
 
 /* Where the stream is, for a #declare that may be rewound and kept lazy. */
-typedef struct { int nframes, pos, nctl, scope_depth; const TokFile *file; } TokMark;
+typedef struct { int nframes, pos, nctl, scope_depth; const TokFile *file; double version; } TokMark;
 TokMark dir_mark(Parse *p);
 bool dir_rewind(Parse *p, TokMark m);
 /* Skip raw tokens of one value starting at the mark position: a block

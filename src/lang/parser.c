@@ -961,6 +961,11 @@ static void finish_settings(Parse *p)
 	s->version_seen = p->version_seen;
 	s->version = p->version_seen ? p->lang_version : 3.62;
 	SrcLoc none = {NULL, 0, 0};
+	if (p->version_from_include)
+		diag_warning(p->first_version, "the scene's first #version is this one, in an included file; "
+		             "as in POV-Ray it counts for the scene, which the #version in force at its end "
+		             "makes a %s scene for gamma (put '#version %g;' first in the scene to say so)",
+		             p->lang_version < 3.7 - 1e-9 ? "pre-3.7" : "3.7", p->lang_version);
 	if (!s->assumed_gamma_set) {
 		if (!p->version_seen || p->lang_version < 3.7 - 1e-9)
 			diag_warning(none, "assumed_gamma not specified, so gamma_correction is turned off for "
