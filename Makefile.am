@@ -145,6 +145,7 @@ ERROR_TESTS = \
 	tests/errors/break-outside.err \
 	tests/errors/chr-out-of-range.err \
 	tests/errors/cr-line-ends.err \
+	tests/errors/csg-ident-then-object.err \
 	tests/errors/csg-too-deep.err \
 	tests/errors/degenerate-cylinder.err \
 	tests/errors/division-by-zero.err \
@@ -332,6 +333,8 @@ FRONT_TESTS = \
 	tests/parse/camera-ortho-quirk.diag \
 	tests/parse/camera-twice.diag \
 	tests/parse/case-sensitive.diag \
+	tests/parse/csg-empty.diag \
+	tests/parse/declare-no-semicolon.diag \
 	tests/parse/declare-reserved.diag \
 	tests/parse/deep-nesting.diag \
 	tests/parse/directives.diag \
@@ -347,20 +350,27 @@ FRONT_TESTS = \
 	tests/parse/lazy-used.diag \
 	tests/parse/light-radius-no-spot.diag \
 	tests/parse/lights.diag \
+	tests/parse/macro-args.diag \
 	tests/parse/macro-arity.diag \
 	tests/parse/macro-recursion.diag \
 	tests/parse/missing-brace.diag \
 	tests/parse/missing-include.diag \
 	tests/parse/missing-semicolon.diag \
 	tests/parse/no-version.diag \
+	tests/parse/object-ident-statement.diag \
+	tests/parse/old-statements.diag \
 	tests/parse/semicolon-in-block.diag \
 	tests/parse/srgb-before-gamma.diag \
+	tests/parse/stray-hash.diag \
 	tests/parse/unclosed-if.diag \
 	tests/parse/undeclared.diag \
+	tests/parse/undef-element.diag \
 	tests/parse/unknown-in-block.diag \
 	tests/parse/unsupported-shape.diag \
+	tests/parse/vector-commas.diag \
 	tests/parse/version-from-include.diag \
 	tests/parse/version-late.diag \
+	tests/parse/version-no-hash.diag \
 	tests/parse/version-too-new.diag \
 	tests/parse/version36.diag
 TESTS += $(FRONT_TESTS) tests/grammar-check.sh

@@ -523,6 +523,8 @@ static void do_ifdef(Parse *p, const Token *d, bool want)
 	if (id.kind == TK_IDENT) {
 		Sym *s = sym_lookup(&p->syms, id.text, id.len);
 		defined = s && s->val.kind != VAL_NONE;
+		if (defined && s->val.kind == VAL_ARRAY && tok_raw_is(p, '['))
+			defined = dir_array_element(p, s, &id)->kind != VAL_NONE;   /* #ifdef (A[1]) */
 	} else if (id.kind != TK_KEYWORD) {
 		char buf[96];
 		diag_error(id.loc, "expected an identifier in #%.*s, found %s", d->len, d->text,
@@ -744,7 +746,7 @@ static void do_macro(Parse *p, const Token *d)
 	s->val.ptr = m;
 }
 
-/* macro_call = IDENT "(" [ argument { "," argument } ] ")" ;
+/* macro_call = IDENT "(" [ argument { [","] argument } ] ")" ;
  * argument = IDENT | rvalue ; */
 static void call_macro(Parse *p, const Token *name, Macro *m)
 {
@@ -771,14 +773,23 @@ static void call_macro(Parse *p, const Token *name, Macro *m)
 					           id.len, id.text);
 				ref[n] = s;
 			} else {
+				bool saved = p->rvalue_in_args;
+				p->rvalue_in_args = true;
 				parse_rvalue(p, &val[n]);
+				p->rvalue_in_args = saved;
 			}
 			n++;
-			PTok t = tok_next(p);
-			if (t.t.kind == TK_PUNCT && t.t.code == ')')
+			/* the ',' between arguments is optional, as in POV-Ray */
+			const PTok *t = tok_peek(p);
+			if (t->t.kind == TK_PUNCT && t->t.code == ')') {
+				tok_next(p);
 				break;
-			if (t.t.kind != TK_PUNCT || t.t.code != ',')
-				parse_expected(p, &t, "',' or ')' in a macro call");
+			}
+			if (t->t.kind == TK_PUNCT && t->t.code == ',')
+				tok_next(p);
+			else if (t->t.kind == TK_PUNCT && t->t.code != '(' && t->t.code != '<' &&
+			         t->t.code != '-' && t->t.code != '+' && t->t.code != '!')
+				parse_expected(p, t, "',' or ')' in a macro call");
 		}
 	}
 	if (n != m->nparams)
@@ -859,6 +870,11 @@ static Value *declare_target(Parse *p, bool local, Token *name)
 	}
 	if (!tok_raw_is(p, '['))
 		return &s->val;
+	return dir_array_element(p, s, name);
+}
+
+Value *dir_array_element(Parse *p, Sym *s, const Token *name)
+{
 	if (s->val.kind != VAL_ARRAY)
 		diag_error(name->loc, "`%.*s` is not an array", name->len, name->text);
 	Array *a = s->val.ptr;
@@ -891,11 +907,17 @@ static void do_declare(Parse *p, const Token *d, bool local)
 	Value v;
 	int saved_frame = p->declare_frame;
 	Token saved_name = p->declare_name;
+	int saved_braces = p->declare_braces;
 	p->declare_frame = p->nframes;
 	p->declare_name = name;
+	p->declare_braces = p->braces;
+	bool saved_args = p->rvalue_in_args;
+	p->rvalue_in_args = false;
 	parse_rvalue(p, &v);
+	p->rvalue_in_args = saved_args;
 	p->declare_frame = saved_frame;
 	p->declare_name = saved_name;
+	p->declare_braces = saved_braces;
 	bool numeric = v.kind == VAL_FLOAT || v.kind == VAL_VECTOR || v.kind == VAL_COLOUR;
 	if (p->have_look) {
 		if (p->look.t.kind == TK_PUNCT && p->look.t.code == ';') {
@@ -921,9 +943,17 @@ static void do_declare(Parse *p, const Token *d, bool local)
 	*dst = v;
 }
 
+/* undef = "#undef" IDENT { "[" float "]" } ; (an element: it is unset) */
 static void do_undef(Parse *p)
 {
 	Token id = raw_ident(p, "the name in #undef");
+	if (tok_raw_is(p, '[')) {
+		Sym *s = sym_lookup(&p->syms, id.text, id.len);
+		if (!s)
+			diag_error(id.loc, "undeclared identifier `%.*s`", id.len, id.text);
+		memset(dir_array_element(p, s, &id), 0, sizeof(Value));
+		return;
+	}
 	if (!sym_undef(&p->syms, id.text, id.len))
 		diag_warning(id.loc, "#undef of `%.*s`, which is not declared", id.len, id.text);
 }
@@ -942,10 +972,13 @@ static void do_version(Parse *p, const Token *d)
 		tok_raw_next(p);
 	}
 	double v = expr_float(p);
+	p->version_semicolon = true;
 	if (p->have_look && p->look.t.kind == TK_PUNCT && p->look.t.code == ';')
 		p->have_look = false;
 	else if (tok_raw_is(p, ';'))
 		tok_raw_next(p);
+	else
+		p->version_semicolon = false;
 	if (v > 3.7 + 1e-9)
 		diag_error(d->loc, "this scene requires POV-Ray version %g or later", v);
 	if (!p->version_seen) {
@@ -971,6 +1004,26 @@ static void do_message(Parse *p, const Token *d)
 	} else {
 		diag_error(d->loc, "parse halted by #error directive: %s", s);
 	}
+}
+
+static void run_directive(Parse *p, const Token *d);
+
+bool dir_is_directive_word(int code)
+{
+	switch (code) {
+	case KW_DECLARE: case KW_LOCAL: case KW_UNDEF: case KW_IF: case KW_IFDEF: case KW_IFNDEF:
+	case KW_ELSE: case KW_ELSEIF: case KW_END: case KW_WHILE: case KW_FOR: case KW_SWITCH:
+	case KW_CASE: case KW_RANGE: case KW_BREAK: case KW_MACRO: case KW_INCLUDE: case KW_VERSION:
+	case KW_DEBUG: case KW_WARNING: case KW_ERROR: case KW_DEFAULT: case KW_FOPEN: case KW_FCLOSE:
+	case KW_READ: case KW_WRITE: case KW_RENDER: case KW_STATISTICS:
+		return true;
+	}
+	return false;
+}
+
+void dir_run(Parse *p, const Token *d)
+{
+	run_directive(p, d);
 }
 
 /* directive = declare | "#local" declare_body | "#undef" IDENT | if | ifdef | while |
@@ -1017,12 +1070,20 @@ void dir_fill(Parse *p)
 		Token t = *rt;
 		if (t.kind != TK_EOF)
 			top(p)->pos++;
+		/* `# sphere`, `#Macro()`: the '#' is dropped; before a word that
+		 * is neither a keyword nor declared it is most likely a misspelt
+		 * directive, which run_directive reports */
+		if (t.kind == TK_DIRECTIVE && !dir_is_directive_word(t.code) &&
+		    (t.code >= 0 || sym_lookup(&p->syms, t.text, t.len)))
+			t.kind = t.code >= 0 ? TK_KEYWORD : TK_IDENT;
 		if (t.kind == TK_DIRECTIVE) {
 			/* A #declare meeting the next #declare of the same source before
 			 * its value ended: the ';' is missing. Saying so here points at
-			 * the right place instead of wherever the value would end. */
+			 * the right place instead of wherever the value would end. A
+			 * directive inside the value's own braces (`union { #declare
+			 * ...`) is part of it, and is fine. */
 			if ((t.code == KW_DECLARE || t.code == KW_LOCAL) && p->declare_frame == p->nframes &&
-			    p->lang_version >= 3.5)
+			    p->braces == p->declare_braces && p->lang_version >= 3.5)
 				diag_error(t.loc, "expected ';' to end the #declare of `%.*s` (line %d) before this "
 				           "directive", p->declare_name.len, p->declare_name.text, p->declare_name.loc.line);
 			diag_stack_check(t.loc);
@@ -1045,6 +1106,8 @@ void dir_fill(Parse *p)
 			run_directive(p, &t);
 			continue;
 		}
+		if (t.kind == TK_PUNCT && (t.code == '{' || t.code == '}'))
+			p->braces += t.code == '{' ? 1 : -1;
 		p->look.t = t;
 		p->look.sym = s;
 		p->have_look = true;
@@ -1053,7 +1116,7 @@ void dir_fill(Parse *p)
 
 TokMark dir_mark(Parse *p)
 {
-	TokMark m = {p->nframes, top(p)->pos, p->nctl, p->syms.depth, top(p)->file, p->lang_version};
+	TokMark m = {p->nframes, top(p)->pos, p->nctl, p->syms.depth, top(p)->file, p->lang_version, p->braces};
 	return m;
 }
 
@@ -1072,44 +1135,58 @@ bool dir_rewind(Parse *p, TokMark m)
 	top(p)->pos = m.pos;
 	p->nctl = m.nctl;
 	p->lang_version = m.version;
+	p->braces = m.braces;
 	p->have_look = false;
 	return true;
 }
 
-static bool skip_one_value(Frame *fr);
+static bool skip_one_value(Frame *fr, bool in_args);
 
-void dir_skip_value(Parse *p)
+void dir_skip_value(Parse *p, bool in_args)
 {
 	Frame *fr = top(p);
 	const Token *toks = fr->file->toks.tok;
 	int first = fr->pos;
-	if (!skip_one_value(fr))
+	if (!skip_one_value(fr, in_args))
 		return;
 	/* layered textures: `texture {...} texture {...}` is one value */
 	while (toks[first].kind == TK_KEYWORD && toks[first].code == KW_TEXTURE &&
 	       fr->pos + 1 < fr->end && toks[fr->pos].kind == TK_KEYWORD && toks[fr->pos].code == KW_TEXTURE &&
 	       toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '{')
-		skip_one_value(fr);
+		skip_one_value(fr, in_args);
 }
 
-/* One raw value: a block `word {...}` (true) or tokens up to a ';' or a
- * directive at nesting level 0 (false). */
-static bool skip_one_value(Frame *fr)
+/* One raw value: a block `word {...}` (true) or tokens up to a ';', a
+ * directive, a closer that does not belong to the value, or (a macro's
+ * argument) a ',' at nesting level 0 (false). */
+static bool skip_one_value(Frame *fr, bool in_args)
 {
 	const Token *toks = fr->file->toks.tok;
 	int depth = 0;
 	if (fr->pos + 1 < fr->end && toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '{')
 		fr->pos++;
+	/* In arguments, where commas are optional, a macro call `M(...)` is a
+	 * whole value unless an operator goes on with it. */
+	bool call = in_args && toks[fr->pos].kind == TK_IDENT && fr->pos + 1 < fr->end &&
+	            toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '(';
 	for (; fr->pos < fr->end && toks[fr->pos].kind != TK_EOF; fr->pos++) {
 		const Token *t = &toks[fr->pos];
 		if (t->kind == TK_PUNCT && (t->code == '{' || t->code == '(' || t->code == '[')) {
 			depth++;
 		} else if (t->kind == TK_PUNCT && (t->code == '}' || t->code == ')' || t->code == ']')) {
-			if (--depth <= 0 && t->code == '}') {
+			if (depth == 0)
+				return false;        /* `M(F(x))`: the ')' of the call */
+			if (--depth == 0 && t->code == '}') {
 				fr->pos++;
 				return true;
 			}
-		} else if (depth == 0 && t->kind == TK_PUNCT && t->code == ';') {
+			const Token *n = t + 1;
+			if (depth == 0 && call && t->code == ')' && fr->pos + 1 < fr->end &&
+			    !(n->kind == TK_PUNCT && (n->code == '*' || n->code == '/' || n->code == '.'))) {
+				fr->pos++;
+				return false;
+			}
+		} else if (depth == 0 && t->kind == TK_PUNCT && (t->code == ';' || (in_args && t->code == ','))) {
 			return false;
 		} else if (depth == 0 && t->kind == TK_DIRECTIVE) {
 			return false;

@@ -75,10 +75,14 @@ typedef struct Parse {
 	bool version_from_include;     /* ... and the first one was in an included file */
 	SrcLoc first_version;          /* where that first one was */
 	bool statement_seen;           /* anything before the first #version? */
+	bool version_semicolon;        /* the last #version ended with its ';' */
 	int depth;                     /* nesting guard for the recursive parsers */
 	int declare_frame;             /* frame of the #declare whose value is being read, 0 = none */
 	Token declare_name;
 	struct CachedImage *images;    /* image files read so far (parse_image.c) */
+	int declare_braces;            /* `braces` when that value began */
+	int braces;                    /* '{' less '}' handed to the parser so far */
+	bool rvalue_in_args;           /* the value being read is a macro's argument */
 	/* the parser's own state (parser.c) */
 	int ncameras;
 	CameraSpec camera;
@@ -124,12 +128,22 @@ Token tok_raw_next(Parse *p);
 const Token *tok_raw_peek(Parse *p);
 
 /* Where the stream is, for a #declare that may be rewound and kept lazy. */
-typedef struct { int nframes, pos, nctl, scope_depth; const TokFile *file; double version; } TokMark;
+typedef struct { int nframes, pos, nctl, scope_depth; const TokFile *file; double version; int braces; } TokMark;
+/* Does this keyword code name a directive (`#declare`, `#fopen`, ...)? A
+ * '#' before any other word is dropped, as POV-Ray drops it. */
+bool dir_is_directive_word(int code);
+/* Run directive d, whose keyword the caller has read (statements that
+ * POV-Ray still takes without the '#': `include`, `version`). */
+void dir_run(Parse *p, const Token *d);
+/* The element of array s (named `name`) whose indices follow as raw
+ * tokens from '[': for #declare, #undef and #ifdef of A[i]. */
+Value *dir_array_element(Parse *p, Sym *s, const Token *name);
 TokMark dir_mark(Parse *p);
 bool dir_rewind(Parse *p, TokMark m);
 /* Skip raw tokens of one value starting at the mark position: a block
- * `word {...}` or anything up to a ';' at nesting level 0. */
-void dir_skip_value(Parse *p);
+ * `word {...}` or anything up to a ';' or an unmatched closer at nesting
+ * level 0 (in a macro's arguments, in_args, up to a ',' too). */
+void dir_skip_value(Parse *p, bool in_args);
 
 /* Count one loop iteration against the --max-loop bound. */
 void dir_count_iteration(Parse *p, SrcLoc at);

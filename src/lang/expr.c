@@ -46,6 +46,14 @@ static bool is_numeric(const Value *v)
 	return v->kind == VAL_FLOAT || v->kind == VAL_VECTOR || v->kind == VAL_COLOUR;
 }
 
+static bool take_comma(Parse *p)
+{
+	if (!is_punct(tok_peek(p), ','))
+		return false;
+	tok_next(p);
+	return true;
+}
+
 static void expect(Parse *p, int c, const char *ctx)
 {
 	PTok t = tok_next(p);
@@ -483,6 +491,29 @@ static bool is_function(int code)
 	return false;
 }
 
+/* Could this token begin a vector component? Needed because the commas
+ * between components are optional. */
+static bool starts_component(const PTok *t)
+{
+	switch (t->t.kind) {
+	case TK_NUMBER: case TK_IDENT: return true;
+	case TK_PUNCT: return t->t.code == '(' || t->t.code == '<' || t->t.code == '-' ||
+	                      t->t.code == '+' || t->t.code == '!';
+	case TK_KEYWORD: break;
+	default: return false;
+	}
+	switch (t->t.code) {
+	case KW_PI: case KW_TRUE: case KW_YES: case KW_ON: case KW_FALSE: case KW_NO: case KW_OFF:
+	case KW_CLOCK: case KW_CLOCK_ON: case KW_VERSION: case KW_X: case KW_Y: case KW_Z:
+	case KW_U: case KW_V: case KW_T:
+	case KW_RGB: case KW_RGBF: case KW_RGBT: case KW_RGBFT:
+	case KW_SRGB: case KW_SRGBF: case KW_SRGBT: case KW_SRGBFT:
+	case KW_COLOR: case KW_COLOUR:
+		return true;
+	}
+	return is_function(t->t.code) || !kw_supported(t->t.code);
+}
+
 /* A built-in function or constant keyword. */
 static void builtin(Parse *p, PTok kw, Value *out)
 {
@@ -628,7 +659,10 @@ static void builtin(Parse *p, PTok kw, Value *out)
 	case KW_DEFINED: {
 		Token id = tok_raw_next(p);
 		Sym *s = id.kind == TK_IDENT ? sym_lookup(&p->syms, id.text, id.len) : NULL;
-		set_float(out, s && s->val.kind != VAL_NONE);
+		bool def = s && s->val.kind != VAL_NONE;
+		if (def && s->val.kind == VAL_ARRAY && tok_raw_is(p, '['))
+			def = dir_array_element(p, s, &id)->kind != VAL_NONE;
+		set_float(out, def);
 		break;
 	}
 	case KW_DIMENSIONS: {
@@ -823,8 +857,9 @@ static int component(Parse *p, const Value *v, const PTok *name)
 
 static void colour_keyword(Parse *p, PTok kw, Value *out);
 
-/* primary = ( NUMBER | STRING | IDENT [ index ] | "(" full ")" | "<" add "," add [ ","
- *     add [ "," add [ "," add ] ] ] ">" | colour_keyword | builtin ) [ "." component ] ; */
+/* primary = ( NUMBER | STRING | IDENT [ index ] | "(" full ")" | "<" add [","] add [
+ *     [","] add [ [","] add [ [","] add ] ] ] [","] ">" | colour_keyword | builtin ) [ "."
+ *     component ] ; */
 static void primary_body(Parse *p, Value *out)
 {
 	PTok t = tok_next(p);
@@ -855,19 +890,28 @@ static void primary_body(Parse *p, Value *out)
 			expr_full(p, out);
 			expect(p, ')', "to close the parenthesis");
 		} else if (t.t.code == '<') {
+			/* As POV-Ray: the comma after each of the first four
+			 * components is optional, so it may trail before the '>' */
 			int n = 0;
 			for (;;) {
 				Value c;
 				SrcLoc at = tok_peek(p)->t.loc;
 				expr_add(p, &c);
-				if (n == 5)
-					diag_error(at, "a vector has at most 5 components");
 				out->v[n++] = need_float(&c, at, "a vector component");
-				PTok s = tok_next(p);
-				if (is_punct(&s, '>'))
+				bool comma = n < 5 && take_comma(p);
+				if (is_punct(tok_peek(p), '>')) {
+					tok_next(p);
 					break;
-				if (!is_punct(&s, ','))
+				}
+				if (n == 5) {
+					/* POV-Ray takes no comma after the fifth */
+					take_comma(p);
+					diag_error(tok_peek(p)->t.loc, "a vector has at most 5 components");
+				}
+				if (!comma && !starts_component(tok_peek(p))) {
+					PTok s = tok_next(p);
 					parse_expected(p, &s, "',' or '>' in a vector");
+				}
 			}
 			if (n < 2)
 				diag_error(t.t.loc, "a vector needs at least 2 components");

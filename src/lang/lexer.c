@@ -223,12 +223,14 @@ void lex_file(const char *name, const char *text, size_t len, TokArray *out)
 		} else if (is_word_start(c)) {
 			lex_word(&lx, TK_IDENT, loc);
 		} else if (c == '#') {
+			/* As in POV-Ray, space and comments may follow the '#', and a
+			 * '#' before anything but a word is dropped (a stray '#' at
+			 * the end of a line); the directive layer drops it before a
+			 * word that names no directive. */
 			advance(&lx);
-			while (lx.p < lx.end && (*lx.p == ' ' || *lx.p == '\t'))
-				advance(&lx);
-			if (lx.p >= lx.end || !is_word_start((unsigned char)*lx.p))
-				diag_error(loc, "'#' must be followed by a directive name");
-			lex_word(&lx, TK_DIRECTIVE, loc);
+			skip_space(&lx);
+			if (lx.p < lx.end && is_word_start((unsigned char)*lx.p))
+				lex_word(&lx, TK_DIRECTIVE, loc);
 		} else if (two_char(lx.p, lx.end)) {
 			Token *t = push(&lx, TK_PUNCT, loc, lx.p, 2);
 			t->code = two_char(lx.p, lx.end);

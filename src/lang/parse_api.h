@@ -86,6 +86,10 @@ Object *parse_isosurface(Parse *p, const PTok *kw);
  * source after its keyword `kw`; a light is added to the scene and NULL
  * returned. */
 Object *parse_object_item(Parse *p, const PTok *kw);
+/* Does this token begin an object item: an object keyword, or the
+ * identifier of a declared object or light (which POV-Ray places when it
+ * is written alone)? An unsupported keyword counts, to be named. */
+bool parse_starts_object(const PTok *t);
 /* light_source (parser.c), after its keyword; the caller adds it. */
 Light *parse_light_source(Parse *p, const PTok *kw);
 

@@ -360,13 +360,32 @@ static void object_modifiers(Parse *p, Object *o, const PTok *kw, const ShapePar
 	}
 }
 
-/* csg = ("union" | "merge" | "intersection" | "difference") "{" { object | object_modifier } "}" ; */
+/* The kind of value an identifier names (an array's elements' kind). */
+static ValKind declared_kind(const PTok *id)
+{
+	if (id->t.kind != TK_IDENT || !id->sym)
+		return VAL_NONE;
+	const Value *v = &id->sym->val;
+	if (v->kind == VAL_ARRAY)
+		return ((const Array *)v->ptr)->elem[0].kind;
+	return v->kind;
+}
+
+static Object *parse_object_body(Parse *p, const PTok *kw, PTok id);
+
+/* csg = ( "union" | "merge" | "intersection" | "difference" ) "{"
+ *     ( OBJECT_IDENT object_modifiers | { object_item } object_modifiers ) "}" ; */
 /* Declared objects nest without any braces (`#declare O = union { object
  * { O } ... }` in a loop) and the tracer descends each CSG level on the C
  * stack, so the depth (kept in each Object by csg_new) is checked here. */
 static Object *parse_csg(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
+	/* As POV-Ray: `union { S ... }` with S a declared object is S with
+	 * modifiers, as in object { }, whatever the CSG keyword. */
+	ValKind first = declared_kind(tok_peek(p));
+	if (first == VAL_OBJECT || first == VAL_LIGHT)
+		return parse_object_body(p, kw, tok_next(p));
 	CsgKind kind = kw->t.code == KW_UNION ? CSG_UNION : kw->t.code == KW_MERGE ? CSG_MERGE
 	             : kw->t.code == KW_INTERSECTION ? CSG_INTERSECTION : CSG_DIFFERENCE;
 	Object **kids = NULL;
@@ -375,11 +394,9 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 	Object *o = NULL;
 	for (;;) {
 		const PTok *t = tok_peek(p);
-		bool starts = t->t.kind == TK_KEYWORD &&
-		              (parse_find_shape(t->t.code) || t->t.code == KW_OBJECT || t->t.code == KW_UNION ||
-		               t->t.code == KW_MERGE || t->t.code == KW_INTERSECTION ||
-		               t->t.code == KW_DIFFERENCE || t->t.code == KW_LIGHT_SOURCE);
-		if (starts && !o) {
+		if (t->t.kind == TK_KEYWORD && !kw_supported(t->t.code))
+			parse_unsupported(p, &t->t);   /* `union { text {...} }` */
+		if (parse_starts_object(t) && !o) {
 			PTok ck = tok_next(p);
 			Object *c = parse_object_item(p, &ck);
 			if (c) {
@@ -395,9 +412,8 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 			continue;
 		}
 		if (!o) {
-			if (n == 0)
-				diag_error(kw->t.loc, "'%.*s' needs at least one object", kw->t.len, kw->t.text);
-			if (n == 1 && kind != CSG_DIFFERENCE)
+			/* POV-Ray only warns, and an empty CSG adds nothing */
+			if (n < 2)
 				diag_warning(kw->t.loc, "should have at least 2 objects in csg");
 			int deep = 0;
 			for (int i = 0; i < n; i++)
@@ -428,7 +444,12 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 static Object *parse_object(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
-	PTok id = tok_next(p);
+	return parse_object_body(p, kw, tok_next(p));
+}
+
+/* After `object {`, or a CSG's '{' that an object identifier follows. */
+static Object *parse_object_body(Parse *p, const PTok *kw, PTok id)
+{
 	if (id.t.kind == TK_KEYWORD) {
 		/* POV-Ray allows a shape inside object{} too */
 		const ShapeParser *sp = parse_find_shape(id.t.code);
@@ -465,10 +486,41 @@ static Object *parse_object(Parse *p, const PTok *kw)
 	return o;
 }
 
-/* object_item = shape | csg | object | light_source ; (a light is added to
- * the scene directly and yields no object) */
+bool parse_starts_object(const PTok *t)
+{
+	if (t->t.kind == TK_IDENT) {
+		ValKind k = declared_kind(t);
+		return k == VAL_OBJECT || k == VAL_LIGHT || k == VAL_LAZY;
+	}
+	if (t->t.kind != TK_KEYWORD)
+		return false;
+	int c = t->t.code;
+	return parse_find_shape(c) || c == KW_OBJECT || c == KW_UNION || c == KW_MERGE ||
+	       c == KW_INTERSECTION || c == KW_DIFFERENCE || c == KW_LIGHT_SOURCE;
+}
+
+/* A declared object or light written alone: POV-Ray places a copy, and
+ * takes no modifiers after it (they need `object { }`). */
+static Object *parse_bare_object(Parse *p, const PTok *id)
+{
+	bool light = declared_kind(id) == VAL_LIGHT;
+	Value *v = parse_ident_value(p, id, light ? VAL_LIGHT : VAL_OBJECT);
+	if (!v)
+		parse_expected(p, id, "an object");
+	if (light) {
+		Light l = *(Light *)v->ptr;
+		scene_add_light(p->scene, &l);
+		return NULL;
+	}
+	return object_copy(p->scene, v->ptr);
+}
+
+/* object_item = shape | csg | object | light_source | OBJECT_IDENT ; (a
+ * light is added to the scene directly and yields no object) */
 Object *parse_object_item(Parse *p, const PTok *kw)
 {
+	if (kw->t.kind == TK_IDENT)
+		return parse_bare_object(p, kw);
 	if (kw->t.kind != TK_KEYWORD)
 		parse_expected(p, kw, "an object");
 	switch (kw->t.code) {

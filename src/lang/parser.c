@@ -533,6 +533,35 @@ static void camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
 
 /* ---- global settings, background ---- */
 
+static void max_trace_level(Parse *p, const PTok *k)
+{
+	int n = expr_to_int(expr_float(p));
+	if (n < 1)
+		n = 1;
+	if (n > 256) {
+		diag_warning(k->t.loc, "max_trace_level %d is too large; set to 256", n);
+		n = 256;
+	}
+	p->scene->settings.max_trace_level = n;
+}
+
+/* `max_trace_level` and `max_intersections` outside global_settings, as
+ * POV-Ray still takes them (with its warnings). */
+static void parse_old_global(Parse *p, const PTok *k)
+{
+	if (k->t.code == KW_MAX_TRACE_LEVEL) {
+		if (p->lang_version >= 3.0 - 1e-9)
+			diag_warning(k->t.loc, "'max_trace_level' should be in global_settings { ... }; "
+			             "future versions may not take it outside");
+		max_trace_level(p, k);
+		return;
+	}
+	expr_float(p);
+	if (p->lang_version >= 3.7 - 1e-9)
+		diag_warning(k->t.loc, "'max_intersections' is no longer needed and has no effect in "
+		             "POV-Ray 3.7 or later");
+}
+
 /* global_settings = "global_settings" "{" { global_item } "}" ;
  * global_item = "max_trace_level" float | "adc_bailout" float | "ambient_light" colour
  *     | "assumed_gamma" ( float | "srgb" ) | "charset" IDENT
@@ -544,17 +573,7 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 	PTok k;
 	while (parse_block_keyword(p, kw, &k)) {
 		switch (k.t.code) {
-		case KW_MAX_TRACE_LEVEL: {
-			int n = expr_to_int(expr_float(p));
-			if (n < 1)
-				n = 1;
-			if (n > 256) {
-				diag_warning(k.t.loc, "max_trace_level %d is too large; set to 256", n);
-				n = 256;
-			}
-			s->max_trace_level = n;
-			break;
-		}
+		case KW_MAX_TRACE_LEVEL: max_trace_level(p, &k); break;
 		case KW_ADC_BAILOUT: s->adc_bailout = expr_float(p); break;
 		case KW_AMBIENT_LIGHT: s->ambient_light = parse_rgb(p); break;
 		case KW_ASSUMED_GAMMA:
@@ -610,7 +629,9 @@ static void parse_array(Parse *p, Value *out, const PTok *kw)
 {
 	Array *a = arena_alloc(&p->arena, sizeof *a);
 	int total = 1;
-	while (parse_at_punct(p, '[')) {
+	/* raw peeks: `#declare A = array[2]` needs no ';', and a directive
+	 * after it must not run before the declaration is done */
+	while (tok_raw_is(p, '[')) {
 		PTok open = tok_next(p);
 		if (a->ndim == 5)
 			diag_error(open.t.loc, "arrays have at most 5 dimensions");
@@ -850,6 +871,7 @@ void parse_rvalue(Parse *p, Value *out)
 	const Token *first = tok_raw_peek(p);
 	SrcLoc first_loc = first->loc;
 	int saved_depth = p->depth;
+	bool in_args = p->rvalue_in_args;
 	p->lazy_jmp = &jb;
 	if (setjmp(jb) == 0) {
 		parse_rvalue_now(p, out);
@@ -867,7 +889,7 @@ void parse_rvalue(Parse *p, Value *out)
 	Lazy *lz = arena_alloc(&p->arena, sizeof *lz);
 	lz->file = m.file;
 	lz->start = m.pos;
-	dir_skip_value(p);
+	dir_skip_value(p, in_args);
 	lz->end = p->frames[p->nframes - 1].pos;
 	lz->what = what;
 	lz->loc = first_loc;
@@ -905,26 +927,49 @@ void parse_default(Parse *p)
 
 /* ---- the scene ---- */
 
-/* statement = object_item | camera | background | global_settings ; */
-static void parse_statement(Parse *p)
+/* statement = object_item | camera | background | global_settings |
+ *     old_statement ;
+ * old_statement = "default" default | "include" STRING | "version" float [ ";" ]
+ *     | "max_trace_level" float | "max_intersections" float ;
+ * The old statements are what POV-Ray 3.7 still takes from older scenes:
+ * directives without their '#' (it warns for `include`, as for `declare`),
+ * and global settings outside global_settings (with its warning). */
+static bool parse_statement(Parse *p)
 {
 	PTok t = tok_next(p);
 	if (t.t.kind == TK_KEYWORD) {
-		p->statement_seen = true;
+		p->statement_seen = p->statement_seen || t.t.code != KW_VERSION;
 		switch (t.t.code) {
-		case KW_CAMERA: parse_camera(p, &t); return;
-		case KW_BACKGROUND: parse_background(p, &t); return;
-		case KW_GLOBAL_SETTINGS: parse_global_settings(p, &t); return;
+		case KW_CAMERA: parse_camera(p, &t); return true;
+		case KW_BACKGROUND: parse_background(p, &t); return true;
+		case KW_GLOBAL_SETTINGS: parse_global_settings(p, &t); return true;
+		case KW_DEFAULT: parse_default(p); return true;
+		case KW_INCLUDE:
+			diag_warning(t.t.loc, "should have '#' before 'include'");
+			dir_run(p, &t.t);
+			return true;
+		case KW_VERSION:
+			/* POV-Ray 3.7 reads the rest as the end of the file once
+			 * the ';' is there (its Parse_Frame ungets the end-of-file
+			 * token its directive code leaves): nothing after it counts */
+			dir_run(p, &t.t);
+			if (p->version_semicolon) {
+				diag_warning(t.t.loc, "'version' without '#' ends the scene here in POV-Ray 3.7: "
+				             "nothing after it is read (write '#version')");
+				return false;
+			}
+			return true;
+		case KW_MAX_TRACE_LEVEL:
+		case KW_MAX_INTERSECTIONS:
+			parse_old_global(p, &t);
+			return true;
 		}
-		const ShapeParser *sp = parse_find_shape(t.t.code);
-		int c = t.t.code;
-		if (sp || c == KW_OBJECT || c == KW_UNION || c == KW_MERGE || c == KW_INTERSECTION ||
-		    c == KW_DIFFERENCE || c == KW_LIGHT_SOURCE) {
-			Object *o = parse_object_item(p, &t);
-			if (o)
-				scene_add_object(p->scene, o);
-			return;
-		}
+	}
+	if (parse_starts_object(&t)) {
+		Object *o = parse_object_item(p, &t);
+		if (o)
+			scene_add_object(p->scene, o);
+		return true;
 	}
 	parse_expected(p, &t, "an object, camera, light_source or directive");
 }
@@ -1020,8 +1065,8 @@ Scene *parse_scene(const Options *opt)
 	if (!opt->input)
 		diag_fatal("no input file given");
 	dir_open_main(p, opt->input);
-	while (tok_peek(p)->t.kind != TK_EOF)
-		parse_statement(p);
+	while (tok_peek(p)->t.kind != TK_EOF && parse_statement(p))
+		;
 	if (p->camera_set)
 		camera_finish(&p->camera, &scene->camera, p->camera_loc);
 	if (scene->nobjects == 0)
