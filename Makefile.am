@@ -334,6 +334,7 @@ FRONT_TESTS = \
 	tests/parse/camera-twice.diag \
 	tests/parse/case-sensitive.diag \
 	tests/parse/csg-empty.diag \
+	tests/parse/csg-unsupported-child.diag \
 	tests/parse/declare-no-semicolon.diag \
 	tests/parse/declare-reserved.diag \
 	tests/parse/deep-nesting.diag \
@@ -347,7 +348,9 @@ FRONT_TESTS = \
 	tests/parse/extra-brace.diag \
 	tests/parse/global-settings.diag \
 	tests/parse/keyword-in-block.diag \
+	tests/parse/lazy-macro-call.diag \
 	tests/parse/lazy-used.diag \
+	tests/parse/light-colour-promoted.diag \
 	tests/parse/light-radius-no-spot.diag \
 	tests/parse/lights.diag \
 	tests/parse/macro-args.diag \
@@ -362,6 +365,7 @@ FRONT_TESTS = \
 	tests/parse/semicolon-in-block.diag \
 	tests/parse/srgb-before-gamma.diag \
 	tests/parse/stray-hash.diag \
+	tests/parse/texture-patterned.diag \
 	tests/parse/unclosed-if.diag \
 	tests/parse/undeclared.diag \
 	tests/parse/undef-element.diag \

@@ -194,6 +194,16 @@ _Noreturn void parse_unsupported(Parse *p, const Token *t)
 	diag_error(t->loc, "`%.*s` is not supported yet", t->len, t->text);
 }
 
+_Noreturn void parse_unsupported_as(Parse *p, const Token *t, int kw, const char *what)
+{
+	if (p->lazy_jmp) {
+		p->lazy_loc = t->loc;
+		p->lazy_kw = kw;
+		longjmp(*p->lazy_jmp, 1);
+	}
+	diag_error(t->loc, "%s is not supported yet", what);
+}
+
 /* ---- reading and lexing files ---- */
 
 /* The whole file, NUL-terminated, or NULL with errno set. A folder opens
@@ -1165,9 +1175,11 @@ static bool skip_one_value(Frame *fr, bool in_args)
 	int depth = 0;
 	if (fr->pos + 1 < fr->end && toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '{')
 		fr->pos++;
-	/* In arguments, where commas are optional, a macro call `M(...)` is a
-	 * whole value unless an operator goes on with it. */
-	bool call = in_args && toks[fr->pos].kind == TK_IDENT && fr->pos + 1 < fr->end &&
+	/* A macro call `M(...)` is a whole value unless an operator goes on
+	 * with it (`#declare P = M(...)` then `object {...}` must not swallow
+	 * the object; in arguments, where commas are optional, a '-' or '+'
+	 * may begin the next one). */
+	bool call = toks[fr->pos].kind == TK_IDENT && fr->pos + 1 < fr->end &&
 	            toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '(';
 	for (; fr->pos < fr->end && toks[fr->pos].kind != TK_EOF; fr->pos++) {
 		const Token *t = &toks[fr->pos];
@@ -1181,8 +1193,9 @@ static bool skip_one_value(Frame *fr, bool in_args)
 				return true;
 			}
 			const Token *n = t + 1;
-			if (depth == 0 && call && t->code == ')' && fr->pos + 1 < fr->end &&
-			    !(n->kind == TK_PUNCT && (n->code == '*' || n->code == '/' || n->code == '.'))) {
+			bool goes_on = n->kind == TK_PUNCT && (n->code == '*' || n->code == '/' || n->code == '.' ||
+			               (!in_args && (n->code == '+' || n->code == '-')));
+			if (depth == 0 && call && t->code == ')' && fr->pos + 1 < fr->end && !goes_on) {
 				fr->pos++;
 				return false;
 			}

@@ -151,6 +151,9 @@ void dir_count_iteration(Parse *p, SrcLoc at);
 /* Messages that name the token found. */
 _Noreturn void parse_expected(Parse *p, const PTok *found, const char *what);
 _Noreturn void parse_unsupported(Parse *p, const Token *t);
+/* The same for a construct rather than a word: "<what> is not supported
+ * yet" at t; a declaration kept lazy names keyword kw when it is used. */
+_Noreturn void parse_unsupported_as(Parse *p, const Token *t, int kw, const char *what);
 
 /* Provided by parser.c: any value a #declare or a macro argument can hold. */
 void parse_rvalue(Parse *p, Value *out);

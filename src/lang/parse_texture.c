@@ -15,6 +15,7 @@
 #include "lang/parse_api.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 static PTok block_kw(Parse *p)
@@ -406,6 +407,24 @@ static Texture *own_pigment(Parse *p, const Texture *tx)
 	return c;
 }
 
+/* The words that begin a pattern in a pigment (supported or not). */
+static bool is_pattern(int code)
+{
+	switch (code) {
+	case KW_AGATE: case KW_AOI: case KW_AVERAGE: case KW_BOXED: case KW_BOZO: case KW_BRICK:
+	case KW_BUMPS: case KW_CELLS: case KW_CHECKER: case KW_CRACKLE: case KW_CYLINDRICAL:
+	case KW_DENSITY_FILE: case KW_DENTS: case KW_FACETS: case KW_FUNCTION: case KW_GRADIENT:
+	case KW_GRANITE: case KW_HEXAGON: case KW_IMAGE_PATTERN: case KW_JULIA: case KW_LEOPARD:
+	case KW_MAGNET: case KW_MANDEL: case KW_MARBLE: case KW_OBJECT: case KW_ONION:
+	case KW_PAVEMENT: case KW_PIGMENT_PATTERN: case KW_PLANAR: case KW_QUILTED: case KW_RADIAL:
+	case KW_RIPPLES: case KW_SPHERICAL: case KW_SPIRAL1: case KW_SPIRAL2: case KW_SPOTTED:
+	case KW_SQUARE: case KW_TILING: case KW_TRIANGULAR: case KW_WAVES: case KW_WOOD:
+	case KW_WRINKLES:
+		return true;
+	}
+	return false;
+}
+
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 {
 	PTok kw = block_kw(p);
@@ -450,6 +469,13 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 			tx->finish = parse_finish(p, tx->finish);
 			break;
 		default:
+			if (is_pattern(k.t.code)) {
+				/* texture { gradient x texture_map {...} }, checker
+				 * with two textures, ...: say so, not "expected '}'" */
+				char what[96];
+				snprintf(what, sizeof what, "a patterned texture (`%s` in texture { })", kw_name(k.t.code));
+				parse_unsupported_as(p, &k.t, KW_TEXTURE_MAP, what);
+			}
 			parse_block_error(p, &kw, &k);
 		}
 	}

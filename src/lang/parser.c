@@ -176,7 +176,10 @@ RGB parse_rgb(Parse *p)
 	Value v;
 	if (kw_colour) {
 		Colour c = expr_colour(p);
-		if (c.f != 0 || c.t != 0)
+		/* `colour 1` promotes the float to all five channels: the user
+		 * wrote no filter or transmit, so there is nothing to warn of */
+		bool promoted = c.r == c.g && c.g == c.b && c.b == c.f && c.f == c.t;
+		if ((c.f != 0 || c.t != 0) && !promoted)
 			diag_warning(at, "filter and transmit are ignored here (an RGB-only colour)");
 		return rgb(c.r, c.g, c.b);
 	}
