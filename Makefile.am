@@ -238,6 +238,14 @@ TESTS += tests/compare/selftest.sh
 
 # (EXTRA_DIST carries the whole tests/ folder.)
 
+# POV-Ray's own sample scenes (package povray-examples) as a test: each
+# must parse, or be refused by name ("... is not supported yet"), or be one
+# POV-Ray refuses too (tests/corpus/povray-failures.txt). Not part of
+# `make check`: it needs the package and takes a few minutes.
+check-corpus: all
+	$(SHELL) $(top_srcdir)/tests/corpus/check-corpus.sh $(top_builddir)/src/snell
+.PHONY: check-corpus
+
 # Numerical stability (issue 6): each .test runs one check of check.py.
 STABILITY_TESTS = \
 	tests/stability/invariance.test tests/stability/finite.test \

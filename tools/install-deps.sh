@@ -1,8 +1,9 @@
 #!/bin/sh
 # Install what snell needs to build and test on Debian/Ubuntu: the
-# toolchain, autotools, libpng, OpenImageIO (library and tools), POV-Ray with its
-# include files (the oracle), cmocka for the unit tests, python3 for the
-# test drivers. Run it as root, or as a user who may sudo.
+# toolchain, autotools, libpng, OpenImageIO (library and tools), POV-Ray
+# with its include files (the oracle) and its sample scenes (make
+# check-corpus), cmocka for the unit tests, python3 for the test drivers,
+# FreeType and GNU parallel. Run it as root, or as a user who may sudo.
 set -e
 if [ "$(id -u)" -ne 0 ]; then
 	exec sudo "$0" "$@"
@@ -12,5 +13,6 @@ apt-get update -qq
 apt-get install -y -qq --no-install-recommends \
 	build-essential autoconf automake pkg-config libpng-dev \
 	libopenimageio-dev openimageio-tools \
-	povray povray-includes \
+	povray povray-includes povray-examples \
+	libfreetype-dev parallel \
 	libcmocka-dev python3 valgrind >/dev/null
