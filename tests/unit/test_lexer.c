@@ -84,7 +84,9 @@ static void test_punct_and_directives(void **state)
 	assert_int_equal(toks.tok[5].code, PUNCT_NE);
 	expect_tok(7, TK_DIRECTIVE, "declare", 2, 1);
 	assert_int_equal(toks.tok[7].code, KW_DECLARE);
-	assert_false(lex("# 5"));
+	/* as POV-Ray, a '#' before anything but a word is dropped */
+	assert_true(lex("# 5"));
+	expect_tok(0, TK_NUMBER, "5", 1, 3);
 }
 
 static void test_illegal_and_bom(void **state)
