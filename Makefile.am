@@ -157,6 +157,7 @@ ERROR_TESTS = \
 	tests/errors/identifier-too-long.err \
 	tests/errors/if-depth.err \
 	tests/errors/if-too-deep.err \
+	tests/errors/image-in-include-dir.err \
 	tests/errors/include-depth.err \
 	tests/errors/include-folder.err \
 	tests/errors/include-too-deep.err \

@@ -27,7 +27,7 @@
 #endif
 
 /* configure's --with-povray-includes (config.h's POV_INCLUDE_DIR). */
-static const char *pov_include_dir(void)
+const char *dir_pov_include_dir(void)
 {
 #ifdef POV_INCLUDE_DIR
 	if (POV_INCLUDE_DIR[0])
@@ -334,7 +334,7 @@ static char *find_include(Parse *p, const char *name)
 			if (file_exists(path))
 				return arena_strdup(&p->arena, path);
 		}
-		snprintf(path, sizeof path, "%s/%.1020s", pov_include_dir(), cand[c]);
+		snprintf(path, sizeof path, "%s/%.1020s", dir_pov_include_dir(), cand[c]);
 		if (file_exists(path))
 			return arena_strdup(&p->arena, path);
 	}
@@ -833,7 +833,7 @@ static void do_include(Parse *p, const Token *d)
 	char *path = find_include(p, name);
 	if (!path)
 		diag_error(at, "cannot find include file '%s' (searched the working directory, the library "
-		           "paths and %s)", name, pov_include_dir());
+		           "paths and %s)", name, dir_pov_include_dir());
 	int files = 0;
 	bool again = false;
 	for (int i = 0; i < p->nframes; i++) {

@@ -138,6 +138,10 @@ void dir_run(Parse *p, const Token *d);
 /* The element of array s (named `name`) whose indices follow as raw
  * tokens from '[': for #declare, #undef and #ifdef of A[i]. */
 Value *dir_array_element(Parse *p, Sym *s, const Token *name);
+/* POV-Ray's include folder, searched after the library paths (as the
+ * system povray.ini's Library_Path makes POV-Ray do) for includes and
+ * image files. */
+const char *dir_pov_include_dir(void);
 TokMark dir_mark(Parse *p);
 bool dir_rewind(Parse *p, TokMark m);
 /* Skip raw tokens of one value starting at the mark position: a block

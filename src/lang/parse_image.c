@@ -84,6 +84,11 @@ static char *find_image_as(Parse *p, const char *name)
 		if (access(path, F_OK) == 0)
 			return arena_strdup(&p->arena, path);
 	}
+	/* POV-Ray's own include folder: its system povray.ini puts it on the
+	 * library path, so the sample scenes find test.png there */
+	snprintf(path, sizeof path, "%s/%.2000s", dir_pov_include_dir(), name);
+	if (access(path, F_OK) == 0)
+		return arena_strdup(&p->arena, path);
 	const char *main_path = p->files[0]->path;
 	const char *slash = strrchr(main_path, '/');
 	if (slash) {
@@ -118,7 +123,7 @@ static const ImgImage *load_image(Parse *p, SrcLoc at, const char *name, FileTyp
 	char *path = find_image(p, name, type);
 	if (!path)
 		diag_error(at, "cannot find image file '%s' (searched the working directory, the "
-		           "library paths and the scene's folder)", name);
+		           "library paths, %s and the scene's folder)", name, dir_pov_include_dir());
 	for (CachedImage *c = p->images; c; c = c->next)
 		if (strcmp(c->path, path) == 0)
 			return &c->im;
