@@ -143,6 +143,7 @@ ERROR_TESTS = \
 	tests/errors/bom.err \
 	tests/errors/braces-20000.err \
 	tests/errors/break-outside.err \
+	tests/errors/camera-cylinder-unsupported.err \
 	tests/errors/chr-out-of-range.err \
 	tests/errors/cr-line-ends.err \
 	tests/errors/csg-ident-then-object.err \

@@ -478,6 +478,9 @@ static void parse_camera(Parse *p, const PTok *kw)
 					diag_error(angle_at, "camera angle must not be negative");
 				break;
 			default:
+				if (k.t.code == KW_CYLINDER)   /* a camera type, not the shape */
+					parse_unsupported_as(p, &k.t, KW_CYLINDER, "the cylinder camera "
+					                     "(`cylinder` in camera { })");
 				parse_block_error(p, kw, &k);
 			}
 		}
