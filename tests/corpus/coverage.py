@@ -205,12 +205,14 @@ def main():
     L.append('## Warnings snell prints on the sample scenes')
     L.append('')
     L.append('Every distinct warning of the parse (the location left out), with the')
-    L.append('number of scenes that get it.')
+    L.append('number of scenes that get it and some of them. A scene\'s own `#warning`')
+    L.append('directives are among them, printed as POV-Ray prints them.')
     L.append('')
-    L.append('| warning | scenes |')
-    L.append('|---|---|')
+    L.append('| warning | scenes | for example |')
+    L.append('|---|---|---|')
     for w, fs in sorted(warnings.items(), key=lambda kv: (-len(kv[1]), kv[0])):
-        L.append('| %s | %d |' % (w.replace('|', '\\|'), len(fs)))
+        L.append('| %s | %d | %s |' % (w.replace('|', '\\|'), len(fs),
+                                      ', '.join('`%s`' % f for f in sorted(fs)[:3])))
     with open(a.out, 'w') as f:
         f.write('\n'.join(L) + '\n')
     print('wrote %s: %d scenes, %d parse' % (a.out, len(all_scenes), len(parsed)))
