@@ -1309,14 +1309,10 @@ void opt_print_help(FILE *out)
 "snell's own options\n"
 "  --help                this text\n"
 "  --version             print the version\n"
-"  --parse-only          parse the scene, report its errors and warnings,
-"
-"                        render and write nothing (exit 0 if it parsed)
-"
-"  --stats=FILE          write the render statistics to FILE as JSON (in an
-"
-"                        animation one file per frame, numbered as the images)
-"
+"  --parse-only          parse the scene, report its errors and warnings,\n"
+"                        render and write nothing (exit 0 if it parsed)\n"
+"  --stats=FILE          write the render statistics to FILE as JSON (in an\n"
+"                        animation one file per frame, numbered as the images)\n"
 "  --trace-pixel=X,Y     print the ray tree of one pixel (0-based) and stop\n"
 "  --fresnel=schlick|exact  Fresnel weighting formula (default exact, as\n"
 "                        POV-Ray; schlick is snell's faster approximation)\n"
