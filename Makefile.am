@@ -146,8 +146,10 @@ ERROR_TESTS = \
 	tests/errors/bom.err \
 	tests/errors/braces-20000.err \
 	tests/errors/break-outside.err \
+	tests/errors/camera-cylinder-unsupported.err \
 	tests/errors/chr-out-of-range.err \
 	tests/errors/cr-line-ends.err \
+	tests/errors/csg-ident-then-object.err \
 	tests/errors/csg-too-deep.err \
 	tests/errors/degenerate-cylinder.err \
 	tests/errors/division-by-zero.err \
@@ -159,6 +161,7 @@ ERROR_TESTS = \
 	tests/errors/identifier-too-long.err \
 	tests/errors/if-depth.err \
 	tests/errors/if-too-deep.err \
+	tests/errors/image-in-include-dir.err \
 	tests/errors/include-depth.err \
 	tests/errors/include-folder.err \
 	tests/errors/include-too-deep.err \
@@ -185,6 +188,8 @@ ERROR_TESTS = \
 	tests/errors/output-no-folder.err \
 	tests/errors/output-read-only.err \
 	tests/errors/output-under-file.err \
+	tests/errors/parse-only-error.err \
+	tests/errors/parse-only.err \
 	tests/errors/plane-zero-normal.err \
 	tests/errors/self-include.err \
 	tests/errors/size-huge.err \
@@ -207,6 +212,7 @@ ERROR_TESTS = \
 	tests/errors/utf8-before-error.err \
 	tests/errors/vector-empty-component.err \
 	tests/errors/vector-six-components.err \
+	tests/errors/version-include-kept.err \
 	tests/errors/while-runaway.err \
 	tests/errors/width-negative.err \
 	tests/errors/width-zero.err \
@@ -236,6 +242,14 @@ distclean-oracle-cache:
 TESTS += tests/compare/selftest.sh
 
 # (EXTRA_DIST carries the whole tests/ folder.)
+
+# POV-Ray's own sample scenes (package povray-examples) as a test: each
+# must parse, or be refused by name ("... is not supported yet"), or be one
+# POV-Ray refuses too (tests/corpus/povray-failures.txt). Not part of
+# `make check`: it needs the package and takes a few minutes.
+check-corpus: all
+	$(SHELL) $(top_srcdir)/tests/corpus/check-corpus.sh $(top_builddir)/src/snell
+.PHONY: check-corpus
 
 # Numerical stability (issue 6): each .test runs one check of check.py.
 STABILITY_TESTS = \
@@ -332,6 +346,9 @@ FRONT_TESTS = \
 	tests/parse/camera-ortho-quirk.diag \
 	tests/parse/camera-twice.diag \
 	tests/parse/case-sensitive.diag \
+	tests/parse/csg-empty.diag \
+	tests/parse/csg-unsupported-child.diag \
+	tests/parse/declare-no-semicolon.diag \
 	tests/parse/declare-reserved.diag \
 	tests/parse/deep-nesting.diag \
 	tests/parse/directives.diag \
@@ -345,10 +362,13 @@ FRONT_TESTS = \
 	tests/parse/fractal-exponent.diag \
 	tests/parse/global-settings.diag \
 	tests/parse/keyword-in-block.diag \
+	tests/parse/lazy-macro-call.diag \
 	tests/parse/lazy-used.diag \
+	tests/parse/light-colour-promoted.diag \
 	tests/parse/light-radius-no-spot.diag \
 	tests/parse/lights.diag \
 	tests/parse/list-colour-map.diag \
+	tests/parse/macro-args.diag \
 	tests/parse/macro-arity.diag \
 	tests/parse/macro-recursion.diag \
 	tests/parse/missing-brace.diag \
@@ -359,13 +379,21 @@ FRONT_TESTS = \
 	tests/parse/pattern-facets-pigment.diag \
 	tests/parse/pattern-magnet-julia.diag \
 	tests/parse/repeat-two-axes.diag \
+	tests/parse/object-ident-statement.diag \
+	tests/parse/old-statements.diag \
 	tests/parse/semicolon-in-block.diag \
 	tests/parse/srgb-before-gamma.diag \
+	tests/parse/stray-hash.diag \
+	tests/parse/texture-patterned.diag \
 	tests/parse/unclosed-if.diag \
 	tests/parse/undeclared.diag \
+	tests/parse/undef-element.diag \
 	tests/parse/unknown-in-block.diag \
 	tests/parse/unsupported-shape.diag \
+	tests/parse/vector-commas.diag \
+	tests/parse/version-from-include.diag \
 	tests/parse/version-late.diag \
+	tests/parse/version-no-hash.diag \
 	tests/parse/version-too-new.diag \
 	tests/parse/vector-no-commas.diag \
 	tests/parse/version36.diag \

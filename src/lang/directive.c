@@ -27,7 +27,7 @@
 #endif
 
 /* configure's --with-povray-includes (config.h's POV_INCLUDE_DIR). */
-static const char *pov_include_dir(void)
+const char *dir_pov_include_dir(void)
 {
 #ifdef POV_INCLUDE_DIR
 	if (POV_INCLUDE_DIR[0])
@@ -127,8 +127,6 @@ static bool frame_pop(Parse *p)
 	}
 	if (p->nframes == 1)
 		return false;
-	if (fr->kind == FR_FILE)
-		p->lang_version = fr->saved_version;
 	sym_pop(&p->syms);
 	p->nframes--;
 	return true;
@@ -194,6 +192,16 @@ _Noreturn void parse_unsupported(Parse *p, const Token *t)
 	if (t->kind == TK_DIRECTIVE)
 		diag_error(t->loc, "`#%.*s` is not supported yet", t->len, t->text);
 	diag_error(t->loc, "`%.*s` is not supported yet", t->len, t->text);
+}
+
+_Noreturn void parse_unsupported_as(Parse *p, const Token *t, int kw, const char *what)
+{
+	if (p->lazy_jmp) {
+		p->lazy_loc = t->loc;
+		p->lazy_kw = kw;
+		longjmp(*p->lazy_jmp, 1);
+	}
+	diag_error(t->loc, "%s is not supported yet", what);
 }
 
 /* ---- reading and lexing files ---- */
@@ -326,7 +334,7 @@ static char *find_include(Parse *p, const char *name)
 			if (file_exists(path))
 				return arena_strdup(&p->arena, path);
 		}
-		snprintf(path, sizeof path, "%s/%.1020s", pov_include_dir(), cand[c]);
+		snprintf(path, sizeof path, "%s/%.1020s", dir_pov_include_dir(), cand[c]);
 		if (file_exists(path))
 			return arena_strdup(&p->arena, path);
 	}
@@ -525,6 +533,8 @@ static void do_ifdef(Parse *p, const Token *d, bool want)
 	if (id.kind == TK_IDENT) {
 		Sym *s = sym_lookup(&p->syms, id.text, id.len);
 		defined = s && s->val.kind != VAL_NONE;
+		if (defined && s->val.kind == VAL_ARRAY && tok_raw_is(p, '['))
+			defined = dir_array_element(p, s, &id)->kind != VAL_NONE;   /* #ifdef (A[1]) */
 	} else if (id.kind != TK_KEYWORD) {
 		char buf[96];
 		diag_error(id.loc, "expected an identifier in #%.*s, found %s", d->len, d->text,
@@ -746,7 +756,7 @@ static void do_macro(Parse *p, const Token *d)
 	s->val.ptr = m;
 }
 
-/* macro_call = IDENT "(" [ argument { "," argument } ] ")" ;
+/* macro_call = IDENT "(" [ argument { [","] argument } ] ")" ;
  * argument = IDENT | rvalue ; */
 static void call_macro(Parse *p, const Token *name, Macro *m)
 {
@@ -773,14 +783,23 @@ static void call_macro(Parse *p, const Token *name, Macro *m)
 					           id.len, id.text);
 				ref[n] = s;
 			} else {
+				bool saved = p->rvalue_in_args;
+				p->rvalue_in_args = true;
 				parse_rvalue(p, &val[n]);
+				p->rvalue_in_args = saved;
 			}
 			n++;
-			PTok t = tok_next(p);
-			if (t.t.kind == TK_PUNCT && t.t.code == ')')
+			/* the ',' between arguments is optional, as in POV-Ray */
+			const PTok *t = tok_peek(p);
+			if (t->t.kind == TK_PUNCT && t->t.code == ')') {
+				tok_next(p);
 				break;
-			if (t.t.kind != TK_PUNCT || t.t.code != ',')
-				parse_expected(p, &t, "',' or ')' in a macro call");
+			}
+			if (t->t.kind == TK_PUNCT && t->t.code == ',')
+				tok_next(p);
+			else if (t->t.kind == TK_PUNCT && t->t.code != '(' && t->t.code != '<' &&
+			         t->t.code != '-' && t->t.code != '+' && t->t.code != '!')
+				parse_expected(p, t, "',' or ')' in a macro call");
 		}
 	}
 	if (n != m->nparams)
@@ -814,7 +833,7 @@ static void do_include(Parse *p, const Token *d)
 	char *path = find_include(p, name);
 	if (!path)
 		diag_error(at, "cannot find include file '%s' (searched the working directory, the library "
-		           "paths and %s)", name, pov_include_dir());
+		           "paths and %s)", name, dir_pov_include_dir());
 	int files = 0;
 	bool again = false;
 	for (int i = 0; i < p->nframes; i++) {
@@ -829,8 +848,7 @@ static void do_include(Parse *p, const Token *d)
 	int e = errno;
 	if (!f)
 		diag_error(at, "cannot read include file '%s': %s", name, read_error(e));
-	Frame *fr = frame_push(p, FR_FILE, f, 0, f->toks.n, d->loc);
-	fr->saved_version = p->lang_version;
+	frame_push(p, FR_FILE, f, 0, f->toks.n, d->loc);
 	sym_push(&p->syms);
 }
 
@@ -862,6 +880,11 @@ static Value *declare_target(Parse *p, bool local, Token *name)
 	}
 	if (!tok_raw_is(p, '['))
 		return &s->val;
+	return dir_array_element(p, s, name);
+}
+
+Value *dir_array_element(Parse *p, Sym *s, const Token *name)
+{
 	if (s->val.kind != VAL_ARRAY)
 		diag_error(name->loc, "`%.*s` is not an array", name->len, name->text);
 	Array *a = s->val.ptr;
@@ -894,11 +917,17 @@ static void do_declare(Parse *p, const Token *d, bool local)
 	Value v;
 	int saved_frame = p->declare_frame;
 	Token saved_name = p->declare_name;
+	int saved_braces = p->declare_braces;
 	p->declare_frame = p->nframes;
 	p->declare_name = name;
+	p->declare_braces = p->braces;
+	bool saved_args = p->rvalue_in_args;
+	p->rvalue_in_args = false;
 	parse_rvalue(p, &v);
+	p->rvalue_in_args = saved_args;
 	p->declare_frame = saved_frame;
 	p->declare_name = saved_name;
+	p->declare_braces = saved_braces;
 	bool numeric = v.kind == VAL_FLOAT || v.kind == VAL_VECTOR || v.kind == VAL_COLOUR;
 	if (p->have_look) {
 		if (p->look.t.kind == TK_PUNCT && p->look.t.code == ';') {
@@ -924,14 +953,27 @@ static void do_declare(Parse *p, const Token *d, bool local)
 	*dst = v;
 }
 
+/* undef = "#undef" IDENT { "[" float "]" } ; (an element: it is unset) */
 static void do_undef(Parse *p)
 {
 	Token id = raw_ident(p, "the name in #undef");
+	if (tok_raw_is(p, '[')) {
+		Sym *s = sym_lookup(&p->syms, id.text, id.len);
+		if (!s)
+			diag_error(id.loc, "undeclared identifier `%.*s`", id.len, id.text);
+		memset(dir_array_element(p, s, &id), 0, sizeof(Value));
+		return;
+	}
 	if (!sym_undef(&p->syms, id.text, id.len))
 		diag_warning(id.loc, "#undef of `%.*s`, which is not declared", id.len, id.text);
 }
 
-/* version = "#version" [ "unofficial" ] float [ ";" ] ; */
+/* version = "#version" [ "unofficial" ] float [ ";" ] ;
+ * As in POV-Ray, a #version holds until the next one, whichever file it is
+ * in: an include is not given back its includer's version at its end. The
+ * first #version anywhere, an include's too, makes the version "seen" for
+ * gamma (§6.1 of the notes): a scene with none of its own that includes
+ * colors.inc, which sets 3.5 and then restores `version`, is a 3.7 scene. */
 static void do_version(Parse *p, const Token *d)
 {
 	const Token *t = raw_peek(p);
@@ -940,18 +982,26 @@ static void do_version(Parse *p, const Token *d)
 		tok_raw_next(p);
 	}
 	double v = expr_float(p);
+	p->version_semicolon = true;
 	if (p->have_look && p->look.t.kind == TK_PUNCT && p->look.t.code == ';')
 		p->have_look = false;
 	else if (tok_raw_is(p, ';'))
 		tok_raw_next(p);
+	else
+		p->version_semicolon = false;
 	if (v > 3.7 + 1e-9)
 		diag_error(d->loc, "this scene requires POV-Ray version %g or later", v);
-	if (p->nframes == 1 && p->statement_seen && !p->version_seen)
-		diag_warning(d->loc, "this scene had other declarations before the first #version directive; "
-		             "those are read as #version 3.7");
+	if (!p->version_seen) {
+		/* the include case is told at the end, when the version that
+		 * decides gamma is known (parser.c, finish_settings) */
+		p->version_from_include = d->loc.file != p->frames[0].file->name;
+		if (!p->version_from_include && p->statement_seen)
+			diag_warning(d->loc, "this scene had other declarations before the first #version "
+			             "directive; those are read as #version 3.7");
+		p->first_version = d->loc;
+	}
 	p->lang_version = floor(v * 100 + 0.5) / 100;
-	if (p->nframes == 1)
-		p->version_seen = true;
+	p->version_seen = true;
 }
 
 static void do_message(Parse *p, const Token *d)
@@ -964,6 +1014,26 @@ static void do_message(Parse *p, const Token *d)
 	} else {
 		diag_error(d->loc, "parse halted by #error directive: %s", s);
 	}
+}
+
+static void run_directive(Parse *p, const Token *d);
+
+bool dir_is_directive_word(int code)
+{
+	switch (code) {
+	case KW_DECLARE: case KW_LOCAL: case KW_UNDEF: case KW_IF: case KW_IFDEF: case KW_IFNDEF:
+	case KW_ELSE: case KW_ELSEIF: case KW_END: case KW_WHILE: case KW_FOR: case KW_SWITCH:
+	case KW_CASE: case KW_RANGE: case KW_BREAK: case KW_MACRO: case KW_INCLUDE: case KW_VERSION:
+	case KW_DEBUG: case KW_WARNING: case KW_ERROR: case KW_DEFAULT: case KW_FOPEN: case KW_FCLOSE:
+	case KW_READ: case KW_WRITE: case KW_RENDER: case KW_STATISTICS:
+		return true;
+	}
+	return false;
+}
+
+void dir_run(Parse *p, const Token *d)
+{
+	run_directive(p, d);
 }
 
 /* directive = declare | "#local" declare_body | "#undef" IDENT | if | ifdef | while |
@@ -1010,12 +1080,20 @@ void dir_fill(Parse *p)
 		Token t = *rt;
 		if (t.kind != TK_EOF)
 			top(p)->pos++;
+		/* `# sphere`, `#Macro()`: the '#' is dropped; before a word that
+		 * is neither a keyword nor declared it is most likely a misspelt
+		 * directive, which run_directive reports */
+		if (t.kind == TK_DIRECTIVE && !dir_is_directive_word(t.code) &&
+		    (t.code >= 0 || sym_lookup(&p->syms, t.text, t.len)))
+			t.kind = t.code >= 0 ? TK_KEYWORD : TK_IDENT;
 		if (t.kind == TK_DIRECTIVE) {
 			/* A #declare meeting the next #declare of the same source before
 			 * its value ended: the ';' is missing. Saying so here points at
-			 * the right place instead of wherever the value would end. */
+			 * the right place instead of wherever the value would end. A
+			 * directive inside the value's own braces (`union { #declare
+			 * ...`) is part of it, and is fine. */
 			if ((t.code == KW_DECLARE || t.code == KW_LOCAL) && p->declare_frame == p->nframes &&
-			    p->lang_version >= 3.5)
+			    p->braces == p->declare_braces && p->lang_version >= 3.5)
 				diag_error(t.loc, "expected ';' to end the #declare of `%.*s` (line %d) before this "
 				           "directive", p->declare_name.len, p->declare_name.text, p->declare_name.loc.line);
 			diag_stack_check(t.loc);
@@ -1038,6 +1116,8 @@ void dir_fill(Parse *p)
 			run_directive(p, &t);
 			continue;
 		}
+		if (t.kind == TK_PUNCT && (t.code == '{' || t.code == '}'))
+			p->braces += t.code == '{' ? 1 : -1;
 		p->look.t = t;
 		p->look.sym = s;
 		p->have_look = true;
@@ -1046,7 +1126,7 @@ void dir_fill(Parse *p)
 
 TokMark dir_mark(Parse *p)
 {
-	TokMark m = {p->nframes, top(p)->pos, p->nctl, p->syms.depth, top(p)->file};
+	TokMark m = {p->nframes, top(p)->pos, p->nctl, p->syms.depth, top(p)->file, p->lang_version, p->braces};
 	return m;
 }
 
@@ -1056,8 +1136,6 @@ bool dir_rewind(Parse *p, TokMark m)
 		return false;
 	while (p->nframes > m.nframes) {
 		sym_pop(&p->syms);
-		if (top(p)->kind == FR_FILE)
-			p->lang_version = top(p)->saved_version;
 		p->nframes--;
 	}
 	if (top(p)->file != m.file)
@@ -1066,44 +1144,62 @@ bool dir_rewind(Parse *p, TokMark m)
 		sym_pop(&p->syms);
 	top(p)->pos = m.pos;
 	p->nctl = m.nctl;
+	p->lang_version = m.version;
+	p->braces = m.braces;
 	p->have_look = false;
 	return true;
 }
 
-static bool skip_one_value(Frame *fr);
+static bool skip_one_value(Frame *fr, bool in_args);
 
-void dir_skip_value(Parse *p)
+void dir_skip_value(Parse *p, bool in_args)
 {
 	Frame *fr = top(p);
 	const Token *toks = fr->file->toks.tok;
 	int first = fr->pos;
-	if (!skip_one_value(fr))
+	if (!skip_one_value(fr, in_args))
 		return;
 	/* layered textures: `texture {...} texture {...}` is one value */
 	while (toks[first].kind == TK_KEYWORD && toks[first].code == KW_TEXTURE &&
 	       fr->pos + 1 < fr->end && toks[fr->pos].kind == TK_KEYWORD && toks[fr->pos].code == KW_TEXTURE &&
 	       toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '{')
-		skip_one_value(fr);
+		skip_one_value(fr, in_args);
 }
 
-/* One raw value: a block `word {...}` (true) or tokens up to a ';' or a
- * directive at nesting level 0 (false). */
-static bool skip_one_value(Frame *fr)
+/* One raw value: a block `word {...}` (true) or tokens up to a ';', a
+ * directive, a closer that does not belong to the value, or (a macro's
+ * argument) a ',' at nesting level 0 (false). */
+static bool skip_one_value(Frame *fr, bool in_args)
 {
 	const Token *toks = fr->file->toks.tok;
 	int depth = 0;
 	if (fr->pos + 1 < fr->end && toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '{')
 		fr->pos++;
+	/* A macro call `M(...)` is a whole value unless an operator goes on
+	 * with it (`#declare P = M(...)` then `object {...}` must not swallow
+	 * the object; in arguments, where commas are optional, a '-' or '+'
+	 * may begin the next one). */
+	bool call = toks[fr->pos].kind == TK_IDENT && fr->pos + 1 < fr->end &&
+	            toks[fr->pos + 1].kind == TK_PUNCT && toks[fr->pos + 1].code == '(';
 	for (; fr->pos < fr->end && toks[fr->pos].kind != TK_EOF; fr->pos++) {
 		const Token *t = &toks[fr->pos];
 		if (t->kind == TK_PUNCT && (t->code == '{' || t->code == '(' || t->code == '[')) {
 			depth++;
 		} else if (t->kind == TK_PUNCT && (t->code == '}' || t->code == ')' || t->code == ']')) {
-			if (--depth <= 0 && t->code == '}') {
+			if (depth == 0)
+				return false;        /* `M(F(x))`: the ')' of the call */
+			if (--depth == 0 && t->code == '}') {
 				fr->pos++;
 				return true;
 			}
-		} else if (depth == 0 && t->kind == TK_PUNCT && t->code == ';') {
+			const Token *n = t + 1;
+			bool goes_on = n->kind == TK_PUNCT && (n->code == '*' || n->code == '/' || n->code == '.' ||
+			               (!in_args && (n->code == '+' || n->code == '-')));
+			if (depth == 0 && call && t->code == ')' && fr->pos + 1 < fr->end && !goes_on) {
+				fr->pos++;
+				return false;
+			}
+		} else if (depth == 0 && t->kind == TK_PUNCT && (t->code == ';' || (in_args && t->code == ','))) {
 			return false;
 		} else if (depth == 0 && t->kind == TK_DIRECTIVE) {
 			return false;
