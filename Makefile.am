@@ -384,6 +384,7 @@ FRONT_TESTS = \
 	tests/parse/semicolon-in-block.diag \
 	tests/parse/srgb-before-gamma.diag \
 	tests/parse/stray-hash.diag \
+	tests/parse/texture-map.diag \
 	tests/parse/texture-patterned.diag \
 	tests/parse/unclosed-if.diag \
 	tests/parse/undeclared.diag \
