@@ -33,7 +33,8 @@ LANG_SRC = \
 	src/lang/lexer.c src/lang/lexer.h src/lang/keywords.c src/lang/keywords.h \
 	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
-	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c src/lang/parse_image.c src/lang/parser.h
+	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c src/lang/parse_image.c src/lang/parser.h \
+	src/lang/parse_camera.c
 
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \
@@ -153,6 +154,10 @@ ERROR_TESTS = \
 	tests/errors/keyword-as-value.err \
 	tests/errors/long-line.err \
 	tests/errors/look-at-location.err \
+	tests/errors/camera-mesh.err \
+	tests/errors/camera-type-late.err \
+	tests/errors/camera-cylinder-type.err \
+	tests/errors/camera-normal.err \
 	tests/errors/macro-body-error.err \
 	tests/errors/macro-depth.err \
 	tests/errors/macro-recursion.err \
@@ -309,6 +314,8 @@ FRONT_TESTS = \
 	tests/parse/array-bounds.diag \
 	tests/parse/bad-component.diag \
 	tests/parse/camera-angle.diag \
+	tests/parse/camera-fisheye-angle.diag \
+	tests/parse/camera-spherical-angles.diag \
 	tests/parse/camera-order-mirror.diag \
 	tests/parse/camera-ortho-quirk.diag \
 	tests/parse/camera-twice.diag \

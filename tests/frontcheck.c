@@ -80,11 +80,18 @@ static int parse(const char *path)
 		return 1;
 	}
 	const Camera *c = &s->camera;
-	printf("camera %s", c->type == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+	static const char *const cam_types[] = {"perspective", "orthographic", "fisheye",
+		"ultra_wide_angle", "omnimax", "panoramic", "cylinder 1", "cylinder 2", "cylinder 3",
+		"cylinder 4", "spherical"};
+	printf("camera %s", cam_types[c->type]);
 	vec("location", c->location);
 	vec("direction", c->direction);
 	vec("up", c->up);
 	vec("right", c->right);
+	if (c->type == CAM_SPHERICAL)
+		printf(" angle %g,%g", c->h_angle, c->v_angle);
+	else if (c->type != CAM_PERSPECTIVE && c->type != CAM_ORTHOGRAPHIC)
+		printf(" angle %g", c->angle);
 	putchar('\n');
 	for (int i = 0; i < s->nlights; i++) {
 		const Light *l = &s->lights[i];

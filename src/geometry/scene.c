@@ -124,6 +124,14 @@ void scene_default_camera(Camera *c)
 	c->direction = v3(0, 0, 1);
 	c->up = v3(0, 1, 0);
 	c->right = v3(1.33, 0, 0);      /* literally 1.33, not 4/3 */
+	c->angle = 90;
+	c->h_angle = 360;
+	c->v_angle = 180;
+	c->aperture = 0;
+	c->blur_samples = c->blur_samples_min = 0;
+	c->confidence = 0.9;
+	c->variance = 1.0 / 10000.0;
+	c->focal_distance = 1;
 }
 
 void scene_default_light(Light *l)

@@ -162,13 +162,26 @@ typedef struct Light {
 	bool jitter, circular, orient;
 } Light;
 
-typedef enum { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC } CameraType;
+typedef enum {
+	CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC, CAM_FISHEYE, CAM_ULTRA_WIDE_ANGLE, CAM_OMNIMAX,
+	CAM_PANORAMIC, CAM_CYLINDER_1, CAM_CYLINDER_2, CAM_CYLINDER_3, CAM_CYLINDER_4,
+	CAM_SPHERICAL
+} CameraType;
 
 /* The final camera vectors, after POV-Ray's modifier rules (scene.h does not
- * know about look_at or angle: the parser applies them). */
+ * know about look_at: the parser applies it). `angle` is used as it is by
+ * the fisheye, ultra_wide_angle and cylinder cameras (perspective and
+ * orthographic fold it into direction); h_angle, v_angle are the spherical
+ * camera's. Focal blur is on when aperture != 0 and blur_samples > 0. */
 typedef struct Camera {
 	CameraType type;
 	Vec3 location, direction, up, right;
+	double angle;                  /* default 90 */
+	double h_angle, v_angle;       /* default 360, 180 */
+	double aperture;               /* default 0: no focal blur */
+	int blur_samples, blur_samples_min;
+	double confidence, variance;   /* default 0.9, 1e-4 */
+	double focal_distance;         /* from the location to focal_point */
 } Camera;
 
 /* ---- the scene ---------------------------------------------------------- */

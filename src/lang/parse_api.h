@@ -84,6 +84,10 @@ const ShapeParser *parse_find_shape(int kw);
  * source after its keyword `kw`; a light is added to the scene and NULL
  * returned. */
 Object *parse_object_item(Parse *p, const PTok *kw);
+/* camera (parse_camera.c), after its keyword: the spec goes to p->camera;
+ * parse_camera_finish applies POV-Ray's fixed order to the last one. */
+void parse_camera(Parse *p, const PTok *kw);
+void parse_camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at);
 /* light_source (parser.c), after its keyword; the caller adds it. */
 Light *parse_light_source(Parse *p, const PTok *kw);
 

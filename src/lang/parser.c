@@ -418,118 +418,6 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 }
 
 
-/* ---- camera ---- */
-
-/* camera = "camera" "{" ( IDENT { transform_item } | { camera_item } ) "}" ;
- * camera_item = "perspective" | "orthographic" | "location" vector | "direction" vector
- *     | "right" vector | "up" vector | "sky" vector | "look_at" vector
- *     | "angle" float | transform_item ; */
-static void parse_camera(Parse *p, const PTok *kw)
-{
-	parse_open_block(p, kw);
-	CameraSpec cs;
-	memset(&cs, 0, sizeof cs);
-	scene_default_camera(&cs.cam);
-	cs.sky = v3(0, 1, 0);
-	cs.look_at = v3(0, 0, 1);
-	xf_identity(&cs.xf);
-	Value *v = parse_leading_ident(p, VAL_CAMERA, "a camera identifier or camera item");
-	if (v) {
-		cs = *(CameraSpec *)v->ptr;
-		for (;;) {
-			Transform xf;
-			if (!parse_transform_item(p, &xf))
-				break;
-			xf_compose(&cs.xf, &cs.xf, &xf);
-			cs.have_xf = true;
-		}
-	} else {
-		SrcLoc angle_at = {0};
-		for (;;) {
-			Transform xf;
-			if (parse_transform_item(p, &xf)) {
-				xf_compose(&cs.xf, &cs.xf, &xf);
-				cs.have_xf = true;
-				continue;
-			}
-			PTok k;
-			if (!parse_block_keyword(p, kw, &k))
-				break;
-			switch (k.t.code) {
-			case KW_PERSPECTIVE: cs.cam.type = CAM_PERSPECTIVE; break;
-			case KW_ORTHOGRAPHIC: cs.cam.type = CAM_ORTHOGRAPHIC; break;
-			case KW_LOCATION: cs.cam.location = expr_vector(p); break;
-			case KW_DIRECTION: cs.cam.direction = expr_vector(p); break;
-			case KW_RIGHT: cs.cam.right = expr_vector(p); cs.have_right = true; break;
-			case KW_UP: cs.cam.up = expr_vector(p); cs.have_up = true; break;
-			case KW_SKY: cs.sky = expr_vector(p); break;
-			case KW_LOOK_AT: cs.look_at = expr_vector(p); cs.have_look_at = true; break;
-			case KW_ANGLE:
-				angle_at = k.t.loc;
-				cs.angle = expr_float(p);
-				cs.have_angle = true;
-				if (cs.angle >= 180)
-					diag_error(angle_at, "camera angle must be less than 180 degrees");
-				if (cs.angle < 0)
-					diag_error(angle_at, "camera angle must not be negative");
-				break;
-			default:
-				parse_block_error(p, kw, &k);
-			}
-		}
-	}
-	parse_close_block(p, kw);
-	if (++p->ncameras > 1)
-		diag_warning(kw->t.loc, "more than one camera in scene; ignoring previous camera(s)");
-	p->camera = cs;
-	p->camera_set = true;
-	p->camera_loc = kw->t.loc;
-}
-
-/* POV-Ray's fixed order (§1.2), whatever order the scene wrote. */
-static void camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
-{
-	Camera c = cs->cam;
-	if (cs->have_angle && cs->angle > 0) {
-		double rl = v3len(c.right);
-		c.direction = v3scale(v3norm(c.direction), (rl / 2) / tan(cs->angle * POV_PI / 360));
-	}
-	if (cs->have_look_at) {
-		double dl = v3len(c.direction), ul = v3len(c.up), rl = v3len(c.right);
-		double h = v3dot(v3cross(c.up, c.direction), c.right);
-		Vec3 d = v3sub(cs->look_at, c.location);
-		/* POV-Ray refuses |d|^2 < 1e-10, which rejects any scene scaled
-		 * below ~1e-5; the same point means the same to 12 digits here. */
-		double m = fmax(v3dot(c.location, c.location), v3dot(cs->look_at, cs->look_at));
-		if (v3dot(d, d) == 0 || v3dot(d, d) <= 1e-24 * m)
-			diag_error(at, "camera location and look_at are the same point");
-		d = v3norm(d);
-		Vec3 r = v3cross(cs->sky, d);
-		if (v3len(r) < 1e-10) {
-			diag_warning(at, "camera location to look_at direction and sky direction should be different");
-			r = v3norm(c.right);
-		} else {
-			r = v3norm(r);
-		}
-		Vec3 u = v3cross(d, r);
-		c.direction = v3scale(d, dl);
-		c.right = v3scale(r, rl * (h < 0 ? -1 : 1));
-		c.up = v3scale(u, ul);
-	}
-	if (c.type == CAM_ORTHOGRAPHIC && ((!cs->have_up && !cs->have_right) || cs->have_angle)) {
-		double k = v3len(v3sub(cs->look_at, c.location)) / v3len(c.direction);
-		c.right = v3scale(c.right, k);
-		c.up = v3scale(c.up, k);
-	}
-	if (cs->have_xf) {
-		c.location = mat_point(&cs->xf.fwd, c.location);
-		c.direction = mat_dir(&cs->xf.fwd, c.direction);
-		c.up = mat_dir(&cs->xf.fwd, c.up);
-		c.right = mat_dir(&cs->xf.fwd, c.right);
-	}
-	*out = c;
-}
-
 /* ---- global settings, background ---- */
 
 /* global_settings = "global_settings" "{" { global_item } "}" ;
@@ -1001,7 +889,7 @@ Scene *parse_scene(const Options *opt)
 	while (tok_peek(p)->t.kind != TK_EOF)
 		parse_statement(p);
 	if (p->camera_set)
-		camera_finish(&p->camera, &scene->camera, p->camera_loc);
+		parse_camera_finish(&p->camera, &scene->camera, p->camera_loc);
 	if (scene->nobjects == 0)
 		diag_warning(p->prev.loc, "no objects in scene");
 	finish_settings(p);

@@ -1,24 +1,151 @@
-/* camera.c: a sample position on the image -> a world-space camera ray
- * (pov-semantics §1.3).
+/* camera.c: a sample position on the image -> a world-space camera ray,
+ * for every camera type of POV-Ray 3.7 but the mesh camera (pov-semantics
+ * §1.3, §1.4).
  *
  * The camera vectors arrive final (the parser has applied angle, look_at
- * and transforms), and their lengths set the field of view, so they are used
- * unnormalised; only the resulting direction is made unit length, which the
- * tracer relies on (t is then a distance).
+ * and transforms). Perspective, orthographic, panoramic and spherical use
+ * them unnormalised, so their lengths set the field of view; fisheye,
+ * omnimax, ultra_wide_angle and the cylinders take only their directions
+ * (and read the lengths of right and up as aspect ratios), as POV-Ray does.
+ * The resulting direction is made unit length, which the tracer relies on
+ * (t is then a distance). Fisheye and omnimax have image positions outside
+ * their disc: there is no ray, and the pixel is black and transparent.
  */
 #include "trace/camera.h"
 
-Ray camera_ray(const Camera *c, double x, double y, int w, int h)
+#include <math.h>
+
+static const double CAM_PI = 3.14159265358979323846;
+
+/* Rodrigues' rotation of v about the unit axis k by a radians (right-handed,
+ * as POV-Ray's axis rotation transform). */
+static Vec3 rotate_about(Vec3 v, Vec3 k, double a)
 {
-	double x0 = (x + 0.5) / w - 0.5;
-	double y0 = 0.5 - (y + 0.5) / h;
-	Ray r;
-	if (c->type == CAM_ORTHOGRAPHIC) {
-		r.o = v3add(c->location, v3add(v3scale(c->right, x0), v3scale(c->up, y0)));
-		r.d = v3norm(c->direction);
-	} else {
-		r.o = c->location;
-		r.d = v3norm(v3add(c->direction, v3add(v3scale(c->right, x0), v3scale(c->up, y0))));
+	double c = cos(a), s = sin(a);
+	return v3add(v3add(v3scale(v, c), v3scale(v3cross(k, v), s)), v3scale(k, v3dot(k, v) * (1 - c)));
+}
+
+static Vec3 comb3(double a, Vec3 u, double b, Vec3 v, double c, Vec3 w)
+{
+	return v3add(v3add(v3scale(u, a), v3scale(v, b)), v3scale(w, c));
+}
+
+/* Polar angle phi of (x0, y0) on the disc, as POV-Ray measures it. */
+static double disc_phi(double x0, double y0, double rad)
+{
+	if (rad == 0)
+		return 0;
+	return x0 < 0 ? CAM_PI - asin(y0 / rad) : asin(y0 / rad);
+}
+
+bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
+{
+	/* u runs 0..1 left to right, v 0..1 bottom to top, at pixel centres */
+	double u = (x + 0.5) / w;
+	double v = (h - 0.5 - y) / h;
+	double x0 = u - 0.5, y0 = v - 0.5;
+	double rl = v3len(c->right), ul = v3len(c->up);
+	Vec3 R = c->right, U = c->up, D = c->direction;
+	if (c->type != CAM_PERSPECTIVE && c->type != CAM_ORTHOGRAPHIC && c->type != CAM_PANORAMIC &&
+	    c->type != CAM_SPHERICAL) {
+		R = v3norm(R);
+		U = v3norm(U);
+		D = v3norm(D);
 	}
-	return r;
+	r->o = c->location;
+	switch (c->type) {
+	case CAM_PERSPECTIVE:
+		r->d = comb3(1, D, x0, R, y0, U);
+		break;
+	case CAM_ORTHOGRAPHIC:
+		r->o = comb3(1, c->location, x0, R, y0, U);
+		r->d = D;
+		break;
+	case CAM_FISHEYE: {
+		double fx = (2 * u - 1) * rl, fy = (2 * v - 1) * ul;
+		double rad = sqrt(fx * fx + fy * fy);
+		if (rad > 1)
+			return false;
+		double phi = disc_phi(fx, fy, rad);
+		double theta = rad * c->angle * CAM_PI / 360;
+		r->d = comb3(cos(phi) * sin(theta), R, sin(phi) * sin(theta), U, cos(theta), D);
+		break;
+	}
+	case CAM_OMNIMAX: {
+		/* POV-Ray's constants: the dome's aspect 1.283458 and its radial
+		 * polynomial */
+		double aspect = rl / ul;
+		double fx = 2 * u - 1, fy = 2 * v - 1;
+		if (aspect > 1) {
+			if (aspect > 1.283458) {
+				fx *= aspect / 1.283458;
+				fy = (fy - 1) / 1.283458 + 1;
+			} else {
+				fy = (fy - 1) / aspect + 1;
+			}
+		} else {
+			fy /= aspect;
+		}
+		double rad = sqrt(fx * fx + fy * fy);
+		if (rad > 1)
+			return false;
+		double phi = disc_phi(fx, fy, rad);
+		double r3 = rad * rad * rad;
+		double theta = 1.411269 * rad - 0.09439 * r3 + 0.25674 * r3 * rad * rad;
+		double cp = cos(phi), sp = sin(phi), ct = cos(theta), st = sin(theta);
+		/* nothing below 45 degrees under the projection axis */
+		if (sp * st < tan(135.0 * CAM_PI / 180) * ct)
+			return false;
+		r->d = comb3(cp * st, R, sp * st, U, ct, D);
+		break;
+	}
+	case CAM_PANORAMIC: {
+		double lon = (1 - u) * CAM_PI;
+		double lat = CAM_PI / 2 * (2 * v - 1);
+		double ty;
+		if (fabs(CAM_PI / 2 - fabs(lat)) < 1e-10)
+			ty = lat > 0 ? 2e10 : -2e10;
+		else
+			ty = tan(lat);
+		r->d = comb3(cos(lon), R, ty, U, sin(lon), D);
+		break;
+	}
+	case CAM_ULTRA_WIDE_ANGLE: {
+		double ax = x0 * c->angle * CAM_PI / 180;
+		double ay = y0 * c->angle * (ul / rl) * CAM_PI / 180;
+		r->d = comb3(sin(ax), R, sin(ay), U, cos(ax) * cos(ay), D);
+		break;
+	}
+	case CAM_CYLINDER_1: {
+		double a = x0 * c->angle * CAM_PI / 180;
+		r->d = comb3(sin(a), R, y0 * ul, U, cos(a), D);
+		break;
+	}
+	case CAM_CYLINDER_2: {
+		double a = y0 * c->angle * CAM_PI / 180;
+		r->d = comb3(x0 * rl, R, sin(a), U, cos(a), D);
+		break;
+	}
+	case CAM_CYLINDER_3: {
+		double a = x0 * c->angle * CAM_PI / 180;
+		r->d = v3add(v3scale(R, sin(a)), v3scale(D, cos(a)));
+		r->o = v3add(c->location, v3scale(U, y0 * ul));
+		break;
+	}
+	case CAM_CYLINDER_4: {
+		double a = y0 * c->angle * CAM_PI / 180;
+		r->d = v3add(v3scale(U, sin(a)), v3scale(D, cos(a)));
+		r->o = v3add(c->location, v3scale(R, x0 * rl));
+		break;
+	}
+	case CAM_SPHERICAL: {
+		double lat = y0 * c->v_angle * CAM_PI / 180;
+		double lon = x0 * c->h_angle * CAM_PI / 180;
+		Vec3 d = rotate_about(D, v3norm(R), -lat);
+		r->d = rotate_about(d, v3norm(U), lon);
+		break;
+	}
+	}
+	r->d = v3norm(r->d);
+	return true;
 }

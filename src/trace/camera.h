@@ -1,11 +1,14 @@
-/* camera.h: pixel position -> camera ray (pov-semantics §1.3). */
+/* camera.h: pixel position -> camera ray (pov-semantics §1.3, §1.4). */
 #ifndef SNELL_CAMERA_H
 #define SNELL_CAMERA_H
 
+#include <stdbool.h>
 #include "geometry/scene.h"
 
 /* x, y are sample positions in pixels (the centre of pixel i is i), for an
- * image w by h; row 0 is the top. The direction is normalised. */
-Ray camera_ray(const Camera *c, double x, double y, int w, int h);
+ * image w by h; row 0 is the top. The direction is normalised. False where
+ * the camera has no ray (outside a fisheye's or omnimax's disc): POV-Ray
+ * then gives black with transmit 1. */
+bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r);
 
 #endif

@@ -93,7 +93,11 @@ static Px sample(Worker *w, double x, double y)
 		Px none = {0, 0, 0, 0};
 		return none;
 	}
-	Ray r = camera_ray(j->cam, x, y, j->p->width, j->p->height);
+	Ray r;
+	if (!camera_ray(j->cam, x, y, j->p->width, j->p->height, &r)) {
+		Px none = {0, 0, 0, 1};
+		return none;
+	}
 	Colour c = trace_camera_ray(j->tr, r, &w->st, NULL);
 	Px px = {(float)c.r, (float)c.g, (float)c.b, (float)c.t};
 	return px;
@@ -390,7 +394,11 @@ void render_trace_pixel(const Tracer *tr, const Camera *cam, const RenderParams 
 {
 	Stats st;
 	memset(&st, 0, sizeof st);
-	Ray r = camera_ray(cam, x, y, p->width, p->height);
+	Ray r;
+	if (!camera_ray(cam, x, y, p->width, p->height, &r)) {
+		fprintf(log, "pixel %d,%d: no camera ray (outside the camera's image) = transparent black\n", x, y);
+		return;
+	}
 	fprintf(log, "pixel %d,%d: camera ray\n", x, y);
 	Colour c = trace_camera_ray(tr, r, &st, log);
 	fprintf(log, "pixel %d,%d = rgb <%.6f, %.6f, %.6f> transmit %.6f\n", x, y, c.r, c.g, c.b, c.t);

@@ -514,7 +514,8 @@ static void test_glass_finite(void **state)
 		Stats st = {0};
 		for (int y = 0; y < 24; y++)
 			for (int x = 0; x < 24; x++) {
-				Ray r = camera_ray(&cam, x, y, 24, 24);
+				Ray r;
+				camera_ray(&cam, x, y, 24, 24, &r);
 				Colour c = trace_camera_ray(tr, r, &st, NULL);
 				assert_true(isfinite(c.r) && isfinite(c.g) && isfinite(c.b) && isfinite(c.t));
 				assert_true(c.r >= 0 && c.g >= 0 && c.b >= 0);
@@ -562,7 +563,8 @@ static void render_scaled(double sc, Vec3 off, float *out, int W, int H)
 	Stats st = {0};
 	for (int y = 0; y < H; y++)
 		for (int x = 0; x < W; x++) {
-			Ray r = camera_ray(&s->camera, x, y, W, H);
+			Ray r;
+			camera_ray(&s->camera, x, y, W, H, &r);
 			Colour c = trace_camera_ray(tr, r, &st, NULL);
 			out[3 * (y * W + x)] = (float)c.r;
 			out[3 * (y * W + x) + 1] = (float)c.g;

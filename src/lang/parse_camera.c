@@ -1,0 +1,202 @@
+/* parse_camera.c: `camera { }` -> the Scene's Camera.
+ *
+ * POV-Ray 3.5+ collects the camera's items first and applies them in one
+ * fixed order whatever order the scene wrote (pov-semantics §1.2): the type
+ * keyword must come first, then up and right, angle, look_at, the
+ * orthographic rescale, focal_point and last the transforms. So parsing
+ * fills a CameraSpec (the camera as written) and parse_camera_finish turns
+ * the last one into the final vectors. A camera identifier keeps its spec
+ * unfinished: `camera { C rotate … }` composes its transforms and finishes
+ * once, as POV-Ray does.
+ */
+#include "lang/parse_api.h"
+
+#include <math.h>
+#include <string.h>
+
+static const double CAM_PI = 3.14159265358979323846;
+
+static const char *type_name(CameraType t)
+{
+	switch (t) {
+	case CAM_PERSPECTIVE: return "perspective";
+	case CAM_ORTHOGRAPHIC: return "orthographic";
+	case CAM_FISHEYE: return "fisheye";
+	case CAM_ULTRA_WIDE_ANGLE: return "ultra_wide_angle";
+	case CAM_OMNIMAX: return "omnimax";
+	case CAM_PANORAMIC: return "panoramic";
+	case CAM_SPHERICAL: return "spherical";
+	default: return "cylinder";
+	}
+}
+
+/* A camera type keyword (taken) or false. */
+static bool parse_camera_type(Parse *p, CameraType *type, bool *is_type)
+{
+	const PTok *t = tok_peek(p);
+	*is_type = false;
+	if (t->t.kind != TK_KEYWORD)
+		return false;
+	switch (t->t.code) {
+	case KW_PERSPECTIVE: *type = CAM_PERSPECTIVE; break;
+	case KW_ORTHOGRAPHIC: *type = CAM_ORTHOGRAPHIC; break;
+	case KW_FISHEYE: *type = CAM_FISHEYE; break;
+	case KW_ULTRA_WIDE_ANGLE: *type = CAM_ULTRA_WIDE_ANGLE; break;
+	case KW_OMNIMAX: *type = CAM_OMNIMAX; break;
+	case KW_PANORAMIC: *type = CAM_PANORAMIC; break;
+	case KW_SPHERICAL: *type = CAM_SPHERICAL; break;
+	case KW_CYLINDER: {
+		tok_next(p);
+		SrcLoc at = tok_peek(p)->t.loc;
+		int n = (int)expr_float(p);
+		if (n < 1 || n > 4)
+			diag_error(at, "cylinder camera type must be 1, 2, 3 or 4 (found %d)", n);
+		*type = (CameraType)(CAM_CYLINDER_1 + n - 1);
+		*is_type = true;
+		return true;
+	}
+	case KW_MESH_CAMERA:
+		parse_unsupported(p, &t->t);
+	default:
+		return false;
+	}
+	tok_next(p);
+	*is_type = true;
+	return true;
+}
+
+/* camera = "camera" "{" ( IDENT { transform_item } | { camera_type } { camera_item } ) "}" ;
+ * camera_type = "perspective" | "orthographic" | "fisheye" | "ultra_wide_angle"
+ *     | "omnimax" | "panoramic" | "spherical" | "cylinder" float ;
+ * camera_item = "location" vector | "direction" vector
+ *     | "right" vector | "up" vector | "sky" vector | "look_at" vector
+ *     | "angle" [ float [ [","] float ] ] | transform_item ;
+ * (`angle` takes one float, none only for orthographic, and a second,
+ * optional one only for spherical.) */
+void parse_camera(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	CameraSpec cs;
+	memset(&cs, 0, sizeof cs);
+	scene_default_camera(&cs.cam);
+	cs.sky = v3(0, 1, 0);
+	cs.look_at = v3(0, 0, 1);
+	xf_identity(&cs.xf);
+	Value *v = parse_leading_ident(p, VAL_CAMERA, "a camera identifier or camera item");
+	if (v) {
+		cs = *(CameraSpec *)v->ptr;
+		for (;;) {
+			Transform xf;
+			if (!parse_transform_item(p, &xf))
+				break;
+			xf_compose(&cs.xf, &cs.xf, &xf);
+			cs.have_xf = true;
+		}
+	} else {
+		CameraType type;
+		bool is_type;
+		while (parse_camera_type(p, &type, &is_type))
+			cs.cam.type = type;
+		for (;;) {
+			Transform xf;
+			if (parse_transform_item(p, &xf)) {
+				xf_compose(&cs.xf, &cs.xf, &xf);
+				cs.have_xf = true;
+				continue;
+			}
+			SrcLoc at = tok_peek(p)->t.loc;
+			if (parse_camera_type(p, &type, &is_type))
+				diag_error(at, "the camera type `%s` must come before the other camera items",
+				           type_name(type));
+			PTok k;
+			if (!parse_block_keyword(p, kw, &k))
+				break;
+			switch (k.t.code) {
+			case KW_LOCATION: cs.cam.location = expr_vector(p); break;
+			case KW_DIRECTION: cs.cam.direction = expr_vector(p); break;
+			case KW_RIGHT: cs.cam.right = expr_vector(p); cs.have_right = true; break;
+			case KW_UP: cs.cam.up = expr_vector(p); cs.have_up = true; break;
+			case KW_SKY: cs.sky = expr_vector(p); break;
+			case KW_LOOK_AT: cs.look_at = expr_vector(p); cs.have_look_at = true; break;
+			case KW_ANGLE: {
+				CameraType t = cs.cam.type;
+				double a = 0;
+				if (t != CAM_ORTHOGRAPHIC || parse_at_float(p))
+					a = expr_float(p);
+				if (a < 0)
+					diag_error(k.t.loc, "camera angle must not be negative");
+				if ((t == CAM_PERSPECTIVE || t == CAM_ORTHOGRAPHIC) && a >= 180)
+					diag_error(k.t.loc, "camera angle must be less than 180 degrees");
+				cs.have_angle = true;
+				cs.angle = a;
+				if (t == CAM_SPHERICAL) {
+					cs.cam.h_angle = a;
+					parse_optional_comma(p);
+					cs.cam.v_angle = parse_at_float(p) ? expr_float(p) : a / 2;
+					if (cs.cam.v_angle < 0)
+						diag_error(k.t.loc, "camera angle must not be negative");
+				} else {
+					cs.cam.angle = a;
+				}
+				break;
+			}
+			case KW_NORMAL:
+				/* a supported word elsewhere; here it would perturb the rays */
+				parse_unsupported(p, &k.t);
+			default:
+				parse_block_error(p, kw, &k);
+			}
+		}
+	}
+	parse_close_block(p, kw);
+	if (++p->ncameras > 1)
+		diag_warning(kw->t.loc, "more than one camera in scene; ignoring previous camera(s)");
+	p->camera = cs;
+	p->camera_set = true;
+	p->camera_loc = kw->t.loc;
+}
+
+/* POV-Ray's fixed order (§1.2), whatever order the scene wrote. */
+void parse_camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
+{
+	Camera c = cs->cam;
+	bool flat = c.type == CAM_PERSPECTIVE || c.type == CAM_ORTHOGRAPHIC;
+	if (flat && cs->have_angle && cs->angle > 0) {
+		double rl = v3len(c.right);
+		c.direction = v3scale(v3norm(c.direction), (rl / 2) / tan(cs->angle * CAM_PI / 360));
+	}
+	if (cs->have_look_at) {
+		double dl = v3len(c.direction), ul = v3len(c.up), rl = v3len(c.right);
+		double h = v3dot(v3cross(c.up, c.direction), c.right);
+		Vec3 d = v3sub(cs->look_at, c.location);
+		/* POV-Ray refuses |d|^2 < 1e-10, which rejects any scene scaled
+		 * below ~1e-5; the same point means the same to 12 digits here. */
+		double m = fmax(v3dot(c.location, c.location), v3dot(cs->look_at, cs->look_at));
+		if (v3dot(d, d) == 0 || v3dot(d, d) <= 1e-24 * m)
+			diag_error(at, "camera location and look_at are the same point");
+		d = v3norm(d);
+		Vec3 r = v3cross(cs->sky, d);
+		if (v3len(r) < 1e-10) {
+			diag_warning(at, "camera location to look_at direction and sky direction should be different");
+			r = v3norm(c.right);
+		} else {
+			r = v3norm(r);
+		}
+		Vec3 u = v3cross(d, r);
+		c.direction = v3scale(d, dl);
+		c.right = v3scale(r, rl * (h < 0 ? -1 : 1));
+		c.up = v3scale(u, ul);
+	}
+	if (c.type == CAM_ORTHOGRAPHIC && ((!cs->have_up && !cs->have_right) || cs->have_angle)) {
+		double k = v3len(v3sub(cs->look_at, c.location)) / v3len(c.direction);
+		c.right = v3scale(c.right, k);
+		c.up = v3scale(c.up, k);
+	}
+	if (cs->have_xf) {
+		c.location = mat_point(&cs->xf.fwd, c.location);
+		c.direction = mat_dir(&cs->xf.fwd, c.direction);
+		c.up = mat_dir(&cs->xf.fwd, c.up);
+		c.right = mat_dir(&cs->xf.fwd, c.right);
+	}
+	*out = c;
+}
