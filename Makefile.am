@@ -34,12 +34,12 @@ LANG_SRC = \
 	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
 	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c src/lang/parse_image.c src/lang/parser.h \
-	src/lang/parse_camera.c
+	src/lang/parse_camera.c src/lang/parse_atmosphere.c
 
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \
 	src/trace/shade.c src/trace/shade.h src/trace/trace.c src/trace/trace.h \
-	src/trace/camera.c src/trace/camera.h
+	src/trace/camera.c src/trace/camera.h src/trace/atmosphere.c src/trace/atmosphere.h
 
 # io: options and INI files, image files, the output file.
 IO_SRC = \
@@ -110,7 +110,8 @@ COUNT_TESTS = \
 	tests/counts/transmission.cnt tests/counts/area-light.cnt \
 	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
 	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
-	tests/counts/dead-highlights.cnt
+	tests/counts/dead-highlights.cnt tests/counts/fog.cnt \
+	tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -158,6 +159,9 @@ ERROR_TESTS = \
 	tests/errors/camera-type-late.err \
 	tests/errors/camera-cylinder-type.err \
 	tests/errors/camera-normal.err \
+	tests/errors/fog-turbulence.err \
+	tests/errors/sky-sphere-empty.err \
+	tests/errors/fog-bad-item.err \
 	tests/errors/macro-body-error.err \
 	tests/errors/macro-depth.err \
 	tests/errors/macro-recursion.err \
@@ -316,6 +320,7 @@ FRONT_TESTS = \
 	tests/parse/camera-angle.diag \
 	tests/parse/camera-fisheye-angle.diag \
 	tests/parse/camera-spherical-angles.diag \
+	tests/parse/fog-declared.diag \
 	tests/parse/camera-order-mirror.diag \
 	tests/parse/camera-ortho-quirk.diag \
 	tests/parse/camera-twice.diag \

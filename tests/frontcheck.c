@@ -109,6 +109,18 @@ static int parse(const char *path)
 			printf(" area %dx%d adaptive %d", l->n1, l->n2, l->adaptive);
 		putchar('\n');
 	}
+	for (int i = 0; i < s->nfogs; i++) {
+		const Fog *f = &s->fogs[i];
+		printf("fog type %d distance %.6g rgbft <%.6g,%.6g,%.6g,%.6g,%.6g> offset %.6g alt %.6g",
+		       (int)f->type, f->distance, f->colour.r, f->colour.g, f->colour.b, f->colour.f,
+		       f->colour.t, f->offset, f->alt);
+		vec("up", f->up);
+		putchar('\n');
+	}
+	if (s->sky_sphere)
+		printf("sky_sphere pigments %d emission <%.6g,%.6g,%.6g>%s\n", s->sky_sphere->npigments,
+		       s->sky_sphere->emission.r, s->sky_sphere->emission.g, s->sky_sphere->emission.b,
+		       s->sky_sphere->have_xf ? " transformed" : "");
 	printf("objects %d\n", s->nobjects);
 	const Settings *g = &s->settings;
 	printf("settings version %.2f%s max_trace_level %d adc_bailout %.6g", g->version,

@@ -184,6 +184,28 @@ typedef struct Camera {
 	double focal_distance;         /* from the location to focal_point */
 } Camera;
 
+/* ---- atmosphere (trace/atmosphere.c applies them) ------------------------ */
+
+typedef enum { FOG_CONSTANT = 1, FOG_GROUND = 2 } FogType;
+
+typedef struct Fog {
+	FogType type;                  /* default constant */
+	double distance;               /* 0: the fog does nothing */
+	Colour colour;                 /* default black */
+	double offset, alt;            /* ground fog: density 1 below offset, 1/(1+h^2) above */
+	Vec3 up;                       /* unit; default y */
+} Fog;
+
+/* sky_sphere: pigments seen in the direction of rays that hit nothing, the
+ * last listed on top; the direction is taken back through `xf`. */
+typedef struct SkySphere {
+	const Pigment **pigments;
+	int npigments;
+	RGB emission;                  /* default 1 */
+	Transform xf;
+	bool have_xf;
+} SkySphere;
+
 /* ---- the scene ---------------------------------------------------------- */
 
 typedef enum { GAMMA_NONE, GAMMA_POWER } GammaMode;
@@ -210,6 +232,9 @@ typedef struct Scene {
 	int nobjects, capobjects;
 	Texture *default_texture;
 	Interior *default_interior;
+	Fog *fogs;                     /* in scene order */
+	int nfogs;
+	const SkySphere *sky_sphere;   /* NULL: none */
 } Scene;
 
 Scene *scene_new(void);

@@ -88,6 +88,11 @@ Object *parse_object_item(Parse *p, const PTok *kw);
  * parse_camera_finish applies POV-Ray's fixed order to the last one. */
 void parse_camera(Parse *p, const PTok *kw);
 void parse_camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at);
+/* fog and sky_sphere (parse_atmosphere.c), after their keyword. */
+Fog *parse_fog(Parse *p, const PTok *kw);
+SkySphere *parse_sky_sphere(Parse *p, const PTok *kw);
+void parse_add_fog(Parse *p, Fog *f);
+void parse_set_sky_sphere(Parse *p, const SkySphere *s, SrcLoc at);
 /* light_source (parser.c), after its keyword; the caller adds it. */
 Light *parse_light_source(Parse *p, const PTok *kw);
 

@@ -591,6 +591,18 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			p->camera_set = set;
 			return;
 		}
+		case KW_FOG: {
+			PTok kw = tok_next(p);
+			out->kind = VAL_FOG;
+			out->ptr = parse_fog(p, &kw);
+			return;
+		}
+		case KW_SKY_SPHERE: {
+			PTok kw = tok_next(p);
+			out->kind = VAL_SKY_SPHERE;
+			out->ptr = parse_sky_sphere(p, &kw);
+			return;
+		}
 		case KW_PIGMENT:
 			tok_next(p);
 			out->kind = VAL_PIGMENT;
@@ -701,7 +713,7 @@ static void parse_rvalue_now(Parse *p, Value *out)
 	expr_add(p, out);
 }
 
-/* rvalue = object_item | light_source | camera | pigment | finish | interior
+/* rvalue = object_item | light_source | camera | fog | sky_sphere | pigment | finish | interior
  *        | texture { texture } | material | colour_map | transform | array
  *        | expression ;
  * A value built with something snell lacks is kept unevaluated (lazy). */
@@ -777,7 +789,7 @@ void parse_default(Parse *p)
 
 /* ---- the scene ---- */
 
-/* statement = object_item | camera | background | global_settings ; */
+/* statement = object_item | camera | background | global_settings | fog | sky_sphere ; */
 static void parse_statement(Parse *p)
 {
 	PTok t = tok_next(p);
@@ -787,6 +799,8 @@ static void parse_statement(Parse *p)
 		case KW_CAMERA: parse_camera(p, &t); return;
 		case KW_BACKGROUND: parse_background(p, &t); return;
 		case KW_GLOBAL_SETTINGS: parse_global_settings(p, &t); return;
+		case KW_FOG: parse_add_fog(p, parse_fog(p, &t)); return;
+		case KW_SKY_SPHERE: parse_set_sky_sphere(p, parse_sky_sphere(p, &t), t.t.loc); return;
 		}
 		const ShapeParser *sp = parse_find_shape(t.t.code);
 		int c = t.t.code;

@@ -130,6 +130,8 @@ const char *val_kind_name(ValKind k)
 	case VAL_COLOUR_MAP: return "colour_map";
 	case VAL_ARRAY: return "array";
 	case VAL_MACRO: return "macro";
+	case VAL_FOG: return "fog";
+	case VAL_SKY_SPHERE: return "sky_sphere";
 	case VAL_LAZY: return "unsupported declaration";
 	}
 	return "value";

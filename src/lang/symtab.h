@@ -27,6 +27,8 @@ typedef enum {
 	VAL_COLOUR_MAP,
 	VAL_ARRAY,
 	VAL_MACRO,
+	VAL_FOG,
+	VAL_SKY_SPHERE,
 	VAL_LAZY,         /* kept unevaluated: snell cannot build it yet */
 } ValKind;
 

@@ -44,6 +44,7 @@
 #include "geometry/bvh.h"
 #include "appearance/pigment.h"
 #include "trace/shade.h"
+#include "trace/atmosphere.h"
 
 #define EPSILON 1e-10
 #define MAX_INTERIORS 32        /* nesting depth a ray can track */
@@ -91,9 +92,10 @@ typedef struct ObjInfo {
 	bool shadow_stop;               /* a shadow ray blocked here ends (see add_info) */
 	double scale;                   /* magnitude of its world box, for ray offsets */
 	int index;                      /* for --trace-pixel */
+	bool hollow;                    /* it or an ancestor says `hollow`: fog still applies inside */
 } ObjInfo;
 
-typedef struct { const void *key; const Interior *in; } InteriorRef;
+typedef struct { const void *key; const Interior *in; bool hollow; } InteriorRef;
 typedef struct { InteriorRef e[MAX_INTERIORS]; int n; } InteriorList;
 
 struct Tracer {
@@ -184,8 +186,9 @@ static double vmaxabs(Vec3 v)
  * CSG is opaque, otherwise it goes on (in black) to the next crossing.
  * `stop` carries that outermost CSG's flag down, -1 if there is none. */
 static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
-                     const Interior *in, const void *ikey, unsigned flags, int stop)
+                     const Interior *in, const void *ikey, unsigned flags, int stop, bool hollow)
 {
+	hollow = hollow || o->hollow;
 	if (o->tex.nlayers)
 		tex = &o->tex;
 	if (o->interior) {
@@ -201,6 +204,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 	oi->interior = in;
 	oi->ikey = ikey;
 	oi->flags = flags;
+	oi->hollow = hollow;
 	if (o->csg == CSG_NONE)
 		oi->opaque = stack_opaque(tex) && !(o->ops && o->ops->hit_texture);
 	else
@@ -218,7 +222,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 		i = (i + 1) & t->hmask;
 	t->hash[i] = t->ninfo++;
 	for (int c = 0; c < o->nchildren; c++)
-		add_info(t, o->children[c], tex, in, ikey, flags, stop);
+		add_info(t, o->children[c], tex, in, ikey, flags, stop, hollow);
 }
 
 /* ---- scene analysis ---------------------------------------------------- */
@@ -280,6 +284,12 @@ static void analyse(Tracer *t)
 	}
 	if (casting_light && t->any_caster && t->q_shadow)
 		fx |= FX_SHADOWS;
+	/* fog is POV-Ray's "volume" quality (+Q9) */
+	for (int i = 0; i < s->nfogs; i++)
+		if (fabs(s->fogs[i].distance) > EPSILON && t->opt.quality >= 9)
+			fx |= FX_FOG;
+	if (s->sky_sphere)
+		fx |= FX_SKY_SPHERE;
 	if (!t->q_reflect)
 		fx &= ~(unsigned)(FX_REFLECTION | FX_FRESNEL);
 	if (!t->q_refract)
@@ -331,7 +341,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	static const Interior air = {1, 0, 0, {0, 0, 0}, 0};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
-		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1);
+		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1, false);
 	analyse(t);
 	t->bvh = bvh_build_mt(s->objects, s->nobjects, t->opt.threads);
 
@@ -343,7 +353,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	for (int i = 0; i < s->nobjects && t->cam_ins.n < MAX_INTERIORS; i++) {
 		const ObjInfo *oi = info_of(t, s->objects[i]);
 		if (object_inside(s->objects[i], t->cam_loc))
-			t->cam_ins.e[t->cam_ins.n++] = (InteriorRef){oi->ikey, oi->interior};
+			t->cam_ins.e[t->cam_ins.n++] = (InteriorRef){oi->ikey, oi->interior, oi->hollow};
 	}
 	return t;
 }
@@ -478,10 +488,20 @@ static void ins_remove(InteriorList *l, int i)
 	l->n--;
 }
 
-static void ins_push(InteriorList *l, const void *key, const Interior *in)
+static void ins_push(InteriorList *l, const ObjInfo *oi)
 {
 	if (l->n < MAX_INTERIORS)
-		l->e[l->n++] = (InteriorRef){key, in};
+		l->e[l->n++] = (InteriorRef){oi->ikey, oi->interior, oi->hollow};
+}
+
+/* POV-Ray's "hollow ray": inside nothing but hollow objects, where the
+ * atmosphere (fog) is. */
+static bool ins_hollow(const InteriorList *l)
+{
+	for (int i = 0; i < l->n; i++)
+		if (!l->e[i].hollow)
+			return false;
+	return true;
 }
 
 static double ior_of(const Interior *in)
@@ -608,7 +628,7 @@ static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RG
 		if (at >= 0)
 			ins_remove(&ins, at);
 		else
-			ins_push(&ins, h.info->ikey, h.info->interior);
+			ins_push(&ins, h.info);
 		Vec3 ng = object_normal(&h.is);
 		p = offset_origin(h.p, ng, hit_error(&h, &r), dir);
 		depth -= h.is.t;
@@ -849,7 +869,7 @@ static bool refract_ray(Surface *sf, Vec3 N, double weight, bool alpha_bg, Colou
 	double n_I = ior_of(oi->interior), eta;
 	int at = ins_find(&nins, oi->ikey);
 	if (nins.n == 0) {
-		ins_push(&nins, oi->ikey, oi->interior);
+		ins_push(&nins, oi);
 		eta = 1.0 / n_I;
 	} else if (at == nins.n - 1) {
 		ins_remove(&nins, at);
@@ -859,7 +879,7 @@ static bool refract_ray(Surface *sf, Vec3 N, double weight, bool alpha_bg, Colou
 		eta = 1.0;
 	} else {
 		eta = ior_of(nins.e[nins.n - 1].in) / n_I;
-		ins_push(&nins, oi->ikey, oi->interior);
+		ins_push(&nins, oi);
 	}
 	Vec3 D = sf->D;
 	if (fabs(eta - 1) < EPSILON) {
@@ -1024,22 +1044,6 @@ static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weig
 	return res;
 }
 
-/* ComputeSky with the background only (no sky_sphere in snell's subset). */
-static Colour sky(const Tracer *t, bool alpha_bg)
-{
-	Colour bg = t->scene->settings.background;
-	if (t->legacy) {
-		if (alpha_bg)
-			return (Colour){0, 0, 0, 0, 1};
-		return bg;
-	}
-	if (!alpha_bg)
-		bg.f = bg.t = 0;
-	double att = 1 - bg.f - bg.t;
-	RGB fil = rgb(bg.r * bg.f + bg.t, bg.g * bg.f + bg.t, bg.b * bg.f + bg.t);
-	return (Colour){bg.r * att, bg.g * att, bg.b * att, 0, mind(1, fabs(rgb_grey(fil)))};
-}
-
 /* TraceRay: `level` is the trace level the ray is started at; the hit is
  * shaded one level deeper unless the ray continues through an ior-1
  * surface. Cut rays return black and still count. */
@@ -1079,7 +1083,16 @@ static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
 			fprintf(c->log, " -> background\n");
 	}
 	Colour col = found ? shade(c, &ray, &h, shade_level, weight, hist, ins, alpha_bg)
-	                   : sky(t, alpha_bg);
+	                   : atmo_sky(t->scene, ray.d, alpha_bg, t->legacy);
+	/* fog fills the space outside non-hollow objects (POV-Ray's hollow ray) */
+	if ((t->effects & FX_FOG) && ins_hollow(ins)) {
+		col = atmo_fog(t->scene, &ray, found ? h.is.t : ATMO_MISS_DEPTH, col);
+		if (c->log) {
+			indent(c->log, level);
+			fprintf(c->log, "fog over %.9g -> (%.6g,%.6g,%.6g)\n", found ? h.is.t : ATMO_MISS_DEPTH,
+			        col.r, col.g, col.b);
+		}
+	}
 	if (c->log) {
 		indent(c->log, level);
 		fprintf(c->log, "= (%.6g,%.6g,%.6g) transmit %.6g\n", col.r, col.g, col.b, col.t);
@@ -1115,7 +1128,7 @@ Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 	for (int i = 0; i < s->nobjects; i++)
 		if (object_inside(s->objects[i], r.o)) {
 			const ObjInfo *oi = info_of(t, s->objects[i]);
-			ins_push(&ins, oi->ikey, oi->interior);
+			ins_push(&ins, oi);
 		}
 	return trace_ray(&c, r, 0, 1.0, K_CAMERA, 0, &ins, t->opt.alpha);
 }

@@ -1,0 +1,142 @@
+/* parse_atmosphere.c: `fog { }` and `sky_sphere { }` -> the Scene.
+ *
+ * Each is a block of items in any order, as POV-Ray's Parse_Fog and
+ * Parse_Skysphere read them (parstxtr.cpp), starting from a declared one
+ * when the block opens with its identifier. A fog is added to the scene's
+ * list (all of them apply); the last sky_sphere wins. What POV-Ray derives
+ * at the end of the block (the fog's unit up vector) is done here, so the
+ * tracer gets final values.
+ */
+#include "lang/parse_api.h"
+
+#include <math.h>
+#include <string.h>
+
+/* fog = "fog" "{" [ IDENT ] { fog_item } "}" ;
+ * fog_item = colour | "distance" float | float | "fog_type" float
+ *     | "fog_offset" float | "fog_alt" float | "up" vector | transform_item ;
+ * (A bare float is the distance, with POV-Ray's warning; a transform turns
+ * the up vector, and a translate is ignored with a warning.) */
+Fog *parse_fog(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	Fog *f = arena_alloc(&p->scene->arena, sizeof *f);
+	memset(f, 0, sizeof *f);
+	f->type = FOG_CONSTANT;
+	f->up = v3(0, 1, 0);
+	Value *v = parse_leading_ident(p, VAL_FOG, "a fog identifier or fog item");
+	if (v)
+		*f = *(Fog *)v->ptr;
+	for (;;) {
+		if (expr_starts_colour(p)) {
+			f->colour = expr_colour(p);
+			continue;
+		}
+		if (tok_peek(p)->t.kind != TK_KEYWORD && parse_at_float(p)) {
+			diag_warning(tok_peek(p)->t.loc, "should use the distance keyword");
+			f->distance = expr_float(p);
+			continue;
+		}
+		const PTok *pk = tok_peek(p);
+		if (pk->t.kind == TK_KEYWORD && pk->t.code == KW_TRANSLATE) {
+			SrcLoc at = pk->t.loc;
+			tok_next(p);
+			expr_vector(p);
+			diag_warning(at, "a fog's up vector cannot be translated; translate ignored");
+			continue;
+		}
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			f->up = mat_dir(&xf.fwd, f->up);
+			continue;
+		}
+		PTok k;
+		if (!parse_block_keyword(p, kw, &k))
+			break;
+		switch (k.t.code) {
+		case KW_DISTANCE: f->distance = expr_float(p); break;
+		case KW_FOG_TYPE: {
+			int n = (int)expr_float(p);
+			if (n < 1 || n > 2)
+				diag_warning(k.t.loc, "unknown fog type %d (constant fog used)", n);
+			f->type = n == 2 ? FOG_GROUND : FOG_CONSTANT;
+			break;
+		}
+		case KW_FOG_OFFSET: f->offset = expr_float(p); break;
+		case KW_FOG_ALT: f->alt = expr_float(p); break;
+		case KW_UP: f->up = expr_vector(p); break;
+		default:
+			parse_block_error(p, kw, &k);
+		}
+	}
+	parse_close_block(p, kw);
+	if (v3len(f->up) == 0)
+		diag_error(kw->t.loc, "fog up vector is zero");
+	f->up = v3norm(f->up);
+	return f;
+}
+
+/* sky_sphere = "sky_sphere" "{" [ IDENT ] { sky_sphere_item } "}" ;
+ * sky_sphere_item = "pigment" pigment_body | "emission" colour | transform_item ; */
+SkySphere *parse_sky_sphere(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	SkySphere *s = arena_alloc(&p->scene->arena, sizeof *s);
+	memset(s, 0, sizeof *s);
+	s->emission = rgb(1, 1, 1);
+	xf_identity(&s->xf);
+	Value *v = parse_leading_ident(p, VAL_SKY_SPHERE, "a sky_sphere identifier or sky_sphere item");
+	if (v)
+		*s = *(SkySphere *)v->ptr;
+	int cap = s->npigments;
+	for (;;) {
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			xf_compose(&s->xf, &s->xf, &xf);
+			s->have_xf = true;
+			continue;
+		}
+		PTok k;
+		if (!parse_block_keyword(p, kw, &k))
+			break;
+		switch (k.t.code) {
+		case KW_PIGMENT: {
+			const Pigment *pg = parse_pigment(p, NULL);
+			if (s->npigments == cap) {
+				cap = cap ? 2 * cap : 4;
+				const Pigment **np = arena_alloc(&p->scene->arena, (size_t)cap * sizeof *np);
+				if (s->npigments)
+					memcpy(np, s->pigments, (size_t)s->npigments * sizeof *np);
+				s->pigments = np;
+			}
+			s->pigments[s->npigments++] = pg;
+			break;
+		}
+		case KW_EMISSION: s->emission = parse_rgb(p); break;
+		default:
+			parse_block_error(p, kw, &k);
+		}
+	}
+	parse_close_block(p, kw);
+	if (s->npigments == 0)
+		diag_error(kw->t.loc, "empty sky_sphere (it needs at least one pigment)");
+	return s;
+}
+
+void parse_add_fog(Parse *p, Fog *f)
+{
+	Scene *sc = p->scene;
+	Fog *nf = arena_alloc(&sc->arena, (size_t)(sc->nfogs + 1) * sizeof *nf);
+	if (sc->nfogs)
+		memcpy(nf, sc->fogs, (size_t)sc->nfogs * sizeof *nf);
+	nf[sc->nfogs] = *f;
+	sc->fogs = nf;
+	sc->nfogs++;
+}
+
+void parse_set_sky_sphere(Parse *p, const SkySphere *s, SrcLoc at)
+{
+	if (p->scene->sky_sphere)
+		diag_warning(at, "only one sky_sphere allowed (the last one is used)");
+	p->scene->sky_sphere = s;
+}
