@@ -39,7 +39,8 @@ LANG_SRC = \
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \
 	src/trace/shade.c src/trace/shade.h src/trace/trace.c src/trace/trace.h \
-	src/trace/camera.c src/trace/camera.h src/trace/atmosphere.c src/trace/atmosphere.h
+	src/trace/camera.c src/trace/camera.h src/trace/atmosphere.c src/trace/atmosphere.h \
+	src/trace/focal.c src/trace/focal.h
 
 # io: options and INI files, image files, the output file.
 IO_SRC = \
@@ -111,7 +112,7 @@ COUNT_TESTS = \
 	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
 	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
 	tests/counts/dead-highlights.cnt tests/counts/fog.cnt \
-	tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt
+	tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt tests/counts/focal-blur.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -162,6 +163,7 @@ ERROR_TESTS = \
 	tests/errors/fog-turbulence.err \
 	tests/errors/sky-sphere-empty.err \
 	tests/errors/fog-bad-item.err \
+	tests/errors/blur-samples-order.err \
 	tests/errors/macro-body-error.err \
 	tests/errors/macro-depth.err \
 	tests/errors/macro-recursion.err \
@@ -371,6 +373,7 @@ endif
 
 # Threads and partial renders give identical pixels (issue 5).
 TESTS += tests/render/determinism.test
+TESTS += tests/render/focal-determinism.test
 
 # Out of memory at each allocation of a small scene: a clean message, no
 # leak, the output left alone (issue 9; runs in --enable-alloc-inject

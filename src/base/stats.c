@@ -19,7 +19,7 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 
 const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"shadows", "reflection", "refraction", "fresnel", "fade", "area_lights",
-	"antialiasing", "transmission", "fog", "sky_sphere",
+	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
 };
 
 void stats_add(Stats *into, const Stats *from)

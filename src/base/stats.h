@@ -23,8 +23,8 @@ enum {
 	FX_SHADOWS = 1 << 0, FX_REFLECTION = 1 << 1, FX_REFRACTION = 1 << 2,
 	FX_FRESNEL = 1 << 3, FX_FADE = 1 << 4, FX_AREA_LIGHTS = 1 << 5,
 	FX_ANTIALIASING = 1 << 6, FX_TRANSMISSION = 1 << 7,
-	FX_FOG = 1 << 8, FX_SKY_SPHERE = 1 << 9,
-	FX_COUNT_BITS = 10
+	FX_FOG = 1 << 8, FX_SKY_SPHERE = 1 << 9, FX_FOCAL_BLUR = 1 << 10,
+	FX_COUNT_BITS = 11
 };
 extern const char *const stats_effect_names[FX_COUNT_BITS];
 

@@ -70,7 +70,9 @@ static bool parse_camera_type(Parse *p, CameraType *type, bool *is_type)
  *     | "omnimax" | "panoramic" | "spherical" | "cylinder" float ;
  * camera_item = "location" vector | "direction" vector
  *     | "right" vector | "up" vector | "sky" vector | "look_at" vector
- *     | "angle" [ float [ [","] float ] ] | transform_item ;
+ *     | "angle" [ float [ [","] float ] ] | "aperture" float
+ *     | "blur_samples" float [ [","] float ] | "focal_point" vector
+ *     | "confidence" float | "variance" float | transform_item ;
  * (`angle` takes one float, none only for orthographic, and a second,
  * optional one only for spherical.) */
 void parse_camera(Parse *p, const PTok *kw)
@@ -140,6 +142,44 @@ void parse_camera(Parse *p, const PTok *kw)
 				}
 				break;
 			}
+			case KW_APERTURE: cs.cam.aperture = expr_float(p); break;
+			case KW_BLUR_SAMPLES: {
+				int lo = (int)expr_float(p);
+				if (lo <= 0)
+					diag_error(k.t.loc, "blur_samples must be at least 1");
+				parse_optional_comma(p);
+				int hi = parse_at_float(p) ? (int)expr_float(p) : 0;
+				if (hi == 0) {
+					cs.cam.blur_samples = lo;
+					cs.cam.blur_samples_min = 0;
+				} else if (lo > hi) {
+					diag_error(k.t.loc, "blur_samples minimum %d is larger than the maximum %d", lo, hi);
+				} else {
+					cs.cam.blur_samples_min = lo;
+					cs.cam.blur_samples = hi;
+				}
+				break;
+			}
+			case KW_FOCAL_POINT:
+				cs.focal_point = expr_vector(p);
+				cs.have_focal_point = true;
+				break;
+			case KW_CONFIDENCE: {
+				double c = expr_float(p);
+				if (c > 0 && c < 1)
+					cs.cam.confidence = c;
+				else
+					diag_warning(k.t.loc, "confidence must lie between 0 and 1; default 0.9 used");
+				break;
+			}
+			case KW_VARIANCE: {
+				double c = expr_float(p);
+				if (c >= 0 && c <= 1)
+					cs.cam.variance = c;
+				else
+					diag_warning(k.t.loc, "variance must lie between 0 and 1; default 1/10000 used");
+				break;
+			}
 			case KW_NORMAL:
 				/* a supported word elsewhere; here it would perturb the rays */
 				parse_unsupported(p, &k.t);
@@ -161,12 +201,17 @@ void parse_camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
 {
 	Camera c = cs->cam;
 	bool flat = c.type == CAM_PERSPECTIVE || c.type == CAM_ORTHOGRAPHIC;
+	/* the default focal distance: POV-Ray's direction length as last
+	 * measured by angle or look_at, else 1 */
+	double focal = 1;
 	if (flat && cs->have_angle && cs->angle > 0) {
 		double rl = v3len(c.right);
-		c.direction = v3scale(v3norm(c.direction), (rl / 2) / tan(cs->angle * CAM_PI / 360));
+		focal = (rl / 2) / tan(cs->angle * CAM_PI / 360);
+		c.direction = v3scale(v3norm(c.direction), focal);
 	}
 	if (cs->have_look_at) {
 		double dl = v3len(c.direction), ul = v3len(c.up), rl = v3len(c.right);
+		focal = dl;
 		double h = v3dot(v3cross(c.up, c.direction), c.right);
 		Vec3 d = v3sub(cs->look_at, c.location);
 		/* POV-Ray refuses |d|^2 < 1e-10, which rejects any scene scaled
@@ -192,6 +237,9 @@ void parse_camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
 		c.right = v3scale(c.right, k);
 		c.up = v3scale(c.up, k);
 	}
+	if (cs->have_focal_point)
+		focal = v3len(v3sub(cs->focal_point, c.location));
+	c.focal_distance = focal == 0 ? 1 : focal;
 	if (cs->have_xf) {
 		c.location = mat_point(&cs->xf.fwd, c.location);
 		c.direction = mat_dir(&cs->xf.fwd, c.direction);

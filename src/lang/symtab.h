@@ -44,7 +44,8 @@ typedef struct {
 	Camera cam;
 	Vec3 sky, look_at;
 	double angle;
-	bool have_up, have_right, have_angle, have_look_at;
+	bool have_up, have_right, have_angle, have_look_at, have_focal_point;
+	Vec3 focal_point;
 	Transform xf;
 	bool have_xf;
 } CameraSpec;

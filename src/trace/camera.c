@@ -38,7 +38,9 @@ static double disc_phi(double x0, double y0, double rad)
 	return x0 < 0 ? CAM_PI - asin(y0 / rad) : asin(y0 / rad);
 }
 
-bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
+/* The ray with its direction as POV-Ray builds it, before normalising
+ * (focal blur scales that length). */
+static bool raw_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 {
 	/* u runs 0..1 left to right, v 0..1 bottom to top, at pixel centres */
 	double u = (x + 0.5) / w;
@@ -146,6 +148,30 @@ bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 		break;
 	}
 	}
+	return true;
+}
+
+bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
+{
+	if (!raw_ray(c, x, y, w, h, r))
+		return false;
 	r->d = v3norm(r->d);
+	return true;
+}
+
+/* POV-Ray's JitterCameraRay: the eye moves by the lens offset across the
+ * plane of up and direction, and the ray turns back so that it meets the
+ * unblurred ray on the focal plane. The origin is the camera location plus
+ * that offset for every camera type, as in POV-Ray. */
+bool camera_lens_ray(const Camera *c, double x, double y, int w, int h, double lx, double ly, Ray *r)
+{
+	if (!raw_ray(c, x, y, w, h, r))
+		return false;
+	Vec3 xp = v3norm(v3cross(c->up, c->direction));
+	Vec3 yp = v3norm(v3cross(c->direction, xp));
+	double rad = c->aperture * 0.5;
+	Vec3 defl = v3sub(v3scale(xp, rad * lx), v3scale(yp, rad * ly));
+	r->o = v3add(c->location, defl);
+	r->d = v3norm(v3sub(v3scale(r->d, c->focal_distance / v3len(c->direction)), defl));
 	return true;
 }

@@ -11,4 +11,9 @@
  * then gives black with transmit 1. */
 bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r);
 
+/* The same ray through the lens point (lx, ly) of the aperture (the disc
+ * of radius 0.5 in lens units, scaled by aperture/2), focused on the focal
+ * plane: focal blur. */
+bool camera_lens_ray(const Camera *c, double x, double y, int w, int h, double lx, double ly, Ray *r);
+
 #endif

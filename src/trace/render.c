@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include "trace/camera.h"
+#include "trace/focal.h"
 #include "trace/render.h"
 
 #define BLOCK 32
@@ -39,6 +40,7 @@ typedef struct { float r, g, b, t; } Px;
 typedef struct {
 	const Tracer *tr;
 	const Camera *cam;
+	const FocalBlur *fb;            /* NULL: no focal blur */
 	const RenderParams *p;
 	int bx, by;                    /* blocks across and down */
 	atomic_int next;
@@ -93,12 +95,17 @@ static Px sample(Worker *w, double x, double y)
 		Px none = {0, 0, 0, 0};
 		return none;
 	}
-	Ray r;
-	if (!camera_ray(j->cam, x, y, j->p->width, j->p->height, &r)) {
-		Px none = {0, 0, 0, 1};
-		return none;
+	Colour c;
+	if (j->fb) {
+		c = focal_sample(j->fb, j->tr, j->cam, x, y, j->p->width, j->p->height, &w->st);
+	} else {
+		Ray r;
+		if (!camera_ray(j->cam, x, y, j->p->width, j->p->height, &r)) {
+			Px none = {0, 0, 0, 1};
+			return none;
+		}
+		c = trace_camera_ray(j->tr, r, &w->st, NULL);
 	}
-	Colour c = trace_camera_ray(j->tr, r, &w->st, NULL);
 	Px px = {(float)c.r, (float)c.g, (float)c.b, (float)c.t};
 	return px;
 }
@@ -345,9 +352,12 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 		nt = j.bx * j.by;
 	Worker *ws = calloc(nt, sizeof *ws);
 	pthread_t *tid = calloc(nt, sizeof *tid);
+	bool fb_failed;
+	FocalBlur *fb = focal_new(cam, &fb_failed);
+	j.fb = fb;
 	int n = p->antialias && p->method == 2 ? 1 << (p->depth - 1) : 1;
 	size_t gsz = (size_t)(n + 1) * (n + 1), bsz = (size_t)(BLOCK + 1) * (BLOCK + 1);
-	bool ok = j.out && ws && tid;
+	bool ok = j.out && ws && tid && !fb_failed;
 	for (int i = 0; ok && i < nt; i++) {
 		ws[i].job = &j;
 		ws[i].grid = malloc(gsz * sizeof(Px));
@@ -381,6 +391,7 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 	}
 	free(ws);
 	free(tid);
+	focal_free(fb);
 	pthread_mutex_destroy(&j.progress_lock);
 	if (!ok || render_interrupted) {
 		free(j.out);

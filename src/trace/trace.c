@@ -290,6 +290,8 @@ static void analyse(Tracer *t)
 			fx |= FX_FOG;
 	if (s->sky_sphere)
 		fx |= FX_SKY_SPHERE;
+	if (s->camera.aperture != 0 && s->camera.blur_samples > 0)
+		fx |= FX_FOCAL_BLUR;
 	if (!t->q_reflect)
 		fx &= ~(unsigned)(FX_REFLECTION | FX_FRESNEL);
 	if (!t->q_refract)
