@@ -24,9 +24,11 @@ Fog *parse_fog(Parse *p, const PTok *kw)
 	memset(f, 0, sizeof *f);
 	f->type = FOG_CONSTANT;
 	f->up = v3(0, 1, 0);
-	Value *v = parse_leading_ident(p, VAL_FOG, "a fog identifier or fog item");
-	if (v)
+	/* a colour identifier may come first too */
+	if (expr_ident_kind(p) == VAL_FOG) {
+		Value *v = parse_leading_ident(p, VAL_FOG, "a fog identifier or fog item");
 		*f = *(Fog *)v->ptr;
+	}
 	for (;;) {
 		if (expr_starts_colour(p)) {
 			f->colour = expr_colour(p);
