@@ -39,12 +39,14 @@ LANG_SRC = \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
 	src/lang/func_compile.c src/lang/func_compile.h src/lang/parse_iso.c \
 	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c \
-	src/lang/parse_pattern.c src/lang/parse_image.c src/lang/parser.h
+	src/lang/parse_pattern.c src/lang/parse_image.c src/lang/parser.h \
+	src/lang/parse_camera.c src/lang/parse_atmosphere.c
 
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \
 	src/trace/shade.c src/trace/shade.h src/trace/trace.c src/trace/trace.h \
-	src/trace/camera.c src/trace/camera.h
+	src/trace/camera.c src/trace/camera.h src/trace/atmosphere.c src/trace/atmosphere.h \
+	src/trace/focal.c src/trace/focal.h
 
 # io: options and INI files, image files, the output file.
 IO_SRC = \
@@ -116,7 +118,8 @@ COUNT_TESTS = \
 	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
 	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
 	tests/counts/dead-highlights.cnt tests/counts/isosurface.cnt \
-	tests/counts/union-split.cnt tests/counts/union-split-all.cnt
+	tests/counts/union-split.cnt tests/counts/union-split-all.cnt \
+	tests/counts/fog.cnt tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt tests/counts/focal-blur.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -146,7 +149,6 @@ ERROR_TESTS = \
 	tests/errors/bom.err \
 	tests/errors/braces-20000.err \
 	tests/errors/break-outside.err \
-	tests/errors/camera-cylinder-unsupported.err \
 	tests/errors/chr-out-of-range.err \
 	tests/errors/cr-line-ends.err \
 	tests/errors/csg-ident-then-object.err \
@@ -170,6 +172,14 @@ ERROR_TESTS = \
 	tests/errors/keyword-as-value.err \
 	tests/errors/long-line.err \
 	tests/errors/look-at-location.err \
+	tests/errors/camera-mesh.err \
+	tests/errors/camera-type-late.err \
+	tests/errors/camera-cylinder-type.err \
+	tests/errors/camera-normal.err \
+	tests/errors/fog-turbulence.err \
+	tests/errors/sky-sphere-empty.err \
+	tests/errors/fog-bad-item.err \
+	tests/errors/blur-samples-order.err \
 	tests/errors/macro-body-error.err \
 	tests/errors/macro-depth.err \
 	tests/errors/macro-recursion.err \
@@ -342,6 +352,9 @@ FRONT_TESTS = \
 	tests/parse/functions.diag \
 	tests/parse/bad-component.diag \
 	tests/parse/camera-angle.diag \
+	tests/parse/camera-fisheye-angle.diag \
+	tests/parse/camera-spherical-angles.diag \
+	tests/parse/fog-declared.diag \
 	tests/parse/camera-order-mirror.diag \
 	tests/parse/camera-ortho-quirk.diag \
 	tests/parse/camera-twice.diag \
@@ -415,6 +428,7 @@ endif
 
 # Threads and partial renders give identical pixels (issue 5).
 TESTS += tests/render/determinism.test
+TESTS += tests/render/focal-determinism.test
 
 # Out of memory at each allocation of a small scene: a clean message, no
 # leak, the output left alone (issue 9; runs in --enable-alloc-inject

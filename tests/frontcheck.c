@@ -80,11 +80,18 @@ static int parse(const char *path)
 		return 1;
 	}
 	const Camera *c = &s->camera;
-	printf("camera %s", c->type == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+	static const char *const cam_types[] = {"perspective", "orthographic", "fisheye",
+		"ultra_wide_angle", "omnimax", "panoramic", "cylinder 1", "cylinder 2", "cylinder 3",
+		"cylinder 4", "spherical"};
+	printf("camera %s", cam_types[c->type]);
 	vec("location", c->location);
 	vec("direction", c->direction);
 	vec("up", c->up);
 	vec("right", c->right);
+	if (c->type == CAM_SPHERICAL)
+		printf(" angle %g,%g", c->h_angle, c->v_angle);
+	else if (c->type != CAM_PERSPECTIVE && c->type != CAM_ORTHOGRAPHIC)
+		printf(" angle %g", c->angle);
 	putchar('\n');
 	for (int i = 0; i < s->nlights; i++) {
 		const Light *l = &s->lights[i];
@@ -102,6 +109,18 @@ static int parse(const char *path)
 			printf(" area %dx%d adaptive %d", l->n1, l->n2, l->adaptive);
 		putchar('\n');
 	}
+	for (int i = 0; i < s->nfogs; i++) {
+		const Fog *f = &s->fogs[i];
+		printf("fog type %d distance %.6g rgbft <%.6g,%.6g,%.6g,%.6g,%.6g> offset %.6g alt %.6g",
+		       (int)f->type, f->distance, f->colour.r, f->colour.g, f->colour.b, f->colour.f,
+		       f->colour.t, f->offset, f->alt);
+		vec("up", f->up);
+		putchar('\n');
+	}
+	if (s->sky_sphere)
+		printf("sky_sphere pigments %d emission <%.6g,%.6g,%.6g>%s\n", s->sky_sphere->npigments,
+		       s->sky_sphere->emission.r, s->sky_sphere->emission.g, s->sky_sphere->emission.b,
+		       s->sky_sphere->have_xf ? " transformed" : "");
 	printf("objects %d\n", s->nobjects);
 	const Settings *g = &s->settings;
 	printf("settings version %.2f%s max_trace_level %d adc_bailout %.6g", g->version,

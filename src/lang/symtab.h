@@ -28,6 +28,8 @@ typedef enum {
 	VAL_ARRAY,
 	VAL_MACRO,
 	VAL_FUNCTION,     /* ptr: a compiled FnProg (geometry/function.h) */
+	VAL_FOG,
+	VAL_SKY_SPHERE,
 	VAL_LAZY,         /* kept unevaluated: snell cannot build it yet */
 } ValKind;
 
@@ -43,7 +45,8 @@ typedef struct {
 	Camera cam;
 	Vec3 sky, look_at;
 	double angle;
-	bool have_up, have_right, have_angle, have_look_at;
+	bool have_up, have_right, have_angle, have_look_at, have_focal_point;
+	Vec3 focal_point;
 	Transform xf;
 	bool have_xf;
 } CameraSpec;
