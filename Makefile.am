@@ -20,7 +20,9 @@ GEOMETRY_SRC = \
 	src/geometry/sphere.c src/geometry/plane.c src/geometry/box.c \
 	src/geometry/cylinder.c src/geometry/torus.c src/geometry/disc.c \
 	src/geometry/triangle.c src/geometry/mesh.c src/geometry/polygon.c \
-	src/geometry/quadric.c src/geometry/csg.c \
+	src/geometry/quadric.c src/geometry/csg.c src/geometry/clip.c src/geometry/clip.h \
+	src/geometry/roots.c src/geometry/roots.h src/geometry/prism.c src/geometry/lathe.c \
+	src/geometry/superellipsoid.c src/geometry/ovus.c \
 	src/geometry/bvh.c src/geometry/bvh.h \
 	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
 	src/geometry/isosurface.c
@@ -122,6 +124,7 @@ TEST_EXTENSIONS += .err
 ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
+	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \
 	tests/errors/function-args-in-function.err \

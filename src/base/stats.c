@@ -15,6 +15,10 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 	[SHAPE_POLYGON] = "Polygon", [SHAPE_QUADRIC] = "Quadric", [SHAPE_ISOSURFACE] = "Isosurface",
 	[SHAPE_CSG_UNION] = "CSG Union", [SHAPE_CSG_MERGE] = "CSG Merge",
 	[SHAPE_CSG_INTERSECTION] = "CSG Intersection", [SHAPE_BOUNDING_BOX] = "Bounding Box",
+	[SHAPE_CLIP_REGION] = "Clipping Object", [SHAPE_BOUND_REGION] = "Bounding Object",
+	[SHAPE_PRISM] = "Prism", [SHAPE_LATHE] = "Lathe", [SHAPE_SOR] = "Surface of Revolution",
+	[SHAPE_SUPERELLIPSOID] = "Superellipsoid", [SHAPE_OVUS] = "Ovus", [SHAPE_POLY] = "Poly",
+	[SHAPE_BLOB] = "Blob", [SHAPE_TEXT] = "Text",
 };
 
 const char *const stats_effect_names[FX_COUNT_BITS] = {

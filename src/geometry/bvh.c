@@ -144,7 +144,14 @@ bool bvh_object_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 {
 	Vec3 a, b;
 	/* An inverted solid is everything outside a finite one. */
-	if (!o->ops || !o->ops->bounds || o->inverse || !o->ops->bounds(o, &a, &b))
+	if (!o->ops || o->inverse)
+		return false;
+	if (o->has_box) {              /* narrowed by clipped_by or bounded_by */
+		*lo = o->box_lo;
+		*hi = o->box_hi;
+		return true;
+	}
+	if (!o->ops->bounds || !o->ops->bounds(o, &a, &b))
 		return false;
 	if (!finite3(a) || !finite3(b) || a.x > b.x || a.y > b.y || a.z > b.z)
 		return false;

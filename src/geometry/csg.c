@@ -14,6 +14,7 @@
 #include <math.h>
 #include "geometry/scene.h"
 #include "base/stats.h"
+#include "geometry/bvh.h"
 
 /* Keep the nearest `max` crossings when a union reports more than fit. */
 static void keep(Isect *out, int *n, int max, const Isect *h)
@@ -33,8 +34,9 @@ static void keep(Isect *out, int *n, int max, const Isect *h)
 /* Is p inside child j as the combination sees it? */
 static bool child_in(const Object *o, int j, Vec3 p)
 {
-	bool in = object_inside(o->children[j], p);
-	return (o->csg == CSG_DIFFERENCE && j > 0) ? !in : in;
+	if (o->csg == CSG_DIFFERENCE && j > 0)
+		return object_inside_inverted(o->children[j], p);
+	return object_inside(o->children[j], p);
 }
 
 static bool accept(const Object *o, int i, Vec3 p)
@@ -95,6 +97,8 @@ static bool csg_inside(const Object *o, Vec3 p)
 /* World box of a child: its local box through its own transform. */
 static bool child_box(const Object *c, Vec3 *lo, Vec3 *hi)
 {
+	if (c->has_box)
+		return bvh_object_bounds(c, lo, hi);
 	if (c->inverse || !c->ops->bounds || !c->ops->bounds(c, lo, hi))
 		return false;
 	if (c->csg != CSG_NONE || !c->xf)

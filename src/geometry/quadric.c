@@ -92,7 +92,7 @@ static const ShapeOps quadric_ops = {
 	.intersect = quadric_intersect,
 	.normal = quadric_normal,
 	.inside = quadric_inside,
-	.bounds = quadric_bounds,
+	.bounds = quadric_bounds, .keeps_bound = true,
 };
 
 Object *quadric_new(Scene *s, Vec3 abc, Vec3 def, Vec3 ghi, double j)

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "geometry/scene.h"
+#include "geometry/clip.h"
 #include "base/stats.h"
 #include "base/diag.h"
 
@@ -62,6 +63,7 @@ void scene_add_object(Scene *s, Object *o)
 		s->objects = n;
 		s->capobjects = cap;
 	}
+	clip_link_top(o);
 	s->objects[s->nobjects++] = o;
 }
 
@@ -145,6 +147,7 @@ Object *object_copy(Scene *s, const Object *o)
 		c->tex.layers = arena_dup(&s->arena, o->tex.layers,
 		                          (size_t)o->tex.nlayers * sizeof *o->tex.layers);
 	c->parent = NULL;
+	clip_copy(s, c, o);
 	if (o->nchildren) {
 		c->children = arena_alloc(&s->arena, (size_t)o->nchildren * sizeof *c->children);
 		for (int i = 0; i < o->nchildren; i++) {
@@ -196,19 +199,20 @@ static void stack_transform(Scene *s, TextureStack *ts, const Transform *t)
 void object_transform(Scene *s, Object *o, const Transform *t)
 {
 	stack_transform(s, &o->tex, t);
+	clip_transform(s, o, t);
 	if (o->ops && o->ops->transform)
 		o->ops->transform(s, o, t);
 	if (o->csg != CSG_NONE) {
 		for (int i = 0; i < o->nchildren; i++)
 			object_transform(s, o->children[i], t);
-		return;
-	}
-	if (!o->xf) {
+	} else if (!o->xf) {
 		o->xf = arena_alloc(&s->arena, sizeof *o->xf);
 		*o->xf = *t;
 	} else {
 		xf_compose(o->xf, o->xf, t);
 	}
+	if (o->nclip || o->nbound)
+		object_limit_box(o);
 }
 
 void light_transform(Light *l, const Transform *t)
@@ -222,6 +226,9 @@ void light_transform(Light *l, const Transform *t)
 int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                      Isect *out, int max, struct Stats *st)
 {
+	const Ray *wr = r;
+	if ((o->has_box || o->nbound) && !clip_ray_may_hit(o, r, tmin, tmax, st))
+		return 0;
 	Ray lr;
 	if (o->xf) {                   /* (a CSG has none: its children carry it) */
 		/* the direction keeps its length, so t means the same in both spaces */
@@ -230,6 +237,8 @@ int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
 		r = &lr;
 	}
 	int n = o->ops->intersect(o, r, tmin, tmax, out, max, st);
+	if (o->nclip)
+		n = clip_filter(o, wr, out, n, st);
 	if (st) {
 		st->isect_tests[o->ops->kind]++;
 		if (n > 0)
@@ -240,12 +249,26 @@ int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
 
 bool object_inside(const Object *o, Vec3 p)
 {
+	if (o->nclip && !clip_contains(o, p))
+		return false;
 	bool in;
 	if (o->csg != CSG_NONE)
 		in = o->ops->inside(o, p);
 	else
 		in = o->ops->inside(o, o->xf ? mat_point(&o->xf->inv, p) : p);
 	return in != o->inverse;
+}
+
+bool object_inside_inverted(const Object *o, Vec3 p)
+{
+	if (o->nclip && !clip_contains(o, p))
+		return false;
+	bool in;
+	if (o->csg != CSG_NONE)
+		in = o->ops->inside(o, p);
+	else
+		in = o->ops->inside(o, o->xf ? mat_point(&o->xf->inv, p) : p);
+	return in == o->inverse;
 }
 
 Vec3 object_normal(const Isect *h)

@@ -99,6 +99,7 @@ typedef struct {
 	const struct Object *obj;
 	Vec3 p_local;                  /* hit point in obj's local space */
 	int part;                      /* shape-private: which face/cap/root */
+	double u;                      /* shape-private: a curve parameter of the hit */
 } Isect;
 
 #define ISECT_MAX 64                   /* crossings one shape may report per ray */
@@ -125,6 +126,10 @@ typedef struct ShapeOps {
 	 * that such shape-private textures move with the object. */
 	const struct TextureStack *(*hit_texture)(const struct Object *o, const Isect *h);
 	void (*transform)(struct Scene *s, struct Object *o, const Transform *t);
+	/* POV-Ray drops the bounded_by of a top-level object it finds cheap to
+	 * intersect (keeping only the tighter box); CSG, poly, quadric and text
+	 * keep theirs. */
+	bool keeps_bound;
 } ShapeOps;
 
 typedef enum { CSG_NONE, CSG_UNION, CSG_MERGE, CSG_INTERSECTION, CSG_DIFFERENCE } CsgKind;
@@ -142,6 +147,15 @@ typedef struct Object {
 	int nchildren;
 	int depth;                     /* CSG levels below and including this one; 0 = shape */
 	struct Object *parent;
+	/* clipped_by and bounded_by: world-space objects that move with this
+	 * one. clip == bound (the same array) after `clipped_by { bounded_by }`
+	 * or `bounded_by { clipped_by }`. has_box: POV-Ray's bounding box
+	 * narrowed to theirs (world space, object_limit_box); a ray that misses
+	 * it misses the object. */
+	struct Object **clip, **bound;
+	int nclip, nbound;
+	bool has_box;
+	Vec3 box_lo, box_hi;
 } Object;
 
 /* ---- lights and camera -------------------------------------------------- */
@@ -232,6 +246,14 @@ void light_transform(Light *l, const Transform *t);
 int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                      Isect *out, int max, struct Stats *st);
 bool object_inside(const Object *o, Vec3 p);
+/* Inside the object as inverted by a CSG difference: POV-Ray inverts the
+ * shape but not its clipped_by, so this is "inside every clip and outside
+ * the shape". */
+bool object_inside_inverted(const Object *o, Vec3 p);
+/* Recompute o->has_box from o's clip and bound objects (after either
+ * changes or o moves): each narrows the box to the intersection of their
+ * boxes when that is smaller by volume, as POV-Ray's parser does. */
+void object_limit_box(Object *o);
 Vec3 object_normal(const Isect *h);          /* unit, world, outward (inverse flips) */
 
 #endif

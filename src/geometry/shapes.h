@@ -77,6 +77,31 @@ Object *polygon_new(Scene *s, const Vec3 *pts, int n, bool *closed_it, bool *deg
  * inside where the value is <= 0. */
 Object *quadric_new(Scene *s, Vec3 abc, Vec3 def, Vec3 ghi, double j);
 
+/* The spline kinds of prism, lathe and sor (POV-Ray's keywords). */
+enum { SPLINE_LINEAR, SPLINE_QUADRATIC, SPLINE_CUBIC, SPLINE_BEZIER };
+
+/* prism { [spline] [linear_sweep|conic_sweep] h1, h2, n, <u,v>... [open] }:
+ * the curve in x-z (u -> x, v -> z) swept from y = h1 to y = h2 (either
+ * order). *status: 0, or 1 when a linear curve was not closed and has been
+ * closed, or 2 when another curve was not closed and the prism is never hit
+ * (POV-Ray warns for both). `sturm` changes nothing. */
+Object *prism_new(Scene *s, int spline, bool conic, double h1, double h2,
+                  const double (*pts)[2], int npts, bool open, bool sturm, int *status);
+
+/* lathe { [spline] n, <r,h>... }: the curve turned around the y axis.
+ * The point counts have been checked by the parser. */
+Object *lathe_new(Scene *s, int spline, const double (*pts)[2], int npts);
+/* sor { n, <r,h>... [open] }: r^2 a cubic of the height per piece (n - 3
+ * pieces). NULL when two points that define a slope share a height
+ * ("Incorrect point in surface of revolution"). */
+Object *sor_new(Scene *s, const double (*pts)[2], int npts, bool open);
+
+/* superellipsoid { <e, n> }: inside the cube [-1,1]^3. */
+Object *superellipsoid_new(Scene *s, double e, double n);
+/* ovus { r_bottom, r_top }: a sphere when r_top >= 2 r_bottom (POV-Ray
+ * substitutes one and warns). */
+Object *ovus_new(Scene *s, double r_bottom, double r_top);
+
 /* ---- numerics shared by the shape files ------------------------------- */
 
 static inline double shape_maxabs(Vec3 v)
@@ -99,6 +124,17 @@ static inline double shape_self_t(const Ray *r, double size)
 	double dl = v3len(r->d);
 	if (!(dl > 0)) return INFINITY;
 	return SHAPE_SELF_EPS * (shape_maxabs(r->o) + size) / dl;
+}
+
+/* The same cut for shapes whose crossings come from an iterative root
+ * finder (prism, lathe, sor, superellipsoid, ovus, poly, blob): their roots
+ * carry an error of some 1e-12 of the shape's size, so a ray leaving the
+ * surface would meet it again there; a billionth of the size is cut. */
+static inline double shape_root_self_t(const Ray *r, double size)
+{
+	double dl = v3len(r->d);
+	if (!(dl > 0)) return INFINITY;
+	return (SHAPE_SELF_EPS * shape_maxabs(r->o) + 1e-9 * size) / dl;
 }
 
 /* A ray that starts on a plane (to within the rounding of the numbers

@@ -43,9 +43,92 @@ static void push_layers(Parse *p, TextureStack *dst, const TextureStack *add)
 	dst->nlayers = n;
 }
 
+static bool starts_object(const PTok *t)
+{
+	if (t->t.kind != TK_KEYWORD)
+		return false;
+	int c = t->t.code;
+	return parse_find_shape(c) || c == KW_OBJECT || c == KW_UNION || c == KW_MERGE ||
+	       c == KW_INTERSECTION || c == KW_DIFFERENCE;
+}
+
+/* bound_clip = object_item { object_item } { transform_item } ;
+ * The objects of a clipped_by or bounded_by block, then transforms that
+ * apply to all of them. They may carry no texture (POV-Ray's rule). */
+static int parse_bound_clip(Parse *p, const PTok *kw, Object ***out)
+{
+	Object **l = NULL;
+	int n = 0, cap = 0;
+	while (starts_object(tok_peek(p))) {
+		PTok ok = tok_next(p);
+		Object *c = parse_object_item(p, &ok);
+		if (!c)
+			continue;
+		if (c->tex.nlayers)
+			diag_error(ok.t.loc, "a clipped_by or bounded_by object may not have a texture");
+		if (n == cap) {
+			cap = cap ? 2 * cap : 4;
+			Object **nl = arena_alloc(&p->scene->arena, (size_t)cap * sizeof *nl);
+			for (int i = 0; i < n; i++)
+				nl[i] = l[i];
+			l = nl;
+		}
+		l[n++] = c;
+	}
+	Transform t;
+	while (parse_transform_item(p, &t))
+		for (int i = 0; i < n; i++)
+			object_transform(p->scene, l[i], &t);
+	if (!n)
+		parse_expected(p, tok_peek(p), "an object");
+	(void)kw;
+	*out = l;
+	return n;
+}
+
+static void append_list(Parse *p, Object ***dst, int *nd, Object **add, int na)
+{
+	Object **l = arena_alloc(&p->scene->arena, (size_t)(*nd + na) * sizeof *l);
+	for (int i = 0; i < *nd; i++)
+		l[i] = (*dst)[i];
+	for (int i = 0; i < na; i++)
+		l[*nd + i] = add[i];
+	*dst = l;
+	*nd += na;
+}
+
+/* clipped_by = "clipped_by" "{" ( "bounded_by" | bound_clip ) "}" ;
+ * bounded_by = "bounded_by" "{" ( "clipped_by" | bound_clip ) "}" ;
+ * The keyword alone inside links the two lists into one, as POV-Ray does. */
+static void parse_clipped_by(Parse *p, Object *o, const PTok *kw, bool clip)
+{
+	parse_open_block(p, kw);
+	bool linked = o->nclip && o->clip == o->bound;
+	if (parse_take_kw(p, clip ? KW_BOUNDED_BY : KW_CLIPPED_BY)) {
+		if (clip ? o->nclip > 0 : o->nbound > 0)
+			diag_error(kw->t.loc, clip ? "cannot link bounds with previous clips"
+			                           : "cannot link clips with previous bounds");
+		if (clip) { o->clip = o->bound; o->nclip = o->nbound; }
+		else { o->bound = o->clip; o->nbound = o->nclip; }
+	} else {
+		if (linked)
+			diag_error(kw->t.loc, clip ? "cannot add clips after linking bounds and clips"
+			                           : "cannot add bounds after linking bounds and clips");
+		Object **l;
+		int n = parse_bound_clip(p, kw, &l);
+		if (clip)
+			append_list(p, &o->clip, &o->nclip, l, n);
+		else
+			append_list(p, &o->bound, &o->nbound, l, n);
+	}
+	parse_close_block(p, kw);
+	object_limit_box(o);
+}
+
 /* object_modifier = transform_item | texture | pigment | finish | interior
  *                 | material | "no_shadow" | "no_image" | "no_reflection"
- *                 | "double_illuminate" | "hollow" [bool] | "inverse" ; */
+ *                 | "double_illuminate" | "hollow" [bool] | "inverse"
+ *                 | clipped_by | bounded_by ; */
 bool parse_object_modifier(Parse *p, Object *o)
 {
 	Transform t;
@@ -95,6 +178,11 @@ bool parse_object_modifier(Parse *p, Object *o)
 	case KW_DOUBLE_ILLUMINATE: tok_next(p); o->double_illuminate = parse_flag_value(p); return true;
 	case KW_HOLLOW: tok_next(p); o->hollow = parse_flag_value(p); return true;
 	case KW_INVERSE: tok_next(p); o->inverse = !o->inverse; return true;
+	case KW_CLIPPED_BY: case KW_BOUNDED_BY: {
+		PTok kw = tok_next(p);
+		parse_clipped_by(p, o, &kw, kw.t.code == KW_CLIPPED_BY);
+		return true;
+	}
 	}
 	return false;
 }
@@ -296,6 +384,135 @@ static Object *parse_mesh(Parse *p, const PTok *kw)
 	return o;
 }
 
+/* spline_kind = "linear_spline" | "quadratic_spline" | "cubic_spline" | "bezier_spline" ; */
+static bool take_spline_kind(Parse *p, int *kind)
+{
+	static const int kw[4][2] = {
+		{KW_LINEAR_SPLINE, SPLINE_LINEAR}, {KW_QUADRATIC_SPLINE, SPLINE_QUADRATIC},
+		{KW_CUBIC_SPLINE, SPLINE_CUBIC}, {KW_BEZIER_SPLINE, SPLINE_BEZIER},
+	};
+	for (int i = 0; i < 4; i++)
+		if (parse_take_kw(p, kw[i][0])) {
+			*kind = kw[i][1];
+			return true;
+		}
+	return false;
+}
+
+/* prism = "prism" "{" { spline_kind | "linear_sweep" | "conic_sweep" } float [","] float [","]
+ *         float { [","] vector } [ "open" ] object_modifiers "}" ; */
+static Object *parse_prism(Parse *p, const PTok *kw)
+{
+	int kind = SPLINE_LINEAR;
+	bool conic = false;
+	for (;;) {
+		if (take_spline_kind(p, &kind))
+			continue;
+		if (parse_take_kw(p, KW_LINEAR_SWEEP)) { conic = false; continue; }
+		if (parse_take_kw(p, KW_CONIC_SWEEP)) { conic = true; continue; }
+		break;
+	}
+	double h1 = expr_float(p);
+	double h2 = parse_comma_float(p);
+	parse_optional_comma(p);
+	SrcLoc at = tok_peek(p)->t.loc;
+	int n = expr_to_int(expr_float(p));
+	static const char *const need[4] = {
+		"a prism with linear splines needs at least three points",
+		"a prism with quadratic splines needs at least five points",
+		"a prism with cubic splines needs at least six points",
+		"a prism with Bezier splines needs four points per segment",
+	};
+	static const int least[4] = {3, 5, 6, 4};
+	if (n < least[kind] || (kind == SPLINE_BEZIER && n % 4))
+		diag_error(at, "%s", need[kind]);
+	double (*pts)[2] = arena_alloc(&p->arena, (size_t)n * sizeof *pts);
+	for (int i = 0; i < n; i++) {
+		parse_optional_comma(p);
+		expr_vector_n(p, pts[i], 2);
+	}
+	bool open = parse_take_kw(p, KW_OPEN);
+	int status = 0;
+	Object *o = prism_new(p->scene, kind, conic, h1, h2, (const double (*)[2])pts, n, open, false, &status);
+	if (status == 1)
+		diag_warning(kw->t.loc, "linear prism not closed: closing it");
+	else if (status == 2)
+		diag_warning(kw->t.loc, "prism not closed: it is never hit");
+	return o;
+}
+
+/* lathe = "lathe" "{" [ spline_kind ] float { [","] vector } object_modifiers "}" ; */
+static Object *parse_lathe(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	int kind = SPLINE_LINEAR;
+	take_spline_kind(p, &kind);
+	SrcLoc at = tok_peek(p)->t.loc;
+	int n = expr_to_int(expr_float(p));
+	static const char *const need[4] = {
+		"a lathe with linear splines needs at least two points",
+		"a lathe with quadratic splines needs at least three points",
+		"a lathe with cubic splines needs at least four points",
+		"a lathe with Bezier splines needs four points per segment",
+	};
+	static const int least[4] = {2, 3, 4, 4};
+	if (n < least[kind] || (kind == SPLINE_BEZIER && n % 4))
+		diag_error(at, "%s", need[kind]);
+	double (*pts)[2] = arena_alloc(&p->arena, (size_t)n * sizeof *pts);
+	for (int i = 0; i < n; i++) {
+		parse_optional_comma(p);
+		SrcLoc pa = tok_peek(p)->t.loc;
+		expr_vector_n(p, pts[i], 2);
+		if (i > 0 && i < n - 1 && pts[i][0] < 0)
+			diag_error(pa, "incorrect point in lathe: a negative radius");
+	}
+	return lathe_new(p->scene, kind, (const double (*)[2])pts, n);
+}
+
+/* sor = "sor" "{" float { [","] vector } [ "open" ] object_modifiers "}" ; */
+static Object *parse_sor(Parse *p, const PTok *kw)
+{
+	SrcLoc at = tok_peek(p)->t.loc;
+	int n = expr_to_int(expr_float(p));
+	if (n < 4)
+		diag_error(at, "a surface of revolution needs at least four points");
+	double (*pts)[2] = arena_alloc(&p->arena, (size_t)n * sizeof *pts);
+	for (int i = 0; i < n; i++) {
+		parse_optional_comma(p);
+		SrcLoc pa = tok_peek(p)->t.loc;
+		expr_vector_n(p, pts[i], 2);
+		if (pts[i][0] < 0 || (i > 1 && i < n - 1 && pts[i][1] <= pts[i - 1][1]))
+			diag_error(pa, "incorrect point in surface of revolution: %s",
+			           pts[i][0] < 0 ? "a negative radius" : "heights must increase");
+	}
+	bool open = parse_take_kw(p, KW_OPEN);
+	Object *o = sor_new(p->scene, (const double (*)[2])pts, n, open);
+	if (!o)
+		diag_error(kw->t.loc, "incorrect point in surface of revolution");
+	return o;
+}
+
+/* superellipsoid = "superellipsoid" "{" vector object_modifiers "}" ; */
+static Object *parse_superellipsoid(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	double en[2];
+	expr_vector_n(p, en, 2);
+	return superellipsoid_new(p->scene, en[0], en[1]);
+}
+
+/* ovus = "ovus" "{" float [","] float object_modifiers "}" ; */
+static Object *parse_ovus(Parse *p, const PTok *kw)
+{
+	double rb = expr_float(p);
+	double rt = parse_comma_float(p);
+	if (rb < 0 || rt < 0)
+		diag_error(kw->t.loc, "both ovus radii must be positive");
+	if (rt >= 2 * rb)
+		diag_warning(kw->t.loc, "the ovus top radius is at least twice the bottom one: it is a sphere");
+	return ovus_new(p->scene, rb, rt);
+}
+
 /* POV-Ray accepts `open` anywhere among a cylinder's or cone's modifiers. */
 static bool open_modifier(Parse *p, Object *o, const PTok *t)
 {
@@ -320,10 +537,16 @@ static const ShapeParser shapes[] = {
 	{KW_QUADRIC, parse_quadric, NULL},
 	{KW_MESH, parse_mesh, NULL},
 	{KW_ISOSURFACE, parse_isosurface, NULL},
+	{KW_PRISM, parse_prism, sturm_modifier},
+	{KW_LATHE, parse_lathe, sturm_modifier},
+	{KW_SOR, parse_sor, sturm_modifier},
+	{KW_SUPERELLIPSOID, parse_superellipsoid, NULL},
+	{KW_OVUS, parse_ovus, sturm_modifier},
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
- *     smooth_triangle | polygon | quadric | mesh | isosurface ; */
+ *     smooth_triangle | polygon | quadric | mesh | isosurface | prism | lathe | sor |
+ *     superellipsoid | ovus ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)
