@@ -23,6 +23,7 @@
 #include "geometry/scene.h"
 #include "geometry/bvh.h"
 #include "base/stats.h"
+#include "geometry/bvh.h"
 
 /* From this many children on a CSG builds its tree. */
 #define TREE_MIN 8
@@ -47,9 +48,19 @@ static const Bvh *tree_of(const Object *o)
 	return o->nchildren >= TREE_MIN ? o->data : NULL;
 }
 
-/* A point query: is p inside some child other than skip and skip2? */
+/* Does member c take p out of (difference) or into (the others) the
+ * combination? A subtracted member is its shape inverted but its clip
+ * kept, as in POV-Ray, so a point outside its clip is taken out too. */
+static bool member_claims(const Object *o, const Object *c, Vec3 p)
+{
+	if (o->csg == CSG_DIFFERENCE)
+		return !object_inside_inverted(c, p);
+	return object_inside(c, p);
+}
+
+/* A point query: is p claimed by some child other than skip and skip2? */
 typedef struct {
-	const Object *skip, *skip2;
+	const Object *o, *skip, *skip2;
 	Vec3 p;
 } PointQuery;
 
@@ -57,20 +68,20 @@ static bool visit_point(void *ctx, const Object *c, double *tmax)
 {
 	(void)tmax;
 	const PointQuery *q = ctx;
-	return c != q->skip && c != q->skip2 && object_inside(c, q->p);
+	return c != q->skip && c != q->skip2 && member_claims(q->o, c, q->p);
 }
 
 static bool inside_other(const Object *o, const Object *skip, const Object *skip2, Vec3 p)
 {
 	const Bvh *b = tree_of(o);
 	if (b) {
-		PointQuery q = {skip, skip2, p};
+		PointQuery q = {o, skip, skip2, p};
 		double tmax = 0;
 		return bvh_traverse(b, p, v3(1, 1, 1), 0, &tmax, visit_point, &q);
 	}
 	for (int j = 0; j < o->nchildren; j++) {
 		const Object *c = o->children[j];
-		if (c != skip && c != skip2 && object_inside(c, p))
+		if (c != skip && c != skip2 && member_claims(o, c, p))
 			return true;
 	}
 	return false;
@@ -180,6 +191,8 @@ static void csg_release(Object *o)
 /* World box of a child: its local box through its own transform. */
 static bool child_box(const Object *c, Vec3 *lo, Vec3 *hi)
 {
+	if (c->has_box)
+		return bvh_object_bounds(c, lo, hi);
 	if (c->inverse || !c->ops->bounds || !c->ops->bounds(c, lo, hi))
 		return false;
 	if (c->csg != CSG_NONE || !c->xf)

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "geometry/scene.h"
+#include "geometry/clip.h"
 #include "base/stats.h"
 #include "base/diag.h"
 
@@ -74,6 +75,7 @@ void scene_add_object(Scene *s, Object *o)
 		s->objects = n;
 		s->capobjects = cap;
 	}
+	clip_link_top(o);
 	s->objects[s->nobjects++] = o;
 }
 
@@ -172,6 +174,7 @@ Object *object_copy(Scene *s, const Object *o)
 	c->parent = NULL;
 	if (o->csg != CSG_NONE)
 		c->data = NULL;         /* a CSG's data is its prepared tree: never shared */
+	clip_copy(s, c, o);
 	if (o->nchildren) {
 		c->children = arena_alloc(&s->arena, (size_t)o->nchildren * sizeof *c->children);
 		for (int i = 0; i < o->nchildren; i++) {
@@ -255,32 +258,33 @@ static void stack_transform(Scene *s, TextureStack *ts, const Transform *t)
 void object_transform(Scene *s, Object *o, const Transform *t)
 {
 	stack_transform(s, &o->tex, t);
+	clip_transform(s, o, t);
 	if (o->ops && o->ops->transform)
 		o->ops->transform(s, o, t);
 	if (o->csg != CSG_NONE) {
 		for (int i = 0; i < o->nchildren; i++)
 			object_transform(s, o->children[i], t);
-		return;
-	}
-	if (!o->xf && o->ops && o->ops->absorb && o->ops->absorb(s, o, t))
-		return;
-	if (!o->xf) {
+	} else if (!o->xf && o->ops && o->ops->absorb && o->ops->absorb(s, o, t)) {
+		/* taken into the shape's own parameters */
+	} else if (!o->xf) {
 		o->xf = arena_alloc(&s->arena, sizeof *o->xf);
 		*o->xf = *t;
 	} else {
 		xf_compose(o->xf, o->xf, t);
 	}
+	if (o->nclip || o->nbound)
+		object_limit_box(o);
 }
 
 /* A union splits unless it says `split_union off` or is inverted (POV-Ray
  * turns an inverted union into an intersection of inverted children, which
  * stays whole). POV-Ray also keeps a clipped union whole, and a bounded one
- * unless the INI option Split_Unions is on and every child is finite:
- * clipped_by and bounded_by add those conditions here when they land. A
- * merge never splits (its inner surfaces must stay hidden). */
+ * unless the INI option Split_Unions is on and every child is finite (that
+ * option is not read yet, so a bounded union stays whole). A merge never
+ * splits (its inner surfaces must stay hidden). */
 bool scene_union_splits(const Object *o)
 {
-	return o->csg == CSG_UNION && !o->no_split && !o->inverse;
+	return o->csg == CSG_UNION && !o->no_split && !o->inverse && !o->nclip && !o->nbound;
 }
 
 static int link_count(const Object *o)
@@ -346,6 +350,9 @@ void light_transform(Light *l, const Transform *t)
 int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                      Isect *out, int max, struct Stats *st)
 {
+	const Ray *wr = r;
+	if ((o->has_box || o->nbound) && !clip_ray_may_hit(o, r, tmin, tmax, st))
+		return 0;
 	Ray lr;
 	if (o->xf) {                   /* (a CSG has none: its children carry it) */
 		/* the direction keeps its length, so t means the same in both spaces */
@@ -354,6 +361,8 @@ int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
 		r = &lr;
 	}
 	int n = o->ops->intersect(o, r, tmin, tmax, out, max, st);
+	if (o->nclip)
+		n = clip_filter(o, wr, out, n, st);
 	if (st) {
 		st->isect_tests[o->ops->kind]++;
 		if (n > 0)
@@ -364,12 +373,26 @@ int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
 
 bool object_inside(const Object *o, Vec3 p)
 {
+	if (o->nclip && !clip_contains(o, p))
+		return false;
 	bool in;
 	if (o->csg != CSG_NONE)
 		in = o->ops->inside(o, p);
 	else
 		in = o->ops->inside(o, o->xf ? mat_point(&o->xf->inv, p) : p);
 	return in != o->inverse;
+}
+
+bool object_inside_inverted(const Object *o, Vec3 p)
+{
+	if (o->nclip && !clip_contains(o, p))
+		return false;
+	bool in;
+	if (o->csg != CSG_NONE)
+		in = o->ops->inside(o, p);
+	else
+		in = o->ops->inside(o, o->xf ? mat_point(&o->xf->inv, p) : p);
+	return in == o->inverse;
 }
 
 Vec3 object_normal(const Isect *h)
