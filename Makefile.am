@@ -42,7 +42,7 @@ TRACE_SRC = \
 
 # io: options and INI files, image files, the output file.
 IO_SRC = \
-	src/io/options.h src/io/options.c \
+	src/io/options.h src/io/options.c src/io/anim.h src/io/anim.c \
 	src/io/image.h src/io/image.c src/io/image_bridge.h src/io/image_codec.h \
 	src/io/image_png.c src/io/image_pnm.c
 
@@ -400,6 +400,11 @@ clean-local: clean-image-files
 clean-image-files:
 	rm -rf tests/image-files
 .PHONY: clean-image-files
+
+# Animation (issue 20): the clock and frame identifiers and the file names
+# exactly POV-Ray's, the frame loop, and frames 1..4 of an animated scene
+# against POV-Ray's.
+TESTS += tests/anim/values.test tests/anim/loop.test tests/anim/frames.test
 
 # every input a fuzzer crashed on (issue 9)
 TESTS += tests/fuzz/regress.test

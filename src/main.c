@@ -1,9 +1,12 @@
 /* main.c: snell's pipeline, end to end.
  *
- * options -> parse the scene -> analyse it and build the tracer -> render
- * -> write the image -> statistics. Exit status: 0 on success, 1 when the
- * scene or the render fails, 2 for a bad command line, 128 + the signal's
- * number when SIGINT or SIGTERM stopped the render (doc/snell.1, SIGNALS).
+ * options -> for each frame: parse the scene -> analyse it and build the
+ * tracer -> render -> write the image -> statistics. A still is one frame;
+ * an animation (io/anim.h) parses the scene anew for every frame, as
+ * POV-Ray does, with that frame's clock. Exit status: 0 on success, 1 when
+ * the scene or the render fails, 2 for a bad command line, 128 + the
+ * signal's number when SIGINT or SIGTERM stopped the render (doc/snell.1,
+ * SIGNALS).
  */
 #include <signal.h>
 #include <stdio.h>
@@ -13,6 +16,7 @@
 #include <unistd.h>
 
 #include "config.h"
+#include "io/anim.h"
 #include "io/image.h"
 #include "io/options.h"
 #include "io/output.h"
@@ -62,7 +66,7 @@ static RenderParams render_params(const Options *o, const Settings *s)
 	return p;
 }
 
-static int run(Options *o)
+static int render_frame(Options *o)
 {
 	char why[1024];
 	if (!o->trace_pixel && output_preflight(o, why, sizeof why) != 0) {
@@ -140,6 +144,60 @@ static int run(Options *o)
 	free(img);
 	tracer_free(tr);
 	scene_free(scene);
+	return rc;
+}
+
+/* One line per frame on stderr, when progress is shown. */
+static void frame_line(const Options *o, const AnimPlan *a, int i, int frame)
+{
+	if (!(isatty(STDERR_FILENO) || o->verbose) || o->quiet_all)
+		return;
+	fprintf(stderr, "snell: frame %d (%d of %d, frames %d..%d), clock %g -> %s\n", frame,
+	        i + 1, anim_count(a), a->initial, a->final, o->frame.clock,
+	        o->output_off ? "(no file)" : o->output);
+}
+
+/* The frames of an animation, in order. Each is parsed and rendered on
+ * its own; a failure stops the run there, leaving the frames before it
+ * written (every write is atomic) and saying which frame failed. */
+static int run(Options *o)
+{
+	AnimPlan a;
+	anim_plan(o, &a);
+	if (!a.active || o->trace_pixel) {
+		if (a.active)
+			anim_vars(&a, a.first, &o->frame);
+		return render_frame(o);
+	}
+	const char *ext = img_type_extension((ImgType)o->format);
+	char *out = o->output, *stats = o->stats_file;
+	int rc = 0, n = anim_count(&a), done = 0;
+	for (int i = 0; i < n && rc == 0; i++) {
+		int frame = anim_frame(&a, i);
+		anim_vars(&a, frame, &o->frame);
+		o->output = anim_name(out, ext, frame, a.digits);
+		o->stats_file = stats ? anim_name(stats, NULL, frame, a.digits) : NULL;
+		if (!o->output || (stats && !o->stats_file)) {
+			fprintf(stderr, "snell: error: out of memory naming frame %d\n", frame);
+			rc = 1;
+		} else {
+			frame_line(o, &a, i, frame);
+			rc = render_frame(o);
+		}
+		if (rc != 0 && rc < 128) {
+			fprintf(stderr, "snell: error: frame %d (clock %g) failed; ", frame, o->frame.clock);
+			if (done)
+				fprintf(stderr, "the %d frame%s before it %s written\n", done,
+				        done == 1 ? "" : "s", done == 1 ? "is" : "are");
+			else
+				fprintf(stderr, "no frame was written\n");
+		}
+		free(o->output);
+		free(o->stats_file);
+		done += rc == 0;
+	}
+	o->output = out;
+	o->stats_file = stats;
 	return rc;
 }
 

@@ -516,6 +516,7 @@ static int set_frame_initial(Options *o, const char *name, bool on, const char *
                              char *err, size_t errlen)
 {
 	(void)on;
+	o->frame_initial_set = true;
 	return need_int(name, val, &o->frame_initial, err, errlen);
 }
 
@@ -523,7 +524,55 @@ static int set_frame_final(Options *o, const char *name, bool on, const char *va
                            size_t errlen)
 {
 	(void)on;
+	o->frame_final_set = true;
 	return need_int(name, val, &o->frame_final, err, errlen);
+}
+
+static int set_frame_step(Options *o, const char *name, bool on, const char *val, char *err,
+                          size_t errlen)
+{
+	(void)on;
+	return need_int(name, val, &o->frame_step, err, errlen);
+}
+
+static int set_cyclic(Options *o, const char *name, bool on, const char *val, char *err,
+                      size_t errlen)
+{
+	if (no_value(name, val, err, errlen))
+		return -1;
+	o->cyclic = on;
+	return 0;
+}
+
+/* +SF/+EF: POV-Ray reads the switch as a whole frame number unless its
+ * value starts with 0 ("+SF0.25" is a fraction of the frames, "+SF2.5"
+ * frame 2); the INI keys are always read as numbers, a value in (0,1)
+ * being a fraction (io/anim.c). */
+static int set_subset(double *dst, bool *set, const char *name, const char *val, char *err,
+                      size_t errlen)
+{
+	double v;
+	if (need_double(name, val, &v, err, errlen))
+		return -1;
+	if ((name[0] == '+' || name[0] == '-') && val[0] != '0')
+		v = trunc(v);
+	*dst = v;
+	*set = true;
+	return 0;
+}
+
+static int set_subset_start(Options *o, const char *name, bool on, const char *val, char *err,
+                            size_t errlen)
+{
+	(void)on;
+	return set_subset(&o->subset_start, &o->subset_start_set, name, val, err, errlen);
+}
+
+static int set_subset_end(Options *o, const char *name, bool on, const char *val, char *err,
+                          size_t errlen)
+{
+	(void)on;
+	return set_subset(&o->subset_end, &o->subset_end_set, name, val, err, errlen);
 }
 
 static int set_file_gamma(Options *o, const char *name, bool on, const char *val, char *err,
@@ -683,9 +732,10 @@ static const OptDef optdefs[] = {
 	{"KF", "Final_Clock", VALUE, set_clock_final},
 	{"KFI", "Initial_Frame", VALUE, set_frame_initial},
 	{"KFF", "Final_Frame", VALUE, set_frame_final},
-	{"KC", "Cyclic_Animation", BOOL, ignore},
-	{"SF", "Subset_Start_Frame", VALUE, ignore},
-	{"EF", "Subset_End_Frame", VALUE, ignore},
+	{"KC", "Cyclic_Animation", BOOL, set_cyclic},
+	{"SF", "Subset_Start_Frame", VALUE, set_subset_start},
+	{"EF", "Subset_End_Frame", VALUE, set_subset_end},
+	{"STP", "Frame_Step", VALUE, set_frame_step},
 	{NULL, "File_Gamma", VALUE, set_file_gamma},
 	{"MV", "Version", VALUE, set_version},
 	{"GA", "All_Console", BOOL, set_stream_all},
@@ -1030,6 +1080,8 @@ void opt_init(Options *o)
 	                  STREAM_WARNING;
 	o->clock_final = 1.0;
 	o->frame_initial = o->frame_final = 1;
+	o->frame_step = 1;
+	o->shutter = 0.5;
 	o->max_iterations = 10000000;
 }
 
@@ -1152,11 +1204,11 @@ int opt_finish(Options *o, char *err, size_t errlen)
 			free(p);
 		}
 	}
-	if (o->frame_final > o->frame_initial)
-		return diag_errbuf(err, errlen, "animation (+KFI%d +KFF%d) is not supported by snell: render "
-		                   "one frame at a time with +K<clock>", o->frame_initial, o->frame_final);
-	if (!o->clock_given)
-		o->clock = o->clock_initial;
+	/* a still's clock (pov-semantics §11.1): +K as POV-Ray keeps it, in
+	 * single precision, and every predeclared frame identifier 0 */
+	memset(&o->frame, 0, sizeof o->frame);
+	o->frame.clock = o->clock_given ? (double)(float)o->clock : 0;
+	o->frame.clock_on = o->clock_given;
 	resolve_output(o);
 	if (o->bits == 0)
 		o->bits = 8;
@@ -1205,8 +1257,18 @@ void opt_print_help(FILE *out)
 "  file.ini[Section]     read an INI file (and that section of it)\n"
 "  Declare=NAME=VALUE    declare an identifier before the scene is parsed\n"
 "  +MVx                  language version (Version=x)\n"
-"  +Kf                   clock value (+KI/+KF initial/final clock; a single\n"
-"                        frame only: +KFI/+KFF must not ask for more)\n"
+"  +Kf                   clock value of a still (default 0)\n"
+"\n"
+"Animation (as POV-Ray 3.7: the scene is parsed anew for every frame)\n"
+"  +KFIn +KFFn           initial and final frame: frames 1..1 (the default)\n"
+"                        are a still; anything else renders every frame, as\n"
+"                        name01.png, name02.png, ... (digits of the final frame)\n"
+"  +KIf +KFf             clock of the initial and final frame (default 0, 1)\n"
+"  +SFn +EFn             render only frames n..m of the range (+SF0.5: from\n"
+"                        half way; values in (0,1) are fractions)\n"
+"  +KC / -KC             cyclic: the final frame is one step before the clock\n"
+"                        wraps to the initial clock\n"
+"  +STPn                 every n-th frame (Frame_Step)\n"
 "\n"
 "Image\n"
 "  +Wn +Hn               width and height (default 160x120)\n"
@@ -1228,21 +1290,23 @@ void opt_print_help(FILE *out)
 "  +GA / -GA             all console messages on/off (+GW +GS +GR +GD +GF)\n"
 "  +D / -D               display: accepted and ignored (snell has no window)\n"
 "  Ignored as in a file render: +P +X +C +B +BS +RP +SP +EP +MB +UL +UV +UD\n"
-"  +UR +SU +WL +KC Display_Gamma. Refused: +TH (dither), +UF, +HI, shell commands.\n"
+"  +UR +SU +WL Display_Gamma. Refused: +TH (dither), +UF, +HI, shell commands.\n"
 "\n"
 "INI keys: Input_File_Name Output_File_Name Output_To_File Width Height\n"
 "  Antialias Antialias_Threshold Sampling_Method Antialias_Depth Jitter\n"
 "  Jitter_Amount Antialias_Gamma Verbose Display Work_Threads Output_File_Type\n"
 "  Bits_Per_Color Output_Alpha Grayscale_Output Library_Path Declare Start_Row End_Row\n"
 "  Start_Column End_Column Quality Clock Initial_Clock Final_Clock\n"
-"  Initial_Frame Final_Frame File_Gamma Version All_Console (and the other\n"
+"  Initial_Frame Final_Frame Subset_Start_Frame Subset_End_Frame\n"
+"  Cyclic_Animation Frame_Step File_Gamma Version All_Console (and the other\n"
 "  *_Console keys). ';' starts a comment; [Section] starts a section; lines\n"
 "  may also hold +X switches.\n"
 "\n"
 "snell's own options\n"
 "  --help                this text\n"
 "  --version             print the version\n"
-"  --stats=FILE          write the render statistics to FILE as JSON\n"
+"  --stats=FILE          write the render statistics to FILE as JSON (in an\n"
+"                        animation one file per frame, numbered as the images)\n"
 "  --trace-pixel=X,Y     print the ray tree of one pixel (0-based) and stop\n"
 "  --fresnel=schlick|exact  Fresnel weighting formula (default exact, as\n"
 "                        POV-Ray; schlick is snell's faster approximation)\n"

@@ -13,6 +13,16 @@
 
 typedef struct { char *name, *value; } Declare;
 
+/* What the scene sees of the clock for the frame being parsed (POV-Ray's
+ * `clock`, `clock_on` and predeclared identifiers), already rounded as
+ * POV-Ray rounds them. opt_finish sets a still's; the frame loop each
+ * frame's (io/anim.h). */
+typedef struct {
+	double clock;
+	bool clock_on;
+	double clock_delta, frame_number, initial_frame, final_frame, initial_clock, final_clock;
+} FrameVars;
+
 typedef struct Options {
 	char *input;                   /* scene file */
 	char *output;                  /* NULL = derive from input */
@@ -40,9 +50,16 @@ typedef struct Options {
 	double start_row, end_row, start_col, end_col;
 	int quality;                   /* 9 */
 	double clock;                  /* +K, 0 */
-	bool clock_given;              /* +K seen (else clock = +KI) */
+	bool clock_given;              /* +K seen */
+	/* animation, as given (io/anim.c turns it into frames) */
 	double clock_initial, clock_final;  /* +KI/+KF, 0/1 */
-	int frame_initial, frame_final;     /* +KFI/+KFF, 1/1: only single frames are rendered */
+	int frame_initial, frame_final;     /* +KFI/+KFF */
+	bool frame_initial_set, frame_final_set;
+	double subset_start, subset_end;    /* +SF/+EF: frame numbers, or fractions in (0,1) */
+	bool subset_start_set, subset_end_set;
+	bool cyclic;                   /* +KC */
+	int frame_step;                /* +STP / Frame_Step, 1 */
+	FrameVars frame;               /* the frame being parsed */
 	bool file_gamma_set;
 	bool file_gamma_srgb;          /* File_Gamma=sRGB (the default) */
 	double file_gamma;             /* File_Gamma=g */
@@ -56,6 +73,10 @@ typedef struct Options {
 	bool help, version_flag;       /* --help, --version */
 	bool schlick;                  /* --fresnel=schlick (snell-only) */
 	int max_iterations;            /* --max-loop=N: #while/#for bound (default 10,000,000) */
+	bool tile;                     /* --tile: write only the window, placed (io/tile.h) */
+	int tile_k, tile_n;            /* --tile=K/N: the window is row strip K of N */
+	int motion_blur;               /* --motion-blur=N: subframes per frame, 0 = off */
+	double shutter;                /* ...,S: open for S frame intervals (default 0.5) */
 } Options;
 
 void opt_init(Options *o);

@@ -493,8 +493,8 @@ static void builtin(Parse *p, PTok kw, Value *out)
 	case KW_PI: set_float(out, POV_PI); return;
 	case KW_TRUE: case KW_YES: case KW_ON: set_float(out, 1); return;
 	case KW_FALSE: case KW_NO: case KW_OFF: set_float(out, 0); return;
-	case KW_CLOCK: set_float(out, p->opt->clock_given ? p->opt->clock : p->opt->clock_initial); return;
-	case KW_CLOCK_ON: set_float(out, 0); return;
+	case KW_CLOCK: set_float(out, p->opt->frame.clock); return;
+	case KW_CLOCK_ON: set_float(out, p->opt->frame.clock_on); return;
 	case KW_VERSION: set_float(out, p->lang_version); return;
 	case KW_X: set_vec(out, v3(1, 0, 0)); return;
 	case KW_Y: set_vec(out, v3(0, 1, 0)); return;

@@ -983,12 +983,13 @@ Scene *parse_scene(const Options *opt)
 	dir_init(p, opt, scene);
 	predeclare_float(p, "image_width", opt->width);
 	predeclare_float(p, "image_height", opt->height);
-	predeclare_float(p, "clock_delta", 0);
-	predeclare_float(p, "frame_number", 0);
-	predeclare_float(p, "initial_frame", opt->frame_initial);
-	predeclare_float(p, "final_frame", opt->frame_final);
-	predeclare_float(p, "initial_clock", opt->clock_initial);
-	predeclare_float(p, "final_clock", opt->clock_final);
+	/* the frame's values, as the frame loop computed them (io/anim.c) */
+	predeclare_float(p, "clock_delta", opt->frame.clock_delta);
+	predeclare_float(p, "frame_number", opt->frame.frame_number);
+	predeclare_float(p, "initial_frame", opt->frame.initial_frame);
+	predeclare_float(p, "final_frame", opt->frame.final_frame);
+	predeclare_float(p, "initial_clock", opt->frame.initial_clock);
+	predeclare_float(p, "final_clock", opt->frame.final_clock);
 	{
 		Sym *s = sym_define(&p->syms, p->syms.global, "input_file_name", 15);
 		s->val.kind = VAL_STRING;

@@ -504,15 +504,30 @@ static void test_bad_options(void **state)
 	/* turning an unsupported feature off is fine */
 	assert_int_equal(parse(&o, "-TH", "-UF", NULL), 0);
 	opt_free(&o);
-	/* animation is refused, a single frame is fine */
-	assert_int_equal(parse_finish(&o, "x.pov", "+KFI1", "+KFF10", NULL), -1);
-	assert_non_null(strstr(err, "animation"));
+	/* animation options are read (io/anim.c makes frames of them); a
+	 * still's clock is +K alone, in single precision, and +KI does not
+	 * set it (verified with povray: +KI0.5 gives clock 0, clock_on 0) */
+	assert_int_equal(parse_finish(&o, "x.pov", "+KFI1", "+KFF10", "+KC", "+SF0.25", "+EF7.5",
+	                              "+STP2", NULL), 0);
+	assert_true(o.frame_initial_set && o.frame_final_set && o.cyclic);
+	assert_int_equal(o.frame_initial, 1);
+	assert_int_equal(o.frame_final, 10);
+	assert_int_equal(o.frame_step, 2);
+	assert_float_equal(o.subset_start, 0.25, 0);
+	assert_float_equal(o.subset_end, 7, 0);
+	opt_free(&o);
+	assert_int_equal(parse_finish(&o, "x.pov", "Subset_End_Frame=7.5", "Cyclic_Animation=off",
+	                              NULL), 0);
+	assert_float_equal(o.subset_end, 7.5, 0);
+	assert_false(o.cyclic);
 	opt_free(&o);
 	assert_int_equal(parse_finish(&o, "x.pov", "+KI0.5", "+KFI1", "+KFF1", NULL), 0);
-	assert_float_equal(o.clock, 0.5, 0);
+	assert_float_equal(o.frame.clock, 0, 0);
+	assert_false(o.frame.clock_on);
 	opt_free(&o);
-	assert_int_equal(parse_finish(&o, "x.pov", "+KI0.5", "+K0.75", NULL), 0);
-	assert_float_equal(o.clock, 0.75, 0);
+	assert_int_equal(parse_finish(&o, "x.pov", "+KI0.5", "+K0.1", NULL), 0);
+	assert_float_equal(o.frame.clock, (double)0.1f, 0);
+	assert_true(o.frame.clock_on);
 	opt_free(&o);
 }
 

@@ -56,6 +56,7 @@ typedef struct {
 	double min_psnr, max_off;      /* dB; fraction of pixels */
 	double amplify;                /* for the difference image */
 	int timeout;                   /* seconds per render, 0 = none */
+	int frame;                     /* --frame: compare this frame of an animation, 0 = a still */
 	bool keep, png8, quiet;
 	char **pass;                   /* switches for both renderers */
 	int npass;
@@ -137,6 +138,8 @@ static void usage(FILE *out)
 "  --name NAME      name of the report entry (default: the scene's base name)\n"
 "  --amplify K      scale of the difference image (default 10)\n"
 "  --timeout SEC    give up on a renderer after SEC seconds (default 1800, 0 = never)\n"
+"  --frame N        compare frame N of the animation the switches ask for\n"
+"                   (+KFI.. +KFF..): both render it alone (+SFN +EFN)\n"
 "  --povray PATH    POV-Ray to run (default $POVRAY or povray)\n"
 "  --snell PATH     snell to run (default $SNELL, else snell beside this\n"
 "                   program, else snell on the PATH)\n"
@@ -237,6 +240,12 @@ static void parse_args(Config *c, int argc, char **argv)
 			c->amplify = need_number("--amplify", val);
 		else if (named(a, n, "--timeout"))
 			c->timeout = (int)need_number("--timeout", val);
+		else if (named(a, n, "--frame")) {
+			c->frame = (int)need_number("--frame", val);
+			if (c->frame < 0)
+				die(EXIT_USAGE, "option '--frame' needs a frame number >= 0");
+			c->frame++;   /* 0 means none */
+		}
 		else
 			die(EXIT_USAGE, "unknown option '%.*s' (try --help)", (int)n, a);
 	}
@@ -856,6 +865,35 @@ static void write_report(const Config *c, const char *name, const Outcome *o)
 	free(lockname);
 }
 
+/* An animation's frame is written under a numbered name (povray07.png
+ * for povray.png): move the one frame file of `stem` in the work folder
+ * to `want`. Nothing to do for a still. */
+static void take_frame_file(const Config *c, const char *workdir, const char *stem,
+                            const char *want)
+{
+	if (!c->frame || access(want, R_OK) == 0)
+		return;
+	DIR *d = opendir(workdir);
+	if (!d)
+		return;
+	size_t n = strlen(stem);
+	struct dirent *e;
+	while ((e = readdir(d))) {
+		const char *s = e->d_name;
+		if (strncmp(s, stem, n) != 0 || !isdigit((unsigned char)s[n]))
+			continue;
+		char *end;
+		long f = strtol(s + n, &end, 10);
+		if (f == c->frame - 1 && strcmp(end, ".png") == 0) {
+			char *from = xasprintf("%s/%s", workdir, s);
+			rename(from, want);
+			free(from);
+			break;
+		}
+	}
+	closedir(d);
+}
+
 int main(int argc, char **argv)
 {
 	Config c = {0};
@@ -875,13 +913,17 @@ int main(int argc, char **argv)
 	const char *format_png8[] = {"+FN8"};
 	int ndef = 6, nfmt = c.png8 ? 1 : 2;
 	const char **fmt = c.png8 ? format_png8 : format_linear;
-	int nargs = ndef + c.npass + 1 + nfmt;
+	int nargs = ndef + c.npass + 1 + nfmt + 2;
 	char **args = xmalloc((size_t)(nargs + 3) * sizeof *args);
 	int k = 0;
 	for (int i = 0; i < ndef; i++)
 		args[k++] = (char *)defaults[i];
 	for (int i = 0; i < c.npass; i++)
 		args[k++] = c.pass[i];
+	if (c.frame) {
+		args[k++] = xasprintf("+SF%d", c.frame - 1);
+		args[k++] = xasprintf("+EF%d", c.frame - 1);
+	}
 	args[k++] = "-D";
 	for (int i = 0; i < nfmt; i++)
 		args[k++] = (char *)fmt[i];
@@ -923,6 +965,7 @@ int main(int argc, char **argv)
 			rc = run(argv_pov, pov_log, c.timeout, &why);
 		}
 		out.t_pov = now_s() - t0;
+		take_frame_file(&c, workdir, "povray", pov_png);
 		free(argv_pov[k + 1]);
 		free(argv_pov);
 		if (rc != 0 || access(pov_png, R_OK) != 0) {
@@ -951,6 +994,7 @@ int main(int argc, char **argv)
 		double t0 = now_s();
 		int rc = run(argv_snell, snell_log, c.timeout, &why);
 		out.t_snell = now_s() - t0;
+		take_frame_file(&c, workdir, "snell", snell_png);
 		free(argv_snell[k + 1]);
 		free(argv_snell);
 		if (rc != 0 || access(snell_png, R_OK) != 0) {
