@@ -66,7 +66,7 @@ src_snell_oiio_so_LDADD = $(OIIO_LIBS)
 # The program: main, the pixel loop and the output file, which the tests'
 # programs do not link.
 src_snell_SOURCES = src/main.c src/trace/render.c src/trace/render.h \
-	src/io/output.c src/io/output.h
+	src/io/output.c src/io/output.h src/io/tile.c src/io/tile.h
 src_snell_LDADD = src/libsnell.a -lm
 # A test build (--enable-alloc-inject) routes every allocation snell's own
 # code makes through alloc_inject.c, which can fail the N-th one.
@@ -405,6 +405,9 @@ clean-image-files:
 # exactly POV-Ray's, the frame loop, and frames 1..4 of an animated scene
 # against POV-Ray's.
 TESTS += tests/anim/values.test tests/anim/loop.test tests/anim/frames.test
+# Tiles stitch into the single render's file, byte for byte; motion blur
+# is the linear average of its subframes.
+TESTS += tests/anim/tiles.test tests/anim/motion-blur.test
 
 # every input a fuzzer crashed on (issue 9)
 TESTS += tests/fuzz/regress.test

@@ -20,6 +20,7 @@
 #include "io/image.h"
 #include "io/options.h"
 #include "io/output.h"
+#include "io/tile.h"
 #include "lang/parser.h"
 #include "trace/render.h"
 #include "base/stats.h"
@@ -66,13 +67,12 @@ static RenderParams render_params(const Options *o, const Settings *s)
 	return p;
 }
 
-static int render_frame(Options *o)
+/* One parse, build and render: the frame's picture, or one subframe of
+ * it under motion blur. Returns 0 with *img (NULL if interrupted or out
+ * of memory), or 1 when the scene fails. */
+static int render_once(Options *o, Scene **scene_out, Tracer **tr_out, RenderParams *p,
+                       float **img, Stats *st, double t[3])
 {
-	char why[1024];
-	if (!o->trace_pixel && output_preflight(o, why, sizeof why) != 0) {
-		fprintf(stderr, "snell: error: %s\n", why);
-		return 1;
-	}
 	double t0 = now_s();
 	Scene *scene = parse_scene(o);
 	if (!scene)
@@ -84,9 +84,9 @@ static int render_frame(Options *o)
 	 * to wait for a load under way). */
 	if (!o->output_off && !o->trace_pixel && img_type_needs_module(output_type(o)))
 		img_preload();
-	RenderParams p = render_params(o, &scene->settings);
+	*p = render_params(o, &scene->settings);
 	TraceOptions topt = {.quality = o->quality, .alpha = o->alpha, .schlick = o->schlick,
-	                     .threads = p.threads};
+	                     .threads = p->threads};
 	Tracer *tr = tracer_new(scene, &topt);
 	double t2 = now_s();
 	if (!tr) {
@@ -94,17 +94,84 @@ static int render_frame(Options *o)
 		scene_free(scene);
 		return 1;
 	}
+	*scene_out = scene;
+	*tr_out = tr;
 	if (o->trace_pixel) {
-		render_trace_pixel(tr, &scene->camera, &p, o->trace_x, o->trace_y, stdout);
-		tracer_free(tr);
-		scene_free(scene);
+		*img = NULL;
 		return 0;
 	}
+	catch_signals();
+	*img = render_image(tr, &scene->camera, p, st);
+	t[0] += t1 - t0;
+	t[1] += t2 - t1;
+	t[2] += now_s() - t2;
+	return 0;
+}
+
+/* A frame: its picture (the average of its subframes under motion blur),
+ * written to o->output (as a tile with --tile), and its statistics.
+ * `a` and `frame` say which frame of an animation it is (a NULL plan: a
+ * still). */
+static int render_frame(Options *o, const AnimPlan *a, int frame)
+{
+	char why[1024];
+	if (!o->trace_pixel && output_preflight(o, why, sizeof why) != 0) {
+		fprintf(stderr, "snell: error: %s\n", why);
+		return 1;
+	}
+	int nsub = o->motion_blur > 1 && a && !o->trace_pixel ? o->motion_blur : 1;
+	double t[3] = {0, 0, 0};
 	Stats st;
 	memset(&st, 0, sizeof st);
-	catch_signals();
-	float *img = render_image(tr, &scene->camera, &p, &st);
-	double t3 = now_s();
+	Scene *scene = NULL;
+	Tracer *tr = NULL;
+	RenderParams p;
+	float *img = NULL;
+	double *acc = NULL;
+	WorkingGamma g = {0};
+	double frame_clock = o->frame.clock;
+	for (int i = 0; i < nsub; i++) {
+		if (tr) {
+			tracer_free(tr);
+			scene_free(scene);
+			tr = NULL;
+			scene = NULL;
+		}
+		if (nsub > 1)
+			o->frame.clock = anim_clock_at(a, frame, o->shutter * ((i + 0.5) / nsub - 0.5));
+		int rc = render_once(o, &scene, &tr, &p, &img, &st, t);
+		o->frame.clock = frame_clock;
+		if (rc != 0) {
+			free(acc);
+			return rc;
+		}
+		if (o->trace_pixel) {
+			render_trace_pixel(tr, &scene->camera, &p, o->trace_x, o->trace_y, stdout);
+			tracer_free(tr);
+			scene_free(scene);
+			return 0;
+		}
+		if (nsub == 1 || !img)
+			break;
+		/* subframes are averaged in linear light, in a fixed order */
+		if (i == 0) {
+			g = output_working_gamma(&scene->settings);
+			acc = calloc((size_t)p.width * p.height * 4, sizeof *acc);
+		}
+		if (!acc) {
+			free(img);
+			img = NULL;
+			break;
+		}
+		anim_blur_add(acc, img, (size_t)p.width * p.height, &g);
+		if (i < nsub - 1) {
+			free(img);
+			img = NULL;
+		} else {
+			anim_blur_finish(img, acc, (size_t)p.width * p.height, nsub, &g);
+		}
+	}
+	free(acc);
 	int rc = 0;
 	char err[512];
 	/* A signal stops the render and its picture is thrown away; one that
@@ -116,7 +183,10 @@ static int render_frame(Options *o)
 		fprintf(stderr, "snell: error: out of memory for the %dx%d image\n", p.width, p.height);
 		rc = 1;
 	} else if (!o->output_off &&
-	           output_write(o, &scene->settings, img, p.width, p.height, err, sizeof err) != 0) {
+	           (o->tile ? tile_write(o, &scene->settings, img, p.width, p.height, p.x0, p.x1,
+	                                 p.y0, p.y1, err, sizeof err)
+	                    : output_write(o, &scene->settings, img, p.width, p.height, err,
+	                                   sizeof err)) != 0) {
 		fprintf(stderr, "snell: error: %s\n", err);
 		rc = 1;
 	} else {
@@ -133,7 +203,7 @@ static int render_frame(Options *o)
 	/* antialiasing is the sampler's effect, not the tracer's */
 	unsigned effects = tracer_effects(tr) | (p.antialias ? FX_ANTIALIASING : 0);
 	StatsReport rep = {p.width, p.height, scene->settings.max_trace_level, effects,
-	                   t1 - t0, t2 - t1, t3 - t2, img_load_cpu_s(),
+	                   t[0], t[1], t[2], img_load_cpu_s(),
 	                   p.x0 != 0 || p.y0 != 0 || p.x1 != p.width - 1 || p.y1 != p.height - 1};
 	if (rc == 0 && (o->verbose || isatty(STDERR_FILENO)))
 		stats_print(stderr, &st, &rep);
@@ -164,10 +234,15 @@ static int run(Options *o)
 {
 	AnimPlan a;
 	anim_plan(o, &a);
+	if (o->motion_blur && !a.active) {
+		fprintf(stderr, "snell: --motion-blur needs an animation (+KFI/+KFF): its shutter is a "
+		        "share of the frame interval\n(snell --help lists the options)\n");
+		return 2;
+	}
 	if (!a.active || o->trace_pixel) {
 		if (a.active)
 			anim_vars(&a, a.first, &o->frame);
-		return render_frame(o);
+		return render_frame(o, a.active ? &a : NULL, a.first);
 	}
 	const char *ext = img_type_extension((ImgType)o->format);
 	char *out = o->output, *stats = o->stats_file;
@@ -182,7 +257,7 @@ static int run(Options *o)
 			rc = 1;
 		} else {
 			frame_line(o, &a, i, frame);
-			rc = render_frame(o);
+			rc = render_frame(o, &a, frame);
 		}
 		if (rc != 0 && rc < 128) {
 			fprintf(stderr, "snell: error: frame %d (clock %g) failed; ", frame, o->frame.clock);
@@ -201,10 +276,30 @@ static int run(Options *o)
 	return rc;
 }
 
+/* snell --stitch OUT TILE... (or --stitch=OUT TILE...) */
+static int stitch_main(int argc, char **argv)
+{
+	const char *out = argv[1][8] == '=' ? argv[1] + 9 : argc > 2 ? argv[2] : "";
+	int first = argv[1][8] == '=' ? 2 : 3;
+	if (!*out || first >= argc) {
+		fprintf(stderr, "snell: usage: snell --stitch OUT.png TILE.png...\n");
+		return 2;
+	}
+	char err[1024];
+	int rc = tile_stitch(out, argv + first, argc - first, err, sizeof err);
+	if (rc != 0)
+		fprintf(stderr, "snell: error: %s\n", err);
+	img_preload_wait();
+	return rc ? 1 : 0;
+}
+
 int main(int argc, char **argv)
 {
 	Options o;
 	char err[1024];
+	if (argc > 1 && strncmp(argv[1], "--stitch", 8) == 0 &&
+	    (argv[1][8] == '\0' || argv[1][8] == '='))
+		return stitch_main(argc, argv);
 	opt_init(&o);
 	if (opt_parse_args(&o, argc, argv, err, sizeof err) != 0 ||
 	    (!o.help && !o.version_flag && opt_finish(&o, err, sizeof err) != 0)) {

@@ -13,6 +13,7 @@
  */
 #include "io/anim.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -131,4 +132,52 @@ char *anim_name(const char *name, const char *ext, int frame, int digits)
 	memcpy(s + keep, num, (size_t)len);
 	strcpy(s + keep + len, name + keep);
 	return s;
+}
+
+/* The working gamma's transfer curve and its inverse (pov-semantics §6.1,
+ * as output.c applies it): a legacy scene's values are taken as they are. */
+static double srgb_decode(double v)
+{
+	return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
+}
+
+static double srgb_encode(double v)
+{
+	return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1 / 2.4) - 0.055;
+}
+
+static double working_to_linear(const WorkingGamma *g, double v)
+{
+	if (g->legacy || (!g->srgb && g->gamma == 1.0))
+		return v;
+	if (v <= 0)
+		return 0;
+	return g->srgb ? srgb_decode(v) : pow(v, g->gamma);
+}
+
+static double linear_to_working(const WorkingGamma *g, double v)
+{
+	if (g->legacy || (!g->srgb && g->gamma == 1.0))
+		return v;
+	if (v <= 0)
+		return 0;
+	return g->srgb ? srgb_encode(v) : pow(v, 1.0 / g->gamma);
+}
+
+void anim_blur_add(double *acc, const float *img, size_t n, const WorkingGamma *g)
+{
+	for (size_t i = 0; i < n; i++) {
+		for (int c = 0; c < 3; c++)
+			acc[i * 4 + c] += working_to_linear(g, img[i * 4 + c]);
+		acc[i * 4 + 3] += img[i * 4 + 3];
+	}
+}
+
+void anim_blur_finish(float *img, const double *acc, size_t n, int count, const WorkingGamma *g)
+{
+	for (size_t i = 0; i < n; i++) {
+		for (int c = 0; c < 3; c++)
+			img[i * 4 + c] = (float)linear_to_working(g, acc[i * 4 + c] / count);
+		img[i * 4 + 3] = (float)(acc[i * 4 + 3] / count);
+	}
 }

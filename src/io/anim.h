@@ -4,7 +4,9 @@
 #define SNELL_ANIM_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include "io/options.h"
+#include "io/output.h"
 
 typedef struct {
 	bool active;                   /* an animation; else one still, +K's clock */
@@ -30,5 +32,11 @@ double anim_clock_at(const AnimPlan *a, int frame, double offset);
  * ends with it (case-insensitively), else at the end; "-" stays "-".
  * Returns a malloc'd string, NULL when out of memory. */
 char *anim_name(const char *name, const char *ext, int frame, int digits);
+
+/* Motion blur: add a subframe's picture (n pixels of r, g, b, transmit in
+ * the working gamma g) to acc in linear light; then write the average of
+ * `count` subframes back into img, in the working gamma again. */
+void anim_blur_add(double *acc, const float *img, size_t n, const WorkingGamma *g);
+void anim_blur_finish(float *img, const double *acc, size_t n, int count, const WorkingGamma *g);
 
 #endif

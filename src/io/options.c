@@ -871,6 +871,40 @@ static int apply_long(Options *o, const char *item, const char *next, char *err,
 		o->version_flag = true;
 		return eq ? diag_errbuf(err, errlen, "option '--version' takes no value") : 0;
 	}
+	if (n == 6 && strncmp(item, "--tile", n) == 0) {
+		/* --tile alone: the window is the tile; no "--tile VALUE" form,
+		 * since the next word is usually the scene */
+		o->tile = true;
+		if (!eq)
+			return 0;
+		char tail;
+		if (sscanf(eq + 1, "%d/%d%c", &o->tile_k, &o->tile_n, &tail) != 2 || o->tile_n < 1 ||
+		    o->tile_k < 1 || o->tile_k > o->tile_n)
+			return diag_errbuf(err, errlen, "option '--tile': '%s' is not K/N (strip K of N, "
+			                   "1 <= K <= N)", eq + 1);
+		return 0;
+	}
+	if (n == 13 && strncmp(item, "--motion-blur", n) == 0) {
+		if (!val || !*val)
+			return diag_errbuf(err, errlen, "option '--motion-blur' needs a value");
+		char *end;
+		errno = 0;
+		long m = strtol(val, &end, 10);
+		double sh = 0.5;
+		if (*end == ',') {
+			if (!to_double(end + 1, &sh) || sh <= 0 || sh > 1)
+				return diag_errbuf(err, errlen, "option '--motion-blur': shutter '%s' is not in "
+				                   "(0,1] (a share of the frame interval)", end + 1);
+		} else if (*end) {
+			m = -1;
+		}
+		if (errno || m < 1 || m > 1024)
+			return diag_errbuf(err, errlen, "option '--motion-blur': '%s' is not N[,shutter] "
+			                   "(1 <= N <= 1024 subframes)", val);
+		o->motion_blur = m > 1 ? (int)m : 0;
+		o->shutter = sh;
+		return used;
+	}
 	if (!((n == 7 && strncmp(item, "--stats", n) == 0) ||
 	      (n == 13 && strncmp(item, "--trace-pixel", n) == 0) ||
 	      (n == 9 && strncmp(item, "--fresnel", n) == 0) ||
@@ -966,7 +1000,7 @@ int opt_parse_args(Options *o, int argc, char **argv, char *err, size_t errlen)
 {
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
-		if (a[0] == '-' && a[1] == '-' && !strchr(a, '=')) {
+		if (a[0] == '-' && a[1] == '-' && !strchr(a, '=') && strcmp(a, "--tile") != 0) {
 			int used = apply_long(o, a, i + 1 < argc ? argv[i + 1] : NULL, err, errlen);
 			if (used < 0)
 				return -1;
@@ -1129,6 +1163,14 @@ void opt_window(const Options *o, int *x0, int *x1, int *y0, int *y1)
 	*x1 = window_end(o->end_col, o->width);
 	*y0 = window_start(o->start_row, o->height);
 	*y1 = window_end(o->end_row, o->height);
+	if (o->tile_n > 0) {
+		/* --tile=K/N: row strip K of N, whole rows, the strips' sizes
+		 * differing by one row at most */
+		*x0 = 0;
+		*x1 = o->width - 1;
+		*y0 = (int)((long long)(o->tile_k - 1) * o->height / o->tile_n);
+		*y1 = (int)((long long)o->tile_k * o->height / o->tile_n) - 1;
+	}
 }
 
 static bool file_exists(const char *path)
@@ -1220,6 +1262,12 @@ int opt_finish(Options *o, char *err, size_t errlen)
 		o->bits = 16;
 	}
 
+	if (o->tile && o->tile_n > o->height)
+		return diag_errbuf(err, errlen, "option '--tile=%d/%d': a %d-row picture has fewer than "
+		                   "%d strips", o->tile_k, o->tile_n, o->height, o->tile_n);
+	if (o->tile && (o->format != IMG_PNG || strcmp(o->output, "-") == 0))
+		return diag_errbuf(err, errlen, "option '--tile' writes PNG files (+FN, and an output "
+		                   "file rather than '-')");
 	int x0, x1, y0, y1;
 	opt_window(o, &x0, &x1, &y0, &y1);
 	if (x0 < 0 || x0 >= o->width || y0 < 0 || y0 >= o->height)
@@ -1311,6 +1359,15 @@ void opt_print_help(FILE *out)
 "  --fresnel=schlick|exact  Fresnel weighting formula (default exact, as\n"
 "                        POV-Ray; schlick is snell's faster approximation)\n"
 "  --max-loop=N          bound on #while/#for iterations (default 10000000)\n"
+"  --tile                write only the partial-render window (+SR/+ER/+SC/+EC),\n"
+"                        as a PNG tile that records where it sits\n"
+"  --tile=K/N            the same for row strip K of N (1 <= K <= N)\n"
+"  --stitch OUT TILE...  put tiles back together into OUT, the file a single\n"
+"                        render would have written; tiles that overlap, leave\n"
+"                        pixels uncovered or come from other renders are errors\n"
+"  --motion-blur=N[,S]   average N renders per frame in linear light, at clock\n"
+"                        values spread over a shutter S frame intervals long\n"
+"                        (default 0.5), centred on the frame's clock\n"
 "\n"
 "Exit status: 0 success, 1 scene or render failure, 2 bad command line.\n"
 "snell(1) has the details, and describes snell-compare, which checks a scene\n"
