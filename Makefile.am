@@ -83,7 +83,7 @@ AM_CXXFLAGS = -std=c++17 -Wall -Wextra $(OIIO_CFLAGS)
 
 dist_man_MANS = doc/snell.1
 
-EXTRA_DIST = autogen.sh README.md grammar examples tests tools bench docs .ci
+EXTRA_DIST = autogen.sh README.md grammar examples tests tools bench docs farm .ci
 
 # tests/ is distributed whole; leave out what an in-tree build put there.
 dist-hook:
@@ -408,6 +408,9 @@ TESTS += tests/anim/values.test tests/anim/loop.test tests/anim/frames.test
 # Tiles stitch into the single render's file, byte for byte; motion blur
 # is the linear average of its subframes.
 TESTS += tests/anim/tiles.test tests/anim/motion-blur.test
+# The farm recipes on the real engines: GNU Parallel with -j2 (and its
+# --sshlogin path), and a one-node Slurm cluster the test starts and stops.
+TESTS += tests/anim/parallel.test tests/anim/slurm.test
 
 # every input a fuzzer crashed on (issue 9)
 TESTS += tests/fuzz/regress.test

@@ -2,7 +2,10 @@
 # Install what snell needs to build and test on Debian/Ubuntu: the
 # toolchain, autotools, libpng, OpenImageIO (library and tools), POV-Ray with its
 # include files (the oracle), cmocka for the unit tests, python3 for the
-# test drivers. Run it as root, or as a user who may sudo.
+# test drivers, GNU Parallel, munge and Slurm (the farm recipes' tests start
+# a one-node cluster of their own; the daemons are not started here). The
+# recipes also encode frames into a video where ffmpeg is installed, which
+# is left to the user. Run it as root, or as a user who may sudo.
 set -e
 if [ "$(id -u)" -ne 0 ]; then
 	exec sudo "$0" "$@"
@@ -13,4 +16,5 @@ apt-get install -y -qq --no-install-recommends \
 	build-essential autoconf automake pkg-config libpng-dev \
 	libopenimageio-dev openimageio-tools \
 	povray povray-includes \
-	libcmocka-dev python3 >/dev/null
+	libcmocka-dev python3 \
+	parallel munge slurmctld slurmd slurm-client >/dev/null
