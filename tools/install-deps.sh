@@ -3,7 +3,11 @@
 # toolchain, autotools, libpng, OpenImageIO (library and tools), POV-Ray
 # with its include files (the oracle) and its sample scenes (make
 # check-corpus), cmocka for the unit tests, python3 for the test drivers,
-# FreeType and GNU parallel. Run it as root, or as a user who may sudo.
+# FreeType, valgrind (the instruction-count check), GNU Parallel, munge and
+# Slurm (the farm recipes' tests start a one-node cluster of their own; the
+# daemons are not started here). The recipes also encode frames into a
+# video where ffmpeg is installed, which is left to the user. Run it as
+# root, or as a user who may sudo.
 set -e
 if [ "$(id -u)" -ne 0 ]; then
 	exec sudo "$0" "$@"
@@ -14,5 +18,5 @@ apt-get install -y -qq --no-install-recommends \
 	build-essential autoconf automake pkg-config libpng-dev \
 	libopenimageio-dev openimageio-tools \
 	povray povray-includes povray-examples \
-	libfreetype-dev parallel \
+	libfreetype-dev parallel munge slurmctld slurmd slurm-client \
 	libcmocka-dev python3 valgrind >/dev/null
