@@ -67,6 +67,9 @@ Fog *parse_fog(Parse *p, const PTok *kw)
 		case KW_FOG_OFFSET: f->offset = expr_float(p); break;
 		case KW_FOG_ALT: f->alt = expr_float(p); break;
 		case KW_UP: f->up = expr_vector(p); break;
+		case KW_TURBULENCE: case KW_TURB_DEPTH: case KW_OCTAVES: case KW_OMEGA: case KW_LAMBDA:
+			/* supported in pigments, not yet in fog */
+			parse_unsupported_as(p, &k.t, k.t.code, "fog turbulence (`turbulence` in fog { })");
 		default:
 			parse_block_error(p, kw, &k);
 		}

@@ -437,6 +437,15 @@ static bool pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		pg->fractal_exponent = 0;
 		return true;
 	}
+	/* POV-Ray patterns snell lacks; some of these words are supported
+	 * elsewhere (a `function` is), so the keyword table cannot tell */
+	case KW_FUNCTION: case KW_IMAGE_PATTERN: case KW_PAVEMENT: case KW_TILING:
+	case KW_OBJECT: case KW_PIGMENT_PATTERN: case KW_AOI: case KW_SLOPE:
+	case KW_DENSITY_FILE: {
+		char what[64];
+		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));
+		parse_unsupported_as(p, &k->t, k->t.code, what);
+	}
 	default:
 		return false;
 	}
