@@ -400,7 +400,7 @@ FRONT_TESTS = \
 	tests/parse/semicolon-in-block.diag \
 	tests/parse/srgb-before-gamma.diag \
 	tests/parse/stray-hash.diag \
-	tests/parse/fog-turbulence.diag \
+	tests/parse/declared-pigment-map.diag \
 	tests/parse/pattern-function.diag \
 	tests/parse/texture-map.diag \
 	tests/parse/texture-patterned.diag \

@@ -172,6 +172,8 @@ _Noreturn void parse_expected(Parse *p, const PTok *found, const char *what)
 	(void)p;
 	if (found->t.kind == TK_KEYWORD && !kw_supported(found->t.code))
 		parse_unsupported(p, &found->t);
+	if (found->t.kind == TK_IDENT && found->sym && found->sym->val.kind == VAL_LAZY)
+		expr_lazy_used(p, found->sym->val.ptr, &found->t);   /* the real reason */
 	if (found->t.kind == TK_IDENT && !found->sym)
 		diag_error(found->t.loc, "expected %s, found undeclared identifier `%.*s`", what,
 		           found->t.len, found->t.text);

@@ -72,6 +72,7 @@ typedef struct Parse {
 	int nrng;
 	double lang_version;           /* #version in force (3.7 when none) */
 	bool version_seen;             /* a #version anywhere, includes too (+MV counts) */
+	bool uses_noise;               /* a pattern, turbulence or warp that needs the noise tables */
 	bool version_from_include;     /* ... and the first one was in an included file */
 	SrcLoc first_version;          /* where that first one was */
 	bool statement_seen;           /* anything before the first #version? */

@@ -818,7 +818,7 @@ static Value *ident_value(Parse *p, const PTok *id)
 }
 
 /* The unevaluated #declare is used: now it is an error. */
-static _Noreturn void lazy_used(Parse *p, const Lazy *lz, const Token *use)
+_Noreturn void expr_lazy_used(Parse *p, const Lazy *lz, const Token *use)
 {
 	if (p->lazy_jmp) {
 		/* inside a #declare that can itself be kept lazy */
@@ -875,7 +875,7 @@ static void primary_body(Parse *p, Value *out)
 	case TK_IDENT: {
 		Value *v = ident_value(p, &t);
 		if (v->kind == VAL_LAZY)
-			lazy_used(p, v->ptr, &t.t);
+			expr_lazy_used(p, v->ptr, &t.t);
 		if (v->kind == VAL_FUNCTION) {
 			fnc_call(p, &t, v->ptr, out);
 			break;

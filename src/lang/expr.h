@@ -51,4 +51,9 @@ char *expr_decode_string(Parse *p, const Token *t);
 int expr_seed(Parse *p, int seed);
 double expr_rand(Parse *p, int stream, SrcLoc at);
 
+/* An identifier whose #declare was kept lazy is used at `use`: inside a
+ * declaration that can be kept lazy too, unwind to it; else the error
+ * "`X` uses `kw` (declared at ...), which is not supported yet". */
+_Noreturn void expr_lazy_used(Parse *p, const Lazy *lz, const Token *use);
+
 #endif

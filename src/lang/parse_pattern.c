@@ -513,8 +513,14 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 		PTok k = tok_next(p);
 		if (k.t.kind != TK_KEYWORD)
 			parse_block_error(p, kw, &k);
-		if (pattern_keyword(p, OWN(), &k))
+		if (pattern_keyword(p, OWN(), &k)) {
+			/* the list patterns and gradient use no noise table */
+			PatternKind nk = pg->kind;
+			if (nk != PAT_CHECKER && nk != PAT_HEXAGON && nk != PAT_BRICK && nk != PAT_SQUARE &&
+			    nk != PAT_TRIANGULAR && nk != PAT_CUBIC && nk != PAT_GRADIENT)
+				p->uses_noise = true;
 			continue;
+		}
 		PatternKind pk = pg->kind;
 		switch (k.t.code) {
 		case KW_COLOR_MAP:
@@ -543,7 +549,10 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 			if (parse_at_float(p))
 				own->exponent = sngl(expr_float(p));
 			break;
-		case KW_TURBULENCE: set_turb_vec(&pigment_classic_turb(p->scene, own)->turb, p); break;
+		case KW_TURBULENCE:
+			p->uses_noise = true;
+			set_turb_vec(&pigment_classic_turb(p->scene, own)->turb, p);
+			break;
 		case KW_OCTAVES: {
 			int o = parse_octaves(p);
 			pigment_classic_turb(p->scene, own)->octaves = o;
@@ -594,7 +603,7 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 			own->fractal_exponent = e;
 			break;
 		}
-		case KW_WARP: parse_warp(p, own); break;
+		case KW_WARP: p->uses_noise = true; parse_warp(p, own); break;
 		case KW_QUICK_COLOR:
 		case KW_QUICK_COLOUR: expr_colour(p); break;
 		default:

@@ -218,17 +218,8 @@ Value *parse_ident_value(Parse *p, const PTok *id, ValKind want)
 		if (v->kind == VAL_NONE)
 			diag_error(id->t.loc, "array element used before it was given a value");
 	}
-	if (v->kind == VAL_LAZY) {
-		const Lazy *lz = v->ptr;
-		if (p->lazy_jmp) {
-			p->lazy_loc = id->t.loc;
-			p->lazy_kw = lz->what;
-			longjmp(*p->lazy_jmp, 1);
-		}
-		diag_error(id->t.loc, "`%.*s` uses `%s` (declared at %s:%d:%d), which is not supported yet",
-		           id->t.len, id->t.text, lz->what >= 0 ? kw_name(lz->what) : "a value",
-		           lz->loc.file, lz->loc.line, lz->loc.col);
-	}
+	if (v->kind == VAL_LAZY)
+		expr_lazy_used(p, v->ptr, &id->t);
 	return v->kind == want ? v : NULL;
 }
 
@@ -678,6 +669,10 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			out->ptr = m;
 			return;
 		}
+		case KW_PIGMENT_MAP:
+			/* taken inside a pigment, not yet as a value of its own:
+			 * the declaration stays lazy and a use of it is named */
+			parse_unsupported_as(p, &t->t, KW_PIGMENT_MAP, "a declared pigment_map");
 		case KW_COLOR_MAP:
 		case KW_COLOUR_MAP:
 			tok_next(p);
@@ -992,7 +987,10 @@ Scene *parse_scene(const Options *opt)
 	if (scene->nobjects == 0)
 		diag_warning(p->prev.loc, "no objects in scene");
 	finish_settings(p);
-	pattern_set_globals(scene->settings.noise_generator, scene->settings.number_of_waves);
+	/* building the noise tables and wave sources costs ~2M instructions:
+	 * only a scene whose pigments need them pays for them */
+	if (p->uses_noise)
+		pattern_set_globals(scene->settings.noise_generator, scene->settings.number_of_waves);
 	diag_recovery = saved;
 	dir_free(p);
 	free(p);
