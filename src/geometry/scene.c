@@ -371,28 +371,26 @@ int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
 	return n;
 }
 
+/* The shape alone, in world space: neither clip nor inverse applied. */
+static bool shape_inside(const Object *o, Vec3 p)
+{
+	if (o->csg != CSG_NONE)
+		return o->ops->inside(o, p);
+	return o->ops->inside(o, o->xf ? mat_point(&o->xf->inv, p) : p);
+}
+
 bool object_inside(const Object *o, Vec3 p)
 {
 	if (o->nclip && !clip_contains(o, p))
 		return false;
-	bool in;
-	if (o->csg != CSG_NONE)
-		in = o->ops->inside(o, p);
-	else
-		in = o->ops->inside(o, o->xf ? mat_point(&o->xf->inv, p) : p);
-	return in != o->inverse;
+	return shape_inside(o, p) != o->inverse;
 }
 
 bool object_inside_inverted(const Object *o, Vec3 p)
 {
 	if (o->nclip && !clip_contains(o, p))
 		return false;
-	bool in;
-	if (o->csg != CSG_NONE)
-		in = o->ops->inside(o, p);
-	else
-		in = o->ops->inside(o, o->xf ? mat_point(&o->xf->inv, p) : p);
-	return in == o->inverse;
+	return shape_inside(o, p) == o->inverse;
 }
 
 Vec3 object_normal(const Isect *h)
