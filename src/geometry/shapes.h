@@ -77,6 +77,14 @@ Object *polygon_new(Scene *s, const Vec3 *pts, int n, bool *closed_it, bool *deg
  * inside where the value is <= 0. */
 Object *quadric_new(Scene *s, Vec3 abc, Vec3 def, Vec3 ghi, double j);
 
+/* poly { N, <...> }, cubic (N = 3), quartic (N = 4): coef holds
+ * poly_term_count(N) coefficients in POV-Ray's order (x's power descending,
+ * then y's, then z's: x^N, x^(N-1) y, ..., z, 1). Inside where the
+ * polynomial is <= 0. NULL when N is outside 1..35. `sturm` changes
+ * nothing. */
+int poly_term_count(int order);
+Object *poly_new(Scene *s, int order, const double *coef);
+
 /* The spline kinds of prism, lathe and sor (POV-Ray's keywords). */
 enum { SPLINE_LINEAR, SPLINE_QUADRATIC, SPLINE_CUBIC, SPLINE_BEZIER };
 

@@ -7,8 +7,10 @@
  */
 #include "lang/parse_api.h"
 #include "geometry/shapes.h"
+#include "base/stats.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -352,6 +354,62 @@ static Object *parse_quadric(Parse *p, const PTok *kw)
 	return quadric_new(p->scene, a, b, c, j);
 }
 
+/* poly_coefficients = "<" float { [","] float } ">" ;
+ * exactly poly_term_count(order) of them, in POV-Ray's term order. */
+static double *poly_coefficients(Parse *p, const PTok *kw, int order)
+{
+	int n = poly_term_count(order);
+	double *c = arena_alloc(&p->arena, (size_t)n * sizeof *c);
+	const char *what = kw->t.code == KW_CUBIC ? "a cubic" : kw->t.code == KW_QUARTIC ? "a quartic" : NULL;
+	char name[48];
+	if (!what) {
+		snprintf(name, sizeof name, "a poly of order %d", order);
+		what = name;
+	}
+	parse_expect_punct(p, '<', "to start the coefficients");
+	for (int i = 0; i < n; i++) {
+		if (i > 0)
+			parse_optional_comma(p);
+		const PTok *t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '>')
+			diag_error(t->t.loc, "%s has %d coefficients, not %d", what, n, i);
+		c[i] = expr_float(p);
+	}
+	const PTok *t = tok_peek(p);
+	if (!(t->t.kind == TK_PUNCT && t->t.code == '>')) {
+		if (t->t.kind == TK_PUNCT && t->t.code == ',')
+			tok_next(p);
+		t = tok_peek(p);
+		if (parse_at_float(p))
+			diag_error(t->t.loc, "%s has %d coefficients: expected '>' after the last", what, n);
+	}
+	parse_expect_punct(p, '>', "after the coefficients");
+	return c;
+}
+
+/* poly = "poly" "{" float "," poly_coefficients [ "sturm" ] object_modifiers "}" ; */
+static Object *parse_poly(Parse *p, const PTok *kw)
+{
+	SrcLoc at = tok_peek(p)->t.loc;
+	int order = expr_to_int(expr_float(p));
+	if (order < 2 || order > 35)
+		diag_error(at, "the order of a poly must be 2 to 35, not %d", order);
+	parse_optional_comma(p);
+	double *c = poly_coefficients(p, kw, order);
+	parse_take_kw(p, KW_STURM);
+	return poly_new(p->scene, order, c);
+}
+
+/* cubic = "cubic" "{" poly_coefficients [ "sturm" ] object_modifiers "}" ;
+ * quartic = "quartic" "{" poly_coefficients [ "sturm" ] object_modifiers "}" ; */
+static Object *parse_cubic_quartic(Parse *p, const PTok *kw)
+{
+	int order = kw->t.code == KW_CUBIC ? 3 : 4;
+	double *c = poly_coefficients(p, kw, order);
+	parse_take_kw(p, KW_STURM);
+	return poly_new(p->scene, order, c);
+}
+
 /* mesh = "mesh" "{" { mesh_triangle } [ "inside_vector" vector ] object_modifiers "}" ;
  * mesh_triangle = ("triangle" | "smooth_triangle") "{" vectors [ "texture" "{" texture_body "}" ] "}" ; */
 static Object *parse_mesh(Parse *p, const PTok *kw)
@@ -551,11 +609,14 @@ static const ShapeParser shapes[] = {
 	{KW_SOR, parse_sor, sturm_modifier},
 	{KW_SUPERELLIPSOID, parse_superellipsoid, NULL},
 	{KW_OVUS, parse_ovus, sturm_modifier},
+	{KW_POLY, parse_poly, sturm_modifier},
+	{KW_CUBIC, parse_cubic_quartic, sturm_modifier},
+	{KW_QUARTIC, parse_cubic_quartic, sturm_modifier},
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
  *     smooth_triangle | polygon | quadric | mesh | isosurface | prism | lathe | sor |
- *     superellipsoid | ovus ; */
+ *     superellipsoid | ovus | poly | cubic | quartic ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)
@@ -704,7 +765,13 @@ static Object *parse_object_body(Parse *p, const PTok *kw, PTok id)
 	}
 	/* the copy shares the declared object's textures (copy-on-write) */
 	Object *o = object_copy(p->scene, v->ptr);
-	object_modifiers(p, o, kw, NULL);
+	/* POV-Ray takes `sturm` wherever the shape has it: object { Quartic sturm } */
+	static const ShapeParser sturm_ok = {0, NULL, sturm_modifier};
+	int kind = o->ops ? o->ops->kind : -1;
+	bool has_sturm = kind == SHAPE_POLY || kind == SHAPE_BLOB || kind == SHAPE_TORUS ||
+	                 kind == SHAPE_PRISM || kind == SHAPE_LATHE || kind == SHAPE_SOR ||
+	                 kind == SHAPE_OVUS;
+	object_modifiers(p, o, kw, has_sturm ? &sturm_ok : NULL);
 	return o;
 }
 
