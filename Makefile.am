@@ -131,6 +131,7 @@ TEST_EXTENSIONS += .err
 ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
+	tests/errors/quartic-too-few.err tests/errors/cubic-too-many.err tests/errors/poly-order-range.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \

@@ -387,7 +387,7 @@ static double *poly_coefficients(Parse *p, const PTok *kw, int order)
 	return c;
 }
 
-/* poly = "poly" "{" float "," poly_coefficients [ "sturm" ] object_modifiers "}" ; */
+/* poly = "poly" "{" float [","] poly_coefficients [ "sturm" ] object_modifiers "}" ; */
 static Object *parse_poly(Parse *p, const PTok *kw)
 {
 	SrcLoc at = tok_peek(p)->t.loc;
