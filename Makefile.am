@@ -42,7 +42,7 @@ LANG_SRC = \
 	src/lang/func_compile.c src/lang/func_compile.h src/lang/parse_iso.c \
 	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c \
 	src/lang/parse_pattern.c src/lang/parse_image.c src/lang/parser.h \
-	src/lang/parse_camera.c src/lang/parse_atmosphere.c
+	src/lang/parse_camera.c src/lang/parse_atmosphere.c src/lang/fileio.c
 
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \
@@ -132,6 +132,8 @@ ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
 	tests/errors/quartic-too-few.err tests/errors/cubic-too-many.err tests/errors/poly-order-range.err \
+	tests/errors/fopen-missing.err tests/errors/read-bad-datum.err tests/errors/read-from-written.err \
+	tests/errors/write-to-read.err tests/errors/fopen-mode.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \
@@ -453,6 +455,8 @@ TESTS += tests/render/bridge.test
 TESTS += tests/cli/done-when.test
 # PNG transfer tags (gAMA, sRGB) as POV-Ray writes them
 TESTS += tests/cli/gamma-tags.test
+# #fopen, #read, #write, #fclose: the bytes written and the values read are POV-Ray's
+TESTS += tests/cli/fileio.test
 # +FNg: grey PNG output as POV-Ray writes it
 TESTS += tests/cli/grey-output.test
 

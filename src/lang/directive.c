@@ -299,6 +299,30 @@ static const TokFile *load(Parse *p, const char *path, const char *shown)
 	return add_file(p, path, shown, text, len);
 }
 
+const TokFile *dir_load_data_file(Parse *p, const char *path, const char *shown)
+{
+	size_t len;
+	char *text = read_file(path, &len);
+	if (!text && errno == ENOMEM)
+		diag_fatal("out of memory reading '%s'", shown);
+	if (!text)
+		return NULL;
+	/* a key no include path can equal, so includes never find it */
+	char key[4200];
+	snprintf(key, sizeof key, "\001%.4000s", path);
+	return add_file(p, key, shown, text, len);
+}
+
+void dir_forget_file(Parse *p, const char *name)
+{
+	for (int i = 1; i < p->nfiles; i++) {
+		const char *fp = p->files[i]->path;
+		size_t n = strlen(fp), m = strlen(name);
+		if (strcmp(fp, name) == 0 || (n > m && fp[n - m - 1] == '/' && strcmp(fp + n - m, name) == 0))
+			p->files[i]->path[0] = 1;     /* no longer matches any path */
+	}
+}
+
 static bool file_exists(const char *path)
 {
 	return access(path, R_OK) == 0;
@@ -365,6 +389,7 @@ void dir_init(Parse *p, const Options *opt, Scene *scene)
 
 void dir_free(Parse *p)
 {
+	fileio_close_all(p);
 	for (int i = 0; i < p->nfiles; i++) {
 		lex_free(&p->files[i]->toks);
 		free(p->files[i]->text);
@@ -1040,7 +1065,8 @@ void dir_run(Parse *p, const Token *d)
 
 /* directive = declare | "#local" declare_body | "#undef" IDENT | if | ifdef | while |
  *     for | switch | "#break" | macro | include | "#default" default | version |
- *     ("#debug" | "#warning" | "#error") string_expr ; */
+ *     ("#debug" | "#warning" | "#error") string_expr | fopen | fclose | read |
+ *     write ; */
 static void run_directive(Parse *p, const Token *d)
 {
 	if (d->code != KW_VERSION && d->code != KW_DEBUG)
@@ -1068,6 +1094,10 @@ static void run_directive(Parse *p, const Token *d)
 	case KW_WARNING:
 	case KW_ERROR: do_message(p, d); return;
 	case KW_DEFAULT: parse_default(p); return;
+	case KW_FOPEN: fileio_fopen(p, d); return;
+	case KW_FCLOSE: fileio_fclose(p, d); return;
+	case KW_READ: fileio_read(p, d); return;
+	case KW_WRITE: fileio_write(p, d); return;
 	}
 	if (d->code >= 0)
 		parse_unsupported(p, d);

@@ -53,6 +53,8 @@ typedef struct {
 	Sym *sym;
 } PTok;
 
+typedef struct UserFile UserFile;
+
 typedef struct Parse {
 	const Options *opt;
 	Scene *scene;
@@ -81,6 +83,7 @@ typedef struct Parse {
 	int declare_frame;             /* frame of the #declare whose value is being read, 0 = none */
 	Token declare_name;
 	struct CachedImage *images;    /* image files read so far (parse_image.c) */
+	UserFile *user_files;          /* #fopen'ed files (fileio.c) */
 	int declare_braces;            /* `braces` when that value began */
 	int braces;                    /* '{' less '}' handed to the parser so far */
 	bool rvalue_in_args;           /* the value being read is a macro's argument */
@@ -149,6 +152,19 @@ bool dir_rewind(Parse *p, TokMark m);
  * `word {...}` or anything up to a ';' or an unmatched closer at nesting
  * level 0 (in a macro's arguments, in_args, up to a ',' too). */
 void dir_skip_value(Parse *p, bool in_args);
+
+/* A data file for #read, read and lexed afresh (never from the include
+ * cache), or NULL with errno set; and forget a cached include of `name`,
+ * about to be rewritten by #fopen ... write. */
+const TokFile *dir_load_data_file(Parse *p, const char *path, const char *shown);
+void dir_forget_file(Parse *p, const char *name);
+/* The user-file directives (fileio.c), their keyword read; and closing
+ * every file still open at the end of the parse. */
+void fileio_fopen(Parse *p, const Token *d);
+void fileio_fclose(Parse *p, const Token *d);
+void fileio_read(Parse *p, const Token *d);
+void fileio_write(Parse *p, const Token *d);
+void fileio_close_all(Parse *p);
 
 /* Count one loop iteration against the --max-loop bound. */
 void dir_count_iteration(Parse *p, SrcLoc at);

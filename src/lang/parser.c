@@ -740,7 +740,9 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			 * may start an expression (A[1]*2), others are copied. */
 			const Array *a = t->sym->val.ptr;
 			ValKind ek = a->elem[0].kind;
-			bool numeric = ek == VAL_FLOAT || ek == VAL_VECTOR || ek == VAL_COLOUR || ek == VAL_STRING;
+			/* (a string has no operators: copied too, so that its
+			 * #declare needs no ';', as in POV-Ray) */
+			bool numeric = ek == VAL_FLOAT || ek == VAL_VECTOR || ek == VAL_COLOUR;
 			const Token *after = tok_raw_peek(p);
 			bool indexed = after->kind == TK_PUNCT && after->code == '[';
 			if (!indexed || !numeric) {
