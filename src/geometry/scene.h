@@ -275,6 +275,14 @@ typedef struct Fog {
 	Colour colour;                 /* default black */
 	double offset, alt;            /* ground fog: density 1 below offset, 1/(1+h^2) above */
 	Vec3 up;                       /* unit; default y */
+	/* turbulence: the depth through the fog is thinned by up to turb_depth
+	 * times the turbulence at the middle of the ray's span (scaled
+	 * componentwise by turb), less so the thicker the span */
+	bool turbulent;
+	Vec3 turb;                     /* default 0 */
+	int octaves;                   /* 6 */
+	double omega, lambda;          /* 0.5, 2 */
+	double turb_depth;             /* 0.5 */
 } Fog;
 
 /* sky_sphere: pigments seen in the direction of rays that hit nothing, the

@@ -461,7 +461,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"triangular", true},
 	{"true", true},
 	{"ttf", false},
-	{"turb_depth", false},
+	{"turb_depth", true},
 	{"turbulence", true},
 	{"type", false},
 	{"u", true},

@@ -14,7 +14,9 @@
 
 /* fog = "fog" "{" [ IDENT ] { fog_item } "}" ;
  * fog_item = colour | "distance" float | float | "fog_type" float
- *     | "fog_offset" float | "fog_alt" float | "up" vector | transform_item ;
+ *     | "fog_offset" float | "fog_alt" float | "up" vector | "turbulence" vector
+ *     | "turb_depth" float | "octaves" float | "omega" float | "lambda" float
+ *     | transform_item ;
  * (A bare float is the distance, with POV-Ray's warning; a transform turns
  * the up vector, and a translate is ignored with a warning.) */
 Fog *parse_fog(Parse *p, const PTok *kw)
@@ -24,6 +26,10 @@ Fog *parse_fog(Parse *p, const PTok *kw)
 	memset(f, 0, sizeof *f);
 	f->type = FOG_CONSTANT;
 	f->up = v3(0, 1, 0);
+	f->octaves = 6;
+	f->omega = 0.5;
+	f->lambda = 2;
+	f->turb_depth = 0.5;
 	/* a colour identifier may come first too */
 	if (expr_ident_kind(p) == VAL_FOG) {
 		Value *v = parse_leading_ident(p, VAL_FOG, "a fog identifier or fog item");
@@ -67,9 +73,18 @@ Fog *parse_fog(Parse *p, const PTok *kw)
 		case KW_FOG_OFFSET: f->offset = expr_float(p); break;
 		case KW_FOG_ALT: f->alt = expr_float(p); break;
 		case KW_UP: f->up = expr_vector(p); break;
-		case KW_TURBULENCE: case KW_TURB_DEPTH: case KW_OCTAVES: case KW_OMEGA: case KW_LAMBDA:
-			/* supported in pigments, not yet in fog */
-			parse_unsupported_as(p, &k.t, k.t.code, "fog turbulence (`turbulence` in fog { })");
+		/* as in POV-Ray, any of these but turb_depth turns turbulence on
+		 * (with a zero vector until `turbulence` gives one) */
+		case KW_TURBULENCE: f->turb = expr_vector(p); f->turbulent = true; break;
+		case KW_TURB_DEPTH: f->turb_depth = expr_float(p); break;
+		case KW_OCTAVES: {
+			int n = (int)expr_float(p);
+			f->octaves = n < 1 ? 1 : n > 10 ? 10 : n;
+			f->turbulent = true;
+			break;
+		}
+		case KW_OMEGA: f->omega = expr_float(p); f->turbulent = true; break;
+		case KW_LAMBDA: f->lambda = expr_float(p); f->turbulent = true; break;
 		default:
 			parse_block_error(p, kw, &k);
 		}
@@ -78,6 +93,8 @@ Fog *parse_fog(Parse *p, const PTok *kw)
 	if (v3len(f->up) == 0)
 		diag_error(kw->t.loc, "fog up vector is zero");
 	f->up = v3norm(f->up);
+	if (f->turbulent)
+		p->uses_noise = true;
 	return f;
 }
 

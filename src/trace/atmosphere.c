@@ -12,6 +12,7 @@
  */
 #include "trace/atmosphere.h"
 #include "appearance/pigment.h"
+#include "appearance/noise.h"
 
 #include <math.h>
 
@@ -72,11 +73,22 @@ Colour atmo_sky(const Scene *s, Vec3 d, bool alpha_bg, bool legacy)
 	return (Colour){r, g, b, 0, t < 1 ? t : 1};
 }
 
+/* Turbulence thins the fog: the span is shortened by up to turb_depth
+ * times the turbulence at its middle, the less the thicker the span. */
+static double fog_turbulent_depth(const Fog *f, const Ray *r, double depth, int generator)
+{
+	Vec3 m = v3add(r->o, v3scale(r->d, depth / 2));
+	m = v3(m.x * f->turb.x, m.y * f->turb.y, m.z * f->turb.z);
+	double k = exp(-depth / f->distance);
+	double t = noise_turb(m, f->octaves, f->omega, f->lambda, generator) * f->turb_depth;
+	return depth * (1 - k * (t < 1 ? t : 1));
+}
+
 /* The share of light a fog lets through over `depth` along r. */
-static double fog_through(const Fog *f, const Ray *r, double depth)
+static double fog_through(const Fog *f, const Ray *r, double depth, int generator)
 {
 	if (f->type != FOG_GROUND)
-		return exp(-depth / f->distance);
+		return exp(-(f->turbulent ? fog_turbulent_depth(f, r, depth, generator) : depth) / f->distance);
 	double y1 = v3dot(r->o, f->up);
 	double y2 = v3dot(v3add(r->o, v3scale(r->d, depth)), f->up);
 	double a = (y1 - f->offset) / f->alt, b = (y2 - f->offset) / f->alt;
@@ -91,6 +103,8 @@ static double fog_through(const Fog *f, const Ray *r, double depth)
 		density = (atan(a) - atan(b)) / (a - b);
 	else
 		density = 1 / (a * a + 1);
+	if (f->turbulent)
+		depth = fog_turbulent_depth(f, r, depth, generator);
 	return exp(-depth * density / f->distance);
 }
 
@@ -101,7 +115,7 @@ Colour atmo_fog(const Scene *s, const Ray *r, double depth, Colour col)
 		const Fog *f = &s->fogs[i];
 		if (fabs(f->distance) <= 1e-10)
 			continue;
-		double att = fog_through(f, r, depth);
+		double att = fog_through(f, r, depth, s->settings.noise_generator);
 		const Colour fc = f->colour;
 		if (att < fc.t)
 			att = fc.t;
