@@ -89,7 +89,14 @@ void scene_add_light(Scene *s, const Light *l)
 		s->lights = n;
 		s->caplights = cap;
 	}
-	s->lights[s->nlights++] = *l;
+	s->lights[s->nlights] = *l;
+	Light *in = &s->lights[s->nlights++];
+	if (in->looks_like) {
+		/* the scene's light owns the placed object, so that a CSG's
+		 * transforms after it move both */
+		light_own_looks_like(s, in);
+		scene_add_object(s, in->looks_like);
+	}
 }
 
 Pigment *scene_new_pigment(Scene *s)
@@ -339,8 +346,16 @@ bool scene_prepare(const Scene *s)
 	return true;
 }
 
-void light_transform(Light *l, const Transform *t)
+void light_own_looks_like(Scene *s, Light *l)
 {
+	if (l->looks_like)
+		l->looks_like = object_copy(s, l->looks_like);
+}
+
+void light_transform(Scene *s, Light *l, const Transform *t)
+{
+	if (l->looks_like)
+		object_transform(s, l->looks_like, t);
 	l->location = mat_point(&t->fwd, l->location);
 	l->point_at = mat_point(&t->fwd, l->point_at);
 	l->axis1 = mat_dir(&t->fwd, l->axis1);

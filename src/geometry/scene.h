@@ -241,6 +241,10 @@ typedef struct Light {
 	int n1, n2;
 	int adaptive;                  /* default 100 */
 	bool jitter, circular, orient;
+	/* looks_like: an object shown in the light's place that casts no
+	 * shadow; each light owns its own, moved with it by light_transform,
+	 * and scene_add_light places a copy of it in the scene */
+	struct Object *looks_like;
 } Light;
 
 typedef enum {
@@ -357,7 +361,10 @@ void pigment_add_warp(Scene *s, Pigment *p, const Warp *w);
  * warp array is copied first, so the result may be changed. */
 Warp *pigment_classic_turb(Scene *s, Pigment *p);
 /* Move a light's position, target and area-light axes by t. */
-void light_transform(Light *l, const Transform *t);
+void light_transform(Scene *s, Light *l, const Transform *t);
+/* Give l a looks_like of its own (a copy), before a copy of a declared
+ * light is transformed. */
+void light_own_looks_like(Scene *s, Light *l);
 
 /* Union splitting, as POV-Ray links objects into its scene (Link_To_Frame
  * in parse.cpp of 3.7): scene_link() returns, in scene order, the objects

@@ -237,7 +237,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"location", true},
 	{"log", true},
 	{"look_at", true},
-	{"looks_like", false},
+	{"looks_like", true},
 	{"low_error_factor", false},
 	{"macro", true},
 	{"magnet", true},

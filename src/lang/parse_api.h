@@ -90,6 +90,8 @@ Object *parse_object_item(Parse *p, const PTok *kw);
  * identifier of a declared object or light (which POV-Ray places when it
  * is written alone)? An unsupported keyword counts, to be named. */
 bool parse_starts_object(const PTok *t);
+/* object_modifiers up to and with the '}' of the block `kw` opened. */
+void parse_object_modifiers(Parse *p, Object *o, const PTok *kw);
 /* camera (parse_camera.c), after its keyword: the spec goes to p->camera;
  * parse_camera_finish applies POV-Ray's fixed order to the last one. */
 void parse_camera(Parse *p, const PTok *kw);

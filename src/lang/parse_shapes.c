@@ -643,6 +643,11 @@ static void object_modifiers(Parse *p, Object *o, const PTok *kw, const ShapePar
 	}
 }
 
+void parse_object_modifiers(Parse *p, Object *o, const PTok *kw)
+{
+	object_modifiers(p, o, kw, NULL);
+}
+
 /* The kind of value an identifier names (an array's elements' kind). */
 static ValKind declared_kind(const PTok *id)
 {
@@ -695,8 +700,9 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 			continue;
 		}
 		if (!o) {
-			/* POV-Ray only warns, and an empty CSG adds nothing */
-			if (n < 2)
+			/* POV-Ray only warns, and an empty CSG adds nothing (its
+			 * lights count as members) */
+			if (n + p->scene->nlights - first_light < 2)
 				diag_warning(kw->t.loc, "should have at least 2 objects in csg");
 			int deep = 0;
 			for (int i = 0; i < n; i++)
@@ -709,7 +715,7 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 		if (parse_transform_item(p, &xf)) {
 			object_transform(p->scene, o, &xf);
 			for (int i = first_light; i < p->scene->nlights; i++)
-				light_transform(&p->scene->lights[i], &xf);
+				light_transform(p->scene, &p->scene->lights[i], &xf);
 			continue;
 		}
 		if (t->t.kind == TK_PUNCT && t->t.code == '}')
@@ -751,11 +757,12 @@ static Object *parse_object_body(Parse *p, const PTok *kw, PTok id)
 		Value *lv = parse_ident_value(p, &id, VAL_LIGHT);
 		if (lv) {
 			Light l = *(Light *)lv->ptr;
+			light_own_looks_like(p->scene, &l);
 			for (;;) {
 				Transform xf;
 				if (!parse_transform_item(p, &xf))
 					break;
-				light_transform(&l, &xf);
+				light_transform(p->scene, &l, &xf);
 			}
 			parse_close_block(p, kw);
 			scene_add_light(p->scene, &l);

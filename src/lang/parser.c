@@ -318,7 +318,8 @@ void parse_transform_block(Parse *p, Transform *out)
  *     | "radius" float | "falloff" float | "tightness" float
  *     | "fade_distance" float | "fade_power" float
  *     | "area_light" vector [","] vector [","] float [","] float
- *     | "adaptive" float | ( "jitter" | "circular" | "orient" ) [ float ] | transform_item ; */
+ *     | "adaptive" float | ( "jitter" | "circular" | "orient" ) [ float ]
+ *     | "looks_like" "{" object_item object_modifiers "}" | transform_item ; */
 Light *parse_light_source(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -330,6 +331,7 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		PTok id = tok_next(p);
 		lv = parse_ident_value(p, &id, VAL_LIGHT);
 		*l = *(Light *)lv->ptr;
+		light_own_looks_like(p->scene, l);
 	} else {
 		l->location = expr_vector(p);
 		parse_optional_comma(p);
@@ -346,7 +348,7 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 	for (;;) {
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {
-			light_transform(l, &xf);
+			light_transform(p->scene, l, &xf);
 			continue;
 		}
 		PTok k;
@@ -384,6 +386,26 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		case KW_JITTER: l->jitter = parse_flag_value(p); break;
 		case KW_CIRCULAR: l->circular = parse_flag_value(p); break;
 		case KW_ORIENT: l->orient = parse_flag_value(p); break;
+		case KW_LOOKS_LIKE: {
+			if (l->looks_like)
+				diag_error(k.t.loc, "only one looks_like is allowed in a light_source");
+			/* As POV-Ray: the object is moved to where the light is now,
+			 * then the modifiers inside the braces apply. */
+			parse_open_block(p, &k);
+			PTok id = tok_next(p);
+			if (!parse_starts_object(&id))
+				parse_expected(p, &id, "an object in looks_like");
+			Object *o = parse_object_item(p, &id);
+			if (!o)
+				diag_error(id.t.loc, "a light_source cannot look like a light_source");
+			Transform at;
+			xf_translate(&at, l->location);
+			object_transform(p->scene, o, &at);
+			parse_object_modifiers(p, o, &k);
+			o->no_shadow = true;
+			l->looks_like = o;
+			break;
+		}
 		default:
 			parse_block_error(p, kw, &k);
 		}
