@@ -182,7 +182,6 @@ ERROR_TESTS = \
 	tests/errors/camera-type-late.err \
 	tests/errors/camera-cylinder-type.err \
 	tests/errors/camera-normal.err \
-	tests/errors/fog-turbulence.err \
 	tests/errors/sky-sphere-empty.err \
 	tests/errors/fog-bad-item.err \
 	tests/errors/blur-samples-order.err \
