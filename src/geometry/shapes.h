@@ -85,6 +85,26 @@ Object *quadric_new(Scene *s, Vec3 abc, Vec3 def, Vec3 ghi, double j);
 int poly_term_count(int order);
 Object *poly_new(Scene *s, int order, const double *coef);
 
+/* blob { threshold T component... }: build with blob_begin, one
+ * blob_add_sphere or blob_add_cylinder per component (each returns the
+ * component's number; a cylinder whose ends meet gives -1, "Degenerate
+ * cylindrical component"), the component's modifiers with
+ * blob_transform_component and blob_component_texture, then blob_end.
+ * Inside where the summed field is >= T. `sturm` and `hierarchy` change
+ * nothing. */
+typedef struct BlobBuilder BlobBuilder;
+BlobBuilder *blob_begin(Scene *s);
+int blob_add_sphere(BlobBuilder *bb, Vec3 centre, double radius, double strength);
+int blob_add_cylinder(BlobBuilder *bb, Vec3 a, Vec3 b, double radius, double strength);
+void blob_transform_component(BlobBuilder *bb, int comp, const Transform *t);
+void blob_component_texture(BlobBuilder *bb, int comp, const TextureStack *ts);
+Object *blob_end(BlobBuilder *bb, double threshold);
+bool blob_is(const Object *o);
+/* The textures POV-Ray blends at a blob's hit (local point p): up to max
+ * (texture, weight) pairs, weights summing to 1, a NULL texture meaning the
+ * object's own; 0 when no component has a texture of its own. */
+int blob_hit_weights(const Object *o, Vec3 p, const TextureStack **tex, double *w, int max);
+
 /* The spline kinds of prism, lathe and sor (POV-Ray's keywords). */
 enum { SPLINE_LINEAR, SPLINE_QUADRATIC, SPLINE_CUBIC, SPLINE_BEZIER };
 

@@ -410,6 +410,101 @@ static Object *parse_cubic_quartic(Parse *p, const PTok *kw)
 	return poly_new(p->scene, order, c);
 }
 
+/* blob_modifiers = { transform_item | "texture" texture_body | "pigment" pigment_body
+ *     | "finish" finish_body } ;
+ * A component's own transforms and texture; a transform moves the texture
+ * written before it, as POV-Ray's do. */
+static void blob_modifiers(Parse *p, BlobBuilder *bb, int comp)
+{
+	Object *tex = NULL;          /* holds the component's texture as it is built */
+	for (;;) {
+		Transform t;
+		if (parse_transform_item(p, &t)) {
+			if (comp >= 0)
+				blob_transform_component(bb, comp, &t);
+			if (tex)
+				object_transform(p->scene, tex, &t);
+			continue;
+		}
+		const PTok *k = tok_peek(p);
+		if (k->t.kind != TK_KEYWORD ||
+		    (k->t.code != KW_TEXTURE && k->t.code != KW_PIGMENT && k->t.code != KW_FINISH))
+			break;
+		if (!tex)
+			tex = sphere_new(p->scene, v3(0, 0, 0), 1);
+		parse_object_modifier(p, tex);
+	}
+	if (tex && tex->tex.nlayers && comp >= 0)
+		blob_component_texture(bb, comp, arena_dup(&p->scene->arena, &tex->tex, sizeof tex->tex));
+}
+
+/* blob = "blob" "{" { "threshold" float | blob_sphere | blob_cylinder
+ *     | "component" float [","] float [","] vector } object_modifiers "}" ;
+ * blob_sphere = "sphere" "{" vector [","] float [","] [ "strength" ] float blob_modifiers "}" ;
+ * blob_cylinder = "cylinder" "{" vector [","] vector [","] float [","] [ "strength" ] float
+ *     blob_modifiers "}" ; */
+static Object *parse_blob(Parse *p, const PTok *kw)
+{
+	BlobBuilder *bb = blob_begin(p->scene);
+	double threshold = 1;
+	int n = 0;
+	for (;;) {
+		if (parse_take_kw(p, KW_THRESHOLD)) {
+			threshold = expr_float(p);
+			continue;
+		}
+		if (parse_take_kw(p, KW_COMPONENT)) {
+			double st = expr_float(p);
+			double r = parse_comma_float(p);
+			Vec3 c = parse_comma_vector(p);
+			blob_add_sphere(bb, c, r, st);
+			n++;
+			continue;
+		}
+		const PTok *t = tok_peek(p);
+		if (t->t.kind != TK_KEYWORD || (t->t.code != KW_SPHERE && t->t.code != KW_CYLINDER))
+			break;
+		PTok ck = tok_next(p);
+		parse_open_block(p, &ck);
+		int comp;
+		if (ck.t.code == KW_SPHERE) {
+			Vec3 c = expr_vector(p);
+			double r = parse_comma_float(p);
+			parse_optional_comma(p);
+			parse_take_kw(p, KW_STRENGTH);
+			double st = expr_float(p);
+			comp = blob_add_sphere(bb, c, r, st);
+		} else {
+			Vec3 a = expr_vector(p);
+			Vec3 b = parse_comma_vector(p);
+			double r = parse_comma_float(p);
+			parse_optional_comma(p);
+			parse_take_kw(p, KW_STRENGTH);
+			double st = expr_float(p);
+			comp = blob_add_cylinder(bb, a, b, r, st);
+			if (comp < 0)
+				diag_error(ck.t.loc, "degenerate cylindrical component in blob (both ends at the same point)");
+		}
+		blob_modifiers(p, bb, comp);
+		parse_close_block(p, &ck);
+		n++;
+	}
+	if (n == 0)
+		diag_error(kw->t.loc, "a blob needs at least one component");
+	return blob_end(bb, threshold);
+}
+
+/* POV-Ray takes `sturm` and `hierarchy` among a blob's modifiers. */
+static bool blob_modifier(Parse *p, Object *o, const PTok *t)
+{
+	if (t->t.kind == TK_KEYWORD && t->t.code == KW_HIERARCHY) {
+		tok_next(p);
+		parse_flag_value(p);
+		return true;
+	}
+	return sturm_modifier(p, o, t);
+}
+
 /* mesh = "mesh" "{" { mesh_triangle } [ "inside_vector" vector ] object_modifiers "}" ;
  * mesh_triangle = ("triangle" | "smooth_triangle") "{" vectors [ "texture" "{" texture_body "}" ] "}" ; */
 static Object *parse_mesh(Parse *p, const PTok *kw)
@@ -612,11 +707,12 @@ static const ShapeParser shapes[] = {
 	{KW_POLY, parse_poly, sturm_modifier},
 	{KW_CUBIC, parse_cubic_quartic, sturm_modifier},
 	{KW_QUARTIC, parse_cubic_quartic, sturm_modifier},
+	{KW_BLOB, parse_blob, blob_modifier},
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
  *     smooth_triangle | polygon | quadric | mesh | isosurface | prism | lathe | sor |
- *     superellipsoid | ovus | poly | cubic | quartic ; */
+ *     superellipsoid | ovus | poly | cubic | quartic | blob ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)
@@ -625,7 +721,7 @@ const ShapeParser *parse_find_shape(int kw)
 	return NULL;
 }
 
-/* object_modifiers = { object_modifier | "open" [ float ] | "sturm" [ float ] } ; */
+/* object_modifiers = { object_modifier | "open" [ float ] | "sturm" [ float ] | "hierarchy" [ float ] } ; */
 static void object_modifiers(Parse *p, Object *o, const PTok *kw, const ShapeParser *sp)
 {
 	for (;;) {
@@ -774,11 +870,12 @@ static Object *parse_object_body(Parse *p, const PTok *kw, PTok id)
 	Object *o = object_copy(p->scene, v->ptr);
 	/* POV-Ray takes `sturm` wherever the shape has it: object { Quartic sturm } */
 	static const ShapeParser sturm_ok = {0, NULL, sturm_modifier};
+	static const ShapeParser blob_ok = {0, NULL, blob_modifier};
 	int kind = o->ops ? o->ops->kind : -1;
 	bool has_sturm = kind == SHAPE_POLY || kind == SHAPE_BLOB || kind == SHAPE_TORUS ||
 	                 kind == SHAPE_PRISM || kind == SHAPE_LATHE || kind == SHAPE_SOR ||
 	                 kind == SHAPE_OVUS;
-	object_modifiers(p, o, kw, has_sturm ? &sturm_ok : NULL);
+	object_modifiers(p, o, kw, kind == SHAPE_BLOB ? &blob_ok : has_sturm ? &sturm_ok : NULL);
 	return o;
 }
 

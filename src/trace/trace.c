@@ -42,6 +42,7 @@
 #include <string.h>
 #include "trace/trace.h"
 #include "geometry/bvh.h"
+#include "geometry/shapes.h"
 #include "appearance/pigment.h"
 #include "trace/shade.h"
 #include "trace/atmosphere.h"
@@ -921,8 +922,9 @@ static bool refract_ray(Surface *sf, Vec3 N, double weight, bool alpha_bg, Colou
 typedef struct { double w; RGB r; double ex; } LayerRefl;
 
 /* ComputeLightedTexture: all layers, then transmission, then reflections. */
-static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
-                    unsigned hist, const InteriorList *ins, bool alpha_bg)
+static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
+                          unsigned hist, const InteriorList *ins, bool alpha_bg,
+                          const TextureStack *ts)
 {
 	const Tracer *t = c->t;
 	const Settings *g = &t->scene->settings;
@@ -938,7 +940,6 @@ static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weig
 	sf.hist = hist;
 	memset(sf.light_done, 0, sizeof sf.light_done);
 	Vec3 N = v3dot(sf.ng, sf.D) > 0 ? v3neg(sf.ng) : sf.ng;
-	const TextureStack *ts = hit_stack(h);
 
 	Colour res = {0, 0, 0, 0, 0};
 	RGB fil = rgb(1, 1, 1);
@@ -1048,6 +1049,30 @@ static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weig
 		}
 	}
 	return res;
+}
+
+/* A blob whose components carry textures: POV-Ray shades the hit with each
+ * texture reaching it and blends the results by the components' fields. */
+enum { MAX_BLEND = 16 };
+static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
+                    unsigned hist, const InteriorList *ins, bool alpha_bg)
+{
+	const TextureStack *tex[MAX_BLEND];
+	double w[MAX_BLEND];
+	int n = blob_is(h->is.obj) ? blob_hit_weights(h->is.obj, h->is.p_local, tex, w, MAX_BLEND) : 0;
+	if (n == 0)
+		return shade_stack(c, ray, h, level, weight, hist, ins, alpha_bg, hit_stack(h));
+	Colour sum = {0, 0, 0, 0, 0};
+	for (int i = 0; i < n; i++) {
+		const TextureStack *ts = tex[i] && tex[i]->nlayers ? tex[i] : h->info->tex;
+		Colour one = shade_stack(c, ray, h, level, weight * w[i], hist, ins, alpha_bg, ts);
+		sum.r += w[i] * one.r;
+		sum.g += w[i] * one.g;
+		sum.b += w[i] * one.b;
+		sum.f += w[i] * one.f;
+		sum.t += w[i] * one.t;
+	}
+	return sum;
 }
 
 /* TraceRay: `level` is the trace level the ray is started at; the hit is
