@@ -119,7 +119,7 @@ COUNT_TESTS = \
 	tests/counts/transmission.cnt tests/counts/area-light.cnt \
 	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
 	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
-	tests/counts/dead-highlights.cnt tests/counts/isosurface.cnt \
+	tests/counts/dead-highlights.cnt tests/counts/isosurface.cnt tests/counts/poly-blob.cnt \
 	tests/counts/union-split.cnt tests/counts/union-split-all.cnt \
 	tests/counts/fog.cnt tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt tests/counts/focal-blur.cnt
 TESTS += $(COUNT_TESTS)

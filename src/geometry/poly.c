@@ -16,8 +16,8 @@
  * a far camera does not cancel the digits away, and the roots come from
  * roots.c's isolation by derivatives, which keeps full precision at double
  * roots. `sturm` is therefore accepted and changes nothing. The search runs
- * over the part of the ray inside the object's clipped_by/bounded_by box
- * when it has one, and otherwise inside a bound on the roots' size. POV-Ray
+ * over the part of the ray inside the object's clipped_by box when it has
+ * one, and otherwise inside a bound on the roots' size. POV-Ray
  * bounds no poly (its box is the clip's), and neither does this: it sits
  * outside the bounding hierarchy unless clipped or bounded.
  */
@@ -166,7 +166,10 @@ static int poly_intersect(const Object *o, const Ray *r, double tmin, double tma
 	double dl = v3len(r->d);
 	if (!(dl > 0))
 		return 0;
-	if (o->has_box) {
+	/* A hit outside a clip is dropped anyway, so the search may stop at the
+	 * clips' box; a bound alone only decides whether the shape is tested
+	 * (POV-Ray keeps hits outside it), so its box must not narrow it. */
+	if (o->has_box && o->nclip && (o->nbound == 0 || o->bound == o->clip)) {
 		Vec3 wo = r->o, wd = r->d;
 		if (o->xf) {
 			wo = mat_point(&o->xf->fwd, r->o);
