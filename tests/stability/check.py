@@ -10,6 +10,8 @@
                         leaves the image identical to the scene without it
   check.py mirrors      facing mirrors end at max_trace_level with the value
                         POV-Ray's rules predict: a*(1 + r + ... + r^(m-1))
+  check.py poly_blob    the same for poly_blob.pov (the polynomial shapes and
+                        a glass blob)
   check.py analytic     tiny_and_huge.pov, beyond POV-Ray's tolerances, matches
                         POV-Ray's picture of the same view at 1e5 times the size
   check.py doc FILE     run everything for snell and povray and write the
@@ -87,28 +89,35 @@ def pixel(img, x, y):
     return tuple(float(v) for v in m.groups()) if m else None
 
 
-def invariance(renderer, tmp, rows):
-    scene = os.path.join(HERE, "ref.pov")
-    base = os.path.join(tmp, renderer + "-ref.exr")
+def invariance(renderer, tmp, rows, scene_name="ref.pov", check="invariance"):
+    scene = os.path.join(HERE, scene_name)
+    stem = os.path.splitext(scene_name)[0]
+    base = os.path.join(tmp, "%s-%s.exr" % (renderer, stem))
     ok, err = render(renderer, scene, base)
     if not ok:
-        rows.append(("invariance", renderer, "untouched", "render failed: " + err.strip()[-200:], False))
+        rows.append((check, renderer, "untouched", "render failed: " + err.strip()[-200:], False))
         return False
     good = True
     for name, decl in PLACEMENTS:
-        out = os.path.join(tmp, "%s-%s.exr" % (renderer, name.replace(" ", "_")))
+        out = os.path.join(tmp, "%s-%s-%s.exr" % (renderer, stem, name.replace(" ", "_")))
         ok, err = render(renderer, scene, out, decl)
         if not ok:
-            rows.append(("invariance", renderer, name, "refused: " + err.strip().splitlines()[-1][:120]
+            rows.append((check, renderer, name, "refused: " + err.strip().splitlines()[-1][:120]
                          if err.strip() else "refused", False))
             good = False
             continue
         db = psnr(out, base)
         passed = db >= BAR_DB
         good &= passed
-        rows.append(("invariance", renderer, name, "%.1f dB" % db if not math.isinf(db) else "identical",
+        rows.append((check, renderer, name, "%.1f dB" % db if not math.isinf(db) else "identical",
                      passed))
     return good
+
+
+def poly_blob(renderer, tmp, rows):
+    """poly_blob.pov (quartic, sextic, cubic, glass blob) under the same
+    placements as ref.pov stays within 40 dB of its untouched render."""
+    return invariance(renderer, tmp, rows, "poly_blob.pov", "poly_blob")
 
 
 def finite(renderer, tmp, rows):
@@ -194,7 +203,7 @@ def analytic(renderer, tmp, rows):
     return passed
 
 
-CHECKS = {"invariance": invariance, "analytic": analytic, "finite": finite, "vanish": vanish, "mirrors": mirrors}
+CHECKS = {"invariance": invariance, "poly_blob": poly_blob, "analytic": analytic, "finite": finite, "vanish": vanish, "mirrors": mirrors}
 
 
 def main():
