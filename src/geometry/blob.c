@@ -158,6 +158,53 @@ static bool el_span(const Element *e, Vec3 q, Vec3 d, double *s0, double *s1, do
 	return true;
 }
 
+/* Minus half the field's gradient at p (POV-Ray's normal before
+ * normalising), and the field itself. */
+static Vec3 field_slope(const Blob *b, Vec3 p, double *field)
+{
+	Vec3 g = v3(0, 0, 0);
+	double sum = 0;
+	for (int i = 0; i < b->nel; i++) {
+		const Element *e = &b->el[i];
+		Vec3 q = el_point(e, p);
+		double d2 = el_d2(e, q);
+		if (d2 < 0)
+			continue;
+		if (e->type == EL_CYLINDER)
+			q.z = 0;
+		sum += d2 * (d2 * e->c0 + e->c1) + e->c2;
+		/* minus the field's gradient in element space, taken to blob space */
+		double w = -(2 * e->c0 * d2 + e->c1);
+		g = v3madd(g, mat_normal(&e->xf.inv, q), w);
+	}
+	*field = sum;
+	return g;
+}
+
+/* The hit point back onto the surface (see poly.c's onto_surface): the
+ * gradient is -2 field_slope. */
+static Vec3 onto_surface(const Blob *b, Vec3 p)
+{
+	double f;
+	Vec3 g = field_slope(b, p, &f);
+	f -= b->threshold;
+	for (int it = 0; it < 2 && f != 0; it++) {
+		double gg = v3dot(g, g);
+		if (!(gg > 0) || !isfinite(gg))
+			break;
+		Vec3 np = v3madd(p, g, f / (2 * gg));
+		double nf;
+		Vec3 ng = field_slope(b, np, &nf);
+		nf -= b->threshold;
+		if (!(fabs(nf) < fabs(f)))
+			break;
+		p = np;
+		f = nf;
+		g = ng;
+	}
+	return p;
+}
+
 /* Per-ray scratch (the per-ray path never mallocs): a ray reaching more
  * elements than this sees only the first BLOB_MAX_SPANS of them. */
 enum { BLOB_MAX_SPANS = 2048 };
@@ -232,7 +279,7 @@ static int blob_intersect(const Object *o, const Ray *r, double tmin, double tma
 			out[nh].t = t;
 			out[nh].obj = o;
 			out[nh].part = 0;
-			out[nh].p_local = v3madd(r->o, r->d, t);
+			out[nh].p_local = onto_surface(b, v3madd(r->o, r->d, t));
 			nh++;
 		}
 	}
@@ -242,19 +289,8 @@ static int blob_intersect(const Object *o, const Ray *r, double tmin, double tma
 static Vec3 blob_normal(const Object *o, const Isect *h)
 {
 	const Blob *b = o->data;
-	Vec3 p = h->p_local, g = v3(0, 0, 0);
-	for (int i = 0; i < b->nel; i++) {
-		const Element *e = &b->el[i];
-		Vec3 q = el_point(e, p);
-		double d2 = el_d2(e, q);
-		if (d2 < 0)
-			continue;
-		if (e->type == EL_CYLINDER)
-			q.z = 0;
-		/* minus the field's gradient in element space, taken to blob space */
-		double w = -(2 * e->c0 * d2 + e->c1);
-		g = v3madd(g, mat_normal(&e->xf.inv, q), w);
-	}
+	double f;
+	Vec3 g = field_slope(b, h->p_local, &f);
 	double l = v3len(g);
 	if (!(l > 0) || !isfinite(l))
 		return v3(1, 0, 0);

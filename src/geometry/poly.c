@@ -135,6 +135,28 @@ static Vec3 poly_gradient(const Poly *pl, Vec3 p)
 	return g;
 }
 
+/* o + t d, computed from a far origin, is off the surface by the rounding
+ * of the origin's coordinates; a ray leaving it would meet the surface
+ * again there. Newton steps along the gradient put it back (kept only
+ * while they shrink the polynomial's value). */
+static Vec3 onto_surface(const Poly *pl, Vec3 p)
+{
+	double f = poly_value(pl, p);
+	for (int it = 0; it < 2 && f != 0; it++) {
+		Vec3 g = poly_gradient(pl, p);
+		double gg = v3dot(g, g);
+		if (!(gg > 0) || !isfinite(gg))
+			break;
+		Vec3 np = v3madd(p, g, -f / gg);
+		double nf = poly_value(pl, np);
+		if (!(fabs(nf) < fabs(f)))
+			break;
+		p = np;
+		f = nf;
+	}
+	return p;
+}
+
 /* The ray's parameter range inside the world box lo..hi (wo, wd: the ray
  * in world space); false when it misses. */
 static bool box_span(Vec3 wo, Vec3 wd, Vec3 lo, Vec3 hi, double *t0, double *t1)
@@ -229,7 +251,7 @@ static int poly_intersect(const Object *o, const Ray *r, double tmin, double tma
 		out[nh].t = t;
 		out[nh].obj = o;
 		out[nh].part = 0;
-		out[nh].p_local = v3madd(r->o, r->d, t);
+		out[nh].p_local = onto_surface(pl, v3madd(r->o, r->d, t));
 		nh++;
 	}
 	return nh;

@@ -306,6 +306,54 @@ static Object *mk_super(Scene *sc, double s, Vec3 c) { (void)s; (void)c; return 
 static Object *mk_ovus(Scene *sc, double s, Vec3 c) { (void)c; return ovus_new(sc, 0.6 * s, 0.35 * s); }
 static Object *mk_ovus_tall(Scene *sc, double s, Vec3 c) { (void)c; return ovus_new(sc, 0.4 * s, 0.7 * s); }
 
+/* The coefficient of x^i y^j z^k in POV-Ray's term order. */
+static double *poly_term(double *c, int order, int i, int j, int k)
+{
+	int term = 0;
+	for (int a = order; a >= 0; a--)
+		for (int b = order - a; b >= 0; b--)
+			for (int d = order - a - b; d >= 0; d--, term++)
+				if (a == i && b == j && d == k)
+					return &c[term];
+	return NULL;
+}
+
+/* The torus R = s, r = 0.35 s as a quartic: (|P|^2 + K)^2 - 4 R^2 (x^2 + z^2), K = R^2 - r^2. */
+static Object *mk_quartic_torus(Scene *sc, double s, Vec3 c)
+{
+	(void)c;
+	double c35[35] = {0}, R2 = s * s, K = R2 - 0.1225 * s * s;
+	*poly_term(c35, 4, 4, 0, 0) = 1; *poly_term(c35, 4, 0, 4, 0) = 1; *poly_term(c35, 4, 0, 0, 4) = 1;
+	*poly_term(c35, 4, 2, 2, 0) = 2; *poly_term(c35, 4, 2, 0, 2) = 2; *poly_term(c35, 4, 0, 2, 2) = 2;
+	*poly_term(c35, 4, 2, 0, 0) = 2 * K - 4 * R2;
+	*poly_term(c35, 4, 0, 2, 0) = 2 * K;
+	*poly_term(c35, 4, 0, 0, 2) = 2 * K - 4 * R2;
+	*poly_term(c35, 4, 0, 0, 0) = K * K;
+	return poly_new(sc, 4, c35);
+}
+
+/* A poly of order 2: the ellipsoid x^2 + 2 y^2 + z^2 = (0.8 s)^2. */
+static Object *mk_poly_sphere(Scene *sc, double s, Vec3 c)
+{
+	(void)c;
+	double c10[10] = {0};
+	*poly_term(c10, 2, 2, 0, 0) = 1; *poly_term(c10, 2, 0, 2, 0) = 2; *poly_term(c10, 2, 0, 0, 2) = 1;
+	*poly_term(c10, 2, 0, 0, 0) = -0.64 * s * s;
+	return poly_new(sc, 2, c10);
+}
+
+/* Two spheres, a cylinder and a negative sphere. */
+static Object *mk_blob(Scene *sc, double s, Vec3 c)
+{
+	(void)c;
+	BlobBuilder *bb = blob_begin(sc);
+	blob_add_sphere(bb, v3(-0.4 * s, 0, 0), 0.9 * s, 1);
+	blob_add_sphere(bb, v3(0.45 * s, 0.1 * s, 0), 0.8 * s, 1.2);
+	blob_add_sphere(bb, v3(0, 0.5 * s, -0.3 * s), 0.5 * s, -1.5);
+	blob_add_cylinder(bb, v3(-0.3 * s, -0.6 * s, 0.4 * s), v3(0.5 * s, 0.5 * s, 0.6 * s), 0.4 * s, 1);
+	return blob_end(bb, 0.5);
+}
+
 /* Shapes not in the property sweep yet, only in the degenerate-ray test:
  * about 1 lathe or sor hit in 2000 is met again within 1e-8 of the scale
  * by a ray leaving it, and a few sor crossings fall between two pieces
@@ -341,6 +389,10 @@ static const Case cases[] = {
 	{"quadric ellipsoid", mk_quadric, IN_SOLID, true, false},
 	{"quadric hyperboloid", mk_hyperboloid, IN_SOLID, true, false},
 	{"quadric paraboloid", mk_paraboloid, IN_SOLID, true, false},
+	/* last, so that the cases above keep their random rays */
+	{"quartic torus", mk_quartic_torus, IN_SOLID, true, false},
+	{"poly ellipsoid", mk_poly_sphere, IN_SOLID, true, false},
+	{"blob", mk_blob, IN_SOLID, true, false},
 };
 
 /* ---- the property sweep ------------------------------------------------- */
