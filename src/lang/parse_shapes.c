@@ -400,6 +400,47 @@ static Object *parse_poly(Parse *p, const PTok *kw)
 	return poly_new(p->scene, order, c);
 }
 
+/* polynomial = "polynomial" "{" float [","] { "xyz" "(" float "," float "," float ")" ":" float [","] }
+ *     object_modifiers "}" ;
+ * The poly written term by term; terms not given are 0. */
+static Object *parse_polynomial(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	SrcLoc at = tok_peek(p)->t.loc;
+	int order = expr_to_int(expr_float(p));
+	if (order < 2 || order > 35)
+		diag_error(at, "the order of a polynomial must be 2 to 35, not %d", order);
+	parse_optional_comma(p);
+	int n = poly_term_count(order);
+	double *c = arena_alloc(&p->arena, (size_t)n * sizeof *c);
+	for (int i = 0; i < n; i++)
+		c[i] = 0;
+	while (parse_at_kw(p, KW_XYZ)) {
+		SrcLoc tat = tok_next(p).t.loc;
+		parse_expect_punct(p, '(', "after xyz");
+		int e[3];
+		for (int k = 0; k < 3; k++) {
+			if (k)
+				parse_expect_punct(p, ',', "between the powers of xyz( )");
+			e[k] = expr_to_int(expr_float(p));
+		}
+		parse_expect_punct(p, ')', "after the powers of xyz( )");
+		parse_expect_punct(p, ':', "before the coefficient");
+		double v = expr_float(p);
+		parse_optional_comma(p);
+		if (e[0] < 0 || e[1] < 0 || e[2] < 0 || e[0] + e[1] + e[2] > order)
+			diag_error(tat, "xyz(%d, %d, %d) is not a term of a polynomial of order %d", e[0], e[1], e[2], order);
+		/* POV-Ray's order: x's power descending, then y's, then z's */
+		int term = 0;
+		for (int i = order; i >= 0; i--)
+			for (int j = order - i; j >= 0; j--)
+				for (int k = order - i - j; k >= 0; k--, term++)
+					if (i == e[0] && j == e[1] && k == e[2])
+						c[term] = v;
+	}
+	return poly_new(p->scene, order, c);
+}
+
 /* cubic = "cubic" "{" poly_coefficients [ "sturm" ] object_modifiers "}" ;
  * quartic = "quartic" "{" poly_coefficients [ "sturm" ] object_modifiers "}" ; */
 static Object *parse_cubic_quartic(Parse *p, const PTok *kw)
@@ -427,12 +468,17 @@ static void blob_modifiers(Parse *p, BlobBuilder *bb, int comp)
 			continue;
 		}
 		const PTok *k = tok_peek(p);
-		if (k->t.kind != TK_KEYWORD ||
-		    (k->t.code != KW_TEXTURE && k->t.code != KW_PIGMENT && k->t.code != KW_FINISH))
+		if (k->t.kind != TK_KEYWORD)
+			break;
+		if (!kw_supported(k->t.code))
+			parse_unsupported(p, &k->t);   /* `normal` in a component, for now */
+		if (k->t.code != KW_TEXTURE && k->t.code != KW_PIGMENT && k->t.code != KW_FINISH &&
+		    k->t.code != KW_NORMAL)
 			break;
 		if (!tex)
 			tex = sphere_new(p->scene, v3(0, 0, 0), 1);
-		parse_object_modifier(p, tex);
+		if (!parse_object_modifier(p, tex))
+			break;
 	}
 	if (tex && tex->tex.nlayers && comp >= 0)
 		blob_component_texture(bb, comp, arena_dup(&p->scene->arena, &tex->tex, sizeof tex->tex));
@@ -708,11 +754,12 @@ static const ShapeParser shapes[] = {
 	{KW_CUBIC, parse_cubic_quartic, sturm_modifier},
 	{KW_QUARTIC, parse_cubic_quartic, sturm_modifier},
 	{KW_BLOB, parse_blob, blob_modifier},
+	{KW_POLYNOMIAL, parse_polynomial, sturm_modifier},
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
  *     smooth_triangle | polygon | quadric | mesh | isosurface | prism | lathe | sor |
- *     superellipsoid | ovus | poly | cubic | quartic | blob ; */
+ *     superellipsoid | ovus | poly | cubic | quartic | polynomial | blob ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)

@@ -86,7 +86,7 @@ def main():
     base = None
     for k, v in d:
         if k == "expect":
-            m = re.fullmatch(r"([\w.]+)\s+(==|!=|>|<|>=|<=|has|lacks)\s+(\S+)", v)
+            m = re.fullmatch(r"([\w./]+)\s+(==|!=|>|<|>=|<=|has|lacks)\s+(\S+)", v)
             if not m:
                 failures.append("bad expectation: " + v)
                 continue
