@@ -132,6 +132,7 @@ ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
 	tests/errors/quartic-too-few.err tests/errors/cubic-too-many.err tests/errors/poly-order-range.err \
+	tests/errors/blob-degenerate-cylinder.err tests/errors/blob-empty.err tests/errors/polynomial-term-range.err \
 	tests/errors/fopen-missing.err tests/errors/read-bad-datum.err tests/errors/read-from-written.err \
 	tests/errors/write-to-read.err tests/errors/fopen-mode.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
