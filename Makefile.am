@@ -25,7 +25,7 @@ GEOMETRY_SRC = \
 	src/geometry/superellipsoid.c src/geometry/ovus.c src/geometry/poly.c src/geometry/blob.c \
 	src/geometry/bvh.c src/geometry/bvh.h \
 	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
-	src/geometry/isosurface.c
+	src/geometry/isosurface.c src/geometry/text.c
 
 # appearance: pigments, patterns and warps, POV-Ray's noise.
 APPEARANCE_SRC = \
@@ -39,7 +39,7 @@ LANG_SRC = \
 	src/lang/lexer.c src/lang/lexer.h src/lang/keywords.c src/lang/keywords.h \
 	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
-	src/lang/func_compile.c src/lang/func_compile.h src/lang/parse_iso.c \
+	src/lang/func_compile.c src/lang/func_compile.h src/lang/parse_iso.c src/lang/parse_text.c \
 	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c \
 	src/lang/parse_pattern.c src/lang/parse_image.c src/lang/parser.h \
 	src/lang/parse_camera.c src/lang/parse_atmosphere.c src/lang/fileio.c

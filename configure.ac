@@ -43,6 +43,10 @@ dnl libsnell.a may read or write a PNG).
 PKG_CHECK_MODULES([PNG], [libpng >= 1.6])
 CPPFLAGS="$CPPFLAGS $PNG_CFLAGS"
 LIBS="$LIBS $PNG_LIBS"
+dnl Fonts for `text` go through FreeType (geometry/text.c).
+PKG_CHECK_MODULES([FREETYPE], [freetype2])
+CPPFLAGS="$CPPFLAGS $FREETYPE_CFLAGS"
+LIBS="$LIBS $FREETYPE_LIBS"
 dnl Other image formats go through OpenImageIO, in a module (snell-oiio.so) that image.c
 dnl loads with dlopen when it is needed, so snell does not link it.
 AC_SEARCH_LIBS([dlopen], [dl], [], [AC_MSG_ERROR([dlopen is required])])

@@ -130,6 +130,15 @@ Object *superellipsoid_new(Scene *s, double e, double n);
  * substitutes one and warns). */
 Object *ovus_new(Scene *s, double r_bottom, double r_top);
 
+/* text { ttf "font" "string" depth, offset }: a union of glyphs, one per
+ * character (chars holds code points), laid out as POV-Ray 3.7 lays them
+ * out, read from the TrueType file at path through FreeType. unicode
+ * picks POV-Ray's character map order for UTF-8 strings. NULL and a
+ * message in err when the file is no usable TrueType font. */
+#include <stdint.h>
+Object *text_new(Scene *s, const char *path, const uint32_t *chars, int nchars,
+                 double depth, Vec3 offset, bool unicode, char *err, size_t errlen);
+
 /* ---- numerics shared by the shape files ------------------------------- */
 
 static inline double shape_maxabs(Vec3 v)

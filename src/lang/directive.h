@@ -93,6 +93,7 @@ typedef struct Parse {
 	bool camera_set;
 	SrcLoc camera_loc;
 	bool assumed_gamma_seen;
+	bool charset_utf8;             /* global_settings { charset utf8 } (text strings) */
 	jmp_buf *lazy_jmp;             /* set while a #declare may fall back to lazy */
 	SrcLoc lazy_loc;
 	int lazy_kw;

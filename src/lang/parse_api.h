@@ -81,6 +81,8 @@ typedef struct {
 const ShapeParser *parse_find_shape(int kw);
 /* isosurface (parse_iso.c), after `isosurface {`. */
 Object *parse_isosurface(Parse *p, const PTok *kw);
+/* text (parse_text.c), after `text {`. */
+Object *parse_text(Parse *p, const PTok *kw);
 
 /* object_item (parse_shapes.c): a shape, CSG, `object { }` or a light
  * source after its keyword `kw`; a light is added to the scene and NULL

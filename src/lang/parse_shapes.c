@@ -755,11 +755,12 @@ static const ShapeParser shapes[] = {
 	{KW_QUARTIC, parse_cubic_quartic, sturm_modifier},
 	{KW_BLOB, parse_blob, blob_modifier},
 	{KW_POLYNOMIAL, parse_polynomial, sturm_modifier},
+	{KW_TEXT, parse_text, NULL},
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
  *     smooth_triangle | polygon | quadric | mesh | isosurface | prism | lathe | sor |
- *     superellipsoid | ovus | poly | cubic | quartic | polynomial | blob ; */
+ *     superellipsoid | ovus | poly | cubic | quartic | polynomial | blob | text ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)

@@ -498,9 +498,11 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 				s->assumed_gamma_srgb = false;
 			}
 			break;
-		case KW_CHARSET:
-			tok_next(p);
+		case KW_CHARSET: {
+			PTok cs = tok_next(p);
+			p->charset_utf8 = cs.t.kind == TK_KEYWORD && cs.t.code == KW_UTF8;
 			break;
+		}
 		case KW_NOISE_GENERATOR: {
 			SrcLoc at = tok_peek(p)->t.loc;
 			int g = expr_to_int(expr_float(p));
