@@ -121,7 +121,8 @@ COUNT_TESTS = \
 	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
 	tests/counts/dead-highlights.cnt tests/counts/isosurface.cnt tests/counts/poly-blob.cnt \
 	tests/counts/union-split.cnt tests/counts/union-split-all.cnt \
-	tests/counts/fog.cnt tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt tests/counts/focal-blur.cnt
+	tests/counts/fog.cnt tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt tests/counts/focal-blur.cnt \
+	tests/counts/text.cnt tests/counts/text-base.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on

@@ -11,7 +11,7 @@ to expect; the counts are deterministic, so the expectations are exact:
                                     an entry the table omits counts 0)
   // expect: effects has shadows    / effects lacks reflection
   // base: other.cnt                render another case (with its own switches)
-  // same-as-base: camera_rays shadow_rays       these counts must be equal
+  // same-as-base: camera_rays shadow_rays       these counts must be equal (table entries too)
   // more-than-base: reflected_rays              these must be larger
   // threads-agree: 1 2             every count equal for +WT1 and +WT2
 
@@ -109,7 +109,7 @@ def main():
                 failures.append(k + " without base")
                 continue
             for key in v.split():
-                a, b = stats[key], base[key]
+                a, b = value(stats, key), value(base, key)
                 ok = a == b if k == "same-as-base" else a > b
                 if not ok:
                     failures.append("%s %s: this %s, base %s" % (k, key, a, b))
