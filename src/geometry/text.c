@@ -161,22 +161,34 @@ static int glyph_intersect(const Object *o, const Ray *r, double tmin, double tm
 	const Glyph *g = gs->g;
 	if (!g->nseg)
 		return 0;
-	Vec3 P = r->o, D = r->d;
-	double lim = fmax(tmin, shape_root_self_t(r, gs->size));
+	/* POV-Ray's tolerances are absolute, on a direction that is unit in
+	 * world space; a unit direction here keeps them meaning the same
+	 * under any scale of the text (distances along it are taken back to
+	 * the ray's parameter at the end) */
+	double len = v3len(r->d);
+	if (!(len > 0))
+		return 0;
+	Vec3 P = r->o, D = v3scale(r->d, 1 / len);
+	const Ray ur = {P, D};
+	double lim = fmax(tmin, shape_root_self_t(r, gs->size)) * len;
+	tmax *= len;
 	double depth = gs->depth;
 	int n = 0;
 	if (fabs(D.z) >= TEXT_EPS) {
 		double t = -P.z / D.z;
 		if (t > lim && t < tmax && in_glyph(g, P.x + t * D.x, P.y + t * D.y))
-			add(out, &n, max, o, r, t, PART_BASE, 0);
+			add(out, &n, max, o, &ur, t, PART_BASE, 0);
 		t += depth / D.z;
 		if (t > lim && t < tmax && in_glyph(g, P.x + t * D.x, P.y + t * D.y))
-			add(out, &n, max, o, r, t, PART_CAP, 0);
+			add(out, &n, max, o, &ur, t, PART_CAP, 0);
 	}
 	bool use_x;
 	if (fabs(D.x) < TEXT_EPS) {
-		if (fabs(D.y) < TEXT_EPS)
-			return n;        /* along the walls */
+		if (fabs(D.y) < TEXT_EPS) {
+			for (int i = 0; i < n; i++)   /* along the walls */
+				out[i].t /= len;
+			return n;
+		}
 		use_x = false;
 	} else {
 		use_x = true;
@@ -196,7 +208,7 @@ static int glyph_intersect(const Object *o, const Ray *r, double tmin, double tm
 			double t = use_x ? (s->x0 + w * d0 - P.x) / D.x : (s->y0 + w * d1 - P.y) / D.y;
 			double z = P.z + t * D.z;
 			if (z >= 0 && z <= depth && t > lim && t < tmax)
-				add(out, &n, max, o, r, t, PART_WALL + i, w);
+				add(out, &n, max, o, &ur, t, PART_WALL + i, w);
 			continue;
 		}
 		double xt2 = s->x0 - 2.0 * s->x1 + s->x2, xt1 = 2.0 * (s->x1 - s->x0), xt0 = s->x0;
@@ -209,9 +221,11 @@ static int glyph_intersect(const Object *o, const Ray *r, double tmin, double tm
 			                 : ((w * yt2 + yt1) * w + yt0 - P.y) / D.y;
 			double z = P.z + t * D.z;
 			if (z >= 0 && z <= depth && t > lim && t < tmax)
-				add(out, &n, max, o, r, t, PART_WALL + i, w);
+				add(out, &n, max, o, &ur, t, PART_WALL + i, w);
 		}
 	}
+	for (int i = 0; i < n; i++)
+		out[i].t /= len;
 	return n;
 }
 
