@@ -355,7 +355,7 @@ FRONT_TESTS = \
 	tests/lexer/punct.tok \
 	tests/lexer/strings.tok \
 	tests/lexer/whitespace.tok \
-	tests/parse/array-bounds.diag \
+	tests/parse/array-bounds.diag tests/parse/text-non-ascii.diag \
 	tests/parse/lazy-macro-arg.diag \
 	tests/parse/functions-internal.diag \
 	tests/parse/functions-inc.diag \

@@ -74,14 +74,12 @@ static uint32_t *code_points(Parse *p, SrcLoc at, const char *s, int *n)
 	size_t len = strlen(s);
 	uint32_t *cp = arena_alloc(&p->arena, (len + 1) * sizeof *cp);
 	int k = 0;
-	bool warned = false;
 	for (size_t i = 0; i < len;) {
 		unsigned char c = (unsigned char)s[i];
 		if (!p->charset_utf8) {
 			if (c > 127 && p->lang_version >= 3.5 - 1e-9) {
-				if (!warned)
-					diag_warning(at, "non-ASCII character has been replaced by space character");
-				warned = true;
+				/* once per byte, as POV-Ray */
+				diag_warning(at, "non-ASCII character has been replaced by space character");
 				c = ' ';
 			}
 			cp[k++] = c;
