@@ -273,8 +273,7 @@ check-corpus: all
 STABILITY_TESTS = \
 	tests/stability/invariance.test tests/stability/finite.test \
 	tests/stability/vanish.test tests/stability/mirrors.test \
-	tests/stability/analytic.test tests/stability/poly_blob.test
-	tests/stability/analytic.test tests/stability/text.test
+	tests/stability/analytic.test tests/stability/poly_blob.test tests/stability/text.test
 # The hard cases POV-Ray gets right are oracle scenes like any other.
 STABILITY_TESTS += \
 	tests/stability/grazing.pov tests/stability/touching.pov \

@@ -18,8 +18,6 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 	[SHAPE_CLIP_REGION] = "Clipping Object", [SHAPE_BOUND_REGION] = "Bounding Object",
 	[SHAPE_PRISM] = "Prism", [SHAPE_LATHE] = "Lathe", [SHAPE_SOR] = "Surface of Revolution",
 	[SHAPE_SUPERELLIPSOID] = "Superellipsoid", [SHAPE_OVUS] = "Ovus", [SHAPE_POLY] = "Quartic/Poly",
-	[SHAPE_BLOB] = "Blob", [SHAPE_TEXT] = "Text",
-	[SHAPE_SUPERELLIPSOID] = "Superellipsoid", [SHAPE_OVUS] = "Ovus", [SHAPE_POLY] = "Poly",
 	[SHAPE_BLOB] = "Blob", [SHAPE_TEXT] = "True Type Font",
 };
 

@@ -4,7 +4,7 @@
   check.py invariance   ref.pov moved by 1e4, 1e6, 1e7 and scaled by 1e-6,
                         1e-4, 1e5 (camera and lights included) stays within
                         40 dB PSNR of the untouched render
-  check.py text        the same for text.pov (thick, mirror and glass text)
+  check.py text         the same for text.pov (thick, mirror and glass text)
   check.py finite       no pixel is NaN or Inf in a float EXR render of any
                         hard case (every tests/stability/*.pov)
   check.py vanish       a sphere of ior 1, full transmit and no finish terms
@@ -94,7 +94,6 @@ def invariance(renderer, tmp, rows, scene_name="ref.pov", check="invariance"):
     scene = os.path.join(HERE, scene_name)
     stem = os.path.splitext(scene_name)[0]
     base = os.path.join(tmp, "%s-%s.exr" % (renderer, stem))
-    base = os.path.join(tmp, "%s-%s.exr" % (renderer, check))
     ok, err = render(renderer, scene, base)
     if not ok:
         rows.append((check, renderer, "untouched", "render failed: " + err.strip()[-200:], False))
@@ -102,7 +101,6 @@ def invariance(renderer, tmp, rows, scene_name="ref.pov", check="invariance"):
     good = True
     for name, decl in PLACEMENTS:
         out = os.path.join(tmp, "%s-%s-%s.exr" % (renderer, stem, name.replace(" ", "_")))
-        out = os.path.join(tmp, "%s-%s-%s.exr" % (renderer, check, name.replace(" ", "_")))
         ok, err = render(renderer, scene, out, decl)
         if not ok:
             rows.append((check, renderer, name, "refused: " + err.strip().splitlines()[-1][:120]
@@ -121,7 +119,10 @@ def poly_blob(renderer, tmp, rows):
     """poly_blob.pov (quartic, sextic, cubic, glass blob) under the same
     placements as ref.pov stays within 40 dB of its untouched render."""
     return invariance(renderer, tmp, rows, "poly_blob.pov", "poly_blob")
+
+
 def text(renderer, tmp, rows):
+    """text.pov (thick, mirror and glass text) under the same placements."""
     return invariance(renderer, tmp, rows, "text.pov", "text")
 
 
@@ -208,8 +209,8 @@ def analytic(renderer, tmp, rows):
     return passed
 
 
-CHECKS = {"invariance": invariance, "poly_blob": poly_blob, "analytic": analytic, "finite": finite, "vanish": vanish, "mirrors": mirrors}
-CHECKS = {"invariance": invariance, "text": text, "analytic": analytic, "finite": finite, "vanish": vanish, "mirrors": mirrors}
+CHECKS = {"invariance": invariance, "poly_blob": poly_blob, "text": text, "analytic": analytic,
+          "finite": finite, "vanish": vanish, "mirrors": mirrors}
 
 
 def main():
