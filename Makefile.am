@@ -137,6 +137,7 @@ ERROR_TESTS = \
 	tests/errors/fopen-missing.err tests/errors/read-bad-datum.err tests/errors/read-from-written.err \
 	tests/errors/write-to-read.err tests/errors/fopen-mode.err \
 	tests/errors/text-font-missing.err tests/errors/text-font-not-ttf.err tests/errors/text-ttf-or-internal.err \
+	tests/errors/extent-not-object.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \

@@ -12,6 +12,8 @@
 #include "lang/expr.h"
 #include "lang/keywords.h"
 #include "lang/func_compile.h"
+#include "lang/parse_api.h"
+#include "geometry/bvh.h"
 
 #include <ctype.h>
 #include <float.h>
@@ -472,7 +474,7 @@ static Array *array_of(Parse *p, const PTok *t)
  *     "(" full "," full "," full ")" | "str" "(" full "," full "," full ")" | "vstr" "("
  *     full "," full "," full "," full "," full ")" | "substr" "(" full "," full "," full
  *     ")" | "defined" "(" IDENT ")" | "dimensions" "(" IDENT ")" | "dimension_size" "("
- *     IDENT "," full ")" ; */
+ *     IDENT "," full ")" | ( "min_extent" | "max_extent" ) "(" OBJECT_IDENT ")" ; */
 /* The function keywords builtin() knows (each needs its '('). */
 static bool is_function(int code)
 {
@@ -486,6 +488,7 @@ static bool is_function(int code)
 	case KW_SQRT: case KW_STR: case KW_STRCMP: case KW_STRLEN: case KW_STRLWR: case KW_STRUPR:
 	case KW_SUBSTR: case KW_TAN: case KW_TANH: case KW_VAL: case KW_VAXIS_ROTATE: case KW_VCROSS:
 	case KW_VDOT: case KW_VLENGTH: case KW_VNORMALIZE: case KW_VROTATE: case KW_VSTR:
+	case KW_MIN_EXTENT: case KW_MAX_EXTENT:
 		return true;
 	}
 	return false;
@@ -679,6 +682,23 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		break;
 	}
 	case KW_FILE_EXISTS: set_float(out, file_readable(p, str_arg(p))); break;
+	case KW_MIN_EXTENT: case KW_MAX_EXTENT: {
+		/* POV-Ray's bounding box of the object, which it keeps in single
+		 * precision as a corner and lengths; an unbounded one is +-1e10 */
+		PTok t = tok_next(p);
+		Value *v = parse_ident_value(p, &t, VAL_OBJECT);
+		if (!v)
+			parse_expected(p, &t, "an object identifier");
+		Vec3 lo = v3(-1e10, -1e10, -1e10), hi = v3(1e10, 1e10, 1e10);
+		bvh_object_bounds(v->ptr, &lo, &hi);
+		double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z}, r[3];
+		for (int i = 0; i < 3; i++) {
+			float corner = (float)l[i], len = (float)(h[i] - l[i]);
+			r[i] = code == KW_MIN_EXTENT ? corner : (float)(corner + len);
+		}
+		set_vec(out, v3(r[0], r[1], r[2]));
+		break;
+	}
 	case KW_STRCMP: {
 		char *s1 = str_arg(p);
 		comma(p);
