@@ -41,9 +41,20 @@ typedef struct {
 	Vec3 lo, hi;                  /* blob-space box of the reach */
 } Element;
 
+/* A bounding-box tree over the elements (what POV-Ray's `hierarchy` of
+ * spheres is for): leaves hold runs of b->el, a node's left child follows
+ * it, `right` is the other's index. */
+typedef struct {
+	Vec3 lo, hi;
+	int first, count;             /* count > 0: a leaf */
+	int right;
+} Node;
+
 struct Blob {
 	Element *el;
 	int nel, ncomp;
+	Node *nodes;
+	int nnodes;
 	double threshold;
 	double size;
 	const TextureStack **tex;     /* per component; NULL entries: the blob's */
@@ -92,16 +103,66 @@ static double el_field(const Element *e, Vec3 p)
 	return d2 < 0 ? 0 : d2 * (d2 * e->c0 + e->c1) + e->c2;
 }
 
+static bool box_holds(Vec3 lo, Vec3 hi, Vec3 p)
+{
+	return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+}
+
+enum { TREE_STACK = 64 };
+
+/* Calls visit for every element whose box holds p. */
+static void visit_point(const Blob *b, Vec3 p, void (*visit)(const Element *e, Vec3 p, void *ctx),
+                        void *ctx)
+{
+	int stack[TREE_STACK], sp = 0;
+	stack[sp++] = 0;
+	while (sp > 0) {
+		const Node *n = &b->nodes[stack[--sp]];
+		if (!box_holds(n->lo, n->hi, p))
+			continue;
+		if (n->count > 0) {
+			for (int i = n->first; i < n->first + n->count; i++)
+				if (box_holds(b->el[i].lo, b->el[i].hi, p))
+					visit(&b->el[i], p, ctx);
+			continue;
+		}
+		if (sp + 2 > TREE_STACK)
+			continue;              /* deeper than any tree built here */
+		stack[sp++] = n->right;
+		stack[sp++] = (int)(n - b->nodes) + 1;
+	}
+}
+
+/* Does q + s d cross the box for some s in [s0, s1]? */
+static bool ray_box(Vec3 lo, Vec3 hi, Vec3 q, Vec3 d, double s0, double s1)
+{
+	const double o[3] = {q.x, q.y, q.z}, dd[3] = {d.x, d.y, d.z};
+	const double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+	for (int k = 0; k < 3; k++) {
+		if (dd[k] == 0) {
+			if (o[k] < l[k] || o[k] > h[k])
+				return false;
+			continue;
+		}
+		double a = (l[k] - o[k]) / dd[k], c = (h[k] - o[k]) / dd[k];
+		if (a > c) { double t = a; a = c; c = t; }
+		if (a > s0) s0 = a;
+		if (c < s1) s1 = c;
+		if (s0 > s1)
+			return false;
+	}
+	return true;
+}
+
+static void add_field(const Element *e, Vec3 p, void *ctx)
+{
+	*(double *)ctx += el_field(e, p);
+}
+
 static double blob_field(const Blob *b, Vec3 p)
 {
 	double sum = 0;
-	for (int i = 0; i < b->nel; i++) {
-		const Element *e = &b->el[i];
-		if (p.x < e->lo.x || p.x > e->hi.x || p.y < e->lo.y || p.y > e->hi.y ||
-		    p.z < e->lo.z || p.z > e->hi.z)
-			continue;
-		sum += el_field(e, p);
-	}
+	visit_point(b, p, add_field, &sum);
 	return sum;
 }
 
@@ -160,25 +221,29 @@ static bool el_span(const Element *e, Vec3 q, Vec3 d, double *s0, double *s1, do
 
 /* Minus half the field's gradient at p (POV-Ray's normal before
  * normalising), and the field itself. */
+typedef struct { Vec3 g; double sum; } Slope;
+
+static void add_slope(const Element *e, Vec3 p, void *ctx)
+{
+	Slope *sl = ctx;
+	Vec3 q = el_point(e, p);
+	double d2 = el_d2(e, q);
+	if (d2 < 0)
+		return;
+	if (e->type == EL_CYLINDER)
+		q.z = 0;
+	sl->sum += d2 * (d2 * e->c0 + e->c1) + e->c2;
+	/* minus the field's gradient in element space, taken to blob space */
+	double w = -(2 * e->c0 * d2 + e->c1);
+	sl->g = v3madd(sl->g, mat_normal(&e->xf.inv, q), w);
+}
+
 static Vec3 field_slope(const Blob *b, Vec3 p, double *field)
 {
-	Vec3 g = v3(0, 0, 0);
-	double sum = 0;
-	for (int i = 0; i < b->nel; i++) {
-		const Element *e = &b->el[i];
-		Vec3 q = el_point(e, p);
-		double d2 = el_d2(e, q);
-		if (d2 < 0)
-			continue;
-		if (e->type == EL_CYLINDER)
-			q.z = 0;
-		sum += d2 * (d2 * e->c0 + e->c1) + e->c2;
-		/* minus the field's gradient in element space, taken to blob space */
-		double w = -(2 * e->c0 * d2 + e->c1);
-		g = v3madd(g, mat_normal(&e->xf.inv, q), w);
-	}
-	*field = sum;
-	return g;
+	Slope sl = {v3(0, 0, 0), 0};
+	visit_point(b, p, add_slope, &sl);
+	*field = sl.sum;
+	return sl.g;
 }
 
 /* The hit point back onto the surface (see poly.c's onto_surface): the
@@ -231,10 +296,25 @@ static int blob_intersect(const Object *o, const Ray *r, double tmin, double tma
 	Vec3 dn = v3scale(r->d, 1.0 / dl);
 	double ts = -v3dot(r->o, dn);
 	Vec3 q = v3madd(r->o, dn, ts);
+	double slo = tmin * dl - ts, shi = tmax * dl - ts;
 	int ns = 0;
-	for (int i = 0; i < b->nel && ns < BLOB_MAX_SPANS; i++)
-		if (el_span(&b->el[i], q, dn, &scratch.s0[ns], &scratch.s1[ns], scratch.f[ns]))
-			ns++;
+	int stack[TREE_STACK], sp = 0;
+	stack[sp++] = 0;
+	while (sp > 0 && ns < BLOB_MAX_SPANS) {
+		const Node *n = &b->nodes[stack[--sp]];
+		if (!ray_box(n->lo, n->hi, q, dn, slo, shi))
+			continue;
+		if (n->count > 0) {
+			for (int i = n->first; i < n->first + n->count && ns < BLOB_MAX_SPANS; i++)
+				if (el_span(&b->el[i], q, dn, &scratch.s0[ns], &scratch.s1[ns], scratch.f[ns]))
+					ns++;
+			continue;
+		}
+		if (sp + 2 > TREE_STACK)
+			continue;
+		stack[sp++] = n->right;
+		stack[sp++] = (int)(n - b->nodes) + 1;
+	}
 	if (ns == 0)
 		return 0;
 	Event *ev = scratch.ev;
@@ -246,7 +326,6 @@ static int blob_intersect(const Object *o, const Ray *r, double tmin, double tma
 	}
 	qsort(ev, (size_t)(2 * ns), sizeof *ev, event_cmp);
 
-	double slo = tmin * dl - ts, shi = tmax * dl - ts;
 	double lim = fmax(tmin, shape_root_self_t(r, b->size));
 	int nh = 0;
 	double last = -INFINITY;
@@ -324,22 +403,27 @@ static bool blob_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return true;
 }
 
+typedef struct { const Blob *b; const TextureStack *best; double w; } Strongest;
+
+static void strongest(const Element *e, Vec3 p, void *ctx)
+{
+	Strongest *st = ctx;
+	double f = fabs(el_field(e, p));
+	if (f > st->w) {
+		st->w = f;
+		st->best = st->b->tex[e->comp];
+	}
+}
+
 /* The texture of the component with the strongest field at the hit (NULL:
  * the blob's): what shadow rays see of a blob whose components carry
  * textures. Shading blends them all (blob_hit_weights). */
 static const TextureStack *blob_hit_texture(const Object *o, const Isect *h)
 {
 	const Blob *b = o->data;
-	const TextureStack *best = NULL;
-	double bw = 0;
-	for (int i = 0; i < b->nel; i++) {
-		double f = fabs(el_field(&b->el[i], h->p_local));
-		if (f > bw) {
-			bw = f;
-			best = b->tex[b->el[i].comp];
-		}
-	}
-	return best;
+	Strongest st = {b, NULL, 0};
+	visit_point(b, h->p_local, strongest, &st);
+	return st.best;
 }
 
 /* Component textures move with the blob; the data may be shared with
@@ -511,6 +595,58 @@ static void element_box(Element *e)
 	e->hi = v3(wc.x + ext[0], wc.y + ext[1], wc.z + ext[2]);
 }
 
+static int cmp_x(const void *a, const void *b)
+{
+	double u = ((const Element *)a)->lo.x + ((const Element *)a)->hi.x;
+	double v = ((const Element *)b)->lo.x + ((const Element *)b)->hi.x;
+	return u < v ? -1 : u > v;
+}
+
+static int cmp_y(const void *a, const void *b)
+{
+	double u = ((const Element *)a)->lo.y + ((const Element *)a)->hi.y;
+	double v = ((const Element *)b)->lo.y + ((const Element *)b)->hi.y;
+	return u < v ? -1 : u > v;
+}
+
+static int cmp_z(const void *a, const void *b)
+{
+	double u = ((const Element *)a)->lo.z + ((const Element *)a)->hi.z;
+	double v = ((const Element *)b)->lo.z + ((const Element *)b)->hi.z;
+	return u < v ? -1 : u > v;
+}
+
+/* The node over b->el[first .. first+n): halves at the median of the
+ * longest axis of the elements' boxes, down to leaves of 4. */
+static int build(Blob *b, int first, int n)
+{
+	int at = b->nnodes++;
+	Node *nd = &b->nodes[at];
+	Vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
+	for (int i = first; i < first + n; i++) {
+		const Element *e = &b->el[i];
+		lo = v3(fmin(lo.x, e->lo.x), fmin(lo.y, e->lo.y), fmin(lo.z, e->lo.z));
+		hi = v3(fmax(hi.x, e->hi.x), fmax(hi.y, e->hi.y), fmax(hi.z, e->hi.z));
+	}
+	nd->lo = lo;
+	nd->hi = hi;
+	nd->first = first;
+	nd->count = n;
+	nd->right = 0;
+	if (n <= 4)
+		return at;
+	Vec3 ext = v3sub(hi, lo);
+	int (*cmp)(const void *, const void *) =
+		ext.x >= ext.y && ext.x >= ext.z ? cmp_x : ext.y >= ext.z ? cmp_y : cmp_z;
+	qsort(b->el + first, (size_t)n, sizeof *b->el, cmp);
+	int half = n / 2;
+	nd->count = 0;
+	build(b, first, half);
+	int right = build(b, first + half, n - half);
+	b->nodes[at].right = right;
+	return at;
+}
+
 Object *blob_end(BlobBuilder *bb, double threshold)
 {
 	Scene *s = bb->scene;
@@ -526,6 +662,8 @@ Object *blob_end(BlobBuilder *bb, double threshold)
 		size = fmax(size, shape_maxabs(b->el[i].hi));
 	}
 	b->size = size > 0 ? size : 1;
+	b->nodes = arena_alloc(&s->arena, (size_t)(2 * b->nel + 1) * sizeof *b->nodes);
+	build(b, 0, b->nel);
 	if (bb->any_tex) {
 		b->tex = arena_alloc(&s->arena, (size_t)(b->ncomp > 0 ? b->ncomp : 1) * sizeof *b->tex);
 		for (int i = 0; i < b->ncomp && i < bb->texcap; i++)
@@ -543,6 +681,20 @@ bool blob_is(const Object *o)
 	return o && (o->ops == &blob_ops || o->ops == &blob_tex_ops);
 }
 
+typedef struct { const Blob *b; const TextureStack **tex; double *w; int max, n; double sum; } Weights;
+
+static void add_weight(const Element *e, Vec3 p, void *ctx)
+{
+	Weights *wt = ctx;
+	double f = fabs(el_field(e, p));
+	if (!(f > 0) || wt->n >= wt->max)
+		return;
+	wt->tex[wt->n] = wt->b->tex[e->comp];
+	wt->w[wt->n] = f;
+	wt->sum += f;
+	wt->n++;
+}
+
 /* POV-Ray's texture weights at a hit: each component reaching the point
  * weighs |its field| there, normalised; a component without a texture of
  * its own lends its weight to the blob's (tex[i] NULL). */
@@ -551,18 +703,9 @@ int blob_hit_weights(const Object *o, Vec3 p, const TextureStack **tex, double *
 	const Blob *b = o->data;
 	if (!b->any_tex)
 		return 0;
-	int n = 0;
-	double sum = 0;
-	for (int i = 0; i < b->nel && n < max; i++) {
-		double f = fabs(el_field(&b->el[i], p));
-		if (!(f > 0))
-			continue;
-		tex[n] = b->tex[b->el[i].comp];
-		w[n] = f;
-		sum += f;
-		n++;
-	}
-	for (int i = 0; i < n; i++)
-		w[i] /= sum;
-	return n;
+	Weights wt = {b, tex, w, max, 0, 0};
+	visit_point(b, p, add_weight, &wt);
+	for (int i = 0; i < wt.n; i++)
+		w[i] /= wt.sum;
+	return wt.n;
 }
