@@ -8,8 +8,9 @@
  * 1 timrom, 2 cyrvetic, 3 crystal, anything else povlogo.
  *
  * A string is turned into code points as POV-Ray turns it: without
- * `charset utf8` every byte above 127 becomes a space (with POV-Ray's
- * warning); with it the bytes are decoded as UTF-8.
+ * `charset utf8` (or a byte order mark opening the scene file) every byte
+ * above 127 becomes a space (with POV-Ray's warning); with it the bytes
+ * are decoded as UTF-8.
  */
 #include "lang/parse_api.h"
 #include "geometry/shapes.h"

@@ -1006,6 +1006,9 @@ Scene *parse_scene(const Options *opt)
 	if (!opt->input)
 		diag_fatal("no input file given");
 	dir_open_main(p, opt->input);
+	/* POV-Ray reads text strings as UTF-8 when the scene file starts with
+	 * a byte above 127 (a byte order mark), until a `charset` says else */
+	p->charset_utf8 = p->nfiles > 0 && p->files[0]->len > 0 && (unsigned char)p->files[0]->text[0] > 127;
 	while (tok_peek(p)->t.kind != TK_EOF && parse_statement(p))
 		;
 	if (p->camera_set)
