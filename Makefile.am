@@ -27,9 +27,10 @@ GEOMETRY_SRC = \
 	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
 	src/geometry/isosurface.c src/geometry/text.c
 
-# appearance: pigments, patterns and warps, POV-Ray's noise.
+# appearance: pigments, normals, patterns and warps, POV-Ray's noise.
 APPEARANCE_SRC = \
 	src/appearance/pigment.c src/appearance/pigment.h \
+	src/appearance/normal.c src/appearance/normal.h \
 	src/appearance/image_map.c src/appearance/image_map.h \
 	src/appearance/pattern.c src/appearance/pattern.h \
 	src/appearance/noise.c src/appearance/noise.h src/appearance/noise_rtable.inc

@@ -48,6 +48,18 @@ void pattern_set_globals(int noise_generator, int number_of_waves)
 	}
 }
 
+int pattern_waves(const Vec3 **sources, const double **frequencies)
+{
+	*sources = wave_src;
+	*frequencies = wave_freq;
+	return nwaves;
+}
+
+int pattern_noise_generator(const Pigment *p)
+{
+	return p->noise_generator ? p->noise_generator : default_noise;
+}
+
 static int gen(const Pigment *p)
 {
 	return p->noise_generator ? p->noise_generator : default_noise;
@@ -482,23 +494,23 @@ static double leopard(Vec3 q)
 	return v * v;
 }
 
-static double quilt_cubic(double t, double p1, double p2)
+double pattern_quilt_cubic(double t, double p1, double p2)
 {
 	double it = 1 - t, it2 = it * it, t2 = t * t, t3 = t * t2;
 	return (t3 + 3.0 * t * it2 * p1 + 3.0 * t2 * it * p2) * 1.154700538;
 }
 
 /* POV-Ray's FLOOR: floor mirrored so that -0.5 gives -1 */
-static double pfloor(double a)
+double pattern_floor(double a)
 {
 	return a >= 0.0 ? floor(a) : (0.0 - floor(0.0 - a) - 1.0);
 }
 
 static double quilted(const Pigment *p, Vec3 q)
 {
-	Vec3 v = v3(q.x - pfloor(q.x) - 0.5, q.y - pfloor(q.y) - 0.5, q.z - pfloor(q.z) - 0.5);
+	Vec3 v = v3(q.x - pattern_floor(q.x) - 0.5, q.y - pattern_floor(q.y) - 0.5, q.z - pattern_floor(q.z) - 0.5);
 	double t = sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-	t = quilt_cubic(t, p->control0, p->control1);
+	t = pattern_quilt_cubic(t, p->control0, p->control1);
 	v = v3scale(v, t);
 	return (fabs(v.x) + fabs(v.y) + fabs(v.z)) / 3.0;
 }

@@ -16,4 +16,14 @@ Vec3 pattern_warp(const Pigment *p, Vec3 wp);
  * frequency/phase step and the wave shape (Evaluate_TPat). */
 double pattern_eval(const Pigment *p, Vec3 tp);
 
+/* The wave sources and frequencies of waves and ripples (their count). */
+int pattern_waves(const Vec3 **sources, const double **frequencies);
+
+/* p's noise generator (its own, else global_settings'). */
+int pattern_noise_generator(const Pigment *p);
+
+/* quilted's cubic, and POV-Ray's FLOOR (mirrored about 0: FLOOR(-0.5) = -1). */
+double pattern_quilt_cubic(double t, double p1, double p2);
+double pattern_floor(double a);
+
 #endif

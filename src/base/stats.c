@@ -24,6 +24,7 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"shadows", "reflection", "refraction", "fresnel", "fade", "area_lights",
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
+	"normals",
 };
 
 void stats_add(Stats *into, const Stats *from)
@@ -46,6 +47,7 @@ void stats_add(Stats *into, const Stats *from)
 		into->isect_hits[i] += from->isect_hits[i];
 	}
 	into->function_evals += from->function_evals;
+	into->normal_perturbs += from->normal_perturbs;
 }
 
 static void rule(FILE *out)
@@ -92,6 +94,8 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		fprintf(out, "Transmitted Rays:   %15.0f\n", (double)st->transmitted_rays);
 	if (st->function_evals)
 		fprintf(out, "Function evaluations: %13.0f\n", (double)st->function_evals);
+	if (st->normal_perturbs)
+		fprintf(out, "Normals perturbed:    %13.0f\n", (double)st->normal_perturbs);
 	if (rep->effects) {
 		fprintf(out, "Effects:           ");
 		for (int i = 0; i < FX_COUNT_BITS; i++)
@@ -141,6 +145,7 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"refracted_rays\": %llu,\n", (unsigned long long)st->refracted_rays);
 	fprintf(f, "  \"transmitted_rays\": %llu,\n", (unsigned long long)st->transmitted_rays);
 	fprintf(f, "  \"function_evals\": %llu,\n", (unsigned long long)st->function_evals);
+	fprintf(f, "  \"normal_perturbs\": %llu,\n", (unsigned long long)st->normal_perturbs);
 	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
 	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
 	fprintf(f, "  \"effects\": [");

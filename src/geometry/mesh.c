@@ -396,6 +396,10 @@ static void mesh_transform(Scene *s, Object *o, const Transform *t)
 					tx->pigment = arena_dup(&s->arena, tx->pigment, sizeof *tx->pigment);
 					pigment_transform(s, tx->pigment, t);
 				}
+				if (tx->normal) {
+					tx->normal = arena_dup(&s->arena, tx->normal, sizeof *tx->normal);
+					normal_transform(s, tx->normal, t);
+				}
 				ts->layers[k] = tx;
 			}
 		}

@@ -219,6 +219,12 @@ void pigment_transform(Scene *s, Pigment *p, const Transform *t)
 	pigment_add_warp(s, p, &nw);
 }
 
+void normal_transform(Scene *s, Normal *n, const Transform *t)
+{
+	if (n)
+		pigment_transform(s, &n->pat, t);
+}
+
 void pigment_add_warp(Scene *s, Pigment *p, const Warp *w)
 {
 	Warp *nw = arena_alloc(&s->arena, sizeof *nw * (size_t)(p->nwarps + 1));
@@ -256,6 +262,10 @@ static void stack_transform(Scene *s, TextureStack *ts, const Transform *t)
 		if (c->pigment) {
 			c->pigment = arena_dup(&s->arena, c->pigment, sizeof *c->pigment);
 			pigment_transform(s, c->pigment, t);
+		}
+		if (c->normal) {
+			c->normal = arena_dup(&s->arena, c->normal, sizeof *c->normal);
+			normal_transform(s, c->normal, t);
 		}
 		layers[i] = c;
 	}

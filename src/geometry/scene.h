@@ -30,6 +30,7 @@ typedef enum {
 	PAT_MAGNET2M, PAT_MAGNET2J,
 	PAT_AVERAGE,    /* the weighted mean of the pigment_map's pigments */
 	PAT_IMAGE_MAP,  /* image: appearance/image_map.h */
+	PAT_FACETS,     /* normals only */
 } PatternKind;
 
 struct ImageMap;
@@ -99,6 +100,29 @@ typedef struct Pigment {
 	const struct ImageMap *image;  /* PAT_IMAGE_MAP */
 } Pigment;
 
+/* ---- normals ------------------------------------------------------------ */
+
+/* One entry of a normal_map, slope_map or a list pattern's normals. */
+typedef struct NormalEntry {
+	double value;
+	const struct Normal *normal;   /* normal_map / list (NULL: unperturbed) */
+	double point, slope;           /* slope_map */
+} NormalEntry;
+
+/* A normal perturbation (POV-Ray's TNORMAL): a pattern, with its warps,
+ * wave and parameters, that bends the surface normal. */
+typedef struct Normal {
+	Pigment pat;                   /* kind PAT_SOLID: no pattern given yet */
+	double amount;                 /* bump_size, default 0.5 (single precision) */
+	double delta;                  /* accuracy, default 0.02 (single precision) */
+	bool no_bump_scale;
+	const NormalEntry *map;        /* normal_map or list normals; NULL = none */
+	int nmap;
+	const NormalEntry *slope;      /* slope_map; NULL = none */
+	int nslope;
+	double facets_size, facets_coords, facets_metric;   /* 0.1, 0, 2 */
+} Normal;
+
 /* ---- finish, texture, interior ---------------------------------------- */
 
 typedef struct Finish {
@@ -123,6 +147,7 @@ typedef struct Finish {
 typedef struct Texture {
 	Pigment *pigment;
 	Finish *finish;
+	Normal *normal;                /* NULL: the surface normal as it is */
 } Texture;
 
 /* Layered textures: layers[0] is the top layer (the last one written). */
@@ -355,6 +380,8 @@ Object *object_copy(Scene *s, const Object *o);
 /* Apply a transform to an object and to any textures already attached. */
 void object_transform(Scene *s, Object *o, const Transform *t);
 void pigment_transform(Scene *s, Pigment *p, const Transform *t);
+/* The same for a normal's pattern (n must be the caller's own). */
+void normal_transform(Scene *s, Normal *n, const Transform *t);
 /* Put w in front of p's warps (it becomes the outermost). */
 void pigment_add_warp(Scene *s, Pigment *p, const Warp *w);
 /* p's classic turbulence (the innermost warp), made if p has none; p's

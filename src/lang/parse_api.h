@@ -56,6 +56,10 @@ void parse_transform_block(Parse *p, Transform *out);
  * copy-on-write, and nothing that may be shared (a declared value, the
  * default, another object's texture) is ever modified in place. The _copy functions are shallow copies to modify. */
 Pigment *parse_pigment(Parse *p, const Pigment *base);
+Normal *parse_normal(Parse *p, const Normal *base);
+/* After `normal` in a texture or object (kw): tx's normal, modified or new;
+ * a normal without a pattern is an error here, where it is used. */
+void parse_texture_normal(Parse *p, Texture *tx, const PTok *kw);
 Finish *parse_finish(Parse *p, const Finish *base);
 Interior *parse_interior(Parse *p, const Interior *base);
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered);
@@ -64,6 +68,7 @@ ColourMap *parse_colour_map(Parse *p);
 /* After `image_map`: the block, making pg an image map (parse_image.c). */
 void parse_image_map(Parse *p, Pigment *pg);
 Pigment *parse_pigment_copy(Parse *p, const Pigment *src);
+Normal *parse_normal_copy(Parse *p, const Normal *src);
 Texture *parse_texture_copy(Parse *p, const Texture *src);
 
 /* Object modifiers common to all shapes; true if the token was one. */

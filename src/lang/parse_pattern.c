@@ -451,6 +451,86 @@ static bool pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 	}
 }
 
+/* The modifiers pigments and normals share (Parse_Pattern's): true if k
+ * was one, its arguments read into own. */
+static bool pattern_modifier(Parse *p, Pigment *own, const PTok *kp)
+{
+	PTok k = *kp;
+	PatternKind pk = own->kind;
+	switch (k.t.code) {
+	case KW_FREQUENCY: own->frequency = sngl(expr_float(p)); break;
+	case KW_PHASE: own->phase = sngl(expr_float(p)); break;
+	case KW_RAMP_WAVE: own->wave = WAVE_RAMP; break;
+	case KW_TRIANGLE_WAVE: own->wave = WAVE_TRIANGLE; break;
+	case KW_SINE_WAVE: own->wave = WAVE_SINE; break;
+	case KW_SCALLOP_WAVE: own->wave = WAVE_SCALLOP; break;
+	case KW_CUBIC_WAVE: own->wave = WAVE_CUBIC; break;
+	case KW_POLY_WAVE:
+		own->wave = WAVE_POLY;
+		if (parse_at_float(p))
+			own->exponent = sngl(expr_float(p));
+		break;
+	case KW_TURBULENCE:
+		p->uses_noise = true;
+		set_turb_vec(&pigment_classic_turb(p->scene, own)->turb, p);
+		break;
+	case KW_OCTAVES: {
+		int o = parse_octaves(p);
+		pigment_classic_turb(p->scene, own)->octaves = o;
+		break;
+	}
+	case KW_OMEGA: { double v = sngl(expr_float(p)); pigment_classic_turb(p->scene, own)->omega = v; break; }
+	case KW_LAMBDA: { double v = sngl(expr_float(p)); pigment_classic_turb(p->scene, own)->lambda = v; break; }
+	case KW_NOISE_GENERATOR: {
+		SrcLoc at = tok_peek(p)->t.loc;
+		int g = expr_to_int(expr_float(p));
+		if (g < 0 || g > 3)
+			diag_error(at, "noise_generator must be 0, 1, 2 or 3");
+		own->noise_generator = g;
+		break;
+	}
+	case KW_AGATE_TURB:
+		only_with(&k, pk == PAT_AGATE, "agate");
+		own->agate_turb = sngl(expr_float(p));
+		pigment_classic_turb(p->scene, own);
+		break;
+	case KW_BRICK_SIZE: only_with(&k, pk == PAT_BRICK, "brick"); own->brick_size = expr_vector(p); break;
+	case KW_MORTAR: only_with(&k, pk == PAT_BRICK, "brick"); own->mortar = expr_float(p); break;
+	case KW_CONTROL0: only_with(&k, pk == PAT_QUILTED, "quilted"); own->control0 = sngl(expr_float(p)); break;
+	case KW_CONTROL1: only_with(&k, pk == PAT_QUILTED, "quilted"); own->control1 = sngl(expr_float(p)); break;
+	case KW_FORM: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_form = expr_vector(p); break;
+	case KW_METRIC: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_metric = expr_vector(p).x; break;
+	case KW_OFFSET: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_offset = expr_float(p); break;
+	case KW_SOLID: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_solid = true; break;
+	case KW_INTERIOR:
+	case KW_EXTERIOR: {
+		only_with(&k, is_fractal(pk), "mandel, julia or magnet");
+		SrcLoc at = tok_peek(p)->t.loc;
+		int type = expr_to_int(expr_float(p));
+		double f = parse_comma_float(p);
+		bool ext = k.t.code == KW_EXTERIOR;
+		if (type < 0 || type > (ext ? 8 : 6))
+			diag_error(at, "fractal %s types are 0 to %d", ext ? "exterior" : "interior", ext ? 8 : 6);
+		if (ext) { own->exterior_type = type; own->efactor = f; }
+		else { own->interior_type = type; own->ifactor = f; }
+		break;
+	}
+	case KW_EXPONENT: {
+		only_with(&k, pk == PAT_MANDEL || pk == PAT_JULIA, "mandel or julia");
+		SrcLoc at = tok_peek(p)->t.loc;
+		int e = expr_to_int(expr_float(p));
+		if (e != 2)
+			diag_error(at, "a fractal exponent other than 2 is not supported yet");
+		own->fractal_exponent = e;
+		break;
+	}
+	case KW_WARP: p->uses_noise = true; parse_warp(p, own); break;
+	default:
+		return false;
+	}
+	return true;
+}
+
 /* pigment = "pigment" pigment_body ;
  * pigment_body = "{" [ IDENT | colour ] { pattern | pigment_modifier } "}" ;
  * pattern = "checker" list | "hexagon" list | "brick" list | "square" list
@@ -537,81 +617,245 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 				diag_error(k.t.loc, "a pigment_map cannot be used with this pattern");
 			parse_pigment_map(p, own);
 			break;
-		case KW_FREQUENCY: own->frequency = sngl(expr_float(p)); break;
-		case KW_PHASE: own->phase = sngl(expr_float(p)); break;
-		case KW_RAMP_WAVE: own->wave = WAVE_RAMP; break;
-		case KW_TRIANGLE_WAVE: own->wave = WAVE_TRIANGLE; break;
-		case KW_SINE_WAVE: own->wave = WAVE_SINE; break;
-		case KW_SCALLOP_WAVE: own->wave = WAVE_SCALLOP; break;
-		case KW_CUBIC_WAVE: own->wave = WAVE_CUBIC; break;
-		case KW_POLY_WAVE:
-			own->wave = WAVE_POLY;
-			if (parse_at_float(p))
-				own->exponent = sngl(expr_float(p));
-			break;
-		case KW_TURBULENCE:
-			p->uses_noise = true;
-			set_turb_vec(&pigment_classic_turb(p->scene, own)->turb, p);
-			break;
-		case KW_OCTAVES: {
-			int o = parse_octaves(p);
-			pigment_classic_turb(p->scene, own)->octaves = o;
-			break;
-		}
-		case KW_OMEGA: { double v = sngl(expr_float(p)); pigment_classic_turb(p->scene, own)->omega = v; break; }
-		case KW_LAMBDA: { double v = sngl(expr_float(p)); pigment_classic_turb(p->scene, own)->lambda = v; break; }
-		case KW_NOISE_GENERATOR: {
-			SrcLoc at = tok_peek(p)->t.loc;
-			int g = expr_to_int(expr_float(p));
-			if (g < 0 || g > 3)
-				diag_error(at, "noise_generator must be 0, 1, 2 or 3");
-			own->noise_generator = g;
-			break;
-		}
-		case KW_AGATE_TURB:
-			only_with(&k, pk == PAT_AGATE, "agate");
-			own->agate_turb = sngl(expr_float(p));
-			pigment_classic_turb(p->scene, own);
-			break;
-		case KW_BRICK_SIZE: only_with(&k, pk == PAT_BRICK, "brick"); own->brick_size = expr_vector(p); break;
-		case KW_MORTAR: only_with(&k, pk == PAT_BRICK, "brick"); own->mortar = expr_float(p); break;
-		case KW_CONTROL0: only_with(&k, pk == PAT_QUILTED, "quilted"); own->control0 = sngl(expr_float(p)); break;
-		case KW_CONTROL1: only_with(&k, pk == PAT_QUILTED, "quilted"); own->control1 = sngl(expr_float(p)); break;
-		case KW_FORM: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_form = expr_vector(p); break;
-		case KW_METRIC: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_metric = expr_vector(p).x; break;
-		case KW_OFFSET: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_offset = expr_float(p); break;
-		case KW_SOLID: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_solid = true; break;
-		case KW_INTERIOR:
-		case KW_EXTERIOR: {
-			only_with(&k, is_fractal(pk), "mandel, julia or magnet");
-			SrcLoc at = tok_peek(p)->t.loc;
-			int type = expr_to_int(expr_float(p));
-			double f = parse_comma_float(p);
-			bool ext = k.t.code == KW_EXTERIOR;
-			if (type < 0 || type > (ext ? 8 : 6))
-				diag_error(at, "fractal %s types are 0 to %d", ext ? "exterior" : "interior", ext ? 8 : 6);
-			if (ext) { own->exterior_type = type; own->efactor = f; }
-			else { own->interior_type = type; own->ifactor = f; }
-			break;
-		}
-		case KW_EXPONENT: {
-			only_with(&k, pk == PAT_MANDEL || pk == PAT_JULIA, "mandel or julia");
-			SrcLoc at = tok_peek(p)->t.loc;
-			int e = expr_to_int(expr_float(p));
-			if (e != 2)
-				diag_error(at, "a fractal exponent other than 2 is not supported yet");
-			own->fractal_exponent = e;
-			break;
-		}
-		case KW_WARP: p->uses_noise = true; parse_warp(p, own); break;
 		case KW_QUICK_COLOR:
 		case KW_QUICK_COLOUR: expr_colour(p); break;
 		default:
-			parse_block_error(p, kw, &k);
+			if (!pattern_modifier(p, own, &k))
+				parse_block_error(p, kw, &k);
 		}
 	}
 #undef OWN
 	if (pg->kind == PAT_AVERAGE && pg->nmap == 0)
 		diag_error(kw->t.loc, "an average pigment needs a pigment_map");
 	return pg;
+}
+
+/* ---- normals ---------------------------------------------------------- */
+
+static Normal *new_normal(Parse *p)
+{
+	Normal *n = arena_alloc(&p->scene->arena, sizeof *n);
+	n->pat = *scene_new_pigment(p->scene);
+	n->amount = 0.5;
+	n->delta = sngl(0.02);
+	n->facets_size = 0.1;
+	n->facets_metric = 2;
+	return n;
+}
+
+Normal *parse_normal_copy(Parse *p, const Normal *src)
+{
+	return arena_dup(&p->scene->arena, src, sizeof *src);
+}
+
+static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw);
+
+/* normal_map = "normal_map" "{" { "[" float [","] normal_items "]" } "}" ;
+ * (for `average` the value may be left out and is 1) */
+static void parse_normal_map(Parse *p, Normal *n)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	NormalEntry *e = arena_alloc(&p->scene->arena, MAX_MAP * sizeof *e);
+	int cnt = 0;
+	while (parse_at_punct(p, '[')) {
+		PTok open = tok_next(p);
+		if (cnt >= MAX_MAP)
+			diag_error(open.t.loc, "a normal_map has at most 256 entries");
+		double v = 1.0;
+		if (n->pat.kind != PAT_AVERAGE || parse_at_float(p)) {
+			v = expr_float(p);
+			parse_optional_comma(p);
+		}
+		const Normal *sub = normal_items(p, p->scene->default_texture->normal, &kw);
+		e[cnt++] = (NormalEntry){sngl(v), sub, 0, 0};
+		parse_expect_punct(p, ']', "to close a normal_map entry");
+	}
+	parse_close_block(p, &kw);
+	if (cnt == 0)
+		diag_error(kw.t.loc, "a normal_map needs at least one entry");
+	n->map = e;
+	n->nmap = cnt;
+}
+
+/* slope_map = "slope_map" "{" { "[" float [","] vector "]" } "}" ; */
+static void parse_slope_map(Parse *p, Normal *n)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	NormalEntry *e = arena_alloc(&p->scene->arena, MAX_MAP * sizeof *e);
+	int cnt = 0;
+	while (parse_at_punct(p, '[')) {
+		PTok open = tok_next(p);
+		if (cnt >= MAX_MAP)
+			diag_error(open.t.loc, "a slope_map has at most 256 entries");
+		double v = expr_float(p);
+		parse_optional_comma(p);
+		Vec3 ps = expr_vector(p);
+		e[cnt++] = (NormalEntry){sngl(v), NULL, ps.x, ps.y};
+		parse_expect_punct(p, ']', "to close a slope_map entry");
+	}
+	parse_close_block(p, &kw);
+	if (cnt == 0)
+		diag_error(kw.t.loc, "a slope_map needs at least one entry");
+	n->slope = e;
+	n->nslope = cnt;
+}
+
+/* normal_list = [ "normal" normal_body { [","] "normal" normal_body } ] ;
+ * Up to count normals, map entries 0 .. count-1; the ones left out are the
+ * default texture's normal (none: the surface as it is). None at all: the
+ * pattern's slope, as for any other pattern. */
+static void parse_normal_list(Parse *p, Normal *n, int count)
+{
+	n->map = NULL;
+	n->nmap = 0;
+	n->pat.frequency = 0;
+	if (!parse_at_kw(p, KW_NORMAL))
+		return;
+	NormalEntry *e = arena_alloc(&p->scene->arena, (size_t)count * sizeof *e);
+	for (int i = 0; i < count; i++)
+		e[i] = (NormalEntry){i, p->scene->default_texture->normal, 0, 0};
+	for (int i = 0; i < count && parse_take_kw(p, KW_NORMAL); i++) {
+		e[i].normal = parse_normal(p, p->scene->default_texture->normal);
+		parse_optional_comma(p);
+	}
+	n->map = e;
+	n->nmap = count;
+}
+
+/* A pattern keyword in a normal: true if k was one. */
+static bool normal_pattern(Parse *p, Normal *n, const PTok *k)
+{
+	Pigment *pg = &n->pat;
+	int count = 0;
+	switch (k->t.code) {
+	case KW_CHECKER: count = 2; set_kind(pg, PAT_CHECKER); break;
+	case KW_HEXAGON: count = 3; set_kind(pg, PAT_HEXAGON); break;
+	case KW_SQUARE: count = 4; set_kind(pg, PAT_SQUARE); break;
+	case KW_TRIANGULAR: count = 6; set_kind(pg, PAT_TRIANGULAR); break;
+	case KW_CUBIC: count = 6; set_kind(pg, PAT_CUBIC); break;
+	case KW_BRICK:
+		if (pg->kind != PAT_BRICK) {
+			pg->brick_size = v3(8, 3, 4.5);
+			pg->mortar = 0.5;
+		}
+		count = 2;
+		set_kind(pg, PAT_BRICK);
+		break;
+	case KW_FACETS:
+		set_kind(pg, PAT_FACETS);
+		n->facets_size = 0.1;
+		n->facets_coords = 0;
+		n->facets_metric = 2;
+		return true;
+	case KW_IMAGE_MAP:
+		diag_error(k->t.loc, "`image_map` can only be used in a pigment");
+	case KW_BUMP_MAP:
+		parse_unsupported_as(p, &k->t, KW_BUMP_MAP, "`bump_map`");
+	default:
+		return pattern_keyword(p, pg, k);
+	}
+	parse_normal_list(p, n, count);
+	return true;
+}
+
+/* The amount after the pattern: `bumps 0.5`, `bumps, 0.5`. */
+static void normal_amount(Parse *p, Normal *n)
+{
+	parse_optional_comma(p);
+	if (parse_at_float(p))
+		n->amount = sngl(expr_float(p));
+}
+
+/* normal = "normal" normal_body ;
+ * normal_body = "{" normal_items "}" ;
+ * normal_items = [ IDENT ] { normal_pattern [ [","] float ] | normal_modifier } ;
+ * normal_pattern = pattern (but `image_map`) | "facets" | "checker" normal_list
+ *         | "hexagon" normal_list | "brick" normal_list | "square" normal_list
+ *         | "triangular" normal_list | "cubic" normal_list ;
+ * normal_modifier = "bump_size" float | "accuracy" float | "no_bump_scale" [bool]
+ *         | normal_map | slope_map | "coords" float | "size" float | "metric" vector
+ *         | pattern modifiers of a pigment but colour_map, pigment_map, quick_color ; */
+Normal *parse_normal(Parse *p, const Normal *base)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	const Normal *n = normal_items(p, base, &kw);
+	parse_close_block(p, &kw);
+	return (Normal *)n;
+}
+
+static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw)
+{
+	/* shared until an item changes it; then `own` is our copy */
+	const Normal *n = base;
+	Normal *own = NULL;
+#define OWN() (own ? own : (own = n ? parse_normal_copy(p, n) : new_normal(p), n = own, own))
+	p->uses_noise = true;      /* the bump patterns and wave sources need the tables */
+	ValKind ik = expr_ident_kind(p);
+	if (ik == VAL_NORMAL) {
+		PTok id = tok_next(p);
+		n = parse_ident_value(p, &id, VAL_NORMAL)->ptr;
+		own = NULL;
+		if (parse_at_punct(p, ',') || parse_at_float(p))
+			normal_amount(p, OWN());
+	} else if (ik == VAL_LAZY) {
+		PTok id = tok_next(p);
+		parse_ident_value(p, &id, VAL_NORMAL);
+	}
+	for (;;) {
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			normal_transform(p->scene, OWN(), &xf);
+			continue;
+		}
+		if (parse_at_punct(p, '}') || parse_at_punct(p, ']'))
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind != TK_KEYWORD)
+			parse_block_error(p, kw, &k);
+		if (normal_pattern(p, OWN(), &k)) {
+			normal_amount(p, own);
+			continue;
+		}
+		PatternKind pk = n->pat.kind;
+		switch (k.t.code) {
+		case KW_BUMP_SIZE: own->amount = sngl(expr_float(p)); break;
+		case KW_ACCURACY: own->delta = sngl(expr_float(p)); break;
+		case KW_NO_BUMP_SCALE: own->no_bump_scale = parse_flag_value(p); break;
+		case KW_SLOPE_MAP:
+			if (is_list(pk) || pk == PAT_AVERAGE || pk == PAT_SOLID)
+				diag_error(k.t.loc, "a slope_map cannot be used with this normal type");
+			parse_slope_map(p, own);
+			break;
+		case KW_NORMAL_MAP:
+			if (is_list(pk) || pk == PAT_FACETS || pk == PAT_SOLID)
+				diag_error(k.t.loc, "a normal_map cannot be used with this normal type");
+			parse_normal_map(p, own);
+			break;
+		case KW_COORDS: only_with(&k, pk == PAT_FACETS, "facets"); own->facets_coords = expr_float(p); break;
+		case KW_SIZE: only_with(&k, pk == PAT_FACETS, "facets"); own->facets_size = expr_float(p); break;
+		case KW_METRIC:
+			if (pk == PAT_FACETS) {
+				own->facets_metric = expr_vector(p).x;
+				break;
+			}
+			/* fall through */
+		default:
+			if (k.t.code == KW_COLOR_MAP || k.t.code == KW_COLOUR_MAP || k.t.code == KW_PIGMENT_MAP ||
+			    k.t.code == KW_QUICK_COLOR || k.t.code == KW_QUICK_COLOUR)
+				diag_error(k.t.loc, "`%s` can only be used in a pigment", kw_name(k.t.code));
+			if (!pattern_modifier(p, &own->pat, &k))
+				parse_block_error(p, kw, &k);
+		}
+	}
+#undef OWN
+	if (n && n->pat.kind == PAT_AVERAGE && n->nmap == 0)
+		diag_error(kw->t.loc, "an average normal needs a normal_map");
+	if (!n) {
+		/* `normal { }`: nothing given, nothing to share */
+		n = new_normal(p);
+	}
+	return n;
 }

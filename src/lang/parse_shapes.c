@@ -127,7 +127,7 @@ static void parse_clipped_by(Parse *p, Object *o, const PTok *kw, bool clip)
 	object_limit_box(o);
 }
 
-/* object_modifier = transform_item | texture | pigment | finish | interior
+/* object_modifier = transform_item | texture | pigment | normal | finish | interior
  *                 | material | "no_shadow" | "no_image" | "no_reflection"
  *                 | "double_illuminate" | "hollow" [bool] | "inverse"
  *                 | "split_union" float | clipped_by | bounded_by ; */
@@ -159,6 +159,12 @@ bool parse_object_modifier(Parse *p, Object *o)
 		tok_next(p);
 		Texture *tx = own_top_texture(p, o);
 		tx->finish = parse_finish(p, tx->finish);
+		return true;
+	}
+	case KW_NORMAL: {
+		PTok kw = tok_next(p);
+		Texture *tx = own_top_texture(p, o);
+		parse_texture_normal(p, tx, &kw);
 		return true;
 	}
 	case KW_INTERIOR:

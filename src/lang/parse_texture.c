@@ -204,17 +204,29 @@ static void push_top(Parse *p, TextureStack *ts, Texture *t)
 }
 
 /* texture = "texture" texture_body ;
- * texture_body = "{" [ IDENT ] { "pigment" pigment_body | "finish" finish_body | transform_item } "}" ;
+ * texture_body = "{" [ IDENT ] { "pigment" pigment_body | "normal" normal_body | "finish" finish_body
+ *              | "no_bump_scale" [bool] | transform_item } "}" ;
  * The parsed layer goes on top of *layered (a layered identifier pushes
  * all of its layers). */
-/* A layer whose pigment is about to be transformed in place: a copy of it
- * with a copy of its pigment (the shared ones stay as they were). */
+/* A layer whose pigment and normal are about to be transformed in place: a
+ * copy of it with copies of them (the shared ones stay as they were). */
 static Texture *own_pigment(Parse *p, const Texture *tx)
 {
 	Texture *c = parse_texture_copy(p, tx);
 	if (c->pigment)
 		c->pigment = parse_pigment_copy(p, c->pigment);
+	if (c->normal)
+		c->normal = parse_normal_copy(p, c->normal);
 	return c;
+}
+
+void parse_texture_normal(Parse *p, Texture *tx, const PTok *kw)
+{
+	const Normal *base = tx->normal ? tx->normal : p->scene->default_texture->normal;
+	Normal *n = parse_normal(p, base);
+	if (n->pat.kind == PAT_SOLID)
+		diag_error(kw->t.loc, "no normal type given (a normal needs a pattern)");
+	tx->normal = n;
 }
 
 /* The words that begin a pattern in a pigment (supported or not). */
@@ -258,9 +270,14 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 			if (tx->pigment)
 				tx->pigment = parse_pigment_copy(p, tx->pigment);
 			pigment_transform(p->scene, tx->pigment, &xf);
+			if (tx->normal) {
+				tx->normal = parse_normal_copy(p, tx->normal);
+				normal_transform(p->scene, tx->normal, &xf);
+			}
 			for (int i = 0; i < ident_layers.nlayers; i++) {
 				ident_layers.layers[i] = own_pigment(p, ident_layers.layers[i]);
 				pigment_transform(p->scene, ident_layers.layers[i]->pigment, &xf);
+				normal_transform(p->scene, ident_layers.layers[i]->normal, &xf);
 			}
 			continue;
 		}
@@ -278,6 +295,21 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 				tx = parse_texture_copy(p, shared);
 			tx->finish = parse_finish(p, tx->finish);
 			break;
+		case KW_NORMAL:
+			if (!tx)
+				tx = parse_texture_copy(p, shared);
+			parse_texture_normal(p, tx, &k);
+			break;
+		case KW_NO_BUMP_SCALE: {
+			if (!tx)
+				tx = parse_texture_copy(p, shared);
+			bool on = parse_flag_value(p);
+			if (tx->normal) {
+				tx->normal = parse_normal_copy(p, tx->normal);
+				tx->normal->no_bump_scale = on;
+			}
+			break;
+		}
 		default:
 			if (is_pattern(k.t.code)) {
 				/* texture { gradient x texture_map {...} }, checker
@@ -316,6 +348,7 @@ void parse_material(Parse *p, Material *m)
 			for (int i = 0; i < m->tex.nlayers; i++) {
 				l[i] = own_pigment(p, m->tex.layers[i]);
 				pigment_transform(p->scene, l[i]->pigment, &xf);
+				normal_transform(p->scene, l[i]->normal, &xf);
 			}
 			m->tex.layers = l;
 			continue;

@@ -668,6 +668,11 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			out->kind = VAL_FINISH;
 			out->ptr = parse_finish(p, NULL);
 			return;
+		case KW_NORMAL:
+			tok_next(p);
+			out->kind = VAL_NORMAL;
+			out->ptr = parse_normal(p, NULL);
+			return;
 		case KW_INTERIOR:
 			tok_next(p);
 			out->kind = VAL_INTERIOR;
@@ -787,7 +792,7 @@ static void parse_rvalue_now(Parse *p, Value *out)
 	expr_add(p, out);
 }
 
-/* rvalue = object_item | light_source | camera | fog | sky_sphere | pigment | finish | interior
+/* rvalue = object_item | light_source | camera | fog | sky_sphere | pigment | finish | normal | interior
  *        | texture { texture } | material | colour_map | transform | array
  *        | expression ;
  * A value built with something snell lacks is kept unevaluated (lazy). */
@@ -838,7 +843,7 @@ void parse_rvalue(Parse *p, Value *out)
 	out->ptr = lz;
 }
 
-/* default = "#default" "{" { texture | pigment | finish } "}" ; */
+/* default = "#default" "{" { texture | pigment | finish | normal } "}" ; */
 void parse_default(Parse *p)
 {
 	PTok kw = {p->prev, NULL};
@@ -850,6 +855,7 @@ void parse_default(Parse *p)
 		switch (k.t.code) {
 		case KW_PIGMENT: dt->pigment = parse_pigment(p, dt->pigment); break;
 		case KW_FINISH: dt->finish = parse_finish(p, dt->finish); break;
+		case KW_NORMAL: dt->normal = parse_normal(p, dt->normal); break;
 		case KW_TEXTURE: {
 			TextureStack ts = {0};
 			parse_texture(p, dt, &ts);

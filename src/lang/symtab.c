@@ -123,6 +123,7 @@ const char *val_kind_name(ValKind k)
 	case VAL_CAMERA: return "camera";
 	case VAL_PIGMENT: return "pigment";
 	case VAL_FINISH: return "finish";
+	case VAL_NORMAL: return "normal";
 	case VAL_TEXTURE: return "texture";
 	case VAL_INTERIOR: return "interior";
 	case VAL_MATERIAL: return "material";

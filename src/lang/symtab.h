@@ -20,6 +20,7 @@ typedef enum {
 	VAL_CAMERA,
 	VAL_PIGMENT,
 	VAL_FINISH,
+	VAL_NORMAL,
 	VAL_TEXTURE,      /* a whole (possibly layered) stack */
 	VAL_INTERIOR,
 	VAL_MATERIAL,

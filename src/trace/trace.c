@@ -44,6 +44,7 @@
 #include "geometry/bvh.h"
 #include "geometry/shapes.h"
 #include "appearance/pigment.h"
+#include "appearance/normal.h"
 #include "trace/shade.h"
 #include "trace/atmosphere.h"
 
@@ -108,7 +109,7 @@ struct Tracer {
 	int mtl;
 	double adc;
 	bool legacy;                    /* language version < 3.7 */
-	bool q_reflect, q_refract, q_shadow, q_area, q_ambient_only;
+	bool q_reflect, q_refract, q_shadow, q_area, q_ambient_only, q_normal;
 	bool all_opaque;                /* shadow rays may stop at any blocker */
 	bool any_caster;                /* some object casts shadows */
 	ObjInfo *info;
@@ -263,6 +264,8 @@ static void analyse(Tracer *t)
 		}
 		for (int k = 0; k < oi->tex->nlayers; k++) {
 			const Finish *f = oi->tex->layers[k]->finish;
+			if (oi->tex->layers[k]->normal)
+				fx |= FX_NORMALS;
 			if (f && shade_finish_reflects(f)) {
 				fx |= FX_REFLECTION;
 				if (f->refl_fresnel)
@@ -297,6 +300,8 @@ static void analyse(Tracer *t)
 		fx &= ~(unsigned)(FX_REFLECTION | FX_FRESNEL);
 	if (!t->q_refract)
 		fx &= ~(unsigned)(FX_REFRACTION | FX_TRANSMISSION);
+	if (!t->q_normal)
+		fx &= ~(unsigned)FX_NORMALS;
 	t->effects = fx;
 }
 
@@ -318,6 +323,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	t->q_area = q >= 5;
 	t->q_shadow = q >= 4;
 	t->q_ambient_only = q <= 1;
+	t->q_normal = q >= 8;
 	int mtl = s->settings.max_trace_level;
 	t->mtl = mtl < 1 ? 1 : mtl > 256 ? 256 : mtl;
 	t->adc = s->settings.adc_bailout;
@@ -555,17 +561,26 @@ static const TextureStack *hit_stack(const Hit *h)
 }
 
 /* How much light one transparent blocker lets through (ComputeShadowTexture). */
-static RGB blocker_filter(const Hit *h, Vec3 dir, const InteriorList *ins)
+static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorList *ins)
 {
 	const TextureStack *ts = hit_stack(h);
 	const Interior *in = h->info->interior;
 	RGB f = rgb(1, 1, 1);
 	Vec3 n = object_normal(&h->is);
+	if (v3dot(n, dir) > 0)
+		n = v3neg(n);           /* facing the shadow ray, as POV-Ray has it */
 	for (int k = 0; k < ts->nlayers; k++) {
-		Colour c = pigment_eval(ts->layers[k]->pigment, h->p);
-		f = rgb_mul(f, rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
-		if (in->caustics != 0)
-			f = rgb_scale(f, 1 + pow(fabs(v3dot(n, dir)), in->caustics));
+		const Texture *tx = ts->layers[k];
+		Colour pc = pigment_eval(tx->pigment, h->p);
+		f = rgb_mul(f, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
+		if (in->caustics != 0) {
+			Vec3 ln = n;
+			if (tx->normal && c->t->q_normal) {
+				ln = normal_perturb(tx->normal, n, h->p);
+				c->st->normal_perturbs++;
+			}
+			f = rgb_scale(f, 1 + pow(fabs(v3dot(ln, dir)), in->caustics));
+		}
 	}
 	if (ins_find(ins, h->info->ikey) >= 0 && in->fade_power > 0 &&
 	    fabs(in->fade_distance) > EPSILON)
@@ -628,7 +643,7 @@ static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RG
 		if (!find_nearest(t, &r, 0, depth * (1 - 1e-9), F_NO_SHADOW, &h, c->st))
 			break;
 		c->st->shadow_hits++;
-		col = h.info->opaque ? rgb(0, 0, 0) : rgb_mul(col, blocker_filter(&h, dir, &ins));
+		col = h.info->opaque ? rgb(0, 0, 0) : rgb_mul(col, blocker_filter(c, &h, dir, &ins));
 		if (is_dark(col) && h.info->shadow_stop)
 			return rgb(0, 0, 0);
 		int at = ins_find(&ins, h.info->ikey);
@@ -868,7 +883,7 @@ static double fresnel_ior(const InteriorList *ins, const ObjInfo *oi)
 
 /* Transmitted or refracted ray (ComputeRefraction); returns true on total
  * internal reflection, with the mirror colour in *out. */
-static bool refract_ray(Surface *sf, Vec3 N, double weight, bool alpha_bg, Colour *out)
+static bool refract_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight, bool alpha_bg, Colour *out)
 {
 	const ObjInfo *oi = sf->h->info;
 	const InteriorList *ins = sf->ins;
@@ -906,7 +921,7 @@ static bool refract_ray(Surface *sf, Vec3 N, double weight, bool alpha_bg, Colou
 	double k = 1 + eta * eta * (cn * cn - 1);
 	if (k < 0) {
 		sf->c->st->total_internal++;
-		*out = reflect_ray(sf, N, N, weight);
+		*out = reflect_ray(sf, N, rawN, weight);
 		return true;
 	}
 	Vec3 T = v3norm(v3add(v3scale(D, eta), v3scale(ln, eta * cn - sqrt(k))));
@@ -919,7 +934,7 @@ static bool refract_ray(Surface *sf, Vec3 N, double weight, bool alpha_bg, Colou
 
 /* What a layer leaves for the reflection pass: ray weight, reflectivity,
  * 1/exponent. */
-typedef struct { double w; RGB r; double ex; } LayerRefl;
+typedef struct { double w; RGB r; double ex; Vec3 n; } LayerRefl;
 
 /* ComputeLightedTexture: all layers, then transmission, then reflections. */
 static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
@@ -946,16 +961,25 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 	double trans = 1;
 	LayerRefl rx[MAX_LAYERS];
 	int nrx = 0, layer = 0;
+	Vec3 topN = N;
 	for (; layer < ts->nlayers && trans > t->adc; layer++) {
 		const Texture *tx = ts->layers[layer];
 		const Finish *f = tx->finish ? tx->finish : t->scene->default_texture->finish;
+		/* the layer's own normal: bent by its normal block (Perturb_Normal) */
+		Vec3 LN = N;
+		if (tx->normal && t->q_normal) {
+			LN = normal_perturb(tx->normal, N, h->p);
+			c->st->normal_perturbs++;
+		}
+		if (layer == 0)
+			topN = LN;
 		Colour pc = pigment_eval(tx->pigment, h->p);
 		RGB pig = rgb_of(pc);
 		if (t->q_ambient_only) {
 			res = (Colour){pc.r, pc.g, pc.b, 0, 0};
 		} else {
 			double w = weight * trans;
-			double cos_i = -v3dot(sf.D, N);
+			double cos_i = -v3dot(sf.D, LN);
 			RGB R = rgb(0, 0, 0);
 			if ((t->effects & FX_REFLECTION) && shade_finish_reflects(f)) {
 				double rel = f->refl_fresnel ? fresnel_ior(ins, h->info) : 1;
@@ -967,7 +991,7 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 				}
 			}
 			if (nrx < MAX_LAYERS)
-				rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv};
+				rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN};
 			double att = t->legacy ? 1 - (pc.f * rgb_max(pig) + pc.t) : 1 - pc.f - pc.t;
 			RGB amb = rgb_scale(rgb_mul(pig, rgb_mul(f->ambient, g->ambient_light)), att);
 			RGB emi = rgb_scale(rgb_mul(pig, f->emission), att);
@@ -981,7 +1005,7 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 				fputc('\n', log);
 			}
 			if (f->diffuse != 0 || f->diffuse_back != 0 || f->specular != 0 || f->phong != 0)
-				tmp = rgb_add(tmp, lights(&sf, f, N, pig, att));
+				tmp = rgb_add(tmp, lights(&sf, f, LN, pig, att));
 			tmp = rgb_mul(tmp, fil);
 			res.r += tmp.r;
 			res.g += tmp.g;
@@ -999,7 +1023,7 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 	if (trans > t->adc && t->q_refract) {
 		double w1 = maxd(fabs(fil.r), maxd(fabs(fil.g), fabs(fil.b)));
 		Colour T;
-		tir = refract_ray(&sf, N, weight * w1, alpha_bg, &T);
+		tir = refract_ray(&sf, topN, N, weight * w1, alpha_bg, &T);
 		RGB A = rgb(1, 1, 1);
 		const Interior *in = h->info->interior;
 		if (ins_find(ins, h->info->ikey) >= 0 && fabs(in->fade_distance) > EPSILON)
@@ -1021,14 +1045,17 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 		}
 	}
 
-	/* with unperturbed normals every layer shares the top normal, so total
-	 * internal reflection replaces all layer reflections */
-	if (t->q_reflect && !tir) {
+	/* total internal reflection (about the top layer's normal) replaces the
+	 * reflections of every layer that shares that normal */
+	if (t->q_reflect) {
 		for (int i = 0; i < nrx; i++) {
 			RGB R = rx[i].r;
+			if (tir && fabs(topN.x - rx[i].n.x) <= EPSILON && fabs(topN.y - rx[i].n.y) <= EPSILON &&
+			    fabs(topN.z - rx[i].n.z) <= EPSILON)
+				continue;
 			if (R.r == 0 && R.g == 0 && R.b == 0)
 				continue;
-			Colour m = reflect_ray(&sf, N, N, rx[i].w);
+			Colour m = reflect_ray(&sf, rx[i].n, N, rx[i].w);
 			RGB add;
 			if (rx[i].ex != 1)
 				add = rgb(R.r * pow(maxd(m.r, 0), rx[i].ex), R.g * pow(maxd(m.g, 0), rx[i].ex),

@@ -25,7 +25,7 @@ import sys
 import tempfile
 
 COUNTS = ("pixels", "samples", "camera_rays", "shadow_rays", "reflected_rays",
-          "refracted_rays", "transmitted_rays", "rays", "function_evals")
+          "refracted_rays", "transmitted_rays", "rays", "function_evals", "normal_perturbs")
 
 
 def directives(path):
