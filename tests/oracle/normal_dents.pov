@@ -1,0 +1,9 @@
+// Tests: normal { dents }: the vector noise weighted by the cube of the solid noise, amount given with and without a comma.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0.3, 1.2, -4.1> look_at <0, 0.1, 0> angle 50 }
+light_source { <-5.3, 8.1, -6.7> rgb 1 }
+light_source { <6.1, 3.3, -2.9> rgb 0.4 }
+plane { y, -1.01 pigment { rgb <0.8, 0.7, 0.6> } normal { dents 0.8 scale 0.31 } }
+sphere { <-0.9, 0.02, 0.1>, 0.95 pigment { rgb <0.9, 0.3, 0.2> } finish { phong 0.6 specular 0.3 } normal { dents 1.3 scale 0.17 } }
+sphere { <1.05, 0.02, 0.3>, 0.9 pigment { rgb <0.2, 0.5, 0.9> } finish { phong 0.8 } normal { dents, 2 scale <0.2,0.4,0.3> rotate 20*y } }

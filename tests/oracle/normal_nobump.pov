@@ -1,0 +1,9 @@
+// Tests: no_bump_scale: the normal is moved into pattern space without normalising, so scaled bumps grow.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0.3, 1.2, -4.1> look_at <0, 0.1, 0> angle 50 }
+light_source { <-5.3, 8.1, -6.7> rgb 1 }
+light_source { <6.1, 3.3, -2.9> rgb 0.4 }
+plane { y, -1.01 pigment { rgb <0.8, 0.7, 0.6> } normal { bumps 0.6 scale 0.37 no_bump_scale } }
+sphere { <-0.9, 0.02, 0.1>, 0.95 pigment { rgb <0.9, 0.3, 0.2> } finish { phong 0.6 specular 0.3 } normal { bumps 0.8 scale 0.21 no_bump_scale } }
+sphere { <1.05, 0.02, 0.3>, 0.9 pigment { rgb <0.2, 0.5, 0.9> } finish { phong 0.8 } normal { wrinkles 0.4 scale <0.3,0.1,0.2> no_bump_scale } }
