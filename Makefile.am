@@ -116,6 +116,7 @@ CNT_LOG_COMPILER = python3 $(top_srcdir)/tests/counts/driver.py
 AM_CNT_LOG_FLAGS = $(top_builddir)/src/snell
 COUNT_TESTS = \
 	tests/counts/base.cnt tests/counts/shadowless.cnt \
+	tests/counts/normals.cnt tests/counts/dead-normals.cnt \
 	tests/counts/reflection.cnt tests/counts/refraction.cnt \
 	tests/counts/transmission.cnt tests/counts/area-light.cnt \
 	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
@@ -139,6 +140,9 @@ ERROR_TESTS = \
 	tests/errors/write-to-read.err tests/errors/fopen-mode.err \
 	tests/errors/text-font-missing.err tests/errors/text-font-not-ttf.err tests/errors/text-ttf-or-internal.err \
 	tests/errors/extent-not-object.err \
+	tests/errors/normal-notype.err tests/errors/normal-bumpsize.err tests/errors/normal-slopechecker.err \
+	tests/errors/normal-cmapnormal.err tests/errors/normal-commaafter.err tests/errors/normal-avgnomap.err \
+	tests/errors/normal-coordsbumps.err tests/errors/normal-imagenormal.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \

@@ -619,6 +619,9 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 			break;
 		case KW_QUICK_COLOR:
 		case KW_QUICK_COLOUR: expr_colour(p); break;
+		case KW_BUMP_SIZE: case KW_ACCURACY: case KW_FACETS: case KW_SLOPE_MAP: case KW_NORMAL_MAP:
+		case KW_NO_BUMP_SCALE: case KW_COORDS:
+			diag_error(k.t.loc, "`%s` can only be used in a normal", kw_name(k.t.code));
 		default:
 			if (!pattern_modifier(p, own, &k))
 				parse_block_error(p, kw, &k);
@@ -770,13 +773,13 @@ static void normal_amount(Parse *p, Normal *n)
 
 /* normal = "normal" normal_body ;
  * normal_body = "{" normal_items "}" ;
- * normal_items = [ IDENT ] { normal_pattern [ [","] float ] | normal_modifier } ;
- * normal_pattern = pattern (but `image_map`) | "facets" | "checker" normal_list
- *         | "hexagon" normal_list | "brick" normal_list | "square" normal_list
- *         | "triangular" normal_list | "cubic" normal_list ;
- * normal_modifier = "bump_size" float | "accuracy" float | "no_bump_scale" [bool]
- *         | normal_map | slope_map | "coords" float | "size" float | "metric" vector
- *         | pattern modifiers of a pigment but colour_map, pigment_map, quick_color ; */
+ * normal_items = [ IDENT [ [","] float ] ] { normal_pattern [ [","] float ] | normal_modifier } ;
+ * normal_pattern = pattern | "facets" | "checker" normal_list | "hexagon" normal_list
+ *         | "brick" normal_list | "square" normal_list | "triangular" normal_list
+ *         | "cubic" normal_list ;
+ * normal_modifier = "bump_size" float | "accuracy" float | "no_bump_scale" [ float ]
+ *         | normal_map | slope_map | "coords" float | "size" float | pigment_modifier ;
+ * (image_map, colour_map, pigment_map and quick_color are errors in a normal) */
 Normal *parse_normal(Parse *p, const Normal *base)
 {
 	PTok kw = block_kw(p);
