@@ -65,6 +65,8 @@ Interior *parse_interior(Parse *p, const Interior *base);
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered);
 void parse_material(Parse *p, Material *m);
 ColourMap *parse_colour_map(Parse *p);
+/* After `pigment_map`: its entries (average: the values may be left out). */
+ColourMap *parse_pigment_map(Parse *p, bool average);
 /* After `image_map`: the block, making pg an image map (parse_image.c). */
 void parse_image_map(Parse *p, Pigment *pg);
 Pigment *parse_pigment_copy(Parse *p, const Pigment *src);

@@ -99,12 +99,19 @@ ColourMap *parse_colour_map(Parse *p)
 	return m;
 }
 
-/* pigment_map = "pigment_map" "{" { "[" float [","] pigment_body "]" } "}" ;
+/* pigment_map = "pigment_map" "{" ( IDENT | { "[" float [","] pigment_body "]" } ) "}" ;
  * (for `average` the value may be left out and is 1) */
-static void parse_pigment_map(Parse *p, Pigment *pg)
+ColourMap *parse_pigment_map(Parse *p, bool average)
 {
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
+	ColourMap *m = arena_alloc(&p->scene->arena, sizeof *m);
+	Value *id = parse_leading_ident(p, VAL_PIGMENT_MAP, "a pigment_map identifier or '['");
+	if (id) {
+		*m = *(ColourMap *)id->ptr;
+		parse_close_block(p, &kw);
+		return m;
+	}
 	MapEntry *e = arena_alloc(&p->scene->arena, MAX_MAP * sizeof *e);
 	int n = 0;
 	while (parse_at_punct(p, '[')) {
@@ -112,7 +119,7 @@ static void parse_pigment_map(Parse *p, Pigment *pg)
 		if (n >= MAX_MAP)
 			diag_error(open.t.loc, "a pigment_map has at most 256 entries");
 		double v = 1.0;
-		if (pg->kind != PAT_AVERAGE || parse_at_float(p)) {
+		if (!average || parse_at_float(p)) {
 			v = expr_float(p);
 			parse_optional_comma(p);
 		}
@@ -122,8 +129,9 @@ static void parse_pigment_map(Parse *p, Pigment *pg)
 	parse_close_block(p, &kw);
 	if (n == 0)
 		diag_error(kw.t.loc, "a pigment_map needs at least one entry");
-	pg->map = e;
-	pg->nmap = n;
+	m->e = e;
+	m->n = n;
+	return m;
 }
 
 static bool starts_list_item(Parse *p)
@@ -615,8 +623,12 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 		case KW_PIGMENT_MAP:
 			if (is_list(pk))
 				diag_error(k.t.loc, "a pigment_map cannot be used with this pattern");
-			parse_pigment_map(p, own);
+		{
+			ColourMap *m = parse_pigment_map(p, pk == PAT_AVERAGE);
+			own->map = m->e;
+			own->nmap = m->n;
 			break;
+		}
 		case KW_QUICK_COLOR:
 		case KW_QUICK_COLOUR: expr_colour(p); break;
 		case KW_BUMP_SIZE: case KW_ACCURACY: case KW_FACETS: case KW_SLOPE_MAP: case KW_NORMAL_MAP:

@@ -699,9 +699,10 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			return;
 		}
 		case KW_PIGMENT_MAP:
-			/* taken inside a pigment, not yet as a value of its own:
-			 * the declaration stays lazy and a use of it is named */
-			parse_unsupported_as(p, &t->t, KW_PIGMENT_MAP, "a declared pigment_map");
+			tok_next(p);
+			out->kind = VAL_PIGMENT_MAP;
+			out->ptr = parse_pigment_map(p, false);
+			return;
 		case KW_COLOR_MAP:
 		case KW_COLOUR_MAP:
 			tok_next(p);
@@ -793,7 +794,7 @@ static void parse_rvalue_now(Parse *p, Value *out)
 }
 
 /* rvalue = object_item | light_source | camera | fog | sky_sphere | pigment | finish | normal | interior
- *        | texture { texture } | material | colour_map | transform | array
+ *        | texture { texture } | material | colour_map | pigment_map | transform | array
  *        | expression ;
  * A value built with something snell lacks is kept unevaluated (lazy). */
 void parse_rvalue(Parse *p, Value *out)

@@ -129,6 +129,7 @@ const char *val_kind_name(ValKind k)
 	case VAL_MATERIAL: return "material";
 	case VAL_TRANSFORM: return "transform";
 	case VAL_COLOUR_MAP: return "colour_map";
+	case VAL_PIGMENT_MAP: return "pigment_map";
 	case VAL_ARRAY: return "array";
 	case VAL_MACRO: return "macro";
 	case VAL_FUNCTION: return "function";

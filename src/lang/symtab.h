@@ -26,6 +26,7 @@ typedef enum {
 	VAL_MATERIAL,
 	VAL_TRANSFORM,
 	VAL_COLOUR_MAP,
+	VAL_PIGMENT_MAP,  /* ptr: a ColourMap whose entries are pigments */
 	VAL_ARRAY,
 	VAL_MACRO,
 	VAL_FUNCTION,     /* ptr: a compiled FnProg (geometry/function.h) */

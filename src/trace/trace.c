@@ -567,8 +567,6 @@ static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorLi
 	const Interior *in = h->info->interior;
 	RGB f = rgb(1, 1, 1);
 	Vec3 n = object_normal(&h->is);
-	if (v3dot(n, dir) > 0)
-		n = v3neg(n);           /* facing the shadow ray, as POV-Ray has it */
 	for (int k = 0; k < ts->nlayers; k++) {
 		const Texture *tx = ts->layers[k];
 		Colour pc = pigment_eval(tx->pigment, h->p);
@@ -576,7 +574,8 @@ static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorLi
 		if (in->caustics != 0) {
 			Vec3 ln = n;
 			if (tx->normal && c->t->q_normal) {
-				ln = normal_perturb(tx->normal, n, h->p);
+				/* bent from the normal facing the shadow ray, as POV-Ray has it */
+				ln = normal_perturb(tx->normal, v3dot(n, dir) > 0 ? v3neg(n) : n, h->p);
 				c->st->normal_perturbs++;
 			}
 			f = rgb_scale(f, 1 + pow(fabs(v3dot(ln, dir)), in->caustics));
