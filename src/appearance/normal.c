@@ -39,7 +39,7 @@ static const Vec3 pyramid[4] = {
 };
 
 /* into pattern space: each transform warp, outermost first, as a normal */
-static Vec3 warp_normal(const Pigment *p, Vec3 n, bool keep_scale)
+Vec3 normal_warp_into(const Pigment *p, Vec3 n, bool keep_scale)
 {
 	if (!keep_scale)
 		n = v3norm(n);
@@ -52,7 +52,7 @@ static Vec3 warp_normal(const Pigment *p, Vec3 n, bool keep_scale)
 }
 
 /* and back, innermost first */
-static Vec3 unwarp_normal(const Pigment *p, Vec3 n, bool keep_scale)
+Vec3 normal_warp_back(const Pigment *p, Vec3 n, bool keep_scale)
 {
 	if (!keep_scale)
 		n = v3norm(n);
@@ -260,7 +260,7 @@ static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp)
 		double v = pattern_eval(p, tp);
 		const NormalEntry *prev, *cur;
 		search(n->map, n->nmap, v, &prev, &cur);
-		N = warp_normal(p, N, keep);
+		N = normal_warp_into(p, N, keep);
 		Vec3 P1 = N;
 		N = perturb(cur->normal, N, tp);
 		if (prev != cur) {
@@ -268,10 +268,10 @@ static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp)
 			double f = (v - prev->value) / (cur->value - prev->value), g = 1.0 - f;
 			N = v3(g * P1.x + f * N.x, g * P1.y + f * N.y, g * P1.z + f * N.z);
 		}
-		N = unwarp_normal(p, N, keep);
+		N = normal_warp_back(p, N, keep);
 		return v3norm(N);
 	}
-	N = warp_normal(p, N, keep);
+	N = normal_warp_into(p, N, keep);
 	Vec3 tp = pattern_warp(p, wp);
 	if (own_function(p->kind)) {
 		switch (p->kind) {
@@ -299,7 +299,7 @@ static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp)
 			N = add_scaled(N, v * amount, pyramid[i]);
 		}
 	}
-	return unwarp_normal(p, N, keep);
+	return normal_warp_back(p, N, keep);
 }
 
 Vec3 normal_perturb(const Normal *n, Vec3 N, Vec3 wp)

@@ -9,4 +9,11 @@
  * layer. A NULL n returns N. */
 Vec3 normal_perturb(const Normal *n, Vec3 N, Vec3 wp);
 
+/* A normal into the pattern space of p (through the transforms among its
+ * warps, outermost first, as POV-Ray's Warp_Normal) and back (UnWarp_Normal);
+ * normalised before and after unless keep_scale. Patterned textures move
+ * their entries' normals with these. */
+Vec3 normal_warp_into(const Pigment *p, Vec3 n, bool keep_scale);
+Vec3 normal_warp_back(const Pigment *p, Vec3 n, bool keep_scale);
+
 #endif

@@ -400,6 +400,10 @@ static void mesh_transform(Scene *s, Object *o, const Transform *t)
 					tx->normal = arena_dup(&s->arena, tx->normal, sizeof *tx->normal);
 					normal_transform(s, tx->normal, t);
 				}
+				if (tx->pattern) {
+					tx->pattern = arena_dup(&s->arena, tx->pattern, sizeof *tx->pattern);
+					pigment_transform(s, tx->pattern, t);
+				}
 				ts->layers[k] = tx;
 			}
 		}

@@ -267,6 +267,12 @@ static void stack_transform(Scene *s, TextureStack *ts, const Transform *t)
 			c->normal = arena_dup(&s->arena, c->normal, sizeof *c->normal);
 			normal_transform(s, c->normal, t);
 		}
+		if (c->pattern) {
+			/* a patterned texture moves its pattern only: the entries
+			 * see the point the pattern makes (Transform_Textures) */
+			c->pattern = arena_dup(&s->arena, c->pattern, sizeof *c->pattern);
+			pigment_transform(s, c->pattern, t);
+		}
 		layers[i] = c;
 	}
 	ts->layers = layers;

@@ -144,10 +144,25 @@ typedef struct Finish {
 	bool conserve_energy;
 } Finish;
 
+struct TextureStack;
+
+/* One entry of a texture_map, or of a list pattern's textures. */
+typedef struct TexMapEntry {
+	double value;
+	const struct TextureStack *tex;
+} TexMapEntry;
+
 typedef struct Texture {
 	Pigment *pigment;
 	Finish *finish;
 	Normal *normal;                /* NULL: the surface normal as it is */
+	/* A patterned texture (texture_map, list pattern, average) has a
+	 * pattern and entries instead of a pigment, normal and finish: the
+	 * entries' textures are shaded at the point the pattern's warps make
+	 * and their colours blended. */
+	Pigment *pattern;              /* NULL: a plain texture */
+	const TexMapEntry *tmap;
+	int ntmap;
 } Texture;
 
 /* Layered textures: layers[0] is the top layer (the last one written). */

@@ -439,7 +439,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"text", true},
 	{"texture", true},
 	{"texture_list", false},
-	{"texture_map", false},
+	{"texture_map", true},
 	{"tga", true},
 	{"thickness", false},
 	{"threshold", true},

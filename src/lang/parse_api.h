@@ -60,11 +60,20 @@ Normal *parse_normal(Parse *p, const Normal *base);
 /* After `normal` in a texture or object (kw): tx's normal, modified or new;
  * a normal without a pattern is an error here, where it is used. */
 void parse_texture_normal(Parse *p, Texture *tx, const PTok *kw);
+/* POV-Ray's Link_Textures rule: nothing is layered over a patterned
+ * texture, and a patterned texture over nothing else (error at `at`). */
+void parse_check_layering(const TextureStack *below, const TextureStack *above, SrcLoc at);
 Finish *parse_finish(Parse *p, const Finish *base);
 Interior *parse_interior(Parse *p, const Interior *base);
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered);
 void parse_material(Parse *p, Material *m);
 ColourMap *parse_colour_map(Parse *p);
+/* Shared with patterned textures (parse_pattern.c): a pattern keyword and
+ * a pattern modifier (true if k was one, its arguments read into pg), and
+ * the change of a pattern's kind (a list pattern's entries dropped). */
+bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k);
+bool parse_pattern_modifier(Parse *p, Pigment *pg, const PTok *k);
+void parse_set_pattern_kind(Pigment *pg, PatternKind k);
 /* After `pigment_map`: its entries (average: the values may be left out). */
 ColourMap *parse_pigment_map(Parse *p, bool average);
 /* After `image_map`: the block, making pg an image map (parse_image.c). */

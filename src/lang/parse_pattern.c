@@ -306,7 +306,7 @@ static void parse_warp(Parse *p, Pigment *pg)
 	pigment_add_warp(p->scene, pg, &w);
 }
 
-static void set_kind(Pigment *pg, PatternKind k)
+void parse_set_pattern_kind(Pigment *pg, PatternKind k)
 {
 	/* a list pattern's entries are not a map for the next pattern */
 	if (pg->nsub) {
@@ -344,24 +344,24 @@ static void only_with(const PTok *k, bool ok, const char *what)
 }
 
 /* A pattern keyword: true if k was one (its arguments are read). */
-static bool pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
+bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 {
 	switch (k->t.code) {
-	case KW_CHECKER: set_kind(pg, PAT_CHECKER); parse_list(p, pg, 2, checker_def); return true;
-	case KW_HEXAGON: set_kind(pg, PAT_HEXAGON); parse_list(p, pg, 3, hexagon_def); return true;
+	case KW_CHECKER: parse_set_pattern_kind(pg, PAT_CHECKER); parse_list(p, pg, 2, checker_def); return true;
+	case KW_HEXAGON: parse_set_pattern_kind(pg, PAT_HEXAGON); parse_list(p, pg, 3, hexagon_def); return true;
 	case KW_BRICK:
 		if (pg->kind != PAT_BRICK) {
 			pg->brick_size = v3(8, 3, 4.5);
 			pg->mortar = 0.5;
 		}
-		set_kind(pg, PAT_BRICK);
+		parse_set_pattern_kind(pg, PAT_BRICK);
 		parse_list(p, pg, 2, brick_def);
 		return true;
-	case KW_SQUARE: set_kind(pg, PAT_SQUARE); parse_list(p, pg, 4, six_def); return true;
-	case KW_TRIANGULAR: set_kind(pg, PAT_TRIANGULAR); parse_list(p, pg, 6, six_def); return true;
-	case KW_CUBIC: set_kind(pg, PAT_CUBIC); parse_list(p, pg, 6, six_def); return true;
+	case KW_SQUARE: parse_set_pattern_kind(pg, PAT_SQUARE); parse_list(p, pg, 4, six_def); return true;
+	case KW_TRIANGULAR: parse_set_pattern_kind(pg, PAT_TRIANGULAR); parse_list(p, pg, 6, six_def); return true;
+	case KW_CUBIC: parse_set_pattern_kind(pg, PAT_CUBIC); parse_list(p, pg, 6, six_def); return true;
 	case KW_GRADIENT: {
-		set_kind(pg, PAT_GRADIENT);
+		parse_set_pattern_kind(pg, PAT_GRADIENT);
 		Vec3 g = expr_vector(p);
 		if (v3len(g) == 0)
 			diag_error(k->t.loc, "gradient with a zero vector");
@@ -369,59 +369,59 @@ static bool pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		return true;
 	}
 	case KW_AGATE:
-		set_kind(pg, PAT_AGATE);
+		parse_set_pattern_kind(pg, PAT_AGATE);
 		pigment_classic_turb(p->scene, pg);
 		pg->agate_turb = 1;
 		return true;
-	case KW_BOZO: set_kind(pg, PAT_BOZO); return true;
-	case KW_SPOTTED: set_kind(pg, PAT_SPOTTED); return true;
-	case KW_BUMPS: set_kind(pg, PAT_BUMPS); return true;
-	case KW_DENTS: set_kind(pg, PAT_DENTS); return true;
-	case KW_GRANITE: set_kind(pg, PAT_GRANITE); return true;
-	case KW_LEOPARD: set_kind(pg, PAT_LEOPARD); return true;
-	case KW_ONION: set_kind(pg, PAT_ONION); return true;
-	case KW_RADIAL: set_kind(pg, PAT_RADIAL); return true;
-	case KW_CELLS: set_kind(pg, PAT_CELLS); return true;
-	case KW_WAVES: set_kind(pg, PAT_WAVES); return true;
-	case KW_RIPPLES: set_kind(pg, PAT_RIPPLES); return true;
-	case KW_WRINKLES: set_kind(pg, PAT_WRINKLES); return true;
-	case KW_PLANAR: set_kind(pg, PAT_PLANAR); return true;
-	case KW_BOXED: set_kind(pg, PAT_BOXED); return true;
-	case KW_SPHERICAL: set_kind(pg, PAT_SPHERICAL); return true;
-	case KW_CYLINDRICAL: set_kind(pg, PAT_CYLINDRICAL); return true;
-	case KW_AVERAGE: set_kind(pg, PAT_AVERAGE); return true;
+	case KW_BOZO: parse_set_pattern_kind(pg, PAT_BOZO); return true;
+	case KW_SPOTTED: parse_set_pattern_kind(pg, PAT_SPOTTED); return true;
+	case KW_BUMPS: parse_set_pattern_kind(pg, PAT_BUMPS); return true;
+	case KW_DENTS: parse_set_pattern_kind(pg, PAT_DENTS); return true;
+	case KW_GRANITE: parse_set_pattern_kind(pg, PAT_GRANITE); return true;
+	case KW_LEOPARD: parse_set_pattern_kind(pg, PAT_LEOPARD); return true;
+	case KW_ONION: parse_set_pattern_kind(pg, PAT_ONION); return true;
+	case KW_RADIAL: parse_set_pattern_kind(pg, PAT_RADIAL); return true;
+	case KW_CELLS: parse_set_pattern_kind(pg, PAT_CELLS); return true;
+	case KW_WAVES: parse_set_pattern_kind(pg, PAT_WAVES); return true;
+	case KW_RIPPLES: parse_set_pattern_kind(pg, PAT_RIPPLES); return true;
+	case KW_WRINKLES: parse_set_pattern_kind(pg, PAT_WRINKLES); return true;
+	case KW_PLANAR: parse_set_pattern_kind(pg, PAT_PLANAR); return true;
+	case KW_BOXED: parse_set_pattern_kind(pg, PAT_BOXED); return true;
+	case KW_SPHERICAL: parse_set_pattern_kind(pg, PAT_SPHERICAL); return true;
+	case KW_CYLINDRICAL: parse_set_pattern_kind(pg, PAT_CYLINDRICAL); return true;
+	case KW_AVERAGE: parse_set_pattern_kind(pg, PAT_AVERAGE); return true;
 	case KW_IMAGE_MAP:
-		set_kind(pg, PAT_IMAGE_MAP);
+		parse_set_pattern_kind(pg, PAT_IMAGE_MAP);
 		pg->frequency = 0;
 		parse_image_map(p, pg);
 		return true;
-	case KW_MARBLE: set_kind(pg, PAT_MARBLE); pg->wave = WAVE_TRIANGLE; return true;
-	case KW_WOOD: set_kind(pg, PAT_WOOD); pg->wave = WAVE_TRIANGLE; return true;
+	case KW_MARBLE: parse_set_pattern_kind(pg, PAT_MARBLE); pg->wave = WAVE_TRIANGLE; return true;
+	case KW_WOOD: parse_set_pattern_kind(pg, PAT_WOOD); pg->wave = WAVE_TRIANGLE; return true;
 	case KW_SPIRAL1:
 	case KW_SPIRAL2:
-		set_kind(pg, k->t.code == KW_SPIRAL1 ? PAT_SPIRAL1 : PAT_SPIRAL2);
+		parse_set_pattern_kind(pg, k->t.code == KW_SPIRAL1 ? PAT_SPIRAL1 : PAT_SPIRAL2);
 		pg->arms = (short)expr_to_int(expr_float(p));
 		pg->wave = WAVE_TRIANGLE;
 		return true;
 	case KW_QUILTED:
-		set_kind(pg, PAT_QUILTED);
+		parse_set_pattern_kind(pg, PAT_QUILTED);
 		pg->control0 = pg->control1 = 1;
 		pg->frequency = 0;
 		return true;
 	case KW_CRACKLE:
-		set_kind(pg, PAT_CRACKLE);
+		parse_set_pattern_kind(pg, PAT_CRACKLE);
 		pg->crackle_solid = false;
 		pg->crackle_form = v3(-1, 1, 0);
 		pg->crackle_metric = 2;
 		pg->crackle_offset = 0;
 		return true;
 	case KW_MANDEL:
-		set_kind(pg, PAT_MANDEL);
+		parse_set_pattern_kind(pg, PAT_MANDEL);
 		pg->iterations = expr_to_int(expr_float(p));
 		fractal_defaults(pg);
 		return true;
 	case KW_JULIA: {
-		set_kind(pg, PAT_JULIA);
+		parse_set_pattern_kind(pg, PAT_JULIA);
 		Vec3 c = expr_vector(p);
 		pg->julia_x = c.x;
 		pg->julia_y = c.y;
@@ -439,7 +439,7 @@ static bool pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 			diag_error(at, "magnet pattern types are 1 and 2");
 		if (type != 1 || t.t.code != KW_MANDEL)
 			diag_error(at, "`magnet %d %.*s` is not supported yet", type, t.t.len, t.t.text);
-		set_kind(pg, PAT_MAGNET1M);
+		parse_set_pattern_kind(pg, PAT_MAGNET1M);
 		pg->iterations = expr_to_int(expr_float(p));
 		fractal_defaults(pg);
 		pg->fractal_exponent = 0;
@@ -461,7 +461,7 @@ static bool pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 
 /* The modifiers pigments and normals share (Parse_Pattern's): true if k
  * was one, its arguments read into own. */
-static bool pattern_modifier(Parse *p, Pigment *own, const PTok *kp)
+bool parse_pattern_modifier(Parse *p, Pigment *own, const PTok *kp)
 {
 	PTok k = *kp;
 	PatternKind pk = own->kind;
@@ -601,7 +601,7 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 		PTok k = tok_next(p);
 		if (k.t.kind != TK_KEYWORD)
 			parse_block_error(p, kw, &k);
-		if (pattern_keyword(p, OWN(), &k)) {
+		if (parse_pattern_keyword(p, OWN(), &k)) {
 			/* the list patterns and gradient use no noise table */
 			PatternKind nk = pg->kind;
 			if (nk != PAT_CHECKER && nk != PAT_HEXAGON && nk != PAT_BRICK && nk != PAT_SQUARE &&
@@ -635,7 +635,7 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 		case KW_NO_BUMP_SCALE: case KW_COORDS:
 			diag_error(k.t.loc, "`%s` can only be used in a normal", kw_name(k.t.code));
 		default:
-			if (!pattern_modifier(p, own, &k))
+			if (!parse_pattern_modifier(p, own, &k))
 				parse_block_error(p, kw, &k);
 		}
 	}
@@ -745,21 +745,21 @@ static bool normal_pattern(Parse *p, Normal *n, const PTok *k)
 	Pigment *pg = &n->pat;
 	int count = 0;
 	switch (k->t.code) {
-	case KW_CHECKER: count = 2; set_kind(pg, PAT_CHECKER); break;
-	case KW_HEXAGON: count = 3; set_kind(pg, PAT_HEXAGON); break;
-	case KW_SQUARE: count = 4; set_kind(pg, PAT_SQUARE); break;
-	case KW_TRIANGULAR: count = 6; set_kind(pg, PAT_TRIANGULAR); break;
-	case KW_CUBIC: count = 6; set_kind(pg, PAT_CUBIC); break;
+	case KW_CHECKER: count = 2; parse_set_pattern_kind(pg, PAT_CHECKER); break;
+	case KW_HEXAGON: count = 3; parse_set_pattern_kind(pg, PAT_HEXAGON); break;
+	case KW_SQUARE: count = 4; parse_set_pattern_kind(pg, PAT_SQUARE); break;
+	case KW_TRIANGULAR: count = 6; parse_set_pattern_kind(pg, PAT_TRIANGULAR); break;
+	case KW_CUBIC: count = 6; parse_set_pattern_kind(pg, PAT_CUBIC); break;
 	case KW_BRICK:
 		if (pg->kind != PAT_BRICK) {
 			pg->brick_size = v3(8, 3, 4.5);
 			pg->mortar = 0.5;
 		}
 		count = 2;
-		set_kind(pg, PAT_BRICK);
+		parse_set_pattern_kind(pg, PAT_BRICK);
 		break;
 	case KW_FACETS:
-		set_kind(pg, PAT_FACETS);
+		parse_set_pattern_kind(pg, PAT_FACETS);
 		n->facets_size = 0.1;
 		n->facets_coords = 0;
 		n->facets_metric = 2;
@@ -769,7 +769,7 @@ static bool normal_pattern(Parse *p, Normal *n, const PTok *k)
 	case KW_BUMP_MAP:
 		parse_unsupported_as(p, &k->t, KW_BUMP_MAP, "`bump_map`");
 	default:
-		return pattern_keyword(p, pg, k);
+		return parse_pattern_keyword(p, pg, k);
 	}
 	parse_normal_list(p, n, count);
 	return true;
@@ -861,7 +861,7 @@ static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw)
 			if (k.t.code == KW_COLOR_MAP || k.t.code == KW_COLOUR_MAP || k.t.code == KW_PIGMENT_MAP ||
 			    k.t.code == KW_QUICK_COLOR || k.t.code == KW_QUICK_COLOUR)
 				diag_error(k.t.loc, "`%s` can only be used in a pigment", kw_name(k.t.code));
-			if (!pattern_modifier(p, &own->pat, &k))
+			if (!parse_pattern_modifier(p, &own->pat, &k))
 				parse_block_error(p, kw, &k);
 		}
 	}

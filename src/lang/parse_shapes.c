@@ -144,8 +144,9 @@ bool parse_object_modifier(Parse *p, Object *o)
 	switch (pk->t.code) {
 	case KW_TEXTURE: {
 		TextureStack add = {0};
-		tok_next(p);
+		PTok kw = tok_next(p);
 		parse_texture(p, NULL, &add);
+		parse_check_layering(&o->tex, &add, kw.t.loc);
 		push_layers(p, &o->tex, &add);
 		return true;
 	}
@@ -172,11 +173,13 @@ bool parse_object_modifier(Parse *p, Object *o)
 		o->interior = parse_interior(p, o->interior);
 		return true;
 	case KW_MATERIAL: {
-		tok_next(p);
+		PTok mk = tok_next(p);
 		Material m = {{0}, o->interior};
 		parse_material(p, &m);
-		if (m.tex.nlayers)
+		if (m.tex.nlayers) {
+			parse_check_layering(&o->tex, &m.tex, mk.t.loc);
 			push_layers(p, &o->tex, &m.tex);
+		}
 		o->interior = m.interior;
 		return true;
 	}

@@ -203,23 +203,6 @@ static void push_top(Parse *p, TextureStack *ts, Texture *t)
 	ts->nlayers++;
 }
 
-/* texture = "texture" texture_body ;
- * texture_body = "{" [ IDENT ] { "pigment" pigment_body | "normal" normal_body | "finish" finish_body
- *              | "no_bump_scale" [bool] | transform_item } "}" ;
- * The parsed layer goes on top of *layered (a layered identifier pushes
- * all of its layers). */
-/* A layer whose pigment and normal are about to be transformed in place: a
- * copy of it with copies of them (the shared ones stay as they were). */
-static Texture *own_pigment(Parse *p, const Texture *tx)
-{
-	Texture *c = parse_texture_copy(p, tx);
-	if (c->pigment)
-		c->pigment = parse_pigment_copy(p, c->pigment);
-	if (c->normal)
-		c->normal = parse_normal_copy(p, c->normal);
-	return c;
-}
-
 void parse_texture_normal(Parse *p, Texture *tx, const PTok *kw)
 {
 	const Normal *base = tx->normal ? tx->normal : p->scene->default_texture->normal;
@@ -247,10 +230,166 @@ static bool is_pattern(int code)
 	return false;
 }
 
+/* Moves one layer (the caller's own copy) by xf: its pigment and normal,
+ * or a patterned texture's pattern only (its entries see the point it
+ * makes, as POV-Ray's Transform_Textures has it). */
+static void transform_layer(Parse *p, Texture *tx, const Transform *xf)
+{
+	if (tx->pattern) {
+		tx->pattern = parse_pigment_copy(p, tx->pattern);
+		pigment_transform(p->scene, tx->pattern, xf);
+		return;
+	}
+	if (tx->pigment)
+		tx->pigment = parse_pigment_copy(p, tx->pigment);
+	pigment_transform(p->scene, tx->pigment, xf);
+	if (tx->normal) {
+		tx->normal = parse_normal_copy(p, tx->normal);
+		normal_transform(p->scene, tx->normal, xf);
+	}
+}
+
+static const TextureStack *default_stack(Parse *p)
+{
+	TextureStack *ts = arena_alloc(&p->scene->arena, sizeof *ts);
+	push_top(p, ts, p->scene->default_texture);
+	return ts;
+}
+
+static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layered, const PTok *kw);
+
+/* texture_list = [ "texture" texture_body { [","] "texture" texture_body } ] ;
+ * Up to count textures, entries 0 .. count-1; the ones left out are the
+ * default texture. */
+static void parse_texture_list(Parse *p, Texture *tx, int count)
+{
+	TexMapEntry *e = arena_alloc(&p->scene->arena, (size_t)count * sizeof *e);
+	for (int i = 0; i < count; i++)
+		e[i] = (TexMapEntry){i, NULL};
+	int i = 0;
+	for (; i < count && parse_take_kw(p, KW_TEXTURE); i++) {
+		TextureStack *ts = arena_alloc(&p->scene->arena, sizeof *ts);
+		parse_texture(p, NULL, ts);
+		e[i].tex = ts;
+		parse_optional_comma(p);
+	}
+	for (; i < count; i++)
+		e[i].tex = default_stack(p);
+	tx->tmap = e;
+	tx->ntmap = count;
+	tx->pattern->frequency = 0;
+}
+
+/* texture_map = "texture_map" "{" { "[" float [","] texture_items "]" } "}" ;
+ * (for `average` the value may be left out and is 1) */
+static void parse_texture_map(Parse *p, Texture *tx)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	TexMapEntry *e = arena_alloc(&p->scene->arena, 256 * sizeof *e);
+	int n = 0;
+	bool average = tx->pattern->kind == PAT_AVERAGE;
+	while (parse_at_punct(p, '[')) {
+		PTok open = tok_next(p);
+		if (n >= 256)
+			diag_error(open.t.loc, "a texture_map has at most 256 entries");
+		double v = 1.0;
+		if (!average || parse_at_float(p)) {
+			v = (double)(float)expr_float(p);
+			parse_optional_comma(p);
+		}
+		TextureStack *ts = arena_alloc(&p->scene->arena, sizeof *ts);
+		texture_items(p, NULL, ts, &kw);
+		e[n++] = (TexMapEntry){v, ts};
+		parse_expect_punct(p, ']', "to close a texture_map entry");
+	}
+	parse_close_block(p, &kw);
+	if (n == 0)
+		diag_error(kw.t.loc, "a texture_map needs at least one entry");
+	tx->tmap = e;
+	tx->ntmap = n;
+}
+
+/* patterned_texture = texture_pattern { pigment_modifier | texture_map } ;
+ * texture_pattern = pattern | "checker" texture_list | "hexagon" texture_list
+ *         | "brick" texture_list | "square" texture_list | "triangular" texture_list
+ *         | "cubic" texture_list ;
+ * (colour_map, pigment_map and image_map are errors here; a pattern other
+ * than a list needs a texture_map) */
+static Texture *parse_patterned_texture(Parse *p, const PTok *k, const PTok *kw)
+{
+	Texture *tx = arena_alloc(&p->scene->arena, sizeof *tx);
+	tx->pattern = scene_new_pigment(p->scene);
+	Pigment *pg = tx->pattern;
+	int count = 0;
+	switch (k->t.code) {
+	case KW_CHECKER: count = 2; parse_set_pattern_kind(pg, PAT_CHECKER); break;
+	case KW_HEXAGON: count = 3; parse_set_pattern_kind(pg, PAT_HEXAGON); break;
+	case KW_SQUARE: count = 4; parse_set_pattern_kind(pg, PAT_SQUARE); break;
+	case KW_TRIANGULAR: count = 6; parse_set_pattern_kind(pg, PAT_TRIANGULAR); break;
+	case KW_CUBIC: count = 6; parse_set_pattern_kind(pg, PAT_CUBIC); break;
+	case KW_BRICK:
+		pg->brick_size = v3(8, 3, 4.5);
+		pg->mortar = 0.5;
+		count = 2;
+		parse_set_pattern_kind(pg, PAT_BRICK);
+		break;
+	case KW_IMAGE_MAP:
+		diag_error(k->t.loc, "`image_map` can only be used in a pigment");
+	default:
+		if (!parse_pattern_keyword(p, pg, k))
+			parse_block_error(p, kw, k);
+	}
+	p->uses_noise = true;
+	if (count)
+		parse_texture_list(p, tx, count);
+	for (;;) {
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			pigment_transform(p->scene, tx->pattern, &xf);
+			continue;
+		}
+		if (parse_at_punct(p, '}') || parse_at_punct(p, ']'))
+			break;
+		PTok m = tok_next(p);
+		if (m.t.kind != TK_KEYWORD)
+			parse_block_error(p, kw, &m);
+		if (m.t.code == KW_TEXTURE_MAP) {
+			if (count)
+				diag_error(m.t.loc, "a texture_map cannot be used with this pattern");
+			parse_texture_map(p, tx);
+			continue;
+		}
+		if (m.t.code == KW_COLOR_MAP || m.t.code == KW_COLOUR_MAP || m.t.code == KW_PIGMENT_MAP ||
+		    m.t.code == KW_NORMAL_MAP || m.t.code == KW_SLOPE_MAP)
+			diag_error(m.t.loc, "`%s` cannot be used in a patterned texture", kw_name(m.t.code));
+		if (!parse_pattern_modifier(p, pg, &m))
+			parse_block_error(p, kw, &m);
+	}
+	if (!tx->tmap)
+		diag_error(k->t.loc, "a patterned texture needs a texture_map");
+	return tx;
+}
+
+/* texture = "texture" texture_body ;
+ * texture_body = "{" texture_items "}" ; */
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 {
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
+	Texture *t = texture_items(p, base, layered, &kw);
+	parse_close_block(p, &kw);
+	return t;
+}
+
+/* texture_items = [ IDENT ] { "pigment" pigment_body | "normal" normal_body
+ *         | "finish" finish_body | "no_bump_scale" [bool] | transform_item }
+ *         | patterned_texture { transform_item } ;
+ * The parsed layer goes on top of *layered (a layered identifier pushes
+ * all of its layers). */
+static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layered, const PTok *kwp)
+{
+	PTok kw = *kwp;
 	/* shared until an item changes it; then tx is our copy */
 	const Texture *shared = base ? base : p->scene->default_texture;
 	Texture *tx = NULL;
@@ -267,23 +406,21 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 		if (parse_transform_item(p, &xf)) {
 			if (!tx)
 				tx = parse_texture_copy(p, shared);
-			if (tx->pigment)
-				tx->pigment = parse_pigment_copy(p, tx->pigment);
-			pigment_transform(p->scene, tx->pigment, &xf);
-			if (tx->normal) {
-				tx->normal = parse_normal_copy(p, tx->normal);
-				normal_transform(p->scene, tx->normal, &xf);
-			}
+			transform_layer(p, tx, &xf);
 			for (int i = 0; i < ident_layers.nlayers; i++) {
-				ident_layers.layers[i] = own_pigment(p, ident_layers.layers[i]);
-				pigment_transform(p->scene, ident_layers.layers[i]->pigment, &xf);
-				normal_transform(p->scene, ident_layers.layers[i]->normal, &xf);
+				ident_layers.layers[i] = parse_texture_copy(p, ident_layers.layers[i]);
+				transform_layer(p, ident_layers.layers[i], &xf);
 			}
 			continue;
 		}
+		if (parse_at_punct(p, ']'))
+			break;
 		PTok k;
 		if (!parse_block_keyword(p, &kw, &k))
 			break;
+		if ((shared->pattern || (tx && tx->pattern)) &&
+		    (k.t.code == KW_PIGMENT || k.t.code == KW_NORMAL || k.t.code == KW_FINISH))
+			parse_block_error(p, &kw, &k);
 		switch (k.t.code) {
 		case KW_PIGMENT:
 			if (!tx)
@@ -311,24 +448,36 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 			break;
 		}
 		default:
-			if (is_pattern(k.t.code)) {
-				/* texture { gradient x texture_map {...} }, checker
-				 * with two textures, ...: say so, not "expected '}'" */
-				char what[96];
-				snprintf(what, sizeof what, "a patterned texture (`%s` in texture { })", kw_name(k.t.code));
-				parse_unsupported_as(p, &k.t, KW_TEXTURE_MAP, what);
+			if (is_pattern(k.t.code) && !tx && !v) {
+				/* texture { gradient x texture_map {...} }, checker with
+				 * two textures, ...: a patterned texture */
+				tx = parse_patterned_texture(p, &k, &kw);
+				break;
 			}
 			parse_block_error(p, &kw, &k);
 		}
 	}
-	parse_close_block(p, &kw);
 	Texture *result = tx ? tx : (Texture *)shared;
 	if (layered) {
+		TextureStack mine = ident_layers;
+		push_top(p, &mine, result);
+		parse_check_layering(layered, &mine, kw.t.loc);
 		for (int i = ident_layers.nlayers - 1; i >= 0; i--)
 			push_top(p, layered, ident_layers.layers[i]);
 		push_top(p, layered, result);
 	}
 	return result;
+}
+
+void parse_check_layering(const TextureStack *below, const TextureStack *above, SrcLoc at)
+{
+	if (!below->nlayers || !above->nlayers)
+		return;
+	if (below->layers[0]->pattern)
+		diag_error(at, "cannot layer over a patterned texture");
+	for (int i = 0; i < above->nlayers; i++)
+		if (above->layers[i]->pattern)
+			diag_error(at, "cannot layer a patterned texture over another texture");
 }
 
 /* material = "material" material_body ;
@@ -346,9 +495,8 @@ void parse_material(Parse *p, Material *m)
 			/* the layer array may be a declared material's: a new one */
 			Texture **l = arena_alloc(&p->scene->arena, (size_t)(m->tex.nlayers ? m->tex.nlayers : 1) * sizeof *l);
 			for (int i = 0; i < m->tex.nlayers; i++) {
-				l[i] = own_pigment(p, m->tex.layers[i]);
-				pigment_transform(p->scene, l[i]->pigment, &xf);
-				normal_transform(p->scene, l[i]->normal, &xf);
+				l[i] = parse_texture_copy(p, m->tex.layers[i]);
+				transform_layer(p, l[i], &xf);
 			}
 			m->tex.layers = l;
 			continue;

@@ -698,6 +698,9 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			out->ptr = m;
 			return;
 		}
+		case KW_TEXTURE_MAP:
+			/* taken inside a texture, not yet as a value of its own */
+			parse_unsupported_as(p, &t->t, KW_TEXTURE_MAP, "a declared texture_map");
 		case KW_PIGMENT_MAP:
 			tok_next(p);
 			out->kind = VAL_PIGMENT_MAP;

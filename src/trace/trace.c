@@ -45,12 +45,14 @@
 #include "geometry/shapes.h"
 #include "appearance/pigment.h"
 #include "appearance/normal.h"
+#include "appearance/pattern.h"
 #include "trace/shade.h"
 #include "trace/atmosphere.h"
 
 #define EPSILON 1e-10
 #define MAX_INTERIORS 32        /* nesting depth a ray can track */
 #define MAX_LAYERS 32           /* reflective layers remembered per hit */
+#define MAX_TEX_DEPTH 16        /* patterned textures nested in one another */
 #define MAX_LIGHT_CACHE 64      /* lights whose shadow is reused across layers */
 #define MAX_AREA_GRID 1024      /* area-light samples cached per shadow test */
 #define MAX_SHADOW_STEPS 256    /* transparent blockers crossed by one shadow ray */
@@ -166,13 +168,48 @@ static int count_objects(const Object *o)
 	return n;
 }
 
-/* One layer without filter or transmit anywhere hides everything below. */
+/* One layer without filter or transmit anywhere hides everything below;
+ * a patterned texture is opaque when every texture it may pick is. */
 static bool stack_opaque(const TextureStack *ts)
 {
-	for (int i = 0; i < ts->nlayers; i++)
-		if (ts->layers[i] && !pigment_can_transmit(ts->layers[i]->pigment))
+	for (int i = 0; i < ts->nlayers; i++) {
+		const Texture *tx = ts->layers[i];
+		if (!tx)
+			continue;
+		if (tx->pattern) {
+			bool all = true;
+			for (int k = 0; k < tx->ntmap && all; k++)
+				all = stack_opaque(tx->tmap[k].tex);
+			if (all)
+				return true;
+		} else if (!pigment_can_transmit(tx->pigment)) {
 			return true;
+		}
+	}
 	return false;
+}
+
+/* The effects a texture's layers (and a patterned texture's entries) use. */
+static unsigned stack_effects(const TextureStack *ts, int depth)
+{
+	unsigned fx = 0;
+	for (int k = 0; k < ts->nlayers; k++) {
+		const Texture *tx = ts->layers[k];
+		if (tx->pattern) {
+			for (int i = 0; i < tx->ntmap && depth < MAX_TEX_DEPTH; i++)
+				fx |= stack_effects(tx->tmap[i].tex, depth + 1);
+			continue;
+		}
+		if (tx->normal)
+			fx |= FX_NORMALS;
+		const Finish *f = tx->finish;
+		if (f && shade_finish_reflects(f)) {
+			fx |= FX_REFLECTION;
+			if (f->refl_fresnel)
+				fx |= FX_FRESNEL;
+		}
+	}
+	return fx;
 }
 
 static double vmaxabs(Vec3 v)
@@ -262,16 +299,7 @@ static void analyse(Tracer *t)
 			if (fabs(oi->interior->fade_distance) > EPSILON)
 				fx |= FX_FADE;
 		}
-		for (int k = 0; k < oi->tex->nlayers; k++) {
-			const Finish *f = oi->tex->layers[k]->finish;
-			if (oi->tex->layers[k]->normal)
-				fx |= FX_NORMALS;
-			if (f && shade_finish_reflects(f)) {
-				fx |= FX_REFLECTION;
-				if (f->refl_fresnel)
-					fx |= FX_FRESNEL;
-			}
-		}
+		fx |= stack_effects(oi->tex, 0);
 	}
 	bool casting_light = false;
 	for (int i = 0; i < s->nlights; i++) {
@@ -560,27 +588,81 @@ static const TextureStack *hit_stack(const Hit *h)
 	return h->info->tex;
 }
 
-/* How much light one transparent blocker lets through (ComputeShadowTexture). */
-static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorList *ins)
+/* The layer's own normal: N bent by its normal block (Perturb_Normal),
+ * through the patterned textures above it (their transforms move it as
+ * they move the point). */
+static Vec3 layer_normal(const Ctx *c, const Normal *n, Vec3 N, Vec3 tp, const Pigment *const *parents,
+                         int nparents)
 {
-	const TextureStack *ts = hit_stack(h);
+	for (int i = 0; i < nparents; i++)
+		N = normal_warp_into(parents[i], N, false);
+	N = normal_perturb(n, N, tp);
+	for (int i = nparents - 1; i >= 0; i--)
+		N = normal_warp_back(parents[i], N, false);
+	c->st->normal_perturbs++;
+	return N;
+}
+
+static void tmap_search(const TexMapEntry *m, int n, double v, const TexMapEntry **prev,
+                        const TexMapEntry **cur);
+
+/* The filter colour of one texture at tp for a shadow ray
+ * (ComputeShadowTexture); a patterned texture's is the blend of its
+ * entries', as its colour is. */
+static RGB texture_filter(const Ctx *c, const Hit *h, const TextureStack *ts, Vec3 tp, Vec3 n,
+                          Vec3 dir, const Pigment **parents, int np)
+{
+	if (ts->nlayers && ts->layers[0]->pattern) {
+		const Texture *tx = ts->layers[0];
+		const Pigment *pat = tx->pattern;
+		Vec3 tq = pattern_warp(pat, tp);
+		if (np >= MAX_TEX_DEPTH)
+			return texture_filter(c, h, tx->tmap[0].tex, tq, n, dir, parents, np);
+		parents[np] = pat;
+		if (pat->kind == PAT_AVERAGE) {
+			RGB sum = rgb(0, 0, 0);
+			float total = 0;
+			for (int i = 0; i < tx->ntmap; i++) {
+				float w = (float)tx->tmap[i].value;
+				sum = rgb_add(sum, rgb_scale(texture_filter(c, h, tx->tmap[i].tex, tq, n, dir, parents, np + 1), w));
+				total += w;
+			}
+			return rgb_scale(sum, 1.0 / total);
+		}
+		double v = pattern_eval(pat, tq);
+		const TexMapEntry *prev, *cur;
+		tmap_search(tx->tmap, tx->ntmap, v, &prev, &cur);
+		RGB r = texture_filter(c, h, cur->tex, tq, n, dir, parents, np + 1);
+		if (prev != cur) {
+			RGB r2 = texture_filter(c, h, prev->tex, tq, n, dir, parents, np + 1);
+			double f = (v - prev->value) / (cur->value - prev->value);
+			r = rgb_add(rgb_scale(r, f), rgb_scale(r2, 1.0 - f));
+		}
+		return r;
+	}
 	const Interior *in = h->info->interior;
 	RGB f = rgb(1, 1, 1);
-	Vec3 n = object_normal(&h->is);
 	for (int k = 0; k < ts->nlayers; k++) {
 		const Texture *tx = ts->layers[k];
-		Colour pc = pigment_eval(tx->pigment, h->p);
+		Colour pc = pigment_eval(tx->pigment, tp);
 		f = rgb_mul(f, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
 		if (in->caustics != 0) {
 			Vec3 ln = n;
-			if (tx->normal && c->t->q_normal) {
-				/* bent from the normal facing the shadow ray, as POV-Ray has it */
-				ln = normal_perturb(tx->normal, v3dot(n, dir) > 0 ? v3neg(n) : n, h->p);
-				c->st->normal_perturbs++;
-			}
+			/* bent from the normal facing the shadow ray, as POV-Ray has it */
+			if (tx->normal && c->t->q_normal)
+				ln = layer_normal(c, tx->normal, v3dot(n, dir) > 0 ? v3neg(n) : n, tp, parents, np);
 			f = rgb_scale(f, 1 + pow(fabs(v3dot(ln, dir)), in->caustics));
 		}
 	}
+	return f;
+}
+
+/* How much light one transparent blocker lets through (ComputeShadowTexture). */
+static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorList *ins)
+{
+	const Interior *in = h->info->interior;
+	const Pigment *parents[MAX_TEX_DEPTH];
+	RGB f = texture_filter(c, h, hit_stack(h), h->p, object_normal(&h->is), dir, parents, 0);
 	if (ins_find(ins, h->info->ikey) >= 0 && in->fade_power > 0 &&
 	    fabs(in->fade_distance) > EPSILON)
 		f = rgb_mul(f, interior_fade(in, h->is.t));
@@ -779,6 +861,11 @@ typedef struct {
 	unsigned hist;                  /* H_* of the incoming ray */
 	RGB light_col[MAX_LIGHT_CACHE]; /* shadowed light colour, shared by layers */
 	bool light_done[MAX_LIGHT_CACHE];
+	Vec3 N;                         /* the geometric normal facing the ray */
+	double weight;
+	bool alpha_bg;
+	const Pigment *parents[MAX_TEX_DEPTH];   /* patterned textures above, outermost first */
+	int nparents;
 } Surface;
 
 /* The light after shadows (TraceShadowRay), computed once per hit. */
@@ -936,24 +1023,22 @@ static bool refract_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight, bool alph
 typedef struct { double w; RGB r; double ex; Vec3 n; } LayerRefl;
 
 /* ComputeLightedTexture: all layers, then transmission, then reflections. */
-static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
-                          unsigned hist, const InteriorList *ins, bool alpha_bg,
-                          const TextureStack *ts)
+/* ComputeLightedTexture for one plain (possibly layered) texture whose
+ * pigments and normals are taken at tp (the hit point, or the point a
+ * patterned texture above made): all layers, then transmission, then
+ * reflections. Lights are always seen from the hit point. */
+static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 {
+	Ctx *c = sf->c;
 	const Tracer *t = c->t;
 	const Settings *g = &t->scene->settings;
 	FILE *log = c->log;
-	Surface sf;
-	sf.c = c;
-	sf.h = h;
-	sf.D = ray->d;
-	sf.ng = object_normal(&h->is);
-	sf.err = hit_error(h, ray);
-	sf.ins = ins;
-	sf.level = level;
-	sf.hist = hist;
-	memset(sf.light_done, 0, sizeof sf.light_done);
-	Vec3 N = v3dot(sf.ng, sf.D) > 0 ? v3neg(sf.ng) : sf.ng;
+	const Hit *h = sf->h;
+	const InteriorList *ins = sf->ins;
+	double weight = sf->weight;
+	int level = sf->level;
+	bool alpha_bg = sf->alpha_bg;
+	Vec3 N = sf->N;
 
 	Colour res = {0, 0, 0, 0, 0};
 	RGB fil = rgb(1, 1, 1);
@@ -966,19 +1051,17 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 		const Finish *f = tx->finish ? tx->finish : t->scene->default_texture->finish;
 		/* the layer's own normal: bent by its normal block (Perturb_Normal) */
 		Vec3 LN = N;
-		if (tx->normal && t->q_normal) {
-			LN = normal_perturb(tx->normal, N, h->p);
-			c->st->normal_perturbs++;
-		}
+		if (tx->normal && t->q_normal)
+			LN = layer_normal(c, tx->normal, N, tp, sf->parents, sf->nparents);
 		if (layer == 0)
 			topN = LN;
-		Colour pc = pigment_eval(tx->pigment, h->p);
+		Colour pc = pigment_eval(tx->pigment, tp);
 		RGB pig = rgb_of(pc);
 		if (t->q_ambient_only) {
 			res = (Colour){pc.r, pc.g, pc.b, 0, 0};
 		} else {
 			double w = weight * trans;
-			double cos_i = -v3dot(sf.D, LN);
+			double cos_i = -v3dot(sf->D, LN);
 			RGB R = rgb(0, 0, 0);
 			if ((t->effects & FX_REFLECTION) && shade_finish_reflects(f)) {
 				double rel = f->refl_fresnel ? fresnel_ior(ins, h->info) : 1;
@@ -1004,7 +1087,7 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 				fputc('\n', log);
 			}
 			if (f->diffuse != 0 || f->diffuse_back != 0 || f->specular != 0 || f->phong != 0)
-				tmp = rgb_add(tmp, lights(&sf, f, LN, pig, att));
+				tmp = rgb_add(tmp, lights(sf, f, LN, pig, att));
 			tmp = rgb_mul(tmp, fil);
 			res.r += tmp.r;
 			res.g += tmp.g;
@@ -1022,7 +1105,7 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 	if (trans > t->adc && t->q_refract) {
 		double w1 = maxd(fabs(fil.r), maxd(fabs(fil.g), fabs(fil.b)));
 		Colour T;
-		tir = refract_ray(&sf, topN, N, weight * w1, alpha_bg, &T);
+		tir = refract_ray(sf, topN, N, weight * w1, alpha_bg, &T);
 		RGB A = rgb(1, 1, 1);
 		const Interior *in = h->info->interior;
 		if (ins_find(ins, h->info->ikey) >= 0 && fabs(in->fade_distance) > EPSILON)
@@ -1054,7 +1137,7 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 				continue;
 			if (R.r == 0 && R.g == 0 && R.b == 0)
 				continue;
-			Colour m = reflect_ray(&sf, rx[i].n, N, rx[i].w);
+			Colour m = reflect_ray(sf, rx[i].n, N, rx[i].w);
 			RGB add;
 			if (rx[i].ex != 1)
 				add = rgb(R.r * pow(maxd(m.r, 0), rx[i].ex), R.g * pow(maxd(m.g, 0), rx[i].ex),
@@ -1075,6 +1158,90 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 		}
 	}
 	return res;
+}
+
+/* Search_Blend_Map over a texture_map */
+static void tmap_search(const TexMapEntry *m, int n, double v, const TexMapEntry **prev,
+                        const TexMapEntry **cur)
+{
+	const TexMapEntry *p, *q;
+	if (v >= m[n - 1].value) {
+		p = q = &m[n - 1];
+	} else {
+		p = q = &m[0];
+		while (v > q->value)
+			p = q++;
+	}
+	if (v == q->value)
+		p = q;
+	*prev = p;
+	*cur = q;
+}
+
+static Colour colour_blend(Colour a, double fa, Colour b, double fb)
+{
+	Colour r = {fa * a.r + fb * b.r, fa * a.g + fb * b.g, fa * a.b + fb * b.b,
+	            fa * a.f + fb * b.f, fa * a.t + fb * b.t};
+	return r;
+}
+
+/* ComputeOneTextureColour: a patterned texture shades the textures its
+ * pattern picks at the point its warps make and blends their colours (each
+ * traces its own reflections and refractions); a plain one is lit. */
+static Colour texture_colour(Surface *sf, const TextureStack *ts, Vec3 tp)
+{
+	if (!ts->nlayers || !ts->layers[0]->pattern)
+		return lighted(sf, ts, tp);
+	const Texture *tx = ts->layers[0];
+	const Pigment *pat = tx->pattern;
+	Vec3 tq = pattern_warp(pat, tp);
+	if (sf->nparents >= MAX_TEX_DEPTH)
+		return lighted(sf, tx->tmap[0].tex, tq);
+	sf->parents[sf->nparents++] = pat;
+	Colour r;
+	if (pat->kind == PAT_AVERAGE) {
+		Colour sum = {0, 0, 0, 0, 0};
+		float total = 0;
+		for (int i = 0; i < tx->ntmap; i++) {
+			float w = (float)tx->tmap[i].value;
+			sum = colour_blend(sum, 1, texture_colour(sf, tx->tmap[i].tex, tq), w);
+			total += w;
+		}
+		r = colour_blend(sum, 1.0 / total, sum, 0);
+	} else {
+		double v = pattern_eval(pat, tq);
+		const TexMapEntry *prev, *cur;
+		tmap_search(tx->tmap, tx->ntmap, v, &prev, &cur);
+		r = texture_colour(sf, cur->tex, tq);
+		if (prev != cur) {
+			Colour c2 = texture_colour(sf, prev->tex, tq);
+			double f = (v - prev->value) / (cur->value - prev->value);
+			r = colour_blend(r, f, c2, 1.0 - f);
+		}
+	}
+	sf->nparents--;
+	return r;
+}
+
+static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
+                          unsigned hist, const InteriorList *ins, bool alpha_bg,
+                          const TextureStack *ts)
+{
+	Surface sf;
+	sf.c = c;
+	sf.h = h;
+	sf.D = ray->d;
+	sf.ng = object_normal(&h->is);
+	sf.err = hit_error(h, ray);
+	sf.ins = ins;
+	sf.level = level;
+	sf.hist = hist;
+	sf.weight = weight;
+	sf.alpha_bg = alpha_bg;
+	sf.nparents = 0;
+	memset(sf.light_done, 0, sizeof sf.light_done);
+	sf.N = v3dot(sf.ng, sf.D) > 0 ? v3neg(sf.ng) : sf.ng;
+	return texture_colour(&sf, ts, h->p);
 }
 
 /* A blob whose components carry textures: POV-Ray shades the hit with each
