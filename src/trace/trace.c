@@ -606,6 +606,9 @@ static Vec3 layer_normal(const Ctx *c, const Normal *n, Vec3 N, Vec3 tp, const P
 static void tmap_search(const TexMapEntry *m, int n, double v, const TexMapEntry **prev,
                         const TexMapEntry **cur);
 
+static inline RGB plain_filter(const Ctx *c, const Hit *h, const TextureStack *ts, Vec3 tp,
+                               Vec3 n, Vec3 dir, const Pigment *const *parents, int np);
+
 /* The filter colour of one texture at tp for a shadow ray
  * (ComputeShadowTexture); a patterned texture's is the blend of its
  * entries', as its colour is. */
@@ -640,6 +643,13 @@ static RGB texture_filter(const Ctx *c, const Hit *h, const TextureStack *ts, Ve
 		}
 		return r;
 	}
+	return plain_filter(c, h, ts, tp, n, dir, parents, np);
+}
+
+/* The filter of a plain (possibly layered) texture. */
+static inline RGB plain_filter(const Ctx *c, const Hit *h, const TextureStack *ts, Vec3 tp,
+                               Vec3 n, Vec3 dir, const Pigment *const *parents, int np)
+{
 	const Interior *in = h->info->interior;
 	RGB f = rgb(1, 1, 1);
 	for (int k = 0; k < ts->nlayers; k++) {
@@ -661,8 +671,15 @@ static RGB texture_filter(const Ctx *c, const Hit *h, const TextureStack *ts, Ve
 static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorList *ins)
 {
 	const Interior *in = h->info->interior;
-	const Pigment *parents[MAX_TEX_DEPTH];
-	RGB f = texture_filter(c, h, hit_stack(h), h->p, object_normal(&h->is), dir, parents, 0);
+	const TextureStack *ts = hit_stack(h);
+	Vec3 n = in->caustics != 0 ? object_normal(&h->is) : v3(0, 0, 0);
+	RGB f;
+	if (ts->nlayers && ts->layers[0]->pattern) {
+		const Pigment *parents[MAX_TEX_DEPTH];
+		f = texture_filter(c, h, ts, h->p, n, dir, parents, 0);
+	} else {
+		f = plain_filter(c, h, ts, h->p, n, dir, NULL, 0);
+	}
 	if (ins_find(ins, h->info->ikey) >= 0 && in->fade_power > 0 &&
 	    fabs(in->fade_distance) > EPSILON)
 		f = rgb_mul(f, interior_fade(in, h->is.t));
@@ -1241,7 +1258,9 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 	sf.nparents = 0;
 	memset(sf.light_done, 0, sizeof sf.light_done);
 	sf.N = v3dot(sf.ng, sf.D) > 0 ? v3neg(sf.ng) : sf.ng;
-	return texture_colour(&sf, ts, h->p);
+	if (ts->nlayers && ts->layers[0]->pattern)
+		return texture_colour(&sf, ts, h->p);
+	return lighted(&sf, ts, h->p);
 }
 
 /* A blob whose components carry textures: POV-Ray shades the hit with each
