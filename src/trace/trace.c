@@ -12,7 +12,11 @@
  * and emission, then every light (shadow rays through filtering blockers,
  * area lights by POV-Ray's corner subdivision), then one transmitted or
  * refracted ray for whatever the layers let through, then one mirror ray
- * per reflective layer. Dead effects cost nothing: a finish without
+ * per reflective layer; each layer lights, reflects and refracts about its
+ * own normal, bent by its normal block if it has one. A patterned texture
+ * shades the textures its pattern picks at the point its warps make and
+ * blends their colours, each with its own reflections and refractions
+ * (ComputeOneTextureColour). Dead effects cost nothing: a finish without
  * reflection never computes reflectivity, a light behind the surface gets
  * no shadow ray, and a scene whose objects are all opaque stops each shadow
  * ray at the first blocker it meets.
