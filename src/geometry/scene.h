@@ -307,6 +307,7 @@ typedef struct Camera {
 	int blur_samples, blur_samples_min;
 	double confidence, variance;   /* default 0.9, 1e-4 */
 	double focal_distance;         /* from the location to focal_point */
+	const Normal *normal;          /* bends every camera ray; NULL = none */
 } Camera;
 
 /* ---- atmosphere (trace/atmosphere.c applies them) ------------------------ */

@@ -72,7 +72,7 @@ static bool parse_camera_type(Parse *p, CameraType *type, bool *is_type)
  *     | "right" vector | "up" vector | "sky" vector | "look_at" vector
  *     | "angle" [ float [ [","] float ] ] | "aperture" float
  *     | "blur_samples" float [ [","] float ] | "focal_point" vector
- *     | "confidence" float | "variance" float | transform_item ;
+ *     | "confidence" float | "variance" float | "normal" normal_body | transform_item ;
  * (`angle` takes one float, none only for orthographic, and a second,
  * optional one only for spherical.) */
 void parse_camera(Parse *p, const PTok *kw)
@@ -181,8 +181,11 @@ void parse_camera(Parse *p, const PTok *kw)
 				break;
 			}
 			case KW_NORMAL:
-				/* a supported word elsewhere; here it would perturb the rays */
-				parse_unsupported(p, &k.t);
+				cs.cam.normal = parse_normal(p, cs.cam.normal);
+				if (cs.cam.normal->pat.kind == PAT_SOLID)
+					diag_error(k.t.loc, "no normal type given (a normal needs a pattern)");
+				cs.normal_at = k.t.loc;
+				break;
 			default:
 				parse_block_error(p, kw, &k);
 			}
@@ -201,6 +204,9 @@ void parse_camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
 {
 	Camera c = cs->cam;
 	bool flat = c.type == CAM_PERSPECTIVE || c.type == CAM_ORTHOGRAPHIC;
+	if (c.normal && !flat)
+		diag_error(cs->normal_at, "a camera normal with the %s camera is not supported yet",
+		           type_name(c.type));
 	/* the default focal distance: POV-Ray's direction length as last
 	 * measured by angle or look_at, else 1 */
 	double focal = 1;

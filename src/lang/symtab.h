@@ -52,6 +52,7 @@ typedef struct {
 	Vec3 focal_point;
 	Transform xf;
 	bool have_xf;
+	SrcLoc normal_at;              /* where the camera's normal was given */
 } CameraSpec;
 
 typedef struct { const TokFile *file; int start, end; int what; SrcLoc loc; } Lazy;

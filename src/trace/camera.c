@@ -12,6 +12,7 @@
  * their disc: there is no ray, and the pixel is black and transparent.
  */
 #include "trace/camera.h"
+#include "appearance/normal.h"
 
 #include <math.h>
 
@@ -151,10 +152,21 @@ static bool raw_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 	return true;
 }
 
+/* A camera normal bends the unit direction as a surface normal is bent, at
+ * the point (x0, y0, 0) of the image plane (POV-Ray's CreateCameraRay;
+ * perspective and orthographic cameras only, where x0 and y0 run -0.5..0.5). */
+static Vec3 bend(const Camera *c, Vec3 d, double x, double y, int w, int h)
+{
+	double x0 = (x + 0.5) / w - 0.5, y0 = (h - 0.5 - y) / h - 0.5;
+	return normal_perturb(c->normal, v3norm(d), v3(x0, y0, 0));
+}
+
 bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 {
 	if (!raw_ray(c, x, y, w, h, r))
 		return false;
+	if (c->normal)
+		r->d = bend(c, r->d, x, y, w, h);
 	r->d = v3norm(r->d);
 	return true;
 }
@@ -173,5 +185,7 @@ bool camera_lens_ray(const Camera *c, double x, double y, int w, int h, double l
 	Vec3 defl = v3sub(v3scale(xp, rad * lx), v3scale(yp, rad * ly));
 	r->o = v3add(c->location, defl);
 	r->d = v3norm(v3sub(v3scale(r->d, c->focal_distance / v3len(c->direction)), defl));
+	if (c->normal)
+		r->d = v3norm(bend(c, r->d, x, y, w, h));
 	return true;
 }
