@@ -144,7 +144,7 @@ ERROR_TESTS = \
 	tests/errors/normal-cmapnormal.err tests/errors/normal-commaafter.err tests/errors/normal-avgnomap.err \
 	tests/errors/normal-coordsbumps.err tests/errors/normal-imagenormal.err \
 	tests/errors/texture-layer-over-patterned.err tests/errors/texture-patterned-over-layer.err \
-	tests/errors/texture-pattern-no-map.err \
+	tests/errors/texture-pattern-no-map.err tests/errors/texture-default-patterned.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \

@@ -864,6 +864,8 @@ void parse_default(Parse *p)
 			TextureStack ts = {0};
 			parse_texture(p, dt, &ts);
 			dt = ts.layers[0];
+			if (dt->pattern)
+				diag_error(k.t.loc, "the default texture cannot be a patterned texture");
 			break;
 		}
 		default:
