@@ -145,6 +145,7 @@ ERROR_TESTS = \
 	tests/errors/normal-coordsbumps.err tests/errors/normal-imagenormal.err \
 	tests/errors/texture-layer-over-patterned.err tests/errors/texture-patterned-over-layer.err \
 	tests/errors/texture-pattern-no-map.err tests/errors/texture-default-patterned.err \
+	tests/errors/texture-pigment-over-patterned.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \
