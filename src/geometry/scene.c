@@ -158,6 +158,7 @@ void scene_default_camera(Camera *c)
 	c->confidence = 0.9;
 	c->variance = 1.0 / 10000.0;
 	c->focal_distance = 1;
+	c->normal = NULL;
 }
 
 void scene_default_light(Light *l)
