@@ -43,13 +43,14 @@ LANG_SRC = \
 	src/lang/func_compile.c src/lang/func_compile.h src/lang/parse_iso.c src/lang/parse_text.c \
 	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c \
 	src/lang/parse_pattern.c src/lang/parse_image.c src/lang/parser.h \
-	src/lang/parse_camera.c src/lang/parse_atmosphere.c src/lang/fileio.c
+	src/lang/parse_camera.c src/lang/parse_atmosphere.c src/lang/fileio.c \
+	src/lang/parse_radiosity.c
 
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \
 	src/trace/shade.c src/trace/shade.h src/trace/trace.c src/trace/trace.h \
 	src/trace/camera.c src/trace/camera.h src/trace/atmosphere.c src/trace/atmosphere.h \
-	src/trace/focal.c src/trace/focal.h
+	src/trace/focal.c src/trace/focal.h src/trace/radiosity.c src/trace/radiosity.h
 
 # io: options and INI files, image files, the output file.
 IO_SRC = \
@@ -124,7 +125,8 @@ COUNT_TESTS = \
 	tests/counts/dead-highlights.cnt tests/counts/isosurface.cnt tests/counts/poly-blob.cnt \
 	tests/counts/union-split.cnt tests/counts/union-split-all.cnt \
 	tests/counts/fog.cnt tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt tests/counts/focal-blur.cnt \
-	tests/counts/text.cnt tests/counts/text-base.cnt
+	tests/counts/text.cnt tests/counts/text-base.cnt \
+	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -246,6 +248,13 @@ ERROR_TESTS = \
 	tests/errors/wrong-type-object.err \
 	tests/errors/wrong-type-string.err \
 	tests/errors/zero-scale.err
+# radiosity (src/lang/parse_radiosity.c)
+ERROR_TESTS += \
+	tests/errors/rad-count-over-pool.err tests/errors/rad-direction-pool.err \
+	tests/errors/rad-importance-range.err tests/errors/rad-load-file.err \
+	tests/errors/rad-nearest-apt.err tests/errors/rad-photons.err \
+	tests/errors/rad-pretrace-order.err tests/errors/rad-reuse-order.err \
+	tests/errors/rad-reuse-adjust.err
 TESTS += $(ERROR_TESTS)
 
 # Oracle scenes: each tests/oracle/*.pov is one test, run through

@@ -24,7 +24,7 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"shadows", "reflection", "refraction", "fresnel", "fade", "area_lights",
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
-	"normals",
+	"normals", "radiosity",
 };
 
 void stats_add(Stats *into, const Stats *from)
@@ -48,6 +48,11 @@ void stats_add(Stats *into, const Stats *from)
 	}
 	into->function_evals += from->function_evals;
 	into->normal_perturbs += from->normal_perturbs;
+	into->rad_queries += from->rad_queries;
+	into->rad_gathered += from->rad_gathered;
+	into->rad_stored += from->rad_stored;
+	into->rad_reused += from->rad_reused;
+	into->rad_rays += from->rad_rays;
 }
 
 static void rule(FILE *out)
@@ -96,6 +101,13 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		fprintf(out, "Function evaluations: %13.0f\n", (double)st->function_evals);
 	if (st->normal_perturbs)
 		fprintf(out, "Normals perturbed:    %13.0f\n", (double)st->normal_perturbs);
+	if (st->rad_queries) {
+		fprintf(out, "Radiosity Queries:  %15.0f   Reused:          %15.0f\n",
+		        (double)st->rad_queries, (double)st->rad_reused);
+		fprintf(out, "Radiosity Samples:  %15.0f   Cached:          %15.0f\n",
+		        (double)st->rad_gathered, (double)st->rad_stored);
+		fprintf(out, "Radiosity Rays:     %15.0f\n", (double)st->rad_rays);
+	}
 	if (rep->effects) {
 		fprintf(out, "Effects:           ");
 		for (int i = 0; i < FX_COUNT_BITS; i++)
@@ -146,6 +158,11 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"transmitted_rays\": %llu,\n", (unsigned long long)st->transmitted_rays);
 	fprintf(f, "  \"function_evals\": %llu,\n", (unsigned long long)st->function_evals);
 	fprintf(f, "  \"normal_perturbs\": %llu,\n", (unsigned long long)st->normal_perturbs);
+	fprintf(f, "  \"rad_queries\": %llu,\n", (unsigned long long)st->rad_queries);
+	fprintf(f, "  \"rad_gathered\": %llu,\n", (unsigned long long)st->rad_gathered);
+	fprintf(f, "  \"rad_stored\": %llu,\n", (unsigned long long)st->rad_stored);
+	fprintf(f, "  \"rad_reused\": %llu,\n", (unsigned long long)st->rad_reused);
+	fprintf(f, "  \"rad_rays\": %llu,\n", (unsigned long long)st->rad_rays);
 	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
 	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
 	fprintf(f, "  \"effects\": [");

@@ -27,8 +27,8 @@ enum {
 	FX_FRESNEL = 1 << 3, FX_FADE = 1 << 4, FX_AREA_LIGHTS = 1 << 5,
 	FX_ANTIALIASING = 1 << 6, FX_TRANSMISSION = 1 << 7,
 	FX_FOG = 1 << 8, FX_SKY_SPHERE = 1 << 9, FX_FOCAL_BLUR = 1 << 10,
-	FX_NORMALS = 1 << 11,
-	FX_COUNT_BITS = 12
+	FX_NORMALS = 1 << 11, FX_RADIOSITY = 1 << 12,
+	FX_COUNT_BITS = 13
 };
 extern const char *const stats_effect_names[FX_COUNT_BITS];
 
@@ -45,6 +45,10 @@ typedef struct Stats {
 	uint64_t isect_tests[SHAPE_COUNT], isect_hits[SHAPE_COUNT];
 	uint64_t function_evals;       /* user-function runs by shapes' root finders (isosurface) */
 	uint64_t normal_perturbs;      /* layer normals bent by a normal block */
+	/* radiosity (trace/radiosity.c): ambient queries, samples gathered
+	 * (and of those kept in the cache: pretrace only), queries answered
+	 * from the cache, sample rays shot */
+	uint64_t rad_queries, rad_gathered, rad_stored, rad_reused, rad_rays;
 } Stats;
 
 void stats_add(Stats *into, const Stats *from);

@@ -40,6 +40,11 @@ Scene *scene_new(void)
 	g->assumed_gamma = 1.0;
 	g->version = 3.62;
 	g->background = (Colour){0, 0, 0, 0, 1};
+	g->radiosity = (RadiositySettings){
+		.brightness = 1, .count = 35, .directions = 1600, .error_bound = 1.8,
+		.low_error_factor = 0.5, .minimum_reuse = 0.015, .maximum_reuse = 0.2,
+		.nearest_count = 5, .recursion_limit = 2, .max_sample = -1, .adc_bailout = 0.01,
+		.pretrace_start = 0.08, .pretrace_end = 0.04};
 	s->default_texture = scene_new_texture(s);
 	s->default_interior = scene_new_interior(s);
 	return s;

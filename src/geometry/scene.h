@@ -247,6 +247,8 @@ typedef struct Object {
 	TextureStack tex;              /* nlayers 0 = inherit (then default texture) */
 	Interior *interior;            /* NULL = inherit (then default interior) */
 	bool no_shadow, no_image, no_reflection, inverse, hollow, double_illuminate;
+	bool no_radiosity;             /* invisible to radiosity sample rays */
+	float rad_importance;          /* radiosity { importance }: 0 = not given */
 	bool no_split;                 /* union: `split_union off` */
 	/* CSG */
 	CsgKind csg;
@@ -344,6 +346,28 @@ typedef struct SkySphere {
 
 typedef enum { GAMMA_NONE, GAMMA_POWER } GammaMode;
 
+/* global_settings { radiosity { } } as POV-Ray 3.7 keeps it (its
+ * defaults: radiosity.h SceneRadiositySettings). */
+typedef struct RadiositySettings {
+	bool enabled;
+	double brightness;             /* 1 */
+	int count;                     /* 35 */
+	int directions;                /* count's second value: the pool, 1600 */
+	double error_bound;            /* 1.8 */
+	double gray_threshold;         /* 0 */
+	double low_error_factor;       /* 0.5 */
+	double minimum_reuse;          /* 0.015 */
+	double maximum_reuse;          /* 0.2 */
+	int nearest_count;             /* 5 */
+	int nearest_count_apt;         /* its second value (adaptive pretrace): 0 */
+	int recursion_limit;           /* 2 */
+	double max_sample;             /* -1: no limit */
+	double adc_bailout;            /* 0.01 */
+	bool normal, media, subsurface, always_sample;
+	double pretrace_start;         /* 0.08 */
+	double pretrace_end;           /* 0.04 */
+} RadiositySettings;
+
 typedef struct Settings {
 	int max_trace_level;           /* default 5 */
 	double adc_bailout;            /* default 1/255 */
@@ -356,6 +380,7 @@ typedef struct Settings {
 	Colour background;             /* default black, transmit 1 */
 	int noise_generator;           /* default 2 */
 	int number_of_waves;           /* default 10 */
+	RadiositySettings radiosity;
 } Settings;
 
 typedef struct Scene {

@@ -94,6 +94,7 @@ typedef struct Parse {
 	SrcLoc camera_loc;
 	bool assumed_gamma_seen;
 	bool charset_utf8;             /* global_settings { charset utf8 } (text strings) */
+	bool rad_min_reuse_set, rad_max_reuse_set;   /* radiosity: for the end-of-scene check */
 	jmp_buf *lazy_jmp;             /* set while a #declare may fall back to lazy */
 	SrcLoc lazy_loc;
 	int lazy_kw;

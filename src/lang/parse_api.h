@@ -119,6 +119,11 @@ Fog *parse_fog(Parse *p, const PTok *kw);
 SkySphere *parse_sky_sphere(Parse *p, const PTok *kw);
 void parse_add_fog(Parse *p, Fog *f);
 void parse_set_sky_sphere(Parse *p, const SkySphere *s, SrcLoc at);
+/* radiosity (parse_radiosity.c): the global_settings block, the object
+ * block, and POV-Ray's end-of-scene checks. */
+void parse_radiosity(Parse *p, const PTok *kw);
+void parse_object_radiosity(Parse *p, Object *o, const PTok *kw);
+void parse_radiosity_finish(Parse *p, SrcLoc at);
 /* light_source (parser.c), after its keyword; the caller adds it. */
 Light *parse_light_source(Parse *p, const PTok *kw);
 

@@ -131,6 +131,7 @@ static void parse_clipped_by(Parse *p, Object *o, const PTok *kw, bool clip)
 
 /* object_modifier = transform_item | texture | pigment | normal | finish | interior
  *                 | material | "no_shadow" | "no_image" | "no_reflection"
+ *                 | "no_radiosity" [bool] | object_radiosity
  *                 | "double_illuminate" | "hollow" [bool] | "inverse"
  *                 | "split_union" float | clipped_by | bounded_by ; */
 bool parse_object_modifier(Parse *p, Object *o)
@@ -188,6 +189,12 @@ bool parse_object_modifier(Parse *p, Object *o)
 	case KW_NO_SHADOW: tok_next(p); o->no_shadow = parse_flag_value(p); return true;
 	case KW_NO_IMAGE: tok_next(p); o->no_image = parse_flag_value(p); return true;
 	case KW_NO_REFLECTION: tok_next(p); o->no_reflection = parse_flag_value(p); return true;
+	case KW_NO_RADIOSITY: tok_next(p); o->no_radiosity = parse_flag_value(p); return true;
+	case KW_RADIOSITY: {
+		PTok kw = tok_next(p);
+		parse_object_radiosity(p, o, &kw);
+		return true;
+	}
 	case KW_DOUBLE_ILLUMINATE: tok_next(p); o->double_illuminate = parse_flag_value(p); return true;
 	case KW_HOLLOW: tok_next(p); o->hollow = parse_flag_value(p); return true;
 	case KW_INVERSE: tok_next(p); o->inverse = !o->inverse; return true;

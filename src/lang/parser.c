@@ -470,7 +470,8 @@ static void parse_old_global(Parse *p, const PTok *k)
 /* global_settings = "global_settings" "{" { global_item } "}" ;
  * global_item = "max_trace_level" float | "adc_bailout" float | "ambient_light" colour
  *     | "assumed_gamma" ( float | "srgb" ) | "charset" IDENT
- *     | ( "noise_generator" | "max_intersections" | "number_of_waves" ) float ; */
+ *     | ( "noise_generator" | "max_intersections" | "number_of_waves" ) float
+ *     | radiosity ; */
 static void parse_global_settings(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -521,6 +522,9 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 		}
 		case KW_MAX_INTERSECTIONS:
 			expr_float(p);
+			break;
+		case KW_RADIOSITY:
+			parse_radiosity(p, &k);
 			break;
 		default:
 			parse_block_error(p, kw, &k);
@@ -1028,6 +1032,7 @@ Scene *parse_scene(const Options *opt)
 	if (scene->nobjects == 0)
 		diag_warning(p->prev.loc, "no objects in scene");
 	finish_settings(p);
+	parse_radiosity_finish(p, p->prev.loc);
 	/* building the noise tables and wave sources costs ~2M instructions:
 	 * only a scene whose pigments need them pays for them */
 	if (p->uses_noise)

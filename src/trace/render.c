@@ -339,6 +339,7 @@ static void *worker_main(void *arg)
 
 float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, Stats *st)
 {
+	tracer_pretrace(tr, cam, p->width, p->height, st);
 	Job j = {.tr = tr, .cam = cam, .p = p};
 	j.bx = p->x1 / BLOCK - p->x0 / BLOCK + 1;
 	j.by = p->y1 / BLOCK - p->y0 / BLOCK + 1;
@@ -406,6 +407,7 @@ void render_trace_pixel(const Tracer *tr, const Camera *cam, const RenderParams 
 	Stats st;
 	memset(&st, 0, sizeof st);
 	Ray r;
+	tracer_pretrace(tr, cam, p->width, p->height, &st);
 	if (!camera_ray(cam, x, y, p->width, p->height, &r)) {
 		fprintf(log, "pixel %d,%d: no camera ray (outside the camera's image) = transparent black\n", x, y);
 		return;

@@ -52,6 +52,8 @@
 #include "appearance/pattern.h"
 #include "trace/shade.h"
 #include "trace/atmosphere.h"
+#include "trace/camera.h"
+#include "trace/radiosity.h"
 
 #define EPSILON 1e-10
 #define MAX_INTERIORS 32        /* nesting depth a ray can track */
@@ -63,11 +65,12 @@
 #define MAX_SHADOW_CACHE 64     /* lights whose last blocker is remembered */
 #define REL_ERR 1e-12           /* relative error bound of a hit point */
 
-enum { F_NO_SHADOW = 1, F_NO_IMAGE = 2, F_NO_REFLECTION = 4, F_DOUBLE_ILLUM = 8 };
+enum { F_NO_SHADOW = 1, F_NO_IMAGE = 2, F_NO_REFLECTION = 4, F_DOUBLE_ILLUM = 8, F_NO_RADIOSITY = 16 };
 
-typedef enum { K_CAMERA, K_REFLECT, K_REFRACT, K_TRANSMIT } RayKind;
-enum { H_REFL = 1, H_REFR = 2 };  /* what a ray's ancestry has done */
-static const char *const kind_names[] = {"camera", "reflected", "refracted", "transmitted"};
+typedef enum { K_CAMERA, K_REFLECT, K_REFRACT, K_TRANSMIT, K_RADIOSITY } RayKind;
+/* what a ray's ancestry has done (H_RAD: it descends from a radiosity sample ray) */
+enum { H_REFL = 1, H_REFR = 2, H_RAD = 4 };
+static const char *const kind_names[] = {"camera", "reflected", "refracted", "transmitted", "radiosity"};
 
 /* fmax and fmin as glibc computes them (NaN yields the other argument,
  * otherwise a > b ? a : b), inline: gcc calls libm for them. */
@@ -101,6 +104,7 @@ typedef struct ObjInfo {
 	double scale;                   /* magnitude of its world box, for ray offsets */
 	int index;                      /* for --trace-pixel */
 	bool hollow;                    /* it or an ancestor says `hollow`: fog still applies inside */
+	float rad_importance;           /* radiosity { importance }, inherited; 0: the default 1 */
 } ObjInfo;
 
 typedef struct { const void *key; const Interior *in; bool hollow; } InteriorRef;
@@ -127,6 +131,8 @@ struct Tracer {
 	Bvh *bvh;
 	Vec3 cam_loc;                   /* interiors containing the camera, cached */
 	InteriorList cam_ins;
+	RadCache *rad;                  /* radiosity on (at +Q9): the cache, filled by the pretrace */
+	bool rad_pretraced;
 };
 
 typedef struct Ctx {
@@ -134,6 +140,10 @@ typedef struct Ctx {
 	Stats *st;
 	FILE *log;
 	uint64_t seed;                  /* from the camera ray: area-light jitter */
+	int mtl;                        /* max_trace_level and adc_bailout of this ray tree */
+	double adc;                     /* (radiosity sample rays change them) */
+	RadTicket rt;
+	double rad_dist;                /* distance the last radiosity ray travelled */
 } Ctx;
 
 typedef struct Hit {
@@ -229,9 +239,12 @@ static double vmaxabs(Vec3 v)
  * CSG is opaque, otherwise it goes on (in black) to the next crossing.
  * `stop` carries that outermost CSG's flag down, -1 if there is none. */
 static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
-                     const Interior *in, const void *ikey, unsigned flags, int stop, bool hollow)
+                     const Interior *in, const void *ikey, unsigned flags, int stop, bool hollow,
+                     float importance)
 {
 	hollow = hollow || o->hollow;
+	if (o->rad_importance > 0)
+		importance = o->rad_importance;
 	if (o->tex.nlayers)
 		tex = &o->tex;
 	if (o->interior) {
@@ -239,7 +252,8 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 		ikey = o->interior;
 	}
 	flags |= (o->no_shadow ? F_NO_SHADOW : 0) | (o->no_image ? F_NO_IMAGE : 0) |
-	         (o->no_reflection ? F_NO_REFLECTION : 0) | (o->double_illuminate ? F_DOUBLE_ILLUM : 0);
+	         (o->no_reflection ? F_NO_REFLECTION : 0) | (o->double_illuminate ? F_DOUBLE_ILLUM : 0) |
+	         (o->no_radiosity ? F_NO_RADIOSITY : 0);
 	ObjInfo *oi = &t->info[t->ninfo];
 	t->flag_mask |= flags;
 	oi->obj = o;
@@ -248,6 +262,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 	oi->ikey = ikey;
 	oi->flags = flags;
 	oi->hollow = hollow;
+	oi->rad_importance = importance;
 	if (o->csg == CSG_NONE)
 		oi->opaque = stack_opaque(tex) && !(o->ops && o->ops->hit_texture);
 	else
@@ -265,7 +280,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 		i = (i + 1) & t->hmask;
 	t->hash[i] = t->ninfo++;
 	for (int c = 0; c < o->nchildren; c++)
-		add_info(t, o->children[c], tex, in, ikey, flags, stop, hollow);
+		add_info(t, o->children[c], tex, in, ikey, flags, stop, hollow, importance);
 }
 
 /* ---- scene analysis ---------------------------------------------------- */
@@ -328,6 +343,8 @@ static void analyse(Tracer *t)
 		fx |= FX_SKY_SPHERE;
 	if (s->camera.aperture != 0 && s->camera.blur_samples > 0)
 		fx |= FX_FOCAL_BLUR;
+	if (t->rad)
+		fx |= FX_RADIOSITY;
 	if (!t->q_reflect)
 		fx &= ~(unsigned)(FX_REFLECTION | FX_FRESNEL);
 	if (!t->q_refract)
@@ -360,6 +377,14 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	t->mtl = mtl < 1 ? 1 : mtl > 256 ? 256 : mtl;
 	t->adc = s->settings.adc_bailout;
 	t->legacy = s->settings.version < 3.7 - 1e-9;
+	/* POV-Ray switches radiosity off below +Q9 (Q_ADVANCED_LIGHT) */
+	if (s->settings.radiosity.enabled && q >= 9) {
+		t->rad = rad_new(&s->settings.radiosity, s->camera.location);
+		if (!t->rad) {
+			free(t);
+			return NULL;
+		}
+	}
 
 	t->default_layer[0] = s->default_texture;
 	t->default_stack.layers = t->default_layer;
@@ -382,7 +407,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	static const Interior air = {1, 0, 0, {0, 0, 0}, 0};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
-		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1, false);
+		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1, false, 0);
 	analyse(t);
 	/* the tree holds the objects as POV-Ray links them: unions split */
 	int nlinked;
@@ -408,6 +433,7 @@ void tracer_free(Tracer *t)
 	if (!t)
 		return;
 	bvh_free(t->bvh);
+	rad_free(t->rad);
 	free(t->info);
 	free(t->hash);
 	free(t);
@@ -897,7 +923,9 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 	Ctx *c = sf->c;
 	RGB col = lr->colour;
 	if (!l->shadowless && (c->t->effects & FX_SHADOWS)) {
-		if (light_is_area(l) && c->t->q_area)
+		/* radiosity sample rays see area lights as points (POV-Ray drops
+		 * Q_AREA_LIGHT for them) */
+		if (light_is_area(l) && c->t->q_area && !(sf->hist & H_RAD))
 			col = area_shadow(c, l, sf->h->p, sf->ng, sf->err, lr->dir, col, sf->ins,
 			                  sf->level * 131 + li * 7);
 		else
@@ -934,7 +962,8 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 			continue;
 		RGB d = shade_diffuse(f, N, lr.dir, pig, col, att, back);
 		RGB ph = rgb(0, 0, 0), sp = rgb(0, 0, 0);
-		if (!l->shadowless && !back) {
+		/* no highlights for radiosity sample rays (POV-Ray: they make splotches) */
+		if (!l->shadowless && !back && !(sf->hist & H_RAD)) {
 			if (f->phong > 0)
 				ph = shade_phong(f, sf->D, N, lr.dir, pig, col);
 			if (f->specular > 0)
@@ -956,6 +985,7 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 
 static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
                         unsigned hist, const InteriorList *ins, bool alpha_bg);
+static Colour trace_rad_ray(Ctx *c, Ray ray, int level, double weight, const InteriorList *ins);
 
 /* Mirror ray about N (ComputeReflection), traced one level deeper. */
 static Colour reflect_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight)
@@ -973,7 +1003,7 @@ static Colour reflect_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight)
 	M = v3norm(M);
 	sf->c->st->reflected_rays++;
 	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, M), M};
-	return trace_ray(sf->c, r, sf->level, weight, K_REFLECT, H_REFL | (sf->hist & H_REFR),
+	return trace_ray(sf->c, r, sf->level, weight, K_REFLECT, H_REFL | (sf->hist & (H_REFR | H_RAD)),
 	                 sf->ins, false);
 }
 
@@ -1014,7 +1044,7 @@ static bool refract_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight, bool alph
 	if (fabs(eta - 1) < EPSILON) {
 		sf->c->st->transmitted_rays++;
 		Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, D), D};
-		*out = trace_ray(sf->c, r, sf->level, weight, K_TRANSMIT, H_REFR | (sf->hist & H_REFL),
+		*out = trace_ray(sf->c, r, sf->level, weight, K_TRANSMIT, H_REFR | (sf->hist & (H_REFL | H_RAD)),
 		                 &nins, alpha_bg);
 		return false;
 	}
@@ -1034,9 +1064,79 @@ static bool refract_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight, bool alph
 	Vec3 T = v3norm(v3add(v3scale(D, eta), v3scale(ln, eta * cn - sqrt(k))));
 	sf->c->st->refracted_rays++;
 	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, T), T};
-	*out = trace_ray(sf->c, r, sf->level, weight, K_REFRACT, H_REFR | (sf->hist & H_REFL),
+	*out = trace_ray(sf->c, r, sf->level, weight, K_REFRACT, H_REFR | (sf->hist & (H_REFL | H_RAD)),
 	                 &nins, alpha_bg);
 	return false;
+}
+
+/* ---- radiosity --------------------------------------------------------- */
+
+/* Where a radiosity sample ray starts: the surface the sample is for. */
+typedef struct {
+	Ctx *c;
+	Vec3 p, ng;
+	double err;
+} RadOrigin;
+
+/* RadTraceFn: a radiosity sample ray, in its own ray tree (POV-Ray starts
+ * it as a new ray: no interiors, its own trace level and adc_bailout). */
+static RGB rad_trace(void *vo, Vec3 p, Vec3 d, int level, int mtl, double weight, double adc,
+                     double *dist)
+{
+	RadOrigin *o = vo;
+	Ctx *c = o->c;
+	(void)p;
+	int saved_mtl = c->mtl;
+	double saved_adc = c->adc;
+	if (mtl > c->mtl)
+		c->mtl = mtl;
+	c->adc = adc;
+	InteriorList none;
+	none.n = 0;
+	Ray r = {offset_origin(o->p, o->ng, o->err, d), d};
+	Colour col = trace_rad_ray(c, r, level, weight, &none);
+	c->mtl = saved_mtl;
+	c->adc = saved_adc;
+	*dist = c->rad_dist;
+	return rgb_of(col);
+}
+
+/* The gathered light of one hit, computed at most once per side. */
+typedef struct {
+	bool done, back_done;
+	RGB col, back;
+} RadHit;
+
+/* One layer's radiosity term (ComputeLightedTexture): the light is
+ * gathered for the first layer it may matter to and lights every layer. */
+static __attribute__((noinline)) RGB rad_layer(Surface *sf, RadHit *rh, const Finish *f, RGB pig,
+                                               RGB fil, double att, Vec3 rawN, Vec3 N, double weight)
+{
+	Ctx *c = sf->c;
+	const Tracer *t = c->t;
+	double fp = rgb_grey(rgb_mul(fil, pig)) * att;
+	if (!rh->done && fp * f->diffuse > c->adc) {
+		RadOrigin ro = {c, sf->h->p, sf->ng, sf->err};
+		rh->col = rad_ambient(t->rad, rad_trace, &ro, &c->rt, sf->h->p, rawN, N,
+		                      weight * fp * f->diffuse, c->st);
+		rh->done = true;
+	}
+	RGB add = rgb_scale(rgb_mul(pig, rh->col), att * f->diffuse);
+	if (f->diffuse_back != 0) {
+		if (!rh->back_done && fp * f->diffuse_back > c->adc) {
+			RadOrigin rb = {c, sf->h->p, v3neg(sf->ng), sf->err};
+			rh->back = rad_ambient(t->rad, rad_trace, &rb, &c->rt, sf->h->p, v3neg(rawN), v3neg(N),
+			                       weight * fp * f->diffuse_back, c->st);
+			rh->back_done = true;
+		}
+		add = rgb_add(add, rgb_scale(rgb_mul(pig, rh->back), att * f->diffuse_back));
+	}
+	if (c->log) {
+		indent(c->log, sf->level);
+		log_rgb(c->log, "radiosity", add);
+		fputc('\n', c->log);
+	}
+	return add;
 }
 
 /* What a layer leaves for the reflection pass: ray weight, reflectivity,
@@ -1066,8 +1166,19 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 	double trans = 1;
 	LayerRefl rx[MAX_LAYERS];
 	int nrx = 0, layer = 0;
+	/* radiosity replaces ambient (3.7 scenes); the pretrace keeps only
+	 * what sample rays gather, so the rays of the image need no direct
+	 * light there */
+	bool rad = false, direct = true, use_ambient = true;
+	RadHit rh;
+	if (t->rad) {
+		rad = c->rt.depth < rad_recursion_limit(t->rad);
+		use_ambient = t->legacy;
+		direct = (sf->hist & H_RAD) || !rad_in_pretrace(t->rad);
+		rh = (RadHit){false, false, rgb(0, 0, 0), rgb(0, 0, 0)};
+	}
 	Vec3 topN = N;
-	for (; layer < ts->nlayers && trans > t->adc; layer++) {
+	for (; layer < ts->nlayers && trans > c->adc; layer++) {
 		const Texture *tx = ts->layers[layer];
 		const Finish *f = tx->finish ? tx->finish : t->scene->default_texture->finish;
 		/* the layer's own normal: bent by its normal block (Perturb_Normal) */
@@ -1097,8 +1208,13 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 				rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN};
 			double att = t->legacy ? 1 - (pc.f * rgb_max(pig) + pc.t) : 1 - pc.f - pc.t;
 			RGB amb = rgb_scale(rgb_mul(pig, rgb_mul(f->ambient, g->ambient_light)), att);
+			if (!use_ambient)
+				amb = rgb(0, 0, 0);
 			RGB emi = rgb_scale(rgb_mul(pig, f->emission), att);
 			RGB tmp = rgb_add(amb, emi);
+			if (rad)
+				tmp = rgb_add(tmp, rad_layer(sf, &rh, f, pig, fil, att, N,
+				                                    t->scene->settings.radiosity.normal ? LN : N, weight));
 			if (log) {
 				indent(log, level);
 				fprintf(log, "layer %d: pigment=(%.6g,%.6g,%.6g,%.6g,%.6g) opacity=%.6g",
@@ -1107,7 +1223,7 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 				log_rgb(log, "emission", emi);
 				fputc('\n', log);
 			}
-			if (f->diffuse != 0 || f->diffuse_back != 0 || f->specular != 0 || f->phong != 0)
+			if (direct && (f->diffuse != 0 || f->diffuse_back != 0 || f->specular != 0 || f->phong != 0))
 				tmp = rgb_add(tmp, lights(sf, f, LN, pig, att));
 			tmp = rgb_mul(tmp, fil);
 			res.r += tmp.r;
@@ -1123,7 +1239,7 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 	}
 
 	bool tir = false;
-	if (trans > t->adc && t->q_refract) {
+	if (trans > c->adc && t->q_refract) {
 		double w1 = maxd(fabs(fil.r), maxd(fabs(fil.g), fabs(fil.b)));
 		Colour T;
 		tir = refract_ray(sf, topN, N, weight * w1, alpha_bg, &T);
@@ -1294,19 +1410,24 @@ static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weig
 /* TraceRay: `level` is the trace level the ray is started at; the hit is
  * shaded one level deeper unless the ray continues through an ior-1
  * surface. Cut rays return black and still count. */
-static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
-                        unsigned hist, const InteriorList *ins, bool alpha_bg)
+static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, RayKind kind,
+                                   unsigned hist, const InteriorList *ins, bool alpha_bg,
+                                   const bool rad)
 {
 	const Tracer *t = c->t;
 	c->st->rays++;
-	if (level >= t->mtl || weight < t->adc) {
-		if (weight < t->adc)
+	if (rad)
+		c->rad_dist = INFINITY;
+	if (level >= c->mtl || weight < c->adc) {
+		if (weight < c->adc)
 			c->st->saved++;
 		if (c->log) {
 			indent(c->log, level);
 			fprintf(c->log, "%s ray cut (%s)\n", kind_names[kind],
-			        weight < t->adc ? "adc_bailout" : "max_trace_level");
+			        weight < c->adc ? "adc_bailout" : "max_trace_level");
 		}
+		if (rad)
+			c->rt.imp_found = 1;
 		return (Colour){0, 0, 0, 0, 0};
 	}
 	int shade_level = kind == K_TRANSMIT ? level : level + 1;
@@ -1315,9 +1436,23 @@ static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
 	/* POV-Ray's ray flags: a ray is an "image" ray while it has only been
 	 * refracted since the camera, and a "reflection" ray once reflected */
 	bool image = kind == K_CAMERA || ((hist & H_REFR) && !(hist & H_REFL));
-	unsigned skip = (image ? F_NO_IMAGE : 0) | ((hist & H_REFL) ? F_NO_REFLECTION : 0);
+	unsigned skip = (image ? F_NO_IMAGE : 0) | ((hist & H_REFL) ? F_NO_REFLECTION : 0) |
+	                ((hist & H_RAD) ? F_NO_RADIOSITY : 0);
 	Hit h;
 	bool found = find_nearest(t, &ray, 0, INFINITY, skip, &h, c->st);
+	float imp_queried = rad ? c->rt.imp_queried : -1;
+	if (rad) {
+		/* a sample ray that meets something less important than its rank
+		 * among the sample's rays is dropped (POV-Ray's importance) */
+		double hit_t = found ? h.is.t : INFINITY;
+		float imp = found && h.info->rad_importance > 0 ? h.info->rad_importance : 1;
+		c->rt.imp_found = imp;
+		if (imp < imp_queried) {
+			c->rad_dist = hit_t;
+			return (Colour){0, 0, 0, 0, 0};
+		}
+		c->rt.imp_queried = -1;
+	}
 	if (c->log) {
 		indent(c->log, level);
 		fprintf(c->log, "%s ray level %d weight %.6g o=(%.9g,%.9g,%.9g) d=(%.9g,%.9g,%.9g)",
@@ -1331,8 +1466,14 @@ static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
 	}
 	Colour col = found ? shade(c, &ray, &h, shade_level, weight, hist, ins, alpha_bg)
 	                   : atmo_sky(t->scene, ray.d, alpha_bg, t->legacy);
-	/* fog fills the space outside non-hollow objects (POV-Ray's hollow ray) */
-	if ((t->effects & FX_FOG) && ins_hollow(ins)) {
+	if (rad) {
+		c->rt.imp_queried = imp_queried;
+		c->rad_dist = found ? h.is.t : INFINITY;
+	}
+	/* fog fills the space outside non-hollow objects (POV-Ray's hollow ray);
+	 * radiosity sample rays see it only with radiosity's `media on` */
+	if ((t->effects & FX_FOG) && ins_hollow(ins) &&
+	    !((hist & H_RAD) && !t->scene->settings.radiosity.media)) {
 		col = atmo_fog(t->scene, &ray, found ? h.is.t : ATMO_MISS_DEPTH, col);
 		if (c->log) {
 			indent(c->log, level);
@@ -1345,6 +1486,20 @@ static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
 		fprintf(c->log, "= (%.6g,%.6g,%.6g) transmit %.6g\n", col.r, col.g, col.b, col.t);
 	}
 	return col;
+}
+
+/* Every ray but radiosity sample rays; the two share one body, each
+ * compiled with only its own tests. */
+static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
+                        unsigned hist, const InteriorList *ins, bool alpha_bg)
+{
+	return trace_ray_any(c, ray, level, weight, kind, hist, ins, alpha_bg, false);
+}
+
+/* A radiosity sample ray: also records what it hit (importance, distance). */
+static Colour trace_rad_ray(Ctx *c, Ray ray, int level, double weight, const InteriorList *ins)
+{
+	return trace_ray_any(c, ray, level, weight, K_RADIOSITY, H_RAD, ins, false, true);
 }
 
 static uint64_t ray_seed(const Ray *r)
@@ -1362,7 +1517,7 @@ static uint64_t ray_seed(const Ray *r)
 
 Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 {
-	Ctx c = {t, st, log, ray_seed(&r)};
+	Ctx c = {t, st, log, ray_seed(&r), t->mtl, t->adc, {0, 1, -1, 1}, INFINITY};
 	st->camera_rays++;
 	r.d = v3norm(r.d);
 	/* the interiors holding the camera, found once (not copied per ray) */
@@ -1378,4 +1533,29 @@ Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 			ins_push(&ins, oi);
 		}
 	return trace_ray(&c, r, 0, 1.0, K_CAMERA, 0, &ins, t->opt.alpha);
+}
+
+/* ---- the radiosity pretrace ------------------------------------------- */
+
+typedef struct {
+	const Tracer *t;
+	const Camera *cam;
+	int w, h;
+	Stats *st;
+} PretraceCtx;
+
+static void pretrace_pixel(void *v, double x, double y)
+{
+	PretraceCtx *pc = v;
+	Ray r;
+	if (camera_ray(pc->cam, x, y, pc->w, pc->h, &r))
+		trace_camera_ray(pc->t, r, pc->st, NULL);
+}
+
+void tracer_pretrace(const Tracer *t, const Camera *cam, int width, int height, Stats *st)
+{
+	if (!t->rad)
+		return;
+	PretraceCtx pc = {t, cam, width, height, st};
+	rad_pretrace(t->rad, width, height, pretrace_pixel, &pc);
 }

@@ -30,4 +30,10 @@ unsigned tracer_effects(const Tracer *t);        /* FX_* bits */
  * (--trace-pixel). */
 Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log);
 
+/* With radiosity: POV-Ray's pretrace over a width x height image through
+ * `cam`, once (later calls do nothing); it fills the tracer's radiosity
+ * cache on the calling thread, before any render thread starts. Without
+ * radiosity it does nothing. */
+void tracer_pretrace(const Tracer *t, const Camera *cam, int width, int height, Stats *st);
+
 #endif

@@ -25,7 +25,8 @@ import sys
 import tempfile
 
 COUNTS = ("pixels", "samples", "camera_rays", "shadow_rays", "reflected_rays",
-          "refracted_rays", "transmitted_rays", "rays", "function_evals", "normal_perturbs")
+          "refracted_rays", "transmitted_rays", "rays", "function_evals", "normal_perturbs",
+          "rad_queries", "rad_gathered", "rad_stored", "rad_reused", "rad_rays")
 
 
 def directives(path):

@@ -1,0 +1,504 @@
+/* radiosity.c: POV-Ray 3.7's radiosity, its irradiance cache and pretrace
+ * (facts from POV-Ray's radiosity.cpp, radiositytask.cpp and view.cpp;
+ * the code is snell's own).
+ *
+ * The light arriving at a diffuse surface point is estimated by shooting
+ * `count` rays over the hemisphere, cosine-weighted, and averaging what
+ * they see (a "sample"). A sample is valid near its point for a distance
+ * proportional to the harmonic mean of the distances its rays travelled
+ * (Ward's irradiance caching): nearby points take the weighted mean of
+ * the samples whose error estimate (distance over that radius plus the
+ * turn of the normal) is below error_bound, and only gather anew where too
+ * few samples reach. Samples taken by sample rays (bounce depth 1, 2, ...)
+ * are cached apart, with looser rules that double per bounce.
+ *
+ * The cache is filled by the pretrace: passes over the image on a coarse
+ * jittered grid, each half the spacing of the last (pretrace_start down to
+ * pretrace_end, as fractions of the image's larger side), with the error
+ * bound lowered by low_error_factor. The final render only reads the
+ * cache: where no sample reaches it gathers one for the point alone and
+ * keeps it nowhere. So the pretrace, single-threaded and in raster order,
+ * alone decides what is cached, and the final picture is a pure function
+ * of the scene and the image size, whatever the threads and tiles.
+ * POV-Ray instead keeps the final render's samples too (in the order its
+ * threads take them), interleaves the pretrace passes by tile and takes
+ * its jitter from a seeded Mersenne twister; those are the differences
+ * against its picture.
+ *
+ * Sample directions: with the direction pool at its default (1600 or
+ * count, if larger) POV-Ray 3.7 draws them from a 2-D Halton sequence in
+ * bases 2 and 3 mapped to the cosine-weighted hemisphere (r = sqrt(u),
+ * phi = 2 pi v), turned onto the normal; a smaller pool selects its legacy
+ * table, which the parser refuses. Each bounce depth reads the pool as a
+ * stream, `count` directions per sample, wrapping at its end; the
+ * pretrace keeps the streams going in its fixed order, the final render
+ * starts a stream at a hash of the point.
+ *
+ * The cache is a hashed multi-level grid: a sample goes to the level whose
+ * cells are at least twice the largest radius it can be reused within, so
+ * a query looks at 2x2x2 cells per level in use.
+ */
+#include "trace/radiosity.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define RAD_MAX_DEPTH 20
+#define RAD_PI 3.14159265358979323846
+#define AVG_NEAR_EPSILON 1e-6
+#define RAD_EPSILON 0.001
+#define WEIGHT_ERROR_BOUND_OFFSET 0.25
+#define IN_FRONT_LIMIT (-0.05)
+#define POV_EPSILON 1e-10
+
+typedef struct {
+	Vec3 p, n, to_near;
+	RGB ill;
+	double hm, nearest, quality;
+	int depth;
+	int next;                      /* next sample in the same grid cell */
+} Sample;
+
+/* What POV-Ray derives per bounce depth (GetRecursionSettings). */
+typedef struct {
+	int rays;                      /* max(5, count / 2^d) */
+	int reuse_count;               /* nearest_count, then 2, then 1 */
+	double eb_factor;              /* 2^d */
+	double min_reuse, max_reuse;   /* (minimum|maximum)_reuse * 2^d */
+	int trace_level;               /* int(1.5 (d+1)) */
+	double weight;                 /* (brightness / 2)^(d+1) */
+} DepthRule;
+
+typedef struct {
+	int64_t x, y, z;
+	int level, depth;
+	int head;                      /* -1: empty slot */
+} Cell;
+
+struct RadCache {
+	RadiositySettings s;
+	Vec3 cam;
+	DepthRule rule[RAD_MAX_DEPTH];
+	int depths;
+	Vec3 *dirs;
+	int ndirs;
+	unsigned stream[RAD_MAX_DEPTH]; /* pretrace: next pool index per depth */
+	bool pretrace;                  /* filling */
+	bool pretraced;                 /* the pretrace has run */
+	Sample *smp;
+	int nsmp, capsmp;
+	Cell *cells;
+	size_t ncells, capcells;        /* capcells: power of two */
+	/* grid levels in use, per depth: [lo, hi], lo > hi when none */
+	int lv_lo[RAD_MAX_DEPTH], lv_hi[RAD_MAX_DEPTH];
+	double eb_reach;                /* the largest lookup error bound at depth 0 */
+};
+
+static double halton(unsigned i, unsigned base)
+{
+	double h = 0, q = 1.0 / base;
+	while (i > 0) {
+		h += (i % base) * q;
+		i /= base;
+		q /= base;
+	}
+	return h;
+}
+
+RadCache *rad_new(const RadiositySettings *rs, Vec3 camera)
+{
+	RadCache *rc = calloc(1, sizeof *rc);
+	if (!rc)
+		return NULL;
+	rc->s = *rs;
+	rc->cam = camera;
+	rc->depths = rs->recursion_limit < RAD_MAX_DEPTH ? rs->recursion_limit : RAD_MAX_DEPTH;
+	for (int d = 0; d < rc->depths; d++) {
+		DepthRule *r = &rc->rule[d];
+		int n = (int)(rs->count * pow(0.5, d));
+		r->rays = n > 5 ? n : 5;
+		r->reuse_count = d == 0 ? rs->nearest_count : d == 1 ? (rs->nearest_count < 2 ? rs->nearest_count : 2) : 1;
+		r->eb_factor = pow(2.0, d);
+		r->min_reuse = rs->minimum_reuse * pow(2.0, d);
+		r->max_reuse = rs->maximum_reuse * pow(2.0, d);
+		r->trace_level = (int)(1.5 * (d + 1));
+		r->weight = pow(0.5 * rs->brightness, d + 1);
+		rc->lv_lo[d] = 1;
+		rc->lv_hi[d] = 0;
+	}
+	rc->ndirs = rs->directions > rs->count ? rs->directions : rs->count;
+	rc->dirs = malloc((size_t)rc->ndirs * sizeof *rc->dirs);
+	rc->capcells = 1024;
+	rc->cells = malloc(rc->capcells * sizeof *rc->cells);
+	if (!rc->dirs || !rc->cells) {
+		rad_free(rc);
+		return NULL;
+	}
+	for (size_t i = 0; i < rc->capcells; i++)
+		rc->cells[i].head = -1;
+	for (int i = 0; i < rc->ndirs; i++) {
+		double r = sqrt(halton((unsigned)i + 1, 2));
+		double phi = halton((unsigned)i + 1, 3) * (2 * RAD_PI);
+		double x = r * cos(phi), z = r * sin(phi);
+		double y = 1 - x * x - z * z;
+		rc->dirs[i] = v3(x, y > 0 ? sqrt(y) : 0, z);
+	}
+	double lef = rs->low_error_factor > 1 ? rs->low_error_factor : 1;
+	rc->eb_reach = rs->error_bound * lef + WEIGHT_ERROR_BOUND_OFFSET;
+	return rc;
+}
+
+void rad_free(RadCache *rc)
+{
+	if (!rc)
+		return;
+	free(rc->dirs);
+	free(rc->smp);
+	free(rc->cells);
+	free(rc);
+}
+
+bool rad_in_pretrace(const RadCache *rc)
+{
+	return rc->pretrace;
+}
+
+int rad_recursion_limit(const RadCache *rc)
+{
+	return rc->depths;
+}
+
+/* ---- the grid ------------------------------------------------------------ */
+
+static size_t cell_hash(int64_t x, int64_t y, int64_t z, int level, int depth)
+{
+	uint64_t h = (uint64_t)x * 0x9e3779b97f4a7c15ULL;
+	h ^= (uint64_t)y * 0xc2b2ae3d27d4eb4fULL + (h << 6) + (h >> 2);
+	h ^= (uint64_t)z * 0x165667b19e3779f9ULL + (h << 6) + (h >> 2);
+	h ^= (uint64_t)(level + 4096) * 0x27d4eb2f165667c5ULL + (uint64_t)depth * 0x94d049bb133111ebULL;
+	h ^= h >> 31;
+	return (size_t)h;
+}
+
+static Cell *cell_find(const RadCache *rc, int64_t x, int64_t y, int64_t z, int level, int depth)
+{
+	size_t m = rc->capcells - 1;
+	for (size_t i = cell_hash(x, y, z, level, depth) & m;; i = (i + 1) & m) {
+		Cell *c = &rc->cells[i];
+		if (c->head < 0)
+			return c;
+		if (c->x == x && c->y == y && c->z == z && c->level == level && c->depth == depth)
+			return c;
+	}
+}
+
+static bool grow_cells(RadCache *rc)
+{
+	size_t cap = rc->capcells * 2;
+	Cell *old = rc->cells;
+	size_t oldcap = rc->capcells;
+	Cell *nc = malloc(cap * sizeof *nc);
+	if (!nc)
+		return false;
+	for (size_t i = 0; i < cap; i++)
+		nc[i].head = -1;
+	rc->cells = nc;
+	rc->capcells = cap;
+	for (size_t i = 0; i < oldcap; i++)
+		if (old[i].head >= 0)
+			*cell_find(rc, old[i].x, old[i].y, old[i].z, old[i].level, old[i].depth) = old[i];
+	free(old);
+	return true;
+}
+
+static void add_sample(RadCache *rc, const Sample *s, Stats *st)
+{
+	if (rc->nsmp == rc->capsmp) {
+		int cap = rc->capsmp ? rc->capsmp * 2 : 4096;
+		Sample *n = realloc(rc->smp, (size_t)cap * sizeof *n);
+		if (!n)
+			return;                /* the sample is used for its point only */
+		rc->smp = n;
+		rc->capsmp = cap;
+	}
+	if (2 * (rc->ncells + 1) > rc->capcells && !grow_cells(rc))
+		return;
+	/* the largest distance it may ever be reused within */
+	double reach = s->hm * rc->eb_reach * rc->rule[s->depth].eb_factor;
+	int level = (int)ceil(log2(2 * reach > 1e-300 ? 2 * reach : 1e-300));
+	double size = ldexp(1.0, level);
+	int64_t x = (int64_t)floor(s->p.x / size), y = (int64_t)floor(s->p.y / size),
+	        z = (int64_t)floor(s->p.z / size);
+	Cell *c = cell_find(rc, x, y, z, level, s->depth);
+	if (c->head < 0) {
+		*c = (Cell){x, y, z, level, s->depth, -1};
+		rc->ncells++;
+	}
+	int k = rc->nsmp++;
+	rc->smp[k] = *s;
+	rc->smp[k].next = c->head;
+	c->head = k;
+	int d = s->depth;
+	if (rc->lv_lo[d] > rc->lv_hi[d]) {
+		rc->lv_lo[d] = rc->lv_hi[d] = level;
+	} else {
+		if (level < rc->lv_lo[d]) rc->lv_lo[d] = level;
+		if (level > rc->lv_hi[d]) rc->lv_hi[d] = level;
+	}
+	st->rad_stored++;
+}
+
+/* POV-Ray's weight of one cached sample for a query (AverageNearBlock). */
+static double sample_weight(const Sample *b, Vec3 q, Vec3 n, double eb, bool smooth)
+{
+	Vec3 delta = v3sub(q, b->p);
+	double d2 = v3dot(delta, delta);
+	double quick = b->hm * eb;
+	if (!(d2 < quick * quick))
+		return 0;
+	double dist = sqrt(d2), ri = b->hm;
+	bool apart = dist > AVG_NEAR_EPSILON;
+	Vec3 du = v3(0, 0, 0);
+	if (apart) {
+		du = v3scale(delta, 1 / dist);
+		double c = v3dot(b->to_near, du);
+		if (c > 0)
+			ri = c * b->nearest + (1 - c) * ri;
+	}
+	if (!(dist < ri * eb))
+		return 0;
+	double e = dist / ri + 2 * sqrt(fabs(1 - v3dot(n, b->n)));
+	if (!(e < eb))
+		return 0;
+	double in_front = 1;
+	if (apart) {
+		Vec3 half = v3add(n, b->n);
+		double hl = sqrt(v3dot(half, half));
+		if (!(hl > 0))
+			return 0;
+		in_front = v3dot(du, half) / hl;
+	}
+	if (!(in_front > IN_FRONT_LIMIT))
+		return 0;
+	double w, t = e / eb;
+	if (!smooth)
+		w = 1 - t;
+	else if (t < 0.5)
+		w = 1 - (2 * t) * (2 * t) / 2;
+	else
+		w = (2 * (1 - t)) * (2 * (1 - t)) / 2;
+	if (in_front <= 0)
+		w *= 1 - in_front / IN_FRONT_LIMIT;
+	if (!(w > RAD_EPSILON))
+		return 0;
+	return w * b->quality;
+}
+
+/* The weighted mean of the samples of this depth that may be reused at q;
+ * returns the sum of weights (0: none, *out untouched). */
+static double lookup(const RadCache *rc, double eb, Vec3 q, Vec3 n, int depth, RGB *out)
+{
+	if (rc->lv_lo[depth] > rc->lv_hi[depth])
+		return 0;
+	bool smooth = !rc->pretrace && depth == 0;
+	double wsum = 0;
+	RGB sum = rgb(0, 0, 0);
+	for (int level = rc->lv_lo[depth]; level <= rc->lv_hi[depth]; level++) {
+		double size = ldexp(1.0, level);
+		/* every sample of this level lies within size/2 of q: in one of
+		 * the 2x2x2 cells nearest q */
+		int64_t x0 = (int64_t)floor(q.x / size - 0.5), y0 = (int64_t)floor(q.y / size - 0.5),
+		        z0 = (int64_t)floor(q.z / size - 0.5);
+		for (int i = 0; i < 8; i++) {
+			const Cell *c = cell_find(rc, x0 + (i & 1), y0 + ((i >> 1) & 1), z0 + (i >> 2), level, depth);
+			for (int k = c->head; k >= 0; k = rc->smp[k].next) {
+				const Sample *b = &rc->smp[k];
+				double w = sample_weight(b, q, n, eb, smooth);
+				if (w > 0) {
+					sum = rgb_add(sum, rgb_scale(b->ill, w));
+					wsum += w;
+				}
+			}
+		}
+	}
+	if (wsum > 0)
+		*out = rgb_scale(sum, 1 / wsum);
+	return wsum;
+}
+
+/* ---- gathering ----------------------------------------------------------- */
+
+static uint64_t mix64(uint64_t z)
+{
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+	return z ^ (z >> 31);
+}
+
+static unsigned point_stream(Vec3 p, int depth)
+{
+	double v[3] = {p.x, p.y, p.z};
+	uint64_t h = (uint64_t)depth * 0x9e3779b97f4a7c15ULL;
+	for (int i = 0; i < 3; i++) {
+		uint64_t b;
+		memcpy(&b, &v[i], sizeof b);
+		h = mix64(h ^ b);
+	}
+	return (unsigned)(h >> 11);
+}
+
+/* GatherLight: `rays` sample rays over the hemisphere of N; returns the
+ * quality of the result, the mean light in *ill; caches it in the pretrace. */
+static double gather(RadCache *rc, RadTraceFn fn, void *ctx, RadTicket *tk, Vec3 p, Vec3 N,
+                     RGB *ill, Stats *st)
+{
+	int d = tk->depth;
+	const DepthRule *r = &rc->rule[d];
+	double to_eye = v3len(v3sub(rc->cam, p));
+	double reuse_min = to_eye * r->min_reuse;
+	double max_dist = isinf(r->max_reuse) ? INFINITY : to_eye * r->max_reuse;
+	int n = r->rays < rc->ndirs ? r->rays : rc->ndirs;
+	float saved_quality = tk->quality;
+	double adc = rc->s.adc_bailout;
+	double weight = adc + POV_EPSILON > r->weight ? adc + POV_EPSILON : r->weight;
+	int level = r->trace_level;
+
+	/* POV-Ray's frame: Y onto the normal, X across it and the Z axis
+	 * (the Y axis when the normal is close to Z) */
+	Vec3 off = fabs(N.z) > 0.9 ? v3(0, 1, 0) : v3(0, 0, 1);
+	Vec3 fx = v3norm(v3cross(N, off));
+	Vec3 fz = v3norm(v3cross(fx, N));
+	unsigned at = rc->pretrace ? rc->stream[d] : point_stream(p, d) % (unsigned)rc->ndirs;
+
+	RGB sum = rgb(0, 0, 0);
+	double qsum = 0, inv_sum = 0, smallest = INFINITY;
+	Vec3 min_dir = N;
+	for (int i = 0; i < n; i++) {
+		Vec3 v = rc->dirs[at];
+		at = at + 1 == (unsigned)rc->ndirs ? 0 : at + 1;
+		Vec3 dir;
+		if (N.y > 1 - RAD_EPSILON)
+			dir = v;
+		else if (N.y < -1 + RAD_EPSILON)
+			dir = v3neg(v);
+		else
+			dir = v3add(v3add(v3scale(fx, v.x), v3scale(N, v.y)), v3scale(fz, v.z));
+		tk->quality = 1;
+		tk->depth = d + 1;
+		tk->imp_queried = (float)i / (float)(n - 1);
+		double dist = INFINITY;
+		RGB col = fn(ctx, p, dir, level, level + 1, weight, adc, &dist);
+		tk->depth = d;
+		if (tk->imp_found >= tk->imp_queried) {
+			double q = tk->quality;
+			if (tk->imp_found < 1) {
+				unsigned last = (unsigned)floor(tk->imp_found * (n - 1));
+				q *= (double)n / (double)(last + 1);
+			}
+			double mx = rgb_max(col);
+			if (rc->s.max_sample > 0 && mx > rc->s.max_sample)
+				col = rgb_scale(col, rc->s.max_sample / mx);
+			qsum += q;
+			sum = rgb_add(sum, rgb_scale(col, q));
+		}
+		if (dist < smallest) {
+			smallest = dist;
+			min_dir = dir;
+		}
+		inv_sum += 1 / dist;
+	}
+	tk->imp_queried = -1;
+	if (rc->pretrace)
+		rc->stream[d] = at;
+	st->rad_rays += (uint64_t)n;
+	st->rad_gathered++;
+	*ill = qsum == 0 ? sum : rgb_scale(sum, 1 / qsum);
+	double mean = n / inv_sum;
+	double quality = qsum / n;
+	if (rc->pretrace && smallest > max_dist * 0.0001) {
+		if (mean < reuse_min)
+			mean = reuse_min;
+		if (mean > max_dist)
+			mean = max_dist;
+		Sample s = {p, N, min_dir, *ill, mean, smallest, quality, d, -1};
+		if (isfinite(mean))
+			add_sample(rc, &s, st);
+	}
+	tk->quality = saved_quality > quality ? saved_quality : (float)quality;
+	return quality;
+}
+
+RGB rad_ambient(RadCache *rc, RadTraceFn fn, void *ctx, RadTicket *tk, Vec3 p, Vec3 rawN,
+                Vec3 N, double weight, Stats *st)
+{
+	(void)rawN;  /* POV-Ray also keeps sample rays above the raw surface: not yet */
+	int d = tk->depth;
+	const DepthRule *r = &rc->rule[d];
+	double eb = rc->pretrace ? rc->s.error_bound * rc->s.low_error_factor : rc->s.error_bound;
+	if (weight < WEIGHT_ERROR_BOUND_OFFSET)
+		eb += WEIGHT_ERROR_BOUND_OFFSET - weight;
+	st->rad_queries++;
+	RGB amb = rgb(0, 0, 0);
+	double reuse = lookup(rc, eb * r->eb_factor, p, N, d, &amb);
+	if (reuse * 4 >= r->reuse_count || (!rc->pretrace && !rc->s.always_sample && reuse > 0)) {
+		st->rad_reused++;
+	} else {
+		RGB g;
+		double q = gather(rc, fn, ctx, tk, p, N, &g, st);
+		if (reuse > 0)
+			amb = rgb_scale(rgb_add(rgb_scale(amb, reuse), rgb_scale(g, q)), 1 / (reuse + q));
+		else
+			amb = g;
+		reuse += q;
+	}
+	float qual = (float)(4 * reuse) / (float)r->reuse_count;
+	if (qual < tk->quality)
+		tk->quality = qual;
+	double gt = rc->s.gray_threshold;
+	if (gt != 0) {
+		double grey = rgb_grey(amb) * gt;
+		amb = rgb(amb.r * (1 - gt) + grey, amb.g * (1 - gt) + grey, amb.b * (1 - gt) + grey);
+	}
+	return rgb_scale(amb, rc->s.brightness);
+}
+
+/* ---- the pretrace ---------------------------------------------------------- */
+
+/* A jitter in [-1, 1], a pure function of pass, position and axis. */
+static double jitter(int pass, int ix, int iy, int axis)
+{
+	uint64_t h = mix64(((uint64_t)(uint32_t)pass << 40) ^ ((uint64_t)(uint32_t)ix << 20) ^
+	                   (uint64_t)(uint32_t)iy ^ ((uint64_t)axis << 62));
+	return (double)(h >> 11) * (2.0 / 9007199254740992.0) - 1;
+}
+
+void rad_pretrace(RadCache *rc, int width, int height,
+                  void (*trace_pixel)(void *ctx, double x, double y), void *ctx)
+{
+	if (rc->pretraced)
+		return;
+	rc->pretraced = true;
+	double wh = width > height ? width : height;
+	double start = wh * rc->s.pretrace_start, end = wh * rc->s.pretrace_end;
+	if (end < 1)
+		end = 1;
+	int steps = (int)floor(log(start / end) / log(2.0) + (1 - POV_EPSILON)) + 1;
+	rc->pretrace = true;
+	for (int pass = 0; pass < steps; pass++) {
+		double size = start * pow(0.5, pass);
+		if (size < end)
+			size = end;
+		double jit = size / 2 < 1 ? size / 2 : 1;
+		double offset = (size - 1) / 2;
+		int iy = 0;
+		for (double y = 0; y < height; y += size, iy++) {
+			int ix = 0;
+			for (double x = 0; x < width; x += size, ix++)
+				trace_pixel(ctx, x + offset + jit * jitter(pass, ix, iy, 0),
+				            y + offset + jit * jitter(pass, ix, iy, 1));
+		}
+	}
+	rc->pretrace = false;
+}
