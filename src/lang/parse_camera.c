@@ -235,7 +235,9 @@ void parse_camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at)
 		}
 		Vec3 u = v3cross(d, r);
 		c.direction = v3scale(d, dl);
-		c.right = v3scale(r, rl * (h < 0 ? -1 : 1));
+		/* as POV-Ray: anything but a right-handed up, direction, right
+		 * mirrors, a degenerate one (up along direction, h = 0) too */
+		c.right = v3scale(r, rl * (h > 0 ? 1 : -1));
 		c.up = v3scale(u, ul);
 	}
 	if (c.type == CAM_ORTHOGRAPHIC && ((!cs->have_up && !cs->have_right) || cs->have_angle)) {
