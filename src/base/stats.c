@@ -24,7 +24,7 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"shadows", "reflection", "refraction", "fresnel", "fade", "area_lights",
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
-	"normals", "radiosity",
+	"normals", "radiosity", "media",
 };
 
 void stats_add(Stats *into, const Stats *from)
@@ -53,6 +53,8 @@ void stats_add(Stats *into, const Stats *from)
 	into->rad_stored += from->rad_stored;
 	into->rad_reused += from->rad_reused;
 	into->rad_rays += from->rad_rays;
+	into->media_samples += from->media_samples;
+	into->media_intervals += from->media_intervals;
 }
 
 static void rule(FILE *out)
@@ -108,6 +110,9 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		        (double)st->rad_gathered, (double)st->rad_stored);
 		fprintf(out, "Radiosity Rays:     %15.0f\n", (double)st->rad_rays);
 	}
+	if (st->media_samples)
+		fprintf(out, "Media Intervals:    %15.0f   Media Samples:   %15.0f\n",
+		        (double)st->media_intervals, (double)st->media_samples);
 	if (rep->effects) {
 		fprintf(out, "Effects:           ");
 		for (int i = 0; i < FX_COUNT_BITS; i++)
@@ -163,6 +168,8 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"rad_stored\": %llu,\n", (unsigned long long)st->rad_stored);
 	fprintf(f, "  \"rad_reused\": %llu,\n", (unsigned long long)st->rad_reused);
 	fprintf(f, "  \"rad_rays\": %llu,\n", (unsigned long long)st->rad_rays);
+	fprintf(f, "  \"media_samples\": %llu,\n", (unsigned long long)st->media_samples);
+	fprintf(f, "  \"media_intervals\": %llu,\n", (unsigned long long)st->media_intervals);
 	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
 	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
 	fprintf(f, "  \"effects\": [");

@@ -174,6 +174,7 @@ void scene_default_light(Light *l)
 	l->radius_cos = cos(30.0 * 3.14159265358979323846 / 180.0);
 	l->falloff_cos = cos(45.0 * 3.14159265358979323846 / 180.0);
 	l->adaptive = 100;
+	l->media_interaction = true;
 }
 
 Object *object_copy(Scene *s, const Object *o)
@@ -284,9 +285,40 @@ static void stack_transform(Scene *s, TextureStack *ts, const Transform *t)
 	ts->layers = layers;
 }
 
+const Media *media_transformed(Scene *s, const Media *m, const Transform *t)
+{
+	if (!m->ndensity)
+		return m;
+	Media *n = arena_dup(&s->arena, m, sizeof *m);
+	const Pigment **d = arena_alloc(&s->arena, (size_t)m->ndensity * sizeof *d);
+	for (int i = 0; i < m->ndensity; i++) {
+		Pigment *pg = arena_dup(&s->arena, m->density[i], sizeof *pg);
+		pigment_transform(s, pg, t);
+		d[i] = pg;
+	}
+	n->density = d;
+	return n;
+}
+
+/* An interior's media densities move with its object (POV-Ray's
+ * Transform_Interior); the interior may be shared, so a new one is made. */
+static void interior_transform(Scene *s, Object *o, const Transform *t)
+{
+	const Interior *in = o->interior;
+	if (!in || !in->nmedia)
+		return;
+	Interior *n = arena_dup(&s->arena, in, sizeof *in);
+	const Media **ms = arena_alloc(&s->arena, (size_t)in->nmedia * sizeof *ms);
+	for (int i = 0; i < in->nmedia; i++)
+		ms[i] = media_transformed(s, in->media[i], t);
+	n->media = ms;
+	o->interior = n;
+}
+
 void object_transform(Scene *s, Object *o, const Transform *t)
 {
 	stack_transform(s, &o->tex, t);
+	interior_transform(s, o, t);
 	clip_transform(s, o, t);
 	if (o->ops && o->ops->transform)
 		o->ops->transform(s, o, t);

@@ -171,12 +171,39 @@ typedef struct TextureStack {
 	int nlayers;
 } TextureStack;
 
+/* Participating media (POV-Ray's Media, interior/media.cpp): what a unit
+ * of length absorbs, emits and scatters at full density; the density is
+ * the product of the density pigments' colours (1 with none). */
+typedef enum { SCATTER_ISOTROPIC = 1, SCATTER_MIE_HAZY, SCATTER_MIE_MURKY, SCATTER_RAYLEIGH,
+               SCATTER_HENYEY_GREENSTEIN } ScatterType;
+
+typedef struct Media {
+	int method;                    /* 1, 2 or 3 (3 since #version 3.5) */
+	int intervals;                 /* 1 (10 before 3.5) */
+	int min_samples, max_samples;  /* 10, 10 (1, 1 before 3.5) */
+	double jitter;                 /* 0 */
+	double aa_threshold;           /* 0.1 */
+	int aa_level;                  /* 3 */
+	double confidence, variance, ratio;   /* 0.9, 1/128, 0.9 */
+	RGB absorption, emission, scattering;
+	RGB extinction;                /* absorption + sc_ext * scattering */
+	ScatterType type;              /* isotropic */
+	double eccentricity;           /* Henyey-Greenstein g */
+	double sc_ext;                 /* scattering's share of extinction, 1 */
+	bool use_extinction, use_emission, use_scattering;
+	const Pigment **density;       /* multiplied; none = constant 1 */
+	int ndensity;
+	const double *threshold;       /* max_samples variance bounds (methods 1, 2) */
+} Media;
+
 typedef struct Interior {
 	double ior;                    /* default 1 */
 	double fade_distance;          /* 0 */
 	double fade_power;             /* 0 */
 	RGB fade_colour;               /* black */
 	double caustics;               /* parsed value * 45 */
+	const Media **media;           /* interior media, in scene order */
+	int nmedia;
 } Interior;
 
 /* ---- geometry ----------------------------------------------------------- */
@@ -287,6 +314,8 @@ typedef struct Light {
 	 * shadow; each light owns its own, moved with it by light_transform,
 	 * and scene_add_light places a copy of it in the scene */
 	struct Object *looks_like;
+	bool media_interaction;        /* lights scattering media: default on */
+	bool media_attenuation;        /* media and fog dim its shadow rays: off */
 } Light;
 
 typedef enum {
@@ -395,6 +424,8 @@ typedef struct Scene {
 	Interior *default_interior;
 	Fog *fogs;                     /* in scene order */
 	int nfogs;
+	const Media **media;           /* atmospheric media */
+	int nmedia;
 	const SkySphere *sky_sphere;   /* NULL: none */
 } Scene;
 
@@ -423,6 +454,8 @@ void object_transform(Scene *s, Object *o, const Transform *t);
 void pigment_transform(Scene *s, Pigment *p, const Transform *t);
 /* The same for a normal's pattern (n must be the caller's own). */
 void normal_transform(Scene *s, Normal *n, const Transform *t);
+/* A media whose densities are moved by t (a new one: media are shared). */
+const Media *media_transformed(Scene *s, const Media *m, const Transform *t);
 /* Put w in front of p's warps (it becomes the outermost). */
 void pigment_add_warp(Scene *s, Pigment *p, const Warp *w);
 /* p's classic turbulence (the innermost warp), made if p has none; p's

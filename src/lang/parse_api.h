@@ -65,6 +65,11 @@ void parse_texture_normal(Parse *p, Texture *tx, const PTok *kw);
 void parse_check_layering(const TextureStack *below, const TextureStack *above, SrcLoc at);
 Finish *parse_finish(Parse *p, const Finish *base);
 Interior *parse_interior(Parse *p, const Interior *base);
+/* media (parse_media.c), after its keyword; and adding one to the
+ * atmosphere or to an interior of the parse's own. */
+const Media *parse_media(Parse *p);
+void parse_add_media(Parse *p, const Media *m);
+void parse_interior_add_media(Parse *p, Interior *in, const Media *m);
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered);
 void parse_material(Parse *p, Material *m);
 ColourMap *parse_colour_map(Parse *p);

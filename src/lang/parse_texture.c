@@ -167,7 +167,7 @@ Finish *parse_finish(Parse *p, const Finish *base)
 /* interior = "interior" interior_body ;
  * interior_body = "{" [ IDENT ] { interior_item } "}" ;
  * interior_item = "ior" float | "fade_distance" float | "fade_power" float
- *               | ("fade_color" | "fade_colour") colour | "caustics" float ; */
+ *               | ("fade_color" | "fade_colour") colour | "caustics" float | media ; */
 Interior *parse_interior(Parse *p, const Interior *base)
 {
 	PTok kw = block_kw(p);
@@ -185,6 +185,7 @@ Interior *parse_interior(Parse *p, const Interior *base)
 		case KW_FADE_COLOR:
 		case KW_FADE_COLOUR: in->fade_colour = parse_rgb(p); break;
 		case KW_CAUSTICS: in->caustics = expr_float(p) * 45; break;
+		case KW_MEDIA: parse_interior_add_media(p, in, parse_media(p)); break;
 		default:
 			parse_block_error(p, &kw, &k);
 		}

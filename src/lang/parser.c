@@ -319,7 +319,8 @@ void parse_transform_block(Parse *p, Transform *out)
  *     | "fade_distance" float | "fade_power" float
  *     | "area_light" vector [","] vector [","] float [","] float
  *     | "adaptive" float | ( "jitter" | "circular" | "orient" ) [ float ]
- *     | "looks_like" "{" object_item object_modifiers "}" | transform_item ; */
+ *     | "looks_like" "{" object_item object_modifiers "}"
+ *     | ( "media_interaction" | "media_attenuation" ) [ float ] | transform_item ; */
 Light *parse_light_source(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -386,6 +387,8 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		case KW_JITTER: l->jitter = parse_flag_value(p); break;
 		case KW_CIRCULAR: l->circular = parse_flag_value(p); break;
 		case KW_ORIENT: l->orient = parse_flag_value(p); break;
+		case KW_MEDIA_INTERACTION: l->media_interaction = parse_flag_value(p); break;
+		case KW_MEDIA_ATTENUATION: l->media_attenuation = parse_flag_value(p); break;
 		case KW_LOOKS_LIKE: {
 			if (l->looks_like)
 				diag_error(k.t.loc, "only one looks_like is allowed in a light_source");
@@ -648,6 +651,19 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			p->ncameras = nc;
 			p->camera = saved;
 			p->camera_set = set;
+			return;
+		}
+		case KW_MEDIA:
+			tok_next(p);
+			out->kind = VAL_MEDIA;
+			out->ptr = (void *)parse_media(p);
+			return;
+		case KW_DENSITY: {
+			/* a density is a pigment that starts black */
+			tok_next(p);
+			Pigment *black = scene_new_pigment(p->scene);
+			out->kind = VAL_PIGMENT;
+			out->ptr = parse_pigment(p, black);
 			return;
 		}
 		case KW_FOG: {
@@ -919,6 +935,7 @@ static bool parse_statement(Parse *p)
 			parse_old_global(p, &t);
 			return true;
 		case KW_FOG: parse_add_fog(p, parse_fog(p, &t)); return true;
+		case KW_MEDIA: parse_add_media(p, parse_media(p)); return true;
 		case KW_SKY_SPHERE: parse_set_sky_sphere(p, parse_sky_sphere(p, &t), t.t.loc); return true;
 		}
 	}

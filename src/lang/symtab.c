@@ -135,6 +135,7 @@ const char *val_kind_name(ValKind k)
 	case VAL_FUNCTION: return "function";
 	case VAL_FOG: return "fog";
 	case VAL_SKY_SPHERE: return "sky_sphere";
+	case VAL_MEDIA: return "media";
 	case VAL_FILE: return "file identifier";
 	case VAL_LAZY: return "unsupported declaration";
 	}

@@ -32,6 +32,7 @@ typedef enum {
 	VAL_FUNCTION,     /* ptr: a compiled FnProg (geometry/function.h) */
 	VAL_FOG,
 	VAL_SKY_SPHERE,
+	VAL_MEDIA,        /* ptr: a Media */
 	VAL_FILE,         /* ptr: an open UserFile (lang/fileio.c) */
 	VAL_LAZY,         /* kept unevaluated: snell cannot build it yet */
 } ValKind;

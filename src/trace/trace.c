@@ -45,6 +45,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "trace/trace.h"
+#include "trace/media.h"
 #include "geometry/bvh.h"
 #include "geometry/shapes.h"
 #include "appearance/pigment.h"
@@ -341,6 +342,12 @@ static void analyse(Tracer *t)
 			fx |= FX_FOG;
 	if (s->sky_sphere)
 		fx |= FX_SKY_SPHERE;
+	/* media, like fog, is POV-Ray's "volume" quality */
+	bool media = s->nmedia > 0;
+	for (int i = 0; i < t->ninfo && !media; i++)
+		media = t->info[i].interior->nmedia > 0;
+	if (media && t->opt.quality >= 9)
+		fx |= FX_MEDIA;
 	if (s->camera.aperture != 0 && s->camera.blur_samples > 0)
 		fx |= FX_FOCAL_BLUR;
 	if (t->rad)
@@ -404,7 +411,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	}
 	memset(t->hash, 0xff, cap * sizeof *t->hash);
 	t->hmask = cap - 1;
-	static const Interior air = {1, 0, 0, {0, 0, 0}, 0};
+	static const Interior air = {1, 0, 0, {0, 0, 0}, 0, NULL, 0};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
 		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1, false, 0);
@@ -746,6 +753,9 @@ static int *shadow_slot(const Tracer *t, const Light *l)
 	return &shadow_cache.last[li];
 }
 
+static RGB segment_media(Ctx *c, const Ray *r, double depth, RGB col, const InteriorList *ins,
+                         bool shadow);
+
 static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
                       const InteriorList *in0)
 {
@@ -774,6 +784,11 @@ static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RG
 		col = h.info->opaque ? rgb(0, 0, 0) : rgb_mul(col, blocker_filter(c, &h, dir, &ins));
 		if (is_dark(col) && h.info->shadow_stop)
 			return rgb(0, 0, 0);
+		/* the media of the interiors the segment ran through (POV-Ray's
+		 * ComputeShadowColour; nothing between the last blocker and the
+		 * light) */
+		if ((t->effects & FX_MEDIA) && ins.n && ins_hollow(&ins))
+			col = segment_media(c, &r, h.is.t, col, &ins, true);
 		int at = ins_find(&ins, h.info->ikey);
 		if (at >= 0)
 			ins_remove(&ins, at);
@@ -784,6 +799,51 @@ static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RG
 		depth -= h.is.t;
 	}
 	return col;
+}
+
+/* ---- media ------------------------------------------------------------ */
+
+typedef struct { Ctx *c; const InteriorList *ins; } MediaUser;
+
+/* The light reaching a media sample: TestShadow's point shadow ray from
+ * the sample toward the light's centre, through the interiors the viewing
+ * ray is in. */
+static RGB media_light(void *user, const Light *l, Vec3 p, Vec3 *to)
+{
+	MediaUser *mu = user;
+	LightRay lr = shade_light_ray(l, p, v3(0, 0, 0));
+	*to = lr.dir;
+	if (is_dark(lr.colour))
+		return rgb(0, 0, 0);
+	if (l->shadowless || !(mu->c->t->effects & FX_SHADOWS))
+		return lr.colour;
+	return shadow_ray(mu->c, l, p, lr.dir, lr.depth, lr.colour, mu->ins);
+}
+
+/* The media of the interiors `ins` over [0, depth] along r. */
+static RGB segment_media(Ctx *c, const Ray *r, double depth, RGB col, const InteriorList *ins,
+                         bool shadow)
+{
+	const Media *ms[64];
+	int n = 0;
+	for (int i = 0; i < ins->n; i++)
+		for (int k = 0; k < ins->e[i].in->nmedia && n < 64; k++)
+			ms[n++] = ins->e[i].in->media[k];
+	if (!n)
+		return col;
+	MediaUser mu = {c, ins};
+	MediaEnv e = {c->t->scene, c->st, shadow ? NULL : media_light, &mu, c->seed};
+	Colour in = {col.r, col.g, col.b, 0, 0};
+	Colour out = media_apply(&e, ms, n, r, depth, in, shadow);
+	return rgb(out.r, out.g, out.b);
+}
+
+static Colour media_over(Ctx *c, const Media *const *ms, int n, const Ray *r, double depth,
+                         Colour col, const InteriorList *ins)
+{
+	MediaUser mu = {c, ins};
+	MediaEnv e = {c->t->scene, c->st, media_light, &mu, c->seed};
+	return media_apply(&e, ms, n, r, depth, col, false);
 }
 
 /* A reproducible uniform number in [0,1) from the camera ray and the sample. */
@@ -1469,6 +1529,28 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 	if (rad) {
 		c->rt.imp_queried = imp_queried;
 		c->rad_dist = found ? h.is.t : INFINITY;
+	}
+	/* interior media between the ray's start and its hit, atmospheric
+	 * media after (POV-Ray's ComputeTextureColour and TraceRay); radiosity
+	 * sample rays see them only with radiosity's `media on` */
+	if ((t->effects & FX_MEDIA) && ins_hollow(ins) &&
+	    !((hist & H_RAD) && !t->scene->settings.radiosity.media)) {
+		if (found && ins->n) {
+			const Media *ms[64];
+			int n = 0;
+			for (int i = 0; i < ins->n; i++)
+				for (int k = 0; k < ins->e[i].in->nmedia && n < 64; k++)
+					ms[n++] = ins->e[i].in->media[k];
+			if (n)
+				col = media_over(c, ms, n, &ray, h.is.t, col, ins);
+		}
+		if (t->scene->nmedia)
+			col = media_over(c, t->scene->media, t->scene->nmedia, &ray,
+			                 found ? h.is.t : ATMO_MISS_DEPTH, col, ins);
+		if (c->log) {
+			indent(c->log, level);
+			fprintf(c->log, "media -> (%.6g,%.6g,%.6g)\n", col.r, col.g, col.b);
+		}
 	}
 	/* fog fills the space outside non-hollow objects (POV-Ray's hollow ray);
 	 * radiosity sample rays see it only with radiosity's `media on` */
