@@ -183,8 +183,10 @@ static int lit_intervals(Run *u, double depth, LitInterval *out)
 			out[n - 1].s1 = s1[i];
 		}
 	}
-	if (out[n - 1].s1 < depth)
-		out[n++] = (LitInterval){false, out[n - 1].s1, depth, 0};
+	if (out[n - 1].s1 < depth) {
+		double from = out[n - 1].s1;
+		out[n++] = (LitInterval){false, from, depth, 0};
+	}
 	for (int i = 0; i < n; i++)
 		out[i].ds = out[i].s1 - out[i].s0;
 	return n;

@@ -756,21 +756,58 @@ static int *shadow_slot(const Tracer *t, const Light *l)
 static RGB segment_media(Ctx *c, const Ray *r, double depth, RGB col, const InteriorList *ins,
                          bool shadow);
 
+static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
+                           const InteriorList *in0, double tmin);
+
 static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
                       const InteriorList *in0)
 {
+	return shadow_ray_from(c, l, p, dir, depth, col, in0, 0);
+}
+
+/* media_attenuation: the atmosphere's media and the fog dim a light over
+ * a stretch of its shadow ray outside non-hollow objects, and the fog adds
+ * its colour (POV-Ray's ComputeShadowMedia). */
+static RGB shadow_atmosphere(Ctx *c, const Light *l, const Ray *r, double len, RGB col,
+                             const InteriorList *ins)
+{
 	const Tracer *t = c->t;
+	if (!l->media_attenuation || !l->media_interaction || !ins_hollow(ins))
+		return col;
+	Colour cc = {col.r, col.g, col.b, 0, 0};
+	if ((t->effects & FX_MEDIA) && t->scene->nmedia) {
+		MediaEnv e = {t->scene, c->st, NULL, NULL, c->seed};
+		cc = media_apply(&e, t->scene->media, t->scene->nmedia, r, len, cc, true);
+	}
+	if (t->effects & FX_FOG)
+		cc = atmo_fog(t->scene, r, len, cc);
+	return rgb(cc.r, cc.g, cc.b);
+}
+
+/* tmin: blockers nearer than this to p do not count (POV-Ray's
+ * SMALL_TOLERANCE, for a start point that is not offset off a surface) */
+static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
+                           const InteriorList *in0, double tmin)
+{
+	const Tracer *t = c->t;
+	const double shadow_tolerance = 1e-3;   /* POV-Ray's SHADOW_TOLERANCE */
 	if (!t->any_caster) {
 		c->st->shadow_rays++;    /* POV-Ray still counts the search */
+		if (l->media_attenuation && depth > shadow_tolerance) {
+			Ray r = {p, dir};
+			col = shadow_atmosphere(c, l, &r, depth, col, in0);
+		}
 		return col;
 	}
 	if (t->all_opaque) {
 		c->st->shadow_rays++;
 		Ray r = {p, dir};
-		if (find_any(t, &r, 0, depth * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l))) {
+		if (find_any(t, &r, tmin, depth * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l))) {
 			c->st->shadow_hits++;
 			return rgb(0, 0, 0);
 		}
+		if (l->media_attenuation && depth > shadow_tolerance)
+			col = shadow_atmosphere(c, l, &r, depth, col, in0);
 		return col;
 	}
 	InteriorList ins = *in0;
@@ -778,7 +815,7 @@ static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RG
 		c->st->shadow_rays++;
 		Ray r = {p, dir};
 		Hit h;
-		if (!find_nearest(t, &r, 0, depth * (1 - 1e-9), F_NO_SHADOW, &h, c->st))
+		if (!find_nearest(t, &r, step ? 0 : tmin, depth * (1 - 1e-9), F_NO_SHADOW, &h, c->st))
 			break;
 		c->st->shadow_hits++;
 		col = h.info->opaque ? rgb(0, 0, 0) : rgb_mul(col, blocker_filter(c, &h, dir, &ins));
@@ -789,6 +826,8 @@ static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RG
 		 * light) */
 		if ((t->effects & FX_MEDIA) && ins.n && ins_hollow(&ins))
 			col = segment_media(c, &r, h.is.t, col, &ins, true);
+		if (l->media_attenuation)
+			col = shadow_atmosphere(c, l, &r, h.is.t, col, &ins);
 		int at = ins_find(&ins, h.info->ikey);
 		if (at >= 0)
 			ins_remove(&ins, at);
@@ -797,6 +836,10 @@ static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RG
 		Vec3 ng = object_normal(&h.is);
 		p = offset_origin(h.p, ng, hit_error(&h, &r), dir);
 		depth -= h.is.t;
+	}
+	if (l->media_attenuation && depth > shadow_tolerance) {
+		Ray r = {p, dir};
+		col = shadow_atmosphere(c, l, &r, depth, col, &ins);
 	}
 	return col;
 }
@@ -817,7 +860,7 @@ static RGB media_light(void *user, const Light *l, Vec3 p, Vec3 *to)
 		return rgb(0, 0, 0);
 	if (l->shadowless || !(mu->c->t->effects & FX_SHADOWS))
 		return lr.colour;
-	return shadow_ray(mu->c, l, p, lr.dir, lr.depth, lr.colour, mu->ins);
+	return shadow_ray_from(mu->c, l, p, lr.dir, lr.depth, lr.colour, mu->ins, 0.001);
 }
 
 /* The media of the interiors `ins` over [0, depth] along r. */
