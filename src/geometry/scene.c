@@ -70,6 +70,15 @@ void scene_free(Scene *s)
 	free(s);
 }
 
+/* The light sources inside a placed CSG join the scene's lights. */
+static void place_lights(Scene *s, const Object *o)
+{
+	for (int i = 0; i < o->nlights; i++)
+		scene_add_light(s, &o->lights[i]);
+	for (int i = 0; i < o->nchildren; i++)
+		place_lights(s, o->children[i]);
+}
+
 void scene_add_object(Scene *s, Object *o)
 {
 	if (s->nobjects == s->capobjects) {
@@ -82,6 +91,7 @@ void scene_add_object(Scene *s, Object *o)
 	}
 	clip_link_top(o);
 	s->objects[s->nobjects++] = o;
+	place_lights(s, o);
 }
 
 void scene_add_light(Scene *s, const Light *l)
@@ -186,6 +196,11 @@ Object *object_copy(Scene *s, const Object *o)
 		c->tex.layers = arena_dup(&s->arena, o->tex.layers,
 		                          (size_t)o->tex.nlayers * sizeof *o->tex.layers);
 	c->parent = NULL;
+	if (o->nlights) {
+		c->lights = arena_dup(&s->arena, o->lights, (size_t)o->nlights * sizeof *o->lights);
+		for (int i = 0; i < o->nlights; i++)
+			light_own_looks_like(s, &c->lights[i]);
+	}
 	if (o->csg != CSG_NONE)
 		c->data = NULL;         /* a CSG's data is its prepared tree: never shared */
 	clip_copy(s, c, o);
@@ -322,6 +337,8 @@ void object_transform(Scene *s, Object *o, const Transform *t)
 	clip_transform(s, o, t);
 	if (o->ops && o->ops->transform)
 		o->ops->transform(s, o, t);
+	for (int i = 0; i < o->nlights; i++)
+		light_transform(s, &o->lights[i], t);
 	if (o->csg != CSG_NONE) {
 		for (int i = 0; i < o->nchildren; i++)
 			object_transform(s, o->children[i], t);

@@ -282,6 +282,8 @@ typedef struct Object {
 	struct Object **children;
 	int nchildren;
 	int depth;                     /* CSG levels below and including this one; 0 = shape */
+	struct Light *lights;          /* a CSG's light sources: moved with it, and put in */
+	int nlights;                   /* the scene when it is placed (scene_add_object) */
 	struct Object *parent;
 	/* clipped_by and bounded_by: world-space objects that move with this
 	 * one. clip == bound (the same array) after `clipped_by { bounded_by }`

@@ -840,7 +840,7 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 	             : kw->t.code == KW_INTERSECTION ? CSG_INTERSECTION : CSG_DIFFERENCE;
 	Object **kids = NULL;
 	int n = 0, cap = 0;
-	int first_light = p->scene->nlights;
+	int first_light = p->scene->nlights, first_object = p->scene->nobjects;
 	Object *o = NULL;
 	for (;;) {
 		const PTok *t = tok_peek(p);
@@ -872,12 +872,20 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 			if (deep >= MAX_CSG_DEPTH)
 				diag_error(kw->t.loc, "CSG nested more than %d deep", MAX_CSG_DEPTH);
 			o = csg_new(p->scene, kind, kids, n);
+			/* its lights (and their looks_like objects) leave the scene
+			 * and go with it, placed when it is */
+			int nl = p->scene->nlights - first_light;
+			if (nl) {
+				o->lights = arena_dup(&p->scene->arena, &p->scene->lights[first_light],
+				                      (size_t)nl * sizeof *o->lights);
+				o->nlights = nl;
+				p->scene->nlights = first_light;
+				p->scene->nobjects = first_object;
+			}
 		}
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {
 			object_transform(p->scene, o, &xf);
-			for (int i = first_light; i < p->scene->nlights; i++)
-				light_transform(p->scene, &p->scene->lights[i], &xf);
 			continue;
 		}
 		if (t->t.kind == TK_PUNCT && t->t.code == '}')
