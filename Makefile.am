@@ -119,6 +119,7 @@ AM_CNT_LOG_FLAGS = $(top_builddir)/src/snell
 COUNT_TESTS = \
 	tests/counts/base.cnt tests/counts/shadowless.cnt \
 	tests/counts/normals.cnt tests/counts/dead-normals.cnt \
+	tests/counts/media.cnt tests/counts/dead-media.cnt \
 	tests/counts/reflection.cnt tests/counts/refraction.cnt \
 	tests/counts/transmission.cnt tests/counts/area-light.cnt \
 	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
@@ -149,6 +150,7 @@ ERROR_TESTS = \
 	tests/errors/texture-layer-over-patterned.err tests/errors/texture-patterned-over-layer.err \
 	tests/errors/texture-pattern-no-map.err tests/errors/texture-default-patterned.err \
 	tests/errors/texture-pigment-over-patterned.err \
+	tests/errors/media-method.err tests/errors/media-eccentricity.err tests/errors/media-samples-order.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \
@@ -459,6 +461,7 @@ endif
 # Threads and partial renders give identical pixels (issue 5).
 TESTS += tests/render/determinism.test
 TESTS += tests/render/focal-determinism.test
+TESTS += tests/render/media-determinism.test
 
 # Out of memory at each allocation of a small scene: a clean message, no
 # leak, the output left alone (issue 9; runs in --enable-alloc-inject

@@ -228,8 +228,17 @@ const Media *parse_media(Parse *p)
 	return m;
 }
 
+/* Media that absorbs, emits and scatters nothing changes no ray: it is
+ * dropped, so that the scene pays nothing for it. */
+static bool media_does_nothing(const Media *m)
+{
+	return !m->use_extinction && !m->use_emission && !m->use_scattering;
+}
+
 void parse_add_media(Parse *p, const Media *m)
 {
+	if (media_does_nothing(m))
+		return;
 	Scene *sc = p->scene;
 	const Media **nm = arena_alloc(&sc->arena, (size_t)(sc->nmedia + 1) * sizeof *nm);
 	if (sc->nmedia)
@@ -240,6 +249,8 @@ void parse_add_media(Parse *p, const Media *m)
 
 void parse_interior_add_media(Parse *p, Interior *in, const Media *m)
 {
+	if (media_does_nothing(m))
+		return;
 	const Media **nm = arena_alloc(&p->scene->arena, (size_t)(in->nmedia + 1) * sizeof *nm);
 	if (in->nmedia)
 		memcpy(nm, in->media, (size_t)in->nmedia * sizeof *nm);

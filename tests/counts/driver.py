@@ -26,7 +26,8 @@ import tempfile
 
 COUNTS = ("pixels", "samples", "camera_rays", "shadow_rays", "reflected_rays",
           "refracted_rays", "transmitted_rays", "rays", "function_evals", "normal_perturbs",
-          "rad_queries", "rad_gathered", "rad_stored", "rad_reused", "rad_rays")
+          "rad_queries", "rad_gathered", "rad_stored", "rad_reused", "rad_rays",
+          "media_samples", "media_intervals")
 
 
 def directives(path):
