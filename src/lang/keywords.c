@@ -122,7 +122,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"degrees", true},
 	{"density", true},
 	{"density_file", false},
-	{"density_map", false},
+	{"density_map", true},
 	{"dents", true},
 	{"deprecated", false},
 	{"df3", false},

@@ -99,7 +99,8 @@ ColourMap *parse_colour_map(Parse *p)
 	return m;
 }
 
-/* pigment_map = "pigment_map" "{" ( IDENT | { "[" float [","] pigment_body "]" } ) "}" ;
+/* pigment_map = ( "pigment_map" | "density_map" ) "{" ( IDENT | { "[" float [","] pigment_body "]" } )
+ *     "}" ;
  * (for `average` the value may be left out and is 1) */
 ColourMap *parse_pigment_map(Parse *p, bool average)
 {
@@ -621,8 +622,9 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 			break;
 		}
 		case KW_PIGMENT_MAP:
+		case KW_DENSITY_MAP:    /* a density's: its entries are densities */
 			if (is_list(pk))
-				diag_error(k.t.loc, "a pigment_map cannot be used with this pattern");
+				diag_error(k.t.loc, "a %s cannot be used with this pattern", kw_name(k.t.code));
 		{
 			ColourMap *m = parse_pigment_map(p, pk == PAT_AVERAGE);
 			own->map = m->e;
