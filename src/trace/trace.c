@@ -848,6 +848,9 @@ static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double dept
 
 typedef struct { Ctx *c; const InteriorList *ins; } MediaUser;
 
+static RGB area_shadow(Ctx *c, const Light *l, Vec3 p, Vec3 ng, double err, Vec3 ldir,
+                       RGB col, const InteriorList *ins, int salt, double tmin);
+
 /* The light reaching a media sample: TestShadow's point shadow ray from
  * the sample toward the light's centre, through the interiors the viewing
  * ray is in. */
@@ -860,6 +863,8 @@ static RGB media_light(void *user, const Light *l, Vec3 p, Vec3 *to)
 		return rgb(0, 0, 0);
 	if (l->shadowless || !(mu->c->t->effects & FX_SHADOWS))
 		return lr.colour;
+	if (light_is_area(l) && mu->c->t->q_area)
+		return area_shadow(mu->c, l, p, v3(0, 0, 0), 0, lr.dir, lr.colour, mu->ins, 977, 0.001);
 	return shadow_ray_from(mu->c, l, p, lr.dir, lr.depth, lr.colour, mu->ins, 0.001);
 }
 
@@ -913,6 +918,7 @@ typedef struct {
 	RGB *grid;                      /* MAX_AREA_GRID cached samples ... */
 	int *key;                       /* ... and the cell + 1 of each (0 = none) */
 	int salt;
+	double tmin;                    /* see shadow_ray_from */
 } AreaCtx;
 
 static RGB area_sample(AreaCtx *a, int u, int v)
@@ -941,7 +947,7 @@ static RGB area_sample(AreaCtx *a, int u, int v)
 	double depth;
 	shade_light_geometry(l, a->p, off, &dir, &depth);
 	Vec3 o = offset_origin(a->p, a->ng, a->err, dir);
-	RGB r = shadow_ray(a->c, l, o, dir, depth, a->col, a->ins);
+	RGB r = shadow_ray_from(a->c, l, o, dir, depth, a->col, a->ins, a->tmin);
 	a->grid[slot] = r;
 	a->key[slot] = cell + 1;
 	return r;
@@ -980,7 +986,7 @@ static RGB area_region(AreaCtx *a, int u1, int v1, int u2, int v2, int level)
 __attribute__((noinline))
 #endif
 static RGB area_shadow(Ctx *c, const Light *l, Vec3 p, Vec3 ng, double err, Vec3 ldir,
-                       RGB col, const InteriorList *ins, int salt)
+                       RGB col, const InteriorList *ins, int salt, double tmin)
 {
 	/* A sample shared by neighbouring regions is traced once. A light of
 	 * more cells shares slots (cell mod MAX_AREA_GRID); the subdivision is
@@ -988,7 +994,7 @@ static RGB area_shadow(Ctx *c, const Light *l, Vec3 p, Vec3 ng, double err, Vec3
 	RGB grid[MAX_AREA_GRID];
 	int key[MAX_AREA_GRID];
 	int cells = l->n1 * l->n2;
-	AreaCtx a = {c, l, p, ng, err, l->axis1, l->axis2, col, ins, grid, key, salt};
+	AreaCtx a = {c, l, p, ng, err, l->axis1, l->axis2, col, ins, grid, key, salt, tmin};
 	memset(key, 0, (size_t)(cells < MAX_AREA_GRID ? cells : MAX_AREA_GRID) * sizeof *key);
 	if (l->orient) {
 		double len = v3len(l->axis1);
@@ -1030,7 +1036,7 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 		 * Q_AREA_LIGHT for them) */
 		if (light_is_area(l) && c->t->q_area && !(sf->hist & H_RAD))
 			col = area_shadow(c, l, sf->h->p, sf->ng, sf->err, lr->dir, col, sf->ins,
-			                  sf->level * 131 + li * 7);
+			                  sf->level * 131 + li * 7, 0);
 		else
 			col = shadow_ray(c, l, offset_origin(sf->h->p, sf->ng, sf->err, lr->dir),
 			                 lr->dir, lr->depth, col, sf->ins);
