@@ -60,12 +60,14 @@ REFERENCES = {
     "highlights.pov": (["+A0.0", "+R9", "+J"], 2),
     "glass.pov": (["-A", "Declare=MTL=64", "Declare=BAIL=0.00001"], 1),
     "softshadow.pov": (["-A", "Declare=AL=65"], 1),
+    "media.pov": (["-A", "Declare=MI=3", "Declare=MS=40"], 1),
 }
 REF_WORDS = {
     "checker.pov": "`+A0.0 +R9 +J` at twice the width and height, reduced 2x2 to 1 with a box filter",
     "highlights.pov": "`+A0.0 +R9 +J` at twice the width and height, reduced 2x2 to 1 with a box filter",
     "glass.pov": "`max_trace_level 64`, `adc_bailout 0.00001`, `-A`",
     "softshadow.pov": "a 65x65 area light, fully subdivided, `-A`",
+    "media.pov": "media `intervals 3`, `samples 40` (method 3), `-A`",
 }
 
 
@@ -120,6 +122,15 @@ KNOBS = [
          settings=[("adaptive %d" % a, ["-A", "Declare=AL=33", "Declare=AD=%d" % a]) for a in range(5)]
                   + [("none", ["-A", "Declare=AL=33"])],
          default="none", renderers=RENDERERS, monotone=True, fixed="33x33 samples, -A"),
+    dict(name="media_samples", title="media samples, method 3", scene="media.pov",
+         settings=[("samples %d" % n, ["-A", "Declare=MS=%d" % n]) for n in (1, 2, 4, 10, 20, 40)],
+         default="samples 10", renderers=RENDERERS, monotone=True, fixed="method 3, 1 interval, -A"),
+    dict(name="media_intervals", title="media intervals, method 3", scene="media.pov",
+         settings=[("intervals %d" % n, ["-A", "Declare=MI=%d" % n]) for n in (1, 2, 4, 8)],
+         default="intervals 1", renderers=RENDERERS, monotone=True, fixed="method 3, 10 samples, -A"),
+    dict(name="media_method", title="media method, 10 samples", scene="media.pov",
+         settings=[("method %d" % m, ["-A", "Declare=MM=%d" % m]) for m in (1, 2, 3)],
+         default="method 3", renderers=RENDERERS, monotone=False, fixed="1 interval, 10 samples, -A"),
 ]
 
 
@@ -471,7 +482,8 @@ def write_doc(knobs, rows, refinfo, path, args, plotted, took):
         what = {"checker.pov": "a fine checker to the horizon: aliasing",
                 "highlights.pov": "small hard highlights: antialiasing of highlights",
                 "glass.pov": "nested glass spheres between two facing mirrors: deep recursion",
-                "softshadow.pov": "soft shadows from a 3x3-unit area light"}
+                "softshadow.pov": "soft shadows from a 3x3-unit area light",
+                "media.pov": "a spotlight beam in scattering media and a glowing cloud of turbulent density"}
         for e in refinfo:
             f.write("| `%s` | %s | %s |\n" % (e["scene"], what.get(e["scene"], ""), REF_WORDS[e["scene"]]))
         f.write("\n")
