@@ -16,6 +16,7 @@
  */
 #include <math.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include "appearance/pattern.h"
 #include "appearance/noise.h"
 
@@ -686,6 +687,49 @@ static double magnet1m(const Pigment *p, Vec3 q)
 	return fractal_interior(p, a, b, mindist2);
 }
 
+/* One sample of a df3 grid, scaled to [0,1]. */
+static double df3_at(const DensityFile *d, int x, int y, int z)
+{
+	size_t i = ((size_t)z * (size_t)d->sy + (size_t)y) * (size_t)d->sx + (size_t)x;
+	const unsigned char *b = d->data + i * (size_t)d->bytes;
+	switch (d->bytes) {
+	case 4: return (double)((uint32_t)b[0] << 24 | (uint32_t)b[1] << 16 | (uint32_t)b[2] << 8 | b[3]) /
+	               4294967295.0;
+	case 2: return (double)((unsigned)b[0] << 8 | b[1]) / 65535.0;
+	default: return b[0] / 255.0;
+	}
+}
+
+/* POV-Ray's density_file pattern: 0 outside [0,1)^3; inside, the nearest
+ * sample or the trilinear blend of the eight around (wrapping at the far
+ * faces, as POV-Ray does). */
+static double density_file(const Pigment *p, Vec3 q)
+{
+	const DensityFile *d = p->df3;
+	if (!d || !d->sx || !d->sy || !d->sz)
+		return 0.0;
+	if (!(q.x >= 0 && q.x < 1 && q.y >= 0 && q.y < 1 && q.z >= 0 && q.z < 1))
+		return 0.0;
+	double xx = q.x * d->sx, yy = q.y * d->sy, zz = q.z * d->sz;
+	int x1 = (int)xx, y1 = (int)yy, z1 = (int)zz;
+	if (p->df3_interpolate == 0) {
+		if (x1 >= d->sx || y1 >= d->sy || z1 >= d->sz)
+			return 0.0;
+		return df3_at(d, x1, y1, z1);
+	}
+	int x2 = (x1 + 1) % d->sx, y2 = (y1 + 1) % d->sy, z2 = (z1 + 1) % d->sz;
+	xx -= floor(xx);
+	yy -= floor(yy);
+	zz -= floor(zz);
+	double xi = 1 - xx, yi = 1 - yy;
+	double f111 = df3_at(d, x1, y1, z1), f112 = df3_at(d, x2, y1, z1);
+	double f121 = df3_at(d, x1, y2, z1), f122 = df3_at(d, x2, y2, z1);
+	double f211 = df3_at(d, x1, y1, z2), f212 = df3_at(d, x2, y1, z2);
+	double f221 = df3_at(d, x1, y2, z2), f222 = df3_at(d, x2, y2, z2);
+	return ((f111 * xi + f112 * xx) * yi + (f121 * xi + f122 * xx) * yy) * (1 - zz) +
+	       ((f211 * xi + f212 * xx) * yi + (f221 * xi + f222 * xx) * yy) * zz;
+}
+
 static double raw(const Pigment *p, Vec3 q)
 {
 	switch (p->kind) {
@@ -726,6 +770,7 @@ static double raw(const Pigment *p, Vec3 q)
 	case PAT_BOXED: return clip_density(fmax(fabs(q.x), fmax(fabs(q.y), fabs(q.z))));
 	case PAT_SPHERICAL: return clip_density(sqrt(q.x * q.x + q.y * q.y + q.z * q.z));
 	case PAT_CYLINDRICAL: return clip_density(sqrt(q.x * q.x + q.z * q.z));
+	case PAT_DENSITY_FILE: return density_file(p, q);
 	default: return 0.0;
 	}
 }

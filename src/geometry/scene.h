@@ -31,7 +31,16 @@ typedef enum {
 	PAT_AVERAGE,    /* the weighted mean of the pigment_map's pigments */
 	PAT_IMAGE_MAP,  /* image: appearance/image_map.h */
 	PAT_FACETS,     /* normals only */
+	PAT_DENSITY_FILE,   /* a df3 voxel grid over the unit cube */
 } PatternKind;
+
+/* A df3 file: sx*sy*sz big-endian samples of `bytes` bytes (1, 2 or 4),
+ * x fastest, read whole when the scene is parsed. */
+typedef struct DensityFile {
+	int sx, sy, sz;
+	int bytes;
+	const unsigned char *data;
+} DensityFile;
 
 struct ImageMap;
 
@@ -98,6 +107,8 @@ typedef struct Pigment {
 	double ifactor, efactor;
 	double julia_x, julia_y;
 	const struct ImageMap *image;  /* PAT_IMAGE_MAP */
+	const DensityFile *df3;        /* PAT_DENSITY_FILE ... */
+	int df3_interpolate;           /* ... 0 nearest, 1 trilinear */
 } Pigment;
 
 /* ---- normals ------------------------------------------------------------ */

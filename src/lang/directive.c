@@ -376,6 +376,32 @@ static char *find_include(Parse *p, const char *name)
 	return NULL;
 }
 
+char *dir_find_file(Parse *p, const char *name)
+{
+	if (strlen(name) > 1000 || file_exists(name) || name[0] == '/')
+		return arena_strdup(&p->arena, name);
+	char path[4096];
+	for (int i = 0; i < p->opt->nlib; i++) {
+		const char *lp = p->opt->lib_paths[i];
+		size_t l = strlen(lp);
+		snprintf(path, sizeof path, "%.2000s%s%.1020s", lp, l && lp[l - 1] == '/' ? "" : "/", name);
+		if (file_exists(path))
+			return arena_strdup(&p->arena, path);
+	}
+	snprintf(path, sizeof path, "%s/%.1020s", dir_pov_include_dir(), name);
+	if (file_exists(path))
+		return arena_strdup(&p->arena, path);
+	const char *main_path = p->files[0]->path;
+	const char *slash = strrchr(main_path, '/');
+	if (slash) {
+		int n = (int)(slash - main_path) > 2000 ? 2000 : (int)(slash - main_path);
+		snprintf(path, sizeof path, "%.*s/%.1020s", n, main_path, name);
+		if (file_exists(path))
+			return arena_strdup(&p->arena, path);
+	}
+	return arena_strdup(&p->arena, name);
+}
+
 void dir_init(Parse *p, const Options *opt, Scene *scene)
 {
 	memset(p, 0, sizeof *p);

@@ -168,6 +168,12 @@ void fileio_read(Parse *p, const Token *d);
 void fileio_write(Parse *p, const Token *d);
 void fileio_close_all(Parse *p);
 
+/* A data file the scene names (#fopen ... read, density_file): as given,
+ * then under each library path, the installed include folder and the main
+ * scene's folder, as an include is looked up; the name itself if none has
+ * it (the caller's open then fails with its reason). */
+char *dir_find_file(Parse *p, const char *name);
+
 /* Count one loop iteration against the --max-loop bound. */
 void dir_count_iteration(Parse *p, SrcLoc at);
 

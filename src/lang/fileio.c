@@ -47,22 +47,6 @@ void fileio_close_all(Parse *p)
 	p->user_files = NULL;
 }
 
-/* A file to read: as given, then under each library path. */
-static char *find_data_file(Parse *p, const char *name)
-{
-	if (access(name, R_OK) == 0 || name[0] == '/')
-		return arena_strdup(&p->arena, name);
-	char path[4096];
-	for (int i = 0; i < p->opt->nlib; i++) {
-		const char *lp = p->opt->lib_paths[i];
-		size_t l = strlen(lp);
-		snprintf(path, sizeof path, "%.2000s%s%.2000s", lp, l && lp[l - 1] == '/' ? "" : "/", name);
-		if (access(path, R_OK) == 0)
-			return arena_strdup(&p->arena, path);
-	}
-	return arena_strdup(&p->arena, name);
-}
-
 static UserFile *file_of(const PTok *t)
 {
 	if (t->t.kind == TK_IDENT && t->sym && t->sym->val.kind == VAL_FILE)
@@ -106,7 +90,7 @@ void fileio_fopen(Parse *p, const Token *d)
 	memset(u, 0, sizeof *u);
 	u->name = name;
 	if (m == KW_READ) {
-		char *path = find_data_file(p, name);
+		char *path = dir_find_file(p, name);
 		u->in = dir_load_data_file(p, path, name);
 		if (!u->in)
 			diag_error(name_at, "cannot open file '%s' for reading: %s", name, strerror(errno));

@@ -17,7 +17,10 @@
  */
 #include "lang/parse_api.h"
 
+#include <errno.h>
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define MAX_MAP 256
@@ -50,6 +53,59 @@ static Pigment *solid(Parse *p, Colour c)
 	pg->kind = PAT_SOLID;
 	pg->colour = c;
 	return pg;
+}
+
+/* The df3 file `name` (found as dir_find_file finds it), read whole. */
+static const DensityFile *load_df3(Parse *p, const char *name, SrcLoc at)
+{
+	FILE *f = fopen(dir_find_file(p, name), "rb");
+	if (!f)
+		diag_error(at, "cannot open density_file '%s': %s", name, strerror(errno));
+	unsigned char h[6];
+	long len = -1;
+	if (fread(h, 1, 6, f) == 6 && fseek(f, 0, SEEK_END) == 0)
+		len = ftell(f) - 6;
+	int sx = h[0] << 8 | h[1], sy = h[2] << 8 | h[3], sz = h[4] << 8 | h[5];
+	long cells = (long)sx * sy * sz;
+	int bytes = len < 0 ? 0 : cells * 4 == len ? 4 : cells * 2 == len ? 2 : cells == len ? 1 : 0;
+	if (!bytes) {
+		fclose(f);
+		diag_error(at, "density_file '%s' is not a df3 file (its size does not match %dx%dx%d "
+		           "samples of 1, 2 or 4 bytes)", name, sx, sy, sz);
+	}
+	unsigned char *data = arena_alloc(&p->scene->arena, (size_t)len + 1);
+	if (fseek(f, 6, SEEK_SET) != 0 || fread(data, 1, (size_t)len, f) != (size_t)len) {
+		fclose(f);
+		diag_error(at, "cannot read density_file '%s'", name);
+	}
+	fclose(f);
+	DensityFile *d = arena_alloc(&p->scene->arena, sizeof *d);
+	d->sx = sx;
+	d->sy = sy;
+	d->sz = sz;
+	d->bytes = bytes;
+	d->data = data;
+	return d;
+}
+
+/* density_file = "density_file" "df3" string_expr [ "interpolate" float ] ; */
+static void parse_density_file(Parse *p, Pigment *pg)
+{
+	PTok t = tok_next(p);
+	if (t.t.kind != TK_KEYWORD || t.t.code != KW_DF3)
+		parse_expected(p, &t, "`df3` after density_file");
+	SrcLoc at = tok_peek(p)->t.loc;
+	char *name = expr_string(p);
+	pg->df3 = load_df3(p, name, at);
+	pg->df3_interpolate = 0;
+	const PTok *k = tok_peek(p);
+	if (k->t.kind == TK_KEYWORD && k->t.code == KW_INTERPOLATE) {
+		PTok kw = tok_next(p);
+		int n = expr_to_int(expr_float(p)) % 10;
+		if (n != 0 && n != 1)
+			parse_unsupported_as(p, &kw.t, KW_INTERPOLATE, "tricubic density_file interpolation (`interpolate 2`)");
+		pg->df3_interpolate = n;
+	}
 }
 
 /* colour_map = ( "color_map" | "colour_map" ) "{" ( IDENT | { map_entry } ) "}" ;
@@ -449,8 +505,11 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 	/* POV-Ray patterns snell lacks; some of these words are supported
 	 * elsewhere (a `function` is), so the keyword table cannot tell */
 	case KW_FUNCTION: case KW_IMAGE_PATTERN: case KW_PAVEMENT: case KW_TILING:
-	case KW_OBJECT: case KW_PIGMENT_PATTERN: case KW_AOI: case KW_SLOPE:
-	case KW_DENSITY_FILE: {
+	case KW_DENSITY_FILE:
+		parse_set_pattern_kind(pg, PAT_DENSITY_FILE);
+		parse_density_file(p, pg);
+		return true;
+	case KW_OBJECT: case KW_PIGMENT_PATTERN: case KW_AOI: case KW_SLOPE: {
 		char what[64];
 		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));
 		parse_unsupported_as(p, &k->t, k->t.code, what);
