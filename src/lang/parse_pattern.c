@@ -502,13 +502,13 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		pg->fractal_exponent = 0;
 		return true;
 	}
-	/* POV-Ray patterns snell lacks; some of these words are supported
-	 * elsewhere (a `function` is), so the keyword table cannot tell */
-	case KW_FUNCTION: case KW_IMAGE_PATTERN: case KW_PAVEMENT: case KW_TILING:
 	case KW_DENSITY_FILE:
 		parse_set_pattern_kind(pg, PAT_DENSITY_FILE);
 		parse_density_file(p, pg);
 		return true;
+	/* POV-Ray patterns snell lacks; some of these words are supported
+	 * elsewhere (a `function` is), so the keyword table cannot tell */
+	case KW_FUNCTION: case KW_IMAGE_PATTERN: case KW_PAVEMENT: case KW_TILING:
 	case KW_OBJECT: case KW_PIGMENT_PATTERN: case KW_AOI: case KW_SLOPE: {
 		char what[64];
 		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));
