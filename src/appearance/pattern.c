@@ -700,9 +700,48 @@ static double df3_at(const DensityFile *d, int x, int y, int z)
 	}
 }
 
+/* The cubic through four samples at t in [0,1] between the middle two, in
+ * single precision as POV-Ray computes it. */
+static float cubic4(float t, float fa, float fb, float fc, float fd)
+{
+	float b = (fc - fa) * 0.5f, d = (fd - fb) * 0.5f;
+	float e = 2.0f * (fb - fc) + b + d, f = -3.0f * (fb - fc) - 2.0f * b - d;
+	return ((e * t + f) * t + b) * t + fb;
+}
+
+/* A neighbour index: POV-Ray's unsigned arithmetic wraps i = -1 to
+ * 2^64 - 1 before the modulo (which is n - 1 for a power-of-two n). */
+static int wrap_index(long i, int n)
+{
+	return (int)((uint64_t)(int64_t)i % (uint64_t)n);
+}
+
+static double density_tricubic(const DensityFile *d, double xx, double yy, double zz)
+{
+	int x1 = (int)xx, y1 = (int)yy, z1 = (int)zz;
+	xx -= floor(xx);
+	yy -= floor(yy);
+	zz -= floor(zz);
+	int k[4];
+	for (int i = 0; i < 4; i++)
+		k[i] = wrap_index((long)z1 + i - 1, d->sz);
+	float m[4][4];
+	for (int i = 0; i < 4; i++) {
+		int ii = wrap_index((long)x1 + i - 1, d->sx);
+		for (int j = 0; j < 4; j++) {
+			int jj = wrap_index((long)y1 + j - 1, d->sy);
+			m[i][j] = cubic4((float)zz, (float)df3_at(d, ii, jj, k[0]), (float)df3_at(d, ii, jj, k[1]),
+			                 (float)df3_at(d, ii, jj, k[2]), (float)df3_at(d, ii, jj, k[3]));
+		}
+	}
+	for (int i = 0; i < 4; i++)
+		m[0][i] = cubic4((float)yy, m[i][0], m[i][1], m[i][2], m[i][3]);
+	return cubic4((float)xx, m[0][0], m[0][1], m[0][2], m[0][3]);
+}
+
 /* POV-Ray's density_file pattern: 0 outside [0,1)^3; inside, the nearest
- * sample or the trilinear blend of the eight around (wrapping at the far
- * faces, as POV-Ray does). */
+ * sample, the trilinear blend of the eight around or the tricubic one of
+ * the 64 around (wrapping at the faces, as POV-Ray does); never below 0. */
 static double density_file(const Pigment *p, Vec3 q)
 {
 	const DensityFile *d = p->df3;
@@ -712,6 +751,10 @@ static double density_file(const Pigment *p, Vec3 q)
 		return 0.0;
 	double xx = q.x * d->sx, yy = q.y * d->sy, zz = q.z * d->sz;
 	int x1 = (int)xx, y1 = (int)yy, z1 = (int)zz;
+	if (p->df3_interpolate >= 2) {
+		double v = density_tricubic(d, xx, yy, zz);
+		return v < 0 ? 0 : v;
+	}
 	if (p->df3_interpolate == 0) {
 		if (x1 >= d->sx || y1 >= d->sy || z1 >= d->sz)
 			return 0.0;

@@ -108,7 +108,7 @@ typedef struct Pigment {
 	double julia_x, julia_y;
 	const struct ImageMap *image;  /* PAT_IMAGE_MAP */
 	const DensityFile *df3;        /* PAT_DENSITY_FILE ... */
-	int df3_interpolate;           /* ... 0 nearest, 1 trilinear */
+	int df3_interpolate;           /* ... 0 nearest, 1 trilinear, 2-9 tricubic */
 } Pigment;
 
 /* ---- normals ------------------------------------------------------------ */

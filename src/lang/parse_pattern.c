@@ -101,10 +101,10 @@ static void parse_density_file(Parse *p, Pigment *pg)
 	const PTok *k = tok_peek(p);
 	if (k->t.kind == TK_KEYWORD && k->t.code == KW_INTERPOLATE) {
 		PTok kw = tok_next(p);
+		(void)kw;
+		/* as POV-Ray: the last digit; 0 nearest, 1 trilinear, else tricubic */
 		int n = expr_to_int(expr_float(p)) % 10;
-		if (n != 0 && n != 1)
-			parse_unsupported_as(p, &kw.t, KW_INTERPOLATE, "tricubic density_file interpolation (`interpolate 2`)");
-		pg->df3_interpolate = n;
+		pg->df3_interpolate = n < 0 ? 2 : n;
 	}
 }
 
