@@ -516,7 +516,7 @@ clean-image-files:
 TESTS += tests/anim/values.test tests/anim/loop.test tests/anim/frames.test
 # Tiles stitch into the single render's file, byte for byte; motion blur
 # is the linear average of its subframes.
-TESTS += tests/anim/tiles.test tests/anim/motion-blur.test
+TESTS += tests/anim/tiles.test tests/anim/motion-blur.test tests/anim/motion-blur-stats.test
 # The farm recipes on the real engines: GNU Parallel with -j2 (and its
 # --sshlogin path), and a one-node Slurm cluster the test starts and stops.
 TESTS += tests/anim/parallel.test tests/anim/slurm.test

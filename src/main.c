@@ -221,7 +221,10 @@ static int render_frame(Options *o, const AnimPlan *a, int frame)
 		rc = 128 + sig;
 	}
 	/* antialiasing is the sampler's effect, not the tracer's */
-	unsigned effects = tracer_effects(tr) | (p.antialias ? FX_ANTIALIASING : 0);
+	unsigned effects = tracer_effects(tr) | (p.antialias ? FX_ANTIALIASING : 0) |
+	                   (nsub > 1 ? FX_MOTION_BLUR : 0);
+	if (nsub > 1)
+		st.subframes = (uint64_t)nsub;
 	StatsReport rep = {p.width, p.height, scene->settings.max_trace_level, effects,
 	                   t[0], t[1], t[2], img_load_cpu_s(),
 	                   p.x0 != 0 || p.y0 != 0 || p.x1 != p.width - 1 || p.y1 != p.height - 1};

@@ -24,7 +24,7 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"shadows", "reflection", "refraction", "fresnel", "fade", "area_lights",
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
-	"normals", "radiosity", "media",
+	"normals", "radiosity", "media", "motion_blur",
 };
 
 void stats_add(Stats *into, const Stats *from)
@@ -55,6 +55,7 @@ void stats_add(Stats *into, const Stats *from)
 	into->rad_rays += from->rad_rays;
 	into->media_samples += from->media_samples;
 	into->media_intervals += from->media_intervals;
+	into->subframes += from->subframes;
 }
 
 static void rule(FILE *out)
@@ -110,6 +111,8 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		        (double)st->rad_gathered, (double)st->rad_stored);
 		fprintf(out, "Radiosity Rays:     %15.0f\n", (double)st->rad_rays);
 	}
+	if (st->subframes)
+		fprintf(out, "Motion blur subframes: %12.0f\n", (double)st->subframes);
 	if (st->media_samples)
 		fprintf(out, "Media Intervals:    %15.0f   Media Samples:   %15.0f\n",
 		        (double)st->media_intervals, (double)st->media_samples);
@@ -170,6 +173,7 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"rad_rays\": %llu,\n", (unsigned long long)st->rad_rays);
 	fprintf(f, "  \"media_samples\": %llu,\n", (unsigned long long)st->media_samples);
 	fprintf(f, "  \"media_intervals\": %llu,\n", (unsigned long long)st->media_intervals);
+	fprintf(f, "  \"subframes\": %llu,\n", (unsigned long long)st->subframes);
 	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
 	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
 	fprintf(f, "  \"effects\": [");

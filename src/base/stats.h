@@ -28,7 +28,8 @@ enum {
 	FX_ANTIALIASING = 1 << 6, FX_TRANSMISSION = 1 << 7,
 	FX_FOG = 1 << 8, FX_SKY_SPHERE = 1 << 9, FX_FOCAL_BLUR = 1 << 10,
 	FX_NORMALS = 1 << 11, FX_RADIOSITY = 1 << 12, FX_MEDIA = 1 << 13,
-	FX_COUNT_BITS = 14
+	FX_MOTION_BLUR = 1 << 14,
+	FX_COUNT_BITS = 15
 };
 extern const char *const stats_effect_names[FX_COUNT_BITS];
 
@@ -50,6 +51,7 @@ typedef struct Stats {
 	 * from the cache, sample rays shot */
 	uint64_t rad_queries, rad_gathered, rad_stored, rad_reused, rad_rays;
 	uint64_t media_samples, media_intervals;   /* POV-Ray's Media Samples and Intervals */
+	uint64_t subframes;            /* --motion-blur: scenes rendered into the frame (0: none) */
 } Stats;
 
 void stats_add(Stats *into, const Stats *from);
