@@ -5,7 +5,8 @@
 # check-corpus), cmocka for the unit tests, python3 for the test drivers,
 # FreeType, valgrind (the instruction-count check), GNU Parallel, munge and
 # Slurm (the farm recipes' tests start a one-node cluster of their own; the
-# daemons are not started here). The recipes also encode frames into a
+# daemons are not started here), and gnuplot for bench/accuracy's plot. The
+# recipes also encode frames into a
 # video where ffmpeg is installed, which is left to the user. Run it as
 # root, or as a user who may sudo.
 set -e
@@ -19,4 +20,4 @@ apt-get install -y -qq --no-install-recommends \
 	libopenimageio-dev openimageio-tools \
 	povray povray-includes povray-examples \
 	libfreetype-dev parallel munge slurmctld slurmd slurm-client \
-	libcmocka-dev python3 valgrind >/dev/null
+	libcmocka-dev python3 valgrind gnuplot-nox >/dev/null
