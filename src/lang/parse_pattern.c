@@ -88,7 +88,8 @@ static const DensityFile *load_df3(Parse *p, const char *name, SrcLoc at)
 	return d;
 }
 
-/* density_file = "density_file" "df3" string_expr [ "interpolate" float ] ; */
+/* density_file = "density_file" "df3" string_expr ; (then the block's modifiers,
+ * "interpolate" float among them) */
 static void parse_density_file(Parse *p, Pigment *pg)
 {
 	PTok t = tok_next(p);
@@ -97,15 +98,7 @@ static void parse_density_file(Parse *p, Pigment *pg)
 	SrcLoc at = tok_peek(p)->t.loc;
 	char *name = expr_string(p);
 	pg->df3 = load_df3(p, name, at);
-	pg->df3_interpolate = 0;
-	const PTok *k = tok_peek(p);
-	if (k->t.kind == TK_KEYWORD && k->t.code == KW_INTERPOLATE) {
-		PTok kw = tok_next(p);
-		(void)kw;
-		/* as POV-Ray: the last digit; 0 nearest, 1 trilinear, else tricubic */
-		int n = expr_to_int(expr_float(p)) % 10;
-		pg->df3_interpolate = n < 0 ? 2 : n;
-	}
+	pg->df3_interpolate = 0;     /* `interpolate` is a modifier: parse_pattern_modifier */
 }
 
 /* colour_map = ( "color_map" | "colour_map" ) "{" ( IDENT | { map_entry } ) "}" ;
@@ -526,6 +519,14 @@ bool parse_pattern_modifier(Parse *p, Pigment *own, const PTok *kp)
 	PTok k = *kp;
 	PatternKind pk = own->kind;
 	switch (k.t.code) {
+	case KW_INTERPOLATE: {
+		if (pk != PAT_DENSITY_FILE)
+			return false;
+		/* as POV-Ray: the last digit; 0 nearest, 1 trilinear, else tricubic */
+		int n = expr_to_int(expr_float(p)) % 10;
+		own->df3_interpolate = n < 0 ? 2 : n;
+		break;
+	}
 	case KW_FREQUENCY: own->frequency = sngl(expr_float(p)); break;
 	case KW_PHASE: own->phase = sngl(expr_float(p)); break;
 	case KW_RAMP_WAVE: own->wave = WAVE_RAMP; break;
