@@ -152,6 +152,7 @@ ERROR_TESTS = \
 	tests/errors/texture-pigment-over-patterned.err \
 	tests/errors/media-method.err tests/errors/media-eccentricity.err tests/errors/media-samples-order.err \
 	tests/errors/density-file-missing.err \
+	tests/errors/declare-sets-local.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \

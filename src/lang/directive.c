@@ -920,13 +920,25 @@ static Value *declare_target(Parse *p, bool local, Token *name)
 	}
 	*name = raw_ident(p, "the name in a #declare");
 	Sym *s = NULL;
+	/* An element of an existing array is set where the array is, a local
+	 * one too (`#local A = array[4]` ... `#declare A[i] = ...` in a macro,
+	 * as shapes.inc does) */
+	if (tok_raw_is(p, '[')) {
+		Sym *a = sym_lookup(&p->syms, name->text, name->len);
+		if (a && a->val.kind == VAL_ARRAY)
+			return dir_array_element(p, a, name);
+	}
 	if (local) {
 		s = sym_define(&p->syms, p->syms.inner, name->text, name->len);
 	} else {
+		/* As POV-Ray: #declare of a name that exists sets it where it is,
+		 * the innermost (a macro's #local too); a new name is global. */
 		for (Scope *sc = p->syms.inner; sc && !s; sc = sc->outer) {
 			Sym *in = sym_find_in(sc, name->text, name->len);
 			if (in && in->ref)
 				s = sym_lookup(&p->syms, name->text, name->len);
+			else if (in && in->val.kind != VAL_NONE)
+				s = in;
 		}
 		if (!s)
 			s = sym_define(&p->syms, p->syms.global, name->text, name->len);

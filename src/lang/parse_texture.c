@@ -31,7 +31,7 @@ Texture *parse_texture_copy(Parse *p, const Texture *src)
 	return arena_dup(&p->scene->arena, src, sizeof *src);
 }
 
-/* reflection = "reflection" ( colour | "{" colour ["," colour] { reflection_item } "}" ) ;
+/* reflection = "reflection" ( colour | "{" colour [","] [ colour ] { reflection_item } "}" ) ;
  * reflection_item = "fresnel" [bool] | "falloff" float | "exponent" float | "metallic" [float] ; */
 static void parse_reflection(Parse *p, Finish *f)
 {
@@ -46,7 +46,14 @@ static void parse_reflection(Parse *p, Finish *f)
 	parse_open_block(p, &kw);
 	RGB a = parse_rgb(p), b = a;
 	bool two = false;
-	if (parse_take_punct(p, ',')) {
+	/* as POV-Ray: an optional comma, then a second colour if anything but
+	 * the block's end or one of its keywords follows */
+	parse_take_punct(p, ',');
+	const PTok *nt = tok_peek(p);
+	bool option = nt->t.kind == TK_KEYWORD &&
+	              (nt->t.code == KW_FRESNEL || nt->t.code == KW_FALLOFF ||
+	               nt->t.code == KW_EXPONENT || nt->t.code == KW_METALLIC);
+	if (!option && !(nt->t.kind == TK_PUNCT && nt->t.code == '}')) {
 		b = parse_rgb(p);
 		two = true;
 	}
