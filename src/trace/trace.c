@@ -766,8 +766,8 @@ static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RG
 }
 
 /* media_attenuation: the atmosphere's media and the fog dim a light over
- * a stretch of its shadow ray outside non-hollow objects, and the fog adds
- * its colour (POV-Ray's ComputeShadowMedia). */
+ * a stretch of its shadow ray outside non-hollow objects (POV-Ray's
+ * ComputeShadowMedia); on a shadow ray the fog adds none of its colour. */
 static RGB shadow_atmosphere(Ctx *c, const Light *l, const Ray *r, double len, RGB col,
                              const InteriorList *ins)
 {
@@ -779,8 +779,15 @@ static RGB shadow_atmosphere(Ctx *c, const Light *l, const Ray *r, double len, R
 		MediaEnv e = {t->scene, c->st, NULL, NULL, c->seed};
 		cc = media_apply(&e, t->scene->media, t->scene->nmedia, r, len, cc, true);
 	}
-	if (t->effects & FX_FOG)
+	if (t->effects & FX_FOG) {
+		/* atmo_fog is fog colour + attenuation * colour: keep the second */
+		Colour none = {0, 0, 0, 0, 0};
+		Colour added = atmo_fog(t->scene, r, len, none);
 		cc = atmo_fog(t->scene, r, len, cc);
+		cc.r -= added.r;
+		cc.g -= added.g;
+		cc.b -= added.b;
+	}
 	return rgb(cc.r, cc.g, cc.b);
 }
 
