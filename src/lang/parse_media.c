@@ -10,64 +10,10 @@
  * of the confidence test) is done here, so the tracer gets final values.
  */
 #include "lang/parse_api.h"
+#include "base/chi2.h"
 
 #include <math.h>
 #include <string.h>
-
-/* The regularised upper incomplete gamma function Q(a, x), by its series
- * below a + 1 and its continued fraction above (Numerical Recipes' split). */
-static double gamma_q(double a, double x)
-{
-	if (x <= 0)
-		return 1;
-	double lg = lgamma(a);
-	if (x < a + 1) {
-		double sum = 1 / a, term = sum, ap = a;
-		for (int i = 0; i < 1000; i++) {
-			ap += 1;
-			term *= x / ap;
-			sum += term;
-			if (fabs(term) < fabs(sum) * 1e-16)
-				break;
-		}
-		return 1 - sum * exp(-x + a * log(x) - lg);
-	}
-	double b = x + 1 - a, c = 1 / 1e-300, d = 1 / b, h = d;
-	for (int i = 1; i < 1000; i++) {
-		double an = -i * (i - a);
-		b += 2;
-		d = an * d + b;
-		if (fabs(d) < 1e-300)
-			d = 1e-300;
-		c = b + an / c;
-		if (fabs(c) < 1e-300)
-			c = 1e-300;
-		d = 1 / d;
-		double del = d * c;
-		h *= del;
-		if (fabs(del - 1) < 1e-16)
-			break;
-	}
-	return exp(-x + a * log(x) - lg) * h;
-}
-
-/* x with P(chi^2 with df degrees > x) = y: the inverse of the complemented
- * chi-square distribution (Cephes' chdtri, which POV-Ray uses), by
- * bisection on the monotone Q. */
-static double chi2_inverse(double df, double y)
-{
-	double lo = 0, hi = 1;
-	while (gamma_q(df / 2, hi / 2) > y && hi < 1e300)
-		hi *= 2;
-	for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; i++) {
-		double mid = 0.5 * (lo + hi);
-		if (gamma_q(df / 2, mid / 2) > y)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return 0.5 * (lo + hi);
-}
 
 static bool is_zero(RGB c) { return c.r == 0 && c.g == 0 && c.b == 0; }
 
@@ -80,10 +26,10 @@ static void media_finish(Parse *p, Media *m)
 	m->use_extinction = !is_zero(m->absorption) || m->use_scattering;
 	double *th = arena_alloc(&p->scene->arena, (size_t)m->max_samples * sizeof *th);
 	if (m->max_samples > 1) {
-		double t = chi2_inverse(m->max_samples - 1, m->confidence);
+		double t = chi2_upper_inverse(m->max_samples - 1, m->confidence);
 		t = t > 0 ? m->variance / t : m->variance * 1e-10;
 		for (int i = 0; i < m->max_samples; i++)
-			th[i] = t * chi2_inverse(i + 1, m->confidence);
+			th[i] = t * chi2_upper_inverse(i + 1, m->confidence);
 	} else {
 		th[0] = 0;
 	}
