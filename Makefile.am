@@ -138,6 +138,8 @@ TEST_EXTENSIONS += .err
 ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
+	tests/errors/mesh2-face-range.err tests/errors/mesh2-texture-range.err tests/errors/mesh2-no-faces.err tests/errors/mesh2-no-vertices.err \
+	tests/errors/mesh2-uv-count.err tests/errors/mesh2-normals-missing.err tests/errors/mesh2-normal-index-range.err tests/errors/mesh2-two-textures.err tests/errors/mesh2-zero-normal.err \
 	tests/errors/quartic-too-few.err tests/errors/cubic-too-many.err tests/errors/poly-order-range.err \
 	tests/errors/blob-degenerate-cylinder.err tests/errors/blob-empty.err tests/errors/polynomial-term-range.err \
 	tests/errors/fopen-missing.err tests/errors/read-bad-datum.err tests/errors/read-from-written.err \

@@ -457,6 +457,8 @@ static void blob_transform(Scene *s, Object *o, const Transform *t)
 	o->data = b;
 }
 
+static int blob_hit_weights(const Object *o, const Isect *h, const TextureStack **tex, double *w, int max);
+
 static const ShapeOps blob_ops = {
 	.kind = SHAPE_BLOB,
 	.intersect = blob_intersect,
@@ -472,6 +474,7 @@ static const ShapeOps blob_tex_ops = {
 	.inside = blob_inside,
 	.bounds = blob_bounds,
 	.hit_texture = blob_hit_texture,
+	.hit_weights = blob_hit_weights,
 	.transform = blob_transform,
 };
 
@@ -676,11 +679,6 @@ Object *blob_end(BlobBuilder *bb, double threshold)
 	return o;
 }
 
-bool blob_is(const Object *o)
-{
-	return o && (o->ops == &blob_ops || o->ops == &blob_tex_ops);
-}
-
 typedef struct { const Blob *b; const TextureStack **tex; double *w; int max, n; double sum; } Weights;
 
 static void add_weight(const Element *e, Vec3 p, void *ctx)
@@ -698,8 +696,9 @@ static void add_weight(const Element *e, Vec3 p, void *ctx)
 /* POV-Ray's texture weights at a hit: each component reaching the point
  * weighs |its field| there, normalised; a component without a texture of
  * its own lends its weight to the blob's (tex[i] NULL). */
-int blob_hit_weights(const Object *o, Vec3 p, const TextureStack **tex, double *w, int max)
+static int blob_hit_weights(const Object *o, const Isect *h, const TextureStack **tex, double *w, int max)
 {
+	Vec3 p = h->p_local;
 	const Blob *b = o->data;
 	if (!b->any_tex)
 		return 0;

@@ -16,7 +16,12 @@
  * vector in the mesh's local space, so it turns with the mesh; POV-Ray
  * keeps it in world space, which for a closed mesh gives the same answer.
  * Each triangle may carry its own texture, handed to the tracer through the
- * hit_texture hook.
+ * hit_texture hook, or three (one per vertex, mesh2's face_indices with
+ * three texture indices or a triangle's texture_list), which the tracer
+ * blends by the hit's barycentric weights (hit_weights), as POV-Ray's
+ * Determine_Textures does. Per-vertex uv coordinates (uv_vectors) are
+ * interpolated the same way (hit_uv). Both live in a side table of
+ * "extras", so a plain mesh pays four bytes a triangle for them.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -29,7 +34,14 @@ typedef struct {
 	Vec3 fn;
 	bool smooth;
 	int tex;             /* index into Mesh.texs, -1 = the object's texture */
+	int extra;           /* index into the extras, -1 = none */
 } MeshTri;
+
+/* What only some triangles have: uv per vertex and a texture per vertex. */
+typedef struct {
+	float uv[3][2];
+	int tex[3];          /* indices into Mesh.texs; tex[0] < 0: one texture only */
+} MeshExtra;
 
 typedef struct {
 	Vec3 lo, hi;
@@ -44,10 +56,13 @@ typedef struct {
 #define CHUNK_BITS 10
 #define CHUNK (1 << CHUNK_BITS)
 typedef struct TriChunk { struct TriChunk *next; MeshTri t[CHUNK]; } TriChunk;
+typedef struct ExtraChunk { struct ExtraChunk *next; MeshExtra e[CHUNK]; } ExtraChunk;
 
 typedef struct {
 	MeshTri **chunks;    /* triangle k is chunks[k / CHUNK][k % CHUNK], in leaf order */
 	int ntris;
+	MeshExtra **extras;  /* extra k is extras[k / CHUNK][k % CHUNK] */
+	int nextras;
 	const TextureStack **texs;   /* distinct per-triangle textures */
 	int ntexs;
 	Node *nodes;
@@ -62,6 +77,8 @@ struct MeshBuilder {
 	Scene *scene;
 	TriChunk *head, *tail;
 	int n;
+	ExtraChunk *ehead, *etail;
+	int nextras;
 	const TextureStack **texs;
 	int ntexs, captexs;
 	int degenerate;
@@ -77,6 +94,11 @@ struct MeshBuilder {
 static MeshTri *tri_at(const Mesh *m, int k)
 {
 	return &m->chunks[k >> CHUNK_BITS][k & (CHUNK - 1)];
+}
+
+static const MeshExtra *extra_of(const Mesh *m, const MeshTri *t)
+{
+	return t->extra < 0 ? NULL : &m->extras[t->extra >> CHUNK_BITS][t->extra & (CHUNK - 1)];
 }
 
 MeshBuilder *mesh_begin(Scene *s)
@@ -104,8 +126,9 @@ static int tex_index(MeshBuilder *mb, const TextureStack *tex)
 	return mb->ntexs++;
 }
 
-void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStack *tex)
+void mesh_add_face(MeshBuilder *mb, const MeshFace *f)
 {
+	const Vec3 *p = f->p, *n = f->n;
 	/* POV-Ray's face normal for mesh triangles, (P3-P1) x (P2-P1) */
 	Vec3 fn = v3cross(v3sub(p[2], p[0]), v3sub(p[1], p[0]));
 	double l = v3len(fn);
@@ -139,10 +162,36 @@ void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStac
 	mb->n++;
 	for (int i = 0; i < 3; i++) t->p[i] = p[i];
 	t->fn = v3scale(fn, 1.0 / l);
-	t->tex = tex ? tex_index(mb, tex) : -1;
+	t->tex = f->tex[0] ? tex_index(mb, f->tex[0]) : -1;
 	t->smooth = smooth;
 	if (smooth)
 		for (int i = 0; i < 3; i++) t->n[i] = un[i];
+	t->extra = -1;
+	bool uv = f->uv && (f->uv[0][0] != 0 || f->uv[0][1] != 0 || f->uv[1][0] != 0 || f->uv[1][1] != 0 ||
+	                    f->uv[2][0] != 0 || f->uv[2][1] != 0);
+	bool three = f->tex[0] && f->tex[1] && f->tex[2];
+	if (!uv && !three)
+		return;
+	if ((mb->nextras & (CHUNK - 1)) == 0) {
+		ExtraChunk *c = arena_alloc(&mb->scene->arena, sizeof *c);
+		if (mb->etail) mb->etail->next = c;
+		else mb->ehead = c;
+		mb->etail = c;
+	}
+	MeshExtra *e = &mb->etail->e[mb->nextras & (CHUNK - 1)];
+	t->extra = mb->nextras++;
+	for (int i = 0; i < 3; i++) {
+		e->uv[i][0] = uv ? (float)f->uv[i][0] : 0;
+		e->uv[i][1] = uv ? (float)f->uv[i][1] : 0;
+		e->tex[i] = three ? tex_index(mb, f->tex[i]) : -1;
+	}
+}
+
+void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStack *tex)
+{
+	MeshFace f = {.n = n, .tex = {tex, NULL, NULL}};
+	for (int i = 0; i < 3; i++) f.p[i] = p[i];
+	mesh_add_face(mb, &f);
 }
 
 void mesh_inside_vector(MeshBuilder *mb, Vec3 v)
@@ -335,20 +384,100 @@ static int mesh_intersect(const Object *o, const Ray *r, double tmin, double tma
 	return walk(m, o, r, lim, tmax, out, max);
 }
 
+/* The hit's barycentric weights on its triangle, from the local point. */
+static void bary(const MeshTri *t, Vec3 p, double w[3])
+{
+	Vec3 v0 = v3sub(t->p[1], t->p[0]), v1 = v3sub(t->p[2], t->p[0]);
+	Vec3 v2 = v3sub(p, t->p[0]);
+	double d00 = v3dot(v0, v0), d01 = v3dot(v0, v1), d11 = v3dot(v1, v1);
+	double d20 = v3dot(v2, v0), d21 = v3dot(v2, v1);
+	double den = d00 * d11 - d01 * d01;
+	w[1] = (d11 * d20 - d01 * d21) / den;
+	w[2] = (d00 * d21 - d01 * d20) / den;
+	w[0] = 1 - w[1] - w[2];
+}
+
 static Vec3 mesh_normal(const Object *o, const Isect *h)
 {
 	const Mesh *m = o->data;
 	const MeshTri *t = tri_at(m, h->part);
 	if (!t->smooth) return t->fn;
-	Vec3 v0 = v3sub(t->p[1], t->p[0]), v1 = v3sub(t->p[2], t->p[0]);
-	Vec3 v2 = v3sub(h->p_local, t->p[0]);
-	double d00 = v3dot(v0, v0), d01 = v3dot(v0, v1), d11 = v3dot(v1, v1);
-	double d20 = v3dot(v2, v0), d21 = v3dot(v2, v1);
-	double den = d00 * d11 - d01 * d01;
-	double b1 = (d11 * d20 - d01 * d21) / den, b2 = (d00 * d21 - d01 * d20) / den;
-	Vec3 n = v3add(v3add(v3scale(t->n[0], 1 - b1 - b2), v3scale(t->n[1], b1)), v3scale(t->n[2], b2));
+	double b[3];
+	bary(t, h->p_local, b);
+	Vec3 n = v3add(v3add(v3scale(t->n[0], b[0]), v3scale(t->n[1], b[1])), v3scale(t->n[2], b[2]));
 	double l = v3len(n);
 	return l > 0 ? v3scale(n, 1.0 / l) : t->fn;
+}
+
+/* POV-Ray's weight of vertex a at p (Calculate_Smooth_T): one minus how far
+ * p lies along the line from a through p to the opposite edge b-c. The same
+ * as the barycentric weight, except in its fallbacks: each 2-D determinant
+ * whose square is below 1e-10 is passed over, and when all are, the weight
+ * is 1 (so tiny triangles blend their textures equally). */
+static double vertex_weight(Vec3 p, Vec3 a, Vec3 b, Vec3 c)
+{
+	const double eps = 1e-10;
+	Vec3 ap = v3sub(p, a), cb = v3sub(b, c), ab = v3sub(b, a);
+	double dxy = ap.x * cb.y - ap.y * cb.x;
+	double dxz = ap.x * cb.z - ap.z * cb.x;
+	double dyz = ap.y * cb.z - ap.z * cb.y;
+	double s;
+	if (dxy * dxy >= eps)
+		s = (ap.x * ab.y - ap.y * ab.x) / dxy;
+	else if (dxz * dxz >= eps)
+		s = (ap.x * ab.z - ap.z * ab.x) / dxz;
+	else if (dyz * dyz >= eps)
+		s = (ap.y * ab.z - ap.z * ab.y) / dyz;
+	else
+		return 1;
+	/* q: where the line a->p meets the edge; t = |ap| / |aq| along one axis */
+	Vec3 aq = v3sub(v3add(b, v3scale(v3sub(c, b), s)), a);
+	double t;
+	if (aq.x * aq.x >= eps) t = ap.x / aq.x;
+	else if (aq.y * aq.y >= eps) t = ap.y / aq.y;
+	else if (aq.z * aq.z >= eps) t = ap.z / aq.z;
+	else t = 0;
+	return 1 - t;
+}
+
+static int mesh_hit_weights(const Object *o, const Isect *h, const TextureStack **tex, double *w,
+                            int max)
+{
+	const Mesh *m = o->data;
+	if (h->part < 0 || h->part >= m->ntris || max < 3) return 0;
+	const MeshTri *t = tri_at(m, h->part);
+	const MeshExtra *e = extra_of(m, t);
+	if (!e || e->tex[0] < 0) return 0;
+	Vec3 p = h->p_local;
+	w[0] = vertex_weight(p, t->p[0], t->p[1], t->p[2]);
+	w[1] = vertex_weight(p, t->p[1], t->p[2], t->p[0]);
+	w[2] = vertex_weight(p, t->p[2], t->p[0], t->p[1]);
+	double sum = w[0] + w[1] + w[2];
+	for (int i = 0; i < 3; i++) {
+		w[i] /= sum;
+		tex[i] = m->texs[e->tex[i]];
+	}
+	return 3;
+}
+
+/* The uv coordinates of a hit: the vertices' uv_vectors, blended by the
+ * barycentric weights (POV-Ray's Mesh::UVCoord); (0, 0) where the triangle
+ * has none, as POV-Ray's default uv vectors are. */
+static bool mesh_hit_uv(const Object *o, const Isect *h, double uv[2])
+{
+	const Mesh *m = o->data;
+	uv[0] = uv[1] = 0;
+	if (h->part < 0 || h->part >= m->ntris) return true;
+	const MeshTri *t = tri_at(m, h->part);
+	const MeshExtra *e = extra_of(m, t);
+	if (!e) return true;
+	double b[3];
+	bary(t, h->p_local, b);
+	for (int i = 0; i < 3; i++) {
+		uv[0] += b[i] * e->uv[i][0];
+		uv[1] += b[i] * e->uv[i][1];
+	}
+	return true;
 }
 
 static bool mesh_inside(const Object *o, Vec3 p)
@@ -372,8 +501,18 @@ static const TextureStack *mesh_hit_texture(const Object *o, const Isect *h)
 {
 	const Mesh *m = o->data;
 	if (h->part < 0 || h->part >= m->ntris) return NULL;
-	int k = tri_at(m, h->part)->tex;
-	return k < 0 ? NULL : m->texs[k];
+	const MeshTri *t = tri_at(m, h->part);
+	const MeshExtra *e = extra_of(m, t);
+	if (e && e->tex[0] >= 0) {
+		/* what shadow rays see of a three-texture triangle: the vertex
+		 * texture that weighs most at the hit (shading blends all three) */
+		const TextureStack *tx[3];
+		double w[3];
+		mesh_hit_weights(o, h, tx, w, 3);
+		int best = w[1] > w[0] ? (w[2] > w[1] ? 2 : 1) : (w[2] > w[0] ? 2 : 0);
+		return tx[best];
+	}
+	return t->tex < 0 ? NULL : m->texs[t->tex];
 }
 
 /* Per-triangle textures move with the mesh. The mesh data may be shared
@@ -420,6 +559,8 @@ static const ShapeOps mesh_ops = {
 	.inside = mesh_inside,
 	.bounds = mesh_bounds,
 	.hit_texture = mesh_hit_texture,
+	.hit_weights = mesh_hit_weights,
+	.hit_uv = mesh_hit_uv,
 	.transform = mesh_transform,
 };
 
@@ -438,6 +579,12 @@ Object *mesh_end(MeshBuilder *mb, int *ndegenerate)
 	m->chunks = arena_alloc(&s->arena, sizeof *m->chunks * (size_t)(nchunks > 0 ? nchunks : 1));
 	int ci = 0;
 	for (TriChunk *c = mb->head; c; c = c->next) m->chunks[ci++] = c->t;
+	m->nextras = mb->nextras;
+	if (mb->nextras) {
+		m->extras = arena_alloc(&s->arena, sizeof *m->extras * (size_t)((mb->nextras + CHUNK - 1) / CHUNK));
+		int ei = 0;
+		for (ExtraChunk *c = mb->ehead; c; c = c->next) m->extras[ei++] = c->e;
+	}
 	if (n > 0) {
 		/* build scratch: malloc'ed, so nothing between here and the frees
 		 * may raise a parse error (the nodes' arena copy is tried, not

@@ -258,6 +258,15 @@ typedef struct ShapeOps {
 	 * NULL to use the object's. transform: called by object_transform so
 	 * that such shape-private textures move with the object. */
 	const struct TextureStack *(*hit_texture)(const struct Object *o, const Isect *h);
+	/* Optional. hit_weights: the textures POV-Ray blends at this hit (a
+	 * blob's components', a mesh triangle's three vertices'): up to max
+	 * (texture, weight) pairs, weights summing to 1, a NULL texture meaning
+	 * the object's own; 0 when the hit has a single texture (hit_texture's).
+	 * hit_uv: the surface's uv coordinates at the hit (uv_mapping), false
+	 * when the shape has none. */
+	int (*hit_weights)(const struct Object *o, const Isect *h, const struct TextureStack **tex,
+	                   double *w, int max);
+	bool (*hit_uv)(const struct Object *o, const Isect *h, double uv[2]);
 	void (*transform)(struct Scene *s, struct Object *o, const Transform *t);
 	/* Optional. prepare: called once the scene is final (scene_prepare),
 	 * to build what speeds up the object's tests (CSG: a tree over its

@@ -60,6 +60,17 @@ Object *smooth_triangle_new(Scene *s, const Vec3 p[3], const Vec3 n[3], bool *de
 typedef struct MeshBuilder MeshBuilder;
 MeshBuilder *mesh_begin(Scene *s);
 void mesh_add(MeshBuilder *mb, const Vec3 p[3], const Vec3 *n, const TextureStack *tex);
+/* One face with all a mesh2 face or mesh triangle may carry: n NULL for a
+ * flat face; tex[0] its texture (NULL: the object's), and all three set for
+ * a texture per vertex, blended at the hit; uv NULL when it has no
+ * uv_vectors. mesh_add is this with one texture and no uv. */
+typedef struct {
+	Vec3 p[3];
+	const Vec3 *n;
+	const TextureStack *tex[3];
+	const double (*uv)[2];
+} MeshFace;
+void mesh_add_face(MeshBuilder *mb, const MeshFace *f);
 void mesh_inside_vector(MeshBuilder *mb, Vec3 v);
 /* *ndegenerate (if not NULL) gets the number of dropped triangles. */
 Object *mesh_end(MeshBuilder *mb, int *ndegenerate);
@@ -99,11 +110,6 @@ int blob_add_cylinder(BlobBuilder *bb, Vec3 a, Vec3 b, double radius, double str
 void blob_transform_component(BlobBuilder *bb, int comp, const Transform *t);
 void blob_component_texture(BlobBuilder *bb, int comp, const TextureStack *ts);
 Object *blob_end(BlobBuilder *bb, double threshold);
-bool blob_is(const Object *o);
-/* The textures POV-Ray blends at a blob's hit (local point p): up to max
- * (texture, weight) pairs, weights summing to 1, a NULL texture meaning the
- * object's own; 0 when no component has a texture of its own. */
-int blob_hit_weights(const Object *o, Vec3 p, const TextureStack **tex, double *w, int max);
 
 /* The spline kinds of prism, lathe and sor (POV-Ray's keywords). */
 enum { SPLINE_LINEAR, SPLINE_QUADRATIC, SPLINE_CUBIC, SPLINE_BEZIER };

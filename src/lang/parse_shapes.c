@@ -558,19 +558,58 @@ static Object *parse_blob(Parse *p, const PTok *kw)
 	return blob_end(bb, threshold);
 }
 
-/* POV-Ray takes `sturm` and `hierarchy` among a blob's modifiers. */
-static bool blob_modifier(Parse *p, Object *o, const PTok *t)
+/* `hierarchy` (a mesh's or blob's): whether POV-Ray builds the shape's own
+ * bounding tree. It changes only the speed, and we always build it. */
+static bool hierarchy_modifier(Parse *p, Object *o, const PTok *t)
 {
+	(void)o;
 	if (t->t.kind == TK_KEYWORD && t->t.code == KW_HIERARCHY) {
 		tok_next(p);
 		parse_flag_value(p);
 		return true;
 	}
-	return sturm_modifier(p, o, t);
+	return false;
 }
 
-/* mesh = "mesh" "{" { mesh_triangle } [ "inside_vector" vector ] object_modifiers "}" ;
- * mesh_triangle = ("triangle" | "smooth_triangle") "{" vectors [ "texture" "{" texture_body "}" ] "}" ; */
+/* POV-Ray takes `sturm` and `hierarchy` among a blob's modifiers. */
+static bool blob_modifier(Parse *p, Object *o, const PTok *t)
+{
+	return hierarchy_modifier(p, o, t) || sturm_modifier(p, o, t);
+}
+
+/* A mesh triangle's texture, or a texture_list of three texture identifiers
+ * (one per vertex), as POV-Ray reads them. POV-Ray takes an identifier in
+ * the texture block too; we take any texture body there. */
+static void mesh_texture(Parse *p, const TextureStack *tex[3])
+{
+	for (;;) {
+		TextureStack ts = {0};
+		if (parse_take_kw(p, KW_TEXTURE)) {
+			parse_texture(p, NULL, &ts);
+			tex[0] = arena_dup(&p->scene->arena, &ts, sizeof ts);
+			tex[1] = tex[2] = NULL;
+			continue;
+		}
+		if (!parse_at_kw(p, KW_TEXTURE_LIST))
+			return;
+		PTok kw = tok_next(p);
+		parse_open_block(p, &kw);
+		for (int i = 0; i < 3; i++) {
+			if (i) parse_optional_comma(p);
+			SrcLoc at = tok_peek(p)->t.loc;
+			Value *v = parse_leading_ident(p, VAL_TEXTURE, "a texture identifier");
+			if (!v)
+				diag_error(at, "expected a texture identifier (one for each vertex) in texture_list");
+			tex[i] = v->ptr;
+		}
+		parse_close_block(p, &kw);
+		return;   /* POV-Ray reads nothing after a texture_list */
+	}
+}
+
+/* mesh = "mesh" "{" { mesh_triangle | "inside_vector" vector } object_modifiers "}" ;
+ * mesh_triangle = ("triangle" | "smooth_triangle") "{" vectors [ "uv_vectors" uv [","] uv [","] uv ]
+ *     { "texture" "{" texture_body "}" } [ "texture_list" "{" TEXTURE_IDENT [","] TEXTURE_IDENT [","] TEXTURE_IDENT "}" ] "}" ; */
 static Object *parse_mesh(Parse *p, const PTok *kw)
 {
 	MeshBuilder *mb = mesh_begin(p->scene);
@@ -586,27 +625,243 @@ static Object *parse_mesh(Parse *p, const PTok *kw)
 			break;
 		PTok tk = tok_next(p);
 		parse_open_block(p, &tk);
-		Vec3 pt[3], n[3];
+		MeshFace f = {0};
+		Vec3 n[3];
+		double uv[3][2];
 		for (int i = 0; i < 3; i++) {
-			pt[i] = expr_vector(p);
+			f.p[i] = expr_vector(p);
 			parse_optional_comma(p);
 			if (smooth) {
 				n[i] = expr_vector(p);
 				parse_optional_comma(p);
 			}
 		}
-		TextureStack ts = {0}, *tex = NULL;
-		if (parse_take_kw(p, KW_TEXTURE)) {
-			parse_texture(p, NULL, &ts);
-			tex = arena_dup(&p->scene->arena, &ts, sizeof ts);
+		if (parse_take_kw(p, KW_UV_VECTORS)) {
+			for (int i = 0; i < 3; i++) {
+				if (i) parse_optional_comma(p);
+				expr_vector_n(p, uv[i], 2);
+			}
+			f.uv = (const double (*)[2])uv;
 		}
+		mesh_texture(p, f.tex);
 		parse_close_block(p, &tk);
-		mesh_add(mb, pt, smooth ? n : NULL, tex);
+		f.n = smooth ? n : NULL;
+		mesh_add_face(mb, &f);
 	}
 	int ndeg = 0;
 	Object *o = mesh_end(mb, &ndeg);
 	if (ndeg)
 		diag_warning(kw->t.loc, "%d degenerate triangle%s dropped from the mesh", ndeg, ndeg == 1 ? "" : "s");
+	return o;
+}
+
+/* A count at the head of a mesh2 list: POV-Ray truncates it to an int. */
+static int mesh2_count(Parse *p)
+{
+	int n = expr_to_int(expr_float(p));
+	parse_optional_comma(p);
+	return n;
+}
+
+/* One index triple of a mesh2 list: a vector truncated to ints, each in
+ * [0, limit); `what` names the list for the error. */
+static void mesh2_triple(Parse *p, int idx[3], int limit, const char *what)
+{
+	SrcLoc at = tok_peek(p)->t.loc;
+	Vec3 v = expr_vector(p);
+	parse_optional_comma(p);
+	idx[0] = expr_to_int(v.x);
+	idx[1] = expr_to_int(v.y);
+	idx[2] = expr_to_int(v.z);
+	for (int k = 0; k < 3; k++)
+		if (idx[k] < 0 || idx[k] >= limit)
+			diag_error(at, "%s index %d out of range 0..%d", what, idx[k], limit - 1);
+}
+
+typedef struct { int v[3], n[3], uv[3], tex[3]; } Mesh2Face;
+
+/* mesh2 = "mesh2" "{" { "vertex_vectors" "{" float { [","] vector } "}"
+ *         | "normal_vectors" "{" float { [","] vector } "}" | "uv_vectors" "{" float { [","] uv } "}" }
+ *     [ "texture_list" "{" float { [","] texture } "}" ]
+ *     "face_indices" "{" float { [","] vector [ [","] float [ [","] float [ [","] float ] ] ] } "}"
+ *     { "uv_indices" "{" float { [","] vector } "}" | "normal_indices" "{" float { [","] vector } "}" }
+ *     { "inside_vector" vector } object_modifiers "}" ;
+ * The sections come in this order, as POV-Ray reads them; the lists hold
+ * exactly as many items as their counts say. */
+static Object *parse_mesh2(Parse *p, const PTok *kw)
+{
+	Vec3 *verts = NULL, *norms = NULL;
+	double (*uvs)[2] = NULL;
+	int nverts = 0, nnorms = 0, nuvs = 0, ntex = 0;
+	const TextureStack **texs = NULL;
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind != TK_KEYWORD)
+			break;
+		int code = t->t.code;
+		if (code != KW_VERTEX_VECTORS && code != KW_NORMAL_VECTORS && code != KW_UV_VECTORS &&
+		    code != KW_TEXTURE_LIST)
+			break;
+		PTok sk = tok_next(p);
+		parse_open_block(p, &sk);
+		int n = mesh2_count(p);
+		if (code == KW_VERTEX_VECTORS) {
+			if (nverts > 0)
+				diag_warning(sk.t.loc, "a second vertex_vectors block: the first is ignored");
+			if (n <= 0)
+				diag_error(sk.t.loc, "vertex_vectors needs at least one vertex");
+			verts = arena_alloc(&p->arena, sizeof *verts * (size_t)n);
+			for (int i = 0; i < n; i++) {
+				verts[i] = expr_vector(p);
+				parse_optional_comma(p);
+			}
+			nverts = n;
+		} else if (code == KW_NORMAL_VECTORS) {
+			if (nnorms > 0)
+				diag_warning(sk.t.loc, "a second normal_vectors block: the first is ignored");
+			nnorms = n > 0 ? n : 0;
+			norms = arena_alloc(&p->arena, sizeof *norms * (size_t)(nnorms ? nnorms : 1));
+			bool warned = false;
+			for (int i = 0; i < nnorms; i++) {
+				SrcLoc at = tok_peek(p)->t.loc;
+				Vec3 v = expr_vector(p);
+				parse_optional_comma(p);
+				/* POV-Ray turns a zero normal into <1,0,0>, with a warning */
+				if (fabs(v.x) < 1e-10 && fabs(v.y) < 1e-10 && fabs(v.z) < 1e-10) {
+					v = v3(1, 0, 0);
+					if (!warned)
+						diag_warning(at, "a zero normal in mesh2 is taken as <1,0,0>");
+					warned = true;
+				}
+				norms[i] = v3norm(v);
+			}
+		} else if (code == KW_UV_VECTORS) {
+			if (nuvs > 0)
+				diag_warning(sk.t.loc, "a second uv_vectors block: the first is ignored");
+			nuvs = n > 0 ? n : 0;
+			uvs = arena_alloc(&p->arena, sizeof *uvs * (size_t)(nuvs ? nuvs : 1));
+			for (int i = 0; i < nuvs; i++) {
+				expr_vector_n(p, uvs[i], 2);
+				parse_optional_comma(p);
+			}
+		} else {
+			ntex = n > 0 ? n : 0;
+			texs = arena_alloc(&p->arena, sizeof *texs * (size_t)(ntex ? ntex : 1));
+			for (int i = 0; i < ntex; i++) {
+				PTok tk = tok_next(p);
+				if (!(tk.t.kind == TK_KEYWORD && tk.t.code == KW_TEXTURE))
+					diag_error(tk.t.loc, "expected `texture` (%d of the %d in the texture_list)", i + 1, ntex);
+				TextureStack one = {0};
+				parse_texture(p, NULL, &one);
+				texs[i] = arena_dup(&p->scene->arena, &one, sizeof one);
+				parse_optional_comma(p);
+			}
+		}
+		parse_close_block(p, &sk);
+		if (code == KW_TEXTURE_LIST)
+			break;   /* POV-Ray reads the vector lists before the texture_list */
+	}
+	if (nverts == 0)
+		diag_error(kw->t.loc, "a mesh2 needs vertex_vectors");
+	PTok fk = tok_next(p);
+	if (!(fk.t.kind == TK_KEYWORD && fk.t.code == KW_FACE_INDICES)) {
+		if (fk.t.kind == TK_KEYWORD && !kw_supported(fk.t.code))
+			parse_unsupported(p, &fk.t);
+		diag_error(fk.t.loc, "expected face_indices in mesh2 (after its vector lists and texture_list)");
+	}
+	parse_open_block(p, &fk);
+	int nfaces = mesh2_count(p);
+	if (nfaces <= 0)
+		diag_error(fk.t.loc, "face_indices needs at least one face");
+	Mesh2Face *faces = arena_alloc(&p->arena, sizeof *faces * (size_t)nfaces);
+	for (int i = 0; i < nfaces; i++) {
+		Mesh2Face *f = &faces[i];
+		mesh2_triple(p, f->v, nverts, "face");
+		/* up to three texture indices after the vertices' */
+		for (int k = 0; k < 3; k++) {
+			f->tex[k] = -1;
+			if (!parse_at_float(p))
+				continue;
+			SrcLoc at = tok_peek(p)->t.loc;
+			int ti = expr_to_int(expr_float(p));
+			parse_optional_comma(p);
+			if (ti < 0 || ti >= ntex)
+				diag_error(at, "texture index %d out of range (the texture_list has %d)", ti, ntex);
+			f->tex[k] = ti;
+			if (k == 1 && !parse_at_float(p))
+				/* POV-Ray then blends with a texture that is not there */
+				diag_error(at, "a face takes one texture index or three (one per vertex), not two");
+		}
+	}
+	parse_close_block(p, &fk);
+	bool have_uvi = false, have_ni = false;
+	int nnormal_faces = 0;
+	for (;;) {
+		bool uvi = parse_at_kw(p, KW_UV_INDICES);
+		if (!uvi && !parse_at_kw(p, KW_NORMAL_INDICES))
+			break;
+		PTok ik = tok_next(p);
+		if (uvi ? have_uvi : have_ni)
+			diag_error(ik.t.loc, "a mesh2 takes one %s block", uvi ? "uv_indices" : "normal_indices");
+		parse_open_block(p, &ik);
+		SrcLoc at = tok_peek(p)->t.loc;
+		int n = mesh2_count(p);
+		if (uvi) {
+			have_uvi = true;
+			if (n != nfaces)
+				diag_error(at, "uv_indices must give one entry per face (%d faces, %d given)", nfaces, n);
+			for (int i = 0; i < n; i++)
+				mesh2_triple(p, faces[i].uv, nuvs, "uv");
+		} else {
+			have_ni = true;
+			if (n > nfaces)
+				diag_error(at, "normal_indices gives more entries (%d) than there are faces (%d)", n, nfaces);
+			nnormal_faces = n > 0 ? n : 0;
+			for (int i = 0; i < nnormal_faces; i++)
+				mesh2_triple(p, faces[i].n, nnorms, "normal");
+		}
+		parse_close_block(p, &ik);
+	}
+	/* left out, the uv and normal indices are the faces' own when each
+	 * vertex has its own uv or normal (POV-Ray's rule) */
+	if (!have_uvi && nuvs > 1 && nuvs != nverts)
+		diag_error(kw->t.loc, "mesh2 has %d uv_vectors for %d vertices and no uv_indices", nuvs, nverts);
+	if (!have_ni && nnorms > 0) {
+		if (nnorms != nverts)
+			diag_error(kw->t.loc, "mesh2 has %d normal_vectors for %d vertices and no normal_indices",
+			           nnorms, nverts);
+		nnormal_faces = nfaces;
+		for (int i = 0; i < nfaces; i++)
+			for (int k = 0; k < 3; k++) faces[i].n[k] = faces[i].v[k];
+	}
+	MeshBuilder *mb = mesh_begin(p->scene);
+	while (parse_take_kw(p, KW_INSIDE_VECTOR))
+		mesh_inside_vector(mb, expr_vector(p));
+	for (int i = 0; i < nfaces; i++) {
+		const Mesh2Face *f = &faces[i];
+		MeshFace mf = {0};
+		Vec3 n[3];
+		double uv[3][2];
+		for (int k = 0; k < 3; k++) {
+			mf.p[k] = verts[f->v[k]];
+			if (i < nnormal_faces) n[k] = norms[f->n[k]];
+			if (nuvs > 0) {
+				int u = have_uvi ? f->uv[k] : nuvs == 1 ? 0 : f->v[k];
+				uv[k][0] = uvs[u][0];
+				uv[k][1] = uvs[u][1];
+			}
+			mf.tex[k] = f->tex[k] >= 0 ? texs[f->tex[k]] : NULL;
+		}
+		if (f->tex[1] < 0)
+			mf.tex[1] = mf.tex[2] = NULL;
+		mf.n = i < nnormal_faces ? n : NULL;
+		mf.uv = nuvs > 0 ? (const double (*)[2])uv : NULL;
+		mesh_add_face(mb, &mf);
+	}
+	int ndeg = 0;
+	Object *o = mesh_end(mb, &ndeg);
+	if (ndeg)
+		diag_warning(kw->t.loc, "%d degenerate face%s dropped from the mesh2", ndeg, ndeg == 1 ? "" : "s");
 	return o;
 }
 
@@ -761,7 +1016,8 @@ static const ShapeParser shapes[] = {
 	{KW_SMOOTH_TRIANGLE, parse_smooth_triangle, NULL},
 	{KW_POLYGON, parse_polygon, NULL},
 	{KW_QUADRIC, parse_quadric, NULL},
-	{KW_MESH, parse_mesh, NULL},
+	{KW_MESH, parse_mesh, hierarchy_modifier},
+	{KW_MESH2, parse_mesh2, hierarchy_modifier},
 	{KW_ISOSURFACE, parse_isosurface, NULL},
 	{KW_PRISM, parse_prism, sturm_modifier},
 	{KW_LATHE, parse_lathe, sturm_modifier},
@@ -777,7 +1033,7 @@ static const ShapeParser shapes[] = {
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
- *     smooth_triangle | polygon | quadric | mesh | isosurface | prism | lathe | sor |
+ *     smooth_triangle | polygon | quadric | mesh | mesh2 | isosurface | prism | lathe | sor |
  *     superellipsoid | ovus | poly | cubic | quartic | polynomial | blob | text ; */
 const ShapeParser *parse_find_shape(int kw)
 {

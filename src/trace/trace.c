@@ -1499,15 +1499,18 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 	return lighted(&sf, ts, h->p);
 }
 
-/* A blob whose components carry textures: POV-Ray shades the hit with each
- * texture reaching it and blends the results by the components' fields. */
+/* A blob whose components carry textures, a mesh triangle with a texture per
+ * vertex: POV-Ray shades the hit with each texture reaching it and blends
+ * the results by their weights (the components' fields, the barycentric
+ * weights). */
 enum { MAX_BLEND = 16 };
 static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
                     unsigned hist, const InteriorList *ins, bool alpha_bg)
 {
 	const TextureStack *tex[MAX_BLEND];
 	double w[MAX_BLEND];
-	int n = blob_is(h->is.obj) ? blob_hit_weights(h->is.obj, h->is.p_local, tex, w, MAX_BLEND) : 0;
+	const Object *o = h->is.obj;
+	int n = o->ops && o->ops->hit_weights ? o->ops->hit_weights(o, &h->is, tex, w, MAX_BLEND) : 0;
 	if (n == 0)
 		return shade_stack(c, ray, h, level, weight, hist, ins, alpha_bg, hit_stack(h));
 	Colour sum = {0, 0, 0, 0, 0};
