@@ -33,6 +33,7 @@ APPEARANCE_SRC = \
 	src/appearance/normal.c src/appearance/normal.h \
 	src/appearance/image_map.c src/appearance/image_map.h \
 	src/appearance/pattern.c src/appearance/pattern.h \
+	src/appearance/fn_pattern.c src/appearance/fn_pattern.h \
 	src/appearance/noise.c src/appearance/noise.h src/appearance/noise_rtable.inc
 
 # lang: bytes -> tokens -> directives/expressions -> scene graph.
@@ -159,7 +160,7 @@ ERROR_TESTS = \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \
 	tests/errors/function-args-in-function.err \
-	tests/errors/function-pigment-used.err \
+	tests/errors/function-pigment-params.err \
 	tests/errors/function-not.err \
 	tests/errors/function-div-zero.err \
 	tests/errors/function-arg-count.err \
@@ -383,6 +384,7 @@ FRONT_TESTS = \
 	tests/parse/lazy-macro-arg.diag \
 	tests/parse/functions-internal.diag \
 	tests/parse/functions-inc.diag \
+	tests/parse/functions-pigment.diag \
 	tests/parse/functions.diag \
 	tests/parse/bad-component.diag \
 	tests/parse/camera-angle.diag \

@@ -19,6 +19,7 @@
 #include <stdint.h>
 #include "appearance/pattern.h"
 #include "appearance/noise.h"
+#include "geometry/function.h"
 
 #define EPS 1e-10
 #define PI 3.1415926535897932384626
@@ -58,7 +59,7 @@ int pattern_waves(const Vec3 **sources, const double **frequencies)
 
 int pattern_noise_generator(const Pigment *p)
 {
-	return p->noise_generator ? p->noise_generator : default_noise;
+	return p && p->noise_generator ? p->noise_generator : default_noise;
 }
 
 static int gen(const Pigment *p)
@@ -814,6 +815,12 @@ static double raw(const Pigment *p, Vec3 q)
 	case PAT_SPHERICAL: return clip_density(sqrt(q.x * q.x + q.y * q.y + q.z * q.z));
 	case PAT_CYLINDRICAL: return clip_density(sqrt(q.x * q.x + q.z * q.z));
 	case PAT_DENSITY_FILE: return density_file(p, q);
+	case PAT_FUNCTION: {
+		/* as POV-Ray: values above 1 wrap, those below 0 are left to
+		 * the frequency step (which takes them into [0, 1)) */
+		double v = fn_eval3(p->fn, q.x, q.y, q.z);
+		return v > 1.0 ? fmod(v, 1.0) : v;
+	}
 	default: return 0.0;
 	}
 }

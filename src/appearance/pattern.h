@@ -19,7 +19,7 @@ double pattern_eval(const Pigment *p, Vec3 tp);
 /* The wave sources and frequencies of waves and ripples (their count). */
 int pattern_waves(const Vec3 **sources, const double **frequencies);
 
-/* p's noise generator (its own, else global_settings'). */
+/* p's noise generator (its own, else global_settings'; NULL p: the latter). */
 int pattern_noise_generator(const Pigment *p);
 
 /* quilted's cubic, and POV-Ray's FLOOR (mirrored about 0: FLOOR(-0.5) = -1). */

@@ -126,10 +126,11 @@ static double run(const FnProg *f, double *vars)
 		}
 		case FOP_CALLV: {
 			const FnProg *g = f->callee[in->a];
-			double o[5];
+			double o[5] = {0, 0, 0, 0, 0};
+			int k = (int)in->k;
 			sp -= in->b;
 			fn_eval_vec(g, &st[sp + 1], o);
-			st[++sp] = o[(int)in->k];
+			st[++sp] = k == FN_COMP_GRAY ? 0.297 * o[0] + 0.589 * o[1] + 0.114 * o[2] : o[k];
 			break;
 		}
 		case FOP_NATIVE: return f->native(vars, f);
@@ -156,6 +157,10 @@ double fn_eval3(const FnProg *f, double x, double y, double z)
 
 void fn_eval_vec(const FnProg *f, const double *args, double *out)
 {
+	if (!f->xform) {
+		f->vnative(args, f, out);
+		return;
+	}
 	Vec3 q = mat_point(f->xform, v3(args[0], args[1], args[2]));
 	out[0] = q.x;
 	out[1] = q.y;

@@ -55,6 +55,9 @@ typedef struct {
 typedef struct FnProg FnProg;
 /* An internal function: vars holds its parameters (x, y, z first). */
 typedef double (*FnNative)(const double *vars, const FnProg *self);
+/* A vector function's native (pigment and spline functions): its nret
+ * components into out. */
+typedef void (*FnVecNative)(const double *vars, const FnProg *self, double *out);
 
 struct FnProg {
 	const char *name;          /* as declared, for messages; may be NULL */
@@ -66,10 +69,16 @@ struct FnProg {
 	FnInstr *code;
 	const FnProg **callee;
 	FnNative native;
-	int nret;                  /* 1, or 3 for a transform function (a vector) */
+	int nret;                  /* 1; 3 for a transform function, 5 for a pigment's,
+	                              2..5 for a spline's (a vector) */
 	const Mat4 *xform;         /* transform functions: the point's transform */
+	FnVecNative vnative;       /* other vector functions */
+	const void *data;          /* what a native reads: its pigment, its spline */
 	const double *native_args; /* extra constants for a native (unused = NULL) */
 };
+
+/* The component index FOP_CALLV takes for `.gray` (of a colour's r, g, b). */
+enum { FN_COMP_GRAY = 5 };
 
 /* Built-in one- and two-argument maths, indexed by FOP_MATH1/FOP_MATH2's a. */
 enum { FM_SIN, FM_COS, FM_TAN, FM_ASIN, FM_ACOS, FM_ATAN, FM_SINH, FM_COSH, FM_TANH,

@@ -32,6 +32,7 @@ typedef enum {
 	PAT_IMAGE_MAP,  /* image: appearance/image_map.h */
 	PAT_FACETS,     /* normals only */
 	PAT_DENSITY_FILE,   /* a df3 voxel grid over the unit cube */
+	PAT_FUNCTION,   /* a user function of the point (geometry/function.h) */
 } PatternKind;
 
 /* A df3 file: sx*sy*sz big-endian samples of `bytes` bytes (1, 2 or 4),
@@ -109,6 +110,7 @@ typedef struct Pigment {
 	const struct ImageMap *image;  /* PAT_IMAGE_MAP */
 	const DensityFile *df3;        /* PAT_DENSITY_FILE ... */
 	int df3_interpolate;           /* ... 0 nearest, 1 trilinear, 2-9 tricubic */
+	const struct FnProg *fn;       /* PAT_FUNCTION */
 } Pigment;
 
 /* ---- normals ------------------------------------------------------------ */

@@ -16,6 +16,8 @@
  */
 #include "lang/func_compile.h"
 #include "lang/parse_api.h"
+#include "appearance/fn_pattern.h"
+#include "appearance/pattern.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -393,10 +395,13 @@ static Node *user_call(Fc *c, const PTok *id, const FnProg *f)
 			case KW_Z: case KW_BLUE: idx = 2; break;
 			case KW_T: case KW_FILTER: idx = 3; break;
 			case KW_TRANSMIT: idx = 4; break;
+			case KW_GRAY: idx = FN_COMP_GRAY; break;
 			}
 		if (idx < 0)
-			parse_expected(p, &m, "a component name (x y z t u v red green blue filter transmit)");
-		if (idx >= f->nret)
+			parse_expected(p, &m, "a component name (x y z t u v red green blue filter transmit gray)");
+		if (idx == FN_COMP_GRAY && f->nret < 3)
+			diag_error(m.t.loc, "`%.*s` gives %d components; it has no .gray", id->t.len, id->t.text, f->nret);
+		if (idx != FN_COMP_GRAY && idx >= f->nret)
 			diag_error(m.t.loc, "`%.*s` gives %d components; it has no .%.*s", id->t.len, id->t.text,
 			           f->nret, m.t.len, m.t.text);
 		r->var = idx;
@@ -814,6 +819,8 @@ static FnProg *native_prog(Fc *c, int n, const PTok *at)
 {
 	int np;
 	FnNative fn = fn_internal(n, &np);
+	if (!fn && (fn = fnpat_internal(n, &np)) != NULL)
+		c->p->uses_noise = true;
 	if (!fn) {
 		/* an internal function snell lacks: a #declare of it stays lazy */
 		Token t = at->t;
@@ -830,8 +837,50 @@ static FnProg *native_prog(Fc *c, int n, const PTok *at)
 	return f;
 }
 
+/* How deep the functions a pigment's patterns call nest (0: none). */
+static int pigment_depth(const Pigment *pg, int guard)
+{
+	if (!pg || guard > 1000)
+		return 0;
+	int d = pg->kind == PAT_FUNCTION && pg->fn ? pg->fn->depth : 0;
+	for (int i = 0; i < pg->nmap; i++) {
+		int e = pigment_depth(pg->map[i].pigment, guard + 1);
+		if (e > d)
+			d = e;
+	}
+	return d;
+}
+
+/* fn_pigment = ( "pigment" | "pattern" ) pigment_body ;
+ * After the keyword: a pigment (a colour, 5 components) or a pattern (its
+ * value) of the point, as POV-Ray's f_pigment and f_pattern. Both start
+ * from a black pigment, whatever #default says. */
+static FnProg *pigment_function(Parse *p, const PTok *kw)
+{
+	Pigment *base = scene_new_pigment(p->scene);
+	const Pigment *pg = parse_pigment(p, base);
+	p->uses_noise = true;
+	FnProg *f = arena_alloc(&p->scene->arena, sizeof *f);
+	f->nparams = f->nvars = 3;
+	f->depth = pigment_depth(pg, 0) + 1;
+	if (f->depth > FN_MAX_CALL_DEPTH)
+		diag_error(kw->t.loc, "functions call each other more than %d deep", FN_MAX_CALL_DEPTH);
+	f->data = pg;
+	f->ninstr = 1;
+	f->code = arena_alloc(&p->scene->arena, sizeof *f->code);
+	f->code[0].op = FOP_NATIVE;
+	if (kw->t.code == KW_PIGMENT) {
+		f->nret = 5;
+		f->vnative = fnpat_pigment;
+	} else {
+		f->nret = 1;
+		f->native = fnpat_pattern;
+	}
+	return f;
+}
+
 /* fn_decl = "function" [ fn_params ] "{" ( "internal" "(" NUMBER ")"
- *     | "transform" transform_body | fn_or ) "}" ; */
+ *     | "transform" transform_body | fn_pigment | fn_or ) "}" ; */
 static const FnProg *parse_function(Parse *p, const PTok *kw, const char *name, bool params)
 {
 	Fc c = {0};
@@ -867,6 +916,12 @@ static const FnProg *parse_function(Parse *p, const PTok *kw, const char *name, 
 		f->name = name;
 		return f;
 	}
+	if (!params && t->t.kind == TK_KEYWORD &&
+	    (t->t.code == KW_PIGMENT || t->t.code == KW_PATTERN || t->t.code == KW_TRANSFORM ||
+	     t->t.code == KW_SPLINE))
+		/* POV-Ray's Parse_Function takes only an expression here */
+		diag_error(t->t.loc, "expected an operand in a function, found `%s` (a %s function is "
+		           "declared first, then called: F(x, y, z))", kw_name(t->t.code), kw_name(t->t.code));
 	if (t->t.kind == TK_KEYWORD && t->t.code == KW_TRANSFORM) {
 		PTok tk = tok_next(p);
 		if (user_params)
@@ -888,8 +943,16 @@ static const FnProg *parse_function(Parse *p, const PTok *kw, const char *name, 
 		f->xform = &xf->fwd;
 		return f;
 	}
-	if (t->t.kind == TK_KEYWORD && (t->t.code == KW_PIGMENT || t->t.code == KW_PATTERN ||
-	                                t->t.code == KW_SPLINE)) {
+	if (t->t.kind == TK_KEYWORD && (t->t.code == KW_PIGMENT || t->t.code == KW_PATTERN)) {
+		PTok pk = tok_next(p);
+		if (user_params)
+			diag_error(pk.t.loc, "a %s function takes no parameter list", kw_name(pk.t.code));
+		FnProg *f = pigment_function(p, &pk);
+		parse_close_block(p, kw);
+		f->name = name;
+		return f;
+	}
+	if (t->t.kind == TK_KEYWORD && t->t.code == KW_SPLINE) {
 		Token u = t->t;
 		parse_unsupported(p, &u);
 	}
@@ -968,6 +1031,9 @@ void fnc_call(Parse *p, const PTok *id, const FnProg *f, Value *out)
 		parse_expected(p, &close, "')' to close the function call");
 	}
 	memset(out, 0, sizeof *out);
+	/* a pattern evaluated while parsing needs the noise tables now */
+	if (p->uses_noise)
+		pattern_set_globals(p->scene->settings.noise_generator, p->scene->settings.number_of_waves);
 	if (f->nret > 1) {
 		fn_eval_vec(f, args, out->v);
 		out->kind = VAL_VECTOR;

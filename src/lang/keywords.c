@@ -308,7 +308,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"parallel", true},
 	{"parametric", false},
 	{"pass_through", false},
-	{"pattern", false},
+	{"pattern", true},
 	{"pavement", false},
 	{"perspective", true},
 	{"pgm", true},

@@ -16,6 +16,7 @@
  * pigments as map entries 0, 1, 2, ... as POV-Ray's blend lists do.
  */
 #include "lang/parse_api.h"
+#include "lang/func_compile.h"
 
 #include <errno.h>
 #include <math.h>
@@ -499,9 +500,18 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		parse_set_pattern_kind(pg, PAT_DENSITY_FILE);
 		parse_density_file(p, pg);
 		return true;
+	case KW_FUNCTION: {
+		parse_set_pattern_kind(pg, PAT_FUNCTION);
+		const FnProg *fn = fnc_parse_xyz(p, k);
+		if (fn->nret != 1)
+			diag_error(k->t.loc, "a function pattern needs a float function, not one of %d components",
+			           fn->nret);
+		pg->fn = fn;
+		return true;
+	}
 	/* POV-Ray patterns snell lacks; some of these words are supported
-	 * elsewhere (a `function` is), so the keyword table cannot tell */
-	case KW_FUNCTION: case KW_IMAGE_PATTERN: case KW_PAVEMENT: case KW_TILING:
+	 * elsewhere (an `object` is), so the keyword table cannot tell */
+	case KW_IMAGE_PATTERN: case KW_PAVEMENT: case KW_TILING:
 	case KW_OBJECT: case KW_PIGMENT_PATTERN: case KW_AOI: case KW_SLOPE: {
 		char what[64];
 		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));

@@ -1,0 +1,154 @@
+/* fn_pattern.c: the functions of patterns and pigments, and the internal
+ * functions made of noise.
+ *
+ * `function { pattern { ... } }` and `function { pigment { ... } }` are
+ * programs whose one instruction is native code here: the point goes
+ * through the pattern's warps and the pattern gives its value (POV-Ray's
+ * f_pattern), or the whole pigment is evaluated and its five channels are
+ * the function's vector (f_pigment). f_noise3d, f_noise_generator,
+ * f_hetero_mf, f_ridge and f_ridged_mf (internal 76, 78, 29, 58, 59) read
+ * POV-Ray's noise, which lives here in appearance, so geometry's table of
+ * internal functions leaves them to this one.
+ */
+#include "appearance/fn_pattern.h"
+#include "appearance/noise.h"
+#include "appearance/pattern.h"
+#include "appearance/pigment.h"
+
+#include <math.h>
+
+#define X (v[0])
+#define Y (v[1])
+#define Z (v[2])
+#define P(i) (v[3 + (i)])
+
+double fnpat_pattern(const double *v, const FnProg *self)
+{
+	const Pigment *pg = self->data;
+	Vec3 tp = pattern_warp(pg, v3(X, Y, Z));
+	return pattern_eval(pg, tp);
+}
+
+void fnpat_pigment(const double *v, const FnProg *self, double *out)
+{
+	Colour c = pigment_eval(self->data, v3(X, Y, Z));
+	out[0] = c.r;
+	out[1] = c.g;
+	out[2] = c.b;
+	out[3] = c.f;
+	out[4] = c.t;
+}
+
+/* f_noise3d: the scene's noise generator, as a bozo pattern would use. */
+static double f_noise3d(const double *v, const FnProg *f)
+{
+	(void)f;
+	return noise(v3(X, Y, Z), pattern_noise_generator(NULL));
+}
+
+/* f_noise_generator(x, y, z, gen): the generator's low two bits pick it. */
+static double f_noise_generator(const double *v, const FnProg *f)
+{
+	(void)f;
+	return noise(v3(X, Y, Z), (int)P(0) & 3);
+}
+
+static double snoise(Vec3 q, int gen)
+{
+	return noise(q, gen) * 2.0 - 1.0;
+}
+
+/* f_hetero_mf(x, y, z, H, lacunarity, octaves, offset, T, gen): each
+ * octave's increment is scaled by lacunarity^-H and by the signal so far
+ * to the power T; a fraction of an octave adds that share of one more. */
+static double f_hetero_mf(const double *v, const FnProg *f)
+{
+	(void)f;
+	Vec3 q = v3(X, Y, Z);
+	int gen = (int)P(5) & 3;
+	double signal = snoise(q, gen) + P(3);
+	q = v3scale(q, P(1));
+	double step = pow(P(1), -P(0)), weight = step;
+	for (int i = 1; i < P(2); i++) {
+		double inc = (snoise(q, gen) + P(3)) * weight;
+		for (int k = (int)P(4); k > 0; k--)
+			inc *= signal;
+		signal += inc;
+		q = v3scale(q, P(1));
+		weight *= step;
+	}
+	double frac = P(2) - (int)P(2);
+	if (frac != 0.0)
+		signal += frac * (snoise(q, gen) + P(3)) * weight * signal;
+	return signal;
+}
+
+/* f_ridge(x, y, z, lambda, octaves, omega, offset, ridge, gen): octaves of
+ * |noise - ridge|, weighted omega^i at lambda^i times the point. */
+static double f_ridge(const double *v, const FnProg *f)
+{
+	(void)f;
+	Vec3 q = v3(X, Y, Z);
+	int gen = (int)P(5) & 3;
+	double lambda = P(0), omega = P(2), off = P(3), ridge = P(4);
+	int octaves = (int)P(1);
+	double rscale = 1.0 / fmax(ridge, 1.0 - ridge), scale = 1.0 / fmax(off, 1.0 - off);
+	double resid = P(1) - (double)octaves;
+	double value = fabs(noise(q, gen) - ridge) * rscale - off, total = 1.0;
+	double l = lambda, o = omega;
+	for (int i = 2; i <= octaves; i++) {
+		double n = fabs(noise(v3scale(q, l), gen) - ridge) * rscale;
+		value += o * (n - off);
+		total += o;
+		l *= lambda;
+		o *= omega;
+	}
+	if (resid != 0.0) {
+		double n = fabs(noise(v3scale(q, l), gen) - ridge) * rscale;
+		value += o * (n - off) * resid;
+		total += o * resid;
+	}
+	return value * scale / total;
+}
+
+/* f_ridged_mf(x, y, z, H, lacunarity, octaves, offset, gain, gen):
+ * Musgrave's ridged multifractal; octave i weighs lacunarity^(-i H). */
+static double f_ridged_mf(const double *v, const FnProg *f)
+{
+	(void)f;
+	Vec3 q = v3(X, Y, Z);
+	int gen = (int)P(5) & 3;
+	double signal = P(3) - fabs(snoise(q, gen));
+	signal *= signal;
+	double result = signal, freq = 1.0;
+	for (int i = 1; i < P(2); i++) {
+		q = v3scale(q, P(1));
+		freq *= P(1);
+		double weight = signal * P(4);
+		weight = weight > 1.0 ? 1.0 : weight < 0.0 ? 0.0 : weight;
+		signal = P(3) - fabs(snoise(q, gen));
+		signal *= signal * weight;
+		result += signal * pow(freq, -P(0));
+	}
+	return result;
+}
+
+/* internal(77) written out: a pattern function without its pattern. */
+static double f_pattern_none(const double *v, const FnProg *f)
+{
+	(void)v, (void)f;
+	return 0.0;
+}
+
+FnNative fnpat_internal(int n, int *nparams)
+{
+	switch (n) {
+	case 77: *nparams = 3; return f_pattern_none;
+	case 29: *nparams = 3 + 6; return f_hetero_mf;
+	case 58: *nparams = 3 + 6; return f_ridge;
+	case 59: *nparams = 3 + 6; return f_ridged_mf;
+	case 76: *nparams = 3; return f_noise3d;
+	case 78: *nparams = 3 + 1; return f_noise_generator;
+	}
+	return NULL;
+}

@@ -1,0 +1,20 @@
+/* fn_pattern.h: pattern and pigment functions, and the internal functions
+ * that read noise (natives for geometry/function.h's programs). */
+#ifndef SNELL_FN_PATTERN_H
+#define SNELL_FN_PATTERN_H
+
+#include "geometry/function.h"
+#include "geometry/scene.h"
+
+/* `function { pattern { } }`: self->data is the Pigment whose pattern
+ * (warps, then value and wave) is taken at x, y, z. */
+double fnpat_pattern(const double *vars, const FnProg *self);
+/* `function { pigment { } }`: self->data's colour at x, y, z as r g b f t. */
+void fnpat_pigment(const double *vars, const FnProg *self, double *out);
+
+/* The internal functions that use noise (29, 58, 59, 76, 78; and 77,
+ * f_pattern without a pattern, which gives 0), as
+ * fn_internal gives the others; NULL for any other number. */
+FnNative fnpat_internal(int n, int *nparams);
+
+#endif
