@@ -36,6 +36,7 @@
 volatile sig_atomic_t render_interrupted;
 
 typedef struct { float r, g, b, t; } Px;
+typedef struct { double v[4]; } Enc;
 
 typedef struct {
 	const Tracer *tr;
@@ -57,6 +58,7 @@ typedef struct {
 	unsigned char *have;
 	Px *blk;                       /* method 1 / 2: block values */
 	unsigned char *mark;
+	Enc *egrid, *eblk;             /* the colours of grid and blk, encoded */
 } Worker;
 
 static double now_s(void)
@@ -126,11 +128,21 @@ static double enc(double v, double e)
 	return v > 0 ? pow(v, e) : 0;
 }
 
-static bool differs(const RenderParams *p, Px a, Px b)
+/* A sample's colour raised to the antialiasing exponent, computed once
+ * when the sample is stored: a pixel is compared with up to six others,
+ * and the three pow calls of each side were a tenth of a plain scene's
+ * time. The transmit channel is compared as it is. */
+static Enc encode(const RenderParams *p, Px c)
 {
 	double e = p->aa_exponent;
-	double d = fabs(enc(a.r, e) - enc(b.r, e)) + fabs(enc(a.g, e) - enc(b.g, e)) +
-	           fabs(enc(a.b, e) - enc(b.b, e)) + fabs((double)a.t - b.t);
+	Enc q = {{enc(c.r, e), enc(c.g, e), enc(c.b, e), c.t}};
+	return q;
+}
+
+static bool differs(const RenderParams *p, const Enc *a, const Enc *b)
+{
+	double d = fabs(a->v[0] - b->v[0]) + fabs(a->v[1] - b->v[1]) + fabs(a->v[2] - b->v[2]) +
+	           fabs(a->v[3] - b->v[3]);
 	return d >= p->threshold;
 }
 
@@ -180,42 +192,45 @@ static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
 	int bw = bx1 - bx0 + 1, bh = by1 - by0 + 1, stride = bw + 1;
 	/* index (x+1, y+1): row and column 0 are the neighbours above and left */
 	Px *v = w->blk;
+	Enc *e = w->eblk;
 	unsigned char *mark = w->mark;
 	memset(mark, 0, (size_t)stride * (bh + 1));
 #define AT(x, y) ((size_t)((y) + 1) * stride + (x) + 1)
+#define PUT(k, c) (v[k] = (c), e[k] = encode(p, v[k]))
 	for (int x = 0; x < bw; x++) {
 		w->st.pixels++;
-		v[AT(x, -1)] = sample(w, bx0 + x, by0 - 1);
+		PUT(AT(x, -1), sample(w, bx0 + x, by0 - 1));
 		mark[AT(x, -1)] = 1;
 	}
 	for (int y = 0; y < bh; y++) {
 		w->st.pixels++;
-		v[AT(-1, y)] = sample(w, bx0 - 1, by0 + y);
+		PUT(AT(-1, y), sample(w, bx0 - 1, by0 + y));
 		mark[AT(-1, y)] = 1;
 	}
 	for (int y = 0; y < bh; y++)
 		for (int x = 0; x < bw; x++) {
 			w->st.pixels++;
-			Px c = sample(w, bx0 + x, by0 + y);
-			v[AT(x, y)] = c;
-			bool ld = differs(p, v[AT(x - 1, y)], c);
-			bool td = differs(p, v[AT(x, y - 1)], c);
-			if (ld && !mark[AT(x - 1, y)]) {
-				v[AT(x - 1, y)] = supersample(w, bx0 + x - 1, by0 + y, v[AT(x - 1, y)]);
-				mark[AT(x - 1, y)] = 1;
+			size_t k = AT(x, y), kl = AT(x - 1, y), kt = AT(x, y - 1);
+			PUT(k, sample(w, bx0 + x, by0 + y));
+			bool ld = differs(p, &e[kl], &e[k]);
+			bool td = differs(p, &e[kt], &e[k]);
+			if (ld && !mark[kl]) {
+				PUT(kl, supersample(w, bx0 + x - 1, by0 + y, v[kl]));
+				mark[kl] = 1;
 			}
-			if (td && !mark[AT(x, y - 1)]) {
-				v[AT(x, y - 1)] = supersample(w, bx0 + x, by0 + y - 1, v[AT(x, y - 1)]);
-				mark[AT(x, y - 1)] = 1;
+			if (td && !mark[kt]) {
+				PUT(kt, supersample(w, bx0 + x, by0 + y - 1, v[kt]));
+				mark[kt] = 1;
 			}
 			if (ld || td) {
-				v[AT(x, y)] = supersample(w, bx0 + x, by0 + y, c);
-				mark[AT(x, y)] = 1;
+				PUT(k, supersample(w, bx0 + x, by0 + y, v[k]));
+				mark[k] = 1;
 			}
 		}
 	for (int y = 0; y < bh; y++)
 		for (int x = 0; x < bw; x++)
 			store(w->job, bx0 + x, by0 + y, v[AT(x, y)]);
+#undef PUT
 #undef AT
 }
 
@@ -223,13 +238,15 @@ static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
 
 /* The sub-sample grid of one pixel has n+1 points a side, n = 2^(depth-1);
  * its four corners come from the block's corner samples. */
-static Px grid_point(Worker *w, int px, int py, int n, int i, int j)
+static Px grid_point(Worker *w, int px, int py, int n, int i, int j, const Enc **e)
 {
 	size_t k = (size_t)j * (n + 1) + i;
+	*e = &w->egrid[k];
 	if (!w->have[k]) {
 		const RenderParams *p = w->job->p;
 		double js = p->jitter_amount / ((1 << p->depth) + 1);
 		w->grid[k] = sample_jittered(w, px - 0.5 + (double)i / n, py - 0.5 + (double)j / n, js);
+		w->egrid[k] = encode(p, w->grid[k]);
 		w->have[k] = 1;
 		w->st.samples++;
 	}
@@ -246,12 +263,13 @@ static Px mean4(Px a, Px b, Px c, Px d)
 static Px subdivide(Worker *w, int px, int py, int n, int i0, int j0, int size, int level)
 {
 	const RenderParams *p = w->job->p;
-	Px a = grid_point(w, px, py, n, i0, j0);
-	Px b = grid_point(w, px, py, n, i0 + size, j0);
-	Px c = grid_point(w, px, py, n, i0, j0 + size);
-	Px d = grid_point(w, px, py, n, i0 + size, j0 + size);
-	if (level > 0 && (differs(p, a, b) || differs(p, c, d) || differs(p, a, c) ||
-	                  differs(p, b, d) || differs(p, a, d) || differs(p, b, c))) {
+	const Enc *ea, *eb, *ec, *ed;
+	Px a = grid_point(w, px, py, n, i0, j0, &ea);
+	Px b = grid_point(w, px, py, n, i0 + size, j0, &eb);
+	Px c = grid_point(w, px, py, n, i0, j0 + size, &ec);
+	Px d = grid_point(w, px, py, n, i0 + size, j0 + size, &ed);
+	if (level > 0 && (differs(p, ea, eb) || differs(p, ec, ed) || differs(p, ea, ec) ||
+	                  differs(p, eb, ed) || differs(p, ea, ed) || differs(p, eb, ec))) {
 		int h = size / 2;
 		Px q0 = subdivide(w, px, py, n, i0, j0, h, level - 1);
 		Px q1 = subdivide(w, px, py, n, i0 + h, j0, h, level - 1);
@@ -269,21 +287,28 @@ static void block_method2(Worker *w, int bx0, int by0, int bx1, int by1)
 	int n = 1 << (p->depth - 1);
 	double js = p->jitter_amount / ((1 << p->depth) + 1);
 	Px *corner = w->blk;
+	Enc *ecorner = w->eblk;
 	for (int y = 0; y <= bh; y++)
 		for (int x = 0; x <= bw; x++) {
 			w->st.pixels++;
-			corner[(size_t)y * stride + x] =
-				sample_jittered(w, bx0 + x - 0.5, by0 + y - 0.5, js);
+			size_t k = (size_t)y * stride + x;
+			corner[k] = sample_jittered(w, bx0 + x - 0.5, by0 + y - 0.5, js);
+			ecorner[k] = encode(p, corner[k]);
 		}
 	size_t gsz = (size_t)(n + 1) * (n + 1);
 	for (int y = 0; y < bh; y++)
 		for (int x = 0; x < bw; x++) {
 			memset(w->have, 0, gsz);
 			size_t k00 = 0, k10 = n, k01 = (size_t)n * (n + 1), k11 = k01 + n;
-			w->grid[k00] = corner[(size_t)y * stride + x];
-			w->grid[k10] = corner[(size_t)y * stride + x + 1];
-			w->grid[k01] = corner[(size_t)(y + 1) * stride + x];
-			w->grid[k11] = corner[(size_t)(y + 1) * stride + x + 1];
+			size_t c00 = (size_t)y * stride + x, c01 = c00 + stride;
+			w->grid[k00] = corner[c00];
+			w->grid[k10] = corner[c00 + 1];
+			w->grid[k01] = corner[c01];
+			w->grid[k11] = corner[c01 + 1];
+			w->egrid[k00] = ecorner[c00];
+			w->egrid[k10] = ecorner[c00 + 1];
+			w->egrid[k01] = ecorner[c01];
+			w->egrid[k11] = ecorner[c01 + 1];
 			w->have[k00] = w->have[k10] = w->have[k01] = w->have[k11] = 1;
 			Px v = subdivide(w, bx0 + x, by0 + y, n, 0, 0, n, p->depth - 1);
 			store(w->job, bx0 + x, by0 + y, v);
@@ -365,7 +390,9 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 		ws[i].have = malloc(gsz);
 		ws[i].blk = malloc(bsz * sizeof(Px));
 		ws[i].mark = malloc(bsz);
-		ok = ws[i].grid && ws[i].have && ws[i].blk && ws[i].mark;
+		ws[i].egrid = malloc(gsz * sizeof(Enc));
+		ws[i].eblk = malloc(bsz * sizeof(Enc));
+		ok = ws[i].grid && ws[i].have && ws[i].blk && ws[i].mark && ws[i].egrid && ws[i].eblk;
 	}
 	int started = 0;
 	if (ok) {
@@ -389,6 +416,7 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 	for (int i = 0; ws && i < nt; i++) {
 		stats_add(st, &ws[i].st);
 		free(ws[i].grid); free(ws[i].have); free(ws[i].blk); free(ws[i].mark);
+		free(ws[i].egrid); free(ws[i].eblk);
 	}
 	free(ws);
 	free(tid);
