@@ -19,26 +19,40 @@ cd "$work" || exit 99
 cp "$scene_src" scene.pov || exit 99
 printf 'sphere { 0, 1 pigment { rgb 1 }\n' >broken.pov
 
-# povray, counting the renders (not the --version queries)
+# povray, counting the renders that succeed (not the --version queries,
+# nor a start-up timeout that snell-compare runs again)
 cat >povray-counting <<EOS
 #!/bin/sh
-case "\$1" in --version) ;; *) echo x >>"$work/renders" ;; esac
-exec "$POVRAY_REAL" "\$@"
+case "\$1" in --version) exec "$POVRAY_REAL" "\$@" ;; esac
+"$POVRAY_REAL" "\$@" || exit
+echo x >>"$work/renders"
 EOS
 # snell stand-ins: POV-Ray itself (identical), POV-Ray 10% darker (a miss),
-# and one that fails
+# and one that fails. Under load POV-Ray sometimes gives up waiting for its
+# worker threads to start; snell-compare runs its own reference render again
+# then, and the stand-ins do the same (three tries), so that a busy machine
+# does not make a stand-in fail where the check expects a pass.
+cat >povray-patient <<EOS
+#!/bin/sh
+for try in 1 2 3; do
+	"$POVRAY_REAL" "\$@" 2>"$work/patient.err" && exit 0
+	grep -q 'Timed out waiting for worker thread startup' "$work/patient.err" || break
+done
+cat "$work/patient.err" >&2
+exit 1
+EOS
 cat >snell-same <<EOS
 #!/bin/sh
-exec "$POVRAY_REAL" "\$@"
+exec "$work/povray-patient" "\$@"
 EOS
 cat >snell-dark <<EOS
 #!/bin/sh
 for a; do case "\$a" in +O*) out=\${a#+O} ;; esac; done
-"$POVRAY_REAL" "\$@" || exit 1
+"$work/povray-patient" "\$@" || exit 1
 oiiotool "\$out" --mulc 0.9 -d uint16 -o "\$out"
 EOS
 printf '#!/bin/sh\necho "cannot parse" >&2\nexit 1\n' >snell-fails
-chmod +x povray-counting snell-same snell-dark snell-fails
+chmod +x povray-patient povray-counting snell-same snell-dark snell-fails
 export POVRAY="$work/povray-counting"
 
 failures=0
