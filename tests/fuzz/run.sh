@@ -2,17 +2,18 @@
 # tests/fuzz/run.sh TARGET SECONDS [libFuzzer options...]
 #
 # Builds the libFuzzer target TARGET (parse: lexer, directives and parser;
-# render: the whole pipeline at 8x6; func: the function compiler and
+# render: the whole pipeline at 8x6; data: the readers of #read data files
+# and df3 density files; func: the function compiler and
 # machine, the input being a function body) with clang, ASan and UBSan, gathers a
 # seed corpus from examples/ and the scenes under tests/, a dictionary
 # from the keyword table, and fuzzes for SECONDS of wall time. Findings go
 # to $FUZZ_DIR/TARGET/crashes; the corpus grows in $FUZZ_DIR/TARGET/corpus.
 # Needs clang and libclang-rt-14-dev (Debian) for -fsanitize=fuzzer.
 set -eu
-target=${1:?usage: run.sh parse|render|func SECONDS [libFuzzer options]}
-secs=${2:?usage: run.sh parse|render|func SECONDS [libFuzzer options]}
+target=${1:?usage: run.sh parse|render|func|data SECONDS [libFuzzer options]}
+secs=${2:?usage: run.sh parse|render|func|data SECONDS [libFuzzer options]}
 shift 2
-case $target in parse|render|func) ;; *) echo "run.sh: unknown target '$target'" >&2; exit 2;; esac
+case $target in parse|render|func|data) ;; *) echo "run.sh: unknown target '$target'" >&2; exit 2;; esac
 
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -30,7 +31,11 @@ fi
 
 san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
 # (the targets write no pictures, so image.c's module folder is moot)
-cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -I$work -I$top/src -DPOV_INCLUDE_DIR_DEFAULT=\"/usr/share/povray-3.7/include\" -DSNELL_MODULE_DIR=\"$work\" $san -fsanitize=fuzzer-no-link"
+# the libraries configure finds with pkg-config: libpng for PNG, FreeType
+# for text
+pkgcflags=$(pkg-config --cflags libpng freetype2)
+pkglibs=$(pkg-config --libs libpng freetype2)
+cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -DHAVE_CONFIG_H -I$work -I$top/src $pkgcflags -DPOV_INCLUDE_DIR_DEFAULT=\"/usr/share/povray-3.7/include\" -DSNELL_MODULE_DIR=\"$work\" $san -fsanitize=fuzzer-no-link"
 objs=
 for src in "$top"/src/*.c "$top"/src/*/*.c; do
 	case $(basename "$src") in main.c|compare.c|alloc_inject.c) continue;; esac
@@ -42,7 +47,7 @@ for src in "$top"/src/*.c "$top"/src/*/*.c; do
 done
 $CC $cflags -c "$here/fuzz_$target.c" -o "$work/obj/fuzz_$target.o"
 $CXX $san -fsanitize=fuzzer -o "$work/fuzz_$target" "$work/obj/fuzz_$target.o" $objs \
-	-lm -pthread
+	$pkglibs -lm -pthread -ldl
 
 # Seeds: every scene we have, plus the inputs of the front end's data-file
 # cases (the part before the "==== expect" line) and earlier findings.

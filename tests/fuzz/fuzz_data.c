@@ -1,0 +1,74 @@
+/* fuzz_data.c: libFuzzer target for the readers of data files a scene
+ * names: #read's text format (floats, vectors, strings, separated by
+ * commas) and the df3 density grid of media's density_file. The first byte
+ * picks the reader; the rest of the input becomes the file, and a fixed
+ * scene reads it. The df3 scene is rendered at 4x3 too, so that the grid's
+ * lookup (every interpolation) runs on what the header claimed. Any input
+ * must end in a Scene or a located diagnostic, without a sanitizer report. */
+#include "fuzz_common.h"
+#include "trace/render.h"
+#include "trace/trace.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static char data_path[64];
+
+static const char read_scene[] =
+	"#fopen F \"%s\" read\n"
+	"#declare N = 0;\n"
+	"#while (defined(F) & N < 64)\n"
+	"  #read (F, A)\n"
+	"  #declare N = N + 1;\n"
+	"#end\n";
+
+static const char df3_scene[] =
+	"camera { location <0.5, 0.5, -2> look_at <0.5, 0.5, 0.5> }\n"
+	"box { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+	"  emission 1 absorption 0.5 intervals 2 samples 2\n"
+	"  density { density_file df3 \"%s\" interpolate %d } } } }\n";
+
+static void render_small(Scene *s)
+{
+	TraceOptions topt = {.quality = 9};
+	Tracer *tr = tracer_new(s, &topt);
+	RenderParams p = {0};
+	p.width = 4;
+	p.height = 3;
+	p.x1 = 3;
+	p.y1 = 2;
+	p.aa_exponent = 1.0;
+	p.threads = 1;
+	Stats st;
+	memset(&st, 0, sizeof st);
+	free(render_image(tr, &s->camera, &p, &st));
+	tracer_free(tr);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+	if (size < 1)
+		return 0;
+	int mode = data[0] % 4;        /* 0: #read; 1..3: df3 with interpolate 0, 1, 2 */
+	if (!data_path[0])
+		snprintf(data_path, sizeof data_path, "/dev/shm/snell-fuzz-%ld.%s", (long)getpid(), "dat");
+	FILE *f = fopen(data_path, "wb");
+	if (!f)
+		return 0;
+	size_t put = fwrite(data + 1, 1, size - 1, f);
+	fclose(f);
+	if (put != size - 1)
+		return 0;
+	char text[512];
+	int n = mode == 0 ? snprintf(text, sizeof text, read_scene, data_path)
+	                  : snprintf(text, sizeof text, df3_scene, data_path, mode - 1);
+	Options o;
+	Scene *s = fuzz_parse((const uint8_t *)text, (size_t)n, &o, 4, 3);
+	if (s) {
+		if (mode != 0)
+			render_small(s);
+		scene_free(s);
+	}
+	fuzz_done(&o);
+	unlink(data_path);
+	return 0;
+}
