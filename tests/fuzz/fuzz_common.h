@@ -18,6 +18,8 @@
 #include "base/diag.h"
 #include "io/options.h"
 #include "lang/parser.h"
+#include "trace/render.h"
+#include "trace/trace.h"
 
 static char fuzz_path[64];
 
@@ -46,6 +48,33 @@ static Scene *fuzz_parse(const uint8_t *data, size_t size, Options *o, int w, in
 	o->max_iterations = 20000;
 	o->quiet_all = 1;
 	return parse_scene(o);
+}
+
+/* Render the scene at w x h on one thread (method 1 antialiasing when
+ * antialias), trace depth capped at 4 so that a deep mirror box cannot make
+ * one input slow. */
+static inline void fuzz_render(Scene *s, int w, int h, bool antialias)
+{
+	if (s->settings.max_trace_level > 4)
+		s->settings.max_trace_level = 4;
+	TraceOptions topt = {.quality = 9};
+	Tracer *tr = tracer_new(s, &topt);
+	RenderParams p = {0};
+	p.width = w;
+	p.height = h;
+	p.x1 = w - 1;
+	p.y1 = h - 1;
+	p.method = 1;
+	p.threshold = 0.3;
+	p.depth = 2;
+	p.jitter_amount = 1.0;
+	p.aa_exponent = 1.0;
+	p.threads = 1;
+	p.antialias = antialias;
+	Stats st;
+	memset(&st, 0, sizeof st);
+	free(render_image(tr, &s->camera, &p, &st));
+	tracer_free(tr);
 }
 
 static void fuzz_done(Options *o)

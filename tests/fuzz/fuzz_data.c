@@ -6,8 +6,6 @@
  * lookup (every interpolation) runs on what the header claimed. Any input
  * must end in a Scene or a located diagnostic, without a sanitizer report. */
 #include "fuzz_common.h"
-#include "trace/render.h"
-#include "trace/trace.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -26,23 +24,6 @@ static const char df3_scene[] =
 	"box { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
 	"  emission 1 absorption 0.5 intervals 2 samples 2\n"
 	"  density { density_file df3 \"%s\" interpolate %d } } } }\n";
-
-static void render_small(Scene *s)
-{
-	TraceOptions topt = {.quality = 9};
-	Tracer *tr = tracer_new(s, &topt);
-	RenderParams p = {0};
-	p.width = 4;
-	p.height = 3;
-	p.x1 = 3;
-	p.y1 = 2;
-	p.aa_exponent = 1.0;
-	p.threads = 1;
-	Stats st;
-	memset(&st, 0, sizeof st);
-	free(render_image(tr, &s->camera, &p, &st));
-	tracer_free(tr);
-}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -65,7 +46,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	Scene *s = fuzz_parse((const uint8_t *)text, (size_t)n, &o, 4, 3);
 	if (s) {
 		if (mode != 0)
-			render_small(s);
+			fuzz_render(s, 4, 3, false);
 		scene_free(s);
 	}
 	fuzz_done(&o);
