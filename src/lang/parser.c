@@ -344,7 +344,8 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 			l->colour = parse_rgb(p);
 	}
 	SrcLoc spot_only = {0}, point_at = {0};
-	double radius = -1, falloff = -1;
+	double radius = 0, falloff = 0;
+	bool have_radius = false, have_falloff = false;
 	bool was_spot = l->spotlight;
 	for (;;) {
 		Transform xf;
@@ -367,8 +368,8 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 			}
 			break;
 		case KW_POINT_AT: point_at = k.t.loc; l->point_at = expr_vector(p); break;
-		case KW_RADIUS: spot_only = k.t.loc; radius = expr_float(p); break;
-		case KW_FALLOFF: spot_only = k.t.loc; falloff = expr_float(p); break;
+		case KW_RADIUS: spot_only = k.t.loc; radius = expr_float(p); have_radius = true; break;
+		case KW_FALLOFF: spot_only = k.t.loc; falloff = expr_float(p); have_falloff = true; break;
 		case KW_TIGHTNESS: spot_only = k.t.loc; l->tightness = expr_float(p); break;
 		case KW_FADE_DISTANCE: l->fade_distance = expr_float(p); break;
 		case KW_FADE_POWER: l->fade_power = expr_float(p); break;
@@ -414,9 +415,9 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		}
 	}
 	parse_close_block(p, kw);
-	if (radius >= 0)
+	if (have_radius)
 		l->radius_cos = cos(radius * POV_PI / 180);
-	if (falloff >= 0)
+	if (have_falloff)
 		l->falloff_cos = cos(falloff * POV_PI / 180);
 	if (spot_only.file && !l->spotlight)
 		diag_error(spot_only, "radius, falloff and tightness need a spotlight");
