@@ -414,6 +414,7 @@ FRONT_TESTS = \
 	tests/parse/lazy-macro-call.diag \
 	tests/parse/lazy-used.diag \
 	tests/parse/light-colour-promoted.diag \
+	tests/parse/light-radius-before-spot.diag \
 	tests/parse/light-radius-no-spot.diag \
 	tests/parse/lights.diag \
 	tests/parse/list-colour-map.diag \

@@ -105,8 +105,16 @@ static int parse(const char *path)
 		if (l->spotlight)
 			printf(" radius_cos %.6g falloff_cos %.6g tightness %.6g", l->radius_cos, l->falloff_cos,
 			       l->tightness);
+		if (l->cylinder)
+			printf(" cylinder radius %.6g falloff %.6g tightness %.6g", l->cyl_radius, l->cyl_falloff,
+			       l->tightness);
 		if (l->n1)
-			printf(" area %dx%d adaptive %d", l->n1, l->n2, l->adaptive);
+			printf(" area %dx%d adaptive %d%s", l->n1, l->n2, l->adaptive,
+			       l->area_illumination ? " area_illumination" : "");
+		if (l->projected_through)
+			printf(" projected_through");
+		if (l->group)
+			printf(" group %d", l->group);
 		putchar('\n');
 	}
 	for (int i = 0; i < s->nfogs; i++) {

@@ -183,6 +183,8 @@ void scene_default_light(Light *l)
 	l->point_at = v3(0, 0, 1);
 	l->radius_cos = cos(30.0 * 3.14159265358979323846 / 180.0);
 	l->falloff_cos = cos(45.0 * 3.14159265358979323846 / 180.0);
+	l->cyl_radius = 0.75;
+	l->cyl_falloff = 1;
 	l->adaptive = 100;
 	l->media_interaction = true;
 }
@@ -414,6 +416,10 @@ bool scene_prepare(const Scene *s)
 	for (int i = 0; i < s->nobjects; i++)
 		if (!prepare_tree(s->objects[i]))
 			return false;
+	/* projected_through objects are outside the scene, tested on their own */
+	for (int i = 0; i < s->nlights; i++)
+		if (s->lights[i].projected_through && !prepare_tree(s->lights[i].projected_through))
+			return false;
 	return true;
 }
 
@@ -421,12 +427,16 @@ void light_own_looks_like(Scene *s, Light *l)
 {
 	if (l->looks_like)
 		l->looks_like = object_copy(s, l->looks_like);
+	if (l->projected_through)
+		l->projected_through = object_copy(s, l->projected_through);
 }
 
 void light_transform(Scene *s, Light *l, const Transform *t)
 {
 	if (l->looks_like)
 		object_transform(s, l->looks_like, t);
+	if (l->projected_through)
+		object_transform(s, l->projected_through, t);
 	l->location = mat_point(&t->fwd, l->location);
 	l->point_at = mat_point(&t->fwd, l->point_at);
 	l->axis1 = mat_dir(&t->fwd, l->axis1);

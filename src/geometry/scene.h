@@ -326,18 +326,27 @@ typedef struct Light {
 	bool shadowless;
 	bool parallel;
 	bool spotlight;
+	bool cylinder;                 /* a cylinder light: parallel, lit within a tube */
 	Vec3 point_at;                 /* default <0,0,1> */
-	double radius_cos, falloff_cos, tightness;   /* spotlight */
+	double radius_cos, falloff_cos, tightness;   /* spotlight (tightness: cylinder too) */
+	double cyl_radius, cyl_falloff;              /* cylinder: in units, default 0.75, 1 */
 	double fade_distance, fade_power;
 	/* area light: n1 == 0 means a point light */
 	Vec3 axis1, axis2;
 	int n1, n2;
 	int adaptive;                  /* default 100 */
 	bool jitter, circular, orient;
+	bool area_illumination;        /* shade each area sample as a light of its own */
 	/* looks_like: an object shown in the light's place that casts no
 	 * shadow; each light owns its own, moved with it by light_transform,
 	 * and scene_add_light places a copy of it in the scene */
 	struct Object *looks_like;
+	/* projected_through: only light passing through this object arrives
+	 * (the object is not in the scene); moved and copied with the light */
+	struct Object *projected_through;
+	/* light_group: 0 for a global light, else the number of the placed
+	 * light_group it belongs to (it lights that group's objects only) */
+	int group;
 	bool media_interaction;        /* lights scattering media: default on */
 	bool media_attenuation;        /* media and fog dim its shadow rays: off */
 } Light;
@@ -489,7 +498,7 @@ Warp *pigment_classic_turb(Scene *s, Pigment *p);
 void light_transform(Scene *s, Light *l, const Transform *t);
 /* Give l a looks_like of its own (a copy), before a copy of a declared
  * light is transformed. */
-void light_own_looks_like(Scene *s, Light *l);
+void light_own_looks_like(Scene *s, Light *l);  /* and its projected_through */
 
 /* Union splitting, as POV-Ray links objects into its scene (Link_To_Frame
  * in parse.cpp of 3.7): scene_link() returns, in scene order, the objects

@@ -313,13 +313,38 @@ void parse_transform_block(Parse *p, Transform *out)
 }
 
 
+/* projected_through = "projected_through" "{" object_item object_modifiers "}" ; */
+static void parse_projected_through(Parse *p, Light *l, const PTok *k)
+{
+	if (l->projected_through)
+		diag_error(k->t.loc, "only one projected_through is allowed in a light_source");
+	parse_open_block(p, k);
+	PTok id = tok_next(p);
+	if (!parse_starts_object(&id))
+		parse_expected(p, &id, "an object in projected_through");
+	Object *o = parse_object_item(p, &id);
+	if (!o)
+		diag_error(id.t.loc, "a light_source cannot be projected through a light_source");
+	parse_object_modifiers(p, o, k);
+	/* as POV-Ray: the object only stops light, so it keeps no texture */
+	if (o->interior) {
+		diag_warning(k->t.loc, "projected_through objects can not have an interior; interior removed");
+		o->interior = NULL;
+	}
+	if (o->tex.nlayers) {
+		diag_warning(k->t.loc, "projected_through objects can not have a texture; texture removed");
+		o->tex.nlayers = 0;
+	}
+	l->projected_through = o;
+}
+
 /* light_source = "light_source" "{" ( IDENT | vector [","] [ colour ] ) { light_item } "}" ;
- * light_item = "shadowless" | "parallel" | "spotlight" | "point_at" vector
+ * light_item = "shadowless" | "parallel" | "spotlight" | "cylinder" | "point_at" vector
  *     | "radius" float | "falloff" float | "tightness" float
  *     | "fade_distance" float | "fade_power" float
  *     | "area_light" vector [","] vector [","] float [","] float
- *     | "adaptive" float | ( "jitter" | "circular" | "orient" ) [ float ]
- *     | "looks_like" "{" object_item object_modifiers "}"
+ *     | "adaptive" float | ( "jitter" | "circular" | "orient" | "area_illumination" ) [ float ]
+ *     | "looks_like" "{" object_item object_modifiers "}" | projected_through
  *     | ( "media_interaction" | "media_attenuation" ) [ float ] | transform_item ; */
 Light *parse_light_source(Parse *p, const PTok *kw)
 {
@@ -343,9 +368,7 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		if (colour)
 			l->colour = parse_rgb(p);
 	}
-	SrcLoc spot_only = {0}, point_at = {0};
-	double radius = 0, falloff = 0;
-	bool have_radius = false, have_falloff = false;
+	SrcLoc point_at = {0};
 	bool was_spot = l->spotlight;
 	for (;;) {
 		Transform xf;
@@ -361,16 +384,42 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		case KW_PARALLEL: l->parallel = true; break;
 		case KW_SPOTLIGHT:
 			l->spotlight = true;
+			l->cylinder = false;
 			if (!was_spot) {
 				l->radius_cos = cos(30 * POV_PI / 180);
 				l->falloff_cos = cos(45 * POV_PI / 180);
 				l->tightness = 0;
 			}
 			break;
+		case KW_CYLINDER:
+			/* as POV-Ray: a cylinder light is parallel, and stays so if
+			 * `spotlight` follows */
+			l->cylinder = true;
+			l->spotlight = false;
+			l->parallel = true;
+			l->cyl_radius = 0.75;
+			l->cyl_falloff = 1;
+			l->tightness = 0;
+			break;
 		case KW_POINT_AT: point_at = k.t.loc; l->point_at = expr_vector(p); break;
-		case KW_RADIUS: spot_only = k.t.loc; radius = expr_float(p); have_radius = true; break;
-		case KW_FALLOFF: spot_only = k.t.loc; falloff = expr_float(p); have_falloff = true; break;
-		case KW_TIGHTNESS: spot_only = k.t.loc; l->tightness = expr_float(p); break;
+		case KW_RADIUS: case KW_FALLOFF: case KW_TIGHTNESS: {
+			/* a spotlight's angles are kept as cosines, a cylinder's radii
+			 * as they are; which one is decided where the keyword stands */
+			if (!l->spotlight && !l->cylinder)
+				diag_error(k.t.loc, "radius, falloff and tightness need a spotlight or a cylinder light");
+			double v = expr_float(p);
+			if (k.t.code == KW_TIGHTNESS)
+				l->tightness = v;
+			else if (l->spotlight && k.t.code == KW_RADIUS)
+				l->radius_cos = cos(v * POV_PI / 180);
+			else if (l->spotlight)
+				l->falloff_cos = cos(v * POV_PI / 180);
+			else if (k.t.code == KW_RADIUS)
+				l->cyl_radius = v;
+			else
+				l->cyl_falloff = v;
+			break;
+		}
 		case KW_FADE_DISTANCE: l->fade_distance = expr_float(p); break;
 		case KW_FADE_POWER: l->fade_power = expr_float(p); break;
 		case KW_AREA_LIGHT: {
@@ -388,8 +437,14 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		case KW_JITTER: l->jitter = parse_flag_value(p); break;
 		case KW_CIRCULAR: l->circular = parse_flag_value(p); break;
 		case KW_ORIENT: l->orient = parse_flag_value(p); break;
+		case KW_AREA_ILLUMINATION:
+			l->area_illumination = parse_at_float(p) ? expr_float(p) > 0 : true;
+			if (l->n1 == 0)
+				diag_warning(k.t.loc, "area_illumination only affects area_light");
+			break;
 		case KW_MEDIA_INTERACTION: l->media_interaction = parse_flag_value(p); break;
 		case KW_MEDIA_ATTENUATION: l->media_attenuation = parse_flag_value(p); break;
+		case KW_PROJECTED_THROUGH: parse_projected_through(p, l, &k); break;
 		case KW_LOOKS_LIKE: {
 			if (l->looks_like)
 				diag_error(k.t.loc, "only one looks_like is allowed in a light_source");
@@ -415,14 +470,8 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		}
 	}
 	parse_close_block(p, kw);
-	if (have_radius)
-		l->radius_cos = cos(radius * POV_PI / 180);
-	if (have_falloff)
-		l->falloff_cos = cos(falloff * POV_PI / 180);
-	if (spot_only.file && !l->spotlight)
-		diag_error(spot_only, "radius, falloff and tightness need a spotlight");
 	if (point_at.file && !l->spotlight && !l->parallel)
-		diag_error(point_at, "point_at needs a spotlight or a parallel light");
+		diag_error(point_at, "point_at needs a spotlight, a cylinder or a parallel light");
 	if (l->orient)
 		l->circular = true;
 	if (l->circular && l->n1 > 0 && (l->n1 < 2 || l->n2 < 2)) {

@@ -2,7 +2,7 @@
  * MediaFunction::ComputeMedia (interior/media.cpp) integrates it.
  *
  * The segment is cut into intervals: the parts lit by each light (a spot
- * light's cone, the whole ray for a point light) get `ratio` of them, the
+ * light's cone, a cylinder light's tube, the whole ray for a point light) get `ratio` of them, the
  * unlit parts the rest, and constant unlit media one. Each interval is
  * sampled: method 1 at random points, method 2 at stratified ones (both
  * with more samples until the variance passes the confidence test), method
@@ -139,6 +139,42 @@ static bool spot_interval(const Ray *r, const Light *l, double *d1, double *d2)
 	return false;
 }
 
+/* The part of the ray inside a cylinder light's tube of radius falloff,
+ * beyond the light's own plane (ComputeCylinderLightInterval). */
+static bool cylinder_interval(const Ray *r, const Light *l, double *d1, double *d2)
+{
+	Vec3 dir = v3norm(v3sub(l->point_at, l->location));
+	Vec3 v1 = v3sub(r->o, l->location);
+	double k1 = v3dot(r->d, dir), k2 = v3dot(v1, dir);
+	if (k1 <= 0 && k2 < 0)
+		return false;
+	double a = 1 - k1 * k1;
+	if (a == 0)
+		return false;
+	double k3 = v3dot(v1, r->d), k4 = v3dot(v1, v1);
+	double b = k3 - k1 * k2, c = k4 - k2 * k2 - l->cyl_falloff * l->cyl_falloff;
+	double d = b * b - a * c;
+	if (d <= EPSILON)
+		return false;
+	d = sqrt(d);
+	double t1 = (-b + d) / a, t2 = (-b - d) / a;
+	if (t1 > t2) {
+		double t = t1;
+		t1 = t2;
+		t2 = t;
+	}
+	double l1 = k2 + t1 * k1, l2 = k2 + t2 * k1;
+	if (l1 <= 0 && l2 <= 0)
+		return false;
+	if (l1 <= 0)
+		t1 = 0;
+	else if (l2 <= 0)
+		t2 = (MEDIA_MAX_DISTANCE - k2) / k1;
+	*d1 = t1;
+	*d2 = t2;
+	return true;
+}
+
 static int cmp_double(const void *a, const void *b)
 {
 	double x = *(const double *)a, y = *(const double *)b;
@@ -155,8 +191,10 @@ static int lit_intervals(Run *u, double depth, LitInterval *out)
 		if (!l->media_interaction)
 			continue;
 		double t1 = 0, t2 = depth;
-		if (l->spotlight) {
-			if (!spot_interval(u->r, l, &t1, &t2) || !(t1 < depth && t2 > MEDIA_SMALL_TOLERANCE))
+		if (l->spotlight || l->cylinder) {
+			bool hit = l->spotlight ? spot_interval(u->r, l, &t1, &t2)
+			                        : cylinder_interval(u->r, l, &t1, &t2);
+			if (!hit || !(t1 < depth && t2 > MEDIA_SMALL_TOLERANCE))
 				continue;
 		}
 		u->lights[u->nlights++] = (LitLight){l, t1 > 0 ? t1 : 0, t2 < depth ? t2 : depth};

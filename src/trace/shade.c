@@ -63,6 +63,21 @@ LightRay shade_light_ray(const Light *l, Vec3 p, Vec3 offset)
 		} else {
 			att = 0;
 		}
+	} else if (l->cylinder) {
+		/* lit inside a tube about the axis through the light (not behind
+		 * it): full within radius, fading to nothing at falloff */
+		Vec3 s = v3norm(v3sub(l->point_at, l->location));
+		Vec3 v = v3sub(p, l->location);
+		double k = v3dot(v, s);
+		double len = k > 0 ? v3len(v3madd(v, s, -k)) : 0;
+		if (k > 0 && len < l->cyl_falloff) {
+			double d = 1 - len / l->cyl_falloff;
+			att = pow(d, l->tightness);
+			if (l->cyl_radius > 0 && len > l->cyl_radius)
+				att *= smooth(0, 1 - l->cyl_radius / l->cyl_falloff, d);
+		} else {
+			att = 0;
+		}
 	}
 	if (l->fade_power > 0 && fabs(l->fade_distance) > EPSILON)
 		att *= 2.0 / (1.0 + pow(r.depth / l->fade_distance, l->fade_power));
