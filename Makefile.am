@@ -129,7 +129,9 @@ COUNT_TESTS = \
 	tests/counts/union-split.cnt tests/counts/union-split-all.cnt \
 	tests/counts/fog.cnt tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt tests/counts/focal-blur.cnt \
 	tests/counts/text.cnt tests/counts/text-base.cnt \
-	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt
+	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt \
+	tests/counts/rainbow.cnt tests/counts/dead-rainbow.cnt \
+	tests/counts/projected-through.cnt tests/counts/area-illumination.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -159,6 +161,9 @@ ERROR_TESTS = \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \
+	tests/errors/rainbow-arc-falloff.err tests/errors/rainbow-direction-zero.err tests/errors/rainbow-arc-range.err \
+	tests/errors/projected-through-twice.err tests/errors/projected-through-texture.err \
+	tests/errors/light-group-modifier.err \
 	tests/errors/function-args-in-function.err \
 	tests/errors/function-pigment-params.err \
 	tests/errors/function-not.err \

@@ -24,7 +24,8 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"shadows", "reflection", "refraction", "fresnel", "fade", "area_lights",
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
-	"normals", "radiosity", "media", "motion_blur",
+	"normals", "radiosity", "media", "motion_blur", "projected_through", "rainbow",
+	"area_illumination",
 };
 
 void stats_add(Stats *into, const Stats *from)
@@ -56,6 +57,9 @@ void stats_add(Stats *into, const Stats *from)
 	into->media_samples += from->media_samples;
 	into->media_intervals += from->media_intervals;
 	into->subframes += from->subframes;
+	into->projected_tests += from->projected_tests;
+	into->rainbow_rays += from->rainbow_rays;
+	into->area_lit_samples += from->area_lit_samples;
 }
 
 static void rule(FILE *out)
@@ -174,6 +178,9 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"media_samples\": %llu,\n", (unsigned long long)st->media_samples);
 	fprintf(f, "  \"media_intervals\": %llu,\n", (unsigned long long)st->media_intervals);
 	fprintf(f, "  \"subframes\": %llu,\n", (unsigned long long)st->subframes);
+	fprintf(f, "  \"projected_tests\": %llu,\n", (unsigned long long)st->projected_tests);
+	fprintf(f, "  \"rainbow_rays\": %llu,\n", (unsigned long long)st->rainbow_rays);
+	fprintf(f, "  \"area_lit_samples\": %llu,\n", (unsigned long long)st->area_lit_samples);
 	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
 	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
 	fprintf(f, "  \"effects\": [");

@@ -28,8 +28,9 @@ enum {
 	FX_ANTIALIASING = 1 << 6, FX_TRANSMISSION = 1 << 7,
 	FX_FOG = 1 << 8, FX_SKY_SPHERE = 1 << 9, FX_FOCAL_BLUR = 1 << 10,
 	FX_NORMALS = 1 << 11, FX_RADIOSITY = 1 << 12, FX_MEDIA = 1 << 13,
-	FX_MOTION_BLUR = 1 << 14,
-	FX_COUNT_BITS = 15
+	FX_MOTION_BLUR = 1 << 14, FX_PROJECTED_THROUGH = 1 << 15, FX_RAINBOW = 1 << 16,
+	FX_AREA_ILLUMINATION = 1 << 17,
+	FX_COUNT_BITS = 18
 };
 extern const char *const stats_effect_names[FX_COUNT_BITS];
 
@@ -52,6 +53,9 @@ typedef struct Stats {
 	uint64_t rad_queries, rad_gathered, rad_stored, rad_reused, rad_rays;
 	uint64_t media_samples, media_intervals;   /* POV-Ray's Media Samples and Intervals */
 	uint64_t subframes;            /* --motion-blur: scenes rendered into the frame (0: none) */
+	uint64_t projected_tests;      /* shadow rays tested against a projected_through object */
+	uint64_t rainbow_rays;         /* rays a rainbow coloured */
+	uint64_t area_lit_samples;     /* area_illumination: area-light samples shaded one by one */
 } Stats;
 
 void stats_add(Stats *into, const Stats *from);

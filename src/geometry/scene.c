@@ -70,11 +70,18 @@ void scene_free(Scene *s)
 	free(s);
 }
 
-/* The light sources inside a placed CSG join the scene's lights. */
-static void place_lights(Scene *s, const Object *o)
+/* The light sources inside a placed CSG join the scene's lights; a
+ * light_group's own lights carry its number (nested CSGs' lights stay
+ * global, as in POV-Ray). */
+static void place_lights(Scene *s, Object *o)
 {
-	for (int i = 0; i < o->nlights; i++)
-		scene_add_light(s, &o->lights[i]);
+	if (o->light_group)
+		o->group_id = ++s->nlight_groups;
+	for (int i = 0; i < o->nlights; i++) {
+		Light l = o->lights[i];
+		l.group = o->light_group ? o->group_id : 0;
+		scene_add_light(s, &l);
+	}
 	for (int i = 0; i < o->nchildren; i++)
 		place_lights(s, o->children[i]);
 }

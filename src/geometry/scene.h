@@ -299,6 +299,10 @@ typedef struct Object {
 	bool no_radiosity;             /* invisible to radiosity sample rays */
 	float rad_importance;          /* radiosity { importance }: 0 = not given */
 	bool no_split;                 /* union: `split_union off` */
+	/* light_group: a union whose `lights` light only what is inside it;
+	 * group_id numbers it when placed (Light.group) */
+	bool light_group, global_lights;
+	int group_id;
 	/* CSG */
 	CsgKind csg;
 	struct Object **children;
@@ -404,6 +408,20 @@ typedef struct SkySphere {
 	bool have_xf;
 } SkySphere;
 
+/* rainbow: a colour_map laid over rays around the antisolar direction
+ * (trace/atmosphere.c), as POV-Ray's parser leaves it: angles in radians,
+ * `angle` already less half the width, up made perpendicular to the
+ * direction. arc_angle and falloff_angle are half angles in radians, except
+ * POV-Ray's default arc_angle, which stays 180 "radians" (no limit). */
+typedef struct Rainbow {
+	double angle, width;
+	double distance;               /* default 1e7 */
+	double jitter;                 /* of the colour_map index */
+	Vec3 antisolar, up, right;     /* unit */
+	double arc_angle, falloff_angle, falloff_width;
+	const Pigment *pigment;        /* gradient x over the colour_map; NULL: none */
+} Rainbow;
+
 /* ---- the scene ---------------------------------------------------------- */
 
 typedef enum { GAMMA_NONE, GAMMA_POWER } GammaMode;
@@ -460,6 +478,9 @@ typedef struct Scene {
 	const Media **media;           /* atmospheric media */
 	int nmedia;
 	const SkySphere *sky_sphere;   /* NULL: none */
+	Rainbow *rainbows;             /* in scene order */
+	int nrainbows;
+	int nlight_groups;             /* light_groups placed (Light.group 1..n) */
 } Scene;
 
 Scene *scene_new(void);

@@ -123,6 +123,7 @@ void parse_camera_finish(const CameraSpec *cs, Camera *out, SrcLoc at);
 Fog *parse_fog(Parse *p, const PTok *kw);
 SkySphere *parse_sky_sphere(Parse *p, const PTok *kw);
 void parse_add_fog(Parse *p, Fog *f);
+void parse_rainbow(Parse *p, const PTok *kw);   /* adds it to the scene */
 void parse_set_sky_sphere(Parse *p, const SkySphere *s, SrcLoc at);
 /* radiosity (parse_radiosity.c): the global_settings block, the object
  * block, and POV-Ray's end-of-scene checks. */

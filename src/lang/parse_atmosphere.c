@@ -1,4 +1,4 @@
-/* parse_atmosphere.c: `fog { }` and `sky_sphere { }` -> the Scene.
+/* parse_atmosphere.c: `fog { }`, `rainbow { }` and `sky_sphere { }` -> the Scene.
  *
  * Each is a block of items in any order, as POV-Ray's Parse_Fog and
  * Parse_Skysphere read them (parstxtr.cpp), starting from a declared one
@@ -11,6 +11,8 @@
 
 #include <math.h>
 #include <string.h>
+
+static const double POV_PI = 3.14159265358979323846;
 
 /* fog = "fog" "{" [ IDENT ] { fog_item } "}" ;
  * fog_item = colour | "distance" float | float | "fog_type" float
@@ -143,6 +145,89 @@ SkySphere *parse_sky_sphere(Parse *p, const PTok *kw)
 	if (s->npigments == 0)
 		diag_error(kw->t.loc, "empty sky_sphere (it needs at least one pigment)");
 	return s;
+}
+
+/* rainbow = "rainbow" "{" { rainbow_item } "}" ;
+ * rainbow_item = "angle" float | "width" float | "distance" float | "jitter" float
+ *     | "direction" vector | "up" vector | "arc_angle" float | "falloff_angle" float
+ *     | colour_map ;
+ * What POV-Ray's Parse_Rainbow derives is done here: the angles in radians
+ * (arc and falloff halved), the falloff width, unit vectors with up made
+ * perpendicular to the direction. */
+void parse_rainbow(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	Rainbow r;
+	memset(&r, 0, sizeof r);
+	r.distance = 1e7;
+	r.arc_angle = r.falloff_angle = 180;   /* POV-Ray's defaults, not converted */
+	r.up = v3(0, 1, 0);
+	bool have_arc = false, have_falloff = false;
+	PTok k;
+	while (parse_block_keyword(p, kw, &k)) {
+		switch (k.t.code) {
+		case KW_ANGLE: r.angle = expr_float(p); break;
+		case KW_WIDTH: r.width = expr_float(p); break;
+		case KW_DISTANCE: r.distance = expr_float(p); break;
+		case KW_JITTER: r.jitter = expr_float(p); break;
+		case KW_DIRECTION: r.antisolar = expr_vector(p); break;
+		case KW_UP: r.up = expr_vector(p); break;
+		case KW_ARC_ANGLE: case KW_FALLOFF_ANGLE: {
+			SrcLoc at = tok_peek(p)->t.loc;
+			double a = expr_float(p);
+			bool arc = k.t.code == KW_ARC_ANGLE;
+			if (a < 0 || a > 360)
+				diag_error(at, "illegal %s in rainbow (use a value from 0 to 360 degrees)",
+				           arc ? "arc angle" : "falloff angle");
+			if (arc) {
+				r.arc_angle = a * POV_PI / 360;
+				have_arc = true;
+			} else {
+				r.falloff_angle = a * POV_PI / 360;
+				have_falloff = true;
+			}
+			break;
+		}
+		case KW_COLOR_MAP: case KW_COLOUR_MAP: {
+			ColourMap *m = parse_colour_map(p);
+			Pigment *pg = scene_new_pigment(p->scene);
+			parse_set_pattern_kind(pg, PAT_GRADIENT);
+			pg->gradient = v3(1, 0, 0);
+			pg->map = m->e;
+			pg->nmap = m->n;
+			r.pigment = pg;
+			break;
+		}
+		default:
+			parse_block_error(p, kw, &k);
+		}
+	}
+	parse_close_block(p, kw);
+	if (have_arc && !have_falloff)
+		r.falloff_angle = r.arc_angle;
+	if (r.arc_angle < r.falloff_angle)
+		diag_error(kw->t.loc, "the rainbow's arc angle is smaller than its falloff angle");
+	r.falloff_width = r.arc_angle - r.falloff_angle;
+	if (fabs(v3dot(r.antisolar, r.antisolar)) < 1e-10)
+		diag_error(kw->t.loc, "the rainbow's direction vector is zero");
+	if (fabs(v3dot(r.up, r.up)) < 1e-10)
+		diag_error(kw->t.loc, "the rainbow's up vector is zero");
+	r.antisolar = v3norm(r.antisolar);
+	r.up = v3norm(r.up);
+	if (fabs(1 - fabs(v3dot(r.up, r.antisolar))) < 1e-10)
+		diag_error(kw->t.loc, "the rainbow's up and direction vectors are co-linear");
+	r.right = v3cross(r.up, r.antisolar);
+	r.up = v3norm(v3cross(r.antisolar, r.right));
+	r.right = v3norm(r.right);
+	r.angle = (r.angle - 0.5 * r.width) * POV_PI / 180;
+	r.width *= POV_PI / 180;
+
+	Scene *sc = p->scene;
+	Rainbow *nr = arena_alloc(&sc->arena, (size_t)(sc->nrainbows + 1) * sizeof *nr);
+	if (sc->nrainbows)
+		memcpy(nr, sc->rainbows, (size_t)sc->nrainbows * sizeof *nr);
+	nr[sc->nrainbows++] = r;
+	sc->rainbows = nr;
 }
 
 void parse_add_fog(Parse *p, Fog *f)

@@ -1084,6 +1084,8 @@ static Object *parse_object_body(Parse *p, const PTok *kw, PTok id);
 /* Declared objects nest without any braces (`#declare O = union { object
  * { O } ... }` in a loop) and the tracer descends each CSG level on the C
  * stack, so the depth (kept in each Object by csg_new) is checked here. */
+static Object *parse_light_group(Parse *p, const PTok *kw);
+
 static Object *parse_csg(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -1155,6 +1157,72 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 	return o;
 }
 
+/* light_group = "light_group" "{" { object_item }
+ *     { transform_item | "global_lights" [ float ] } "}" ;
+ * A union whose own light sources light only its objects (and those
+ * only, unless `global_lights`, which the outermost group decides); they are
+ * numbered when the group is placed. As POV-Ray's Parse_Light_Group, it
+ * takes no other modifiers. */
+static Object *parse_light_group(Parse *p, const PTok *kw)
+{
+	parse_open_block(p, kw);
+	Object **kids = NULL;
+	int n = 0, cap = 0;
+	int first_light = p->scene->nlights, first_object = p->scene->nobjects;
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind == TK_KEYWORD && !kw_supported(t->t.code))
+			parse_unsupported(p, &t->t);
+		if (!parse_starts_object(t))
+			break;
+		PTok ck = tok_next(p);
+		Object *c = parse_object_item(p, &ck);
+		if (!c)
+			continue;
+		if (n == cap) {
+			cap = cap ? cap * 2 : 8;
+			Object **nk = arena_alloc(&p->arena, (size_t)cap * sizeof *nk);
+			if (n)
+				memcpy(nk, kids, (size_t)n * sizeof *nk);
+			kids = nk;
+		}
+		kids[n++] = c;
+	}
+	int deep = 0;
+	for (int i = 0; i < n; i++)
+		deep = kids[i]->depth > deep ? kids[i]->depth : deep;
+	if (deep >= MAX_CSG_DEPTH)
+		diag_error(kw->t.loc, "CSG nested more than %d deep", MAX_CSG_DEPTH);
+	Object *o = csg_new(p->scene, CSG_UNION, kids, n);
+	o->light_group = true;
+	int nl = p->scene->nlights - first_light;
+	if (nl) {
+		o->lights = arena_dup(&p->scene->arena, &p->scene->lights[first_light],
+		                      (size_t)nl * sizeof *o->lights);
+		o->nlights = nl;
+		p->scene->nlights = first_light;
+		p->scene->nobjects = first_object;
+	}
+	for (;;) {
+		Transform xf;
+		if (parse_transform_item(p, &xf)) {
+			object_transform(p->scene, o, &xf);
+			continue;
+		}
+		const PTok *t = tok_peek(p);
+		if (t->t.kind == TK_PUNCT && t->t.code == '}')
+			break;
+		PTok k = tok_next(p);
+		if (k.t.kind == TK_KEYWORD && k.t.code == KW_GLOBAL_LIGHTS) {
+			o->global_lights = parse_at_float(p) ? expr_float(p) > 0.5 : true;
+			continue;
+		}
+		parse_block_error(p, kw, &k);
+	}
+	parse_close_block(p, kw);
+	return o;
+}
+
 /* object = "object" "{" IDENT object_modifiers "}" ; */
 static Object *parse_object(Parse *p, const PTok *kw)
 {
@@ -1219,7 +1287,8 @@ bool parse_starts_object(const PTok *t)
 		return false;
 	int c = t->t.code;
 	return parse_find_shape(c) || c == KW_OBJECT || c == KW_UNION || c == KW_MERGE ||
-	       c == KW_INTERSECTION || c == KW_DIFFERENCE || c == KW_LIGHT_SOURCE;
+	       c == KW_INTERSECTION || c == KW_DIFFERENCE || c == KW_LIGHT_SOURCE ||
+	       c == KW_LIGHT_GROUP;
 }
 
 /* A declared object or light written alone: POV-Ray places a copy, and
@@ -1251,6 +1320,8 @@ Object *parse_object_item(Parse *p, const PTok *kw)
 		return parse_object(p, kw);
 	case KW_UNION: case KW_MERGE: case KW_INTERSECTION: case KW_DIFFERENCE:
 		return parse_csg(p, kw);
+	case KW_LIGHT_GROUP:
+		return parse_light_group(p, kw);
 	case KW_LIGHT_SOURCE: {
 		Light *l = parse_light_source(p, kw);
 		scene_add_light(p->scene, l);

@@ -676,7 +676,7 @@ static void parse_rvalue_now(Parse *p, Value *out)
 	if (t->t.kind == TK_KEYWORD) {
 		int code = t->t.code;
 		if (parse_find_shape(code) || code == KW_OBJECT || code == KW_UNION || code == KW_MERGE ||
-		    code == KW_INTERSECTION || code == KW_DIFFERENCE) {
+		    code == KW_INTERSECTION || code == KW_DIFFERENCE || code == KW_LIGHT_GROUP) {
 			PTok kw = tok_next(p);
 			Object *o = parse_object_item(p, &kw);
 			out->kind = VAL_OBJECT;
@@ -722,6 +722,8 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			out->ptr = parse_fog(p, &kw);
 			return;
 		}
+		case KW_RAINBOW:
+			diag_error(t->t.loc, "a declared rainbow is not supported yet");
 		case KW_SKY_SPHERE: {
 			PTok kw = tok_next(p);
 			out->kind = VAL_SKY_SPHERE;
@@ -985,6 +987,7 @@ static bool parse_statement(Parse *p)
 			parse_old_global(p, &t);
 			return true;
 		case KW_FOG: parse_add_fog(p, parse_fog(p, &t)); return true;
+		case KW_RAINBOW: parse_rainbow(p, &t); return true;
 		case KW_MEDIA: parse_add_media(p, parse_media(p)); return true;
 		case KW_SKY_SPHERE: parse_set_sky_sphere(p, parse_sky_sphere(p, &t), t.t.loc); return true;
 		}

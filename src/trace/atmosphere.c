@@ -9,6 +9,10 @@
  * density over the ray's height range), never less than its transmit, and
  * adds its own colour for the rest. The fogs of a scene multiply their
  * attenuations and add their colours, so their order does not matter.
+ * A rainbow is a colour_map looked up by the angle between the ray and
+ * the antisolar direction, faded towards the ends of its arc and blended
+ * over the colour behind by how far that is; overlapping rainbows are
+ * averaged.
  */
 #include "trace/atmosphere.h"
 #include "appearance/pigment.h"
@@ -130,5 +134,61 @@ Colour atmo_fog(const Scene *s, const Ray *r, double depth, Colour col)
 	col.g = add.g + keep.g * col.g;
 	col.b = add.b + keep.b * col.b;
 	col.t *= rgb_grey(keep);
+	return col;
+}
+
+Colour atmo_rainbow(const Scene *s, const Ray *r, double depth, Colour col,
+                    double (*u)(int k, void *user), void *user, int *nout)
+{
+	double cr = 0, cg = 0, cb = 0, cf = 1, ct = 1;
+	int n = 0;
+	for (int i = 0; i < s->nrainbows; i++) {
+		const Rainbow *rb = &s->rainbows[i];
+		if (!rb->pigment || rb->distance == 0 || rb->width == 0)
+			continue;
+		/* the angle about the antisolar direction, from up */
+		double x = v3dot(r->d, rb->right), y = v3dot(r->d, rb->up);
+		double l = x * x + y * y;
+		if (l > 0)
+			y /= sqrt(l);
+		double angle = fabs(acos(y < -1 ? -1 : y > 1 ? 1 : y));
+		if (angle > rb->arc_angle)
+			continue;
+		double d = v3dot(r->d, rb->antisolar);
+		if (d < 0)
+			continue;
+		double index = (acos(d > 1 ? 1 : d) - rb->angle) / rb->width;
+		if (rb->jitter > 0)
+			index += (2 * u(i, user) - 1) * rb->jitter;
+		if (!(index >= 0 && index <= 1 - 1e-10))
+			continue;
+		Colour c = pigment_eval(rb->pigment, v3(index, 0, 0));
+		double fade = 0;
+		if (rb->falloff_width > 0 && angle > rb->falloff_angle) {
+			fade = (angle - rb->falloff_angle) / rb->falloff_width;
+			fade = (3 - 2 * fade) * fade * fade;
+		}
+		/* how much of what is behind shows, never less than the map's
+		 * transmit (nor than the fade towards the arc's ends) */
+		double k = exp(-depth / rb->distance);
+		double kmin = fade * (1 - c.t) + c.t;
+		if (k < kmin)
+			k = kmin;
+		double ki = 1 - k, f = c.f * ki;
+		cr += k * col.r * ((1 - f) + f * c.r) + ki * c.r;
+		cg += k * col.g * ((1 - f) + f * c.g) + ki * c.g;
+		cb += k * col.b * ((1 - f) + f * c.b) + ki * c.b;
+		cf *= k * c.f;
+		ct *= k * c.t;
+		n++;
+	}
+	*nout = n;
+	if (n > 0) {
+		col.r = cr / n;
+		col.g = cg / n;
+		col.b = cb / n;
+		col.f *= cf;
+		col.t *= ct;
+	}
 	return col;
 }

@@ -188,7 +188,8 @@ static int lit_intervals(Run *u, double depth, LitInterval *out)
 	u->nlights = 0;
 	for (int i = 0; i < s->nlights && u->nlights < MAX_MEDIA_LIGHTS; i++) {
 		const Light *l = &s->lights[i];
-		if (!l->media_interaction)
+		/* light_group lights light their group's surfaces only */
+		if (!l->media_interaction || l->group)
 			continue;
 		double t1 = 0, t2 = depth;
 		if (l->spotlight || l->cylinder) {

@@ -48,14 +48,12 @@ static double smooth(double lo, double hi, double p)
 	return (3 - 2 * q) * q * q;
 }
 
-LightRay shade_light_ray(const Light *l, Vec3 p, Vec3 offset)
+double shade_light_attenuation(const Light *l, Vec3 p, Vec3 dir, double depth)
 {
-	LightRay r;
-	shade_light_geometry(l, p, offset, &r.dir, &r.depth);
 	double att = 1;
 	if (l->spotlight) {
 		Vec3 s = v3norm(v3sub(l->point_at, l->location));
-		double c = -v3dot(r.dir, s);
+		double c = -v3dot(dir, s);
 		if (c > 0) {
 			att = l->tightness != 0 ? pow(c, l->tightness) : 1;
 			if (c < l->radius_cos)
@@ -80,8 +78,15 @@ LightRay shade_light_ray(const Light *l, Vec3 p, Vec3 offset)
 		}
 	}
 	if (l->fade_power > 0 && fabs(l->fade_distance) > EPSILON)
-		att *= 2.0 / (1.0 + pow(r.depth / l->fade_distance, l->fade_power));
-	r.colour = rgb_scale(l->colour, att);
+		att *= 2.0 / (1.0 + pow(depth / l->fade_distance, l->fade_power));
+	return att;
+}
+
+LightRay shade_light_ray(const Light *l, Vec3 p, Vec3 offset)
+{
+	LightRay r;
+	shade_light_geometry(l, p, offset, &r.dir, &r.depth);
+	r.colour = rgb_scale(l->colour, shade_light_attenuation(l, p, r.dir, r.depth));
 	return r;
 }
 

@@ -12,6 +12,10 @@
  * the emitting point (area-light samples); pass <0,0,0> for the centre. */
 typedef struct { Vec3 dir; double depth; RGB colour; } LightRay;
 LightRay shade_light_ray(const Light *l, Vec3 p, Vec3 offset);
+/* The spotlight, cylinder and distance attenuation alone, for the unit
+ * direction dir toward the light and the distance depth (POV-Ray's
+ * Attenuate_Light: a cylinder light's depends on p only). */
+double shade_light_attenuation(const Light *l, Vec3 p, Vec3 dir, double depth);
 /* Only the geometry (for area-light samples): dir and depth. */
 void shade_light_geometry(const Light *l, Vec3 p, Vec3 offset, Vec3 *dir, double *depth);
 

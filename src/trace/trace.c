@@ -106,6 +106,8 @@ typedef struct ObjInfo {
 	int index;                      /* for --trace-pixel */
 	bool hollow;                    /* it or an ancestor says `hollow`: fog still applies inside */
 	float rad_importance;           /* radiosity { importance }, inherited; 0: the default 1 */
+	int group;                      /* the innermost light_group with lights around it (0: none) */
+	bool no_global;                 /* a light_group without global_lights holds it */
 } ObjInfo;
 
 typedef struct { const void *key; const Interior *in; bool hollow; } InteriorRef;
@@ -239,11 +241,21 @@ static double vmaxabs(Vec3 v)
  * of an intersection, merge or difference stops only if the outermost such
  * CSG is opaque, otherwise it goes on (in black) to the next crossing.
  * `stop` carries that outermost CSG's flag down, -1 if there is none. */
+/* Light groups, as POV-Ray promotes their lights: an object is lit by the
+ * lights of the innermost group around it that has lights and objects, and
+ * the outermost group decides whether global lights reach it too (`lg` is
+ * that group's no_global, -1 outside every group). */
 static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
                      const Interior *in, const void *ikey, unsigned flags, int stop, bool hollow,
-                     float importance)
+                     float importance, int group, int lg)
 {
 	hollow = hollow || o->hollow;
+	if (o->light_group) {
+		if (o->nlights && o->nchildren)
+			group = o->group_id;
+		if (lg < 0)
+			lg = !o->global_lights;
+	}
 	if (o->rad_importance > 0)
 		importance = o->rad_importance;
 	if (o->tex.nlayers)
@@ -264,6 +276,8 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 	oi->flags = flags;
 	oi->hollow = hollow;
 	oi->rad_importance = importance;
+	oi->group = group;
+	oi->no_global = lg > 0;
 	if (o->csg == CSG_NONE)
 		oi->opaque = stack_opaque(tex) && !(o->ops && o->ops->hit_texture);
 	else
@@ -281,7 +295,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 		i = (i + 1) & t->hmask;
 	t->hash[i] = t->ninfo++;
 	for (int c = 0; c < o->nchildren; c++)
-		add_info(t, o->children[c], tex, in, ikey, flags, stop, hollow, importance);
+		add_info(t, o->children[c], tex, in, ikey, flags, stop, hollow, importance, group, lg);
 }
 
 /* ---- scene analysis ---------------------------------------------------- */
@@ -328,6 +342,10 @@ static void analyse(Tracer *t)
 			continue;
 		if (l->fade_power > 0 && fabs(l->fade_distance) > EPSILON)
 			fx |= FX_FADE;
+		if (l->projected_through && t->q_shadow)
+			fx |= FX_PROJECTED_THROUGH;
+		if (light_is_area(l) && t->q_area && l->area_illumination)
+			fx |= FX_AREA_ILLUMINATION;
 		if (!l->shadowless) {
 			casting_light = true;
 			if (light_is_area(l) && t->q_area)
@@ -342,6 +360,12 @@ static void analyse(Tracer *t)
 			fx |= FX_FOG;
 	if (s->sky_sphere)
 		fx |= FX_SKY_SPHERE;
+	/* rainbows, like fog, are POV-Ray's "volume" quality */
+	for (int i = 0; i < s->nrainbows; i++) {
+		const Rainbow *rb = &s->rainbows[i];
+		if (rb->pigment && rb->distance != 0 && rb->width != 0 && t->opt.quality >= 9)
+			fx |= FX_RAINBOW;
+	}
 	/* media, like fog, is POV-Ray's "volume" quality */
 	bool media = s->nmedia > 0;
 	for (int i = 0; i < t->ninfo && !media; i++)
@@ -414,7 +438,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	static const Interior air = {1, 0, 0, {0, 0, 0}, 0, NULL, 0};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
-		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1, false, 0);
+		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1, false, 0, 0, -1);
 	analyse(t);
 	/* the tree holds the objects as POV-Ray links them: unions split */
 	int nlinked;
@@ -791,6 +815,22 @@ static RGB shadow_atmosphere(Ctx *c, const Light *l, const Ray *r, double len, R
 	return rgb(cc.r, cc.g, cc.b);
 }
 
+/* projected_through: the distance from p to where the shadow ray toward
+ * the light crosses the object first (POV-Ray's MIN_ISECT_DEPTH on), or -1
+ * when it misses it or meets it only beyond the light. */
+static double projected_depth(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth)
+{
+	c->st->projected_tests++;
+	Ray r = {p, dir};
+	Isect buf[ISECT_MAX];
+	int n = object_intersect(l->projected_through, &r, 1e-4, INFINITY, buf, ISECT_MAX, c->st);
+	double t = INFINITY;
+	for (int i = 0; i < n; i++)
+		if (buf[i].t >= 1e-4 && buf[i].t < t)
+			t = buf[i].t;
+	return t < depth ? t : -1;
+}
+
 /* tmin: blockers nearer than this to p do not count (POV-Ray's
  * SMALL_TOLERANCE, for a start point that is not offset off a surface) */
 static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
@@ -798,6 +838,19 @@ static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double dept
 {
 	const Tracer *t = c->t;
 	const double shadow_tolerance = 1e-3;   /* POV-Ray's SHADOW_TOLERANCE */
+	/* a projected_through light arrives only through its object, and
+	 * only blockers before the object shadow it (POV-Ray: nearer than the
+	 * object's crossing less SMALL_TOLERANCE); a shadowless one is not
+	 * tested further */
+	double skip = 0;
+	if (l->projected_through) {
+		double pt = projected_depth(c, l, p, dir, depth);
+		if (pt < 0)
+			return rgb(0, 0, 0);
+		if (l->shadowless)
+			return col;
+		skip = depth - pt + 1e-3;
+	}
 	if (!t->any_caster) {
 		c->st->shadow_rays++;    /* POV-Ray still counts the search */
 		if (l->media_attenuation && depth > shadow_tolerance) {
@@ -809,7 +862,8 @@ static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double dept
 	if (t->all_opaque) {
 		c->st->shadow_rays++;
 		Ray r = {p, dir};
-		if (find_any(t, &r, tmin, depth * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l))) {
+		if (depth - skip > 0 &&
+		    find_any(t, &r, tmin, (depth - skip) * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l))) {
 			c->st->shadow_hits++;
 			return rgb(0, 0, 0);
 		}
@@ -822,7 +876,8 @@ static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double dept
 		c->st->shadow_rays++;
 		Ray r = {p, dir};
 		Hit h;
-		if (!find_nearest(t, &r, step ? 0 : tmin, depth * (1 - 1e-9), F_NO_SHADOW, &h, c->st))
+		if (depth - skip <= 0 ||
+		    !find_nearest(t, &r, step ? 0 : tmin, (depth - skip) * (1 - 1e-9), F_NO_SHADOW, &h, c->st))
 			break;
 		c->st->shadow_hits++;
 		col = h.info->opaque ? rgb(0, 0, 0) : rgb_mul(col, blocker_filter(c, &h, dir, &ins));
@@ -868,7 +923,7 @@ static RGB media_light(void *user, const Light *l, Vec3 p, Vec3 *to)
 	*to = lr.dir;
 	if (is_dark(lr.colour))
 		return rgb(0, 0, 0);
-	if (l->shadowless || !(mu->c->t->effects & FX_SHADOWS))
+	if ((l->shadowless || !(mu->c->t->effects & FX_SHADOWS)) && !(l->projected_through && mu->c->t->q_shadow))
 		return lr.colour;
 	if (light_is_area(l) && mu->c->t->q_area)
 		return area_shadow(mu->c, l, p, v3(0, 0, 0), 0, lr.dir, lr.colour, mu->ins, 977, 0.001);
@@ -1038,7 +1093,7 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 		return sf->light_col[li];
 	Ctx *c = sf->c;
 	RGB col = lr->colour;
-	if (!l->shadowless && (c->t->effects & FX_SHADOWS)) {
+	if ((!l->shadowless && (c->t->effects & FX_SHADOWS)) || (l->projected_through && c->t->q_shadow)) {
 		/* radiosity sample rays see area lights as points (POV-Ray drops
 		 * Q_AREA_LIGHT for them) */
 		if (light_is_area(l) && c->t->q_area && !(sf->hist & H_RAD))
@@ -1055,20 +1110,89 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 	return col;
 }
 
+/* area_illumination (ComputeFullAreaDiffuseLight): every sample of the
+ * area light shades the point as a light of its own, with its own
+ * direction and attenuation and 1/(n1 n2) of the light, all of them
+ * dimmed by the one area shadow already found (col). */
+static RGB area_illuminate(Surface *sf, const Light *l, const Finish *f, Vec3 N, RGB pig, double att,
+                           RGB col, Vec3 cdir, bool dbl, int salt)
+{
+	Ctx *c = sf->c;
+	Vec3 p = sf->h->p;
+	Vec3 a1 = l->axis1, a2 = l->axis2;
+	if (l->orient) {
+		double len = v3len(l->axis1);
+		Vec3 up = fabs(fabs(cdir.z) - 1) < 0.01 ? v3(0, 1, 0) : v3(0, 0, 1);
+		a1 = v3scale(v3norm(v3cross(cdir, up)), len);
+		a2 = v3scale(v3norm(v3cross(cdir, a1)), len);
+	}
+	RGB each = rgb_scale(col, 1.0 / ((double)l->n1 * l->n2));
+	RGB sum = rgb(0, 0, 0);
+	for (int v = 0; v < l->n2; v++)
+		for (int u = 0; u < l->n1; u++) {
+			double ju = u, jv = v;
+			if (l->jitter) {
+				ju += jitter01(c->seed, u, v, salt) - 0.5;
+				jv += jitter01(c->seed, v, u, salt + 1) - 0.5;
+			}
+			Vec3 off;
+			if (l->circular) {
+				ju = ju / (l->n1 - 1) - 0.5 + 0.001;
+				jv = jv / (l->n2 - 1) - 0.5 + 0.001;
+				double k = maxd(fabs(ju), fabs(jv)) / sqrt(ju * ju + jv * jv);
+				off = v3add(v3scale(a1, ju * k), v3scale(a2, jv * k));
+			} else {
+				Vec3 o1 = l->n1 > 1 ? v3scale(a1, ju / (l->n1 - 1) - 0.5) : v3(0, 0, 0);
+				Vec3 o2 = l->n2 > 1 ? v3scale(a2, jv / (l->n2 - 1) - 0.5) : v3(0, 0, 0);
+				off = v3add(o1, o2);
+			}
+			Vec3 dir;
+			double depth;
+			shade_light_geometry(l, p, off, &dir, &depth);
+			RGB lc = rgb_scale(each, shade_light_attenuation(l, p, dir, depth));
+			bool back = false;
+			if (!dbl && v3dot(N, dir) < EPSILON) {
+				if (f->diffuse_back == 0)
+					continue;
+				back = true;
+			}
+			c->st->area_lit_samples++;
+			sum = rgb_add(sum, shade_diffuse(f, N, dir, pig, lc, att, back));
+			if (!l->shadowless && !back && !(sf->hist & H_RAD)) {
+				if (f->phong > 0)
+					sum = rgb_add(sum, shade_phong(f, sf->D, N, dir, pig, lc));
+				if (f->specular > 0)
+					sum = rgb_add(sum, shade_specular(f, sf->D, N, dir, pig, lc));
+			}
+		}
+	return sum;
+}
+
 /* Diffuse, phong and specular from every light (ComputeDiffuseLight). */
 static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 {
 	const Scene *s = sf->c->t->scene;
 	FILE *log = sf->c->log;
 	RGB sum = rgb(0, 0, 0);
-	bool dbl = sf->h->info->flags & F_DOUBLE_ILLUM;
+	const ObjInfo *oi = sf->h->info;
+	bool dbl = oi->flags & F_DOUBLE_ILLUM;
 	for (int i = 0; i < s->nlights; i++) {
 		const Light *l = &s->lights[i];
+		/* light groups (POV-Ray's global and local lights) */
+		if (l->group ? l->group != oi->group : oi->no_global)
+			continue;
 		LightRay lr = shade_light_ray(l, sf->h->p, v3(0, 0, 0));
+		/* area_illumination attenuates each sample instead (radiosity
+		 * sample rays see area lights as points); POV-Ray then also skips
+		 * the test for a light behind the surface, area light or not */
+		bool full = l->area_illumination && light_is_area(l) && sf->c->t->q_area &&
+		            !(sf->hist & H_RAD);
+		if (full)
+			lr.colour = l->colour;
 		if (is_dark(lr.colour))
 			continue;
 		bool back = false;
-		if (!dbl && v3dot(N, lr.dir) < EPSILON) {
+		if (!dbl && !l->area_illumination && v3dot(N, lr.dir) < EPSILON) {
 			if (f->diffuse_back == 0)
 				continue;       /* behind the surface: no shadow ray either */
 			back = true;
@@ -1076,6 +1200,18 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 		RGB col = lit_colour(sf, i, l, &lr);
 		if (!(fabs(col.r) > EPSILON || fabs(col.g) > EPSILON || fabs(col.b) > EPSILON))
 			continue;
+		if (full) {
+			RGB a = area_illuminate(sf, l, f, N, pig, att, col, lr.dir, dbl, sf->level * 131 + i * 7 + 3);
+			sum = rgb_add(sum, a);
+			if (log) {
+				indent(log, sf->level);
+				fprintf(log, "light %d:", i);
+				log_rgb(log, "light", col);
+				log_rgb(log, "area_illumination", a);
+				fputc('\n', log);
+			}
+			continue;
+		}
 		RGB d = shade_diffuse(f, N, lr.dir, pig, col, att, back);
 		RGB ph = rgb(0, 0, 0), sp = rgb(0, 0, 0);
 		/* no highlights for radiosity sample rays (POV-Ray: they make splotches) */
@@ -1526,6 +1662,18 @@ static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weig
 	return sum;
 }
 
+static uint64_t ray_seed(const Ray *r);
+
+/* The rainbow's jitter: a number per ray and rainbow (POV-Ray draws one
+ * from its generator), so a pixel gets the same whatever the threads. */
+typedef struct { uint64_t seed; int level; } RainbowRand;
+
+static double rainbow_u(int k, void *user)
+{
+	const RainbowRand *rr = user;
+	return jitter01(rr->seed, k, rr->level, 0x5b);
+}
+
 /* TraceRay: `level` is the trace level the ray is started at; the hit is
  * shaded one level deeper unless the ray continues through an ior-1
  * surface. Cut rays return black and still count. */
@@ -1588,6 +1736,20 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 	if (rad) {
 		c->rt.imp_queried = imp_queried;
 		c->rad_dist = found ? h.is.t : INFINITY;
+	}
+	/* rainbows, as fog, outside non-hollow objects (POV-Ray's ComputeRainbow
+	 * comes before the atmosphere's media and fog) */
+	if ((t->effects & FX_RAINBOW) && ins_hollow(ins) &&
+	    !((hist & H_RAD) && !t->scene->settings.radiosity.media)) {
+		RainbowRand rr = {c->seed ^ ray_seed(&ray), level};
+		int n;
+		col = atmo_rainbow(t->scene, &ray, found ? h.is.t : ATMO_MISS_DEPTH, col, rainbow_u, &rr, &n);
+		if (n)
+			c->st->rainbow_rays++;
+		if (c->log && n) {
+			indent(c->log, level);
+			fprintf(c->log, "rainbow -> (%.6g,%.6g,%.6g)\n", col.r, col.g, col.b);
+		}
 	}
 	/* interior media between the ray's start and its hit, atmospheric
 	 * media after (POV-Ray's ComputeTextureColour and TraceRay); radiosity

@@ -19,6 +19,8 @@ light_source {
   <4, 8, -6>, rgb 1
   #if (Light_Mods = 1) shadowless #end
   #if (Light_Mods = 2) area_light <1, 0, 0>, <0, 0, 1>, 3, 3 #end
+  #if (Light_Mods = 3) projected_through { sphere { <2, 4.5, -3.6>, 1.7 } } #end
+  #if (Light_Mods = 4) area_light <1, 0, 0>, <0, 0, 1>, 3, 3 area_illumination #end
 }
 sphere { <2.2, 0.5, -1.5>, 0.5
   texture { pigment { rgb <1, 0.5, 0.3> } finish { diffuse 0.6 } }
