@@ -25,7 +25,7 @@ GEOMETRY_SRC = \
 	src/geometry/superellipsoid.c src/geometry/ovus.c src/geometry/poly.c src/geometry/blob.c \
 	src/geometry/bvh.c src/geometry/bvh.h \
 	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
-	src/geometry/isosurface.c src/geometry/text.c
+	src/geometry/isosurface.c src/geometry/text.c src/geometry/hfield.c
 
 # appearance: pigments, normals, patterns and warps, POV-Ray's noise.
 APPEARANCE_SRC = \

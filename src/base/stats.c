@@ -19,6 +19,7 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 	[SHAPE_PRISM] = "Prism", [SHAPE_LATHE] = "Lathe", [SHAPE_SOR] = "Surface of Revolution",
 	[SHAPE_SUPERELLIPSOID] = "Superellipsoid", [SHAPE_OVUS] = "Ovus", [SHAPE_POLY] = "Quartic/Poly",
 	[SHAPE_BLOB] = "Blob", [SHAPE_TEXT] = "True Type Font",
+	[SHAPE_HFIELD] = "Height Field",
 };
 
 const char *const stats_effect_names[FX_COUNT_BITS] = {

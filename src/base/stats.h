@@ -16,7 +16,7 @@ enum {
 	SHAPE_BOUNDING_BOX,
 	SHAPE_CLIP_REGION, SHAPE_BOUND_REGION,
 	SHAPE_PRISM, SHAPE_LATHE, SHAPE_SOR, SHAPE_SUPERELLIPSOID, SHAPE_OVUS,
-	SHAPE_POLY, SHAPE_BLOB, SHAPE_TEXT,  /* clipped_by and bounded_by tests */
+	SHAPE_POLY, SHAPE_BLOB, SHAPE_TEXT, SHAPE_HFIELD,  /* clipped_by and bounded_by tests */
 	SHAPE_COUNT
 };
 extern const char *const stats_shape_names[SHAPE_COUNT];

@@ -222,6 +222,13 @@ void triangle_ray_setup(TriRay *tr, const Ray *r);
 /* On a hit: *t along the ray and b[0..2] the barycentric weights of p0..p2. */
 bool triangle_ray_hit(const TriRay *tr, Vec3 p0, Vec3 p1, Vec3 p2, double *t, double b[3]);
 
+/* height_field { ... [water_level L] [smooth] }: w x h 16-bit heights,
+ * row z = 0 first (the image's bottom row), in POV-Ray's unit box (x, z
+ * 0..1, y = height / 65536). water_level L (0..1) cuts away what lies
+ * below L. NULL when the grid has fewer than 2 rows or columns. */
+Object *hfield_new(Scene *s, int w, int h, const uint16_t *heights, double water_level,
+                   bool smooth);
+
 /* isosurface { function { F } ... }: the surface F = threshold inside the
  * container (a box lo..hi, or a sphere), solid where F < threshold
  * (isosurface.c). fn takes x, y, z and lives at least as long as the scene. */

@@ -26,8 +26,12 @@
 #include "lang/parse_api.h"
 #include "appearance/image_map.h"
 #include "io/image.h"
+#include "lang/func_compile.h"
+#include "geometry/shapes.h"
+#include "appearance/pigment.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -449,4 +453,197 @@ void parse_image_map(Parse *p, Pigment *pg)
 	m->img = build_pixels(p, im, &tc, ov, premultiplied);
 	pg->kind = PAT_IMAGE_MAP;
 	pg->image = m;
+}
+
+/* ---- height_field ---------------------------------------------------------- */
+
+/* A float into POV-Ray's 16-bit height, the way its conversion behaves on
+ * this machine for values out of range (through a 32-bit integer). */
+static uint16_t hf_u16(double v)
+{
+	if (!(v > -2147483648.0 && v < 2147483647.0))
+		return 0;
+	return (uint16_t)(int32_t)v;
+}
+
+/* POV-Ray's grey of a colour in an image container, in float. */
+static float image_grey(float r, float g, float b)
+{
+	return r * 0.297f + g * 0.589f + b * 0.114f;
+}
+
+/* The height POV-Ray 3.7 reads from pixel (x, row) of an image file
+ * (image_height_at): a palette index times 256; a grey image's value
+ * scaled to 16 bits; an 8-bit colour image's red as the high byte and
+ * green as the low; a deeper colour image's grey. Each step keeps the
+ * float rounding of POV-Ray's containers, which the heights show (an
+ * 8-bit grey PNG goes through a table of colours and back to grey, and
+ * value 3 comes out as 2). */
+static uint16_t hf_pixel(const ImgImage *im, FileType type, int x, int row, bool decode_it,
+                         Curve c)
+{
+	size_t i = (size_t)row * im->w + x;
+	if (im->index)
+		return (uint16_t)(im->index[i] * 256);
+	const float *s = im->pix + i * im->nch;
+	if (im->nch <= 2) {
+		if (type == FT_PNG && im->bits <= 8 && im->nch == 1) {
+			float v = s[0];
+			if (decode_it)
+				v = (float)decode(c, v);
+			unsigned char q = (unsigned char)(image_grey(v, v, v) * 255.0f);
+			return hf_u16((float)q / 255.0f * 65535.0f);
+		}
+		float v = s[0];
+		if (decode_it)
+			v = (float)decode(c, v);
+		else if (im->bits <= 16) {
+			float top = im->bits > 8 ? 65535.0f : 255.0f;
+			v = (float)lrintf(v * top) / top;
+		}
+		return hf_u16(v * 65535.0f);
+	}
+	float r = s[0], g = s[1], b = s[2];
+	if (decode_it) {
+		r = (float)decode(c, r);
+		g = (float)decode(c, g);
+		b = (float)decode(c, b);
+	}
+	if (im->bits > 8)
+		return hf_u16((0.297 * r + 0.589 * g + 0.114 * b) * 65535.0f);
+	return hf_u16((r * 256.0 + g) * 255.0);
+}
+
+/* hf_function = "function" float [","] float "{" ( float_expr | "pigment" pigment_body ) "}" ;
+ * POV-Ray samples the function at x = column / (w - 1), y = row / (h - 1),
+ * z = 0 into a 16-bit image (grey for a float, colour for a pigment), whose
+ * top row is the field's far edge. */
+static uint16_t *hf_function(Parse *p, int *w, int *h)
+{
+	PTok kw = tok_next(p);                 /* function */
+	double fw = expr_float(p);
+	parse_optional_comma(p);
+	double fh = expr_float(p);
+	*w = (int)(fw + 0.5);
+	*h = (int)(fh + 0.5);
+	if (*w < 2 || *h < 2 || *w > 16384 || *h > 16384)
+		diag_error(kw.t.loc, "a height_field function needs a size of 2 to 16384 in each direction, "
+		           "found %d, %d", *w, *h);
+	const PTok *open = tok_peek(p);
+	if (open->t.kind != TK_PUNCT || open->t.code != '{')
+		parse_expected(p, open, "'{' after the function's size");
+	const Token *after = tok_raw_peek(p);
+	const Pigment *pg = NULL;
+	const FnProg *fn = NULL;
+	if (after->kind == TK_KEYWORD && after->code == KW_PIGMENT) {
+		PTok ob = tok_next(p);
+		tok_next(p);                       /* pigment */
+		Pigment *black = scene_new_pigment(p->scene);
+		black->kind = PAT_SOLID;
+		pg = parse_pigment(p, black);
+		parse_close_block(p, &ob);
+	} else {
+		fn = fnc_parse_xyz(p, &kw);
+	}
+	uint16_t *y = arena_alloc(&p->arena, (size_t)*w * *h * sizeof *y);
+	for (int i = 0; i < *h; i++) {
+		double py = (double)i / (*h - 1);
+		for (int j = 0; j < *w; j++) {
+			double px = (double)j / (*w - 1);
+			uint16_t v;
+			if (pg) {
+				Colour c = pigment_eval(pg, v3(px, py, 0));
+				float r = (float)(uint16_t)hf_u16((float)c.r * 65535.0f) / 65535.0f;
+				float g = (float)(uint16_t)hf_u16((float)c.g * 65535.0f) / 65535.0f;
+				float b = (float)(uint16_t)hf_u16((float)c.b * 65535.0f) / 65535.0f;
+				v = hf_u16((0.297 * r + 0.589 * g + 0.114 * b) * 65535.0f);
+			} else {
+				float q = (float)hf_u16((float)fn_eval3(fn, px, py, 0) * 65535.0f);
+				v = hf_u16(q / 65535.0f * 65535.0f);
+			}
+			y[(size_t)(*h - 1 - i) * *w + j] = v;
+		}
+	}
+	return y;
+}
+
+/* height_field = "height_field" "{" ( hf_function | image_spec ) { "water_level" float
+ *     | "smooth" } object_modifiers "}" ;
+ * image_spec = [ file_type ] string [ file_gamma ] [ "premultiplied" float ] ; */
+Object *parse_height_field(Parse *p, const PTok *kw)
+{
+	int w, h;
+	uint16_t *y;
+	if (parse_at_kw(p, KW_FUNCTION)) {
+		y = hf_function(p, &w, &h);
+	} else {
+		FileType type = FT_NONE;
+		const PTok *t = tok_peek(p);
+		if (t->t.kind == TK_KEYWORD && t->t.code == KW_POT) {
+			Token u = t->t;
+			parse_unsupported_as(p, &u, KW_HEIGHT_FIELD, "a `pot` height_field");
+		}
+		if (t->t.kind == TK_KEYWORD)
+			for (size_t i = 0; i < sizeof file_types / sizeof file_types[0]; i++)
+				if (t->t.code == file_types[i].kw) {
+					type = file_types[i].type;
+					tok_next(p);
+					break;
+				}
+		SrcLoc name_at = tok_peek(p)->t.loc;
+		const char *name = expr_string(p);
+		if (type == FT_NONE) {
+			type = type_from_name(name);
+			if (type == FT_NONE) {
+				const char *dot = strrchr(name, '.');
+				if (dot && !strchr(dot, '/'))
+					diag_error(name_at, "cannot tell the image file type from the extension of "
+					           "'%s'; name it (png, jpeg, tga, ...)", name);
+				type = FT_PNG;
+			}
+		}
+		if (type == FT_SYS)
+			diag_error(name_at, "this platform has not defined a sys file type");
+		if (type == FT_IFF)
+			diag_error(name_at, "an iff file cannot be a height_field (POV-Ray: \"File type not "
+			           "supported here\")");
+		/* snell reads these through OpenImageIO, which expands their palettes */
+		if (type == FT_BMP || type == FT_GIF)
+			diag_error(name_at, "a height_field from a %s file is not supported yet",
+			           type == FT_BMP ? "bmp" : "gif");
+		const ImgImage *im = load_image(p, name_at, name, type);
+		Curve c = {CURVE_NONE, 1};
+		bool have_gamma = false;
+		if (parse_at_kw(p, KW_GAMMA)) {
+			PTok g = tok_next(p);
+			c = parse_gamma(p, g.t.loc);
+			have_gamma = true;
+		}
+		if (parse_take_kw(p, KW_PREMULTIPLIED))
+			expr_float(p);
+		w = im->w;
+		h = im->h;
+		if (w < 2 || h < 2)
+			diag_error(name_at, "'%s' is %d x %d pixels: a height_field needs at least 2 x 2",
+			           name, w, h);
+		y = arena_alloc(&p->arena, (size_t)w * h * sizeof *y);
+		for (int z = 0; z < h; z++)
+			for (int x = 0; x < w; x++)
+				y[(size_t)z * w + x] = hf_pixel(im, type, x, h - 1 - z, have_gamma, c);
+	}
+	double water = 0;
+	bool smooth = false;
+	for (;;) {
+		if (parse_take_kw(p, KW_WATER_LEVEL)) {
+			water = expr_float(p);
+			if (p->version_seen && p->lang_version < 2.0)
+				water /= 256.0;
+		} else if (parse_take_kw(p, KW_SMOOTH)) {
+			smooth = true;
+		} else {
+			break;
+		}
+	}
+	(void)kw;
+	return hfield_new(p->scene, w, h, y, water, smooth);
 }

@@ -1030,11 +1030,12 @@ static const ShapeParser shapes[] = {
 	{KW_BLOB, parse_blob, blob_modifier},
 	{KW_POLYNOMIAL, parse_polynomial, sturm_modifier},
 	{KW_TEXT, parse_text, NULL},
+	{KW_HEIGHT_FIELD, parse_height_field, hierarchy_modifier},
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
  *     smooth_triangle | polygon | quadric | mesh | mesh2 | isosurface | prism | lathe | sor |
- *     superellipsoid | ovus | poly | cubic | quartic | polynomial | blob | text ; */
+ *     superellipsoid | ovus | poly | cubic | quartic | polynomial | blob | text | height_field ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)
