@@ -304,7 +304,8 @@ check-corpus: all
 STABILITY_TESTS = \
 	tests/stability/invariance.test tests/stability/finite.test \
 	tests/stability/vanish.test tests/stability/mirrors.test \
-	tests/stability/analytic.test tests/stability/poly_blob.test tests/stability/text.test
+	tests/stability/analytic.test tests/stability/poly_blob.test tests/stability/text.test \
+	tests/stability/hfield.test
 # The hard cases POV-Ray gets right are oracle scenes like any other.
 STABILITY_TESTS += \
 	tests/stability/grazing.pov tests/stability/touching.pov \
@@ -507,12 +508,16 @@ IMAGE_TESTS = \
 	tests/images/image_interpolate.pov tests/images/image_maptypes.pov \
 	tests/images/image_gamma.pov tests/images/image_legacy.pov \
 	tests/images/image_gamma36.pov tests/images/image_working22.pov \
-	tests/images/image_working_srgb.pov
+	tests/images/image_working_srgb.pov \
+	tests/images/hfield_png.pov tests/images/hfield_formats.pov \
+	tests/images/hfield_smooth.pov tests/images/hfield_csg.pov
 TESTS += $(IMAGE_TESTS) tests/images/cache.test \
 	tests/errors/image-missing.err tests/errors/image-not-png.err \
 	tests/errors/image-sys.err tests/errors/image-filter-not-mapped.err \
 	tests/errors/image-bad-extension.err tests/errors/image-map-type.err \
-	tests/errors/image-iff.err
+	tests/errors/image-iff.err \
+	tests/errors/hfield-missing.err tests/errors/hfield-pot.err tests/errors/hfield-iff.err \
+	tests/errors/hfield-function-size.err
 check_DATA = tests/image-files/stamp
 tests/image-files/stamp: $(top_srcdir)/tests/images/make-images.py
 	$(AM_V_GEN)python3 $(top_srcdir)/tests/images/make-images.py tests/image-files

@@ -172,10 +172,21 @@ static bool csg_inside(const Object *o, Vec3 p)
 	}
 }
 
+/* A height field is solid all the way down, below its box: POV-Ray leaves
+ * it out of an intersection's box, and a tree's point queries, which ask
+ * only the children whose boxes hold the point, would miss it. */
+static bool solid_past_box(const Object *c)
+{
+	return c->csg == CSG_NONE && c->ops->solid_past_bounds;
+}
+
 static bool csg_prepare(Object *o)
 {
 	if (o->nchildren < TREE_MIN || o->data)
 		return true;
+	for (int j = 0; j < o->nchildren; j++)
+		if (solid_past_box(o->children[j]))
+			return true;         /* walked child by child */
 	o->data = bvh_build(o->children, o->nchildren);
 	return o->data != NULL;
 }
@@ -222,7 +233,7 @@ static bool csg_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 				return false;
 		} else if (o->csg == CSG_DIFFERENCE && j > 0) {
 			break;               /* only A limits A - B */
-		} else if (!fin) {
+		} else if (!fin || solid_past_box(o->children[j])) {
 			continue;            /* an unbounded member does not widen an intersection */
 		}
 		if (!any) {

@@ -65,6 +65,7 @@ typedef struct {
 	Isect *out;
 	int max, n;
 	double tcut;
+	double on_plane;             /* distance (local units) that counts as on a face */
 } Walk;
 
 static void keep(Walk *w, double t, int part)
@@ -119,6 +120,11 @@ static void cell(Walk *w, int x, int z)
 		if (dn == 0)
 			continue;
 		double t = v3dot(n, v3sub(p, o)) / dn;
+		/* a ray that starts on this triangle's plane leaves it: the tracer
+		 * moves a new ray's origin off the surface along the shading normal,
+		 * which on a smooth field can put it a hair behind the face */
+		if (fabs(t * dn) <= w->on_plane * v3len(normal_to_local(f, n)))
+			continue;
 		double s = o.x + t * d.x - x, u = o.z + t * d.z - z;
 		bool in = k == 0 ? s >= -HF_TOL && u >= -HF_TOL && s + u <= 1 + HF_TOL
 		                 : s <= 1 + HF_TOL && u <= 1 + HF_TOL && s + u >= 1 - HF_TOL;
@@ -285,8 +291,9 @@ static int hf_intersect(const Object *o, const Ray *r, double tmin, double tmax,
 	(void)st;
 	const HField *f = o->data;
 	if (max < 1) return 0;
-	Walk w = {f, o, to_grid(f, r->o), to_grid(f, r->d), 0, tmax, 0, 0, out, max, 0, tmax};
+	Walk w = {f, o, to_grid(f, r->o), to_grid(f, r->d), 0, tmax, 0, 0, out, max, 0, tmax, 0};
 	w.lim = fmax(tmin, shape_self_t(r, 1.0));
+	w.on_plane = 1e-10 * (1 + shape_maxabs(r->o));
 	return walk(&w);
 }
 
@@ -387,6 +394,42 @@ static const ShapeOps hf_ops = {
 	.normal = hf_normal,
 	.inside = hf_inside,
 	.bounds = hf_bounds,
+	.solid_past_bounds = true,
+};
+
+/* A field of fewer than 2 x 2 points has no cells: POV-Ray draws nothing. */
+static int empty_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                           Isect *out, int max, struct Stats *st)
+{
+	(void)o; (void)r; (void)tmin; (void)tmax; (void)out; (void)max; (void)st;
+	return 0;
+}
+
+static Vec3 empty_normal(const Object *o, const Isect *h)
+{
+	(void)o; (void)h;
+	return v3(0, 1, 0);
+}
+
+static bool empty_inside(const Object *o, Vec3 p)
+{
+	(void)o; (void)p;
+	return false;
+}
+
+static bool empty_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
+{
+	(void)o;
+	*lo = *hi = v3(0, 0, 0);
+	return true;
+}
+
+static const ShapeOps hf_empty_ops = {
+	.kind = SHAPE_HFIELD,
+	.intersect = empty_intersect,
+	.normal = empty_normal,
+	.inside = empty_inside,
+	.bounds = empty_bounds,
 };
 
 /* The face normal of the triangle (x0,z0), (x1,z1), (x2,z2) added to *n,
@@ -430,10 +473,15 @@ static void smooth_normals(Scene *s, HField *f)
 Object *hfield_new(Scene *s, int w, int h, const uint16_t *heights, double water_level,
                    bool smooth)
 {
-	if (w < 2 || h < 2)
-		return NULL;
 	HField *f = arena_alloc(&s->arena, sizeof *f);
 	memset(f, 0, sizeof *f);
+	Object *o = arena_alloc(&s->arena, sizeof *o);
+	memset(o, 0, sizeof *o);
+	o->ops = &hf_empty_ops;
+	o->data = f;
+	if (w < 2 || h < 2)
+		return o;
+	o->ops = &hf_ops;
 	f->w = w;
 	f->h = h;
 	uint16_t *y = arena_alloc(&s->arena, (size_t)w * h * sizeof *y);
@@ -465,9 +513,5 @@ Object *hfield_new(Scene *s, int w, int h, const uint16_t *heights, double water
 			f->brange[(size_t)bz * f->bw + bx][0] = (float)blo;
 			f->brange[(size_t)bz * f->bw + bx][1] = (float)bhi;
 		}
-	Object *o = arena_alloc(&s->arena, sizeof *o);
-	memset(o, 0, sizeof *o);
-	o->ops = &hf_ops;
-	o->data = f;
 	return o;
 }

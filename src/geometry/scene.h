@@ -285,6 +285,10 @@ typedef struct ShapeOps {
 	 * intersect (keeping only the tighter box); CSG, poly, quadric and text
 	 * keep theirs. */
 	bool keeps_bound;
+	/* The solid reaches past the bounds, which hold only the surface (a
+	 * height_field is inside all the way below its floor): a CSG
+	 * intersection's box leaves it out, as POV-Ray's does. */
+	bool solid_past_bounds;
 } ShapeOps;
 
 typedef enum { CSG_NONE, CSG_UNION, CSG_MERGE, CSG_INTERSECTION, CSG_DIFFERENCE } CsgKind;

@@ -225,7 +225,8 @@ bool triangle_ray_hit(const TriRay *tr, Vec3 p0, Vec3 p1, Vec3 p2, double *t, do
 /* height_field { ... [water_level L] [smooth] }: w x h 16-bit heights,
  * row z = 0 first (the image's bottom row), in POV-Ray's unit box (x, z
  * 0..1, y = height / 65536). water_level L (0..1) cuts away what lies
- * below L. NULL when the grid has fewer than 2 rows or columns. */
+ * below L. A grid of fewer than 2 rows or columns has no cells and is
+ * never hit (POV-Ray draws nothing either). */
 Object *hfield_new(Scene *s, int w, int h, const uint16_t *heights, double water_level,
                    bool smooth);
 

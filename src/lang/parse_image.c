@@ -514,10 +514,10 @@ static uint16_t hf_pixel(const ImgImage *im, FileType type, int x, int row, bool
 	return hf_u16((r * 256.0 + g) * 255.0);
 }
 
-/* hf_function = "function" float [","] float "{" ( float_expr | "pigment" pigment_body ) "}" ;
- * POV-Ray samples the function at x = column / (w - 1), y = row / (h - 1),
- * z = 0 into a 16-bit image (grey for a float, colour for a pigment), whose
- * top row is the field's far edge. */
+/* hf_function = "function" float [","] float "{" ( fn_or | "pigment" pigment_body ) "}" ;
+ * POV-Ray samples the function at <column / (w - 1), row / (h - 1), 0>
+ * into a 16-bit image (grey for a float, colour for a pigment), whose top
+ * row is the field's far edge. */
 static uint16_t *hf_function(Parse *p, int *w, int *h)
 {
 	PTok kw = tok_next(p);                 /* function */
@@ -526,9 +526,12 @@ static uint16_t *hf_function(Parse *p, int *w, int *h)
 	double fh = expr_float(p);
 	*w = (int)(fw + 0.5);
 	*h = (int)(fh + 0.5);
-	if (*w < 2 || *h < 2 || *w > 16384 || *h > 16384)
-		diag_error(kw.t.loc, "a height_field function needs a size of 2 to 16384 in each direction, "
+	if (*w < 0 || *h < 0 || *w > 16384 || *h > 16384)
+		diag_error(kw.t.loc, "a height_field function needs a size of 0 to 16384 in each direction, "
 		           "found %d, %d", *w, *h);
+	if (*w < 2 || *h < 2)
+		diag_warning(kw.t.loc, "a height_field of %d x %d points has no cells: it draws nothing",
+		             *w, *h);
 	const PTok *open = tok_peek(p);
 	if (open->t.kind != TK_PUNCT || open->t.code != '{')
 		parse_expected(p, open, "'{' after the function's size");
@@ -567,9 +570,9 @@ static uint16_t *hf_function(Parse *p, int *w, int *h)
 	return y;
 }
 
-/* height_field = "height_field" "{" ( hf_function | image_spec ) { "water_level" float
+/* height_field = "height_field" "{" ( hf_function | image_file ) { "water_level" float
  *     | "smooth" } object_modifiers "}" ;
- * image_spec = [ file_type ] string [ file_gamma ] [ "premultiplied" float ] ; */
+ * (object_modifiers here also take "hierarchy" [ float ]) */
 Object *parse_height_field(Parse *p, const PTok *kw)
 {
 	int w, h;
@@ -624,8 +627,8 @@ Object *parse_height_field(Parse *p, const PTok *kw)
 		w = im->w;
 		h = im->h;
 		if (w < 2 || h < 2)
-			diag_error(name_at, "'%s' is %d x %d pixels: a height_field needs at least 2 x 2",
-			           name, w, h);
+			diag_warning(name_at, "'%s' is %d x %d pixels: a height_field of it has no cells and "
+			             "draws nothing", name, w, h);
 		y = arena_alloc(&p->arena, (size_t)w * h * sizeof *y);
 		for (int z = 0; z < h; z++)
 			for (int x = 0; x < w; x++)

@@ -152,6 +152,55 @@ def gif(path):
         f.write(data)
 
 
+# height fields: a 21 x 15 terrain (hills, a ridge, a flat floor that
+# water_level can cut), the far row first as in any image
+HW, HH = 21, 15
+
+
+def terrain(x, y):
+    """0..1, with a plateau of exact zeros in one corner."""
+    import math
+    v = 0.45 + 0.3 * math.sin(x * 0.55 + 0.3) * math.cos(y * 0.7 - 0.2) + 0.2 * math.exp(-((x - 13.3) ** 2 + (y - 6.6) ** 2) / 6.0)
+    if x < 5 and y > 10:
+        v = 0.0
+    return min(1.0, max(0.0, v))
+
+
+def hf_rows(kind):
+    rows = []
+    for y in range(HH):
+        r = b""
+        for x in range(HW):
+            v = terrain(x, y)
+            if kind == "grey8":
+                r += bytes([q(v, 255)])
+            elif kind == "grey16":
+                r += struct.pack(">H", q(v, 65535))
+            elif kind == "rgb8":              # red the high byte, green the low
+                h = q(v, 65535)
+                r += bytes([h >> 8, h & 255, (x * 11) % 256])
+            elif kind == "rgb16":             # a colour whose grey is the height
+                r += struct.pack(">HHH", q(v, 65535), q(v * 0.8, 65535), q(min(1, v * 1.3), 65535))
+            elif kind == "index":
+                r += bytes([q(v, 255)])
+        rows.append(r)
+    return rows
+
+
+def hf_files(p):
+    png(p("hf-grey8.png"), HW, HH, 8, 0, hf_rows("grey8"), [GAMA22, SRGB])
+    png(p("hf-grey16.png"), HW, HH, 16, 0, hf_rows("grey16"))
+    png(p("hf-rgb8.png"), HW, HH, 8, 2, hf_rows("rgb8"))
+    png(p("hf-rgb16.png"), HW, HH, 16, 2, hf_rows("rgb16"))
+    pal = b"".join(bytes([k, 255 - k, (k * 7) % 256]) for k in range(256))
+    png(p("hf-palette.png"), HW, HH, 8, 3, hf_rows("index"), [(b"PLTE", pal)])
+    for name, magic, depth, kind in (("hf-grey8.pgm", "P5", 8, "grey8"), ("hf-grey16.pgm", "P5", 16, "grey16"),
+                                     ("hf-rgb8.ppm", "P6", 8, "rgb8")):
+        with open(p(name), "wb") as f:
+            f.write(("%s\n%d %d\n%d\n" % (magic, HW, HH, (1 << depth) - 1)).encode())
+            f.write(b"".join(hf_rows(kind)))
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "."
     os.makedirs(out, exist_ok=True)
@@ -175,11 +224,15 @@ def main():
     pnm(p("grey8.pgm"), "P5", 8, True)
     pnm(p("grey16.pgm"), "P5", 16, True)
     gif(p("rgb8.gif"))
+    hf_files(p)
     # the other formats from the colour PNG, through oiiotool
     conversions = [("rgb8.tga", []), ("rgb8.tif", []), ("rgb8.jpg", ["--attrib", "Compression", "jpeg:100"]),
-                   ("rgb.exr", ["-d", "half"]), ("rgb.hdr", [])]
+                   ("rgb.exr", ["-d", "half"]), ("rgb.hdr", []),
+                   ("hf-rgb8.tga", []), ("hf-grey8.jpg", ["--attrib", "Compression", "jpeg:100"])]
     for name, opts in conversions:
         src = p("rgb8-linear.png") if name.endswith((".exr", ".hdr")) else p("rgb8.png")
+        if name.startswith("hf-"):
+            src = p(name.rsplit(".", 1)[0] + ".png")
         try:
             subprocess.run(["oiiotool", src] + opts + ["-o", p(name)], check=True,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

@@ -5,6 +5,7 @@
                         1e-4, 1e5 (camera and lights included) stays within
                         40 dB PSNR of the untouched render
   check.py text         the same for text.pov (thick, mirror and glass text)
+  check.py hfield       the same for hfield.pov (height fields)
   check.py finite       no pixel is NaN or Inf in a float EXR render of any
                         hard case (every tests/stability/*.pov)
   check.py vanish       a sphere of ior 1, full transmit and no finish terms
@@ -126,6 +127,12 @@ def text(renderer, tmp, rows):
     return invariance(renderer, tmp, rows, "text.pov", "text")
 
 
+def hfield(renderer, tmp, rows):
+    """hfield.pov (smooth, faceted, glass, mirror and cut height fields)
+    under the same placements."""
+    return invariance(renderer, tmp, rows, "hfield.pov", "hfield")
+
+
 def finite(renderer, tmp, rows):
     good = True
     for scene in sorted(glob.glob(os.path.join(HERE, "*.pov"))):
@@ -210,7 +217,7 @@ def analytic(renderer, tmp, rows):
 
 
 CHECKS = {"invariance": invariance, "poly_blob": poly_blob, "text": text, "analytic": analytic,
-          "finite": finite, "vanish": vanish, "mirrors": mirrors}
+          "finite": finite, "vanish": vanish, "mirrors": mirrors, "hfield": hfield}
 
 
 def main():
