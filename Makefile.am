@@ -268,6 +268,12 @@ ERROR_TESTS += \
 	tests/errors/rad-nearest-apt.err tests/errors/rad-photons.err \
 	tests/errors/rad-pretrace-order.err tests/errors/rad-reuse-order.err \
 	tests/errors/rad-reuse-adjust.err
+# mesh_camera (src/lang/parse_camera.c)
+ERROR_TESTS += \
+	tests/errors/mesh-camera-zero-rays.err tests/errors/mesh-camera-method.err \
+	tests/errors/mesh-camera-method2-rays.err tests/errors/mesh-camera-smooth.err \
+	tests/errors/mesh-camera-no-mesh.err tests/errors/mesh-camera-not-a-mesh.err \
+	tests/errors/mesh-camera-too-many-rays.err
 TESTS += $(ERROR_TESTS)
 
 # Oracle scenes: each tests/oracle/*.pov is one test, run through

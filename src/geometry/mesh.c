@@ -35,6 +35,7 @@ typedef struct {
 	bool smooth;
 	int tex;             /* index into Mesh.texs, -1 = the object's texture */
 	int extra;           /* index into the extras, -1 = none */
+	int given;           /* its place in the scene's order (leaf order moves it) */
 } MeshTri;
 
 /* What only some triangles have: uv per vertex and a texture per vertex. */
@@ -71,6 +72,7 @@ typedef struct {
 	Vec3 inside_dir;
 	double size;
 	Vec3 lo, hi;
+	int *given_at;       /* mesh_camera: the leaf position of given face i */
 } Mesh;
 
 struct MeshBuilder {
@@ -159,7 +161,7 @@ void mesh_add_face(MeshBuilder *mb, const MeshFace *f)
 		mb->tail = c;
 	}
 	MeshTri *t = &mb->tail->t[mb->n & (CHUNK - 1)];
-	mb->n++;
+	t->given = mb->n++;
 	for (int i = 0; i < 3; i++) t->p[i] = p[i];
 	t->fn = v3scale(fn, 1.0 / l);
 	t->tex = f->tex[0] ? tex_index(mb, f->tex[0]) : -1;
@@ -397,6 +399,15 @@ static void bary(const MeshTri *t, Vec3 p, double w[3])
 	w[0] = 1 - w[1] - w[2];
 }
 
+/* The vertex normals n blended by the barycentric weights of p, unit; fn
+ * where they cancel. */
+static Vec3 smooth_at(const Vec3 n[3], Vec3 fn, const double b[3])
+{
+	Vec3 r = v3add(v3add(v3scale(n[0], b[0]), v3scale(n[1], b[1])), v3scale(n[2], b[2]));
+	double l = v3len(r);
+	return l > 0 ? v3scale(r, 1.0 / l) : fn;
+}
+
 static Vec3 mesh_normal(const Object *o, const Isect *h)
 {
 	const Mesh *m = o->data;
@@ -404,9 +415,7 @@ static Vec3 mesh_normal(const Object *o, const Isect *h)
 	if (!t->smooth) return t->fn;
 	double b[3];
 	bary(t, h->p_local, b);
-	Vec3 n = v3add(v3add(v3scale(t->n[0], b[0]), v3scale(t->n[1], b[1])), v3scale(t->n[2], b[2]));
-	double l = v3len(n);
-	return l > 0 ? v3scale(n, 1.0 / l) : t->fn;
+	return smooth_at(t->n, t->fn, b);
 }
 
 /* POV-Ray's weight of vertex a at p (Calculate_Smooth_T): one minus how far
@@ -651,4 +660,46 @@ int mesh_triangle_count(const Object *o)
 {
 	const Mesh *m = o->data;
 	return m->ntris;
+}
+
+bool object_is_mesh(const Object *o)
+{
+	return o->ops == &mesh_ops;
+}
+
+int mesh_index_faces(Scene *s, const Object *o)
+{
+	Mesh *m = o->data;
+	if (!m->given_at && m->ntris > 0) {
+		int *at = arena_alloc(&s->arena, sizeof *at * (size_t)m->ntris);
+		for (int k = 0; k < m->ntris; k++)
+			at[tri_at(m, k)->given] = k;
+		m->given_at = at;
+	}
+	return m->ntris;
+}
+
+void mesh_face_at(const Object *o, int i, MeshFaceView *f)
+{
+	const Mesh *m = o->data;
+	const MeshTri *t = tri_at(m, m->given_at[i]);
+	const MeshExtra *e = extra_of(m, t);
+	for (int k = 0; k < 3; k++) {
+		f->p[k] = t->p[k];
+		f->n[k] = t->smooth ? t->n[k] : t->fn;
+		f->uv[k][0] = e ? e->uv[k][0] : 0;
+		f->uv[k][1] = e ? e->uv[k][1] : 0;
+	}
+	f->fn = t->fn;
+	f->smooth = t->smooth;
+}
+
+Vec3 mesh_face_smooth_normal(const MeshFaceView *f, Vec3 p)
+{
+	if (!f->smooth)
+		return f->fn;
+	MeshTri t = {.p = {f->p[0], f->p[1], f->p[2]}};
+	double b[3];
+	bary(&t, p, b);
+	return smooth_at(f->n, f->fn, b);
 }

@@ -11,6 +11,7 @@
 #define SNELL_SCENE_H
 
 #include <stdbool.h>
+#include <stdint.h>
 #include "base/vec.h"
 #include "base/colour.h"
 #include "base/arena.h"
@@ -362,8 +363,25 @@ typedef struct Light {
 typedef enum {
 	CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC, CAM_FISHEYE, CAM_ULTRA_WIDE_ANGLE, CAM_OMNIMAX,
 	CAM_PANORAMIC, CAM_CYLINDER_1, CAM_CYLINDER_2, CAM_CYLINDER_3, CAM_CYLINDER_4,
-	CAM_SPHERICAL
+	CAM_SPHERICAL, CAM_MESH
 } CameraType;
+
+/* mesh_camera: rays per pixel, the face distribution method (0 to 3), the
+ * longest a camera ray may go (0: no limit), smooth normals (method 3), and
+ * the meshes with the running totals of their face counts; method 3 also
+ * has a 10 by 10 grid of the first mesh's faces over uv (bit i of words
+ * xref[c * xwords ...] says face i reaches u column c, for c < 10, or v
+ * column c - 10). */
+typedef struct {
+	int rays, method;
+	double max_dist;
+	bool smooth;
+	const struct Object **meshes;
+	int nmeshes;
+	int *total;
+	uint32_t *xref;
+	int xwords;
+} MeshCamera;
 
 /* The final camera vectors, after POV-Ray's modifier rules (scene.h does not
  * know about look_at: the parser applies it). `angle` is used as it is by
@@ -380,6 +398,7 @@ typedef struct Camera {
 	double confidence, variance;   /* default 0.9, 1e-4 */
 	double focal_distance;         /* from the location to focal_point */
 	const Normal *normal;          /* bends every camera ray; NULL = none */
+	MeshCamera mesh;               /* CAM_MESH only */
 } Camera;
 
 /* ---- atmosphere (trace/atmosphere.c applies them) ------------------------ */

@@ -75,6 +75,23 @@ void mesh_inside_vector(MeshBuilder *mb, Vec3 v);
 /* *ndegenerate (if not NULL) gets the number of dropped triangles. */
 Object *mesh_end(MeshBuilder *mb, int *ndegenerate);
 int mesh_triangle_count(const Object *o);
+bool object_is_mesh(const Object *o);
+
+/* mesh_camera's view of a mesh: its faces in the order the scene gave them
+ * (degenerate ones dropped), in the mesh's own space. mesh_index_faces
+ * builds that order once, when the camera is parsed, and returns the face
+ * count; mesh_face_at then reads face i (its vertices, POV-Ray's face
+ * normal, the vertex normals of a smooth face, the uv of each vertex, 0
+ * where it has none) and mesh_face_smooth_normal interpolates the vertex
+ * normals at a point of it. */
+typedef struct {
+	Vec3 p[3], n[3], fn;
+	bool smooth;
+	double uv[3][2];
+} MeshFaceView;
+int mesh_index_faces(Scene *s, const Object *o);
+void mesh_face_at(const Object *o, int i, MeshFaceView *f);
+Vec3 mesh_face_smooth_normal(const MeshFaceView *f, Vec3 p);
 
 /* polygon { n, P1, ..., Pn }: sub-polygons are closed by repeating their
  * first point; the interior is even-odd over all of them. If the last point

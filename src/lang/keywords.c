@@ -263,7 +263,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"merge", true},
 	{"mesh", true},
 	{"mesh2", true},
-	{"mesh_camera", false},
+	{"mesh_camera", true},
 	{"metallic", true},
 	{"method", true},
 	{"metric", true},

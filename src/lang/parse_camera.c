@@ -10,6 +10,7 @@
  * once, as POV-Ray does.
  */
 #include "lang/parse_api.h"
+#include "geometry/shapes.h"
 
 #include <math.h>
 #include <string.h>
@@ -26,12 +27,108 @@ static const char *type_name(CameraType t)
 	case CAM_OMNIMAX: return "omnimax";
 	case CAM_PANORAMIC: return "panoramic";
 	case CAM_SPHERICAL: return "spherical";
+	case CAM_MESH: return "mesh_camera";
 	default: return "cylinder";
 	}
 }
 
+/* The 10 by 10 uv grid of method 3 (POV-Ray's U_Xref and V_Xref): each
+ * face marks the columns its uv box reaches, truncated to tenths and
+ * clamped at 9 as POV-Ray does. */
+static void mesh_camera_xref(Parse *p, MeshCamera *mc)
+{
+	const Object *o = mc->meshes[0];
+	int n = mc->total[0];
+	mc->xwords = (n + 31) / 32;
+	mc->xref = arena_alloc(&p->scene->arena, sizeof *mc->xref * (size_t)(20 * (mc->xwords ? mc->xwords : 1)));
+	memset(mc->xref, 0, sizeof *mc->xref * (size_t)(20 * mc->xwords));
+	for (int i = 0; i < n; i++) {
+		MeshFaceView f;
+		mesh_face_at(o, i, &f);
+		for (int a = 0; a < 2; a++) {
+			int c0 = 9, c1 = 0;
+			for (int k = 0; k < 3; k++) {
+				int c = expr_to_int(f.uv[k][a] * 10);
+				c0 = c < c0 ? c : c0;
+				c1 = c > c1 ? c : c1;
+			}
+			c0 = c0 < 9 ? c0 : 9;
+			c1 = c1 < 9 ? c1 : 9;
+			for (int c = c0; c <= c1; c++)
+				if (c >= 0)
+					mc->xref[(size_t)(c + 10 * a) * mc->xwords + i / 32] |= 1u << (i % 32);
+		}
+	}
+}
+
+/* mesh_camera = "mesh_camera" "{" float float [ float ] ( "mesh" mesh_body | "mesh2" mesh2_body )
+ *     { "mesh" mesh_body | "mesh2" mesh2_body } [ "smooth" ] "}" ;
+ * rays per pixel, the face distribution method and the longest camera ray,
+ * with POV-Ray's checks of each. */
+static void parse_mesh_camera(Parse *p, const PTok *kw, MeshCamera *mc)
+{
+	parse_open_block(p, kw);
+	memset(mc, 0, sizeof *mc);
+	SrcLoc at = tok_peek(p)->t.loc;
+	double rays = expr_float(p);
+	if (!(rays >= 1 && rays < 1e9))
+		diag_error(at, "rays per pixel may not be 0 (found %g)", rays);
+	mc->rays = (int)rays;
+	parse_optional_comma(p);
+	at = tok_peek(p)->t.loc;
+	double method = expr_float(p);
+	if (!(method >= 0 && method < 4))
+		diag_error(at, "unrecognized mesh_camera distribution method %g (0, 1, 2 or 3)", method);
+	mc->method = (int)method;
+	if ((mc->method == 2 || mc->method == 3) && mc->rays != 1)
+		diag_error(at, "rays per pixel must be 1 for distribution method %d", mc->method);
+	parse_optional_comma(p);
+	if (parse_at_float(p))
+		mc->max_dist = expr_float(p);
+	const Object **meshes = NULL;
+	int n = 0, cap = 0;
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind != TK_KEYWORD || (t->t.code != KW_MESH && t->t.code != KW_MESH2))
+			break;
+		PTok mk = tok_next(p);
+		Object *o = parse_object_item(p, &mk);
+		if (!o || !object_is_mesh(o))
+			diag_error(mk.t.loc, "a mesh_camera needs a mesh (this is another object)");
+		if (n == cap) {
+			cap = cap ? 2 * cap : 4;
+			const Object **nm = arena_alloc(&p->scene->arena, sizeof *nm * (size_t)cap);
+			if (n)
+				memcpy(nm, meshes, sizeof *nm * (size_t)n);
+			meshes = nm;
+		}
+		meshes[n++] = o;
+	}
+	SrcLoc smooth_at = tok_peek(p)->t.loc;
+	mc->smooth = parse_take_kw(p, KW_SMOOTH);
+	if (mc->smooth && mc->method != 3)
+		diag_error(smooth_at, "smooth can only be used with distribution method 3");
+	if (n == 0)
+		parse_expected(p, tok_peek(p), "mesh or mesh2");
+	parse_close_block(p, kw);
+	if (mc->method == 0 && mc->rays > n)
+		diag_error(kw->t.loc, "rays per pixel (%d) must be at most the number of meshes (%d) for distribution method 0",
+		           mc->rays, n);
+	mc->meshes = meshes;
+	mc->nmeshes = n;
+	mc->total = arena_alloc(&p->scene->arena, sizeof *mc->total * (size_t)n);
+	int faces = 0;
+	for (int i = 0; i < n; i++)
+		mc->total[i] = faces += mesh_index_faces(p->scene, meshes[i]);
+	if (mc->method == 3) {
+		if (n > 1)
+			diag_warning(kw->t.loc, "additional meshes after the first are ignored for distribution method 3");
+		mesh_camera_xref(p, mc);
+	}
+}
+
 /* A camera type keyword (taken) or false. */
-static bool parse_camera_type(Parse *p, CameraType *type, bool *is_type)
+static bool parse_camera_type(Parse *p, CameraType *type, bool *is_type, MeshCamera *mesh)
 {
 	const PTok *t = tok_peek(p);
 	*is_type = false;
@@ -55,8 +152,13 @@ static bool parse_camera_type(Parse *p, CameraType *type, bool *is_type)
 		*is_type = true;
 		return true;
 	}
-	case KW_MESH_CAMERA:
-		parse_unsupported(p, &t->t);
+	case KW_MESH_CAMERA: {
+		PTok k = tok_next(p);
+		parse_mesh_camera(p, &k, mesh);
+		*type = CAM_MESH;
+		*is_type = true;
+		return true;
+	}
 	default:
 		return false;
 	}
@@ -67,7 +169,7 @@ static bool parse_camera_type(Parse *p, CameraType *type, bool *is_type)
 
 /* camera = "camera" "{" ( IDENT { transform_item } | { camera_type } { camera_item } ) "}" ;
  * camera_type = "perspective" | "orthographic" | "fisheye" | "ultra_wide_angle"
- *     | "omnimax" | "panoramic" | "spherical" | "cylinder" float ;
+ *     | "omnimax" | "panoramic" | "spherical" | "cylinder" float | mesh_camera ;
  * camera_item = "location" vector | "direction" vector
  *     | "right" vector | "up" vector | "sky" vector | "look_at" vector
  *     | "angle" [ float [ [","] float ] ] | "aperture" float
@@ -97,7 +199,7 @@ void parse_camera(Parse *p, const PTok *kw)
 	} else {
 		CameraType type;
 		bool is_type;
-		while (parse_camera_type(p, &type, &is_type))
+		while (parse_camera_type(p, &type, &is_type, &cs.cam.mesh))
 			cs.cam.type = type;
 		for (;;) {
 			Transform xf;
@@ -107,7 +209,7 @@ void parse_camera(Parse *p, const PTok *kw)
 				continue;
 			}
 			SrcLoc at = tok_peek(p)->t.loc;
-			if (parse_camera_type(p, &type, &is_type))
+			if (parse_camera_type(p, &type, &is_type, &cs.cam.mesh))
 				diag_error(at, "the camera type `%s` must come before the other camera items",
 				           type_name(type));
 			PTok k;

@@ -1333,6 +1333,12 @@ Object *parse_object_item(Parse *p, const PTok *kw)
 	if (!sp)
 		parse_expected(p, kw, "an object");
 	parse_open_block(p, kw);
+	/* As POV-Ray's Parse_Object_Id at the head of every shape: `mesh { M
+	 * scale 2 }` is object { M scale 2 }, whatever M is and whatever the
+	 * shape keyword says (the mesh_camera samples write their meshes so). */
+	ValKind first = declared_kind(tok_peek(p));
+	if (first == VAL_OBJECT || first == VAL_LIGHT)
+		return parse_object_body(p, kw, tok_next(p));
 	Object *o = sp->parse(p, kw);
 	object_modifiers(p, o, kw, sp);
 	return o;

@@ -13,6 +13,7 @@
  */
 #include "trace/camera.h"
 #include "appearance/normal.h"
+#include "geometry/shapes.h"
 
 #include <math.h>
 
@@ -39,10 +40,118 @@ static double disc_phi(double x0, double y0, double rad)
 	return x0 < 0 ? CAM_PI - asin(y0 / rad) : asin(y0 / rad);
 }
 
+/* mesh_camera ray k of the sample at (x, y) (POV-Ray's CreateCameraRay):
+ * from a face's centroid (methods 0 to 2: one face per pixel, in the order
+ * the faces were given) or from the point of the first mesh whose uv holds
+ * the pixel's (method 3), along the face's normal (or the smooth normal
+ * there), moved by location.z along it and turned round when direction.z
+ * is below -EPSILON, then through the mesh's transform. The sample position
+ * is clamped to the image and, as in POV-Ray, taken half a pixel up: rows
+ * 0 and 1 both use the first row of faces. False where no face is. */
+static bool mesh_ray(const Camera *c, double x, double y, int w, int h, int k, Ray *r)
+{
+	const MeshCamera *mc = &c->mesh;
+	x += 0.5;
+	y -= 0.5;
+	x = fmax(0.0, fmin(x, w - 1.0));
+	y = fmax(0.0, fmin(y, h - 1.0));
+	const Object *o = NULL;
+	long face = -1;
+	MeshFaceView f;
+	Vec3 org = {0, 0, 0}, dir = {0, 0, 0};
+	unsigned long px = (unsigned long)x, py = (unsigned long)y;
+	switch (mc->method) {
+	case 0: {
+		o = mc->meshes[k];
+		unsigned long i = py * (unsigned long)w + px;
+		int n = mc->total[k] - (k ? mc->total[k - 1] : 0);
+		if (i >= (unsigned long)n)
+			return false;
+		face = (long)i;
+		break;
+	}
+	case 1: {
+		long total = mc->total[mc->nmeshes - 1];
+		long i = (long)(py * (unsigned long)w + px) + (long)k * total;
+		if (i >= total)
+			return false;
+		int m = 0;
+		while (mc->total[m] <= i)
+			m++;
+		o = mc->meshes[m];
+		face = i - (m ? mc->total[m - 1] : 0);
+		break;
+	}
+	case 2: {
+		unsigned long per = (unsigned long)w / (unsigned long)mc->nmeshes;
+		unsigned long m = per ? (unsigned long)(x / ((double)w / mc->nmeshes)) : 0;
+		if (m >= (unsigned long)mc->nmeshes)
+			return false;
+		o = mc->meshes[m];
+		unsigned long i = py * per + px;
+		int n = mc->total[m] - (m ? mc->total[m - 1] : 0);
+		if (i >= (unsigned long)n)
+			return false;
+		face = (long)i;
+		break;
+	}
+	case 3: {
+		double u = (x - 0.5) / w, v = 1.0 - (y + 0.5) / h;
+		o = mc->meshes[0];
+		int n = mc->total[0];
+		unsigned cu = u * 10 < 9 ? (unsigned)(u * 10) : 9, cv = v * 10 < 9 ? (unsigned)(v * 10) : 9;
+		const uint32_t *up = &mc->xref[(size_t)cu * mc->xwords];
+		const uint32_t *vp = &mc->xref[(size_t)(cv + 10) * mc->xwords];
+		for (int wd = 0; wd < mc->xwords && face < 0; wd++) {
+			uint32_t both = up[wd] & vp[wd];
+			for (int b = 0; b < 32 && both; b++, both >>= 1) {
+				if (!(both & 1))
+					continue;
+				int i = wd * 32 + b;
+				if (i >= n)
+					break;
+				mesh_face_at(o, i, &f);
+				double (*t)[2] = f.uv;
+				double scale = (t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) - (t[2][0] - t[0][0]) * (t[1][1] - t[0][1]);
+				double b1 = ((t[1][0] - u) * (t[2][1] - v) - (t[2][0] - u) * (t[1][1] - v)) / scale;
+				double b2 = ((t[2][0] - u) * (t[0][1] - v) - (t[0][0] - u) * (t[2][1] - v)) / scale;
+				double b3 = ((t[0][0] - u) * (t[1][1] - v) - (t[1][0] - u) * (t[0][1] - v)) / scale;
+				if (b1 < 0 || b2 < 0 || b3 < 0)
+					continue;
+				org = v3add(v3add(v3scale(f.p[0], b1), v3scale(f.p[1], b2)), v3scale(f.p[2], b3));
+				dir = mc->smooth ? mesh_face_smooth_normal(&f, org) : f.fn;
+				face = i;
+				break;
+			}
+		}
+		if (face < 0)
+			return false;
+		break;
+	}
+	}
+	if (mc->method != 3) {
+		mesh_face_at(o, (int)face, &f);
+		org = v3scale(v3add(v3add(f.p[0], f.p[1]), f.p[2]), 1.0 / 3);
+		dir = f.fn;
+	}
+	org = v3madd(org, dir, c->location.z);
+	if (c->direction.z < -1e-10)
+		dir = v3neg(dir);
+	if (o->xf) {
+		org = mat_point(&o->xf->fwd, org);
+		dir = mat_normal(&o->xf->inv, dir);
+	}
+	r->o = org;
+	r->d = dir;
+	return true;
+}
+
 /* The ray with its direction as POV-Ray builds it, before normalising
  * (focal blur scales that length). */
 static bool raw_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 {
+	if (c->type == CAM_MESH)
+		return mesh_ray(c, x, y, w, h, 0, r);
 	/* u runs 0..1 left to right, v 0..1 bottom to top, at pixel centres */
 	double u = (x + 0.5) / w;
 	double v = (h - 0.5 - y) / h;
@@ -141,6 +250,8 @@ static bool raw_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 		r->o = v3add(c->location, v3scale(R, x0 * rl));
 		break;
 	}
+	case CAM_MESH:                 /* mesh_ray, above */
+		return false;
 	case CAM_SPHERICAL: {
 		double lat = y0 * c->v_angle * CAM_PI / 180;
 		double lon = x0 * c->h_angle * CAM_PI / 180;
@@ -159,6 +270,21 @@ static Vec3 bend(const Camera *c, Vec3 d, double x, double y, int w, int h)
 {
 	double x0 = (x + 0.5) / w - 0.5, y0 = (h - 0.5 - y) / h - 0.5;
 	return normal_perturb(c->normal, v3norm(d), v3(x0, y0, 0));
+}
+
+int camera_rays(const Camera *c)
+{
+	return c->type == CAM_MESH ? c->mesh.rays : 1;
+}
+
+bool camera_ray_k(const Camera *c, double x, double y, int w, int h, int k, Ray *r)
+{
+	if (!(c->type == CAM_MESH ? mesh_ray(c, x, y, w, h, k, r) : raw_ray(c, x, y, w, h, r)))
+		return false;
+	if (c->normal)
+		r->d = bend(c, r->d, x, y, w, h);
+	r->d = v3norm(r->d);
+	return true;
 }
 
 bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r)

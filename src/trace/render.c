@@ -100,6 +100,27 @@ static Px sample(Worker *w, double x, double y)
 	Colour c;
 	if (j->fb) {
 		c = focal_sample(j->fb, j->tr, j->cam, x, y, j->p->width, j->p->height, &w->st);
+	} else if (j->cam->type == CAM_MESH) {
+		/* a mesh camera's rays per pixel: the mean of those that exist */
+		Colour sum = {0, 0, 0, 0, 0};
+		int n = 0, rays = camera_rays(j->cam);
+		for (int k = 0; k < rays; k++) {
+			Ray r;
+			if (!camera_ray_k(j->cam, x, y, j->p->width, j->p->height, k, &r))
+				continue;
+			Colour ck = trace_camera_ray(j->tr, r, &w->st, NULL);
+			sum.r += ck.r;
+			sum.g += ck.g;
+			sum.b += ck.b;
+			sum.f += ck.f;
+			sum.t += ck.t;
+			n++;
+		}
+		if (n == 0) {
+			Px none = {0, 0, 0, 1};
+			return none;
+		}
+		c = (Colour){sum.r / n, sum.g / n, sum.b / n, sum.f / n, sum.t / n};
 	} else {
 		Ray r;
 		if (!camera_ray(j->cam, x, y, j->p->width, j->p->height, &r)) {

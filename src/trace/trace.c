@@ -132,6 +132,7 @@ struct Tracer {
 	TextureStack default_stack;
 	Texture *default_layer[1];
 	Bvh *bvh;
+	double cam_max;                 /* mesh_camera's longest camera ray (INFINITY: none) */
 	Vec3 cam_loc;                   /* interiors containing the camera, cached */
 	InteriorList cam_ins;
 	RadCache *rad;                  /* radiosity on (at +Q9): the cache, filled by the pretrace */
@@ -451,6 +452,8 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 		return NULL;
 	}
 	t->cam_loc = s->camera.location;
+	t->cam_max = s->camera.type == CAM_MESH && s->camera.mesh.max_dist >= 1e-10 ? s->camera.mesh.max_dist
+	                                                                           : INFINITY;
 	for (int i = 0; i < s->nobjects && t->cam_ins.n < MAX_INTERIORS; i++) {
 		const ObjInfo *oi = info_of(t, s->objects[i]);
 		if (object_inside(s->objects[i], t->cam_loc))
@@ -1706,7 +1709,7 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 	unsigned skip = (image ? F_NO_IMAGE : 0) | ((hist & H_REFL) ? F_NO_REFLECTION : 0) |
 	                ((hist & H_RAD) ? F_NO_RADIOSITY : 0);
 	Hit h;
-	bool found = find_nearest(t, &ray, 0, INFINITY, skip, &h, c->st);
+	bool found = find_nearest(t, &ray, 0, kind == K_CAMERA ? t->cam_max : INFINITY, skip, &h, c->st);
 	float imp_queried = rad ? c->rt.imp_queried : -1;
 	if (rad) {
 		/* a sample ray that meets something less important than its rank
