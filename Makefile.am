@@ -205,7 +205,7 @@ ERROR_TESTS = \
 	tests/errors/keyword-as-value.err \
 	tests/errors/long-line.err \
 	tests/errors/look-at-location.err \
-	tests/errors/camera-mesh.err \
+	tests/errors/shape-object-then-comma.err \
 	tests/errors/camera-type-late.err \
 	tests/errors/camera-cylinder-type.err \
 	tests/errors/camera-normal.err \
