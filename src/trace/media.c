@@ -188,8 +188,9 @@ static int lit_intervals(Run *u, double depth, LitInterval *out)
 	u->nlights = 0;
 	for (int i = 0; i < s->nlights && u->nlights < MAX_MEDIA_LIGHTS; i++) {
 		const Light *l = &s->lights[i];
-		/* light_group lights light their group's surfaces only */
-		if (!l->media_interaction || l->group)
+		/* POV-Ray lights the media with the lights of the object the
+		 * segment ends on (light groups) */
+		if (!l->media_interaction || (l->group ? l->group != u->e->group : u->e->no_global))
 			continue;
 		double t1 = 0, t2 = depth;
 		if (l->spotlight || l->cylinder) {

@@ -18,6 +18,12 @@ typedef struct {
 	MediaLightFn light;            /* NULL: no light scatters (shadow rays) */
 	void *user;
 	uint64_t seed;                 /* method 1 and jitter: a pure function of it and the ray */
+	/* the lights that scatter: those of the object the segment ends on, as
+	 * for its surface (light_group: its group's lights, and the global
+	 * ones unless no_global); group 0 and no_global false where it ends on
+	 * nothing */
+	int group;
+	bool no_global;
 } MediaEnv;
 
 /* col, the light leaving r->o + depth r->d toward r->o, as it arrives at

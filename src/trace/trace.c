@@ -803,7 +803,7 @@ static RGB shadow_atmosphere(Ctx *c, const Light *l, const Ray *r, double len, R
 		return col;
 	Colour cc = {col.r, col.g, col.b, 0, 0};
 	if ((t->effects & FX_MEDIA) && t->scene->nmedia) {
-		MediaEnv e = {t->scene, c->st, NULL, NULL, c->seed};
+		MediaEnv e = {t->scene, c->st, NULL, NULL, c->seed, 0, false};
 		cc = media_apply(&e, t->scene->media, t->scene->nmedia, r, len, cc, true);
 	}
 	if (t->effects & FX_FOG) {
@@ -945,17 +945,19 @@ static RGB segment_media(Ctx *c, const Ray *r, double depth, RGB col, const Inte
 	if (!n)
 		return col;
 	MediaUser mu = {c, ins};
-	MediaEnv e = {c->t->scene, c->st, shadow ? NULL : media_light, &mu, c->seed};
+	MediaEnv e = {c->t->scene, c->st, shadow ? NULL : media_light, &mu, c->seed, 0, false};
 	Colour in = {col.r, col.g, col.b, 0, 0};
 	Colour out = media_apply(&e, ms, n, r, depth, in, shadow);
 	return rgb(out.r, out.g, out.b);
 }
 
+/* end: the object the segment ends on (NULL: none), whose lights scatter */
 static Colour media_over(Ctx *c, const Media *const *ms, int n, const Ray *r, double depth,
-                         Colour col, const InteriorList *ins)
+                         Colour col, const InteriorList *ins, const ObjInfo *end)
 {
 	MediaUser mu = {c, ins};
-	MediaEnv e = {c->t->scene, c->st, media_light, &mu, c->seed};
+	MediaEnv e = {c->t->scene, c->st, media_light, &mu, c->seed,
+	              end ? end->group : 0, end ? end->no_global : false};
 	return media_apply(&e, ms, n, r, depth, col, false);
 }
 
@@ -1766,11 +1768,11 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 				for (int k = 0; k < ins->e[i].in->nmedia && n < 64; k++)
 					ms[n++] = ins->e[i].in->media[k];
 			if (n)
-				col = media_over(c, ms, n, &ray, h.is.t, col, ins);
+				col = media_over(c, ms, n, &ray, h.is.t, col, ins, h.info);
 		}
 		if (t->scene->nmedia)
 			col = media_over(c, t->scene->media, t->scene->nmedia, &ray,
-			                 found ? h.is.t : ATMO_MISS_DEPTH, col, ins);
+			                 found ? h.is.t : ATMO_MISS_DEPTH, col, ins, found ? h.info : NULL);
 		if (c->log) {
 			indent(c->log, level);
 			fprintf(c->log, "media -> (%.6g,%.6g,%.6g)\n", col.r, col.g, col.b);
