@@ -166,6 +166,8 @@ ERROR_TESTS = \
 	tests/errors/light-group-modifier.err \
 	tests/errors/function-args-in-function.err \
 	tests/errors/function-pigment-params.err \
+	tests/errors/trace-normal-not-vector.err \
+	tests/errors/inside-not-object.err \
 	tests/errors/function-not.err \
 	tests/errors/function-div-zero.err \
 	tests/errors/function-arg-count.err \

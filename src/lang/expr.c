@@ -474,7 +474,9 @@ static Array *array_of(Parse *p, const PTok *t)
  *     "(" full "," full "," full ")" | "str" "(" full "," full "," full ")" | "vstr" "("
  *     full "," full "," full "," full "," full ")" | "substr" "(" full "," full "," full
  *     ")" | "defined" "(" IDENT ")" | "dimensions" "(" IDENT ")" | "dimension_size" "("
- *     IDENT "," full ")" | ( "min_extent" | "max_extent" ) "(" OBJECT_IDENT ")" ; */
+ *     IDENT "," full ")" | ( "min_extent" | "max_extent" ) "(" OBJECT_IDENT ")"
+ *     | "trace" "(" OBJECT_IDENT [","] full [","] full [ [","] IDENT ] ")"
+ *     | "inside" "(" OBJECT_IDENT [","] full ")" ; */
 /* The function keywords builtin() knows (each needs its '('). */
 static bool is_function(int code)
 {
@@ -488,7 +490,7 @@ static bool is_function(int code)
 	case KW_SQRT: case KW_STR: case KW_STRCMP: case KW_STRLEN: case KW_STRLWR: case KW_STRUPR:
 	case KW_SUBSTR: case KW_TAN: case KW_TANH: case KW_VAL: case KW_VAXIS_ROTATE: case KW_VCROSS:
 	case KW_VDOT: case KW_VLENGTH: case KW_VNORMALIZE: case KW_VROTATE: case KW_VSTR:
-	case KW_MIN_EXTENT: case KW_MAX_EXTENT:
+	case KW_MIN_EXTENT: case KW_MAX_EXTENT: case KW_TRACE: case KW_INSIDE:
 		return true;
 	}
 	return false;
@@ -515,6 +517,75 @@ static bool starts_component(const PTok *t)
 		return true;
 	}
 	return is_function(t->t.code) || !kw_supported(t->t.code);
+}
+
+/* The declared object an identifier names (trace, inside). */
+static const Object *object_arg(Parse *p)
+{
+	PTok t = tok_next(p);
+	Value *v = parse_ident_value(p, &t, VAL_OBJECT);
+	if (!v)
+		parse_expected(p, &t, "an object identifier");
+	return v->ptr;
+}
+
+/* trace(OBJECT, origin, direction [, VECTOR_IDENT]), after its '(': the
+ * nearest point where the ray from origin along the (normalised)
+ * direction meets the object, at a distance of 1e-4 or more (POV-Ray's
+ * MIN_ISECT_DEPTH), else <0,0,0>. The optional identifier, which must
+ * already hold a vector as in POV-Ray, gets the geometric normal there
+ * (outward, flipped for an inverse object; <0,0,0> on a miss). */
+static void scene_trace(Parse *p, Value *out)
+{
+	const Object *o = object_arg(p);
+	parse_optional_comma(p);
+	Vec3 org = vec_arg(p);
+	parse_optional_comma(p);
+	Vec3 dir = vec_arg(p);
+	parse_optional_comma(p);
+	Value *nv = NULL;
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_IDENT) {
+		PTok id = tok_next(p);
+		nv = parse_ident_value(p, &id, VAL_VECTOR);
+		if (!nv || nv->n != 3)
+			diag_error(id.t.loc, "trace's fourth argument must be an identifier that holds a vector "
+			           "(declare it first); it receives the normal");
+	}
+	Vec3 hit = v3(0, 0, 0), n = v3(0, 0, 0);
+	double len = v3len(dir);
+	if (len > 0) {
+		Ray r = {org, v3scale(dir, 1.0 / len)};
+		Isect h[ISECT_MAX];
+		int k = object_intersect(o, &r, 1e-4, INFINITY, h, ISECT_MAX, NULL);
+		int best = -1;
+		for (int i = 0; i < k; i++)
+			if (best < 0 || h[i].t < h[best].t)
+				best = i;
+		if (best >= 0) {
+			hit = v3add(r.o, v3scale(r.d, h[best].t));
+			n = object_normal(&h[best]);
+			/* POV-Ray inverts what a difference subtracts and the members
+			 * of an inverse CSG, and trace() flips an inverted primitive's
+			 * normal; snell keeps those members as they are, so flip here */
+			bool flip = false;
+			for (const Object *c = h[best].obj; c != o && c->parent; c = c->parent) {
+				const Object *up = c->parent;
+				if (up->inverse)
+					flip = !flip;
+				if (up->csg == CSG_DIFFERENCE && up->children[0] != c)
+					flip = !flip;
+			}
+			if (flip)
+				n = v3neg(n);
+		}
+	}
+	if (nv) {
+		nv->v[0] = n.x;
+		nv->v[1] = n.y;
+		nv->v[2] = n.z;
+	}
+	set_vec(out, hit);
 }
 
 /* A built-in function or constant keyword. */
@@ -697,6 +768,14 @@ static void builtin(Parse *p, PTok kw, Value *out)
 			r[i] = code == KW_MIN_EXTENT ? corner : (float)(corner + len);
 		}
 		set_vec(out, v3(r[0], r[1], r[2]));
+		break;
+	}
+	case KW_TRACE: scene_trace(p, out); break;
+	case KW_INSIDE: {
+		const Object *o = object_arg(p);
+		parse_optional_comma(p);
+		Vec3 q = vec_arg(p);
+		set_float(out, object_inside(o, q));
 		break;
 	}
 	case KW_STRCMP: {
