@@ -14,6 +14,7 @@
 #include "lang/func_compile.h"
 #include "lang/parse_api.h"
 #include "geometry/bvh.h"
+#include "appearance/pattern.h"
 
 #include <ctype.h>
 #include <float.h>
@@ -519,13 +520,17 @@ static bool starts_component(const PTok *t)
 	return is_function(t->t.code) || !kw_supported(t->t.code);
 }
 
-/* The declared object an identifier names (trace, inside). */
+/* The declared object an identifier names (trace, inside). Its shapes
+ * may read patterns (an isosurface of f_noise3d), which need the noise
+ * tables now. */
 static const Object *object_arg(Parse *p)
 {
 	PTok t = tok_next(p);
 	Value *v = parse_ident_value(p, &t, VAL_OBJECT);
 	if (!v)
 		parse_expected(p, &t, "an object identifier");
+	if (p->uses_noise)
+		pattern_set_globals(p->scene->settings.noise_generator, p->scene->settings.number_of_waves);
 	return v->ptr;
 }
 
