@@ -25,7 +25,8 @@ GEOMETRY_SRC = \
 	src/geometry/superellipsoid.c src/geometry/ovus.c src/geometry/poly.c src/geometry/blob.c \
 	src/geometry/bvh.c src/geometry/bvh.h \
 	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
-	src/geometry/isosurface.c src/geometry/text.c src/geometry/hfield.c
+	src/geometry/isosurface.c src/geometry/text.c src/geometry/hfield.c \
+	src/geometry/spline.c src/geometry/spline.h
 
 # appearance: pigments, normals, patterns and warps, POV-Ray's noise.
 APPEARANCE_SRC = \
@@ -42,6 +43,7 @@ LANG_SRC = \
 	src/lang/symtab.c src/lang/symtab.h src/lang/directive.c src/lang/directive.h \
 	src/lang/expr.c src/lang/expr.h src/lang/parse_api.h \
 	src/lang/func_compile.c src/lang/func_compile.h src/lang/parse_iso.c src/lang/parse_text.c \
+	src/lang/parse_spline.c src/lang/parse_spline.h \
 	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c \
 	src/lang/parse_pattern.c src/lang/parse_image.c src/lang/parser.h \
 	src/lang/parse_camera.c src/lang/parse_atmosphere.c src/lang/fileio.c \
@@ -168,6 +170,8 @@ ERROR_TESTS = \
 	tests/errors/function-pigment-params.err \
 	tests/errors/trace-normal-not-vector.err \
 	tests/errors/inside-not-object.err \
+	tests/errors/spline-empty.err \
+	tests/errors/spline-call-kind.err \
 	tests/errors/function-not.err \
 	tests/errors/function-div-zero.err \
 	tests/errors/function-arg-count.err \
@@ -399,6 +403,7 @@ FRONT_TESTS = \
 	tests/parse/functions-internal.diag \
 	tests/parse/functions-inc.diag \
 	tests/parse/functions-pigment.diag \
+	tests/parse/splines.diag \
 	tests/parse/functions.diag \
 	tests/parse/bad-component.diag \
 	tests/parse/camera-angle.diag \

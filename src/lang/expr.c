@@ -12,6 +12,7 @@
 #include "lang/expr.h"
 #include "lang/keywords.h"
 #include "lang/func_compile.h"
+#include "lang/parse_spline.h"
 #include "lang/parse_api.h"
 #include "geometry/bvh.h"
 #include "appearance/pattern.h"
@@ -982,6 +983,10 @@ static void primary_body(Parse *p, Value *out)
 			expr_lazy_used(p, v->ptr, &t.t);
 		if (v->kind == VAL_FUNCTION) {
 			fnc_call(p, &t, v->ptr, out);
+			break;
+		}
+		if (v->kind == VAL_SPLINE) {
+			parse_spline_call(p, &t, v->ptr, out);
 			break;
 		}
 		if (!is_numeric(v) && v->kind != VAL_STRING)

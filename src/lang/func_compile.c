@@ -16,6 +16,7 @@
  */
 #include "lang/func_compile.h"
 #include "lang/parse_api.h"
+#include "lang/parse_spline.h"
 #include "appearance/fn_pattern.h"
 #include "appearance/pattern.h"
 
@@ -953,8 +954,22 @@ static const FnProg *parse_function(Parse *p, const PTok *kw, const char *name, 
 		return f;
 	}
 	if (t->t.kind == TK_KEYWORD && t->t.code == KW_SPLINE) {
-		Token u = t->t;
-		parse_unsupported(p, &u);
+		PTok sk = tok_next(p);
+		if (user_params)
+			diag_error(sk.t.loc, "a spline function takes no parameter list");
+		const Spline *s = parse_spline(p, &sk);
+		parse_close_block(p, kw);
+		FnProg *f = arena_alloc(&p->scene->arena, sizeof *f);
+		f->name = name;
+		f->nparams = f->nvars = 1;
+		f->nret = s->terms;
+		f->depth = 1;
+		f->vnative = spline_fn;
+		f->data = s;
+		f->ninstr = 1;
+		f->code = arena_alloc(&p->scene->arena, sizeof *f->code);
+		f->code[0].op = FOP_NATIVE;
+		return f;
 	}
 	if (t->t.kind == TK_STRING) {
 		Token u = t->t;

@@ -12,6 +12,7 @@
 #include "lang/parser.h"
 #include "lang/parse_api.h"
 #include "lang/func_compile.h"
+#include "lang/parse_spline.h"
 #include "appearance/pattern.h"
 
 #include <math.h>
@@ -803,6 +804,12 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			parse_array(p, out, &kw);
 			return;
 		}
+		case KW_SPLINE: {
+			PTok kw = tok_next(p);
+			out->kind = VAL_SPLINE;
+			out->ptr = (void *)parse_spline(p, &kw);
+			return;
+		}
 		case KW_FUNCTION: {
 			PTok kw = tok_next(p);
 			char *name = NULL;
@@ -833,7 +840,7 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			*out = id.sym->val;
 			return;
 		}
-		bool call = k == VAL_FUNCTION && tok_raw_peek(p)->kind == TK_PUNCT && tok_raw_peek(p)->code == '(';
+		bool call = (k == VAL_FUNCTION || k == VAL_SPLINE) && tok_raw_peek(p)->kind == TK_PUNCT && tok_raw_peek(p)->code == '(';
 		if (k != VAL_FLOAT && k != VAL_VECTOR && k != VAL_COLOUR && k != VAL_STRING && k != VAL_ARRAY &&
 		    !call) {
 			PTok id = tok_next(p);

@@ -133,6 +133,7 @@ const char *val_kind_name(ValKind k)
 	case VAL_ARRAY: return "array";
 	case VAL_MACRO: return "macro";
 	case VAL_FUNCTION: return "function";
+	case VAL_SPLINE: return "spline";
 	case VAL_FOG: return "fog";
 	case VAL_SKY_SPHERE: return "sky_sphere";
 	case VAL_MEDIA: return "media";

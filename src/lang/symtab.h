@@ -30,6 +30,7 @@ typedef enum {
 	VAL_ARRAY,
 	VAL_MACRO,
 	VAL_FUNCTION,     /* ptr: a compiled FnProg (geometry/function.h) */
+	VAL_SPLINE,       /* ptr: a Spline (geometry/spline.h) */
 	VAL_FOG,
 	VAL_SKY_SPHERE,
 	VAL_MEDIA,        /* ptr: a Media */
