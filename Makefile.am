@@ -404,6 +404,7 @@ FRONT_TESTS = \
 	tests/parse/functions-inc.diag \
 	tests/parse/functions-pigment.diag \
 	tests/parse/splines.diag \
+	tests/parse/functions-internal-more.diag \
 	tests/parse/functions.diag \
 	tests/parse/bad-component.diag \
 	tests/parse/camera-angle.diag \

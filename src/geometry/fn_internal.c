@@ -10,6 +10,7 @@
 #include "geometry/function.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 
 #define X (v[0])
@@ -530,34 +531,274 @@ static double f_strophoid(const double *v, const FnProg *f)
 	return clamp10(P(0), -((P(2) - X) * (Y * Y + Z * Z) - c2 * P(1) * x2 - c2 * x2 * X));
 }
 
+/* ---- the 2-D curves and the rest (POV-Ray's ROT2D: with P(p) > 0 the
+ * curve in the (x, y) plane is swept round the y axis at distance P(d),
+ * then turned by P(a) degrees in that plane) ---- */
+
+typedef struct { double x, y, x2, y2; } Plane2;
+
+static Plane2 rot2d(const double *v, double p, double d, double ang)
+{
+	Plane2 q = {X, Y, X * X, Y * Y};
+	if (p > 0) {
+		double r = sqrt(q.x2 + Z * Z) - d, th = ang * FN_PI / 180.0;
+		if (th != 0) {
+			q.x = r * cos(th) - Y * sin(th);
+			q.y = r * sin(th) + Y * cos(th);
+		} else {
+			q.x = r;
+		}
+		q.x2 = q.x * q.x;
+		q.y2 = q.y * q.y;
+	}
+	return q;
+}
+
+/* POV-Ray's min(hi, max(s, lo)), NaN going to lo as its comparisons do. */
+static double clamp_to(double s, double lo, double hi)
+{
+	double m = s > lo ? s : lo;
+	return hi < m ? hi : m;
+}
+
+static double f_algbr_cyl1(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(2), P(3), P(4));
+	double ax = fabs(q.x);
+	double r = -(q.x2 * ax - q.x2 + q.y2);
+	return -clamp_to(P(0) * r, -P(1), P(1));
+}
+
+static double f_algbr_cyl2(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(2), P(3), P(4));
+	double r = -(2 * q.x2 * q.x2 - 3 * q.x2 * q.y + q.y2 - 2 * q.y2 * q.y + q.y2 * q.y2);
+	return clamp_to(P(0) * r, -P(1), P(1));
+}
+
+static double f_algbr_cyl3(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(2), P(3), P(4));
+	double r = -(q.x2 * q.x2 + q.x2 * q.y2 - 2 * q.x2 * q.y - q.x * q.y2 + q.y2);
+	return clamp_to(P(0) * r, -P(1), P(1));
+}
+
+static double f_algbr_cyl4(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(2), P(3), P(4));
+	double r = -(q.x2 * q.x2 + q.y2 * q.y2 + 2 * q.x2 * q.y2 + 3 * q.x2 * q.y - q.y2 * q.y);
+	return clamp_to(P(0) * r, -P(1), P(1));
+}
+
+static double f_boy_surface(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x2 = X * X, y2 = Y * Y, z2 = Z * Z, w = 1 - Z, ph = x2 + y2, s2 = sqrt(2.0);
+	double r = P(1) * (64 * w * w * w * z2 * Z - 48 * w * w * z2 * (3 * x2 + 3 * y2 + 2 * z2) +
+	                   12 * w * Z * (27 * ph * ph - 24 * z2 * ph + 36 * s2 * Y * Z * (y2 - 3 * x2) + 4 * z2 * z2) +
+	                   (9 * x2 + 9 * y2 - 2 * z2) *
+	                           (-81 * ph * ph - 72 * z2 * ph + 108 * s2 * X * Z * (x2 - 3 * y2) + 4 * z2 * z2));
+	return clamp_to(P(0) * r, -10, 10);
+}
+
+static double f_devils_curve_2d(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(3), P(4), P(5));
+	double r = -(q.x2 * (q.x2 - P(1) * P(1)) - q.y2 * (q.y2 - P(2) * P(2)));
+	return clamp_to(P(0) * r, -10, 10);
+}
+
+static double f_folium_surface_2d(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(3), P(4), P(5));
+	double r = -(q.y2 * (1 + (P(2) - 4 * P(1)) * q.x) + q.x2 * (1 + P(2)));
+	return clamp_to(P(0) * r, -10, 10);
+}
+
+static double f_kampyle_of_eudoxus_2d(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(3), P(4), P(5));
+	/* P(1) * P(2) in the last term, as POV-Ray writes it */
+	double r = -(q.y2 - P(2) * P(2) * q.x2 * q.x2 + P(2) * P(2) * P(1) * P(2) * q.x2);
+	return clamp_to(P(0) * r, -10, 10);
+}
+
+static double f_lemniscate_of_gerono_2d(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(3), P(4), P(5));
+	double r = -(q.y2 - P(2) * P(2) * P(1) * P(1) * q.x2 + P(2) * P(2) * q.x2 * q.x2);
+	return clamp_to(P(0) * r, -10, 10);
+}
+
+static double f_piriform_2d(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(4), P(5), P(6));
+	double r = -(q.y * q.y - P(1) * P(3) * P(3) * q.x2 * q.x - P(2) * P(3) * P(3) * q.x2 * q.x2);
+	return clamp_to(P(0) * r, -10, 10);
+}
+
+static double f_strophoid_2d(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(4), P(5), P(6));
+	double c2 = P(3) * P(3);
+	double r = -((P(2) - q.x) * q.y2 - c2 * P(1) * q.x2 - c2 * q.x2 * q.x);
+	return clamp_to(P(0) * r, -10, 10);
+}
+
+static double f_witch_of_agnesi_2d(const double *v, const FnProg *f)
+{
+	(void)f;
+	Plane2 q = rot2d(v, P(3), P(4), P(5));
+	double r = -(P(1) * P(1) * q.y + q.x2 * q.y - P(2));
+	return clamp_to(P(0) * r, -10, 10);
+}
+
+static double f_helical_torus(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x = X, r2 = sqrt(X * X + Z * Z);
+	if (X == 0 && Z == 0)
+		x = 0.000001;
+	double ph = atan2(x, Z);
+	double a = atan2(r2 - P(0), Y);
+	double r = sqrt((r2 - P(0)) * (r2 - P(0)) + Y * Y);
+	double th = fmod(ph * P(1) + a * P(2), 2 * FN_PI);
+	if (th < 0)
+		th += 2 * FN_PI;
+	a = atan2((th - FN_PI) * P(8), r - P(5));
+	a = cos(a * P(7) + ph * P(9)) * P(3) + P(4);
+	r2 = P(4) + P(5) - P(0) - r2;
+	th -= FN_PI;
+	double d = sqrt((r - P(5)) * (r - P(5)) + th * th * P(6)), e = r + P(5);
+	a -= d < e ? d : e;
+	return -(r2 > a ? r2 : a);
+}
+
+/* The distance to the nearest edge of a hexagonal tiling of the (x, y)
+ * plane, across it (hex_x) or along it (hex_y). */
+static void hex_cell(const double *v, double *px, double *py, bool *turned)
+{
+	double s3 = sqrt(3.0);
+	double x1 = fabs(fmod(fabs(X), s3) - s3 / 2), y1 = fabs(fmod(fabs(Y), 3) - 1.5);
+	double x2 = s3 / 2 - x1, y2 = 1.5 - y1;
+	if (x1 * x1 + y1 * y1 > x2 * x2 + y2 * y2) {
+		x1 = x2;
+		y1 = y2;
+	}
+	*px = x1;
+	*py = y1;
+	*turned = !(atan2(y1, x1) < FN_PI / 6);
+}
+
+static double f_hex_x(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x1, y1;
+	bool turned;
+	hex_cell(v, &x1, &y1, &turned);
+	return turned ? cos(FN_PI / 3) * x1 + sin(FN_PI / 3) * y1 : x1;
+}
+
+static double f_hex_y(const double *v, const FnProg *f)
+{
+	(void)f;
+	double x1, y1;
+	bool turned;
+	hex_cell(v, &x1, &y1, &turned);
+	return turned ? fabs(-sin(FN_PI / 3) * x1 + cos(FN_PI / 3) * y1) : y1;
+}
+
+/* One family of f_mesh1's threads: along the axis u, weaving in y. */
+static double mesh_thread(double u, double w, double spacing, double ph, double amp, double thick,
+                          double scale, double sign)
+{
+	double r = fmod(u, spacing * 2);
+	if (r < 0)
+		r += spacing * 2;
+	r = fabs(r - spacing) * thick;
+	double r2 = (w + sign * cos(ph) * amp) * scale;
+	return -sqrt(r2 * r2 + r * r);
+}
+
+static double f_mesh1(const double *v, const FnProg *f)
+{
+	(void)f;
+	double th = FN_PI / P(0), ph = FN_PI / P(1);
+	double a = mesh_thread(X, Y, P(0), Z * ph, P(3), P(2), P(4), -1);
+	double b = mesh_thread(X - P(0), Y, P(0), Z * ph, P(3), P(2), P(4), 1);
+	double m = b > a ? b : a;
+	double c = mesh_thread(Z, Y, P(1), X * th, P(3), P(2), P(4), 1);
+	m = c > m ? c : m;
+	double d = mesh_thread(Z - P(1), Y, P(1), X * th, P(3), P(2), P(4), -1);
+	return -(d > m ? d : m);
+}
+
+static double f_polytubes(const double *v, const FnProg *f)
+{
+	(void)f;
+	double y2 = Y * Y;
+	double r2 = P(1) + P(2) * Y + P(3) * y2 + P(4) * y2 * Y + P(5) * y2 * y2;
+	double r = -10000;
+	int n = (int)P(0);
+	for (int i = 0; i < n; i++) {
+		double dx = X - r2 * sin(2 * FN_PI / P(0) * i), dz = Z - r2 * cos(2 * FN_PI / P(0) * i);
+		double d = -sqrt(dx * dx + dz * dz);
+		r = d > r ? d : r;
+	}
+	return -r;
+}
+
 static const struct { int n; FnNative fn; int nparams; } table[] = {
+	{0, f_algbr_cyl1, 5},
+	{1, f_algbr_cyl2, 5},
+	{2, f_algbr_cyl3, 5},
+	{3, f_algbr_cyl4, 5},
 	{4, f_bicorn, 2},
 	{5, f_bifolia, 2},
 	{6, f_blob, 5},
 	{7, f_blob2, 4},
+	{8, f_boy_surface, 2},
 	{9, f_comma, 1},
 	{10, f_cross_ellipsoids, 4},
 	{11, f_crossed_trough, 1},
 	{12, f_cubic_saddle, 1},
 	{13, f_cushion, 1},
 	{14, f_devils_curve, 1},
+	{15, f_devils_curve_2d, 6},
 	{16, f_dupin_cyclid, 6},
 	{17, f_ellipsoid, 3},
 	{18, f_enneper, 1},
 	{19, f_flange_cover, 4},
 	{20, f_folium_surface, 3},
+	{21, f_folium_surface_2d, 6},
 	{22, f_glob, 1},
 	{23, f_heart, 1},
+	{24, f_helical_torus, 10},
 	{25, f_helix1, 7},
 	{26, f_helix2, 7},
+	{27, f_hex_x, 1},
+	{28, f_hex_y, 1},
 	{30, f_hunt_surface, 1},
 	{31, f_hyperbolic_torus, 3},
 	{32, f_isect_ellipsoids, 4},
 	{33, f_kampyle_of_eudoxus, 3},
+	{34, f_kampyle_of_eudoxus_2d, 6},
 	{35, f_klein_bottle, 1},
 	{36, f_kummer_surface_v1, 1},
 	{37, f_kummer_surface_v2, 4},
 	{38, f_lemniscate_of_gerono, 1},
+	{39, f_lemniscate_of_gerono_2d, 6},
+	{40, f_mesh1, 5},
 	{41, f_mitre, 1},
 	{42, f_nodal_cubic, 1},
 	{43, f_odd, 1},
@@ -567,7 +808,9 @@ static const struct { int n; FnNative fn; int nparams; } table[] = {
 	{47, f_ph, 0},
 	{48, f_pillow, 1},
 	{49, f_piriform, 1},
+	{50, f_piriform_2d, 7},
 	{51, f_poly4, 5},
+	{52, f_polytubes, 6},
 	{53, f_quantum, 1},
 	{54, f_quartic_paraboloid, 1},
 	{55, f_quartic_saddle, 1},
@@ -580,6 +823,7 @@ static const struct { int n; FnNative fn; int nparams; } table[] = {
 	{64, f_spiral, 6},
 	{65, f_steiners_roman, 1},
 	{66, f_strophoid, 4},
+	{67, f_strophoid_2d, 7},
 	{68, f_superellipsoid, 2},
 	{69, f_th, 0},
 	{70, f_torus, 2},
@@ -587,6 +831,7 @@ static const struct { int n; FnNative fn; int nparams; } table[] = {
 	{72, f_torus_gumdrop, 1},
 	{73, f_umbrella, 1},
 	{74, f_witch_of_agnesi, 2},
+	{75, f_witch_of_agnesi_2d, 6},
 };
 
 FnNative fn_internal(int n, int *nparams)
