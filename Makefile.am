@@ -405,6 +405,7 @@ FRONT_TESTS = \
 	tests/parse/functions-pigment.diag \
 	tests/parse/splines.diag \
 	tests/parse/functions-internal-more.diag \
+	tests/parse/functions-loop-inline.diag \
 	tests/parse/functions.diag \
 	tests/parse/bad-component.diag \
 	tests/parse/camera-angle.diag \

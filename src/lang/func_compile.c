@@ -760,7 +760,14 @@ static void gen(Fc *c, const Node *n)
 		emit(c, FOP_STORE, s + 2, 0, 0);
 		int top = label(c);
 		int test = emit(c, FOP_LOOP, s, 0, 0);
+		/* the body's inlined calls take slots above this loop's three */
+		int saved = c->nslots;
+		if (c->nslots < s - c->nparams + 3)
+			c->nslots = s - c->nparams + 3;
+		if (c->nslots > c->maxslots)
+			c->maxslots = c->nslots;
 		gen(c, n->arg[2]);
+		c->nslots = saved;
 		emit(c, FOP_VAR, s + 2, 0, 0);
 		push(c, 1, n->loc);
 		emit(c, n->op, 0, 0, 0);
