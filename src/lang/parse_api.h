@@ -111,6 +111,8 @@ Object *parse_text(Parse *p, const PTok *kw);
  * source after its keyword `kw`; a light is added to the scene and NULL
  * returned. */
 Object *parse_object_item(Parse *p, const PTok *kw);
+/* Append o to a growing list of objects (*n of *cap used), in the parse arena. */
+void parse_push_object(Parse *p, Object ***list, int *n, int *cap, Object *o);
 /* Does this token begin an object item: an object keyword, or the
  * identifier of a declared object or light (which POV-Ray places when it
  * is written alone)? An unsupported keyword counts, to be named. */

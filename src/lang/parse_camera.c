@@ -85,7 +85,7 @@ static void parse_mesh_camera(Parse *p, const PTok *kw, MeshCamera *mc)
 	parse_optional_comma(p);
 	if (parse_at_float(p))
 		mc->max_dist = expr_float(p);
-	const Object **meshes = NULL;
+	Object **meshes = NULL;
 	int n = 0, cap = 0;
 	for (;;) {
 		const PTok *t = tok_peek(p);
@@ -95,14 +95,7 @@ static void parse_mesh_camera(Parse *p, const PTok *kw, MeshCamera *mc)
 		Object *o = parse_object_item(p, &mk);
 		if (!o || !object_is_mesh(o))
 			diag_error(mk.t.loc, "a mesh_camera needs a mesh (this is another object)");
-		if (n == cap) {
-			cap = cap ? 2 * cap : 4;
-			const Object **nm = arena_alloc(&p->scene->arena, sizeof *nm * (size_t)cap);
-			if (n)
-				memcpy(nm, meshes, sizeof *nm * (size_t)n);
-			meshes = nm;
-		}
-		meshes[n++] = o;
+		parse_push_object(p, &meshes, &n, &cap, o);
 	}
 	SrcLoc smooth_at = tok_peek(p)->t.loc;
 	mc->smooth = parse_take_kw(p, KW_SMOOTH);
@@ -114,7 +107,9 @@ static void parse_mesh_camera(Parse *p, const PTok *kw, MeshCamera *mc)
 	if (mc->method == 0 && mc->rays > n)
 		diag_error(kw->t.loc, "rays per pixel (%d) must be at most the number of meshes (%d) for distribution method 0",
 		           mc->rays, n);
-	mc->meshes = meshes;
+	/* the list lives on past the parse: the scene's arena keeps it */
+	mc->meshes = arena_alloc(&p->scene->arena, sizeof *mc->meshes * (size_t)n);
+	memcpy(mc->meshes, meshes, sizeof *mc->meshes * (size_t)n);
 	mc->nmeshes = n;
 	mc->total = arena_alloc(&p->scene->arena, sizeof *mc->total * (size_t)n);
 	int faces = 0;

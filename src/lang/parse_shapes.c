@@ -1080,6 +1080,19 @@ static ValKind declared_kind(const PTok *id)
 
 static Object *parse_object_body(Parse *p, const PTok *kw, PTok id);
 
+void parse_push_object(Parse *p, Object ***list, int *n, int *cap, Object *o)
+{
+	if (*n == *cap) {
+		/* the old list stays in the parse arena */
+		*cap = *cap ? *cap * 2 : 8;
+		Object **nl = arena_alloc(&p->arena, (size_t)*cap * sizeof *nl);
+		if (*n)
+			memcpy(nl, *list, (size_t)*n * sizeof *nl);
+		*list = nl;
+	}
+	(*list)[(*n)++] = o;
+}
+
 /* csg = ( "union" | "merge" | "intersection" | "difference" ) "{"
  *     ( OBJECT_IDENT object_modifiers | { object_item } object_modifiers ) "}" ; */
 /* Declared objects nest without any braces (`#declare O = union { object
@@ -1108,16 +1121,8 @@ static Object *parse_csg(Parse *p, const PTok *kw)
 		if (parse_starts_object(t) && !o) {
 			PTok ck = tok_next(p);
 			Object *c = parse_object_item(p, &ck);
-			if (c) {
-				if (n == cap) {
-					cap = cap ? cap * 2 : 8;
-					Object **nk = arena_alloc(&p->arena, (size_t)cap * sizeof *nk);
-					if (n)
-						memcpy(nk, kids, (size_t)n * sizeof *nk);
-					kids = nk;
-				}
-				kids[n++] = c;
-			}
+			if (c)
+				parse_push_object(p, &kids, &n, &cap, c);
 			continue;
 		}
 		if (!o) {
@@ -1178,16 +1183,8 @@ static Object *parse_light_group(Parse *p, const PTok *kw)
 			break;
 		PTok ck = tok_next(p);
 		Object *c = parse_object_item(p, &ck);
-		if (!c)
-			continue;
-		if (n == cap) {
-			cap = cap ? cap * 2 : 8;
-			Object **nk = arena_alloc(&p->arena, (size_t)cap * sizeof *nk);
-			if (n)
-				memcpy(nk, kids, (size_t)n * sizeof *nk);
-			kids = nk;
-		}
-		kids[n++] = c;
+		if (c)
+			parse_push_object(p, &kids, &n, &cap, c);
 	}
 	int deep = 0;
 	for (int i = 0; i < n; i++)
