@@ -26,7 +26,8 @@ GEOMETRY_SRC = \
 	src/geometry/bvh.c src/geometry/bvh.h \
 	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
 	src/geometry/isosurface.c src/geometry/text.c src/geometry/hfield.c \
-	src/geometry/spline.c src/geometry/spline.h
+	src/geometry/spline.c src/geometry/spline.h \
+	src/geometry/bicubic.c src/geometry/julia.c
 
 # appearance: pigments, normals, patterns and warps, POV-Ray's noise.
 APPEARANCE_SRC = \
@@ -143,6 +144,7 @@ TEST_EXTENSIONS += .err
 ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
+	tests/errors/bicubic-no-type.err tests/errors/bicubic-old-syntax.err tests/errors/bicubic-type2.err tests/errors/julia-quaternion-sin.err tests/errors/julia-slice-t-zero.err \
 	tests/errors/mesh2-face-range.err tests/errors/mesh2-texture-range.err tests/errors/mesh2-no-faces.err tests/errors/mesh2-no-vertices.err \
 	tests/errors/mesh2-uv-count.err tests/errors/mesh2-normals-missing.err tests/errors/mesh2-normal-index-range.err tests/errors/mesh2-two-textures.err tests/errors/mesh2-zero-normal.err \
 	tests/errors/quartic-too-few.err tests/errors/cubic-too-many.err tests/errors/poly-order-range.err \

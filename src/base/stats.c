@@ -20,6 +20,7 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 	[SHAPE_SUPERELLIPSOID] = "Superellipsoid", [SHAPE_OVUS] = "Ovus", [SHAPE_POLY] = "Quartic/Poly",
 	[SHAPE_BLOB] = "Blob", [SHAPE_TEXT] = "True Type Font",
 	[SHAPE_HFIELD] = "Height Field",
+	[SHAPE_BICUBIC] = "Bicubic Patch", [SHAPE_JULIA] = "Julia Fractal", [SHAPE_SPHERE_SWEEP] = "Sphere Sweep",
 };
 
 const char *const stats_effect_names[FX_COUNT_BITS] = {

@@ -235,6 +235,7 @@ typedef struct {
 	Vec3 p_local;                  /* hit point in obj's local space */
 	int part;                      /* shape-private: which face/cap/root */
 	double u;                      /* shape-private: a curve parameter of the hit */
+	Vec3 n;                        /* shape-private: a normal found with the crossing */
 } Isect;
 
 #define ISECT_MAX 64                   /* crossings one shape may report per ray */

@@ -93,6 +93,34 @@ int mesh_index_faces(Scene *s, const Object *o);
 void mesh_face_at(const Object *o, int i, MeshFaceView *f);
 Vec3 mesh_face_smooth_normal(const MeshFaceView *f, Vec3 p);
 
+/* bicubic_patch { type T flatness F u_steps U v_steps V [uv_vectors ...] P00 ... P33 }:
+ * cp[i][j] is the (4i+j)-th control point (i along u, j along v); st the
+ * uv of the corners (default (0,0) (1,0) (1,1) (0,1)). */
+typedef struct {
+	Vec3 cp[4][4];
+	int type, usteps, vsteps;
+	double flatness;
+	double st[4][2];
+} BicubicSpec;
+Object *bicubic_patch_new(Scene *s, const BicubicSpec *spec);
+
+/* julia_fractal { <c> [quaternion|hypercomplex] [sqr|cube|reciprocal|exp|...|pwr(a,b)]
+ * max_iteration N precision P slice <s>, d }: slice unit length with s.t != 0,
+ * precision the minimum march step (1/P), iter at most JULIA_MAX_ITER. */
+enum { JULIA_QUATERNION, JULIA_HYPERCOMPLEX };
+enum {
+	JULIA_EXP, JULIA_LN, JULIA_SIN, JULIA_ASIN, JULIA_COS, JULIA_ACOS, JULIA_TAN, JULIA_ATAN,
+	JULIA_SINH, JULIA_ASINH, JULIA_COSH, JULIA_ACOSH, JULIA_TANH, JULIA_ATANH, JULIA_PWR,
+	JULIA_SQR, JULIA_CUBE, JULIA_RECIPROCAL
+};
+#define JULIA_MAX_ITER 256
+typedef struct {
+	double c[4], slice[4], slice_d;
+	int iter, algebra, func;
+	double precision, expo[2];
+} JuliaSpec;
+Object *julia_new(Scene *s, const JuliaSpec *js);
+
 /* polygon { n, P1, ..., Pn }: sub-polygons are closed by repeating their
  * first point; the interior is even-odd over all of them. If the last point
  * does not close the last outline it is closed and *closed_it is set (POV-Ray

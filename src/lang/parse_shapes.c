@@ -865,6 +865,161 @@ static Object *parse_mesh2(Parse *p, const PTok *kw)
 	return o;
 }
 
+/* bicubic_patch = "bicubic_patch" "{" { "type" float | "flatness" float | "u_steps" float
+ *         | "v_steps" float | "accuracy" float }
+ *     [ "uv_vectors" vector [","] vector [","] vector [","] vector | float [ float ] float float ]
+ *     [","] vector { [","] vector } object_modifiers "}" ;
+ * Sixteen control points. The old form gives the type, a flatness for
+ * types 2 and 3, and the steps as bare numbers. */
+static Object *parse_bicubic_patch(Parse *p, const PTok *kw)
+{
+	BicubicSpec bs = {.type = -1, .st = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+	SrcLoc type_at = kw->t.loc;
+	for (;;) {
+		if (parse_at_float(p)) {
+			/* the old form, which POV-Ray also takes after keywords: bare
+			 * numbers, no commas between them */
+			type_at = tok_peek(p)->t.loc;
+			diag_warning(type_at, "bicubic_patch parameters should be given with keywords (type, flatness, u_steps, v_steps)");
+			bs.type = expr_to_int(expr_float(p));
+			bs.flatness = 0.1;
+			if (bs.type == 2 || bs.type == 3)
+				bs.flatness = expr_float(p);
+			bs.usteps = expr_to_int(expr_float(p));
+			bs.vsteps = expr_to_int(expr_float(p));
+			break;
+		}
+		if (parse_at_kw(p, KW_TYPE)) {
+			tok_next(p);
+			type_at = tok_peek(p)->t.loc;
+			bs.type = expr_to_int(expr_float(p));
+		} else if (parse_take_kw(p, KW_FLATNESS)) {
+			bs.flatness = expr_float(p);
+		} else if (parse_take_kw(p, KW_U_STEPS)) {
+			bs.usteps = expr_to_int(expr_float(p));
+		} else if (parse_take_kw(p, KW_V_STEPS)) {
+			bs.vsteps = expr_to_int(expr_float(p));
+		} else if (parse_take_kw(p, KW_ACCURACY)) {
+			expr_float(p);   /* POV-Ray reads it and uses it nowhere */
+		} else if (parse_take_kw(p, KW_UV_VECTORS)) {
+			for (int i = 0; i < 4; i++) {
+				if (i) parse_optional_comma(p);
+				expr_vector_n(p, bs.st[i], 2);
+			}
+			break;
+		} else {
+			break;
+		}
+	}
+	if (bs.type > 1) {
+		diag_warning(type_at, "bicubic_patch type %d is no longer supported: type 1 is used", bs.type);
+		bs.type = 1;
+	}
+	if (bs.type < 0)
+		diag_error(type_at, "a bicubic_patch needs `type 0` or `type 1`");
+	/* the split doubles the subpatches with each step: POV-Ray runs out of
+	 * memory long before this */
+	if (bs.usteps > 10 || bs.vsteps > 10)
+		diag_error(kw->t.loc, "bicubic_patch u_steps and v_steps above 10 are not supported (%d, %d)",
+		           bs.usteps, bs.vsteps);
+	parse_optional_comma(p);
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++) {
+			if (i || j) parse_optional_comma(p);
+			bs.cp[i][j] = expr_vector(p);
+		}
+	return bicubic_patch_new(p->scene, &bs);
+}
+
+/* julia_fractal = "julia_fractal" "{" vector4 { "max_iteration" float
+ *         | "slice" vector4 [","] float | "precision" float | "quaternion" | "hypercomplex"
+ *         | "sqr" | "cube" | "reciprocal" | "pwr" "(" float "," float ")" | julia_function }
+ *     object_modifiers "}" ;
+ * julia_function = "exp" | "ln" | "sin" | "asin" | "cos" | "acos" | "tan" | "atan"
+ *     | "sinh" | "asinh" | "cosh" | "acosh" | "tanh" | "atanh" ;
+ * The last algebra and function given count; quaternions take only sqr and cube. */
+static Object *parse_julia_fractal(Parse *p, const PTok *kw)
+{
+	static const int funcs[][2] = {
+		{KW_EXP, JULIA_EXP}, {KW_LN, JULIA_LN}, {KW_SIN, JULIA_SIN}, {KW_ASIN, JULIA_ASIN},
+		{KW_COS, JULIA_COS}, {KW_ACOS, JULIA_ACOS}, {KW_TAN, JULIA_TAN}, {KW_ATAN, JULIA_ATAN},
+		{KW_SINH, JULIA_SINH}, {KW_ASINH, JULIA_ASINH}, {KW_COSH, JULIA_COSH},
+		{KW_ACOSH, JULIA_ACOSH}, {KW_TANH, JULIA_TANH}, {KW_ATANH, JULIA_ATANH},
+		{KW_SQR, JULIA_SQR}, {KW_CUBE, JULIA_CUBE}, {KW_RECIPROCAL, JULIA_RECIPROCAL},
+	};
+	JuliaSpec js = {.slice = {0, 0, 0, 1}, .iter = 20, .precision = 1.0 / 20,
+	                .algebra = JULIA_QUATERNION, .func = JULIA_SQR};
+	expr_vector_n(p, js.c, 4);
+	SrcLoc func_at = kw->t.loc;
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind != TK_KEYWORD)
+			break;
+		int code = t->t.code;
+		SrcLoc at = t->t.loc;
+		if (code == KW_MAX_ITERATION) {
+			tok_next(p);
+			SrcLoc vat = tok_peek(p)->t.loc;
+			double v = floor(expr_float(p));
+			js.iter = v <= 0 ? 1 : v > JULIA_MAX_ITER ? JULIA_MAX_ITER + 1 : (int)v;
+			if (js.iter > JULIA_MAX_ITER)
+				diag_error(vat, "julia_fractal max_iteration above %d is not supported", JULIA_MAX_ITER);
+			continue;
+		}
+		if (code == KW_SLICE) {
+			tok_next(p);
+			expr_vector_n(p, js.slice, 4);
+			parse_optional_comma(p);
+			js.slice_d = expr_float(p);
+			double l2 = 0;
+			for (int i = 0; i < 4; i++) l2 += js.slice[i] * js.slice[i];
+			if (fabs(l2) < 1e-10)
+				diag_error(at, "the slice vector is zero");
+			if (fabs(js.slice[3]) < 1e-10)
+				diag_error(at, "the slice vector's t component is zero (the slice must cross the t axis)");
+			for (int i = 0; i < 4; i++) js.slice[i] /= sqrt(l2);
+			continue;
+		}
+		if (code == KW_PRECISION) {
+			tok_next(p);
+			double v = expr_float(p);
+			js.precision = 1.0 / (v < 1 ? 1 : v);
+			continue;
+		}
+		if (code == KW_QUATERNION || code == KW_HYPERCOMPLEX) {
+			tok_next(p);
+			js.algebra = code == KW_QUATERNION ? JULIA_QUATERNION : JULIA_HYPERCOMPLEX;
+			continue;
+		}
+		if (code == KW_PWR) {
+			tok_next(p);
+			func_at = at;
+			js.func = JULIA_PWR;
+			PTok open = parse_expect_punct(p, '(', "after pwr");
+			(void)open;
+			js.expo[0] = expr_float(p);
+			parse_expect_punct(p, ',', "between pwr's two exponents");
+			js.expo[1] = expr_float(p);
+			parse_expect_punct(p, ')', "after pwr's exponents");
+			continue;
+		}
+		bool found = false;
+		for (size_t i = 0; i < sizeof funcs / sizeof funcs[0]; i++)
+			if (funcs[i][0] == code) {
+				tok_next(p);
+				func_at = at;
+				js.func = funcs[i][1];
+				found = true;
+				break;
+			}
+		if (!found)
+			break;
+	}
+	if (js.algebra == JULIA_QUATERNION && js.func != JULIA_SQR && js.func != JULIA_CUBE)
+		diag_error(func_at, "a quaternion julia_fractal takes only sqr or cube (the other functions need hypercomplex)");
+	return julia_new(p->scene, &js);
+}
+
 /* spline_kind = "linear_spline" | "quadratic_spline" | "cubic_spline" | "bezier_spline" ; */
 static bool take_spline_kind(Parse *p, int *kind)
 {
@@ -1018,6 +1173,8 @@ static const ShapeParser shapes[] = {
 	{KW_QUADRIC, parse_quadric, NULL},
 	{KW_MESH, parse_mesh, hierarchy_modifier},
 	{KW_MESH2, parse_mesh2, hierarchy_modifier},
+	{KW_BICUBIC_PATCH, parse_bicubic_patch, NULL},
+	{KW_JULIA_FRACTAL, parse_julia_fractal, NULL},
 	{KW_ISOSURFACE, parse_isosurface, NULL},
 	{KW_PRISM, parse_prism, sturm_modifier},
 	{KW_LATHE, parse_lathe, sturm_modifier},
@@ -1034,8 +1191,9 @@ static const ShapeParser shapes[] = {
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
- *     smooth_triangle | polygon | quadric | mesh | mesh2 | isosurface | prism | lathe | sor |
- *     superellipsoid | ovus | poly | cubic | quartic | polynomial | blob | text | height_field ; */
+ *     smooth_triangle | polygon | quadric | mesh | mesh2 | bicubic_patch | julia_fractal | isosurface |
+ *     prism | lathe | sor | superellipsoid | ovus | poly | cubic | quartic | polynomial | blob | text |
+ *     height_field ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)
