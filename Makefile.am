@@ -319,14 +319,14 @@ STABILITY_TESTS = \
 	tests/stability/invariance.test tests/stability/finite.test \
 	tests/stability/vanish.test tests/stability/mirrors.test \
 	tests/stability/analytic.test tests/stability/poly_blob.test tests/stability/text.test \
-	tests/stability/hfield.test
+	tests/stability/hfield.test tests/stability/patch_fractal.test
 # The hard cases POV-Ray gets right are oracle scenes like any other.
 STABILITY_TESTS += \
 	tests/stability/grazing.pov tests/stability/touching.pov \
 	tests/stability/inside_mirror.pov tests/stability/light_in_glass.pov \
 	tests/stability/bubble.pov tests/stability/huge_ground.pov \
 	tests/stability/facing_mirrors.pov tests/stability/iso_inside.pov \
-	tests/stability/text_grazing.pov
+	tests/stability/text_grazing.pov tests/stability/patch_grazing.pov
 TESTS += $(STABILITY_TESTS)
 
 # The BVH against a brute-force loop (cmocka).

@@ -163,10 +163,12 @@ static void tri_setup(const Patch *pt, Tri *t, const Vec3 v[3], const double uu[
 	t->ok = false;
 	if (d <= BEZ_EPS * v3dot(b0, b0) * v3dot(b1, b1)) return;
 	n = v3scale(n, 1 / sqrt(d));
-	/* the dual basis: ib[i] . b[j] = (i == j); POV-Ray's MInvers3 refuses
-	 * a determinant below 1e-10 */
+	/* the dual basis: ib[i] . b[j] = (i == j). POV-Ray's MInvers3 also
+	 * refuses a determinant (twice the area) below an absolute 1e-10,
+	 * which drops every facet of a patch a few 1e-5 across; the relative
+	 * test above is kept alone, so a patch looks the same at any scale */
 	double det = v3dot(b0, v3cross(b1, n));
-	if (fabs(det) < 1e-10) return;
+	if (!(fabs(det) > 0)) return;
 	t->ib[0] = v3scale(v3cross(b1, n), 1 / det);
 	t->ib[1] = v3scale(v3cross(n, b0), 1 / det);
 	t->ib[2] = v3scale(v3cross(b0, b1), 1 / det);

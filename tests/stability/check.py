@@ -14,6 +14,8 @@
                         POV-Ray's rules predict: a*(1 + r + ... + r^(m-1))
   check.py poly_blob    the same for poly_blob.pov (the polynomial shapes and
                         a glass blob)
+  check.py patch_fractal  the same for patch_fractal.pov (mesh2, bicubic
+                        patches, julia fractals)
   check.py analytic     tiny_and_huge.pov, beyond POV-Ray's tolerances, matches
                         POV-Ray's picture of the same view at 1e5 times the size
   check.py doc FILE     run everything for snell and povray and write the
@@ -122,6 +124,11 @@ def poly_blob(renderer, tmp, rows):
     return invariance(renderer, tmp, rows, "poly_blob.pov", "poly_blob")
 
 
+def patch_fractal(renderer, tmp, rows):
+    """patch_fractal.pov (mesh2, bicubic_patch, julia_fractal) under the same placements."""
+    return invariance(renderer, tmp, rows, "patch_fractal.pov", "patch_fractal")
+
+
 def text(renderer, tmp, rows):
     """text.pov (thick, mirror and glass text) under the same placements."""
     return invariance(renderer, tmp, rows, "text.pov", "text")
@@ -216,8 +223,9 @@ def analytic(renderer, tmp, rows):
     return passed
 
 
-CHECKS = {"invariance": invariance, "poly_blob": poly_blob, "text": text, "analytic": analytic,
-          "finite": finite, "vanish": vanish, "mirrors": mirrors, "hfield": hfield}
+CHECKS = {"invariance": invariance, "poly_blob": poly_blob, "patch_fractal": patch_fractal,
+          "text": text, "analytic": analytic, "finite": finite, "vanish": vanish, "mirrors": mirrors,
+          "hfield": hfield}
 
 
 def main():
