@@ -68,7 +68,9 @@ typedef struct {
 	double on_plane;             /* distance (local units) that counts as on a face */
 } Walk;
 
-static void keep(Walk *w, double t, int part)
+/* g: the hit in grid space, on the triangle's plane by construction, so
+ * that a ray leaving it starts on that plane to within rounding. */
+static void keep(Walk *w, double t, int part, Vec3 g)
 {
 	if (!(t > w->lim && t < w->tcut && t >= w->tbox0 && t <= w->tbox1))
 		return;
@@ -89,7 +91,6 @@ static void keep(Walk *w, double t, int part)
 	h->t = t;
 	h->obj = w->o;
 	h->part = part;
-	Vec3 g = v3madd(w->o_g, w->d_g, t);
 	h->p_local = v3(g.x / (w->f->w - 1), g.y / 65536.0, g.z / (w->f->h - 1));
 	h->u = 0;
 	if (w->n == w->max) {
@@ -125,11 +126,15 @@ static void cell(Walk *w, int x, int z)
 		 * which on a smooth field can put it a hair behind the face */
 		if (fabs(t * dn) <= w->on_plane * v3len(normal_to_local(f, n)))
 			continue;
+
 		double s = o.x + t * d.x - x, u = o.z + t * d.z - z;
 		bool in = k == 0 ? s >= -HF_TOL && u >= -HF_TOL && s + u <= 1 + HF_TOL
 		                 : s <= 1 + HF_TOL && u <= 1 + HF_TOL && s + u >= 1 - HF_TOL;
-		if (in)
-			keep(w, t, (int)(((size_t)z * (f->w - 1) + x) * 2 + k));
+		if (!in)
+			continue;
+		double gy = k == 0 ? y1 + (y2 - y1) * s + (y3 - y1) * u
+		                   : y4 + (y3 - y4) * (1 - s) + (y2 - y4) * (1 - u);
+		keep(w, t, (int)(((size_t)z * (f->w - 1) + x) * 2 + k), v3(x + s, gy, z + u));
 	}
 }
 

@@ -166,6 +166,26 @@ static Object *mk_smooth(Scene *sc, double s, Vec3 c)
 	return smooth_triangle_new(sc, p, n, NULL);
 }
 
+/* A 9 x 7 height field with gentle slopes, a cliff and a flat corner, in
+ * its unit box (a shape without a size of its own). */
+static Object *mk_hfield_common(Scene *sc, bool smooth, double water)
+{
+	uint16_t y[9 * 7];
+	for (int z = 0; z < 7; z++)
+		for (int x = 0; x < 9; x++) {
+			double v = 0.5 + 0.3 * sin(x * 0.9) * cos(z * 1.1);
+			if (x >= 6 && z >= 4)
+				v = 0.95;            /* a cliff */
+			if (x < 2 && z < 2)
+				v = 0;               /* a flat floor */
+			y[z * 9 + x] = (uint16_t)(v * 65535);
+		}
+	return hfield_new(sc, 9, 7, y, water, smooth);
+}
+
+static Object *mk_hfield(Scene *sc, double s, Vec3 c) { (void)s; (void)c; return mk_hfield_common(sc, false, 0); }
+static Object *mk_hfield_smooth(Scene *sc, double s, Vec3 c) { (void)s; (void)c; return mk_hfield_common(sc, true, 0.3); }
+
 /* An icosahedron split twice, pushed out to a sphere: a closed mesh. */
 static Object *mk_mesh_common(Scene *sc, double s, Vec3 c, bool smooth)
 {
@@ -393,6 +413,9 @@ static const Case cases[] = {
 	{"quartic torus", mk_quartic_torus, IN_SOLID, true, false},
 	{"poly ellipsoid", mk_poly_sphere, IN_SOLID, true, false},
 	{"blob", mk_blob, IN_SOLID, true, false},
+	/* solid all the way below its box, so the inside sweep is skipped */
+	{"height_field", mk_hfield, IN_SKIP, true, true},
+	{"height_field smooth", mk_hfield_smooth, IN_SKIP, true, true},
 };
 
 /* ---- the property sweep ------------------------------------------------- */
