@@ -48,14 +48,14 @@ LANG_SRC = \
 	src/lang/parser.c src/lang/parse_shapes.c src/lang/parse_texture.c \
 	src/lang/parse_pattern.c src/lang/parse_image.c src/lang/parser.h \
 	src/lang/parse_camera.c src/lang/parse_atmosphere.c src/lang/fileio.c \
-	src/lang/parse_radiosity.c src/lang/parse_media.c
+	src/lang/parse_radiosity.c src/lang/parse_media.c src/lang/parse_photons.c
 
 # trace: lighting, the tracer, the camera, the pixel loop.
 TRACE_SRC = \
 	src/trace/shade.c src/trace/shade.h src/trace/trace.c src/trace/trace.h \
 	src/trace/camera.c src/trace/camera.h src/trace/atmosphere.c src/trace/atmosphere.h \
 	src/trace/focal.c src/trace/focal.h src/trace/radiosity.c src/trace/radiosity.h \
-	src/trace/media.c src/trace/media.h
+	src/trace/media.c src/trace/media.h src/trace/photons.c src/trace/photons.h
 
 # io: options and INI files, image files, the output file.
 IO_SRC = \

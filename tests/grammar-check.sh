@@ -12,7 +12,7 @@ set -u
 top=${srcdir:-.}
 ebnf=$top/grammar/pov.ebnf
 kw=$top/src/lang/keywords.c
-front="$top/src/lang/parser.c $top/src/lang/parse_shapes.c $top/src/lang/parse_texture.c $top/src/lang/parse_pattern.c $top/src/lang/parse_image.c $top/src/lang/expr.c $top/src/lang/directive.c $top/src/lang/func_compile.c $top/src/lang/parse_iso.c $top/src/lang/parse_text.c $top/src/lang/parse_camera.c $top/src/lang/parse_atmosphere.c $top/src/lang/fileio.c $top/src/lang/parse_radiosity.c $top/src/lang/parse_media.c $top/src/lang/parse_spline.c"
+front="$top/src/lang/parser.c $top/src/lang/parse_shapes.c $top/src/lang/parse_texture.c $top/src/lang/parse_pattern.c $top/src/lang/parse_image.c $top/src/lang/expr.c $top/src/lang/directive.c $top/src/lang/func_compile.c $top/src/lang/parse_iso.c $top/src/lang/parse_text.c $top/src/lang/parse_camera.c $top/src/lang/parse_atmosphere.c $top/src/lang/fileio.c $top/src/lang/parse_radiosity.c $top/src/lang/parse_media.c $top/src/lang/parse_spline.c $top/src/lang/parse_photons.c"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/snell-grammar.XXXXXX") || exit 99
 trap 'rm -rf "$tmp"' EXIT
 fail=0

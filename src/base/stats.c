@@ -27,7 +27,7 @@ const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"shadows", "reflection", "refraction", "fresnel", "fade", "area_lights",
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
 	"normals", "radiosity", "media", "motion_blur", "projected_through", "rainbow",
-	"area_illumination",
+	"area_illumination", "photons",
 };
 
 void stats_add(Stats *into, const Stats *from)
@@ -62,6 +62,9 @@ void stats_add(Stats *into, const Stats *from)
 	into->projected_tests += from->projected_tests;
 	into->rainbow_rays += from->rainbow_rays;
 	into->area_lit_samples += from->area_lit_samples;
+	into->photons_shot += from->photons_shot;
+	into->photons_stored += from->photons_stored;
+	into->photon_gathers += from->photon_gathers;
 }
 
 static void rule(FILE *out)
@@ -116,6 +119,11 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		fprintf(out, "Radiosity Samples:  %15.0f   Cached:          %15.0f\n",
 		        (double)st->rad_gathered, (double)st->rad_stored);
 		fprintf(out, "Radiosity Rays:     %15.0f\n", (double)st->rad_rays);
+	}
+	if (st->photons_shot) {
+		fprintf(out, "Photons Shot:       %15.0f   Stored:          %15.0f\n",
+		        (double)st->photons_shot, (double)st->photons_stored);
+		fprintf(out, "Photon Gathers:     %15.0f\n", (double)st->photon_gathers);
 	}
 	if (st->subframes)
 		fprintf(out, "Motion blur subframes: %12.0f\n", (double)st->subframes);
@@ -183,6 +191,9 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"projected_tests\": %llu,\n", (unsigned long long)st->projected_tests);
 	fprintf(f, "  \"rainbow_rays\": %llu,\n", (unsigned long long)st->rainbow_rays);
 	fprintf(f, "  \"area_lit_samples\": %llu,\n", (unsigned long long)st->area_lit_samples);
+	fprintf(f, "  \"photons_shot\": %llu,\n", (unsigned long long)st->photons_shot);
+	fprintf(f, "  \"photons_stored\": %llu,\n", (unsigned long long)st->photons_stored);
+	fprintf(f, "  \"photon_gathers\": %llu,\n", (unsigned long long)st->photon_gathers);
 	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
 	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
 	fprintf(f, "  \"effects\": [");

@@ -30,8 +30,8 @@ enum {
 	FX_FOG = 1 << 8, FX_SKY_SPHERE = 1 << 9, FX_FOCAL_BLUR = 1 << 10,
 	FX_NORMALS = 1 << 11, FX_RADIOSITY = 1 << 12, FX_MEDIA = 1 << 13,
 	FX_MOTION_BLUR = 1 << 14, FX_PROJECTED_THROUGH = 1 << 15, FX_RAINBOW = 1 << 16,
-	FX_AREA_ILLUMINATION = 1 << 17,
-	FX_COUNT_BITS = 18
+	FX_AREA_ILLUMINATION = 1 << 17, FX_PHOTONS = 1 << 18,
+	FX_COUNT_BITS = 19
 };
 extern const char *const stats_effect_names[FX_COUNT_BITS];
 
@@ -57,6 +57,8 @@ typedef struct Stats {
 	uint64_t projected_tests;      /* shadow rays tested against a projected_through object */
 	uint64_t rainbow_rays;         /* rays a rainbow coloured */
 	uint64_t area_lit_samples;     /* area_illumination: area-light samples shaded one by one */
+	/* photons (trace/photons.c): shot, stored in the map, gathers made */
+	uint64_t photons_shot, photons_stored, photon_gathers;
 } Stats;
 
 void stats_add(Stats *into, const Stats *from);

@@ -309,6 +309,10 @@ typedef struct Object {
 	 * group_id numbers it when placed (Light.group) */
 	bool light_group, global_lights;
 	int group_id;
+	/* photons { }: PH_* flags as written on this object (inherited ones
+	 * are resolved by the tracer) and the target's spacing multiplier */
+	unsigned char ph_flags;
+	float ph_density;
 	/* CSG */
 	CsgKind csg;
 	struct Object **children;
@@ -359,7 +363,17 @@ typedef struct Light {
 	int group;
 	bool media_interaction;        /* lights scattering media: default on */
 	bool media_attenuation;        /* media and fog dim its shadow rays: off */
+	unsigned char ph_flags;        /* photons { }: PH_RFR_* and PH_RFL_* */
+	bool ph_area_light;            /* photons { area_light } */
 } Light;
+
+/* photons { } flags of objects and lights (POV-Ray's PH_*_FLAG): refraction
+ * and reflection each have an explicit on and off, unset meaning "as the
+ * light (or object) says". */
+enum {
+	PH_TARGET = 1, PH_PASSTHRU = 2, PH_IGNORE = 4,    /* ignore: collect off */
+	PH_RFR_ON = 8, PH_RFR_OFF = 16, PH_RFL_ON = 32, PH_RFL_OFF = 64,
+};
 
 typedef enum {
 	CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC, CAM_FISHEYE, CAM_ULTRA_WIDE_ANGLE, CAM_OMNIMAX,
@@ -472,6 +486,22 @@ typedef struct RadiositySettings {
 	double pretrace_end;           /* 0.04 */
 } RadiositySettings;
 
+/* global_settings { photons { } } (POV-Ray 3.7's ScenePhotonSettings as
+ * its parser fills it; -1 for max_trace_level and adc_bailout: the scene's). */
+typedef struct PhotonSettings {
+	bool enabled;
+	double spacing;                /* 1 */
+	int count;                     /* 0: spacing is used */
+	int gather_min, gather_max;    /* 20, 100 */
+	double jitter;                 /* 0.4 */
+	int max_trace_level;           /* -1 */
+	double adc_bailout;            /* -1 */
+	double autostop;               /* 0.5 */
+	double expand_tolerance;       /* 0.2 */
+	int expand_min;                /* 35 */
+	double radius, radius_mult;    /* -1 (estimated), 1 */
+} PhotonSettings;
+
 typedef struct Settings {
 	int max_trace_level;           /* default 5 */
 	double adc_bailout;            /* default 1/255 */
@@ -485,6 +515,7 @@ typedef struct Settings {
 	int noise_generator;           /* default 2 */
 	int number_of_waves;           /* default 10 */
 	RadiositySettings radiosity;
+	PhotonSettings photons;
 } Settings;
 
 typedef struct Scene {

@@ -134,6 +134,11 @@ void parse_set_sky_sphere(Parse *p, const SkySphere *s, SrcLoc at);
 void parse_radiosity(Parse *p, const PTok *kw);
 void parse_object_radiosity(Parse *p, Object *o, const PTok *kw);
 void parse_radiosity_finish(Parse *p, SrcLoc at);
+/* photons (parse_photons.c): the global_settings block, an object's and a
+ * light's, each after its keyword. */
+void parse_photons(Parse *p, const PTok *kw);
+void parse_object_photons(Parse *p, Object *o, const PTok *kw);
+void parse_light_photons(Parse *p, Light *l, const PTok *kw);
 /* light_source (parser.c), after its keyword; the caller adds it. */
 Light *parse_light_source(Parse *p, const PTok *kw);
 

@@ -195,6 +195,11 @@ bool parse_object_modifier(Parse *p, Object *o)
 		parse_object_radiosity(p, o, &kw);
 		return true;
 	}
+	case KW_PHOTONS: {
+		PTok kw = tok_next(p);
+		parse_object_photons(p, o, &kw);
+		return true;
+	}
 	case KW_DOUBLE_ILLUMINATE: tok_next(p); o->double_illuminate = parse_flag_value(p); return true;
 	case KW_HOLLOW: tok_next(p); o->hollow = parse_flag_value(p); return true;
 	case KW_INVERSE: tok_next(p); o->inverse = !o->inverse; return true;

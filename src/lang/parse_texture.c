@@ -153,6 +153,9 @@ Finish *parse_finish(Parse *p, const Finish *base)
 			break;
 		}
 		case KW_CONSERVE_ENERGY: f->conserve_energy = parse_flag_value(p); break;
+		case KW_REFRACTION:
+			/* the pre-3.1 finish item (photons blocks take the keyword) */
+			diag_error(k.t.loc, "`refraction` in a finish is not supported yet");
 		default:
 			parse_block_error(p, &kw, &k);
 		}

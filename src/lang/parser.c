@@ -446,6 +446,7 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		case KW_MEDIA_INTERACTION: l->media_interaction = parse_flag_value(p); break;
 		case KW_MEDIA_ATTENUATION: l->media_attenuation = parse_flag_value(p); break;
 		case KW_PROJECTED_THROUGH: parse_projected_through(p, l, &k); break;
+		case KW_PHOTONS: parse_light_photons(p, l, &k); break;
 		case KW_LOOKS_LIKE: {
 			if (l->looks_like)
 				diag_error(k.t.loc, "only one looks_like is allowed in a light_source");
@@ -579,6 +580,9 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 			break;
 		case KW_RADIOSITY:
 			parse_radiosity(p, &k);
+			break;
+		case KW_PHOTONS:
+			parse_photons(p, &k);
 			break;
 		default:
 			parse_block_error(p, kw, &k);

@@ -1,0 +1,603 @@
+/* photons.c: the photon map of POV-Ray 3.7 (lighting/photons.cpp and the
+ * shooting tasks), written from its behaviour.
+ *
+ * What must match POV-Ray to the photon, and why: the picture is a sum over
+ * the photons near each point divided by the area they were found in, so a
+ * map of other photons is noise against POV-Ray's. The shooting grid (rings
+ * of constant angle around the direction to the target's bounding sphere,
+ * each started at a random phase), the random table it reads (32768
+ * doubles from a default-seeded Mersenne Twister, as Boost makes them), the
+ * colour rounding to RGBE and the direction to two bytes are therefore
+ * POV-Ray's. So is the kd-tree: its median split by partial quicksort
+ * decides the order of the photon array, and POV-Ray estimates the gather
+ * radius from photons picked by the C library's rand() out of that array
+ * (glibc's generator, reproduced here, unseeded). The gather's bounded
+ * heap is POV-Ray's too, including that the first photon beyond a full
+ * heap evicts the heap's top before the search radius shrinks.
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include "trace/photons.h"
+
+#define EPSILON 1e-10
+#define RAND_COUNT 32768
+#define PH_PI 3.14159265358979323846
+
+/* ---- random numbers ----------------------------------------------------- */
+
+/* POV-Ray's RandomDoubleSequence(0, 1, 32768): mt19937 with its default
+ * seed, each draw divided by 2^32. */
+static double rand_table[RAND_COUNT];
+static bool rand_ready;
+
+static void make_rand_table(void)
+{
+	if (rand_ready)
+		return;
+	uint32_t mt[624];
+	mt[0] = 5489u;
+	for (int i = 1; i < 624; i++)
+		mt[i] = 1812433253u * (mt[i - 1] ^ (mt[i - 1] >> 30)) + (uint32_t)i;
+	int k = 624;
+	for (int n = 0; n < RAND_COUNT; n++) {
+		if (k >= 624) {
+			for (int i = 0; i < 624; i++) {
+				uint32_t y = (mt[i] & 0x80000000u) | (mt[(i + 1) % 624] & 0x7fffffffu);
+				mt[i] = mt[(i + 397) % 624] ^ (y >> 1) ^ ((y & 1u) ? 0x9908b0dfu : 0u);
+			}
+			k = 0;
+		}
+		uint32_t y = mt[k++];
+		y ^= y >> 11;
+		y ^= (y << 7) & 0x9d2c5680u;
+		y ^= (y << 15) & 0xefc60000u;
+		y ^= y >> 18;
+		rand_table[n] = (double)y / 4294967296.0;
+	}
+	rand_ready = true;
+}
+
+/* The generator's next value: it steps before it reads. */
+static double next_rand(PhotonRand *r)
+{
+	r->index = (r->index + 1) % RAND_COUNT;
+	return rand_table[r->index];
+}
+
+/* glibc's rand() from its default seed (the additive feedback generator of
+ * random_r's TYPE_3). */
+typedef struct {
+	int32_t r[34];
+	int i;
+} CRand;
+
+static void crand_init(CRand *c)
+{
+	c->r[0] = 1;
+	for (int i = 1; i < 31; i++) {
+		int64_t v = (16807LL * c->r[i - 1]) % 2147483647;
+		if (v < 0)
+			v += 2147483647;
+		c->r[i] = (int32_t)v;
+	}
+	for (int i = 31; i < 34; i++)
+		c->r[i] = c->r[i - 31];
+	c->i = 34;
+	/* the first 310 outputs are discarded */
+	for (int n = 34; n < 344; n++) {
+		uint32_t v = (uint32_t)c->r[(n - 31) % 34] + (uint32_t)c->r[(n - 3) % 34];
+		c->r[n % 34] = (int32_t)v;
+	}
+	c->i = 344;
+}
+
+static int crand_next(CRand *c)
+{
+	int n = c->i++;
+	uint32_t v = (uint32_t)c->r[(n - 31) % 34] + (uint32_t)c->r[(n - 3) % 34];
+	c->r[n % 34] = (int32_t)v;
+	return (int)(v >> 1);
+}
+
+/* ---- shooting ----------------------------------------------------------- */
+
+/* v turned by angle a about the unit axis k (POV-Ray's axis rotation). */
+static Vec3 rotate_about(Vec3 v, Vec3 k, double a)
+{
+	double c = cos(a), s = sin(a);
+	double m00 = k.x * k.x + c * (1 - k.x * k.x), m01 = k.x * k.y * (1 - c) + k.z * s,
+	       m02 = k.x * k.z * (1 - c) - k.y * s;
+	double m10 = k.x * k.y * (1 - c) - k.z * s, m11 = k.y * k.y + c * (1 - k.y * k.y),
+	       m12 = k.y * k.z * (1 - c) + k.x * s;
+	double m20 = k.x * k.z * (1 - c) + k.y * s, m21 = k.y * k.z * (1 - c) - k.x * s,
+	       m22 = k.z * k.z + c * (1 - k.z * k.z);
+	return v3(v.x * m00 + v.y * m10 + v.z * m20, v.x * m01 + v.y * m11 + v.z * m21,
+	          v.x * m02 + v.y * m12 + v.z * m22);
+}
+
+/* The frame toward the target's bounding sphere seen from `from`. */
+typedef struct {
+	Vec3 ctr, toctr, up, left;
+	double rad, dist;
+} Aim;
+
+static void aim_frame(Aim *a, Vec3 from, bool parallel, Vec3 ldir)
+{
+	Vec3 t = v3sub(a->ctr, from);
+	a->dist = v3len(t);
+	a->toctr = v3norm(t);
+	a->up = fabs(fabs(a->toctr.z) - 1) < 0.1 ? v3(0, 1, 0) : v3(0, 0, 1);
+	a->left = v3norm(v3cross(parallel ? ldir : a->toctr, a->up));
+}
+
+static double spot_attenuation(const Light *l, Vec3 dir)
+{
+	if (!l->spotlight)
+		return 1;
+	Vec3 s = v3norm(v3sub(l->point_at, l->location));
+	double c = v3dot(dir, s);
+	if (c <= 0)
+		return 0;
+	double att = pow(c, l->tightness);
+	if (l->radius_cos > 0 && c < l->radius_cos) {
+		/* POV-Ray's cubic_spline(falloff, radius, c) */
+		if (c < l->falloff_cos)
+			return 0;
+		double q = (c - l->falloff_cos) / (l->radius_cos - l->falloff_cos);
+		att *= (3 - 2 * q) * q * q;
+	}
+	return att;
+}
+
+void photon_shoot(const PhotonSettings *ps, const Light *l, Vec3 lo, Vec3 hi, double density,
+                  PhotonRand *rnd, PhotonRayFn fn, void *ctx, Stats *st)
+{
+	make_rand_table();
+	Aim aim;
+	aim.ctr = v3scale(v3add(lo, hi), 0.5);
+	aim.rad = v3len(v3sub(aim.ctr, lo));
+	Vec3 ldir = v3norm(v3sub(l->point_at, l->location));
+	aim_frame(&aim, l->location, l->parallel, ldir);
+	bool area = l->ph_area_light && l->n1 > 0 && (l->n1 > 1 || l->n2 > 1);
+	double spread = density * ps->spacing;
+	if (!l->parallel)
+		spread /= aim.dist;
+	if (area)
+		spread *= sqrt((double)l->n1 * l->n2);
+	double dtheta = l->parallel ? spread : atan(spread);
+	if (!(spread > 0))
+		return;
+	/* (POV-Ray's loop aims from a fresh frame each ring, so a light
+	 * inside the bounding sphere changes only the range of angles) */
+	double maxtheta;
+	if (l->parallel)
+		maxtheta = aim.rad;
+	else if (aim.dist >= aim.rad)
+		maxtheta = asin(aim.rad / aim.dist);
+	else
+		maxtheta = PH_PI;
+	int nx = 1, ny = 1;
+	if (area && !l->parallel) {
+		nx = l->n1 > 0 ? l->n1 : 1;
+		ny = l->n2 > 0 ? l->n2 : 1;
+	}
+	bool hit_once = false;
+	for (double theta = 0; theta < maxtheta; theta += dtheta) {
+		bool hit = false;
+		double dphi = theta < EPSILON ? 2 * PH_PI
+		            : l->parallel ? dtheta / theta : dtheta / sin(theta);
+		Aim a = aim;
+		double minphi = -PH_PI + dphi * next_rand(rnd) * 0.5;
+		double maxphi = PH_PI - dphi / 2 + (minphi + PH_PI);
+		for (double phi = minphi; phi < maxphi; phi += dphi) {
+			double jphi = phi + dphi * (next_rand(rnd) - 0.5) * ps->jitter;
+			double jtheta = theta + dtheta * (next_rand(rnd) - 0.5) * ps->jitter;
+			for (int ax = 0; ax < nx; ax++) {
+				for (int ay = 0; ay < ny; ay++) {
+					Vec3 o = l->location, d;
+					if (nx * ny > 1) {
+						Vec3 s1 = nx > 1 ? v3scale(l->axis1, ax / (double)(nx - 1) - 0.5) : v3(0, 0, 0);
+						Vec3 s2 = ny > 1 ? v3scale(l->axis2, ay / (double)(ny - 1) - 0.5) : v3(0, 0, 0);
+						o = v3add(o, v3add(s1, s2));
+						aim_frame(&a, o, false, ldir);
+						if (fabs(a.dist) < EPSILON) {
+							a.up = v3(1, 0, 0);
+							a.left = v3(0, 1, 0);
+							a.toctr = v3(0, 0, 1);
+						}
+					}
+					if (l->parallel) {
+						d = ldir;
+						double k = v3dot(d, a.toctr);
+						o = v3add(a.ctr, v3scale(d, -k * a.dist));
+						Vec3 v = rotate_about(v3scale(a.left, jtheta), ldir, jphi);
+						o = v3add(o, v);
+					} else {
+						double s = sin(jtheta), c = cos(jtheta);
+						Vec3 v = v3add(v3scale(a.left, -s), v3scale(a.toctr, c));
+						d = rotate_about(v, a.toctr, jphi);
+					}
+					double att = spot_attenuation(l, d) / (nx * ny);
+					st->photons_shot++;
+					if (att < 0.00001)
+						continue;
+					if (fn(ctx, o, d, rgb_scale(l->colour, att), spread))
+						hit = true;
+				}
+			}
+		}
+		if (hit)
+			hit_once = true;
+		if (hit_once && !hit && theta > ps->autostop * maxtheta)
+			break;
+	}
+}
+
+/* ---- storing ------------------------------------------------------------ */
+
+static void to_rgbe(unsigned char e[4], RGB c)
+{
+	float r = (float)c.r, g = (float)c.g, b = (float)c.b;
+	float v = r;
+	if (g > v)
+		v = g;
+	if (b > v)
+		v = b;
+	if (v < 1e-32f) {
+		e[0] = e[1] = e[2] = e[3] = 0;
+		return;
+	}
+	int ex;
+	v = (float)(frexp(v, &ex) * 256.0 / v);
+	e[0] = (unsigned char)(r * v);
+	e[1] = (unsigned char)(g * v);
+	e[2] = (unsigned char)(b * v);
+	e[3] = (unsigned char)(ex + 250);
+}
+
+RGB photon_colour(const Photon *ph)
+{
+	if (!ph->rgbe[3])
+		return rgb(0, 0, 0);
+	float f = (float)ldexp(1.0, ph->rgbe[3] - (250 + 8));
+	return rgb(ph->rgbe[0] * f, ph->rgbe[1] * f, ph->rgbe[2] * f);
+}
+
+/* sin and cos of k*pi/127, k = -127..127, as POV-Ray tabulates them */
+static double sin_tab[255], cos_tab[255];
+static bool tab_ready;
+
+static void make_tabs(void)
+{
+	if (tab_ready)
+		return;
+	for (int i = 0; i < 255; i++) {
+		double t = (double)(i - 127) * PH_PI / 127.0;
+		sin_tab[i] = sin(t);
+		cos_tab[i] = cos(t);
+	}
+	tab_ready = true;
+}
+
+Vec3 photon_direction(const Photon *ph)
+{
+	int t = ph->theta + 127, p = ph->phi + 127;
+	double cx = cos_tab[t];
+	return v3(cx * cos_tab[p], sin_tab[t], cx * sin_tab[p]);
+}
+
+void photon_store(PhotonMap *m, Vec3 p, Vec3 from, RGB col)
+{
+	if (m->n == m->cap) {
+		int cap = m->cap ? 2 * m->cap : 16384;
+		Photon *np = realloc(m->ph, (size_t)cap * sizeof *np);
+		if (!np) {
+			m->failed = true;
+			return;
+		}
+		m->ph = np;
+		m->cap = cap;
+	}
+	Photon *ph = &m->ph[m->n++];
+	to_rgbe(ph->rgbe, col);
+	ph->loc[0] = (float)p.x;
+	ph->loc[1] = (float)p.y;
+	ph->loc[2] = (float)p.z;
+	ph->axis = 0;
+	Vec3 d = v3norm(v3sub(from, p));
+	double dl = sqrt(d.x * d.x + d.z * d.z);
+	double phi = acos(d.x / dl);
+	if (d.z < 0)
+		phi = -phi;
+	if (phi != phi)
+		phi = 0;        /* straight up or down (x86 turns NaN into 0 here) */
+	double theta = acos(dl);
+	if (d.y < 0)
+		theta = -theta;
+	ph->theta = (signed char)(theta * 127.0 / PH_PI);
+	ph->phi = (signed char)(phi * 127.0 / PH_PI);
+}
+
+/* ---- the kd-tree ---------------------------------------------------------- */
+
+static void swap_ph(Photon *a, int i, int j)
+{
+	Photon t = a[i];
+	a[i] = a[j];
+	a[j] = t;
+}
+
+/* Partial quicksort on axis d that leaves the median at mid: a
+ * median-of-three pivot moved to `left`, then only the side holding mid
+ * is sorted further (POV-Ray's halfSortRec, step for step, because the
+ * array order it leaves decides which photons the radius estimate picks). */
+static void half_sort(Photon *a, int left, int right, int d, int mid)
+{
+	while (left < right) {
+		swap_ph(a, (left + right) >> 1, left + 1);
+		if (a[left + 1].loc[d] > a[right].loc[d])
+			swap_ph(a, left + 1, right);
+		if (a[left].loc[d] > a[right].loc[d])
+			swap_ph(a, left, right);
+		if (a[left + 1].loc[d] > a[left].loc[d])
+			swap_ph(a, left + 1, left);
+		int j = left + 1, k = right;
+		float pivot;
+		while (j <= k) {
+			pivot = a[left].loc[d];
+			for (j++; j <= right && a[j].loc[d] < pivot; j++) {
+			}
+			for (k--; k >= left && a[k].loc[d] > pivot; k--) {
+			}
+			if (j < k)
+				swap_ph(a, j, k);
+		}
+		swap_ph(a, left, k);
+		if (k - left > 0 && mid >= left && mid < k)
+			right = k - 1;
+		else if (right - k > 0 && mid > k && mid <= right)
+			left = k + 1;
+		else
+			break;
+	}
+}
+
+static void subdivide(Photon *a, int start, int end)
+{
+	while (start <= end) {
+		if (start == end) {
+			a[start].axis = 0;
+			return;
+		}
+		float lo[3] = {1e10f, 1e10f, 1e10f}, hi[3] = {-1e10f, -1e10f, -1e10f};
+		for (int i = start; i <= end; i++)
+			for (int j = 0; j < 3; j++) {
+				if (a[i].loc[j] < lo[j])
+					lo[j] = a[i].loc[j];
+				if (a[i].loc[j] > hi[j])
+					hi[j] = a[i].loc[j];
+			}
+		int d = 0;
+		if (hi[1] - lo[1] > hi[d] - lo[d])
+			d = 1;
+		if (hi[2] - lo[2] > hi[d] - lo[d])
+			d = 2;
+		int mid = (start + end) >> 1;
+		if (end - start >= 2)
+			half_sort(a, start, end, d, mid);
+		a[mid].axis = (unsigned char)d;
+		subdivide(a, start, mid - 1);
+		start = mid + 1;
+	}
+}
+
+/* ---- gathering ------------------------------------------------------------ */
+
+typedef struct {
+	const PhotonMap *m;
+	double pt[3];
+	Vec3 norm;
+	bool flatten;
+	double dmax, sqrt_dmax;
+	int target, n;
+	const Photon **list;
+	double *dist;
+} Gather;
+
+/* the bounded max-heap of POV-Ray's gather */
+static void heap_insert(Gather *g, const Photon *ph, double d)
+{
+	unsigned k = (unsigned)++g->n;
+	while (k > 1) {
+		unsigned h = k / 2;
+		if (d < g->dist[h - 1])
+			break;
+		g->dist[k - 1] = g->dist[h - 1];
+		g->list[k - 1] = g->list[h - 1];
+		k = h;
+	}
+	g->dist[k - 1] = d;
+	g->list[k - 1] = ph;
+}
+
+static void heap_replace_top(Gather *g, const Photon *ph, double d)
+{
+	int k = 1, k2 = 2;
+	for (; k2 < g->n; k = k2, k2 += k) {
+		double a = g->dist[k2 - 1], b = g->dist[k2];
+		if (b > a) {
+			a = b;
+			k2++;
+		}
+		if (!(a > d))
+			break;
+		g->dist[k - 1] = a;
+		g->list[k - 1] = g->list[k2 - 1];
+	}
+	if (k2 == g->n && g->dist[k2 - 1] > d) {
+		g->dist[k - 1] = g->dist[k2 - 1];
+		g->list[k - 1] = g->list[k2 - 1];
+		k = k2;
+	}
+	g->dist[k - 1] = d;
+	g->list[k - 1] = ph;
+	g->dmax = g->dist[0];
+}
+
+static void gather_rec(Gather *g, int start, int end)
+{
+	int mid = (start + end) >> 1;
+	const Photon *ph = &g->m->ph[mid];
+	int axis = ph->axis;
+	double v[3] = {ph->loc[0] - g->pt[0], ph->loc[1] - g->pt[1], ph->loc[2] - g->pt[2]};
+	double sq[3] = {v[0] * v[0], v[1] * v[1], v[2] * v[2]};
+	if (!(sq[axis] > g->dmax)) {
+		double d = sq[0] + sq[1] + sq[2];
+		if (g->flatten) {
+			/* an ellipsoid flattened along the normal: no bleeding
+			 * round sharp corners */
+			double f = fabs(g->norm.x * v[0] + g->norm.y * v[1] + g->norm.z * v[2]);
+			d += f * d * 16;
+		}
+		if (d < g->dmax) {
+			if (g->n + 1 > g->target) {
+				heap_replace_top(g, ph, d);
+				g->sqrt_dmax = sqrt(g->dmax);
+			} else {
+				heap_insert(g, ph, d);
+			}
+		}
+	}
+	double at = g->pt[axis], split = ph->loc[axis];
+	if (at - split < 0) {
+		if (at - g->sqrt_dmax < split && mid - 1 >= start)
+			gather_rec(g, start, mid - 1);
+		if (at + g->sqrt_dmax > split && end >= mid + 1)
+			gather_rec(g, mid + 1, end);
+	} else {
+		if (at + g->sqrt_dmax > split && end >= mid + 1)
+			gather_rec(g, mid + 1, end);
+		if (at - g->sqrt_dmax < split && mid - 1 >= start)
+			gather_rec(g, start, mid - 1);
+	}
+}
+
+static int gather_once(Gather *g, double size, double *r)
+{
+	g->n = 0;
+	g->dmax = size * size;
+	g->sqrt_dmax = size;
+	if (g->m->n > 0)
+		gather_rec(g, 0, g->m->n - 1);
+	*r = g->sqrt_dmax;
+	return g->n;
+}
+
+int photon_gather(const PhotonMap *m, const PhotonSettings *ps, Vec3 p, Vec3 N,
+                  const Photon **out, double *radius)
+{
+	int max = ps->gather_max;
+	const Photon *spare[max];
+	double dist[max], dist2[max];
+	Gather g = {m, {p.x, p.y, p.z}, N, true, 0, 0, max, 0, out, dist};
+	double size = m->min_rad, r;
+	int n = gather_once(&g, size, &r);
+	double prev = n / (r * r);
+	if (prev == 0)
+		prev = 1e-16;
+	for (int step = 1; n < ps->gather_min && step < m->steps; step++) {
+		size += m->rad_step;
+		Gather g2 = g;
+		g2.list = spare;
+		g2.dist = dist2;
+		double r2;
+		int n2 = gather_once(&g2, size, &r2);
+		double dens = n2 / (r2 * r2);
+		if ((dens - prev) / prev < ps->expand_tolerance || (n2 < ps->expand_min && n2 > 0)) {
+			prev = dens == 0 ? 1e-16 : dens;
+			r = r2;
+			n = n2;
+			memcpy(out, spare, (size_t)n * sizeof *out);
+		} else {
+			break;
+		}
+	}
+	*radius = r;
+	return n;
+}
+
+/* POV-Ray's setGatherOptions: without a given radius, the radius that
+ * would hold gather_max photons at the mean density of photons picked at
+ * random, widened where many of them sit in sparse regions. */
+static void choose_radius(PhotonMap *m, const PhotonSettings *ps)
+{
+	if (m->min_rad <= 0) {
+		int max = ps->gather_max;
+		const Photon **list = malloc((size_t)max * sizeof *list);
+		double *dist = malloc((size_t)max * sizeof *dist);
+		if (!list || !dist) {
+			free(list);
+			free(dist);
+			m->failed = true;
+			m->min_rad = 1;
+			return;
+		}
+		CRand cr;
+		crand_init(&cr);
+		int samples = m->n / 20;
+		if (samples > 1000)
+			samples = 1000;
+		if (samples < 100)
+			samples = 100;
+		double sum = 0;
+		for (int i = 0; i < samples; i++) {
+			const Photon *ph = &m->ph[crand_next(&cr) % m->n];
+			Gather g = {m, {ph->loc[0], ph->loc[1], ph->loc[2]}, v3(0, 0, 0), false, 0, 0, max, 0,
+			            list, dist};
+			double r;
+			int n = gather_once(&g, 10000000.0, &r);
+			double dens = r > 0 ? n / (PH_PI * r * r) : sum / i;
+			sum += dens;
+		}
+		double avg = sum / samples;
+		m->min_rad = sqrt(max / (avg * PH_PI));
+		int less = 0;
+		for (int i = 0; i < samples; i++) {
+			const Photon *ph = &m->ph[crand_next(&cr) % m->n];
+			Gather g = {m, {ph->loc[0], ph->loc[1], ph->loc[2]}, v3(0, 0, 0), false, 0, 0, max, 0,
+			            list, dist};
+			double r;
+			int n = gather_once(&g, m->min_rad, &r);
+			if (r > 0) {
+				double dens = n / (PH_PI * r * r);
+				if (dens < avg * 0.7 && dens > avg * 0.05)
+					less++;
+			}
+		}
+		m->min_rad *= 1.0 + 20.0 * ((double)less / samples);
+		free(list);
+		free(dist);
+	}
+	m->min_rad *= ps->radius_mult;
+	m->rad_step = m->min_rad * 2;
+}
+
+void photon_map_build(PhotonMap *m, const PhotonSettings *ps)
+{
+	make_tabs();
+	m->steps = 2;
+	m->min_rad = ps->radius;
+	if (m->n <= 0)
+		return;
+	subdivide(m->ph, 0, m->n - 1);
+	choose_radius(m, ps);
+}
+
+void photon_map_free(PhotonMap *m)
+{
+	free(m->ph);
+	m->ph = NULL;
+	m->n = m->cap = 0;
+}
