@@ -55,6 +55,7 @@
 #include "trace/atmosphere.h"
 #include "trace/camera.h"
 #include "trace/radiosity.h"
+#include "trace/photons.h"
 
 #define EPSILON 1e-10
 #define MAX_INTERIORS 32        /* nesting depth a ray can track */
@@ -108,6 +109,8 @@ typedef struct ObjInfo {
 	float rad_importance;           /* radiosity { importance }, inherited; 0: the default 1 */
 	int group;                      /* the innermost light_group with lights around it (0: none) */
 	bool no_global;                 /* a light_group without global_lights holds it */
+	unsigned char ph;               /* PH_* as POV-Ray promotes them from CSG parents */
+	float ph_density;               /* a target's spacing multiplier */
 } ObjInfo;
 
 typedef struct { const void *key; const Interior *in; bool hollow; } InteriorRef;
@@ -137,6 +140,11 @@ struct Tracer {
 	InteriorList cam_ins;
 	RadCache *rad;                  /* radiosity on (at +Q9): the cache, filled by the pretrace */
 	bool rad_pretraced;
+	/* photons on (at +Q9): the map, shot and built by tracer_pretrace,
+	 * and the settings with the scene's defaults filled in */
+	PhotonMap *pmap;
+	PhotonSettings ps;
+	bool any_target;
 };
 
 typedef struct Ctx {
@@ -148,6 +156,7 @@ typedef struct Ctx {
 	double adc;                     /* (radiosity sample rays change them) */
 	RadTicket rt;
 	double rad_dist;                /* distance the last radiosity ray travelled */
+	const ObjInfo *lit;             /* the object a shadow ray lights (photons' shadow rule) */
 } Ctx;
 
 typedef struct Hit {
@@ -242,14 +251,41 @@ static double vmaxabs(Vec3 v)
  * of an intersection, merge or difference stops only if the outermost such
  * CSG is opaque, otherwise it goes on (in black) to the next crossing.
  * `stop` carries that outermost CSG's flag down, -1 if there is none. */
+/* POV-Ray's Post_Process hands a CSG's photon flags down to its children:
+ * target (with its density), pass_through and collect off are added, and
+ * a parent's refraction or reflection setting replaces the child's. */
+static unsigned char promote_photons(unsigned char own, unsigned char up)
+{
+	unsigned char f = own | (up & (PH_TARGET | PH_PASSTHRU | PH_IGNORE));
+	if (up & PH_RFL_ON)
+		f = (unsigned char)((f | PH_RFL_ON) & ~PH_RFL_OFF);
+	else if (up & PH_RFL_OFF)
+		f = (unsigned char)((f | PH_RFL_OFF) & ~PH_RFL_ON);
+	if (up & PH_RFR_ON)
+		f = (unsigned char)((f | PH_RFR_ON) & ~PH_RFR_OFF);
+	else if (up & PH_RFR_OFF)
+		f = (unsigned char)((f | PH_RFR_OFF) & ~PH_RFR_ON);
+	/* a pass_through target does not refract (CheckPassThru) */
+	if ((f & PH_PASSTHRU) && (f & PH_TARGET) && !(f & PH_RFR_OFF)) {
+		if (f & PH_RFR_ON)
+			f = (unsigned char)(f & ~PH_PASSTHRU);
+		else
+			f = (unsigned char)(f | PH_RFR_OFF);
+	}
+	return f;
+}
+
 /* Light groups, as POV-Ray promotes their lights: an object is lit by the
  * lights of the innermost group around it that has lights and objects, and
  * the outermost group decides whether global lights reach it too (`lg` is
  * that group's no_global, -1 outside every group). */
 static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
                      const Interior *in, const void *ikey, unsigned flags, int stop, bool hollow,
-                     float importance, int group, int lg)
+                     float importance, int group, int lg, unsigned char ph, float ph_density)
 {
+	if (!(ph & PH_TARGET))
+		ph_density = o->ph_density;   /* else the parent's replaces it */
+	ph = promote_photons(o->ph_flags, ph);
 	hollow = hollow || o->hollow;
 	if (o->light_group) {
 		if (o->nlights && o->nchildren)
@@ -279,6 +315,10 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 	oi->rad_importance = importance;
 	oi->group = group;
 	oi->no_global = lg > 0;
+	oi->ph = ph;
+	oi->ph_density = ph_density;
+	if (ph & PH_TARGET)
+		t->any_target = true;
 	if (o->csg == CSG_NONE)
 		oi->opaque = stack_opaque(tex) && !(o->ops && o->ops->hit_texture);
 	else
@@ -296,7 +336,8 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 		i = (i + 1) & t->hmask;
 	t->hash[i] = t->ninfo++;
 	for (int c = 0; c < o->nchildren; c++)
-		add_info(t, o->children[c], tex, in, ikey, flags, stop, hollow, importance, group, lg);
+		add_info(t, o->children[c], tex, in, ikey, flags, stop, hollow, importance, group, lg, ph,
+		         ph_density);
 }
 
 /* ---- scene analysis ---------------------------------------------------- */
@@ -377,6 +418,8 @@ static void analyse(Tracer *t)
 		fx |= FX_FOCAL_BLUR;
 	if (t->rad)
 		fx |= FX_RADIOSITY;
+	if (t->pmap && t->any_target)
+		fx |= FX_PHOTONS;
 	if (!t->q_reflect)
 		fx &= ~(unsigned)(FX_REFLECTION | FX_FRESNEL);
 	if (!t->q_refract)
@@ -439,7 +482,24 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	static const Interior air = {1, 0, 0, {0, 0, 0}, 0, NULL, 0};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
-		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1, false, 0, 0, -1);
+		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1, false, 0, 0, -1,
+		         0, 0);
+	/* photons, like radiosity, are POV-Ray's Q_ADVANCED_LIGHT (+Q9); with
+	 * no target there is nothing to shoot at and they cost nothing */
+	if (s->settings.photons.enabled && q >= 9 && t->any_target) {
+		t->pmap = calloc(1, sizeof *t->pmap);
+		if (!t->pmap) {
+			tracer_free(t);
+			return NULL;
+		}
+		t->ps = s->settings.photons;
+		if (t->ps.max_trace_level < 0)
+			t->ps.max_trace_level = s->settings.max_trace_level;
+		if (t->ps.adc_bailout < 0)
+			t->ps.adc_bailout = s->settings.adc_bailout;
+		if (t->ps.gather_max > PHOTON_GATHER_MAX)
+			t->ps.gather_max = PHOTON_GATHER_MAX;
+	}
 	analyse(t);
 	/* the tree holds the objects as POV-Ray links them: unions split */
 	int nlinked;
@@ -468,6 +528,9 @@ void tracer_free(Tracer *t)
 		return;
 	bvh_free(t->bvh);
 	rad_free(t->rad);
+	if (t->pmap)
+		photon_map_free(t->pmap);
+	free(t->pmap);
 	free(t->info);
 	free(t->hash);
 	free(t);
@@ -834,6 +897,19 @@ static double projected_depth(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double d
 	return t < depth ? t : -1;
 }
 
+/* With photons, a target that refracts the light's photons casts a full
+ * shadow: its caustic is the light that comes through (POV-Ray's
+ * ComputeShadowColour), unless the lit object does not collect photons. */
+static bool photon_blocks(const Ctx *c, const Light *l, const ObjInfo *b)
+{
+	const PhotonMap *m = c->t->pmap;
+	if (!m || m->n == 0 || (c->lit && (c->lit->ph & PH_IGNORE)))
+		return false;
+	unsigned o = b->ph, lf = l->ph_flags;
+	return (o & PH_TARGET) && !(o & PH_RFR_OFF) && !(lf & PH_RFR_OFF) &&
+	       ((o & PH_RFR_ON) || (lf & PH_RFR_ON));
+}
+
 /* tmin: blockers nearer than this to p do not count (POV-Ray's
  * SMALL_TOLERANCE, for a start point that is not offset off a surface) */
 static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
@@ -883,7 +959,8 @@ static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double dept
 		    !find_nearest(t, &r, step ? 0 : tmin, (depth - skip) * (1 - 1e-9), F_NO_SHADOW, &h, c->st))
 			break;
 		c->st->shadow_hits++;
-		col = h.info->opaque ? rgb(0, 0, 0) : rgb_mul(col, blocker_filter(c, &h, dir, &ins));
+		col = h.info->opaque || photon_blocks(c, l, h.info) ? rgb(0, 0, 0)
+		                                                   : rgb_mul(col, blocker_filter(c, &h, dir, &ins));
 		if (is_dark(col) && h.info->shadow_stop)
 			return rgb(0, 0, 0);
 		/* the media of the interiors the segment ran through (POV-Ray's
@@ -1098,6 +1175,7 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 		return sf->light_col[li];
 	Ctx *c = sf->c;
 	RGB col = lr->colour;
+	c->lit = sf->h->info;
 	if ((!l->shadowless && (c->t->effects & FX_SHADOWS)) || (l->projected_through && c->t->q_shadow)) {
 		/* radiosity sample rays see area lights as points (POV-Ray drops
 		 * Q_AREA_LIGHT for them) */
@@ -1238,6 +1316,58 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 		}
 	}
 	return sum;
+}
+
+/* The photons lighting one hit, gathered once for all its layers. */
+typedef struct {
+	bool done;
+	int n;
+	double r;
+	const Photon **list;
+} PhotonGathered;
+
+/* ComputePhotonDiffuseLight: each photon near the hit is a small light
+ * from the direction it came from, its flux spread over the gather disc;
+ * the cosine it arrived at is divided out (it is counted again by the
+ * diffuse term), no more than tenfold. */
+static RGB photon_light(Surface *sf, PhotonGathered *pg, const Finish *f, Vec3 LN, RGB pig,
+                        double att)
+{
+	const Tracer *t = sf->c->t;
+	if (f->diffuse == 0 && f->diffuse_back == 0 && f->specular == 0 && f->phong == 0)
+		return rgb(0, 0, 0);
+	sf->c->st->photon_gathers++;
+	if (!pg->done) {
+		pg->n = photon_gather(t->pmap, &t->ps, sf->h->p, LN, pg->list, &pg->r);
+		pg->done = true;
+	}
+	bool dbl = sf->h->info->flags & F_DOUBLE_ILLUM;
+	RGB sum = rgb(0, 0, 0);
+	for (int j = 0; j < pg->n; j++) {
+		RGB lc = photon_colour(pg->list[j]);
+		Vec3 L = photon_direction(pg->list[j]);
+		double a = v3dot(sf->N, L);
+		if (a > 1)
+			a = 1;
+		if (a < 0.1)
+			a = 0.1;
+		lc = rgb_scale(lc, 1.0 / fabs(a));
+		bool back = false;
+		if (!dbl && v3dot(LN, L) < EPSILON) {
+			if (f->diffuse_back == 0)
+				continue;
+			back = true;
+		}
+		RGB d = shade_diffuse(f, LN, L, pig, lc, att, back);
+		if (!(sf->hist & H_RAD) && !back) {
+			if (f->phong > 0)
+				d = rgb_add(d, shade_phong(f, sf->D, LN, L, pig, lc));
+			if (f->specular > 0)
+				d = rgb_add(d, shade_specular(f, sf->D, LN, L, pig, lc));
+		}
+		sum = rgb_add(sum, d);
+	}
+	return rgb_scale(sum, 1.0 / (3.14159265358979323846 * pg->r * pg->r));
 }
 
 static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
@@ -1434,6 +1564,9 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 		direct = (sf->hist & H_RAD) || !rad_in_pretrace(t->rad);
 		rh = (RadHit){false, false, rgb(0, 0, 0), rgb(0, 0, 0)};
 	}
+	bool photons = t->pmap && t->pmap->n > 0 && !(h->info->ph & PH_IGNORE);
+	const Photon *plist[photons ? t->ps.gather_max : 1];
+	PhotonGathered pg = {false, 0, 0, plist};
 	Vec3 topN = N;
 	for (; layer < ts->nlayers && trans > c->adc; layer++) {
 		const Texture *tx = ts->layers[layer];
@@ -1482,6 +1615,8 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 			}
 			if (direct && (f->diffuse != 0 || f->diffuse_back != 0 || f->specular != 0 || f->phong != 0))
 				tmp = rgb_add(tmp, lights(sf, f, LN, pig, att));
+			if (photons)
+				tmp = rgb_add(tmp, photon_light(sf, &pg, f, LN, pig, att));
 			tmp = rgb_mul(tmp, fil);
 			res.r += tmp.r;
 			res.g += tmp.g;
@@ -1825,7 +1960,7 @@ static uint64_t ray_seed(const Ray *r)
 
 Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 {
-	Ctx c = {t, st, log, ray_seed(&r), t->mtl, t->adc, {0, 1, -1, 1}, INFINITY};
+	Ctx c = {t, st, log, ray_seed(&r), t->mtl, t->adc, {0, 1, -1, 1}, INFINITY, NULL};
 	st->camera_rays++;
 	r.d = v3norm(r.d);
 	/* the interiors holding the camera, found once (not copied per ray) */
@@ -1841,6 +1976,374 @@ Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 			ins_push(&ins, oi);
 		}
 	return trace_ray(&c, r, 0, 1.0, K_CAMERA, 0, &ins, t->opt.alpha);
+}
+
+/* ---- the photon pass ----------------------------------------------------- */
+
+/* One photon's journey (POV-Ray's PhotonTrace): the light and target it
+ * was shot for, how far it has come, and POV-Ray's pass-through state. */
+typedef struct {
+	Ctx c;
+	const Light *light;
+	const Object *target;
+	double spread, depth;
+	bool pass_prev, pass_this, hit;
+} PhotonRun;
+
+static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int level, unsigned hist,
+                         const InteriorList *ins);
+
+static bool in_target(const Object *o, const Object *target)
+{
+	for (; o; o = o->parent)
+		if (o == target)
+			return true;
+	return false;
+}
+
+/* The photon's light and ray weight at one surface (ComputeLightedTexture
+ * in its photon form). */
+typedef struct {
+	PhotonRun *pr;
+	const Hit *h;
+	Ray ray;
+	Vec3 N, ng;
+	double err;
+	int level;
+	unsigned hist;
+	const InteriorList *ins;
+	double weight;
+	const Pigment *parents[MAX_TEX_DEPTH];
+	int nparents;
+} PhotonHit;
+
+static void photon_reflect(PhotonHit *ph, Vec3 N, RGB col, double weight)
+{
+	Vec3 D = ph->ray.d, rawN = ph->N;
+	Vec3 M = v3madd(D, N, -2 * v3dot(D, N));
+	double n = v3dot(M, rawN);
+	if (n < 0) {
+		if (v3dot(M, N) < 0)
+			M = v3madd(D, rawN, -2 * v3dot(D, rawN));
+		else
+			M = v3madd(M, rawN, -2 * n);
+	}
+	M = v3norm(M);
+	ph->pr->c.st->reflected_rays++;
+	Ray r = {offset_origin(ph->h->p, ph->ng, ph->err, M), M};
+	photon_trace(ph->pr, r, col, weight, ph->level, H_REFL | (ph->hist & H_REFR), ph->ins);
+}
+
+/* ComputeRefractionForPhotons: true on total internal reflection. */
+static bool photon_refract(PhotonHit *ph, Vec3 N, RGB col, RGB fil, double weight)
+{
+	const ObjInfo *oi = ph->h->info;
+	InteriorList nins = *ph->ins;
+	double n_I = ior_of(oi->interior), eta;
+	int at = ins_find(&nins, oi->ikey);
+	if (nins.n == 0) {
+		ins_push(&nins, oi);
+		eta = 1.0 / n_I;
+	} else if (at == nins.n - 1) {
+		ins_remove(&nins, at);
+		eta = nins.n == 0 ? n_I : n_I / ior_of(nins.e[nins.n - 1].in);
+	} else if (at >= 0) {
+		ins_remove(&nins, at);
+		eta = 1.0;
+	} else {
+		eta = ior_of(nins.e[nins.n - 1].in) / n_I;
+		ins_push(&nins, oi);
+	}
+	Vec3 D = ph->ray.d, T = D;
+	unsigned hist = H_REFR | (ph->hist & H_REFL);
+	if (fabs(eta - 1) >= EPSILON) {
+		double cn = v3dot(D, N);
+		Vec3 ln = N;
+		if (cn <= 0)
+			cn = -cn;
+		else
+			ln = v3neg(N);
+		double k = 1 + eta * eta * (cn * cn - 1);
+		if (k < 0) {
+			ph->pr->c.st->total_internal++;
+			photon_reflect(ph, N, col, weight);
+			return true;
+		}
+		T = v3norm(v3add(v3scale(D, eta), v3scale(ln, eta * cn - sqrt(k))));
+		ph->pr->c.st->refracted_rays++;
+	} else {
+		ph->pr->c.st->transmitted_rays++;
+	}
+	Ray r = {offset_origin(ph->h->p, ph->ng, ph->err, T), T};
+	photon_trace(ph->pr, r, rgb_mul(col, fil), weight, ph->level, hist, &nins);
+	return false;
+}
+
+static bool photon_path_on(unsigned obj, unsigned light, int on, int off)
+{
+	return ((obj & on) && !(light & off)) || (!(obj & off) && (light & on));
+}
+
+static void photon_lighted(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB col)
+{
+	PhotonRun *pr = ph->pr;
+	Ctx *c = &pr->c;
+	const Tracer *t = c->t;
+	const Hit *h = ph->h;
+	const ObjInfo *oi = h->info;
+	const Interior *in = oi->interior;
+	if (ins_find(ph->ins, oi->ikey) >= 0 && in->fade_power > 0 && fabs(in->fade_distance) > EPSILON)
+		col = rgb_mul(col, interior_fade(in, h->is.t));
+	pr->depth += h->is.t;
+	if (ph->level > 1 && !pr->pass_prev && !(oi->ph & PH_IGNORE)) {
+		/* undo the light's distance attenuation, which the gather's
+		 * lighting applies again; keep the flux of the photon's cone */
+		const Light *l = pr->light;
+		double a = 1;
+		if (l->fade_power > 0 && fabs(l->fade_distance) > EPSILON)
+			a = 2.0 / (1.0 + pow(pr->depth / l->fade_distance, l->fade_power));
+		RGB c2 = rgb_scale(col, a * pr->spread * pr->spread);
+		if (!l->parallel)
+			c2 = rgb_scale(c2, pr->depth * pr->depth);
+		photon_store(t->pmap, h->p, ph->ray.o, c2);
+		c->st->photons_stored++;
+	}
+	RGB fil = rgb(1, 1, 1);
+	double trans = 1;
+	LayerRefl rx[MAX_LAYERS];
+	int nrx = 0;
+	Vec3 N = ph->N, topN = N, LN = N;
+	for (int layer = 0; layer < ts->nlayers && trans > c->adc; layer++) {
+		const Texture *tx = ts->layers[layer];
+		const Finish *f = tx->finish ? tx->finish : t->scene->default_texture->finish;
+		LN = N;
+		if (tx->normal && t->q_normal)
+			LN = layer_normal(c, tx->normal, N, tp, ph->parents, ph->nparents);
+		if (layer == 0)
+			topN = LN;
+		Colour pc = pigment_eval(tx->pigment, tp);
+		RGB pig = rgb_of(pc);
+		double w = ph->weight * trans;
+		double cos_i = -v3dot(ph->ray.d, LN);
+		RGB R = rgb(0, 0, 0);
+		if (shade_finish_reflects(f)) {
+			double rel = f->refl_fresnel ? fresnel_ior(ph->ins, oi) : 1;
+			R = shade_reflectivity(f, cos_i, rel, t->opt.schlick, &w);
+			if (f->refl_metallic != 0) {
+				double k = f->refl_metallic * (1 - shade_metallic_curve(cos_i));
+				R = rgb(R.r * (1 + k * (pig.r - 1)), R.g * (1 + k * (pig.g - 1)),
+				        R.b * (1 + k * (pig.b - 1)));
+			}
+		}
+		if (nrx < MAX_LAYERS)
+			rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN};
+		fil = rgb_mul(fil, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
+		if (f->conserve_energy)
+			fil = rgb_mul(fil, rgb(mind(1, 1 - R.r), mind(1, 1 - R.g), mind(1, 1 - R.b)));
+		trans = mind(1, fabs(rgb_grey(fil)));
+	}
+	const Light *l = pr->light;
+	if (pr->pass_this) {
+		/* through a pass_through object, filtered by it, unbent */
+		double w1 = maxd(fil.r, maxd(fil.g, fil.b));
+		InteriorList nins = *ph->ins;
+		int at = ins_find(&nins, oi->ikey);
+		if (at >= 0)
+			ins_remove(&nins, at);
+		else
+			ins_push(&nins, oi);
+		Ray r = {offset_origin(h->p, ph->ng, ph->err, ph->ray.d), ph->ray.d};
+		photon_trace(pr, r, rgb_mul(col, fil), ph->weight * maxd(w1, 0), ph->level, ph->hist, &nins);
+		pr->depth -= h->is.t;
+		return;
+	}
+	bool tir = false;
+	if (photon_path_on(oi->ph, l->ph_flags, PH_RFR_ON, PH_RFR_OFF) && trans > c->adc && t->q_refract) {
+		double w1 = maxd(fil.r, maxd(fil.g, fil.b));
+		tir = photon_refract(ph, topN, col, fil, ph->weight * maxd(w1, 0));
+	}
+	if (photon_path_on(oi->ph, l->ph_flags, PH_RFL_ON, PH_RFL_OFF) && t->q_reflect) {
+		for (int i = 0; i < nrx; i++) {
+			RGB R = rx[i].r;
+			if (tir && fabs(topN.x - rx[i].n.x) <= EPSILON && fabs(topN.y - rx[i].n.y) <= EPSILON &&
+			    fabs(topN.z - rx[i].n.z) <= EPSILON)
+				continue;
+			if (R.r == 0 && R.g == 0 && R.b == 0)
+				continue;
+			RGB rc;
+			if (rx[i].ex != 1)
+				rc = rgb(R.r * pow(col.r, rx[i].ex), R.g * pow(col.g, rx[i].ex),
+				         R.b * pow(col.b, rx[i].ex));
+			else
+				rc = rgb_mul(R, col);
+			/* POV-Ray reflects every layer about the last layer's normal */
+			photon_reflect(ph, LN, rc, rx[i].w * maxd(R.r, maxd(R.g, R.b)));
+		}
+	}
+	pr->depth -= h->is.t;
+}
+
+/* A patterned texture shares the photon's light between the two textures
+ * its pattern falls between (ComputeOneTextureColour's photon pass). */
+static void photon_texture(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB col)
+{
+	if (!ts->nlayers || !ts->layers[0]->pattern) {
+		photon_lighted(ph, ts, tp, col);
+		return;
+	}
+	const Texture *tx = ts->layers[0];
+	const Pigment *pat = tx->pattern;
+	Vec3 tq = pattern_warp(pat, tp);
+	if (ph->nparents >= MAX_TEX_DEPTH) {
+		photon_lighted(ph, tx->tmap[0].tex, tq, col);
+		return;
+	}
+	ph->parents[ph->nparents++] = pat;
+	if (pat->kind == PAT_AVERAGE) {
+		float total = 0;
+		for (int i = 0; i < tx->ntmap; i++)
+			total += (float)tx->tmap[i].value;
+		for (int i = 0; i < tx->ntmap; i++)
+			photon_texture(ph, tx->tmap[i].tex, tq, rgb_scale(col, tx->tmap[i].value / total));
+	} else {
+		double v = pattern_eval(pat, tq);
+		const TexMapEntry *prev, *cur;
+		tmap_search(tx->tmap, tx->ntmap, v, &prev, &cur);
+		if (prev == cur) {
+			photon_texture(ph, cur->tex, tq, col);
+		} else {
+			double f = (v - prev->value) / (cur->value - prev->value);
+			photon_texture(ph, cur->tex, tq, rgb_scale(col, f));
+			photon_texture(ph, prev->tex, tq, rgb_scale(col, 1 - f));
+		}
+	}
+	ph->nparents--;
+}
+
+/* PhotonTrace::TraceRay: a photon that has not reached its target yet
+ * may only cross pass_through objects; once it has, it is stored at every
+ * surface it meets after the first. */
+static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int level, unsigned hist,
+                         const InteriorList *ins)
+{
+	Ctx *c = &pr->c;
+	const Tracer *t = c->t;
+	c->st->rays++;
+	if (level >= c->mtl || weight < c->adc)
+		return;
+	level++;
+	bool image = hist == 0 || ((hist & H_REFR) && !(hist & H_REFL));
+	unsigned skip = (image ? F_NO_IMAGE : 0) | ((hist & H_REFL) ? F_NO_REFLECTION : 0);
+	Hit h;
+	if (!find_nearest(t, &ray, 0, INFINITY, skip, &h, c->st))
+		return;
+	bool old = pr->pass_prev;
+	pr->pass_prev = pr->pass_this;
+	if (level == 1 || pr->pass_prev) {
+		pr->pass_this = false;
+		bool pass = h.info->ph & PH_PASSTHRU;
+		if ((h.info->ph & PH_TARGET) && in_target(h.is.obj, pr->target)) {
+			pr->hit = true;
+		} else if (pass) {
+			pr->pass_this = true;
+		} else {
+			pr->pass_this = pr->pass_prev;
+			pr->pass_prev = old;
+			return;
+		}
+	}
+	PhotonHit ph;
+	ph.pr = pr;
+	ph.h = &h;
+	ph.ray = ray;
+	ph.ng = object_normal(&h.is);
+	ph.err = hit_error(&h, &ray);
+	ph.N = v3dot(ph.ng, ray.d) > 0 ? v3neg(ph.ng) : ph.ng;
+	ph.level = level;
+	ph.hist = hist;
+	ph.ins = ins;
+	ph.weight = weight;
+	ph.nparents = 0;
+	const TextureStack *tex[MAX_BLEND];
+	double w[MAX_BLEND];
+	int n = blob_is(h.is.obj) ? blob_hit_weights(h.is.obj, h.is.p_local, tex, w, MAX_BLEND) : 0;
+	if (n == 0) {
+		photon_texture(&ph, hit_stack(&h), h.p, col);
+	} else {
+		for (int i = 0; i < n; i++)
+			if (w[i] >= c->adc)
+				photon_texture(&ph, tex[i] && tex[i]->nlayers ? tex[i] : h.info->tex, h.p,
+				               rgb_scale(col, w[i]));
+	}
+	pr->pass_this = pr->pass_prev;
+	pr->pass_prev = old;
+}
+
+/* PhotonRayFn: one photon from the light, in the interiors that hold its
+ * starting point. */
+static bool photon_ray(void *vp, Vec3 o, Vec3 d, RGB col, double spread)
+{
+	PhotonRun *pr = vp;
+	const Scene *s = pr->c.t->scene;
+	pr->pass_prev = true;
+	pr->pass_this = false;
+	pr->depth = 0;
+	pr->hit = false;
+	pr->spread = spread;
+	InteriorList ins;
+	ins.n = 0;
+	for (int i = 0; i < s->nobjects; i++)
+		if (object_inside(s->objects[i], o))
+			ins_push(&ins, info_of(pr->c.t, s->objects[i]));
+	Ray r = {o, d};
+	photon_trace(pr, r, col, 1.0, 0, 0, &ins);
+	return pr->hit;
+}
+
+static void shoot_at(PhotonRun *pr, const Object *o, PhotonRand *rnd)
+{
+	const Tracer *t = pr->c.t;
+	const ObjInfo *oi = info_of(t, o);
+	if (!(oi->ph & PH_TARGET)) {
+		for (int i = 0; i < o->nchildren; i++)
+			shoot_at(pr, o->children[i], rnd);
+		return;
+	}
+	unsigned m = oi->ph | pr->light->ph_flags;
+	if (!(((m & PH_RFR_ON) && !(m & PH_RFR_OFF)) || ((m & PH_RFL_ON) && !(m & PH_RFL_OFF))))
+		return;
+	Vec3 lo, hi;
+	if (!bvh_object_bounds(o, &lo, &hi))
+		return;
+	pr->target = o;
+	photon_shoot(&t->ps, pr->light, lo, hi, oi->ph_density, rnd, photon_ray, pr, pr->c.st);
+}
+
+/* POV-Ray's photon pass: every light at every target, in scene order, on
+ * one thread; then the kd-tree and the gather radius. */
+static void shoot_photons(const Tracer *t, Stats *st)
+{
+	PhotonMap *m = t->pmap;
+	if (!m || m->steps)
+		return;
+	const Scene *s = t->scene;
+	int nlinked;
+	Object **linked = scene_link(s, &nlinked);
+	if (linked) {
+		PhotonRun pr;
+		memset(&pr, 0, sizeof pr);
+		pr.c = (Ctx){t, st, NULL, 0, t->ps.max_trace_level, t->ps.adc_bailout, {0, 1, -1, 1},
+		             INFINITY, NULL};
+		PhotonRand rnd = {0};
+		for (int li = 0; li < s->nlights; li++) {
+			pr.light = &s->lights[li];
+			for (int i = 0; i < nlinked; i++)
+				shoot_at(&pr, linked[i], &rnd);
+		}
+		free(linked);
+	}
+	photon_map_build(m, &t->ps);
+	m->steps = 2;
 }
 
 /* ---- the radiosity pretrace ------------------------------------------- */
@@ -1862,6 +2365,7 @@ static void pretrace_pixel(void *v, double x, double y)
 
 void tracer_pretrace(const Tracer *t, const Camera *cam, int width, int height, Stats *st)
 {
+	shoot_photons(t, st);
 	if (!t->rad)
 		return;
 	PretraceCtx pc = {t, cam, width, height, st};
