@@ -248,6 +248,15 @@ static bool csg_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 			*hi = v3(fmin(hi->x, b.x), fmin(hi->y, b.y), fmin(hi->z, b.z));
 		}
 	}
+	/* an axis-aligned plane cuts an intersection's box on its axis, as
+	 * POV-Ray's CSG::Compute_BBox has it */
+	for (int j = 0; any && o->csg == CSG_INTERSECTION && j < o->nchildren; j++) {
+		Vec3 a, b;
+		if (plane_half_box(o->children[j], &a, &b)) {
+			*lo = v3(fmax(lo->x, a.x), fmax(lo->y, a.y), fmax(lo->z, a.z));
+			*hi = v3(fmin(hi->x, b.x), fmin(hi->y, b.y), fmin(hi->z, b.z));
+		}
+	}
 	if (any && (lo->x > hi->x || lo->y > hi->y || lo->z > hi->z))
 		*hi = *lo;              /* empty: a degenerate box still bounds nothing */
 	return any;

@@ -55,6 +55,32 @@ static bool plane_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return false;
 }
 
+static const ShapeOps plane_ops;
+
+/* POV-Ray's Compute_Plane_Min_Max: an untransformed plane whose normal is
+ * an axis bounds an intersection holding it on that axis. */
+bool plane_half_box(const Object *o, Vec3 *lo, Vec3 *hi)
+{
+	if (o->ops != &plane_ops || o->xf || o->inverse || o->has_box)
+		return false;
+	const Plane *p = o->data;
+	double n[3] = {p->n.x, p->n.y, p->n.z};
+	double l[3] = {-INFINITY, -INFINITY, -INFINITY}, h[3] = {INFINITY, INFINITY, INFINITY};
+	bool any = false;
+	for (int a = 0; a < 3; a++) {
+		if (fabs(n[(a + 1) % 3]) >= 1e-10 || fabs(n[(a + 2) % 3]) >= 1e-10)
+			continue;
+		any = true;
+		if (n[a] > 0)
+			h[a] = p->d;
+		else
+			l[a] = -p->d;
+	}
+	*lo = v3(l[0], l[1], l[2]);
+	*hi = v3(h[0], h[1], h[2]);
+	return any;
+}
+
 static const ShapeOps plane_ops = {
 	.kind = SHAPE_PLANE,
 	.intersect = plane_intersect,

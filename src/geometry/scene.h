@@ -554,6 +554,9 @@ void scene_default_light(Light *l);
 /* Shape constructors (one file per shape defines its own). */
 Object *sphere_new(Scene *s, Vec3 centre, double radius);
 Object *plane_new(Scene *s, Vec3 normal, double distance);
+/* An axis-aligned plane's half-space as a box (infinite on the other
+ * axes); false for any other object (plane.c). */
+bool plane_half_box(const Object *o, Vec3 *lo, Vec3 *hi);
 Object *csg_new(Scene *s, CsgKind kind, Object **children, int n);
 
 /* Deep copy for `object { Ident ... }` (textures are shared until modified). */

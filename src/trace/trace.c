@@ -2300,21 +2300,49 @@ static bool photon_ray(void *vp, Vec3 o, Vec3 d, RGB col, double spread)
 	return pr->hit;
 }
 
-static void shoot_at(PhotonRun *pr, const Object *o, PhotonRand *rnd)
+static bool path_set(unsigned m, int on, int off)
+{
+	return (m & on) && !(m & off);
+}
+
+/* count: POV-Ray's guess of how many photons spacing 1 would store at
+ * one target (its PhotonEstimationTask), from the bounding sphere. */
+static double estimate_photons(const Light *l, const ObjInfo *oi, Vec3 lo, Vec3 hi,
+                               double spacing)
+{
+	unsigned m = oi->ph | l->ph_flags;
+	Vec3 ctr = v3scale(v3add(lo, hi), 0.5);
+	double x = v3len(v3sub(ctr, lo)) / (oi->ph_density * spacing);
+	x = x * x * 3.14159265358979323846;
+	bool rfr = path_set(m, PH_RFR_ON, PH_RFR_OFF), rfl = path_set(m, PH_RFL_ON, PH_RFL_OFF);
+	if (rfr && rfl)
+		x *= 1.5;
+	if (!(oi->ph & PH_IGNORE) && rfr)
+		x *= rfl ? 3 : 2;
+	return x * 0.5;
+}
+
+/* Each target under o (a target's members are its own), for one light:
+ * photons shot, or (rnd NULL) only counted into *estimate. */
+static void shoot_at(PhotonRun *pr, const Object *o, PhotonRand *rnd, double *estimate)
 {
 	const Tracer *t = pr->c.t;
 	const ObjInfo *oi = info_of(t, o);
 	if (!(oi->ph & PH_TARGET)) {
 		for (int i = 0; i < o->nchildren; i++)
-			shoot_at(pr, o->children[i], rnd);
+			shoot_at(pr, o->children[i], rnd, estimate);
 		return;
 	}
 	unsigned m = oi->ph | pr->light->ph_flags;
-	if (!(((m & PH_RFR_ON) && !(m & PH_RFR_OFF)) || ((m & PH_RFL_ON) && !(m & PH_RFL_OFF))))
+	if (!path_set(m, PH_RFR_ON, PH_RFR_OFF) && !path_set(m, PH_RFL_ON, PH_RFL_OFF))
 		return;
 	Vec3 lo, hi;
 	if (!bvh_object_bounds(o, &lo, &hi))
 		return;
+	if (!rnd) {
+		*estimate += estimate_photons(pr->light, oi, lo, hi, t->ps.spacing);
+		return;
+	}
 	pr->target = o;
 	photon_shoot(&t->ps, pr->light, lo, hi, oi->ph_density, rnd, photon_ray, pr, pr->c.st);
 }
@@ -2335,10 +2363,20 @@ static void shoot_photons(const Tracer *t, Stats *st)
 		pr.c = (Ctx){t, st, NULL, 0, t->ps.max_trace_level, t->ps.adc_bailout, {0, 1, -1, 1},
 		             INFINITY, NULL};
 		PhotonRand rnd = {0};
+		PhotonSettings *ps = (PhotonSettings *)&t->ps;   /* the pass owns it until built */
+		if (ps->count > 0) {
+			double est = 0;
+			for (int li = 0; li < s->nlights; li++) {
+				pr.light = &s->lights[li];
+				for (int i = 0; i < nlinked; i++)
+					shoot_at(&pr, linked[i], NULL, &est);
+			}
+			ps->spacing *= sqrt(est / ps->count);
+		}
 		for (int li = 0; li < s->nlights; li++) {
 			pr.light = &s->lights[li];
 			for (int i = 0; i < nlinked; i++)
-				shoot_at(&pr, linked[i], &rnd);
+				shoot_at(&pr, linked[i], &rnd, NULL);
 		}
 		free(linked);
 	}

@@ -54,6 +54,7 @@ enum { EXIT_PASS = 0, EXIT_MISS = 1, EXIT_USAGE = 2, EXIT_POVRAY = 3 };
 typedef struct {
 	const char *cache_dir, *report_dir, *name, *povray, *snell;
 	double min_psnr, max_off;      /* dB; fraction of pixels */
+	double off_level;              /* a pixel is off if a channel differs by more (0.02) */
 	double amplify;                /* for the difference image */
 	int timeout;                   /* seconds per render, 0 = none */
 	int frame;                     /* --frame: compare this frame of an animation, 0 = a still */
@@ -132,7 +133,9 @@ static void usage(FILE *out)
 "  --cache DIR      keep POV-Ray's image in DIR, keyed by the scene, its\n"
 "                   includes, POV-Ray's version and the switches\n"
 "  --psnr N         PSNR bar in dB (default 40)\n"
-"  --max-off PCT    percentage of pixels allowed off by > 0.02 (default 0.5)\n"
+"  --max-off PCT    percentage of pixels allowed off (default 0.5)\n"
+"  --off-level D    a pixel is off when a channel differs by more than D\n"
+"                   (default 0.02)\n"
 "  --png8           compare both renderers' default 8-bit sRGB PNGs instead\n"
 "  --keep           keep the rendered images and logs (the folder is printed)\n"
 "  --name NAME      name of the report entry (default: the scene's base name)\n"
@@ -178,6 +181,7 @@ static void parse_args(Config *c, int argc, char **argv)
 {
 	c->min_psnr = 40;
 	c->max_off = 0.005;
+	c->off_level = 0.02;
 	c->amplify = 10;
 	c->timeout = 1800;
 	c->povray = getenv("POVRAY");
@@ -236,6 +240,8 @@ static void parse_args(Config *c, int argc, char **argv)
 			c->min_psnr = need_number("--psnr", val);
 		else if (named(a, n, "--max-off"))
 			c->max_off = need_number("--max-off", val) / 100.0;
+		else if (named(a, n, "--off-level"))
+			c->off_level = need_number("--off-level", val);
 		else if (named(a, n, "--amplify"))
 			c->amplify = need_number("--amplify", val);
 		else if (named(a, n, "--timeout"))
@@ -577,7 +583,7 @@ static int make_dirs(const char *path)
 	return rc;
 }
 
-static bool compare_images(const char *a_path, const char *b_path, Figures *f, float **a_out,
+static bool compare_images(const char *a_path, const char *b_path, double level, Figures *f, float **a_out,
                            float **b_out, char *err, size_t errlen)
 {
 	int aw, ah, an, bw, bh, bn;
@@ -606,7 +612,7 @@ static bool compare_images(const char *a_path, const char *b_path, Figures *f, f
 			sum += d * d;
 			if (d > maxd)
 				maxd = d;
-			if (d > 0.02)
+			if (d > level)
 				off = true;
 		}
 		noff += off;
@@ -1011,7 +1017,7 @@ int main(int argc, char **argv)
 	float *a = NULL, *b = NULL;
 	char err[512];
 	if (have_pov && have_snell) {
-		if (!compare_images(pov_png, snell_png, &out.fig, &a, &b, err, sizeof err)) {
+		if (!compare_images(pov_png, snell_png, c.off_level, &out.fig, &a, &b, err, sizeof err)) {
 			snprintf(msg, sizeof msg, "cannot compare: %s", err);
 			fprintf(stderr, "%s: %s\n", prog, msg);
 			out.message = msg;
@@ -1025,9 +1031,9 @@ int main(int argc, char **argv)
 					snprintf(ps, sizeof ps, "inf");
 				else
 					snprintf(ps, sizeof ps, "%.2f", out.fig.psnr);
-				printf("%s: PSNR %s dB, %.3f%% of pixels off by > 0.02 (%ld), "
+				printf("%s: PSNR %s dB, %.3f%% of pixels off by > %g (%ld), "
 				       "max diff %.4f: %s\n",
-				       c.scene, ps, 100 * out.fig.off, out.fig.noff, out.fig.maxdiff,
+				       c.scene, ps, 100 * out.fig.off, c.off_level, out.fig.noff, out.fig.maxdiff,
 				       pass ? "pass" : "MISS");
 			}
 		}
