@@ -134,7 +134,8 @@ COUNT_TESTS = \
 	tests/counts/text.cnt tests/counts/text-base.cnt \
 	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt \
 	tests/counts/rainbow.cnt tests/counts/dead-rainbow.cnt \
-	tests/counts/projected-through.cnt tests/counts/area-illumination.cnt
+	tests/counts/projected-through.cnt tests/counts/area-illumination.cnt \
+	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-no-target.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -273,7 +274,7 @@ ERROR_TESTS = \
 ERROR_TESTS += \
 	tests/errors/rad-count-over-pool.err tests/errors/rad-direction-pool.err \
 	tests/errors/rad-importance-range.err tests/errors/rad-load-file.err \
-	tests/errors/rad-nearest-apt.err tests/errors/rad-photons.err \
+	tests/errors/rad-nearest-apt.err \
 	tests/errors/rad-pretrace-order.err tests/errors/rad-reuse-order.err \
 	tests/errors/rad-reuse-adjust.err
 # mesh_camera (src/lang/parse_camera.c)
@@ -282,6 +283,11 @@ ERROR_TESTS += \
 	tests/errors/mesh-camera-method2-rays.err tests/errors/mesh-camera-smooth.err \
 	tests/errors/mesh-camera-no-mesh.err tests/errors/mesh-camera-not-a-mesh.err \
 	tests/errors/mesh-camera-too-many-rays.err
+# photons (src/lang/parse_photons.c)
+ERROR_TESTS += \
+	tests/errors/photons-save-file.err tests/errors/photons-load-file.err \
+	tests/errors/photons-media.err tests/errors/photons-gather-order.err \
+	tests/errors/finish-refraction.err
 TESTS += $(ERROR_TESTS)
 
 # Oracle scenes: each tests/oracle/*.pov is one test, run through

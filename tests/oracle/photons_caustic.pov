@@ -1,0 +1,12 @@
+// Tests: photons: refractive caustic of a glass sphere on a plane (spacing, jitter 0, default gather and radius estimate).
+#version 3.7;
+global_settings { assumed_gamma 1.0 photons { spacing 0.02 jitter 0 } }
+camera { location <0.3, 3.1, -4.7> look_at <0, 0.2, 0> angle 50 }
+light_source { <2.1, 5.3, -1.7> rgb 1 photons { refraction on reflection on } }
+plane { y, 0 pigment { rgb <0.9, 0.85, 0.8> } finish { diffuse 0.7 ambient 0.05 } }
+sphere { <0.05, 0.8, 0.03>, 0.8
+  pigment { rgbf <0.95, 0.97, 1, 0.95> }
+  finish { ambient 0 diffuse 0 specular 0.4 roughness 0.01 reflection 0.05 }
+  interior { ior 1.5 }
+  photons { target refraction on reflection on collect off }
+}
