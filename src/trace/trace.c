@@ -2368,14 +2368,15 @@ static void shoot_photons(const Tracer *t, Stats *st)
 			double est = 0;
 			for (int li = 0; li < s->nlights; li++) {
 				pr.light = &s->lights[li];
-				for (int i = 0; i < nlinked; i++)
+				for (int i = 0; i < nlinked && !pr.light->shadowless; i++)
 					shoot_at(&pr, linked[i], NULL, &est);
 			}
 			ps->spacing *= sqrt(est / ps->count);
 		}
+		/* shadowless lights are POV-Ray's fill lights: they shoot none */
 		for (int li = 0; li < s->nlights; li++) {
 			pr.light = &s->lights[li];
-			for (int i = 0; i < nlinked; i++)
+			for (int i = 0; i < nlinked && !pr.light->shadowless; i++)
 				shoot_at(&pr, linked[i], &rnd, NULL);
 		}
 		free(linked);
