@@ -2266,7 +2266,8 @@ static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int lev
 	ph.nparents = 0;
 	const TextureStack *tex[MAX_BLEND];
 	double w[MAX_BLEND];
-	int n = blob_is(h.is.obj) ? blob_hit_weights(h.is.obj, h.is.p_local, tex, w, MAX_BLEND) : 0;
+	const Object *o = h.is.obj;
+	int n = o->ops && o->ops->hit_weights ? o->ops->hit_weights(o, &h.is, tex, w, MAX_BLEND) : 0;
 	if (n == 0) {
 		photon_texture(&ph, hit_stack(&h), h.p, col);
 	} else {
