@@ -2232,8 +2232,9 @@ static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int lev
 	if (level >= c->mtl || weight < c->adc)
 		return;
 	level++;
+	/* no_shadow objects are invisible to photons too */
 	bool image = hist == 0 || ((hist & H_REFR) && !(hist & H_REFL));
-	unsigned skip = (image ? F_NO_IMAGE : 0) | ((hist & H_REFL) ? F_NO_REFLECTION : 0);
+	unsigned skip = F_NO_SHADOW | (image ? F_NO_IMAGE : 0) | ((hist & H_REFL) ? F_NO_REFLECTION : 0);
 	Hit h;
 	if (!find_nearest(t, &ray, 0, INFINITY, skip, &h, c->st))
 		return;
