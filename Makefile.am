@@ -135,7 +135,8 @@ COUNT_TESTS = \
 	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt \
 	tests/counts/rainbow.cnt tests/counts/dead-rainbow.cnt \
 	tests/counts/projected-through.cnt tests/counts/area-illumination.cnt \
-	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-no-target.cnt
+	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-no-target.cnt \
+	tests/counts/lit-b.cnt tests/counts/crand.cnt tests/counts/irid.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -498,6 +499,7 @@ endif
 TESTS += tests/render/determinism.test
 TESTS += tests/render/focal-determinism.test
 TESTS += tests/render/media-determinism.test
+TESTS += tests/render/crand-determinism.test
 
 # Out of memory at each allocation of a small scene: a clean message, no
 # leak, the output left alone (issue 9; runs in --enable-alloc-inject

@@ -27,7 +27,7 @@ const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"shadows", "reflection", "refraction", "fresnel", "fade", "area_lights",
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
 	"normals", "radiosity", "media", "motion_blur", "projected_through", "rainbow",
-	"area_illumination", "photons",
+	"area_illumination", "photons", "crand", "iridescence",
 };
 
 void stats_add(Stats *into, const Stats *from)

@@ -30,8 +30,8 @@ enum {
 	FX_FOG = 1 << 8, FX_SKY_SPHERE = 1 << 9, FX_FOCAL_BLUR = 1 << 10,
 	FX_NORMALS = 1 << 11, FX_RADIOSITY = 1 << 12, FX_MEDIA = 1 << 13,
 	FX_MOTION_BLUR = 1 << 14, FX_PROJECTED_THROUGH = 1 << 15, FX_RAINBOW = 1 << 16,
-	FX_AREA_ILLUMINATION = 1 << 17, FX_PHOTONS = 1 << 18,
-	FX_COUNT_BITS = 19
+	FX_AREA_ILLUMINATION = 1 << 17, FX_PHOTONS = 1 << 18, FX_CRAND = 1 << 19, FX_IRID = 1 << 20,
+	FX_COUNT_BITS = 21
 };
 extern const char *const stats_effect_names[FX_COUNT_BITS];
 

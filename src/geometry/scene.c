@@ -33,6 +33,7 @@ Scene *scene_new(void)
 	scene_default_camera(&s->camera);
 	Settings *g = &s->settings;
 	g->noise_generator = 2;
+	g->irid_wavelength = rgb(0.70, 0.52, 0.48);
 	g->number_of_waves = 10;
 	g->max_trace_level = 5;
 	g->adc_bailout = 1.0 / 255.0;

@@ -156,6 +156,13 @@ typedef struct Finish {
 	double refl_exponent_inv;      /* 1/exponent; default 1 */
 	double refl_metallic;          /* 0 */
 	bool conserve_energy;
+	/* crand: a random amount up to crand is taken off each light's diffuse
+	 * intensity (POV-Ray draws it from a generator; snell from the ray) */
+	double crand;                  /* 0 */
+	/* irid: thin-film interference tints light and reflections */
+	double irid;                   /* 0: off */
+	double irid_thickness;         /* 0 */
+	double irid_turb;              /* 0 */
 } Finish;
 
 struct TextureStack;
@@ -514,6 +521,7 @@ typedef struct Settings {
 	Colour background;             /* default black, transmit 1 */
 	int noise_generator;           /* default 2 */
 	int number_of_waves;           /* default 10 */
+	RGB irid_wavelength;           /* default <0.70, 0.52, 0.48> */
 	RadiositySettings radiosity;
 	PhotonSettings photons;
 } Settings;

@@ -93,12 +93,35 @@ static void parse_reflection(Parse *p, Finish *f)
 	}
 }
 
+/* irid = "irid" "{" float { "thickness" float | "turbulence" vector } "}" ;
+ * (turbulence is read as a vector, as POV-Ray does, and only x is used) */
+static void parse_irid(Parse *p, Finish *f)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	f->irid = expr_float(p);
+	PTok k;
+	while (parse_block_keyword(p, &kw, &k)) {
+		switch (k.t.code) {
+		case KW_THICKNESS: f->irid_thickness = expr_float(p); break;
+		case KW_TURBULENCE:
+			p->uses_noise = true;
+			f->irid_turb = expr_vector(p).x;
+			break;
+		default:
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	parse_close_block(p, &kw);
+}
+
 /* finish = "finish" finish_body ;
  * finish_body = "{" [ IDENT ] { finish_item } "}" ;
  * finish_item = "ambient" colour | "emission" colour | "diffuse" ["albedo"] float ["," float]
  *             | "brilliance" float | "phong" ["albedo"] float | "phong_size" float
  *             | "specular" ["albedo"] float | "roughness" float | "metallic" [float]
- *             | reflection | "reflection_exponent" float | "conserve_energy" [bool] ; */
+ *             | reflection | "reflection_exponent" float | "conserve_energy" [bool]
+ *             | "crand" float | irid ; */
 Finish *parse_finish(Parse *p, const Finish *base)
 {
 	PTok kw = block_kw(p);
@@ -156,6 +179,8 @@ Finish *parse_finish(Parse *p, const Finish *base)
 		case KW_REFRACTION:
 			/* the pre-3.1 finish item (photons blocks take the keyword) */
 			diag_error(k.t.loc, "`refraction` in a finish is not supported yet");
+		case KW_CRAND: f->crand = expr_float(p); break;
+		case KW_IRID: parse_irid(p, f); break;
 		default:
 			parse_block_error(p, &kw, &k);
 		}

@@ -526,7 +526,7 @@ static void parse_old_global(Parse *p, const PTok *k)
  * global_item = "max_trace_level" float | "adc_bailout" float | "ambient_light" colour
  *     | "assumed_gamma" ( float | "srgb" ) | "charset" IDENT
  *     | ( "noise_generator" | "max_intersections" | "number_of_waves" ) float
- *     | radiosity ; */
+ *     | "irid_wavelength" colour | radiosity ; */
 static void parse_global_settings(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -578,6 +578,7 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 		case KW_MAX_INTERSECTIONS:
 			expr_float(p);
 			break;
+		case KW_IRID_WAVELENGTH: s->irid_wavelength = parse_rgb(p); break;
 		case KW_RADIOSITY:
 			parse_radiosity(p, &k);
 			break;

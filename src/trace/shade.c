@@ -10,9 +10,11 @@
  */
 #include <math.h>
 #include "trace/shade.h"
+#include "appearance/noise.h"
 
 #define EPSILON 1e-10
 #define HALF_PI 1.57079632679489661923
+#define TWO_PI 6.28318530717958647692
 
 static double clamp1(double c)
 {
@@ -98,6 +100,25 @@ RGB shade_diffuse(const Finish *f, Vec3 N, Vec3 L, RGB pig, RGB light, double at
 	double c = fabs(v3dot(N, L));
 	double i = f->brilliance != 1 ? pow(c, f->brilliance) : c;
 	return rgb_scale(rgb_mul(pig, light), i * k * att);
+}
+
+double shade_irid_thickness(const Finish *f, Vec3 p, int generator)
+{
+	double d = f->irid_thickness;
+	if (f->irid_turb != 0) {
+		/* fixed octaves 5, omega 0.5, lambda 2; the noise in [0,1] becomes a
+		 * factor of 1 +- irid_turb */
+		double n = 2 * noise_turb(p, 5, 0.5, 2.0, generator) - 1;
+		d *= 1 + n * f->irid_turb;
+	}
+	return d;
+}
+
+RGB shade_irid(const Finish *f, double thickness, RGB wavelength, Vec3 L, Vec3 D, Vec3 N)
+{
+	double phase = TWO_PI * thickness * (fabs(v3dot(N, L)) + fabs(v3dot(N, D)));
+	return rgb(1 + f->irid * cos(phase / wavelength.r), 1 + f->irid * cos(phase / wavelength.g),
+	           1 + f->irid * cos(phase / wavelength.b));
 }
 
 double shade_metallic_curve(double c)

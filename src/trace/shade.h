@@ -25,6 +25,13 @@ RGB shade_diffuse(const Finish *f, Vec3 N, Vec3 L, RGB pig, RGB light, double at
 RGB shade_phong(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light);
 RGB shade_specular(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light);
 
+/* Iridescence (ComputeIridColour): the film thickness at world point p
+ * (thickness, varied by irid turbulence), and the factor per channel that
+ * a light's terms, or a reflected colour, are multiplied by, for light
+ * direction L, incoming direction D and normal N. */
+double shade_irid_thickness(const Finish *f, Vec3 p, int generator);
+RGB shade_irid(const Finish *f, double thickness, RGB wavelength, Vec3 L, Vec3 D, Vec3 N);
+
 /* POV-Ray's empirical metallic Fresnel curve for a cosine c. */
 double shade_metallic_curve(double c);
 

@@ -230,6 +230,10 @@ static unsigned stack_effects(const TextureStack *ts, int depth)
 		if (tx->normal)
 			fx |= FX_NORMALS;
 		const Finish *f = tx->finish;
+		if (f && f->crand > 0)
+			fx |= FX_CRAND;
+		if (f && f->irid > 0)
+			fx |= FX_IRID;
 		if (f && shade_finish_reflects(f)) {
 			fx |= FX_REFLECTION;
 			if (f->refl_fresnel)
@@ -1251,7 +1255,24 @@ static RGB area_illuminate(Surface *sf, const Light *l, const Finish *f, Vec3 N,
 	return sum;
 }
 
-/* Diffuse, phong and specular from every light (ComputeDiffuseLight). */
+/* crand's random amount for light li at this hit: POV-Ray draws it from a
+ * per-thread generator, snell from the camera ray (c->seed), the hit point
+ * and the light, so the picture is the same for any thread count or tile. */
+static double crand01(const Ctx *c, Vec3 p, int li, int level)
+{
+	double v[3] = {p.x, p.y, p.z};
+	uint64_t h = c->seed;
+	for (int i = 0; i < 3; i++) {
+		uint64_t b;
+		memcpy(&b, &v[i], sizeof b);
+		h = (h ^ b) * 0x100000001b3ULL;
+		h ^= h >> 29;
+	}
+	return jitter01(h, li, level, 0x6372);
+}
+
+/* Diffuse, phong and specular from every light (ComputeDiffuseLight),
+ * each light's sum tinted by iridescence (ComputeIridColour). */
 static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 {
 	const Scene *s = sf->c->t->scene;
@@ -1259,6 +1280,7 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 	RGB sum = rgb(0, 0, 0);
 	const ObjInfo *oi = sf->h->info;
 	bool dbl = oi->flags & F_DOUBLE_ILLUM;
+	double film = f->irid > 0 ? shade_irid_thickness(f, sf->h->p, s->settings.noise_generator) : 0;
 	for (int i = 0; i < s->nlights; i++) {
 		const Light *l = &s->lights[i];
 		/* light groups (POV-Ray's global and local lights) */
@@ -1296,6 +1318,10 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 			continue;
 		}
 		RGB d = shade_diffuse(f, N, lr.dir, pig, col, att, back);
+		if (f->crand > 0 && (back ? f->diffuse_back : f->diffuse) > 0) {
+			double u = crand01(sf->c, sf->h->p, i, sf->level) * f->crand;
+			d = rgb_add(d, rgb_scale(rgb_mul(pig, col), -u));
+		}
 		RGB ph = rgb(0, 0, 0), sp = rgb(0, 0, 0);
 		/* no highlights for radiosity sample rays (POV-Ray: they make splotches) */
 		if (!l->shadowless && !back && !(sf->hist & H_RAD)) {
@@ -1304,7 +1330,12 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 			if (f->specular > 0)
 				sp = shade_specular(f, sf->D, N, lr.dir, pig, col);
 		}
-		sum = rgb_add(sum, rgb_add(d, rgb_add(ph, sp)));
+		RGB one = rgb_add(d, rgb_add(ph, sp)), irid = rgb(1, 1, 1);
+		if (f->irid > 0) {
+			irid = shade_irid(f, film, s->settings.irid_wavelength, lr.dir, sf->D, N);
+			one = rgb_mul(one, irid);
+		}
+		sum = rgb_add(sum, one);
 		if (log) {
 			indent(log, sf->level);
 			fprintf(log, "light %d:", i);
@@ -1312,6 +1343,10 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 			log_rgb(log, "diffuse", d);
 			log_rgb(log, "phong", ph);
 			log_rgb(log, "specular", sp);
+			if (f->irid > 0) {
+				fprintf(log, " film=%.6g", film);
+				log_rgb(log, "irid", irid);
+			}
 			fputc('\n', log);
 		}
 	}
@@ -1374,8 +1409,9 @@ static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
                         unsigned hist, const InteriorList *ins, bool alpha_bg);
 static Colour trace_rad_ray(Ctx *c, Ray ray, int level, double weight, const InteriorList *ins);
 
-/* Mirror ray about N (ComputeReflection), traced one level deeper. */
-static Colour reflect_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight)
+/* Mirror ray about N (ComputeReflection), traced one level deeper and
+ * tinted by the finish's iridescence (f may be NULL: none). */
+static Colour reflect_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, double weight)
 {
 	Vec3 D = sf->D;
 	Vec3 M = v3madd(D, N, -2 * v3dot(D, N));
@@ -1390,8 +1426,15 @@ static Colour reflect_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight)
 	M = v3norm(M);
 	sf->c->st->reflected_rays++;
 	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, M), M};
-	return trace_ray(sf->c, r, sf->level, weight, K_REFLECT, H_REFL | (sf->hist & (H_REFR | H_RAD)),
-	                 sf->ins, false);
+	Colour col = trace_ray(sf->c, r, sf->level, weight, K_REFLECT, H_REFL | (sf->hist & (H_REFR | H_RAD)),
+	                       sf->ins, false);
+	if (f && f->irid > 0) {
+		const Settings *g = &sf->c->t->scene->settings;
+		RGB k = shade_irid(f, shade_irid_thickness(f, sf->h->p, g->noise_generator),
+		                   g->irid_wavelength, M, D, N);
+		col = (Colour){col.r * k.r, col.g * k.g, col.b * k.b, 0, 0};
+	}
+	return col;
 }
 
 /* The POV-Ray ratio used by the Fresnel reflectivity (ComputeRelativeIOR). */
@@ -1407,7 +1450,8 @@ static double fresnel_ior(const InteriorList *ins, const ObjInfo *oi)
 
 /* Transmitted or refracted ray (ComputeRefraction); returns true on total
  * internal reflection, with the mirror colour in *out. */
-static bool refract_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight, bool alpha_bg, Colour *out)
+static bool refract_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, double weight, bool alpha_bg,
+                        Colour *out)
 {
 	const ObjInfo *oi = sf->h->info;
 	const InteriorList *ins = sf->ins;
@@ -1445,7 +1489,7 @@ static bool refract_ray(Surface *sf, Vec3 N, Vec3 rawN, double weight, bool alph
 	double k = 1 + eta * eta * (cn * cn - 1);
 	if (k < 0) {
 		sf->c->st->total_internal++;
-		*out = reflect_ray(sf, N, rawN, weight);
+		*out = reflect_ray(sf, f, N, rawN, weight);
 		return true;
 	}
 	Vec3 T = v3norm(v3add(v3scale(D, eta), v3scale(ln, eta * cn - sqrt(k))));
@@ -1528,7 +1572,7 @@ static __attribute__((noinline)) RGB rad_layer(Surface *sf, RadHit *rh, const Fi
 
 /* What a layer leaves for the reflection pass: ray weight, reflectivity,
  * 1/exponent. */
-typedef struct { double w; RGB r; double ex; Vec3 n; } LayerRefl;
+typedef struct { double w; RGB r; double ex; Vec3 n; const Finish *f; } LayerRefl;
 
 /* ComputeLightedTexture: all layers, then transmission, then reflections. */
 /* ComputeLightedTexture for one plain (possibly layered) texture whose
@@ -1568,6 +1612,7 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 	const Photon *plist[photons ? t->ps.gather_max : 1];
 	PhotonGathered pg = {false, 0, 0, plist};
 	Vec3 topN = N;
+	const Finish *topf = NULL;
 	for (; layer < ts->nlayers && trans > c->adc; layer++) {
 		const Texture *tx = ts->layers[layer];
 		const Finish *f = tx->finish ? tx->finish : t->scene->default_texture->finish;
@@ -1575,8 +1620,10 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 		Vec3 LN = N;
 		if (tx->normal && t->q_normal)
 			LN = layer_normal(c, tx->normal, N, tp, sf->parents, sf->nparents);
-		if (layer == 0)
+		if (layer == 0) {
 			topN = LN;
+			topf = f;
+		}
 		Colour pc = pigment_eval(tx->pigment, tp);
 		RGB pig = rgb_of(pc);
 		if (t->q_ambient_only) {
@@ -1595,7 +1642,7 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 				}
 			}
 			if (nrx < MAX_LAYERS)
-				rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN};
+				rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN, f};
 			double att = t->legacy ? 1 - (pc.f * rgb_max(pig) + pc.t) : 1 - pc.f - pc.t;
 			RGB amb = rgb_scale(rgb_mul(pig, rgb_mul(f->ambient, g->ambient_light)), att);
 			if (!use_ambient)
@@ -1634,7 +1681,7 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 	if (trans > c->adc && t->q_refract) {
 		double w1 = maxd(fabs(fil.r), maxd(fabs(fil.g), fabs(fil.b)));
 		Colour T;
-		tir = refract_ray(sf, topN, N, weight * w1, alpha_bg, &T);
+		tir = refract_ray(sf, topf, topN, N, weight * w1, alpha_bg, &T);
 		RGB A = rgb(1, 1, 1);
 		const Interior *in = h->info->interior;
 		if (ins_find(ins, h->info->ikey) >= 0 && fabs(in->fade_distance) > EPSILON)
@@ -1666,7 +1713,7 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 				continue;
 			if (R.r == 0 && R.g == 0 && R.b == 0)
 				continue;
-			Colour m = reflect_ray(sf, rx[i].n, N, rx[i].w);
+			Colour m = reflect_ray(sf, rx[i].f, rx[i].n, N, rx[i].w);
 			RGB add;
 			if (rx[i].ex != 1)
 				add = rgb(R.r * pow(maxd(m.r, 0), rx[i].ex), R.g * pow(maxd(m.g, 0), rx[i].ex),
