@@ -20,6 +20,7 @@
 #include "appearance/pattern.h"
 #include "appearance/noise.h"
 #include "geometry/function.h"
+#include "appearance/pigment.h"
 
 #define EPS 1e-10
 #define PI 3.1415926535897932384626
@@ -820,6 +821,10 @@ static double raw(const Pigment *p, Vec3 q)
 		 * the frequency step (which takes them into [0, 1)) */
 		double v = fn_eval3(p->fn, q.x, q.y, q.z);
 		return v > 1.0 ? fmod(v, 1.0) : v;
+	}
+	case PAT_PIGMENT_PATTERN: {
+		Colour c = pigment_eval(p->sub, q);
+		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
 	}
 	default: return 0.0;
 	}

@@ -34,6 +34,7 @@ typedef enum {
 	PAT_FACETS,     /* normals only */
 	PAT_DENSITY_FILE,   /* a df3 voxel grid over the unit cube */
 	PAT_FUNCTION,   /* a user function of the point (geometry/function.h) */
+	PAT_PIGMENT_PATTERN,    /* the grey of a pigment (sub) */
 } PatternKind;
 
 /* A df3 file: sx*sy*sz big-endian samples of `bytes` bytes (1, 2 or 4),
@@ -112,6 +113,7 @@ typedef struct Pigment {
 	const DensityFile *df3;        /* PAT_DENSITY_FILE ... */
 	int df3_interpolate;           /* ... 0 nearest, 1 trilinear, 2-9 tricubic */
 	const struct FnProg *fn;       /* PAT_FUNCTION */
+	const struct Pigment *sub;     /* PAT_PIGMENT_PATTERN */
 } Pigment;
 
 /* ---- normals ------------------------------------------------------------ */

@@ -319,7 +319,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"pi", true},
 	{"pigment", true},
 	{"pigment_map", true},
-	{"pigment_pattern", false},
+	{"pigment_pattern", true},
 	{"planar", true},
 	{"plane", true},
 	{"png", true},

@@ -509,10 +509,20 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		pg->fn = fn;
 		return true;
 	}
+	case KW_PIGMENT_PATTERN: {
+		/* a pigment of its own, starting from a fresh (black) one as
+		 * POV-Ray's Create_Pigment does, not from #default's */
+		parse_set_pattern_kind(pg, PAT_PIGMENT_PATTERN);
+		PTok kw = block_kw(p);
+		parse_open_block(p, &kw);
+		pg->sub = pigment_items(p, scene_new_pigment(p->scene), &kw);
+		parse_close_block(p, &kw);
+		return true;
+	}
 	/* POV-Ray patterns snell lacks; some of these words are supported
 	 * elsewhere (an `object` is), so the keyword table cannot tell */
 	case KW_IMAGE_PATTERN: case KW_PAVEMENT: case KW_TILING:
-	case KW_OBJECT: case KW_PIGMENT_PATTERN: case KW_AOI: case KW_SLOPE: {
+	case KW_OBJECT: case KW_AOI: case KW_SLOPE: {
 		char what[64];
 		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));
 		parse_unsupported_as(p, &k->t, k->t.code, what);
@@ -619,7 +629,7 @@ bool parse_pattern_modifier(Parse *p, Pigment *own, const PTok *kp)
  *         | "boxed" | "spherical" | "cylindrical" | "average" | "marble" | "wood"
  *         | ( "spiral1" | "spiral2" ) float | "quilted" | "crackle"
  *         | "mandel" float | "julia" vector [","] float | "magnet" float "mandel" float
- *         | image_map ;
+ *         | image_map | "pigment_pattern" pigment_body ;
  * pigment_modifier = colour_map | pigment_map | "frequency" float | "phase" float
  *         | "ramp_wave" | "triangle_wave" | "sine_wave" | "scallop_wave" | "cubic_wave"
  *         | "poly_wave" [ float ] | "turbulence" vector | "octaves" float | "omega" float
