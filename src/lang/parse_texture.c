@@ -407,6 +407,42 @@ static Texture *parse_patterned_texture(Parse *p, const PTok *k, const PTok *kw)
 	return tx;
 }
 
+/* tiles = "tiles" "{" { "texture" texture_body } "tile2" { "texture" texture_body } "}" ;
+ * The old checker of two (possibly layered) textures: POV-Ray's Parse_Tiles
+ * makes it a checker texture whose entry 1 is the first tile. */
+static Texture *parse_tiles(Parse *p, const PTok *k)
+{
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	Texture *tx = arena_alloc(&p->scene->arena, sizeof *tx);
+	tx->pattern = scene_new_pigment(p->scene);
+	parse_set_pattern_kind(tx->pattern, PAT_CHECKER);
+	tx->pattern->frequency = 0;
+	TextureStack *tile[2];
+	for (int i = 0; i < 2; i++)
+		tile[i] = arena_alloc(&p->scene->arena, sizeof *tile[i]);
+	while (parse_take_kw(p, KW_TEXTURE))
+		parse_texture(p, NULL, tile[1]);
+	PTok t2 = tok_next(p);
+	if (t2.t.kind != TK_KEYWORD || t2.t.code != KW_TILE2)
+		parse_expected(p, &t2, "`tile2`");
+	while (parse_take_kw(p, KW_TEXTURE))
+		parse_texture(p, NULL, tile[0]);
+	parse_close_block(p, &kw);
+	if (!tile[1]->nlayers)
+		diag_error(k->t.loc, "first texture missing from tiles");
+	if (!tile[0]->nlayers)
+		diag_error(k->t.loc, "second texture missing from tiles (a texture after tile2; "
+		           "POV-Ray crashes without one)");
+	TexMapEntry *e = arena_alloc(&p->scene->arena, 2 * sizeof *e);
+	e[0] = (TexMapEntry){0, tile[0]};
+	e[1] = (TexMapEntry){1, tile[1]};
+	tx->tmap = e;
+	tx->ntmap = 2;
+	p->uses_noise = true;
+	return tx;
+}
+
 /* texture = "texture" texture_body ;
  * texture_body = "{" texture_items "}" ; */
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
@@ -420,7 +456,7 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 
 /* texture_items = [ IDENT ] { "pigment" pigment_body | "normal" normal_body
  *         | "finish" finish_body | "no_bump_scale" [bool] | transform_item }
- *         | patterned_texture { transform_item } ;
+ *         | ( patterned_texture | tiles ) { transform_item } ;
  * The parsed layer goes on top of *layered (a layered identifier pushes
  * all of its layers). */
 static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layered, const PTok *kwp)
@@ -484,6 +520,10 @@ static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layer
 			break;
 		}
 		default:
+			if (k.t.code == KW_TILES && !tx && !v) {
+				tx = parse_tiles(p, &k);
+				break;
+			}
 			if (is_pattern(k.t.code) && !tx && !v) {
 				/* texture { gradient x texture_map {...} }, checker with
 				 * two textures, ...: a patterned texture */
