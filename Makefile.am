@@ -425,6 +425,7 @@ FRONT_TESTS = \
 	tests/parse/camera-order-mirror.diag \
 	tests/parse/camera-ortho-quirk.diag \
 	tests/parse/camera-twice.diag \
+	tests/parse/fractal-exponent-range.diag \
 	tests/parse/case-sensitive.diag \
 	tests/parse/csg-empty.diag \
 	tests/parse/csg-unsupported-child.diag \

@@ -17,6 +17,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <stdint.h>
+#include <pthread.h>
 #include "appearance/pattern.h"
 #include "appearance/noise.h"
 #include "geometry/function.h"
@@ -646,14 +647,61 @@ static double fractal_interior(const Pigment *p, double a, double b, double mind
 	return 0;
 }
 
+/* The signed binomial coefficients of (a + bi)^n, n up to 33: entry k of
+ * row n is C(n, k) times the sign i^k contributes (negative when bit 1 of
+ * k is set), so the real part sums the even k and the imaginary part the
+ * odd k (POV-Ray's BinomialCoefficients). */
+#define FRACTAL_MAX_EXPONENT 33
+static int binomial[FRACTAL_MAX_EXPONENT + 1][FRACTAL_MAX_EXPONENT + 1];
+static pthread_once_t binomial_once = PTHREAD_ONCE_INIT;
+
+static void binomial_init(void)
+{
+	for (int n = 0; n <= FRACTAL_MAX_EXPONENT; n++) {
+		binomial[n][0] = binomial[n][n] = 1;
+		for (int k = 1; k < n; k++)
+			binomial[n][k] = binomial[n - 1][k - 1] + binomial[n - 1][k];
+	}
+	for (int n = 1; n <= FRACTAL_MAX_EXPONENT; n++)
+		for (int k = 1; k <= n; k++)
+			if (k & 2)
+				binomial[n][k] = -binomial[n][k];
+}
+
+/* mandel and julia: z <- z^n + c, for n = 2 (the classic), 3, 4 in closed
+ * form and 5..33 by the binomial sum, each as POV-Ray writes it (the
+ * rounding decides the picture near the set's edge). */
 static double mandel_julia(const Pigment *p, Vec3 q, bool julia)
 {
 	double a = q.x, b = q.y, a2 = a * a, b2 = b * b;
 	double cr = julia ? p->julia_x : q.x, ci = julia ? p->julia_y : q.y;
 	double mindist2 = a2 + b2;
+	int n = p->fractal_exponent;
+	const int *bc = NULL;
+	if (n > 4) {
+		pthread_once(&binomial_once, binomial_init);
+		bc = binomial[n];
+	}
 	for (int col = 0; col < p->iterations; col++) {
-		b = 2.0 * a * b + ci;
-		a = a2 - b2 + cr;
+		if (n == 3) {
+			b = 3.0 * a2 * b - b2 * b + ci;
+			a = a2 * a - 3.0 * a * b2 + cr;
+		} else if (n == 4) {
+			b = 4.0 * (a2 * a * b - a * b2 * b) + ci;
+			a = a2 * a2 - 6.0 * a2 * b2 + b2 * b2 + cr;
+		} else if (bc) {
+			double na = pow(a, n);
+			for (int k = 2; k <= n; k += 2)
+				na += bc[k] * pow(a, n - k) * pow(b, k);
+			double nb = 0;
+			for (int k = 1; k <= n; k += 2)
+				nb += bc[k] * pow(a, n - k) * pow(b, k);
+			a = na + cr;
+			b = nb + ci;
+		} else {
+			b = 2.0 * a * b + ci;
+			a = a2 - b2 + cr;
+		}
 		a2 = a * a;
 		b2 = b * b;
 		double d2 = a2 + b2;
@@ -665,12 +713,36 @@ static double mandel_julia(const Pigment *p, Vec3 q, bool julia)
 	return fractal_interior(p, a, b, mindist2);
 }
 
-static double magnet1m(const Pigment *p, Vec3 q)
+/* The magnet fractals: z <- ((z^2 + c - 1) / (2z + c - 2))^2 (type 1) or
+ * ((z^3 + 3(c-1)z + (c-1)(c-2)) / (3z^2 + 3(c-2)z + (c-1)(c-2) + 1))^2
+ * (type 2); the mandel forms start at z = 0 with c the point, the julia
+ * forms at z = the point with a fixed c. */
+static double magnet(const Pigment *p, Vec3 q, int type, bool julia)
 {
-	double x = q.x, y = q.y, a = 0, b = 0, a2 = 0, b2 = 0, mindist2 = 10000;
+	double cr = julia ? p->julia_x : q.x, ci = julia ? p->julia_y : q.y;
+	double a = 0, b = 0, a2 = 0, b2 = 0, mindist2 = 10000;
+	if (julia) {
+		a = q.x;
+		b = q.y;
+		a2 = a * a;
+		b2 = b * b;
+		mindist2 = a2 + b2;
+	}
+	double c1r = cr - 1, c2r = cr - 2;
+	double c1c2r = c1r * c2r - ci * ci, c1c2i = (c1r + c2r) * ci;
 	for (int col = 0; col < p->iterations; col++) {
-		double t1r = a2 - b2 + x - 1, t1i = 2 * a * b + y;
-		double t2r = 2 * a + x - 2, t2i = 2 * b + y;
+		double t1r, t1i, t2r, t2i;
+		if (type == 1) {
+			t1r = a2 - b2 + cr - 1;
+			t1i = 2 * a * b + ci;
+			t2r = 2 * a + cr - 2;
+			t2i = 2 * b + ci;
+		} else {
+			t1r = a2 * a - 3 * a * b2 + 3 * (a * c1r - b * ci) + c1c2r;
+			t1i = 3 * a2 * b - b2 * b + 3 * (a * ci + b * c1r) + c1c2i;
+			t2r = 3 * (a2 - b2) + 3 * (a * c2r - b * ci) + c1c2r + 1;
+			t2i = 6 * a * b + 3 * (a * ci + b * c2r) + c1c2i;
+		}
 		double t = t2r * t2r + t2i * t2i;
 		a = (t1r * t2r + t1i * t2i) / t;
 		b = (t1i * t2r - t1r * t2i) / t;
@@ -795,7 +867,10 @@ static double raw(const Pigment *p, Vec3 q)
 	case PAT_CUBIC: return cubic(q);
 	case PAT_JULIA: return mandel_julia(p, q, true);
 	case PAT_MANDEL: return mandel_julia(p, q, false);
-	case PAT_MAGNET1M: return magnet1m(p, q);
+	case PAT_MAGNET1M: return magnet(p, q, 1, false);
+	case PAT_MAGNET1J: return magnet(p, q, 1, true);
+	case PAT_MAGNET2M: return magnet(p, q, 2, false);
+	case PAT_MAGNET2J: return magnet(p, q, 2, true);
 	case PAT_LEOPARD: return leopard(q);
 	case PAT_MARBLE: return q.x + turb_value(p, q);
 	case PAT_ONION: return fmod(sqrt(q.x * q.x + q.y * q.y + q.z * q.z), 1.0);

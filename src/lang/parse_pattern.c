@@ -377,7 +377,8 @@ static bool is_list(PatternKind k)
 
 static bool is_fractal(PatternKind k)
 {
-	return k == PAT_MANDEL || k == PAT_JULIA || k == PAT_MAGNET1M;
+	return k == PAT_MANDEL || k == PAT_JULIA || k == PAT_MAGNET1M || k == PAT_MAGNET1J ||
+	       k == PAT_MAGNET2M || k == PAT_MAGNET2J;
 }
 
 static void fractal_defaults(Pigment *pg)
@@ -486,11 +487,17 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		PTok t = tok_next(p);
 		if (t.t.kind != TK_KEYWORD || (t.t.code != KW_MANDEL && t.t.code != KW_JULIA))
 			parse_expected(p, &t, "`mandel` or `julia` after magnet");
+		bool julia = t.t.code == KW_JULIA;
 		if (type != 1 && type != 2)
-			diag_error(at, "magnet pattern types are 1 and 2");
-		if (type != 1 || t.t.code != KW_MANDEL)
-			diag_error(at, "`magnet %d %.*s` is not supported yet", type, t.t.len, t.t.text);
-		parse_set_pattern_kind(pg, PAT_MAGNET1M);
+			diag_error(at, "magnet-%s pattern types are 1 and 2", julia ? "julia" : "mandel");
+		parse_set_pattern_kind(pg, julia ? (type == 1 ? PAT_MAGNET1J : PAT_MAGNET2J)
+		                                 : (type == 1 ? PAT_MAGNET1M : PAT_MAGNET2M));
+		if (julia) {
+			Vec3 c = expr_vector(p);
+			pg->julia_x = c.x;
+			pg->julia_y = c.y;
+			parse_optional_comma(p);
+		}
 		pg->iterations = expr_to_int(expr_float(p));
 		fractal_defaults(pg);
 		pg->fractal_exponent = 0;
@@ -608,8 +615,11 @@ bool parse_pattern_modifier(Parse *p, Pigment *own, const PTok *kp)
 		only_with(&k, pk == PAT_MANDEL || pk == PAT_JULIA, "mandel or julia");
 		SrcLoc at = tok_peek(p)->t.loc;
 		int e = expr_to_int(expr_float(p));
-		if (e != 2)
-			diag_error(at, "a fractal exponent other than 2 is not supported yet");
+		if (e < 2 || e > 33) {
+			diag_warning(at, "invalid %s pattern exponent %d: supported exponents are 2 to 33, "
+			             "using 2", pk == PAT_MANDEL ? "mandel" : "julia", e);
+			e = 2;
+		}
 		own->fractal_exponent = e;
 		break;
 	}
@@ -628,7 +638,7 @@ bool parse_pattern_modifier(Parse *p, Pigment *own, const PTok *kp)
  *         | "onion" | "radial" | "cells" | "waves" | "ripples" | "wrinkles" | "planar"
  *         | "boxed" | "spherical" | "cylindrical" | "average" | "marble" | "wood"
  *         | ( "spiral1" | "spiral2" ) float | "quilted" | "crackle"
- *         | "mandel" float | "julia" vector [","] float | "magnet" float "mandel" float
+ *         | "mandel" float | "julia" vector [","] float | "magnet" float ( "mandel" | "julia" vector [","] ) float
  *         | image_map | "pigment_pattern" pigment_body ;
  * pigment_modifier = colour_map | pigment_map | "frequency" float | "phase" float
  *         | "ramp_wave" | "triangle_wave" | "sine_wave" | "scallop_wave" | "cubic_wave"
