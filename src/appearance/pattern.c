@@ -897,6 +897,7 @@ static double raw(const Pigment *p, Vec3 q)
 		double v = fn_eval3(p->fn, q.x, q.y, q.z);
 		return v > 1.0 ? fmod(v, 1.0) : v;
 	}
+	case PAT_OBJECT: return p->object && object_inside(p->object, q) ? 1.0 : 0.0;
 	case PAT_PIGMENT_PATTERN: {
 		Colour c = pigment_eval(p->sub, q);
 		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;

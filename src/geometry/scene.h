@@ -35,6 +35,7 @@ typedef enum {
 	PAT_DENSITY_FILE,   /* a df3 voxel grid over the unit cube */
 	PAT_FUNCTION,   /* a user function of the point (geometry/function.h) */
 	PAT_PIGMENT_PATTERN,    /* the grey of a pigment (sub) */
+	PAT_OBJECT,     /* list pattern: 1 inside the object, 0 outside */
 } PatternKind;
 
 /* A df3 file: sx*sy*sz big-endian samples of `bytes` bytes (1, 2 or 4),
@@ -114,6 +115,7 @@ typedef struct Pigment {
 	int df3_interpolate;           /* ... 0 nearest, 1 trilinear, 2-9 tricubic */
 	const struct FnProg *fn;       /* PAT_FUNCTION */
 	const struct Pigment *sub;     /* PAT_PIGMENT_PATTERN */
+	const struct Object *object;   /* PAT_OBJECT (in pattern space) */
 } Pigment;
 
 /* ---- normals ------------------------------------------------------------ */

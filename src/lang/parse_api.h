@@ -77,6 +77,9 @@ ColourMap *parse_colour_map(Parse *p);
  * a pattern modifier (true if k was one, its arguments read into pg), and
  * the change of a pattern's kind (a list pattern's entries dropped). */
 bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k);
+/* After `object` of an object pattern: opens its block and reads the
+ * object; the caller reads its list and closes the block returned. */
+PTok parse_object_pattern(Parse *p, Pigment *pg, const PTok *k);
 bool parse_pattern_modifier(Parse *p, Pigment *pg, const PTok *k);
 void parse_set_pattern_kind(Pigment *pg, PatternKind k);
 /* After `pigment_map`: its entries (average: the values may be left out). */
@@ -117,6 +120,9 @@ void parse_push_object(Parse *p, Object ***list, int *n, int *cap, Object *o);
  * identifier of a declared object or light (which POV-Ray places when it
  * is written alone)? An unsupported keyword counts, to be named. */
 bool parse_starts_object(const PTok *t);
+/* bound_clip (parse_shapes.c): objects, then transforms applied to all of
+ * them, into *out; their count. notexture: a textured one is an error. */
+int parse_bound_clip(Parse *p, Object ***out, bool notexture);
 /* object_modifiers up to and with the '}' of the block `kw` opened. */
 void parse_object_modifiers(Parse *p, Object *o, const PTok *kw);
 /* camera (parse_camera.c), after its keyword: the spec goes to p->camera;

@@ -207,7 +207,11 @@ static void parse_list(Parse *p, Pigment *pg, int n, const MapEntry *defaults)
 	MapEntry *e = arena_alloc(&p->scene->arena, (size_t)n * sizeof *e);
 	for (int i = 0; i < n; i++)
 		e[i] = (MapEntry){i, defaults[i].colour, NULL};
-	for (int i = 0; i < n && starts_list_item(p); i++) {
+	/* as POV-Ray's Parse_Blend_List: the first item decides whether the
+	 * list holds pigments or colours, and the list ends at the first item
+	 * of the other kind */
+	bool pigments = parse_at_kw(p, KW_PIGMENT);
+	for (int i = 0; i < n && starts_list_item(p) && parse_at_kw(p, KW_PIGMENT) == pigments; i++) {
 		if (parse_take_kw(p, KW_PIGMENT))
 			e[i].pigment = parse_pigment(p, NULL);
 		else
@@ -372,7 +376,7 @@ void parse_set_pattern_kind(Pigment *pg, PatternKind k)
 static bool is_list(PatternKind k)
 {
 	return k == PAT_CHECKER || k == PAT_HEXAGON || k == PAT_BRICK || k == PAT_SQUARE ||
-	       k == PAT_TRIANGULAR || k == PAT_CUBIC;
+	       k == PAT_TRIANGULAR || k == PAT_CUBIC || k == PAT_OBJECT;
 }
 
 static bool is_fractal(PatternKind k)
@@ -393,6 +397,23 @@ static void only_with(const PTok *k, bool ok, const char *what)
 {
 	if (!ok)
 		diag_error(k->t.loc, "`%.*s` can only be used with %s", k->t.len, k->t.text, what);
+}
+
+/* object_pattern = "object" "{" bound_clip list "}" ;  (in a pigment)
+ * The pattern is 1 inside the one object (which may be textured), 0
+ * outside; the caller reads the list its context takes (colours or
+ * pigments, normals, textures) and closes the block it returns. */
+PTok parse_object_pattern(Parse *p, Pigment *pg, const PTok *k)
+{
+	parse_set_pattern_kind(pg, PAT_OBJECT);
+	PTok kw = block_kw(p);
+	parse_open_block(p, &kw);
+	Object **objs;
+	if (parse_bound_clip(p, &objs, false) != 1)
+		diag_error(k->t.loc, "an object pattern takes exactly one object");
+	pg->object = objs[0];
+	pg->frequency = 0;
+	return kw;
 }
 
 /* A pattern keyword: true if k was one (its arguments are read). */
@@ -516,6 +537,12 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		pg->fn = fn;
 		return true;
 	}
+	case KW_OBJECT: {
+		PTok kw = parse_object_pattern(p, pg, k);
+		parse_list(p, pg, 2, checker_def);
+		parse_close_block(p, &kw);
+		return true;
+	}
 	case KW_PIGMENT_PATTERN: {
 		/* a pigment of its own, starting from a fresh (black) one as
 		 * POV-Ray's Create_Pigment does, not from #default's */
@@ -527,9 +554,9 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		return true;
 	}
 	/* POV-Ray patterns snell lacks; some of these words are supported
-	 * elsewhere (an `object` is), so the keyword table cannot tell */
+	 * elsewhere (a `function` is), so the keyword table cannot tell */
 	case KW_IMAGE_PATTERN: case KW_PAVEMENT: case KW_TILING:
-	case KW_OBJECT: case KW_AOI: case KW_SLOPE: {
+	case KW_AOI: case KW_SLOPE: {
 		char what[64];
 		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));
 		parse_unsupported_as(p, &k->t, k->t.code, what);
@@ -850,6 +877,12 @@ static bool normal_pattern(Parse *p, Normal *n, const PTok *k)
 		count = 2;
 		parse_set_pattern_kind(pg, PAT_BRICK);
 		break;
+	case KW_OBJECT: {
+		PTok kw = parse_object_pattern(p, pg, k);
+		parse_normal_list(p, n, 2);
+		parse_close_block(p, &kw);
+		return true;
+	}
 	case KW_FACETS:
 		parse_set_pattern_kind(pg, PAT_FACETS);
 		n->facets_size = 0.1;

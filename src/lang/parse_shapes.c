@@ -56,19 +56,25 @@ static bool starts_object(const PTok *t)
 	       c == KW_INTERSECTION || c == KW_DIFFERENCE;
 }
 
+static ValKind declared_kind(const PTok *id);
+
 /* bound_clip = object_item { object_item } { transform_item } ;
  * The objects of a clipped_by or bounded_by block, then transforms that
- * apply to all of them. They may carry no texture (POV-Ray's rule). */
-static int parse_bound_clip(Parse *p, const PTok *kw, Object ***out)
+ * apply to all of them. They may carry no texture (POV-Ray's rule), those
+ * of an object pattern may. */
+int parse_bound_clip(Parse *p, Object ***out, bool notexture)
 {
 	Object **l = NULL;
 	int n = 0, cap = 0;
-	while (starts_object(tok_peek(p))) {
+	/* a declared object alone counts (POV-Ray's Parse_Object takes it) */
+	while (starts_object(tok_peek(p)) ||
+	       (tok_peek(p)->t.kind == TK_IDENT && parse_starts_object(tok_peek(p)) &&
+	        declared_kind(tok_peek(p)) != VAL_LIGHT)) {
 		PTok ok = tok_next(p);
 		Object *c = parse_object_item(p, &ok);
 		if (!c)
 			continue;
-		if (c->tex.nlayers)
+		if (notexture && c->tex.nlayers)
 			diag_error(ok.t.loc, "a clipped_by or bounded_by object may not have a texture");
 		if (n == cap) {
 			cap = cap ? 2 * cap : 4;
@@ -85,7 +91,6 @@ static int parse_bound_clip(Parse *p, const PTok *kw, Object ***out)
 			object_transform(p->scene, l[i], &t);
 	if (!n)
 		parse_expected(p, tok_peek(p), "an object");
-	(void)kw;
 	*out = l;
 	return n;
 }
@@ -119,7 +124,7 @@ static void parse_clipped_by(Parse *p, Object *o, const PTok *kw, bool clip)
 			diag_error(kw->t.loc, clip ? "cannot add clips after linking bounds and clips"
 			                           : "cannot add bounds after linking bounds and clips");
 		Object **l;
-		int n = parse_bound_clip(p, kw, &l);
+		int n = parse_bound_clip(p, &l, true);
 		if (clip)
 			append_list(p, &o->clip, &o->nclip, l, n);
 		else

@@ -372,12 +372,19 @@ static Texture *parse_patterned_texture(Parse *p, const PTok *k, const PTok *kw)
 		break;
 	case KW_IMAGE_MAP:
 		diag_error(k->t.loc, "`image_map` can only be used in a pigment");
+	case KW_OBJECT: {
+		PTok ob = parse_object_pattern(p, pg, k);
+		parse_texture_list(p, tx, 2);
+		parse_close_block(p, &ob);
+		count = 2;
+		break;
+	}
 	default:
 		if (!parse_pattern_keyword(p, pg, k))
 			parse_block_error(p, kw, k);
 	}
 	p->uses_noise = true;
-	if (count)
+	if (count && !tx->tmap)
 		parse_texture_list(p, tx, count);
 	for (;;) {
 		Transform xf;
