@@ -205,6 +205,9 @@ Object *object_copy(Scene *s, const Object *o)
 	if (o->tex.nlayers)
 		c->tex.layers = arena_dup(&s->arena, o->tex.layers,
 		                          (size_t)o->tex.nlayers * sizeof *o->tex.layers);
+	if (o->int_tex.nlayers)
+		c->int_tex.layers = arena_dup(&s->arena, o->int_tex.layers,
+		                              (size_t)o->int_tex.nlayers * sizeof *o->int_tex.layers);
 	c->parent = NULL;
 	if (o->nlights) {
 		c->lights = arena_dup(&s->arena, o->lights, (size_t)o->nlights * sizeof *o->lights);
@@ -343,6 +346,7 @@ static void interior_transform(Scene *s, Object *o, const Transform *t)
 void object_transform(Scene *s, Object *o, const Transform *t)
 {
 	stack_transform(s, &o->tex, t);
+	stack_transform(s, &o->int_tex, t);
 	interior_transform(s, o, t);
 	clip_transform(s, o, t);
 	if (o->ops && o->ops->transform)

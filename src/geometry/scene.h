@@ -311,6 +311,7 @@ typedef struct Object {
 	void *data;                    /* shape-private parameters */
 	Transform *xf;                 /* local -> world; NULL = identity */
 	TextureStack tex;              /* nlayers 0 = inherit (then default texture) */
+	TextureStack int_tex;          /* interior_texture, seen from inside; 0 = inherit (then none) */
 	Interior *interior;            /* NULL = inherit (then default interior) */
 	bool no_shadow, no_image, no_reflection, inverse, hollow, double_illuminate;
 	bool no_radiosity;             /* invisible to radiosity sample rays */

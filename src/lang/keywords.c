@@ -210,7 +210,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"inside_vector", true},
 	{"int", true},
 	{"interior", true},
-	{"interior_texture", false},
+	{"interior_texture", true},
 	{"internal", true},
 	{"interpolate", true},
 	{"intersection", true},

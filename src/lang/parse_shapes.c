@@ -134,7 +134,7 @@ static void parse_clipped_by(Parse *p, Object *o, const PTok *kw, bool clip)
 	object_limit_box(o);
 }
 
-/* object_modifier = transform_item | texture | pigment | normal | finish | interior
+/* object_modifier = transform_item | texture | interior_texture | pigment | normal | finish | interior
  *                 | material | "no_shadow" | "no_image" | "no_reflection"
  *                 | "no_radiosity" [bool] | object_radiosity
  *                 | "double_illuminate" | "hollow" [bool] | "inverse"
@@ -156,6 +156,14 @@ bool parse_object_modifier(Parse *p, Object *o)
 		parse_texture(p, NULL, &add);
 		parse_check_layering(&o->tex, &add, kw.t.loc);
 		push_layers(p, &o->tex, &add);
+		return true;
+	}
+	case KW_INTERIOR_TEXTURE: {
+		TextureStack add = {0};
+		PTok kw = tok_next(p);
+		parse_texture(p, NULL, &add);
+		parse_check_layering(&o->int_tex, &add, kw.t.loc);
+		push_layers(p, &o->int_tex, &add);
 		return true;
 	}
 	case KW_PIGMENT: {
@@ -1218,6 +1226,8 @@ static void object_modifiers(Parse *p, Object *o, const PTok *kw, const ShapePar
 	for (;;) {
 		const PTok *t = tok_peek(p);
 		if (t->t.kind == TK_PUNCT && t->t.code == '}') {
+			if (o->int_tex.nlayers && !o->tex.nlayers)
+				diag_error(t->t.loc, "an interior_texture needs a texture (outside) on the same object");
 			parse_close_block(p, kw);
 			return;
 		}

@@ -98,6 +98,7 @@ static inline double mind(double a, double b)
 typedef struct ObjInfo {
 	const Object *obj;
 	const TextureStack *tex;        /* effective stack (never empty) */
+	const TextureStack *itex;       /* interior_texture, inherited; NULL: none */
 	const Interior *interior;       /* effective interior */
 	const void *ikey;               /* identity of that interior for the ray's list */
 	unsigned flags;                 /* F_* of the object and its ancestors */
@@ -283,7 +284,7 @@ static unsigned char promote_photons(unsigned char own, unsigned char up)
  * lights of the innermost group around it that has lights and objects, and
  * the outermost group decides whether global lights reach it too (`lg` is
  * that group's no_global, -1 outside every group). */
-static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
+static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const TextureStack *itex,
                      const Interior *in, const void *ikey, unsigned flags, int stop, bool hollow,
                      float importance, int group, int lg, unsigned char ph, float ph_density)
 {
@@ -301,6 +302,8 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 		importance = o->rad_importance;
 	if (o->tex.nlayers)
 		tex = &o->tex;
+	if (o->int_tex.nlayers)
+		itex = &o->int_tex;
 	if (o->interior) {
 		in = o->interior;
 		ikey = o->interior;
@@ -312,6 +315,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 	t->flag_mask |= flags;
 	oi->obj = o;
 	oi->tex = tex;
+	oi->itex = itex;
 	oi->interior = in;
 	oi->ikey = ikey;
 	oi->flags = flags;
@@ -327,6 +331,8 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 		oi->opaque = stack_opaque(tex) && !(o->ops && o->ops->hit_texture);
 	else
 		oi->opaque = tex != &t->default_stack && stack_opaque(tex);
+	if (itex && !stack_opaque(itex))
+		oi->opaque = false;
 	if (o->csg != CSG_NONE && o->csg != CSG_UNION && stop < 0)
 		stop = oi->opaque;
 	oi->shadow_stop = stop >= 0 ? stop : oi->opaque;
@@ -340,7 +346,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex,
 		i = (i + 1) & t->hmask;
 	t->hash[i] = t->ninfo++;
 	for (int c = 0; c < o->nchildren; c++)
-		add_info(t, o->children[c], tex, in, ikey, flags, stop, hollow, importance, group, lg, ph,
+		add_info(t, o->children[c], tex, itex, in, ikey, flags, stop, hollow, importance, group, lg, ph,
 		         ph_density);
 }
 
@@ -380,6 +386,8 @@ static void analyse(Tracer *t)
 				fx |= FX_FADE;
 		}
 		fx |= stack_effects(oi->tex, 0);
+		if (oi->itex)
+			fx |= stack_effects(oi->itex, 0);
 	}
 	bool casting_light = false;
 	for (int i = 0; i < s->nlights; i++) {
@@ -486,7 +494,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	static const Interior air = {1, 0, 0, {0, 0, 0}, 0, NULL, 0};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
-		add_info(t, s->objects[i], &t->default_stack, def_in, s->objects[i], 0, -1, false, 0, 0, -1,
+		add_info(t, s->objects[i], &t->default_stack, NULL, def_in, s->objects[i], 0, -1, false, 0, 0, -1,
 		         0, 0);
 	/* photons, like radiosity, are POV-Ray's Q_ADVANCED_LIGHT (+Q9); with
 	 * no target there is nothing to shoot at and they cost nothing */
@@ -708,9 +716,15 @@ static void indent(FILE *f, int level)
 
 /* ---- shadows ----------------------------------------------------------- */
 
-static const TextureStack *hit_stack(const Hit *h)
+/* The texture of a hit by a ray going direction d: the shape's own (a
+ * mesh triangle's), else the interior_texture when the ray meets the
+ * surface from inside (its outward normal along d, as POV-Ray decides),
+ * else the object's. */
+static const TextureStack *hit_stack(const Hit *h, Vec3 d)
 {
 	const Object *o = h->is.obj;
+	if (h->info->itex && v3dot(object_normal(&h->is), d) > 0)
+		return h->info->itex;
 	if (o->ops && o->ops->hit_texture) {
 		const TextureStack *ts = o->ops->hit_texture(o, &h->is);
 		if (ts && ts->nlayers)
@@ -802,7 +816,7 @@ static inline RGB plain_filter(const Ctx *c, const Hit *h, const TextureStack *t
 static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorList *ins)
 {
 	const Interior *in = h->info->interior;
-	const TextureStack *ts = hit_stack(h);
+	const TextureStack *ts = hit_stack(h, dir);
 	Vec3 n = in->caustics != 0 ? object_normal(&h->is) : v3(0, 0, 0);
 	RGB f;
 	if (ts->nlayers && ts->layers[0]->pattern) {
@@ -1835,7 +1849,7 @@ static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weig
 	const Object *o = h->is.obj;
 	int n = o->ops && o->ops->hit_weights ? o->ops->hit_weights(o, &h->is, tex, w, MAX_BLEND) : 0;
 	if (n == 0)
-		return shade_stack(c, ray, h, level, weight, hist, ins, alpha_bg, hit_stack(h));
+		return shade_stack(c, ray, h, level, weight, hist, ins, alpha_bg, hit_stack(h, ray->d));
 	Colour sum = {0, 0, 0, 0, 0};
 	for (int i = 0; i < n; i++) {
 		const TextureStack *ts = tex[i] && tex[i]->nlayers ? tex[i] : h->info->tex;
