@@ -185,7 +185,7 @@ ERROR_TESTS = \
 	tests/errors/array-size-zero.err \
 	tests/errors/array-too-large.err \
 	tests/errors/array-unset.err \
-	tests/errors/tiles-no-tile2.err tests/errors/tiles-no-first.err \
+	tests/errors/tiles-no-tile2.err tests/errors/tiles-no-first.err tests/errors/interior-texture-alone.err \
 	tests/errors/bad-component.err \
 	tests/errors/binary-garbage.err \
 	tests/errors/bom-error.err \
