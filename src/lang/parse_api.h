@@ -77,6 +77,11 @@ ColourMap *parse_colour_map(Parse *p);
  * a pattern modifier (true if k was one, its arguments read into pg), and
  * the change of a pattern's kind (a list pattern's entries dropped). */
 bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k);
+/* The entries of a texture_map, normal_map or slope_map block (after its
+ * keyword), or those of the declared map it names. */
+MapList *parse_texture_map_list(Parse *p, bool average);
+MapList *parse_normal_map_list(Parse *p, bool average);
+MapList *parse_slope_map_list(Parse *p);
 /* After `object` of an object pattern: opens its block and reads the
  * object; the caller reads its list and closes the block returned. */
 PTok parse_object_pattern(Parse *p, Pigment *pg, const PTok *k);

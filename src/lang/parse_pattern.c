@@ -784,12 +784,19 @@ Normal *parse_normal_copy(Parse *p, const Normal *src)
 
 static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw);
 
-/* normal_map = "normal_map" "{" { "[" float [","] normal_items "]" } "}" ;
+/* normal_map = "normal_map" "{" ( IDENT | { "[" float [","] normal_items "]" } ) "}" ;
  * (for `average` the value may be left out and is 1) */
-static void parse_normal_map(Parse *p, Normal *n)
+MapList *parse_normal_map_list(Parse *p, bool average)
 {
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
+	MapList *m = arena_alloc(&p->scene->arena, sizeof *m);
+	Value *id = parse_leading_ident(p, VAL_NORMAL_MAP, "a normal_map identifier or '['");
+	if (id) {
+		*m = *(MapList *)id->ptr;
+		parse_close_block(p, &kw);
+		return m;
+	}
 	NormalEntry *e = arena_alloc(&p->scene->arena, MAX_MAP * sizeof *e);
 	int cnt = 0;
 	while (parse_at_punct(p, '[')) {
@@ -797,7 +804,7 @@ static void parse_normal_map(Parse *p, Normal *n)
 		if (cnt >= MAX_MAP)
 			diag_error(open.t.loc, "a normal_map has at most 256 entries");
 		double v = 1.0;
-		if (n->pat.kind != PAT_AVERAGE || parse_at_float(p)) {
+		if (!average || parse_at_float(p)) {
 			v = expr_float(p);
 			parse_optional_comma(p);
 		}
@@ -808,15 +815,30 @@ static void parse_normal_map(Parse *p, Normal *n)
 	parse_close_block(p, &kw);
 	if (cnt == 0)
 		diag_error(kw.t.loc, "a normal_map needs at least one entry");
-	n->map = e;
-	n->nmap = cnt;
+	m->e = e;
+	m->n = cnt;
+	return m;
 }
 
-/* slope_map = "slope_map" "{" { "[" float [","] vector "]" } "}" ; */
-static void parse_slope_map(Parse *p, Normal *n)
+static void parse_normal_map(Parse *p, Normal *n)
+{
+	MapList *m = parse_normal_map_list(p, n->pat.kind == PAT_AVERAGE);
+	n->map = m->e;
+	n->nmap = m->n;
+}
+
+/* slope_map = "slope_map" "{" ( IDENT | { "[" float [","] vector "]" } ) "}" ; */
+MapList *parse_slope_map_list(Parse *p)
 {
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
+	MapList *m = arena_alloc(&p->scene->arena, sizeof *m);
+	Value *id = parse_leading_ident(p, VAL_SLOPE_MAP, "a slope_map identifier or '['");
+	if (id) {
+		*m = *(MapList *)id->ptr;
+		parse_close_block(p, &kw);
+		return m;
+	}
 	NormalEntry *e = arena_alloc(&p->scene->arena, MAX_MAP * sizeof *e);
 	int cnt = 0;
 	while (parse_at_punct(p, '[')) {
@@ -832,8 +854,16 @@ static void parse_slope_map(Parse *p, Normal *n)
 	parse_close_block(p, &kw);
 	if (cnt == 0)
 		diag_error(kw.t.loc, "a slope_map needs at least one entry");
-	n->slope = e;
-	n->nslope = cnt;
+	m->e = e;
+	m->n = cnt;
+	return m;
+}
+
+static void parse_slope_map(Parse *p, Normal *n)
+{
+	MapList *m = parse_slope_map_list(p);
+	n->slope = m->e;
+	n->nslope = m->n;
 }
 
 /* normal_list = [ "normal" normal_body { [","] "normal" normal_body } ] ;

@@ -316,15 +316,21 @@ static void parse_texture_list(Parse *p, Texture *tx, int count)
 	tx->pattern->frequency = 0;
 }
 
-/* texture_map = "texture_map" "{" { "[" float [","] texture_items "]" } "}" ;
+/* texture_map = "texture_map" "{" ( IDENT | { "[" float [","] texture_items "]" } ) "}" ;
  * (for `average` the value may be left out and is 1) */
-static void parse_texture_map(Parse *p, Texture *tx)
+MapList *parse_texture_map_list(Parse *p, bool average)
 {
 	PTok kw = block_kw(p);
 	parse_open_block(p, &kw);
+	MapList *m = arena_alloc(&p->scene->arena, sizeof *m);
+	Value *id = parse_leading_ident(p, VAL_TEXTURE_MAP, "a texture_map identifier or '['");
+	if (id) {
+		*m = *(MapList *)id->ptr;
+		parse_close_block(p, &kw);
+		return m;
+	}
 	TexMapEntry *e = arena_alloc(&p->scene->arena, 256 * sizeof *e);
 	int n = 0;
-	bool average = tx->pattern->kind == PAT_AVERAGE;
 	while (parse_at_punct(p, '[')) {
 		PTok open = tok_next(p);
 		if (n >= 256)
@@ -342,8 +348,16 @@ static void parse_texture_map(Parse *p, Texture *tx)
 	parse_close_block(p, &kw);
 	if (n == 0)
 		diag_error(kw.t.loc, "a texture_map needs at least one entry");
-	tx->tmap = e;
-	tx->ntmap = n;
+	m->e = e;
+	m->n = n;
+	return m;
+}
+
+static void parse_texture_map(Parse *p, Texture *tx)
+{
+	MapList *m = parse_texture_map_list(p, tx->pattern->kind == PAT_AVERAGE);
+	tx->tmap = m->e;
+	tx->ntmap = m->n;
 }
 
 /* patterned_texture = texture_pattern { pigment_modifier | texture_map } ;

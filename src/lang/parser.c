@@ -777,8 +777,20 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			return;
 		}
 		case KW_TEXTURE_MAP:
-			/* taken inside a texture, not yet as a value of its own */
-			parse_unsupported_as(p, &t->t, KW_TEXTURE_MAP, "a declared texture_map");
+			tok_next(p);
+			out->kind = VAL_TEXTURE_MAP;
+			out->ptr = parse_texture_map_list(p, false);
+			return;
+		case KW_NORMAL_MAP:
+			tok_next(p);
+			out->kind = VAL_NORMAL_MAP;
+			out->ptr = parse_normal_map_list(p, false);
+			return;
+		case KW_SLOPE_MAP:
+			tok_next(p);
+			out->kind = VAL_SLOPE_MAP;
+			out->ptr = parse_slope_map_list(p);
+			return;
 		case KW_PIGMENT_MAP:
 			tok_next(p);
 			out->kind = VAL_PIGMENT_MAP;
@@ -881,7 +893,7 @@ static void parse_rvalue_now(Parse *p, Value *out)
 }
 
 /* rvalue = object_item | light_source | camera | fog | sky_sphere | pigment | finish | normal | interior
- *        | texture { texture } | material | colour_map | pigment_map | transform | array
+ *        | texture { texture } | material | colour_map | pigment_map | texture_map | normal_map | slope_map | transform | array
  *        | expression ;
  * A value built with something snell lacks is kept unevaluated (lazy). */
 void parse_rvalue(Parse *p, Value *out)

@@ -130,6 +130,9 @@ const char *val_kind_name(ValKind k)
 	case VAL_TRANSFORM: return "transform";
 	case VAL_COLOUR_MAP: return "colour_map";
 	case VAL_PIGMENT_MAP: return "pigment_map";
+	case VAL_TEXTURE_MAP: return "texture_map";
+	case VAL_NORMAL_MAP: return "normal_map";
+	case VAL_SLOPE_MAP: return "slope_map";
 	case VAL_ARRAY: return "array";
 	case VAL_MACRO: return "macro";
 	case VAL_FUNCTION: return "function";

@@ -27,6 +27,9 @@ typedef enum {
 	VAL_TRANSFORM,
 	VAL_COLOUR_MAP,
 	VAL_PIGMENT_MAP,  /* ptr: a ColourMap whose entries are pigments */
+	VAL_TEXTURE_MAP,  /* ptr: a MapList of TexMapEntry */
+	VAL_NORMAL_MAP,   /* ptr: a MapList of NormalEntry (normals) */
+	VAL_SLOPE_MAP,    /* ptr: a MapList of NormalEntry (point, slope) */
 	VAL_ARRAY,
 	VAL_MACRO,
 	VAL_FUNCTION,     /* ptr: a compiled FnProg (geometry/function.h) */
@@ -43,6 +46,8 @@ typedef struct Macro Macro;
 typedef struct TokFile TokFile;
 
 typedef struct { MapEntry *e; int n; } ColourMap;
+/* A declared texture_map, normal_map or slope_map: its entries. */
+typedef struct { const void *e; int n; } MapList;
 typedef struct { TextureStack tex; Interior *interior; } Material;
 
 /* The camera as written, before POV-Ray's fixed-order rules are applied. */
