@@ -537,14 +537,16 @@ IMAGE_TESTS = \
 	tests/images/image_gamma36.pov tests/images/image_working22.pov \
 	tests/images/image_working_srgb.pov \
 	tests/images/hfield_png.pov tests/images/hfield_formats.pov \
-	tests/images/hfield_smooth.pov tests/images/hfield_csg.pov
+	tests/images/hfield_smooth.pov tests/images/hfield_csg.pov \
+	tests/images/bump_map.pov tests/images/material_map.pov
 TESTS += $(IMAGE_TESTS) tests/images/cache.test \
 	tests/errors/image-missing.err tests/errors/image-not-png.err \
 	tests/errors/image-sys.err tests/errors/image-filter-not-mapped.err \
 	tests/errors/image-bad-extension.err tests/errors/image-map-type.err \
 	tests/errors/image-iff.err \
 	tests/errors/hfield-missing.err tests/errors/hfield-pot.err tests/errors/hfield-iff.err \
-	tests/errors/hfield-function-size.err
+	tests/errors/hfield-function-size.err tests/errors/hf-gray-16.err \
+	tests/errors/material-map-empty.err
 check_DATA = tests/image-files/stamp
 tests/image-files/stamp: $(top_srcdir)/tests/images/make-images.py
 	$(AM_V_GEN)python3 $(top_srcdir)/tests/images/make-images.py tests/image-files

@@ -122,12 +122,9 @@ static void add(Colour *a, Colour c, double k)
 	a->t += c.t * k;
 }
 
-static Colour four(const ImageMap *m, double x, double y)
+/* The weights of the four pixels around a point, p and q its fractions. */
+static void four_weights(const ImageMap *m, double p, double q, double w[4])
 {
-	x += 0.5;
-	y += 0.5;
-	int ix = (int)x, iy = (int)y;
-	double p = x - ix, q = y - iy, w[4];
 	if (m->interpolate == IMAP_BILINEAR) {
 		w[0] = p * q;
 		w[1] = (1 - p) * q;
@@ -142,6 +139,15 @@ static Colour four(const ImageMap *m, double x, double y)
 		for (int i = 0; i < 4; i++)
 			w[i] /= sum;
 	}
+}
+
+static Colour four(const ImageMap *m, double x, double y)
+{
+	x += 0.5;
+	y += 0.5;
+	int ix = (int)x, iy = (int)y;
+	double w[4];
+	four_weights(m, x - ix, y - iy, w);
 	Colour c = {0, 0, 0, 0, 0};
 	add(&c, pixel(m, ix, iy), w[0]);
 	add(&c, pixel(m, ix - 1, iy), w[1]);
@@ -206,6 +212,137 @@ Colour image_map_eval(const ImageMap *m, Vec3 p)
 		}
 	}
 	return c;
+}
+
+/* ---- bump maps ------------------------------------------------------------ */
+
+/* Pixel coordinates of a pattern point, wrapped into the image with v
+ * flipped (an image's first row is its top); false off a `once` image. */
+static bool map_xy(const ImageMap *m, Vec3 p, double *x, double *y)
+{
+	const ImagePixels *im = m->img;
+	double u, v;
+	if (!map_uv(m, p, &u, &v))
+		return false;
+	u += IMAP_EPS;
+	v += IMAP_EPS;
+	if (m->once && (u >= im->w || v >= im->h || u < 0 || v < 0))
+		return false;
+	*x = wrap(u, im->w);
+	*y = wrap(-v, im->h);
+	return true;
+}
+
+/* A pixel's palette index, -1 without a palette; wrapped or clamped as
+ * `pixel` does. */
+static double index_at(const ImageMap *m, double fx, double fy)
+{
+	const ImagePixels *im = m->img;
+	if (!im->index)
+		return -1;
+	int ix, iy;
+	if (m->once) {
+		ix = fx < 0 ? 0 : fx >= im->w ? im->w - 1 : (int)fx;
+		iy = fy < 0 ? 0 : fy >= im->h ? im->h - 1 : (int)fy;
+	} else {
+		ix = (int)wrap(fx, im->w);
+		iy = (int)wrap(fy, im->h);
+		if (ix >= im->w) ix = im->w - 1;
+		if (iy >= im->h) iy = im->h - 1;
+	}
+	return im->index[(size_t)iy * im->w + ix];
+}
+
+/* The grey and the palette index at image coordinates x, y, interpolated
+ * as the map says: POV-Ray weighs the four or sixteen indices as it weighs
+ * the colours and truncates, so an image without a palette reads -1. */
+static void bump_sample(const ImageMap *m, double x, double y, double *grey, int *index,
+                        Colour *colour)
+{
+	Colour c;
+	double idx;
+	if (m->interpolate == IMAP_BILINEAR || m->interpolate == IMAP_NORMDIST) {
+		c = four(m, x, y);
+		double px = x + 0.5, py = y + 0.5;
+		int ix = (int)px, iy = (int)py;
+		double w[4];
+		four_weights(m, px - ix, py - iy, w);
+		idx = w[0] * index_at(m, ix, iy) + w[1] * index_at(m, ix - 1, iy) +
+		      w[2] * index_at(m, ix, iy - 1) + w[3] * index_at(m, ix - 1, iy - 1);
+	} else if (m->interpolate == IMAP_BICUBIC) {
+		c = sixteen(m, x, y);
+		double px = x + 0.5, py = y + 0.5;
+		int ix = (int)px, iy = (int)py;
+		double fx[4], fy[4];
+		cubic(fx, px);
+		cubic(fy, py);
+		idx = 0;
+		for (int i = 0; i < 4; i++)
+			for (int j = 0; j < 4; j++)
+				idx += fx[i] * fy[j] * index_at(m, ix + i - 2, iy + j - 2);
+	} else {
+		c = pixel(m, x, y);
+		idx = index_at(m, x, y);
+	}
+	*grey = 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
+	*index = (int)idx;
+	if (colour)
+		*colour = c;
+}
+
+int image_map_material(const ImageMap *m, Vec3 p)
+{
+	double x, y;
+	if (!map_xy(m, p, &x, &y))
+		return 0;
+	Colour c;
+	int index;
+	double grey;
+	bump_sample(m, x, y, &grey, &index, &c);
+	int k = index == -1 ? (int)(c.r * 255.0) : index;
+	if (k > m->nmats)
+		k %= m->nmats;
+	return k < m->nmats ? k : m->nmats - 1;
+}
+
+static double wrap_once(double v, int n)
+{
+	if (v < 0)
+		return v + n;
+	return v >= n ? v - n : v;
+}
+
+Vec3 image_map_bump(const ImageMap *m, Vec3 p, Vec3 n, double amount)
+{
+	const ImagePixels *im = m->img;
+	double x, y;
+	if (!map_xy(m, p, &x, &y))
+		return n;
+	/* heights here, one pixel left and down, and one right and down */
+	double g[3];
+	int k[3];
+	bump_sample(m, x, y, &g[0], &k[0], NULL);
+	x = wrap_once(x - 1, im->w);
+	y = wrap_once(y + 1, im->h);
+	bump_sample(m, x, y, &g[1], &k[1], NULL);
+	x = wrap_once(x + 2, im->w);
+	bump_sample(m, x, y, &g[2], &k[2], NULL);
+	bool greys = !m->use_index || k[0] == -1 || k[1] == -1 || k[2] == -1;
+	Vec3 p1 = v3(0, amount * (greys ? g[0] : k[0]), 0);
+	Vec3 p2 = v3(-1, amount * (greys ? g[1] : k[1]), 1);
+	Vec3 p3 = v3(1, amount * (greys ? g[2] : k[2]), 1);
+	Vec3 b = v3norm(v3cross(v3sub(p3, p2), v3sub(p1, p2)));
+	/* that slope, in a frame whose y is the surface normal */
+	Vec3 yp = n, xp = v3cross(n, v3(0, 1, 0));
+	double len = v3len(xp);
+	if (len < IMAP_EPS) {
+		yp = fabs(n.y - 1) < IMAP_EPS ? v3(0, 1, 0) : v3(0, -1, 0);
+		xp = v3(1, 0, 0);
+		len = 1;
+	}
+	xp = v3scale(xp, 1 / len);
+	Vec3 zp = v3norm(v3cross(xp, yp));
+	return v3sub(v3add(v3scale(xp, b.x), v3scale(yp, b.y)), v3scale(zp, b.z));
 }
 
 bool image_map_can_transmit(const ImageMap *m)

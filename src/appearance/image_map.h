@@ -20,6 +20,7 @@ typedef struct ImagePixels {
 	int w, h;
 	float *px;
 	bool premultiplied;            /* colours stored multiplied by 1 - transmit */
+	const unsigned char *index;    /* w*h palette indices (bump maps), NULL without a palette */
 } ImagePixels;
 
 typedef struct ImageMap {
@@ -27,10 +28,23 @@ typedef struct ImageMap {
 	int map_type;                  /* IMAP_* */
 	int interpolate;               /* IMAP_NEAREST ... */
 	bool once;
+	bool use_index;                /* a bump map's heights: palette indices, not greys */
+	int nmats;                     /* a material map's textures */
 } ImageMap;
 
 /* The colour at pattern-space point p; off the image (once) a clear white. */
 Colour image_map_eval(const ImageMap *m, Vec3 p);
+
+/* A bump map (POV-Ray's bump_map): the unit normal n bent by the slope of
+ * the image's greys (or palette indices) around pattern point p, scaled by
+ * amount (bump_size); n unchanged off a `once` image. */
+Vec3 image_map_bump(const ImageMap *m, Vec3 p, Vec3 n, double amount);
+
+/* A material map's texture at pattern point p: the palette index, or the
+ * red channel times 255 without a palette, taken modulo the number of
+ * textures as POV-Ray takes it (an index equal to that number picks the
+ * last); texture 0 off a `once` image. */
+int image_map_material(const ImageMap *m, Vec3 p);
 
 /* Could the map give a colour with filter or transmit? */
 bool image_map_can_transmit(const ImageMap *m);

@@ -25,6 +25,7 @@
 #include <stdlib.h>
 #include <math.h>
 #include "appearance/normal.h"
+#include "appearance/image_map.h"
 #include "appearance/noise.h"
 #include "appearance/pattern.h"
 
@@ -242,7 +243,7 @@ static bool own_function(PatternKind k)
 {
 	switch (k) {
 	case PAT_BUMPS: case PAT_DENTS: case PAT_RIPPLES: case PAT_WAVES: case PAT_WRINKLES:
-	case PAT_QUILTED: case PAT_FACETS: case PAT_AVERAGE:
+	case PAT_QUILTED: case PAT_FACETS: case PAT_AVERAGE: case PAT_BUMP_MAP:
 		return true;
 	default:
 		return false;
@@ -288,6 +289,7 @@ static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp)
 		case PAT_QUILTED: N = quilted(n, tp, N); break;
 		case PAT_FACETS: N = facets(n, tp, N); break;
 		case PAT_AVERAGE: N = average(n, tp, N); break;
+		case PAT_BUMP_MAP: N = image_map_bump(p->image, tp, N, n->amount); break;
 		default: break;
 		}
 	} else {

@@ -20,6 +20,7 @@
 #include <pthread.h>
 #include "appearance/pattern.h"
 #include "appearance/noise.h"
+#include "appearance/image_map.h"
 #include "geometry/function.h"
 #include "appearance/pigment.h"
 
@@ -850,6 +851,7 @@ static double density_file(const Pigment *p, Vec3 q)
 static double raw(const Pigment *p, Vec3 q)
 {
 	switch (p->kind) {
+	case PAT_MATERIAL_MAP: return image_map_material(p->image, q);
 	case PAT_AGATE: return agate(p, q);
 	case PAT_BOZO: case PAT_SPOTTED: case PAT_BUMPS: return noise(q, gen(p));
 	case PAT_BRICK: return brick(p, q);

@@ -91,6 +91,11 @@ void parse_set_pattern_kind(Pigment *pg, PatternKind k);
 ColourMap *parse_pigment_map(Parse *p, bool average);
 /* After `image_map`: the block, making pg an image map (parse_image.c). */
 void parse_image_map(Parse *p, Pigment *pg);
+/* A material_map's image and its modifiers (parse_image.c), after the
+ * block's "{" (kw), into pg->image (nmats left for the caller). */
+void parse_material_image(Parse *p, Pigment *pg, const PTok *kw);
+/* bump_map (parse_image.c), after the keyword, into normal n. */
+void parse_bump_map(Parse *p, Normal *n);
 Pigment *parse_pigment_copy(Parse *p, const Pigment *src);
 Normal *parse_normal_copy(Parse *p, const Normal *src);
 Texture *parse_texture_copy(Parse *p, const Texture *src);

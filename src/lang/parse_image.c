@@ -367,10 +367,12 @@ static void parse_palette_amount(Parse *p, const PTok *k, const ImgImage *im, bo
  * image_map_modifier = "once" | "interpolate" float | "map_type" float
  *                    | "use_color" | "use_colour" | "use_index"
  *                    | ( "filter" | "transmit" ) ( "all" float | float [","] float ) ; */
-void parse_image_map(Parse *p, Pigment *pg)
+/* image_file, as image_map, bump_map and image_pattern read it: the file
+ * read (once per parse), its type, and the gamma and premultiplied
+ * keywords after it. */
+static const ImgImage *image_file(Parse *p, FileType *type_out, bool *have_gamma, Curve *override,
+                                  bool *premultiplied)
 {
-	PTok kw = {p->prev, NULL};
-	parse_open_block(p, &kw);
 	FileType type = FT_NONE;
 	const PTok *t = tok_peek(p);
 	if (t->t.kind == TK_KEYWORD)
@@ -398,16 +400,28 @@ void parse_image_map(Parse *p, Pigment *pg)
 	if (type == FT_BMP || type == FT_IFF)
 		diag_error(name_at, "%s image files are not supported yet", type == FT_BMP ? "bmp" : "iff");
 	const ImgImage *im = load_image(p, name_at, name, type);
-
-	bool have_gamma = false, premultiplied = false;
-	Curve override = {CURVE_NONE, 1};
+	*have_gamma = *premultiplied = false;
+	override->kind = CURVE_NONE;
+	override->g = 1;
 	if (parse_at_kw(p, KW_GAMMA)) {
 		PTok g = tok_next(p);
-		override = parse_gamma(p, g.t.loc);
-		have_gamma = true;
+		*override = parse_gamma(p, g.t.loc);
+		*have_gamma = true;
 	}
 	if (parse_take_kw(p, KW_PREMULTIPLIED))
-		premultiplied = expr_float(p) != 0;
+		*premultiplied = expr_float(p) != 0;
+	*type_out = type;
+	return im;
+}
+
+void parse_image_map(Parse *p, Pigment *pg)
+{
+	PTok kw = {p->prev, NULL};
+	parse_open_block(p, &kw);
+	FileType type;
+	bool have_gamma, premultiplied;
+	Curve override;
+	const ImgImage *im = image_file(p, &type, &have_gamma, &override, &premultiplied);
 
 	ImageMap *m = arena_alloc(&p->scene->arena, sizeof *m);
 	memset(m, 0, sizeof *m);
@@ -452,6 +466,149 @@ void parse_image_map(Parse *p, Pigment *pg)
 	Transcode tc = choose_transcode(p, type, im, have_gamma, override);
 	m->img = build_pixels(p, im, &tc, ov, premultiplied);
 	pg->kind = PAT_IMAGE_MAP;
+	pg->image = m;
+}
+
+/* ---- bump_map ------------------------------------------------------------ */
+
+/* The pixels a bump map reads: the file's values as stored (POV-Ray
+ * applies no gamma to a bump map's image unless `gamma` is given, and
+ * then only decodes), an 8-bit grey PNG through POV-Ray's table of greys
+ * (see hf_pixel), and the palette indices. */
+static ImagePixels *raw_pixels(Parse *p, const ImgImage *im, FileType type, bool decode_it,
+                               Curve c)
+{
+	ImagePixels *px = arena_alloc(&p->scene->arena, sizeof *px);
+	memset(px, 0, sizeof *px);
+	size_t n = (size_t)im->w * im->h;
+	px->w = im->w;
+	px->h = im->h;
+	px->px = arena_alloc(&p->scene->arena, n * 5 * sizeof *px->px);
+	if (im->index)
+		px->index = arena_dup(&p->scene->arena, im->index, n);
+	bool grey_table = type == FT_PNG && !im->index && im->bits <= 8 && im->nch == 1;
+	for (size_t i = 0; i < n; i++) {
+		float s[4];
+		if (im->index) {
+			const float *e = im->pal[im->index[i]];
+			s[0] = e[0]; s[1] = e[1]; s[2] = e[2]; s[3] = e[3];
+		} else {
+			sample(im, i, s);
+		}
+		float *d = px->px + i * 5;
+		for (int k = 0; k < 3; k++) {
+			float v = decode_it ? (float)decode(c, s[k]) : s[k];
+			if (grey_table)
+				v = (float)(unsigned char)((v * 0.297f + v * 0.589f + v * 0.114f) * 255.0f) / 255.0f;
+			d[k] = v;
+		}
+		d[3] = 0;
+		d[4] = 1 - s[3];
+	}
+	return px;
+}
+
+/* bump_map = "bump_map" "{" image_file { bump_map_modifier } "}" ;
+ * bump_map_modifier = "once" | "map_type" float | "interpolate" float | "bump_size" float
+ *                   | "use_color" | "use_colour" | "use_index" ; */
+void parse_bump_map(Parse *p, Normal *n)
+{
+	PTok kw = {p->prev, NULL};
+	parse_open_block(p, &kw);
+	FileType type;
+	bool have_gamma, premultiplied;
+	Curve c;
+	const ImgImage *im = image_file(p, &type, &have_gamma, &c, &premultiplied);
+	ImageMap *m = arena_alloc(&p->scene->arena, sizeof *m);
+	memset(m, 0, sizeof *m);
+	PTok k;
+	while (parse_block_keyword(p, &kw, &k)) {
+		switch (k.t.code) {
+		case KW_ONCE:
+			m->once = true;
+			break;
+		case KW_INTERPOLATE: {
+			int v = (int)expr_float(p);
+			if (v != IMAP_BILINEAR && v != IMAP_NORMDIST && v != IMAP_BICUBIC)
+				diag_error(k.t.loc, "invalid interpolate value %d (2 bilinear, 3 bicubic, 4 normalised "
+				           "distance)", v);
+			m->interpolate = v;
+			break;
+		}
+		case KW_MAP_TYPE: {
+			int v = (int)expr_float(p);
+			if (v != IMAP_PLANAR && v != IMAP_SPHERICAL && v != IMAP_CYLINDRICAL &&
+			    v != IMAP_TORUS)
+				diag_error(k.t.loc, "invalid map_type value %d (0 planar, 1 spherical, "
+				           "2 cylindrical, 5 torus)", v);
+			m->map_type = v;
+			break;
+		}
+		case KW_BUMP_SIZE:
+			n->amount = (float)expr_float(p);
+			break;
+		case KW_USE_COLOR:
+		case KW_USE_COLOUR:
+			m->use_index = false;
+			break;
+		case KW_USE_INDEX:
+			m->use_index = true;
+			break;
+		default:
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	parse_close_block(p, &kw);
+	m->img = raw_pixels(p, im, type, have_gamma, c);
+	(void)premultiplied;
+	n->pat.image = m;
+}
+
+/* The image of a material_map (after its "{"), up to its first texture:
+ * image_file { "once" | "map_type" float | "interpolate" float }. Its
+ * values are taken as stored, as POV-Ray takes them here. */
+void parse_material_image(Parse *p, Pigment *pg, const PTok *kw)
+{
+	FileType type;
+	bool have_gamma, premultiplied;
+	Curve c;
+	const ImgImage *im = image_file(p, &type, &have_gamma, &c, &premultiplied);
+	(void)premultiplied;
+	ImageMap *m = arena_alloc(&p->scene->arena, sizeof *m);
+	memset(m, 0, sizeof *m);
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind != TK_KEYWORD || t->t.code == KW_TEXTURE)
+			break;
+		PTok k;
+		if (!parse_block_keyword(p, kw, &k))
+			break;
+		switch (k.t.code) {
+		case KW_ONCE:
+			m->once = true;
+			break;
+		case KW_INTERPOLATE: {
+			int v = (int)expr_float(p);
+			if (v != IMAP_BILINEAR && v != IMAP_NORMDIST && v != IMAP_BICUBIC)
+				diag_error(k.t.loc, "invalid interpolate value %d (2 bilinear, 3 bicubic, 4 normalised "
+				           "distance)", v);
+			m->interpolate = v;
+			break;
+		}
+		case KW_MAP_TYPE: {
+			int v = (int)expr_float(p);
+			if (v != IMAP_PLANAR && v != IMAP_SPHERICAL && v != IMAP_CYLINDRICAL &&
+			    v != IMAP_TORUS)
+				diag_error(k.t.loc, "invalid map_type value %d (0 planar, 1 spherical, "
+				           "2 cylindrical, 5 torus)", v);
+			m->map_type = v;
+			break;
+		}
+		default:
+			parse_block_error(p, kw, &k);
+		}
+	}
+	m->img = raw_pixels(p, im, type, have_gamma, c);
 	pg->image = m;
 }
 

@@ -922,7 +922,10 @@ static bool normal_pattern(Parse *p, Normal *n, const PTok *k)
 	case KW_IMAGE_MAP:
 		diag_error(k->t.loc, "`image_map` can only be used in a pigment");
 	case KW_BUMP_MAP:
-		parse_unsupported_as(p, &k->t, KW_BUMP_MAP, "`bump_map`");
+		parse_set_pattern_kind(pg, PAT_BUMP_MAP);
+		pg->frequency = 0;
+		parse_bump_map(p, n);
+		return true;
 	default:
 		return parse_pattern_keyword(p, pg, k);
 	}
@@ -941,7 +944,7 @@ static void normal_amount(Parse *p, Normal *n)
 /* normal = "normal" normal_body ;
  * normal_body = "{" normal_items "}" ;
  * normal_items = [ IDENT [ [","] float ] ] { normal_pattern [ [","] float ] | normal_modifier } ;
- * normal_pattern = pattern | "facets" | "checker" normal_list | "hexagon" normal_list
+ * normal_pattern = pattern | "facets" | bump_map | "checker" normal_list | "hexagon" normal_list
  *         | "brick" normal_list | "square" normal_list | "triangular" normal_list
  *         | "cubic" normal_list ;
  * normal_modifier = "bump_size" float | "accuracy" float | "no_bump_scale" [ float ]

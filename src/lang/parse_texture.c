@@ -14,6 +14,7 @@
  * reads final numbers.
  */
 #include "lang/parse_api.h"
+#include "appearance/image_map.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -360,6 +361,39 @@ static void parse_texture_map(Parse *p, Texture *tx)
 	tx->ntmap = m->n;
 }
 
+/* material_map = "material_map" "{" image_file { "once" | "map_type" float
+ *         | "interpolate" float } "texture" texture_body { "texture" texture_body } "}" ;
+ * The texture the image's palette index (or red times 255) picks, as a
+ * patterned texture whose entries sit at 0, 1, 2, ... */
+static Texture *parse_material_map(Parse *p, const PTok *k)
+{
+	Texture *tx = arena_alloc(&p->scene->arena, sizeof *tx);
+	tx->pattern = scene_new_pigment(p->scene);
+	Pigment *pg = tx->pattern;
+	parse_set_pattern_kind(pg, PAT_MATERIAL_MAP);
+	pg->frequency = 0;
+	parse_open_block(p, k);
+	parse_material_image(p, pg, k);
+	TexMapEntry *e = arena_alloc(&p->scene->arena, 256 * sizeof *e);
+	int n = 0;
+	while (parse_at_kw(p, KW_TEXTURE)) {
+		PTok t = tok_next(p);
+		if (n >= 256)
+			diag_error(t.t.loc, "a material_map has at most 256 textures");
+		TextureStack *ts = arena_alloc(&p->scene->arena, sizeof *ts);
+		parse_texture(p, NULL, ts);
+		e[n] = (TexMapEntry){n, ts};
+		n++;
+	}
+	if (n == 0)
+		parse_expected(p, tok_peek(p), "a texture in the material_map");
+	parse_close_block(p, k);
+	tx->tmap = e;
+	tx->ntmap = n;
+	((ImageMap *)pg->image)->nmats = n;
+	return tx;
+}
+
 /* patterned_texture = texture_pattern { pigment_modifier | texture_map } ;
  * texture_pattern = pattern | "checker" texture_list | "hexagon" texture_list
  *         | "brick" texture_list | "square" texture_list | "triangular" texture_list
@@ -477,7 +511,7 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 
 /* texture_items = [ IDENT ] { "pigment" pigment_body | "normal" normal_body
  *         | "finish" finish_body | "no_bump_scale" [bool] | transform_item }
- *         | ( patterned_texture | tiles ) { transform_item } ;
+ *         | ( patterned_texture | tiles | material_map ) { transform_item } ;
  * The parsed layer goes on top of *layered (a layered identifier pushes
  * all of its layers). */
 static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layered, const PTok *kwp)
@@ -543,6 +577,10 @@ static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layer
 		default:
 			if (k.t.code == KW_TILES && !tx && !v) {
 				tx = parse_tiles(p, &k);
+				break;
+			}
+			if (k.t.code == KW_MATERIAL_MAP && !tx && !v) {
+				tx = parse_material_map(p, &k);
 				break;
 			}
 			if (is_pattern(k.t.code) && !tx && !v) {

@@ -526,7 +526,7 @@ static void parse_old_global(Parse *p, const PTok *k)
  * global_item = "max_trace_level" float | "adc_bailout" float | "ambient_light" colour
  *     | "assumed_gamma" ( float | "srgb" ) | "charset" IDENT
  *     | ( "noise_generator" | "max_intersections" | "number_of_waves" ) float
- *     | "irid_wavelength" colour | radiosity ; */
+ *     | "irid_wavelength" colour | "hf_gray_16" [ float ] | radiosity ; */
 static void parse_global_settings(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -579,6 +579,13 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 			expr_float(p);
 			break;
 		case KW_IRID_WAVELENGTH: s->irid_wavelength = parse_rgb(p); break;
+		case KW_HF_GRAY_16:
+			/* POV-Ray 3.7 takes it (and an optional float) and ignores it */
+			if (parse_at_float(p))
+				expr_float(p);
+			diag_warning(k.t.loc, "in POV-Ray 3.7 and later 'hf_gray_16' has to be given as an "
+			             "option (+FNg, Grayscale_Output=true); it is ignored here");
+			break;
 		case KW_RADIOSITY:
 			parse_radiosity(p, &k);
 			break;
