@@ -2197,7 +2197,7 @@ static void photon_lighted(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB c
 			}
 		}
 		if (nrx < MAX_LAYERS)
-			rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN};
+			rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN, f};
 		fil = rgb_mul(fil, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
 		if (f->conserve_energy)
 			fil = rgb_mul(fil, rgb(mind(1, 1 - R.r), mind(1, 1 - R.g), mind(1, 1 - R.b)));
@@ -2331,7 +2331,7 @@ static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int lev
 	const Object *o = h.is.obj;
 	int n = o->ops && o->ops->hit_weights ? o->ops->hit_weights(o, &h.is, tex, w, MAX_BLEND) : 0;
 	if (n == 0) {
-		photon_texture(&ph, hit_stack(&h), h.p, col);
+		photon_texture(&ph, hit_stack(&h, ray.d), h.p, col);
 	} else {
 		for (int i = 0; i < n; i++)
 			if (w[i] >= c->adc)
