@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "trace/photons.h"
+#include "appearance/noise.h"
 
 #define EPSILON 1e-10
 #define RAND_COUNT 32768
@@ -27,43 +28,14 @@
 
 /* ---- random numbers ----------------------------------------------------- */
 
-/* POV-Ray's RandomDoubleSequence(0, 1, 32768): mt19937 with its default
- * seed, each draw divided by 2^32. */
-static double rand_table[RAND_COUNT];
-static bool rand_ready;
-
-static void make_rand_table(void)
-{
-	if (rand_ready)
-		return;
-	uint32_t mt[624];
-	mt[0] = 5489u;
-	for (int i = 1; i < 624; i++)
-		mt[i] = 1812433253u * (mt[i - 1] ^ (mt[i - 1] >> 30)) + (uint32_t)i;
-	int k = 624;
-	for (int n = 0; n < RAND_COUNT; n++) {
-		if (k >= 624) {
-			for (int i = 0; i < 624; i++) {
-				uint32_t y = (mt[i] & 0x80000000u) | (mt[(i + 1) % 624] & 0x7fffffffu);
-				mt[i] = mt[(i + 397) % 624] ^ (y >> 1) ^ ((y & 1u) ? 0x9908b0dfu : 0u);
-			}
-			k = 0;
-		}
-		uint32_t y = mt[k++];
-		y ^= y >> 11;
-		y ^= (y << 7) & 0x9d2c5680u;
-		y ^= (y << 15) & 0xefc60000u;
-		y ^= y >> 18;
-		rand_table[n] = (double)y / 4294967296.0;
-	}
-	rand_ready = true;
-}
+/* POV-Ray's RandomDoubleSequence(0, 1, 32768) is the same mt19937 table
+ * the patterns use (noise_rand, built once by noise_init). */
 
 /* The generator's next value: it steps before it reads. */
 static double next_rand(PhotonRand *r)
 {
 	r->index = (r->index + 1) % RAND_COUNT;
-	return rand_table[r->index];
+	return noise_rand((size_t)r->index);
 }
 
 /* glibc's rand() from its default seed (the additive feedback generator of
@@ -154,7 +126,7 @@ static double spot_attenuation(const Light *l, Vec3 dir)
 void photon_shoot(const PhotonSettings *ps, const Light *l, Vec3 lo, Vec3 hi, double density,
                   PhotonRand *rnd, PhotonRayFn fn, void *ctx, Stats *st)
 {
-	make_rand_table();
+	noise_init();
 	Aim aim;
 	aim.ctr = v3scale(v3add(lo, hi), 0.5);
 	aim.rad = v3len(v3sub(aim.ctr, lo));
