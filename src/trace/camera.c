@@ -40,6 +40,17 @@ static double disc_phi(double x0, double y0, double rad)
 	return x0 < 0 ? CAM_PI - asin(y0 / rad) : asin(y0 / rad);
 }
 
+/* Where mesh m's faces start in the running count, and how many it has. */
+static int first_face(const MeshCamera *mc, int m)
+{
+	return m ? mc->total[m - 1] : 0;
+}
+
+static int face_count(const MeshCamera *mc, int m)
+{
+	return mc->total[m] - first_face(mc, m);
+}
+
 /* mesh_camera ray k of the sample at (x, y) (POV-Ray's CreateCameraRay):
  * from a face's centroid (methods 0 to 2: one face per pixel, in the order
  * the faces were given) or from the point of the first mesh whose uv holds
@@ -64,7 +75,7 @@ static bool mesh_ray(const Camera *c, double x, double y, int w, int h, int k, R
 	case 0: {
 		o = mc->meshes[k];
 		unsigned long i = py * (unsigned long)w + px;
-		int n = mc->total[k] - (k ? mc->total[k - 1] : 0);
+		int n = face_count(mc, k);
 		if (i >= (unsigned long)n)
 			return false;
 		face = (long)i;
@@ -79,7 +90,7 @@ static bool mesh_ray(const Camera *c, double x, double y, int w, int h, int k, R
 		while (mc->total[m] <= i)
 			m++;
 		o = mc->meshes[m];
-		face = i - (m ? mc->total[m - 1] : 0);
+		face = i - first_face(mc, m);
 		break;
 	}
 	case 2: {
@@ -89,7 +100,7 @@ static bool mesh_ray(const Camera *c, double x, double y, int w, int h, int k, R
 			return false;
 		o = mc->meshes[m];
 		unsigned long i = py * per + px;
-		int n = mc->total[m] - (m ? mc->total[m - 1] : 0);
+		int n = face_count(mc, (int)m);
 		if (i >= (unsigned long)n)
 			return false;
 		face = (long)i;
@@ -98,7 +109,7 @@ static bool mesh_ray(const Camera *c, double x, double y, int w, int h, int k, R
 	case 3: {
 		double u = (x - 0.5) / w, v = 1.0 - (y + 0.5) / h;
 		o = mc->meshes[0];
-		int n = mc->total[0];
+		int n = face_count(mc, 0);
 		unsigned cu = u * 10 < 9 ? (unsigned)(u * 10) : 9, cv = v * 10 < 9 ? (unsigned)(v * 10) : 9;
 		const uint32_t *up = &mc->xref[(size_t)cu * mc->xwords];
 		const uint32_t *vp = &mc->xref[(size_t)(cv + 10) * mc->xwords];
