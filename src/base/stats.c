@@ -28,6 +28,7 @@ const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
 	"normals", "radiosity", "media", "motion_blur", "projected_through", "rainbow",
 	"area_illumination", "photons", "crand", "iridescence",
+	"media_photons",
 };
 
 void stats_add(Stats *into, const Stats *from)
@@ -65,6 +66,8 @@ void stats_add(Stats *into, const Stats *from)
 	into->photons_shot += from->photons_shot;
 	into->photons_stored += from->photons_stored;
 	into->photon_gathers += from->photon_gathers;
+	into->media_photons_stored += from->media_photons_stored;
+	into->media_photon_gathers += from->media_photon_gathers;
 }
 
 static void rule(FILE *out)
@@ -125,6 +128,9 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		        (double)st->photons_shot, (double)st->photons_stored);
 		fprintf(out, "Photon Gathers:     %15.0f\n", (double)st->photon_gathers);
 	}
+	if (st->media_photons_stored)
+		fprintf(out, "Media Photons:      %15.0f   Gathers:         %15.0f\n",
+		        (double)st->media_photons_stored, (double)st->media_photon_gathers);
 	if (st->subframes)
 		fprintf(out, "Motion blur subframes: %12.0f\n", (double)st->subframes);
 	if (st->media_samples)
@@ -194,6 +200,8 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"photons_shot\": %llu,\n", (unsigned long long)st->photons_shot);
 	fprintf(f, "  \"photons_stored\": %llu,\n", (unsigned long long)st->photons_stored);
 	fprintf(f, "  \"photon_gathers\": %llu,\n", (unsigned long long)st->photon_gathers);
+	fprintf(f, "  \"media_photons_stored\": %llu,\n", (unsigned long long)st->media_photons_stored);
+	fprintf(f, "  \"media_photon_gathers\": %llu,\n", (unsigned long long)st->media_photon_gathers);
 	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
 	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
 	fprintf(f, "  \"effects\": [");

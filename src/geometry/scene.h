@@ -221,6 +221,7 @@ typedef struct Media {
 	const Pigment **density;       /* multiplied; none = constant 1 */
 	int ndensity;
 	const double *threshold;       /* max_samples variance bounds (methods 1, 2) */
+	bool ignore_photons;           /* `collect off`: media photons do not light it */
 } Media;
 
 typedef struct Interior {
@@ -514,6 +515,10 @@ typedef struct PhotonSettings {
 	double expand_tolerance;       /* 0.2 */
 	int expand_min;                /* 35 */
 	double radius, radius_mult;    /* -1 (estimated), 1 */
+	/* photons in media (`media steps, factor`): 0 steps is off */
+	int max_media_steps;           /* 0 */
+	double media_spacing_factor;   /* 1 */
+	double media_radius, media_radius_mult;  /* -1 (estimated), 1: radius's third and fourth */
 } PhotonSettings;
 
 typedef struct Settings {

@@ -51,7 +51,7 @@ static void add_density(Parse *p, Media *m, const Pigment *d)
  *     | "jitter" float | "aa_threshold" float | "aa_level" float | "confidence" float
  *     | "variance" float | "ratio" float | "absorption" colour | "emission" colour
  *     | "scattering" "{" float [","] colour [ "eccentricity" float ] [ "extinction" float ] "}"
- *     | "density" pigment_body | transform_item ; */
+ *     | "density" pigment_body | "collect" [ float ] | transform_item ; */
 const Media *parse_media(Parse *p)
 {
 	PTok kw = {p->prev, NULL};
@@ -115,6 +115,7 @@ const Media *parse_media(Parse *p)
 			break;
 		}
 		case KW_JITTER: m->jitter = expr_float(p); break;
+		case KW_COLLECT: m->ignore_photons = parse_at_float(p) && !(expr_float(p) > 0); break;
 		case KW_AA_THRESHOLD:
 			m->aa_threshold = expr_float(p);
 			if (m->aa_threshold <= 0)

@@ -8,8 +8,8 @@
  * Refraction and reflection are three-state (on, off, unset), because an
  * object's "on" and a light's "on" each switch a path on unless the other
  * says "off". POV-Ray's rule that a pass_through target cannot refract is
- * applied where it does it, with its warnings. Media photons, save_file
- * and load_file are named as not supported yet.
+ * applied where it does it, with its warnings. save_file and load_file
+ * are named as not supported yet.
  */
 #include "lang/parse_api.h"
 
@@ -48,13 +48,21 @@ static void set_tristate(unsigned char *fl, bool on, int on_bit, int off_bit)
  * photons_item = "spacing" float | "count" float | "gather" float "," float
  *     | "jitter" float | "max_trace_level" float | "adc_bailout" float
  *     | "autostop" float | "expand_thresholds" float "," float
- *     | "radius" [ float ] [ "," [ float ] ] [ "," [ float ] ] [ "," [ float ] ] ;
- * (`media` is named as not supported yet, as are save_file and load_file.) */
+ *     | "radius" [ float ] [ "," [ float ] ] [ "," [ float ] ] [ "," [ float ] ]
+ *     | "media" float [ "," ] [ float ] ;
+ * (save_file and load_file are named as not supported yet.) */
 void parse_photons(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
 	PhotonSettings *s = &p->scene->settings.photons;
+	/* POV-Ray resets everything at the keyword but the media map's radius */
+	double media_radius = s->media_radius, media_mult = s->media_radius_mult;
+	if (!s->media_radius_mult) {
+		media_radius = -1;
+		media_mult = 1;
+	}
 	*s = (PhotonSettings){
+		.media_spacing_factor = 1, .media_radius = media_radius, .media_radius_mult = media_mult,
 		.spacing = 1, .gather_min = 20, .gather_max = 100, .jitter = 0.4,
 		.max_trace_level = -1, .adc_bailout = -1, .autostop = 0.5,
 		.expand_tolerance = 0.2, .expand_min = 35, .radius = -1, .radius_mult = 1};
@@ -95,8 +103,7 @@ void parse_photons(Parse *p, const PTok *kw)
 			break;
 		}
 		case KW_RADIUS: {
-			/* surface radius and multiplier, then the media map's pair
-			 * (read and unused: media photons are not supported yet) */
+			/* surface radius and multiplier, then the media map's pair */
 			double v[4] = {-1, 1, -1, 1};
 			for (int i = 0; i < 4; i++) {
 				if (i > 0 && !parse_take_punct(p, ','))
@@ -106,10 +113,24 @@ void parse_photons(Parse *p, const PTok *kw)
 			}
 			s->radius = v[0];
 			s->radius_mult = v[1];
+			s->media_radius = v[2];
+			s->media_radius_mult = v[3];
 			break;
 		}
-		case KW_MEDIA:
-			diag_error(k.t.loc, "photons in media (`media` in a photons block) is not supported yet");
+		case KW_MEDIA: {
+			int steps = expr_to_int(expr_float(p));
+			if (steps < 0)
+				diag_error(at, "max media steps must be non-negative");
+			s->max_media_steps = steps;
+			parse_optional_comma(p);
+			if (parse_at_float(p)) {
+				SrcLoc fat = tok_peek(p)->t.loc;
+				s->media_spacing_factor = expr_float(p);
+				if (!(s->media_spacing_factor > 0))
+					diag_error(fat, "media spacing factor must be greater than zero");
+			}
+			break;
+		}
 		default:
 			parse_block_error(p, kw, &k);
 		}

@@ -52,6 +52,8 @@ typedef struct {
 
 static double rnd(Run *u)
 {
+	if (u->e->seq)
+		return photon_rand_next(u->e->seq);
 	uint64_t z = (u->rng += 0x9e3779b97f4a7c15ULL);
 	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
 	z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
@@ -293,6 +295,22 @@ static double phase(const Run *u, Vec3 to_light)
 	return k / u->n;
 }
 
+/* ComputeMediaPhotons: the media photons around H, each a small light
+ * scattered by sca, over the sphere they were found in. */
+static RGB gathered_photons(Run *u, Vec3 H, RGB sca)
+{
+	const PhotonSettings *ps = u->e->ps;
+	const Photon *list[ps->gather_max];
+	double r;
+	u->e->st->media_photon_gathers++;
+	int n = photon_gather(u->e->mmap, ps, H, v3(0, 0, 0), list, &r);
+	RGB sum = rgb(0, 0, 0);
+	for (int j = 0; j < n; j++)
+		sum = rgb_add(sum, rgb_scale(rgb_mul(sca, photon_colour(list[j])),
+		                             phase(u, photon_direction(list[j]))));
+	return rgb_scale(sum, 3.0 / (3.14159265358979323846 * r * r * r * 4.0));
+}
+
 /* ComputeOneMediaSample: d0 in [0,1] across the interval; the sample's
  * emission (times ds) to *col and its optical depth over the interval to *od. */
 static void sample(Run *u, Interval *iv, double d0, RGB *col, RGB *od, int method)
@@ -329,6 +347,9 @@ static void sample(Run *u, Interval *iv, double d0, RGB *col, RGB *od, int metho
 			emi = rgb_add(emi, rgb_scale(rgb_mul(sca, lc), phase(u, to)));
 		}
 	}
+	/* media photons light every sample, lit interval or not */
+	if (!u->shadow && u->use_scattering && u->e->mmap && u->e->mmap->n > 0)
+		emi = rgb_add(emi, gathered_photons(u, H, sca));
 	if (method == 3)
 		emi = rgb_scale(emi, iv->ds);
 	else
@@ -432,20 +453,23 @@ static void regular(Run *u, Interval *iv, int niv, const Media *im, int minsampl
 	}
 }
 
-Colour media_apply(const MediaEnv *e, const Media *const *ms, int n, const Ray *r, double depth,
-                   Colour col, bool shadow)
+/* What the media of a segment share: the generator, the media with the
+ * most intervals, and the flags the media combine to. */
+typedef struct {
+	const Media *im;
+	double aa;
+	bool use_ext, ignore_photons, constant_shadow, constant;
+} MediaSet;
+
+static void run_start(Run *u, MediaSet *ms_out, const MediaEnv *e, const Media *const *ms, int n,
+                      const Ray *r, double depth, bool shadow)
 {
-	if (n <= 0)
-		return col;
-	if (n > MAX_MEDIA)
-		n = MAX_MEDIA;
-	Run u;
-	u.e = e;
-	u.ms = ms;
-	u.n = n;
-	u.r = r;
-	u.shadow = shadow;
-	u.nlights = 0;
+	u->e = e;
+	u->ms = ms;
+	u->n = n;
+	u->r = r;
+	u->shadow = shadow;
+	u->nlights = 0;
 	uint64_t h = e->seed;
 	double key[7] = {r->o.x, r->o.y, r->o.z, r->d.x, r->d.y, r->d.z, depth};
 	for (int i = 0; i < 7; i++) {
@@ -454,34 +478,35 @@ Colour media_apply(const MediaEnv *e, const Media *const *ms, int n, const Ray *
 		h = (h ^ b) * 0x100000001b3ULL;
 		h ^= h >> 29;
 	}
-	u.rng = h;
+	u->rng = h;
 
-	const Media *im = ms[0];
-	double aa = HUGE_VAL;
-	bool use_ext = false, use_sca = false, constant_shadow = shadow, constant = true;
+	MediaSet m = {ms[0], HUGE_VAL, false, true, shadow, true};
+	bool use_sca = false;
 	for (int i = 0; i < n; i++) {
-		const Media *m = ms[i];
-		if (m->intervals > im->intervals)
-			im = m;
-		if (m->aa_threshold < aa)
-			aa = m->aa_threshold;
-		use_ext = use_ext || m->use_extinction;
-		use_sca = use_sca || m->use_scattering;
-		if (m->ndensity) {
-			constant_shadow = constant_shadow && m->density[m->ndensity - 1]->kind == PAT_SOLID;
-		}
+		const Media *mi = ms[i];
+		if (mi->intervals > m.im->intervals)
+			m.im = mi;
+		if (mi->aa_threshold < m.aa)
+			m.aa = mi->aa_threshold;
+		m.use_ext = m.use_ext || mi->use_extinction;
+		use_sca = use_sca || mi->use_scattering;
+		m.ignore_photons = m.ignore_photons && mi->ignore_photons;
+		if (mi->ndensity)
+			m.constant_shadow = m.constant_shadow && mi->density[mi->ndensity - 1]->kind == PAT_SOLID;
 	}
-	constant = im->ndensity == 0;
-	if (shadow && !use_ext)
-		return col;
-	u.use_scattering = use_sca;
+	m.constant = m.im->ndensity == 0;
+	u->use_scattering = use_sca;
+	*ms_out = m;
+}
 
+/* The sampling intervals over [0, depth], padded to cover it. */
+static int run_intervals(Run *u, const MediaSet *m, double depth, Interval *iv)
+{
 	LitInterval li[MAX_MEDIA_LIGHTS * 2 + 2];
-	int nli = shadow ? 0 : lit_intervals(&u, depth, li);
+	int nli = u->shadow ? 0 : lit_intervals(u, depth, li);
 	if (nli == 0)
 		li[nli++] = (LitInterval){false, 0, depth, depth};
-	Interval iv[MAX_INTERVALS];
-	int niv = sample_intervals(im, constant, li, nli, iv);
+	int niv = sample_intervals(m->im, m->constant, li, nli, iv);
 	if (iv[0].s0 > 0) {
 		memmove(iv + 1, iv, (size_t)niv * sizeof *iv);
 		iv[0] = mk(false, 0, iv[1].s0, iv[1].s0);
@@ -491,10 +516,27 @@ Colour media_apply(const MediaEnv *e, const Media *const *ms, int n, const Ray *
 		iv[niv] = mk(false, iv[niv - 1].s1, depth, depth - iv[niv - 1].s1);
 		niv++;
 	}
-	if (im->method == 3 && !constant_shadow)
-		adaptive(&u, iv, niv, im, aa, im->min_samples);
+	return niv;
+}
+
+Colour media_apply(const MediaEnv *e, const Media *const *ms, int n, const Ray *r, double depth,
+                   Colour col, bool shadow)
+{
+	if (n <= 0)
+		return col;
+	if (n > MAX_MEDIA)
+		n = MAX_MEDIA;
+	Run u;
+	MediaSet m;
+	run_start(&u, &m, e, ms, n, r, depth, shadow);
+	if (shadow && !m.use_ext)
+		return col;
+	Interval iv[MAX_INTERVALS];
+	int niv = run_intervals(&u, &m, depth, iv);
+	if (m.im->method == 3 && !m.constant_shadow)
+		adaptive(&u, iv, niv, m.im, m.aa, m.im->min_samples);
 	else
-		regular(&u, iv, niv, im, im->min_samples, constant_shadow);
+		regular(&u, iv, niv, m.im, m.im->min_samples, m.constant_shadow);
 
 	/* ComputeMediaColour */
 	RGB od = rgb(0, 0, 0), te = rgb(0, 0, 0);
@@ -509,4 +551,52 @@ Colour media_apply(const MediaEnv *e, const Media *const *ms, int n, const Ray *
 	col.b = col.b * att.b + te.b;
 	col.t *= rgb_grey(att);
 	return col;
+}
+
+/* DepositMediaPhotons. Each interval gets as many stratified (and
+ * jittered) samples as photon steps fit in it; a sample's photon carries
+ * the colour the segment started with, times the length it stands for.
+ * The colour leaving is dimmed by the sampled optical depth, and as in
+ * POV-Ray an interval too short for one step (0 samples) turns it into
+ * NaN, which leaves the photon dark from there on. */
+RGB media_deposit(const MediaEnv *e, const Media *const *ms, int n, const Ray *r, double depth,
+                  RGB col, const MediaPhotonPass *pp)
+{
+	if (n <= 0)
+		return col;
+	if (n > MAX_MEDIA)
+		n = MAX_MEDIA;
+	Run u;
+	MediaSet m;
+	run_start(&u, &m, e, ms, n, r, depth, false);
+	/* (POV-Ray deposits nothing in media without extinction) */
+	if (!m.use_ext)
+		return col;
+	Interval iv[MAX_INTERVALS];
+	int niv = run_intervals(&u, &m, depth, iv);
+	double far = pp->parallel ? 1 : pp->depth0;
+	for (int i = 0; i < niv; i++) {
+		double step = pp->spread * far * pp->factor;
+		int k = (int)(iv[i].ds / step);
+		double factor = pp->factor;
+		if (k > pp->max_steps) {
+			k = pp->max_steps;
+			factor = iv[i].ds / (pp->spread * far * k);
+		}
+		e->st->media_intervals++;
+		for (int j = 0; j < k; j++) {
+			double d0 = (j + 0.5 + rnd(&u) * pp->jitter - 0.5 * pp->jitter) / k;
+			RGB c, od;
+			sample(&u, &iv[i], d0, &c, &od, 2);
+			if (!u.use_scattering || m.ignore_photons)
+				continue;
+			double dist = d0 * iv[i].ds + iv[i].s0;
+			double len = factor * pp->spread * (pp->parallel ? 1 : pp->depth0 + dist);
+			pp->deposit(pp->user, v3madd(r->o, r->d, dist), dist, rgb_scale(col, len));
+		}
+	}
+	RGB od = rgb(0, 0, 0);
+	for (int i = 0; i < niv; i++)
+		od = rgb_add(od, rgb_scale(iv[i].od, 1.0 / iv[i].samples));
+	return rgb_mul(col, rgb_exp_neg(od));
 }

@@ -31,8 +31,7 @@
 /* POV-Ray's RandomDoubleSequence(0, 1, 32768) is the same mt19937 table
  * the patterns use (noise_rand, built once by noise_init). */
 
-/* The generator's next value: it steps before it reads. */
-static double next_rand(PhotonRand *r)
+double photon_rand_next(PhotonRand *r)
 {
 	r->index = (r->index + 1) % RAND_COUNT;
 	return noise_rand((size_t)r->index);
@@ -161,11 +160,11 @@ void photon_shoot(const PhotonSettings *ps, const Light *l, Vec3 lo, Vec3 hi, do
 		double dphi = theta < EPSILON ? 2 * PH_PI
 		            : l->parallel ? dtheta / theta : dtheta / sin(theta);
 		Aim a = aim;
-		double minphi = -PH_PI + dphi * next_rand(rnd) * 0.5;
+		double minphi = -PH_PI + dphi * photon_rand_next(rnd) * 0.5;
 		double maxphi = PH_PI - dphi / 2 + (minphi + PH_PI);
 		for (double phi = minphi; phi < maxphi; phi += dphi) {
-			double jphi = phi + dphi * (next_rand(rnd) - 0.5) * ps->jitter;
-			double jtheta = theta + dtheta * (next_rand(rnd) - 0.5) * ps->jitter;
+			double jphi = phi + dphi * (photon_rand_next(rnd) - 0.5) * ps->jitter;
+			double jtheta = theta + dtheta * (photon_rand_next(rnd) - 0.5) * ps->jitter;
 			for (int ax = 0; ax < nx; ax++) {
 				for (int ay = 0; ay < ny; ay++) {
 					Vec3 o = l->location, d;
@@ -219,6 +218,13 @@ static void to_rgbe(unsigned char e[4], RGB c)
 		v = b;
 	if (v < 1e-32f) {
 		e[0] = e[1] = e[2] = e[3] = 0;
+		return;
+	}
+	if (v != v) {
+		/* a photon darkened to NaN by a too-short media interval: POV-Ray's
+		 * conversion leaves black (mantissas 0, exponent byte 250) */
+		e[0] = e[1] = e[2] = 0;
+		e[3] = 250;
 		return;
 	}
 	int ex;
@@ -502,8 +508,11 @@ int photon_gather(const PhotonMap *m, const PhotonSettings *ps, Vec3 p, Vec3 N,
 
 /* POV-Ray's setGatherOptions: without a given radius, the radius that
  * would hold gather_max photons at the mean density of photons picked at
- * random, widened where many of them sit in sparse regions. */
-static void choose_radius(PhotonMap *m, const PhotonSettings *ps)
+ * random, widened where many of them sit in sparse regions. A media map's
+ * photons fill a volume: its densities are per volume, and its radius is
+ * doubled at the end. cr is the one C rand() sequence both maps draw from. */
+static void choose_radius(PhotonMap *m, const PhotonSettings *ps, bool media, CRand *cr,
+                          double mult)
 {
 	if (m->min_rad <= 0) {
 		int max = ps->gather_max;
@@ -516,8 +525,6 @@ static void choose_radius(PhotonMap *m, const PhotonSettings *ps)
 			m->min_rad = 1;
 			return;
 		}
-		CRand cr;
-		crand_init(&cr);
 		int samples = m->n / 20;
 		if (samples > 1000)
 			samples = 1000;
@@ -525,25 +532,27 @@ static void choose_radius(PhotonMap *m, const PhotonSettings *ps)
 			samples = 100;
 		double sum = 0;
 		for (int i = 0; i < samples; i++) {
-			const Photon *ph = &m->ph[crand_next(&cr) % m->n];
+			const Photon *ph = &m->ph[crand_next(cr) % m->n];
 			Gather g = {m, {ph->loc[0], ph->loc[1], ph->loc[2]}, v3(0, 0, 0), false, 0, 0, max, 0,
 			            list, dist};
 			double r;
 			int n = gather_once(&g, 10000000.0, &r);
-			double dens = r > 0 ? n / (PH_PI * r * r) : sum / i;
+			double dens = r <= 0 ? sum / i : media ? 3.0 * n / (4.0 * PH_PI * r * r * r)
+			            : n / (PH_PI * r * r);
 			sum += dens;
 		}
 		double avg = sum / samples;
-		m->min_rad = sqrt(max / (avg * PH_PI));
+		/* (POV-Ray's cube root is pow(x, 0.3333)) */
+		m->min_rad = media ? pow(3.0 * max / (avg * PH_PI * 4.0), 0.3333) : sqrt(max / (avg * PH_PI));
 		int less = 0;
 		for (int i = 0; i < samples; i++) {
-			const Photon *ph = &m->ph[crand_next(&cr) % m->n];
+			const Photon *ph = &m->ph[crand_next(cr) % m->n];
 			Gather g = {m, {ph->loc[0], ph->loc[1], ph->loc[2]}, v3(0, 0, 0), false, 0, 0, max, 0,
 			            list, dist};
 			double r;
 			int n = gather_once(&g, m->min_rad, &r);
 			if (r > 0) {
-				double dens = n / (PH_PI * r * r);
+				double dens = media ? 3.0 * n / (4.0 * PH_PI * r * r * r) : n / (PH_PI * r * r);
 				if (dens < avg * 0.7 && dens > avg * 0.05)
 					less++;
 			}
@@ -552,19 +561,31 @@ static void choose_radius(PhotonMap *m, const PhotonSettings *ps)
 		free(list);
 		free(dist);
 	}
-	m->min_rad *= ps->radius_mult;
+	m->min_rad *= mult;
+	if (media)
+		m->min_rad *= 2;
 	m->rad_step = m->min_rad * 2;
 }
 
-void photon_map_build(PhotonMap *m, const PhotonSettings *ps)
+void photon_map_build(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps)
 {
 	make_tabs();
+	CRand cr;
+	crand_init(&cr);
 	m->steps = 2;
 	m->min_rad = ps->radius;
-	if (m->n <= 0)
+	if (m->n > 0) {
+		subdivide(m->ph, 0, m->n - 1);
+		choose_radius(m, ps, false, &cr, ps->radius_mult);
+	}
+	if (!media)
 		return;
-	subdivide(m->ph, 0, m->n - 1);
-	choose_radius(m, ps);
+	media->steps = 2;
+	media->min_rad = ps->media_radius;
+	if (media->n > 0) {
+		subdivide(media->ph, 0, media->n - 1);
+		choose_radius(media, ps, true, &cr, ps->media_radius_mult);
+	}
 }
 
 void photon_map_free(PhotonMap *m)

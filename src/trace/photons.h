@@ -43,6 +43,9 @@ typedef struct PhotonRand {
 	int index;
 } PhotonRand;
 
+/* The next number of the sequence (it steps before it reads). */
+double photon_rand_next(PhotonRand *r);
+
 /* One photon ray, for the tracer to follow. Returns whether the ray hit
  * the target (POV-Ray's hitObject, for autostop). */
 typedef bool (*PhotonRayFn)(void *ctx, Vec3 origin, Vec3 dir, RGB colour, double spread);
@@ -55,15 +58,16 @@ void photon_shoot(const PhotonSettings *ps, const Light *l, Vec3 lo, Vec3 hi, do
 /* Keep a photon at p that arrived from `from` with colour col. */
 void photon_store(PhotonMap *m, Vec3 p, Vec3 from, RGB col);
 
-/* Sort the map into POV-Ray's kd-tree and choose its gather radius. */
-void photon_map_build(PhotonMap *m, const PhotonSettings *ps);
+/* Sort the surface map m and the media map (NULL: none) into POV-Ray's
+ * kd-trees and choose their gather radii. */
+void photon_map_build(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps);
 void photon_map_free(PhotonMap *m);
 
 /* Most photons a gather may hold (the gather maximum is capped to it). */
 #define PHOTON_GATHER_MAX 4096
 
 /* The photons around p (N: the surface normal the gather is flattened
- * along), by POV-Ray's adaptive gather; out must hold ps->gather_max
+ * along; zero for a media map's round gather), by POV-Ray's adaptive gather; out must hold ps->gather_max
  * entries. Returns the count; *radius gets the radius they were found in. */
 int photon_gather(const PhotonMap *m, const PhotonSettings *ps, Vec3 p, Vec3 N,
                   const Photon **out, double *radius);

@@ -144,6 +144,7 @@ struct Tracer {
 	/* photons on (at +Q9): the map, shot and built by tracer_pretrace,
 	 * and the settings with the scene's defaults filled in */
 	PhotonMap *pmap;
+	PhotonMap *mmap;                /* photons in media (`media` in the block): their map */
 	PhotonSettings ps;
 	bool any_target;
 };
@@ -432,6 +433,8 @@ static void analyse(Tracer *t)
 		fx |= FX_RADIOSITY;
 	if (t->pmap && t->any_target)
 		fx |= FX_PHOTONS;
+	if (t->mmap && t->any_target && (fx & FX_MEDIA))
+		fx |= FX_MEDIA_PHOTONS;
 	if (!t->q_reflect)
 		fx &= ~(unsigned)(FX_REFLECTION | FX_FRESNEL);
 	if (!t->q_refract)
@@ -511,6 +514,10 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 			t->ps.adc_bailout = s->settings.adc_bailout;
 		if (t->ps.gather_max > PHOTON_GATHER_MAX)
 			t->ps.gather_max = PHOTON_GATHER_MAX;
+		if (t->ps.max_media_steps > 0 && !(t->mmap = calloc(1, sizeof *t->mmap))) {
+			tracer_free(t);
+			return NULL;
+		}
 	}
 	analyse(t);
 	/* the tree holds the objects as POV-Ray links them: unions split */
@@ -543,6 +550,9 @@ void tracer_free(Tracer *t)
 	if (t->pmap)
 		photon_map_free(t->pmap);
 	free(t->pmap);
+	if (t->mmap)
+		photon_map_free(t->mmap);
+	free(t->mmap);
 	free(t->info);
 	free(t->hash);
 	free(t);
@@ -884,7 +894,7 @@ static RGB shadow_atmosphere(Ctx *c, const Light *l, const Ray *r, double len, R
 		return col;
 	Colour cc = {col.r, col.g, col.b, 0, 0};
 	if ((t->effects & FX_MEDIA) && t->scene->nmedia) {
-		MediaEnv e = {t->scene, c->st, NULL, NULL, c->seed, 0, false};
+		MediaEnv e = {t->scene, c->st, NULL, NULL, c->seed, 0, false, NULL, NULL, NULL};
 		cc = media_apply(&e, t->scene->media, t->scene->nmedia, r, len, cc, true);
 	}
 	if (t->effects & FX_FOG) {
@@ -1040,7 +1050,7 @@ static RGB segment_media(Ctx *c, const Ray *r, double depth, RGB col, const Inte
 	if (!n)
 		return col;
 	MediaUser mu = {c, ins};
-	MediaEnv e = {c->t->scene, c->st, shadow ? NULL : media_light, &mu, c->seed, 0, false};
+	MediaEnv e = {c->t->scene, c->st, shadow ? NULL : media_light, &mu, c->seed, 0, false, NULL, NULL, NULL};
 	Colour in = {col.r, col.g, col.b, 0, 0};
 	Colour out = media_apply(&e, ms, n, r, depth, in, shadow);
 	return rgb(out.r, out.g, out.b);
@@ -1052,7 +1062,8 @@ static Colour media_over(Ctx *c, const Media *const *ms, int n, const Ray *r, do
 {
 	MediaUser mu = {c, ins};
 	MediaEnv e = {c->t->scene, c->st, media_light, &mu, c->seed,
-	              end ? end->group : 0, end ? end->no_global : false};
+	              end ? end->group : 0, end ? end->no_global : false,
+	              c->t->mmap, &c->t->ps, NULL};
 	return media_apply(&e, ms, n, r, depth, col, false);
 }
 
@@ -2049,6 +2060,7 @@ typedef struct {
 	const Object *target;
 	double spread, depth;
 	bool pass_prev, pass_this, hit;
+	PhotonRand media_rnd;           /* the photon media's own sequence (POV-Ray's) */
 } PhotonRun;
 
 static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int level, unsigned hist,
@@ -2145,6 +2157,59 @@ static bool photon_path_on(unsigned obj, unsigned light, int on, int off)
 	return ((obj & on) && !(light & off)) || (!(obj & off) && (light & on));
 }
 
+/* A photon left in media (addMediaPhoton): as a surface photon, with the
+ * distance it has come to there. */
+typedef struct {
+	PhotonRun *pr;
+	Vec3 from;
+} MediaDeposit;
+
+static void media_photon_store(void *user, Vec3 p, double dist, RGB col)
+{
+	MediaDeposit *md = user;
+	PhotonRun *pr = md->pr;
+	const Light *l = pr->light;
+	double depth = pr->depth + dist, a = 1;
+	if (l->fade_power > 0 && fabs(l->fade_distance) > EPSILON)
+		a = 2.0 / (1.0 + pow(depth / l->fade_distance, l->fade_power));
+	RGB c2 = rgb_scale(col, a * pr->spread * pr->spread);
+	if (!l->parallel)
+		c2 = rgb_scale(c2, depth * depth);
+	photon_store(pr->c.t->mmap, p, md->from, c2);
+	pr->c.st->media_photons_stored++;
+}
+
+/* The media a photon crossed to reach this hit (POV-Ray's photon
+ * ComputeLightedTexture, per texture as there): once past its target it
+ * leaves photons in them; either way they dim it (and add their emission). */
+static RGB photon_media(PhotonHit *ph, RGB col)
+{
+	PhotonRun *pr = ph->pr;
+	const Tracer *t = pr->c.t;
+	const InteriorList *ins = ph->ins;
+	if (!(t->effects & FX_MEDIA) || !ins->n || !ins_hollow(ins))
+		return col;
+	const Media *ms[64];
+	int n = 0;
+	for (int i = 0; i < ins->n; i++)
+		for (int k = 0; k < ins->e[i].in->nmedia && n < 64; k++)
+			ms[n++] = ins->e[i].in->media[k];
+	if (!n)
+		return col;
+	const ObjInfo *oi = ph->h->info;
+	MediaEnv e = {t->scene, pr->c.st, NULL, NULL, 0, oi->group, oi->no_global, NULL, NULL,
+	              &pr->media_rnd};
+	if (ph->level > 1 && !pr->pass_prev && t->mmap) {
+		MediaDeposit md = {pr, ph->ray.o};
+		MediaPhotonPass pp = {pr->light->parallel, pr->spread, pr->depth, t->ps.media_spacing_factor,
+		                      t->ps.jitter, t->ps.max_media_steps, media_photon_store, &md};
+		return media_deposit(&e, ms, n, &ph->ray, ph->h->is.t, col, &pp);
+	}
+	Colour cc = {col.r, col.g, col.b, 0, 0};
+	cc = media_apply(&e, ms, n, &ph->ray, ph->h->is.t, cc, false);
+	return rgb(cc.r, cc.g, cc.b);
+}
+
 static void photon_lighted(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB col)
 {
 	PhotonRun *pr = ph->pr;
@@ -2153,6 +2218,7 @@ static void photon_lighted(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB c
 	const Hit *h = ph->h;
 	const ObjInfo *oi = h->info;
 	const Interior *in = oi->interior;
+	col = photon_media(ph, col);
 	if (ins_find(ph->ins, oi->ikey) >= 0 && in->fade_power > 0 && fabs(in->fade_distance) > EPSILON)
 		col = rgb_mul(col, interior_fade(in, h->is.t));
 	pr->depth += h->is.t;
@@ -2444,7 +2510,7 @@ static void shoot_photons(const Tracer *t, Stats *st)
 		}
 		free(linked);
 	}
-	photon_map_build(m, &t->ps);
+	photon_map_build(m, t->mmap, &t->ps);
 	m->steps = 2;
 }
 
