@@ -135,7 +135,7 @@ COUNT_TESTS = \
 	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt \
 	tests/counts/rainbow.cnt tests/counts/dead-rainbow.cnt \
 	tests/counts/projected-through.cnt tests/counts/area-illumination.cnt \
-	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-no-target.cnt \
+	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-media.cnt tests/counts/photons-media-off.cnt tests/counts/photons-media-none.cnt tests/counts/photons-no-target.cnt \
 	tests/counts/lit-b.cnt tests/counts/crand.cnt tests/counts/irid.cnt
 TESTS += $(COUNT_TESTS)
 
@@ -288,7 +288,7 @@ ERROR_TESTS += \
 # photons (src/lang/parse_photons.c)
 ERROR_TESTS += \
 	tests/errors/photons-save-file.err tests/errors/photons-load-file.err \
-	tests/errors/photons-media.err tests/errors/photons-gather-order.err \
+	tests/errors/photons-media-steps.err tests/errors/photons-media-factor.err tests/errors/photons-gather-order.err \
 	tests/errors/finish-refraction.err
 TESTS += $(ERROR_TESTS)
 
