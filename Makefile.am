@@ -538,7 +538,8 @@ IMAGE_TESTS = \
 	tests/images/image_working_srgb.pov \
 	tests/images/hfield_png.pov tests/images/hfield_formats.pov \
 	tests/images/hfield_smooth.pov tests/images/hfield_csg.pov \
-	tests/images/bump_map.pov tests/images/material_map.pov
+	tests/images/bump_map.pov tests/images/material_map.pov \
+	tests/images/image_pattern.pov tests/images/image_repeat.pov
 TESTS += $(IMAGE_TESTS) tests/images/cache.test \
 	tests/errors/image-missing.err tests/errors/image-not-png.err \
 	tests/errors/image-sys.err tests/errors/image-filter-not-mapped.err \
@@ -546,7 +547,8 @@ TESTS += $(IMAGE_TESTS) tests/images/cache.test \
 	tests/errors/image-iff.err \
 	tests/errors/hfield-missing.err tests/errors/hfield-pot.err tests/errors/hfield-iff.err \
 	tests/errors/hfield-function-size.err tests/errors/hf-gray-16.err \
-	tests/errors/material-map-empty.err
+	tests/errors/material-map-empty.err \
+	tests/errors/image-repeat-zero.err tests/errors/image-pattern-missing.err
 check_DATA = tests/image-files/stamp
 tests/image-files/stamp: $(top_srcdir)/tests/images/make-images.py
 	$(AM_V_GEN)python3 $(top_srcdir)/tests/images/make-images.py tests/image-files

@@ -9,7 +9,12 @@
  * Interpolation takes the four (bilinear, normalised distance) or sixteen
  * (bicubic) pixels around u+0.5, v+0.5 with POV-Ray's weights; with `once`
  * the neighbours clamp to the edge instead of wrapping. Premultiplied data
- * is interpolated as stored and divided by its alpha afterwards.
+ * is interpolated as stored and divided by its alpha afterwards. `repeat`
+ * scales the image's size in the mapping (the wrap stays the pixel
+ * count), `offset` shifts the pixel coordinates before the wrap.
+ *
+ * An image_pattern's value is the grey of that colour, or its transmit
+ * (use_alpha), clamped to [0, 1].
  */
 #include <math.h>
 #include "appearance/image_map.h"
@@ -41,7 +46,7 @@ static double around_y(double x, double z, double len)
  * maps to nothing (once, or a point on the axis). */
 static bool map_uv(const ImageMap *m, Vec3 p, double *u, double *v)
 {
-	double W = m->img->w, H = m->img->h;
+	double W = m->width > 0 ? m->width : m->img->w, H = m->height > 0 ? m->height : m->img->h;
 	double x = p.x, y = p.y, z = p.z;
 	*u = *v = 0;
 	switch (m->map_type) {
@@ -130,6 +135,10 @@ static void four_weights(const ImageMap *m, double p, double q, double w[4])
 		w[1] = (1 - p) * q;
 		w[2] = p * (1 - q);
 		w[3] = (1 - p) * (1 - q);
+	} else if (m->interpolate != IMAP_NORMDIST) {
+		/* POV-Ray leaves the weights unset for the values only an
+		 * image_map refuses; 3.7.0.10 reads them as zeros */
+		w[0] = w[1] = w[2] = w[3] = 0;
 	} else {
 		double d[4] = {(1 - p) * (1 - p) + (1 - q) * (1 - q), p * p + (1 - q) * (1 - q),
 		               (1 - p) * (1 - p) + q * q, p * p + q * q};
@@ -180,30 +189,41 @@ static Colour sixteen(const ImageMap *m, double x, double y)
 	return c;
 }
 
-Colour image_map_eval(const ImageMap *m, Vec3 p)
+/* Pixel coordinates of a pattern point: mapped, offset and nudged, then
+ * wrapped into the image with v flipped (an image's first row is its
+ * top); false off a `once` image. */
+static bool map_xy(const ImageMap *m, Vec3 p, double *x, double *y)
 {
 	const ImagePixels *im = m->img;
 	double u, v;
 	if (!map_uv(m, p, &u, &v))
-		return clear_white;
-	u += IMAP_EPS;
-	v += IMAP_EPS;
+		return false;
+	u += m->off_u + IMAP_EPS;
+	v += m->off_v + IMAP_EPS;
 	if (m->once && (u >= im->w || v >= im->h || u < 0 || v < 0))
-		return clear_white;
-	double x = wrap(u, im->w), y = wrap(-v, im->h);
-	Colour c;
+		return false;
+	*x = wrap(u, im->w);
+	*y = wrap(-v, im->h);
+	return true;
+}
+
+/* The colour at image coordinates x, y, interpolated as the map says. */
+static Colour lookup(const ImageMap *m, double x, double y)
+{
 	switch (m->interpolate) {
-	case IMAP_BILINEAR:
-	case IMAP_NORMDIST:
-		c = four(m, x, y);
-		break;
-	case IMAP_BICUBIC:
-		c = sixteen(m, x, y);
-		break;
-	default:
-		c = pixel(m, x, y);
+	case IMAP_NEAREST: return pixel(m, x, y);
+	case IMAP_BICUBIC: return sixteen(m, x, y);
+	default: return four(m, x, y);
 	}
-	if (im->premultiplied) {
+}
+
+Colour image_map_eval(const ImageMap *m, Vec3 p)
+{
+	double x, y;
+	if (!map_xy(m, p, &x, &y))
+		return clear_white;
+	Colour c = lookup(m, x, y);
+	if (m->img->premultiplied) {
 		double a = 1.0 - c.t;
 		if (a > IMAP_EPS) {
 			c.r /= a;
@@ -214,24 +234,22 @@ Colour image_map_eval(const ImageMap *m, Vec3 p)
 	return c;
 }
 
-/* ---- bump maps ------------------------------------------------------------ */
-
-/* Pixel coordinates of a pattern point, wrapped into the image with v
- * flipped (an image's first row is its top); false off a `once` image. */
-static bool map_xy(const ImageMap *m, Vec3 p, double *x, double *y)
+double image_map_pattern(const ImageMap *m, Vec3 p)
 {
-	const ImagePixels *im = m->img;
-	double u, v;
-	if (!map_uv(m, p, &u, &v))
-		return false;
-	u += IMAP_EPS;
-	v += IMAP_EPS;
-	if (m->once && (u >= im->w || v >= im->h || u < 0 || v < 0))
-		return false;
-	*x = wrap(u, im->w);
-	*y = wrap(-v, im->h);
-	return true;
+	double x, y;
+	if (!map_xy(m, p, &x, &y))
+		return 0.0;
+	/* POV-Ray hands the pattern the pixels as stored (premultiplied or not) */
+	Colour c = lookup(m, x, y);
+	double v;
+	if (m->use == IMAP_USE_ALPHA)
+		v = m->img->has_alpha ? c.t : c.r;
+	else
+		v = 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
+	return v < 0 ? 0 : v > 1 ? 1 : v;
 }
+
+/* ---- bump maps ------------------------------------------------------------ */
 
 /* A pixel's palette index, -1 without a palette; wrapped or clamped as
  * `pixel` does. */
@@ -261,7 +279,10 @@ static void bump_sample(const ImageMap *m, double x, double y, double *grey, int
 {
 	Colour c;
 	double idx;
-	if (m->interpolate == IMAP_BILINEAR || m->interpolate == IMAP_NORMDIST) {
+	if (m->interpolate == IMAP_NEAREST) {
+		c = pixel(m, x, y);
+		idx = index_at(m, x, y);
+	} else if (m->interpolate != IMAP_BICUBIC) {
 		c = four(m, x, y);
 		double px = x + 0.5, py = y + 0.5;
 		int ix = (int)px, iy = (int)py;
@@ -269,7 +290,7 @@ static void bump_sample(const ImageMap *m, double x, double y, double *grey, int
 		four_weights(m, px - ix, py - iy, w);
 		idx = w[0] * index_at(m, ix, iy) + w[1] * index_at(m, ix - 1, iy) +
 		      w[2] * index_at(m, ix, iy - 1) + w[3] * index_at(m, ix - 1, iy - 1);
-	} else if (m->interpolate == IMAP_BICUBIC) {
+	} else {
 		c = sixteen(m, x, y);
 		double px = x + 0.5, py = y + 0.5;
 		int ix = (int)px, iy = (int)py;
@@ -280,9 +301,6 @@ static void bump_sample(const ImageMap *m, double x, double y, double *grey, int
 		for (int i = 0; i < 4; i++)
 			for (int j = 0; j < 4; j++)
 				idx += fx[i] * fy[j] * index_at(m, ix + i - 2, iy + j - 2);
-	} else {
-		c = pixel(m, x, y);
-		idx = index_at(m, x, y);
 	}
 	*grey = 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
 	*index = (int)idx;

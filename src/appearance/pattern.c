@@ -852,6 +852,7 @@ static double raw(const Pigment *p, Vec3 q)
 {
 	switch (p->kind) {
 	case PAT_MATERIAL_MAP: return image_map_material(p->image, q);
+	case PAT_IMAGE_PATTERN: return image_map_pattern(p->image, q);
 	case PAT_AGATE: return agate(p, q);
 	case PAT_BOZO: case PAT_SPOTTED: case PAT_BUMPS: return noise(q, gen(p));
 	case PAT_BRICK: return brick(p, q);

@@ -33,6 +33,7 @@ typedef enum {
 	PAT_IMAGE_MAP,  /* image: appearance/image_map.h */
 	PAT_BUMP_MAP,   /* image (in a normal): appearance/image_map.h */
 	PAT_MATERIAL_MAP, /* image (a texture's): the entry its index picks */
+	PAT_IMAGE_PATTERN, /* image: its grey or alpha as the value */
 	PAT_FACETS,     /* normals only */
 	PAT_DENSITY_FILE,   /* a df3 voxel grid over the unit cube */
 	PAT_FUNCTION,   /* a user function of the point (geometry/function.h) */
@@ -112,7 +113,7 @@ typedef struct Pigment {
 	int interior_type, exterior_type;
 	double ifactor, efactor;
 	double julia_x, julia_y;
-	const struct ImageMap *image;  /* PAT_IMAGE_MAP, PAT_BUMP_MAP, PAT_MATERIAL_MAP */
+	const struct ImageMap *image;  /* PAT_IMAGE_MAP, PAT_BUMP_MAP, PAT_MATERIAL_MAP, PAT_IMAGE_PATTERN */
 	const DensityFile *df3;        /* PAT_DENSITY_FILE ... */
 	int df3_interpolate;           /* ... 0 nearest, 1 trilinear, 2-9 tricubic */
 	const struct FnProg *fn;       /* PAT_FUNCTION */

@@ -96,6 +96,8 @@ void parse_image_map(Parse *p, Pigment *pg);
 void parse_material_image(Parse *p, Pigment *pg, const PTok *kw);
 /* bump_map (parse_image.c), after the keyword, into normal n. */
 void parse_bump_map(Parse *p, Normal *n);
+/* image_pattern (parse_image.c), after the keyword, into pg->image. */
+void parse_image_pattern(Parse *p, Pigment *pg);
 Pigment *parse_pigment_copy(Parse *p, const Pigment *src);
 Normal *parse_normal_copy(Parse *p, const Normal *src);
 Texture *parse_texture_copy(Parse *p, const Texture *src);

@@ -1,4 +1,5 @@
-/* parse_image.c: image_map, and the image files behind it.
+/* parse_image.c: image_map, bump_map, image_pattern, the image of a
+ * material_map and of a height_field, and the image files behind them.
  *
  * The file is found as POV-Ray finds it (the working directory, then each
  * library path; snell also tries the main scene's folder last), read once
@@ -364,8 +365,7 @@ static void parse_palette_amount(Parse *p, const PTok *k, const ImgImage *im, bo
  * image_file = [ file_type ] string [ file_gamma ] [ "premultiplied" float ] ;
  * file_type = "gif" | "tga" | "iff" | "ppm" | "pgm" | "png" | "jpeg" | "tiff" | "sys"
  *           | "exr" | "hdr" ;
- * image_map_modifier = "once" | "interpolate" float | "map_type" float
- *                    | "use_color" | "use_colour" | "use_index"
+ * image_map_modifier = map_modifier | "use_color" | "use_colour" | "use_index"
  *                    | ( "filter" | "transmit" ) ( "all" float | float [","] float ) ; */
 /* image_file, as image_map, bump_map and image_pattern read it: the file
  * read (once per parse), its type, and the gamma and premultiplied
@@ -414,6 +414,67 @@ static const ImgImage *image_file(Parse *p, FileType *type_out, bool *have_gamma
 	return im;
 }
 
+/* A new map of image im, its size and offset the image's own. */
+static ImageMap *new_map(Parse *p, const ImgImage *im)
+{
+	ImageMap *m = arena_alloc(&p->scene->arena, sizeof *m);
+	memset(m, 0, sizeof *m);
+	m->width = (float)im->w;
+	m->height = (float)im->h;
+	return m;
+}
+
+/* map_modifier = "once" | "interpolate" float | "map_type" float
+ *              | "repeat" vector | "offset" vector ;
+ * What image_map, bump_map, image_pattern and material_map all take: true
+ * if k was one. Only an image_map checks its interpolate and map_type
+ * values (strict); elsewhere POV-Ray takes any, an unknown map_type
+ * mapping as planar (see image_map.h for interpolate). */
+static bool map_modifier(Parse *p, ImageMap *m, const ImgImage *im, const PTok *k, bool strict)
+{
+	switch (k->t.code) {
+	case KW_ONCE:
+		m->once = true;
+		return true;
+	case KW_INTERPOLATE: {
+		int v = (int)expr_float(p);
+		if (strict && v != IMAP_BILINEAR && v != IMAP_NORMDIST && v != IMAP_BICUBIC)
+			diag_error(k->t.loc, "invalid interpolate value %d (2 bilinear, 3 bicubic, 4 normalised "
+			           "distance)", v);
+		m->interpolate = v;
+		return true;
+	}
+	case KW_MAP_TYPE: {
+		int v = (int)expr_float(p);
+		if (strict && v != IMAP_PLANAR && v != IMAP_SPHERICAL && v != IMAP_CYLINDRICAL &&
+		    v != IMAP_TORUS)
+			diag_error(k->t.loc, "invalid map_type value %d (0 planar, 1 spherical, "
+			           "2 cylindrical, 5 torus)", v);
+		m->map_type = v;
+		return true;
+	}
+	case KW_REPEAT: {
+		double r[2];
+		expr_vector_n(p, r, 2);
+		if (!(r[0] > 0) || !(r[1] > 0))
+			diag_error(k->t.loc, "an image's repeat needs two positive factors, found <%g, %g>",
+			           r[0], r[1]);
+		m->width = (float)(im->w * r[0]);
+		m->height = (float)(im->h * r[1]);
+		return true;
+	}
+	case KW_OFFSET: {
+		double o[2];
+		expr_vector_n(p, o, 2);
+		m->off_u = o[0] * -(double)im->w;
+		m->off_v = o[1] * -(double)im->h;
+		return true;
+	}
+	default:
+		return false;
+	}
+}
+
 void parse_image_map(Parse *p, Pigment *pg)
 {
 	PTok kw = {p->prev, NULL};
@@ -423,33 +484,14 @@ void parse_image_map(Parse *p, Pigment *pg)
 	Curve override;
 	const ImgImage *im = image_file(p, &type, &have_gamma, &override, &premultiplied);
 
-	ImageMap *m = arena_alloc(&p->scene->arena, sizeof *m);
-	memset(m, 0, sizeof *m);
+	ImageMap *m = new_map(p, im);
 	Overrides *ov = arena_alloc(&p->arena, sizeof *ov);
 	memset(ov, 0, sizeof *ov);
 	PTok k;
 	while (parse_block_keyword(p, &kw, &k)) {
+		if (map_modifier(p, m, im, &k, true))
+			continue;
 		switch (k.t.code) {
-		case KW_ONCE:
-			m->once = true;
-			break;
-		case KW_INTERPOLATE: {
-			int v = (int)expr_float(p);
-			if (v != IMAP_BILINEAR && v != IMAP_NORMDIST && v != IMAP_BICUBIC)
-				diag_error(k.t.loc, "invalid interpolate value %d (2 bilinear, 3 bicubic, 4 normalised "
-				           "distance)", v);
-			m->interpolate = v;
-			break;
-		}
-		case KW_MAP_TYPE: {
-			int v = (int)expr_float(p);
-			if (v != IMAP_PLANAR && v != IMAP_SPHERICAL && v != IMAP_CYLINDRICAL &&
-			    v != IMAP_TORUS)
-				diag_error(k.t.loc, "invalid map_type value %d (0 planar, 1 spherical, "
-				           "2 cylindrical, 5 torus)", v);
-			m->map_type = v;
-			break;
-		}
 		case KW_USE_COLOR:
 		case KW_USE_COLOUR:
 		case KW_USE_INDEX:
@@ -486,6 +528,7 @@ static ImagePixels *raw_pixels(Parse *p, const ImgImage *im, FileType type, bool
 	px->px = arena_alloc(&p->scene->arena, n * 5 * sizeof *px->px);
 	if (im->index)
 		px->index = arena_dup(&p->scene->arena, im->index, n);
+	px->has_alpha = im->nch == 2 || im->nch == 4;
 	bool grey_table = type == FT_PNG && !im->index && im->bits <= 8 && im->nch == 1;
 	for (size_t i = 0; i < n; i++) {
 		float s[4];
@@ -509,8 +552,8 @@ static ImagePixels *raw_pixels(Parse *p, const ImgImage *im, FileType type, bool
 }
 
 /* bump_map = "bump_map" "{" image_file { bump_map_modifier } "}" ;
- * bump_map_modifier = "once" | "map_type" float | "interpolate" float | "bump_size" float
- *                   | "use_color" | "use_colour" | "use_index" ; */
+ * bump_map_modifier = map_modifier | "bump_size" float | "use_color" | "use_colour"
+ *                   | "use_index" ; */
 void parse_bump_map(Parse *p, Normal *n)
 {
 	PTok kw = {p->prev, NULL};
@@ -519,31 +562,12 @@ void parse_bump_map(Parse *p, Normal *n)
 	bool have_gamma, premultiplied;
 	Curve c;
 	const ImgImage *im = image_file(p, &type, &have_gamma, &c, &premultiplied);
-	ImageMap *m = arena_alloc(&p->scene->arena, sizeof *m);
-	memset(m, 0, sizeof *m);
+	ImageMap *m = new_map(p, im);
 	PTok k;
 	while (parse_block_keyword(p, &kw, &k)) {
+		if (map_modifier(p, m, im, &k, false))
+			continue;
 		switch (k.t.code) {
-		case KW_ONCE:
-			m->once = true;
-			break;
-		case KW_INTERPOLATE: {
-			int v = (int)expr_float(p);
-			if (v != IMAP_BILINEAR && v != IMAP_NORMDIST && v != IMAP_BICUBIC)
-				diag_error(k.t.loc, "invalid interpolate value %d (2 bilinear, 3 bicubic, 4 normalised "
-				           "distance)", v);
-			m->interpolate = v;
-			break;
-		}
-		case KW_MAP_TYPE: {
-			int v = (int)expr_float(p);
-			if (v != IMAP_PLANAR && v != IMAP_SPHERICAL && v != IMAP_CYLINDRICAL &&
-			    v != IMAP_TORUS)
-				diag_error(k.t.loc, "invalid map_type value %d (0 planar, 1 spherical, "
-				           "2 cylindrical, 5 torus)", v);
-			m->map_type = v;
-			break;
-		}
 		case KW_BUMP_SIZE:
 			n->amount = (float)expr_float(p);
 			break;
@@ -564,6 +588,46 @@ void parse_bump_map(Parse *p, Normal *n)
 	n->pat.image = m;
 }
 
+/* ---- image_pattern ----------------------------------------------------- */
+
+/* image_pattern = "image_pattern" "{" image_file { map_modifier | "use_color"
+ *     | "use_colour" | "use_index" | "use_alpha" } "}" ;
+ * The image's values as stored, as a bump map reads them (POV-Ray applies
+ * no gamma here unless `gamma` is given). */
+void parse_image_pattern(Parse *p, Pigment *pg)
+{
+	PTok kw = {p->prev, NULL};
+	parse_open_block(p, &kw);
+	FileType type;
+	bool have_gamma, premultiplied;
+	Curve c;
+	const ImgImage *im = image_file(p, &type, &have_gamma, &c, &premultiplied);
+	ImageMap *m = new_map(p, im);
+	PTok k;
+	while (parse_block_keyword(p, &kw, &k)) {
+		if (map_modifier(p, m, im, &k, false))
+			continue;
+		switch (k.t.code) {
+		case KW_USE_COLOR:
+		case KW_USE_COLOUR:
+			m->use = IMAP_USE_COLOUR;
+			break;
+		case KW_USE_INDEX:
+			m->use = IMAP_USE_INDEX;
+			break;
+		case KW_USE_ALPHA:
+			m->use = IMAP_USE_ALPHA;
+			break;
+		default:
+			parse_block_error(p, &kw, &k);
+		}
+	}
+	parse_close_block(p, &kw);
+	(void)premultiplied;
+	m->img = raw_pixels(p, im, type, have_gamma, c);
+	pg->image = m;
+}
+
 /* The image of a material_map (after its "{"), up to its first texture:
  * image_file { "once" | "map_type" float | "interpolate" float }. Its
  * values are taken as stored, as POV-Ray takes them here. */
@@ -574,8 +638,7 @@ void parse_material_image(Parse *p, Pigment *pg, const PTok *kw)
 	Curve c;
 	const ImgImage *im = image_file(p, &type, &have_gamma, &c, &premultiplied);
 	(void)premultiplied;
-	ImageMap *m = arena_alloc(&p->scene->arena, sizeof *m);
-	memset(m, 0, sizeof *m);
+	ImageMap *m = new_map(p, im);
 	for (;;) {
 		const PTok *t = tok_peek(p);
 		if (t->t.kind != TK_KEYWORD || t->t.code == KW_TEXTURE)
@@ -583,30 +646,8 @@ void parse_material_image(Parse *p, Pigment *pg, const PTok *kw)
 		PTok k;
 		if (!parse_block_keyword(p, kw, &k))
 			break;
-		switch (k.t.code) {
-		case KW_ONCE:
-			m->once = true;
-			break;
-		case KW_INTERPOLATE: {
-			int v = (int)expr_float(p);
-			if (v != IMAP_BILINEAR && v != IMAP_NORMDIST && v != IMAP_BICUBIC)
-				diag_error(k.t.loc, "invalid interpolate value %d (2 bilinear, 3 bicubic, 4 normalised "
-				           "distance)", v);
-			m->interpolate = v;
-			break;
-		}
-		case KW_MAP_TYPE: {
-			int v = (int)expr_float(p);
-			if (v != IMAP_PLANAR && v != IMAP_SPHERICAL && v != IMAP_CYLINDRICAL &&
-			    v != IMAP_TORUS)
-				diag_error(k.t.loc, "invalid map_type value %d (0 planar, 1 spherical, "
-				           "2 cylindrical, 5 torus)", v);
-			m->map_type = v;
-			break;
-		}
-		default:
+		if (!map_modifier(p, m, im, &k, false))
 			parse_block_error(p, kw, &k);
-		}
 	}
 	m->img = raw_pixels(p, im, type, have_gamma, c);
 	pg->image = m;

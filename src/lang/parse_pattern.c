@@ -468,6 +468,11 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		pg->frequency = 0;
 		parse_image_map(p, pg);
 		return true;
+	case KW_IMAGE_PATTERN:
+		parse_set_pattern_kind(pg, PAT_IMAGE_PATTERN);
+		pg->frequency = 0;
+		parse_image_pattern(p, pg);
+		return true;
 	case KW_MARBLE: parse_set_pattern_kind(pg, PAT_MARBLE); pg->wave = WAVE_TRIANGLE; return true;
 	case KW_WOOD: parse_set_pattern_kind(pg, PAT_WOOD); pg->wave = WAVE_TRIANGLE; return true;
 	case KW_SPIRAL1:
@@ -555,7 +560,7 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 	}
 	/* POV-Ray patterns snell lacks; some of these words are supported
 	 * elsewhere (a `function` is), so the keyword table cannot tell */
-	case KW_IMAGE_PATTERN: case KW_PAVEMENT: case KW_TILING:
+	case KW_PAVEMENT: case KW_TILING:
 	case KW_AOI: case KW_SLOPE: {
 		char what[64];
 		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));

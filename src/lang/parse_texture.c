@@ -361,8 +361,8 @@ static void parse_texture_map(Parse *p, Texture *tx)
 	tx->ntmap = m->n;
 }
 
-/* material_map = "material_map" "{" image_file { "once" | "map_type" float
- *         | "interpolate" float } "texture" texture_body { "texture" texture_body } "}" ;
+/* material_map = "material_map" "{" image_file { map_modifier }
+ *         "texture" texture_body { "texture" texture_body } "}" ;
  * The texture the image's palette index (or red times 255) picks, as a
  * patterned texture whose entries sit at 0, 1, 2, ... */
 static Texture *parse_material_map(Parse *p, const PTok *k)
