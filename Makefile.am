@@ -61,12 +61,13 @@ TRACE_SRC = \
 IO_SRC = \
 	src/io/options.h src/io/options.c src/io/anim.h src/io/anim.c \
 	src/io/image.h src/io/image.c src/io/image_bridge.h src/io/image_codec.h \
-	src/io/image_png.c src/io/image_pnm.c
+	src/io/image_png.c src/io/image_pnm.c src/io/image_gif.c src/io/image_tga.c
 
 src_libsnell_a_SOURCES = $(BASE_SRC) $(GEOMETRY_SRC) $(APPEARANCE_SRC) \
 	$(LANG_SRC) $(TRACE_SRC) $(IO_SRC)
 
-# PNG goes through libpng and PPM through image_pnm.c. Every other image
+# PNG goes through libpng; PPM, GIF (and pot) and Targa input through
+# image_pnm.c, image_gif.c and image_tga.c. Every other image
 # format goes through OpenImageIO, whose Debian build loads ~260 shared
 # libraries (~0.4 s) -- too slow to link into a renderer that must start in
 # milliseconds. So image_oiio.cc, the only C++, is a shared module that
@@ -539,16 +540,18 @@ IMAGE_TESTS = \
 	tests/images/hfield_png.pov tests/images/hfield_formats.pov \
 	tests/images/hfield_smooth.pov tests/images/hfield_csg.pov \
 	tests/images/bump_map.pov tests/images/material_map.pov \
-	tests/images/image_pattern.pov tests/images/image_repeat.pov
+	tests/images/image_pattern.pov tests/images/image_repeat.pov \
+	tests/images/image_palette_formats.pov tests/images/hfield_palette.pov
 TESTS += $(IMAGE_TESTS) tests/images/cache.test \
 	tests/errors/image-missing.err tests/errors/image-not-png.err \
 	tests/errors/image-sys.err tests/errors/image-filter-not-mapped.err \
 	tests/errors/image-bad-extension.err tests/errors/image-map-type.err \
 	tests/errors/image-iff.err \
-	tests/errors/hfield-missing.err tests/errors/hfield-pot.err tests/errors/hfield-iff.err \
+	tests/errors/hfield-missing.err tests/errors/hfield-pot-missing.err tests/errors/hfield-iff.err \
 	tests/errors/hfield-function-size.err tests/errors/hf-gray-16.err \
 	tests/errors/material-map-empty.err \
-	tests/errors/image-repeat-zero.err tests/errors/image-pattern-missing.err
+	tests/errors/image-repeat-zero.err tests/errors/image-pattern-missing.err \
+	tests/errors/image-gif-bad.err tests/errors/image-tga-bad.err
 check_DATA = tests/image-files/stamp
 tests/image-files/stamp: $(top_srcdir)/tests/images/make-images.py
 	$(AM_V_GEN)python3 $(top_srcdir)/tests/images/make-images.py tests/image-files

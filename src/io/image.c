@@ -1,8 +1,10 @@
 /* image.c: image files, each format through the module that suits it.
  *
  * PNG goes through libpng (image_png.c) and PPM/PGM through snell's own
- * code (image_pnm.c): both load in no time. Everything else (TGA,
- * OpenEXR, Radiance HDR on output; JPEG, TIFF, GIF, IFF and the rest on
+ * code (image_pnm.c): both load in no time. GIF (with POV-Ray's pot
+ * files) and Targa are read by hand too (image_gif.c, image_tga.c), to
+ * keep their palettes, which OpenImageIO expands. Everything else (TGA,
+ * OpenEXR, Radiance HDR on output; JPEG, TIFF, EXR, HDR and the rest on
  * input) goes through OpenImageIO, in image_oiio.cc, which is built as a
  * module of its own (snell-oiio.so) rather than linked: loading Debian's
  * OpenImageIO and its ~260 shared libraries takes ~0.4 s of CPU and
@@ -419,6 +421,7 @@ static bool starts_with(const char *path, const unsigned char *magic, size_t n)
 int img_load(const char *path, int type, ImgImage *im, char *err, size_t errlen)
 {
 	static const unsigned char png_magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+	static const unsigned char gif_magic[4] = {'G', 'I', 'F', '8'};
 	memset(im, 0, sizeof *im);
 	struct stat st;
 	if (access(path, R_OK) != 0 || stat(path, &st) != 0)
@@ -427,6 +430,10 @@ int img_load(const char *path, int type, ImgImage *im, char *err, size_t errlen)
 		return diag_errbuf(err, errlen, "cannot read '%s': it is a folder", path);
 	if (type == IMG_PNG || (type < 0 && starts_with(path, png_magic, 8)))
 		return img_png_read(path, im, err, errlen);
+	if (type == IMG_IN_GIF || type == IMG_IN_POT || (type < 0 && starts_with(path, gif_magic, 4)))
+		return img_gif_read(path, type == IMG_IN_POT, im, err, errlen);
+	if (type == IMG_TGA)
+		return img_tga_read(path, im, err, errlen);
 	int rc = img_pnm_read(path, im, err, errlen);
 	if (rc <= 0)
 		return rc;

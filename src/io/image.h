@@ -11,6 +11,8 @@
 #include <stddef.h>
 
 typedef enum { IMG_PNG, IMG_PPM, IMG_TGA, IMG_EXR, IMG_HDR } ImgType;
+/* Kinds img_load also reads that snell never writes. */
+enum { IMG_IN_GIF = 16, IMG_IN_POT };
 
 /* Guess the type from a file name's extension; -1 if unknown. */
 int img_type_from_name(const char *path);
@@ -73,10 +75,11 @@ typedef struct {
 	double file_gamma;
 } ImgImage;
 
-/* Read an image file. `type` IMG_PNG reads it through libpng and IMG_PPM
- * (PPM or PGM) through snell's own reader, and nothing else is tried; -1
- * goes by the contents: PNG and PNM as those, anything else through
- * OpenImageIO (loaded then). Returns 0, or -1 with "cannot read 'PATH':
+/* Read an image file. `type` IMG_PNG reads it through libpng, and IMG_PPM
+ * (PPM or PGM), IMG_TGA, IMG_IN_GIF and IMG_IN_POT (POV-Ray's 16-bit
+ * height GIF, read as 16-bit grey) through snell's own readers, and
+ * nothing else is tried; -1 goes by the contents: PNG, GIF and PNM as
+ * those, anything else through OpenImageIO (loaded then). Returns 0, or -1 with "cannot read 'PATH':
  * why" in err (*im then empty). */
 int img_load(const char *path, int type, ImgImage *im, char *err, size_t errlen);
 void img_image_free(ImgImage *im);

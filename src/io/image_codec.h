@@ -1,5 +1,6 @@
 /* image_codec.h: what image.c shares with the format modules inside io/
- * (image_png.c for libpng, image_pnm.c for the hand-written PPM/PGM).
+ * (image_png.c for libpng, image_pnm.c for the hand-written PPM/PGM,
+ * image_gif.c and image_tga.c for the palette formats read by hand).
  * Nothing outside io/ includes this: image.h is the interface.
  *
  * Encoders fill a growable byte buffer in memory; image.c puts the bytes
@@ -42,5 +43,10 @@ int img_png_read(const char *path, ImgImage *im, char *err, size_t errlen);
 /* Binary and plain PPM and PGM (P2, P3, P5, P6). 1 when the file is not a
  * PNM file at all (nothing reported), so the caller can try another. */
 int img_pnm_read(const char *path, ImgImage *im, char *err, size_t errlen);
+/* GIF with its palette (image_gif.c); pot: POV-Ray's 16-bit height file,
+ * a GIF whose halves hold each height's high and low byte. */
+int img_gif_read(const char *path, bool pot, ImgImage *im, char *err, size_t errlen);
+/* Targa, colour-mapped ones with their palette (image_tga.c). */
+int img_tga_read(const char *path, ImgImage *im, char *err, size_t errlen);
 
 #endif

@@ -328,7 +328,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"poly_wave", true},
 	{"polygon", true},
 	{"polynomial", true},
-	{"pot", false},
+	{"pot", true},
 	{"pow", true},
 	{"ppm", true},
 	{"precision", true},

@@ -44,11 +44,11 @@ typedef struct CachedImage {
 	struct CachedImage *next;
 	char *path;
 	ImgImage im;                   /* buffers in the parse arena */
-	int type;                      /* the type the scene named it with */
+	int type;                      /* how it was read: img_load's type */
 } CachedImage;
 
 typedef enum { FT_NONE = -1, FT_GIF, FT_TGA, FT_IFF, FT_PPM, FT_PGM, FT_PNG, FT_JPEG, FT_TIFF,
-               FT_SYS, FT_EXR, FT_HDR, FT_BMP } FileType;
+               FT_SYS, FT_EXR, FT_HDR, FT_BMP, FT_POT } FileType;
 
 static const struct { int kw; FileType type; const char *ext; } file_types[] = {
 	{KW_GIF, FT_GIF, "gif"}, {KW_TGA, FT_TGA, "tga"}, {KW_IFF, FT_IFF, "iff"},
@@ -125,20 +125,28 @@ static char *find_image(Parse *p, const char *name, FileType type)
 /* The file's pixels, read on first use and kept for the rest of the parse. */
 static const ImgImage *load_image(Parse *p, SrcLoc at, const char *name, FileType type)
 {
-	char *path = find_image(p, name, type);
+	char *path = find_image(p, name, type == FT_POT ? FT_GIF : type);
 	if (!path)
 		diag_error(at, "cannot find image file '%s' (searched the working directory, the "
 		           "library paths, %s and the scene's folder)", name, dir_pov_include_dir());
+	int as = type == FT_PNG ? IMG_PNG : type == FT_PPM || type == FT_PGM ? IMG_PPM
+	       : type == FT_GIF ? IMG_IN_GIF : type == FT_POT ? IMG_IN_POT : type == FT_TGA ? IMG_TGA
+	       : -1;
 	for (CachedImage *c = p->images; c; c = c->next)
-		if (strcmp(c->path, path) == 0)
+		if (strcmp(c->path, path) == 0 && c->type == as)
 			return &c->im;
+	/* POV-Ray's IFF reader (3.7.0.10) reads on past the last chunk of
+	 * every file and fails, so no IFF file is ever read */
+	if (type == FT_IFF)
+		diag_error(at, "cannot read '%s': POV-Ray 3.7 reads no IFF file (its reader runs past "
+		           "the end of every one: \"Unexpected EOF while reading IFF file\")", path);
 	ImgImage im;
 	char err[1024];
-	int as = type == FT_PNG ? IMG_PNG : type == FT_PPM || type == FT_PGM ? IMG_PPM : -1;
 	if (img_load(path, as, &im, err, sizeof err) != 0)
 		diag_error(at, "%s", err);
 	CachedImage *c = arena_alloc(&p->arena, sizeof *c);
 	c->path = path;
+	c->type = as;
 	c->im = im;
 	size_t n = (size_t)im.w * im.h;
 	c->im.pix = arena_copy(p, im.pix, n * im.nch * sizeof *im.pix);
@@ -346,7 +354,7 @@ static void parse_palette_amount(Parse *p, const PTok *k, const ImgImage *im, bo
 	int reg = (int)(expr_float(p) + 0.01);
 	if (!im->index)
 		diag_error(k->t.loc, "'%s' with a palette index needs a colour-mapped image "
-		           "(a palette PNG)", what);
+		           "(a palette PNG, a GIF or a colour-mapped Targa)", what);
 	if (reg < 0 || reg >= (im->npal > 0 ? im->npal : 256))
 		diag_error(k->t.loc, "%s palette index %d is out of range (the image has %d entries)",
 		           what, reg, im->npal);
@@ -396,9 +404,8 @@ static const ImgImage *image_file(Parse *p, FileType *type_out, bool *have_gamma
 	}
 	if (type == FT_SYS)              /* as Debian's POV-Ray 3.7 says */
 		diag_error(name_at, "this platform has not defined a sys file type");
-	/* POV-Ray's IFF is Amiga ILBM, which OpenImageIO (Maya IFF) does not read */
-	if (type == FT_BMP || type == FT_IFF)
-		diag_error(name_at, "%s image files are not supported yet", type == FT_BMP ? "bmp" : "iff");
+	if (type == FT_BMP)
+		diag_error(name_at, "bmp image files are not supported yet");
 	const ImgImage *im = load_image(p, name_at, name, type);
 	*have_gamma = *premultiplied = false;
 	override->kind = CURVE_NONE;
@@ -768,8 +775,9 @@ static uint16_t *hf_function(Parse *p, int *w, int *h)
 	return y;
 }
 
-/* height_field = "height_field" "{" ( hf_function | image_file ) { "water_level" float
+/* height_field = "height_field" "{" ( hf_function | image_file | hf_pot ) { "water_level" float
  *     | "smooth" } object_modifiers "}" ;
+ * hf_pot = "pot" string [ file_gamma ] [ "premultiplied" float ] ;
  * (object_modifiers here also take "hierarchy" [ float ]) */
 Object *parse_height_field(Parse *p, const PTok *kw)
 {
@@ -781,10 +789,9 @@ Object *parse_height_field(Parse *p, const PTok *kw)
 		FileType type = FT_NONE;
 		const PTok *t = tok_peek(p);
 		if (t->t.kind == TK_KEYWORD && t->t.code == KW_POT) {
-			Token u = t->t;
-			parse_unsupported_as(p, &u, KW_HEIGHT_FIELD, "a `pot` height_field");
-		}
-		if (t->t.kind == TK_KEYWORD)
+			type = FT_POT;
+			tok_next(p);
+		} else if (t->t.kind == TK_KEYWORD)
 			for (size_t i = 0; i < sizeof file_types / sizeof file_types[0]; i++)
 				if (t->t.code == file_types[i].kw) {
 					type = file_types[i].type;
@@ -808,10 +815,9 @@ Object *parse_height_field(Parse *p, const PTok *kw)
 		if (type == FT_IFF)
 			diag_error(name_at, "an iff file cannot be a height_field (POV-Ray: \"File type not "
 			           "supported here\")");
-		/* snell reads these through OpenImageIO, which expands their palettes */
-		if (type == FT_BMP || type == FT_GIF)
-			diag_error(name_at, "a height_field from a %s file is not supported yet",
-			           type == FT_BMP ? "bmp" : "gif");
+		/* snell reads bmp through OpenImageIO, which expands its palette */
+		if (type == FT_BMP)
+			diag_error(name_at, "a height_field from a bmp file is not supported yet");
 		const ImgImage *im = load_image(p, name_at, name, type);
 		Curve c = {CURVE_NONE, 1};
 		bool have_gamma = false;

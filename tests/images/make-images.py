@@ -5,8 +5,9 @@ Usage: make-images.py OUTDIR
 
 PNG (every colour type and depth the scenes need, with and without gAMA
 and sRGB chunks), PPM and PGM are written here byte by byte, so what each
-file holds is exactly what this script says; and so is GIF (OpenImageIO's GIFs are
-refused by POV-Ray's reader); JPEG, TGA, TIFF, OpenEXR and Radiance HDR
+file holds is exactly what this script says; and so are GIF (OpenImageIO's GIFs are
+refused by POV-Ray's reader), POV-Ray's pot height files and the Targa files with
+palettes, grey, 16 and 32 bits and run-length coding; JPEG, TGA, TIFF, OpenEXR and Radiance HDR
 are converted from the colour PNG with oiiotool, when it
 is there. Every picture is small (8x6 or less) with a different colour in
 each pixel, so that a wrong row, column, channel or flip shows.
@@ -63,6 +64,9 @@ def grey(x, y):
     return (x * H + y) / float(W * H - 1)
 
 
+grey_of = grey
+
+
 def rows_grey(depth, alpha=False):
     top = (1 << depth) - 1
     rows = []
@@ -115,17 +119,11 @@ def pnm(path, magic, depth, grey_only, plain=False):
             f.write(bytes(q(v, top) for v in samples))
 
 
-def gif(path):
-    """The colour image as a GIF: one palette entry per pixel, LZW codes
-    kept at 9 bits (a clear code before the table could grow)."""
-    pal, idx = [], []
-    for y in range(H):
-        for x in range(W):
-            c = tuple(q(v, 255) for v in colour(x, y))
-            if c not in pal:
-                pal.append(c)
-            idx.append(pal.index(c))
-    pal += [(0, 0, 0)] * (256 - len(pal))
+def gif_data(w, h, idx, pal, transparent=None):
+    """A GIF of palette indices idx (row by row, top first) and up to 256
+    colours pal; LZW codes kept at 9 bits (a clear code before the table
+    could grow); transparent: the index a graphic control extension marks."""
+    pal = list(pal) + [(0, 0, 0)] * (256 - len(pal))
     codes = [256]
     for n, k in enumerate(idx):
         if n and n % 200 == 0:
@@ -142,14 +140,100 @@ def gif(path):
             nbits -= 8
     if nbits:
         out.append(acc & 0xFF)
-    data = b"GIF89a" + struct.pack("<HHBBB", W, H, 0xF7, 0, 0) + b"".join(bytes(c) for c in pal)
-    data += b"\x2c" + struct.pack("<HHHHB", 0, 0, W, H, 0) + b"\x08"
+    data = b"GIF89a" + struct.pack("<HHBBB", w, h, 0xF7, 0, 0) + b"".join(bytes(c) for c in pal)
+    if transparent is not None:
+        data += b"\x21\xf9\x04\x01\x00\x00" + bytes([transparent]) + b"\x00"
+    data += b"\x2c" + struct.pack("<HHHHB", 0, 0, w, h, 0) + b"\x08"
     for i in range(0, len(out), 255):
         block = bytes(out[i:i + 255])
         data += bytes([len(block)]) + block
     data += b"\x00\x3b"
+    return data
+
+
+def gif(path):
+    """The colour image as a GIF: one palette entry per pixel."""
+    pal, idx = [], []
+    for y in range(H):
+        for x in range(W):
+            c = tuple(q(v, 255) for v in colour(x, y))
+            if c not in pal:
+                pal.append(c)
+            idx.append(pal.index(c))
     with open(path, "wb") as f:
-        f.write(data)
+        f.write(gif_data(W, H, idx, pal))
+
+
+def tga(path, w, h, ftype, bits, pixels, cmap=None, cmbits=24, top_first=False):
+    """A Targa file: pixels one tuple (index,) or (r, g, b[, a]) per pixel,
+    top row first; ftype 9, 10, 11 are run-length coded, each packet
+    within one row."""
+    def enc(p):
+        if cmap is not None or bits == 8:
+            return bytes([p[0]])
+        r, g, b = p[:3]
+        a = p[3] if len(p) > 3 else 255
+        if bits == 16:
+            v = (r >> 3) << 10 | (g >> 3) << 5 | (b >> 3) | (0x8000 if a >= 128 else 0)
+            return struct.pack("<H", v)
+        return bytes([b, g, r]) + (bytes([a]) if bits == 32 else b"")
+    rows = [pixels[y * w:(y + 1) * w] for y in range(h)]
+    if not top_first:
+        rows = rows[::-1]
+    body = b""
+    for row in rows:
+        if ftype < 9:
+            body += b"".join(enc(p) for p in row)
+            continue
+        x = 0
+        while x < w:                   # runs within the row, raw packets between
+            n = 1
+            while x + n < w and n < 128 and row[x + n] == row[x]:
+                n += 1
+            if n > 1:
+                body += bytes([0x80 | (n - 1)]) + enc(row[x])
+                x += n
+            else:
+                m = 1
+                while x + m < w and m < 128 and row[x + m] != row[x + m - 1]:
+                    m += 1
+                body += bytes([m - 1]) + b"".join(enc(p) for p in row[x:x + m])
+                x += m
+    cm = b""
+    if cmap is not None:
+        for c in cmap:
+            if cmbits == 32:
+                cm += bytes([c[2], c[1], c[0], c[3] if len(c) > 3 else 255])
+            else:
+                cm += bytes([c[2], c[1], c[0]])
+    head = struct.pack("<BBBHHBHHHHBB", 0, 1 if cmap is not None else 0, ftype, 0,
+                       len(cmap) if cmap is not None else 0, cmbits if cmap is not None else 0,
+                       0, 0, w, h, bits, 0x20 if top_first else 0)
+    with open(path, "wb") as f:
+        f.write(head + cm + body)
+
+
+def palette_files(p):
+    """GIF and Targa with palettes: the 6-colour image of palette_png."""
+    idx = [(x + 2 * y) % 6 for y in range(H) for x in range(W)]
+    with open(p("palette.gif"), "wb") as f:
+        f.write(gif_data(W, H, idx, PALETTE))
+    with open(p("palette-alpha.gif"), "wb") as f:
+        f.write(gif_data(W, H, idx, PALETTE, transparent=4))
+    tga(p("palette.tga"), W, H, 1, 8, [(k,) for k in idx], cmap=PALETTE)
+    alpha = [c + (a,) for c, a in zip(PALETTE, (255, 128, 255, 255, 0, 255))]
+    tga(p("palette-rle.tga"), W, H, 9, 8, [(k,) for k in idx], cmap=alpha, cmbits=32, top_first=True)
+    # columns of one index, so that runs form
+    cols = [(x // 3) % 6 for y in range(H) for x in range(W)]
+    tga(p("palette-runs.tga"), W, H, 9, 8, [(k,) for k in cols], cmap=PALETTE)
+    grey = [(q(grey_of(x, y), 255),) for y in range(H) for x in range(W)]
+    tga(p("grey8.tga"), W, H, 3, 8, grey)
+    rgba = []
+    for y in range(H):
+        for x in range(W):
+            rgba.append(tuple(q(v, 255) for v in colour(x, y)) + ([255, 0, 255, 128][(x + y) % 4],))
+    tga(p("rgba16.tga"), W, H, 2, 16, rgba)
+    tga(p("rgba32-rle.tga"), W, H, 10, 32, rgba, top_first=True)
 
 
 # height fields: a 21 x 15 terrain (hills, a ridge, a flat floor that
@@ -194,6 +278,19 @@ def hf_files(p):
     png(p("hf-rgb16.png"), HW, HH, 16, 2, hf_rows("rgb16"))
     pal = b"".join(bytes([k, 255 - k, (k * 7) % 256]) for k in range(256))
     png(p("hf-palette.png"), HW, HH, 8, 3, hf_rows("index"), [(b"PLTE", pal)])
+    hq = [q(terrain(x, y), 255) for y in range(HH) for x in range(HW)]
+    greys = [(k, k, k) for k in range(256)]
+    with open(p("hf.gif"), "wb") as f:
+        f.write(gif_data(HW, HH, hq, greys))
+    tga(p("hf-palette.tga"), HW, HH, 1, 8, [(k,) for k in hq], cmap=greys)
+    tga(p("hf-grey8.tga"), HW, HH, 3, 8, [(k,) for k in hq])
+    # pot: the left half the high byte of each 16-bit height, the right half the low
+    pot = []
+    for y in range(HH):
+        hs = [q(terrain(x, y), 65535) for x in range(HW)]
+        pot += [v >> 8 for v in hs] + [v & 255 for v in hs]
+    with open(p("hf.pot"), "wb") as f:
+        f.write(gif_data(2 * HW, HH, pot, greys))
     for name, magic, depth, kind in (("hf-grey8.pgm", "P5", 8, "grey8"), ("hf-grey16.pgm", "P5", 16, "grey16"),
                                      ("hf-rgb8.ppm", "P6", 8, "rgb8")):
         with open(p(name), "wb") as f:
@@ -224,6 +321,7 @@ def main():
     pnm(p("grey8.pgm"), "P5", 8, True)
     pnm(p("grey16.pgm"), "P5", 16, True)
     gif(p("rgb8.gif"))
+    palette_files(p)
     hf_files(p)
     # the other formats from the colour PNG, through oiiotool
     conversions = [("rgb8.tga", []), ("rgb8.tif", []), ("rgb8.jpg", ["--attrib", "Compression", "jpeg:100"]),
