@@ -5,7 +5,8 @@
  * 256), a bump_map's use_index and a material_map the index too, and
  * `filter N`/`transmit N` name palette entries; OpenImageIO hands back
  * colours only. And it reads what POV-Ray 3.7's reader reads, quirks
- * included: only the first image, the global colour table (required),
+ * included: only the first image, the global colour table (required;
+ * an image with a local table is refused, which POV-Ray misreads),
  * its size taken from four bits of the screen descriptor, the
  * transparent index of a graphic control extension as alpha 0, rows in
  * the order stored (an interlaced image is not reordered), pixels the
@@ -272,8 +273,9 @@ int img_gif_read(const char *path, bool pot, ImgImage *im, char *err, size_t err
 		w = p[4] | p[5] << 8;
 		h = p[6] | p[7] << 8;
 		if (p[8] & 0x80) {
-			/* POV-Ray would read the local table as image data */
-			why = "a GIF image with a local colour table is not supported yet";
+			/* OpenImageIO writes these; POV-Ray mostly fails on them with
+			 * "Bad code size", or draws noise */
+			why = "a GIF image with a local colour table, which POV-Ray 3.7 reads as image data";
 			goto fail;
 		}
 		int min_size = p[9];
