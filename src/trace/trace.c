@@ -136,6 +136,8 @@ struct Tracer {
 	TextureStack default_stack;
 	Texture *default_layer[1];
 	Bvh *bvh;
+	Object **linked;                /* the objects as linked into the tree (unions split) */
+	int nlinked;
 	double cam_max;                 /* mesh_camera's longest camera ray (INFINITY: none) */
 	Vec3 cam_loc;                   /* interiors containing the camera, cached */
 	InteriorList cam_ins;
@@ -521,10 +523,8 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	}
 	analyse(t);
 	/* the tree holds the objects as POV-Ray links them: unions split */
-	int nlinked;
-	Object **linked = scene_prepare(s) ? scene_link(s, &nlinked) : NULL;
-	t->bvh = linked ? bvh_build_mt(linked, nlinked, t->opt.threads) : NULL;
-	free(linked);
+	t->linked = scene_prepare(s) ? scene_link(s, &t->nlinked) : NULL;
+	t->bvh = t->linked ? bvh_build_mt(t->linked, t->nlinked, t->opt.threads) : NULL;
 
 	if (!t->bvh) {
 		tracer_free(t);
@@ -533,9 +533,11 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	t->cam_loc = s->camera.location;
 	t->cam_max = s->camera.type == CAM_MESH && s->camera.mesh.max_dist >= 1e-10 ? s->camera.mesh.max_dist
 	                                                                           : INFINITY;
-	for (int i = 0; i < s->nobjects && t->cam_ins.n < MAX_INTERIORS; i++) {
-		const ObjInfo *oi = info_of(t, s->objects[i]);
-		if (object_inside(s->objects[i], t->cam_loc))
+	/* the linked objects, not the scene's: a split union's children carry
+	 * their own interiors, and those are what rays enter and leave */
+	for (int i = 0; i < t->nlinked && t->cam_ins.n < MAX_INTERIORS; i++) {
+		const ObjInfo *oi = info_of(t, t->linked[i]);
+		if (object_inside(t->linked[i], t->cam_loc))
 			t->cam_ins.e[t->cam_ins.n++] = (InteriorRef){oi->ikey, oi->interior, oi->hollow};
 	}
 	return t;
@@ -546,6 +548,7 @@ void tracer_free(Tracer *t)
 	if (!t)
 		return;
 	bvh_free(t->bvh);
+	free(t->linked);
 	rad_free(t->rad);
 	if (t->pmap)
 		photon_map_free(t->pmap);
@@ -2041,10 +2044,9 @@ Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 	/* orthographic cameras start every ray somewhere else */
 	InteriorList ins;
 	ins.n = 0;
-	const Scene *s = t->scene;
-	for (int i = 0; i < s->nobjects; i++)
-		if (object_inside(s->objects[i], r.o)) {
-			const ObjInfo *oi = info_of(t, s->objects[i]);
+	for (int i = 0; i < t->nlinked; i++)
+		if (object_inside(t->linked[i], r.o)) {
+			const ObjInfo *oi = info_of(t, t->linked[i]);
 			ins_push(&ins, oi);
 		}
 	return trace_ray(&c, r, 0, 1.0, K_CAMERA, 0, &ins, t->opt.alpha);
@@ -2413,7 +2415,7 @@ static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int lev
 static bool photon_ray(void *vp, Vec3 o, Vec3 d, RGB col, double spread)
 {
 	PhotonRun *pr = vp;
-	const Scene *s = pr->c.t->scene;
+	const Tracer *t = pr->c.t;
 	pr->pass_prev = true;
 	pr->pass_this = false;
 	pr->depth = 0;
@@ -2421,9 +2423,9 @@ static bool photon_ray(void *vp, Vec3 o, Vec3 d, RGB col, double spread)
 	pr->spread = spread;
 	InteriorList ins;
 	ins.n = 0;
-	for (int i = 0; i < s->nobjects; i++)
-		if (object_inside(s->objects[i], o))
-			ins_push(&ins, info_of(pr->c.t, s->objects[i]));
+	for (int i = 0; i < t->nlinked; i++)
+		if (object_inside(t->linked[i], o))
+			ins_push(&ins, info_of(t, t->linked[i]));
 	Ray r = {o, d};
 	photon_trace(pr, r, col, 1.0, 0, 0, &ins);
 	return pr->hit;
