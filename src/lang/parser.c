@@ -370,6 +370,7 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 			l->colour = parse_rgb(p);
 	}
 	SrcLoc point_at = {0};
+	bool point_at_ok = false;       /* given while the light was one that aims */
 	bool was_spot = l->spotlight;
 	for (;;) {
 		Transform xf;
@@ -381,9 +382,25 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		if (!parse_block_keyword(p, kw, &k))
 			break;
 		switch (k.t.code) {
-		case KW_SHADOWLESS: l->shadowless = true; break;
+		/* POV-Ray 3.7 has one light type, and the last of `shadowless`,
+		 * `spotlight` and `cylinder` sets it: a spotlight made shadowless
+		 * is a plain point light, and a shadowless light made a spotlight
+		 * casts shadows */
+		case KW_SHADOWLESS:
+			if (l->spotlight || l->cylinder)
+				diag_warning(k.t.loc, "`shadowless` after `%s` makes this a plain shadowless point light "
+				                      "(as in POV-Ray 3.7, the last light type given wins)",
+				             l->spotlight ? "spotlight" : "cylinder");
+			l->shadowless = true;
+			l->spotlight = false;
+			l->cylinder = false;
+			break;
 		case KW_PARALLEL: l->parallel = true; break;
 		case KW_SPOTLIGHT:
+			if (l->shadowless)
+				diag_warning(k.t.loc, "`spotlight` after `shadowless` makes this light cast shadows "
+				                      "(as in POV-Ray 3.7, the last light type given wins)");
+			l->shadowless = false;
 			l->spotlight = true;
 			l->cylinder = false;
 			if (!was_spot) {
@@ -395,6 +412,10 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		case KW_CYLINDER:
 			/* as POV-Ray: a cylinder light is parallel, and stays so if
 			 * `spotlight` follows */
+			if (l->shadowless)
+				diag_warning(k.t.loc, "`cylinder` after `shadowless` makes this light cast shadows "
+				                      "(as in POV-Ray 3.7, the last light type given wins)");
+			l->shadowless = false;
 			l->cylinder = true;
 			l->spotlight = false;
 			l->parallel = true;
@@ -402,7 +423,11 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 			l->cyl_falloff = 1;
 			l->tightness = 0;
 			break;
-		case KW_POINT_AT: point_at = k.t.loc; l->point_at = expr_vector(p); break;
+		case KW_POINT_AT:
+			point_at = k.t.loc;
+			point_at_ok = l->spotlight || l->cylinder || l->parallel;
+			l->point_at = expr_vector(p);
+			break;
 		case KW_RADIUS: case KW_FALLOFF: case KW_TIGHTNESS: {
 			/* a spotlight's angles are kept as cosines, a cylinder's radii
 			 * as they are; which one is decided where the keyword stands */
@@ -472,7 +497,7 @@ Light *parse_light_source(Parse *p, const PTok *kw)
 		}
 	}
 	parse_close_block(p, kw);
-	if (point_at.file && !l->spotlight && !l->parallel)
+	if (point_at.file && !point_at_ok && !l->spotlight && !l->parallel)
 		diag_error(point_at, "point_at needs a spotlight, a cylinder or a parallel light");
 	if (l->orient)
 		l->circular = true;

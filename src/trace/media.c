@@ -191,8 +191,12 @@ static int lit_intervals(Run *u, double depth, LitInterval *out)
 	for (int i = 0; i < s->nlights && u->nlights < MAX_MEDIA_LIGHTS; i++) {
 		const Light *l = &s->lights[i];
 		/* POV-Ray lights the media with the lights of the object the
-		 * segment ends on (light groups) */
-		if (!l->media_interaction || (l->group ? l->group != u->e->group : u->e->no_global))
+		 * segment ends on (light groups); a shadowless light (POV-Ray's
+		 * fill light, a light type of its own) lights no media at all:
+		 * ComputeOneMediaLightInterval knows only point, spot and
+		 * cylinder lights */
+		if (!l->media_interaction || l->shadowless ||
+		    (l->group ? l->group != u->e->group : u->e->no_global))
 			continue;
 		double t1 = 0, t2 = depth;
 		if (l->spotlight || l->cylinder) {
