@@ -29,6 +29,7 @@
 #include "io/image.h"
 #include "lang/func_compile.h"
 #include "geometry/shapes.h"
+#include "appearance/pattern.h"
 #include "appearance/pigment.h"
 
 #include <math.h>
@@ -754,6 +755,9 @@ static uint16_t *hf_function(Parse *p, int *w, int *h)
 		fn = fnc_parse_xyz(p, &kw);
 	}
 	uint16_t *y = arena_alloc(&p->arena, (size_t)*w * *h * sizeof *y);
+	/* sampled while parsing: a noise pattern needs its tables now */
+	if (p->uses_noise)
+		pattern_set_globals(p->scene->settings.noise_generator, p->scene->settings.number_of_waves);
 	for (int i = 0; i < *h; i++) {
 		double py = (double)i / (*h - 1);
 		for (int j = 0; j < *w; j++) {
