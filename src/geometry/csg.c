@@ -2,7 +2,8 @@
  *
  * A CSG object collects its children's crossings and keeps those that lie
  * on the boundary of the combined solid: union keeps all of them (inner
- * surfaces stay visible), merge drops a crossing inside any other child,
+ * surfaces stay visible, unless the union is turned inside out: then it
+ * keeps what a merge keeps), merge drops a crossing inside any other child,
  * intersection keeps one inside every other child, and difference {A B C}
  * is A intersected with the inverses of B and C, done here by negating the
  * inside test instead of flipping the children. Children carry transforms
@@ -87,13 +88,33 @@ static bool inside_other(const Object *o, const Object *skip, const Object *skip
 	return false;
 }
 
-/* Does child c's crossing at p lie on the combined surface? */
-static bool accept(const Object *o, const Object *c, Vec3 p)
+/* Is o turned inside out an odd number of times, by `inverse` or by being
+ * subtracted in a difference (its own or an enclosing CSG's)? POV-Ray
+ * inverts a CSG by inverting its children and turning a union into the
+ * intersection of the inverted children (CSG::Invert, then Morph), so an
+ * inverted union keeps only the crossings a merge keeps: the inner
+ * surfaces of a union cut out of a difference are not drawn. Intersections
+ * and merges keep the same crossings either way. */
+static bool turned_inside_out(const Object *o)
+{
+	bool odd = false;
+	for (const Object *c = o; c; c = c->parent) {
+		odd ^= c->inverse;
+		const Object *up = c->parent;
+		if (up && up->csg == CSG_DIFFERENCE && up->nchildren && up->children[0] != c)
+			odd = !odd;
+	}
+	return odd;
+}
+
+/* Does child c's crossing at p lie on the combined surface? merge_like:
+ * a union turned inside out (turned_inside_out). */
+static bool accept(const Object *o, const Object *c, Vec3 p, bool merge_like)
 {
 	const Object *a = o->children[0];
 	switch (o->csg) {
 	case CSG_UNION:
-		return true;
+		return !merge_like || !inside_other(o, c, NULL, p);
 	case CSG_MERGE:
 		return !inside_other(o, c, NULL, p);
 	case CSG_DIFFERENCE:
@@ -116,6 +137,7 @@ typedef struct {
 	Isect *out;
 	int n, max;
 	struct Stats *st;
+	bool merge_like;
 } RayQuery;
 
 static bool visit_child(void *ctx, const Object *c, double *tmax)
@@ -125,7 +147,7 @@ static bool visit_child(void *ctx, const Object *c, double *tmax)
 	Isect buf[ISECT_MAX];
 	int k = object_intersect(c, q->r, q->tmin, q->tmax, buf, ISECT_MAX, q->st);
 	for (int m = 0; m < k; m++)
-		if (accept(q->o, c, v3madd(q->r->o, q->r->d, buf[m].t)))
+		if (accept(q->o, c, v3madd(q->r->o, q->r->d, buf[m].t), q->merge_like))
 			keep(q->out, &q->n, q->max, &buf[m]);
 	return false;
 }
@@ -136,7 +158,8 @@ static bool visit_child(void *ctx, const Object *c, double *tmax)
 static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                          Isect *out, int max, struct Stats *st)
 {
-	RayQuery q = {o, r, tmin, tmax, out, 0, max, st};
+	RayQuery q = {o, r, tmin, tmax, out, 0, max, st,
+	              o->csg == CSG_UNION && turned_inside_out(o)};
 	const Bvh *b = tree_of(o);
 	if (b) {
 		double t = tmax;
