@@ -125,7 +125,7 @@ COUNT_TESTS = \
 	tests/counts/base.cnt tests/counts/shadowless.cnt \
 	tests/counts/normals.cnt tests/counts/dead-normals.cnt \
 	tests/counts/media.cnt tests/counts/dead-media.cnt \
-	tests/counts/reflection.cnt tests/counts/refraction.cnt \
+	tests/counts/reflection.cnt tests/counts/refraction.cnt tests/counts/dispersion.cnt tests/counts/dispersion-no-ior.cnt \
 	tests/counts/transmission.cnt tests/counts/area-light.cnt \
 	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
 	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
@@ -289,7 +289,7 @@ ERROR_TESTS += \
 # photons (src/lang/parse_photons.c)
 ERROR_TESTS += \
 	tests/errors/photons-save-file.err tests/errors/photons-load-file.err \
-	tests/errors/photons-media-steps.err tests/errors/photons-media-factor.err tests/errors/photons-gather-order.err \
+	tests/errors/dispersion-samples.err tests/errors/photons-media-steps.err tests/errors/photons-media-factor.err tests/errors/photons-gather-order.err \
 	tests/errors/finish-refraction.err
 TESTS += $(ERROR_TESTS)
 

@@ -28,7 +28,7 @@ const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
 	"normals", "radiosity", "media", "motion_blur", "projected_through", "rainbow",
 	"area_illumination", "photons", "crand", "iridescence",
-	"media_photons",
+	"media_photons", "dispersion",
 };
 
 void stats_add(Stats *into, const Stats *from)
@@ -68,6 +68,7 @@ void stats_add(Stats *into, const Stats *from)
 	into->photon_gathers += from->photon_gathers;
 	into->media_photons_stored += from->media_photons_stored;
 	into->media_photon_gathers += from->media_photon_gathers;
+	into->dispersed_rays += from->dispersed_rays;
 }
 
 static void rule(FILE *out)
@@ -128,6 +129,8 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		        (double)st->photons_shot, (double)st->photons_stored);
 		fprintf(out, "Photon Gathers:     %15.0f\n", (double)st->photon_gathers);
 	}
+	if (st->dispersed_rays)
+		fprintf(out, "Dispersed Rays:     %15.0f\n", (double)st->dispersed_rays);
 	if (st->media_photons_stored)
 		fprintf(out, "Media Photons:      %15.0f   Gathers:         %15.0f\n",
 		        (double)st->media_photons_stored, (double)st->media_photon_gathers);
@@ -202,6 +205,7 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"photon_gathers\": %llu,\n", (unsigned long long)st->photon_gathers);
 	fprintf(f, "  \"media_photons_stored\": %llu,\n", (unsigned long long)st->media_photons_stored);
 	fprintf(f, "  \"media_photon_gathers\": %llu,\n", (unsigned long long)st->media_photon_gathers);
+	fprintf(f, "  \"dispersed_rays\": %llu,\n", (unsigned long long)st->dispersed_rays);
 	fprintf(f, "  \"max_level\": %d,\n", st->max_level);
 	fprintf(f, "  \"max_trace_level\": %d,\n", rep->max_trace_level);
 	fprintf(f, "  \"effects\": [");

@@ -31,8 +31,8 @@ enum {
 	FX_NORMALS = 1 << 11, FX_RADIOSITY = 1 << 12, FX_MEDIA = 1 << 13,
 	FX_MOTION_BLUR = 1 << 14, FX_PROJECTED_THROUGH = 1 << 15, FX_RAINBOW = 1 << 16,
 	FX_AREA_ILLUMINATION = 1 << 17, FX_PHOTONS = 1 << 18, FX_CRAND = 1 << 19, FX_IRID = 1 << 20,
-	FX_MEDIA_PHOTONS = 1 << 21,
-	FX_COUNT_BITS = 22
+	FX_MEDIA_PHOTONS = 1 << 21, FX_DISPERSION = 1 << 22,
+	FX_COUNT_BITS = 23
 };
 extern const char *const stats_effect_names[FX_COUNT_BITS];
 
@@ -62,6 +62,7 @@ typedef struct Stats {
 	uint64_t photons_shot, photons_stored, photon_gathers;
 	/* photons in media: stored in the media map, gathers by media samples */
 	uint64_t media_photons_stored, media_photon_gathers;
+	uint64_t dispersed_rays;       /* refractions split into dispersion bands */
 } Stats;
 
 void stats_add(Stats *into, const Stats *from);

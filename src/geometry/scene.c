@@ -163,6 +163,8 @@ Interior *scene_new_interior(Scene *s)
 {
 	Interior *in = arena_alloc(&s->arena, sizeof *in);
 	in->ior = 1;
+	in->dispersion = 1;
+	in->disp_samples = 7;
 	return in;
 }
 

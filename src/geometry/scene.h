@@ -231,6 +231,12 @@ typedef struct Interior {
 	double fade_power;             /* 0 */
 	RGB fade_colour;               /* black */
 	double caustics;               /* parsed value * 45 */
+	/* dispersion: the ior spreads over the spectrum by this ratio, traced
+	 * in disp_samples bands; it counts only where `ior` was given (POV-Ray
+	 * gives an interior without one the atmosphere's ior and dispersion) */
+	double dispersion;             /* 1 */
+	int disp_samples;              /* 7 */
+	bool ior_given;
 	const Media **media;           /* interior media, in scene order */
 	int nmedia;
 } Interior;

@@ -203,7 +203,8 @@ Finish *parse_finish(Parse *p, const Finish *base)
 /* interior = "interior" interior_body ;
  * interior_body = "{" [ IDENT ] { interior_item } "}" ;
  * interior_item = "ior" float | "fade_distance" float | "fade_power" float
- *               | ("fade_color" | "fade_colour") colour | "caustics" float | media ; */
+ *               | ("fade_color" | "fade_colour") colour | "caustics" float
+ *               | "dispersion" float | "dispersion_samples" float | media ; */
 Interior *parse_interior(Parse *p, const Interior *base)
 {
 	PTok kw = block_kw(p);
@@ -215,7 +216,18 @@ Interior *parse_interior(Parse *p, const Interior *base)
 	PTok k;
 	while (parse_block_keyword(p, &kw, &k)) {
 		switch (k.t.code) {
-		case KW_IOR: in->ior = expr_float(p); break;
+		case KW_IOR:
+			in->ior = expr_float(p);
+			in->ior_given = true;
+			break;
+		case KW_DISPERSION: in->dispersion = expr_float(p); break;
+		case KW_DISPERSION_SAMPLES: {
+			SrcLoc at = tok_peek(p)->t.loc;
+			in->disp_samples = (int)expr_float(p);
+			if (in->disp_samples < 2)
+				diag_error(at, "dispersion samples minimum is 2");
+			break;
+		}
 		case KW_FADE_DISTANCE: in->fade_distance = expr_float(p); break;
 		case KW_FADE_POWER: in->fade_power = expr_float(p); break;
 		case KW_FADE_COLOR:

@@ -161,6 +161,7 @@ typedef struct Ctx {
 	RadTicket rt;
 	double rad_dist;                /* distance the last radiosity ray travelled */
 	const ObjInfo *lit;             /* the object a shadow ray lights (photons' shadow rule) */
+	float band;                     /* a dispersed ray's wavelength (nm; 0: all of them) */
 } Ctx;
 
 typedef struct Hit {
@@ -385,6 +386,8 @@ static void analyse(Tracer *t)
 			double ior = oi->interior->ior;
 			if (ior != 0 && fabs(ior - 1) >= EPSILON)
 				fx |= FX_REFRACTION;
+			if (oi->interior->ior_given && ior > 0 && fabs(oi->interior->dispersion - 1) >= EPSILON)
+				fx |= FX_REFRACTION | FX_DISPERSION;
 			if (fabs(oi->interior->fade_distance) > EPSILON)
 				fx |= FX_FADE;
 		}
@@ -496,7 +499,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	}
 	memset(t->hash, 0xff, cap * sizeof *t->hash);
 	t->hmask = cap - 1;
-	static const Interior air = {1, 0, 0, {0, 0, 0}, 0, NULL, 0};
+	static const Interior air = {1, 0, 0, {0, 0, 0}, 0, 1, 7, false, NULL, 0};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
 		add_info(t, s->objects[i], &t->default_stack, NULL, def_in, s->objects[i], 0, -1, false, 0, 0, -1,
@@ -695,6 +698,12 @@ static bool ins_hollow(const InteriorList *l)
 		if (!l->e[i].hollow)
 			return false;
 	return true;
+}
+
+/* (POV-Ray gives an interior without an ior the atmosphere's dispersion, 1) */
+static double disp_of(const Interior *in)
+{
+	return in->ior_given && in->ior > 0 ? in->dispersion : 1.0;
 }
 
 static double ior_of(const Interior *in)
@@ -1476,55 +1485,178 @@ static double fresnel_ior(const InteriorList *ins, const ObjInfo *oi)
 	return n / ior_of(ins->e[ins->n - 1].in);
 }
 
+/* ---- dispersion ---------------------------------------------------------- */
+
+/* POV-Ray's spectrum (colour/spectral.cpp): 380 to 730 nm cut into equal
+ * bands; a band refracts with ior x dispersion^-((wl - 555) / 350) and
+ * carries the colour its slice of the spectrum integrates to, from this
+ * table of the running integral every 5 nm from 375 nm (POV-Ray's third
+ * variant, its old hue formula made a table). */
+#define SPEC_VIOLET 380.0
+#define SPEC_WIDTH 350.0
+static const float spectral_integral[74][3] = {
+	{0.0000, 0.0000, 0.0000}, {0.0009, 0.0000, 0.0038}, {0.0029, 0.0000, 0.0113}, {0.0058, 0.0000, 0.0222},
+	{0.0094, 0.0000, 0.0363}, {0.0135, 0.0000, 0.0534}, {0.0178, 0.0000, 0.0734}, {0.0223, 0.0000, 0.0960},
+	{0.0267, 0.0000, 0.1210}, {0.0308, 0.0000, 0.1482}, {0.0344, 0.0000, 0.1775}, {0.0374, 0.0000, 0.2085},
+	{0.0394, 0.0000, 0.2412}, {0.0404, 0.0000, 0.2753}, {0.0404, 0.0000, 0.3106}, {0.0404, 0.0000, 0.3470},
+	{0.0404, 0.0000, 0.3841}, {0.0404, 0.0000, 0.4219}, {0.0404, 0.0000, 0.4600}, {0.0404, 0.0000, 0.4984},
+	{0.0404, 0.0000, 0.5368}, {0.0404, 0.0000, 0.5750}, {0.0404, 0.0000, 0.6128}, {0.0404, 0.0000, 0.6500},
+	{0.0404, 0.0000, 0.6864}, {0.0404, 0.0045, 0.7218}, {0.0404, 0.0131, 0.7560}, {0.0404, 0.0256, 0.7888},
+	{0.0404, 0.0417, 0.8200}, {0.0404, 0.0612, 0.8494}, {0.0404, 0.0839, 0.8768}, {0.0404, 0.1095, 0.9020},
+	{0.0404, 0.1378, 0.9248}, {0.0404, 0.1684, 0.9449}, {0.0404, 0.2013, 0.9623}, {0.0404, 0.2360, 0.9767},
+	{0.0404, 0.2724, 0.9878}, {0.0404, 0.3102, 0.9956}, {0.0404, 0.3492, 0.9997}, {0.0404, 0.3891, 1.0000},
+	{0.0429, 0.4297, 1.0000}, {0.0502, 0.4707, 1.0000}, {0.0620, 0.5119, 1.0000}, {0.0780, 0.5530, 1.0000},
+	{0.0979, 0.5937, 1.0000}, {0.1215, 0.6340, 1.0000}, {0.1483, 0.6733, 1.0000}, {0.1781, 0.7117, 1.0000},
+	{0.2105, 0.7487, 1.0000}, {0.2454, 0.7841, 1.0000}, {0.2823, 0.8178, 1.0000}, {0.3210, 0.8494, 1.0000},
+	{0.3611, 0.8786, 1.0000}, {0.4024, 0.9054, 1.0000}, {0.4446, 0.9293, 1.0000}, {0.4873, 0.9501, 1.0000},
+	{0.5302, 0.9677, 1.0000}, {0.5731, 0.9817, 1.0000}, {0.6155, 0.9919, 1.0000}, {0.6573, 0.9981, 1.0000},
+	{0.6982, 1.0000, 1.0000}, {0.7377, 1.0000, 1.0000}, {0.7756, 1.0000, 1.0000}, {0.8116, 1.0000, 1.0000},
+	{0.8454, 1.0000, 1.0000}, {0.8767, 1.0000, 1.0000}, {0.9052, 1.0000, 1.0000}, {0.9306, 1.0000, 1.0000},
+	{0.9525, 1.0000, 1.0000}, {0.9707, 1.0000, 1.0000}, {0.9849, 1.0000, 1.0000}, {0.9947, 1.0000, 1.0000},
+	{0.9998, 1.0000, 1.0000}, {1.0000, 1.0000, 1.0000},
+};
+
+static float band_wavelength(int i, int n)
+{
+	return (float)(SPEC_VIOLET + SPEC_WIDTH * (((float)i + 0.5) / (float)n));
+}
+
+static double band_ior(float wl, double ior, double disp)
+{
+	return ior * pow(disp, -(wl - (SPEC_VIOLET + SPEC_WIDTH / 2)) / SPEC_WIDTH);
+}
+
+static RGB spectral_at(double wl)
+{
+	double o = (wl - 375.0) / 5.0;
+	o = o < 0 ? 0 : o > 73 ? 73 : o;
+	int i = (int)o < 72 ? (int)o : 72;
+	float f = (float)(o - i);
+	const float *a = spectral_integral[i], *b = spectral_integral[i + 1];
+	return rgb((1 - f) * a[0] + f * b[0], (1 - f) * a[1] + f * b[1], (1 - f) * a[2] + f * b[2]);
+}
+
+static RGB band_hue(int i, int n)
+{
+	float wl = band_wavelength(i, n), bw = (float)(SPEC_WIDTH / (float)n);
+	RGB hi = spectral_at(wl + bw / 2), lo = spectral_at(wl - bw / 2);
+	float k = (float)(SPEC_WIDTH / bw);
+	return rgb((float)(hi.r - lo.r) * k, (float)(hi.g - lo.g) * k, (float)(hi.b - lo.b) * k);
+}
+
+/* The ratios of ior and of dispersion at a crossing of oi's surface, and
+ * the interiors beyond it (ComputeRefraction's bookkeeping): nested objects
+ * count as outside their container, an overlap as the last one entered.
+ * *bands gets how many bands a dispersed ray splits into. */
+static double crossing(const InteriorList *ins, const ObjInfo *oi, InteriorList *nins,
+                       double *disp, int *bands)
+{
+	*nins = *ins;
+	const Interior *in = oi->interior;
+	double n_I = ior_of(in), d_I = disp_of(in);
+	*bands = in->disp_samples;
+	int at = ins_find(nins, oi->ikey);
+	if (nins->n == 0) {
+		ins_push(nins, oi);
+		*disp = 1.0 / d_I;
+		return 1.0 / n_I;
+	}
+	if (at == nins->n - 1) {
+		ins_remove(nins, at);
+		if (nins->n == 0) {
+			*disp = d_I;
+			return n_I;
+		}
+		const Interior *out = nins->e[nins->n - 1].in;
+		*disp = d_I / disp_of(out);
+		if (out->disp_samples > *bands)
+			*bands = out->disp_samples;
+		return n_I / ior_of(out);
+	}
+	if (at >= 0) {
+		ins_remove(nins, at);   /* leaving an overlap: pass straight through */
+		*disp = 1.0;
+		return 1.0;
+	}
+	const Interior *top = nins->e[nins->n - 1].in;
+	*disp = disp_of(top) / d_I;
+	ins_push(nins, oi);
+	return ior_of(top) / n_I;
+}
+
+/* Heckbert's refraction of D at ratio eta about N; false on total
+ * internal reflection. */
+static bool refract_dir(Vec3 D, Vec3 N, double eta, Vec3 *T)
+{
+	double cn = v3dot(D, N);
+	Vec3 ln = N;
+	if (cn <= 0)
+		cn = -cn;
+	else
+		ln = v3neg(N);
+	double k = 1 + eta * eta * (cn * cn - 1);
+	if (k < 0)
+		return false;
+	*T = v3norm(v3add(v3scale(D, eta), v3scale(ln, eta * cn - sqrt(k))));
+	return true;
+}
+
 /* Transmitted or refracted ray (ComputeRefraction); returns true on total
- * internal reflection, with the mirror colour in *out. */
+ * internal reflection, with the mirror colour in *out. A dispersing
+ * surface sends one ray per band (a ray already of one band keeps it),
+ * each weighted by its band's hue; as in POV-Ray it then reports no total
+ * internal reflection, and bands reflected inside are traced as the
+ * unsplit ray. */
 static bool refract_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, double weight, bool alpha_bg,
                         Colour *out)
 {
-	const ObjInfo *oi = sf->h->info;
-	const InteriorList *ins = sf->ins;
-	InteriorList nins = *ins;
-	double n_I = ior_of(oi->interior), eta;
-	int at = ins_find(&nins, oi->ikey);
-	if (nins.n == 0) {
-		ins_push(&nins, oi);
-		eta = 1.0 / n_I;
-	} else if (at == nins.n - 1) {
-		ins_remove(&nins, at);
-		eta = nins.n == 0 ? n_I : n_I / ior_of(nins.e[nins.n - 1].in);
-	} else if (at >= 0) {
-		ins_remove(&nins, at);   /* leaving an overlap: pass straight through */
-		eta = 1.0;
-	} else {
-		eta = ior_of(nins.e[nins.n - 1].in) / n_I;
-		ins_push(&nins, oi);
-	}
+	InteriorList nins;
+	double disp;
+	int bands;
+	double eta = crossing(sf->ins, sf->h->info, &nins, &disp, &bands);
 	Vec3 D = sf->D;
-	if (fabs(eta - 1) < EPSILON) {
-		sf->c->st->transmitted_rays++;
+	unsigned hist = H_REFR | (sf->hist & (H_REFL | H_RAD));
+	Ctx *c = sf->c;
+	if (fabs(eta - 1) < EPSILON && fabs(disp - 1) < EPSILON) {
+		c->st->transmitted_rays++;
 		Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, D), D};
-		*out = trace_ray(sf->c, r, sf->level, weight, K_TRANSMIT, H_REFR | (sf->hist & (H_REFL | H_RAD)),
-		                 &nins, alpha_bg);
+		*out = trace_ray(c, r, sf->level, weight, K_TRANSMIT, hist, &nins, alpha_bg);
 		return false;
 	}
-	double cn = v3dot(D, N);
-	Vec3 ln = N;
-	if (cn <= 0) {
-		cn = -cn;
-	} else {
-		ln = v3neg(N);
+	if (fabs(disp - 1) >= EPSILON && c->band == 0) {
+		c->st->dispersed_rays++;
+		RGB sum = rgb(0, 0, 0);
+		for (int i = 0; i < bands; i++) {
+			float wl = band_wavelength(i, bands);
+			Vec3 T;
+			Colour bc;
+			if (!refract_dir(D, N, band_ior(wl, eta, disp), &T)) {
+				c->st->total_internal++;
+				bc = reflect_ray(sf, f, N, rawN, weight);
+			} else {
+				c->st->refracted_rays++;
+				Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, T), T};
+				c->band = wl;
+				bc = trace_ray(c, r, sf->level, weight, K_REFRACT, hist, &nins, alpha_bg);
+				c->band = 0;
+			}
+			RGB h = band_hue(i, bands);
+			sum = rgb_add(sum, rgb((float)(bc.r * h.r), (float)(bc.g * h.g), (float)(bc.b * h.b)));
+		}
+		*out = (Colour){sum.r / bands, sum.g / bands, sum.b / bands, 0, 0};
+		return false;
 	}
-	double k = 1 + eta * eta * (cn * cn - 1);
-	if (k < 0) {
-		sf->c->st->total_internal++;
+	if (fabs(disp - 1) >= EPSILON)
+		eta = band_ior(c->band, eta, disp);
+	Vec3 T;
+	if (!refract_dir(D, N, eta, &T)) {
+		c->st->total_internal++;
 		*out = reflect_ray(sf, f, N, rawN, weight);
 		return true;
 	}
-	Vec3 T = v3norm(v3add(v3scale(D, eta), v3scale(ln, eta * cn - sqrt(k))));
-	sf->c->st->refracted_rays++;
+	c->st->refracted_rays++;
 	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, T), T};
-	*out = trace_ray(sf->c, r, sf->level, weight, K_REFRACT, H_REFR | (sf->hist & (H_REFL | H_RAD)),
-	                 &nins, alpha_bg);
+	*out = trace_ray(c, r, sf->level, weight, K_REFRACT, hist, &nins, alpha_bg);
 	return false;
 }
 
@@ -2035,7 +2167,7 @@ static uint64_t ray_seed(const Ray *r)
 
 Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 {
-	Ctx c = {t, st, log, ray_seed(&r), t->mtl, t->adc, {0, 1, -1, 1}, INFINITY, NULL};
+	Ctx c = {t, st, log, ray_seed(&r), t->mtl, t->adc, {0, 1, -1, 1}, INFINITY, NULL, 0};
 	st->camera_rays++;
 	r.d = v3norm(r.d);
 	/* the interiors holding the camera, found once (not copied per ray) */
@@ -2109,45 +2241,48 @@ static void photon_reflect(PhotonHit *ph, Vec3 N, RGB col, double weight)
 	photon_trace(ph->pr, r, col, weight, ph->level, H_REFL | (ph->hist & H_REFR), ph->ins);
 }
 
-/* ComputeRefractionForPhotons: true on total internal reflection. */
+/* ComputeRefractionForPhotons: true on total internal reflection. A
+ * dispersing surface splits the photon into one photon per band, each
+ * with its share of the colour (its hue over the band count). */
 static bool photon_refract(PhotonHit *ph, Vec3 N, RGB col, RGB fil, double weight)
 {
-	const ObjInfo *oi = ph->h->info;
-	InteriorList nins = *ph->ins;
-	double n_I = ior_of(oi->interior), eta;
-	int at = ins_find(&nins, oi->ikey);
-	if (nins.n == 0) {
-		ins_push(&nins, oi);
-		eta = 1.0 / n_I;
-	} else if (at == nins.n - 1) {
-		ins_remove(&nins, at);
-		eta = nins.n == 0 ? n_I : n_I / ior_of(nins.e[nins.n - 1].in);
-	} else if (at >= 0) {
-		ins_remove(&nins, at);
-		eta = 1.0;
-	} else {
-		eta = ior_of(nins.e[nins.n - 1].in) / n_I;
-		ins_push(&nins, oi);
-	}
+	InteriorList nins;
+	double disp;
+	int bands;
+	double eta = crossing(ph->ins, ph->h->info, &nins, &disp, &bands);
 	Vec3 D = ph->ray.d, T = D;
 	unsigned hist = H_REFR | (ph->hist & H_REFL);
-	if (fabs(eta - 1) >= EPSILON) {
-		double cn = v3dot(D, N);
-		Vec3 ln = N;
-		if (cn <= 0)
-			cn = -cn;
-		else
-			ln = v3neg(N);
-		double k = 1 + eta * eta * (cn * cn - 1);
-		if (k < 0) {
-			ph->pr->c.st->total_internal++;
+	Ctx *c = &ph->pr->c;
+	if (fabs(eta - 1) < EPSILON && fabs(disp - 1) < EPSILON) {
+		c->st->transmitted_rays++;
+	} else if (fabs(disp - 1) >= EPSILON && c->band == 0) {
+		c->st->dispersed_rays++;
+		for (int i = 0; i < bands; i++) {
+			float wl = band_wavelength(i, bands);
+			RGB h = band_hue(i, bands);
+			RGB bc = rgb((float)(col.r * h.r / bands), (float)(col.g * h.g / bands),
+			             (float)(col.b * h.b / bands));
+			if (!refract_dir(D, N, band_ior(wl, eta, disp), &T)) {
+				c->st->total_internal++;
+				photon_reflect(ph, N, bc, weight);
+				continue;
+			}
+			c->st->refracted_rays++;
+			Ray r = {offset_origin(ph->h->p, ph->ng, ph->err, T), T};
+			c->band = wl;
+			photon_trace(ph->pr, r, rgb_mul(bc, fil), weight, ph->level, hist, &nins);
+			c->band = 0;
+		}
+		return false;
+	} else {
+		if (fabs(disp - 1) >= EPSILON)
+			eta = band_ior(c->band, eta, disp);
+		if (!refract_dir(D, N, eta, &T)) {
+			c->st->total_internal++;
 			photon_reflect(ph, N, col, weight);
 			return true;
 		}
-		T = v3norm(v3add(v3scale(D, eta), v3scale(ln, eta * cn - sqrt(k))));
-		ph->pr->c.st->refracted_rays++;
-	} else {
-		ph->pr->c.st->transmitted_rays++;
+		c->st->refracted_rays++;
 	}
 	Ray r = {offset_origin(ph->h->p, ph->ng, ph->err, T), T};
 	photon_trace(ph->pr, r, rgb_mul(col, fil), weight, ph->level, hist, &nins);
@@ -2492,7 +2627,7 @@ static void shoot_photons(const Tracer *t, Stats *st)
 		PhotonRun pr;
 		memset(&pr, 0, sizeof pr);
 		pr.c = (Ctx){t, st, NULL, 0, t->ps.max_trace_level, t->ps.adc_bailout, {0, 1, -1, 1},
-		             INFINITY, NULL};
+		             INFINITY, NULL, 0};
 		PhotonRand rnd = {0};
 		PhotonSettings *ps = (PhotonSettings *)&t->ps;   /* the pass owns it until built */
 		if (ps->count > 0) {
