@@ -27,7 +27,8 @@ GEOMETRY_SRC = \
 	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
 	src/geometry/isosurface.c src/geometry/text.c src/geometry/hfield.c \
 	src/geometry/spline.c src/geometry/spline.h \
-	src/geometry/bicubic.c src/geometry/julia.c
+	src/geometry/bicubic.c src/geometry/julia.c \
+	src/geometry/sweep.c
 
 # appearance: pigments, normals, patterns and warps, POV-Ray's noise.
 APPEARANCE_SRC = \
@@ -177,6 +178,7 @@ ERROR_TESTS = \
 	tests/errors/inside-not-object.err \
 	tests/errors/spline-empty.err \
 	tests/errors/spline-call-kind.err \
+	tests/errors/sweep-too-few.err tests/errors/sweep-no-spline.err \
 	tests/errors/function-not.err \
 	tests/errors/function-div-zero.err \
 	tests/errors/function-arg-count.err \
@@ -328,14 +330,16 @@ STABILITY_TESTS = \
 	tests/stability/invariance.test tests/stability/finite.test \
 	tests/stability/vanish.test tests/stability/mirrors.test \
 	tests/stability/analytic.test tests/stability/poly_blob.test tests/stability/text.test \
-	tests/stability/hfield.test tests/stability/patch_fractal.test
+	tests/stability/hfield.test tests/stability/patch_fractal.test \
+	tests/stability/sweep.test
 # The hard cases POV-Ray gets right are oracle scenes like any other.
 STABILITY_TESTS += \
 	tests/stability/grazing.pov tests/stability/touching.pov \
 	tests/stability/inside_mirror.pov tests/stability/light_in_glass.pov \
 	tests/stability/bubble.pov tests/stability/huge_ground.pov \
 	tests/stability/facing_mirrors.pov tests/stability/iso_inside.pov \
-	tests/stability/text_grazing.pov tests/stability/patch_grazing.pov
+	tests/stability/text_grazing.pov tests/stability/patch_grazing.pov \
+	tests/stability/sweep_grazing.pov
 TESTS += $(STABILITY_TESTS)
 
 # The BVH against a brute-force loop (cmocka).

@@ -175,6 +175,12 @@ Object *lathe_new(Scene *s, int spline, const double (*pts)[2], int npts);
  * ("Incorrect point in surface of revolution"). */
 Object *sor_new(Scene *s, const double (*pts)[2], int npts, bool open);
 
+/* sphere_sweep { linear_spline | cubic_spline | b_spline  n, <c>, r ... [tolerance d] }:
+ * NULL when n is below 2 (linear) or 4 (the others). */
+enum { SPHERE_SWEEP_LINEAR, SPHERE_SWEEP_CUBIC, SPHERE_SWEEP_B };
+Object *sphere_sweep_new(Scene *s, int kind, const Vec3 *centres, const double *radii, int n,
+                         double tolerance);
+
 /* superellipsoid { <e, n> }: inside the cube [-1,1]^3. */
 Object *superellipsoid_new(Scene *s, double e, double n);
 /* ovus { r_bottom, r_top }: a sphere when r_top >= 2 r_bottom (POV-Ray

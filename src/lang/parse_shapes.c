@@ -1167,6 +1167,41 @@ static Object *parse_ovus(Parse *p, const PTok *kw)
 	return ovus_new(p->scene, rb, rt);
 }
 
+/* sphere_sweep = "sphere_sweep" "{" ( "linear_spline" | "cubic_spline" | "b_spline" ) [","] float
+ *     { [","] vector [","] float } [ "tolerance" float ] object_modifiers "}" ; */
+static Object *parse_sphere_sweep(Parse *p, const PTok *kw)
+{
+	(void)kw;
+	int kind;
+	if (parse_take_kw(p, KW_LINEAR_SPLINE))
+		kind = SPHERE_SWEEP_LINEAR;
+	else if (parse_take_kw(p, KW_CUBIC_SPLINE))
+		kind = SPHERE_SWEEP_CUBIC;
+	else if (parse_take_kw(p, KW_B_SPLINE))
+		kind = SPHERE_SWEEP_B;
+	else
+		diag_error(tok_peek(p)->t.loc, "a sphere_sweep needs linear_spline, cubic_spline or b_spline");
+	parse_optional_comma(p);
+	SrcLoc at = tok_peek(p)->t.loc;
+	int n = expr_to_int(expr_float(p));
+	if (n < 2 || (kind != SPHERE_SWEEP_LINEAR && n < 4))
+		diag_error(at, "too few spheres for a sphere_sweep with %s (at least %d)",
+		           kind == SPHERE_SWEEP_LINEAR ? "linear_spline" :
+		           kind == SPHERE_SWEEP_CUBIC ? "cubic_spline" : "b_spline",
+		           kind == SPHERE_SWEEP_LINEAR ? 2 : 4);
+	Vec3 *c = arena_alloc(&p->arena, (size_t)n * sizeof *c);
+	double *r = arena_alloc(&p->arena, (size_t)n * sizeof *r);
+	for (int i = 0; i < n; i++) {
+		parse_optional_comma(p);
+		c[i] = expr_vector(p);
+		r[i] = parse_comma_float(p);
+	}
+	double tol = 1e-6;
+	if (parse_take_kw(p, KW_TOLERANCE))
+		tol = expr_float(p);
+	return sphere_sweep_new(p->scene, kind, c, r, n, tol);
+}
+
 /* POV-Ray accepts `open` anywhere among a cylinder's or cone's modifiers. */
 static bool open_modifier(Parse *p, Object *o, const PTok *t)
 {
@@ -1206,12 +1241,13 @@ static const ShapeParser shapes[] = {
 	{KW_POLYNOMIAL, parse_polynomial, sturm_modifier},
 	{KW_TEXT, parse_text, NULL},
 	{KW_HEIGHT_FIELD, parse_height_field, hierarchy_modifier},
+	{KW_SPHERE_SWEEP, parse_sphere_sweep, NULL},
 };
 
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
  *     smooth_triangle | polygon | quadric | mesh | mesh2 | bicubic_patch | julia_fractal | isosurface |
  *     prism | lathe | sor | superellipsoid | ovus | poly | cubic | quartic | polynomial | blob | text |
- *     height_field ; */
+ *     height_field | sphere_sweep ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)

@@ -6,6 +6,8 @@
                         40 dB PSNR of the untouched render
   check.py text         the same for text.pov (thick, mirror and glass text)
   check.py hfield       the same for hfield.pov (height fields)
+  check.py sweep        the same for sweep.pov (sphere sweeps of the three
+                        kinds, mirror and glass)
   check.py finite       no pixel is NaN or Inf in a float EXR render of any
                         hard case (every tests/stability/*.pov)
   check.py vanish       a sphere of ior 1, full transmit and no finish terms
@@ -134,6 +136,12 @@ def text(renderer, tmp, rows):
     return invariance(renderer, tmp, rows, "text.pov", "text")
 
 
+def sweep(renderer, tmp, rows):
+    """sweep.pov (linear, Catmull-Rom and B-spline sphere sweeps, mirror and
+    glass) under the same placements."""
+    return invariance(renderer, tmp, rows, "sweep.pov", "sweep")
+
+
 def hfield(renderer, tmp, rows):
     """hfield.pov (smooth, faceted, glass, mirror and cut height fields)
     under the same placements."""
@@ -225,7 +233,7 @@ def analytic(renderer, tmp, rows):
 
 CHECKS = {"invariance": invariance, "poly_blob": poly_blob, "patch_fractal": patch_fractal,
           "text": text, "analytic": analytic, "finite": finite, "vanish": vanish, "mirrors": mirrors,
-          "hfield": hfield}
+          "hfield": hfield, "sweep": sweep}
 
 
 def main():
