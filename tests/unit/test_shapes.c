@@ -374,6 +374,24 @@ static Object *mk_blob(Scene *sc, double s, Vec3 c)
 	return blob_end(bb, 0.5);
 }
 
+/* Sphere sweeps: a bent linear one and a B-spline one, radii varying. */
+static Object *mk_sweep_kind(Scene *sc, double s, int kind)
+{
+	static const double src[6][4] = {
+		{-0.9, -0.3, 0.1, 0.3}, {-0.4, 0.4, -0.2, 0.35}, {0.1, -0.2, 0.3, 0.45},
+		{0.5, 0.5, 0.1, 0.25}, {0.8, -0.1, -0.3, 0.3}, {1.0, 0.3, 0.2, 0.2},
+	};
+	Vec3 c[6];
+	double r[6];
+	for (int i = 0; i < 6; i++) {
+		c[i] = v3(src[i][0] * s, src[i][1] * s, src[i][2] * s);
+		r[i] = src[i][3] * s;
+	}
+	return sphere_sweep_new(sc, kind, c, r, 6, 1e-6);
+}
+static Object *mk_sweep(Scene *sc, double s, Vec3 c) { (void)c; return mk_sweep_kind(sc, s, SPHERE_SWEEP_LINEAR); }
+static Object *mk_sweep_b(Scene *sc, double s, Vec3 c) { (void)c; return mk_sweep_kind(sc, s, SPHERE_SWEEP_B); }
+
 /* Shapes not in the property sweep yet, only in the degenerate-ray test:
  * about 1 lathe or sor hit in 2000 is met again within 1e-8 of the scale
  * by a ray leaving it, and a few sor crossings fall between two pieces
@@ -416,6 +434,11 @@ static const Case cases[] = {
 	/* solid all the way below its box, so the inside sweep is skipped */
 	{"height_field", mk_hfield, IN_SKIP, true, true},
 	{"height_field smooth", mk_hfield_smooth, IN_SKIP, true, true},
+	{"sphere_sweep", mk_sweep, IN_SOLID, true, false},
+	/* POV-Ray's cubic sweeps cross the far side of each envelope root's
+	 * sphere too, inside the solid, and snell keeps those crossings to
+	 * draw its pictures (through glass), so parity does not hold */
+	{"sphere_sweep b_spline", mk_sweep_b, IN_SKIP, true, false},
 };
 
 /* ---- the property sweep ------------------------------------------------- */
