@@ -137,7 +137,7 @@ COUNT_TESTS = \
 	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt \
 	tests/counts/rainbow.cnt tests/counts/dead-rainbow.cnt \
 	tests/counts/projected-through.cnt tests/counts/area-illumination.cnt \
-	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-media.cnt tests/counts/photons-media-off.cnt tests/counts/photons-media-none.cnt tests/counts/photons-no-target.cnt \
+	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-media.cnt tests/counts/photons-media-off.cnt tests/counts/photons-media-none.cnt tests/counts/photons-projected.cnt tests/counts/photons-projected-off.cnt tests/counts/photons-no-target.cnt \
 	tests/counts/lit-b.cnt tests/counts/crand.cnt tests/counts/irid.cnt
 TESTS += $(COUNT_TESTS)
 

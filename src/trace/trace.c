@@ -2556,6 +2556,31 @@ static bool photon_ray(void *vp, Vec3 o, Vec3 d, RGB col, double spread)
 	pr->depth = 0;
 	pr->hit = false;
 	pr->spread = spread;
+	const Object *pt = pr->light->projected_through;
+	if (pt) {
+		/* a projected_through light's photons start where they leave its
+		 * object for the last time; one that misses it is not shot
+		 * (POV-Ray's shooting loop, EPSILON past each crossing) */
+		Ray q = {o, d};
+		Isect buf[ISECT_MAX];
+		bool any = false;
+		for (;;) {
+			pr->c.st->projected_tests++;
+			int n = object_intersect(pt, &q, 1e-4, INFINITY, buf, ISECT_MAX, pr->c.st);
+			double t = INFINITY;
+			for (int i = 0; i < n; i++)
+				if (buf[i].t >= 1e-4 && buf[i].t < t)
+					t = buf[i].t;
+			if (t == INFINITY)
+				break;
+			any = true;
+			q.o = v3madd(q.o, d, t + EPSILON);
+			pr->depth += t + EPSILON;
+		}
+		if (!any)
+			return false;
+		o = q.o;
+	}
 	InteriorList ins;
 	ins.n = 0;
 	for (int i = 0; i < t->nlinked; i++)
@@ -2613,6 +2638,14 @@ static void shoot_at(PhotonRun *pr, const Object *o, PhotonRand *rnd, double *es
 	photon_shoot(&t->ps, pr->light, lo, hi, oi->ph_density, rnd, photon_ray, pr, pr->c.st);
 }
 
+/* Shadowless lights are POV-Ray's fill lights, and 3.7 leaves the lights
+ * of light groups out of its photon pass (its loop over them is still a
+ * to-do): neither shoots photons. */
+static bool shoots(const Light *l)
+{
+	return !l->shadowless && !l->group;
+}
+
 /* POV-Ray's photon pass: every light at every target, in scene order, on
  * one thread; then the kd-tree and the gather radius. */
 static void shoot_photons(const Tracer *t, Stats *st)
@@ -2634,15 +2667,14 @@ static void shoot_photons(const Tracer *t, Stats *st)
 			double est = 0;
 			for (int li = 0; li < s->nlights; li++) {
 				pr.light = &s->lights[li];
-				for (int i = 0; i < nlinked && !pr.light->shadowless; i++)
+				for (int i = 0; i < nlinked && shoots(pr.light); i++)
 					shoot_at(&pr, linked[i], NULL, &est);
 			}
 			ps->spacing *= sqrt(est / ps->count);
 		}
-		/* shadowless lights are POV-Ray's fill lights: they shoot none */
 		for (int li = 0; li < s->nlights; li++) {
 			pr.light = &s->lights[li];
-			for (int i = 0; i < nlinked && !pr.light->shadowless; i++)
+			for (int i = 0; i < nlinked && shoots(pr.light); i++)
 				shoot_at(&pr, linked[i], &rnd, NULL);
 		}
 		free(linked);
