@@ -1234,12 +1234,30 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 	return col;
 }
 
+/* crand's random amount for light li at this hit: POV-Ray draws it from a
+ * per-thread generator, snell from the camera ray (c->seed), the hit point
+ * and the light, so the picture is the same for any thread count or tile. */
+static double crand01(const Ctx *c, Vec3 p, int li, int level)
+{
+	double v[3] = {p.x, p.y, p.z};
+	uint64_t h = c->seed;
+	for (int i = 0; i < 3; i++) {
+		uint64_t b;
+		memcpy(&b, &v[i], sizeof b);
+		h = (h ^ b) * 0x100000001b3ULL;
+		h ^= h >> 29;
+	}
+	return jitter01(h, li, level, 0x6372);
+}
+
 /* area_illumination (ComputeFullAreaDiffuseLight): every sample of the
  * area light shades the point as a light of its own, with its own
  * direction and attenuation and 1/(n1 n2) of the light, all of them
- * dimmed by the one area shadow already found (col). */
+ * dimmed by the one area shadow already found (col). Each sample draws
+ * its own crand amount; iridescence tints each sample, but POV-Ray takes
+ * its angle from the light's centre direction (cdir), not the sample's. */
 static RGB area_illuminate(Surface *sf, const Light *l, const Finish *f, Vec3 N, RGB pig, double att,
-                           RGB col, Vec3 cdir, bool dbl, int salt)
+                           RGB col, Vec3 cdir, bool dbl, int salt, int li, double film)
 {
 	Ctx *c = sf->c;
 	Vec3 p = sf->h->p;
@@ -1281,31 +1299,22 @@ static RGB area_illuminate(Surface *sf, const Light *l, const Finish *f, Vec3 N,
 				back = true;
 			}
 			c->st->area_lit_samples++;
-			sum = rgb_add(sum, shade_diffuse(f, N, dir, pig, lc, att, back));
+			RGB one = shade_diffuse(f, N, dir, pig, lc, att, back);
+			if (f->crand > 0 && (back ? f->diffuse_back : f->diffuse) > 0) {
+				double r = crand01(c, p, li * 4099 + v * l->n1 + u + 1, sf->level) * f->crand;
+				one = rgb_add(one, rgb_scale(rgb_mul(pig, lc), -r));
+			}
 			if (!l->shadowless && !back && !(sf->hist & H_RAD)) {
 				if (f->phong > 0)
-					sum = rgb_add(sum, shade_phong(f, sf->D, N, dir, pig, lc));
+					one = rgb_add(one, shade_phong(f, sf->D, N, dir, pig, lc));
 				if (f->specular > 0)
-					sum = rgb_add(sum, shade_specular(f, sf->D, N, dir, pig, lc));
+					one = rgb_add(one, shade_specular(f, sf->D, N, dir, pig, lc));
 			}
+			if (f->irid > 0)
+				one = rgb_mul(one, shade_irid(f, film, c->t->scene->settings.irid_wavelength, cdir, sf->D, N));
+			sum = rgb_add(sum, one);
 		}
 	return sum;
-}
-
-/* crand's random amount for light li at this hit: POV-Ray draws it from a
- * per-thread generator, snell from the camera ray (c->seed), the hit point
- * and the light, so the picture is the same for any thread count or tile. */
-static double crand01(const Ctx *c, Vec3 p, int li, int level)
-{
-	double v[3] = {p.x, p.y, p.z};
-	uint64_t h = c->seed;
-	for (int i = 0; i < 3; i++) {
-		uint64_t b;
-		memcpy(&b, &v[i], sizeof b);
-		h = (h ^ b) * 0x100000001b3ULL;
-		h ^= h >> 29;
-	}
-	return jitter01(h, li, level, 0x6372);
 }
 
 /* Diffuse, phong and specular from every light (ComputeDiffuseLight),
@@ -1343,7 +1352,8 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 		if (!(fabs(col.r) > EPSILON || fabs(col.g) > EPSILON || fabs(col.b) > EPSILON))
 			continue;
 		if (full) {
-			RGB a = area_illuminate(sf, l, f, N, pig, att, col, lr.dir, dbl, sf->level * 131 + i * 7 + 3);
+			RGB a = area_illuminate(sf, l, f, N, pig, att, col, lr.dir, dbl, sf->level * 131 + i * 7 + 3, i,
+			                        film);
 			sum = rgb_add(sum, a);
 			if (log) {
 				indent(log, sf->level);
