@@ -26,12 +26,18 @@ double fnpat_pattern(const double *v, const FnProg *self)
 {
 	const Pigment *pg = self->data;
 	Vec3 tp = pattern_warp(pg, v3(X, Y, Z));
-	return pattern_eval(pg, tp);
+	/* a function has no surface: slope and aoi are 0 in it, as in POV-Ray */
+	PatternHit *outer = pattern_hit_enter(NULL);
+	double r = pattern_eval(pg, tp);
+	pattern_hit_leave(outer);
+	return r;
 }
 
 void fnpat_pigment(const double *v, const FnProg *self, double *out)
 {
+	PatternHit *outer = pattern_hit_enter(NULL);
 	Colour c = pigment_eval(self->data, v3(X, Y, Z));
+	pattern_hit_leave(outer);
 	out[0] = c.r;
 	out[1] = c.g;
 	out[2] = c.b;

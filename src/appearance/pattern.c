@@ -848,6 +848,77 @@ static double density_file(const Pigment *p, Vec3 q)
 	       ((f211 * xi + f212 * xx) * yi + (f221 * xi + f222 * xx) * yy) * zz;
 }
 
+static _Thread_local PatternHit *cur_hit;
+
+PatternHit *pattern_hit_enter(PatternHit *h)
+{
+	PatternHit *prev = cur_hit;
+	cur_hit = h;
+	return prev;
+}
+
+void pattern_hit_leave(PatternHit *prev)
+{
+	cur_hit = prev;
+}
+
+void pattern_hit_normal(Vec3 n)
+{
+	if (cur_hit)
+		cur_hit->normal = n;
+}
+
+/* A value wrapped into [0,1), 1 itself kept just below the top rather than
+ * wrapped to the bottom of the map. */
+static double slope_wrap(double v)
+{
+	if (v >= 1.0 && v - 1.0 < EPS)
+		return v - EPS;
+	return v < 0.0 ? 1.0 + fmod(v, 1.0) : fmod(v, 1.0);
+}
+
+/* slope_pattern: the arcsine of the normal's component along the slope
+ * direction (or towards the point_at point) scaled to [0,1], through the
+ * optional low/high range, mixed by weight with the point's altitude
+ * along its own direction (through its range) and wrapped into [0,1). */
+static double slope(const Pigment *p, Vec3 q)
+{
+	const SlopeSpec *s = p->slope;
+	const PatternHit *h = cur_hit;
+	if (!h)
+		return 0.0;
+	double a;
+	if (s->point_at)
+		a = v3dot(h->normal, v3norm(v3sub(s->dir, h->p)));
+	else
+		a = v3dot(h->normal, s->dir);
+	a = a > 1.0 ? 1.0 : a < -1.0 ? -1.0 : a;
+	a = asin(a) / PI * 2;
+	a = (a + 1.0) * 0.5;
+	if (s->range != 0.0)
+		a = (a - s->lo) / s->range;
+	if (s->alt_len == 0.0) {
+		if (a == 1.0)
+			return a - EPS;
+		return a < 0.0 ? 1.0 + fmod(a, 1.0) : fmod(a, 1.0);
+	}
+	double b = v3dot(q, s->alt);
+	if (s->alt_range != 0.0)
+		b = (b - s->alt_lo) / s->alt_range;
+	return slope_wrap(s->dir_len * a + s->alt_len * b);
+}
+
+/* aoi_pattern: the angle between the normal and the ray, over pi. */
+static double aoi(void)
+{
+	const PatternHit *h = cur_hit;
+	if (!h)
+		return 0.0;
+	double c = v3dot(v3norm(h->normal), v3norm(h->dir));
+	c = c > 1.0 ? 1.0 : c < -1.0 ? -1.0 : c;
+	return acos(c) / PI;
+}
+
 static double raw(const Pigment *p, Vec3 q)
 {
 	switch (p->kind) {
@@ -901,6 +972,8 @@ static double raw(const Pigment *p, Vec3 q)
 		return v > 1.0 ? fmod(v, 1.0) : v;
 	}
 	case PAT_OBJECT: return p->object && object_inside(p->object, q) ? 1.0 : 0.0;
+	case PAT_SLOPE: return slope(p, q);
+	case PAT_AOI: return aoi();
 	case PAT_PIGMENT_PATTERN: {
 		Colour c = pigment_eval(p->sub, q);
 		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;

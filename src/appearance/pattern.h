@@ -16,6 +16,19 @@ Vec3 pattern_warp(const Pigment *p, Vec3 wp);
  * frequency/phase step and the wave shape (Evaluate_TPat). */
 double pattern_eval(const Pigment *p, Vec3 tp);
 
+/* The surface point patterns are evaluated for (POV-Ray's Intersection
+ * and Ray): slope reads its normal (the raw one facing the ray, then the
+ * last layer normal bent, in the space it was bent in) and its point, aoi
+ * the normal and the ray's direction. The tracer makes its hit current on
+ * its thread while it shades it; with none (sky, media, functions) both
+ * patterns are 0, as in POV-Ray. pattern_hit_enter returns the hit it
+ * replaces, for pattern_hit_leave; pattern_hit_normal records a bent
+ * normal in the current hit (none: ignored). */
+typedef struct PatternHit { Vec3 p, normal, dir; } PatternHit;
+PatternHit *pattern_hit_enter(PatternHit *h);
+void pattern_hit_leave(PatternHit *prev);
+void pattern_hit_normal(Vec3 n);
+
 /* The wave sources and frequencies of waves and ripples (their count). */
 int pattern_waves(const Vec3 **sources, const double **frequencies);
 

@@ -39,7 +39,20 @@ typedef enum {
 	PAT_FUNCTION,   /* a user function of the point (geometry/function.h) */
 	PAT_PIGMENT_PATTERN,    /* the grey of a pigment (sub) */
 	PAT_OBJECT,     /* list pattern: 1 inside the object, 0 outside */
+	PAT_SLOPE,      /* the surface normal's slope (and altitude): slope */
+	PAT_AOI,        /* the angle between the normal and the ray */
 } PatternKind;
+
+/* The slope pattern's parameters (POV-Ray's Vals.Slope): the direction
+ * the normal is measured along (unit, or a point with point_at), the
+ * altitude direction, each with its low end and range (range 0: none), and
+ * their weights (dir_len + alt_len = 1). */
+typedef struct SlopeSpec {
+	Vec3 dir, alt;
+	double lo, range, alt_lo, alt_range;
+	double dir_len, alt_len;
+	bool point_at;
+} SlopeSpec;
 
 /* A df3 file: sx*sy*sz big-endian samples of `bytes` bytes (1, 2 or 4),
  * x fastest, read whole when the scene is parsed. */
@@ -119,6 +132,7 @@ typedef struct Pigment {
 	const struct FnProg *fn;       /* PAT_FUNCTION */
 	const struct Pigment *sub;     /* PAT_PIGMENT_PATTERN */
 	const struct Object *object;   /* PAT_OBJECT (in pattern space) */
+	const SlopeSpec *slope;        /* PAT_SLOPE */
 } Pigment;
 
 /* ---- normals ------------------------------------------------------------ */

@@ -416,6 +416,63 @@ PTok parse_object_pattern(Parse *p, Pigment *pg, const PTok *k)
 	return kw;
 }
 
+/* One direction of slope's block and its optional low and high ends,
+ * kept as the low end and the range (POV-Ray's Slope_Mod): equal nonzero
+ * ends are a zero range, ignored with a warning. */
+static void slope_range(Parse *p, Vec3 *v, double *lo, double *range, const char *what)
+{
+	SrcLoc at = tok_peek(p)->t.loc;
+	*v = expr_vector(p);
+	parse_optional_comma(p);
+	*lo = parse_at_float(p) ? expr_float(p) : 0;
+	parse_optional_comma(p);
+	double hi = parse_at_float(p) ? expr_float(p) : 0;
+	if (hi != 0 && hi == *lo) {
+		diag_warning(at, "zero %s range, ignoring", what);
+		*lo = hi = 0;
+	}
+	*range = hi - *lo;
+}
+
+/* slope_pattern = "slope" ( vector | "{" [ "point_at" ] vector [","] [ float ] [","] [ float ]
+ *                 [ "altitude" vector [","] [ float ] [","] [ float ] ] "}" ) ;
+ * The directions are normalised and weighted by their lengths. */
+static void parse_slope(Parse *p, Pigment *pg, const PTok *k)
+{
+	parse_set_pattern_kind(pg, PAT_SLOPE);
+	SlopeSpec *s = arena_alloc(&p->scene->arena, sizeof *s);
+	*s = (SlopeSpec){0};
+	if (parse_at_punct(p, '{')) {
+		PTok kw = block_kw(p);
+		parse_open_block(p, &kw);
+		s->point_at = parse_take_kw(p, KW_POINT_AT);
+		slope_range(p, &s->dir, &s->lo, &s->range, "slope");
+		if (parse_at_kw(p, KW_ALTITUDE)) {
+			PTok a = tok_next(p);
+			if (s->point_at)
+				diag_error(a.t.loc, "`altitude` cannot be used with `point_at` in a slope pattern");
+			slope_range(p, &s->alt, &s->alt_lo, &s->alt_range, "gradient");
+		}
+		parse_close_block(p, &kw);
+	} else {
+		s->dir = expr_vector(p);
+	}
+	if (s->point_at) {
+		s->dir_len = 1;
+	} else {
+		double dl = v3len(s->dir), al = v3len(s->alt);
+		if (dl + al == 0)
+			diag_error(k->t.loc, "zero length for both slope and gradient");
+		if (dl != 0)
+			s->dir = v3norm(s->dir);
+		if (al != 0)
+			s->alt = v3norm(s->alt);
+		s->dir_len = dl / (dl + al);
+		s->alt_len = 1 - s->dir_len;
+	}
+	pg->slope = s;
+}
+
 /* A pattern keyword: true if k was one (its arguments are read). */
 bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 {
@@ -560,8 +617,9 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 	}
 	/* POV-Ray patterns snell lacks; some of these words are supported
 	 * elsewhere (a `function` is), so the keyword table cannot tell */
-	case KW_PAVEMENT: case KW_TILING:
-	case KW_AOI: case KW_SLOPE: {
+	case KW_SLOPE: parse_slope(p, pg, k); return true;
+	case KW_AOI: parse_set_pattern_kind(pg, PAT_AOI); return true;
+	case KW_PAVEMENT: case KW_TILING: {
 		char what[64];
 		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));
 		parse_unsupported_as(p, &k->t, k->t.code, what);

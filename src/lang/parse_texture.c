@@ -271,7 +271,7 @@ static bool is_pattern(int code)
 	case KW_GRANITE: case KW_HEXAGON: case KW_IMAGE_PATTERN: case KW_JULIA: case KW_LEOPARD:
 	case KW_MAGNET: case KW_MANDEL: case KW_MARBLE: case KW_OBJECT: case KW_ONION:
 	case KW_PAVEMENT: case KW_PIGMENT_PATTERN: case KW_PLANAR: case KW_QUILTED: case KW_RADIAL:
-	case KW_RIPPLES: case KW_SPHERICAL: case KW_SPIRAL1: case KW_SPIRAL2: case KW_SPOTTED:
+	case KW_RIPPLES: case KW_SLOPE: case KW_SPHERICAL: case KW_SPIRAL1: case KW_SPIRAL2: case KW_SPOTTED:
 	case KW_SQUARE: case KW_TILING: case KW_TRIANGULAR: case KW_WAVES: case KW_WOOD:
 	case KW_WRINKLES:
 		return true;

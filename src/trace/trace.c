@@ -764,6 +764,7 @@ static Vec3 layer_normal(const Ctx *c, const Normal *n, Vec3 N, Vec3 tp, const P
 	for (int i = 0; i < nparents; i++)
 		N = normal_warp_into(parents[i], N, false);
 	N = normal_perturb(n, N, tp);
+	pattern_hit_normal(N);          /* slope and aoi read it from here on */
 	for (int i = nparents - 1; i >= 0; i--)
 		N = normal_warp_back(parents[i], N, false);
 	c->st->normal_perturbs++;
@@ -839,7 +840,10 @@ static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorLi
 {
 	const Interior *in = h->info->interior;
 	const TextureStack *ts = hit_stack(h, dir);
-	Vec3 n = in->caustics != 0 ? object_normal(&h->is) : v3(0, 0, 0);
+	Vec3 n = object_normal(&h->is);
+	/* slope and aoi see the normal facing the shadow ray */
+	PatternHit ph = {h->p, v3dot(n, dir) > 0 ? v3neg(n) : n, dir};
+	PatternHit *outer = pattern_hit_enter(&ph);
 	RGB f;
 	if (ts->nlayers && ts->layers[0]->pattern) {
 		const Pigment *parents[MAX_TEX_DEPTH];
@@ -847,6 +851,7 @@ static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorLi
 	} else {
 		f = plain_filter(c, h, ts, h->p, n, dir, NULL, 0);
 	}
+	pattern_hit_leave(outer);
 	if (ins_find(ins, h->info->ikey) >= 0 && in->fade_power > 0 &&
 	    fabs(in->fade_distance) > EPSILON)
 		f = rgb_mul(f, interior_fade(in, h->is.t));
@@ -1987,9 +1992,12 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 	sf.nparents = 0;
 	memset(sf.light_done, 0, sizeof sf.light_done);
 	sf.N = v3dot(sf.ng, sf.D) > 0 ? v3neg(sf.ng) : sf.ng;
-	if (ts->nlayers && ts->layers[0]->pattern)
-		return texture_colour(&sf, ts, h->p);
-	return lighted(&sf, ts, h->p);
+	PatternHit ph = {h->p, sf.N, sf.D};
+	PatternHit *outer = pattern_hit_enter(&ph);
+	Colour r = ts->nlayers && ts->layers[0]->pattern ? texture_colour(&sf, ts, h->p)
+	                                                  : lighted(&sf, ts, h->p);
+	pattern_hit_leave(outer);
+	return r;
 }
 
 /* A blob whose components carry textures, a mesh triangle with a texture per
@@ -2543,6 +2551,8 @@ static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int lev
 	double w[MAX_BLEND];
 	const Object *o = h.is.obj;
 	int n = o->ops && o->ops->hit_weights ? o->ops->hit_weights(o, &h.is, tex, w, MAX_BLEND) : 0;
+	PatternHit pat_hit = {h.p, ph.N, ray.d};
+	PatternHit *outer = pattern_hit_enter(&pat_hit);
 	if (n == 0) {
 		photon_texture(&ph, hit_stack(&h, ray.d), h.p, col);
 	} else {
@@ -2551,6 +2561,7 @@ static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int lev
 				photon_texture(&ph, tex[i] && tex[i]->nlayers ? tex[i] : h.info->tex, h.p,
 				               rgb_scale(col, w[i]));
 	}
+	pattern_hit_leave(outer);
 	pr->pass_this = pr->pass_prev;
 	pr->pass_prev = old;
 }
