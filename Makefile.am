@@ -275,6 +275,10 @@ ERROR_TESTS = \
 	tests/errors/wrong-type-object.err \
 	tests/errors/wrong-type-string.err \
 	tests/errors/zero-scale.err
+# the slope pattern (src/lang/parse_pattern.c)
+ERROR_TESTS += \
+	tests/errors/slope-altitude-point-at.err tests/errors/slope-zero-length.err \
+	tests/errors/slope-zero-range.err
 # radiosity (src/lang/parse_radiosity.c)
 ERROR_TESTS += \
 	tests/errors/rad-count-over-pool.err tests/errors/rad-direction-pool.err \
