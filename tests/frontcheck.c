@@ -129,6 +129,12 @@ static int parse(const char *path)
 		printf("sky_sphere pigments %d emission <%.6g,%.6g,%.6g>%s\n", s->sky_sphere->npigments,
 		       s->sky_sphere->emission.r, s->sky_sphere->emission.g, s->sky_sphere->emission.b,
 		       s->sky_sphere->have_xf ? " transformed" : "");
+	for (int i = 0; i < s->nrainbows; i++) {
+		const Rainbow *r = &s->rainbows[i];
+		printf("rainbow angle %.6g width %.6g distance %.6g direction <%.6g,%.6g,%.6g> arc %.6g falloff %.6g\n",
+		       r->angle, r->width, r->distance, r->antisolar.x, r->antisolar.y, r->antisolar.z,
+		       r->arc_angle, r->falloff_angle);
+	}
 	printf("objects %d\n", s->nobjects);
 	const Settings *g = &s->settings;
 	printf("settings version %.2f%s max_trace_level %d adc_bailout %.6g", g->version,

@@ -146,6 +146,7 @@ Fog *parse_fog(Parse *p, const PTok *kw);
 SkySphere *parse_sky_sphere(Parse *p, const PTok *kw);
 void parse_add_fog(Parse *p, Fog *f);
 void parse_rainbow(Parse *p, const PTok *kw);   /* adds it to the scene */
+Rainbow *parse_rainbow_value(Parse *p, const PTok *kw);   /* for #declare */
 void parse_set_sky_sphere(Parse *p, const SkySphere *s, SrcLoc at);
 /* radiosity (parse_radiosity.c): the global_settings block, the object
  * block, and POV-Ray's end-of-scene checks. */

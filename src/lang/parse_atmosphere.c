@@ -147,14 +147,17 @@ SkySphere *parse_sky_sphere(Parse *p, const PTok *kw)
 	return s;
 }
 
-/* rainbow = "rainbow" "{" { rainbow_item } "}" ;
+/* rainbow = "rainbow" "{" [ IDENT ] { rainbow_item } "}" ;
  * rainbow_item = "angle" float | "width" float | "distance" float | "jitter" float
  *     | "direction" vector | "up" vector | "arc_angle" float | "falloff_angle" float
  *     | colour_map ;
  * What POV-Ray's Parse_Rainbow derives is done here: the angles in radians
  * (arc and falloff halved), the falloff width, unit vectors with up made
- * perpendicular to the direction. */
-void parse_rainbow(Parse *p, const PTok *kw)
+ * perpendicular to the direction. A declared rainbow keeps its angle and
+ * width in degrees, converted where it is used: `rainbow { R }` draws the
+ * bow R declares. (POV-Ray 3.7.0.10 draws no bow from a declared rainbow and
+ * aborts when it frees the scene; the warning says so.) */
+Rainbow *parse_rainbow_value(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
 	Rainbow r;
@@ -162,6 +165,12 @@ void parse_rainbow(Parse *p, const PTok *kw)
 	r.distance = 1e7;
 	r.arc_angle = r.falloff_angle = 180;   /* POV-Ray's defaults, not converted */
 	r.up = v3(0, 1, 0);
+	if (expr_ident_kind(p) == VAL_RAINBOW) {
+		Value *v = parse_leading_ident(p, VAL_RAINBOW, "a rainbow identifier or rainbow item");
+		r = *(const Rainbow *)v->ptr;
+		diag_warning(kw->t.loc, "POV-Ray 3.7.0.10 draws no rainbow made from a declared one "
+		             "(and aborts at its end); snell draws the declared bow");
+	}
 	bool have_arc = false, have_falloff = false;
 	PTok k;
 	while (parse_block_keyword(p, kw, &k)) {
@@ -219,9 +228,16 @@ void parse_rainbow(Parse *p, const PTok *kw)
 	r.right = v3cross(r.up, r.antisolar);
 	r.up = v3norm(v3cross(r.antisolar, r.right));
 	r.right = v3norm(r.right);
+	Rainbow *out = arena_alloc(&p->scene->arena, sizeof *out);
+	*out = r;
+	return out;
+}
+
+void parse_rainbow(Parse *p, const PTok *kw)
+{
+	Rainbow r = *parse_rainbow_value(p, kw);
 	r.angle = (r.angle - 0.5 * r.width) * POV_PI / 180;
 	r.width *= POV_PI / 180;
-
 	Scene *sc = p->scene;
 	Rainbow *nr = arena_alloc(&sc->arena, (size_t)(sc->nrainbows + 1) * sizeof *nr);
 	if (sc->nrainbows)

@@ -760,8 +760,12 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			out->ptr = parse_fog(p, &kw);
 			return;
 		}
-		case KW_RAINBOW:
-			diag_error(t->t.loc, "a declared rainbow is not supported yet");
+		case KW_RAINBOW: {
+			PTok kw = tok_next(p);
+			out->kind = VAL_RAINBOW;
+			out->ptr = parse_rainbow_value(p, &kw);
+			return;
+		}
 		case KW_SKY_SPHERE: {
 			PTok kw = tok_next(p);
 			out->kind = VAL_SKY_SPHERE;

@@ -139,6 +139,7 @@ const char *val_kind_name(ValKind k)
 	case VAL_SPLINE: return "spline";
 	case VAL_FOG: return "fog";
 	case VAL_SKY_SPHERE: return "sky_sphere";
+	case VAL_RAINBOW: return "rainbow";
 	case VAL_MEDIA: return "media";
 	case VAL_FILE: return "file identifier";
 	case VAL_LAZY: return "unsupported declaration";

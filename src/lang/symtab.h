@@ -36,6 +36,7 @@ typedef enum {
 	VAL_SPLINE,       /* ptr: a Spline (geometry/spline.h) */
 	VAL_FOG,
 	VAL_SKY_SPHERE,
+	VAL_RAINBOW,      /* ptr: a Rainbow, as its declaration derived it */
 	VAL_MEDIA,        /* ptr: a Media */
 	VAL_FILE,         /* ptr: an open UserFile (lang/fileio.c) */
 	VAL_LAZY,         /* kept unevaluated: snell cannot build it yet */
