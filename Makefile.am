@@ -418,7 +418,7 @@ FRONT_TESTS = \
 	tests/lexer/strings.tok \
 	tests/lexer/whitespace.tok \
 	tests/parse/array-bounds.diag tests/parse/text-non-ascii.diag \
-	tests/parse/light-type-last-wins.diag tests/parse/rainbow-declared.diag \
+	tests/parse/light-type-last-wins.diag tests/parse/rainbow-declared.diag tests/parse/render-stream.diag \
 	tests/parse/lazy-macro-arg.diag \
 	tests/parse/functions-internal.diag \
 	tests/parse/functions-inc.diag \

@@ -1071,8 +1071,11 @@ static void do_version(Parse *p, const Token *d)
 
 static void do_message(Parse *p, const Token *d)
 {
+	if (d->code == KW_RENDER || d->code == KW_STATISTICS)
+		diag_warning(d->loc, "#render and #statistics streams are no longer available "
+		             "(as in POV-Ray 3.7); the text goes to the #debug stream");
 	char *s = expr_string(p);
-	if (d->code == KW_DEBUG) {
+	if (d->code == KW_DEBUG || d->code == KW_RENDER || d->code == KW_STATISTICS) {
 		fputs(s, stderr);
 	} else if (d->code == KW_WARNING) {
 		diag_warning(d->loc, "%s", s);
@@ -1103,11 +1106,11 @@ void dir_run(Parse *p, const Token *d)
 
 /* directive = declare | "#local" declare_body | "#undef" IDENT | if | ifdef | while |
  *     for | switch | "#break" | macro | include | "#default" default | version |
- *     ("#debug" | "#warning" | "#error") string_expr | fopen | fclose | read |
+ *     ("#debug" | "#warning" | "#error" | "#render" | "#statistics") string_expr | fopen | fclose | read |
  *     write ; */
 static void run_directive(Parse *p, const Token *d)
 {
-	if (d->code != KW_VERSION && d->code != KW_DEBUG)
+	if (d->code != KW_VERSION && d->code != KW_DEBUG && d->code != KW_RENDER && d->code != KW_STATISTICS)
 		p->statement_seen = true;
 	switch (d->code) {
 	case KW_DECLARE: do_declare(p, d, false); return;
@@ -1130,7 +1133,9 @@ static void run_directive(Parse *p, const Token *d)
 	case KW_VERSION: do_version(p, d); return;
 	case KW_DEBUG:
 	case KW_WARNING:
-	case KW_ERROR: do_message(p, d); return;
+	case KW_ERROR:
+	case KW_RENDER:
+	case KW_STATISTICS: do_message(p, d); return;
 	case KW_DEFAULT: parse_default(p); return;
 	case KW_FOPEN: fileio_fopen(p, d); return;
 	case KW_FCLOSE: fileio_fclose(p, d); return;
