@@ -413,12 +413,12 @@ FRONT_TESTS = \
 	tests/lexer/illegal-char.tok \
 	tests/lexer/numbers.tok \
 	tests/lexer/open-comment.tok \
-	tests/lexer/open-string.tok \
+	tests/lexer/open-string.tok tests/lexer/string-backslash-eol.tok \
 	tests/lexer/punct.tok \
 	tests/lexer/strings.tok \
 	tests/lexer/whitespace.tok \
 	tests/parse/array-bounds.diag tests/parse/text-non-ascii.diag \
-	tests/parse/light-type-last-wins.diag tests/parse/rainbow-declared.diag tests/parse/render-stream.diag \
+	tests/parse/light-type-last-wins.diag tests/parse/rainbow-declared.diag tests/parse/render-stream.diag tests/parse/macro-commas-multiline-string.diag \
 	tests/parse/lazy-macro-arg.diag \
 	tests/parse/functions-internal.diag \
 	tests/parse/functions-inc.diag \

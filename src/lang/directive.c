@@ -766,7 +766,7 @@ static void do_break(Parse *p, const Token *d)
 	diag_error(d->loc, "#break outside #switch, #while, #for or a macro");
 }
 
-/* macro = "#macro" IDENT "(" [ IDENT { "," IDENT } ] ")" tokens "#end" ; */
+/* macro = "#macro" IDENT "(" [ IDENT { [","] IDENT } [","] ] ")" tokens "#end" ; */
 static void do_macro(Parse *p, const Token *d)
 {
 	Token name = raw_ident(p, "a macro name");
@@ -790,12 +790,13 @@ static void do_macro(Parse *p, const Token *d)
 				diag_error(t.loc, "a macro takes at most %d parameters", MAX_MACRO_PARAMS);
 			m->params[m->nparams] = arena_alloc(&p->arena, (size_t)t.len + 1);
 			memcpy(m->params[m->nparams++], t.text, (size_t)t.len);
+			/* as POV-Ray, the comma after a parameter may be left out,
+			 * and a last one may stand before the ')' */
 			t = tok_raw_next(p);
+			if (t.kind == TK_PUNCT && t.code == ',')
+				t = tok_raw_next(p);
 			if (t.kind == TK_PUNCT && t.code == ')')
 				break;
-			if (t.kind != TK_PUNCT || t.code != ',')
-				diag_error(t.loc, "expected ',' or ')' in the parameters of macro `%s`", m->name);
-			t = tok_raw_next(p);
 		}
 	}
 	Frame *fr = top(p);

@@ -137,21 +137,25 @@ static void lex_number(Lexer *lx)
 }
 
 /* Only \" matters here: it must not end the string. Other escapes are
- * decoded where the string is used (file names are never decoded). */
+ * decoded where the string is used (file names are never decoded). As in
+ * POV-Ray a string may span lines (the line breaks are part of it), but a
+ * backslash may not end a line inside one. */
 static void lex_string(Lexer *lx)
 {
 	SrcLoc loc = here(lx);
 	advance(lx);
 	const char *s = lx->p;
 	while (lx->p < lx->end && *lx->p != '"') {
-		if (*lx->p == '\n' || *lx->p == '\r')
-			diag_error(loc, "string not closed on its line (strings cannot span lines)");
-		if (*lx->p == '\\' && lx->p + 1 < lx->end && lx->p[1] != '\n' && lx->p[1] != '\r')
+		if (*lx->p == '\\' && lx->p + 1 < lx->end) {
+			if (lx->p[1] == '\n' || lx->p[1] == '\r')
+				diag_error(here(lx), "a backslash ends this line inside a string "
+				           "(the string opened at line %d, column %d)", loc.line, loc.col);
 			advance(lx);
+		}
 		advance(lx);
 	}
 	if (lx->p >= lx->end)
-		diag_error(loc, "string not closed before the end of the file");
+		diag_error(loc, "string not closed before the end of the file (a string may span lines, so it runs on from here)");
 	int len = (int)(lx->p - s);
 	advance(lx);
 	push(lx, TK_STRING, loc, s, len);
