@@ -72,7 +72,13 @@ static void test_strings(void **state)
 	assert_true(lex("\"a\\\"b\" \"\""));
 	expect_tok(0, TK_STRING, "a\\\"b", 1, 1);
 	expect_tok(1, TK_STRING, "", 1, 8);
-	assert_false(lex("\"abc\ndef\""));
+	/* as in POV-Ray a string may span lines (the break is kept), but a
+	 * backslash may not end a line inside one, nor the file end in one */
+	assert_true(lex("\"abc\ndef\" x"));
+	expect_tok(0, TK_STRING, "abc\ndef", 1, 1);
+	expect_tok(1, TK_KEYWORD, "x", 2, 6);
+	assert_false(lex("\"abc\\\ndef\""));
+	assert_false(lex("\"abc\ndef"));
 }
 
 static void test_punct_and_directives(void **state)
