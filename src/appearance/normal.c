@@ -18,6 +18,8 @@
  * without no_bump_scale it is normalised before and after each of these
  * moves, so a scaled pattern keeps the strength of its bumps. The other
  * warps (turbulence, repeat, ...) move the point only, never the normal.
+ * A uv_mapping normal bends the normal with its inner normal at the hit's
+ * <u, v, 0>, taking uv space for world space as POV-Ray does.
  * The arithmetic follows POV-Ray's order; bump_size and accuracy are kept
  * in single precision, as POV-Ray keeps them.
  */
@@ -222,16 +224,16 @@ static Vec3 facets(const Normal *n, Vec3 q, Vec3 N)
 	return add_scaled(N, n->facets_coords, pert);
 }
 
-static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp);
+static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv);
 
 /* average: the weighted mean of the normals its map's normals make */
-static Vec3 average(const Normal *n, Vec3 q, Vec3 N)
+static Vec3 average(const Normal *n, Vec3 q, Vec3 N, const Vec3 *uv)
 {
 	Vec3 sum = {0, 0, 0};
 	float total = 0;
 	for (int i = 0; i < n->nmap; i++) {
 		float w = (float)n->map[i].value;
-		Vec3 v = perturb(n->map[i].normal, N, q);
+		Vec3 v = perturb(n->map[i].normal, N, q, uv);
 		sum = add_scaled(sum, w, v);
 		total += w;
 	}
@@ -250,12 +252,18 @@ static bool own_function(PatternKind k)
 	}
 }
 
-static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp)
+static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
 {
 	if (!n)
 		return N;
 	const Pigment *p = &n->pat;
 	bool keep = n->no_bump_scale;
+	if (p->kind == PAT_UV) {
+		/* the inner normal bends N in uv space as if it were world space
+		 * (POV-Ray has no uv tangents), then the result is made unit */
+		Vec3 q = uv ? *uv : v3(wp.x, wp.y, 0);
+		return v3norm(perturb(n->map[0].normal, N, q, uv));
+	}
 	if (n->map && p->kind != PAT_AVERAGE) {
 		Vec3 tp = pattern_warp(p, wp);
 		double v = pattern_eval(p, tp);
@@ -263,9 +271,9 @@ static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp)
 		search(n->map, n->nmap, v, &prev, &cur);
 		N = normal_warp_into(p, N, keep);
 		Vec3 P1 = N;
-		N = perturb(cur->normal, N, tp);
+		N = perturb(cur->normal, N, tp, uv);
 		if (prev != cur) {
-			P1 = perturb(prev->normal, P1, tp);
+			P1 = perturb(prev->normal, P1, tp, uv);
 			double f = (v - prev->value) / (cur->value - prev->value), g = 1.0 - f;
 			N = v3(g * P1.x + f * N.x, g * P1.y + f * N.y, g * P1.z + f * N.z);
 		}
@@ -288,7 +296,7 @@ static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp)
 		case PAT_WRINKLES: N = wrinkles(n, tp, N); break;
 		case PAT_QUILTED: N = quilted(n, tp, N); break;
 		case PAT_FACETS: N = facets(n, tp, N); break;
-		case PAT_AVERAGE: N = average(n, tp, N); break;
+		case PAT_AVERAGE: N = average(n, tp, N, uv); break;
 		case PAT_BUMP_MAP: N = image_map_bump(p->image, tp, N, n->amount); break;
 		default: break;
 		}
@@ -306,7 +314,12 @@ static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp)
 
 Vec3 normal_perturb(const Normal *n, Vec3 N, Vec3 wp)
 {
-	N = perturb(n, N, wp);
+	return normal_perturb_uv(n, N, wp, NULL);
+}
+
+Vec3 normal_perturb_uv(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
+{
+	N = perturb(n, N, wp, uv);
 	if (n && n->no_bump_scale)
 		N = v3norm(N);
 	return N;

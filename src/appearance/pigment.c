@@ -7,7 +7,9 @@
  * entries in all five channels; a pigment_map (or a list pattern's
  * pigments) evaluates the neighbouring pigments at the pattern-space point,
  * each through its own warps, and blends those. A pattern without a map
- * uses POV-Ray's default map for it.
+ * uses POV-Ray's default map for it. A uv_mapping pigment hands its inner
+ * pigment the hit's <u, v, 0> instead of the point; the uv rides along
+ * through the maps, so a uv_mapping pigment_map entry finds it too.
  */
 #include <math.h>
 #include "appearance/image_map.h"
@@ -66,13 +68,13 @@ static Colour lerp(Colour a, Colour b, double f)
 	return c;
 }
 
-static Colour entry_colour(const MapEntry *e, Vec3 tp)
+static Colour entry_colour(const MapEntry *e, Vec3 tp, const Vec3 *uv)
 {
-	return e->pigment ? pigment_eval(e->pigment, tp) : e->colour;
+	return e->pigment ? pigment_eval_uv(e->pigment, tp, uv) : e->colour;
 }
 
 /* Search_Blend_Map: the first entry at or above v and the one before it */
-static Colour lookup(const MapEntry *m, int n, double v, Vec3 tp)
+static Colour lookup(const MapEntry *m, int n, double v, Vec3 tp, const Vec3 *uv)
 {
 	const MapEntry *prev, *cur;
 	if (v >= m[n - 1].value) {
@@ -84,20 +86,20 @@ static Colour lookup(const MapEntry *m, int n, double v, Vec3 tp)
 	}
 	if (v == cur->value)
 		prev = cur;
-	Colour c = entry_colour(cur, tp);
+	Colour c = entry_colour(cur, tp, uv);
 	if (prev == cur)
 		return c;
-	Colour pc = entry_colour(prev, tp);
+	Colour pc = entry_colour(prev, tp, uv);
 	return lerp(pc, c, (v - prev->value) / (cur->value - prev->value));
 }
 
-static Colour average(const Pigment *p, Vec3 tp)
+static Colour average(const Pigment *p, Vec3 tp, const Vec3 *uv)
 {
 	Colour sum = black;
 	float total = 0;
 	for (int i = 0; i < p->nmap; i++) {
 		float w = (float)p->map[i].value;
-		Colour c = entry_colour(&p->map[i], tp);
+		Colour c = entry_colour(&p->map[i], tp, uv);
 		sum.r += c.r * w; sum.g += c.g * w; sum.b += c.b * w;
 		sum.f += c.f * w; sum.t += c.t * w;
 		total += w;
@@ -108,20 +110,27 @@ static Colour average(const Pigment *p, Vec3 tp)
 
 Colour pigment_eval(const Pigment *p, Vec3 wp)
 {
+	return pigment_eval_uv(p, wp, NULL);
+}
+
+Colour pigment_eval_uv(const Pigment *p, Vec3 wp, const Vec3 *uv)
+{
 	if (!p)
 		return black;
 	if (p->kind == PAT_SOLID)
 		return p->colour;
+	if (p->kind == PAT_UV)
+		return pigment_eval_uv(p->sub, uv ? *uv : v3(wp.x, wp.y, 0), uv);
 	Vec3 tp = pattern_warp(p, wp);
 	if (p->kind == PAT_IMAGE_MAP)
 		return image_map_eval(p->image, tp);
 	if (p->kind == PAT_AVERAGE)
-		return average(p, tp);
+		return average(p, tp, uv);
 	int n = p->nmap;
 	const MapEntry *m = p->map;
 	if (!m || n == 0)
 		m = default_map(p->kind, &n);
-	return lookup(m, n, pattern_eval(p, tp), tp);
+	return lookup(m, n, pattern_eval(p, tp), tp, uv);
 }
 
 static bool colour_transmits(Colour c)
@@ -137,6 +146,8 @@ bool pigment_can_transmit(const Pigment *p)
 		return colour_transmits(p->colour);
 	if (p->kind == PAT_IMAGE_MAP)
 		return image_map_can_transmit(p->image);
+	if (p->kind == PAT_UV)
+		return pigment_can_transmit(p->sub);
 	for (int i = 0; i < p->nmap; i++) {
 		if (p->map[i].pigment ? pigment_can_transmit(p->map[i].pigment)
 		                      : colour_transmits(p->map[i].colour))

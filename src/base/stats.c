@@ -28,7 +28,7 @@ const char *const stats_effect_names[FX_COUNT_BITS] = {
 	"antialiasing", "transmission", "fog", "sky_sphere", "focal_blur",
 	"normals", "radiosity", "media", "motion_blur", "projected_through", "rainbow",
 	"area_illumination", "photons", "crand", "iridescence",
-	"media_photons", "dispersion",
+	"media_photons", "dispersion", "uv_mapping",
 };
 
 void stats_add(Stats *into, const Stats *from)
@@ -52,6 +52,7 @@ void stats_add(Stats *into, const Stats *from)
 	}
 	into->function_evals += from->function_evals;
 	into->normal_perturbs += from->normal_perturbs;
+	into->uv_lookups += from->uv_lookups;
 	into->rad_queries += from->rad_queries;
 	into->rad_gathered += from->rad_gathered;
 	into->rad_stored += from->rad_stored;
@@ -117,6 +118,8 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		fprintf(out, "Function evaluations: %13.0f\n", (double)st->function_evals);
 	if (st->normal_perturbs)
 		fprintf(out, "Normals perturbed:    %13.0f\n", (double)st->normal_perturbs);
+	if (st->uv_lookups)
+		fprintf(out, "UV lookups:           %13.0f\n", (double)st->uv_lookups);
 	if (st->rad_queries) {
 		fprintf(out, "Radiosity Queries:  %15.0f   Reused:          %15.0f\n",
 		        (double)st->rad_queries, (double)st->rad_reused);
@@ -189,6 +192,7 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"transmitted_rays\": %llu,\n", (unsigned long long)st->transmitted_rays);
 	fprintf(f, "  \"function_evals\": %llu,\n", (unsigned long long)st->function_evals);
 	fprintf(f, "  \"normal_perturbs\": %llu,\n", (unsigned long long)st->normal_perturbs);
+	fprintf(f, "  \"uv_lookups\": %llu,\n", (unsigned long long)st->uv_lookups);
 	fprintf(f, "  \"rad_queries\": %llu,\n", (unsigned long long)st->rad_queries);
 	fprintf(f, "  \"rad_gathered\": %llu,\n", (unsigned long long)st->rad_gathered);
 	fprintf(f, "  \"rad_stored\": %llu,\n", (unsigned long long)st->rad_stored);

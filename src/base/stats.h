@@ -32,7 +32,8 @@ enum {
 	FX_MOTION_BLUR = 1 << 14, FX_PROJECTED_THROUGH = 1 << 15, FX_RAINBOW = 1 << 16,
 	FX_AREA_ILLUMINATION = 1 << 17, FX_PHOTONS = 1 << 18, FX_CRAND = 1 << 19, FX_IRID = 1 << 20,
 	FX_MEDIA_PHOTONS = 1 << 21, FX_DISPERSION = 1 << 22,
-	FX_COUNT_BITS = 23
+	FX_UV_MAPPING = 1 << 23,
+	FX_COUNT_BITS = 24
 };
 extern const char *const stats_effect_names[FX_COUNT_BITS];
 
@@ -49,6 +50,7 @@ typedef struct Stats {
 	uint64_t isect_tests[SHAPE_COUNT], isect_hits[SHAPE_COUNT];
 	uint64_t function_evals;       /* user-function runs by shapes' root finders (isosurface) */
 	uint64_t normal_perturbs;      /* layer normals bent by a normal block */
+	uint64_t uv_lookups;           /* hits whose uv was found (uv_mapping) */
 	/* radiosity (trace/radiosity.c): ambient queries, samples gathered
 	 * (and of those kept in the cache: pretrace only), queries answered
 	 * from the cache, sample rays shot */

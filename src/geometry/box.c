@@ -115,12 +115,37 @@ static bool box_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return true;
 }
 
+/* uv_mapping's uv (POV-Ray's Box::UVCoord): the hit point scaled into the
+ * unit box, then each face laid out on a cube's unfolded net, four faces
+ * around the middle band (v from 1/3 to 2/3) and the y faces above and
+ * below it, none of them mirrored seen from outside. */
+static bool box_hit_uv(const Object *o, const Isect *h, double uv[2])
+{
+	const Box *b = o->data;
+	Vec3 d = v3sub(b->hi, b->lo);
+	Vec3 p = v3sub(h->p_local, b->lo);
+	p = v3(p.x / d.x, p.y / d.y, p.z / d.z);
+	double u, v;
+	switch (h->part) {
+	case 0: u = p.z / 4.0; v = 1.0 / 3.0 + p.y / 3.0; break;
+	case 1: u = 3.0 / 4.0 - p.z / 4.0; v = 1.0 / 3.0 + p.y / 3.0; break;
+	case 2: u = 1.0 / 4.0 + p.x / 4.0; v = p.z / 3.0; break;
+	case 3: u = 1.0 / 4.0 + p.x / 4.0; v = 3.0 / 3.0 - p.z / 3.0; break;
+	case 4: u = 1.0 - p.x / 4.0; v = 1.0 / 3.0 + p.y / 3.0; break;
+	default: u = 1.0 / 4.0 + p.x / 4.0; v = 1.0 / 3.0 + p.y / 3.0; break;
+	}
+	uv[0] = u;
+	uv[1] = v;
+	return true;
+}
+
 static const ShapeOps box_ops = {
 	.kind = SHAPE_BOX,
 	.intersect = box_intersect,
 	.normal = box_normal,
 	.inside = box_inside,
 	.bounds = box_bounds,
+	.hit_uv = box_hit_uv,
 };
 
 Object *box_new(Scene *s, Vec3 a, Vec3 b)

@@ -530,7 +530,9 @@ static const TextureStack *mesh_hit_texture(const Object *o, const Isect *h)
 static void mesh_transform(Scene *s, Object *o, const Transform *t)
 {
 	const Mesh *old = o->data;
-	if (old->ntexs == 0) return;
+	/* with uv_mapping the triangles' textures stay in uv space (POV-Ray's
+	 * Mesh::Transform) */
+	if (old->ntexs == 0 || o->uv_mapping) return;
 	Mesh *m = arena_dup(&s->arena, old, sizeof *old);
 	const TextureStack **texs = arena_alloc(&s->arena, sizeof *texs * (size_t)old->ntexs);
 	for (int i = 0; i < old->ntexs; i++) {

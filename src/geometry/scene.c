@@ -347,8 +347,12 @@ static void interior_transform(Scene *s, Object *o, const Transform *t)
 
 void object_transform(Scene *s, Object *o, const Transform *t)
 {
-	stack_transform(s, &o->tex, t);
-	stack_transform(s, &o->int_tex, t);
+	/* uv_mapping: the textures live in uv space, which the object carries
+	 * along (POV-Ray's UV_FLAG test in Transform_Object) */
+	if (!o->uv_mapping) {
+		stack_transform(s, &o->tex, t);
+		stack_transform(s, &o->int_tex, t);
+	}
 	interior_transform(s, o, t);
 	clip_transform(s, o, t);
 	if (o->ops && o->ops->transform)
@@ -511,4 +515,13 @@ Vec3 object_normal(const Isect *h)
 	if (o->xf)
 		n = v3norm(mat_normal(&o->xf->inv, n));
 	return o->inverse ? v3neg(n) : n;
+}
+
+Vec3 object_uv(const Isect *h, Vec3 wp)
+{
+	const Object *o = h->obj;
+	double uv[2];
+	if (o->ops && o->ops->hit_uv && o->ops->hit_uv(o, h, uv))
+		return v3(uv[0], uv[1], 0);
+	return v3(wp.x, wp.y, 0);
 }

@@ -41,6 +41,10 @@ typedef enum {
 	PAT_OBJECT,     /* list pattern: 1 inside the object, 0 outside */
 	PAT_SLOPE,      /* the surface normal's slope (and altitude): slope */
 	PAT_AOI,        /* the angle between the normal and the ray */
+	/* uv_mapping: what follows it (a pigment's sub, a normal's map[0], a
+	 * texture's tmap[0]) is evaluated at the hit's <u, v, 0>, the point
+	 * and the outer pattern's own warps unused (POV-Ray's UV_MAP_PATTERN) */
+	PAT_UV,
 } PatternKind;
 
 /* The slope pattern's parameters (POV-Ray's Vals.Slope): the direction
@@ -130,7 +134,7 @@ typedef struct Pigment {
 	const DensityFile *df3;        /* PAT_DENSITY_FILE ... */
 	int df3_interpolate;           /* ... 0 nearest, 1 trilinear, 2-9 tricubic */
 	const struct FnProg *fn;       /* PAT_FUNCTION */
-	const struct Pigment *sub;     /* PAT_PIGMENT_PATTERN */
+	const struct Pigment *sub;     /* PAT_PIGMENT_PATTERN, PAT_UV */
 	const struct Object *object;   /* PAT_OBJECT (in pattern space) */
 	const SlopeSpec *slope;        /* PAT_SLOPE */
 } Pigment;
@@ -339,6 +343,10 @@ typedef struct Object {
 	Interior *interior;            /* NULL = inherit (then default interior) */
 	bool no_shadow, no_image, no_reflection, inverse, hollow, double_illuminate;
 	bool no_radiosity;             /* invisible to radiosity sample rays */
+	/* `uv_mapping` as an object modifier: every texture of the object sees
+	 * the hit's <u, v, 0> for the point, and the object's transforms no
+	 * longer move its textures (POV-Ray's UV_FLAG) */
+	bool uv_mapping;
 	float rad_importance;          /* radiosity { importance }: 0 = not given */
 	bool no_split;                 /* union: `split_union off` */
 	/* light_group: a union whose `lights` light only what is inside it;
@@ -555,6 +563,7 @@ typedef struct Settings {
 	int noise_generator;           /* default 2 */
 	int number_of_waves;           /* default 10 */
 	RGB irid_wavelength;           /* default <0.70, 0.52, 0.48> */
+	bool uses_uv;                  /* some uv_mapping: hits need their uv */
 	RadiositySettings radiosity;
 	PhotonSettings photons;
 } Settings;
@@ -650,5 +659,9 @@ bool object_inside_inverted(const Object *o, Vec3 p);
  * boxes when that is smaller by volume, as POV-Ray's parser does. */
 void object_limit_box(Object *o);
 Vec3 object_normal(const Isect *h);          /* unit, world, outward (inverse flips) */
+/* The point uv_mapping evaluates patterns at, <u, v, 0>: the hit
+ * primitive's uv (ShapeOps.hit_uv), or, for a shape without uv, the world
+ * hit point wp's x and y (POV-Ray's default UVCoord). */
+Vec3 object_uv(const Isect *h, Vec3 wp);
 
 #endif

@@ -198,6 +198,27 @@ Object *text_new(Scene *s, const char *path, const uint32_t *chars, int nchars,
 
 /* ---- numerics shared by the shape files ------------------------------- */
 
+/* uv_mapping's u around the y axis, as POV-Ray's sphere, lathe and sor
+ * have it: the angle of (x, z) from +x towards +z over 2 pi, in [0, 1);
+ * 0 on the axis itself. */
+static inline double shape_uv_turn(double x, double z)
+{
+	const double pi = 3.14159265358979323846;
+	double len = x * x + z * z;
+	if (!(len > 1e-10))
+		return 0;
+	len = sqrt(len);
+	double a;
+	if (z == 0) {
+		a = x > 0 ? 0 : pi;
+	} else {
+		a = acos(x / len);
+		if (z < 0)
+			a = 2 * pi - a;
+	}
+	return a / (2 * pi);
+}
+
 static inline double shape_maxabs(Vec3 v)
 {
 	double m = fabs(v.x);

@@ -22,10 +22,12 @@
  * a = d.d: the perpendicular part uses b/a, and the roots c/q and q/a.
  */
 #include <math.h>
-#include "geometry/scene.h"
+#include "geometry/shapes.h"
 #include "base/stats.h"
 
-typedef struct { Vec3 c; double r; } Sphere;
+/* ax[j]: where the transforms taken in have turned the sphere's axis j
+ * (unit; uv_mapping measures its angles against the original axes) */
+typedef struct { Vec3 c; double r; Vec3 ax[3]; } Sphere;
 
 static int sphere_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                             Isect *out, int max, struct Stats *st)
@@ -113,7 +115,29 @@ static bool sphere_absorb(Scene *sc, Object *o, const Transform *t)
 	Sphere *s = arena_dup(&sc->arena, o->data, sizeof *s);
 	s->c = mat_point(&t->fwd, s->c);
 	s->r *= k;
+	for (int j = 0; j < 3; j++)
+		s->ax[j] = v3scale(mat_dir(&t->fwd, s->ax[j]), 1 / k);
 	o->data = s;
+	return true;
+}
+
+/* uv_mapping's uv (POV-Ray's Sphere::UVCoord), from the direction of the
+ * hit in the sphere's original frame: u the longitude from +x towards +z,
+ * v the latitude from the south pole (0) to the north (1). */
+static bool sphere_hit_uv(const Object *o, const Isect *h, double uv[2])
+{
+	const Sphere *s = o->data;
+	Vec3 d = v3sub(h->p_local, s->c);
+	double x = v3dot(d, s->ax[0]), y = v3dot(d, s->ax[1]), z = v3dot(d, s->ax[2]);
+	double len = sqrt(x * x + y * y + z * z);
+	uv[0] = uv[1] = 0;
+	if (len == 0)
+		return true;
+	x /= len;
+	y /= len;
+	z /= len;
+	uv[0] = shape_uv_turn(x, z);
+	uv[1] = 0.5 + asin(y) / 3.14159265358979323846;
 	return true;
 }
 
@@ -124,6 +148,7 @@ static const ShapeOps sphere_ops = {
 	.inside = sphere_inside,
 	.bounds = sphere_bounds,
 	.absorb = sphere_absorb,
+	.hit_uv = sphere_hit_uv,
 };
 
 Object *sphere_new(Scene *sc, Vec3 centre, double radius)
@@ -132,6 +157,9 @@ Object *sphere_new(Scene *sc, Vec3 centre, double radius)
 	Sphere *s = arena_alloc(&sc->arena, sizeof *s);
 	s->c = centre;
 	s->r = radius;
+	s->ax[0] = v3(1, 0, 0);
+	s->ax[1] = v3(0, 1, 0);
+	s->ax[2] = v3(0, 0, 1);
 	o->ops = &sphere_ops;
 	o->data = s;
 	return o;

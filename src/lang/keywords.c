@@ -479,7 +479,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"use_index", true},
 	{"utf8", false},
 	{"uv_indices", true},
-	{"uv_mapping", false},
+	{"uv_mapping", true},
 	{"uv_vectors", true},
 	{"v", true},
 	{"v_steps", true},

@@ -782,6 +782,16 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 		PTok k = tok_next(p);
 		if (k.t.kind != TK_KEYWORD)
 			parse_block_error(p, kw, &k);
+		if (k.t.code == KW_UV_MAPPING) {
+			/* the rest of the block is a pigment of its own (from the
+			 * default one), evaluated at the hit's uv; this one's warps
+			 * and what follows apply to it, never to the point */
+			Pigment *uv = OWN();
+			parse_set_pattern_kind(uv, PAT_UV);
+			uv->sub = pigment_items(p, NULL, kw);
+			p->scene->settings.uses_uv = true;
+			continue;
+		}
 		if (parse_pattern_keyword(p, OWN(), &k)) {
 			/* the list patterns and gradient use no noise table */
 			PatternKind nk = pg->kind;
@@ -1051,6 +1061,17 @@ static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw)
 		PTok k = tok_next(p);
 		if (k.t.kind != TK_KEYWORD)
 			parse_block_error(p, kw, &k);
+		if (k.t.code == KW_UV_MAPPING) {
+			/* as in a pigment: the rest is a normal of its own, at the uv */
+			Normal *uv = OWN();
+			parse_set_pattern_kind(&uv->pat, PAT_UV);
+			NormalEntry *e = arena_alloc(&p->scene->arena, sizeof *e);
+			*e = (NormalEntry){0, normal_items(p, p->scene->default_texture->normal, kw), 0, 0};
+			uv->map = e;
+			uv->nmap = 1;
+			p->scene->settings.uses_uv = true;
+			continue;
+		}
 		if (normal_pattern(p, OWN(), &k)) {
 			normal_amount(p, own);
 			continue;

@@ -188,6 +188,16 @@ bool parse_object_modifier(Parse *p, Object *o)
 		tok_next(p);
 		o->interior = parse_interior(p, o->interior);
 		return true;
+	case KW_UV_MAPPING: {
+		/* as POV-Ray: only while the object has no texture of its own, or
+		 * its transforms would already have moved that texture */
+		PTok kw = tok_next(p);
+		if (o->tex.nlayers)
+			diag_error(kw.t.loc, "uv_mapping must be specified before texture");
+		o->uv_mapping = true;
+		p->scene->settings.uses_uv = true;
+		return true;
+	}
 	case KW_MATERIAL: {
 		PTok mk = tok_next(p);
 		Material m = {{0}, o->interior};

@@ -510,6 +510,25 @@ static Texture *parse_tiles(Parse *p, const PTok *k)
 	return tx;
 }
 
+/* uv_texture = "uv_mapping" texture_items ;
+ * The rest of the block is a texture of its own, shaded at the hit's uv
+ * (POV-Ray's UV_MAP_PATTERN texture): a patterned texture whose one entry
+ * it is. */
+static Texture *parse_uv_texture(Parse *p, const PTok *kw)
+{
+	Texture *tx = arena_alloc(&p->scene->arena, sizeof *tx);
+	tx->pattern = scene_new_pigment(p->scene);
+	parse_set_pattern_kind(tx->pattern, PAT_UV);
+	TextureStack *ts = arena_alloc(&p->scene->arena, sizeof *ts);
+	texture_items(p, NULL, ts, kw);
+	TexMapEntry *e = arena_alloc(&p->scene->arena, sizeof *e);
+	*e = (TexMapEntry){0, ts};
+	tx->tmap = e;
+	tx->ntmap = 1;
+	p->scene->settings.uses_uv = true;
+	return tx;
+}
+
 /* texture = "texture" texture_body ;
  * texture_body = "{" texture_items "}" ; */
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
@@ -523,7 +542,7 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 
 /* texture_items = [ IDENT ] { "pigment" pigment_body | "normal" normal_body
  *         | "finish" finish_body | "no_bump_scale" [bool] | transform_item }
- *         | ( patterned_texture | tiles | material_map ) { transform_item } ;
+ *         | ( patterned_texture | tiles | material_map ) { transform_item } | uv_texture ;
  * The parsed layer goes on top of *layered (a layered identifier pushes
  * all of its layers). */
 static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layered, const PTok *kwp)
@@ -593,6 +612,10 @@ static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layer
 			}
 			if (k.t.code == KW_MATERIAL_MAP && !tx && !v) {
 				tx = parse_material_map(p, &k);
+				break;
+			}
+			if (k.t.code == KW_UV_MAPPING && !tx && !v) {
+				tx = parse_uv_texture(p, &kw);
 				break;
 			}
 			if (is_pattern(k.t.code) && !tx && !v) {

@@ -110,6 +110,7 @@ typedef struct ObjInfo {
 	float rad_importance;           /* radiosity { importance }, inherited; 0: the default 1 */
 	int group;                      /* the innermost light_group with lights around it (0: none) */
 	bool no_global;                 /* a light_group without global_lights holds it */
+	bool uv;                        /* uv_mapping on it or inherited: its textures see the uv */
 	unsigned char ph;               /* PH_* as POV-Ray promotes them from CSG parents */
 	float ph_density;               /* a target's spacing multiplier */
 } ObjInfo;
@@ -149,6 +150,7 @@ struct Tracer {
 	PhotonMap *mmap;                /* photons in media (`media` in the block): their map */
 	PhotonSettings ps;
 	bool any_target;
+	bool uses_uv;                   /* some uv_mapping: each hit found gets its uv */
 };
 
 typedef struct Ctx {
@@ -168,7 +170,22 @@ typedef struct Hit {
 	Isect is;
 	Vec3 p;
 	const ObjInfo *info;
+	bool has_uv;                    /* uv found (only in scenes that use uv_mapping) */
+	Vec3 uv;                        /* <u, v, 0> */
 } Hit;
+
+/* What uv_mapping patterns at this hit are evaluated at (NULL: none). */
+static inline const Vec3 *hit_uv(const Hit *h)
+{
+	return h->has_uv ? &h->uv : NULL;
+}
+
+/* The point the hit's textures start from: the hit point, or its uv for
+ * an object with uv_mapping. */
+static inline Vec3 hit_tpoint(const Hit *h)
+{
+	return h->info->uv && h->has_uv ? h->uv : h->p;
+}
 
 /* ---- object information ---------------------------------------------- */
 
@@ -290,7 +307,7 @@ static unsigned char promote_photons(unsigned char own, unsigned char up)
  * that group's no_global, -1 outside every group). */
 static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const TextureStack *itex,
                      const Interior *in, const void *ikey, unsigned flags, int stop, bool hollow,
-                     float importance, int group, int lg, unsigned char ph, float ph_density)
+                     float importance, int group, int lg, unsigned char ph, float ph_density, bool uv)
 {
 	if (!(ph & PH_TARGET))
 		ph_density = o->ph_density;   /* else the parent's replaces it */
@@ -304,6 +321,9 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const 
 	}
 	if (o->rad_importance > 0)
 		importance = o->rad_importance;
+	/* POV-Ray's Post_Process: a child takes its parent's uv_mapping with
+	 * the texture or interior_texture it takes from it */
+	uv = o->uv_mapping || (uv && (!o->tex.nlayers || !o->int_tex.nlayers));
 	if (o->tex.nlayers)
 		tex = &o->tex;
 	if (o->int_tex.nlayers)
@@ -329,6 +349,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const 
 	oi->no_global = lg > 0;
 	oi->ph = ph;
 	oi->ph_density = ph_density;
+	oi->uv = uv;
 	if (ph & PH_TARGET)
 		t->any_target = true;
 	if (o->csg == CSG_NONE)
@@ -351,7 +372,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const 
 	t->hash[i] = t->ninfo++;
 	for (int c = 0; c < o->nchildren; c++)
 		add_info(t, o->children[c], tex, itex, in, ikey, flags, stop, hollow, importance, group, lg, ph,
-		         ph_density);
+		         ph_density, uv);
 }
 
 /* ---- scene analysis ---------------------------------------------------- */
@@ -440,6 +461,10 @@ static void analyse(Tracer *t)
 		fx |= FX_PHOTONS;
 	if (t->mmap && t->any_target && (fx & FX_MEDIA))
 		fx |= FX_MEDIA_PHOTONS;
+	/* uv_mapping somewhere: every hit found looks its uv up */
+	t->uses_uv = s->settings.uses_uv;
+	if (t->uses_uv)
+		fx |= FX_UV_MAPPING;
 	if (!t->q_reflect)
 		fx &= ~(unsigned)(FX_REFLECTION | FX_FRESNEL);
 	if (!t->q_refract)
@@ -503,7 +528,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
 		add_info(t, s->objects[i], &t->default_stack, NULL, def_in, s->objects[i], 0, -1, false, 0, 0, -1,
-		         0, 0);
+		         0, 0, false);
 	/* photons, like radiosity, are POV-Ray's Q_ADVANCED_LIGHT (+Q9); with
 	 * no target there is nothing to shoot at and they cost nothing */
 	if (s->settings.photons.enabled && q >= 9 && t->any_target) {
@@ -616,6 +641,12 @@ static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax
 	if (c.found) {
 		h->p = v3madd(r->o, r->d, h->is.t);
 		h->info = info_of(t, h->is.obj);
+		h->has_uv = t->uses_uv;
+		if (h->has_uv) {
+			h->uv = object_uv(&h->is, h->p);
+			if (st)
+				st->uv_lookups++;
+		}
 	}
 	return c.found;
 }
@@ -758,12 +789,12 @@ static const TextureStack *hit_stack(const Hit *h, Vec3 d)
 /* The layer's own normal: N bent by its normal block (Perturb_Normal),
  * through the patterned textures above it (their transforms move it as
  * they move the point). */
-static Vec3 layer_normal(const Ctx *c, const Normal *n, Vec3 N, Vec3 tp, const Pigment *const *parents,
-                         int nparents)
+static Vec3 layer_normal(const Ctx *c, const Normal *n, Vec3 N, Vec3 tp, const Vec3 *uv,
+                         const Pigment *const *parents, int nparents)
 {
 	for (int i = 0; i < nparents; i++)
 		N = normal_warp_into(parents[i], N, false);
-	N = normal_perturb(n, N, tp);
+	N = normal_perturb_uv(n, N, tp, uv);
 	pattern_hit_normal(N);          /* slope and aoi read it from here on */
 	for (int i = nparents - 1; i >= 0; i--)
 		N = normal_warp_back(parents[i], N, false);
@@ -786,10 +817,13 @@ static RGB texture_filter(const Ctx *c, const Hit *h, const TextureStack *ts, Ve
 	if (ts->nlayers && ts->layers[0]->pattern) {
 		const Texture *tx = ts->layers[0];
 		const Pigment *pat = tx->pattern;
-		Vec3 tq = pattern_warp(pat, tp);
+		Vec3 tq = pat->kind == PAT_UV ? (h->has_uv ? h->uv : v3(h->p.x, h->p.y, 0))
+		                              : pattern_warp(pat, tp);
 		if (np >= MAX_TEX_DEPTH)
 			return texture_filter(c, h, tx->tmap[0].tex, tq, n, dir, parents, np);
 		parents[np] = pat;
+		if (pat->kind == PAT_UV)
+			return texture_filter(c, h, tx->tmap[0].tex, tq, n, dir, parents, np + 1);
 		if (pat->kind == PAT_AVERAGE) {
 			RGB sum = rgb(0, 0, 0);
 			float total = 0;
@@ -822,13 +856,13 @@ static inline RGB plain_filter(const Ctx *c, const Hit *h, const TextureStack *t
 	RGB f = rgb(1, 1, 1);
 	for (int k = 0; k < ts->nlayers; k++) {
 		const Texture *tx = ts->layers[k];
-		Colour pc = pigment_eval(tx->pigment, tp);
+		Colour pc = pigment_eval_uv(tx->pigment, tp, hit_uv(h));
 		f = rgb_mul(f, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
 		if (in->caustics != 0) {
 			Vec3 ln = n;
 			/* bent from the normal facing the shadow ray, as POV-Ray has it */
 			if (tx->normal && c->t->q_normal)
-				ln = layer_normal(c, tx->normal, v3dot(n, dir) > 0 ? v3neg(n) : n, tp, parents, np);
+				ln = layer_normal(c, tx->normal, v3dot(n, dir) > 0 ? v3neg(n) : n, tp, hit_uv(h), parents, np);
 			f = rgb_scale(f, 1 + pow(fabs(v3dot(ln, dir)), in->caustics));
 		}
 	}
@@ -847,9 +881,9 @@ static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorLi
 	RGB f;
 	if (ts->nlayers && ts->layers[0]->pattern) {
 		const Pigment *parents[MAX_TEX_DEPTH];
-		f = texture_filter(c, h, ts, h->p, n, dir, parents, 0);
+		f = texture_filter(c, h, ts, hit_tpoint(h), n, dir, parents, 0);
 	} else {
-		f = plain_filter(c, h, ts, h->p, n, dir, NULL, 0);
+		f = plain_filter(c, h, ts, hit_tpoint(h), n, dir, NULL, 0);
 	}
 	pattern_hit_leave(outer);
 	if (ins_find(ins, h->info->ikey) >= 0 && in->fade_power > 0 &&
@@ -1794,12 +1828,12 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 		/* the layer's own normal: bent by its normal block (Perturb_Normal) */
 		Vec3 LN = N;
 		if (tx->normal && t->q_normal)
-			LN = layer_normal(c, tx->normal, N, tp, sf->parents, sf->nparents);
+			LN = layer_normal(c, tx->normal, N, tp, hit_uv(h), sf->parents, sf->nparents);
 		if (layer == 0) {
 			topN = LN;
 			topf = f;
 		}
-		Colour pc = pigment_eval(tx->pigment, tp);
+		Colour pc = pigment_eval_uv(tx->pigment, tp, hit_uv(h));
 		RGB pig = rgb_of(pc);
 		if (t->q_ambient_only) {
 			res = (Colour){pc.r, pc.g, pc.b, 0, 0};
@@ -1945,12 +1979,16 @@ static Colour texture_colour(Surface *sf, const TextureStack *ts, Vec3 tp)
 		return lighted(sf, ts, tp);
 	const Texture *tx = ts->layers[0];
 	const Pigment *pat = tx->pattern;
-	Vec3 tq = pattern_warp(pat, tp);
+	const Hit *h = sf->h;
+	Vec3 tq = pat->kind == PAT_UV ? (h->has_uv ? h->uv : v3(h->p.x, h->p.y, 0))
+	                              : pattern_warp(pat, tp);
 	if (sf->nparents >= MAX_TEX_DEPTH)
 		return lighted(sf, tx->tmap[0].tex, tq);
 	sf->parents[sf->nparents++] = pat;
 	Colour r;
-	if (pat->kind == PAT_AVERAGE) {
+	if (pat->kind == PAT_UV) {
+		r = texture_colour(sf, tx->tmap[0].tex, tq);
+	} else if (pat->kind == PAT_AVERAGE) {
 		Colour sum = {0, 0, 0, 0, 0};
 		float total = 0;
 		for (int i = 0; i < tx->ntmap; i++) {
@@ -1994,8 +2032,8 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 	sf.N = v3dot(sf.ng, sf.D) > 0 ? v3neg(sf.ng) : sf.ng;
 	PatternHit ph = {h->p, sf.N, sf.D};
 	PatternHit *outer = pattern_hit_enter(&ph);
-	Colour r = ts->nlayers && ts->layers[0]->pattern ? texture_colour(&sf, ts, h->p)
-	                                                  : lighted(&sf, ts, h->p);
+	Colour r = ts->nlayers && ts->layers[0]->pattern ? texture_colour(&sf, ts, hit_tpoint(h))
+	                                                  : lighted(&sf, ts, hit_tpoint(h));
 	pattern_hit_leave(outer);
 	return r;
 }
@@ -2400,10 +2438,10 @@ static void photon_lighted(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB c
 		const Finish *f = tx->finish ? tx->finish : t->scene->default_texture->finish;
 		LN = N;
 		if (tx->normal && t->q_normal)
-			LN = layer_normal(c, tx->normal, N, tp, ph->parents, ph->nparents);
+			LN = layer_normal(c, tx->normal, N, tp, hit_uv(h), ph->parents, ph->nparents);
 		if (layer == 0)
 			topN = LN;
-		Colour pc = pigment_eval(tx->pigment, tp);
+		Colour pc = pigment_eval_uv(tx->pigment, tp, hit_uv(h));
 		RGB pig = rgb_of(pc);
 		double w = ph->weight * trans;
 		double cos_i = -v3dot(ph->ray.d, LN);
@@ -2475,13 +2513,17 @@ static void photon_texture(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB c
 	}
 	const Texture *tx = ts->layers[0];
 	const Pigment *pat = tx->pattern;
-	Vec3 tq = pattern_warp(pat, tp);
+	const Hit *h = ph->h;
+	Vec3 tq = pat->kind == PAT_UV ? (h->has_uv ? h->uv : v3(h->p.x, h->p.y, 0))
+	                              : pattern_warp(pat, tp);
 	if (ph->nparents >= MAX_TEX_DEPTH) {
 		photon_lighted(ph, tx->tmap[0].tex, tq, col);
 		return;
 	}
 	ph->parents[ph->nparents++] = pat;
-	if (pat->kind == PAT_AVERAGE) {
+	if (pat->kind == PAT_UV) {
+		photon_texture(ph, tx->tmap[0].tex, tq, col);
+	} else if (pat->kind == PAT_AVERAGE) {
 		float total = 0;
 		for (int i = 0; i < tx->ntmap; i++)
 			total += (float)tx->tmap[i].value;
@@ -2554,11 +2596,11 @@ static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int lev
 	PatternHit pat_hit = {h.p, ph.N, ray.d};
 	PatternHit *outer = pattern_hit_enter(&pat_hit);
 	if (n == 0) {
-		photon_texture(&ph, hit_stack(&h, ray.d), h.p, col);
+		photon_texture(&ph, hit_stack(&h, ray.d), hit_tpoint(&h), col);
 	} else {
 		for (int i = 0; i < n; i++)
 			if (w[i] >= c->adc)
-				photon_texture(&ph, tex[i] && tex[i]->nlayers ? tex[i] : h.info->tex, h.p,
+				photon_texture(&ph, tex[i] && tex[i]->nlayers ? tex[i] : h.info->tex, hit_tpoint(&h),
 				               rgb_scale(col, w[i]));
 	}
 	pattern_hit_leave(outer);
