@@ -138,7 +138,8 @@ COUNT_TESTS = \
 	tests/counts/rainbow.cnt tests/counts/dead-rainbow.cnt \
 	tests/counts/projected-through.cnt tests/counts/area-illumination.cnt \
 	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-media.cnt tests/counts/photons-media-off.cnt tests/counts/photons-media-none.cnt tests/counts/photons-projected.cnt tests/counts/photons-projected-off.cnt tests/counts/photons-no-target.cnt \
-	tests/counts/lit-b.cnt tests/counts/crand.cnt tests/counts/irid.cnt
+	tests/counts/lit-b.cnt tests/counts/crand.cnt tests/counts/irid.cnt \
+	tests/counts/uv-mapping.cnt
 TESTS += $(COUNT_TESTS)
 
 # The error catalogue (issue 9): each tests/errors/*.err case runs snell on
@@ -163,6 +164,8 @@ ERROR_TESTS = \
 	tests/errors/texture-layer-over-patterned.err tests/errors/texture-patterned-over-layer.err \
 	tests/errors/texture-pattern-no-map.err tests/errors/texture-default-patterned.err \
 	tests/errors/texture-pigment-over-patterned.err \
+	tests/errors/uv-mapping-after-texture.err tests/errors/uv-mapping-not-first.err \
+	tests/errors/uv-mapping-sky-sphere.err tests/errors/uv-mapping-function.err \
 	tests/errors/media-method.err tests/errors/media-eccentricity.err tests/errors/media-samples-order.err \
 	tests/errors/density-file-missing.err \
 	tests/errors/declare-sets-local.err \

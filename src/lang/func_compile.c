@@ -867,6 +867,7 @@ static FnProg *pigment_function(Parse *p, const PTok *kw)
 {
 	Pigment *base = scene_new_pigment(p->scene);
 	const Pigment *pg = parse_pigment(p, base);
+	parse_refuse_uv(pg, NULL, kw->t.loc, "a pigment function");
 	p->uses_noise = true;
 	FnProg *f = arena_alloc(&p->scene->arena, sizeof *f);
 	f->nparams = f->nvars = 3;

@@ -56,6 +56,10 @@ void parse_transform_block(Parse *p, Transform *out);
  * copy-on-write, and nothing that may be shared (a declared value, the
  * default, another object's texture) is ever modified in place. The _copy functions are shallow copies to modify. */
 Pigment *parse_pigment(Parse *p, const Pigment *base);
+/* uv_mapping needs a surface hit: where a pigment (or normal) is evaluated
+ * without one (a pigment function, sky_sphere, a density, the camera's
+ * normal) POV-Ray stops with an error, and so does this, at `at`. */
+void parse_refuse_uv(const Pigment *pg, const Normal *n, SrcLoc at, const char *where);
 Normal *parse_normal(Parse *p, const Normal *base);
 /* After `normal` in a texture or object (kw): tx's normal, modified or new;
  * a normal without a pattern is an error here, where it is used. */

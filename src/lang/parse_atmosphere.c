@@ -126,6 +126,7 @@ SkySphere *parse_sky_sphere(Parse *p, const PTok *kw)
 		switch (k.t.code) {
 		case KW_PIGMENT: {
 			const Pigment *pg = parse_pigment(p, NULL);
+			parse_refuse_uv(pg, NULL, k.t.loc, "a sky_sphere");
 			if (s->npigments == cap) {
 				cap = cap ? 2 * cap : 4;
 				const Pigment **np = arena_alloc(&p->scene->arena, (size_t)cap * sizeof *np);

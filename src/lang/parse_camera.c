@@ -279,6 +279,7 @@ void parse_camera(Parse *p, const PTok *kw)
 			}
 			case KW_NORMAL:
 				cs.cam.normal = parse_normal(p, cs.cam.normal);
+				parse_refuse_uv(NULL, cs.cam.normal, k.t.loc, "the camera's normal");
 				if (cs.cam.normal->pat.kind == PAT_SOLID)
 					diag_error(k.t.loc, "no normal type given (a normal needs a pattern)");
 				cs.normal_at = k.t.loc;

@@ -163,7 +163,9 @@ const Media *parse_media(Parse *p)
 			/* POV-Ray's density starts black, not from #default */
 			Pigment *black = scene_new_pigment(p->scene);
 			black->kind = PAT_SOLID;
-			add_density(p, m, parse_pigment(p, black));
+			const Pigment *d = parse_pigment(p, black);
+			parse_refuse_uv(d, NULL, k.t.loc, "a density");
+			add_density(p, m, d);
 			break;
 		}
 		default:

@@ -393,6 +393,14 @@ static void fractal_defaults(Pigment *pg)
 	pg->fractal_exponent = 2;
 }
 
+/* As POV-Ray's Parse_Pattern, uv_mapping is a pattern: the first item
+ * (after an identifier) or none. */
+static void uv_first(const PTok *k, bool first, const char *what)
+{
+	if (!first)
+		diag_error(k->t.loc, "`uv_mapping` must be the first item of the %s (after an identifier)", what);
+}
+
 static void only_with(const PTok *k, bool ok, const char *what)
 {
 	if (!ok)
@@ -720,8 +728,42 @@ bool parse_pattern_modifier(Parse *p, Pigment *own, const PTok *kp)
 	return true;
 }
 
+static bool pigment_has_uv(const Pigment *pg, int depth);
+
+static bool normal_has_uv(const Normal *n, int depth)
+{
+	if (!n || depth > 64)
+		return false;
+	if (n->pat.kind == PAT_UV || pigment_has_uv(&n->pat, depth + 1))
+		return true;
+	for (int i = 0; i < n->nmap; i++)
+		if (normal_has_uv(n->map[i].normal, depth + 1))
+			return true;
+	return false;
+}
+
+static bool pigment_has_uv(const Pigment *pg, int depth)
+{
+	if (!pg || depth > 64)
+		return false;
+	if (pg->kind == PAT_UV || pigment_has_uv(pg->sub, depth + 1))
+		return true;
+	for (int i = 0; i < pg->nmap; i++)
+		if (pigment_has_uv(pg->map[i].pigment, depth + 1))
+			return true;
+	return false;
+}
+
+void parse_refuse_uv(const Pigment *pg, const Normal *n, SrcLoc at, const char *where)
+{
+	if (pigment_has_uv(pg, 0) || normal_has_uv(n, 0))
+		diag_error(at, "`uv_mapping` cannot be used in %s (there is no surface to take uv from)", where);
+}
+
 /* pigment = "pigment" pigment_body ;
- * pigment_body = "{" [ IDENT | colour ] { pattern | pigment_modifier } "}" ;
+ * pigment_body = "{" pigment_items "}" ;
+ * pigment_items = [ IDENT ] "uv_mapping" pigment_items
+ *         | [ IDENT | colour ] { pattern | pigment_modifier } ;
  * pattern = "checker" list | "hexagon" list | "brick" list | "square" list
  *         | "triangular" list | "cubic" list | "gradient" vector
  *         | "agate" | "bozo" | "spotted" | "bumps" | "dents" | "granite" | "leopard"
@@ -755,6 +797,7 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 #define OWN() (own ? own : (own = parse_pigment_copy(p, pg), pg = own, own))
 	const PTok *t = tok_peek(p);
 	ValKind ik = expr_ident_kind(p);
+	bool first = true;          /* nothing but an identifier read yet */
 	if (ik == VAL_PIGMENT) {
 		PTok id = tok_next(p);
 		pg = parse_ident_value(p, &id, VAL_PIGMENT)->ptr;
@@ -767,11 +810,12 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 	           (t->t.kind == TK_PUNCT && t->t.code == '<') || ik == VAL_VECTOR) {
 		Colour c = expr_colour(p);
 		pg = own = solid(p, c);
+		first = false;
 	} else if (ik == VAL_LAZY) {
 		PTok id = tok_next(p);
 		parse_ident_value(p, &id, VAL_PIGMENT);
 	}
-	for (;;) {
+	for (;; first = false) {
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {
 			pigment_transform(p->scene, OWN(), &xf);
@@ -785,7 +829,8 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 		if (k.t.code == KW_UV_MAPPING) {
 			/* the rest of the block is a pigment of its own (from the
 			 * default one), evaluated at the hit's uv; this one's warps
-			 * and what follows apply to it, never to the point */
+			 * are unused and what follows applies to the inner one */
+			uv_first(&k, first, "pigment");
 			Pigment *uv = OWN();
 			parse_set_pattern_kind(uv, PAT_UV);
 			uv->sub = pigment_items(p, NULL, kw);
@@ -1016,7 +1061,8 @@ static void normal_amount(Parse *p, Normal *n)
 
 /* normal = "normal" normal_body ;
  * normal_body = "{" normal_items "}" ;
- * normal_items = [ IDENT [ [","] float ] ] { normal_pattern [ [","] float ] | normal_modifier } ;
+ * normal_items = [ IDENT [ [","] float ] ]
+ *         ( "uv_mapping" normal_items | { normal_pattern [ [","] float ] | normal_modifier } ) ;
  * normal_pattern = pattern | "facets" | bump_map | "checker" normal_list | "hexagon" normal_list
  *         | "brick" normal_list | "square" normal_list | "triangular" normal_list
  *         | "cubic" normal_list ;
@@ -1050,7 +1096,7 @@ static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw)
 		PTok id = tok_next(p);
 		parse_ident_value(p, &id, VAL_NORMAL);
 	}
-	for (;;) {
+	for (bool first = true;; first = false) {
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {
 			normal_transform(p->scene, OWN(), &xf);
@@ -1063,6 +1109,7 @@ static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw)
 			parse_block_error(p, kw, &k);
 		if (k.t.code == KW_UV_MAPPING) {
 			/* as in a pigment: the rest is a normal of its own, at the uv */
+			uv_first(&k, first, "normal");
 			Normal *uv = OWN();
 			parse_set_pattern_kind(&uv->pat, PAT_UV);
 			NormalEntry *e = arena_alloc(&p->scene->arena, sizeof *e);

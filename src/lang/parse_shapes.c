@@ -138,7 +138,7 @@ static void parse_clipped_by(Parse *p, Object *o, const PTok *kw, bool clip)
  *                 | material | "no_shadow" | "no_image" | "no_reflection"
  *                 | "no_radiosity" [bool] | object_radiosity
  *                 | "double_illuminate" | "hollow" [bool] | "inverse"
- *                 | "split_union" float | clipped_by | bounded_by ; */
+ *                 | "split_union" float | clipped_by | bounded_by | "uv_mapping" ; */
 bool parse_object_modifier(Parse *p, Object *o)
 {
 	Transform t;

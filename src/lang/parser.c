@@ -748,10 +748,11 @@ static void parse_rvalue_now(Parse *p, Value *out)
 			return;
 		case KW_DENSITY: {
 			/* a density is a pigment that starts black */
-			tok_next(p);
+			PTok kw = tok_next(p);
 			Pigment *black = scene_new_pigment(p->scene);
 			out->kind = VAL_PIGMENT;
 			out->ptr = parse_pigment(p, black);
+			parse_refuse_uv(out->ptr, NULL, kw.t.loc, "a density");
 			return;
 		}
 		case KW_FOG: {
