@@ -176,12 +176,24 @@ static bool lathe_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return true;
 }
 
+/* uv_mapping's uv (POV-Ray's Lathe::UVCoord): u the turn around the y
+ * axis from +x towards +z, v how far along the curve, each piece an equal
+ * share (piece i from i/n to (i+1)/n by its parameter), at most 1. */
+static bool lathe_hit_uv(const Object *o, const Isect *h, double uv[2])
+{
+	const Lathe *la = o->data;
+	uv[0] = shape_uv_turn(h->p_local.x, h->p_local.z);
+	uv[1] = fmin(1.0, (h->u + h->part) / la->n);
+	return true;
+}
+
 static const ShapeOps lathe_ops = {
 	.kind = SHAPE_LATHE,
 	.intersect = lathe_intersect,
 	.normal = lathe_normal,
 	.inside = lathe_inside,
 	.bounds = lathe_bounds,
+	.hit_uv = lathe_hit_uv,
 };
 
 Object *lathe_new(Scene *sc, int kind, const double (*pt)[2], int npts)
@@ -406,12 +418,34 @@ static bool sor_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return true;
 }
 
+/* uv_mapping's uv (POV-Ray's Sor::UVCoord): u as a lathe's; v along the
+ * curve by height, each piece an equal share; on the base disc v runs from
+ * -1 at the centre to 0 at the rim, on the cap from 2 down to 1. */
+static bool sor_hit_uv(const Object *o, const Isect *h, double uv[2])
+{
+	const Sor *so = o->data;
+	Vec3 p = h->p_local;
+	uv[0] = shape_uv_turn(p.x, p.z);
+	double r = sqrt(p.x * p.x + p.z * p.z);
+	if (h->part == SOR_BASE) {
+		uv[1] = r / sqrt(so->base_r2) - 1;
+	} else if (h->part == SOR_CAP) {
+		uv[1] = 2 - r / sqrt(so->cap_r2);
+	} else {
+		int i = (int)h->u;
+		double per = 1.0 / so->n;
+		uv[1] = (p.y - so->ph1[i]) / (so->ph2[i] - so->ph1[i]) * per + i * per;
+	}
+	return true;
+}
+
 static const ShapeOps sor_ops = {
 	.kind = SHAPE_SOR,
 	.intersect = sor_intersect,
 	.normal = sor_normal,
 	.inside = sor_inside,
 	.bounds = sor_bounds,
+	.hit_uv = sor_hit_uv,
 };
 
 /* Solve the 4x4 system m x = b by elimination with partial pivoting. */

@@ -177,12 +177,30 @@ static bool ovus_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return true;
 }
 
+/* uv_mapping's uv (POV-Ray's Ovus::CalcUV): as a sphere's, about the
+ * point half the top radius above the origin (POV-Ray's choice, whatever
+ * the radii). */
+static bool ovus_hit_uv(const Object *o, const Isect *h, double uv[2])
+{
+	const Ovus *ov = o->data;
+	Vec3 d = v3sub(h->p_local, v3(0, ov->rt / 2, 0));
+	double len = v3len(d);
+	uv[0] = uv[1] = 0;
+	if (len == 0)
+		return true;
+	d = v3scale(d, 1 / len);
+	uv[0] = shape_uv_turn(d.x, d.z);
+	uv[1] = 0.5 + asin(d.y) / 3.14159265358979323846;
+	return true;
+}
+
 static const ShapeOps ovus_ops = {
 	.kind = SHAPE_OVUS,
 	.intersect = ovus_intersect,
 	.normal = ovus_normal,
 	.inside = ovus_inside,
 	.bounds = ovus_bounds,
+	.hit_uv = ovus_hit_uv,
 };
 
 Object *ovus_new(Scene *sc, double rb, double rt)

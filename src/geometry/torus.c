@@ -180,12 +180,27 @@ static bool torus_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return true;
 }
 
+/* uv_mapping's uv (POV-Ray's Torus::CalcUV): u the angle around the y
+ * axis, running from 1 at -x the other way round from +z, v the angle
+ * around the tube from its inner side, both over a full turn. */
+static bool torus_hit_uv(const Object *o, const Isect *h, double uv[2])
+{
+	const double pi = 3.14159265358979323846;
+	const Torus *tr = o->data;
+	Vec3 p = h->p_local;
+	uv[0] = 1.0 - (atan2(p.z, p.x) + pi) / (2 * pi);
+	double rho = sqrt(p.x * p.x + p.z * p.z) - tr->R;
+	uv[1] = (atan2(p.y, rho) + pi) / (2 * pi);
+	return true;
+}
+
 static const ShapeOps torus_ops = {
 	.kind = SHAPE_TORUS,
 	.intersect = torus_intersect,
 	.normal = torus_normal,
 	.inside = torus_inside,
 	.bounds = torus_bounds,
+	.hit_uv = torus_hit_uv,
 };
 
 Object *torus_new(Scene *s, double major, double minor)
