@@ -28,7 +28,7 @@ GEOMETRY_SRC = \
 	src/geometry/isosurface.c src/geometry/text.c src/geometry/hfield.c \
 	src/geometry/spline.c src/geometry/spline.h \
 	src/geometry/bicubic.c src/geometry/julia.c \
-	src/geometry/sweep.c
+	src/geometry/sweep.c src/geometry/parametric.c
 
 # appearance: pigments, normals, patterns and warps, POV-Ray's noise.
 APPEARANCE_SRC = \
@@ -266,7 +266,7 @@ ERROR_TESTS = \
 	tests/errors/undeclared-in-if.err \
 	tests/errors/unknown-directive.err \
 	tests/errors/unknown-option.err \
-	tests/errors/unsupported-parametric.err \
+	tests/errors/parametric-precompute-depth.err \
 	tests/errors/utf16.err \
 	tests/errors/utf8-before-error.err \
 	tests/errors/vector-empty-component.err \
@@ -487,7 +487,7 @@ FRONT_TESTS = \
 	tests/parse/undeclared.diag \
 	tests/parse/undef-element.diag \
 	tests/parse/unknown-in-block.diag \
-	tests/parse/unsupported-shape.diag \
+	tests/parse/parametric-bare.diag \
 	tests/parse/vector-commas.diag \
 	tests/parse/version-from-include.diag \
 	tests/parse/version-late.diag \

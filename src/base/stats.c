@@ -21,6 +21,7 @@ const char *const stats_shape_names[SHAPE_COUNT] = {
 	[SHAPE_BLOB] = "Blob", [SHAPE_TEXT] = "True Type Font",
 	[SHAPE_HFIELD] = "Height Field",
 	[SHAPE_BICUBIC] = "Bicubic Patch", [SHAPE_JULIA] = "Julia Fractal", [SHAPE_SPHERE_SWEEP] = "Sphere Sweep",
+	[SHAPE_PARAMETRIC] = "Parametric",
 };
 
 const char *const stats_effect_names[FX_COUNT_BITS] = {

@@ -318,6 +318,22 @@ typedef struct {
 	SrcLoc loc;                    /* where the max_gradient report points */
 } IsoParams;
 Object *isosurface_new(Scene *s, const struct FnProg *fn, const IsoParams *prm);
+/* parametric { function { X } function { Y } function { Z } <u1,v1>, <u2,v2> ... }:
+ * the surface (X, Y, Z)(u, v) over the rectangle (either corner order), found
+ * inside the container (default box <-1,-1,-1>, <1,1,1>); accuracy 0.001 and
+ * max_gradient 1 by default; precompute_flags bits 1, 2, 4 for x, y, z
+ * (parametric.c). Each fn takes u, v as x, y. */
+typedef struct {
+	const struct FnProg *fn[3];
+	double u1, v1, u2, v2;
+	bool sphere;
+	Vec3 lo, hi, centre;
+	double radius;
+	double accuracy, max_gradient;
+	int precompute_depth, precompute_flags;
+} ParametricSpec;
+Object *parametric_new(Scene *s, const ParametricSpec *spec);
+
 /* After the render: POV-Ray's "max_gradient too low / too high" report for
  * each isosurface of the scene whose gradient was misjudged. */
 void isosurface_report(const Scene *s, void (*warn)(SrcLoc at, const char *msg));

@@ -121,6 +121,7 @@ typedef struct {
 const ShapeParser *parse_find_shape(int kw);
 /* isosurface (parse_iso.c), after `isosurface {`. */
 Object *parse_isosurface(Parse *p, const PTok *kw);
+Object *parse_parametric(Parse *p, const PTok *kw);
 /* height_field (parse_image.c), after `height_field {`. */
 Object *parse_height_field(Parse *p, const PTok *kw);
 /* text (parse_text.c), after `text {`. */

@@ -102,3 +102,68 @@ Object *parse_isosurface(Parse *p, const PTok *kw)
 	}
 	return isosurface_new(p->scene, fn, &q);
 }
+
+/* par_function = "function" "{" fn_or "}" ; (POV-Ray tries a bare
+ * expression here, and fails on every one tried: `u, v, 0` gives
+ * "Expected 'operand'") */
+static const FnProg *par_function(Parse *p)
+{
+	PTok fk = tok_next(p);
+	if (fk.t.kind != TK_KEYWORD || fk.t.code != KW_FUNCTION)
+		parse_expected(p, &fk, "`function` (a parametric surface's x, y and z are three "
+		               "function { } blocks)");
+	return fnc_parse_xyz(p, &fk);
+}
+
+/* parametric = "parametric" "{" par_function [","] par_function [","] par_function
+ *     vector [","] vector { par_item } object_modifiers "}" ;
+ * par_item = iso_container | "accuracy" float | "max_gradient" float
+ *     | "precompute" float [","] [ "x" ] [","] [ "y" ] [","] [ "z" ] ; */
+Object *parse_parametric(Parse *p, const PTok *kw)
+{
+	ParametricSpec s = {.lo = {-1, -1, -1}, .hi = {1, 1, 1}, .accuracy = 0.001, .max_gradient = 1};
+	for (int k = 0; k < 3; k++) {
+		if (k)
+			parse_optional_comma(p);
+		s.fn[k] = par_function(p);
+	}
+	double a[2], b[2];
+	expr_vector_n(p, a, 2);
+	parse_optional_comma(p);
+	expr_vector_n(p, b, 2);
+	s.u1 = a[0], s.v1 = a[1], s.u2 = b[0], s.v2 = b[1];
+	SrcLoc pre_at = kw->t.loc;
+	for (;;) {
+		const PTok *t = tok_peek(p);
+		if (t->t.kind != TK_KEYWORD)
+			break;
+		int code = t->t.code;
+		if (code == KW_CONTAINED_BY) {
+			PTok ck = tok_next(p);
+			IsoParams q = {0};
+			iso_container(p, &ck, &q);
+			s.sphere = q.sphere;
+			s.lo = q.lo, s.hi = q.hi, s.centre = q.centre, s.radius = q.radius;
+		} else if (code == KW_ACCURACY) {
+			tok_next(p);
+			s.accuracy = expr_float(p);
+		} else if (code == KW_MAX_GRADIENT) {
+			tok_next(p);
+			s.max_gradient = expr_float(p);
+		} else if (code == KW_PRECOMPUTE) {
+			pre_at = tok_next(p).t.loc;
+			s.precompute_depth = expr_to_int(expr_float(p));
+			static const int axis[3] = {KW_X, KW_Y, KW_Z};
+			for (int k = 0; k < 3; k++) {
+				parse_optional_comma(p);
+				if (parse_take_kw(p, axis[k]))
+					s.precompute_flags |= 1 << k;
+			}
+		} else {
+			break;
+		}
+	}
+	if (s.precompute_flags && (s.precompute_depth < 1 || s.precompute_depth > 20))
+		diag_error(pre_at, "precompute: the depth must be 1 to 20 (%d)", s.precompute_depth);
+	return parametric_new(p->scene, &s);
+}

@@ -1239,6 +1239,7 @@ static const ShapeParser shapes[] = {
 	{KW_BICUBIC_PATCH, parse_bicubic_patch, NULL},
 	{KW_JULIA_FRACTAL, parse_julia_fractal, NULL},
 	{KW_ISOSURFACE, parse_isosurface, NULL},
+	{KW_PARAMETRIC, parse_parametric, NULL},
 	{KW_PRISM, parse_prism, sturm_modifier},
 	{KW_LATHE, parse_lathe, sturm_modifier},
 	{KW_SOR, parse_sor, sturm_modifier},
@@ -1257,7 +1258,7 @@ static const ShapeParser shapes[] = {
 /* shape = sphere | plane | box | cylinder | cone | torus | disc | triangle |
  *     smooth_triangle | polygon | quadric | mesh | mesh2 | bicubic_patch | julia_fractal | isosurface |
  *     prism | lathe | sor | superellipsoid | ovus | poly | cubic | quartic | polynomial | blob | text |
- *     height_field | sphere_sweep ; */
+ *     height_field | sphere_sweep | parametric ; */
 const ShapeParser *parse_find_shape(int kw)
 {
 	for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++)
