@@ -22,11 +22,12 @@
  * the split for the named coordinates; they equal what the search would
  * compute, so they change only the time.
  *
- * Where POV-Ray mixes units (the ray's stretch in world distance against
- * the patch size and `accuracy`, the near cut of 4 * accuracy), snell
- * measures along the ray in the object's own space, which is the same
- * for a ray of unit length in the world, and keeps the picture when the
- * object is scaled.
+ * POV-Ray mixes units: the ray's stretch through a patch's bounds (a
+ * distance along the ray, unit length in the world) and the patch's (u, v)
+ * size are compared with one accuracy, and hits nearer than 4 * accuracy
+ * are dropped. snell keeps that, since measuring along the ray in the
+ * object's own space changed the pictures of scaled surfaces (see
+ * docs/stability.md); only the flatness tests on the ray are relative.
  */
 #include "geometry/shapes.h"
 #include "geometry/function.h"
