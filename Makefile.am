@@ -281,7 +281,8 @@ ERROR_TESTS = \
 # the slope pattern (src/lang/parse_pattern.c)
 ERROR_TESTS += \
 	tests/errors/slope-altitude-point-at.err tests/errors/slope-zero-length.err \
-	tests/errors/slope-zero-range.err
+	tests/errors/slope-zero-range.err tests/errors/tiling-range.err \
+	tests/errors/unsupported-tiling-type.err
 # radiosity (src/lang/parse_radiosity.c)
 ERROR_TESTS += \
 	tests/errors/rad-count-over-pool.err tests/errors/rad-direction-pool.err \
@@ -450,6 +451,7 @@ FRONT_TESTS = \
 	tests/parse/error-directive.diag \
 	tests/parse/expr-colours.diag \
 	tests/parse/expr-functions.diag \
+	tests/parse/expr-vturbulence.diag \
 	tests/parse/expr-operators.diag \
 	tests/parse/expr-strings.diag \
 	tests/parse/extra-brace.diag \

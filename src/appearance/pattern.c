@@ -919,6 +919,183 @@ static double aoi(void)
 	return acos(c) / PI;
 }
 
+/* ---- tiling: POV-Ray 3.7's tilings of the x-z plane ----
+ *
+ * Each tiling folds the point by the tiling's symmetries (translations,
+ * mirrors) into one fundamental piece, where the value is the distance to
+ * the tile's edge scaled to 0 at the edge and 1 at the centre (1 - that,
+ * as POV-Ray has it: 0 at the centre), each kind of tile in its own band
+ * of the value. */
+
+#define SQRT3 1.7320508075688772935
+#define SQRT3_2 0.86602540378443864676
+#define SQRT2 1.4142135623730950488
+#define SQRT2_2 0.70710678118654752440
+
+static double tiling_square(Vec3 q)
+{
+	double x = fabs(q.x), z = fabs(q.z);
+	x = 2 * fabs(x - floor(x) - 0.5);
+	z = 2 * fabs(z - floor(z) - 0.5);
+	return fmax(x, z);
+}
+
+static double tiling_hexagon(Vec3 q)
+{
+	double x = q.x + 0.5, z = q.z;
+	x -= 3.0 * floor(x / 3.0);
+	z -= SQRT3 * floor(z / SQRT3);
+	/* the cell [0,3) x [0,sqrt3): fold it onto [0,1.5] x [0,sqrt3/2] */
+	if (z > SQRT3_2)
+		z = SQRT3 - z;
+	if (x > 1.5) {
+		x -= 1.5;
+		z = SQRT3_2 - z;
+	}
+	/* the lower left corner belongs to the neighbouring hexagon */
+	if (SQRT3 * x + z < SQRT3_2) {
+		x = 0.5 - x;
+		z = SQRT3_2 - z;
+	}
+	if (x > 1.0)
+		x = 2.0 - x;
+	double a = fmax(1.0 - z / SQRT3_2, 1.0 - (SQRT3 * x + z - SQRT3_2) / SQRT3);
+	return fmax(0.0, fmin(1.0, a));
+}
+
+static double tiling_triangle(Vec3 q)
+{
+	double x = q.x - floor(q.x), z = q.z - SQRT3 * floor(q.z / SQRT3);
+	int up = 0;         /* 1 for the triangles pointing the other way */
+	if (z > SQRT3_2) {
+		z = SQRT3 - z;
+		up = 1 - up;
+	}
+	if (x > 0.5)
+		x = 1.0 - x;
+	if (x == 0.0) {
+		z = SQRT3_2 - z;
+		x = 0.5;
+	} else if (z / x > SQRT3) {
+		z = SQRT3_2 - z;
+		x = 0.5 - x;
+		up = 1 - up;
+	}
+	double d1 = 1.0 - z * 2 * SQRT3, d2 = 1.0 - (SQRT3 * x - z) * SQRT3;
+	return up / 2.0 + 0.5 * fmax(d1, d2);
+}
+
+/* The lozenge's fundamental piece, shared with the rhombus tiling. */
+static double lozenge_piece(double x, double z)
+{
+	if (2.0 * z > SQRT3_2) {
+		z = SQRT3_2 - z;
+		x = 1.5 - x;
+	}
+	if (x > 0.75)
+		x -= 1.0;
+	if (x != 0.0 && z / x > SQRT3) {
+		z = SQRT3_2 - z;
+		x = 0.5 - x;
+	}
+	double d1 = 1.0 - z * 4.0 * SQRT3 / 3.0, d2 = 1.0 - fabs(SQRT3 * x - z) * SQRT3 * 2.0 / 3.0;
+	return fmax(d1, d2);
+}
+
+static double tiling_lozenge(Vec3 q)
+{
+	double x = q.x - floor(q.x), z = q.z - SQRT3 * floor(q.z / SQRT3);
+	if (z > SQRT3_2) {
+		z -= SQRT3_2;
+		x += 0.5;
+	}
+	return lozenge_piece(x, z);
+}
+
+static double tiling_rhombus(Vec3 q)
+{
+	double x = q.x + 0.5, z = q.z;
+	int band = 0;       /* which of the three rhombus orientations */
+	x -= 3.0 * floor(x / 3.0);
+	z -= SQRT3 * floor(z / SQRT3);
+	if (z > SQRT3_2) {
+		z = SQRT3 - z;
+		band = 2 - band;
+	}
+	if (x > 1.5) {
+		x -= 1.5;
+		z = SQRT3_2 - z;
+		band = 2 - band;
+	}
+	if (x < 0.5) {
+		x = 1.0 - x;
+		band = 2 - band;
+	}
+	x -= 0.5;
+	if (x == 0.0 || z / x > SQRT3) {
+		/* the steep rhombus, turned by 60 degrees onto the flat one */
+		double rx = x / 2.0 + z * SQRT3_2, rz = z / 2.0 - x * SQRT3_2;
+		x = rx;
+		z = rz;
+		band = 1;
+	}
+	double a = lozenge_piece(x, z) / 3.0 + band / 3.0;
+	return fmax(0.0, fmin(1.0, a));
+}
+
+/* Rectangles of 2x1 in a 4x4 cell: each of its 16 unit squares names the
+ * rectangle it belongs to (the offset to that rectangle's corner) and
+ * whether it lies along x (1) or z (0). */
+static double tiling_rectangle(Vec3 q)
+{
+	static const signed char dx[16] = {0, -2, -2, -3, 0, -1, -3, -3, 0, -1, -2, -4, -1, -1, -2, -3};
+	static const signed char dz[16] = {-1, 0, 0, 0, -1, -2, -1, -1, -2, -2, -3, -2, -3, -3, -3, -4};
+	static const unsigned char along_z[16] = {1, 0, 0, 1, 1, 1, 0, 0, 0, 1, 1, 0, 0, 0, 1, 1};
+	double x = q.x - 4.0 * floor(q.x / 4.0), z = q.z - 4.0 * floor(q.z / 4.0);
+	int k = (int)x + (int)z * 4;
+	x += dx[k];
+	z += dz[k];
+	double delta = along_z[k];
+	if (delta == 1.0) {
+		x = 2 * fabs(x - 0.5);
+		z = 2 * (fmax(fabs(z), 0.5) - 0.5);
+	} else {
+		x = 2 * (fmax(fabs(x), 0.5) - 0.5);
+		z = 2 * fabs(z - 0.5);
+	}
+	return fabs(fmax(x, z) / 2.0 + delta / 2);
+}
+
+static double tiling_octa_square(Vec3 q)
+{
+	const double cell = SQRT2 + 1.0;
+	double z = fabs(q.z - cell * floor(q.z / cell) - (SQRT2_2 + 0.5));
+	double x = fabs(q.x - cell * floor(q.x / cell) - (SQRT2_2 + 0.5));
+	if (z > x) {
+		double t = x;
+		x = z;
+		z = t;
+	}
+	if (x + z < SQRT2_2)
+		return (x + z) / SQRT2;        /* the small square */
+	double d1 = 1.0 - z, d2 = (SQRT2 + SQRT2_2 - (x + z)) / SQRT2;
+	/* the octagons keep just above 0.5, clear of the squares' band */
+	return fmax(0.500000000001, fmax(d1, d2));
+}
+
+static double tiling(const Pigment *p, Vec3 q)
+{
+	switch (p->tiling_type) {
+	case 2: return tiling_hexagon(q);
+	case 3: return tiling_triangle(q);
+	case 4: return tiling_lozenge(q);
+	case 5: return tiling_rhombus(q);
+	case 6: return tiling_rectangle(q);
+	case 7: return tiling_octa_square(q);
+	default: return tiling_square(q);
+	}
+}
+
 static double raw(const Pigment *p, Vec3 q)
 {
 	switch (p->kind) {
@@ -974,6 +1151,7 @@ static double raw(const Pigment *p, Vec3 q)
 	case PAT_OBJECT: return p->object && object_inside(p->object, q) ? 1.0 : 0.0;
 	case PAT_SLOPE: return slope(p, q);
 	case PAT_AOI: return aoi();
+	case PAT_TILING: return tiling(p, q);
 	case PAT_PIGMENT_PATTERN: {
 		Colour c = pigment_eval(p->sub, q);
 		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;

@@ -45,6 +45,7 @@ typedef enum {
 	 * texture's tmap[0]) is evaluated at the hit's <u, v, 0>, the point
 	 * and the outer pattern's own warps unused (POV-Ray's UV_MAP_PATTERN) */
 	PAT_UV,
+	PAT_TILING,     /* one of POV-Ray's tilings (tiling_type), in the x-z plane */
 } PatternKind;
 
 /* The slope pattern's parameters (POV-Ray's Vals.Slope): the direction
@@ -126,6 +127,7 @@ typedef struct Pigment {
 	bool crackle_solid;
 	double control0, control1;     /* quilted, 1 and 1 */
 	int arms;                      /* spiral1/2 */
+	int tiling_type;               /* tiling: 1 to 27 */
 	int iterations, fractal_exponent;
 	int interior_type, exterior_type;
 	double ifactor, efactor;

@@ -16,6 +16,7 @@
 #include "lang/parse_api.h"
 #include "geometry/bvh.h"
 #include "appearance/pattern.h"
+#include "appearance/noise.h"
 
 #include <ctype.h>
 #include <float.h>
@@ -478,7 +479,8 @@ static Array *array_of(Parse *p, const PTok *t)
  *     ")" | "defined" "(" IDENT ")" | "dimensions" "(" IDENT ")" | "dimension_size" "("
  *     IDENT "," full ")" | ( "min_extent" | "max_extent" ) "(" OBJECT_IDENT ")"
  *     | "trace" "(" OBJECT_IDENT [","] full [","] full [ [","] IDENT ] ")"
- *     | "inside" "(" OBJECT_IDENT [","] full ")" ; */
+ *     | "inside" "(" OBJECT_IDENT [","] full ")"
+ *     | "vturbulence" "(" full [","] full [","] full [","] full [","] ")" ; */
 /* The function keywords builtin() knows (each needs its '('). */
 static bool is_function(int code)
 {
@@ -492,7 +494,7 @@ static bool is_function(int code)
 	case KW_SQRT: case KW_STR: case KW_STRCMP: case KW_STRLEN: case KW_STRLWR: case KW_STRUPR:
 	case KW_SUBSTR: case KW_TAN: case KW_TANH: case KW_VAL: case KW_VAXIS_ROTATE: case KW_VCROSS:
 	case KW_VDOT: case KW_VLENGTH: case KW_VNORMALIZE: case KW_VROTATE: case KW_VSTR:
-	case KW_MIN_EXTENT: case KW_MAX_EXTENT: case KW_TRACE: case KW_INSIDE:
+	case KW_MIN_EXTENT: case KW_MAX_EXTENT: case KW_TRACE: case KW_INSIDE: case KW_VTURBULENCE:
 		return true;
 	}
 	return false;
@@ -782,6 +784,22 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		parse_optional_comma(p);
 		Vec3 q = vec_arg(p);
 		set_float(out, object_inside(o, q));
+		break;
+	}
+	case KW_VTURBULENCE: {
+		/* POV-Ray's DTurbulence, the displacement warp turbulence adds; its
+		 * lambda and omega are single precision, its octaves 1 to 10 */
+		float lambda = (float)float_arg(p);
+		take_comma(p);
+		float omega = (float)float_arg(p);
+		take_comma(p);
+		a = float_arg(p);
+		int oct = a < 1 ? 1 : a > 10 ? 10 : (int)a;
+		take_comma(p);
+		va = vec_arg(p);
+		take_comma(p);
+		noise_init();
+		set_vec(out, noise_turb_vec(va, oct, omega, lambda));
 		break;
 	}
 	case KW_STRCMP: {

@@ -627,7 +627,19 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 	 * elsewhere (a `function` is), so the keyword table cannot tell */
 	case KW_SLOPE: parse_slope(p, pg, k); return true;
 	case KW_AOI: parse_set_pattern_kind(pg, PAT_AOI); return true;
-	case KW_PAVEMENT: case KW_TILING: {
+	case KW_TILING: {
+		parse_set_pattern_kind(pg, PAT_TILING);
+		SrcLoc at = tok_peek(p)->t.loc;
+		/* as POV-Ray: the number kept in a byte (257 is 1) */
+		int t = (unsigned char)expr_to_int(expr_float(p));
+		if (t < 1 || t > 27)
+			diag_error(at, "tiling number must be between 1 and 27");
+		if (t > 7)
+			diag_error(at, "`tiling %d` is not supported yet (only tiling types 1 to 7 are)", t);
+		pg->tiling_type = t;
+		return true;
+	}
+	case KW_PAVEMENT: {
 		char what[64];
 		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));
 		parse_unsupported_as(p, &k->t, k->t.code, what);
