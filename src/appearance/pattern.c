@@ -1083,6 +1083,208 @@ static double tiling_octa_square(Vec3 q)
 	return fmax(0.500000000001, fmax(d1, d2));
 }
 
+static double tiling_square_triangle(Vec3 q)
+{
+	double x = q.x - floor(q.x), z = q.z - (2.0 + SQRT3) * floor(q.z / (SQRT3 + 2.0));
+	/* a row of squares, then a row of triangles, the next pair shifted by 1/2 */
+	if (z > SQRT3_2 + 1.0) {
+		z -= SQRT3_2 + 1.0;
+		x += x > 0.5 ? -0.5 : 0.5;
+	}
+	if (x > 0.5)
+		x = 1.0 - x;
+	z -= 1.0;
+	if (z > 0.0) {
+		int flip = 0;
+		if (x == 0.0) {
+			z = SQRT3_2 - z;
+			x = 0.5;
+			flip = 1;
+		} else if (z / x > SQRT3) {
+			z = SQRT3_2 - z;
+			x = 0.5 - x;
+			flip = 1;
+		}
+		double d1 = 1.0 - 2 * z * SQRT3, d2 = 1.0 - (SQRT3 * x - z) * SQRT3;
+		return (flip + fmax(d1, d2)) / 3.0;
+	}
+	if (z < -0.5)
+		z = -1.0 - z;
+	if (x > 0.5)
+		x = 1.0 - x;
+	double d1 = fmin(2 + 2 * SQRT3 * fabs(x), 3.0), d2 = fmin(2 + 2 * SQRT3 * fabs(z), 3.0);
+	/* the squares' band, [2/3, 1), kept just below 1 at their edges */
+	return (5.0000001 - fmin(d1, d2)) / 3.0;
+}
+
+static double tiling_hexa_triangle(Vec3 q)
+{
+	double x = q.x + 0.5, z = q.z;
+	int flip = 0;
+	x -= 2.0 * floor(x / 2.0);
+	z -= 2.0 * SQRT3 * floor(z / (SQRT3 * 2.0));
+	if (z > SQRT3) {
+		z -= SQRT3;
+		x += x < 1.0 ? 1.0 : -1.0;
+	}
+	if (z > SQRT3_2) {
+		z = SQRT3 - z;
+		flip = 1;
+	}
+	if (x > 1.0)
+		x = 2.0 - x;
+	/* [0,1] x [0,sqrt3/2]: a triangle in the lower left, a hexagon's
+	 * centre in the upper right */
+	if (SQRT3 * x + z < SQRT3_2) {
+		double d1 = 1.0 - z * 2 * SQRT3, d2 = 1.0 + ((SQRT3 * x + z) - SQRT3_2) * SQRT3;
+		return (flip + fmax(d1, d2)) / 3.0;
+	}
+	double d1 = 2 + 2 * (z * SQRT3), d2 = 2 + 2 * (SQRT3 * x + z - SQRT3_2) * SQRT3_2;
+	return fmax(5.0 - fmin(d1, d2), 2.0000001) / 3.0;
+}
+
+static double tiling_square_offset(Vec3 q)
+{
+	double z = q.z - 2.0 * floor(q.z / 2.0), x = q.x;
+	if (z > 1.0) {
+		x += 0.5;
+		z -= 1.0;
+	}
+	x -= floor(x);
+	return fmax(2 * fabs(x - 0.5), 2 * fabs(z - 0.5));
+}
+
+/* A unit square and the four 2x1 rectangles around it, in a 3x3 cell:
+ * the rectangle along x (band 2), along z (band 1) or the square (0). */
+static double square_rectangle_cell(double x, double z)
+{
+	double band = 2.0;
+	switch ((int)x + (int)z * 3) {
+	case 0: case 3: z -= 1.0; break;
+	case 1: case 2: x -= 2.0; band = 1.0; break;
+	case 4: x -= 1.0; z -= 1.0; band = 0.0; break;
+	case 5: case 8: x -= 2.0; z -= 2.0; break;
+	case 6: case 7: x -= 1.0; z -= 2.0; band = 1.0; break;
+	}
+	if (band == 1.0) {
+		x = 2.0 * (fmax(fabs(x), 0.5) - 0.5);
+		z = 2.0 * fabs(z - 0.5);
+	} else if (band == 2.0) {
+		x = 2.0 * fabs(x - 0.5);
+		z = 2.0 * (fmax(fabs(z), 0.5) - 0.5);
+	} else {
+		x = 2.0 * fabs(x - 0.5);
+		z = 2.0 * fabs(z - 0.5);
+	}
+	return (fmax(x, z) + band) / 3.0;
+}
+
+static double tiling_square_rectangle(Vec3 q)
+{
+	return square_rectangle_cell(q.x - 3.0 * floor(q.x / 3.0), q.z - 3.0 * floor(q.z / 3.0));
+}
+
+/* The same cell mirrored about the middle of a 6x6 one: the rectangles
+ * turn around the squares both ways. */
+static double tiling_rectangle_square(Vec3 q)
+{
+	double x = fabs(q.x - 6.0 * floor(q.x / 6.0) - 3.0), z = fabs(q.z - 6.0 * floor(q.z / 6.0) - 3.0);
+	return square_rectangle_cell(x, z);
+}
+
+/* Squares of two sizes turned by 45 degrees inside a 4x4 cell (in units of
+ * 1/sqrt2), the cell folded to its quarter [0,2]^2: which of the four unit
+ * squares of the quarter the point is in, and the value of the tiles there
+ * without their band (the caller's). Types 13 and 14 differ in the bands. */
+static int square_internal_piece(double x, double z, double *v, bool *along_x)
+{
+	int k = (int)x + (int)z * 2;
+	*along_x = false;
+	switch (k) {
+	case 0:
+		*v = fmax(2.0 * fmax(x - 0.5, 0.0), 2.0 * fmax(z - 0.5, 0.0));
+		break;
+	case 1:
+		*along_x = true;
+		*v = fabs(1.5 - x) * 2.0;
+		if (z > 0.5)
+			*v = fmax(*v, 1.0 - SQRT2 * fabs(x - z));
+		break;
+	case 2:
+		*v = fabs(1.5 - z) * 2.0;
+		if (x > 0.5)
+			*v = fmax(*v, 1.0 - SQRT2 * fabs(x - z));
+		break;
+	case 3:
+		*along_x = x > z;
+		*v = fmax(*along_x ? fabs(1.5 - x) * 2.0 : fabs(1.5 - z) * 2.0, 1.0 - SQRT2 * fabs(x - z));
+		break;
+	default:
+		return -1;      /* a fold's edge exactly on the cell's border */
+	}
+	return k;
+}
+
+static double tiling_square_internal(Vec3 q)
+{
+	double x = q.x * SQRT2, z = q.z * SQRT2, v;
+	bool along_x;
+	x = fabs(x - 4.0 * floor(x / 4.0) - 2.0);
+	z = fabs(z - 4.0 * floor(z / 4.0) - 2.0);
+	int k = square_internal_piece(x, z, &v, &along_x);
+	if (k < 0)
+		return 0.0;
+	if (k == 0)
+		return v / 3.0;
+	return ((along_x ? 2.0 : 1.0) + v) / 3.0;
+}
+
+/* The same squares, the four rectangles around each in bands of their own
+ * by the quarter they lie in. */
+static double tiling_square_internal_5(Vec3 q)
+{
+	double x = q.x * SQRT2, z = q.z * SQRT2, v;
+	bool along_x;
+	x = x - 4.0 * floor(x / 4.0) - 2.0;
+	z = z - 4.0 * floor(z / 4.0) - 2.0;
+	int mx = x < 0 ? 1 : 0, mz = z < 0 ? 2 : 3;
+	int k = square_internal_piece(fabs(x), fabs(z), &v, &along_x);
+	if (k < 0)
+		return 0.0;
+	if (k == 0)
+		return (4.000001 + v) / 5.0;
+	return (v + (along_x ? mx : mz)) / 5.0;
+}
+
+/* Unit squares and 2x2 squares in a 5x5 cell: each unit square of the cell
+ * names the offset to its tile's corner, and whether the tile is small. */
+static double tiling_square_double(Vec3 q)
+{
+	static const signed char dx[25] = {0, -2, -2, -4, -4, -1, -1, -2, -4, -4, -1, -1, -3,
+	                                   -3, -4, 0, -1, -3, -3, -5, 0, -2, -2, -3, -5};
+	static const signed char dz[25] = {0, 0, 0, -1, -1, -2, -2, -1, -1, -1, -2, -2, -3,
+	                                   -3, -2, -4, -3, -3, -3, -4, -4, -5, -5, -4, -4};
+	static const unsigned char small[25] = {1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0,
+	                                        0, 1, 0, 1, 0, 0, 0, 0, 0, 0, 1, 0};
+	double x = q.x - 5.0 * floor(q.x / 5.0), z = q.z - 5.0 * floor(q.z / 5.0);
+	int k = (int)x + (int)z * 5;
+	double band = 0.50000001;
+	if (k >= 0 && k < 25) {
+		x += dx[k];
+		z += dz[k];
+		if (small[k])
+			band = 0.0;
+	}
+	if (band != 0.0) {
+		x = 2 * (fmax(fabs(x), 0.5) - 0.5);
+		z = 2 * (fmax(fabs(z), 0.5) - 0.5);
+	} else {
+		x = 2 * fabs(x - 0.5);
+		z = 2 * fabs(z - 0.5);
+	}
+	return fabs(fmax(x, z) / 2.0 + band);
+}
+
 static double tiling(const Pigment *p, Vec3 q)
 {
 	switch (p->tiling_type) {
@@ -1092,6 +1294,14 @@ static double tiling(const Pigment *p, Vec3 q)
 	case 5: return tiling_rhombus(q);
 	case 6: return tiling_rectangle(q);
 	case 7: return tiling_octa_square(q);
+	case 8: return tiling_square_triangle(q);
+	case 9: return tiling_hexa_triangle(q);
+	case 10: return tiling_square_offset(q);
+	case 11: return tiling_square_rectangle(q);
+	case 12: return tiling_rectangle_square(q);
+	case 13: return tiling_square_internal(q);
+	case 14: return tiling_square_internal_5(q);
+	case 15: return tiling_square_double(q);
 	default: return tiling_square(q);
 	}
 }
