@@ -1285,6 +1285,66 @@ static double tiling_square_double(Vec3 q)
 	return fabs(fmax(x, z) / 2.0 + band);
 }
 
+/* Hexagons, squares and triangles (types 16 and 17): the cell folded onto
+ * [0, 1+sqrt3/2]^2, with a hexagon's centre in the top right and a square
+ * and a triangle below, the lower left turned by 60 degrees onto them.
+ * Type 17 (six) gives each orientation of each tile its own band, from
+ * the mirrors and the turn the fold made. */
+static double tiling_hexa_square_triangle(Vec3 q, bool six)
+{
+	const double w = 3.0 + SQRT3, h = 2.0 * (1.0 + SQRT3);
+	double x = q.x + 0.5, z = q.z;
+	int mx = 0, mz = 0, turned = 0;
+	x -= w * floor(x / w);
+	z -= h * floor(z / ((SQRT3 + 1.0) * 2.0));
+	if (x > SQRT3_2 + 1.5) {
+		x -= SQRT3_2 + 1.5;
+		z += z < SQRT3 + 1.0 ? SQRT3_2 + 0.5 : -1 * (SQRT3_2 + 0.5);
+	}
+	if (z > SQRT3 + 1.0)
+		z -= SQRT3 + 1.0;
+	if (z > 0.5 + SQRT3_2) {
+		z = SQRT3 + 1.0 - z;
+		mz = 1 - mz;
+	}
+	if (x > 1.0 + SQRT3_2) {
+		x = SQRT3 + 2.0 - x;
+		mx = 1 - mx;
+	}
+	if (SQRT3 * x + z < SQRT3_2 + 2.0 && x < 0.5 + SQRT3_2) {
+		z -= 0.5 + SQRT3_2;
+		x -= 1.0 + SQRT3_2;
+		double rx = x / 2.0 - z * SQRT3_2, rz = z / 2.0 + x * SQRT3_2;
+		z = rz + (0.5 + SQRT3_2);
+		x = rx + (1.0 + SQRT3_2);
+		turned = 1 - turned;
+		if (z < 0)
+			z *= -1;
+		if (x > 1.0 + SQRT3_2) {
+			x = SQRT3 + 2.0 - x;
+			mx = 1 - mx;
+			mz = 1 - mz;
+		}
+	}
+	if (!(SQRT3 * x + z < SQRT3_2 + 2.0) && !(z < 0.5)) {
+		z = fabs(z - 0.5);
+		x = fabs(x - SQRT3_2);
+		double d = fmin(2 * z * SQRT3, (SQRT3 * x + z) * SQRT3 - 1.5);
+		return six ? fmax(6.0 - d, 5.000001) / 6.0 : fmax(3.0 - d, 2.0000001) / 3.0;
+	}
+	if (!(z < 0.5))
+		return 0.0;
+	if (x > SQRT3_2 + 0.5) {
+		x -= SQRT3_2 + 0.5;
+		z -= 0.5;
+		double m = fmax(fmax(1.0 + z * 2 * SQRT3, 0.0), fmax(1.0 - x * 2 * SQRT3, 0.0));
+		return six ? (m + turned * (1.000001 + ((mx + mz) % 2))) / 6.0 : m / 3.0;
+	}
+	x = fabs(x - (SQRT3_2 + 0.5));
+	double m = fmax(2.0 - x * 2.0 * SQRT3, (SQRT3 * z + x) * SQRT3 + 0.5);
+	return six ? (((turned + mx) % 2 ? 2.0 : 3.0) + m) / 6.0 : m / 3.0;
+}
+
 static double tiling(const Pigment *p, Vec3 q)
 {
 	switch (p->tiling_type) {
@@ -1302,6 +1362,8 @@ static double tiling(const Pigment *p, Vec3 q)
 	case 13: return tiling_square_internal(q);
 	case 14: return tiling_square_internal_5(q);
 	case 15: return tiling_square_double(q);
+	case 16: return tiling_hexa_square_triangle(q, false);
+	case 17: return tiling_hexa_square_triangle(q, true);
 	default: return tiling_square(q);
 	}
 }
