@@ -1345,6 +1345,108 @@ static double tiling_hexa_square_triangle(Vec3 q, bool six)
 	return six ? (((turned + mx) % 2 ? 2.0 : 3.0) + m) / 6.0 : m / 3.0;
 }
 
+/* Pairs of 2x1 rectangles side by side, the pairs turned in turn, in a
+ * 4x4 cell (as tiling_rectangle). */
+static double tiling_rectangle_pair(Vec3 q)
+{
+	static const signed char dx[16] = {0, -1, -3, -3, 0, -1, -3, -3, -1, -1, -2, -3, -1, -1, -2, -3};
+	static const signed char dz[16] = {-1, -1, 0, 0, -1, -1, -1, -1, -2, -2, -3, -3, -3, -3, -3, -3};
+	static const unsigned char along_z[16] = {1, 1, 0, 0, 1, 1, 0, 0, 0, 0, 1, 1, 0, 0, 1, 1};
+	double x = q.x - 4.0 * floor(q.x / 4.0), z = q.z - 4.0 * floor(q.z / 4.0);
+	int k = (int)x + (int)z * 4;
+	double delta = 1.0;
+	if (k >= 0 && k < 16) {
+		x += dx[k];
+		z += dz[k];
+		delta = along_z[k];
+	}
+	if (delta == 1.0) {
+		x = 2 * fabs(x - 0.5);
+		z = 2 * (fmax(fabs(z), 0.5) - 0.5);
+	} else {
+		x = 2 * (fmax(fabs(x), 0.5) - 0.5);
+		z = 2 * fabs(z - 0.5);
+	}
+	return fabs((fmax(x, z) + delta) / 2.0);
+}
+
+/* Hexagons ringed by triangles, the rows sheared by half a unit every three
+ * rows of triangles, to the right (types 19) or to the left (20); the cell
+ * is 7 wide, and three moves bring every point into its first part. */
+static double tiling_hexa_tri(Vec3 q, bool left)
+{
+	double x = q.x, z = q.z;
+	int rows = (int)(z / SQRT3_2);
+	rows /= 3;
+	if (z < 0)
+		rows -= 1;
+	x += (left ? -rows : rows) / 2.0;
+	z -= 3 * SQRT3_2 * floor(z / (3 * SQRT3_2));
+	x += 7.0;
+	x -= 7.0 * floor(x / 7.0);
+	if (!left) {
+		if (x > 4.5 && z > SQRT3) {
+			x -= 4.5;
+			z -= SQRT3_2;
+		}
+		if (x > 5.0 && z < SQRT3_2) {
+			x -= 5;
+			z += SQRT3;
+		}
+		if (x > 2.5 && z < SQRT3) {
+			x -= 2.5;
+			z += SQRT3_2;
+		}
+	} else {
+		if (x > 2.0 && z < SQRT3_2) {
+			x -= 2.0;
+			z += SQRT3;
+		}
+		if (x > 4.5 && z < SQRT3) {
+			x -= 4.5;
+			z += SQRT3_2;
+		}
+		if (x > 2.5 && z > SQRT3) {
+			x -= 2.5;
+			z -= SQRT3_2;
+		}
+	}
+	int flip = 0;
+	int row = (int)(z / SQRT3_2);
+	if (row == 2) {
+		row = 1;
+		z = 2 * SQRT3 - z;
+		flip = 1 - flip;
+	}
+	if (!row || x > 2.0 || z + SQRT3 * x < SQRT3 || SQRT3 * x - z > SQRT3) {
+		/* a triangle */
+		x -= 1.0 * floor(x / 1.0);
+		z -= SQRT3 * floor(z / SQRT3);
+		if (z > SQRT3_2) {
+			z = SQRT3 - z;
+			flip = 1 - flip;
+		}
+		if (x > 0.5)
+			x = 1.0 - x;
+		if (x == 0.0) {
+			z = SQRT3_2 - z;
+			x = 0.5;
+			flip = 1 - flip;
+		} else if (z / x > SQRT3) {
+			z = SQRT3_2 - z;
+			x = 0.5 - x;
+			flip = 1 - flip;
+		}
+		double d1 = 1.0 - z * 2 * SQRT3, d2 = 1.0 - (SQRT3 * x - z) * SQRT3;
+		return (flip + fmax(d1, d2)) / 3.0;
+	}
+	z -= SQRT3_2;
+	if (x > 1.0)
+		x = 2.0 - x;
+	double d1 = 2 + 2 * (z * SQRT3), d2 = 2 + 2 * (SQRT3 * x + z - SQRT3_2) * SQRT3_2;
+	return fmax(5.0 - fmin(d1, d2), 2.000001) / 3.0;
+}
+
 static double tiling(const Pigment *p, Vec3 q)
 {
 	switch (p->tiling_type) {
@@ -1364,6 +1466,9 @@ static double tiling(const Pigment *p, Vec3 q)
 	case 15: return tiling_square_double(q);
 	case 16: return tiling_hexa_square_triangle(q, false);
 	case 17: return tiling_hexa_square_triangle(q, true);
+	case 18: return tiling_rectangle_pair(q);
+	case 19: return tiling_hexa_tri(q, false);
+	case 20: return tiling_hexa_tri(q, true);
 	default: return tiling_square(q);
 	}
 }
