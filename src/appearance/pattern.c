@@ -1447,6 +1447,148 @@ static double tiling_hexa_tri(Vec3 q, bool left)
 	return fmax(5.0 - fmin(d1, d2), 2.000001) / 3.0;
 }
 
+/* Squares and triangles meeting five at a corner (snub square), six bands:
+ * four for the triangles by orientation, two for the squares. The cell is
+ * folded onto its quarter, then turned onto one eighth. */
+static double tiling_square_tri(Vec3 q)
+{
+	const double cell = 1.0 + SQRT3, half = 0.5 + SQRT3_2;
+	double x = q.x - cell * floor(q.x / cell), z = q.z - cell * floor(q.z / cell);
+	int delta = 0, gamma = 0, beta = 0;
+	if (z > half) {
+		z = 1.0 + SQRT3 - z;
+		delta = 1 - delta;
+	}
+	if (x > half) {
+		x = 1.0 + SQRT3 - x;
+		delta = 1 - delta;
+		beta = 1;
+	}
+	int xflop = 2.0 * x + (SQRT3 - 1.0) * 2.0 * z / (SQRT3 + 1.0) > SQRT3 ? 1 : 0;
+	int zflop = 2.0 * z * SQRT3 + (SQRT3 - 3.0) * 2.0 * x / (SQRT3 + 1.0) > SQRT3 ? 1 : 0;
+	double t;
+	switch (xflop + 2 * zflop) {
+	case 0:
+		gamma = 2 * beta;
+		break;
+	case 1:         /* a quarter turn clockwise */
+		gamma = beta ? 1 + 2 * delta : 3 - 2 * delta;
+		t = x;
+		x = z;
+		z = SQRT3_2 + 0.5 - t;
+		break;
+	case 2:         /* and the other way */
+		gamma = beta ? 3 - 2 * delta : 1 + 2 * delta;
+		t = z;
+		z = x;
+		x = SQRT3_2 + 0.5 - t;
+		break;
+	case 3:         /* a half turn */
+		gamma = beta ? 0 : 2;
+		x = SQRT3_2 + 0.5 - x;
+		z = SQRT3_2 + 0.5 - z;
+		break;
+	}
+	if (x == 0.0)
+		z = 0.0;
+	double e = z * 2 * SQRT3 - SQRT3 + x * 2;
+	if (e < 0) {
+		double d = fmin(-1.5 / SQRT3 * e, 2.0 * x * SQRT3);
+		return (gamma + 1.0 - d) / 6.0;
+	}
+	e = fmin(e * (1.5 / SQRT3), 1.0);
+	if (delta)
+		return fmin(fmax((-e + 6.0) / 6.0, 5.000001 / 6.0), 1.0);
+	return fmax(fmin((-e + 5.0) / 6.0, 5.0 / 6.0), 4.000001 / 6.0);
+}
+
+/* Dodecagons and triangles: the cell folded onto a piece bounded by a
+ * mirror line, the part beyond it turned back by 120 degrees. */
+static double tiling_dodeca_tri(Vec3 q)
+{
+	const double w = 2.0 + SQRT3, h = 3.0 + 2.0 * SQRT3;
+	double x = q.x - w * floor(q.x / w), z = q.z - h * floor(q.z / h);
+	int toggle = 0;
+	if (z > SQRT3 + 1.5) {
+		z -= SQRT3 + 1.5;
+		x += (x < 1.0 + SQRT3_2 ? 1.0 : -1.0) * (1.0 + SQRT3_2);
+	}
+	if (x > 1.0 + SQRT3_2)
+		x = 2.0 + SQRT3 - x;
+	if (z > 1.0 + SQRT3_2) {
+		z = 2.0 + SQRT3 - z;
+		toggle = 1 - toggle;
+	}
+	double d2 = x - SQRT3_2 - 0.5 + z * SQRT3;
+	if (d2 < 0.0) {
+		double tx = x, tz = z;
+		x = (1.0 + SQRT3) / 4.0 + 0.5 * tx - SQRT3_2 * tz;
+		z = (3.0 + SQRT3) / 4.0 - SQRT3_2 * tx - 0.5 * tz;
+		d2 *= -1.0;
+	}
+	double d1 = z * 3.0, d3 = (z - SQRT3_2 - 0.5 + x * SQRT3) * SQRT3, d4 = x * 3.0;
+	d2 *= SQRT3;
+	if (d3 < 0.0)
+		return (fmax(d3, -1.0) + 1 + toggle) / 3.0;      /* a triangle */
+	double d = fmin(fmin(fmin(fmin(d1, d2), d3), d4), 1.0);
+	return (3.0000001 - d) / 3.0;
+}
+
+/* Dodecagons, hexagons and squares (types 23, 3 bands, and 24, 5 bands:
+ * the squares by their two orientations). */
+static double tiling_dodeca_hex(Vec3 q, bool five)
+{
+	const double w = 3.0 + SQRT3, h = 3.0 + 3.0 * SQRT3;
+	double x = q.x - w * floor(q.x / w), z = q.z - h * floor(q.z / h);
+	int mx = 0, mz = 0;
+	if (z > 1.5 * SQRT3 + 1.5) {
+		z -= 1.5 * SQRT3 + 1.5;
+		x += (x < 1.5 + SQRT3_2 ? 1.0 : -1.0) * (1.5 + SQRT3_2);
+	}
+	if (x > 1.5 + SQRT3_2) {
+		x = 3.0 + SQRT3 - x;
+		mx = 1 - mx;
+	}
+	if (z > 1.0 + SQRT3) {
+		z = 2.0 + 2.0 * SQRT3 - z;
+		mz = 1 - mz;
+	}
+	if (x - SQRT3_2 - 1.5 + z * SQRT3 < 0.0) {
+		double tx = x, tz = z;
+		x = (3.0 + SQRT3) / 4.0 + 0.5 * tx - SQRT3_2 * tz;
+		z = (3.0 + 3.0 * SQRT3) / 4.0 - SQRT3_2 * tx - 0.5 * tz;
+	}
+	double d2 = x - SQRT3_2 - 2.5 + z * SQRT3;
+	double d1 = z * 2.0 - SQRT3;
+	double d3 = z - 1.5 * SQRT3 - 0.5 + x * SQRT3;
+	double d4 = (x - 0.5) * 2.0;
+	double v;
+	if (d2 >= 0.0 && d1 >= 0.0 && d3 >= 0.0 && d4 >= 0.0) {
+		v = fmin(fmin(fmin(fmin(d1, d2), d3), d4), 1.0);
+		v = (five ? 5.000001 : 3.000001) - v;
+	} else {
+		double d5 = 2 * z - 2 * SQRT3 - 1.0;
+		if (d5 >= 0) {
+			v = 2.0 - fmin(d5, -d4);
+		} else {
+			double d6 = SQRT3 * x - z - SQRT3_2 + 0.5, d7 = d6 - 2.0;
+			switch ((d6 >= 0 ? 0 : 1) + (d7 >= 0.0 ? 2 : 0)) {
+			case 1:         /* the hexagon on the left */
+				v = 1.0 - fmin(fmin(fmin(-d6, -d3), -d5), 1.0);
+				break;
+			case 2:         /* the hexagon below */
+				v = 1.0 - fmin(fmin(d7, -d1), 1.0);
+				break;
+			default:        /* a slanted square */
+				v = fmin(fmin(d6, -d2), -d7);
+				v = five ? (mz + mx) % 2 + 3.0 - v : 2.0 - v;
+				break;
+			}
+		}
+	}
+	return v / (five ? 5.0 : 3.0);
+}
+
 static double tiling(const Pigment *p, Vec3 q)
 {
 	switch (p->tiling_type) {
@@ -1469,6 +1611,10 @@ static double tiling(const Pigment *p, Vec3 q)
 	case 18: return tiling_rectangle_pair(q);
 	case 19: return tiling_hexa_tri(q, false);
 	case 20: return tiling_hexa_tri(q, true);
+	case 21: return tiling_square_tri(q);
+	case 22: return tiling_dodeca_tri(q);
+	case 23: return tiling_dodeca_hex(q, false);
+	case 24: return tiling_dodeca_hex(q, true);
 	default: return tiling_square(q);
 	}
 }
