@@ -1589,6 +1589,116 @@ static double tiling_dodeca_hex(Vec3 q, bool five)
 	return v / (five ? 5.0 : 3.0);
 }
 
+/* ---- Penrose tilings (types 26 and 27) ----
+ * The plane is folded by the tiling's five-fold symmetry onto one half
+ * kite, scaled down by the golden ratio squared as often as it takes to
+ * reach the centre's level, and then the half kites and half darts are
+ * subdivided as many times again (Robinson's triangles), each level one
+ * subdivision; at the bottom the distance to the edges gives the value:
+ * kites (or wide rhombs) above 0.5, darts (or narrow rhombs) below. */
+
+#define SIN18 0.30901699437494742410
+#define SIN36 0.58778525229247312917
+#define SIN54 0.80901699437494742410
+#define SIN72 0.95105651629515357212
+#define SIN108 SIN72
+#define SIN144 SIN36
+#define COS18 SIN72
+#define COS36 SIN54
+#define COS72 SIN18
+#define COS108 (-COS72)
+#define COS144 (-COS36)
+#define TAN72 3.0776835371752534026
+#define TAN108 (-TAN72)
+#define TAN144 (-0.72654252800536088590)
+#define PHI 1.6180339887498948482
+#define INVPHI 0.61803398874989484820
+#define SQRPHI 2.6180339887498948482
+#define INVSQRPHI 0.38196601125010515180
+#define TILING_EPS 1e-6
+
+static double max3(double a, double b, double c)
+{
+	return fmax(fmax(a, b), c);
+}
+
+static double penrose_half_dart(double x, double z, int depth, bool rhombs);
+
+static double penrose_half_kite(double x, double z, int depth, bool rhombs)
+{
+	z = fabs(z);
+	if (depth > 0) {
+		if (z < (x - INVPHI) * TAN144)
+			return penrose_half_dart(x * PHI, z * PHI, depth - 1, rhombs);
+		x -= COS36;
+		z -= SIN36;
+		double rx = x * COS108 - z * SIN108, rz = z * COS108 + x * SIN108;
+		return penrose_half_kite(rx * PHI, rz * PHI, depth - 1, rhombs);
+	}
+	/* the edge distances are scaled by POV-Ray's empirical factors */
+	if (rhombs) {
+		if (z < (x - INVPHI) * TAN72) {
+			double d1 = fabs(SIN72 * (x - INVPHI) - COS72 * z) * 5.55;
+			double d2 = fabs(SIN108 * (x - 1) - COS108 * z) * 5.55;
+			return max3(1.0 - d1 / 2, 1.0 - d2 / 2, 0.5 + TILING_EPS);
+		}
+		double d1 = fabs(z) * 5.55, d2 = fabs(SIN72 * (x - INVPHI) - COS72 * z) * 5.55;
+		return fmin(max3(0.5 - d1 / 2, 0.5 - d2 / 2, 0.0), 0.5 - TILING_EPS);
+	}
+	double d1 = fabs(SIN36 * x - COS36 * z) * 4.46, d2 = fabs(SIN108 * (x - 1) - COS108 * z) * 4.46;
+	return fmin(max3(0.5 - d1 / 2, 0.5 - d2 / 2, 0.0), 0.5 - TILING_EPS);
+}
+
+static double penrose_half_dart(double x, double z, int depth, bool rhombs)
+{
+	z = fabs(z);
+	if (depth > 0) {
+		if (z < (x - INVPHI) * TAN108) {
+			double rx = x * COS36 + z * SIN36, rz = z * COS36 - x * SIN36;
+			return penrose_half_kite(rx * PHI, rz * PHI, depth - 1, rhombs);
+		}
+		x -= 1;
+		double rx = x * COS144 + z * SIN144, rz = z * COS144 - x * SIN144;
+		return penrose_half_dart(rx * PHI, rz * PHI, depth - 1, rhombs);
+	}
+	if (rhombs) {
+		double d1 = fabs(SIN36 * x - COS36 * z) * 5.55, d2 = fabs(SIN144 * (x - 1) - COS144 * z) * 5.55;
+		return fmin(max3(0.5 - d1 / 2, 0.5 - d2 / 2, 0.0), 0.5 - TILING_EPS);
+	}
+	double d1 = fabs(z) * 4.46, d2 = fabs(SIN144 * (x - 1) - COS144 * z) * 4.46;
+	return max3(1.0 - d1 / 2, 1.0 - d2 / 2, 0.5 + TILING_EPS);
+}
+
+static double tiling_penrose(Vec3 q, bool rhombs)
+{
+	double x = q.x, z = q.z;
+	double r = sqrt(x * x + z * z);
+	if (r <= EPS)
+		return 1.0;
+	z = fabs(z);
+	if (x < r * COS36) {
+		double rs = x < r * COS108 ? SIN144 : SIN72, rc = x < r * COS108 ? COS144 : COS72;
+		double rx = x * rc + z * rs, rz = z * rc - x * rs;
+		x = rx;
+		z = fabs(rz);
+	}
+	if (rhombs) {
+		x *= INVPHI;
+		z *= INVPHI;
+	}
+	double dist = fabs(SIN108 * x - COS108 * z) / COS18;
+	double levels = ceil(log(dist) / log(SQRPHI));
+	int depth = levels > 0 ? (int)levels : 0;
+	x *= pow(INVSQRPHI, depth);
+	z *= pow(INVSQRPHI, depth);
+	if (depth % 2) {
+		double rx = x * COS36 + z * SIN36, rz = z * COS36 - x * SIN36;
+		x = rx;
+		z = fabs(rz);
+	}
+	return penrose_half_kite(x, z, depth * 2, rhombs);
+}
+
 static double tiling(const Pigment *p, Vec3 q)
 {
 	switch (p->tiling_type) {
@@ -1615,6 +1725,8 @@ static double tiling(const Pigment *p, Vec3 q)
 	case 22: return tiling_dodeca_tri(q);
 	case 23: return tiling_dodeca_hex(q, false);
 	case 24: return tiling_dodeca_hex(q, true);
+	case 26: return tiling_penrose(q, false);
+	case 27: return tiling_penrose(q, true);
 	default: return tiling_square(q);
 	}
 }
