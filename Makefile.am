@@ -281,8 +281,7 @@ ERROR_TESTS = \
 # the slope pattern (src/lang/parse_pattern.c)
 ERROR_TESTS += \
 	tests/errors/slope-altitude-point-at.err tests/errors/slope-zero-length.err \
-	tests/errors/slope-zero-range.err tests/errors/tiling-range.err \
-	tests/errors/unsupported-tiling-type.err
+	tests/errors/slope-zero-range.err tests/errors/tiling-range.err
 # radiosity (src/lang/parse_radiosity.c)
 ERROR_TESTS += \
 	tests/errors/rad-count-over-pool.err tests/errors/rad-direction-pool.err \

@@ -1699,6 +1699,157 @@ static double tiling_penrose(Vec3 q, bool rhombs)
 	return penrose_half_kite(x, z, depth * 2, rhombs);
 }
 
+/* Penrose's P1 tiling (type 25): pentagons of three kinds, stars, boats and
+ * diamonds, each in its sixth of the value, subdivided four levels per
+ * scaling by the golden ratio to the fourth. */
+
+#define SIN162 SIN18
+#define COS162 (-COS18)
+#define TAN18 0.32491969623290632616
+#define TAN36 0.72654252800536088590
+#define TAN54 1.3763819204711735382
+#define TAN126 (-TAN54)
+#define TAN162 (-TAN18)
+
+static double p1_pentagon1(double x, double z, int depth);
+static double p1_pentagon2(double x, double z, int depth, bool in_quad);
+static double p1_pentagon3(double x, double z, int depth, bool in_wedge);
+static double p1_star(double x, double z, int depth);
+static double p1_boat(double x, double z, int depth, bool in_wedge);
+static double p1_diamond(double x, double z, int depth, bool side_a);
+
+/* the fold of a pentagon onto one tenth of it */
+static void p1_fold(double *x, double *z, double r)
+{
+	*z = fabs(*z);
+	if (*x < r * COS36) {
+		double rs = *x < r * COS108 ? SIN144 : SIN72, rc = *x < r * COS108 ? COS144 : COS72;
+		double rx = *x * rc + *z * rs, rz = *z * rc - *x * rs;
+		*x = rx;
+		*z = fabs(rz);
+	}
+}
+
+static double p1_edge(double x)
+{
+	return fabs(x - 0.5 / TAN36) * 5.55 * INVPHI;
+}
+
+static double p1_pentagon1(double x, double z, int depth)
+{
+	z = fabs(z);
+	p1_fold(&x, &z, sqrt(x * x + z * z));
+	if (depth > 0) {
+		if (z < (x - 0.5 / TAN36) * TAN54 + 0.5)
+			return p1_pentagon2((x - 0.5 / TAN36 - INVPHI * 0.5 * COS72 / SIN36) * PHI, z * PHI, depth - 1, false);
+		double rx = x * COS36 + z * SIN36, rz = z * COS36 - x * SIN36;
+		return p1_star(rx * PHI, rz * PHI, depth - 1);
+	}
+	return fmin(fmax(1.0 / 6 - p1_edge(x) / 6, 0.0), 1.0 / 6 - TILING_EPS);
+}
+
+static double p1_pentagon2(double x, double z, int depth, bool in_quad)
+{
+	z = fabs(z);
+	if (depth > 0) {
+		if (in_quad) {
+			if (z < (x - INVSQRPHI * 0.5 / SIN36) * TAN54)
+				return p1_pentagon1((x - 0.5 / SIN36) * PHI, z * PHI, depth - 1);
+			if (z < (x - INVSQRPHI * 0.5 / SIN36) * TAN162)
+				return p1_diamond(-x * PHI, z * PHI, depth - 1, true);
+			double rx = x * COS108 - z * SIN108 + INVPHI * 0.5 / SIN36, rz = z * COS108 + x * SIN108;
+			return p1_pentagon2(rx * PHI, rz * PHI, depth - 1, true);
+		}
+		if (z < (x + 0.5 / SIN36) * TAN18)
+			return p1_diamond((x + 0.5 / SIN36 - INVSQRPHI * 0.5 / SIN36) * PHI, z * PHI, depth - 1, false);
+		double rx = -(x * COS36 + z * SIN36) - COS72 * 0.5 / SIN36;
+		double rz = (z * COS36 - x * SIN36) - SIN72 * 0.5 / SIN36;
+		return p1_pentagon3(rx * PHI, rz * PHI, depth - 1, false);
+	}
+	p1_fold(&x, &z, sqrt(x * x + z * z));
+	return fmin(fmax(2.0 / 6 - p1_edge(x) / 6, 1.0 / 6 + TILING_EPS), 2.0 / 6 - TILING_EPS);
+}
+
+static double p1_pentagon3(double x, double z, int depth, bool in_wedge)
+{
+	z = fabs(z);
+	if (depth > 0) {
+		if (in_wedge && x > INVSQRPHI * 0.5 * COS72 / SIN36) {
+			double rx = -(x - INVSQRPHI * 0.5 * COS72 / SIN36 - INVPHI * 0.5 / TAN36);
+			return p1_pentagon2(rx * PHI, z * PHI, depth - 1, true);
+		}
+		if (!in_wedge && x < 0.5 * COS108 / SIN36) {
+			double rx = x * COS144 + z * SIN144 - 0.5 / SIN36, rz = z * COS144 - x * SIN144;
+			return p1_pentagon2(rx * PHI, rz * PHI, depth - 1, false);
+		}
+		if (!in_wedge && z > (x - INVSQRPHI * 0.5 / SIN36) * TAN126) {
+			double rx = -(x * COS36 - z * SIN36) - COS72 * 0.5 / SIN36;
+			double rz = (z * COS36 + x * SIN36) - SIN72 * 0.5 / SIN36;
+			return p1_pentagon3(rx * PHI, rz * PHI, depth - 1, false);
+		}
+		return p1_boat(x * PHI, z * PHI, depth - 1, in_wedge);
+	}
+	p1_fold(&x, &z, sqrt(x * x + z * z));
+	return fmin(fmax(3.0 / 6 - p1_edge(x) / 6, 2.0 / 6 + TILING_EPS), 3.0 / 6 - TILING_EPS);
+}
+
+static double p1_star(double x, double z, int depth)
+{
+	z = fabs(z);
+	if (depth > 0) {
+		if (x < INVPHI * 0.5 / TAN36)
+			return p1_pentagon1(x * PHI, z * PHI, depth - 1);
+		return p1_pentagon3(-(x - INVPHI / TAN36) * PHI, z * PHI, depth - 1, true);
+	}
+	double d = fabs(SIN162 * (x - PHI * 0.5 / SIN36) - COS162 * z) * 5.55 * INVPHI;
+	return fmin(fmax(4.0 / 6 - d / 6, 3.0 / 6 + TILING_EPS), 4.0 / 6 - TILING_EPS);
+}
+
+static double p1_boat(double x, double z, int depth, bool in_wedge)
+{
+	z = fabs(z);
+	if (depth > 0) {
+		if (in_wedge && x > PHI * 0.5 * COS108 / SIN36)
+			return p1_pentagon1(-x * PHI, z * PHI, depth - 1);
+		double rx = x, rz = z;
+		if (!in_wedge) {
+			rx = x * COS72 - z * SIN72;
+			rz = z * COS72 + x * SIN72;
+		}
+		rx += 0.5 / SIN36;
+		return p1_pentagon3(rx * PHI, rz * PHI, depth - 1, true);
+	}
+	double d1 = fabs(x - INVPHI * 0.5 * COS72 / SIN36) * 5.55 * INVPHI;
+	x = -x;
+	p1_fold(&x, &z, sqrt(x * x + z * z));
+	double d2 = fabs(SIN162 * (x - PHI * 0.5 / SIN36) - COS162 * z) * 5.55 * INVPHI;
+	return fmin(max3(5.0 / 6 - d1 / 6, 5.0 / 6 - d2 / 6, 4.0 / 6 + TILING_EPS), 5.0 / 6 - TILING_EPS);
+}
+
+static double p1_diamond(double x, double z, int depth, bool side_a)
+{
+	z = fabs(z);
+	if (depth > 0)
+		return side_a ? p1_pentagon1(x * PHI, z * PHI, depth - 1)
+		              : p1_pentagon3(x * PHI, z * PHI, depth - 1, true);
+	double d = fabs(SIN18 * (x + INVPHI * 0.5 / SIN36) - COS18 * z) * 5.55 * INVPHI;
+	return fmin(fmax(6.0 / 6 - d / 6, 5.0 / 6 + TILING_EPS), 6.0 / 6 - TILING_EPS);
+}
+
+static double tiling_penrose1(Vec3 q)
+{
+	double x = q.x, z = q.z;
+	double r = sqrt(x * x + z * z);
+	if (r <= EPS)
+		return 1.0;
+	p1_fold(&x, &z, r);
+	double levels = ceil(log(x * 2 * TAN36) / log(SQRPHI * SQRPHI));
+	int depth = levels > 0 ? (int)levels : 0;
+	x *= pow(INVSQRPHI * INVSQRPHI, depth);
+	z *= pow(INVSQRPHI * INVSQRPHI, depth);
+	return p1_pentagon1(x, z, depth * 4);
+}
+
 static double tiling(const Pigment *p, Vec3 q)
 {
 	switch (p->tiling_type) {
@@ -1725,6 +1876,7 @@ static double tiling(const Pigment *p, Vec3 q)
 	case 22: return tiling_dodeca_tri(q);
 	case 23: return tiling_dodeca_hex(q, false);
 	case 24: return tiling_dodeca_hex(q, true);
+	case 25: return tiling_penrose1(q);
 	case 26: return tiling_penrose(q, false);
 	case 27: return tiling_penrose(q, true);
 	default: return tiling_square(q);

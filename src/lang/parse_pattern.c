@@ -634,8 +634,6 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		int t = (unsigned char)expr_to_int(expr_float(p));
 		if (t < 1 || t > 27)
 			diag_error(at, "tiling number must be between 1 and 27");
-		if (t == 25)
-			diag_error(at, "`tiling %d` is not supported yet (tiling types 1 to 24, 26 and 27 are)", t);
 		pg->tiling_type = t;
 		return true;
 	}

@@ -1,4 +1,4 @@
-// Tests: the tiling pattern, types 16 to 24, 26 and 27 (hexagons with squares and triangles in 3 and 6 bands, rectangle pairs, hexagons ringed by triangles sheared both ways, snub squares, dodecagons with triangles, with hexagons and squares in 3 and 5 bands, Penrose kites and darts, Penrose rhombs): each tile's value from its centre to its edge in its band, through a colour map with sharp steps, scaled and rotated.
+// Tests: the tiling pattern, types 16 to 27 (hexagons with squares and triangles in 3 and 6 bands, rectangle pairs, hexagons ringed by triangles sheared both ways, snub squares, dodecagons with triangles, with hexagons and squares in 3 and 5 bands, Penrose's P1 pentagons, stars, boats and diamonds, kites and darts, rhombs): each tile's value from its centre to its edge in its band, through a colour map with sharp steps, scaled and rotated.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 11, -8.5> look_at <0, 0, 0.2> right x*4/3 }
@@ -18,5 +18,6 @@ Tile(21, -1.3, .1, 0.35)
 Tile(22, 1.3, .1, 0.35)
 Tile(23, 3.9, .1, 0.35)
 Tile(24, -3.9, -2.5, 0.35)
-Tile(26, -1.3, -2.5, 0.9)
-Tile(27, 1.3, -2.5, 0.9)
+Tile(25, -1.3, -2.5, 0.9)
+Tile(26, 1.3, -2.5, 0.9)
+Tile(27, 3.9, -2.5, 0.9)
