@@ -12,7 +12,9 @@
  * is its innermost warp; marble, wood, agate and the spirals also read it
  * to add turbulence to their value instead of (marble, wood) or besides
  * displacing the point, as POV-Ray does. Everything here is a pure
- * function of the point and the pigment.
+ * function of the point and the pigment, except slope and aoi, which also
+ * read the hit the tracer is shading (its normal, point and ray: see
+ * pattern_hit_enter), as POV-Ray's read its Intersection and Ray.
  */
 #include <math.h>
 #include <stdlib.h>
