@@ -467,6 +467,13 @@ static const ShapeOps blob_ops = {
 	.bounds = blob_bounds,
 };
 
+static int blob_own_textures(const Object *o, const TextureStack *const **out)
+{
+	const Blob *b = o->data;
+	*out = b->tex;
+	return b->tex ? b->ncomp : 0;
+}
+
 static const ShapeOps blob_tex_ops = {
 	.kind = SHAPE_BLOB,
 	.intersect = blob_intersect,
@@ -475,6 +482,7 @@ static const ShapeOps blob_tex_ops = {
 	.bounds = blob_bounds,
 	.hit_texture = blob_hit_texture,
 	.hit_weights = blob_hit_weights,
+	.own_textures = blob_own_textures,
 	.transform = blob_transform,
 };
 

@@ -563,6 +563,13 @@ static void mesh_transform(Scene *s, Object *o, const Transform *t)
 	o->data = m;
 }
 
+static int mesh_own_textures(const Object *o, const TextureStack *const **out)
+{
+	const Mesh *m = o->data;
+	*out = m->texs;
+	return m->ntexs;
+}
+
 static const ShapeOps mesh_ops = {
 	.kind = SHAPE_MESH,
 	.intersect = mesh_intersect,
@@ -572,6 +579,7 @@ static const ShapeOps mesh_ops = {
 	.hit_texture = mesh_hit_texture,
 	.hit_weights = mesh_hit_weights,
 	.hit_uv = mesh_hit_uv,
+	.own_textures = mesh_own_textures,
 	.transform = mesh_transform,
 };
 

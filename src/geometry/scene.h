@@ -312,6 +312,9 @@ typedef struct ShapeOps {
 	int (*hit_weights)(const struct Object *o, const Isect *h, const struct TextureStack **tex,
 	                   double *w, int max);
 	bool (*hit_uv)(const struct Object *o, const Isect *h, double uv[2]);
+	/* Optional, with hit_texture: every texture the shape carries of its
+	 * own (NULL entries allowed), for the tracer's effect analysis. */
+	int (*own_textures)(const struct Object *o, const struct TextureStack *const **out);
 	void (*transform)(struct Scene *s, struct Object *o, const Transform *t);
 	/* Optional. prepare: called once the scene is final (scene_prepare),
 	 * to build what speeds up the object's tests (CSG: a tree over its

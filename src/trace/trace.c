@@ -415,6 +415,15 @@ static void analyse(Tracer *t)
 		fx |= stack_effects(oi->tex, 0);
 		if (oi->itex)
 			fx |= stack_effects(oi->itex, 0);
+		/* textures a shape carries itself (mesh triangles, blob parts) */
+		const Object *o = oi->obj;
+		if (o->ops && o->ops->own_textures) {
+			const TextureStack *const *own;
+			int n = o->ops->own_textures(o, &own);
+			for (int k = 0; k < n; k++)
+				if (own[k])
+					fx |= stack_effects(own[k], 0);
+		}
 	}
 	bool casting_light = false;
 	for (int i = 0; i < s->nlights; i++) {
