@@ -69,6 +69,22 @@ bool img_type_needs_module(int type)
 	return type >= 0 && type < NTYPES && needs_oiio((ImgType)type);
 }
 
+bool img_expand_palette(ImgImage *im, const unsigned char *index, const float (*pal)[4], int npal,
+                        size_t npix)
+{
+	bool alpha = false;
+	for (int i = 0; i < npal; i++)
+		alpha |= pal[i][3] < 1.0f;
+	im->nch = alpha ? 4 : 3;
+	im->pix = malloc((npix ? npix : 1) * im->nch * sizeof *im->pix);
+	if (!im->pix)
+		return false;
+	for (size_t i = 0; i < npix; i++)
+		for (int c = 0; c < im->nch; c++)
+			im->pix[i * im->nch + c] = pal[index[i]][c];
+	return true;
+}
+
 unsigned img_quantise(float v, unsigned max)
 {
 	double x = v;

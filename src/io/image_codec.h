@@ -26,6 +26,12 @@ void imgbytes_free(ImgBytes *b);
 /* q = floor(clamp(v,0,1)*max + 0.5), NaN as 0 (image.h's rule). */
 unsigned img_quantise(float v, unsigned max);
 
+/* A palette image's pixels (GIF, colour-mapped TGA): RGB, or RGBA when some
+ * of the npal entries is not opaque, each looked up from the pixel's index.
+ * false: out of memory. */
+bool img_expand_palette(ImgImage *im, const unsigned char *index, const float (*pal)[4], int npal,
+                        size_t npix);
+
 /* Encoder results besides 0 (image_bridge.h's encode uses the same). */
 enum { IMGC_FAILED = -1, IMGC_OUT_OF_MEMORY = -2 };
 

@@ -212,7 +212,6 @@ int img_gif_read(const char *path, bool pot, ImgImage *im, char *err, size_t err
 		pal[i][2] = p[2] / 255.0f;
 		pal[i][3] = 1.0f;
 	}
-	bool alpha = false;
 	for (;;) {
 		if (p >= end) {
 			why = "unexpected end of file";
@@ -237,10 +236,8 @@ int img_gif_read(const char *path, bool pot, ImgImage *im, char *err, size_t err
 					why = "unexpected end of file";
 					goto fail;
 				}
-				if (n >= 4 && (p[0] & 1) && p[3] < npal) {
+				if (n >= 4 && (p[0] & 1) && p[3] < npal)
 					pal[p[3]][3] = 0.0f;
-					alpha = true;
-				}
 				p += n;
 			}
 			while (p < end && *p > 0) {
@@ -327,15 +324,10 @@ int img_gif_read(const char *path, bool pot, ImgImage *im, char *err, size_t err
 	im->w = w;
 	im->h = h;
 	im->bits = 8;
-	im->nch = alpha ? 4 : 3;
-	im->pix = malloc((npix ? npix : 1) * im->nch * sizeof *im->pix);
-	if (!im->pix) {
+	if (!img_expand_palette(im, index, (const float (*)[4])pal, npal, npix)) {
 		why = "out of memory";
 		goto fail;
 	}
-	for (size_t i = 0; i < npix; i++)
-		for (int c = 0; c < im->nch; c++)
-			im->pix[i * im->nch + c] = pal[index[i]][c];
 	im->index = index;
 	im->pal = pal;
 	im->npal = npal;

@@ -188,18 +188,10 @@ int img_tga_read(const char *path, ImgImage *im, char *err, size_t errlen)
 	im->h = h;
 	im->bits = 8;
 	if (cmlen > 0) {
-		bool alpha = false;
-		for (int i = 0; i < cmlen; i++)
-			alpha |= im->pal[i][3] < 1.0f;
-		im->nch = alpha ? 4 : 3;
-		im->pix = malloc((npix ? npix : 1) * im->nch * sizeof *im->pix);
-		if (!im->pix) {
+		if (!img_expand_palette(im, idx, (const float (*)[4])im->pal, cmlen, npix)) {
 			why = "out of memory";
 			goto fail;
 		}
-		for (size_t i = 0; i < npix; i++)
-			for (int c = 0; c < im->nch; c++)
-				im->pix[i * im->nch + c] = im->pal[idx[i]][c];
 		im->index = idx;
 		im->npal = cmlen;
 		return 0;
