@@ -345,7 +345,7 @@ Vec3 image_map_bump(const ImageMap *m, Vec3 p, Vec3 n, double amount)
 	bump_sample(m, x, y, &g[1], &k[1], NULL);
 	x = wrap_once(x + 2, im->w);
 	bump_sample(m, x, y, &g[2], &k[2], NULL);
-	bool greys = !m->use_index || k[0] == -1 || k[1] == -1 || k[2] == -1;
+	bool greys = m->use != IMAP_USE_INDEX || k[0] == -1 || k[1] == -1 || k[2] == -1;
 	Vec3 p1 = v3(0, amount * (greys ? g[0] : k[0]), 0);
 	Vec3 p2 = v3(-1, amount * (greys ? g[1] : k[1]), 1);
 	Vec3 p3 = v3(1, amount * (greys ? g[2] : k[2]), 1);

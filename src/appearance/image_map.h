@@ -34,8 +34,8 @@ typedef struct ImageMap {
 	int map_type;                  /* IMAP_*; any other value maps as planar */
 	int interpolate;               /* IMAP_NEAREST ... */
 	bool once;
-	bool use_index;                /* a bump map's heights: palette indices, not greys */
-	int use;                       /* an image_pattern's IMAP_USE_* */
+	int use;                       /* a bump map's or image_pattern's IMAP_USE_*
+	                                * (a bump map: colour or index heights) */
 	int nmats;                     /* a material map's textures */
 	/* `repeat`: the image's size in pixels times the repeat factors, in
 	 * single precision as POV-Ray keeps it (0: the image's own size);

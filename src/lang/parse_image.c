@@ -559,10 +559,15 @@ static ImagePixels *raw_pixels(Parse *p, const ImgImage *im, FileType type, bool
 	return px;
 }
 
-/* bump_map = "bump_map" "{" image_file { bump_map_modifier } "}" ;
+/* A map whose values are taken as stored (no gamma unless `gamma` is
+ * given): a bump_map's heights (bump != NULL, which takes bump_size) or an
+ * image_pattern's values (which takes use_alpha).
+ * bump_map = "bump_map" "{" image_file { bump_map_modifier } "}" ;
  * bump_map_modifier = map_modifier | "bump_size" float | "use_color" | "use_colour"
- *                   | "use_index" ; */
-void parse_bump_map(Parse *p, Normal *n)
+ *                   | "use_index" ;
+ * image_pattern = "image_pattern" "{" image_file { map_modifier | "use_color"
+ *     | "use_colour" | "use_index" | "use_alpha" } "}" ; */
+static ImageMap *raw_map_block(Parse *p, Normal *bump)
 {
 	PTok kw = {p->prev, NULL};
 	parse_open_block(p, &kw);
@@ -570,6 +575,7 @@ void parse_bump_map(Parse *p, Normal *n)
 	bool have_gamma, premultiplied;
 	Curve c;
 	const ImgImage *im = image_file(p, &type, &have_gamma, &c, &premultiplied);
+	(void)premultiplied;
 	ImageMap *m = new_map(p, im);
 	PTok k;
 	while (parse_block_keyword(p, &kw, &k)) {
@@ -577,45 +583,10 @@ void parse_bump_map(Parse *p, Normal *n)
 			continue;
 		switch (k.t.code) {
 		case KW_BUMP_SIZE:
-			n->amount = (float)expr_float(p);
+			if (!bump)
+				parse_block_error(p, &kw, &k);
+			bump->amount = (float)expr_float(p);
 			break;
-		case KW_USE_COLOR:
-		case KW_USE_COLOUR:
-			m->use_index = false;
-			break;
-		case KW_USE_INDEX:
-			m->use_index = true;
-			break;
-		default:
-			parse_block_error(p, &kw, &k);
-		}
-	}
-	parse_close_block(p, &kw);
-	m->img = raw_pixels(p, im, type, have_gamma, c);
-	(void)premultiplied;
-	n->pat.image = m;
-}
-
-/* ---- image_pattern ----------------------------------------------------- */
-
-/* image_pattern = "image_pattern" "{" image_file { map_modifier | "use_color"
- *     | "use_colour" | "use_index" | "use_alpha" } "}" ;
- * The image's values as stored, as a bump map reads them (POV-Ray applies
- * no gamma here unless `gamma` is given). */
-void parse_image_pattern(Parse *p, Pigment *pg)
-{
-	PTok kw = {p->prev, NULL};
-	parse_open_block(p, &kw);
-	FileType type;
-	bool have_gamma, premultiplied;
-	Curve c;
-	const ImgImage *im = image_file(p, &type, &have_gamma, &c, &premultiplied);
-	ImageMap *m = new_map(p, im);
-	PTok k;
-	while (parse_block_keyword(p, &kw, &k)) {
-		if (map_modifier(p, m, im, &k, false))
-			continue;
-		switch (k.t.code) {
 		case KW_USE_COLOR:
 		case KW_USE_COLOUR:
 			m->use = IMAP_USE_COLOUR;
@@ -624,6 +595,8 @@ void parse_image_pattern(Parse *p, Pigment *pg)
 			m->use = IMAP_USE_INDEX;
 			break;
 		case KW_USE_ALPHA:
+			if (bump)
+				parse_block_error(p, &kw, &k);
 			m->use = IMAP_USE_ALPHA;
 			break;
 		default:
@@ -631,9 +604,20 @@ void parse_image_pattern(Parse *p, Pigment *pg)
 		}
 	}
 	parse_close_block(p, &kw);
-	(void)premultiplied;
 	m->img = raw_pixels(p, im, type, have_gamma, c);
-	pg->image = m;
+	return m;
+}
+
+void parse_bump_map(Parse *p, Normal *n)
+{
+	n->pat.image = raw_map_block(p, n);
+}
+
+/* ---- image_pattern ----------------------------------------------------- */
+
+void parse_image_pattern(Parse *p, Pigment *pg)
+{
+	pg->image = raw_map_block(p, NULL);
 }
 
 /* The image of a material_map (after its "{"), up to its first texture:
