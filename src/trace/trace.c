@@ -1504,21 +1504,26 @@ static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
                         unsigned hist, const InteriorList *ins, bool alpha_bg);
 static Colour trace_rad_ray(Ctx *c, Ray ray, int level, double weight, const InteriorList *ins);
 
-/* Mirror ray about N (ComputeReflection), traced one level deeper and
- * tinted by the finish's iridescence (f may be NULL: none). */
-static Colour reflect_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, double weight)
+/* D mirrored about N (ComputeReflection), unit; when a perturbed N sends
+ * it below the surface of raw normal rawN, it is mirrored back above. */
+static Vec3 reflect_dir(Vec3 D, Vec3 N, Vec3 rawN)
 {
-	Vec3 D = sf->D;
 	Vec3 M = v3madd(D, N, -2 * v3dot(D, N));
 	double n = v3dot(M, rawN);
 	if (n < 0) {
-		/* a perturbed normal sent the ray below the surface */
 		if (v3dot(M, N) < 0)
 			M = v3madd(D, rawN, -2 * v3dot(D, rawN));
 		else
 			M = v3madd(M, rawN, -2 * n);
 	}
-	M = v3norm(M);
+	return v3norm(M);
+}
+
+/* Mirror ray about N, traced one level deeper and tinted by the finish's
+ * iridescence (f may be NULL: none). */
+static Colour reflect_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, double weight)
+{
+	Vec3 M = reflect_dir(sf->D, N, rawN);
 	sf->c->st->reflected_rays++;
 	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, M), M};
 	Colour col = trace_ray(sf->c, r, sf->level, weight, K_REFLECT, H_REFL | (sf->hist & (H_REFR | H_RAD)),
@@ -1526,7 +1531,7 @@ static Colour reflect_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, doubl
 	if (f && f->irid > 0) {
 		const Settings *g = &sf->c->t->scene->settings;
 		RGB k = shade_irid(f, shade_irid_thickness(f, sf->h->p, g->noise_generator),
-		                   g->irid_wavelength, M, D, N);
+		                   g->irid_wavelength, M, sf->D, N);
 		col = (Colour){col.r * k.r, col.g * k.g, col.b * k.b, 0, 0};
 	}
 	return col;
@@ -2291,16 +2296,7 @@ typedef struct {
 
 static void photon_reflect(PhotonHit *ph, Vec3 N, RGB col, double weight)
 {
-	Vec3 D = ph->ray.d, rawN = ph->N;
-	Vec3 M = v3madd(D, N, -2 * v3dot(D, N));
-	double n = v3dot(M, rawN);
-	if (n < 0) {
-		if (v3dot(M, N) < 0)
-			M = v3madd(D, rawN, -2 * v3dot(D, rawN));
-		else
-			M = v3madd(M, rawN, -2 * n);
-	}
-	M = v3norm(M);
+	Vec3 M = reflect_dir(ph->ray.d, N, ph->N);
 	ph->pr->c.st->reflected_rays++;
 	Ray r = {offset_origin(ph->h->p, ph->ng, ph->err, M), M};
 	photon_trace(ph->pr, r, col, weight, ph->level, H_REFL | (ph->hist & H_REFR), ph->ins);
