@@ -99,8 +99,9 @@ static bool map_uv(const ImageMap *m, Vec3 p, double *u, double *v)
 	}
 }
 
-/* Pixel (ix, iy), wrapped or clamped to the edge. */
-static Colour pixel(const ImageMap *m, double fx, double fy)
+/* The number of the pixel at (fx, fy), wrapped, or clamped to the edge
+ * for `once`. */
+static size_t pixel_at(const ImageMap *m, double fx, double fy)
 {
 	const ImagePixels *im = m->img;
 	int ix, iy;
@@ -113,7 +114,13 @@ static Colour pixel(const ImageMap *m, double fx, double fy)
 		if (ix >= im->w) ix = im->w - 1;
 		if (iy >= im->h) iy = im->h - 1;
 	}
-	const float *q = im->px + ((size_t)iy * im->w + ix) * 5;
+	return (size_t)iy * im->w + ix;
+}
+
+/* Pixel (fx, fy), wrapped or clamped to the edge. */
+static Colour pixel(const ImageMap *m, double fx, double fy)
+{
+	const float *q = m->img->px + pixel_at(m, fx, fy) * 5;
 	Colour c = {q[0], q[1], q[2], q[3], q[4]};
 	return c;
 }
@@ -255,20 +262,9 @@ double image_map_pattern(const ImageMap *m, Vec3 p)
  * `pixel` does. */
 static double index_at(const ImageMap *m, double fx, double fy)
 {
-	const ImagePixels *im = m->img;
-	if (!im->index)
+	if (!m->img->index)
 		return -1;
-	int ix, iy;
-	if (m->once) {
-		ix = fx < 0 ? 0 : fx >= im->w ? im->w - 1 : (int)fx;
-		iy = fy < 0 ? 0 : fy >= im->h ? im->h - 1 : (int)fy;
-	} else {
-		ix = (int)wrap(fx, im->w);
-		iy = (int)wrap(fy, im->h);
-		if (ix >= im->w) ix = im->w - 1;
-		if (iy >= im->h) iy = im->h - 1;
-	}
-	return im->index[(size_t)iy * im->w + ix];
+	return m->img->index[pixel_at(m, fx, fy)];
 }
 
 /* The grey and the palette index at image coordinates x, y, interpolated
