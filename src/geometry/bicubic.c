@@ -280,19 +280,12 @@ typedef struct {
 
 static void add_hit(Walk *w, double t, Vec3 p, int part)
 {
-	int slot = w->n;
-	if (w->n < w->max) {
-		w->n++;
-	} else {
-		slot = 0;
-		for (int k = 1; k < w->n; k++)
-			if (w->out[k].t > w->out[slot].t) slot = k;
-		if (!(t < w->out[slot].t)) return;
-	}
-	w->out[slot].t = t;
-	w->out[slot].obj = w->o;
-	w->out[slot].p_local = p;
-	w->out[slot].part = part;
+	Isect *h = isect_slot(w->out, &w->n, w->max, t);
+	if (!h) return;
+	h->t = t;
+	h->obj = w->o;
+	h->p_local = p;
+	h->part = part;
 }
 
 static void walk(Walk *w, int node)

@@ -32,16 +32,9 @@
 /* Keep the nearest `max` crossings when a union reports more than fit. */
 static void keep(Isect *out, int *n, int max, const Isect *h)
 {
-	if (*n < max) {
-		out[(*n)++] = *h;
-		return;
-	}
-	int far = 0;
-	for (int i = 1; i < *n; i++)
-		if (out[i].t > out[far].t)
-			far = i;
-	if (h->t < out[far].t)
-		out[far] = *h;
+	Isect *slot = isect_slot(out, n, max, h->t);
+	if (slot)
+		*slot = *h;
 }
 
 static const Bvh *tree_of(const Object *o)

@@ -78,16 +78,9 @@ static void keep(Walk *w, double t, int part, Vec3 g)
 		w->n++;
 		return;
 	}
-	int slot = w->n;
-	if (w->n < w->max) {
-		w->n++;
-	} else {
-		slot = 0;
-		for (int k = 1; k < w->n; k++)
-			if (w->out[k].t > w->out[slot].t) slot = k;
-		if (!(t < w->out[slot].t)) return;
-	}
-	Isect *h = &w->out[slot];
+	Isect *h = isect_slot(w->out, &w->n, w->max, t);
+	if (!h)
+		return;
 	h->t = t;
 	h->obj = w->o;
 	h->part = part;

@@ -351,21 +351,13 @@ static int walk(const Mesh *m, const Object *o, const Ray *r, double lim, double
 			if (!(th > lim && th < tcut)) continue;
 			if (shape_starts_on_plane(r->o, t->fn, t->p[0])) continue;
 			if (!out) { n++; continue; }
-			int slot = n;
-			if (n < max) {
-				n++;
-			} else {
-				/* full: keep the nearest `max`, dropping the farthest */
-				slot = 0;
-				for (int k = 1; k < n; k++)
-					if (out[k].t > out[slot].t) slot = k;
-				if (!(th < out[slot].t)) continue;
-			}
-			out[slot].t = th;
-			out[slot].obj = o;
-			out[slot].part = i;
-			out[slot].p_local = v3add(v3add(v3scale(t->p[0], b[0]), v3scale(t->p[1], b[1])),
-			                          v3scale(t->p[2], b[2]));
+			Isect *h = isect_slot(out, &n, max, th);
+			if (!h) continue;
+			h->t = th;
+			h->obj = o;
+			h->part = i;
+			h->p_local = v3add(v3add(v3scale(t->p[0], b[0]), v3scale(t->p[1], b[1])),
+			                   v3scale(t->p[2], b[2]));
 			if (n == max) {
 				double far = out[0].t;
 				for (int k = 1; k < n; k++) far = fmax(far, out[k].t);

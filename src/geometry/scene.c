@@ -507,6 +507,17 @@ bool object_inside_inverted(const Object *o, Vec3 p)
 	return shape_inside(o, p) == o->inverse;
 }
 
+Isect *isect_slot(Isect *out, int *n, int max, double t)
+{
+	if (*n < max)
+		return &out[(*n)++];
+	int far = 0;
+	for (int k = 1; k < *n; k++)
+		if (out[k].t > out[far].t)
+			far = k;
+	return t < out[far].t ? &out[far] : NULL;
+}
+
 Vec3 object_normal(const Isect *h)
 {
 	const Object *o = h->obj;

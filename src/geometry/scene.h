@@ -281,6 +281,11 @@ typedef struct {
 
 #define ISECT_MAX 64                   /* crossings one shape may report per ray */
 
+/* Where a crossing at t goes among the *n kept in out (at most max, the
+ * nearest ones): the next free slot (counted into *n), else the farthest
+ * one's if t is nearer, else NULL (the crossing is dropped). */
+Isect *isect_slot(Isect *out, int *n, int max, double t);
+
 struct Stats;                          /* base/stats.h */
 
 typedef struct ShapeOps {
