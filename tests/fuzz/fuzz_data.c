@@ -1,11 +1,24 @@
 /* fuzz_data.c: libFuzzer target for the readers of data files a scene
  * names: #read's text format (floats, vectors, strings, separated by
- * commas) and the df3 density grid of media's density_file. The first byte
+ * commas), the df3 density grid of media's density_file, and the image
+ * readers snell writes itself (GIF, Targa, POV-Ray's pot). The first byte
  * picks the reader; the rest of the input becomes the file, and a fixed
  * scene reads it. The df3 scene is rendered at 4x3 too, so that the grid's
  * lookup (every interpolation) runs on what the header claimed. Any input
  * must end in a Scene or a located diagnostic, without a sanitizer report. */
 #include "fuzz_common.h"
+
+/* GIF and Targa as an image_map and as a height field (palette indices);
+ * pot only makes height fields */
+static const char image_scene[] =
+	"camera { location <0.5, 0.5, -2> look_at <0.5, 0.5, 0> }\n"
+	"light_source { <0, 5, -5> rgb 1 }\n"
+	"box { 0, <1, 1, 0.1> pigment { image_map { %s \"%s\" interpolate 2 } } }\n"
+	"height_field { %s \"%s\" translate x }\n";
+static const char pot_scene[] =
+	"camera { location <0.5, 2, -2> look_at <0.5, 0, 0.5> }\n"
+	"light_source { <0, 5, -5> rgb 1 }\n"
+	"height_field { pot \"%s\" smooth }\n";
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -29,7 +42,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	if (size < 1)
 		return 0;
-	int mode = data[0] % 4;        /* 0: #read; 1..3: df3 with interpolate 0, 1, 2 */
+	/* 0: #read; 1..3: df3 with interpolate 0, 1, 2; 4: gif; 5: tga; 6: pot */
+	int mode = data[0] % 7;
 	if (!data_path[0])
 		snprintf(data_path, sizeof data_path, "/dev/shm/snell-fuzz-%ld.%s", (long)getpid(), "dat");
 	FILE *f = fopen(data_path, "wb");
@@ -40,8 +54,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (put != size - 1)
 		return 0;
 	char text[512];
-	int n = mode == 0 ? snprintf(text, sizeof text, read_scene, data_path)
-	                  : snprintf(text, sizeof text, df3_scene, data_path, mode - 1);
+	int n;
+	if (mode == 0)
+		n = snprintf(text, sizeof text, read_scene, data_path);
+	else if (mode <= 3)
+		n = snprintf(text, sizeof text, df3_scene, data_path, mode - 1);
+	else if (mode <= 5) {
+		const char *type = mode == 4 ? "gif" : "tga";
+		n = snprintf(text, sizeof text, image_scene, type, data_path, type, data_path);
+	} else
+		n = snprintf(text, sizeof text, pot_scene, data_path);
 	Options o;
 	Scene *s = fuzz_parse((const uint8_t *)text, (size_t)n, &o, 4, 3);
 	if (s) {
