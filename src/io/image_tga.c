@@ -99,6 +99,11 @@ int img_tga_read(const char *path, ImgImage *im, char *err, size_t errlen)
 		why = "truncated Targa file";
 		goto fail;
 	}
+	if (w == 0 || h == 0) {
+		/* (the pixel loop would run past a zero-width row) */
+		why = "a Targa image of zero width or height";
+		goto fail;
+	}
 	size_t npix = (size_t)w * h;
 	if (cmlen > 0) {
 		if (bits != 8) {
