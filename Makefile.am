@@ -170,6 +170,7 @@ ERROR_TESTS = \
 	tests/errors/density-file-missing.err \
 	tests/errors/declare-sets-local.err \
 	tests/errors/clip-empty.err tests/errors/clip-linked.err tests/errors/clip-textured.err \
+	tests/errors/cutaway-not-intersection.err tests/errors/cutaway-on-shape.err \
 	tests/errors/array-huge-index.err \
 	tests/errors/iso-max-gradient.err \
 	tests/errors/rainbow-arc-falloff.err tests/errors/rainbow-direction-zero.err tests/errors/rainbow-arc-range.err \

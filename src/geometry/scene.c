@@ -500,6 +500,11 @@ bool object_inside(const Object *o, Vec3 p)
 	return shape_inside(o, p) != o->inverse;
 }
 
+bool object_inside_unclipped(const Object *o, Vec3 p)
+{
+	return shape_inside(o, p) != o->inverse;
+}
+
 bool object_inside_inverted(const Object *o, Vec3 p)
 {
 	if (o->nclip && !clip_contains(o, p))

@@ -359,6 +359,10 @@ typedef struct Object {
 	bool uv_mapping;
 	float rad_importance;          /* radiosity { importance }: 0 = not given */
 	bool no_split;                 /* union: `split_union off` */
+	/* intersection, difference: `cutaway_textures`. Its untextured
+	 * children (and theirs, through nested CSG) show the textures of the
+	 * members that hold the hit point (the tracer's cut_textures). */
+	bool cutaway;
 	/* light_group: a union whose `lights` light only what is inside it;
 	 * group_id numbers it when placed (Light.group) */
 	bool light_group, global_lights;
@@ -663,6 +667,9 @@ bool object_inside(const Object *o, Vec3 p);
 /* Inside the object as inverted by a CSG difference: POV-Ray inverts the
  * shape but not its clipped_by, so this is "inside every clip and outside
  * the shape". */
+/* The shape's inside with its own inverse but without its clip, as
+ * POV-Ray's Inside method answers it (cutaway_textures asks this). */
+bool object_inside_unclipped(const Object *o, Vec3 p);
 bool object_inside_inverted(const Object *o, Vec3 p);
 /* Recompute o->has_box from o's clip and bound objects (after either
  * changes or o moves): each narrows the box to the intersection of their

@@ -111,7 +111,7 @@ static const struct { const char *name; bool supported; } table[KW_NKEYWORDS] = 
 	{"cubic", true},
 	{"cubic_spline", true},
 	{"cubic_wave", true},
-	{"cutaway_textures", false},
+	{"cutaway_textures", true},
 	{"cylinder", true},
 	{"cylindrical", true},
 	{"datetime", false},

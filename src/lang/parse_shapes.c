@@ -235,6 +235,13 @@ bool parse_object_modifier(Parse *p, Object *o)
 		o->no_split = fabs(expr_float(p)) <= 1e-10;
 		return true;
 	}
+	case KW_CUTAWAY_TEXTURES: {
+		PTok kw = tok_next(p);
+		if (o->csg != CSG_INTERSECTION && o->csg != CSG_DIFFERENCE)
+			diag_error(kw.t.loc, "cutaway_textures can only be used with intersection and difference");
+		o->cutaway = true;
+		return true;
+	}
 	case KW_CLIPPED_BY: case KW_BOUNDED_BY: {
 		PTok kw = tok_next(p);
 		parse_clipped_by(p, o, &kw, kw.t.code == KW_CLIPPED_BY);

@@ -113,6 +113,12 @@ typedef struct ObjInfo {
 	bool uv;                        /* uv_mapping on it or inherited: its textures see the uv */
 	unsigned char ph;               /* PH_* as POV-Ray promotes them from CSG parents */
 	float ph_density;               /* a target's spacing multiplier */
+	/* cutaway_textures: an untextured member of such an intersection or
+	 * difference has no texture of its own (tex is then the default, for
+	 * the analysis only); cut_root is the outermost CSG around it that
+	 * judges crossings, whose members holding the hit lend their textures
+	 * (cut_textures) */
+	const Object *cut_root;
 } ObjInfo;
 
 typedef struct { const void *key; const Interior *in; bool hollow; } InteriorRef;
@@ -305,9 +311,40 @@ static unsigned char promote_photons(unsigned char own, unsigned char up)
  * lights of the innermost group around it that has lights and objects, and
  * the outermost group decides whether global lights reach it too (`lg` is
  * that group's no_global, -1 outside every group). */
+/* Does o or anything inside it carry a texture (POV-Ray's TEXTURED_OBJECT,
+ * which a CSG takes from its children)? */
+static bool subtree_textured(const Object *o)
+{
+	if (o->tex.nlayers || o->int_tex.nlayers)
+		return true;
+	for (int i = 0; i < o->nchildren; i++)
+		if (subtree_textured(o->children[i]))
+			return true;
+	return false;
+}
+
+/* The outermost CSG above o that decides which crossings count, and so
+ * the last to claim the hit (POV-Ray's Intersection.Csg): intersections,
+ * differences, merges, and unions that are clipped. */
+static const Object *csg_root(const Object *o)
+{
+	const Object *root = NULL;
+	for (const Object *c = o->parent; c; c = c->parent)
+		if (c->csg == CSG_INTERSECTION || c->csg == CSG_DIFFERENCE || c->csg == CSG_MERGE ||
+		    (c->csg == CSG_UNION && c->nclip))
+			root = c;
+	return root;
+}
+
+/* cut: CUT_FLAG when a CSG around o says cutaway_textures (POV-Ray hands
+ * the flag down to every child), CUT_PARENT when o's own parent is such an
+ * intersection or difference. tex NULL: no texture above o yet. */
+enum { CUT_FLAG = 1, CUT_PARENT = 2 };
+
 static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const TextureStack *itex,
                      const Interior *in, const void *ikey, unsigned flags, int stop, bool hollow,
-                     float importance, int group, int lg, unsigned char ph, float ph_density, bool uv)
+                     float importance, int group, int lg, unsigned char ph, float ph_density, bool uv,
+                     int cut)
 {
 	if (!(ph & PH_TARGET))
 		ph_density = o->ph_density;   /* else the parent's replaces it */
@@ -326,6 +363,19 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const 
 	uv = o->uv_mapping || (uv && (!o->tex.nlayers || !o->int_tex.nlayers));
 	if (o->tex.nlayers)
 		tex = &o->tex;
+	/* POV-Ray's Post_Process: an object that finds no texture above it
+	 * takes the default, unless something inside it is textured (a CSG
+	 * whose untextured children take the default one by one) or its parent
+	 * is a cutaway intersection (an untextured member has none at all) */
+	if (!tex && !(cut & CUT_PARENT) && (o->csg == CSG_NONE || !subtree_textured(o)))
+		tex = &t->default_stack;
+	const TextureStack *child_tex = tex;
+	const Object *cut_root = NULL;
+	if (!tex) {
+		if (o->csg == CSG_NONE)
+			cut_root = csg_root(o);
+		tex = &t->default_stack;
+	}
 	if (o->int_tex.nlayers)
 		itex = &o->int_tex;
 	if (o->interior) {
@@ -350,13 +400,14 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const 
 	oi->ph = ph;
 	oi->ph_density = ph_density;
 	oi->uv = uv;
+	oi->cut_root = cut_root;
 	if (ph & PH_TARGET)
 		t->any_target = true;
 	if (o->csg == CSG_NONE)
 		oi->opaque = stack_opaque(tex) && !(o->ops && o->ops->hit_texture);
 	else
 		oi->opaque = tex != &t->default_stack && stack_opaque(tex);
-	if (itex && !stack_opaque(itex))
+	if ((itex && !stack_opaque(itex)) || cut_root)
 		oi->opaque = false;
 	if (o->csg != CSG_NONE && o->csg != CSG_UNION && stop < 0)
 		stop = oi->opaque;
@@ -370,9 +421,12 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const 
 	while (t->hash[i] >= 0)
 		i = (i + 1) & t->hmask;
 	t->hash[i] = t->ninfo++;
+	int ccut = (cut & CUT_FLAG) || o->cutaway ? CUT_FLAG : 0;
+	if (ccut && (o->csg == CSG_INTERSECTION || o->csg == CSG_DIFFERENCE))
+		ccut |= CUT_PARENT;
 	for (int c = 0; c < o->nchildren; c++)
-		add_info(t, o->children[c], tex, itex, in, ikey, flags, stop, hollow, importance, group, lg, ph,
-		         ph_density, uv);
+		add_info(t, o->children[c], child_tex, itex, in, ikey, flags, stop, hollow, importance, group, lg,
+		         ph, ph_density, uv, ccut);
 }
 
 /* ---- scene analysis ---------------------------------------------------- */
@@ -536,8 +590,8 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	static const Interior air = {1, 0, 0, {0, 0, 0}, 0, 1, 7, false, NULL, 0};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
-		add_info(t, s->objects[i], &t->default_stack, NULL, def_in, s->objects[i], 0, -1, false, 0, 0, -1,
-		         0, 0, false);
+		add_info(t, s->objects[i], NULL, NULL, def_in, s->objects[i], 0, -1, false, 0, 0, -1,
+		         0, 0, false, 0);
 	/* photons, like radiosity, are POV-Ray's Q_ADVANCED_LIGHT (+Q9); with
 	 * no target there is nothing to shoot at and they cost nothing */
 	if (s->settings.photons.enabled && q >= 9 && t->any_target) {
@@ -795,6 +849,48 @@ static const TextureStack *hit_stack(const Hit *h, Vec3 d)
 	return h->info->tex;
 }
 
+/* Textures one hit blends at most (blob components, mesh vertices, cutaway members). */
+enum { MAX_BLEND = 16 };
+
+/* cutaway_textures (POV-Ray's CSG::Determine_Textures): the textures of
+ * the members of CSG o that hold p, appended to tex from n on (at most
+ * max), each with the same share of the members found at this level (a
+ * member that is itself a CSG lends its own members' textures, which
+ * then share with this level's). A difference lends only its first
+ * member's. A member without a texture lends none. Members are asked
+ * without their clips, as POV-Ray asks them. */
+static int cut_textures(const Tracer *t, const Object *o, Vec3 p, const TextureStack **tex,
+                        double *w, int n, int max)
+{
+	int first = n;
+	int nc = o->csg == CSG_DIFFERENCE ? (o->nchildren > 0) : o->nchildren;
+	for (int i = 0; i < nc && n < max; i++) {
+		const Object *c = o->children[i];
+		if (!object_inside_unclipped(c, p))
+			continue;
+		if (c->csg != CSG_NONE) {
+			n = cut_textures(t, c, p, tex, w, n, max);
+			continue;
+		}
+		const ObjInfo *ci = info_of(t, c);
+		if (ci && !ci->cut_root) {
+			tex[n] = ci->tex;
+			w[n++] = 1;
+		}
+	}
+	if (o->csg != CSG_DIFFERENCE)
+		for (int i = first; i < n; i++)
+			w[i] = 1.0 / (n - first);
+	return n;
+}
+
+/* Does this hit take its textures from its CSG (cut_textures)? Not when
+ * it is met from inside and has an interior_texture. */
+static bool hit_cutaway(const Hit *h, Vec3 d)
+{
+	return h->info->cut_root && !(h->info->itex && v3dot(object_normal(&h->is), d) > 0);
+}
+
 /* The layer's own normal: N bent by its normal block (Perturb_Normal),
  * through the patterned textures above it (their transforms move it as
  * they move the point). */
@@ -878,6 +974,15 @@ static inline RGB plain_filter(const Ctx *c, const Hit *h, const TextureStack *t
 	return f;
 }
 
+static RGB stack_filter(const Ctx *c, const Hit *h, const TextureStack *ts, Vec3 n, Vec3 dir)
+{
+	if (ts->nlayers && ts->layers[0]->pattern) {
+		const Pigment *parents[MAX_TEX_DEPTH];
+		return texture_filter(c, h, ts, hit_tpoint(h), n, dir, parents, 0);
+	}
+	return plain_filter(c, h, ts, hit_tpoint(h), n, dir, NULL, 0);
+}
+
 /* How much light one transparent blocker lets through (ComputeShadowTexture). */
 static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorList *ins)
 {
@@ -888,11 +993,17 @@ static RGB blocker_filter(const Ctx *c, const Hit *h, Vec3 dir, const InteriorLi
 	PatternHit ph = {h->p, v3dot(n, dir) > 0 ? v3neg(n) : n, dir};
 	PatternHit *outer = pattern_hit_enter(&ph);
 	RGB f;
-	if (ts->nlayers && ts->layers[0]->pattern) {
-		const Pigment *parents[MAX_TEX_DEPTH];
-		f = texture_filter(c, h, ts, hit_tpoint(h), n, dir, parents, 0);
+	if (hit_cutaway(h, dir)) {
+		/* the members' filters blended by their shares; none: no light */
+		const TextureStack *tex[MAX_BLEND];
+		double w[MAX_BLEND];
+		int nt = cut_textures(c->t, h->info->cut_root, h->p, tex, w, 0, MAX_BLEND);
+		f = rgb(0, 0, 0);
+		for (int i = 0; i < nt; i++)
+			if (w[i] >= c->adc)
+				f = rgb_add(f, rgb_scale(stack_filter(c, h, tex[i], n, dir), w[i]));
 	} else {
-		f = plain_filter(c, h, ts, hit_tpoint(h), n, dir, NULL, 0);
+		f = stack_filter(c, h, ts, n, dir);
 	}
 	pattern_hit_leave(outer);
 	if (ins_find(ins, h->info->ikey) >= 0 && in->fade_power > 0 &&
@@ -2056,14 +2167,21 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
  * vertex: POV-Ray shades the hit with each texture reaching it and blends
  * the results by their weights (the components' fields, the barycentric
  * weights). */
-enum { MAX_BLEND = 16 };
 static Colour shade(Ctx *c, const Ray *ray, const Hit *h, int level, double weight,
                     unsigned hist, const InteriorList *ins, bool alpha_bg)
 {
 	const TextureStack *tex[MAX_BLEND];
 	double w[MAX_BLEND];
 	const Object *o = h->is.obj;
-	int n = o->ops && o->ops->hit_weights ? o->ops->hit_weights(o, &h->is, tex, w, MAX_BLEND) : 0;
+	int n;
+	if (hit_cutaway(h, ray->d)) {
+		/* no member holding the point has a texture: POV-Ray adds nothing */
+		n = cut_textures(c->t, h->info->cut_root, h->p, tex, w, 0, MAX_BLEND);
+		if (n == 0)
+			return (Colour){0, 0, 0, 0, 0};
+	} else {
+		n = o->ops && o->ops->hit_weights ? o->ops->hit_weights(o, &h->is, tex, w, MAX_BLEND) : 0;
+	}
 	if (n == 0)
 		return shade_stack(c, ray, h, level, weight, hist, ins, alpha_bg, hit_stack(h, ray->d));
 	Colour sum = {0, 0, 0, 0, 0};
@@ -2597,10 +2715,12 @@ static void photon_trace(PhotonRun *pr, Ray ray, RGB col, double weight, int lev
 	const TextureStack *tex[MAX_BLEND];
 	double w[MAX_BLEND];
 	const Object *o = h.is.obj;
-	int n = o->ops && o->ops->hit_weights ? o->ops->hit_weights(o, &h.is, tex, w, MAX_BLEND) : 0;
+	bool cut = hit_cutaway(&h, ray.d);
+	int n = cut ? cut_textures(c->t, h.info->cut_root, h.p, tex, w, 0, MAX_BLEND)
+	            : o->ops && o->ops->hit_weights ? o->ops->hit_weights(o, &h.is, tex, w, MAX_BLEND) : 0;
 	PatternHit pat_hit = {h.p, ph.N, ray.d};
 	PatternHit *outer = pattern_hit_enter(&pat_hit);
-	if (n == 0) {
+	if (n == 0 && !cut) {
 		photon_texture(&ph, hit_stack(&h, ray.d), hit_tpoint(&h), col);
 	} else {
 		for (int i = 0; i < n; i++)

@@ -118,7 +118,7 @@ static void test_keywords_roundtrip(void **state)
 	assert_int_equal(kw_lookup("spher", 5), -1);
 	assert_int_equal(kw_lookup("tau", 3), -1);
 	assert_true(kw_supported(KW_SPHERE));
-	assert_false(kw_supported(KW_CUTAWAY_TEXTURES));
+	assert_false(kw_supported(KW_MM_PER_UNIT));
 }
 
 int main(void)
