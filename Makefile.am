@@ -137,7 +137,7 @@ COUNT_TESTS = \
 	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt \
 	tests/counts/rainbow.cnt tests/counts/dead-rainbow.cnt \
 	tests/counts/projected-through.cnt tests/counts/area-illumination.cnt \
-	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-media.cnt tests/counts/photons-media-off.cnt tests/counts/photons-media-none.cnt tests/counts/photons-projected.cnt tests/counts/photons-projected-off.cnt tests/counts/photons-no-target.cnt \
+	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-media.cnt tests/counts/photons-media-off.cnt tests/counts/photons-media-none.cnt tests/counts/photons-projected.cnt tests/counts/photons-projected-off.cnt tests/counts/photons-no-target.cnt tests/counts/photons-load.cnt \
 	tests/counts/lit-b.cnt tests/counts/crand.cnt tests/counts/irid.cnt \
 	tests/counts/uv-mapping.cnt
 TESTS += $(COUNT_TESTS)
@@ -149,6 +149,9 @@ TEST_EXTENSIONS += .err
 ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
+	tests/errors/photon-load-missing.err tests/errors/photon-load-bad.err \
+	tests/errors/photon-save-folder.err tests/errors/radiosity-load-file.err \
+	tests/errors/radiosity-from-file.err \
 	tests/errors/bicubic-no-type.err tests/errors/bicubic-old-syntax.err tests/errors/bicubic-type2.err tests/errors/julia-quaternion-sin.err tests/errors/julia-slice-t-zero.err \
 	tests/errors/mesh2-face-range.err tests/errors/mesh2-texture-range.err tests/errors/mesh2-no-faces.err tests/errors/mesh2-no-vertices.err \
 	tests/errors/mesh2-uv-count.err tests/errors/mesh2-normals-missing.err tests/errors/mesh2-normal-index-range.err tests/errors/mesh2-two-textures.err tests/errors/mesh2-zero-normal.err \
@@ -535,8 +538,8 @@ TESTS += tests/render/bridge.test
 TESTS += tests/cli/done-when.test
 # PNG transfer tags (gAMA, sRGB) as POV-Ray writes them
 TESTS += tests/cli/gamma-tags.test
-# #fopen, #read, #write, #fclose: the bytes written and the values read are POV-Ray's
-TESTS += tests/cli/fileio.test
+# #fopen, #read, #write, #fclose: the bytes written and the values read are POV-Ray's; photon map files in POV-Ray's layout
+TESTS += tests/cli/fileio.test tests/cli/photon-file.test
 # +FNg: grey PNG output as POV-Ray writes it
 TESTS += tests/cli/grey-output.test
 
@@ -569,9 +572,16 @@ TESTS += $(IMAGE_TESTS) tests/images/cache.test tests/images/tga-zero-size.test 
 check_DATA = tests/image-files/stamp
 tests/image-files/stamp: $(top_srcdir)/tests/images/make-images.py
 	$(AM_V_GEN)python3 $(top_srcdir)/tests/images/make-images.py tests/image-files
+# photons' save_file and load_file name files relative to the working
+# folder, as POV-Ray opens them: the scenes that use them find their folder
+# here, under the build folder the tests run in, and the map to load beside
+# them (photons_load.ph, saved by POV-Ray 3.7.0.10).
+check_DATA += tests/photon-files/photons_load.ph
+tests/photon-files/photons_load.ph: $(top_srcdir)/tests/oracle/photons_load.ph
+	$(AM_V_GEN)mkdir -p tests/photon-files && cp $(top_srcdir)/tests/oracle/photons_load.ph $@
 clean-local: clean-image-files
 clean-image-files:
-	rm -rf tests/image-files
+	rm -rf tests/image-files tests/photon-files
 .PHONY: clean-image-files
 
 # Animation (issue 20): the clock and frame identifiers and the file names

@@ -68,6 +68,7 @@ void stats_add(Stats *into, const Stats *from)
 	into->photons_shot += from->photons_shot;
 	into->photons_stored += from->photons_stored;
 	into->photon_gathers += from->photon_gathers;
+	into->photons_loaded += from->photons_loaded;
 	into->media_photons_stored += from->media_photons_stored;
 	into->media_photon_gathers += from->media_photon_gathers;
 	into->dispersed_rays += from->dispersed_rays;
@@ -131,6 +132,10 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 	if (st->photons_shot) {
 		fprintf(out, "Photons Shot:       %15.0f   Stored:          %15.0f\n",
 		        (double)st->photons_shot, (double)st->photons_stored);
+		fprintf(out, "Photon Gathers:     %15.0f\n", (double)st->photon_gathers);
+	}
+	if (st->photons_loaded) {
+		fprintf(out, "Photons Loaded:     %15.0f\n", (double)st->photons_loaded);
 		fprintf(out, "Photon Gathers:     %15.0f\n", (double)st->photon_gathers);
 	}
 	if (st->dispersed_rays)
@@ -208,6 +213,7 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"photons_shot\": %llu,\n", (unsigned long long)st->photons_shot);
 	fprintf(f, "  \"photons_stored\": %llu,\n", (unsigned long long)st->photons_stored);
 	fprintf(f, "  \"photon_gathers\": %llu,\n", (unsigned long long)st->photon_gathers);
+	fprintf(f, "  \"photons_loaded\": %llu,\n", (unsigned long long)st->photons_loaded);
 	fprintf(f, "  \"media_photons_stored\": %llu,\n", (unsigned long long)st->media_photons_stored);
 	fprintf(f, "  \"media_photon_gathers\": %llu,\n", (unsigned long long)st->media_photon_gathers);
 	fprintf(f, "  \"dispersed_rays\": %llu,\n", (unsigned long long)st->dispersed_rays);

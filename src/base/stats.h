@@ -60,8 +60,9 @@ typedef struct Stats {
 	uint64_t projected_tests;      /* shadow rays tested against a projected_through object */
 	uint64_t rainbow_rays;         /* rays a rainbow coloured */
 	uint64_t area_lit_samples;     /* area_illumination: area-light samples shaded one by one */
-	/* photons (trace/photons.c): shot, stored in the map, gathers made */
-	uint64_t photons_shot, photons_stored, photon_gathers;
+	/* photons (trace/photons.c): shot, stored in the map, gathers made;
+	 * read from a load_file instead of shot (surface and media maps) */
+	uint64_t photons_shot, photons_stored, photon_gathers, photons_loaded;
 	/* photons in media: stored in the media map, gathers by media samples */
 	uint64_t media_photons_stored, media_photon_gathers;
 	uint64_t dispersed_rays;       /* refractions split into dispersion bands */

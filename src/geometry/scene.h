@@ -15,6 +15,7 @@
 #include "base/vec.h"
 #include "base/colour.h"
 #include "base/arena.h"
+#include "base/diag.h"
 
 /* ---- pigments ---------------------------------------------------------- */
 
@@ -562,6 +563,15 @@ typedef struct PhotonSettings {
 	int max_media_steps;           /* 0 */
 	double media_spacing_factor;   /* 1 */
 	double media_radius, media_radius_mult;  /* -1 (estimated), 1: radius's third and fourth */
+	/* save_file / load_file (the later one wins): the name as written,
+	 * opened relative to the working folder; NULL: neither */
+	const char *file;
+	bool load;
+	SrcLoc file_at;
+	/* load_file: the file's bytes, read and checked by the parser (scene
+	 * arena); the tracer builds its maps from them instead of shooting */
+	const unsigned char *loaded;
+	size_t loaded_len;
 } PhotonSettings;
 
 typedef struct Settings {

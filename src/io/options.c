@@ -686,6 +686,17 @@ static int unsupported(Options *o, const char *name, bool on, const char *val, c
 	return diag_errbuf(err, errlen, "option '%s' is not supported by snell", name);
 }
 
+/* Options of POV-Ray's that snell means to implement and has not yet:
+ * refused by name while on. */
+static int not_yet(Options *o, const char *name, bool on, const char *val, char *err, size_t errlen)
+{
+	(void)o, (void)val;
+	if (!on)
+		return 0;
+	return diag_errbuf(err, errlen, "option '%s' (the radiosity cache file) is not supported yet",
+	                   name);
+}
+
 /* `key` settings whose value is a boolean word; the others take a value. */
 enum { VALUE, BOOL };
 
@@ -706,6 +717,13 @@ static const OptDef optdefs[] = {
 	{NULL, "Antialias_Threshold", VALUE, set_aa_threshold},
 	{"AM", "Sampling_Method", VALUE, set_aa_method},
 	{"R", "Antialias_Depth", VALUE, set_aa_depth},
+	/* the radiosity cache file: its name alone does nothing (POV-Ray reads
+	 * or writes it only with +RFI or +RFO); the vain pretrace only changes
+	 * what the preview shows */
+	{"RFI", "Radiosity_From_File", BOOL, not_yet},
+	{"RFO", "Radiosity_To_File", BOOL, not_yet},
+	{"RF", "Radiosity_File_Name", VALUE, ignore},
+	{"RVP", "Radiosity_Vain_Pretrace", BOOL, ignore},
 	{"J", "Jitter", BOOL, set_jitter},
 	{NULL, "Jitter_Amount", VALUE, set_jitter_amount},
 	{"AG", "Antialias_Gamma", VALUE, set_aa_gamma},

@@ -8,12 +8,24 @@
  * Refraction and reflection are three-state (on, off, unset), because an
  * object's "on" and a light's "on" each switch a path on unless the other
  * says "off". POV-Ray's rule that a pass_through target cannot refract is
- * applied where it does it, with its warnings. save_file and load_file
- * are named as not supported yet.
+ * applied where it does it, with its warnings.
+ *
+ * save_file and load_file name one file, relative to the working folder
+ * as POV-Ray's fopen takes it (no library path search, like #fopen's
+ * write); the later of the two wins, with POV-Ray's warnings. A file to
+ * load is read and checked here, so that a missing or broken one is an
+ * error at its name; the tracer then builds its maps from those bytes
+ * and shoots nothing. The layout is POV-Ray 3.7's own (photon_file_check
+ * says what it is), so either program reads the other's files.
  */
 #include "lang/parse_api.h"
 
+#include <errno.h>
 #include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 static bool ph_bool(Parse *p)
 {
@@ -44,13 +56,95 @@ static void set_tristate(unsigned char *fl, bool on, int on_bit, int off_bit)
 		*fl = (unsigned char)((*fl | off_bit) & ~on_bit);
 }
 
+/* A photon file, as POV-Ray 3.7 writes it on a little-endian machine
+ * with 4-byte ints: the surface map's count, its photons, the media map's
+ * count, its photons. A photon is 20 bytes: its position as three floats,
+ * the colour as RGBE, the kd-tree axis (0..2), the direction's two signed
+ * angle bytes and a byte of padding. The maps are stored in the order of
+ * their balanced kd-trees. Bytes after the media map are ignored, as
+ * POV-Ray does. */
+#define PHOTON_FILE_BYTES 20
+
+static uint32_t le32(const unsigned char *b)
+{
+	return (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
+}
+
+/* Whether the map of the file at `at` with its count there is whole and
+ * sane; *next gets the offset after it. */
+static const char *photon_map_check(const unsigned char *b, size_t len, size_t at, size_t *next)
+{
+	if (len - at < 4)
+		return "it ends before a map's photon count";
+	uint32_t n = le32(b + at);
+	if (n > INT32_MAX || (len - at - 4) / PHOTON_FILE_BYTES < n)
+		return "it ends inside a map (the count says more photons than the file holds)";
+	at += 4;
+	for (uint32_t i = 0; i < n; i++, at += PHOTON_FILE_BYTES) {
+		if (b[at + 16] > 2)
+			return "a photon's kd-tree axis is not 0, 1 or 2";
+		for (int k = 0; k < 3; k++) {
+			uint32_t u = le32(b + at + 4 * k);
+			float f;
+			memcpy(&f, &u, sizeof f);
+			if (!isfinite(f))
+				return "a photon's position is not a finite number";
+		}
+	}
+	*next = at;
+	return NULL;
+}
+
+/* The photon file `name` (given at `at`), read whole into the scene's
+ * arena and checked. */
+static void load_photon_file(Parse *p, PhotonSettings *s, SrcLoc at)
+{
+	FILE *f = fopen(s->file, "rb");
+	if (!f)
+		diag_error(at, "cannot load the photon map '%s': %s", s->file, strerror(errno));
+	size_t cap = 1 << 16, len = 0;
+	unsigned char *buf = malloc(cap);
+	for (size_t got = 1; buf && got > 0; len += got) {
+		if (len == cap) {
+			unsigned char *nb = cap > SIZE_MAX / 2 ? NULL : realloc(buf, cap * 2);
+			if (!nb) {
+				free(buf);
+				buf = NULL;
+				break;
+			}
+			buf = nb;
+			cap *= 2;
+		}
+		got = fread(buf + len, 1, cap - len, f);
+	}
+	bool bad_read = ferror(f);
+	fclose(f);
+	if (!buf)
+		diag_error(at, "cannot load the photon map '%s': out of memory", s->file);
+	if (bad_read) {
+		free(buf);
+		diag_error(at, "cannot load the photon map '%s': a read error", s->file);
+	}
+	size_t media_at = 0, end = 0;
+	const char *why = photon_map_check(buf, len, 0, &media_at);
+	if (!why)
+		why = photon_map_check(buf, len, media_at, &end);
+	if (why) {
+		free(buf);
+		diag_error(at, "'%s' is not a photon map: %s", s->file, why);
+	}
+	s->loaded = arena_dup(&p->scene->arena, buf, len ? len : 1);
+	s->loaded_len = len;
+	free(buf);
+}
+
 /* photons = "photons" "{" { photons_item } "}" ;
  * photons_item = "spacing" float | "count" float | "gather" float "," float
  *     | "jitter" float | "max_trace_level" float | "adc_bailout" float
  *     | "autostop" float | "expand_thresholds" float "," float
  *     | "radius" [ float ] [ "," [ float ] ] [ "," [ float ] ] [ "," [ float ] ]
- *     | "media" float [ "," ] [ float ] ;
- * (save_file and load_file are named as not supported yet.) */
+ *     | "media" float [ "," ] [ float ]
+ *     | "save_file" string_expr | "load_file" string_expr ; */
 void parse_photons(Parse *p, const PTok *kw)
 {
 	parse_open_block(p, kw);
@@ -131,6 +225,19 @@ void parse_photons(Parse *p, const PTok *kw)
 			}
 			break;
 		}
+		case KW_SAVE_FILE:
+		case KW_LOAD_FILE: {
+			bool load = k.t.code == KW_LOAD_FILE;
+			if (s->file && s->load == load)
+				diag_warning(k.t.loc, "a photon map file was already given: using the new name");
+			else if (s->file)
+				diag_warning(k.t.loc, "cannot both load and save the photon map: now %s it",
+				             load ? "loading" : "saving");
+			s->file = arena_strdup(&p->scene->arena, expr_string(p));
+			s->load = load;
+			s->file_at = at;
+			break;
+		}
 		default:
 			parse_block_error(p, kw, &k);
 		}
@@ -144,6 +251,9 @@ void parse_photons(Parse *p, const PTok *kw)
 		if (s->gather_min > s->gather_max)
 			diag_error(gather_at, "the minimum gather count must be less than the maximum");
 	}
+	/* POV-Ray loads the map only where it would have shot one */
+	if (s->enabled && s->file && s->load && p->opt->quality >= 9)
+		load_photon_file(p, s, s->file_at);
 }
 
 /* object_photons = "photons" "{" { object_photons_item } "}" ;

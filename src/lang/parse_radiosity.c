@@ -5,8 +5,9 @@
  * the whole scene (pretrace_end against pretrace_start, minimum_reuse
  * against maximum_reuse) run once the scene is read, in
  * parse_radiosity_finish. In an object the block carries `importance`.
- * `load_file` and `save_file` are keywords snell does not support yet, so
- * the block reports them where they stand.
+ * `load_file` and `save_file` are POV-Ray 3.5's: 3.7 takes the radiosity
+ * cache file from the command line (+RF, +RFI, +RFO) and ignores them here
+ * with a warning, and so does snell.
  */
 #include "lang/parse_api.h"
 
@@ -41,7 +42,8 @@ static double unit_range(Parse *p, const char *what)
  *     | "minimum_reuse" float | "maximum_reuse" float
  *     | "nearest_count" float [ "," float ] | "pretrace_start" float
  *     | "pretrace_end" float | "recursion_limit" float | "adc_bailout" float
- *     | "brightness" float | "always_sample" float | "max_sample" float ;
+ *     | "brightness" float | "always_sample" float | "max_sample" float
+ *     | "load_file" string_expr | "save_file" string_expr ;
  * (`normal`, `media` and `subsurface` take a float too; they are named in
  * the grammar by the rules of normals, media and subsurface.) */
 void parse_radiosity(Parse *p, const PTok *kw)
@@ -134,6 +136,14 @@ void parse_radiosity(Parse *p, const PTok *kw)
 		case KW_NORMAL: r->normal = rad_bool(p); break;
 		case KW_MEDIA: r->media = rad_bool(p); break;
 		case KW_SUBSURFACE: r->subsurface = rad_bool(p); break;
+		case KW_LOAD_FILE:
+		case KW_SAVE_FILE:
+			/* POV-Ray 3.7's PossibleError: the string is read and dropped */
+			diag_warning(k.t.loc, "in POV-Ray 3.7 the radiosity %s is given on the command line "
+			             "(%s); this one is ignored", k.t.code == KW_LOAD_FILE ? "file to load" :
+			             "file to save", k.t.code == KW_LOAD_FILE ? "+RFI" : "+RFO");
+			(void)expr_string(p);
+			break;
 		default:
 			parse_block_error(p, kw, &k);
 		}

@@ -15,8 +15,10 @@
  * heap is POV-Ray's too, including that the first photon beyond a full
  * heap evicts the heap's top before the search radius shrinks.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "trace/photons.h"
@@ -567,7 +569,9 @@ static void choose_radius(PhotonMap *m, const PhotonSettings *ps, bool media, CR
 	m->rad_step = m->min_rad * 2;
 }
 
-void photon_map_build(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps)
+/* The kd-trees (unless the maps come sorted from a file) and the gather
+ * radii, which both ways read one sequence of rand(). */
+static void build_maps(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps, bool sorted)
 {
 	make_tabs();
 	CRand cr;
@@ -575,7 +579,8 @@ void photon_map_build(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps)
 	m->steps = 2;
 	m->min_rad = ps->radius;
 	if (m->n > 0) {
-		subdivide(m->ph, 0, m->n - 1);
+		if (!sorted)
+			subdivide(m->ph, 0, m->n - 1);
 		choose_radius(m, ps, false, &cr, ps->radius_mult);
 	}
 	if (!media)
@@ -583,9 +588,112 @@ void photon_map_build(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps)
 	media->steps = 2;
 	media->min_rad = ps->media_radius;
 	if (media->n > 0) {
-		subdivide(media->ph, 0, media->n - 1);
+		if (!sorted)
+			subdivide(media->ph, 0, media->n - 1);
 		choose_radius(media, ps, true, &cr, ps->media_radius_mult);
 	}
+}
+
+void photon_map_build(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps)
+{
+	build_maps(m, media, ps, false);
+}
+
+/* ---- the photon file ------------------------------------------------------ */
+
+/* POV-Ray 3.7's layout (its PhotonSortingTask::save on a little-endian
+ * machine): per map an int32 count, then 20 bytes a photon, in the order
+ * of the balanced kd-tree: three floats, RGBE, axis, theta, phi and a
+ * byte of padding (written as 0). The surface map comes first. */
+enum { FILE_PHOTON = 20 };
+
+static void put32(unsigned char *b, uint32_t v)
+{
+	for (int i = 0; i < 4; i++)
+		b[i] = (unsigned char)(v >> (8 * i));
+}
+
+static uint32_t get32(const unsigned char *b)
+{
+	return (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
+}
+
+static bool write_map(FILE *f, const PhotonMap *m)
+{
+	unsigned char b[FILE_PHOTON];
+	put32(b, m ? (uint32_t)m->n : 0);
+	if (fwrite(b, 4, 1, f) != 1)
+		return false;
+	for (int i = 0; m && i < m->n; i++) {
+		const Photon *ph = &m->ph[i];
+		for (int k = 0; k < 3; k++) {
+			uint32_t u;
+			memcpy(&u, &ph->loc[k], sizeof u);
+			put32(b + 4 * k, u);
+		}
+		memcpy(b + 12, ph->rgbe, 4);
+		b[16] = ph->axis;
+		b[17] = (unsigned char)ph->theta;
+		b[18] = (unsigned char)ph->phi;
+		b[19] = 0;
+		if (fwrite(b, sizeof b, 1, f) != 1)
+			return false;
+	}
+	return true;
+}
+
+int photon_map_save(const PhotonMap *m, const PhotonMap *media, const char *path)
+{
+	FILE *f = fopen(path, "wb");
+	if (!f)
+		return errno ? errno : EIO;
+	bool ok = write_map(f, m) && write_map(f, media);
+	int err = ok ? 0 : errno ? errno : EIO;
+	if (fclose(f) != 0 && ok)
+		err = errno ? errno : EIO;
+	return err;
+}
+
+/* One map of the file from offset *at (its count and photons, which the
+ * parser checked are all there). */
+static bool read_map(PhotonMap *m, const unsigned char *b, size_t len, size_t *at)
+{
+	if (len - *at < 4)
+		return true;
+	uint32_t n = get32(b + *at);
+	*at += 4;
+	if (n > (len - *at) / FILE_PHOTON)
+		return true;
+	if (m && n > 0) {
+		m->ph = malloc((size_t)n * sizeof *m->ph);
+		if (!m->ph)
+			return false;
+		m->n = m->cap = (int)n;
+		for (uint32_t i = 0; i < n; i++) {
+			const unsigned char *r = b + *at + (size_t)i * FILE_PHOTON;
+			Photon *ph = &m->ph[i];
+			for (int k = 0; k < 3; k++) {
+				uint32_t u = get32(r + 4 * k);
+				memcpy(&ph->loc[k], &u, sizeof u);
+			}
+			memcpy(ph->rgbe, r + 12, 4);
+			ph->axis = r[16] > 2 ? 0 : r[16];
+			ph->theta = (signed char)r[17];
+			ph->phi = (signed char)r[18];
+		}
+	}
+	*at += (size_t)n * FILE_PHOTON;
+	return true;
+}
+
+bool photon_map_load(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps, const unsigned char *b,
+                     size_t len)
+{
+	size_t at = 0;
+	if (!read_map(m, b, len, &at) || !read_map(media, b, len, &at))
+		return false;
+	build_maps(m, media, ps, true);
+	return true;
 }
 
 void photon_map_free(PhotonMap *m)

@@ -63,6 +63,17 @@ void photon_store(PhotonMap *m, Vec3 p, Vec3 from, RGB col);
 void photon_map_build(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps);
 void photon_map_free(PhotonMap *m);
 
+/* The photon file of save_file and load_file: POV-Ray 3.7's layout (its
+ * kd-tree order, so a loaded map is not sorted again). photon_map_save
+ * writes both built maps (media may be NULL: an empty map) and returns 0
+ * or an errno value. photon_map_load fills the empty maps m and media
+ * (NULL: its photons are skipped) from the bytes of a file the parser
+ * checked, and chooses their gather radii as photon_map_build does;
+ * false when memory runs out. */
+int photon_map_save(const PhotonMap *m, const PhotonMap *media, const char *path);
+bool photon_map_load(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps, const unsigned char *b,
+                     size_t len);
+
 /* Most photons a gather may hold (the gather maximum is capped to it). */
 #define PHOTON_GATHER_MAX 4096
 

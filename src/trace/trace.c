@@ -155,7 +155,7 @@ struct Tracer {
 	PhotonMap *pmap;
 	PhotonMap *mmap;                /* photons in media (`media` in the block): their map */
 	PhotonSettings ps;
-	bool any_target;
+	bool ph_source;                 /* a photon target, or a map loaded from a file */
 	bool uses_uv;                   /* some uv_mapping: each hit found gets its uv */
 };
 
@@ -402,7 +402,7 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const 
 	oi->uv = uv;
 	oi->cut_root = cut_root;
 	if (ph & PH_TARGET)
-		t->any_target = true;
+		t->ph_source = true;
 	if (o->csg == CSG_NONE)
 		oi->opaque = stack_opaque(tex) && !(o->ops && o->ops->hit_texture);
 	else
@@ -520,9 +520,9 @@ static void analyse(Tracer *t)
 		fx |= FX_FOCAL_BLUR;
 	if (t->rad)
 		fx |= FX_RADIOSITY;
-	if (t->pmap && t->any_target)
+	if (t->pmap && t->ph_source)
 		fx |= FX_PHOTONS;
-	if (t->mmap && t->any_target && (fx & FX_MEDIA))
+	if (t->mmap && t->ph_source && (fx & FX_MEDIA))
 		fx |= FX_MEDIA_PHOTONS;
 	/* uv_mapping somewhere: every hit found looks its uv up */
 	t->uses_uv = s->settings.uses_uv;
@@ -593,8 +593,11 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 		add_info(t, s->objects[i], NULL, NULL, def_in, s->objects[i], 0, -1, false, 0, 0, -1,
 		         0, 0, false, 0);
 	/* photons, like radiosity, are POV-Ray's Q_ADVANCED_LIGHT (+Q9); with
-	 * no target there is nothing to shoot at and they cost nothing */
-	if (s->settings.photons.enabled && q >= 9 && t->any_target) {
+	 * no target there is nothing to shoot at and they cost nothing, unless
+	 * the map comes from a file */
+	if (s->settings.photons.loaded)
+		t->ph_source = true;
+	if (s->settings.photons.enabled && q >= 9 && t->ph_source) {
 		t->pmap = calloc(1, sizeof *t->pmap);
 		if (!t->pmap) {
 			tracer_free(t);
@@ -2834,6 +2837,23 @@ static bool shoots(const Light *l)
 	return !l->shadowless && !l->group;
 }
 
+/* save_file: the built maps, as POV-Ray writes them once sorted; as there,
+ * a file that cannot be written is a warning and the render goes on. */
+static void save_photons(const Tracer *t)
+{
+	const PhotonSettings *ps = &t->ps;
+	if (!ps->file || ps->load)
+		return;
+	if (t->pmap->n == 0 && (!t->mmap || t->mmap->n == 0)) {
+		diag_warning(ps->file_at, "the photon map is not saved to '%s': no photons were stored",
+		             ps->file);
+		return;
+	}
+	int err = photon_map_save(t->pmap, t->mmap, ps->file);
+	if (err)
+		diag_warning(ps->file_at, "cannot save the photon map to '%s': %s", ps->file, strerror(err));
+}
+
 /* POV-Ray's photon pass: every light at every target, in scene order, on
  * one thread; then the kd-tree and the gather radius. */
 static void shoot_photons(const Tracer *t, Stats *st)
@@ -2841,6 +2861,16 @@ static void shoot_photons(const Tracer *t, Stats *st)
 	PhotonMap *m = t->pmap;
 	if (!m || m->steps)
 		return;
+	if (t->ps.loaded) {
+		/* load_file: POV-Ray's photon sorting task reads the maps and
+		 * shoots nothing; they come in kd-tree order, and only the gather
+		 * radii are chosen again */
+		if (!photon_map_load(m, t->mmap, &t->ps, t->ps.loaded, t->ps.loaded_len))
+			m->failed = true;
+		st->photons_loaded += (uint64_t)m->n + (t->mmap ? (uint64_t)t->mmap->n : 0);
+		m->steps = 2;
+		return;
+	}
 	const Scene *s = t->scene;
 	int nlinked;
 	Object **linked = scene_link(s, &nlinked);
@@ -2869,6 +2899,7 @@ static void shoot_photons(const Tracer *t, Stats *st)
 	}
 	photon_map_build(m, t->mmap, &t->ps);
 	m->steps = 2;
+	save_photons(t);
 }
 
 /* ---- the radiosity pretrace ------------------------------------------- */
