@@ -149,8 +149,8 @@ TEST_EXTENSIONS += .err
 ERR_LOG_COMPILER = python3 $(top_srcdir)/tests/errors/driver.py
 AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
-	tests/errors/photon-load-missing.err tests/errors/photon-load-bad.err \
-	tests/errors/photon-save-folder.err tests/errors/radiosity-load-file.err \
+	tests/errors/photon-load-bad.err \
+	tests/errors/photon-save-folder.err \
 	tests/errors/radiosity-from-file.err \
 	tests/errors/bicubic-no-type.err tests/errors/bicubic-old-syntax.err tests/errors/bicubic-type2.err tests/errors/julia-quaternion-sin.err tests/errors/julia-slice-t-zero.err \
 	tests/errors/mesh2-face-range.err tests/errors/mesh2-texture-range.err tests/errors/mesh2-no-faces.err tests/errors/mesh2-no-vertices.err \

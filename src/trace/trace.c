@@ -614,6 +614,12 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 			tracer_free(t);
 			return NULL;
 		}
+	} else if (s->settings.photons.enabled && q >= 9 && s->settings.photons.file &&
+	           !s->settings.photons.load) {
+		/* POV-Ray shoots at no target, stores nothing and says so */
+		diag_warning(s->settings.photons.file_at,
+		             "the photon map is not saved to '%s': no photons were stored",
+		             s->settings.photons.file);
 	}
 	analyse(t);
 	/* the tree holds the objects as POV-Ray links them: unions split */
