@@ -304,7 +304,19 @@ ERROR_TESTS += \
 	tests/errors/photons-save-file.err tests/errors/photons-load-file.err \
 	tests/errors/dispersion-samples.err tests/errors/photons-media-steps.err tests/errors/photons-media-factor.err tests/errors/photons-gather-order.err \
 	tests/errors/finish-refraction.err
+# the include libraries (tests/include)
+ERROR_TESTS += tests/errors/math-inc-histogram.err
 TESTS += $(ERROR_TESTS)
+
+# Include-library values: each tests/include/*.val calls the macros and
+# functions of POV-Ray's include files and must print what POV-Ray printed
+# (its .expected file, written by tests/include/update-expected.sh).
+TEST_EXTENSIONS += .val
+VAL_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/include-driver.sh
+AM_VAL_LOG_FLAGS = $(top_builddir)
+INCLUDE_TESTS = \
+	tests/include/math_inc.val tests/include/transforms_inc.val
+TESTS += $(INCLUDE_TESTS)
 
 # Oracle scenes: each tests/oracle/*.pov is one test, run through
 # snell-compare against povray. The list is generated (see list.am).

@@ -312,6 +312,15 @@ static void set_vec(Value *v, Vec3 a)
 	v->v[2] = a.z;
 }
 
+/* One component of POV-Ray's single-precision bounding box: the corner,
+ * or the corner plus the length, each rounded to float. */
+static double extent_single(double lo, double hi, bool lower)
+{
+	float corner = (float)lo, len = (float)(hi - lo);
+	float r = lower ? corner : corner + len;
+	return r;
+}
+
 static void set_str(Parse *p, Value *v, const char *s, size_t n)
 {
 	memset(v, 0, sizeof *v);
@@ -770,12 +779,12 @@ static void builtin(Parse *p, PTok kw, Value *out)
 			parse_expected(p, &t, "an object identifier");
 		Vec3 lo = v3(-1e10, -1e10, -1e10), hi = v3(1e10, 1e10, 1e10);
 		bvh_object_bounds(v->ptr, &lo, &hi);
-		double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z}, r[3];
-		for (int i = 0; i < 3; i++) {
-			float corner = (float)l[i], len = (float)(h[i] - l[i]);
-			r[i] = code == KW_MIN_EXTENT ? corner : (float)(corner + len);
-		}
-		set_vec(out, v3(r[0], r[1], r[2]));
+		/* (each component on its own: gcc 12.2 -O3 turned the loop over the
+		 * three into packed code that left x and y of min_extent in double
+		 * precision) */
+		bool lower = code == KW_MIN_EXTENT;
+		set_vec(out, v3(extent_single(lo.x, hi.x, lower), extent_single(lo.y, hi.y, lower),
+		                extent_single(lo.z, hi.z, lower)));
 		break;
 	}
 	case KW_TRACE: scene_trace(p, out); break;

@@ -933,7 +933,22 @@ static void parse_rvalue_now(Parse *p, Value *out)
  *        | texture { texture } | material | colour_map | pigment_map | texture_map | normal_map | slope_map | transform | array
  *        | expression ;
  * A value built with something snell lacks is kept unevaluated (lazy). */
+static void parse_rvalue_kept(Parse *p, Value *out);
+
 void parse_rvalue(Parse *p, Value *out)
+{
+	parse_rvalue_kept(p, out);
+	/* A value of five components that is kept (declared, passed to a
+	 * macro, stored in an array) is a colour to POV-Ray, held in single
+	 * precision: <0.1, 0.2, 0.3, 0.4, 0.5> kept and read back has an x of
+	 * 0.100000001490 (checked with povray 3.7.0.10; four components stay
+	 * double). */
+	if (out->kind == VAL_COLOUR || (out->kind == VAL_VECTOR && out->n == 5))
+		for (int i = 0; i < 5; i++)
+			out->v[i] = (float)out->v[i];
+}
+
+static void parse_rvalue_kept(Parse *p, Value *out)
 {
 	/* Only a #declare's value is kept lazy: a macro argument outside one
 	 * is used at once, so what it lacks is reported where it is. */

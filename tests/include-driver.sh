@@ -1,0 +1,63 @@
+#!/bin/sh
+# include-driver.sh TOP_BUILDDIR scene.val: one include-library value test.
+#
+# The scene calls macros and functions of POV-Ray's include files and
+# prints each result with #debug on a line that starts with "@ " (and
+# math.inc's GetStats prints its own lines). scene.expected beside it is
+# POV-Ray 3.7.0.10's debug output for the same scene, written by
+# tests/include/update-expected.sh and committed. snell parses the scene
+# and must print the same lines; numbers may differ by 1e-9 relative (the
+# last printed digit), anything else must be equal word for word.
+set -u
+if [ $# -ne 2 ]; then
+	echo "usage: $0 TOP_BUILDDIR scene.val" >&2
+	exit 99
+fi
+top_builddir=$1
+scene=$2
+expected=${scene%.val}.expected
+if [ ! -f "$expected" ]; then
+	echo "$expected: missing (run tests/include/update-expected.sh)" >&2
+	exit 99
+fi
+dir=$(mktemp -d "${TMPDIR:-/tmp}/snell-inc.XXXXXX") || exit 99
+trap 'rm -rf "$dir"' EXIT
+pattern='^(@ |N      = |Mean   = |Min    = |Max    = |StdDev = )'
+# (POV-Ray wraps its debug stream at 80 columns, breaking a line at a
+# space: a line that starts with one continues the line before it)
+awk 'NR > 1 && /^ / { line = line $0; next } NR > 1 { print line } { line = $0 }
+     END { if (NR) print line }' "$expected" | grep -E "$pattern" > "$dir/want"
+"$top_builddir/src/snell" --parse-only +I"$scene" > "$dir/out" 2>&1
+status=$?
+grep -E "$pattern" "$dir/out" > "$dir/got"
+if [ "$status" != 0 ]; then
+	echo "snell exited with $status:"
+	grep -v -E "$pattern" "$dir/out" | head -20
+fi
+awk -v tol=1e-9 '
+function num(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
+function same(a, b,   d, m) {
+	if (a == b) return 1
+	if (!num(a) || !num(b)) return 0
+	d = a - b; if (d < 0) d = -d
+	m = a < 0 ? -a : a; if (b > m) m = b; if (-b > m) m = -b
+	if (m < 1) m = 1
+	return d <= tol * m
+}
+NR == FNR { want[NR] = $0; nwant = NR; next }
+{
+	ngot = FNR
+	if (FNR > nwant) { print "extra: " $0; bad = 1; next }
+	w = want[FNR]
+	n1 = split(w, a, /[ ,<>]+/); n2 = split($0, b, /[ ,<>]+/)
+	ok = n1 == n2
+	for (i = 1; ok && i <= n1; i++) if (!same(a[i], b[i])) ok = 0
+	if (!ok) { print "povray: " w; print "snell:  " $0; bad = 1 }
+}
+END {
+	for (i = ngot + 1; i <= nwant; i++) { print "missing: " want[i]; bad = 1 }
+	printf "%d lines compared\n", nwant
+	exit bad || 0
+}' "$dir/want" "$dir/got" || exit 1
+[ "$status" = 0 ] || exit 1
+exit 0
