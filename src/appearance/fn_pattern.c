@@ -16,6 +16,7 @@
 #include "appearance/pigment.h"
 
 #include <math.h>
+#include <stdatomic.h>
 
 #define X (v[0])
 #define Y (v[1])
@@ -117,11 +118,43 @@ static double f_ridge(const double *v, const FnProg *f)
 	return value * scale / total;
 }
 
+/* What f_ridged_mf keeps from its first call. POV-Ray fills an array of
+ * the octaves' weights lacunarity^(-i H) on the first call of the declared
+ * function and reads it on every later one: whatever H and lacunarity a
+ * later call passes, its octaves are weighed with the first call's (so
+ * functions.inc's f_ridged_mf called with two parameter sets gives two
+ * different surfaces than each alone). Octaves past the first call's count
+ * read past POV-Ray's array; here they continue its sequence. */
+typedef struct {
+	_Atomic int state;         /* 0 unset, 1 being set, 2 set */
+	double h, lacunarity;
+} RidgedFirst;
+
+size_t fnpat_state_size(int n)
+{
+	return n == 59 ? sizeof(RidgedFirst) : 0;
+}
+
 /* f_ridged_mf(x, y, z, H, lacunarity, octaves, offset, gain, gen):
- * Musgrave's ridged multifractal; octave i weighs lacunarity^(-i H). */
+ * Musgrave's ridged multifractal; octave i weighs lacunarity^(-i H), with
+ * the H and lacunarity of the function's first call (see RidgedFirst). */
 static double f_ridged_mf(const double *v, const FnProg *f)
 {
-	(void)f;
+	double h = P(0), lac = P(1);
+	RidgedFirst *first = (RidgedFirst *)f->data;
+	if (first) {
+		int st = atomic_load_explicit(&first->state, memory_order_acquire);
+		int unset = 0;
+		if (st == 0 && atomic_compare_exchange_strong(&first->state, &unset, 1)) {
+			first->h = h;
+			first->lacunarity = lac;
+			atomic_store_explicit(&first->state, 2, memory_order_release);
+		}
+		while ((st = atomic_load_explicit(&first->state, memory_order_acquire)) != 2)
+			;
+		h = first->h;
+		lac = first->lacunarity;
+	}
 	Vec3 q = v3(X, Y, Z);
 	int gen = (int)P(5) & 3;
 	double signal = P(3) - fabs(snoise(q, gen));
@@ -129,12 +162,12 @@ static double f_ridged_mf(const double *v, const FnProg *f)
 	double result = signal, freq = 1.0;
 	for (int i = 1; i < P(2); i++) {
 		q = v3scale(q, P(1));
-		freq *= P(1);
+		freq *= lac;
 		double weight = signal * P(4);
 		weight = weight > 1.0 ? 1.0 : weight < 0.0 ? 0.0 : weight;
 		signal = P(3) - fabs(snoise(q, gen));
 		signal *= signal * weight;
-		result += signal * pow(freq, -P(0));
+		result += signal * pow(freq, -h);
 	}
 	return result;
 }

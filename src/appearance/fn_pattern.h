@@ -16,5 +16,9 @@ void fnpat_pigment(const double *vars, const FnProg *self, double *out);
  * f_pattern without a pattern, which gives 0), as
  * fn_internal gives the others; NULL for any other number. */
 FnNative fnpat_internal(int n, int *nparams);
+/* Bytes of zeroed memory internal function n keeps for itself in its
+ * program's data (0 for most): f_ridged_mf remembers its first call's
+ * exponent parameters, as POV-Ray does. */
+size_t fnpat_state_size(int n);
 
 #endif

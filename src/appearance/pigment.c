@@ -61,10 +61,21 @@ static const MapEntry *default_map(PatternKind k, int *n)
 #undef M
 }
 
+/* One channel of a colour map's blend as POV-Ray computes it: its colours
+ * are floats, so the difference, its product with the (double) fraction and
+ * the sum are each rounded to float (eval_pigment of a gradient then prints
+ * POV-Ray's digits, checked in tests/include/functions_inc.val). */
+static double lerp1(double a, double b, double f)
+{
+	float d = (float)b - (float)a;
+	float m = (float)(f * d);
+	return (float)a + m;
+}
+
 static Colour lerp(Colour a, Colour b, double f)
 {
-	Colour c = {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b),
-	            a.f + f * (b.f - a.f), a.t + f * (b.t - a.t)};
+	Colour c = {lerp1(a.r, b.r, f), lerp1(a.g, b.g, f), lerp1(a.b, b.b, f),
+	            lerp1(a.f, b.f, f), lerp1(a.t, b.t, f)};
 	return c;
 }
 

@@ -839,6 +839,9 @@ static FnProg *native_prog(Fc *c, int n, const PTok *at)
 	f->nret = 1;
 	f->depth = 1;
 	f->native = fn;
+	size_t state = fnpat_state_size(n);
+	if (state)
+		f->data = arena_alloc(&c->p->scene->arena, state);
 	f->ninstr = 1;
 	f->code = arena_alloc(&c->p->scene->arena, sizeof *f->code);
 	f->code[0].op = FOP_NATIVE;
