@@ -7,7 +7,10 @@
 # POV-Ray 3.7.0.10's debug output for the same scene, written by
 # tests/include/update-expected.sh and committed. snell parses the scene
 # and must print the same lines; numbers may differ by 1e-9 relative (the
-# last printed digit), anything else must be equal word for word.
+# last printed digit), anything else must be equal word for word. A line
+# that starts with "@~ " is a bounding box (min_extent, max_extent), which
+# POV-Ray computes in single precision along its own path: there numbers
+# may differ by 2e-5 (a box off by a whole float step of its size).
 set -u
 if [ $# -ne 2 ]; then
 	echo "usage: $0 TOP_BUILDDIR scene.val" >&2
@@ -22,19 +25,23 @@ if [ ! -f "$expected" ]; then
 fi
 dir=$(mktemp -d "${TMPDIR:-/tmp}/snell-inc.XXXXXX") || exit 99
 trap 'rm -rf "$dir"' EXIT
-pattern='^(@ |N      = |Mean   = |Min    = |Max    = |StdDev = )'
+pattern='^(@ |@~ |N      = |Mean   = |Min    = |Max    = |StdDev = )'
 # (POV-Ray wraps its debug stream at 80 columns, breaking a line at a
 # space: a line that starts with one continues the line before it)
 awk 'NR > 1 && /^ / { line = line $0; next } NR > 1 { print line } { line = $0 }
      END { if (NR) print line }' "$expected" | grep -E "$pattern" > "$dir/want"
-"$top_builddir/src/snell" --parse-only +I"$scene" > "$dir/out" 2>&1
+# (run on a copy in the temporary folder: a scene may write files, and
+# writes are allowed below the scene's folder)
+cp "$scene" "$dir/case.val" || exit 99
+snell=$(cd "$top_builddir/src" && pwd)/snell
+(cd "$dir" && "$snell" --parse-only +Icase.val > out 2>&1)
 status=$?
 grep -E "$pattern" "$dir/out" > "$dir/got"
 if [ "$status" != 0 ]; then
 	echo "snell exited with $status:"
 	grep -v -E "$pattern" "$dir/out" | head -20
 fi
-awk -v tol=1e-9 '
+awk '
 function num(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
 function same(a, b,   d, m) {
 	if (a == b) return 1
@@ -51,6 +58,7 @@ NR == FNR { want[NR] = $0; nwant = NR; next }
 	w = want[FNR]
 	n1 = split(w, a, /[ ,<>]+/); n2 = split($0, b, /[ ,<>]+/)
 	ok = n1 == n2
+	tol = w ~ /^@~ / ? 2e-5 : 1e-9
 	for (i = 1; ok && i <= n1; i++) if (!same(a[i], b[i])) ok = 0
 	if (!ok) { print "povray: " w; print "snell:  " $0; bad = 1 }
 }

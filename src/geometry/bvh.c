@@ -140,7 +140,23 @@ static bool finite3(Vec3 v)
 	return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
 }
 
+static bool object_bounds(const Object *o, Vec3 *lo, Vec3 *hi, bool single);
+
 bool bvh_object_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
+{
+	return object_bounds(o, lo, hi, false);
+}
+
+bool bvh_object_extent(const Object *o, Vec3 *lo, Vec3 *hi)
+{
+	return object_bounds(o, lo, hi, true);
+}
+
+/* single: a shape's own box is first kept as POV-Ray keeps it, a float
+ * corner and float lengths, and that box is transformed (min_extent of a
+ * rotated torus then has POV-Ray's digits); the BVH takes the box in double
+ * precision and rounds it outwards itself. */
+static bool object_bounds(const Object *o, Vec3 *lo, Vec3 *hi, bool single)
 {
 	Vec3 a, b;
 	/* An inverted solid is everything outside a finite one. */
@@ -158,6 +174,12 @@ bool bvh_object_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	/* A CSG's own transform has been pushed down to its members, whose
 	 * boxes its bounds hook already combined in world space. */
 	if (o->xf && o->csg == CSG_NONE) {
+		if (single) {
+			float ax = (float)a.x, ay = (float)a.y, az = (float)a.z;
+			float lx = (float)(b.x - a.x), ly = (float)(b.y - a.y), lz = (float)(b.z - a.z);
+			a = v3(ax, ay, az);
+			b = v3((double)ax + lx, (double)ay + ly, (double)az + lz);
+		}
 		Vec3 l = v3(INFINITY, INFINITY, INFINITY), h = v3(-INFINITY, -INFINITY, -INFINITY);
 		for (int i = 0; i < 8; i++) {
 			Vec3 c = v3(i & 1 ? b.x : a.x, i & 2 ? b.y : a.y, i & 4 ? b.z : a.z);

@@ -77,6 +77,9 @@ bool bvh_traverse_hint(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tm
  * box (no bounds hook, bounds says unbounded, an inverted shape, or a
  * non-finite result). */
 bool bvh_object_bounds(const Object *o, Vec3 *lo, Vec3 *hi);
+/* bvh_object_bounds as POV-Ray's min_extent and max_extent see it: a
+ * transformed shape's own box is kept in single precision first. */
+bool bvh_object_extent(const Object *o, Vec3 *lo, Vec3 *hi);
 
 /* What the build made, for --stats and the benchmark. */
 typedef struct BvhInfo {

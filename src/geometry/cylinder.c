@@ -141,16 +141,66 @@ static bool cone_inside(const Object *o, Vec3 p)
 	return w2 <= rho * rho + margin;
 }
 
+/* POV-Ray's bounding box, which min_extent and max_extent show: not the
+ * tight box of the shape but its canonical box [-1, 1]^2 x [dist, 1],
+ * mapped to the world by the canonical frame (scale by the big radius and
+ * the length from the apex, turn z onto the axis about <-u.y, u.x, 0>,
+ * move to the origin) and boxed again by its eight corners. A slanted
+ * cylinder's box is so wider than it needs to be, as in POV-Ray. */
 static bool cone_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 {
 	const Cone *c = o->data;
-	Vec3 ext = v3(sqrt(fmax(0, 1 - c->u.x * c->u.x)), sqrt(fmax(0, 1 - c->u.y * c->u.y)),
-	              sqrt(fmax(0, 1 - c->u.z * c->u.z)));
-	Vec3 ea = v3scale(ext, fabs(c->ra)), eb = v3scale(ext, fabs(c->rb));
-	Vec3 la = v3sub(c->a, ea), ha = v3add(c->a, ea);
-	Vec3 lb = v3sub(c->b, eb), hb = v3add(c->b, eb);
-	*lo = v3(fmin(la.x, lb.x), fmin(la.y, lb.y), fmin(la.z, lb.z));
-	*hi = v3(fmax(ha.x, hb.x), fmax(ha.y, hb.y), fmax(ha.z, hb.z));
+	Vec3 base = c->a, up = c->u;
+	double r = fabs(c->ra), len = c->len, dist = 0.0;
+	if (!c->cylinder) {
+		double rs = c->ra, rl = c->rb;
+		if (rl < rs) {            /* the bigger end is the apex */
+			base = c->b;
+			up = v3scale(up, -1.0);
+			rl = c->ra;
+			rs = c->rb;
+		}
+		double tmpf = rs * len / (rl - rs), tlen = tmpf + len;
+		if ((rl - rs) * len / tlen >= 1e-10) {
+			base = v3madd(base, up, -tmpf);
+			r = rl;
+			len = tlen;
+			dist = tmpf / tlen;
+		} else {
+			r = fabs(c->rb);
+		}
+	}
+	/* the rotation of z onto up (POV-Ray's Compute_Axis_Rotation_Transform) */
+	Vec3 n;
+	double uz = up.z;
+	if (fabs(up.z) > 1.0 - 1e-10) {
+		n = v3(1, 0, 0);
+		uz = up.z < 0 ? -1.0 : 1.0;
+	} else {
+		n = v3norm(v3(-up.y, up.x, 0));
+	}
+	double ang = acos(uz), cs = cos(ang), sn = sin(ang);
+	double m[3][3] = {
+		{n.x * n.x + cs * (1 - n.x * n.x), n.x * n.y * (1 - cs) + n.z * sn, n.x * n.z * (1 - cs) - n.y * sn},
+		{n.x * n.y * (1 - cs) - n.z * sn, n.y * n.y + cs * (1 - n.y * n.y), n.y * n.z * (1 - cs) + n.x * sn},
+		{n.x * n.z * (1 - cs) + n.y * sn, n.y * n.z * (1 - cs) - n.x * sn, n.z * n.z + cs * (1 - n.z * n.z)},
+	};
+	/* the canonical box as POV-Ray stores it: float corner and lengths */
+	float llz = (float)dist, lenz = (float)(1.0 - dist);
+	*lo = v3(HUGE_VAL, HUGE_VAL, HUGE_VAL);
+	*hi = v3(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
+	for (int i = 1; i <= 8; i++) {
+		double p[3] = {(i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (double)llz + ((i & 4) ? (double)lenz : 0.0)};
+		p[0] *= r;
+		p[1] *= r;
+		p[2] *= len;
+		double w[3];
+		for (int k = 0; k < 3; k++)
+			w[k] = p[0] * m[0][k] + p[1] * m[1][k] + p[2] * m[2][k];
+		Vec3 q = v3(w[0] + base.x, w[1] + base.y, w[2] + base.z);
+		*lo = v3(fmin(lo->x, q.x), fmin(lo->y, q.y), fmin(lo->z, q.z));
+		*hi = v3(fmax(hi->x, q.x), fmax(hi->y, q.y), fmax(hi->z, q.z));
+	}
 	return true;
 }
 

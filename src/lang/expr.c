@@ -778,7 +778,7 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		if (!v)
 			parse_expected(p, &t, "an object identifier");
 		Vec3 lo = v3(-1e10, -1e10, -1e10), hi = v3(1e10, 1e10, 1e10);
-		bvh_object_bounds(v->ptr, &lo, &hi);
+		bvh_object_extent(v->ptr, &lo, &hi);
 		/* (each component on its own: gcc 12.2 -O3 turned the loop over the
 		 * three into packed code that left x and y of min_extent in double
 		 * precision) */

@@ -8,8 +8,11 @@ cd "$(dirname "$0")"
 [ $# -gt 0 ] || set -- *.val
 for scene; do
 	out=${scene%.val}.expected
-	povray +I"$scene" +W32 +H24 -D +WT1 -F +GD"$out.tmp" -GR -GS -GW >/dev/null 2>&1 || {
-		echo "$scene: povray failed" >&2; rm -f "$out.tmp"; exit 1; }
-	mv "$out.tmp" "$out"
-	echo "$out: $(grep -c '^@ ' "$out") values"
+	tmp=$(mktemp -d "${TMPDIR:-/tmp}/snell-inc.XXXXXX")
+	cp "$scene" "$tmp/case.val"
+	(cd "$tmp" && povray +Icase.val +W32 +H24 -D +WT1 -F +GDdebug.txt -GR -GS -GW >/dev/null 2>&1) || {
+		echo "$scene: povray failed" >&2; rm -rf "$tmp"; exit 1; }
+	mv "$tmp/debug.txt" "$out"
+	rm -rf "$tmp"
+	echo "$out: $(grep -c '^@' "$out") values"
 done
