@@ -167,6 +167,8 @@ static bool object_bounds(const Object *o, Vec3 *lo, Vec3 *hi, bool single)
 		*hi = o->box_hi;
 		return true;
 	}
+	if (single && o->ops->extent)
+		return o->ops->extent(o, o->xf ? &o->xf->fwd : NULL, lo, hi);
 	if (!o->ops->bounds || !o->ops->bounds(o, &a, &b))
 		return false;
 	if (!finite3(a) || !finite3(b) || a.x > b.x || a.y > b.y || a.z > b.z)

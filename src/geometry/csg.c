@@ -215,11 +215,14 @@ static void csg_release(Object *o)
 	}
 }
 
-/* World box of a child: its local box through its own transform. */
-static bool child_box(const Object *c, Vec3 *lo, Vec3 *hi)
+/* World box of a child: its local box through its own transform (single:
+ * as POV-Ray's min_extent has it, bvh_object_extent). */
+static bool child_box(const Object *c, Vec3 *lo, Vec3 *hi, bool single)
 {
 	if (c->has_box)
 		return bvh_object_bounds(c, lo, hi);
+	if (single)
+		return bvh_object_extent(c, lo, hi);
 	if (c->inverse || !c->ops->bounds || !c->ops->bounds(c, lo, hi))
 		return false;
 	if (c->csg != CSG_NONE || !c->xf)
@@ -238,12 +241,12 @@ static bool child_box(const Object *c, Vec3 *lo, Vec3 *hi)
 	return true;
 }
 
-static bool csg_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
+static bool csg_box(const Object *o, Vec3 *lo, Vec3 *hi, bool single)
 {
 	bool any = false;
 	for (int j = 0; j < o->nchildren; j++) {
 		Vec3 a, b;
-		bool fin = child_box(o->children[j], &a, &b);
+		bool fin = child_box(o->children[j], &a, &b, single);
 		if (o->csg == CSG_UNION || o->csg == CSG_MERGE) {
 			if (!fin)
 				return false;
@@ -278,20 +281,33 @@ static bool csg_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return any;
 }
 
+static bool csg_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
+{
+	return csg_box(o, lo, hi, false);
+}
+
+/* The members' boxes as min_extent sees them (the CSG's own transform is
+ * already in its members). */
+static bool csg_extent(const Object *o, const Mat4 *xf, Vec3 *lo, Vec3 *hi)
+{
+	(void)xf;
+	return csg_box(o, lo, hi, true);
+}
+
 static const ShapeOps union_ops = {
 	.kind = SHAPE_CSG_UNION, .intersect = csg_intersect, .normal = csg_normal,
-	.inside = csg_inside, .bounds = csg_bounds,
+	.inside = csg_inside, .bounds = csg_bounds, .extent = csg_extent,
 	.prepare = csg_prepare, .release = csg_release,
 };
 static const ShapeOps merge_ops = {
 	.kind = SHAPE_CSG_MERGE, .intersect = csg_intersect, .normal = csg_normal,
-	.inside = csg_inside, .bounds = csg_bounds,
+	.inside = csg_inside, .bounds = csg_bounds, .extent = csg_extent,
 	.prepare = csg_prepare, .release = csg_release,
 };
 /* POV-Ray counts a difference as an intersection */
 static const ShapeOps intersection_ops = {
 	.kind = SHAPE_CSG_INTERSECTION, .intersect = csg_intersect, .normal = csg_normal,
-	.inside = csg_inside, .bounds = csg_bounds,
+	.inside = csg_inside, .bounds = csg_bounds, .extent = csg_extent,
 	.prepare = csg_prepare, .release = csg_release,
 };
 

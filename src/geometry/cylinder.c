@@ -141,33 +141,48 @@ static bool cone_inside(const Object *o, Vec3 p)
 	return w2 <= rho * rho + margin;
 }
 
-/* POV-Ray's bounding box, which min_extent and max_extent show: not the
- * tight box of the shape but its canonical box [-1, 1]^2 x [dist, 1],
- * mapped to the world by the canonical frame (scale by the big radius and
- * the length from the apex, turn z onto the axis about <-u.y, u.x, 0>,
- * move to the origin) and boxed again by its eight corners. A slanted
- * cylinder's box is so wider than it needs to be, as in POV-Ray. */
 static bool cone_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 {
 	const Cone *c = o->data;
-	Vec3 base = c->a, up = c->u;
+	Vec3 ext = v3(sqrt(fmax(0, 1 - c->u.x * c->u.x)), sqrt(fmax(0, 1 - c->u.y * c->u.y)),
+	              sqrt(fmax(0, 1 - c->u.z * c->u.z)));
+	Vec3 ea = v3scale(ext, fabs(c->ra)), eb = v3scale(ext, fabs(c->rb));
+	Vec3 la = v3sub(c->a, ea), ha = v3add(c->a, ea);
+	Vec3 lb = v3sub(c->b, eb), hb = v3add(c->b, eb);
+	*lo = v3(fmin(la.x, lb.x), fmin(la.y, lb.y), fmin(la.z, lb.z));
+	*hi = v3(fmax(ha.x, hb.x), fmax(ha.y, hb.y), fmax(ha.z, hb.z));
+	return true;
+}
+
+/* POV-Ray's bounding box, which min_extent and max_extent show (the BVH
+ * takes the tight one above): the canonical box [-1, 1]^2 x [dist, 1]
+ * mapped to the world by the canonical frame (scale by the big radius and
+ * the length from the apex, turn z onto the axis about <-u.y, u.x, 0>,
+ * move to the origin) and then by the object's transform, boxed by its
+ * eight corners. POV-Ray recomputes it so after every transform, so a
+ * slanted or rotated cylinder's box is wider than the tight one but
+ * narrower than the box of its box. */
+static bool cone_extent(const Object *o, const Mat4 *xf, Vec3 *lo, Vec3 *hi)
+{
+	const Cone *c = o->data;
+	/* POV-Ray's apex is the first point and its frame runs from the
+	 * second; a cone's bigger end becomes the apex */
+	Vec3 base = c->b, up = v3scale(c->u, -1.0);
 	double r = fabs(c->ra), len = c->len, dist = 0.0;
-	if (!c->cylinder) {
-		double rs = c->ra, rl = c->rb;
-		if (rl < rs) {            /* the bigger end is the apex */
-			base = c->b;
-			up = v3scale(up, -1.0);
-			rl = c->ra;
-			rs = c->rb;
+	if (!c->cylinder && fabs(c->ra - c->rb) >= 1e-10) {
+		double rs = c->rb, rl = c->ra;
+		if (rl < rs) {
+			base = c->a;
+			up = c->u;
+			rl = c->rb;
+			rs = c->ra;
 		}
 		double tmpf = rs * len / (rl - rs), tlen = tmpf + len;
+		r = rl;
 		if ((rl - rs) * len / tlen >= 1e-10) {
 			base = v3madd(base, up, -tmpf);
-			r = rl;
 			len = tlen;
 			dist = tmpf / tlen;
-		} else {
-			r = fabs(c->rb);
 		}
 	}
 	/* the rotation of z onto up (POV-Ray's Compute_Axis_Rotation_Transform) */
@@ -198,6 +213,8 @@ static bool cone_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 		for (int k = 0; k < 3; k++)
 			w[k] = p[0] * m[0][k] + p[1] * m[1][k] + p[2] * m[2][k];
 		Vec3 q = v3(w[0] + base.x, w[1] + base.y, w[2] + base.z);
+		if (xf)
+			q = mat_point(xf, q);
 		*lo = v3(fmin(lo->x, q.x), fmin(lo->y, q.y), fmin(lo->z, q.z));
 		*hi = v3(fmax(hi->x, q.x), fmax(hi->y, q.y), fmax(hi->z, q.z));
 	}
@@ -210,6 +227,7 @@ static const ShapeOps cylinder_ops = {
 	.normal = cone_normal,
 	.inside = cone_inside,
 	.bounds = cone_bounds,
+	.extent = cone_extent,
 };
 
 static const ShapeOps cone_ops = {
@@ -218,6 +236,7 @@ static const ShapeOps cone_ops = {
 	.normal = cone_normal,
 	.inside = cone_inside,
 	.bounds = cone_bounds,
+	.extent = cone_extent,
 };
 
 static Object *make(Scene *s, Vec3 a, double ra, Vec3 b, double rb, bool open, bool cyl)

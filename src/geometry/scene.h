@@ -304,6 +304,10 @@ typedef struct ShapeOps {
 	bool (*inside)(const struct Object *o, Vec3 p);
 	/* Local-space bounding box; false if unbounded. */
 	bool (*bounds)(const struct Object *o, Vec3 *lo, Vec3 *hi);
+	/* Optional: the world box POV-Ray's min_extent reports, where POV-Ray
+	 * derives it from the shape under its transform xf (may be NULL)
+	 * rather than by boxing the local box (cones and cylinders). */
+	bool (*extent)(const struct Object *o, const Mat4 *xf, Vec3 *lo, Vec3 *hi);
 	/* Optional (NULL for most shapes). hit_texture: the texture of this
 	 * particular hit when the shape carries its own (a mesh triangle's),
 	 * NULL to use the object's. transform: called by object_transform so
