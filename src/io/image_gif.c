@@ -19,6 +19,7 @@
  */
 #include "io/image_codec.h"
 #include "base/diag.h"
+#include "base/file.h"
 
 #include <errno.h>
 #include <stdint.h>
@@ -26,37 +27,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The whole file in memory (GIFs the scenes read are small). */
 static unsigned char *slurp(const char *path, size_t *n, char *err, size_t errlen)
 {
-	FILE *f = fopen(path, "rb");
-	if (!f) {
-		diag_errbuf(err, errlen, "cannot read '%s': %s", path, strerror(errno));
-		return NULL;
-	}
-	size_t cap = 1 << 16, len = 0;
-	unsigned char *buf = malloc(cap);
-	while (buf) {
-		len += fread(buf + len, 1, cap - len, f);
-		if (len < cap)
-			break;
-		unsigned char *nb = cap > SIZE_MAX / 2 ? NULL : realloc(buf, cap * 2);
-		if (!nb) {
-			free(buf);
-			buf = NULL;
-			break;
-		}
-		buf = nb;
-		cap *= 2;
-	}
-	bool bad = ferror(f);
-	fclose(f);
-	if (!buf || bad) {
-		free(buf);
-		diag_errbuf(err, errlen, "cannot read '%s': %s", path, buf ? "read error" : "out of memory");
-		return NULL;
-	}
-	*n = len;
+	unsigned char *buf = (unsigned char *)file_read_all(path, n);
+	if (!buf)
+		diag_errbuf(err, errlen, "cannot read '%s': %s", path, file_error(errno));
 	return buf;
 }
 

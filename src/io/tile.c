@@ -28,6 +28,7 @@
 #include <unistd.h>
 
 #include "base/diag.h"
+#include "base/file.h"
 #include "io/image.h"
 #include "io/output.h"
 
@@ -77,34 +78,9 @@ static size_t put_chunk(unsigned char *at, const char *type, const void *data, s
 
 static unsigned char *read_all(const char *path, size_t *n, char *err, size_t errlen)
 {
-	FILE *f = fopen(path, "rb");
-	if (!f) {
-		diag_errbuf(err, errlen, "cannot read '%s': %s", path, strerror(errno));
-		return NULL;
-	}
-	size_t cap = 1 << 16, len = 0;
-	unsigned char *buf = malloc(cap);
-	while (buf) {
-		len += fread(buf + len, 1, cap - len, f);
-		if (len < cap)
-			break;
-		unsigned char *more = realloc(buf, cap * 2);
-		if (!more) {
-			free(buf);
-			buf = NULL;
-			break;
-		}
-		buf = more;
-		cap *= 2;
-	}
-	bool bad = ferror(f);
-	fclose(f);
-	if (!buf || bad) {
-		free(buf);
-		diag_errbuf(err, errlen, "cannot read '%s': %s", path, bad ? "read error" : "out of memory");
-		return NULL;
-	}
-	*n = len;
+	unsigned char *buf = (unsigned char *)file_read_all(path, n);
+	if (!buf)
+		diag_errbuf(err, errlen, "cannot read '%s': %s", path, file_error(errno));
 	return buf;
 }
 

@@ -13,13 +13,13 @@
 #include "lang/directive.h"
 #include "lang/expr.h"
 #include "lang/keywords.h"
+#include "base/file.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #ifdef HAVE_CONFIG_H
@@ -208,58 +208,6 @@ _Noreturn void parse_unsupported_as(Parse *p, const Token *t, int kw, const char
 
 /* ---- reading and lexing files ---- */
 
-/* The whole file, NUL-terminated, or NULL with errno set. A folder opens
- * like a file here and reads as nothing, so it is refused by name. */
-static char *read_file(const char *path, size_t *len)
-{
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		return NULL;
-	struct stat st;
-	if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-		fclose(f);
-		errno = EISDIR;
-		return NULL;
-	}
-	size_t cap = 65536, n = 0;
-	char *buf = malloc(cap + 1);
-	int e = ENOMEM;
-	while (buf) {
-		if (n == cap) {
-			char *nb = realloc(buf, cap * 2 + 1);
-			if (!nb) {
-				free(buf);
-				buf = NULL;
-				break;
-			}
-			buf = nb;
-			cap *= 2;
-		}
-		size_t got = fread(buf + n, 1, cap - n, f);
-		if (got == 0) {
-			if (ferror(f)) {
-				e = errno;
-				free(buf);
-				buf = NULL;
-			}
-			break;
-		}
-		n += got;
-	}
-	fclose(f);
-	if (!buf) {
-		errno = e;
-		return NULL;
-	}
-	buf[n] = 0;
-	*len = n;
-	return buf;
-}
-
-static const char *read_error(int e)
-{
-	return e == EISDIR ? "it is a folder, not a file" : strerror(e);
-}
 
 /* Take `text` (malloc'ed) as a file of the parse and lex it. The file
  * joins p->files before anything else can fail, so that dir_free() owns
@@ -291,7 +239,7 @@ static const TokFile *load(Parse *p, const char *path, const char *shown)
 		if (strcmp(p->files[i]->path, path) == 0)
 			return p->files[i];
 	size_t len;
-	char *text = read_file(path, &len);
+	char *text = file_read_all(path, &len);
 	if (!text && errno == ENOMEM)
 		diag_fatal("out of memory reading '%s'", shown);
 	if (!text)
@@ -302,7 +250,7 @@ static const TokFile *load(Parse *p, const char *path, const char *shown)
 const TokFile *dir_load_data_file(Parse *p, const char *path, const char *shown)
 {
 	size_t len;
-	char *text = read_file(path, &len);
+	char *text = file_read_all(path, &len);
 	if (!text && errno == ENOMEM)
 		diag_fatal("out of memory reading '%s'", shown);
 	if (!text)
@@ -455,7 +403,7 @@ void dir_open_main(Parse *p, const char *path)
 		f = load(p, alt, alt);
 	}
 	if (!f)
-		diag_fatal("cannot open input file '%s': %s", path, read_error(e));
+		diag_fatal("cannot open input file '%s': %s", path, file_error(e));
 	SrcLoc none = {NULL, 0, 0};
 	frame_push(p, FR_FILE, f, 0, f->toks.n, none);
 }
@@ -901,7 +849,7 @@ static void do_include(Parse *p, const Token *d)
 	const TokFile *f = load(p, path, path);
 	int e = errno;
 	if (!f)
-		diag_error(at, "cannot read include file '%s': %s", name, read_error(e));
+		diag_error(at, "cannot read include file '%s': %s", name, file_error(e));
 	frame_push(p, FR_FILE, f, 0, f->toks.n, d->loc);
 	sym_push(&p->syms);
 }
