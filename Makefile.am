@@ -573,7 +573,7 @@ IMAGE_TESTS = \
 	tests/images/bump_map.pov tests/images/material_map.pov \
 	tests/images/image_pattern.pov tests/images/image_repeat.pov \
 	tests/images/image_palette_formats.pov tests/images/hfield_palette.pov
-TESTS += $(IMAGE_TESTS) tests/images/cache.test tests/images/tga-zero-size.test \
+TESTS += $(IMAGE_TESTS) tests/images/cache.test tests/images/tga-zero-size.test tests/images/huge-header.test \
 	tests/errors/image-missing.err tests/errors/image-not-png.err \
 	tests/errors/image-sys.err tests/errors/image-filter-not-mapped.err \
 	tests/errors/image-bad-extension.err tests/errors/image-map-type.err \

@@ -13,6 +13,11 @@
 #include <stddef.h>
 #include "io/image.h"
 
+/* The largest image the hand-written and libpng readers take: 2^28 pixels
+ * (4 GB as float RGBA). A header asking for more is refused before any
+ * allocation; a real scene's maps are far smaller. */
+#define IMG_MAX_PIXELS ((size_t)1 << 28)
+
 /* A file being encoded: n bytes at p, room for cap. */
 typedef struct {
 	unsigned char *p;

@@ -257,6 +257,11 @@ int img_gif_read(const char *path, bool pot, ImgImage *im, char *err, size_t err
 			goto fail;
 		}
 		size_t npix = (size_t)w * h;
+		if (npix > IMG_MAX_PIXELS) {
+			/* (pixels past the data stay 0, so the file's length bounds nothing) */
+			why = "an image of more than 2^28 pixels";
+			goto fail;
+		}
 		index = calloc(npix ? npix : 1, 1);
 		if (!index) {
 			why = "out of memory";

@@ -270,7 +270,7 @@ int img_png_read(const char *path, ImgImage *out, char *err, size_t errlen)
 	png_uint_32 w, h;
 	int bits, color, interlace;
 	png_get_IHDR(r.png, r.info, &w, &h, &bits, &color, &interlace, NULL, NULL);
-	if ((size_t)w * h > ((size_t)1 << 28))
+	if ((size_t)w * h > IMG_MAX_PIXELS)
 		png_error(r.png, "image too large");
 	r.im.w = (int)w;
 	r.im.h = (int)h;

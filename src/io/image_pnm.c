@@ -77,7 +77,7 @@ int img_pnm_read(const char *path, ImgImage *im, char *err, size_t errlen)
 	const char *why = NULL;
 	unsigned W, H, max;
 	if (!field(f, &W) || !field(f, &H) || !field(f, &max) || W == 0 || H == 0 || max == 0 ||
-	    max > 65535 || W > 65535 || H > 65535 || (size_t)W * H > ((size_t)1 << 28)) {
+	    max > 65535 || W > 65535 || H > 65535 || (size_t)W * H > IMG_MAX_PIXELS) {
 		fclose(f);
 		snprintf(err, errlen, "cannot read '%s': bad PNM header", path);
 		return -1;

@@ -19,6 +19,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 /* One colour of `bits` bits (8, 15, 16, 24, 32) into 0..255 r, g, b, a;
  * false for another size. */
@@ -105,6 +106,24 @@ int img_tga_read(const char *path, ImgImage *im, char *err, size_t errlen)
 		goto fail;
 	}
 	size_t npix = (size_t)w * h;
+	/* The header's size is held to the file's length before the image is
+	 * allocated: a 100-byte file whose header says 65535 x 65535 would
+	 * otherwise ask for 64 GB. Each pixel takes its bytes when stored
+	 * plainly; a run-length packet (one byte, then one pixel) covers at most
+	 * 128 of them. */
+	if (npix > IMG_MAX_PIXELS) {
+		why = "an image of more than 2^28 pixels";
+		goto fail;
+	}
+	struct stat st;
+	size_t per = cmlen > 0 ? 1 : (size_t)pbytes;
+	size_t least = rle ? (npix + 127) / 128 * (1 + per) : npix * per;
+	size_t before = 18 + (size_t)idlen + (size_t)cmlen * cmbytes;
+	if (fstat(fileno(in.f), &st) == 0 && S_ISREG(st.st_mode) &&
+	    (size_t)st.st_size < before + least) {
+		why = "truncated Targa file: its header's width and height need more data than the file holds";
+		goto fail;
+	}
 	if (cmlen > 0) {
 		if (bits != 8) {
 			why = "a colour-mapped Targa needs 8-bit pixels";
