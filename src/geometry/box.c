@@ -139,6 +139,31 @@ static bool box_hit_uv(const Object *o, const Isect *h, double uv[2])
 	return true;
 }
 
+/* A box that has only been scaled and moved stays an axis-aligned box in
+ * the scene's frame, as in POV-Ray (Box::Scale and Box::Translate change
+ * the corners while the box has no transform of its own): no ray transform
+ * per test, and a negative scale swaps the corners, so uv_mapping lays the
+ * unfolded cube out in the scene's frame, unmirrored. Any other transform
+ * (a rotation, a shear, or anything after one) is kept as a transform. */
+static bool box_absorb(Scene *sc, Object *o, const Transform *t)
+{
+	const double (*m)[4] = t->fwd.m;
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			if (i != j && m[i][j] != 0)
+				return false;
+	if (m[0][0] == 0 || m[1][1] == 0 || m[2][2] == 0)
+		return false;
+	const Box *b = o->data;
+	Vec3 a = mat_point(&t->fwd, b->lo), c = mat_point(&t->fwd, b->hi);
+	Box *nb = arena_alloc(&sc->arena, sizeof *nb);
+	nb->lo = v3(fmin(a.x, c.x), fmin(a.y, c.y), fmin(a.z, c.z));
+	nb->hi = v3(fmax(a.x, c.x), fmax(a.y, c.y), fmax(a.z, c.z));
+	nb->size = fmax(shape_maxabs(nb->lo), shape_maxabs(nb->hi));
+	o->data = nb;
+	return true;
+}
+
 static const ShapeOps box_ops = {
 	.kind = SHAPE_BOX,
 	.intersect = box_intersect,
@@ -146,6 +171,7 @@ static const ShapeOps box_ops = {
 	.inside = box_inside,
 	.bounds = box_bounds,
 	.hit_uv = box_hit_uv,
+	.absorb = box_absorb,
 };
 
 Object *box_new(Scene *s, Vec3 a, Vec3 b)
