@@ -296,7 +296,7 @@ ERROR_TESTS += \
 	tests/errors/rad-reuse-adjust.err
 # mesh_camera (src/lang/parse_camera.c)
 ERROR_TESTS += \
-	tests/errors/mesh-camera-zero-rays.err tests/errors/mesh-camera-method.err \
+	tests/errors/mesh-camera-zero-rays.err tests/errors/mesh-camera-method.err tests/errors/mesh-triangle-texture-body.err tests/errors/mesh-triangle-texture-modifier.err \
 	tests/errors/mesh-camera-method2-rays.err tests/errors/mesh-camera-smooth.err \
 	tests/errors/mesh-camera-no-mesh.err tests/errors/mesh-camera-not-a-mesh.err \
 	tests/errors/mesh-camera-too-many-rays.err

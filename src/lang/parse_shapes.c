@@ -613,15 +613,21 @@ static bool blob_modifier(Parse *p, Object *o, const PTok *t)
 }
 
 /* A mesh triangle's texture, or a texture_list of three texture identifiers
- * (one per vertex), as POV-Ray reads them. POV-Ray takes an identifier in
- * the texture block too; we take any texture body there. */
+ * (one per vertex), as POV-Ray reads them: the texture block holds one
+ * texture identifier and nothing else (POV-Ray refuses a texture body or a
+ * modifier there). */
 static void mesh_texture(Parse *p, const TextureStack *tex[3])
 {
 	for (;;) {
-		TextureStack ts = {0};
-		if (parse_take_kw(p, KW_TEXTURE)) {
-			parse_texture(p, NULL, &ts);
-			tex[0] = arena_dup(&p->scene->arena, &ts, sizeof ts);
+		if (parse_at_kw(p, KW_TEXTURE)) {
+			PTok kw = tok_next(p);
+			parse_open_block(p, &kw);
+			SrcLoc at = tok_peek(p)->t.loc;
+			Value *v = parse_leading_ident(p, VAL_TEXTURE, "a texture identifier");
+			if (!v)
+				diag_error(at, "a mesh triangle's texture must be a texture identifier (POV-Ray takes no texture body there)");
+			parse_close_block(p, &kw);
+			tex[0] = v->ptr;
 			tex[1] = tex[2] = NULL;
 			continue;
 		}
@@ -644,7 +650,7 @@ static void mesh_texture(Parse *p, const TextureStack *tex[3])
 
 /* mesh = "mesh" "{" { mesh_triangle | "inside_vector" vector } object_modifiers "}" ;
  * mesh_triangle = ("triangle" | "smooth_triangle") "{" vectors [ "uv_vectors" uv [","] uv [","] uv ]
- *     { "texture" "{" texture_body "}" } [ "texture_list" "{" TEXTURE_IDENT [","] TEXTURE_IDENT [","] TEXTURE_IDENT "}" ] "}" ; */
+ *     { "texture" "{" TEXTURE_IDENT "}" } [ "texture_list" "{" TEXTURE_IDENT [","] TEXTURE_IDENT [","] TEXTURE_IDENT "}" ] "}" ; */
 static Object *parse_mesh(Parse *p, const PTok *kw)
 {
 	MeshBuilder *mb = mesh_begin(p->scene);
