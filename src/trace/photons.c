@@ -105,6 +105,28 @@ static void aim_frame(Aim *a, Vec3 from, bool parallel, Vec3 ldir)
 	a->left = v3norm(v3cross(parallel ? ldir : a->toctr, a->up));
 }
 
+/* A cylinder light's photon (POV-Ray's computeAttenuation): full within
+ * the radius of the axis, fading to nothing at falloff, by the distance
+ * of the photon's start (in the plane through the light across its
+ * direction) from the light. */
+static double cylinder_attenuation(const Light *l, Vec3 o)
+{
+	double len = v3len(v3sub(o, l->location));
+	if (!(len < l->cyl_falloff))
+		return 0;
+	double d = 1 - len / l->cyl_falloff;
+	double att = pow(d, l->tightness);
+	double hi = 1 - l->cyl_radius / l->cyl_falloff;
+	if (l->cyl_radius > 0 && len > l->cyl_radius) {
+		/* cubic_spline(0, hi, d) */
+		if (d < hi) {
+			double q = d / hi;
+			att *= (3 - 2 * q) * q * q;
+		}
+	}
+	return att;
+}
+
 static double spot_attenuation(const Light *l, Vec3 dir)
 {
 	if (!l->spotlight)
@@ -192,7 +214,8 @@ void photon_shoot(const PhotonSettings *ps, const Light *l, Vec3 lo, Vec3 hi, do
 						Vec3 v = v3add(v3scale(a.left, -s), v3scale(a.toctr, c));
 						d = rotate_about(v, a.toctr, jphi);
 					}
-					double att = spot_attenuation(l, d) / (nx * ny);
+					double att = (l->cylinder ? cylinder_attenuation(l, o) : spot_attenuation(l, d)) /
+					             (nx * ny);
 					st->photons_shot++;
 					if (att < 0.00001)
 						continue;
