@@ -3,7 +3,8 @@
 
 Each knob (antialiasing method 1 and 2 with their threshold and depth,
 jitter amount, max_trace_level, adc_bailout, area-light samples and
-adaptive, and snell's --fresnel) is swept over its settings on a scene
+adaptive, media samples, intervals and method, photon spacing, and snell's
+--fresnel) is swept over its settings on a scene
 chosen to stress it, everything else at POV-Ray's defaults. Every setting
 is rendered by snell and, where the knob exists there, by povray in the
 same run; the runs go round all settings in turn, so a change of machine
@@ -21,6 +22,7 @@ src/snell):
 
     bench/accuracy/run.py [--snell PATH] [--size 320x240] [--runs 3] [--threads 2]
                           [--long 3] [--renderers povray,snell] [--out docs] [--quick]
+                          [--knobs photon_spacing,...]
 
 --quick renders the first and last setting of each knob once at 160x120 and
 writes its files to a temporary folder unless --out is given: a smoke test.
@@ -61,6 +63,7 @@ REFERENCES = {
     "glass.pov": (["-A", "Declare=MTL=64", "Declare=BAIL=0.00001"], 1),
     "softshadow.pov": (["-A", "Declare=AL=65"], 1),
     "media.pov": (["-A", "Declare=MI=3", "Declare=MS=40"], 1),
+    "caustics.pov": (["-A", "Declare=SP=0.001"], 1),
 }
 REF_WORDS = {
     "checker.pov": "`+A0.0 +R9 +J` at twice the width and height, reduced 2x2 to 1 with a box filter",
@@ -68,6 +71,7 @@ REF_WORDS = {
     "glass.pov": "`max_trace_level 64`, `adc_bailout 0.00001`, `-A`",
     "softshadow.pov": "a 65x65 area light, fully subdivided, `-A`",
     "media.pov": "media `intervals 3`, `samples 40` (method 3), `-A`",
+    "caustics.pov": "photon `spacing 0.001` (about 2.5 million photons stored), `-A`",
 }
 
 
@@ -131,6 +135,11 @@ KNOBS = [
     dict(name="media_method", title="media method, 10 samples", scene="media.pov",
          settings=[("method %d" % m, ["-A", "Declare=MM=%d" % m]) for m in (1, 2, 3)],
          default="method 3", renderers=RENDERERS, monotone=False, fixed="1 interval, 10 samples, -A"),
+    dict(name="photon_spacing", title="photon spacing", scene="caustics.pov",
+         settings=[("spacing %s" % v, ["-A", "Declare=SP=%s" % v])
+                   for v in ("0.08", "0.04", "0.02", "0.01", "0.005", "0.0025")],
+         default="spacing 0.02", renderers=RENDERERS, monotone=True,
+         fixed="jitter 0, the default gather (20, 100) and radius estimate, -A"),
 ]
 
 
@@ -247,6 +256,8 @@ def sweep(args, tmp):
     size = args.size
     knobs = []
     for k in KNOBS:
+        if args.knobs and k["name"] not in args.knobs:
+            continue
         k = dict(k)
         rs = [r for r in k["renderers"] if r in args.renderers]
         if not rs:
@@ -483,7 +494,8 @@ def write_doc(knobs, rows, refinfo, path, args, plotted, took):
                 "highlights.pov": "small hard highlights: antialiasing of highlights",
                 "glass.pov": "nested glass spheres between two facing mirrors: deep recursion",
                 "softshadow.pov": "soft shadows from a 3x3-unit area light",
-                "media.pov": "a spotlight beam in scattering media and a glowing cloud of turbulent density"}
+                "media.pov": "a spotlight beam in scattering media and a glowing cloud of turbulent density",
+                "caustics.pov": "a glass sphere's and a metal ring's caustics on a floor: photon mapping"}
         for e in refinfo:
             f.write("| `%s` | %s | %s |\n" % (e["scene"], what.get(e["scene"], ""), REF_WORDS[e["scene"]]))
         f.write("\n")
@@ -591,10 +603,16 @@ def main():
     ap.add_argument("--quick", action="store_true",
                     help="first and last setting of each knob, one run, 160x120")
     ap.add_argument("--renderers", default="povray,snell", help="comma-separated subset")
+    ap.add_argument("--knobs", help="comma-separated knob names: only these (the doc then "
+                                    "holds only them)")
     ap.add_argument("--out", help="folder for accuracy.md, .png, .csv (default docs/; "
                                   "--quick: a temporary folder)")
     args = ap.parse_args()
     args.renderers = [r for r in args.renderers.split(",") if r]
+    args.knobs = [k for k in (args.knobs or "").split(",") if k]
+    for k in args.knobs:
+        if k not in [d["name"] for d in KNOBS]:
+            sys.exit("--knobs: unknown knob '%s'" % k)
     for r in args.renderers:
         if r not in RENDERERS:
             sys.exit("--renderers: unknown renderer '%s'" % r)
