@@ -22,7 +22,15 @@
  * Determine_Textures does. Per-vertex uv coordinates (uv_vectors) are
  * interpolated the same way (hit_uv). Both live in a side table of
  * "extras", so a plain mesh pays four bytes a triangle for them.
+ *
+ * Corners and vertex normals are indices into tables of distinct points
+ * and unit normals, as POV-Ray keeps them: the builder hashes each point
+ * and normal it is given (by its bits), so a mesh2's shared vertices and
+ * a mesh's repeated corners are stored once. A triangle then takes 64
+ * bytes instead of six vectors' 184, and the tables a few dozen bytes a
+ * vertex.
  */
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include "geometry/shapes.h"
@@ -30,12 +38,13 @@
 #include "base/diag.h"
 
 typedef struct {
-	Vec3 p[3], n[3];
+	int v[3];            /* corners: indices into the point table */
+	int n[3];            /* vertex normals (smooth only): into the normal table */
 	Vec3 fn;
-	bool smooth;
 	int tex;             /* index into Mesh.texs, -1 = the object's texture */
 	int extra;           /* index into the extras, -1 = none */
 	int given;           /* its place in the scene's order (leaf order moves it) */
+	bool smooth;
 } MeshTri;
 
 /* What only some triangles have: uv per vertex and a texture per vertex. */
@@ -59,9 +68,21 @@ typedef struct {
 typedef struct TriChunk { struct TriChunk *next; MeshTri t[CHUNK]; } TriChunk;
 typedef struct ExtraChunk { struct ExtraChunk *next; MeshExtra e[CHUNK]; } ExtraChunk;
 
+/* A table of distinct vectors (a mesh's points, or its unit normals): in
+ * chunks, so that it grows without moving, with an open-addressing hash
+ * over the vectors' bits that finds a repeated one (the hash dies with the
+ * builder; its outgrown arrays stay in the arena, at most as much again). */
+typedef struct {
+	Vec3 **chunks;       /* vector k is chunks[k / CHUNK][k % CHUNK] */
+	int n, capchunks;
+	int *hash;           /* -1 = empty */
+	size_t hmask;
+} VecTable;
+
 typedef struct {
 	MeshTri **chunks;    /* triangle k is chunks[k / CHUNK][k % CHUNK], in leaf order */
 	int ntris;
+	Vec3 **pts, **nrm;   /* the point and normal tables' chunks */
 	MeshExtra **extras;  /* extra k is extras[k / CHUNK][k % CHUNK] */
 	int nextras;
 	const TextureStack **texs;   /* distinct per-triangle textures */
@@ -77,6 +98,7 @@ typedef struct {
 
 struct MeshBuilder {
 	Scene *scene;
+	VecTable pts, nrm;
 	TriChunk *head, *tail;
 	int n;
 	ExtraChunk *ehead, *etail;
@@ -96,6 +118,81 @@ struct MeshBuilder {
 static MeshTri *tri_at(const Mesh *m, int k)
 {
 	return &m->chunks[k >> CHUNK_BITS][k & (CHUNK - 1)];
+}
+
+static Vec3 pt(const Mesh *m, int k)
+{
+	return m->pts[k >> CHUNK_BITS][k & (CHUNK - 1)];
+}
+
+/* Triangle t's corner i and vertex normal i. */
+static Vec3 corner(const Mesh *m, const MeshTri *t, int i)
+{
+	return pt(m, t->v[i]);
+}
+
+static Vec3 vnormal(const Mesh *m, const MeshTri *t, int i)
+{
+	int k = t->n[i];
+	return m->nrm[k >> CHUNK_BITS][k & (CHUNK - 1)];
+}
+
+static Vec3 vt_at(const VecTable *vt, int k)
+{
+	return vt->chunks[k >> CHUNK_BITS][k & (CHUNK - 1)];
+}
+
+static size_t vec_hash(Vec3 v)
+{
+	uint64_t b[3];
+	memcpy(b, &v, sizeof b);
+	uint64_t h = b[0] * 0x9e3779b97f4a7c15ULL;
+	h = (h ^ (h >> 29) ^ b[1]) * 0xbf58476d1ce4e5b9ULL;
+	h = (h ^ (h >> 31) ^ b[2]) * 0x94d049bb133111ebULL;
+	return (size_t)(h ^ (h >> 32));
+}
+
+static bool same_bits(Vec3 a, Vec3 b)
+{
+	return memcmp(&a, &b, sizeof a) == 0;
+}
+
+static void vt_rehash(Arena *a, VecTable *vt, size_t cap)
+{
+	vt->hash = arena_alloc(a, sizeof *vt->hash * cap);
+	memset(vt->hash, 0xff, sizeof *vt->hash * cap);
+	vt->hmask = cap - 1;
+	for (int k = 0; k < vt->n; k++) {
+		size_t i = vec_hash(vt_at(vt, k)) & vt->hmask;
+		while (vt->hash[i] >= 0)
+			i = (i + 1) & vt->hmask;
+		vt->hash[i] = k;
+	}
+}
+
+/* The index of v in the table, added if it is not there yet. */
+static int vt_index(Arena *a, VecTable *vt, Vec3 v)
+{
+	if (!vt->hash || (size_t)vt->n * 2 >= vt->hmask + 1)
+		vt_rehash(a, vt, vt->hash ? 2 * (vt->hmask + 1) : 1024);
+	size_t i = vec_hash(v) & vt->hmask;
+	for (; vt->hash[i] >= 0; i = (i + 1) & vt->hmask)
+		if (same_bits(vt_at(vt, vt->hash[i]), v))
+			return vt->hash[i];
+	if ((vt->n & (CHUNK - 1)) == 0) {
+		int c = vt->n >> CHUNK_BITS;
+		if (c == vt->capchunks) {
+			int cap = vt->capchunks ? 2 * vt->capchunks : 16;
+			Vec3 **nc = arena_alloc(a, sizeof *nc * (size_t)cap);
+			for (int k = 0; k < vt->capchunks; k++) nc[k] = vt->chunks[k];
+			vt->chunks = nc;
+			vt->capchunks = cap;
+		}
+		vt->chunks[c] = arena_alloc(a, sizeof(Vec3) * CHUNK);
+	}
+	vt->chunks[vt->n >> CHUNK_BITS][vt->n & (CHUNK - 1)] = v;
+	vt->hash[i] = vt->n;
+	return vt->n++;
 }
 
 static const MeshExtra *extra_of(const Mesh *m, const MeshTri *t)
@@ -162,12 +259,12 @@ void mesh_add_face(MeshBuilder *mb, const MeshFace *f)
 	}
 	MeshTri *t = &mb->tail->t[mb->n & (CHUNK - 1)];
 	t->given = mb->n++;
-	for (int i = 0; i < 3; i++) t->p[i] = p[i];
+	Arena *a = &mb->scene->arena;
+	for (int i = 0; i < 3; i++) t->v[i] = vt_index(a, &mb->pts, p[i]);
 	t->fn = v3scale(fn, 1.0 / l);
 	t->tex = f->tex[0] ? tex_index(mb, f->tex[0]) : -1;
 	t->smooth = smooth;
-	if (smooth)
-		for (int i = 0; i < 3; i++) t->n[i] = un[i];
+	for (int i = 0; i < 3; i++) t->n[i] = smooth ? vt_index(a, &mb->nrm, un[i]) : -1;
 	t->extra = -1;
 	bool uv = f->uv && (f->uv[0][0] != 0 || f->uv[0][1] != 0 || f->uv[1][0] != 0 || f->uv[1][1] != 0 ||
 	                    f->uv[2][0] != 0 || f->uv[2][1] != 0);
@@ -204,16 +301,16 @@ void mesh_inside_vector(MeshBuilder *mb, Vec3 v)
 	}
 }
 
-static Vec3 tri_lo(const MeshTri *t)
+static Vec3 tri_lo(const Mesh *m, const MeshTri *t)
 {
-	return v3(fmin(t->p[0].x, fmin(t->p[1].x, t->p[2].x)), fmin(t->p[0].y, fmin(t->p[1].y, t->p[2].y)),
-	          fmin(t->p[0].z, fmin(t->p[1].z, t->p[2].z)));
+	Vec3 a = corner(m, t, 0), b = corner(m, t, 1), c = corner(m, t, 2);
+	return v3(fmin(a.x, fmin(b.x, c.x)), fmin(a.y, fmin(b.y, c.y)), fmin(a.z, fmin(b.z, c.z)));
 }
 
-static Vec3 tri_hi(const MeshTri *t)
+static Vec3 tri_hi(const Mesh *m, const MeshTri *t)
 {
-	return v3(fmax(t->p[0].x, fmax(t->p[1].x, t->p[2].x)), fmax(t->p[0].y, fmax(t->p[1].y, t->p[2].y)),
-	          fmax(t->p[0].z, fmax(t->p[1].z, t->p[2].z)));
+	Vec3 a = corner(m, t, 0), b = corner(m, t, 1), c = corner(m, t, 2);
+	return v3(fmax(a.x, fmax(b.x, c.x)), fmax(a.y, fmax(b.y, c.y)), fmax(a.z, fmax(b.z, c.z)));
 }
 
 typedef struct { Vec3 lo, hi, c; int idx; } BuildItem;
@@ -247,6 +344,14 @@ static void select_nth(BuildItem *items, int n, int k, int axis)
 		else if (k >= i) lo = i;
 		else return;
 	}
+}
+
+/* How many nodes build makes at most over n items at this depth. */
+static int node_bound(int n, int depth)
+{
+	if (n <= LEAF_MAX || depth >= STACK_MAX - 2)
+		return 1;
+	return 1 + node_bound(n / 2, depth + 1) + node_bound(n - n / 2, depth + 1);
 }
 
 /* Builds the subtree over items[0..n) at nodes[*nn]; returns its index. */
@@ -347,17 +452,17 @@ static int walk(const Mesh *m, const Object *o, const Ray *r, double lim, double
 		for (int i = nd->start; i < nd->start + nd->count; i++) {
 			const MeshTri *t = tri_at(m, i);
 			double th, b[3];
-			if (!triangle_ray_hit(&tr, t->p[0], t->p[1], t->p[2], &th, b)) continue;
+			Vec3 p0 = corner(m, t, 0), p1 = corner(m, t, 1), p2 = corner(m, t, 2);
+			if (!triangle_ray_hit(&tr, p0, p1, p2, &th, b)) continue;
 			if (!(th > lim && th < tcut)) continue;
-			if (shape_starts_on_plane(r->o, t->fn, t->p[0])) continue;
+			if (shape_starts_on_plane(r->o, t->fn, p0)) continue;
 			if (!out) { n++; continue; }
 			Isect *h = isect_slot(out, &n, max, th);
 			if (!h) continue;
 			h->t = th;
 			h->obj = o;
 			h->part = i;
-			h->p_local = v3add(v3add(v3scale(t->p[0], b[0]), v3scale(t->p[1], b[1])),
-			                   v3scale(t->p[2], b[2]));
+			h->p_local = v3add(v3add(v3scale(p0, b[0]), v3scale(p1, b[1])), v3scale(p2, b[2]));
 			if (n == max) {
 				double far = out[0].t;
 				for (int k = 1; k < n; k++) far = fmax(far, out[k].t);
@@ -378,11 +483,11 @@ static int mesh_intersect(const Object *o, const Ray *r, double tmin, double tma
 	return walk(m, o, r, lim, tmax, out, max);
 }
 
-/* The hit's barycentric weights on its triangle, from the local point. */
-static void bary(const MeshTri *t, Vec3 p, double w[3])
+/* The hit's barycentric weights on the triangle c, from the local point. */
+static void bary(const Vec3 c[3], Vec3 p, double w[3])
 {
-	Vec3 v0 = v3sub(t->p[1], t->p[0]), v1 = v3sub(t->p[2], t->p[0]);
-	Vec3 v2 = v3sub(p, t->p[0]);
+	Vec3 v0 = v3sub(c[1], c[0]), v1 = v3sub(c[2], c[0]);
+	Vec3 v2 = v3sub(p, c[0]);
 	double d00 = v3dot(v0, v0), d01 = v3dot(v0, v1), d11 = v3dot(v1, v1);
 	double d20 = v3dot(v2, v0), d21 = v3dot(v2, v1);
 	double den = d00 * d11 - d01 * d01;
@@ -405,9 +510,11 @@ static Vec3 mesh_normal(const Object *o, const Isect *h)
 	const Mesh *m = o->data;
 	const MeshTri *t = tri_at(m, h->part);
 	if (!t->smooth) return t->fn;
+	Vec3 c[3] = {corner(m, t, 0), corner(m, t, 1), corner(m, t, 2)};
+	Vec3 n[3] = {vnormal(m, t, 0), vnormal(m, t, 1), vnormal(m, t, 2)};
 	double b[3];
-	bary(t, h->p_local, b);
-	return smooth_at(t->n, t->fn, b);
+	bary(c, h->p_local, b);
+	return smooth_at(n, t->fn, b);
 }
 
 /* POV-Ray's weight of vertex a at p (Calculate_Smooth_T): one minus how far
@@ -450,9 +557,10 @@ static int mesh_hit_weights(const Object *o, const Isect *h, const TextureStack 
 	const MeshExtra *e = extra_of(m, t);
 	if (!e || e->tex[0] < 0) return 0;
 	Vec3 p = h->p_local;
-	w[0] = vertex_weight(p, t->p[0], t->p[1], t->p[2]);
-	w[1] = vertex_weight(p, t->p[1], t->p[2], t->p[0]);
-	w[2] = vertex_weight(p, t->p[2], t->p[0], t->p[1]);
+	Vec3 c0 = corner(m, t, 0), c1 = corner(m, t, 1), c2 = corner(m, t, 2);
+	w[0] = vertex_weight(p, c0, c1, c2);
+	w[1] = vertex_weight(p, c1, c2, c0);
+	w[2] = vertex_weight(p, c2, c0, c1);
 	double sum = w[0] + w[1] + w[2];
 	for (int i = 0; i < 3; i++) {
 		w[i] /= sum;
@@ -472,8 +580,9 @@ static bool mesh_hit_uv(const Object *o, const Isect *h, double uv[2])
 	const MeshTri *t = tri_at(m, h->part);
 	const MeshExtra *e = extra_of(m, t);
 	if (!e) return true;
+	Vec3 c[3] = {corner(m, t, 0), corner(m, t, 1), corner(m, t, 2)};
 	double b[3];
-	bary(t, h->p_local, b);
+	bary(c, h->p_local, b);
 	for (int i = 0; i < 3; i++) {
 		uv[0] += b[i] * e->uv[i][0];
 		uv[1] += b[i] * e->uv[i][1];
@@ -586,6 +695,8 @@ Object *mesh_end(MeshBuilder *mb, int *ndegenerate)
 	if (ndegenerate) *ndegenerate = mb->degenerate;
 	m->ntexs = mb->ntexs;
 	m->texs = mb->texs;
+	m->pts = mb->pts.chunks;
+	m->nrm = mb->nrm.chunks;
 	int nchunks = (n + CHUNK - 1) / CHUNK;
 	m->chunks = arena_alloc(&s->arena, sizeof *m->chunks * (size_t)(nchunks > 0 ? nchunks : 1));
 	int ci = 0;
@@ -600,18 +711,20 @@ Object *mesh_end(MeshBuilder *mb, int *ndegenerate)
 		/* build scratch: malloc'ed, so nothing between here and the frees
 		 * may raise a parse error (the nodes' arena copy is tried, not
 		 * demanded) */
-		BuildItem *items = malloc(sizeof *items * (size_t)n);
-		Node *nodes = malloc(sizeof *nodes * (size_t)(2 * n));
-		int *perm = malloc(sizeof *perm * (size_t)n);
-		if (!items || !nodes || !perm) {
+		/* the tree goes straight into the arena, sized by the splits
+		 * build will make (it may stop early and use fewer) */
+		int maxnodes = node_bound(n, 0);
+		m->nodes = arena_try_alloc(&s->arena, sizeof *m->nodes * (size_t)maxnodes);
+		BuildItem *items = m->nodes ? malloc(sizeof *items * (size_t)n) : NULL;
+		int *perm = items ? malloc(sizeof *perm * (size_t)n) : NULL;
+		if (!perm) {
 			free(items);
-			free(nodes);
-			free(perm);
 			diag_fatal("out of memory building a mesh");
 		}
+		Node *nodes = m->nodes;
 		for (int i = 0; i < n; i++) {
-			items[i].lo = tri_lo(tri_at(m, i));
-			items[i].hi = tri_hi(tri_at(m, i));
+			items[i].lo = tri_lo(m, tri_at(m, i));
+			items[i].hi = tri_hi(m, tri_at(m, i));
 			items[i].c = v3scale(v3add(items[i].lo, items[i].hi), 0.5);
 			items[i].idx = i;
 		}
@@ -633,15 +746,9 @@ Object *mesh_end(MeshBuilder *mb, int *ndegenerate)
 			*tri_at(m, k) = first;
 			perm[k] = -1;
 		}
-		m->nodes = arena_try_alloc(&s->arena, sizeof *nodes * (size_t)nn);
-		if (m->nodes)
-			memcpy(m->nodes, nodes, sizeof *nodes * (size_t)nn);
 		m->nnodes = nn;
 		free(items);
-		free(nodes);
 		free(perm);
-		if (!m->nodes)
-			diag_fatal("out of memory building a mesh");
 		m->size = fmax(shape_maxabs(m->nodes[0].lo), shape_maxabs(m->nodes[0].hi));
 		/* the same whisker as single triangles, for flat meshes */
 		double pad = 1e-9 * m->size;
@@ -687,8 +794,8 @@ void mesh_face_at(const Object *o, int i, MeshFaceView *f)
 	const MeshTri *t = tri_at(m, m->given_at[i]);
 	const MeshExtra *e = extra_of(m, t);
 	for (int k = 0; k < 3; k++) {
-		f->p[k] = t->p[k];
-		f->n[k] = t->smooth ? t->n[k] : t->fn;
+		f->p[k] = corner(m, t, k);
+		f->n[k] = t->smooth ? vnormal(m, t, k) : t->fn;
 		f->uv[k][0] = e ? e->uv[k][0] : 0;
 		f->uv[k][1] = e ? e->uv[k][1] : 0;
 	}
@@ -700,8 +807,7 @@ Vec3 mesh_face_smooth_normal(const MeshFaceView *f, Vec3 p)
 {
 	if (!f->smooth)
 		return f->fn;
-	MeshTri t = {.p = {f->p[0], f->p[1], f->p[2]}};
 	double b[3];
-	bary(&t, p, b);
+	bary(f->p, p, b);
 	return smooth_at(f->n, f->fn, b);
 }
