@@ -307,6 +307,9 @@ ERROR_TESTS += \
 	tests/errors/finish-refraction.err
 # the include libraries (tests/include)
 ERROR_TESTS += tests/errors/math-inc-histogram.err
+# arguments and names (src/lang/expr.c, src/lang/directive.c)
+ERROR_TESTS += tests/errors/args-comparison.err tests/errors/declare-macro-name.err \
+	tests/errors/macro-over-float.err
 TESTS += $(ERROR_TESTS)
 
 # Include-library values: each tests/include/*.val calls the macros and
@@ -448,6 +451,7 @@ FRONT_TESTS = \
 	tests/parse/functions-internal-more.diag \
 	tests/parse/functions-loop-inline.diag \
 	tests/parse/functions.diag \
+	tests/parse/args-no-commas.diag \
 	tests/parse/bad-component.diag \
 	tests/parse/camera-angle.diag \
 	tests/parse/camera-fisheye-angle.diag \

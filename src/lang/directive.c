@@ -718,6 +718,12 @@ static void do_break(Parse *p, const Token *d)
 static void do_macro(Parse *p, const Token *d)
 {
 	Token name = raw_ident(p, "a macro name");
+	/* a macro may replace a macro, not another kind of value (POV-Ray:
+	 * "Expected 'undeclared identifier', float identifier found instead") */
+	const Sym *old = sym_lookup(&p->syms, name.text, name.len);
+	if (old && old->val.kind != VAL_NONE && old->val.kind != VAL_MACRO)
+		diag_error(name.loc, "`%.*s` is already %s %s: a #macro cannot take its name; #undef it first",
+		           name.len, name.text, val_kind_article(old->val.kind), val_kind_name(old->val.kind));
 	Token t = tok_raw_next(p);
 	if (t.kind != TK_PUNCT || t.code != '(')
 		diag_error(t.loc, "expected '(' after the macro name `%.*s`", name.len, name.text);
@@ -869,6 +875,14 @@ static Value *declare_target(Parse *p, bool local, Token *name)
 	}
 	*name = raw_ident(p, "the name in a #declare");
 	Sym *s = NULL;
+	/* As POV-Ray: a macro's name is no variable ("Expected 'undeclared
+	 * identifier', macro identifier found instead") */
+	const Sym *vis = sym_lookup(&p->syms, name->text, name->len);
+	if (vis && vis->val.kind == VAL_MACRO) {
+		const Macro *m = vis->val.ptr;
+		diag_error(name->loc, "`%.*s` is a macro (defined at %s:%d): #declare and #local cannot "
+		           "set it; #undef it first", name->len, name->text, m->loc.file, m->loc.line);
+	}
 	/* An element of an existing array is set where the array is, a local
 	 * one too (`#local A = array[4]` ... `#declare A[i] = ...` in a macro,
 	 * as shapes.inc does) */

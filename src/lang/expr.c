@@ -269,7 +269,22 @@ static void unary(Parse *p, Value *out)
 
 /* ---- helpers for the built-in functions ---- */
 
+/* A built-in function's arguments are read as POV-Ray's Parse_Float and
+ * Parse_Vector read them, at the `add` level: a comparison needs its own
+ * parentheses there, so that `vrotate(x <0, 90, 0>)` is two arguments,
+ * and the commas between arguments are optional (Parse_Comma). */
 static double float_arg(Parse *p)
+{
+	Value v;
+	SrcLoc at = tok_peek(p)->t.loc;
+	expr_add(p, &v);
+	return need_float(&v, at, "this argument");
+}
+
+/* The one float of sin(), sqrt(), chr(), seed() ... : POV-Ray reads it with
+ * Parse_Float_Param, a whole expression within the parentheses, so
+ * sin(1 < 2) compares (where pow(1 < 2, 3) does not). */
+static double param_arg(Parse *p)
 {
 	Value v;
 	SrcLoc at = tok_peek(p)->t.loc;
@@ -281,7 +296,7 @@ static Vec3 vec_arg(Parse *p)
 {
 	Value v;
 	SrcLoc at = tok_peek(p)->t.loc;
-	expr_full(p, &v);
+	expr_add(p, &v);
 	need_numeric(&v, at, "a vector argument");
 	if (v.n == 1)
 		return v3(v.v[0], v.v[0], v.v[0]);
@@ -294,13 +309,13 @@ static char *str_arg(Parse *p)
 {
 	Value v;
 	SrcLoc at = tok_peek(p)->t.loc;
-	expr_full(p, &v);
+	expr_add(p, &v);
 	if (v.kind != VAL_STRING)
 		diag_error(at, "expected a string, found %s %s", val_kind_article(v.kind), val_kind_name(v.kind));
 	return v.str;
 }
 
-static void comma(Parse *p) { expect(p, ',', "between function arguments"); }
+static void comma(Parse *p) { take_comma(p); }
 
 static void set_vec(Value *v, Vec3 a)
 {
@@ -478,18 +493,23 @@ static Array *array_of(Parse *p, const PTok *t)
  *     "clock_on" | "version" | "x" | "y" | "z" | "t" | "u" | "v" ;
  * function = ( "abs" | "acos" | "acosh" | "asin" | "asinh" | "atan" | "atanh" | "ceil" |
  *     "cos" | "cosh" | "degrees" | "exp" | "floor" | "int" | "ln" | "log" | "radians" |
- *     "sin" | "sinh" | "sqrt" | "tan" | "tanh" | "seed" | "rand" | "chr" | "strlen" |
- *     "asc" | "val" | "strupr" | "strlwr" | "file_exists" | "vlength" | "vnormalize" )
- *     "(" full ")" | ( "atan2" | "div" | "mod" | "pow" | "strcmp" | "vdot" | "vcross" |
- *     "vrotate" ) "(" full "," full ")" | ( "max" | "min" | "concat" ) "(" full { ","
- *     full } ")" | "select" "(" full "," full "," full [ "," full ] ")" | "vaxis_rotate"
- *     "(" full "," full "," full ")" | "str" "(" full "," full "," full ")" | "vstr" "("
- *     full "," full "," full "," full "," full ")" | "substr" "(" full "," full "," full
- *     ")" | "defined" "(" IDENT ")" | "dimensions" "(" IDENT ")" | "dimension_size" "("
- *     IDENT "," full ")" | ( "min_extent" | "max_extent" ) "(" OBJECT_IDENT ")"
- *     | "trace" "(" OBJECT_IDENT [","] full [","] full [ [","] IDENT ] ")"
- *     | "inside" "(" OBJECT_IDENT [","] full ")"
- *     | "vturbulence" "(" full [","] full [","] full [","] full [","] ")" ; */
+ *     "sin" | "sinh" | "sqrt" | "tan" | "tanh" | "seed" | "rand" | "chr" ) "(" full ")"
+ *     | ( "strlen" | "asc" | "val" | "strupr" | "strlwr" | "file_exists" | "vlength"
+ *     | "vnormalize" ) "(" add ")"
+ *     | ( "atan2" | "div" | "mod" | "pow" | "strcmp" | "vdot" | "vcross" | "vrotate" )
+ *     "(" add [","] add ")" | ( "max" | "min" | "concat" ) "(" add { "," add } ")"
+ *     | "select" "(" add [","] add [","] add [ "," add ] ")"
+ *     | "vaxis_rotate" "(" add [","] add [","] add ")" | "str" "(" add [","] add [","] add ")"
+ *     | "vstr" "(" add [","] add [","] add [","] add [","] add ")"
+ *     | "substr" "(" add [","] add [","] add ")" | "defined" "(" IDENT ")"
+ *     | "dimensions" "(" IDENT ")" | "dimension_size" "(" IDENT [","] add ")"
+ *     | ( "min_extent" | "max_extent" ) "(" OBJECT_IDENT ")"
+ *     | "trace" "(" OBJECT_IDENT [","] add [","] add [ [","] IDENT ] ")"
+ *     | "inside" "(" OBJECT_IDENT [","] add ")"
+ *     | "vturbulence" "(" add [","] add [","] add [","] add [","] ")" ;
+ * (POV-Ray reads sin's and sqrt's one float with Parse_Float_Param, a whole
+ * expression; every other argument with Parse_Float or Parse_Vector, at the
+ * add level, and Parse_Comma, which takes a comma if there is one.) */
 /* The function keywords builtin() knows (each needs its '('). */
 static bool is_function(int code)
 {
@@ -644,51 +664,51 @@ static void builtin(Parse *p, PTok kw, Value *out)
 	}
 	expect(p, '(', "after a function name");
 	switch (code) {
-	case KW_ABS: set_float(out, fabs(float_arg(p))); break;
+	case KW_ABS: set_float(out, fabs(param_arg(p))); break;
 	case KW_ACOS: case KW_ASIN:
-		a = float_arg(p);
+		a = param_arg(p);
 		if (a < -1 || a > 1) {
 			diag_warning(at, "argument of %s outside [-1,1], clamped", kw_name(code));
 			a = a < -1 ? -1 : 1;
 		}
 		set_float(out, code == KW_ACOS ? acos(a) : asin(a));
 		break;
-	case KW_ACOSH: set_float(out, acosh(float_arg(p))); break;
-	case KW_ASINH: set_float(out, asinh(float_arg(p))); break;
-	case KW_ATAN: set_float(out, atan(float_arg(p))); break;
-	case KW_ATANH: set_float(out, atanh(float_arg(p))); break;
+	case KW_ACOSH: set_float(out, acosh(param_arg(p))); break;
+	case KW_ASINH: set_float(out, asinh(param_arg(p))); break;
+	case KW_ATAN: set_float(out, atan(param_arg(p))); break;
+	case KW_ATANH: set_float(out, atanh(param_arg(p))); break;
 	case KW_ATAN2:
-		a = float_arg(p); comma(p); b = float_arg(p);
+		a = param_arg(p); comma(p); b = float_arg(p);
 		if (a == 0 && b == 0)
 			diag_error(at, "domain error in atan2(0, 0)");
 		set_float(out, atan2(a, b));
 		break;
-	case KW_CEIL: set_float(out, ceil(float_arg(p))); break;
-	case KW_FLOOR: set_float(out, floor(float_arg(p))); break;
-	case KW_INT: set_float(out, trunc(float_arg(p))); break;
-	case KW_COS: set_float(out, cos(float_arg(p))); break;
-	case KW_COSH: set_float(out, cosh(float_arg(p))); break;
-	case KW_SIN: set_float(out, sin(float_arg(p))); break;
-	case KW_SINH: set_float(out, sinh(float_arg(p))); break;
-	case KW_TAN: set_float(out, tan(float_arg(p))); break;
-	case KW_TANH: set_float(out, tanh(float_arg(p))); break;
-	case KW_DEGREES: set_float(out, float_arg(p) * 180 / POV_PI); break;
-	case KW_RADIANS: set_float(out, float_arg(p) * POV_PI / 180); break;
-	case KW_EXP: set_float(out, exp(float_arg(p))); break;
+	case KW_CEIL: set_float(out, ceil(param_arg(p))); break;
+	case KW_FLOOR: set_float(out, floor(param_arg(p))); break;
+	case KW_INT: set_float(out, trunc(param_arg(p))); break;
+	case KW_COS: set_float(out, cos(param_arg(p))); break;
+	case KW_COSH: set_float(out, cosh(param_arg(p))); break;
+	case KW_SIN: set_float(out, sin(param_arg(p))); break;
+	case KW_SINH: set_float(out, sinh(param_arg(p))); break;
+	case KW_TAN: set_float(out, tan(param_arg(p))); break;
+	case KW_TANH: set_float(out, tanh(param_arg(p))); break;
+	case KW_DEGREES: set_float(out, param_arg(p) * 180 / POV_PI); break;
+	case KW_RADIANS: set_float(out, param_arg(p) * POV_PI / 180); break;
+	case KW_EXP: set_float(out, exp(param_arg(p))); break;
 	case KW_LN: case KW_LOG:
-		a = float_arg(p);
+		a = param_arg(p);
 		if (a <= 0)
 			diag_error(at, "%s of %g is not defined", kw_name(code), a);
 		set_float(out, code == KW_LN ? log(a) : log10(a));
 		break;
 	case KW_SQRT:
-		a = float_arg(p);
+		a = param_arg(p);
 		if (a < 0)
 			diag_error(at, "sqrt of the negative number %g", a);
 		set_float(out, sqrt(a));
 		break;
 	case KW_DIV:
-		a = float_arg(p); comma(p); b = float_arg(p);
+		a = param_arg(p); comma(p); b = float_arg(p);
 		if (b == 0) {
 			diag_warning(at, "divide by zero");
 			set_float(out, HUGE_VAL);
@@ -713,34 +733,31 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		break;
 	case KW_MAX: case KW_MIN: {
 		a = float_arg(p);
-		int n = 1;
+		/* (one argument is enough: max(5) is 5 in POV-Ray) */
 		while (is_punct(tok_peek(p), ',')) {
 			tok_next(p);
 			b = float_arg(p);
 			a = code == KW_MAX ? fmax(a, b) : fmin(a, b);
-			n++;
 		}
-		if (n < 2)
-			diag_error(at, "%s needs at least two arguments", kw_name(code));
 		set_float(out, a);
 		break;
 	}
 	case KW_SEED: {
 		/* POV-Ray converts the seed as x86 does: outside int's range the
 		 * result is INT_MIN (and seeds that far out are rare) */
-		a = float_arg(p);
+		a = param_arg(p);
 		set_float(out, expr_seed(p, a > -2147483649.0 && a < 2147483648.0 ? (int)a : INT_MIN));
 		break;
 	}
-	case KW_RAND: set_float(out, expr_rand(p, expr_to_int(float_arg(p)), at)); break;
+	case KW_RAND: set_float(out, expr_rand(p, expr_to_int(param_arg(p)), at)); break;
 	case KW_SELECT: {
 		double c = float_arg(p);
 		Value v1, v2, v3v;
-		comma(p); expr_full(p, &v1);
-		comma(p); expr_full(p, &v2);
+		comma(p); expr_add(p, &v1);
+		comma(p); expr_add(p, &v2);
 		if (is_punct(tok_peek(p), ',')) {
 			tok_next(p);
-			expr_full(p, &v3v);
+			expr_add(p, &v3v);
 			*out = c < 0 ? v1 : c == 0 ? v2 : v3v;
 		} else {
 			*out = c < 0 ? v1 : v2;
@@ -839,7 +856,7 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		set_vec(out, axis_rotate(va, vb, a));
 		break;
 	case KW_CHR: {
-		a = float_arg(p);
+		a = param_arg(p);
 		if (!(a >= 0 && a < 65536))
 			diag_error(at, "chr(%g): a character code must be from 0 to 65535", a);
 		char c = (char)(int)a;
@@ -860,19 +877,22 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		int n = expr_to_int(float_arg(p));
 		comma(p);
 		Value v;
-		expr_full(p, &v);
+		expr_add(p, &v);
 		need_numeric(&v, at, "vstr");
 		comma(p);
 		char *sep = str_arg(p);
 		comma(p);
 		int l = expr_to_int(float_arg(p)); comma(p);
 		int pr = expr_to_int(float_arg(p));
-		if (n < 1) n = 1;
+		/* POV-Ray prints 2 to 5 components of the value as it was read:
+		 * a float is not promoted (vstr(3, 2, ...) is "2,0,0"), and the
+		 * components past the value's own are 0 */
+		if (n < 2) n = 2;
 		if (n > 5) n = 5;
 		char buf[2048] = "";
 		for (int i = 0; i < n; i++) {
 			char one[256];
-			fmt_str(one, sizeof one, v.n == 1 ? v.v[0] : (i < v.n ? v.v[i] : 0), l, pr);
+			fmt_str(one, sizeof one, i < v.n ? v.v[i] : 0, l, pr);
 			if (i)
 				strncat(buf, sep, sizeof buf - strlen(buf) - 1);
 			strncat(buf, one, sizeof buf - strlen(buf) - 1);

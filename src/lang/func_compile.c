@@ -1027,8 +1027,9 @@ const FnProg *fnc_parse_xyz(Parse *p, const PTok *kw)
 	return parse_function(p, kw, NULL, false);
 }
 
-/* fn_call = IDENT "(" full { [","] full } ")" ;
- * Exactly as many arguments as the function has parameters, each a float. */
+/* fn_call = IDENT "(" add { [","] add } ")" ;
+ * Exactly as many arguments as the function has parameters, each a float
+ * read as POV-Ray's Parse_Float reads it (a comparison needs parentheses). */
 void fnc_call(Parse *p, const PTok *id, const FnProg *f, Value *out)
 {
 	double args[FN_MAX_PARAMS];
@@ -1043,7 +1044,7 @@ void fnc_call(Parse *p, const PTok *id, const FnProg *f, Value *out)
 			diag_error(at, "`%.*s` takes %d argument%s, found %d", id->t.len, id->t.text, f->nparams,
 			           f->nparams == 1 ? "" : "s", i);
 		Value v;
-		expr_full(p, &v);
+		expr_add(p, &v);
 		if (v.kind != VAL_FLOAT)
 			diag_error(at, "a function argument must be a float, found %s %s", val_kind_article(v.kind),
 			           val_kind_name(v.kind));
