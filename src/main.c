@@ -237,6 +237,8 @@ static int render_frame(Options *o, const AnimPlan *a, int frame)
 	free(img);
 	tracer_free(tr);
 	scene_free(scene);
+	/* the frame's texts were kept for the tracer's warnings */
+	diag_release_texts();
 	return rc;
 }
 

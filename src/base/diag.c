@@ -21,6 +21,7 @@ typedef struct {
 	char *name;
 	const char *text;
 	size_t len;
+	bool owned;        /* text handed over by diag_adopt_text */
 } Source;
 
 static Source *sources;
@@ -47,7 +48,31 @@ const char *diag_register_source(const char *name, const char *text, size_t len)
 	s->name = copy;
 	s->text = text;
 	s->len = len;
+	s->owned = false;
 	return s->name;
+}
+
+void diag_adopt_text(char *text)
+{
+	if (!text)
+		return;
+	for (int i = 0; i < nsources; i++)
+		if (sources[i].text == text) {
+			sources[i].owned = true;
+			return;
+		}
+	free(text);
+}
+
+void diag_release_texts(void)
+{
+	for (int i = 0; i < nsources; i++)
+		if (sources[i].owned) {
+			free((char *)sources[i].text);
+			sources[i].text = NULL;
+			sources[i].len = 0;
+			sources[i].owned = false;
+		}
 }
 
 static const Source *find_source(const char *name)
@@ -89,7 +114,7 @@ enum { QUOTE_WIDTH = 160, QUOTE_BEFORE = 100 };
 static void quote_line(SrcLoc loc)
 {
 	const Source *s = find_source(loc.file);
-	if (!s || loc.line < 1)
+	if (!s || !s->text || loc.line < 1)
 		return;
 	const unsigned char *t = (const unsigned char *)s->text;
 	size_t i = 0;
@@ -196,8 +221,11 @@ void diag_set_quiet(int q) { quiet = q; }
 
 void diag_reset(void)
 {
-	for (int i = 0; i < nsources; i++)
+	for (int i = 0; i < nsources; i++) {
 		free(sources[i].name);
+		if (sources[i].owned)
+			free((char *)sources[i].text);
+	}
 	free(sources);
 	sources = NULL;
 	nsources = capsources = 0;

@@ -17,6 +17,14 @@ typedef struct { const char *file; int line, col; } SrcLoc;
 /* Remember a file's text so that messages can quote its lines. The text must
  * stay alive until diag_reset(). Returns the stored name (stable pointer). */
 const char *diag_register_source(const char *name, const char *text, size_t len);
+/* Hand a registered text (malloc'ed) over to diag, which frees it at
+ * diag_reset(): the parse is done with it, but a warning given while
+ * rendering (a photon file not saved) still quotes its line. A text never
+ * registered is freed at once. */
+void diag_adopt_text(char *text);
+/* Free the adopted texts (a frame is done with them); later messages about
+ * those files give their location without the quoted line. */
+void diag_release_texts(void);
 
 /* The recovery point: diag_error() longjmps here with value 1. */
 extern jmp_buf *diag_recovery;

@@ -366,7 +366,7 @@ void dir_free(Parse *p)
 	fileio_close_all(p);
 	for (int i = 0; i < p->nfiles; i++) {
 		lex_free(&p->files[i]->toks);
-		free(p->files[i]->text);
+		diag_adopt_text(p->files[i]->text);
 		free(p->files[i]->path);
 		free(p->files[i]);
 	}
