@@ -37,6 +37,7 @@ APPEARANCE_SRC = \
 	src/appearance/normal.c src/appearance/normal.h \
 	src/appearance/image_map.c src/appearance/image_map.h \
 	src/appearance/pattern.c src/appearance/pattern.h \
+	src/appearance/pavement.c src/appearance/pavement.h \
 	src/appearance/fn_pattern.c src/appearance/fn_pattern.h \
 	src/appearance/noise.c src/appearance/noise.h src/appearance/noise_rtable.inc
 

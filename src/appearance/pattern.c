@@ -23,6 +23,7 @@
 #include "appearance/pattern.h"
 #include "appearance/noise.h"
 #include "appearance/image_map.h"
+#include "appearance/pavement.h"
 #include "geometry/function.h"
 #include "appearance/pigment.h"
 
@@ -1941,6 +1942,7 @@ static double raw(const Pigment *p, Vec3 q)
 	case PAT_SLOPE: return slope(p, q);
 	case PAT_AOI: return aoi();
 	case PAT_TILING: return tiling(p, q);
+	case PAT_PAVEMENT: return pavement_value(p, q);
 	case PAT_PIGMENT_PATTERN: {
 		Colour c = pigment_eval(p->sub, q);
 		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;

@@ -47,6 +47,7 @@ typedef enum {
 	 * and the outer pattern's own warps unused (POV-Ray's UV_MAP_PATTERN) */
 	PAT_UV,
 	PAT_TILING,     /* one of POV-Ray's tilings (tiling_type), in the x-z plane */
+	PAT_PAVEMENT,   /* a pavement of polyforms (the pave_ fields), in the x-z plane */
 } PatternKind;
 
 /* The slope pattern's parameters (POV-Ray's Vals.Slope): the direction
@@ -129,6 +130,9 @@ typedef struct Pigment {
 	double control0, control1;     /* quilted, 1 and 1 */
 	int arms;                      /* spiral1/2 */
 	int tiling_type;               /* tiling: 1 to 27 */
+	/* pavement: number_of_sides (3), number_of_tiles (1), pattern (1),
+	 * exterior, interior, form (0), each kept in a byte as POV-Ray does */
+	unsigned char pave_sides, pave_tiles, pave_pattern, pave_exterior, pave_interior, pave_form;
 	int iterations, fractal_exponent;
 	int interior_type, exterior_type;
 	double ifactor, efactor;

@@ -90,6 +90,9 @@ MapList *parse_slope_map_list(Parse *p);
  * object; the caller reads its list and closes the block returned. */
 PTok parse_object_pattern(Parse *p, Pigment *pg, const PTok *k);
 bool parse_pattern_modifier(Parse *p, Pigment *pg, const PTok *k);
+/* The checks made once a pattern's items are all read (a pavement's
+ * parameters), at the token after them. */
+void parse_pattern_end(Parse *p, const Pigment *pg);
 void parse_set_pattern_kind(Pigment *pg, PatternKind k);
 /* After `pigment_map`: its entries (average: the values may be left out). */
 ColourMap *parse_pigment_map(Parse *p, bool average);

@@ -17,6 +17,7 @@
  */
 #include "lang/parse_api.h"
 #include "lang/func_compile.h"
+#include "appearance/pavement.h"
 
 #include <errno.h>
 #include <math.h>
@@ -637,14 +638,42 @@ bool parse_pattern_keyword(Parse *p, Pigment *pg, const PTok *k)
 		pg->tiling_type = t;
 		return true;
 	}
-	case KW_PAVEMENT: {
-		char what[64];
-		snprintf(what, sizeof what, "the `%s` pattern", kw_name(k->t.code));
-		parse_unsupported_as(p, &k->t, k->t.code, what);
-	}
+	case KW_PAVEMENT:
+		/* POV-Ray's defaults, set anew by each `pavement` */
+		parse_set_pattern_kind(pg, PAT_PAVEMENT);
+		pg->pave_sides = 3;
+		pg->pave_tiles = 1;
+		pg->pave_pattern = 1;
+		pg->pave_exterior = pg->pave_interior = pg->pave_form = 0;
+		return true;
 	default:
 		return false;
 	}
+}
+
+/* A pavement parameter: a float kept in a byte, as POV-Ray keeps it (so
+ * number_of_sides 260 is 4). */
+static unsigned char pave_byte(Parse *p)
+{
+	return (unsigned char)expr_to_int(expr_float(p));
+}
+
+void parse_pattern_end(Parse *p, const Pigment *pg)
+{
+	if (pg->kind != PAT_PAVEMENT)
+		return;
+	/* as POV-Ray: checked once the pattern's items are all read, at the
+	 * token after them */
+	SrcLoc at = tok_peek(p)->t.loc;
+	int n = pavement_shapes(pg->pave_sides, pg->pave_tiles);
+	if (n < 0)
+		diag_error(at, "number_of_sides of pavement must be 3, 4 or 6 (it is %d)", pg->pave_sides);
+	if (n == 0)
+		diag_error(at, "number_of_tiles of pavement must be between 1 and %d with %d sides (it is %d)",
+		           pg->pave_sides == 6 ? 5 : 6, pg->pave_sides, pg->pave_tiles);
+	if (pg->pave_pattern < 1 || pg->pave_pattern > n)
+		diag_error(at, "pattern of pavement must be between 1 and %d with %d sides and %d tiles (it is %d)",
+		           n, pg->pave_sides, pg->pave_tiles, pg->pave_pattern);
 }
 
 /* The modifiers pigments and normals share (Parse_Pattern's): true if k
@@ -702,13 +731,30 @@ bool parse_pattern_modifier(Parse *p, Pigment *own, const PTok *kp)
 	case KW_MORTAR: only_with(&k, pk == PAT_BRICK, "brick"); own->mortar = expr_float(p); break;
 	case KW_CONTROL0: only_with(&k, pk == PAT_QUILTED, "quilted"); own->control0 = sngl(expr_float(p)); break;
 	case KW_CONTROL1: only_with(&k, pk == PAT_QUILTED, "quilted"); own->control1 = sngl(expr_float(p)); break;
-	case KW_FORM: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_form = expr_vector(p); break;
+	case KW_FORM:
+		only_with(&k, pk == PAT_CRACKLE || pk == PAT_PAVEMENT, "crackle or pavement");
+		if (pk == PAT_PAVEMENT)
+			own->pave_form = pave_byte(p);
+		else
+			own->crackle_form = expr_vector(p);
+		break;
+	case KW_NUMBER_OF_SIDES: only_with(&k, pk == PAT_PAVEMENT, "pavement"); own->pave_sides = pave_byte(p); break;
+	case KW_NUMBER_OF_TILES: only_with(&k, pk == PAT_PAVEMENT, "pavement"); own->pave_tiles = pave_byte(p); break;
+	case KW_PATTERN: only_with(&k, pk == PAT_PAVEMENT, "pavement"); own->pave_pattern = pave_byte(p); break;
 	case KW_METRIC: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_metric = expr_vector(p).x; break;
 	case KW_OFFSET: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_offset = expr_float(p); break;
 	case KW_SOLID: only_with(&k, pk == PAT_CRACKLE, "crackle"); own->crackle_solid = true; break;
 	case KW_INTERIOR:
 	case KW_EXTERIOR: {
-		only_with(&k, is_fractal(pk), "mandel, julia or magnet");
+		only_with(&k, is_fractal(pk) || pk == PAT_PAVEMENT, "mandel, julia, magnet or pavement");
+		if (pk == PAT_PAVEMENT) {
+			/* one number here, no factor */
+			if (k.t.code == KW_EXTERIOR)
+				own->pave_exterior = pave_byte(p);
+			else
+				own->pave_interior = pave_byte(p);
+			break;
+		}
 		SrcLoc at = tok_peek(p)->t.loc;
 		int type = expr_to_int(expr_float(p));
 		double f = parse_comma_float(p);
@@ -887,6 +933,7 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 		}
 	}
 #undef OWN
+	parse_pattern_end(p, pg);
 	if (pg->kind == PAT_AVERAGE && pg->nmap == 0)
 		diag_error(kw->t.loc, "an average pigment needs a pigment_map");
 	return pg;
@@ -1165,6 +1212,8 @@ static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw)
 		}
 	}
 #undef OWN
+	if (n)
+		parse_pattern_end(p, &n->pat);
 	if (n && n->pat.kind == PAT_AVERAGE && n->nmap == 0)
 		diag_error(kw->t.loc, "an average normal needs a normal_map");
 	if (!n) {

@@ -469,6 +469,7 @@ static Texture *parse_patterned_texture(Parse *p, const PTok *k, const PTok *kw)
 		if (!parse_pattern_modifier(p, pg, &m))
 			parse_block_error(p, kw, &m);
 	}
+	parse_pattern_end(p, pg);
 	if (!tx->tmap)
 		diag_error(k->t.loc, "a patterned texture needs a texture_map");
 	return tx;
