@@ -288,6 +288,10 @@ ERROR_TESTS = \
 ERROR_TESTS += \
 	tests/errors/slope-altitude-point-at.err tests/errors/slope-zero-length.err \
 	tests/errors/slope-zero-range.err tests/errors/tiling-range.err
+# the pavement pattern (src/appearance/pavement.c, src/lang/parse_pattern.c)
+ERROR_TESTS += \
+	tests/errors/pavement-sides.err tests/errors/pavement-tiles.err \
+	tests/errors/pavement-pattern.err tests/errors/pavement-only.err
 # radiosity (src/lang/parse_radiosity.c)
 ERROR_TESTS += \
 	tests/errors/rad-count-over-pool.err tests/errors/rad-direction-pool.err \

@@ -827,7 +827,7 @@ void parse_refuse_uv(const Pigment *pg, const Normal *n, SrcLoc at, const char *
  *         | "boxed" | "spherical" | "cylindrical" | "average" | "marble" | "wood"
  *         | ( "spiral1" | "spiral2" ) float | "quilted" | "crackle"
  *         | "mandel" float | "julia" vector [","] float | "magnet" float ( "mandel" | "julia" vector [","] ) float
- *         | image_map | "pigment_pattern" pigment_body ;
+ *         | image_map | "pigment_pattern" pigment_body | "tiling" float | "pavement" ;
  * pigment_modifier = colour_map | pigment_map | "frequency" float | "phase" float
  *         | "ramp_wave" | "triangle_wave" | "sine_wave" | "scallop_wave" | "cubic_wave"
  *         | "poly_wave" [ float ] | "turbulence" vector | "octaves" float | "omega" float
@@ -835,6 +835,7 @@ void parse_refuse_uv(const Pigment *pg, const Normal *n, SrcLoc at, const char *
  *         | "brick_size" vector | "mortar" float | "control0" float | "control1" float
  *         | "form" vector | "metric" vector | "offset" float | "solid"
  *         | "interior" float [","] float | "exterior" float [","] float | "exponent" float
+ *         | "number_of_sides" float | "number_of_tiles" float | "pattern" float
  *         | warp | ( "quick_color" | "quick_colour" ) colour | transform_item ; */
 Pigment *parse_pigment(Parse *p, const Pigment *base)
 {
