@@ -292,6 +292,11 @@ ERROR_TESTS += \
 ERROR_TESTS += \
 	tests/errors/pavement-sides.err tests/errors/pavement-tiles.err \
 	tests/errors/pavement-pattern.err tests/errors/pavement-only.err
+# POV-Ray 1's texture syntax (src/lang/parse_texture.c)
+ERROR_TESTS += \
+	tests/errors/texture-v1-finish.err tests/errors/texture-v1-crand.err \
+	tests/errors/texture-v1-normal-item.err tests/errors/texture-v3-loose-finish.err \
+	tests/errors/texture-v3-bare-float.err
 # radiosity (src/lang/parse_radiosity.c)
 ERROR_TESTS += \
 	tests/errors/rad-count-over-pool.err tests/errors/rad-direction-pool.err \

@@ -530,6 +530,110 @@ static Texture *parse_uv_texture(Parse *p, const PTok *kw)
 	return tx;
 }
 
+/* ---- POV-Ray 1's texture ----
+ * Below #version 3.0 POV-Ray reads a texture its old way (Parse_Vers1_Texture):
+ * finish items may stand in the texture itself, outside a finish block,
+ * and a bare float there is the finish's crand. Its other loose items
+ * (pigment and normal patterns and their modifiers, ior, refraction)
+ * snell names as not supported yet. */
+
+static bool old_texture(const Parse *p)
+{
+	return p->lang_version < 3.0 - 1e-9;
+}
+
+/* The texture's finish, to be changed: a copy, now the layer's. */
+static Finish *old_finish(Parse *p, Texture **txp, const Texture *shared)
+{
+	if (!*txp)
+		*txp = parse_texture_copy(p, shared);
+	Texture *tx = *txp;
+	const Finish *from = tx->finish ? tx->finish : p->scene->default_texture->finish;
+	tx->finish = arena_dup(&p->scene->arena, from, sizeof *from);
+	return tx->finish;
+}
+
+/* A bare float: the crand, with POV-Ray's warning above version 1.5. */
+static void old_crand(Parse *p, Texture **txp, const Texture *shared)
+{
+	SrcLoc at = tok_peek(p)->t.loc;
+	double c = expr_float(p);
+	old_finish(p, txp, shared)->crand = c;
+	if (p->lang_version > 1.5 + 1e-9)
+		diag_warning(at, "should use crand keyword in finish statement");
+}
+
+static bool old_loose_word(int code, const char **block)
+{
+	switch (code) {
+	case KW_AGATE: case KW_BOZO: case KW_GRANITE: case KW_LEOPARD: case KW_MARBLE: case KW_MANDEL:
+	case KW_ONION: case KW_SPOTTED: case KW_WOOD: case KW_GRADIENT: case KW_CHECKER: case KW_HEXAGON:
+	case KW_SQUARE: case KW_TRIANGULAR: case KW_IMAGE_MAP: case KW_TURBULENCE: case KW_COLOR_MAP:
+	case KW_COLOUR_MAP: case KW_QUICK_COLOR: case KW_QUICK_COLOUR: case KW_OCTAVES: case KW_OMEGA:
+	case KW_LAMBDA: case KW_COLOR: case KW_COLOUR: case KW_RGB: case KW_RGBF: case KW_RGBT: case KW_RGBFT:
+		*block = "pigment";
+		return true;
+	case KW_BUMPS: case KW_DENTS: case KW_RIPPLES: case KW_WAVES: case KW_WRINKLES: case KW_BUMP_MAP:
+	case KW_FREQUENCY: case KW_PHASE:
+		*block = "normal";
+		return true;
+	case KW_IOR: case KW_REFRACTION:
+		*block = "interior";
+		return true;
+	}
+	return false;
+}
+
+/* old_finish_item = "ambient" float | "brilliance" float | "diffuse" float
+ *         | "reflection" float | "phong" float | "phong_size" float | "specular" float
+ *         | "roughness" float | "metallic" | "crand" float ;
+ * One item of POV-Ray 1's texture (k just read): true if it was one, and
+ * its value set in the layer's finish. Below version 1.5 POV-Ray warns
+ * that it belongs in a finish. */
+static bool old_texture_item(Parse *p, Texture **txp, const Texture *shared, const PTok *k)
+{
+	const char *block;
+	if (old_loose_word(k->t.code, &block)) {
+		char what[160];
+		snprintf(what, sizeof what, "`%s` directly in a texture (POV-Ray 1's %s item, #version below 3.0)",
+		         kw_name(k->t.code), block);
+		parse_unsupported_as(p, &k->t, k->t.code, what);
+	}
+	switch (k->t.code) {
+	case KW_AMBIENT: case KW_BRILLIANCE: case KW_DIFFUSE: case KW_REFLECTION: case KW_PHONG:
+	case KW_PHONG_SIZE: case KW_SPECULAR: case KW_ROUGHNESS: case KW_METALLIC: case KW_CRAND:
+		break;
+	default:
+		return false;
+	}
+	if (p->lang_version < 1.5 - 1e-9)
+		diag_warning(k->t.loc, "found '%s' that should be in 'finish' statement", kw_name(k->t.code));
+	/* POV-Ray 1's items: plain floats, metallic without one */
+	double v = k->t.code == KW_METALLIC ? 1 : expr_float(p);
+	Finish *f = old_finish(p, txp, shared);
+	switch (k->t.code) {
+	case KW_AMBIENT: f->ambient = rgb(v, v, v); break;
+	case KW_BRILLIANCE: f->brilliance = v; break;
+	case KW_DIFFUSE: f->diffuse = v; break;
+	case KW_REFLECTION:
+		f->refl_min = f->refl_max = rgb(v, v, v);
+		f->refl_falloff = 1;
+		break;
+	case KW_PHONG: f->phong = v; break;
+	case KW_PHONG_SIZE: f->phong_size = v; break;
+	case KW_SPECULAR: f->specular = v; break;
+	case KW_ROUGHNESS:
+		if (v == 0)
+			diag_warning(k->t.loc, "zero roughness used");
+		else
+			f->roughness_exp = 1 / v;
+		break;
+	case KW_METALLIC: f->metallic = 1; break;
+	default: f->crand = v; break;
+	}
+	return true;
+}
+
 /* texture = "texture" texture_body ;
  * texture_body = "{" texture_items "}" ; */
 Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
@@ -542,7 +646,8 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 }
 
 /* texture_items = [ IDENT ] { "pigment" pigment_body | "normal" normal_body
- *         | "finish" finish_body | "no_bump_scale" [bool] | transform_item }
+ *         | "finish" finish_body | "no_bump_scale" [bool] | transform_item
+ *         | old_finish_item | float }
  *         | ( patterned_texture | tiles | material_map ) { transform_item } | uv_texture ;
  * The parsed layer goes on top of *layered (a layered identifier pushes
  * all of its layers). */
@@ -574,9 +679,16 @@ static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layer
 		}
 		if (parse_at_punct(p, ']'))
 			break;
+		if (old_texture(p) && !(shared->pattern || (tx && tx->pattern)) && parse_at_float(p)) {
+			old_crand(p, &tx, shared);
+			continue;
+		}
 		PTok k;
 		if (!parse_block_keyword(p, &kw, &k))
 			break;
+		if (old_texture(p) && !(shared->pattern || (tx && tx->pattern)) &&
+		    old_texture_item(p, &tx, shared, &k))
+			continue;
 		if ((shared->pattern || (tx && tx->pattern)) &&
 		    (k.t.code == KW_PIGMENT || k.t.code == KW_NORMAL || k.t.code == KW_FINISH))
 			parse_block_error(p, &kw, &k);
