@@ -50,10 +50,10 @@ typedef struct {
  * A triangle cell is seen folded onto the upward triangle with corners
  * B = (1,0), A = (0,0), C = (1/2,H), numbered 0, 1, 2. Bits 0 to 2: the
  * side opposite corner 0, 1, 2 on a border; bit 7: no corner pieces;
- * bits 4 to 6: corner 0, 1, 2 is where a border ends against the open side
- * (bits 8 to 10: the side opposite corner 0, 1, 2 is open); bits 12 to 14
- * (hexagons only): a corner piece at corner 0, 1, 2 whatever the sides. */
-enum { SQUARE_SHAPES = 56, TRIANGLE_SHAPES = 22, HEXAGON_SHAPES = 34 };
+ * bits 8 to 10 with bits 4 to 6, for `form`: the side opposite corner s
+ * is open (bit 8 + s) and the outline turns about its corner c (bit
+ * 4 + c); bits 12 to 14 (hexagons only): a corner piece at corner 0, 1, 2
+ * whatever the sides. */
 static const unsigned char SQUARE_COUNT[6] = {1, 1, 2, 5, 12, 35};
 static const unsigned char TRIANGLE_COUNT[6] = {1, 1, 1, 3, 4, 12};
 static const unsigned char HEXAGON_COUNT[5] = {1, 1, 3, 7, 22};
