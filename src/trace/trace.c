@@ -47,6 +47,7 @@
 #include "trace/trace.h"
 #include "trace/media.h"
 #include "geometry/bvh.h"
+#include "geometry/bvh_walk.h"
 #include "geometry/shapes.h"
 #include "appearance/pigment.h"
 #include "appearance/normal.h"
@@ -705,7 +706,7 @@ static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax
 {
 	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, h, false};
 	if (t->bvh) {
-		bvh_traverse(t->bvh, r->o, r->d, tmin, &tmax, visit_nearest, &c);
+		bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_nearest, &c, NULL);
 	} else {
 		for (int i = 0; i < t->scene->nobjects; i++)
 			visit_nearest(&c, t->scene->objects[i], &tmax);
@@ -741,13 +742,14 @@ static bool visit_any(void *vc, const Object *o, double *tmax)
 
 /* Is anything (not flagged `skip`) in (tmin, tmax)? Stops at the first.
  * hint (may be NULL): the BVH position of the blocker found last time,
- * tried first and updated (bvh_traverse_hint). */
+ * tried first and updated (bvh_traverse_hint). The walk is inlined here,
+ * with visit_any inlined into it (bvh_walk.h). */
 static bool find_any(const Tracer *t, const Ray *r, double tmin, double tmax,
                      unsigned skip, Stats *st, int *hint)
 {
 	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, NULL, false};
 	if (t->bvh)
-		return bvh_traverse_hint(t->bvh, r->o, r->d, tmin, &tmax, visit_any, &c, hint);
+		return bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_any, &c, hint);
 	for (int i = 0; i < t->scene->nobjects && !c.found; i++)
 		visit_any(&c, t->scene->objects[i], &tmax);
 	return c.found;

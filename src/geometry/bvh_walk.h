@@ -1,0 +1,217 @@
+/* bvh_walk.h: the BVH's node layout and its traversal, as an inline
+ * function for the callers on the per-ray path.
+ *
+ * bvh_traverse() calls its visitor through a pointer, once per object a ray
+ * reaches: an indirect call the tracer makes hundreds of millions of times,
+ * whose target alternates between the nearest-hit and the any-hit visitor
+ * at the same call site, and which keeps the compiler from seeing the
+ * visitor's work next to the walk's. bvh_walk() is the same traversal
+ * (bvh.c's bvh_traverse_hint is nothing else); a caller that passes a
+ * visitor known at compile time (trace.c's find_nearest and find_any) gets
+ * the walk specialised for it, with the visitor inlined. Only bvh.c and
+ * the tracer's hit search should include this: everyone else goes through
+ * bvh.h.
+ */
+#ifndef SNELL_BVH_WALK_H
+#define SNELL_BVH_WALK_H
+
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+
+#include "geometry/bvh.h"
+
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+#include <emmintrin.h>
+#endif
+
+/* Box tests a ray may defer; the build keeps the depth below this. */
+#define BVH_STACK_SIZE 128
+
+typedef struct {
+	float b[2][3];                 /* b[0] = low corner, b[1] = high corner */
+	int32_t index;                 /* leaf: first object; interior: second child */
+	uint16_t count;                /* objects in a leaf; 0 for interior nodes */
+	uint16_t pad;
+} BvhNode;
+
+_Static_assert(sizeof(BvhNode) == 32, "BVH nodes are meant to be 32 bytes");
+
+struct Bvh {
+	BvhNode *nodes;
+	int nnodes;
+	BvhNode *flat;                    /* small trees: one box per object, in objs order */
+	int *leaf;                     /* objs[i] is in leaf node leaf[i] (no flat) */
+	const Object **objs;           /* tree objects in leaf order */
+	int nobjs;
+	const Object **unbounded;
+	int nunbounded;
+	int max_depth;
+};
+
+/* 1 + 2*gamma(3), gamma(n) = n*u/(1 - n*u) with u = DBL_EPSILON/2: the
+ * worst relative error of (bound - org) * invdir in near and far together. */
+static const double BVH_FAR_SCALE = 1.0 + 2.0 * (3.0 * (DBL_EPSILON / 2)) / (1.0 - 3.0 * (DBL_EPSILON / 2));
+
+/* The ray as the slab test wants it: for each axis the origin, 1/dir,
+ * 1/dir * BVH_FAR_SCALE (the far distances' bound, folded in once per ray:
+ * the same four roundings as scaling each far distance), and which of a
+ * node's six floats is the near and the far face. */
+typedef struct {
+	double o[3], inv[3], invf[3];
+	int near[3], far[3];
+} BvhSlabRay;
+
+/* Does the ray enter nd's box within [tmin, tmax]? *entry gets where. */
+static inline bool bvh_box_hit(const BvhNode *nd, const BvhSlabRay *r, double tmin, double tmax, double *entry)
+{
+	const float *b = &nd->b[0][0];
+	double x0 = (b[r->near[0]] - r->o[0]) * r->inv[0];
+	double x1 = (b[r->far[0]] - r->o[0]) * r->invf[0];
+	double y0 = (b[r->near[1]] - r->o[1]) * r->inv[1];
+	double y1 = (b[r->far[1]] - r->o[1]) * r->invf[1];
+	double z0 = (b[r->near[2]] - r->o[2]) * r->inv[2];
+	double z1 = (b[r->far[2]] - r->o[2]) * r->invf[2];
+	/* written so that a NaN distance changes nothing */
+	tmin = x0 > tmin ? x0 : tmin;
+	tmin = y0 > tmin ? y0 : tmin;
+	tmin = z0 > tmin ? z0 : tmin;
+	tmax = x1 < tmax ? x1 : tmax;
+	tmax = y1 < tmax ? y1 : tmax;
+	tmax = z1 < tmax ? z1 : tmax;
+	*entry = tmin;
+	return tmin <= tmax;
+}
+
+/* bvh_box_hit for two nodes at once, a in the low lane and c in the high one:
+ * the same operations on each lane in the same order, so the same
+ * answers and entry distances to the bit (maxpd/minpd keep the second
+ * operand on NaN, as the scalar selects do). Returns bit 0 for a and bit 1
+ * for c. */
+static inline int bvh_box_hit2(const BvhNode *na, const BvhNode *nc, const BvhSlabRay *r, double tmin,
+                           double tmax, double *ea, double *ec)
+{
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+	const float *fa = &na->b[0][0], *fc = &nc->b[0][0];
+	__m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
+	for (int k = 0; k < 3; k++) {
+		__m128d o = _mm_set1_pd(r->o[k]);
+		__m128d n = _mm_set_pd(fc[r->near[k]], fa[r->near[k]]);
+		__m128d f = _mm_set_pd(fc[r->far[k]], fa[r->far[k]]);
+		__m128d t0 = _mm_mul_pd(_mm_sub_pd(n, o), _mm_set1_pd(r->inv[k]));
+		__m128d t1 = _mm_mul_pd(_mm_sub_pd(f, o), _mm_set1_pd(r->invf[k]));
+		lo = _mm_max_pd(t0, lo);
+		hi = _mm_min_pd(t1, hi);
+	}
+	_mm_storel_pd(ea, lo);
+	_mm_storeh_pd(ec, lo);
+	return _mm_movemask_pd(_mm_cmple_pd(lo, hi));
+#else
+	return bvh_box_hit(na, r, tmin, tmax, ea) | bvh_box_hit(nc, r, tmin, tmax, ec) << 1;
+#endif
+}
+
+/* The box the traversal tests before visiting the tree object at
+ * position i: its own (flat) or its leaf's. */
+static const BvhNode *bvh_box_of(const Bvh *b, int i)
+{
+	return b->flat ? &b->flat[i] : &b->nodes[b->leaf[i]];
+}
+
+static inline __attribute__((always_inline)) bool
+bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit visit, void *ctx,
+         int *hint)
+{
+	/* the hinted object first, under the same box test the traversal
+	 * would give it (so an object is never seen outside its box) */
+	int first = hint ? *hint : -1;
+	if (first >= b->nunbounded + b->nobjs)
+		first = -1;
+	if (first >= 0 && first < b->nunbounded && visit(ctx, b->unbounded[first], tmax))
+		return true;
+	for (int i = 0; i < b->nunbounded; i++)
+		if (i != first && visit(ctx, b->unbounded[i], tmax)) {
+			if (hint)
+				*hint = i;
+			return true;
+		}
+	if (b->nnodes == 0)
+		return false;
+
+	BvhSlabRay r = {{org.x, org.y, org.z}, {1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z}, {0}, {0}, {0}};
+	for (int k = 0; k < 3; k++) {
+		r.invf[k] = r.inv[k] * BVH_FAR_SCALE;
+		/* signbit, not inv < 0: 1/-0 is -inf, and the sign picks the near face */
+		int neg = signbit(r.inv[k]) != 0;
+		r.near[k] = 3 * neg + k;
+		r.far[k] = 3 * (1 - neg) + k;
+	}
+	double t;
+	first -= b->nunbounded;
+	if (first >= 0 && bvh_box_hit(bvh_box_of(b, first), &r, tmin, *tmax, &t) && visit(ctx, b->objs[first], tmax))
+		return true;
+	/* (an object the hint tried is visited again if the tree reaches it:
+	 * a visit must not change anything when it finds nothing) */
+	if (b->flat) {
+		for (int i = 0; i < b->nobjs; i++)
+			if (bvh_box_hit(&b->flat[i], &r, tmin, *tmax, &t) && visit(ctx, b->objs[i], tmax)) {
+				if (hint)
+					*hint = b->nunbounded + i;
+				return true;
+			}
+		return false;
+	}
+	/* Deferred subtrees with the distance at which the ray enters them, so
+	 * that one the ray cannot reach before the closest hit so far is
+	 * dropped without touching its node. */
+	int stack[BVH_STACK_SIZE];
+	double enter[BVH_STACK_SIZE];
+	int sp = 0, cur = 0;
+	double t0, t1;
+	if (!bvh_box_hit(&b->nodes[0], &r, tmin, *tmax, &t0))
+		return false;
+	for (;;) {
+		const BvhNode *nd = &b->nodes[cur];
+		if (nd->count > 0) {
+			for (int i = 0; i < nd->count; i++)
+				if (visit(ctx, b->objs[nd->index + i], tmax)) {
+					if (hint)
+						*hint = b->nunbounded + nd->index + i;
+					return true;
+				}
+		} else {
+			int a = cur + 1, c = nd->index;
+			int m = bvh_box_hit2(&b->nodes[a], &b->nodes[c], &r, tmin, *tmax, &t0, &t1);
+			bool ha = m & 1, hc = m >> 1;
+			if (ha && hc) {
+				/* nearer child first */
+				if (t1 < t0) {
+					int n = a;
+					a = c;
+					c = n;
+					double t = t0;
+					t0 = t1;
+					t1 = t;
+				}
+				stack[sp] = c;
+				enter[sp++] = t1;
+				cur = a;
+				continue;
+			}
+			if (ha || hc) {
+				cur = ha ? a : c;
+				continue;
+			}
+		}
+		for (;;) {
+			if (sp == 0)
+				return false;
+			sp--;
+			if (enter[sp] <= *tmax)
+				break;
+		}
+		cur = stack[sp];
+	}
+}
+
+#endif
