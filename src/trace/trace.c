@@ -783,6 +783,15 @@ static int ins_find(const InteriorList *l, const void *key)
 	return -1;
 }
 
+/* *dst = *src, but only the entries in use: a list is 776 bytes and rays
+ * are mostly inside nothing (whole-struct copies per shadow ray and per
+ * refraction were 3% of glass.pov's instructions). */
+static void ins_copy(InteriorList *dst, const InteriorList *src)
+{
+	dst->n = src->n;
+	memcpy(dst->e, src->e, (size_t)src->n * sizeof src->e[0]);
+}
+
 static void ins_remove(InteriorList *l, int i)
 {
 	memmove(&l->e[i], &l->e[i + 1], (size_t)(l->n - i - 1) * sizeof l->e[0]);
@@ -1160,7 +1169,8 @@ static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double dept
 			col = shadow_atmosphere(c, l, &r, depth, col, in0);
 		return col;
 	}
-	InteriorList ins = *in0;
+	InteriorList ins;
+	ins_copy(&ins, in0);
 	for (int step = 0; step < MAX_SHADOW_STEPS; step++) {
 		c->st->shadow_rays++;
 		Ray r = {p, dir};
@@ -1736,7 +1746,7 @@ static RGB band_hue(int i, int n)
 static double crossing(const InteriorList *ins, const ObjInfo *oi, InteriorList *nins,
                        double *disp, int *bands)
 {
-	*nins = *ins;
+	ins_copy(nins, ins);
 	const Interior *in = oi->interior;
 	double n_I = ior_of(in), d_I = disp_of(in);
 	*bands = in->disp_samples;
@@ -2600,7 +2610,8 @@ static void photon_lighted(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB c
 	if (pr->pass_this) {
 		/* through a pass_through object, filtered by it, unbent */
 		double w1 = maxd(fil.r, maxd(fil.g, fil.b));
-		InteriorList nins = *ph->ins;
+		InteriorList nins;
+		ins_copy(&nins, ph->ins);
 		int at = ins_find(&nins, oi->ikey);
 		if (at >= 0)
 			ins_remove(&nins, at);
