@@ -461,8 +461,9 @@ void light_transform(Scene *s, Light *l, const Transform *t)
 	l->axis2 = mat_dir(&t->fwd, l->axis2);
 }
 
-int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                     Isect *out, int max, struct Stats *st)
+/* object_intersect for an object with a transform, clip or bound. */
+int object_intersect_placed(const Object *o, const Ray *r, double tmin, double tmax,
+                            Isect *out, int max, struct Stats *st)
 {
 	const Ray *wr = r;
 	if ((o->has_box || o->nbound) && !clip_ray_may_hit(o, r, tmin, tmax, st))

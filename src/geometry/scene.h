@@ -16,6 +16,7 @@
 #include "base/colour.h"
 #include "base/arena.h"
 #include "base/diag.h"
+#include "base/stats.h"
 
 /* ---- pigments ---------------------------------------------------------- */
 
@@ -679,8 +680,25 @@ bool scene_prepare(const Scene *s);
  * tracer, CSG and the BVH visitor: the object's transform is applied here,
  * `inverse` is honoured, and each primitive test is counted into st (may be
  * NULL) under its shape kind. */
-int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                     Isect *out, int max, struct Stats *st);
+int object_intersect_placed(const Object *o, const Ray *r, double tmin, double tmax,
+                            Isect *out, int max, struct Stats *st);
+/* Most objects the tracer tests are a bare shape in world space (no
+ * transform, clip or bound): for them the test is the shape's own, inline
+ * here, without the general path's frame (its save and restore of
+ * registers was a quarter of the work per object on field.pov). */
+static inline int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                                   Isect *out, int max, struct Stats *st)
+{
+	if (o->has_box || o->nbound || o->xf || o->nclip)
+		return object_intersect_placed(o, r, tmin, tmax, out, max, st);
+	int n = o->ops->intersect(o, r, tmin, tmax, out, max, st);
+	if (st) {
+		st->isect_tests[o->ops->kind]++;
+		if (n > 0)
+			st->isect_hits[o->ops->kind]++;
+	}
+	return n;
+}
 bool object_inside(const Object *o, Vec3 p);
 /* Inside the object as inverted by a CSG difference: POV-Ray inverts the
  * shape but not its clipped_by, so this is "inside every clip and outside
