@@ -462,6 +462,42 @@ static int build_par(Build *bd, int start, int end, int depth, int threads)
 	return node;
 }
 
+/* The walk's layout of the finished tree: one BvhPair per interior node,
+ * numbered in the nodes' depth-first order (the root's is 0). */
+static bool make_pairs(Bvh *b)
+{
+	int *pid = malloc((size_t)b->nnodes * sizeof *pid);
+	int np = 0;
+	if (!pid)
+		return false;
+	for (int i = 0; i < b->nnodes; i++)
+		pid[i] = b->nodes[i].count ? -1 : np++;
+	/* on a cache line each (malloc, not aligned_alloc, so that the
+	 * allocation-failure tests reach it) */
+	b->pairs_mem = np ? malloc((size_t)np * sizeof *b->pairs + 63) : NULL;
+	if (np && !b->pairs_mem) {
+		free(pid);
+		return false;
+	}
+	b->pairs = (BvhPair *)(((uintptr_t)b->pairs_mem + 63) & ~(uintptr_t)63);
+	for (int i = 0; i < b->nnodes; i++) {
+		if (pid[i] < 0)
+			continue;
+		BvhPair *p = &b->pairs[pid[i]];
+		int child[2] = {i + 1, b->nodes[i].index};
+		memset(p, 0, sizeof *p);
+		for (int j = 0; j < 2; j++) {
+			const BvhNode *c = &b->nodes[child[j]];
+			for (int f = 0; f < 6; f++)
+				p->f[f][j] = (&c->b[0][0])[f];
+			p->index[j] = c->count ? c->index : pid[child[j]];
+			p->count[j] = c->count;
+		}
+	}
+	free(pid);
+	return true;
+}
+
 Bvh *bvh_build(Object *const *objs, int n)
 {
 	return bvh_build_mt(objs, n, 1);
@@ -525,6 +561,8 @@ Bvh *bvh_build_mt(Object *const *objs, int n, int threads)
 			for (int i = 0; i < b->nnodes; i++)
 				for (int j = 0; j < b->nodes[i].count; j++)
 					b->leaf[b->nodes[i].index + j] = i;
+			if (!make_pairs(b))
+				goto fail;
 		}
 	}
 	free(prims);
@@ -540,6 +578,7 @@ void bvh_free(Bvh *b)
 	if (!b)
 		return;
 	free(b->nodes);
+	free(b->pairs_mem);
 	free(b->flat);
 	free(b->leaf);
 	free(b->objs);

@@ -37,9 +37,27 @@ typedef struct {
 
 _Static_assert(sizeof(BvhNode) == 32, "BVH nodes are meant to be 32 bytes");
 
+/* An interior node as the walk reads it: both children's boxes, face by
+ * face (f[face][0] the first child's, f[face][1] the second's; faces
+ * numbered as BvhNode.b flattened, 0-2 low x y z, 3-5 high), so that the
+ * two slab tests load each pair of faces with one instruction, and both
+ * children's references. 64 bytes: one cache line per node visited, where
+ * BvhNode pairs cost the node and its two children. Built from the binary
+ * tree after the build; the same boxes, so the same answers. */
+typedef struct {
+	float f[6][2];
+	int32_t index[2];              /* child: a BvhPair index, or its first object if a leaf */
+	uint16_t count[2];             /* child's objects; 0 for an interior child */
+	uint32_t pad;
+} BvhPair;
+
+_Static_assert(sizeof(BvhPair) == 64, "BVH pairs are meant to be 64 bytes");
+
 struct Bvh {
 	BvhNode *nodes;
 	int nnodes;
+	BvhPair *pairs;                /* the interior nodes, pairs[0] the root's (no flat) */
+	void *pairs_mem;               /* pairs' allocation (pairs is it, aligned to 64) */
 	BvhNode *flat;                    /* small trees: one box per object, in objs order */
 	int *leaf;                     /* objs[i] is in leaf node leaf[i] (no flat) */
 	const Object **objs;           /* tree objects in leaf order */
@@ -111,6 +129,35 @@ static inline int bvh_box_hit2(const BvhNode *na, const BvhNode *nc, const BvhSl
 #endif
 }
 
+/* bvh_box_hit2 on a pair node's two children: the same lanes, operations
+ * and order (so the same answers to the bit), each face pair one load. */
+static inline int bvh_pair_hit(const BvhPair *p, const BvhSlabRay *r, double tmin, double tmax,
+                               double *ea, double *ec)
+{
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+	__m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
+	for (int k = 0; k < 3; k++) {
+		__m128d o = _mm_set1_pd(r->o[k]);
+		__m128d n = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)p->f[r->near[k]])));
+		__m128d f = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)p->f[r->far[k]])));
+		__m128d t0 = _mm_mul_pd(_mm_sub_pd(n, o), _mm_set1_pd(r->inv[k]));
+		__m128d t1 = _mm_mul_pd(_mm_sub_pd(f, o), _mm_set1_pd(r->invf[k]));
+		lo = _mm_max_pd(t0, lo);
+		hi = _mm_min_pd(t1, hi);
+	}
+	_mm_storel_pd(ea, lo);
+	_mm_storeh_pd(ec, lo);
+	return _mm_movemask_pd(_mm_cmple_pd(lo, hi));
+#else
+	BvhNode a, c;
+	for (int i = 0; i < 6; i++) {
+		(&a.b[0][0])[i] = p->f[i][0];
+		(&c.b[0][0])[i] = p->f[i][1];
+	}
+	return bvh_box_hit(&a, r, tmin, tmax, ea) | bvh_box_hit(&c, r, tmin, tmax, ec) << 1;
+#endif
+}
+
 /* The box the traversal tests before visiting the tree object at
  * position i: its own (flat) or its leaf's. */
 static const BvhNode *bvh_box_of(const Bvh *b, int i)
@@ -161,45 +208,45 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 			}
 		return false;
 	}
-	/* Deferred subtrees with the distance at which the ray enters them, so
-	 * that one the ray cannot reach before the closest hit so far is
-	 * dropped without touching its node. */
-	int stack[BVH_STACK_SIZE];
+	/* Deferred subtrees (a pair index, or a leaf's first object and
+	 * count) with the distance at which the ray enters them, so that one
+	 * the ray cannot reach before the closest hit so far is dropped
+	 * without touching its node. */
+	int32_t stack[BVH_STACK_SIZE];
+	uint16_t scount[BVH_STACK_SIZE];
 	double enter[BVH_STACK_SIZE];
-	int sp = 0, cur = 0;
+	int sp = 0;
 	double t0, t1;
 	if (!bvh_box_hit(&b->nodes[0], &r, tmin, *tmax, &t0))
 		return false;
+	/* the subtree at hand: pairs[cur] when count is 0, else a leaf */
+	int32_t cur = b->nodes[0].count ? b->nodes[0].index : 0;
+	unsigned count = b->nodes[0].count;
 	for (;;) {
-		const BvhNode *nd = &b->nodes[cur];
-		if (nd->count > 0) {
-			for (int i = 0; i < nd->count; i++)
-				if (visit(ctx, b->objs[nd->index + i], tmax)) {
+		if (count > 0) {
+			for (unsigned i = 0; i < count; i++)
+				if (visit(ctx, b->objs[cur + i], tmax)) {
 					if (hint)
-						*hint = b->nunbounded + nd->index + i;
+						*hint = b->nunbounded + cur + (int)i;
 					return true;
 				}
 		} else {
-			int a = cur + 1, c = nd->index;
-			int m = bvh_box_hit2(&b->nodes[a], &b->nodes[c], &r, tmin, *tmax, &t0, &t1);
-			bool ha = m & 1, hc = m >> 1;
-			if (ha && hc) {
+			const BvhPair *p = &b->pairs[cur];
+			int m = bvh_pair_hit(p, &r, tmin, *tmax, &t0, &t1);
+			if (m == 3) {
 				/* nearer child first */
-				if (t1 < t0) {
-					int n = a;
-					a = c;
-					c = n;
-					double t = t0;
-					t0 = t1;
-					t1 = t;
-				}
-				stack[sp] = c;
-				enter[sp++] = t1;
-				cur = a;
+				int near = t1 < t0;
+				stack[sp] = p->index[1 - near];
+				scount[sp] = p->count[1 - near];
+				enter[sp++] = near ? t0 : t1;
+				cur = p->index[near];
+				count = p->count[near];
 				continue;
 			}
-			if (ha || hc) {
-				cur = ha ? a : c;
+			if (m) {
+				int j = m >> 1;
+				cur = p->index[j];
+				count = p->count[j];
 				continue;
 			}
 		}
@@ -211,6 +258,7 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 				break;
 		}
 		cur = stack[sp];
+		count = scount[sp];
 	}
 }
 
