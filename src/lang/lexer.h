@@ -18,14 +18,17 @@ typedef enum {
 
 enum { PUNCT_LE = 256, PUNCT_GE, PUNCT_NE };
 
+/* A file is held as tokens whole (a 50 MB mesh is 16 million of them), so
+ * the fields are packed: 40 bytes, not the 48 of their natural order. */
 typedef struct Token {
-	TokKind kind;
-	int code;
 	const char *text;              /* into the source text, not terminated */
-	int len;
 	double num;
 	SrcLoc loc;
+	int len;
+	short code;                    /* KW_*, a character or PUNCT_*, -1 */
+	unsigned char kind;            /* TokKind */
 } Token;
+_Static_assert(sizeof(Token) <= 40, "Token grew past 40 bytes");
 
 typedef struct {
 	Token *tok;                    /* ends with one TK_EOF token, located just after the last token */

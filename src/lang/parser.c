@@ -979,7 +979,8 @@ static void parse_rvalue_kept(Parse *p, Value *out)
 	int what = p->lazy_kw;
 	SrcLoc where = p->lazy_loc;
 	if (!dir_rewind(p, m)) {
-		Token t = {TK_KEYWORD, what, kw_name(what), (int)strlen(kw_name(what)), 0, where};
+		Token t = {.kind = TK_KEYWORD, .code = (short)what, .text = kw_name(what),
+		           .len = (int)strlen(kw_name(what)), .loc = where};
 		parse_unsupported(p, &t);
 	}
 	Lazy *lz = arena_alloc(&p->arena, sizeof *lz);
