@@ -89,5 +89,5 @@ print("|---|---|---|---|---|---|---|")
 print("| POV-Ray 3.7.0.10 | %s | %s | %s | %.2f | %.2f | %.0f |" % (sys.argv[4] or "?", sys.argv[5] or "?", sys.argv[6] or "?", pc, pe, pm))
 print("| snell | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |" % (st.get("parse_s", 0), st.get("build_s", 0), st.get("trace_s", 0), sc, se, sm))
 PY
-echo "snell against POV-Ray: $(idiff -fail 0.02 pov.png snell.png 2>&1 | grep -E "Peak SNR|over 0.02" | tr '\n' ' ')"
+echo "snell against POV-Ray: $(idiff -v -fail 0.02 pov.png snell.png 2>&1 | grep -E "Peak SNR|over 0.02" | tr '\n' ' ')"
 echo "load: $(uptime | sed 's/.*load average: //')"
