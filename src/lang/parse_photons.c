@@ -19,6 +19,7 @@
  * says what it is), so either program reads the other's files.
  */
 #include "lang/parse_api.h"
+#include "base/file.h"
 
 #include <errno.h>
 #include <math.h>
@@ -99,32 +100,10 @@ static const char *photon_map_check(const unsigned char *b, size_t len, size_t a
  * arena and checked. */
 static void load_photon_file(Parse *p, PhotonSettings *s, SrcLoc at)
 {
-	FILE *f = fopen(s->file, "rb");
-	if (!f)
-		diag_error(at, "cannot load the photon map '%s': %s", s->file, strerror(errno));
-	size_t cap = 1 << 16, len = 0;
-	unsigned char *buf = malloc(cap);
-	for (size_t got = 1; buf && got > 0; len += got) {
-		if (len == cap) {
-			unsigned char *nb = cap > SIZE_MAX / 2 ? NULL : realloc(buf, cap * 2);
-			if (!nb) {
-				free(buf);
-				buf = NULL;
-				break;
-			}
-			buf = nb;
-			cap *= 2;
-		}
-		got = fread(buf + len, 1, cap - len, f);
-	}
-	bool bad_read = ferror(f);
-	fclose(f);
+	size_t len;
+	unsigned char *buf = (unsigned char *)file_read_all(s->file, &len);
 	if (!buf)
-		diag_error(at, "cannot load the photon map '%s': out of memory", s->file);
-	if (bad_read) {
-		free(buf);
-		diag_error(at, "cannot load the photon map '%s': a read error", s->file);
-	}
+		diag_error(at, "cannot load the photon map '%s': %s", s->file, file_error(errno));
 	size_t media_at = 0, end = 0;
 	const char *why = photon_map_check(buf, len, 0, &media_at);
 	if (!why)
