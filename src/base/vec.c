@@ -93,6 +93,22 @@ Vec3 mat_normal(const Mat4 *inv, Vec3 n)
 	          inv->m[0][2] * n.x + inv->m[1][2] * n.y + inv->m[2][2] * n.z);
 }
 
+double mat_similarity_scale(const Mat4 *m)
+{
+	Vec3 c[3];
+	for (int j = 0; j < 3; j++)
+		c[j] = v3(m->m[0][j], m->m[1][j], m->m[2][j]);
+	double s2 = v3dot(c[0], c[0]);
+	if (!(s2 > 0) || !isfinite(s2))
+		return 0;
+	double tol = 1e-12 * s2;
+	for (int i = 0; i < 3; i++)
+		for (int j = i; j < 3; j++)
+			if (fabs(v3dot(c[i], c[j]) - (i == j ? s2 : 0)) > tol)
+				return 0;
+	return sqrt(s2);
+}
+
 void xf_identity(Transform *t)
 {
 	mat_identity(&t->fwd);

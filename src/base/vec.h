@@ -43,6 +43,9 @@ int mat_invert(Mat4 *out, const Mat4 *m);                    /* 0 if singular */
 Vec3 mat_point(const Mat4 *m, Vec3 p);
 Vec3 mat_dir(const Mat4 *m, Vec3 d);
 Vec3 mat_normal(const Mat4 *inv, Vec3 n);                    /* inverse transpose */
+/* The scale of m if its linear part is a rotation times a uniform scale
+ * (to 1e-12 relative rounding), else 0. */
+double mat_similarity_scale(const Mat4 *m);
 
 void xf_identity(Transform *t);
 void xf_translate(Transform *t, Vec3 v);

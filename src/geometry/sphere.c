@@ -89,27 +89,9 @@ static bool sphere_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	return true;
 }
 
-/* The scale of t if its linear part is a rotation times a uniform scale
- * (to rounding), else 0. */
-static double similarity_scale(const Mat4 *m)
-{
-	Vec3 c[3];
-	for (int j = 0; j < 3; j++)
-		c[j] = v3(m->m[0][j], m->m[1][j], m->m[2][j]);
-	double s2 = v3dot(c[0], c[0]);
-	if (!(s2 > 0) || !isfinite(s2))
-		return 0;
-	double tol = 1e-12 * s2;
-	if (fabs(v3dot(c[1], c[1]) - s2) > tol || fabs(v3dot(c[2], c[2]) - s2) > tol ||
-	    fabs(v3dot(c[0], c[1])) > tol || fabs(v3dot(c[0], c[2])) > tol ||
-	    fabs(v3dot(c[1], c[2])) > tol)
-		return 0;
-	return sqrt(s2);
-}
-
 static bool sphere_absorb(Scene *sc, Object *o, const Transform *t)
 {
-	double k = similarity_scale(&t->fwd);
+	double k = mat_similarity_scale(&t->fwd);
 	if (k == 0)
 		return false;
 	Sphere *s = arena_dup(&sc->arena, o->data, sizeof *s);

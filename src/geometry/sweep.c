@@ -527,27 +527,9 @@ static bool sweep_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 
 /* A rotation, translation or uniform scale moves the modelling spheres
  * (as POV-Ray does for a sweep without a transform of its own). */
-static double similarity(const Mat4 *m)
-{
-	Vec3 c[3];
-	for (int j = 0; j < 3; j++)
-		c[j] = v3(m->m[0][j], m->m[1][j], m->m[2][j]);
-	double s2 = v3dot(c[0], c[0]);
-	if (!(s2 > 0) || !isfinite(s2))
-		return 0;
-	double tol = 1e-12 * s2;
-	for (int i = 0; i < 3; i++)
-		for (int j = i; j < 3; j++) {
-			double dij = v3dot(c[i], c[j]) - (i == j ? s2 : 0);
-			if (fabs(dij) > tol)
-				return 0;
-		}
-	return sqrt(s2);
-}
-
 static bool sweep_absorb(Scene *sc, Object *o, const Transform *t)
 {
-	double k = similarity(&t->fwd);
+	double k = mat_similarity_scale(&t->fwd);
 	if (k == 0)
 		return false;
 	const Sweep *old = o->data;
