@@ -101,36 +101,12 @@ static inline bool bvh_box_hit(const BvhNode *nd, const BvhSlabRay *r, double tm
 	return tmin <= tmax;
 }
 
-/* bvh_box_hit for two nodes at once, a in the low lane and c in the high one:
- * the same operations on each lane in the same order, so the same
- * answers and entry distances to the bit (maxpd/minpd keep the second
- * operand on NaN, as the scalar selects do). Returns bit 0 for a and bit 1
- * for c. */
-static inline int bvh_box_hit2(const BvhNode *na, const BvhNode *nc, const BvhSlabRay *r, double tmin,
-                           double tmax, double *ea, double *ec)
-{
-#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
-	const float *fa = &na->b[0][0], *fc = &nc->b[0][0];
-	__m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
-	for (int k = 0; k < 3; k++) {
-		__m128d o = _mm_set1_pd(r->o[k]);
-		__m128d n = _mm_set_pd(fc[r->near[k]], fa[r->near[k]]);
-		__m128d f = _mm_set_pd(fc[r->far[k]], fa[r->far[k]]);
-		__m128d t0 = _mm_mul_pd(_mm_sub_pd(n, o), _mm_set1_pd(r->inv[k]));
-		__m128d t1 = _mm_mul_pd(_mm_sub_pd(f, o), _mm_set1_pd(r->invf[k]));
-		lo = _mm_max_pd(t0, lo);
-		hi = _mm_min_pd(t1, hi);
-	}
-	_mm_storel_pd(ea, lo);
-	_mm_storeh_pd(ec, lo);
-	return _mm_movemask_pd(_mm_cmple_pd(lo, hi));
-#else
-	return bvh_box_hit(na, r, tmin, tmax, ea) | bvh_box_hit(nc, r, tmin, tmax, ec) << 1;
-#endif
-}
-
-/* bvh_box_hit2 on a pair node's two children: the same lanes, operations
- * and order (so the same answers to the bit), each face pair one load. */
+/* bvh_box_hit on a pair node's two children at once, the first in the low
+ * lane and the second in the high one, each face pair one load: the same
+ * operations on each lane in the same order as the scalar test, so the
+ * same answers and entry distances to the bit (maxpd/minpd keep the second
+ * operand on NaN, as the scalar selects do). Returns bit 0 for the first
+ * child and bit 1 for the second. */
 static inline int bvh_pair_hit(const BvhPair *p, const BvhSlabRay *r, double tmin, double tmax,
                                double *ea, double *ec)
 {
