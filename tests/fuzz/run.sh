@@ -40,7 +40,11 @@ objs=
 for src in "$top"/src/*.c "$top"/src/*/*.c; do
 	case $(basename "$src") in main.c|compare.c|alloc_inject.c) continue;; esac
 	o="$work/obj/$(basename "$src" .c).o"
-	if [ ! -f "$o" ] || [ "$src" -nt "$o" ] || [ "$here/run.sh" -nt "$o" ]; then
+	# (a header or table changed since the object was built rebuilds it too:
+	# an object compiled against an old scene.h links to functions that
+	# have since become inline)
+	if [ ! -f "$o" ] || [ "$src" -nt "$o" ] || [ "$here/run.sh" -nt "$o" ] ||
+	   [ -n "$(find "$top/src" \( -name '*.h' -o -name '*.inc' \) -newer "$o" -print -quit)" ]; then
 		$CC $cflags -c "$src" -o "$o"
 	fi
 	objs="$objs $o"
