@@ -1,7 +1,8 @@
 /* fuzz_data.c: libFuzzer target for the readers of data files a scene
  * names: #read's text format (floats, vectors, strings, separated by
  * commas), the df3 density grid of media's density_file, and the image
- * readers snell writes itself (GIF, Targa, POV-Ray's pot). The first byte
+ * readers snell writes itself (GIF, Targa, POV-Ray's pot), and photon
+ * maps given to load_file (surface and media maps). The first byte
  * picks the reader; the rest of the input becomes the file, and a fixed
  * scene reads it. The df3 scene is rendered at 4x3 too, so that the grid's
  * lookup (every interpolation) runs on what the header claimed. Any input
@@ -19,6 +20,17 @@ static const char pot_scene[] =
 	"camera { location <0.5, 2, -2> look_at <0.5, 0, 0.5> }\n"
 	"light_source { <0, 5, -5> rgb 1 }\n"
 	"height_field { pot \"%s\" smooth }\n";
+
+/* the photon map is checked while parsing and loaded by the tracer, whose
+ * gathers then read it: a caustic through a glass sphere, media beside */
+static const char photon_scene[] =
+	"global_settings { photons { count 20 media 4 load_file \"%s\" } }\n"
+	"camera { location <0, 2, -3> look_at 0 }\n"
+	"light_source { <2, 4, -2> rgb 1 photons { refraction on reflection on } }\n"
+	"plane { y, -1 pigment { rgb 1 } }\n"
+	"sphere { 0, 0.5 pigment { rgbf 1 } interior { ior 1.5 } photons { target refraction on } }\n"
+	"box { -1, 1 hollow pigment { rgbt 1 } interior { media { scattering { 1, 0.3 } } }\n"
+	"  photons { target } }\n";
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -42,8 +54,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	if (size < 1)
 		return 0;
-	/* 0: #read; 1..3: df3 with interpolate 0, 1, 2; 4: gif; 5: tga; 6: pot */
-	int mode = data[0] % 7;
+	/* 0: #read; 1..3: df3 with interpolate 0, 1, 2; 4: gif; 5: tga; 6: pot;
+	 * 7: photon map */
+	int mode = data[0] % 8;
 	if (!data_path[0])
 		snprintf(data_path, sizeof data_path, "/dev/shm/snell-fuzz-%ld.%s", (long)getpid(), "dat");
 	FILE *f = fopen(data_path, "wb");
@@ -53,7 +66,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	fclose(f);
 	if (put != size - 1)
 		return 0;
-	char text[512];
+	char text[1024];
 	int n;
 	if (mode == 0)
 		n = snprintf(text, sizeof text, read_scene, data_path);
@@ -62,8 +75,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	else if (mode <= 5) {
 		const char *type = mode == 4 ? "gif" : "tga";
 		n = snprintf(text, sizeof text, image_scene, type, data_path, type, data_path);
-	} else
+	} else if (mode == 6)
 		n = snprintf(text, sizeof text, pot_scene, data_path);
+	else
+		n = snprintf(text, sizeof text, photon_scene, data_path);
 	Options o;
 	Scene *s = fuzz_parse((const uint8_t *)text, (size_t)n, &o, 4, 3);
 	if (s) {
