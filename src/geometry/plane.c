@@ -19,7 +19,9 @@ static int plane_intersect(const Object *o, const Ray *r, double tmin, double tm
 	(void)st;
 	const Plane *p = o->data;
 	double den = v3dot(p->n, r->d);
-	if (!(fabs(den) >= 1e-10 * v3len(r->d)) || max < 1)
+	/* |den| >= 1e-10 |D|, squared: no square root on every ray (an
+	 * unbounded plane is tested by every ray and every shadow ray) */
+	if (!(den != 0 && den * den >= 1e-20 * v3dot(r->d, r->d)) || max < 1)
 		return 0;
 	double t = (p->d - v3dot(p->n, r->o)) / den;
 	if (!(t > tmin && t < tmax))
