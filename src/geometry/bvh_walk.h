@@ -101,23 +101,48 @@ static inline bool bvh_box_hit(const BvhNode *nd, const BvhSlabRay *r, double tm
 	return tmin <= tmax;
 }
 
+/* The ray as the pair test wants it: each axis's origin, 1/dir and
+ * 1/dir * BVH_FAR_SCALE in both lanes, and the byte offsets of its near and
+ * far faces in a BvhPair, set up once per traversal (not per node). */
+typedef struct {
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+	__m128d o[3], inv[3], invf[3];
+#endif
+	int near[3], far[3];           /* offsets in bytes of BvhPair.f rows */
+	const BvhSlabRay *r;
+} BvhPairRay;
+
+static inline void bvh_pair_ray(BvhPairRay *v, const BvhSlabRay *r)
+{
+	for (int k = 0; k < 3; k++) {
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+		v->o[k] = _mm_set1_pd(r->o[k]);
+		v->inv[k] = _mm_set1_pd(r->inv[k]);
+		v->invf[k] = _mm_set1_pd(r->invf[k]);
+#endif
+		v->near[k] = r->near[k] * (int)sizeof(float[2]);
+		v->far[k] = r->far[k] * (int)sizeof(float[2]);
+	}
+	v->r = r;
+}
+
 /* bvh_box_hit on a pair node's two children at once, the first in the low
  * lane and the second in the high one, each face pair one load: the same
  * operations on each lane in the same order as the scalar test, so the
  * same answers and entry distances to the bit (maxpd/minpd keep the second
  * operand on NaN, as the scalar selects do). Returns bit 0 for the first
  * child and bit 1 for the second. */
-static inline int bvh_pair_hit(const BvhPair *p, const BvhSlabRay *r, double tmin, double tmax,
+static inline int bvh_pair_hit(const BvhPair *p, const BvhPairRay *v, double tmin, double tmax,
                                double *ea, double *ec)
 {
 #if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
 	__m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
+	const char *f = (const char *)p->f;
 	for (int k = 0; k < 3; k++) {
-		__m128d o = _mm_set1_pd(r->o[k]);
-		__m128d n = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)p->f[r->near[k]])));
-		__m128d f = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)p->f[r->far[k]])));
-		__m128d t0 = _mm_mul_pd(_mm_sub_pd(n, o), _mm_set1_pd(r->inv[k]));
-		__m128d t1 = _mm_mul_pd(_mm_sub_pd(f, o), _mm_set1_pd(r->invf[k]));
+		__m128d n = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)(f + v->near[k]))));
+		__m128d x = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)(f + v->far[k]))));
+		__m128d t0 = _mm_mul_pd(_mm_sub_pd(n, v->o[k]), v->inv[k]);
+		__m128d t1 = _mm_mul_pd(_mm_sub_pd(x, v->o[k]), v->invf[k]);
 		lo = _mm_max_pd(t0, lo);
 		hi = _mm_min_pd(t1, hi);
 	}
@@ -130,7 +155,7 @@ static inline int bvh_pair_hit(const BvhPair *p, const BvhSlabRay *r, double tmi
 		(&a.b[0][0])[i] = p->f[i][0];
 		(&c.b[0][0])[i] = p->f[i][1];
 	}
-	return bvh_box_hit(&a, r, tmin, tmax, ea) | bvh_box_hit(&c, r, tmin, tmax, ec) << 1;
+	return bvh_box_hit(&a, v->r, tmin, tmax, ea) | bvh_box_hit(&c, v->r, tmin, tmax, ec) << 1;
 #endif
 }
 
@@ -193,6 +218,8 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 	double enter[BVH_STACK_SIZE];
 	int sp = 0;
 	double t0, t1;
+	BvhPairRay pr;
+	bvh_pair_ray(&pr, &r);
 	if (!bvh_box_hit(&b->nodes[0], &r, tmin, *tmax, &t0))
 		return false;
 	/* the subtree at hand: pairs[cur] when count is 0, else a leaf */
@@ -208,21 +235,36 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 				}
 		} else {
 			const BvhPair *p = &b->pairs[cur];
-			int m = bvh_pair_hit(p, &r, tmin, *tmax, &t0, &t1);
+			int m = bvh_pair_hit(p, &pr, tmin, *tmax, &t0, &t1);
+			/* Branches, not selects, choose the child: a predicted
+			 * branch lets the next node's loads start before this
+			 * node's box test is done, where an index computed from
+			 * the test would wait for it. */
 			if (m == 3) {
 				/* nearer child first */
-				int near = t1 < t0;
-				stack[sp] = p->index[1 - near];
-				scount[sp] = p->count[1 - near];
-				enter[sp++] = near ? t0 : t1;
-				cur = p->index[near];
-				count = p->count[near];
+				if (t1 < t0) {
+					stack[sp] = p->index[0];
+					scount[sp] = p->count[0];
+					enter[sp++] = t0;
+					cur = p->index[1];
+					count = p->count[1];
+				} else {
+					stack[sp] = p->index[1];
+					scount[sp] = p->count[1];
+					enter[sp++] = t1;
+					cur = p->index[0];
+					count = p->count[0];
+				}
 				continue;
 			}
-			if (m) {
-				int j = m >> 1;
-				cur = p->index[j];
-				count = p->count[j];
+			if (m == 1) {
+				cur = p->index[0];
+				count = p->count[0];
+				continue;
+			}
+			if (m == 2) {
+				cur = p->index[1];
+				count = p->count[1];
 				continue;
 			}
 		}
