@@ -14,6 +14,10 @@
  * the split axis) halved the traversal's instruction count on a dense
  * random field of spheres. Objects with no finite box cannot be placed in
  * a tree and live in a side list that every ray visits.
+ * After the build the nodes are rewritten as 64-byte pairs (both children
+ * of an interior node on one cache line, bvh_walk.h) and freed: the walk
+ * keeps only the root's box, the pairs, and per object the pair lane that
+ * holds its leaf's box (for the shadow hint).
  *
  * Robustness: the slab test enlarges each far distance by 2*gamma(3) of
  * double rounding, so a ray exactly along a box face is never lost to
@@ -463,15 +467,16 @@ static int build_par(Build *bd, int start, int end, int depth, int threads)
 }
 
 /* The walk's layout of the finished tree: one BvhPair per interior node,
- * numbered in the nodes' depth-first order (the root's is 0). */
-static bool make_pairs(Bvh *b)
+ * numbered in the nodes' depth-first order (the root's is 0); and each
+ * object's leaf as the pair lane that holds its box. */
+static bool make_pairs(Bvh *b, const BvhNode *nodes)
 {
 	int *pid = malloc((size_t)b->nnodes * sizeof *pid);
 	int np = 0;
 	if (!pid)
 		return false;
 	for (int i = 0; i < b->nnodes; i++)
-		pid[i] = b->nodes[i].count ? -1 : np++;
+		pid[i] = nodes[i].count ? -1 : np++;
 	/* on a cache line each (malloc, not aligned_alloc, so that the
 	 * allocation-failure tests reach it) */
 	b->pairs_mem = np ? malloc((size_t)np * sizeof *b->pairs + 63) : NULL;
@@ -484,18 +489,44 @@ static bool make_pairs(Bvh *b)
 		if (pid[i] < 0)
 			continue;
 		BvhPair *p = &b->pairs[pid[i]];
-		int child[2] = {i + 1, b->nodes[i].index};
+		int child[2] = {i + 1, nodes[i].index};
 		memset(p, 0, sizeof *p);
 		for (int j = 0; j < 2; j++) {
-			const BvhNode *c = &b->nodes[child[j]];
+			const BvhNode *c = &nodes[child[j]];
 			for (int f = 0; f < 6; f++)
 				p->f[f][j] = (&c->b[0][0])[f];
 			p->index[j] = c->count ? c->index : pid[child[j]];
 			p->count[j] = c->count;
+			for (int k = 0; k < c->count; k++)
+				b->leaf[c->index + k] = 2 * pid[i] + j;
 		}
 	}
 	free(pid);
 	return true;
+}
+
+/* bvh_info's figures of the binary tree, taken before its nodes go. */
+static void tree_info(Bvh *b, const BvhNode *nodes)
+{
+	Box root = {{0}, {0}};
+	memcpy(root.lo, nodes[0].b[0], sizeof nodes[0].b[0]);
+	memcpy(root.hi, nodes[0].b[1], sizeof nodes[0].b[1]);
+	double ra = box_area(&root);
+	double cost = 0;
+	for (int i = 0; i < b->nnodes; i++) {
+		const BvhNode *nd = &nodes[i];
+		Box bx = {{0}, {0}};
+		memcpy(bx.lo, nd->b[0], sizeof nd->b[0]);
+		memcpy(bx.hi, nd->b[1], sizeof nd->b[1]);
+		double p = ra > 0 ? box_area(&bx) / ra : 1;
+		cost += p * (1.0 + COST_OBJECT * nd->count);
+		if (nd->count > 0) {
+			b->nleaves++;
+			if (nd->count > b->max_leaf)
+				b->max_leaf = nd->count;
+		}
+	}
+	b->sah_cost = cost;
 }
 
 Bvh *bvh_build(Object *const *objs, int n)
@@ -539,31 +570,37 @@ Bvh *bvh_build_mt(Object *const *objs, int n, int threads)
 			goto fail;
 		}
 		build_par(&bd, 0, np, 0, threads);
-		BvhNode *shrunk = realloc(bd.nodes, (size_t)bd.nnodes * sizeof *bd.nodes);
-		b->nodes = shrunk ? shrunk : bd.nodes;
 		b->nnodes = bd.nnodes;
 		b->max_depth = bd.max_depth;
+		b->root = bd.nodes[0];
+		tree_info(b, bd.nodes);
 		for (int i = 0; i < np; i++)
 			b->objs[i] = objs[prims[i].index];
 		b->nobjs = np;
+		bool ok = true;
 		if (np <= FLAT_MAX) {
-			if (!(b->flat = calloc((size_t)np, sizeof *b->flat)))
-				goto fail;
-			for (int i = 0; i < np; i++) {
-				memcpy(b->flat[i].b[0], prims[i].b.lo, sizeof b->flat[i].b[0]);
-				memcpy(b->flat[i].b[1], prims[i].b.hi, sizeof b->flat[i].b[1]);
-				b->flat[i].index = i;
-				b->flat[i].count = 1;
+			if ((ok = (b->flat = calloc((size_t)np, sizeof *b->flat)) != NULL)) {
+				for (int i = 0; i < np; i++) {
+					memcpy(b->flat[i].b[0], prims[i].b.lo, sizeof b->flat[i].b[0]);
+					memcpy(b->flat[i].b[1], prims[i].b.hi, sizeof b->flat[i].b[1]);
+					b->flat[i].index = i;
+					b->flat[i].count = 1;
+				}
 			}
 		} else {
-			if (!(b->leaf = malloc((size_t)np * sizeof *b->leaf)))
-				goto fail;
-			for (int i = 0; i < b->nnodes; i++)
-				for (int j = 0; j < b->nodes[i].count; j++)
-					b->leaf[b->nodes[i].index + j] = i;
-			if (!make_pairs(b))
-				goto fail;
+			/* the prims go before the pairs come, and the binary
+			 * nodes after: at most two of the three at a time */
+			free(prims);
+			prims = NULL;
+			if ((ok = (b->leaf = malloc((size_t)np * sizeof *b->leaf)) != NULL)) {
+				for (int j = 0; j < b->root.count; j++)
+					b->leaf[b->root.index + j] = -1;
+				ok = make_pairs(b, bd.nodes);
+			}
 		}
+		free(bd.nodes);
+		if (!ok)
+			goto fail;
 	}
 	free(prims);
 	return b;
@@ -577,7 +614,6 @@ void bvh_free(Bvh *b)
 {
 	if (!b)
 		return;
-	free(b->nodes);
 	free(b->pairs_mem);
 	free(b->flat);
 	free(b->leaf);
@@ -605,25 +641,7 @@ void bvh_info(const Bvh *b, BvhInfo *info)
 	info->nunbounded = b->nunbounded;
 	info->nnodes = b->nnodes;
 	info->max_depth = b->max_depth;
-	if (b->nnodes == 0)
-		return;
-	Box root = {{0}, {0}};
-	memcpy(root.lo, b->nodes[0].b[0], sizeof b->nodes[0].b[0]);
-	memcpy(root.hi, b->nodes[0].b[1], sizeof b->nodes[0].b[1]);
-	double ra = box_area(&root);
-	double cost = 0;
-	for (int i = 0; i < b->nnodes; i++) {
-		const BvhNode *nd = &b->nodes[i];
-		Box bx = {{0}, {0}};
-		memcpy(bx.lo, nd->b[0], sizeof nd->b[0]);
-		memcpy(bx.hi, nd->b[1], sizeof nd->b[1]);
-		double p = ra > 0 ? box_area(&bx) / ra : 1;
-		cost += p * (1.0 + COST_OBJECT * nd->count);
-		if (nd->count > 0) {
-			info->nleaves++;
-			if (nd->count > info->max_leaf)
-				info->max_leaf = nd->count;
-		}
-	}
-	info->sah_cost = cost;
+	info->nleaves = b->nleaves;
+	info->max_leaf = b->max_leaf;
+	info->sah_cost = b->sah_cost;
 }

@@ -53,18 +53,23 @@ typedef struct {
 
 _Static_assert(sizeof(BvhPair) == 64, "BVH pairs are meant to be 64 bytes");
 
+/* The binary nodes (BvhNode) exist only during the build: the walk reads
+ * the root and the pairs, and bvh_info's figures are taken at the build. */
 struct Bvh {
-	BvhNode *nodes;
-	int nnodes;
+	BvhNode root;                  /* the root's box; a leaf when count > 0 */
+	int nnodes;                    /* nodes of the binary tree (0: no tree) */
 	BvhPair *pairs;                /* the interior nodes, pairs[0] the root's (no flat) */
 	void *pairs_mem;               /* pairs' allocation (pairs is it, aligned to 64) */
 	BvhNode *flat;                    /* small trees: one box per object, in objs order */
-	int *leaf;                     /* objs[i] is in leaf node leaf[i] (no flat) */
+	int *leaf;                     /* objs[i]'s leaf: 2 * pair + lane of the pair that
+	                                * holds its box, or -1 for a root leaf (no flat) */
 	const Object **objs;           /* tree objects in leaf order */
 	int nobjs;
 	const Object **unbounded;
 	int nunbounded;
 	int max_depth;
+	int nleaves, max_leaf;         /* for bvh_info */
+	double sah_cost;
 };
 
 /* 1 + 2*gamma(3), gamma(n) = n*u/(1 - n*u) with u = DBL_EPSILON/2: the
@@ -160,10 +165,19 @@ static inline int bvh_pair_hit(const BvhPair *p, const BvhPairRay *v, double tmi
 }
 
 /* The box the traversal tests before visiting the tree object at
- * position i: its own (flat) or its leaf's. */
-static const BvhNode *bvh_box_of(const Bvh *b, int i)
+ * position i: its own (flat) or its leaf's, copied into *tmp from the
+ * pair that holds it. */
+static const BvhNode *bvh_box_of(const Bvh *b, int i, BvhNode *tmp)
 {
-	return b->flat ? &b->flat[i] : &b->nodes[b->leaf[i]];
+	if (b->flat)
+		return &b->flat[i];
+	int l = b->leaf[i];
+	if (l < 0)
+		return &b->root;
+	const BvhPair *p = &b->pairs[l >> 1];
+	for (int f = 0; f < 6; f++)
+		(&tmp->b[0][0])[f] = p->f[f][l & 1];
+	return tmp;
 }
 
 static inline __attribute__((always_inline)) bool
@@ -196,7 +210,9 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 	}
 	double t;
 	first -= b->nunbounded;
-	if (first >= 0 && bvh_box_hit(bvh_box_of(b, first), &r, tmin, *tmax, &t) && visit(ctx, b->objs[first], tmax))
+	BvhNode tmp;
+	if (first >= 0 && bvh_box_hit(bvh_box_of(b, first, &tmp), &r, tmin, *tmax, &t) &&
+	    visit(ctx, b->objs[first], tmax))
 		return true;
 	/* (an object the hint tried is visited again if the tree reaches it:
 	 * a visit must not change anything when it finds nothing) */
@@ -220,11 +236,11 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 	double t0, t1;
 	BvhPairRay pr;
 	bvh_pair_ray(&pr, &r);
-	if (!bvh_box_hit(&b->nodes[0], &r, tmin, *tmax, &t0))
+	if (!bvh_box_hit(&b->root, &r, tmin, *tmax, &t0))
 		return false;
 	/* the subtree at hand: pairs[cur] when count is 0, else a leaf */
-	int32_t cur = b->nodes[0].count ? b->nodes[0].index : 0;
-	unsigned count = b->nodes[0].count;
+	int32_t cur = b->root.count ? b->root.index : 0;
+	unsigned count = b->root.count;
 	for (;;) {
 		if (count > 0) {
 			for (unsigned i = 0; i < count; i++)
