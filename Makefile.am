@@ -58,6 +58,7 @@ TRACE_SRC = \
 	src/trace/shade.c src/trace/shade.h src/trace/trace.c src/trace/trace.h \
 	src/trace/camera.c src/trace/camera.h src/trace/atmosphere.c src/trace/atmosphere.h \
 	src/trace/focal.c src/trace/focal.h src/trace/radiosity.c src/trace/radiosity.h \
+	src/trace/radiosity_file.c \
 	src/trace/media.c src/trace/media.h src/trace/photons.c src/trace/photons.h
 
 # io: options and INI files, image files, the output file.
@@ -136,7 +137,7 @@ COUNT_TESTS = \
 	tests/counts/union-split.cnt tests/counts/union-split-all.cnt \
 	tests/counts/fog.cnt tests/counts/dead-fog.cnt tests/counts/sky-sphere.cnt tests/counts/focal-blur.cnt \
 	tests/counts/text.cnt tests/counts/text-base.cnt \
-	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt \
+	tests/counts/radiosity.cnt tests/counts/radiosity-q8.cnt tests/counts/radiosity-load.cnt \
 	tests/counts/rainbow.cnt tests/counts/dead-rainbow.cnt \
 	tests/counts/projected-through.cnt tests/counts/area-illumination.cnt \
 	tests/counts/photons.cnt tests/counts/photons-off.cnt tests/counts/photons-media.cnt tests/counts/photons-media-off.cnt tests/counts/photons-media-none.cnt tests/counts/photons-projected.cnt tests/counts/photons-projected-off.cnt tests/counts/photons-no-target.cnt tests/counts/photons-load.cnt \
@@ -153,7 +154,7 @@ AM_ERR_LOG_FLAGS = $(top_builddir)/src/snell
 ERROR_TESTS = \
 	tests/errors/photon-load-bad.err \
 	tests/errors/photon-save-folder.err \
-	tests/errors/radiosity-from-file.err \
+	tests/errors/radiosity-from-file.err tests/errors/radiosity-file-garbled.err \
 	tests/errors/bicubic-no-type.err tests/errors/bicubic-old-syntax.err tests/errors/bicubic-type2.err tests/errors/julia-quaternion-sin.err tests/errors/julia-slice-t-zero.err \
 	tests/errors/mesh2-face-range.err tests/errors/mesh2-texture-range.err tests/errors/mesh2-no-faces.err tests/errors/mesh2-no-vertices.err \
 	tests/errors/mesh2-uv-count.err tests/errors/mesh2-normals-missing.err tests/errors/mesh2-normal-index-range.err tests/errors/mesh2-two-textures.err tests/errors/mesh2-zero-normal.err \
@@ -568,6 +569,8 @@ TESTS += tests/cli/done-when.test
 TESTS += tests/cli/gamma-tags.test
 # #fopen, #read, #write, #fclose: the bytes written and the values read are POV-Ray's; photon map files in POV-Ray's layout
 TESTS += tests/cli/fileio.test tests/cli/photon-file.test
+# the radiosity cache file (+RFI, +RFO) in POV-Ray's layout, both ways
+TESTS += tests/cli/radiosity-file.test
 # +FNg: grey PNG output as POV-Ray writes it
 TESTS += tests/cli/grey-output.test
 
@@ -604,12 +607,14 @@ tests/image-files/stamp: $(top_srcdir)/tests/images/make-images.py
 # folder, as POV-Ray opens them: the scenes that use them find their folder
 # here, under the build folder the tests run in, and the map to load beside
 # them (photons_load.ph, saved by POV-Ray 3.7.0.10).
-check_DATA += tests/photon-files/photons_load.ph
+check_DATA += tests/photon-files/photons_load.ph tests/radiosity-files/radiosity-load.rca
+tests/radiosity-files/radiosity-load.rca: $(top_srcdir)/tests/counts/radiosity-load.rca
+	$(AM_V_GEN)mkdir -p tests/radiosity-files && cp $(top_srcdir)/tests/counts/radiosity-load.rca $@
 tests/photon-files/photons_load.ph: $(top_srcdir)/tests/oracle/photons_load.ph
 	$(AM_V_GEN)mkdir -p tests/photon-files && cp $(top_srcdir)/tests/oracle/photons_load.ph $@
 clean-local: clean-image-files
 clean-image-files:
-	rm -rf tests/image-files tests/photon-files
+	rm -rf tests/image-files tests/photon-files tests/radiosity-files
 .PHONY: clean-image-files
 
 # Animation (issue 20): the clock and frame identifiers and the file names

@@ -101,7 +101,8 @@ static int render_once(Options *o, Scene **scene_out, Tracer **tr_out, RenderPar
 		img_preload();
 	*p = render_params(o, &scene->settings);
 	TraceOptions topt = {.quality = o->quality, .alpha = o->alpha, .schlick = o->schlick,
-	                     .threads = p->threads};
+	                     .threads = p->threads, .rad_file = o->rad_file,
+	                     .rad_load = o->rad_from_file, .rad_save = o->rad_to_file};
 	Tracer *tr = tracer_new(scene, &topt);
 	double t2 = now_s();
 	if (!tr) {

@@ -57,6 +57,7 @@ void stats_add(Stats *into, const Stats *from)
 	into->rad_queries += from->rad_queries;
 	into->rad_gathered += from->rad_gathered;
 	into->rad_stored += from->rad_stored;
+	into->rad_loaded += from->rad_loaded;
 	into->rad_reused += from->rad_reused;
 	into->rad_rays += from->rad_rays;
 	into->media_samples += from->media_samples;
@@ -128,6 +129,8 @@ void stats_print(FILE *out, const Stats *st, const StatsReport *rep)
 		fprintf(out, "Radiosity Samples:  %15.0f   Cached:          %15.0f\n",
 		        (double)st->rad_gathered, (double)st->rad_stored);
 		fprintf(out, "Radiosity Rays:     %15.0f\n", (double)st->rad_rays);
+		if (st->rad_loaded)
+			fprintf(out, "Radiosity Loaded:   %15.0f\n", (double)st->rad_loaded);
 	}
 	if (st->photons_shot) {
 		fprintf(out, "Photons Shot:       %15.0f   Stored:          %15.0f\n",
@@ -202,6 +205,7 @@ int stats_write_json(const char *path, const Stats *st, const StatsReport *rep)
 	fprintf(f, "  \"rad_queries\": %llu,\n", (unsigned long long)st->rad_queries);
 	fprintf(f, "  \"rad_gathered\": %llu,\n", (unsigned long long)st->rad_gathered);
 	fprintf(f, "  \"rad_stored\": %llu,\n", (unsigned long long)st->rad_stored);
+	fprintf(f, "  \"rad_loaded\": %llu,\n", (unsigned long long)st->rad_loaded);
 	fprintf(f, "  \"rad_reused\": %llu,\n", (unsigned long long)st->rad_reused);
 	fprintf(f, "  \"rad_rays\": %llu,\n", (unsigned long long)st->rad_rays);
 	fprintf(f, "  \"media_samples\": %llu,\n", (unsigned long long)st->media_samples);

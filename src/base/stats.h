@@ -55,6 +55,7 @@ typedef struct Stats {
 	 * (and of those kept in the cache: pretrace only), queries answered
 	 * from the cache, sample rays shot */
 	uint64_t rad_queries, rad_gathered, rad_stored, rad_reused, rad_rays;
+	uint64_t rad_loaded;           /* samples read from the cache file (+RFI) */
 	uint64_t media_samples, media_intervals;   /* POV-Ray's Media Samples and Intervals */
 	uint64_t subframes;            /* --motion-blur: scenes rendered into the frame (0: none) */
 	uint64_t projected_tests;      /* shadow rays tested against a projected_through object */

@@ -686,15 +686,35 @@ static int unsupported(Options *o, const char *name, bool on, const char *val, c
 	return diag_errbuf(err, errlen, "option '%s' is not supported by snell", name);
 }
 
-/* Options of POV-Ray's that snell means to implement and has not yet:
- * refused by name while on. */
-static int not_yet(Options *o, const char *name, bool on, const char *val, char *err, size_t errlen)
+/* The radiosity cache file (trace/radiosity_file.c): +RFI reads it before
+ * the pretrace, +RFO writes it; +RF names it (POV-Ray's default is
+ * object.rca in the working folder, whatever the scene). */
+static int set_rad_from_file(Options *o, const char *name, bool on, const char *val,
+                             char *err, size_t errlen)
 {
-	(void)o, (void)val;
-	if (!on)
-		return 0;
-	return diag_errbuf(err, errlen, "option '%s' (the radiosity cache file) is not supported yet",
-	                   name);
+	if (no_value(name, val, err, errlen))
+		return -1;
+	o->rad_from_file = on;
+	return 0;
+}
+
+static int set_rad_to_file(Options *o, const char *name, bool on, const char *val,
+                           char *err, size_t errlen)
+{
+	if (no_value(name, val, err, errlen))
+		return -1;
+	o->rad_to_file = on;
+	return 0;
+}
+
+static int set_rad_file(Options *o, const char *name, bool on, const char *val, char *err,
+                        size_t errlen)
+{
+	(void)on;
+	if (!*val)
+		return bad_value(name, val, "a file name", err, errlen);
+	set_string(&o->rad_file, val);
+	return 0;
 }
 
 /* `key` settings whose value is a boolean word; the others take a value. */
@@ -718,11 +738,13 @@ static const OptDef optdefs[] = {
 	{"AM", "Sampling_Method", VALUE, set_aa_method},
 	{"R", "Antialias_Depth", VALUE, set_aa_depth},
 	/* the radiosity cache file: its name alone does nothing (POV-Ray reads
-	 * or writes it only with +RFI or +RFO); the vain pretrace only changes
-	 * what the preview shows */
-	{"RFI", "Radiosity_From_File", BOOL, not_yet},
-	{"RFO", "Radiosity_To_File", BOOL, not_yet},
-	{"RF", "Radiosity_File_Name", VALUE, ignore},
+	 * or writes it only with +RFI or +RFO). The vain pretrace (on by
+	 * default) has POV-Ray's pretrace camera rays light their hits in full
+	 * for the preview window; the cache, and so the picture, is the same
+	 * either way, and snell's pretrace always skips that light (-RVP). */
+	{"RFI", "Radiosity_From_File", BOOL, set_rad_from_file},
+	{"RFO", "Radiosity_To_File", BOOL, set_rad_to_file},
+	{"RF", "Radiosity_File_Name", VALUE, set_rad_file},
 	{"RVP", "Radiosity_Vain_Pretrace", BOOL, ignore},
 	{"J", "Jitter", BOOL, set_jitter},
 	{NULL, "Jitter_Amount", VALUE, set_jitter_amount},
@@ -1154,6 +1176,7 @@ void opt_free(Options *o)
 	}
 	free(o->declares);
 	free(o->stats_file);
+	free(o->rad_file);
 	memset(o, 0, sizeof *o);
 }
 

@@ -73,6 +73,8 @@ typedef struct Options {
 	bool help, version_flag;       /* --help, --version */
 	bool parse_only;               /* --parse-only: parse, report, render nothing */
 	bool schlick;                  /* --fresnel=schlick (snell-only) */
+	bool rad_from_file, rad_to_file;  /* +RFI, +RFO: the radiosity cache file */
+	char *rad_file;                /* +RF, Radiosity_File_Name (NULL: object.rca) */
 	int max_iterations;            /* --max-loop=N: #while/#for bound (default 10,000,000) */
 	bool tile;                     /* --tile: write only the window, placed (io/tile.h) */
 	int tile_k, tile_n;            /* --tile=K/N: the window is row strip K of N */

@@ -502,3 +502,27 @@ void rad_pretrace(RadCache *rc, int width, int height,
 	}
 	rc->pretrace = false;
 }
+
+/* ---- the cache file's hooks (radiosity_file.c reads and writes it) -------- */
+
+bool rad_add_loaded(RadCache *rc, const RadFileSample *f)
+{
+	if (f->depth < 0 || f->depth >= rc->depths)
+		return false;
+	Sample s = {f->p, f->n, f->to_near, f->ill, f->hm, f->nearest, 1.0, f->depth, -1};
+	Stats scratch;
+	memset(&scratch, 0, sizeof scratch);
+	add_sample(rc, &s, &scratch);
+	return scratch.rad_stored == 1;
+}
+
+int rad_sample_count(const RadCache *rc)
+{
+	return rc->nsmp;
+}
+
+void rad_sample_get(const RadCache *rc, int i, RadFileSample *out)
+{
+	const Sample *s = &rc->smp[i];
+	*out = (RadFileSample){s->p, s->n, s->to_near, s->ill, s->hm, s->nearest, s->depth};
+}

@@ -55,4 +55,34 @@ void rad_pretrace(RadCache *rc, int width, int height,
 /* Highest radiosity depth that still gathers (recursion_limit). */
 int rad_recursion_limit(const RadCache *rc);
 
+/* ---- the cache file (+RFI, +RFO: radiosity_file.c) ----------------------- */
+
+/* One cached sample as the cache file holds it. */
+typedef struct RadFileSample {
+	Vec3 p, n, to_near;            /* point, normal, direction to its nearest hit */
+	RGB ill;                       /* the gathered light */
+	double hm, nearest;            /* harmonic mean and smallest ray length */
+	int depth;                     /* bounce depth, 0-based */
+} RadFileSample;
+
+/* Add a sample read from a file to the cache, before the pretrace, with
+ * quality 1 as POV-Ray does; false when its depth is beyond the
+ * recursion limit (it could never be reused) or memory runs out. */
+bool rad_add_loaded(RadCache *rc, const RadFileSample *s);
+/* The samples in the cache, in the order they were added (the loaded
+ * ones first); `i` from 0 to rad_sample_count() - 1. */
+int rad_sample_count(const RadCache *rc);
+void rad_sample_get(const RadCache *rc, int i, RadFileSample *out);
+
+/* +RFI: read the cache file `name` into the cache (before the pretrace);
+ * a missing file or lines that are not samples are warnings, as POV-Ray
+ * goes on without them. Returns whether the file was read. */
+bool rad_file_load(RadCache *rc, const char *name, Stats *st);
+/* The cache file's samples from `text` (len bytes, for the fuzzer and
+ * rad_file_load): the number loaded; bad lines are warnings at `name`. */
+int rad_file_parse(RadCache *rc, const char *name, const char *text, size_t len);
+/* +RFO: write the samples from index `from` on to `name`, appended when
+ * `append`; a file that cannot be written is a warning. */
+void rad_file_save(const RadCache *rc, const char *name, int from, bool append);
+
 #endif

@@ -151,6 +151,7 @@ struct Tracer {
 	InteriorList cam_ins;
 	RadCache *rad;                  /* radiosity on (at +Q9): the cache, filled by the pretrace */
 	bool rad_pretraced;
+	bool rad_filed;                 /* +RFI/+RFO done (tracer_pretrace runs once) */
 	/* photons on (at +Q9): the map, shot and built by tracer_pretrace,
 	 * and the settings with the scene's defaults filled in */
 	PhotonMap *pmap;
@@ -2938,9 +2939,46 @@ static void pretrace_pixel(void *v, double x, double y)
 		trace_camera_ray(pc->t, r, pc->st, NULL);
 }
 
+/* +RFI and +RFO around the pretrace (radiosity_file.c), as POV-Ray's
+ * view does: the file is read before the pretrace, which runs all the
+ * same, and written with what the cache then holds (appended when it was
+ * read: only the new samples). POV-Ray opens the file to write even when
+ * radiosity is off, so +RFO then leaves an empty one. */
+static void rad_file_pretrace(const Tracer *t, const Camera *cam, int width, int height,
+                              Stats *st)
+{
+	const TraceOptions *o = &t->opt;
+	const char *name = o->rad_file ? o->rad_file : "object.rca";
+	bool loaded = false;
+	if (o->rad_load) {
+		if (t->rad) {
+			loaded = rad_file_load(t->rad, name, st);
+		} else {
+			FILE *f = fopen(name, "r");
+			loaded = f != NULL;
+			if (f)
+				fclose(f);
+		}
+	}
+	int from = t->rad ? rad_sample_count(t->rad) : 0;
+	if (t->rad) {
+		PretraceCtx pc = {t, cam, width, height, st};
+		rad_pretrace(t->rad, width, height, pretrace_pixel, &pc);
+	}
+	if (o->rad_save)
+		rad_file_save(t->rad, name, from, loaded);
+}
+
 void tracer_pretrace(const Tracer *t, const Camera *cam, int width, int height, Stats *st)
 {
 	shoot_photons(t, st);
+	if (t->opt.rad_load || t->opt.rad_save) {
+		if (!t->rad_filed) {
+			((Tracer *)t)->rad_filed = true;
+			rad_file_pretrace(t, cam, width, height, st);
+		}
+		return;
+	}
 	if (!t->rad)
 		return;
 	PretraceCtx pc = {t, cam, width, height, st};

@@ -20,6 +20,10 @@ typedef struct TraceOptions {
 	bool alpha;                    /* +UA: background transmit kept */
 	bool schlick;                  /* snell-only: Schlick instead of exact Fresnel */
 	int threads;                   /* tracer_new may use this many (0 = 1) */
+	/* the radiosity cache file (+RF, default object.rca): read before the
+	 * pretrace (+RFI), written after it (+RFO) */
+	const char *rad_file;
+	bool rad_load, rad_save;
 } TraceOptions;
 
 Tracer *tracer_new(const Scene *s, const TraceOptions *opt);

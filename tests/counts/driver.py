@@ -13,6 +13,7 @@ to expect; the counts are deterministic, so the expectations are exact:
   // base: other.cnt                render another case (with its own switches)
   // same-as-base: camera_rays shadow_rays       these counts must be equal (table entries too)
   // more-than-base: reflected_rays              these must be larger
+  // fewer-than-base: rad_gathered                these must be smaller
   // threads-agree: 1 2             every count equal for +WT1 and +WT2
 
 Usage: driver.py SNELL case.cnt (a .cnt file is a POV-Ray scene)   (exit 0 pass, 1 fail, 99 hard error)
@@ -106,13 +107,13 @@ def main():
         elif k == "base":
             path = os.path.join(os.path.dirname(scene), v)
             base = render(snell, path, case_switches(directives(path)))
-        elif k in ("same-as-base", "more-than-base"):
+        elif k in ("same-as-base", "more-than-base", "fewer-than-base"):
             if base is None:
                 failures.append(k + " without base")
                 continue
             for key in v.split():
                 a, b = value(stats, key), value(base, key)
-                ok = a == b if k == "same-as-base" else a > b
+                ok = a == b if k == "same-as-base" else a > b if k == "more-than-base" else a < b
                 if not ok:
                     failures.append("%s %s: this %s, base %s" % (k, key, a, b))
         elif k == "threads-agree":
