@@ -53,11 +53,14 @@ static Scene *fuzz_parse(const uint8_t *data, size_t size, Options *o, int w, in
 /* Render the scene at w x h on one thread (method 1 antialiasing when
  * antialias), trace depth capped at 4 so that a deep mirror box cannot make
  * one input slow. */
+/* A radiosity cache file for fuzz_render to load (+RFI), or NULL. */
+static const char *fuzz_rad_load;
+
 static inline void fuzz_render(Scene *s, int w, int h, bool antialias)
 {
 	if (s->settings.max_trace_level > 4)
 		s->settings.max_trace_level = 4;
-	TraceOptions topt = {.quality = 9};
+	TraceOptions topt = {.quality = 9, .rad_file = fuzz_rad_load, .rad_load = fuzz_rad_load != NULL};
 	Tracer *tr = tracer_new(s, &topt);
 	RenderParams p = {0};
 	p.width = w;

@@ -1,8 +1,10 @@
 /* fuzz_data.c: libFuzzer target for the readers of data files a scene
  * names: #read's text format (floats, vectors, strings, separated by
  * commas), the df3 density grid of media's density_file, and the image
- * readers snell writes itself (GIF, Targa, POV-Ray's pot), and photon
- * maps given to load_file (surface and media maps). The first byte
+ * readers snell writes itself (GIF, Targa, POV-Ray's pot), photon
+ * maps given to load_file (surface and media maps) and the radiosity
+ * cache file of +RFI (its samples then answer the pretrace's and the
+ * render's queries at 4x3, two bounces deep). The first byte
  * picks the reader; the rest of the input becomes the file, and a fixed
  * scene reads it. The df3 scene is rendered at 4x3 too, so that the grid's
  * lookup (every interpolation) runs on what the header claimed. Any input
@@ -32,6 +34,14 @@ static const char photon_scene[] =
 	"box { -1, 1 hollow pigment { rgbt 1 } interior { media { scattering { 1, 0.3 } } }\n"
 	"  photons { target } }\n";
 
+/* +RFI: the cache's samples are looked up by the pretrace and the render */
+static const char radiosity_scene[] =
+	"global_settings { radiosity { count 6 recursion_limit 2 pretrace_end 0.5 } }\n"
+	"camera { location <0, 1, -3> look_at 0 }\n"
+	"light_source { <2, 4, -2> rgb 1 }\n"
+	"plane { y, -1 pigment { rgb 0.8 } }\n"
+	"sphere { 0, 0.5 pigment { rgb <1, 0.5, 0.2> } }\n";
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 static char data_path[64];
@@ -55,8 +65,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (size < 1)
 		return 0;
 	/* 0: #read; 1..3: df3 with interpolate 0, 1, 2; 4: gif; 5: tga; 6: pot;
-	 * 7: photon map */
-	int mode = data[0] % 8;
+	 * 7: photon map; 8: radiosity cache file */
+	int mode = data[0] % 9;
 	if (!data_path[0])
 		snprintf(data_path, sizeof data_path, "/dev/shm/snell-fuzz-%ld.%s", (long)getpid(), "dat");
 	FILE *f = fopen(data_path, "wb");
@@ -77,13 +87,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		n = snprintf(text, sizeof text, image_scene, type, data_path, type, data_path);
 	} else if (mode == 6)
 		n = snprintf(text, sizeof text, pot_scene, data_path);
-	else
+	else if (mode == 7)
 		n = snprintf(text, sizeof text, photon_scene, data_path);
+	else
+		n = snprintf(text, sizeof text, radiosity_scene);
 	Options o;
 	Scene *s = fuzz_parse((const uint8_t *)text, (size_t)n, &o, 4, 3);
 	if (s) {
+		fuzz_rad_load = mode == 8 ? data_path : NULL;
 		if (mode != 0)
 			fuzz_render(s, 4, 3, false);
+		fuzz_rad_load = NULL;
 		scene_free(s);
 	}
 	fuzz_done(&o);
