@@ -22,10 +22,15 @@ src/snell):
 
     bench/accuracy/run.py [--snell PATH] [--size 320x240] [--runs 3] [--threads 2]
                           [--long 3] [--renderers povray,snell] [--out docs] [--quick]
-                          [--knobs photon_spacing,...]
+                          [--knobs photon_spacing,...] [--redoc]
 
 --quick renders the first and last setting of each knob once at 160x120 and
 writes its files to a temporary folder unless --out is given: a smoke test.
+
+With --knobs the run replaces only those knobs' figures: it merges into the
+folder's accuracy.csv and accuracy-runs.json (the runs, with their settings
+and references) and the doc is written from all of them. --redoc writes the
+doc and the plot again from those two files alone.
 """
 import argparse
 import csv
@@ -64,6 +69,8 @@ REFERENCES = {
     "softshadow.pov": (["-A", "Declare=AL=65"], 1),
     "media.pov": (["-A", "Declare=MI=3", "Declare=MS=40"], 1),
     "caustics.pov": (["-A", "Declare=SP=0.001"], 1),
+    "radiosity.pov": (["-A", "Declare=CNT=400", "Declare=EB=0.3", "Declare=PE=0.005",
+                       "Declare=RL=4"], 1),
 }
 REF_WORDS = {
     "checker.pov": "`+A0.0 +R9 +J` at twice the width and height, reduced 2x2 to 1 with a box filter",
@@ -72,7 +79,14 @@ REF_WORDS = {
     "softshadow.pov": "a 65x65 area light, fully subdivided, `-A`",
     "media.pov": "media `intervals 3`, `samples 40` (method 3), `-A`",
     "caustics.pov": "photon `spacing 0.001` (about 2.5 million photons stored), `-A`",
+    "radiosity.pov": "radiosity `count 400`, `error_bound 0.3`, `pretrace_end 0.005`, "
+                     "`recursion_limit 4`, `-A`",
 }
+
+# Scenes rendered with one thread whatever --threads says: POV-Ray's
+# radiosity picture depends on how its threads share the pretrace, and is
+# reproducible only with +WT1.
+ONE_THREAD = {"radiosity.pov"}
 
 
 def threshold_sweep(method):
@@ -140,7 +154,31 @@ KNOBS = [
                    for v in ("0.08", "0.04", "0.02", "0.01", "0.005", "0.0025")],
          default="spacing 0.02", renderers=RENDERERS, monotone=True,
          fixed="jitter 0, the default gather (20, 100) and radius estimate, -A"),
+    dict(name="rad_count", title="radiosity count", scene="radiosity.pov",
+         settings=[("count %d" % n, ["-A", "Declare=RL=4", "Declare=CNT=%d" % n])
+                   for n in (10, 20, 35, 70, 150, 300)],
+         default="count 35", renderers=RENDERERS, monotone=True,
+         fixed="the reference's recursion_limit 4, the other radiosity settings at their defaults, "
+               "+WT1, -A"),
+    dict(name="rad_error_bound", title="radiosity error_bound", scene="radiosity.pov",
+         settings=[("error_bound %s" % v, ["-A", "Declare=RL=4", "Declare=EB=%s" % v])
+                   for v in ("1.8", "1.2", "0.8", "0.5", "0.3")],
+         default="error_bound 1.8", renderers=RENDERERS, monotone=True,
+         fixed="recursion_limit 4, count 35 and the other radiosity defaults, +WT1, -A"),
+    dict(name="rad_pretrace_end", title="radiosity pretrace_end", scene="radiosity.pov",
+         settings=[("pretrace_end %s" % v, ["-A", "Declare=RL=4", "Declare=PE=%s" % v])
+                   for v in ("0.08", "0.04", "0.02", "0.01", "0.005")],
+         default="pretrace_end 0.04", renderers=RENDERERS, monotone=True,
+         fixed="pretrace_start 0.08, recursion_limit 4, count 35, error_bound 1.8, +WT1, -A"),
+    dict(name="rad_recursion_limit", title="radiosity recursion_limit", scene="radiosity.pov",
+         settings=[("recursion_limit %d" % n, ["-A", "Declare=RL=%d" % n]) for n in (1, 2, 3, 4)],
+         default="recursion_limit 2", renderers=RENDERERS, monotone=True,
+         fixed="count 35, error_bound 1.8 and the other radiosity defaults, +WT1, -A"),
 ]
+
+
+def threads_for(args, scene):
+    return 1 if scene in ONE_THREAD else args.threads
 
 
 def find_snell(arg):
@@ -197,7 +235,7 @@ class Bench:
     def cmd(self, j, out):
         exe = self.a.povray if j.renderer == "povray" else self.a.snell
         return [exe, "+I" + os.path.join(SCENES, j.scene), "+O" + out, "+W%d" % j.size[0],
-                "+H%d" % j.size[1], "-D", "-GA", "+WT%d" % self.a.threads] + OUTPUT + j.switches
+                "+H%d" % j.size[1], "-D", "-GA", "+WT%d" % threads_for(self.a, j.scene)] + OUTPUT + j.switches
 
     def run(self, j):
         if j.path is None:
@@ -433,6 +471,30 @@ def knob_advice(k, rs):
     return "; ".join(out) + "."
 
 
+def best_buys(knobs, ser, r):
+    """For one renderer, the moves up from each knob's default on one scene,
+    best first by dB gained per doubling of CPU time (a move that costs
+    less than 10% more counts as 0.14 of a doubling)."""
+    moves = []
+    for k in knobs:
+        if not k["monotone"] or r not in k["renderers"]:
+            continue
+        rs = ser[(k["name"], r)]
+        lab = [x["setting"] for x in rs]
+        if k["default"] not in lab:
+            continue
+        d = lab.index(k["default"])
+        td, dbd = max(num(rs[d], "net_cpu_s"), 1e-3), num(rs[d], "psnr_db")
+        for x in rs[d + 1:]:
+            gain = num(x, "psnr_db") - dbd
+            cost = max(num(x, "net_cpu_s"), 1e-3) / td
+            if math.isinf(gain) or gain <= 0.2:
+                continue
+            moves.append((gain / max(math.log2(max(cost, 1.0)), 0.14), k, x["setting"], gain, cost))
+    moves.sort(key=lambda m: -m[0])
+    return moves
+
+
 def oddities(knobs, rows):
     """Steps of a monotone knob where a costlier setting errs more, or a
     setting meant to be costlier takes less time."""
@@ -455,26 +517,45 @@ def oddities(knobs, rows):
     return out
 
 
-def write_doc(knobs, rows, refinfo, path, args, plotted, took):
+def run_words(r):
+    """One run of the script, in a line of the doc."""
+    return ("`bench/accuracy/run.py --size %s --runs %d --threads %d --long %g%s` on %s, %s, POV-Ray %s, "
+            "load average %.1f at the start; %s minutes of wall time, its renders %s CPU minutes" %
+            (r["size"], r["runs"], r["threads"], r["long"],
+             " --knobs " + ",".join(r["knobs"]) if r.get("partial") else "",
+             r["date"], r["cpu"], r["pov_version"], r["load"],
+             "%.1f" % r["wall_min"] if r.get("wall_min") is not None else "?",
+             "%.1f" % r["render_cpu_min"] if r.get("render_cpu_min") is not None else "?"))
+
+
+def write_doc(knobs, rows, runs, path, plotted):
     ser = series(rows)
-    w, h = args.size
+    refinfo = [e for r in runs for e in r["refs"]]
     with open(path, "w") as f:
         f.write("# What accuracy costs in time\n\n")
-        f.write("Generated by `bench/accuracy/run.py --size %dx%d --runs %d --threads %d --long %g` "
-                "on %s, %s, load average %.1f at the start; the whole run took %.1f minutes of wall "
-                "time, its renders %.1f CPU minutes. Every figure and every sentence of advice below is computed by that run and "
-                "overwritten by the next; the CSV is [accuracy.csv](accuracy.csv).\n\n" %
-                (w, h, args.runs, args.threads, args.long, time.strftime("%Y-%m-%d"),
-                 args.cpu, args.load, took / 60, args.render_cpu / 60))
+        if len(runs) == 1:
+            f.write("Generated by %s. " % run_words(runs[0]))
+        else:
+            f.write("Generated by %d runs of the script, each for the knobs it names (a run with "
+                    "`--knobs` replaces those knobs' figures and keeps the others'):\n\n" % len(runs))
+            for r in runs:
+                f.write("- %s: %s.\n" % (", ".join("`%s`" % k for k in r["knobs"]), run_words(r)))
+            f.write("\n")
+        f.write("Every figure and every sentence of advice below is computed by the script from "
+                "those runs' measurements and overwritten by the next; the CSV is "
+                "[accuracy.csv](accuracy.csv), the runs and their references "
+                "[accuracy-runs.json](accuracy-runs.json).\n\n")
         f.write("## How it is measured\n\n")
         f.write(
             "Each knob is swept on a scene chosen to stress it (`bench/accuracy/scenes/`), with "
             "everything else at POV-Ray's defaults (antialiasing, where it is on, at `+A0.3 +R3` "
             "and `-J` unless jitter is the knob). Each setting is rendered by snell and, where the "
-            "knob exists there, by POV-Ray %s in the same run, at %dx%d with `+WT%d`, as linear "
-            "16-bit PNG (`+FN16 File_Gamma=1.0`).\n\n"
-            "- **Time** is the median over %d runs (a render whose first run takes more than %g CPU "
-            "seconds runs once) of the renderer's CPU time, user plus system over all threads, less "
+            "knob exists there, by POV-Ray in the same run, at its run's size and thread count "
+            "(radiosity always with `+WT1`: POV-Ray's radiosity picture is reproducible only on one "
+            "thread), as linear 16-bit PNG (`+FN16 File_Gamma=1.0`).\n\n"
+            "- **Time** is the median over the run's `--runs` (a render whose first run takes more "
+            "than `--long` CPU seconds runs once) of the renderer's CPU time, user plus system over "
+            "all threads, less "
             "its start-up: the same scene rendered at 1x1 (median of at least 5 runs). snell's "
             "CPU time is also taken without the loading of OpenImageIO, its image library, which it "
             "does on a thread of its own while it renders (about 0.4 s of CPU, from `--stats`' "
@@ -487,15 +568,15 @@ def write_doc(knobs, rows, refinfo, path, args, plotted, took):
             "converged reference, and PSNR = 20·log10(1/RMSE). **Each renderer is measured "
             "against its own reference**, the same scene rendered by the same renderer at extreme "
             "settings, so the figures say what a knob buys in that renderer, not how far the two "
-            "renderers are apart (that is the last table).\n\n" %
-            (args.pov_version, w, h, args.threads, args.runs, args.long))
+            "renderers are apart (that is the last table).\n\n")
         f.write("| scene | what it stresses | reference |\n|---|---|---|\n")
         what = {"checker.pov": "a fine checker to the horizon: aliasing",
                 "highlights.pov": "small hard highlights: antialiasing of highlights",
                 "glass.pov": "nested glass spheres between two facing mirrors: deep recursion",
                 "softshadow.pov": "soft shadows from a 3x3-unit area light",
                 "media.pov": "a spotlight beam in scattering media and a glowing cloud of turbulent density",
-                "caustics.pov": "a glass sphere's and a metal ring's caustics on a floor: photon mapping"}
+                "caustics.pov": "a glass sphere's and a metal ring's caustics on a floor: photon mapping",
+                "radiosity.pov": "a closed room lit by one light and the light its walls gather: radiosity"}
         for e in refinfo:
             f.write("| `%s` | %s | %s |\n" % (e["scene"], what.get(e["scene"], ""), REF_WORDS[e["scene"]]))
         f.write("\n")
@@ -513,6 +594,20 @@ def write_doc(knobs, rows, refinfo, path, args, plotted, took):
             f.write("- **%s** on `%s` (%s): %s\n" % (k["title"], k["scene"], k["fixed"],
                                                      " ".join(parts)))
         f.write("\n")
+        for sc in dict.fromkeys(k["scene"] for k in knobs):
+            ks = [k for k in knobs if k["scene"] == sc]
+            if len([k for k in ks if k["monotone"]]) < 2:
+                continue
+            parts = []
+            for r in ("snell", "povray"):
+                mv = best_buys(ks, ser, r)[:3]
+                if mv:
+                    parts.append("%s: %s" % ("snell" if r == "snell" else "POV-Ray", "; ".join(
+                        "%s `%s` (%s for %s)" % (k["title"], lab, buys(g), fmt_ratio(c))
+                        for _, k, lab, g, c in mv)))
+            if parts:
+                f.write("**The best buys on `%s`**, from the defaults, ranked by dB gained per "
+                        "doubling of CPU time: %s.\n\n" % (sc, ". ".join(parts)))
         both = [k for k in knobs if len(k["renderers"]) == 2]
         if both:
             f.write("**snell against POV-Ray at equal settings**: median, over each knob's "
@@ -548,7 +643,8 @@ def write_doc(knobs, rows, refinfo, path, args, plotted, took):
             sn = e.get("snell")
             po = e.get("povray")
             f.write("| `%s` | %s | %s | %s |\n" % (
-                e["scene"], "%.2f" % sn[0] if sn else "–", "%.2f" % po[0] if po else "–",
+                e["scene"], "%.2f" % sn[0] if sn and sn[0] is not None else "–",
+                "%.2f" % po[0] if po and po[0] is not None else "–",
                 "%.1f dB" % e["agree"] if "agree" in e else "–"))
         f.write("\n## All figures\n\nCPU seconds less start-up (median), PSNR in dB; "
                 "* marks the default.\n\n"
@@ -586,6 +682,20 @@ NOTES = """## Notes
 - `--fresnel` is snell's only quality knob of its own and has two settings,
   so it is compared at the reference's depth, where the formula is the only
   difference.
+- **Radiosity** (`radiosity.pov`, always `+WT1`): the sweeps of `count`,
+  `error_bound` and `pretrace_end` hold `recursion_limit` at the
+  reference's 4, because at the default 2 the missing bounces dominate the
+  error and hide what the other knobs buy; `recursion_limit` itself is
+  swept at the defaults. The reference is a sampled estimate too, so the
+  curves flatten where they reach its own noise. snell's final render
+  keeps none of the samples it gathers (docs/radiosity.md), which is why a
+  small `error_bound` costs it more than it costs POV-Ray.
+- **Photon spacing**: a finer spacing is not always better. POV-Ray
+  estimates the gather radius from the density of a sample of the stored
+  photons (drawn with the C library's `rand()`, which snell reproduces),
+  and at some spacings that estimate collapses and most gathers find too
+  few photons; both renderers lose alike there, since snell follows the
+  same estimate.
 - A PSNR of `inf` means the picture is the reference's, bit for bit.
 
 """
@@ -607,7 +717,13 @@ def main():
                                     "holds only them)")
     ap.add_argument("--out", help="folder for accuracy.md, .png, .csv (default docs/; "
                                   "--quick: a temporary folder)")
+    ap.add_argument("--redoc", action="store_true",
+                    help="rewrite accuracy.md and .png from the --out folder's accuracy.csv and "
+                         "accuracy-runs.json, rendering nothing")
     args = ap.parse_args()
+    if args.redoc:
+        redoc(args.out or os.path.join(TOP, "docs"))
+        return
     args.renderers = [r for r in args.renderers.split(",") if r]
     args.knobs = [k for k in (args.knobs or "").split(",") if k]
     for k in args.knobs:
@@ -645,11 +761,76 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         knobs, rows, refinfo = sweep(args, tmp)
         took = time.monotonic() - t0
+        this = dict(knobs=[k["name"] for k in knobs], partial=bool(args.knobs),
+                    size="%dx%d" % args.size, runs=args.runs, threads=args.threads,
+                    long=args.long, date=time.strftime("%Y-%m-%d"), cpu=args.cpu,
+                    pov_version=args.pov_version, load=round(args.load, 1),
+                    wall_min=round(took / 60, 1), render_cpu_min=round(args.render_cpu / 60, 1),
+                    refs=refinfo)
+        knobs, rows, runs = merge(out, this, rows, bool(args.knobs))
         write_csv(rows, os.path.join(out, "accuracy.csv"))
+        with open(os.path.join(out, "accuracy-runs.json"), "w") as f:
+            json.dump(runs, f, indent=1)
+            f.write("\n")
         plotted = plot(knobs, rows, os.path.join(out, "accuracy.png"), tmp)
-        write_doc(knobs, rows, refinfo, os.path.join(out, "accuracy.md"), args, plotted, took)
-    print("wrote %s/accuracy.md, accuracy.csv%s in %.1f min" %
+        write_doc(knobs, rows, runs, os.path.join(out, "accuracy.md"), plotted)
+    print("wrote %s/accuracy.md, accuracy.csv, accuracy-runs.json%s in %.1f min" %
           (out, " and accuracy.png" if plotted else "", took / 60))
+
+
+def merge(out, this, rows, partial):
+    """With --knobs, the knobs of this run replace theirs in the folder's
+    accuracy.csv and accuracy-runs.json and the other knobs' figures stay;
+    without, this run is all there is. Returns the knobs (in KNOBS' order),
+    the rows and the runs the doc is written from."""
+    csv_path = os.path.join(out, "accuracy.csv")
+    runs_path = os.path.join(out, "accuracy-runs.json")
+    runs = []
+    if partial and os.path.exists(csv_path) and os.path.exists(runs_path):
+        with open(csv_path, newline="") as f:
+            old_rows = list(csv.DictReader(f))
+        with open(runs_path) as f:
+            old_runs = json.load(f)
+        names = set(this["knobs"])
+        rows = [r for r in old_rows if r["knob"] not in names] + rows
+        for r in old_runs:
+            r["knobs"] = [k for k in r["knobs"] if k not in names]
+            scenes = {d["scene"] for d in KNOBS if d["name"] in r["knobs"]}
+            r["refs"] = [e for e in r["refs"] if e["scene"] in scenes]
+        runs = [r for r in old_runs if r["knobs"]]
+        print("merged with %d earlier run(s) in %s" % (len(runs), out), flush=True)
+    runs.append(this)
+    return knobs_of(rows) + (runs,)
+
+
+def knobs_of(rows):
+    """The knobs of the rows, in KNOBS' order, with the renderers they have,
+    and the rows in that order."""
+    order = {d["name"]: i for i, d in enumerate(KNOBS)}
+    rows = [r for r in rows if r["knob"] in order]
+    rows.sort(key=lambda r: order[r["knob"]])
+    knobs = []
+    for d in KNOBS:
+        have = {r["renderer"] for r in rows if r["knob"] == d["name"]}
+        if have:
+            k = dict(d)
+            k["renderers"] = [r for r in d["renderers"] if r in have]
+            knobs.append(k)
+    return knobs, rows
+
+
+def redoc(out):
+    """--redoc: the doc and the plot again from the folder's accuracy.csv
+    and accuracy-runs.json, rendering nothing."""
+    with open(os.path.join(out, "accuracy.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    with open(os.path.join(out, "accuracy-runs.json")) as f:
+        runs = json.load(f)
+    knobs, rows = knobs_of(rows)
+    with tempfile.TemporaryDirectory() as tmp:
+        plotted = plot(knobs, rows, os.path.join(out, "accuracy.png"), tmp)
+    write_doc(knobs, rows, runs, os.path.join(out, "accuracy.md"), plotted)
+    print("wrote %s/accuracy.md%s from its measurements" % (out, " and accuracy.png" if plotted else ""))
 
 
 if __name__ == "__main__":
