@@ -129,7 +129,12 @@ static bool parse_sample(const char *s, const char *end, RadFileSample *f)
 	f->hm = v[8];
 	f->nearest = v[9];
 	f->to_near = to;
-	return f->hm > 0 && f->nearest >= 0;
+	/* the cache's grid cells are indexed by 64-bit integers: a point
+	 * beyond 1e7 or a radius below 1e-7 (which the pretrace's
+	 * minimum_reuse never makes) would overflow them */
+	const double far = 1e7;
+	return f->hm > 1e-7 && f->hm < 1e30 && f->nearest >= 0 && fabs(v[1]) < far &&
+	       fabs(v[2]) < far && fabs(v[3]) < far;
 }
 
 int rad_file_parse(RadCache *rc, const char *name, const char *text, size_t len)
