@@ -249,6 +249,29 @@ static void test_switches_misc(void **state)
 	opt_free(&o);
 }
 
+/* the radiosity cache file: +RFI, +RFO, +RF<name> and their INI keys */
+static void test_radiosity_file(void **state)
+{
+	(void)state;
+	Options o;
+	assert_int_equal(parse(&o, NULL), 0);
+	assert_false(o.rad_from_file);
+	assert_false(o.rad_to_file);
+	assert_null(o.rad_file);
+	opt_free(&o);
+	assert_int_equal(parse(&o, "+RFI", "+RFO", "+RFroom.rca", "+RVP", NULL), 0);
+	assert_true(o.rad_from_file);
+	assert_true(o.rad_to_file);
+	assert_string_equal(o.rad_file, "room.rca");
+	opt_free(&o);
+	assert_int_equal(parse(&o, "Radiosity_From_File=on", "Radiosity_To_File=off",
+	                       "Radiosity_File_Name=a/b.rca", "-RFI", NULL), 0);
+	assert_false(o.rad_from_file);
+	assert_false(o.rad_to_file);
+	assert_string_equal(o.rad_file, "a/b.rca");
+	opt_free(&o);
+}
+
 static void test_formats(void **state)
 {
 	(void)state;
@@ -625,7 +648,7 @@ static void test_help_mentions_everything(void **state)
 	                              "+D", "+V", "+GA", "+WT", "+F", "+L", "Declare", "+SR",
 	                              "+EC", "+Q", "+K", "+UA", "+MV", "File_Gamma", "--help",
 	                              "--version", "--stats", "--trace-pixel", "--fresnel",
-	                              "--max-loop", "Input_File_Name", "Work_Threads",
+	                              "--max-loop", "Input_File_Name", "Work_Threads", "+RFI", "+RFO",
 	                              "povray.ini"};
 	for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
 		if (!strstr(buf, words[i]))
@@ -641,6 +664,7 @@ int main(void)
 		cmocka_unit_test(test_later_wins),
 		cmocka_unit_test(test_antialias),
 		cmocka_unit_test(test_switches_misc),
+		cmocka_unit_test(test_radiosity_file),
 		cmocka_unit_test(test_formats),
 		cmocka_unit_test(test_output_names),
 		cmocka_unit_test(test_input_extension),
