@@ -392,6 +392,15 @@ tests_unit_test_bvh_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
 tests_unit_test_bvh_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
 endif
 
+# POV-Ray's noise pinned to the bit, and its paired forms against it (cmocka).
+if HAVE_CMOCKA
+check_PROGRAMS += tests/unit/test_noise
+TESTS += tests/unit/test_noise
+tests_unit_test_noise_SOURCES = tests/unit/test_noise.c
+tests_unit_test_noise_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+tests_unit_test_noise_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
+endif
+
 # Shape properties over scales 1e-8..1e8 and exact POV-Ray definitions (cmocka).
 if HAVE_CMOCKA
 check_PROGRAMS += tests/unit/test_shapes

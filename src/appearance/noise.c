@@ -22,6 +22,9 @@
 #include <stdint.h>
 #include <pthread.h>
 #include "appearance/noise.h"
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+#include <emmintrin.h>
+#endif
 
 #define EPS 1e-10
 #define PI 3.1415926535897932384626
@@ -29,11 +32,28 @@
 
 unsigned short noise_hash[8192];
 
-/* Robert Skinner's random table; entry 2i+1 is made half of entry 2i. */
-static double rtab[267 * 2];
+/* Robert Skinner's table of 267 random numbers. POV-Ray stores it with
+ * each entry followed by half of itself and reads a corner's constant and
+ * gradient at 2k+1, 2k+2, 2k+4 and 2k+6: that is half of entry k and
+ * entries k+1, k+2 and k+3, kept here side by side (grad[k]). The vector
+ * noise reads rows k, k+4 and k+8, kept as one entry per k (vgrad[k]). */
 static const double rtab_values[267] = {
 #include "appearance/noise_rtable.inc"
 };
+
+typedef struct {
+	double c, gx, gy, gz;
+} Grad;
+
+typedef struct {
+	double c[4], gx[4], gy[4], gz[4];   /* lanes x, y, z and a spare */
+} VGrad;
+
+static _Alignas(32) Grad grad[256];
+static _Alignas(64) VGrad vgrad[256];
+
+/* noise_hash & 0xFF: the gradient a hashed corner gets */
+static unsigned char hash8[8192];
 
 /* the generator-3 lattice */
 enum { NSOLID = 2048 };
@@ -60,9 +80,17 @@ static void build_tables(void)
 	for (int i = 0; i < 4096; i++)
 		noise_hash[4096 + i] = noise_hash[i];
 
-	for (int i = 0; i < 267; i++) {
-		rtab[2 * i] = rtab_values[i];
-		rtab[2 * i + 1] = rtab_values[i] * 0.5;
+	for (int i = 0; i < 8192; i++)
+		hash8[i] = (unsigned char)(noise_hash[i] & 0xFF);
+	for (int k = 0; k < 256; k++) {
+		const double *v = &rtab_values[k];
+		grad[k] = (Grad){v[0] * 0.5, v[1], v[2], v[3]};
+		for (int j = 0; j < 3; j++) {
+			vgrad[k].c[j] = v[4 * j] * 0.5;
+			vgrad[k].gx[j] = v[4 * j + 1];
+			vgrad[k].gy[j] = v[4 * j + 2];
+			vgrad[k].gz[j] = v[4 * j + 3];
+		}
 	}
 
 	s = 1;
@@ -145,27 +173,68 @@ static int to_int(double a)
 	return (int)a;
 }
 
-/* The lattice cell of one coordinate: its hashed index and the offset. */
-static int cell(double x, double *frac)
+/* The lattice cell of one coordinate: its hashed index and the offset.
+ * POV-Ray truncates x, or x - (1 - EPS) below 0, to an int. */
+static inline int cell(double x, double *frac)
 {
-	int t = x >= 0 ? to_int(x) : to_int(x - (1 - EPS));
+	double a = x >= 0 ? x : x - (1 - EPS);
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+	/* cvttsd2si gives INT_MIN out of range and for NaN: to_int exactly,
+	 * without its two compares */
+	int t = _mm_cvttsd_si32(_mm_set_sd(a));
+#else
+	int t = to_int(a);
+#endif
 	*frac = x - t;
 	return (int)(((unsigned)t - (unsigned)LATTICE_MIN) & 0xFFF);
 }
 
-static double scurve(double a)
+static inline double scurve(double a)
 {
 	return a * a * (3.0 - 2.0 * a);
 }
 
-static const double *rt(int hash, int iz)
+/* One lattice corner's value: s (c + gx x + gy y + gz z), in POV-Ray's
+ * order of operations. */
+static inline double corner(const Grad *g, double s, double x, double y, double z)
 {
-	return &rtab[(noise_hash[hash ^ iz] & 0xFF) * 2];
+	return s * (g->c + g->gx * x + g->gy * y + g->gz * z);
 }
 
-static double corner(const double *m, double s, double x, double y, double z)
+/* the gradient of corner (hash, iz) */
+static inline const Grad *grad_at(int hash, int iz)
 {
-	return s * (m[1] + m[2] * x + m[4] * y + m[6] * z);
+	return &grad[hash8[hash ^ iz]];
+}
+
+/* The set-up every lattice evaluation shares: the offsets within the cell,
+ * the blending weights and the hashes of the cell's four x-y columns. */
+typedef struct {
+	double x0, y0, z0, x1, y1, z1, sz, tz;
+	double txty, sxty, txsy, sxsy;
+	int iz, h00, h10, h01, h11;
+} Lattice;
+
+static inline void lattice(Vec3 p, Lattice *l)
+{
+	int ix = cell(p.x, &l->x0), iy = cell(p.y, &l->y0);
+	l->iz = cell(p.z, &l->z0);
+	l->x1 = l->x0 - 1;
+	l->y1 = l->y0 - 1;
+	l->z1 = l->z0 - 1;
+	double sx = scurve(l->x0), sy = scurve(l->y0);
+	l->sz = scurve(l->z0);
+	double tx = 1 - sx, ty = 1 - sy;
+	l->tz = 1 - l->sz;
+	l->txty = tx * ty;
+	l->sxty = sx * ty;
+	l->txsy = tx * sy;
+	l->sxsy = sx * sy;
+	int hx0 = noise_hash[ix], hx1 = noise_hash[ix + 1];
+	l->h00 = noise_hash[hx0 ^ iy];
+	l->h10 = noise_hash[hx1 ^ iy];
+	l->h01 = noise_hash[hx0 ^ (iy + 1)];
+	l->h11 = noise_hash[hx1 ^ (iy + 1)];
 }
 
 static double solid_noise(Vec3 p);
@@ -176,24 +245,20 @@ double noise(Vec3 p, int generator)
 		double sum = 0.5 * (1.59 * solid_noise(p) + 0.985);
 		return sum < 0 ? 0 : sum > 1 ? 1 : sum;
 	}
-	double x0, y0, z0;
-	int ix = cell(p.x, &x0), iy = cell(p.y, &y0), iz = cell(p.z, &z0);
-	double x1 = x0 - 1, y1 = y0 - 1, z1 = z0 - 1;
-	double sx = scurve(x0), sy = scurve(y0), sz = scurve(z0);
-	double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
-	double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
-	int h00 = noise_hash[noise_hash[ix] ^ iy];
-	int h10 = noise_hash[noise_hash[ix + 1] ^ iy];
-	int h01 = noise_hash[noise_hash[ix] ^ (iy + 1)];
-	int h11 = noise_hash[noise_hash[ix + 1] ^ (iy + 1)];
-	double sum = corner(rt(h00, iz), txty * tz, x0, y0, z0);
-	sum += corner(rt(h10, iz), sxty * tz, x1, y0, z0);
-	sum += corner(rt(h01, iz), txsy * tz, x0, y1, z0);
-	sum += corner(rt(h11, iz), sxsy * tz, x1, y1, z0);
-	sum += corner(rt(h00, iz + 1), txty * sz, x0, y0, z1);
-	sum += corner(rt(h10, iz + 1), sxty * sz, x1, y0, z1);
-	sum += corner(rt(h01, iz + 1), txsy * sz, x0, y1, z1);
-	sum += corner(rt(h11, iz + 1), sxsy * sz, x1, y1, z1);
+	Lattice l;
+	lattice(p, &l);
+	int iz = l.iz, jz = l.iz + 1;
+	double s0 = l.tz, s1 = l.sz;
+	/* the eight corners are independent; only their sum is in order */
+	double c0 = corner(grad_at(l.h00, iz), l.txty * s0, l.x0, l.y0, l.z0);
+	double c1 = corner(grad_at(l.h10, iz), l.sxty * s0, l.x1, l.y0, l.z0);
+	double c2 = corner(grad_at(l.h01, iz), l.txsy * s0, l.x0, l.y1, l.z0);
+	double c3 = corner(grad_at(l.h11, iz), l.sxsy * s0, l.x1, l.y1, l.z0);
+	double c4 = corner(grad_at(l.h00, jz), l.txty * s1, l.x0, l.y0, l.z1);
+	double c5 = corner(grad_at(l.h10, jz), l.sxty * s1, l.x1, l.y0, l.z1);
+	double c6 = corner(grad_at(l.h01, jz), l.txsy * s1, l.x0, l.y1, l.z1);
+	double c7 = corner(grad_at(l.h11, jz), l.sxsy * s1, l.x1, l.y1, l.z1);
+	double sum = c0 + c1 + c2 + c3 + c4 + c5 + c6 + c7;
 	if (generator == 2) {
 		sum += 1.05242;
 		sum *= 0.48985582;
@@ -203,43 +268,310 @@ double noise(Vec3 p, int generator)
 	return sum < 0 ? 0 : sum > 1 ? 1 : sum;
 }
 
-/* One corner's three gradients, added into r in POV-Ray's corner order. */
-static void dcorner(Vec3 *r, const double *m, double s, double x, double y, double z)
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(SNELL_NO_SIMD)
+/* The vector noise takes the same lattice three times over, one gradient
+ * row per component, so the x and y components go as the two lanes of one
+ * vector (each lane does the scalar arithmetic, in the same order, so the
+ * values are the same to the bit) and z beside them. */
+typedef double Pair __attribute__((vector_size(16)));
+
+static inline void vcorner(Pair *rxy, double *rz, const VGrad *g, double s, double x, double y,
+                           double z)
 {
-	r->x += corner(m, s, x, y, z);
-	r->y += corner(m + 8, s, x, y, z);
-	r->z += corner(m + 16, s, x, y, z);
+	Pair s2 = {s, s}, x2 = {x, x}, y2 = {y, y}, z2 = {z, z};
+	Pair c = {g->c[0], g->c[1]}, gx = {g->gx[0], g->gx[1]};
+	Pair gy = {g->gy[0], g->gy[1]}, gz = {g->gz[0], g->gz[1]};
+	*rxy += s2 * (c + gx * x2 + gy * y2 + gz * z2);
+	*rz += s * (g->c[2] + g->gx[2] * x + g->gy[2] * y + g->gz[2] * z);
 }
 
 Vec3 noise_vec(Vec3 p)
 {
-	double x0, y0, z0;
-	int ix = cell(p.x, &x0), iy = cell(p.y, &y0), iz = cell(p.z, &z0);
-	double x1 = x0 - 1, y1 = y0 - 1, z1 = z0 - 1;
-	double sx = scurve(x0), sy = scurve(y0), sz = scurve(z0);
-	double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
-	double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
-	int h00 = noise_hash[noise_hash[ix] ^ iy];
-	int h10 = noise_hash[noise_hash[ix + 1] ^ iy];
-	int h01 = noise_hash[noise_hash[ix] ^ (iy + 1)];
-	int h11 = noise_hash[noise_hash[ix + 1] ^ (iy + 1)];
-	/* the first corner assigns, the rest add: 0 + a == a exactly */
-	Vec3 r = {0, 0, 0};
-	const double *m = rt(h00, iz);
-	double s = txty * tz;
-	r.x = corner(m, s, x0, y0, z0);
-	r.y = corner(m + 8, s, x0, y0, z0);
-	r.z = corner(m + 16, s, x0, y0, z0);
+	Lattice l;
+	lattice(p, &l);
+	int iz = l.iz, jz = l.iz + 1;
+	/* the first corner assigns, the rest add in POV-Ray's order (0 + a
+	 * would turn a -0 into +0) */
+	const VGrad *g = &vgrad[hash8[l.h00 ^ iz]];
+	double s = l.txty * l.tz;
+	Pair s2 = {s, s}, x2 = {l.x0, l.x0}, y2 = {l.y0, l.y0}, z2 = {l.z0, l.z0};
+	Pair c = {g->c[0], g->c[1]}, gx = {g->gx[0], g->gx[1]};
+	Pair gy = {g->gy[0], g->gy[1]}, gz = {g->gz[0], g->gz[1]};
+	Pair rxy = s2 * (c + gx * x2 + gy * y2 + gz * z2);
+	double rz = s * (g->c[2] + g->gx[2] * l.x0 + g->gy[2] * l.y0 + g->gz[2] * l.z0);
+	vcorner(&rxy, &rz, &vgrad[hash8[l.h10 ^ iz]], l.sxty * l.tz, l.x1, l.y0, l.z0);
+	vcorner(&rxy, &rz, &vgrad[hash8[l.h11 ^ iz]], l.sxsy * l.tz, l.x1, l.y1, l.z0);
+	vcorner(&rxy, &rz, &vgrad[hash8[l.h01 ^ iz]], l.txsy * l.tz, l.x0, l.y1, l.z0);
+	vcorner(&rxy, &rz, &vgrad[hash8[l.h01 ^ jz]], l.txsy * l.sz, l.x0, l.y1, l.z1);
+	vcorner(&rxy, &rz, &vgrad[hash8[l.h11 ^ jz]], l.sxsy * l.sz, l.x1, l.y1, l.z1);
+	vcorner(&rxy, &rz, &vgrad[hash8[l.h10 ^ jz]], l.sxty * l.sz, l.x1, l.y0, l.z1);
+	vcorner(&rxy, &rz, &vgrad[hash8[l.h00 ^ jz]], l.txty * l.sz, l.x0, l.y0, l.z1);
+	return v3(rxy[0], rxy[1], rz);
+}
+
+/* one corner of both: its three components added into (rxy, rz), its x
+ * component (the scalar noise's corner: the same row of the table) kept */
+static inline double vcorner_x(Pair *rxy, double *rz, const VGrad *g, double s, double x,
+                               double y, double z)
+{
+	Pair s2 = {s, s}, x2 = {x, x}, y2 = {y, y}, z2 = {z, z};
+	Pair c = {g->c[0], g->c[1]}, gx = {g->gx[0], g->gx[1]};
+	Pair gy = {g->gy[0], g->gy[1]}, gz = {g->gz[0], g->gz[1]};
+	Pair v = s2 * (c + gx * x2 + gy * y2 + gz * z2);
+	*rxy += v;
+	*rz += s * (g->c[2] + g->gx[2] * x + g->gy[2] * y + g->gz[2] * z);
+	return v[0];
+}
+
+void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
+{
+	if (generator == 3) {
+		*value = noise(p, generator);
+		*vec = noise_vec(p);
+		return;
+	}
+	Lattice l;
+	lattice(p, &l);
+	int iz = l.iz, jz = l.iz + 1;
+	const VGrad *g = &vgrad[hash8[l.h00 ^ iz]];
+	double s = l.txty * l.tz;
+	Pair s2 = {s, s}, x2 = {l.x0, l.x0}, y2 = {l.y0, l.y0}, z2 = {l.z0, l.z0};
+	Pair c = {g->c[0], g->c[1]}, gx = {g->gx[0], g->gx[1]};
+	Pair gy = {g->gy[0], g->gy[1]}, gz = {g->gz[0], g->gz[1]};
+	Pair rxy = s2 * (c + gx * x2 + gy * y2 + gz * z2);
+	double rz = s * (g->c[2] + g->gx[2] * l.x0 + g->gy[2] * l.y0 + g->gz[2] * l.z0);
+	double c000 = rxy[0];
+	/* the vector noise's order; the scalar sum below takes noise()'s */
+	double c100 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h10 ^ iz]], l.sxty * l.tz, l.x1, l.y0, l.z0);
+	double c110 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h11 ^ iz]], l.sxsy * l.tz, l.x1, l.y1, l.z0);
+	double c010 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h01 ^ iz]], l.txsy * l.tz, l.x0, l.y1, l.z0);
+	double c011 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h01 ^ jz]], l.txsy * l.sz, l.x0, l.y1, l.z1);
+	double c111 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h11 ^ jz]], l.sxsy * l.sz, l.x1, l.y1, l.z1);
+	double c101 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h10 ^ jz]], l.sxty * l.sz, l.x1, l.y0, l.z1);
+	double c001 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h00 ^ jz]], l.txty * l.sz, l.x0, l.y0, l.z1);
+	*vec = v3(rxy[0], rxy[1], rz);
+	double sum = c000 + c100 + c010 + c110 + c001 + c101 + c011 + c111;
+	if (generator == 2) {
+		sum += 1.05242;
+		sum *= 0.48985582;
+	} else {
+		sum = sum + 0.5;
+	}
+	*value = sum < 0 ? 0 : sum > 1 ? 1 : sum;
+}
+#else
+/* One corner's three gradients, added into r in POV-Ray's corner order. */
+static void dcorner(Vec3 *r, const VGrad *g, double s, double x, double y, double z)
+{
+	r->x += s * (g->c[0] + g->gx[0] * x + g->gy[0] * y + g->gz[0] * z);
+	r->y += s * (g->c[1] + g->gx[1] * x + g->gy[1] * y + g->gz[1] * z);
+	r->z += s * (g->c[2] + g->gx[2] * x + g->gy[2] * y + g->gz[2] * z);
+}
+
+Vec3 noise_vec(Vec3 p)
+{
+	Lattice l;
+	lattice(p, &l);
+	int iz = l.iz, jz = l.iz + 1;
+	/* the first corner assigns, the rest add: 0 + a would turn -0 into +0 */
+	const VGrad *g = &vgrad[hash8[l.h00 ^ iz]];
+	double s = l.txty * l.tz;
+	Vec3 r;
+	r.x = s * (g->c[0] + g->gx[0] * l.x0 + g->gy[0] * l.y0 + g->gz[0] * l.z0);
+	r.y = s * (g->c[1] + g->gx[1] * l.x0 + g->gy[1] * l.y0 + g->gz[1] * l.z0);
+	r.z = s * (g->c[2] + g->gx[2] * l.x0 + g->gy[2] * l.y0 + g->gz[2] * l.z0);
 	/* POV-Ray visits the remaining corners in this order */
-	dcorner(&r, rt(h10, iz), sxty * tz, x1, y0, z0);
-	dcorner(&r, rt(h11, iz), sxsy * tz, x1, y1, z0);
-	dcorner(&r, rt(h01, iz), txsy * tz, x0, y1, z0);
-	dcorner(&r, rt(h01, iz + 1), txsy * sz, x0, y1, z1);
-	dcorner(&r, rt(h11, iz + 1), sxsy * sz, x1, y1, z1);
-	dcorner(&r, rt(h10, iz + 1), sxty * sz, x1, y0, z1);
-	dcorner(&r, rt(h00, iz + 1), txty * sz, x0, y0, z1);
+	dcorner(&r, &vgrad[hash8[l.h10 ^ iz]], l.sxty * l.tz, l.x1, l.y0, l.z0);
+	dcorner(&r, &vgrad[hash8[l.h11 ^ iz]], l.sxsy * l.tz, l.x1, l.y1, l.z0);
+	dcorner(&r, &vgrad[hash8[l.h01 ^ iz]], l.txsy * l.tz, l.x0, l.y1, l.z0);
+	dcorner(&r, &vgrad[hash8[l.h01 ^ jz]], l.txsy * l.sz, l.x0, l.y1, l.z1);
+	dcorner(&r, &vgrad[hash8[l.h11 ^ jz]], l.sxsy * l.sz, l.x1, l.y1, l.z1);
+	dcorner(&r, &vgrad[hash8[l.h10 ^ jz]], l.sxty * l.sz, l.x1, l.y0, l.z1);
+	dcorner(&r, &vgrad[hash8[l.h00 ^ jz]], l.txty * l.sz, l.x0, l.y0, l.z1);
 	return r;
 }
+
+void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
+{
+	*value = noise(p, generator);
+	*vec = noise_vec(p);
+}
+#endif
+
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+/* Two points at once, one per lane of an SSE2 register. Each lane does
+ * exactly the scalar code's operations in the same order, so each value is
+ * the scalar one to the bit; the gain is that the two points' lattice
+ * look-ups and arithmetic overlap, where one point alone waits on its
+ * chain of dependent loads and its ordered sum. The hashing stays in
+ * integer registers. */
+typedef struct {
+	__m128d x0, y0, z0, x1, y1, z1, sz, tz;
+	__m128d txty, sxty, txsy, sxsy;
+	int iz[2], h00[2], h10[2], h01[2], h11[2];
+} Lattice2;
+
+/* cell() for both lanes: trunc(x) or trunc(x - (1 - EPS)), INT_MIN out of
+ * range or NaN (cvttpd2dq's answer, as to_int's) */
+static inline __m128i cell2(__m128d x, __m128d *frac)
+{
+	__m128d neg = _mm_cmplt_pd(x, _mm_setzero_pd());
+	/* x - (+0) is x, -0 included */
+	__m128d a = _mm_sub_pd(x, _mm_and_pd(neg, _mm_set1_pd(1 - EPS)));
+	__m128i t = _mm_cvttpd_epi32(a);
+	*frac = _mm_sub_pd(x, _mm_cvtepi32_pd(t));
+	t = _mm_and_si128(_mm_sub_epi32(t, _mm_set1_epi32(LATTICE_MIN)), _mm_set1_epi32(0xFFF));
+	return t;
+}
+
+static inline __m128d scurve2(__m128d a)
+{
+	return _mm_mul_pd(_mm_mul_pd(a, a), _mm_sub_pd(_mm_set1_pd(3.0), _mm_mul_pd(_mm_set1_pd(2.0), a)));
+}
+
+static inline void lattice2(Vec3 p, Vec3 q, Lattice2 *l)
+{
+	__m128d one = _mm_set1_pd(1.0);
+	__m128i ix = cell2(_mm_set_pd(q.x, p.x), &l->x0);
+	__m128i iy = cell2(_mm_set_pd(q.y, p.y), &l->y0);
+	__m128i iz = cell2(_mm_set_pd(q.z, p.z), &l->z0);
+	l->x1 = _mm_sub_pd(l->x0, one);
+	l->y1 = _mm_sub_pd(l->y0, one);
+	l->z1 = _mm_sub_pd(l->z0, one);
+	__m128d sx = scurve2(l->x0), sy = scurve2(l->y0);
+	l->sz = scurve2(l->z0);
+	__m128d tx = _mm_sub_pd(one, sx), ty = _mm_sub_pd(one, sy);
+	l->tz = _mm_sub_pd(one, l->sz);
+	l->txty = _mm_mul_pd(tx, ty);
+	l->sxty = _mm_mul_pd(sx, ty);
+	l->txsy = _mm_mul_pd(tx, sy);
+	l->sxsy = _mm_mul_pd(sx, sy);
+	int jx[2] = {_mm_cvtsi128_si32(ix), _mm_cvtsi128_si32(_mm_shuffle_epi32(ix, 1))};
+	int jy[2] = {_mm_cvtsi128_si32(iy), _mm_cvtsi128_si32(_mm_shuffle_epi32(iy, 1))};
+	l->iz[0] = _mm_cvtsi128_si32(iz);
+	l->iz[1] = _mm_cvtsi128_si32(_mm_shuffle_epi32(iz, 1));
+	for (int k = 0; k < 2; k++) {
+		int hx0 = noise_hash[jx[k]], hx1 = noise_hash[jx[k] + 1];
+		l->h00[k] = noise_hash[hx0 ^ jy[k]];
+		l->h10[k] = noise_hash[hx1 ^ jy[k]];
+		l->h01[k] = noise_hash[hx0 ^ (jy[k] + 1)];
+		l->h11[k] = noise_hash[hx1 ^ (jy[k] + 1)];
+	}
+}
+
+/* one corner for both lanes: s (c + gx x + gy y + gz z) */
+static inline __m128d corner2(const Grad *a, const Grad *b, __m128d s, __m128d x, __m128d y,
+                              __m128d z)
+{
+	__m128d a0 = _mm_load_pd(&a->c), a1 = _mm_load_pd(&a->gy);
+	__m128d b0 = _mm_load_pd(&b->c), b1 = _mm_load_pd(&b->gy);
+	__m128d c = _mm_unpacklo_pd(a0, b0), gx = _mm_unpackhi_pd(a0, b0);
+	__m128d gy = _mm_unpacklo_pd(a1, b1), gz = _mm_unpackhi_pd(a1, b1);
+	__m128d v = _mm_add_pd(c, _mm_mul_pd(gx, x));
+	v = _mm_add_pd(v, _mm_mul_pd(gy, y));
+	v = _mm_add_pd(v, _mm_mul_pd(gz, z));
+	return _mm_mul_pd(s, v);
+}
+
+void noise2(Vec3 p, Vec3 q, int generator, double out[2])
+{
+	if (generator == 3) {
+		out[0] = noise(p, 3);
+		out[1] = noise(q, 3);
+		return;
+	}
+	Lattice2 l;
+	lattice2(p, q, &l);
+	int iz[2] = {l.iz[0], l.iz[1]}, jz[2] = {l.iz[0] + 1, l.iz[1] + 1};
+	__m128d s0 = l.tz, s1 = l.sz;
+	__m128d sum = corner2(&grad[hash8[l.h00[0] ^ iz[0]]], &grad[hash8[l.h00[1] ^ iz[1]]],
+	                      _mm_mul_pd(l.txty, s0), l.x0, l.y0, l.z0);
+	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h10[0] ^ iz[0]]], &grad[hash8[l.h10[1] ^ iz[1]]],
+	                              _mm_mul_pd(l.sxty, s0), l.x1, l.y0, l.z0));
+	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h01[0] ^ iz[0]]], &grad[hash8[l.h01[1] ^ iz[1]]],
+	                              _mm_mul_pd(l.txsy, s0), l.x0, l.y1, l.z0));
+	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h11[0] ^ iz[0]]], &grad[hash8[l.h11[1] ^ iz[1]]],
+	                              _mm_mul_pd(l.sxsy, s0), l.x1, l.y1, l.z0));
+	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h00[0] ^ jz[0]]], &grad[hash8[l.h00[1] ^ jz[1]]],
+	                              _mm_mul_pd(l.txty, s1), l.x0, l.y0, l.z1));
+	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h10[0] ^ jz[0]]], &grad[hash8[l.h10[1] ^ jz[1]]],
+	                              _mm_mul_pd(l.sxty, s1), l.x1, l.y0, l.z1));
+	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h01[0] ^ jz[0]]], &grad[hash8[l.h01[1] ^ jz[1]]],
+	                              _mm_mul_pd(l.txsy, s1), l.x0, l.y1, l.z1));
+	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h11[0] ^ jz[0]]], &grad[hash8[l.h11[1] ^ jz[1]]],
+	                              _mm_mul_pd(l.sxsy, s1), l.x1, l.y1, l.z1));
+	if (generator == 2)
+		sum = _mm_mul_pd(_mm_add_pd(sum, _mm_set1_pd(1.05242)), _mm_set1_pd(0.48985582));
+	else
+		sum = _mm_add_pd(sum, _mm_set1_pd(0.5));
+	_mm_storeu_pd(out, sum);
+	for (int k = 0; k < 2; k++)
+		out[k] = out[k] < 0 ? 0 : out[k] > 1 ? 1 : out[k];
+}
+
+/* one corner of the vector noise for both lanes, added into r */
+static inline void vcorner2(__m128d r[3], const VGrad *a, const VGrad *b, __m128d s, __m128d x,
+                            __m128d y, __m128d z)
+{
+	for (int j = 0; j < 3; j++) {
+		__m128d c = _mm_set_pd(b->c[j], a->c[j]), gx = _mm_set_pd(b->gx[j], a->gx[j]);
+		__m128d gy = _mm_set_pd(b->gy[j], a->gy[j]), gz = _mm_set_pd(b->gz[j], a->gz[j]);
+		__m128d v = _mm_add_pd(c, _mm_mul_pd(gx, x));
+		v = _mm_add_pd(v, _mm_mul_pd(gy, y));
+		v = _mm_add_pd(v, _mm_mul_pd(gz, z));
+		r[j] = _mm_add_pd(r[j], _mm_mul_pd(s, v));
+	}
+}
+
+void noise_vec2(Vec3 p, Vec3 q, Vec3 out[2])
+{
+	Lattice2 l;
+	lattice2(p, q, &l);
+	int iz[2] = {l.iz[0], l.iz[1]}, jz[2] = {l.iz[0] + 1, l.iz[1] + 1};
+	/* the first corner assigns (see noise_vec) */
+	const VGrad *a = &vgrad[hash8[l.h00[0] ^ iz[0]]], *b = &vgrad[hash8[l.h00[1] ^ iz[1]]];
+	__m128d s = _mm_mul_pd(l.txty, l.tz), r[3];
+	for (int j = 0; j < 3; j++) {
+		__m128d c = _mm_set_pd(b->c[j], a->c[j]), gx = _mm_set_pd(b->gx[j], a->gx[j]);
+		__m128d gy = _mm_set_pd(b->gy[j], a->gy[j]), gz = _mm_set_pd(b->gz[j], a->gz[j]);
+		__m128d v = _mm_add_pd(c, _mm_mul_pd(gx, l.x0));
+		v = _mm_add_pd(v, _mm_mul_pd(gy, l.y0));
+		v = _mm_add_pd(v, _mm_mul_pd(gz, l.z0));
+		r[j] = _mm_mul_pd(s, v);
+	}
+	vcorner2(r, &vgrad[hash8[l.h10[0] ^ iz[0]]], &vgrad[hash8[l.h10[1] ^ iz[1]]],
+	         _mm_mul_pd(l.sxty, l.tz), l.x1, l.y0, l.z0);
+	vcorner2(r, &vgrad[hash8[l.h11[0] ^ iz[0]]], &vgrad[hash8[l.h11[1] ^ iz[1]]],
+	         _mm_mul_pd(l.sxsy, l.tz), l.x1, l.y1, l.z0);
+	vcorner2(r, &vgrad[hash8[l.h01[0] ^ iz[0]]], &vgrad[hash8[l.h01[1] ^ iz[1]]],
+	         _mm_mul_pd(l.txsy, l.tz), l.x0, l.y1, l.z0);
+	vcorner2(r, &vgrad[hash8[l.h01[0] ^ jz[0]]], &vgrad[hash8[l.h01[1] ^ jz[1]]],
+	         _mm_mul_pd(l.txsy, l.sz), l.x0, l.y1, l.z1);
+	vcorner2(r, &vgrad[hash8[l.h11[0] ^ jz[0]]], &vgrad[hash8[l.h11[1] ^ jz[1]]],
+	         _mm_mul_pd(l.sxsy, l.sz), l.x1, l.y1, l.z1);
+	vcorner2(r, &vgrad[hash8[l.h10[0] ^ jz[0]]], &vgrad[hash8[l.h10[1] ^ jz[1]]],
+	         _mm_mul_pd(l.sxty, l.sz), l.x1, l.y0, l.z1);
+	vcorner2(r, &vgrad[hash8[l.h00[0] ^ jz[0]]], &vgrad[hash8[l.h00[1] ^ jz[1]]],
+	         _mm_mul_pd(l.txty, l.sz), l.x0, l.y0, l.z1);
+	double v[3][2];
+	for (int j = 0; j < 3; j++)
+		_mm_storeu_pd(v[j], r[j]);
+	out[0] = v3(v[0][0], v[1][0], v[2][0]);
+	out[1] = v3(v[0][1], v[1][1], v[2][1]);
+}
+#else
+void noise2(Vec3 p, Vec3 q, int generator, double out[2])
+{
+	out[0] = noise(p, generator);
+	out[1] = noise(q, generator);
+}
+
+void noise_vec2(Vec3 p, Vec3 q, Vec3 out[2])
+{
+	out[0] = noise_vec(p);
+	out[1] = noise_vec(q);
+}
+#endif
 
 static void solid_setup(double c, int *b0, int *b1, double *r0, double *r1)
 {
@@ -287,35 +619,88 @@ static double octave(Vec3 p, int generator)
 	return generator > 1 ? 2.0 * noise(p, generator) - 0.5 : noise(p, generator);
 }
 
+/* Octave i (from 1) is taken at lambda^(i-1) p, the factor built by
+ * repeated products as POV-Ray builds it; the octaves' noises are
+ * independent, so they are taken two at a time (noise2) and summed in
+ * order afterwards. */
+enum { MAX_PAIRED_OCTAVES = 16 };
+
 double noise_turb(Vec3 p, int octaves, double omega, double lambda, int generator)
 {
-	double value = octave(p, generator);
+	if (octaves > MAX_PAIRED_OCTAVES || octaves < 2) {
+		double value = octave(p, generator);
+		if (generator > 1)
+			value = value < 0 ? 0 : value > 1 ? 1 : value;
+		double l = lambda, o = omega;
+		for (int i = 2; i <= octaves; i++) {
+			value += o * octave(v3scale(p, l), generator);
+			if (i < octaves) {
+				l *= lambda;
+				o *= omega;
+			}
+		}
+		return value;
+	}
+	Vec3 pts[MAX_PAIRED_OCTAVES];
+	double n[MAX_PAIRED_OCTAVES];
+	pts[0] = p;
+	double l = lambda;
+	for (int i = 1; i < octaves; i++) {
+		pts[i] = v3scale(p, l);
+		l *= lambda;
+	}
+	int i = 0;
+	for (; i + 1 < octaves; i += 2)
+		noise2(pts[i], pts[i + 1], generator, &n[i]);
+	if (i < octaves)
+		n[i] = noise(pts[i], generator);
+	double value = generator > 1 ? 2.0 * n[0] - 0.5 : n[0];
 	if (generator > 1)
 		value = value < 0 ? 0 : value > 1 ? 1 : value;
-	double l = lambda, o = omega;
-	for (int i = 2; i <= octaves; i++) {
-		value += o * octave(v3scale(p, l), generator);
-		if (i < octaves) {
-			l *= lambda;
-			o *= omega;
-		}
+	double o = omega;
+	for (i = 1; i < octaves; i++) {
+		value += o * (generator > 1 ? 2.0 * n[i] - 0.5 : n[i]);
+		o *= omega;
 	}
 	return value;
 }
 
 Vec3 noise_turb_vec(Vec3 p, int octaves, double omega, double lambda)
 {
-	Vec3 r = noise_vec(p);
-	double l = lambda, o = omega;
-	for (int i = 2; i <= octaves; i++) {
-		Vec3 v = noise_vec(v3scale(p, l));
-		r.x += o * v.x;
-		r.y += o * v.y;
-		r.z += o * v.z;
-		if (i < octaves) {
-			l *= lambda;
-			o *= omega;
+	if (octaves > MAX_PAIRED_OCTAVES || octaves < 2) {
+		Vec3 r = noise_vec(p);
+		double l = lambda, o = omega;
+		for (int i = 2; i <= octaves; i++) {
+			Vec3 v = noise_vec(v3scale(p, l));
+			r.x += o * v.x;
+			r.y += o * v.y;
+			r.z += o * v.z;
+			if (i < octaves) {
+				l *= lambda;
+				o *= omega;
+			}
 		}
+		return r;
+	}
+	Vec3 pts[MAX_PAIRED_OCTAVES], v[MAX_PAIRED_OCTAVES];
+	pts[0] = p;
+	double l = lambda;
+	for (int i = 1; i < octaves; i++) {
+		pts[i] = v3scale(p, l);
+		l *= lambda;
+	}
+	int i = 0;
+	for (; i + 1 < octaves; i += 2)
+		noise_vec2(pts[i], pts[i + 1], &v[i]);
+	if (i < octaves)
+		v[i] = noise_vec(pts[i]);
+	Vec3 r = v[0];
+	double o = omega;
+	for (i = 1; i < octaves; i++) {
+		r.x += o * v[i].x;
+		r.y += o * v[i].y;
+		r.z += o * v[i].z;
+		o *= omega;
 	}
 	return r;
 }

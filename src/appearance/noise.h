@@ -15,6 +15,16 @@ double noise(Vec3 p, int generator);
 /* Vector noise at p (the same for every generator, as in POV-Ray). */
 Vec3 noise_vec(Vec3 p);
 
+/* noise and noise_vec at two points at once (out[0] at p, out[1] at q),
+ * each the same to the bit as one call: the two overlap, which is faster
+ * wherever a caller has independent points (octaves). */
+void noise2(Vec3 p, Vec3 q, int generator, double out[2]);
+void noise_vec2(Vec3 p, Vec3 q, Vec3 out[2]);
+
+/* noise(p, generator) and noise_vec(p) at once (dents wants both), the
+ * same to the bit as the two calls, for little more than the second. */
+void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec);
+
 /* Fractal sums of octaves (POV-Ray's Turbulence and DTurbulence): octave i
  * is taken at lambda^(i-1) p with weight omega^(i-1). */
 double noise_turb(Vec3 p, int octaves, double omega, double lambda, int generator);

@@ -146,13 +146,18 @@ static Vec3 waves(const Normal *n, Vec3 q, Vec3 N)
 
 static Vec3 wrinkles(const Normal *n, Vec3 q, Vec3 N)
 {
-	Vec3 r = {0, 0, 0};
+	Vec3 r = {0, 0, 0}, t[10], v[10];
 	double scale = 1.0;
+	for (int i = 0; i < 10; scale *= 2.0, i++)
+		t[i] = v3scale(q, scale);
+	/* the ten vector noises are independent: two at a time */
+	for (int i = 0; i < 10; i += 2)
+		noise_vec2(t[i], t[i + 1], &v[i]);
+	scale = 1.0;
 	for (int i = 0; i < 10; scale *= 2.0, i++) {
-		Vec3 v = noise_vec(v3scale(q, scale));
-		r.x += fabs(v.x / scale);
-		r.y += fabs(v.y / scale);
-		r.z += fabs(v.z / scale);
+		r.x += fabs(v[i].x / scale);
+		r.y += fabs(v[i].y / scale);
+		r.z += fabs(v[i].z / scale);
 	}
 	return add_scaled(N, n->amount, r);
 }
@@ -286,9 +291,11 @@ static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
 		switch (p->kind) {
 		case PAT_BUMPS: N = add_scaled(N, n->amount, noise_vec(tp)); break;
 		case PAT_DENTS: {
-			double v = noise(tp, pattern_noise_generator(p));
+			double v;
+			Vec3 d;
+			noise_and_vec(tp, pattern_noise_generator(p), &v, &d);
 			v = v * v * v * n->amount;
-			N = add_scaled(N, v, noise_vec(tp));
+			N = add_scaled(N, v, d);
 			break;
 		}
 		case PAT_RIPPLES: N = ripples(n, tp, N); break;

@@ -240,8 +240,15 @@ Vec3 pattern_warp(const Pigment *p, Vec3 wp)
 	Vec3 q = wp;
 	for (int i = 0; i < p->nwarps; i++) {
 		const Warp *w = &p->warps[i];
+		/* the common warp first: a conditional branch predicts better
+		 * than the switch's jump, whose target changes from pigment to
+		 * normal at each hit */
+		if (w->kind == WARP_TRANSFORM) {
+			q = mat_point(&w->xf->inv, q);
+			continue;
+		}
 		switch (w->kind) {
-		case WARP_TRANSFORM: q = mat_point(&w->xf->inv, q); break;
+		case WARP_TRANSFORM: break;
 		case WARP_CLASSIC_TURB:
 			/* marble and wood add their turbulence to the value instead */
 			if (p->kind == PAT_MARBLE || p->kind == PAT_WOOD)
@@ -479,15 +486,20 @@ static double crackle(const Pigment *p, Vec3 q)
 static double granite(const Pigment *p, Vec3 q)
 {
 	int g = gen(p);
-	double sum = 0.0, freq = 1.0;
-	Vec3 t1 = v3scale(q, 4.0);
+	double sum = 0.0, freq = 1.0, n[6];
+	Vec3 t1 = v3scale(q, 4.0), t2[6];
+	for (int i = 0; i < 6; freq *= 2.0, i++)
+		t2[i] = v3scale(t1, freq);
+	/* the six noises are independent: two at a time */
+	for (int i = 0; i < 6; i += 2)
+		noise2(t2[i], t2[i + 1], g, &n[i]);
+	freq = 1.0;
 	for (int i = 0; i < 6; freq *= 2.0, i++) {
-		Vec3 t2 = v3scale(t1, freq);
 		double t;
 		if (g == 1) {
-			t = fabs(0.5 - noise(t2, g));
+			t = fabs(0.5 - n[i]);
 		} else {
-			t = fabs(1.0 - 2.0 * noise(t2, g));
+			t = fabs(1.0 - 2.0 * n[i]);
 			if (t > 0.5)
 				t = 0.5;
 		}
@@ -597,22 +609,25 @@ static double wood(const Pigment *p, Vec3 q)
 static double wrinkles(const Pigment *p, Vec3 q)
 {
 	int g = gen(p);
-	double lambda = 2.0, omega = 0.5, v;
-	if (g > 1) {
-		double n = noise(q, g) * 2.0 - 0.5;
-		v = n < 0 ? 0 : n > 1 ? 1 : n;
-	} else {
-		v = noise(q, g);
-	}
+	double lambda = 2.0, omega = 0.5, v, n[10];
+	Vec3 t[10];
+	t[0] = q;
 	for (int i = 1; i < 10; i++) {
-		Vec3 t = v3scale(q, lambda);
-		if (g > 1) {
-			double n = noise(t, g) * 2.0 - 0.5;
-			v += omega * (n < 0 ? 0 : n > 1 ? 1 : n);
-		} else {
-			v += omega * noise(t, g);
-		}
+		t[i] = v3scale(q, lambda);
 		lambda *= 2.0;
+	}
+	/* the ten noises are independent: two at a time */
+	for (int i = 0; i < 10; i += 2)
+		noise2(t[i], t[i + 1], g, &n[i]);
+	for (int i = 0; i < 10; i++) {
+		if (g > 1) {
+			n[i] = n[i] * 2.0 - 0.5;
+			n[i] = n[i] < 0 ? 0 : n[i] > 1 ? 1 : n[i];
+		}
+	}
+	v = n[0];
+	for (int i = 1; i < 10; i++) {
+		v += omega * n[i];
 		omega *= 0.5;
 	}
 	return v / 2.0;
@@ -1951,11 +1966,32 @@ static double raw(const Pigment *p, Vec3 q)
 	}
 }
 
+/* fmod(x, 1.00001), the frequency step's wrap, without the library call
+ * for |x| < 2 * 1.00001 (most pattern values): there the result is x or
+ * x -+ 1.00001, which is exact (Sterbenz), and fmod is exact too. */
+static double wrap_frequency(double x)
+{
+	const double y = 1.00001;
+	if (x >= 0) {
+		if (x < y)
+			return x;
+		if (x < 2 * y)
+			return x - y;
+	} else if (x > -2 * y) {
+		if (x > -y)
+			return x;
+		if (x < -y)
+			return x + y;
+		return -0.0;                    /* fmod(-y, y) keeps the sign */
+	}
+	return fmod(x, y);
+}
+
 double pattern_eval(const Pigment *p, Vec3 q)
 {
 	double v = raw(p, q);
 	if (p->frequency != 0.0)
-		v = fmod(v * p->frequency + p->phase, 1.00001);
+		v = wrap_frequency(v * p->frequency + p->phase);
 	if (v < 0.0)
 		v -= floor(v);
 	switch (p->wave) {
