@@ -25,6 +25,13 @@
 #if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
 #include <emmintrin.h>
 #endif
+/* Four points at once where the processor has AVX2 (chosen at run time;
+ * the build itself assumes only SSE2). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(SNELL_NO_SIMD)
+#include <immintrin.h>
+#define NOISE_AVX2 1
+static int have_avx2;
+#endif
 
 #define EPS 1e-10
 #define PI 3.1415926535897932384626
@@ -49,7 +56,7 @@ typedef struct {
 	double c[4], gx[4], gy[4], gz[4];   /* lanes x, y, z and a spare */
 } VGrad;
 
-static _Alignas(32) Grad grad[256];
+static _Alignas(32) Grad grad[264];   /* 256 + 8: the vector noise also reads rows k+4, k+8 */
 static _Alignas(64) VGrad vgrad[256];
 
 /* noise_hash & 0xFF: the gradient a hashed corner gets */
@@ -82,9 +89,12 @@ static void build_tables(void)
 
 	for (int i = 0; i < 8192; i++)
 		hash8[i] = (unsigned char)(noise_hash[i] & 0xFF);
-	for (int k = 0; k < 256; k++) {
+	for (int k = 0; k < 264; k++) {
 		const double *v = &rtab_values[k];
 		grad[k] = (Grad){v[0] * 0.5, v[1], v[2], v[3]};
+	}
+	for (int k = 0; k < 256; k++) {
+		const double *v = &rtab_values[k];
 		for (int j = 0; j < 3; j++) {
 			vgrad[k].c[j] = v[4 * j] * 0.5;
 			vgrad[k].gx[j] = v[4 * j + 1];
@@ -156,6 +166,10 @@ static void build_all(void)
 {
 	build_tables();
 	build_rand();
+#ifdef NOISE_AVX2
+	__builtin_cpu_init();
+	have_avx2 = __builtin_cpu_supports("avx2") && !getenv("SNELL_NO_AVX2");
+#endif
 }
 
 void noise_init(void)
@@ -619,6 +633,165 @@ static double octave(Vec3 p, int generator)
 	return generator > 1 ? 2.0 * noise(p, generator) - 0.5 : noise(p, generator);
 }
 
+#ifdef NOISE_AVX2
+/* noise2's four-lane form. Only "avx2" is enabled for it, not "fma": the
+ * compiler cannot fuse a multiply and an add, so each lane still rounds
+ * as the scalar code does. */
+#define AVX2 __attribute__((target("avx2")))
+
+AVX2 static inline __m128i cell4(__m256d x, __m256d *frac)
+{
+	__m256d neg = _mm256_cmp_pd(x, _mm256_setzero_pd(), _CMP_LT_OQ);
+	__m256d a = _mm256_sub_pd(x, _mm256_and_pd(neg, _mm256_set1_pd(1 - EPS)));
+	__m128i t = _mm256_cvttpd_epi32(a);
+	*frac = _mm256_sub_pd(x, _mm256_cvtepi32_pd(t));
+	return _mm_and_si128(_mm_sub_epi32(t, _mm_set1_epi32(LATTICE_MIN)), _mm_set1_epi32(0xFFF));
+}
+
+AVX2 static inline __m256d scurve4(__m256d a)
+{
+	return _mm256_mul_pd(_mm256_mul_pd(a, a),
+	                     _mm256_sub_pd(_mm256_set1_pd(3.0), _mm256_mul_pd(_mm256_set1_pd(2.0), a)));
+}
+
+/* one corner for four lanes: the four gradients loaded whole and
+ * transposed, then s (c + gx x + gy y + gz z) */
+AVX2 static inline __m256d corner4(const int k[4], int row, __m256d s, __m256d x, __m256d y,
+                                   __m256d z)
+{
+	__m256d g0 = _mm256_load_pd(&grad[k[0] + row].c);
+	__m256d g1 = _mm256_load_pd(&grad[k[1] + row].c);
+	__m256d g2 = _mm256_load_pd(&grad[k[2] + row].c);
+	__m256d g3 = _mm256_load_pd(&grad[k[3] + row].c);
+	__m256d t0 = _mm256_unpacklo_pd(g0, g1), t1 = _mm256_unpackhi_pd(g0, g1);
+	__m256d t2 = _mm256_unpacklo_pd(g2, g3), t3 = _mm256_unpackhi_pd(g2, g3);
+	__m256d c = _mm256_permute2f128_pd(t0, t2, 0x20), gy = _mm256_permute2f128_pd(t0, t2, 0x31);
+	__m256d gx = _mm256_permute2f128_pd(t1, t3, 0x20), gz = _mm256_permute2f128_pd(t1, t3, 0x31);
+	__m256d v = _mm256_add_pd(c, _mm256_mul_pd(gx, x));
+	v = _mm256_add_pd(v, _mm256_mul_pd(gy, y));
+	v = _mm256_add_pd(v, _mm256_mul_pd(gz, z));
+	return _mm256_mul_pd(s, v);
+}
+
+/* the lattice set-up for four lanes; k[c][lane] is corner c's gradient
+ * index (corners numbered x + 2y + 4z) */
+typedef struct {
+	__m256d x0, y0, z0, x1, y1, z1, sz, tz, txty, sxty, txsy, sxsy;
+	int k[8][4];
+} Lattice4;
+
+AVX2 static inline void lattice4(const Vec3 p[4], Lattice4 *l)
+{
+	__m256d one = _mm256_set1_pd(1.0);
+	__m128i ix = cell4(_mm256_set_pd(p[3].x, p[2].x, p[1].x, p[0].x), &l->x0);
+	__m128i iy = cell4(_mm256_set_pd(p[3].y, p[2].y, p[1].y, p[0].y), &l->y0);
+	__m128i izv = cell4(_mm256_set_pd(p[3].z, p[2].z, p[1].z, p[0].z), &l->z0);
+	l->x1 = _mm256_sub_pd(l->x0, one);
+	l->y1 = _mm256_sub_pd(l->y0, one);
+	l->z1 = _mm256_sub_pd(l->z0, one);
+	__m256d sx = scurve4(l->x0), sy = scurve4(l->y0);
+	l->sz = scurve4(l->z0);
+	__m256d tx = _mm256_sub_pd(one, sx), ty = _mm256_sub_pd(one, sy);
+	l->tz = _mm256_sub_pd(one, l->sz);
+	l->txty = _mm256_mul_pd(tx, ty);
+	l->sxty = _mm256_mul_pd(sx, ty);
+	l->txsy = _mm256_mul_pd(tx, sy);
+	l->sxsy = _mm256_mul_pd(sx, sy);
+	int jx[4], jy[4], iz[4];
+	_mm_storeu_si128((__m128i *)jx, ix);
+	_mm_storeu_si128((__m128i *)jy, iy);
+	_mm_storeu_si128((__m128i *)iz, izv);
+	for (int k = 0; k < 4; k++) {
+		int hx0 = noise_hash[jx[k]], hx1 = noise_hash[jx[k] + 1];
+		int h[4] = {noise_hash[hx0 ^ jy[k]], noise_hash[hx1 ^ jy[k]],
+		            noise_hash[hx0 ^ (jy[k] + 1)], noise_hash[hx1 ^ (jy[k] + 1)]};
+		for (int c = 0; c < 4; c++) {
+			l->k[c][k] = hash8[h[c] ^ iz[k]];
+			l->k[c + 4][k] = hash8[h[c] ^ (iz[k] + 1)];
+		}
+	}
+}
+
+AVX2 static void noise4(const Vec3 p[4], int generator, double out[4])
+{
+	Lattice4 l;
+	lattice4(p, &l);
+	__m256d one = _mm256_set1_pd(1.0);
+	__m256d sum = corner4(l.k[0], 0, _mm256_mul_pd(l.txty, l.tz), l.x0, l.y0, l.z0);
+	sum = _mm256_add_pd(sum, corner4(l.k[1], 0, _mm256_mul_pd(l.sxty, l.tz), l.x1, l.y0, l.z0));
+	sum = _mm256_add_pd(sum, corner4(l.k[2], 0, _mm256_mul_pd(l.txsy, l.tz), l.x0, l.y1, l.z0));
+	sum = _mm256_add_pd(sum, corner4(l.k[3], 0, _mm256_mul_pd(l.sxsy, l.tz), l.x1, l.y1, l.z0));
+	sum = _mm256_add_pd(sum, corner4(l.k[4], 0, _mm256_mul_pd(l.txty, l.sz), l.x0, l.y0, l.z1));
+	sum = _mm256_add_pd(sum, corner4(l.k[5], 0, _mm256_mul_pd(l.sxty, l.sz), l.x1, l.y0, l.z1));
+	sum = _mm256_add_pd(sum, corner4(l.k[6], 0, _mm256_mul_pd(l.txsy, l.sz), l.x0, l.y1, l.z1));
+	sum = _mm256_add_pd(sum, corner4(l.k[7], 0, _mm256_mul_pd(l.sxsy, l.sz), l.x1, l.y1, l.z1));
+	if (generator == 2)
+		sum = _mm256_mul_pd(_mm256_add_pd(sum, _mm256_set1_pd(1.05242)), _mm256_set1_pd(0.48985582));
+	else
+		sum = _mm256_add_pd(sum, _mm256_set1_pd(0.5));
+	/* sum < 0 ? 0 : sum > 1 ? 1 : sum, NaN and -0 kept */
+	__m256d lo = _mm256_cmp_pd(sum, _mm256_setzero_pd(), _CMP_LT_OQ);
+	__m256d hi = _mm256_cmp_pd(sum, one, _CMP_GT_OQ);
+	sum = _mm256_blendv_pd(sum, _mm256_setzero_pd(), lo);
+	sum = _mm256_blendv_pd(sum, one, hi);
+	_mm256_storeu_pd(out, sum);
+}
+
+/* the vector noise for four lanes: rows k, k+4 and k+8 of the same table,
+ * the corners in POV-Ray's order for the vector noise, the first assigned */
+AVX2 static void noise_vec4(const Vec3 p[4], Vec3 out[4])
+{
+	Lattice4 l;
+	lattice4(p, &l);
+	static const int order[8] = {0, 1, 3, 2, 6, 7, 5, 4};
+	__m256d r[3];
+	for (int n = 0; n < 8; n++) {
+		int c = order[n];
+		__m256d x = c & 1 ? l.x1 : l.x0, y = c & 2 ? l.y1 : l.y0, z = c & 4 ? l.z1 : l.z0;
+		__m256d sxy = (c & 3) == 0 ? l.txty : (c & 3) == 1 ? l.sxty : (c & 3) == 2 ? l.txsy : l.sxsy;
+		__m256d s = _mm256_mul_pd(sxy, c & 4 ? l.sz : l.tz);
+		for (int j = 0; j < 3; j++) {
+			__m256d v = corner4(l.k[c], 4 * j, s, x, y, z);
+			r[j] = n == 0 ? v : _mm256_add_pd(r[j], v);
+		}
+	}
+	double v[3][4];
+	for (int j = 0; j < 3; j++)
+		_mm256_storeu_pd(v[j], r[j]);
+	for (int k = 0; k < 4; k++)
+		out[k] = v3(v[0][k], v[1][k], v[2][k]);
+}
+#endif
+
+/* four, two or one at a time */
+void noise_many(const Vec3 *p, int n, int generator, double *out)
+{
+	int i = 0;
+#ifdef NOISE_AVX2
+	if (have_avx2 && generator != 3)
+		for (; i + 3 < n; i += 4)
+			noise4(&p[i], generator, &out[i]);
+#endif
+	for (; i + 1 < n; i += 2)
+		noise2(p[i], p[i + 1], generator, &out[i]);
+	if (i < n)
+		out[i] = noise(p[i], generator);
+}
+
+void noise_vec_many(const Vec3 *p, int n, Vec3 *out)
+{
+	int i = 0;
+#ifdef NOISE_AVX2
+	if (have_avx2)
+		for (; i + 3 < n; i += 4)
+			noise_vec4(&p[i], &out[i]);
+#endif
+	for (; i + 1 < n; i += 2)
+		noise_vec2(p[i], p[i + 1], &out[i]);
+	if (i < n)
+		out[i] = noise_vec(p[i]);
+}
+
 /* Octave i (from 1) is taken at lambda^(i-1) p, the factor built by
  * repeated products as POV-Ray builds it; the octaves' noises are
  * independent, so they are taken two at a time (noise2) and summed in
@@ -649,16 +822,12 @@ double noise_turb(Vec3 p, int octaves, double omega, double lambda, int generato
 		pts[i] = v3scale(p, l);
 		l *= lambda;
 	}
-	int i = 0;
-	for (; i + 1 < octaves; i += 2)
-		noise2(pts[i], pts[i + 1], generator, &n[i]);
-	if (i < octaves)
-		n[i] = noise(pts[i], generator);
+	noise_many(pts, octaves, generator, n);
 	double value = generator > 1 ? 2.0 * n[0] - 0.5 : n[0];
 	if (generator > 1)
 		value = value < 0 ? 0 : value > 1 ? 1 : value;
 	double o = omega;
-	for (i = 1; i < octaves; i++) {
+	for (int i = 1; i < octaves; i++) {
 		value += o * (generator > 1 ? 2.0 * n[i] - 0.5 : n[i]);
 		o *= omega;
 	}
@@ -689,14 +858,10 @@ Vec3 noise_turb_vec(Vec3 p, int octaves, double omega, double lambda)
 		pts[i] = v3scale(p, l);
 		l *= lambda;
 	}
-	int i = 0;
-	for (; i + 1 < octaves; i += 2)
-		noise_vec2(pts[i], pts[i + 1], &v[i]);
-	if (i < octaves)
-		v[i] = noise_vec(pts[i]);
+	noise_vec_many(pts, octaves, v);
 	Vec3 r = v[0];
 	double o = omega;
-	for (i = 1; i < octaves; i++) {
+	for (int i = 1; i < octaves; i++) {
 		r.x += o * v[i].x;
 		r.y += o * v[i].y;
 		r.z += o * v[i].z;

@@ -21,6 +21,11 @@ Vec3 noise_vec(Vec3 p);
 void noise2(Vec3 p, Vec3 q, int generator, double out[2]);
 void noise_vec2(Vec3 p, Vec3 q, Vec3 out[2]);
 
+/* noise at n independent points, out[i] = noise(p[i], generator) to the
+ * bit, as many at a time as the processor allows. */
+void noise_many(const Vec3 *p, int n, int generator, double *out);
+void noise_vec_many(const Vec3 *p, int n, Vec3 *out);
+
 /* noise(p, generator) and noise_vec(p) at once (dents wants both), the
  * same to the bit as the two calls, for little more than the second. */
 void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec);

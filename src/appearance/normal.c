@@ -150,9 +150,8 @@ static Vec3 wrinkles(const Normal *n, Vec3 q, Vec3 N)
 	double scale = 1.0;
 	for (int i = 0; i < 10; scale *= 2.0, i++)
 		t[i] = v3scale(q, scale);
-	/* the ten vector noises are independent: two at a time */
-	for (int i = 0; i < 10; i += 2)
-		noise_vec2(t[i], t[i + 1], &v[i]);
+	/* the ten vector noises are independent: several at a time */
+	noise_vec_many(t, 10, v);
 	scale = 1.0;
 	for (int i = 0; i < 10; scale *= 2.0, i++) {
 		r.x += fabs(v[i].x / scale);

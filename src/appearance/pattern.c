@@ -490,9 +490,8 @@ static double granite(const Pigment *p, Vec3 q)
 	Vec3 t1 = v3scale(q, 4.0), t2[6];
 	for (int i = 0; i < 6; freq *= 2.0, i++)
 		t2[i] = v3scale(t1, freq);
-	/* the six noises are independent: two at a time */
-	for (int i = 0; i < 6; i += 2)
-		noise2(t2[i], t2[i + 1], g, &n[i]);
+	/* the six noises are independent: several at a time */
+	noise_many(t2, 6, g, n);
 	freq = 1.0;
 	for (int i = 0; i < 6; freq *= 2.0, i++) {
 		double t;
@@ -616,9 +615,8 @@ static double wrinkles(const Pigment *p, Vec3 q)
 		t[i] = v3scale(q, lambda);
 		lambda *= 2.0;
 	}
-	/* the ten noises are independent: two at a time */
-	for (int i = 0; i < 10; i += 2)
-		noise2(t[i], t[i + 1], g, &n[i]);
+	/* the ten noises are independent: several at a time */
+	noise_many(t, 10, g, n);
 	for (int i = 0; i < 10; i++) {
 		if (g > 1) {
 			n[i] = n[i] * 2.0 - 0.5;

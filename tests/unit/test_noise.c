@@ -2,6 +2,9 @@
  * of it (two points at once, noise and vector noise at once, turbulence
  * taken two octaves at a time) give exactly the one-at-a-time values.
  *
+ * (Where the processor has AVX2 the four-point form runs; SNELL_NO_AVX2=1
+ * in the environment makes the same run take the two-point form.)
+ *
  * The pins are FNV-1a hashes of the bits of noise (generators 1, 2 and 3),
  * the vector noise and both turbulences at 200,000 pseudo-random points
  * from 1e-2 to 2.5e9 (past the int range, where the lattice index saturates
@@ -133,6 +136,22 @@ static void test_paired(void **state)
 			noise_and_vec(p, g, &v, &d);
 			assert_true(same(v, noise(p, g)));
 			assert_true(same3(d, noise_vec(p)));
+		}
+		if (i % 4 == 0) {
+			/* runs of 1 to 7 points: every split into fours, twos, ones */
+			Vec3 pts[7] = {p, q, point(i + 5), v3(p.z, q.x, p.y), v3(q.y, p.x, q.z),
+			               v3(-p.x, -p.y, -p.z), v3(q.x * 0.5, q.y * 2, p.z)};
+			int n = 1 + i / 4 % 7;
+			for (int g = 1; g <= 3; g++) {
+				double many[7];
+				noise_many(pts, n, g, many);
+				for (int k = 0; k < n; k++)
+					assert_true(same(many[k], noise(pts[k], g)));
+			}
+			Vec3 vmany[7];
+			noise_vec_many(pts, n, vmany);
+			for (int k = 0; k < n; k++)
+				assert_true(same3(vmany[k], noise_vec(pts[k])));
 		}
 		Vec3 vv[2];
 		noise_vec2(p, q, vv);
