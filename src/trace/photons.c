@@ -396,6 +396,43 @@ static void subdivide(Photon *a, int start, int end)
 	}
 }
 
+/* The bounds of the photons of subtree [start, end], kept at its node
+ * (mid). The gather skips a subtree its sphere cannot reach: two thirds
+ * of the searches of a caustics scene find nothing, and without bounds
+ * each walked some 30 to 90 nodes to learn it. Only the array matters, not
+ * whether its split axes are a valid tree (a loaded file's may not be). */
+static void box_build(float (*box)[6], const Photon *a, int start, int end)
+{
+	int mid = (start + end) >> 1;
+	float *b = box[mid];
+	for (int k = 0; k < 3; k++)
+		b[k] = b[k + 3] = a[mid].loc[k];
+	for (int side = 0; side < 2; side++) {
+		int s = side ? mid + 1 : start, e = side ? end : mid - 1;
+		if (s > e)
+			continue;
+		box_build(box, a, s, e);
+		const float *c = box[(s + e) >> 1];
+		for (int k = 0; k < 3; k++) {
+			if (c[k] < b[k])
+				b[k] = c[k];
+			if (c[k + 3] > b[k + 3])
+				b[k + 3] = c[k + 3];
+		}
+	}
+}
+
+static void make_boxes(PhotonMap *m)
+{
+	free(m->box);
+	m->box = NULL;
+	if (m->n <= 0)
+		return;
+	m->box = malloc((size_t)m->n * sizeof *m->box);
+	if (m->box)
+		box_build(m->box, m->ph, 0, m->n - 1);
+}
+
 /* ---- gathering ------------------------------------------------------------ */
 
 typedef struct {
@@ -449,41 +486,101 @@ static void heap_replace_top(Gather *g, const Photon *ph, double d)
 	g->dmax = g->dist[0];
 }
 
-static void gather_rec(Gather *g, int start, int end)
+/* POV-Ray's recursive search (gatherPhotonsRec), walked with a stack of its
+ * own: a node, then the subtree on the query's side of its split, then the
+ * other subtree if the search sphere (as it has shrunk by then) still
+ * crosses the split. The same nodes in the same order as the recursion, so
+ * the same heap; a recursive call per node cost about four times the
+ * instructions of the node's own work. */
+typedef struct {
+	int start, end;
+	bool right;                    /* the subtree above the split */
+	double at, split;
+} Deferred;
+
+static void gather_tree(Gather *g, int start, int end)
 {
-	int mid = (start + end) >> 1;
-	const Photon *ph = &g->m->ph[mid];
-	int axis = ph->axis;
-	double v[3] = {ph->loc[0] - g->pt[0], ph->loc[1] - g->pt[1], ph->loc[2] - g->pt[2]};
-	double sq[3] = {v[0] * v[0], v[1] * v[1], v[2] * v[2]};
-	if (!(sq[axis] > g->dmax)) {
-		double d = sq[0] + sq[1] + sq[2];
-		if (g->flatten) {
-			/* an ellipsoid flattened along the normal: no bleeding
-			 * round sharp corners */
-			double f = fabs(g->norm.x * v[0] + g->norm.y * v[1] + g->norm.z * v[2]);
-			d += f * d * 16;
+	const Photon *ph0 = g->m->ph;
+	const float (*box)[6] = (const float (*)[6])g->m->box;
+	const double px = g->pt[0], py = g->pt[1], pz = g->pt[2];
+	const double nx = g->norm.x, ny = g->norm.y, nz = g->norm.z;
+	const bool flatten = g->flatten;
+	double dmax = g->dmax, r = g->sqrt_dmax;
+	/* one deferred subtree per level: a balanced tree of 2^31 photons
+	 * is 31 levels deep */
+	Deferred stack[40];
+	int top = 0;
+	for (;;) {
+		int mid = (start + end) >> 1;
+		if (box) {
+			/* the squared distance to the subtree's bounds: no more than
+			 * any of its photons' d (rounding is monotone and the sum is
+			 * taken in the same order), so a skipped subtree holds no
+			 * photon the heap would take */
+			const float *b = box[mid];
+			double e0 = px < b[0] ? b[0] - px : px > b[3] ? px - b[3] : 0;
+			double e1 = py < b[1] ? b[1] - py : py > b[4] ? py - b[4] : 0;
+			double e2 = pz < b[2] ? b[2] - pz : pz > b[5] ? pz - b[5] : 0;
+			if (e0 * e0 + e1 * e1 + e2 * e2 >= dmax)
+				goto next;
 		}
-		if (d < g->dmax) {
-			if (g->n + 1 > g->target) {
-				heap_replace_top(g, ph, d);
-				g->sqrt_dmax = sqrt(g->dmax);
-			} else {
-				heap_insert(g, ph, d);
+		const Photon *ph = &ph0[mid];
+		int axis = ph->axis;
+		double at = g->pt[axis], split = ph->loc[axis];
+		double va = split - at;
+		if (!(va * va > dmax)) {
+			double v0 = ph->loc[0] - px, v1 = ph->loc[1] - py, v2 = ph->loc[2] - pz;
+			double d = v0 * v0 + v1 * v1 + v2 * v2;
+			if (flatten) {
+				/* an ellipsoid flattened along the normal: no
+				 * bleeding round sharp corners */
+				double f = fabs(nx * v0 + ny * v1 + nz * v2);
+				d += f * d * 16;
+			}
+			if (d < dmax) {
+				if (g->n + 1 > g->target) {
+					heap_replace_top(g, ph, d);
+					dmax = g->dmax;
+					r = sqrt(dmax);
+				} else {
+					heap_insert(g, ph, d);
+				}
 			}
 		}
-	}
-	double at = g->pt[axis], split = ph->loc[axis];
-	if (at - split < 0) {
-		if (at - g->sqrt_dmax < split && mid - 1 >= start)
-			gather_rec(g, start, mid - 1);
-		if (at + g->sqrt_dmax > split && end >= mid + 1)
-			gather_rec(g, mid + 1, end);
-	} else {
-		if (at + g->sqrt_dmax > split && end >= mid + 1)
-			gather_rec(g, mid + 1, end);
-		if (at - g->sqrt_dmax < split && mid - 1 >= start)
-			gather_rec(g, start, mid - 1);
+		int ns, ne;                /* the near subtree, if searched */
+		bool go;
+		if (at - split < 0) {
+			go = at - r < split && mid - 1 >= start;
+			ns = start;
+			ne = mid - 1;
+			if (end >= mid + 1)
+				stack[top++] = (Deferred){mid + 1, end, true, at, split};
+		} else {
+			go = at + r > split && end >= mid + 1;
+			ns = mid + 1;
+			ne = end;
+			if (mid - 1 >= start)
+				stack[top++] = (Deferred){start, mid - 1, false, at, split};
+		}
+		if (go) {
+			start = ns;
+			end = ne;
+			continue;
+		}
+	next:
+		/* the next deferred subtree the sphere still reaches */
+		for (;;) {
+			if (top == 0) {
+				g->sqrt_dmax = r;
+				return;
+			}
+			const Deferred *df = &stack[--top];
+			if (df->right ? df->at + r > df->split : df->at - r < df->split) {
+				start = df->start;
+				end = df->end;
+				break;
+			}
+		}
 	}
 }
 
@@ -493,7 +590,7 @@ static int gather_once(Gather *g, double size, double *r)
 	g->dmax = size * size;
 	g->sqrt_dmax = size;
 	if (g->m->n > 0)
-		gather_rec(g, 0, g->m->n - 1);
+		gather_tree(g, 0, g->m->n - 1);
 	*r = g->sqrt_dmax;
 	return g->n;
 }
@@ -604,6 +701,7 @@ static void build_maps(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps,
 	if (m->n > 0) {
 		if (!sorted)
 			subdivide(m->ph, 0, m->n - 1);
+		make_boxes(m);
 		choose_radius(m, ps, false, &cr, ps->radius_mult);
 	}
 	if (!media)
@@ -613,6 +711,7 @@ static void build_maps(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps,
 	if (media->n > 0) {
 		if (!sorted)
 			subdivide(media->ph, 0, media->n - 1);
+		make_boxes(media);
 		choose_radius(media, ps, true, &cr, ps->media_radius_mult);
 	}
 }
@@ -722,6 +821,8 @@ bool photon_map_load(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps, c
 void photon_map_free(PhotonMap *m)
 {
 	free(m->ph);
+	free(m->box);
 	m->ph = NULL;
+	m->box = NULL;
 	m->n = m->cap = 0;
 }

@@ -35,6 +35,7 @@ typedef struct PhotonMap {
 	double min_rad;                /* gather radius (estimated if not given) */
 	double rad_step;               /* added by the one expansion step */
 	int steps;                     /* gathers at most (POV-Ray: 2) */
+	float (*box)[6];               /* per kd node: its subtree's bounds (lo, hi); NULL: none */
 } PhotonMap;
 
 /* The shooting loop's random numbers: POV-Ray's table of 32768 uniform
