@@ -260,11 +260,16 @@ static void to_rgbe(unsigned char e[4], RGB c)
 	e[3] = (unsigned char)(ex + 250);
 }
 
+/* 2^(e - 258) per RGBE exponent byte, as floats (make_tabs fills it): a
+ * gather decodes up to gather_max colours, and ldexp was a tenth of a
+ * caustics scene's instructions */
+static float rgbe_scale[256];
+
 RGB photon_colour(const Photon *ph)
 {
 	if (!ph->rgbe[3])
 		return rgb(0, 0, 0);
-	float f = (float)ldexp(1.0, ph->rgbe[3] - (250 + 8));
+	float f = rgbe_scale[ph->rgbe[3]];
 	return rgb(ph->rgbe[0] * f, ph->rgbe[1] * f, ph->rgbe[2] * f);
 }
 
@@ -281,6 +286,8 @@ static void make_tabs(void)
 		sin_tab[i] = sin(t);
 		cos_tab[i] = cos(t);
 	}
+	for (int e = 0; e < 256; e++)
+		rgbe_scale[e] = (float)ldexp(1.0, e - (250 + 8));
 	tab_ready = true;
 }
 
@@ -512,7 +519,9 @@ static void gather_tree(Gather *g, int start, int end)
 	int top = 0;
 	for (;;) {
 		int mid = (start + end) >> 1;
-		if (box) {
+		/* (a leaf's box is its photon, which the tests below reject
+		 * as surely) */
+		if (box && start != end) {
 			/* the squared distance to the subtree's bounds: no more than
 			 * any of its photons' d (rounding is monotone and the sum is
 			 * taken in the same order), so a skipped subtree holds no
