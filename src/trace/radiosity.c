@@ -15,11 +15,15 @@
  * The cache is filled by the pretrace: passes over the image on a coarse
  * jittered grid, each half the spacing of the last (pretrace_start down to
  * pretrace_end, as fractions of the image's larger side), with the error
- * bound lowered by low_error_factor. The final render only reads the
- * cache: where no sample reaches it gathers one for the point alone and
- * keeps it nowhere. So the pretrace, single-threaded and in raster order,
- * alone decides what is cached, and the final picture is a pure function
- * of the scene and the image size, whatever the threads and tiles.
+ * bound lowered by low_error_factor. Then fill passes, on grids finer
+ * still down to a pixel, take the final render's rules (its error bound,
+ * gathering only where no sample reaches) and store what they gather:
+ * the samples POV-Ray's final render would add to its cache, taken here
+ * in a fixed order. The final render only reads the cache: where no
+ * sample reaches it gathers one for the point alone and keeps it nowhere.
+ * So the pretrace, single-threaded and in raster order, alone decides
+ * what is cached, and the final picture is a pure function of the scene
+ * and the image size, whatever the threads and tiles.
  * POV-Ray instead keeps the final render's samples too (in the order its
  * threads take them), interleaves the pretrace passes by tile and takes
  * its jitter from a seeded Mersenne twister; those are the differences
@@ -52,6 +56,12 @@
 #define WEIGHT_ERROR_BOUND_OFFSET 0.25
 #define IN_FRONT_LIMIT (-0.05)
 #define POV_EPSILON 1e-10
+/* a sample's grid cell is at least CELL_REACH times the farthest it is
+ * reused (CELL_REACH 1 and 0.5 measured no faster: more cells per query) */
+#define CELL_REACH 2
+/* the fill passes stop after one that gathered at fewer than this share of
+ * its positions */
+#define FILL_STOP (1.0 / 64)
 
 typedef struct {
 	Vec3 p, n, to_near;
@@ -60,6 +70,14 @@ typedef struct {
 	int depth;
 	int next;                      /* next sample in the same grid cell */
 } Sample;
+
+/* Where a sample is and how far it reaches, apart from the rest of it: a
+ * query examines hundreds of samples for each it takes, so the loop over
+ * a cell reads these 40 bytes and not the whole Sample. */
+typedef struct {
+	double x, y, z, hm;
+	int next;                      /* next sample in the same grid cell */
+} Probe;
 
 /* What POV-Ray derives per bounce depth (GetRecursionSettings). */
 typedef struct {
@@ -86,8 +104,11 @@ struct RadCache {
 	int ndirs;
 	unsigned stream[RAD_MAX_DEPTH]; /* pretrace: next pool index per depth */
 	bool pretrace;                  /* filling */
+	bool fill;                      /* filling by the final render's rules */
+	uint64_t fill_queries, fill_gathers; /* depth 0, in the current fill pass */
 	bool pretraced;                 /* the pretrace has run */
 	Sample *smp;
+	Probe *probe;                   /* per sample, the same index */
 	int nsmp, capsmp;
 	Cell *cells;
 	size_t ncells, capcells;        /* capcells: power of two */
@@ -156,6 +177,7 @@ void rad_free(RadCache *rc)
 		return;
 	free(rc->dirs);
 	free(rc->smp);
+	free(rc->probe);
 	free(rc->cells);
 	free(rc);
 }
@@ -221,13 +243,17 @@ static void add_sample(RadCache *rc, const Sample *s, Stats *st)
 		if (!n)
 			return;                /* the sample is used for its point only */
 		rc->smp = n;
+		Probe *np = realloc(rc->probe, (size_t)cap * sizeof *np);
+		if (!np)
+			return;
+		rc->probe = np;
 		rc->capsmp = cap;
 	}
 	if (2 * (rc->ncells + 1) > rc->capcells && !grow_cells(rc))
 		return;
 	/* the largest distance it may ever be reused within */
 	double reach = s->hm * rc->eb_reach * rc->rule[s->depth].eb_factor;
-	int level = (int)ceil(log2(2 * reach > 1e-300 ? 2 * reach : 1e-300));
+	int level = (int)ceil(log2(CELL_REACH * reach > 1e-300 ? CELL_REACH * reach : 1e-300));
 	double size = ldexp(1.0, level);
 	int64_t x = (int64_t)floor(s->p.x / size), y = (int64_t)floor(s->p.y / size),
 	        z = (int64_t)floor(s->p.z / size);
@@ -239,6 +265,7 @@ static void add_sample(RadCache *rc, const Sample *s, Stats *st)
 	int k = rc->nsmp++;
 	rc->smp[k] = *s;
 	rc->smp[k].next = c->head;
+	rc->probe[k] = (Probe){s->p.x, s->p.y, s->p.z, s->hm, c->head};
 	c->head = k;
 	int d = s->depth;
 	if (rc->lv_lo[d] > rc->lv_hi[d]) {
@@ -302,26 +329,40 @@ static double lookup(const RadCache *rc, double eb, Vec3 q, Vec3 n, int depth, R
 {
 	if (rc->lv_lo[depth] > rc->lv_hi[depth])
 		return 0;
-	bool smooth = !rc->pretrace && depth == 0;
+	bool smooth = (!rc->pretrace || rc->fill) && depth == 0;
 	double wsum = 0;
 	RGB sum = rgb(0, 0, 0);
+	/* a sample at a level reaches no farther than hm eb, and its hm eb_reach
+	 * eb_factor is at most half the level's cell (add_sample): so only the
+	 * cells within that of q can hold one that counts (the margin covers
+	 * log2's rounding in add_sample) */
+	double reach = eb / (CELL_REACH * rc->eb_reach * rc->rule[depth].eb_factor) * (1 + 1e-9);
 	for (int level = rc->lv_lo[depth]; level <= rc->lv_hi[depth]; level++) {
-		double size = ldexp(1.0, level);
-		/* every sample of this level lies within size/2 of q: in one of
-		 * the 2x2x2 cells nearest q */
-		int64_t x0 = (int64_t)floor(q.x / size - 0.5), y0 = (int64_t)floor(q.y / size - 0.5),
-		        z0 = (int64_t)floor(q.z / size - 0.5);
-		for (int i = 0; i < 8; i++) {
-			const Cell *c = cell_find(rc, x0 + (i & 1), y0 + ((i >> 1) & 1), z0 + (i >> 2), level, depth);
-			for (int k = c->head; k >= 0; k = rc->smp[k].next) {
-				const Sample *b = &rc->smp[k];
-				double w = sample_weight(b, q, n, eb, smooth);
-				if (w > 0) {
-					sum = rgb_add(sum, rgb_scale(b->ill, w));
-					wsum += w;
-				}
-			}
+		double size = ldexp(1.0, level), inv = 1 / size, R = size * reach;
+		int64_t lo[3], hi[3];
+		double qv[3] = {q.x, q.y, q.z};
+		for (int a = 0; a < 3; a++) {
+			lo[a] = (int64_t)floor((qv[a] - R) * inv);
+			hi[a] = (int64_t)floor((qv[a] + R) * inv);
 		}
+		for (int64_t cz = lo[2]; cz <= hi[2]; cz++)
+			for (int64_t cy = lo[1]; cy <= hi[1]; cy++)
+				for (int64_t cx = lo[0]; cx <= hi[0]; cx++) {
+					const Cell *c = cell_find(rc, cx, cy, cz, level, depth);
+					for (int k = c->head; k >= 0; k = rc->probe[k].next) {
+						const Probe *pb = &rc->probe[k];
+						double dx = q.x - pb->x, dy = q.y - pb->y, dz = q.z - pb->z;
+						double quick = pb->hm * eb;
+						if (!(dx * dx + dy * dy + dz * dz < quick * quick))
+							continue;
+						const Sample *b = &rc->smp[k];
+						double w = sample_weight(b, q, n, eb, smooth);
+						if (w > 0) {
+							sum = rgb_add(sum, rgb_scale(b->ill, w));
+							wsum += w;
+						}
+					}
+				}
 	}
 	if (wsum > 0)
 		*out = rgb_scale(sum, 1 / wsum);
@@ -436,15 +477,20 @@ RGB rad_ambient(RadCache *rc, RadTraceFn fn, void *ctx, RadTicket *tk, Vec3 p, V
 	(void)rawN;  /* POV-Ray also keeps sample rays above the raw surface: not yet */
 	int d = tk->depth;
 	const DepthRule *r = &rc->rule[d];
-	double eb = rc->pretrace ? rc->s.error_bound * rc->s.low_error_factor : rc->s.error_bound;
+	bool final_rules = !rc->pretrace || rc->fill;
+	double eb = final_rules ? rc->s.error_bound : rc->s.error_bound * rc->s.low_error_factor;
 	if (weight < WEIGHT_ERROR_BOUND_OFFSET)
 		eb += WEIGHT_ERROR_BOUND_OFFSET - weight;
 	st->rad_queries++;
 	RGB amb = rgb(0, 0, 0);
 	double reuse = lookup(rc, eb * r->eb_factor, p, N, d, &amb);
-	if (reuse * 4 >= r->reuse_count || (!rc->pretrace && !rc->s.always_sample && reuse > 0)) {
+	if (rc->fill && d == 0)
+		rc->fill_queries++;
+	if (reuse * 4 >= r->reuse_count || (final_rules && !rc->s.always_sample && reuse > 0)) {
 		st->rad_reused++;
 	} else {
+		if (rc->fill && d == 0)
+			rc->fill_gathers++;
 		RGB g;
 		double q = gather(rc, fn, ctx, tk, p, N, &g, st);
 		if (reuse > 0)
@@ -474,6 +520,22 @@ static double jitter(int pass, int ix, int iy, int axis)
 	return (double)(h >> 11) * (2.0 / 9007199254740992.0) - 1;
 }
 
+/* One pass over the image on a grid of `size` pixels, each position
+ * jittered (by up to a pixel, half the spacing on fine grids). */
+static void grid_pass(int pass, double size, int width, int height,
+                      void (*trace_pixel)(void *ctx, double x, double y), void *ctx)
+{
+	double jit = size / 2 < 1 ? size / 2 : 1;
+	double offset = (size - 1) / 2;
+	int iy = 0;
+	for (double y = 0; y < height; y += size, iy++) {
+		int ix = 0;
+		for (double x = 0; x < width; x += size, ix++)
+			trace_pixel(ctx, x + offset + jit * jitter(pass, ix, iy, 0),
+			            y + offset + jit * jitter(pass, ix, iy, 1));
+	}
+}
+
 void rad_pretrace(RadCache *rc, int width, int height,
                   void (*trace_pixel)(void *ctx, double x, double y), void *ctx)
 {
@@ -486,20 +548,30 @@ void rad_pretrace(RadCache *rc, int width, int height,
 		end = 1;
 	int steps = (int)floor(log(start / end) / log(2.0) + (1 - POV_EPSILON)) + 1;
 	rc->pretrace = true;
-	for (int pass = 0; pass < steps; pass++) {
-		double size = start * pow(0.5, pass);
+	int pass = 0;
+	double size = start;
+	for (; pass < steps; pass++) {
+		size = start * pow(0.5, pass);
 		if (size < end)
 			size = end;
-		double jit = size / 2 < 1 ? size / 2 : 1;
-		double offset = (size - 1) / 2;
-		int iy = 0;
-		for (double y = 0; y < height; y += size, iy++) {
-			int ix = 0;
-			for (double x = 0; x < width; x += size, ix++)
-				trace_pixel(ctx, x + offset + jit * jitter(pass, ix, iy, 0),
-				            y + offset + jit * jitter(pass, ix, iy, 1));
-		}
+		grid_pass(pass, size, width, height, trace_pixel, ctx);
 	}
+	/* The fill passes: the final render's rules (its error bound, reuse
+	 * of whatever is found, gathering only where nothing is) on grids
+	 * twice as fine each time, down to a pixel, storing what they gather.
+	 * They take the samples POV-Ray's final render would add to its cache,
+	 * in a fixed order, so that the final render, which keeps nothing,
+	 * rarely has to gather a sample of its own. They stop once a pass
+	 * gathered at fewer than 1 in 64 of its positions. */
+	rc->fill = true;
+	while (size > 1) {
+		size = size / 2 < 1 ? 1 : size / 2;
+		rc->fill_queries = rc->fill_gathers = 0;
+		grid_pass(pass++, size, width, height, trace_pixel, ctx);
+		if ((double)rc->fill_gathers < FILL_STOP * (double)rc->fill_queries)
+			break;
+	}
+	rc->fill = false;
 	rc->pretrace = false;
 }
 
