@@ -38,9 +38,15 @@
  * pretrace keeps the streams going in its fixed order, the final render
  * starts a stream at a hash of the point.
  *
- * The cache is a hashed multi-level grid: a sample goes to the level whose
- * cells are at least twice the largest radius it can be reused within, so
- * a query looks at 2x2x2 cells per level in use.
+ * The cache keeps its samples in bounding trees (one per bounce depth,
+ * over their points and radii) and the newest in a hashed multi-level
+ * grid: a sample goes to the level whose cells are at least twice the
+ * largest radius it can be reused within, and a query looks at the cells
+ * within reach on each level in use. When the grid holds a quarter as many
+ * samples as the trees, and at each fill pass and the end of the pretrace,
+ * the trees are rebuilt over all of them and the grid emptied (a fixed
+ * point in the sample sequence, so the order of sums stays a function of
+ * the scene alone). The final render reads the trees only.
  */
 #include "trace/radiosity.h"
 
@@ -62,6 +68,8 @@
 /* the fill passes stop after one that gathered at fewer than this share of
  * its positions */
 #define FILL_STOP (1.0 / 64)
+/* the fewest samples the grid holds before they go into the trees */
+#define FREEZE_MIN 256
 
 typedef struct {
 	Vec3 p, n, to_near;
@@ -95,6 +103,22 @@ typedef struct {
 	int head;                      /* -1: empty slot */
 } Cell;
 
+/* A node of the final render's tree over one depth's samples: the bounds
+ * of its samples' points and their largest radius; a leaf (n > 0) holds
+ * order[first .. first + n - 1], an inner node its children at first and
+ * first + 1. */
+typedef struct {
+	double lo[3], hi[3];
+	double hm;
+	int first, n;
+} TreeNode;
+
+typedef struct {
+	TreeNode *node;
+	int *order;                    /* sample indices, leaf by leaf */
+	int nnodes;
+} SampleTree;
+
 struct RadCache {
 	RadiositySettings s;
 	Vec3 cam;
@@ -115,6 +139,8 @@ struct RadCache {
 	/* grid levels in use, per depth: [lo, hi], lo > hi when none */
 	int lv_lo[RAD_MAX_DEPTH], lv_hi[RAD_MAX_DEPTH];
 	double eb_reach;                /* the largest lookup error bound at depth 0 */
+	SampleTree tree[RAD_MAX_DEPTH]; /* built when the pretrace ends; empty: use the grid */
+	int frozen;                     /* samples in the trees; the grid holds the rest */
 };
 
 static double halton(unsigned i, unsigned base)
@@ -178,6 +204,10 @@ void rad_free(RadCache *rc)
 	free(rc->dirs);
 	free(rc->smp);
 	free(rc->probe);
+	for (int d = 0; d < RAD_MAX_DEPTH; d++) {
+		free(rc->tree[d].node);
+		free(rc->tree[d].order);
+	}
 	free(rc->cells);
 	free(rc);
 }
@@ -235,6 +265,8 @@ static bool grow_cells(RadCache *rc)
 	return true;
 }
 
+static void freeze(RadCache *rc);
+
 static void add_sample(RadCache *rc, const Sample *s, Stats *st)
 {
 	if (rc->nsmp == rc->capsmp) {
@@ -275,6 +307,12 @@ static void add_sample(RadCache *rc, const Sample *s, Stats *st)
 		if (level > rc->lv_hi[d]) rc->lv_hi[d] = level;
 	}
 	st->rad_stored++;
+	/* the grid's lookups slow down as it fills: move its samples into the
+	 * trees once it holds a quarter as many as they do (no caller holds on
+	 * to a tree or a cell across a gather) */
+	int fresh = rc->nsmp - rc->frozen;
+	if (fresh >= FREEZE_MIN && 4 * fresh >= rc->frozen)
+		freeze(rc);
 }
 
 /* POV-Ray's weight of one cached sample for a query (AverageNearBlock). */
@@ -323,15 +361,199 @@ static double sample_weight(const Sample *b, Vec3 q, Vec3 n, double eb, bool smo
 	return w * b->quality;
 }
 
+/* ---- the final render's tree ---------------------------------------------- */
+
+/* The grid suits a cache that grows, but a query looks at some 20 cells
+ * and 200 samples for the 10 it takes. Once the pretrace is over the cache
+ * no longer changes, so each depth's samples go into a bounding tree
+ * (median splits on the widest axis of their points, leaves of up to 4)
+ * in which a query visits only the nodes whose points lie within their
+ * largest radius times its error bound. */
+enum { TREE_LEAF = 16 };
+
+typedef struct {
+	double key;
+	int idx;
+} Keyed;
+
+static int keyed_cmp(const void *a, const void *b)
+{
+	const Keyed *x = a, *y = b;
+	if (x->key != y->key)
+		return x->key < y->key ? -1 : 1;
+	return (x->idx > y->idx) - (x->idx < y->idx);
+}
+
+/* Fills node `at` with samples order[0 .. n-1] (n > 0); tmp holds n. */
+static void tree_fill(const RadCache *rc, SampleTree *t, int at, int *order, int n, Keyed *tmp)
+{
+	TreeNode *nd = &t->node[at];
+	double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+	double hm = 0, hm_lo = INFINITY;
+	for (int i = 0; i < n; i++) {
+		const Probe *pb = &rc->probe[order[i]];
+		double v[3] = {pb->x, pb->y, pb->z};
+		for (int a = 0; a < 3; a++) {
+			if (v[a] < lo[a])
+				lo[a] = v[a];
+			if (v[a] > hi[a])
+				hi[a] = v[a];
+		}
+		if (pb->hm > hm)
+			hm = pb->hm;
+		if (pb->hm < hm_lo)
+			hm_lo = pb->hm;
+	}
+	memcpy(nd->lo, lo, sizeof lo);
+	memcpy(nd->hi, hi, sizeof hi);
+	nd->hm = hm;
+	if (n <= TREE_LEAF) {
+		nd->first = (int)(order - t->order);
+		nd->n = n;
+		return;
+	}
+	int axis = 0;
+	for (int a = 1; a < 3; a++)
+		if (hi[a] - lo[a] > hi[axis] - lo[axis])
+			axis = a;
+	/* a node's reach is its largest radius: where the radii differ by more
+	 * than the points are spread, parting large from small buys more
+	 * (axis 3: the radius) */
+	if ((hm - hm_lo) * 2 * rc->eb_reach > hi[axis] - lo[axis])
+		axis = 3;
+	for (int i = 0; i < n; i++) {
+		const Probe *pb = &rc->probe[order[i]];
+		tmp[i] = (Keyed){axis == 0 ? pb->x : axis == 1 ? pb->y : axis == 2 ? pb->z : pb->hm,
+		                 order[i]};
+	}
+	qsort(tmp, (size_t)n, sizeof *tmp, keyed_cmp);
+	for (int i = 0; i < n; i++)
+		order[i] = tmp[i].idx;
+	int child = t->nnodes;
+	t->nnodes += 2;
+	nd->first = child;
+	nd->n = 0;
+	int m = n / 2;
+	tree_fill(rc, t, child, order, m, tmp);
+	tree_fill(rc, t, child + 1, order + m, n - m, tmp);
+}
+
+/* The trees of every depth; a depth whose tree cannot be built (no memory)
+ * keeps using the grid. */
+static void build_trees(RadCache *rc)
+{
+	Keyed *tmp = malloc((size_t)(rc->nsmp > 0 ? rc->nsmp : 1) * sizeof *tmp);
+	if (!tmp)
+		return;
+	for (int d = 0; d < rc->depths; d++) {
+		SampleTree *t = &rc->tree[d];
+		int n = 0;
+		for (int k = 0; k < rc->nsmp; k++)
+			n += rc->smp[k].depth == d;
+		if (n == 0)
+			continue;
+		t->order = malloc((size_t)n * sizeof *t->order);
+		t->node = malloc((size_t)(2 * n + 1) * sizeof *t->node);
+		if (!t->order || !t->node) {
+			free(t->order);
+			free(t->node);
+			*t = (SampleTree){0};
+			continue;
+		}
+		n = 0;
+		for (int k = 0; k < rc->nsmp; k++)
+			if (rc->smp[k].depth == d)
+				t->order[n++] = k;
+		t->nnodes = 1;
+		tree_fill(rc, t, 0, t->order, n, tmp);
+	}
+	free(tmp);
+}
+
+/* lookup()'s sums over the samples in a tree, in the tree's order. */
+static void tree_accumulate(const RadCache *rc, const SampleTree *t, double eb, Vec3 q, Vec3 n,
+                            bool smooth, RGB *psum, double *pwsum)
+{
+	double wsum = 0;
+	RGB sum = rgb(0, 0, 0);
+	int stack[64];
+	int top = 0;
+	stack[top++] = 0;
+	while (top > 0) {
+		const TreeNode *nd = &t->node[stack[--top]];
+		/* every sample here reaches no farther than hm eb */
+		double r = nd->hm * eb;
+		if (q.x < nd->lo[0] - r || q.x > nd->hi[0] + r || q.y < nd->lo[1] - r ||
+		    q.y > nd->hi[1] + r || q.z < nd->lo[2] - r || q.z > nd->hi[2] + r)
+			continue;
+		if (nd->n == 0) {
+			/* the first child comes off the stack first: samples in
+			 * tree order */
+			stack[top++] = nd->first + 1;
+			stack[top++] = nd->first;
+			continue;
+		}
+		for (int i = 0; i < nd->n; i++) {
+			int k = t->order[nd->first + i];
+			const Probe *pb = &rc->probe[k];
+			double dx = q.x - pb->x, dy = q.y - pb->y, dz = q.z - pb->z;
+			double quick = pb->hm * eb;
+			if (!(dx * dx + dy * dy + dz * dz < quick * quick))
+				continue;
+			const Sample *b = &rc->smp[k];
+			double w = sample_weight(b, q, n, eb, smooth);
+			if (w > 0) {
+				sum = rgb_add(sum, rgb_scale(b->ill, w));
+				wsum += w;
+			}
+		}
+	}
+	*psum = rgb_add(*psum, sum);
+	*pwsum += wsum;
+}
+
+/* The trees are rebuilt over every sample so far at the start of each fill
+ * pass and when the pretrace ends; the grid then starts empty and holds
+ * only the samples taken after (none, in the final render). If a tree
+ * cannot be built every sample stays in the grid. */
+static void freeze(RadCache *rc)
+{
+	for (int d = 0; d < RAD_MAX_DEPTH; d++) {
+		free(rc->tree[d].node);
+		free(rc->tree[d].order);
+		rc->tree[d] = (SampleTree){0};
+	}
+	build_trees(rc);
+	bool ok = true;
+	for (int k = 0; k < rc->nsmp && ok; k++)
+		ok = rc->tree[rc->smp[k].depth].node != NULL;
+	if (!ok) {
+		for (int d = 0; d < RAD_MAX_DEPTH; d++) {
+			free(rc->tree[d].node);
+			free(rc->tree[d].order);
+			rc->tree[d] = (SampleTree){0};
+		}
+		return;
+	}
+	for (size_t i = 0; i < rc->capcells; i++)
+		rc->cells[i].head = -1;
+	rc->ncells = 0;
+	rc->frozen = rc->nsmp;
+	for (int d = 0; d < RAD_MAX_DEPTH; d++) {
+		rc->lv_lo[d] = 1;
+		rc->lv_hi[d] = 0;
+	}
+}
+
 /* The weighted mean of the samples of this depth that may be reused at q;
  * returns the sum of weights (0: none, *out untouched). */
 static double lookup(const RadCache *rc, double eb, Vec3 q, Vec3 n, int depth, RGB *out)
 {
-	if (rc->lv_lo[depth] > rc->lv_hi[depth])
-		return 0;
 	bool smooth = (!rc->pretrace || rc->fill) && depth == 0;
 	double wsum = 0;
 	RGB sum = rgb(0, 0, 0);
+	if (rc->tree[depth].node)
+		tree_accumulate(rc, &rc->tree[depth], eb, q, n, smooth, &sum, &wsum);
 	/* a sample at a level reaches no farther than hm eb, and its hm eb_reach
 	 * eb_factor is at most half the level's cell (add_sample): so only the
 	 * cells within that of q can hold one that counts (the margin covers
@@ -548,6 +770,7 @@ void rad_pretrace(RadCache *rc, int width, int height,
 		end = 1;
 	int steps = (int)floor(log(start / end) / log(2.0) + (1 - POV_EPSILON)) + 1;
 	rc->pretrace = true;
+	freeze(rc);                     /* samples loaded from a file, if any */
 	int pass = 0;
 	double size = start;
 	for (; pass < steps; pass++) {
@@ -567,12 +790,14 @@ void rad_pretrace(RadCache *rc, int width, int height,
 	while (size > 1) {
 		size = size / 2 < 1 ? 1 : size / 2;
 		rc->fill_queries = rc->fill_gathers = 0;
+		freeze(rc);
 		grid_pass(pass++, size, width, height, trace_pixel, ctx);
 		if ((double)rc->fill_gathers < FILL_STOP * (double)rc->fill_queries)
 			break;
 	}
 	rc->fill = false;
 	rc->pretrace = false;
+	freeze(rc);
 }
 
 /* ---- the cache file's hooks (radiosity_file.c reads and writes it) -------- */
