@@ -25,7 +25,7 @@ GEOMETRY_SRC = \
 	src/geometry/roots.c src/geometry/roots.h src/geometry/prism.c src/geometry/lathe.c \
 	src/geometry/superellipsoid.c src/geometry/ovus.c src/geometry/poly.c src/geometry/blob.c \
 	src/geometry/bvh.c src/geometry/bvh.h src/geometry/bvh_walk.h \
-	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c \
+	src/geometry/function.c src/geometry/function.h src/geometry/fn_internal.c src/geometry/fn_lower.c \
 	src/geometry/isosurface.c src/geometry/text.c src/geometry/hfield.c \
 	src/geometry/spline.c src/geometry/spline.h \
 	src/geometry/bicubic.c src/geometry/julia.c \

@@ -139,20 +139,115 @@ static double run(const FnProg *f, double *vars)
 	}
 }
 
+/* The register form (fn_lower.c): r is the frame, its variables set; the
+ * constants are copied in here. With GCC and clang each instruction jumps
+ * straight to the next one's code (one indirect jump per instruction, each
+ * predicted on its own); elsewhere a switch does the same. */
+static double run_reg(const FnProg *f, double *r)
+{
+	const FnRInstr *code = f->rcode, *ip = code;
+	long rounds = 0;
+	double *k = r + f->kbase;
+	for (int i = 0; i < f->nk; i++)
+		k[i] = f->kpool[i];
+#if defined(__GNUC__)
+	static const void *const lab[FR_NOPS] = {
+		[FR_MOV] = &&L_MOV, [FR_ADD] = &&L_ADD, [FR_SUB] = &&L_SUB, [FR_MUL] = &&L_MUL,
+		[FR_DIV] = &&L_DIV, [FR_MADD] = &&L_MADD, [FR_MSUB] = &&L_MSUB, [FR_NMADD] = &&L_NMADD,
+		[FR_NEG] = &&L_NEG, [FR_ABS] = &&L_ABS, [FR_SQRT] = &&L_SQRT, [FR_SIN] = &&L_SIN,
+		[FR_COS] = &&L_COS, [FR_EXP] = &&L_EXP, [FR_MATH1] = &&L_MATH1, [FR_MATH2] = &&L_MATH2,
+		[FR_LT] = &&L_LT, [FR_LE] = &&L_LE, [FR_GT] = &&L_GT, [FR_GE] = &&L_GE, [FR_EQ] = &&L_EQ,
+		[FR_NE] = &&L_NE, [FR_AND] = &&L_AND, [FR_OR] = &&L_OR, [FR_MIN] = &&L_MIN,
+		[FR_MAX] = &&L_MAX, [FR_JMP] = &&L_JMP, [FR_SEL] = &&L_SEL, [FR_LOOP] = &&L_LOOP,
+		[FR_CALL] = &&L_CALL, [FR_CALLV] = &&L_CALLV, [FR_RET] = &&L_RET,
+	};
+#define OP(X) L_##X:
+#define NEXT goto *lab[ip->op]
+	NEXT;
+#else
+#define OP(X) case FR_##X:
+#define NEXT continue
+	for (;;) switch (ip->op) {
+#endif
+	OP(MOV) r[ip->d] = r[ip->a]; ip++; NEXT;
+	OP(ADD) r[ip->d] = r[ip->a] + r[ip->b]; ip++; NEXT;
+	OP(SUB) r[ip->d] = r[ip->a] - r[ip->b]; ip++; NEXT;
+	OP(MUL) r[ip->d] = r[ip->a] * r[ip->b]; ip++; NEXT;
+	OP(DIV) r[ip->d] = r[ip->a] / r[ip->b]; ip++; NEXT;
+	OP(MADD) { double p = r[ip->a] * r[ip->b]; r[ip->d] = p + r[ip->c]; ip++; NEXT; }
+	OP(MSUB) { double p = r[ip->a] * r[ip->b]; r[ip->d] = p - r[ip->c]; ip++; NEXT; }
+	OP(NMADD) { double p = r[ip->a] * r[ip->b]; r[ip->d] = r[ip->c] - p; ip++; NEXT; }
+	OP(NEG) r[ip->d] = -r[ip->a]; ip++; NEXT;
+	OP(ABS) r[ip->d] = fabs(r[ip->a]); ip++; NEXT;
+	OP(SQRT) r[ip->d] = sqrt(r[ip->a]); ip++; NEXT;
+	OP(SIN) r[ip->d] = sin(r[ip->a]); ip++; NEXT;
+	OP(COS) r[ip->d] = cos(r[ip->a]); ip++; NEXT;
+	OP(EXP) r[ip->d] = exp(r[ip->a]); ip++; NEXT;
+	OP(MATH1) r[ip->d] = fn_math1(ip->b, r[ip->a]); ip++; NEXT;
+	OP(MATH2) r[ip->d] = fn_math2(ip->e, r[ip->a], r[ip->b]); ip++; NEXT;
+	OP(LT) r[ip->d] = r[ip->a] < r[ip->b]; ip++; NEXT;
+	OP(LE) r[ip->d] = r[ip->a] <= r[ip->b]; ip++; NEXT;
+	OP(GT) r[ip->d] = r[ip->a] > r[ip->b]; ip++; NEXT;
+	OP(GE) r[ip->d] = r[ip->a] >= r[ip->b]; ip++; NEXT;
+	OP(EQ) r[ip->d] = r[ip->a] == r[ip->b]; ip++; NEXT;
+	OP(NE) r[ip->d] = r[ip->a] != r[ip->b]; ip++; NEXT;
+	OP(AND) r[ip->d] = (r[ip->a] != 0) && (r[ip->b] != 0); ip++; NEXT;
+	OP(OR) r[ip->d] = (r[ip->a] != 0) || (r[ip->b] != 0); ip++; NEXT;
+	OP(MIN) { double a = r[ip->a], b = r[ip->b]; r[ip->d] = b < a ? b : a; ip++; NEXT; }
+	OP(MAX) { double a = r[ip->a], b = r[ip->b]; r[ip->d] = b > a ? b : a; ip++; NEXT; }
+	OP(JMP) ip = code + ip->c; NEXT;
+	OP(SEL) {
+		double c = r[ip->a];
+		ip = c < 0 ? code + ip->c : c > 0 ? code + ip->e : ip + 1;
+		NEXT;
+	}
+	OP(LOOP)
+		if (r[ip->a] > r[ip->a + 1] || ++rounds > FN_MAX_LOOP) {
+			if (rounds > FN_MAX_LOOP)
+				loop_overrun = true;
+			ip = code + ip->c;
+		} else {
+			ip++;
+		}
+		NEXT;
+	OP(CALL) {
+		const FnProg *g = f->callee[ip->c];
+		double *a = r + ip->b;
+		r[ip->d] = g->native ? g->native(a, g) : fn_eval(g, a);
+		ip++;
+		NEXT;
+	}
+	OP(CALLV) {
+		const FnProg *g = f->callee[ip->c];
+		double o[5] = {0, 0, 0, 0, 0};
+		int c = ip->e;
+		fn_eval_vec(g, r + ip->b, o);
+		r[ip->d] = c == FN_COMP_GRAY ? 0.297 * o[0] + 0.589 * o[1] + 0.114 * o[2] : o[c];
+		ip++;
+		NEXT;
+	}
+	OP(RET) return r[ip->a];
+#if !defined(__GNUC__)
+	}
+#endif
+#undef OP
+#undef NEXT
+}
+
 double fn_eval(const FnProg *f, const double *args)
 {
-	double vars[FN_MAX_VARS];
+	double vars[FN_RFRAME];
 	memcpy(vars, args, sizeof(double) * (size_t)f->nparams);
-	return run(f, vars);
+	return f->rcode ? run_reg(f, vars) : run(f, vars);
 }
 
 double fn_eval3(const FnProg *f, double x, double y, double z)
 {
-	double vars[FN_MAX_VARS];
+	double vars[FN_RFRAME];
 	vars[0] = x;
 	vars[1] = y;
 	vars[2] = z;
-	return run(f, vars);
+	return f->rcode ? run_reg(f, vars) : run(f, vars);
 }
 
 void fn_eval_vec(const FnProg *f, const double *args, double *out)

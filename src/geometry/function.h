@@ -16,6 +16,7 @@
 #define SNELL_FUNCTION_H
 
 #include <stdbool.h>
+#include "base/arena.h"
 #include "base/vec.h"
 
 /* At most this many parameters (POV-Ray's MAX_PARAMETER_LIST is 56) and
@@ -52,6 +53,38 @@ typedef struct {
 	double k;
 } FnInstr;
 
+/* The register form a program is lowered to for running (fn_lower.c):
+ * one frame of doubles holds the variables, then one temporary per stack
+ * place, then the program's constants, and every operand names a frame
+ * slot, so `x*3.1 + y` is two instructions where the stack form has four. */
+typedef enum {
+	FR_MOV,         /* d = a */
+	FR_ADD, FR_SUB, FR_MUL, FR_DIV,
+	FR_MADD,        /* d = a*b + c */
+	FR_MSUB,        /* d = a*b - c */
+	FR_NMADD,       /* d = c - a*b */
+	FR_NEG, FR_ABS, FR_SQRT, FR_SIN, FR_COS, FR_EXP,
+	FR_MATH1,       /* d = fn_math1(b, a) */
+	FR_MATH2,       /* d = fn_math2(e, a, b) */
+	FR_LT, FR_LE, FR_GT, FR_GE, FR_EQ, FR_NE, FR_AND, FR_OR, FR_MIN, FR_MAX,
+	FR_JMP,         /* goto c */
+	FR_SEL,         /* a < 0 goto c, a > 0 goto e, else next */
+	FR_LOOP,        /* frame[a] > frame[a+1] goto c */
+	FR_CALL,        /* d = callee[c](frame + b) */
+	FR_CALLV,       /* d = component e of callee[c](frame + b) */
+	FR_RET,         /* return a */
+	FR_NOPS
+} FnROp;
+
+typedef struct {
+	unsigned short op, d, a, b;
+	int c, e;
+} FnRInstr;
+
+/* A frame holds at most this many doubles (variables, temporaries and
+ * constants); a program that needs more runs in its stack form. */
+enum { FN_RFRAME = 512 };
+
 typedef struct FnProg FnProg;
 /* An internal function: vars holds its parameters (x, y, z first). */
 typedef double (*FnNative)(const double *vars, const FnProg *self);
@@ -75,6 +108,11 @@ struct FnProg {
 	FnVecNative vnative;       /* other vector functions */
 	const void *data;          /* what a native reads: its pigment, its spline */
 	const double *native_args; /* extra constants for a native (unused = NULL) */
+	/* the register form (NULL: run the stack form) */
+	const FnRInstr *rcode;
+	int nrinstr;
+	int kbase, nk;             /* frame[kbase..kbase+nk-1] = kpool */
+	const double *kpool;
 };
 
 /* The component index FOP_CALLV takes for `.gray` (of a colour's r, g, b). */
@@ -87,6 +125,10 @@ enum { FM_SIN, FM_COS, FM_TAN, FM_ASIN, FM_ACOS, FM_ATAN, FM_SINH, FM_COSH, FM_T
 enum { FM2_POW, FM2_ATAN2, FM2_MOD, FM2_DIV, FM_N2 };
 double fn_math1(int which, double a);
 double fn_math2(int which, double a, double b);
+
+/* Give a compiled user function its register form (in arena a); a
+ * program it cannot lower keeps running in its stack form. */
+void fn_lower(FnProg *f, Arena *a);
 
 /* Run f with its nparams arguments. Thread-safe, allocation-free. */
 double fn_eval(const FnProg *f, const double *args);

@@ -1014,6 +1014,7 @@ static const FnProg *parse_function(Parse *p, const PTok *kw, const char *name, 
 	f->code = arena_dup(sa, c.code, (size_t)c.n * sizeof *c.code);
 	if (c.ncallee)
 		f->callee = arena_dup(sa, c.callee, (size_t)c.ncallee * sizeof *c.callee);
+	fn_lower(f, sa);
 	return f;
 }
 
