@@ -24,56 +24,81 @@
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef FN_LOWER_DUMP
+#include <stdio.h>
+#endif
 
 typedef struct {
 	const FnProg *f;
-	int tbase, kbase, nk;          /* frame layout */
-	double kpool[FN_RFRAME];
-	int st[FN_MAX_STACK + 1];      /* the slot each stack place is in */
+	int tbase;                     /* the first temporary's slot */
+	double *kpool;                 /* constants met, one per stack instruction at most */
+	int nk;
+	int st[FN_MAX_STACK + 2];      /* each stack place: its slot, or ~i for kpool[i] */
 	int sp;                        /* places in use */
-	int alias[FN_MAX_VARS];        /* where variable i's value is */
+	int alias[FN_MAX_VARS];        /* where variable i's value is (a slot or ~i) */
 	FnRInstr *out;
 	int *target;                   /* per instruction: its source jump target (-1) */
 	int n, cap;
 	int last;                      /* the instruction fusing may rewrite (-1: none) */
+	int prod[FN_MAX_STACK + 2];    /* the instruction that wrote each place's temporary (-1) */
+	int barrier;                   /* no instruction before this one is rewritten */
 	bool fail;
 } Lw;
 
-static int emit(Lw *w, int op, int d, int a, int b, int c, int e)
+static bool is_k(int r) { return r < 0; }
+static double kval(const Lw *w, int r) { return w->kpool[~r]; }
+static bool is_temp(const Lw *w, int r) { return r >= w->tbase; }
+
+static FnRInstr *emit(Lw *w, int op, int d, int a, int b)
 {
+	static FnRInstr spare;
 	if (w->n == w->cap) {
 		w->fail = true;
-		return 0;
+		return &spare;
 	}
-	w->out[w->n] = (FnRInstr){(unsigned short)op, (unsigned short)d, (unsigned short)a, (unsigned short)b, c, e};
+	FnRInstr *in = &w->out[w->n];
+	*in = (FnRInstr){.op = (unsigned short)op, .d = (unsigned short)d, .a = (unsigned short)a,
+	                 .b = (unsigned short)b};
 	w->target[w->n] = -1;
-	w->last = w->n;
-	return w->n++;
+	w->last = w->n++;
+	return in;
+}
+
+static FnRInstr *emitk(Lw *w, int op, int d, int a, double k)
+{
+	FnRInstr *in = emit(w, op, d, a, 0);
+	in->k = k;
+	return in;
 }
 
 static int konst(Lw *w, double k)
 {
-	for (int i = 0; i < w->nk; i++)
+	for (int i = w->nk - 1; i >= 0 && i >= w->nk - 64; i--)
 		if (memcmp(&w->kpool[i], &k, sizeof k) == 0)
-			return w->kbase + i;
-	if (w->kbase + w->nk >= FN_RFRAME) {
-		w->fail = true;
-		return w->kbase;
-	}
+			return ~i;
 	w->kpool[w->nk] = k;
-	return w->kbase + w->nk++;
+	return ~w->nk++;
 }
 
-static bool is_temp(const Lw *w, int r) { return r >= w->tbase && r < w->kbase; }
+/* r as a slot: a constant is loaded into temporary t first. */
+static int in_slot(Lw *w, int r, int t)
+{
+	if (!is_k(r))
+		return r;
+	emitk(w, FR_LDK, t, 0, kval(w, r));
+	return t;
+}
 
 /* Put stack place i into its own temporary. */
 static void place(Lw *w, int i)
 {
 	int t = w->tbase + i;
-	if (w->st[i] != t) {
-		emit(w, FR_MOV, t, w->st[i], 0, 0, 0);
-		w->st[i] = t;
-	}
+	if (is_k(w->st[i]))
+		emitk(w, FR_LDK, t, 0, kval(w, w->st[i]));
+	else if (w->st[i] != t)
+		emit(w, FR_MOV, t, w->st[i], 0);
+	w->st[i] = t;
+	w->prod[i] = -1;
 }
 
 /* Write every place and alias out (before a jump, a label, a call). */
@@ -83,10 +108,14 @@ static void flush(Lw *w)
 		place(w, i);
 	for (int v = 0; v < w->f->nvars; v++)
 		if (w->alias[v] != v) {
-			emit(w, FR_MOV, v, w->alias[v], 0, 0, 0);
+			if (is_k(w->alias[v]))
+				emitk(w, FR_LDK, v, 0, kval(w, w->alias[v]));
+			else
+				emit(w, FR_MOV, v, w->alias[v], 0);
 			w->alias[v] = v;
 		}
 	w->last = -1;
+	w->barrier = w->n;
 }
 
 /* Variable v is about to change: what still reads its old value copies it. */
@@ -97,53 +126,134 @@ static void before_store(Lw *w, int v)
 			place(w, i);
 	for (int u = 0; u < w->f->nvars; u++)
 		if (w->alias[u] == v && u != v) {
-			emit(w, FR_MOV, u, v, 0, 0, 0);
+			emit(w, FR_MOV, u, v, 0);
 			w->alias[u] = u;
 		}
 }
 
 static int pop(Lw *w) { return w->st[--w->sp]; }
 
-/* The destination of an operation whose result goes to place sp. */
+/* The slot of the place an operation's result goes to. */
 static int dest(Lw *w) { return w->tbase + w->sp; }
 
-static void push_result(Lw *w, int d) { w->st[w->sp++] = d; }
-
-static void unary(Lw *w, int op, int a, int b)
+static bool writes_only_d(int op)
 {
-	int s = pop(w);
-	int d = dest(w);
-	emit(w, op, d, s, b, 0, 0);
-	(void)a;
-	push_result(w, d);
+	return op != FR_CALL && op != FR_CALLV && op != FR_JMP && op != FR_SEL && op != FR_LOOP && op != FR_RET;
 }
 
-static void binary(Lw *w, int op, int ra, int rb)
+static void push(Lw *w, int r)
+{
+	int j = w->n - 1;
+	w->prod[w->sp] = is_temp(w, r) && j >= w->barrier && w->out[j].d == r && writes_only_d(w->out[j].op) ? j : -1;
+	w->st[w->sp++] = r;
+}
+
+/* Does instruction j read or write slot v? */
+static bool touches(const FnRInstr *in, int v)
+{
+	if (in->d == v || in->a == v || in->b == v)
+		return true;
+	return (in->op == FR_MADD || in->op == FR_MSUB || in->op == FR_NMADD) && in->c == v;
+}
+
+static void unary(Lw *w, int op, int which)
+{
+	int d = dest(w) - 1;
+	int s = in_slot(w, pop(w), d);
+	emit(w, op, d, s, which);
+	push(w, d);
+}
+
+/* The previous instruction multiplied into temporary t, which op (add or
+ * subtract, t on the left if left) takes with x: make them one. */
+static bool fuse(Lw *w, int op, bool left, int x, int d)
+{
+	FnRInstr *l = &w->out[w->last];
+	bool mk = l->op == FR_MULK;
+	if (is_k(x)) {
+		if (mk)
+			return false;
+		double k = kval(w, x);
+		if (op == FR_ADD || left) {
+			l->op = FR_MADDK;           /* p*q + k, p*q - k = p*q + -k */
+			l->k = op == FR_ADD ? k : -k;
+		} else {
+			l->op = FR_NMADDK;          /* k - p*q */
+			l->k = k;
+		}
+	} else if (mk) {
+		l->op = op == FR_ADD ? FR_MKADD : left ? FR_MKSUB : FR_NMKADD;
+		l->b = (unsigned short)x;
+	} else {
+		l->op = op == FR_ADD ? FR_MADD : left ? FR_MSUB : FR_NMADD;
+		l->c = x;
+	}
+	l->d = (unsigned short)d;
+	w->last = -1;
+	return true;
+}
+
+/* a op b into the place of a (both already popped). */
+static void binary(Lw *w, int op, int a, int b)
 {
 	int d = dest(w);
-	if ((op == FR_ADD || op == FR_SUB) && w->last >= 0) {
-		FnRInstr *l = &w->out[w->last];
-		if (l->op == FR_MUL && is_temp(w, l->d) && l->d == ra && ra != rb) {
-			/* (p*q) + b, (p*q) - b */
-			l->op = op == FR_ADD ? FR_MADD : FR_MSUB;
-			l->d = (unsigned short)d;
-			l->c = rb;
-			push_result(w, d);
-			w->last = -1;
-			return;
-		}
-		if (l->op == FR_MUL && is_temp(w, l->d) && l->d == rb && ra != rb) {
-			/* a + (p*q), a - (p*q) */
-			l->op = op == FR_ADD ? FR_MADD : FR_NMADD;
-			l->d = (unsigned short)d;
-			l->c = ra;
-			push_result(w, d);
-			w->last = -1;
-			return;
+	if ((op == FR_ADD || op == FR_SUB) && w->last >= 0 && a != b) {
+		const FnRInstr *l = &w->out[w->last];
+		if ((l->op == FR_MUL || l->op == FR_MULK) && is_temp(w, l->d)) {
+			if (l->d == a && fuse(w, op, true, b, d)) {
+				push(w, d);
+				return;
+			}
+			if (l->d == b && fuse(w, op, false, a, d)) {
+				push(w, d);
+				return;
+			}
 		}
 	}
-	emit(w, op, d, ra, rb, 0, 0);
-	push_result(w, d);
+	switch (op) {
+	case FR_ADD: case FR_MUL: {
+		int kop = op == FR_ADD ? FR_ADDK : FR_MULK;
+		if (is_k(b)) {
+			emitk(w, kop, d, in_slot(w, a, d), kval(w, b));
+			push(w, d);
+			return;
+		}
+		if (is_k(a)) {
+			emitk(w, kop, d, b, kval(w, a));
+			push(w, d);
+			return;
+		}
+		break;
+	}
+	case FR_SUB:
+		if (is_k(b)) {
+			/* a - k is a + -k exactly */
+			emitk(w, FR_ADDK, d, in_slot(w, a, d), -kval(w, b));
+			push(w, d);
+			return;
+		}
+		if (is_k(a)) {
+			emitk(w, FR_KSUB, d, b, kval(w, a));
+			push(w, d);
+			return;
+		}
+		break;
+	case FR_DIV:
+		if (is_k(b)) {
+			emitk(w, FR_DIVK, d, in_slot(w, a, d), kval(w, b));
+			push(w, d);
+			return;
+		}
+		if (is_k(a)) {
+			emitk(w, FR_KDIV, d, b, kval(w, a));
+			push(w, d);
+			return;
+		}
+		break;
+	}
+	int ra = in_slot(w, a, d), rb = in_slot(w, b, d + 1);
+	emit(w, op, d, ra, rb);
+	push(w, d);
 }
 
 static int fr_of(int fop)
@@ -173,7 +283,7 @@ static int fr_of(int fop)
 	return -1;
 }
 
-static void lower(Lw *w, int *newpc, int *depth_at, bool *is_target)
+static void lower(Lw *w, int *newpc, const int *depth_at, const bool *is_target)
 {
 	const FnProg *f = w->f;
 	const FnInstr *code = f->code;
@@ -188,54 +298,42 @@ static void lower(Lw *w, int *newpc, int *depth_at, bool *is_target)
 			for (int i = 0; i < w->sp; i++)
 				w->st[i] = w->tbase + i;
 			w->last = -1;
+			w->barrier = w->n;
 		}
 		newpc[pc] = w->n;
 		reachable = true;
-		if (w->sp < 0 || w->sp > f->maxstack + 1) {
-			w->fail = true;
-			break;
-		}
 		switch (in->op) {
 		case FOP_K:
-			push_result(w, konst(w, in->k));
+			push(w, konst(w, in->k));
 			break;
 		case FOP_VAR:
-			if (in->a < 0 || in->a >= f->nvars) {
-				w->fail = true;
-				break;
-			}
-			push_result(w, w->alias[in->a]);
+			push(w, w->alias[in->a]);
 			break;
 		case FOP_VADDK: case FOP_VMULK: {
-			if (in->a < 0 || in->a >= f->nvars) {
-				w->fail = true;
-				break;
-			}
 			int k = konst(w, in->k);
-			push_result(w, w->alias[in->a]);
-			binary(w, in->op == FOP_VADDK ? FR_ADD : FR_MUL, pop(w), k);
+			binary(w, in->op == FOP_VADDK ? FR_ADD : FR_MUL, w->alias[in->a], k);
 			break;
 		}
 		case FOP_STORE: {
 			int v = in->a;
-			if (v < 0 || v >= f->nvars) {
-				w->fail = true;
-				break;
-			}
 			int s = pop(w);
 			before_store(w, v);
 			w->alias[v] = v;
 			if (!is_temp(w, s)) {
-				if (s != v)
-					w->alias[v] = s;
-			} else if (w->last >= 0 && w->out[w->last].d == s && w->out[w->last].op != FR_CALL &&
-			           w->out[w->last].op != FR_CALLV && w->n - 1 == w->last) {
-				w->out[w->last].d = (unsigned short)v;
-				w->last = -1;
-			} else {
-				emit(w, FR_MOV, v, s, 0, 0, 0);
-				w->last = -1;
+				w->alias[v] = s;             /* a constant or another variable */
+				break;
 			}
+			/* the instruction that computed s writes v instead, if
+			 * nothing after it reads or writes v */
+			int j = w->prod[w->sp];
+			bool free = j >= w->barrier && j < w->n && w->out[j].d == s;
+			for (int i = j + 1; free && i < w->n; i++)
+				free = !touches(&w->out[i], v);
+			if (free)
+				w->out[j].d = (unsigned short)v;
+			else
+				emit(w, FR_MOV, v, s, 0);
+			w->last = -1;
 			break;
 		}
 		case FOP_ADD: case FOP_SUB: case FOP_MUL: case FOP_DIV:
@@ -256,151 +354,200 @@ static void lower(Lw *w, int *newpc, int *depth_at, bool *is_target)
 			break;
 		}
 		case FOP_SQR: {
-			int s = pop(w);
+			int d = dest(w) - 1;
+			int s = in_slot(w, pop(w), d);
 			binary(w, FR_MUL, s, s);
 			break;
 		}
 		case FOP_NEG: case FOP_ABS: case FOP_SIN: case FOP_COS: case FOP_SQRT: case FOP_EXP:
-			unary(w, fr_of(in->op), 0, 0);
+			unary(w, fr_of(in->op), 0);
 			break;
 		case FOP_MATH1:
-			unary(w, FR_MATH1, 0, in->a);
+			unary(w, FR_MATH1, in->a);
 			break;
 		case FOP_MATH2: {
 			int b = pop(w), a = pop(w);
 			int d = dest(w);
-			emit(w, FR_MATH2, d, a, b, 0, in->a);
-			push_result(w, d);
+			int ra = in_slot(w, a, d), rb = in_slot(w, b, d + 1);
+			emit(w, FR_MATH2, d, ra, rb)->e = in->a;
+			push(w, d);
 			break;
 		}
 		case FOP_JMP:
 			flush(w);
-			w->target[emit(w, FR_JMP, 0, 0, 0, 0, 0)] = in->a;
+			emit(w, FR_JMP, 0, 0, 0);
+			w->target[w->n - 1] = in->a;
 			w->last = -1;
 			reachable = false;
 			break;
 		case FOP_SEL: {
-			int s = pop(w);
 			/* the condition stays where it is: a flush writes only the
 			 * places below it and the variables' own slots */
+			int s = in_slot(w, pop(w), dest(w));
 			flush(w);
-			int i = emit(w, FR_SEL, 0, s, 0, 0, 0);
-			w->target[i] = in->a;
-			w->out[i].e = in->b;   /* remapped with the target below */
+			FnRInstr *j = emit(w, FR_SEL, 0, s, 0);
+			w->target[w->n - 1] = in->a;
+			j->e = in->b;                 /* remapped with the target below */
 			w->last = -1;
 			break;
 		}
-		case FOP_LOOP: {
-			if (in->a < 0 || in->a + 1 >= f->nvars) {
-				w->fail = true;
-				break;
-			}
+		case FOP_LOOP:
 			flush(w);
-			w->target[emit(w, FR_LOOP, 0, in->a, 0, 0, 0)] = in->b;
+			emit(w, FR_LOOP, 0, in->a, 0);
+			w->target[w->n - 1] = in->b;
 			w->last = -1;
 			break;
-		}
 		case FOP_CALL: case FOP_CALLV: {
 			int nargs = in->b;
-			if (nargs < 0 || nargs > w->sp) {
-				w->fail = true;
-				break;
+			/* a callee reads its arguments from consecutive slots: where
+			 * they start with variables in a row up to the first
+			 * temporary (x, y, z of a function of x, y, z), the rest go
+			 * to the temporaries after them, if those are free */
+			int p = w->sp - nargs, m = 0, s0 = nargs ? w->st[p] : -1;
+			if (s0 >= 0 && !is_temp(w, s0))
+				while (m < nargs && w->st[p + m] == s0 + m && s0 + m < w->tbase)
+					m++;
+			bool run = m > 0 && (m == nargs || s0 + m == w->tbase);
+			for (int j = 0; run && m < nargs && j < nargs - m; j++)
+				run = j >= w->sp || w->st[j] != w->tbase + j;
+			int base;
+			if (run) {
+				for (int i = m; i < nargs; i++) {
+					int t = w->tbase + i - m, r = w->st[p + i];
+					if (is_k(r))
+						emitk(w, FR_LDK, t, 0, kval(w, r));
+					else if (r != t)
+						emit(w, FR_MOV, t, r, 0);
+				}
+				base = s0;
+			} else {
+				for (int i = p; i < w->sp; i++)
+					place(w, i);
+				base = w->tbase + p;
 			}
-			/* a callee reads its arguments from consecutive slots */
-			for (int i = w->sp - nargs; i < w->sp; i++)
-				place(w, i);
 			w->sp -= nargs;
-			int base = w->tbase + w->sp;
-			if (in->op == FOP_CALL)
-				emit(w, FR_CALL, base, 0, base, in->a, 0);
-			else
-				emit(w, FR_CALLV, base, 0, base, in->a, (int)in->k);
+			int d = dest(w);
+			FnRInstr *c = emit(w, in->op == FOP_CALL ? FR_CALL : FR_CALLV, d, 0, base);
+			c->c = in->a;
+			c->e = in->op == FOP_CALLV ? (int)in->k : 0;
 			w->last = -1;
-			push_result(w, base);
+			w->barrier = w->n;
+			push(w, d);
 			break;
 		}
-		case FOP_RET:
-			if (w->sp < 1) {
-				w->fail = true;
-				break;
-			}
-			emit(w, FR_RET, 0, pop(w), 0, 0, 0);
+		case FOP_RET: {
+			int s = in_slot(w, pop(w), dest(w) - 1);
+			emit(w, FR_RET, 0, s, 0);
 			w->last = -1;
 			reachable = false;
 			break;
+		}
 		default:
-			w->fail = true;   /* FOP_NATIVE: not a user function */
+			w->fail = true;               /* FOP_NATIVE: not a user function */
 			break;
 		}
 	}
+}
+
+/* Check what lower() relies on, and find the stack depth at every jump
+ * target (all paths into one agree on it): false if the code is not what
+ * the compiler makes. */
+static bool scan(const FnProg *f, int *depth_at, bool *is_target)
+{
+	int n = f->ninstr, sp = 0;
+	for (int pc = 0; pc < n; pc++) {
+		const FnInstr *in = &f->code[pc];
+		if (is_target[pc] && pc > 0 && (f->code[pc - 1].op == FOP_JMP || f->code[pc - 1].op == FOP_RET))
+			sp = depth_at[pc];
+		int t1 = -1, t2 = -1, pops = 0, pushes = 0;
+		switch (in->op) {
+		case FOP_K: pushes = 1; break;
+		case FOP_VAR: case FOP_VADDK: case FOP_VMULK:
+			if (in->a < 0 || in->a >= f->nvars)
+				return false;
+			pushes = 1;
+			break;
+		case FOP_STORE:
+			if (in->a < 0 || in->a >= f->nvars)
+				return false;
+			pops = 1;
+			break;
+		case FOP_ADD: case FOP_SUB: case FOP_MUL: case FOP_DIV: case FOP_LT: case FOP_LE:
+		case FOP_GT: case FOP_GE: case FOP_EQ: case FOP_NE: case FOP_AND: case FOP_OR:
+		case FOP_MIN: case FOP_MAX: case FOP_MATH2:
+			pops = 2, pushes = 1;
+			break;
+		case FOP_ADDK: case FOP_MULK: case FOP_KSUB: case FOP_KDIV: case FOP_NEG: case FOP_ABS:
+		case FOP_SQR: case FOP_MATH1: case FOP_SIN: case FOP_COS: case FOP_SQRT: case FOP_EXP:
+			pops = 1, pushes = 1;
+			break;
+		case FOP_JMP: t1 = in->a; break;
+		case FOP_SEL: pops = 1; t1 = in->a; t2 = in->b; break;
+		case FOP_LOOP:
+			if (in->a < 0 || in->a + 1 >= f->nvars)
+				return false;
+			t1 = in->b;
+			break;
+		case FOP_CALL: case FOP_CALLV:
+			if (in->b < 0 || in->a < 0)
+				return false;
+			pops = in->b, pushes = 1;
+			break;
+		case FOP_RET: pops = 1; break;
+		default: return false;
+		}
+		if (sp < pops)
+			return false;
+		sp += pushes - pops;
+		if (sp > f->maxstack || sp > FN_MAX_STACK)
+			return false;
+		int ts[2] = {t1, t2};
+		for (int i = 0; i < 2; i++) {
+			if (ts[i] < 0)
+				continue;
+			if (ts[i] >= n)
+				return false;
+			if (ts[i] > pc) {
+				if (is_target[ts[i]] && depth_at[ts[i]] != sp)
+					return false;
+				depth_at[ts[i]] = sp;
+			}
+			is_target[ts[i]] = true;
+		}
+	}
+	return true;
 }
 
 void fn_lower(FnProg *f, Arena *arena)
 {
 	int n = f->ninstr;
 	if (f->native || f->vnative || f->xform || n <= 0 || !f->code || f->nvars > FN_MAX_VARS ||
-	    f->maxstack > FN_MAX_STACK || f->nvars + f->maxstack + 1 >= FN_RFRAME)
+	    f->maxstack > FN_MAX_STACK)
 		return;
-	Lw *w = calloc(1, sizeof *w);
-	int *newpc = calloc((size_t)n + 1, sizeof *newpc);
-	int *depth_at = calloc((size_t)n + 1, sizeof *depth_at);
-	bool *is_target = calloc((size_t)n + 1, sizeof *is_target);
 	/* each stack instruction gives itself and at most a flush's copies;
 	 * past this bound (huge generated functions) the stack form runs */
 	long worst = (long)n * (2 + f->maxstack + f->nvars);
 	int cap = worst < 4L * n + 4096 ? (int)worst : 4 * n + 4096;
+	Lw *w = calloc(1, sizeof *w);
+	int *newpc = calloc((size_t)n + 1, sizeof *newpc);
+	int *depth_at = calloc((size_t)n + 1, sizeof *depth_at);
+	bool *is_target = calloc((size_t)n + 1, sizeof *is_target);
+	double *kpool = calloc((size_t)n + 1, sizeof *kpool);
 	FnRInstr *out = calloc((size_t)cap, sizeof *out);
 	int *target = calloc((size_t)cap, sizeof *target);
-	if (!w || !newpc || !depth_at || !is_target || !out || !target)
+	if (!w || !newpc || !depth_at || !is_target || !kpool || !out || !target)
+		goto done;
+	if (!scan(f, depth_at, is_target))
 		goto done;
 	w->f = f;
 	w->tbase = f->nvars;
-	w->kbase = f->nvars + f->maxstack + 1;
+	w->kpool = kpool;
 	for (int v = 0; v < FN_MAX_VARS; v++)
 		w->alias[v] = v;
 	w->out = out;
 	w->target = target;
 	w->cap = cap;
 	w->last = -1;
-
-	/* the stack depth at every jump target (all paths in agree on it) */
-	int sp = 0;
-	for (int pc = 0; pc < n; pc++) {
-		const FnInstr *in = &f->code[pc];
-		if (is_target[pc] && pc > 0 && (f->code[pc - 1].op == FOP_JMP || f->code[pc - 1].op == FOP_RET))
-			sp = depth_at[pc];
-		int t1 = -1, t2 = -1;
-		switch (in->op) {
-		case FOP_K: case FOP_VAR: case FOP_VADDK: case FOP_VMULK: sp++; break;
-		case FOP_STORE: sp--; break;
-		case FOP_ADD: case FOP_SUB: case FOP_MUL: case FOP_DIV: case FOP_LT: case FOP_LE:
-		case FOP_GT: case FOP_GE: case FOP_EQ: case FOP_NE: case FOP_AND: case FOP_OR:
-		case FOP_MIN: case FOP_MAX: case FOP_MATH2:
-			sp--;
-			break;
-		case FOP_JMP: t1 = in->a; break;
-		case FOP_SEL: sp--; t1 = in->a; t2 = in->b; break;
-		case FOP_LOOP: t1 = in->b; break;
-		case FOP_CALL: case FOP_CALLV: sp -= in->b - 1; break;
-		case FOP_RET: sp--; break;
-		default: break;
-		}
-		if (sp < 0 || sp > f->maxstack + 1)
-			goto done;
-		int ts[2] = {t1, t2};
-		for (int i = 0; i < 2; i++) {
-			if (ts[i] < 0)
-				continue;
-			if (ts[i] >= n)
-				goto done;
-			if (ts[i] > pc) {
-				if (is_target[ts[i]] && depth_at[ts[i]] != sp)
-					goto done;
-				depth_at[ts[i]] = sp;
-			}
-			is_target[ts[i]] = true;
-		}
-	}
 	lower(w, newpc, depth_at, is_target);
 	if (w->fail)
 		goto done;
@@ -411,16 +558,22 @@ void fn_lower(FnProg *f, Arena *arena)
 		if (out[i].op == FR_SEL)
 			out[i].e = newpc[out[i].e];
 	}
+#ifdef FN_LOWER_DUMP
+	fprintf(stderr, "fn %s: %d stack -> %d register instructions\n", f->name ? f->name : "?", n, w->n);
+	for (int i = 0; i < w->n; i++) {
+		const FnRInstr *r = &out[i];
+		fprintf(stderr, "  %3d op%-2d d%-3d a%-3d b%-3d c%d e%d k%g\n", i, r->op, r->d, r->a, r->b, r->c, r->e,
+		        r->k);
+	}
+#endif
 	f->rcode = arena_dup(arena, out, (size_t)w->n * sizeof *out);
 	f->nrinstr = w->n;
-	f->kbase = w->kbase;
-	f->nk = w->nk;
-	f->kpool = w->nk ? arena_dup(arena, w->kpool, (size_t)w->nk * sizeof(double)) : NULL;
 done:
 	free(w);
 	free(newpc);
 	free(depth_at);
 	free(is_target);
+	free(kpool);
 	free(out);
 	free(target);
 }

@@ -139,27 +139,27 @@ static double run(const FnProg *f, double *vars)
 	}
 }
 
-/* The register form (fn_lower.c): r is the frame, its variables set; the
- * constants are copied in here. With GCC and clang each instruction jumps
- * straight to the next one's code (one indirect jump per instruction, each
- * predicted on its own); elsewhere a switch does the same. */
+/* The register form (fn_lower.c): r is the frame, its parameters set.
+ * With GCC and clang each instruction jumps straight to the next one's
+ * code (one indirect jump per instruction, each predicted on its own);
+ * elsewhere a switch does the same. */
 static double run_reg(const FnProg *f, double *r)
 {
 	const FnRInstr *code = f->rcode, *ip = code;
 	long rounds = 0;
-	double *k = r + f->kbase;
-	for (int i = 0; i < f->nk; i++)
-		k[i] = f->kpool[i];
 #if defined(__GNUC__)
 	static const void *const lab[FR_NOPS] = {
-		[FR_MOV] = &&L_MOV, [FR_ADD] = &&L_ADD, [FR_SUB] = &&L_SUB, [FR_MUL] = &&L_MUL,
-		[FR_DIV] = &&L_DIV, [FR_MADD] = &&L_MADD, [FR_MSUB] = &&L_MSUB, [FR_NMADD] = &&L_NMADD,
-		[FR_NEG] = &&L_NEG, [FR_ABS] = &&L_ABS, [FR_SQRT] = &&L_SQRT, [FR_SIN] = &&L_SIN,
-		[FR_COS] = &&L_COS, [FR_EXP] = &&L_EXP, [FR_MATH1] = &&L_MATH1, [FR_MATH2] = &&L_MATH2,
-		[FR_LT] = &&L_LT, [FR_LE] = &&L_LE, [FR_GT] = &&L_GT, [FR_GE] = &&L_GE, [FR_EQ] = &&L_EQ,
-		[FR_NE] = &&L_NE, [FR_AND] = &&L_AND, [FR_OR] = &&L_OR, [FR_MIN] = &&L_MIN,
-		[FR_MAX] = &&L_MAX, [FR_JMP] = &&L_JMP, [FR_SEL] = &&L_SEL, [FR_LOOP] = &&L_LOOP,
-		[FR_CALL] = &&L_CALL, [FR_CALLV] = &&L_CALLV, [FR_RET] = &&L_RET,
+		[FR_MOV] = &&L_MOV, [FR_LDK] = &&L_LDK, [FR_ADD] = &&L_ADD, [FR_SUB] = &&L_SUB,
+		[FR_MUL] = &&L_MUL, [FR_DIV] = &&L_DIV, [FR_ADDK] = &&L_ADDK, [FR_MULK] = &&L_MULK,
+		[FR_DIVK] = &&L_DIVK, [FR_KSUB] = &&L_KSUB, [FR_KDIV] = &&L_KDIV, [FR_MADD] = &&L_MADD,
+		[FR_MSUB] = &&L_MSUB, [FR_NMADD] = &&L_NMADD, [FR_MADDK] = &&L_MADDK,
+		[FR_NMADDK] = &&L_NMADDK, [FR_MKADD] = &&L_MKADD, [FR_MKSUB] = &&L_MKSUB,
+		[FR_NMKADD] = &&L_NMKADD, [FR_NEG] = &&L_NEG, [FR_ABS] = &&L_ABS, [FR_SQRT] = &&L_SQRT,
+		[FR_SIN] = &&L_SIN, [FR_COS] = &&L_COS, [FR_EXP] = &&L_EXP, [FR_MATH1] = &&L_MATH1,
+		[FR_MATH2] = &&L_MATH2, [FR_LT] = &&L_LT, [FR_LE] = &&L_LE, [FR_GT] = &&L_GT,
+		[FR_GE] = &&L_GE, [FR_EQ] = &&L_EQ, [FR_NE] = &&L_NE, [FR_AND] = &&L_AND, [FR_OR] = &&L_OR,
+		[FR_MIN] = &&L_MIN, [FR_MAX] = &&L_MAX, [FR_JMP] = &&L_JMP, [FR_SEL] = &&L_SEL,
+		[FR_LOOP] = &&L_LOOP, [FR_CALL] = &&L_CALL, [FR_CALLV] = &&L_CALLV, [FR_RET] = &&L_RET,
 	};
 #define OP(X) L_##X:
 #define NEXT goto *lab[ip->op]
@@ -170,13 +170,25 @@ static double run_reg(const FnProg *f, double *r)
 	for (;;) switch (ip->op) {
 #endif
 	OP(MOV) r[ip->d] = r[ip->a]; ip++; NEXT;
+	OP(LDK) r[ip->d] = ip->k; ip++; NEXT;
 	OP(ADD) r[ip->d] = r[ip->a] + r[ip->b]; ip++; NEXT;
 	OP(SUB) r[ip->d] = r[ip->a] - r[ip->b]; ip++; NEXT;
 	OP(MUL) r[ip->d] = r[ip->a] * r[ip->b]; ip++; NEXT;
 	OP(DIV) r[ip->d] = r[ip->a] / r[ip->b]; ip++; NEXT;
+	OP(ADDK) r[ip->d] = r[ip->a] + ip->k; ip++; NEXT;
+	OP(MULK) r[ip->d] = r[ip->a] * ip->k; ip++; NEXT;
+	OP(DIVK) r[ip->d] = r[ip->a] / ip->k; ip++; NEXT;
+	OP(KSUB) r[ip->d] = ip->k - r[ip->a]; ip++; NEXT;
+	OP(KDIV) r[ip->d] = ip->k / r[ip->a]; ip++; NEXT;
+	/* each product is rounded before the sum, as in the stack form */
 	OP(MADD) { double p = r[ip->a] * r[ip->b]; r[ip->d] = p + r[ip->c]; ip++; NEXT; }
 	OP(MSUB) { double p = r[ip->a] * r[ip->b]; r[ip->d] = p - r[ip->c]; ip++; NEXT; }
 	OP(NMADD) { double p = r[ip->a] * r[ip->b]; r[ip->d] = r[ip->c] - p; ip++; NEXT; }
+	OP(MADDK) { double p = r[ip->a] * r[ip->b]; r[ip->d] = p + ip->k; ip++; NEXT; }
+	OP(NMADDK) { double p = r[ip->a] * r[ip->b]; r[ip->d] = ip->k - p; ip++; NEXT; }
+	OP(MKADD) { double p = r[ip->a] * ip->k; r[ip->d] = p + r[ip->b]; ip++; NEXT; }
+	OP(MKSUB) { double p = r[ip->a] * ip->k; r[ip->d] = p - r[ip->b]; ip++; NEXT; }
+	OP(NMKADD) { double p = r[ip->a] * ip->k; r[ip->d] = r[ip->b] - p; ip++; NEXT; }
 	OP(NEG) r[ip->d] = -r[ip->a]; ip++; NEXT;
 	OP(ABS) r[ip->d] = fabs(r[ip->a]); ip++; NEXT;
 	OP(SQRT) r[ip->d] = sqrt(r[ip->a]); ip++; NEXT;

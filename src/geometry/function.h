@@ -54,15 +54,24 @@ typedef struct {
 } FnInstr;
 
 /* The register form a program is lowered to for running (fn_lower.c):
- * one frame of doubles holds the variables, then one temporary per stack
- * place, then the program's constants, and every operand names a frame
- * slot, so `x*3.1 + y` is two instructions where the stack form has four. */
+ * a frame of doubles holds the variables, then one temporary per stack
+ * place; every operand names a frame slot or is a constant in the
+ * instruction, so `x*3.1 + y` is one instruction where the stack form has
+ * four. */
 typedef enum {
 	FR_MOV,         /* d = a */
-	FR_ADD, FR_SUB, FR_MUL, FR_DIV,
+	FR_LDK,         /* d = k */
+	FR_ADD, FR_SUB, FR_MUL, FR_DIV,            /* d = a op b */
+	FR_ADDK, FR_MULK, FR_DIVK,                 /* d = a op k */
+	FR_KSUB, FR_KDIV,                          /* d = k op a */
 	FR_MADD,        /* d = a*b + c */
 	FR_MSUB,        /* d = a*b - c */
 	FR_NMADD,       /* d = c - a*b */
+	FR_MADDK,       /* d = a*b + k */
+	FR_NMADDK,      /* d = k - a*b */
+	FR_MKADD,       /* d = a*k + b */
+	FR_MKSUB,       /* d = a*k - b */
+	FR_NMKADD,      /* d = b - a*k */
 	FR_NEG, FR_ABS, FR_SQRT, FR_SIN, FR_COS, FR_EXP,
 	FR_MATH1,       /* d = fn_math1(b, a) */
 	FR_MATH2,       /* d = fn_math2(e, a, b) */
@@ -78,12 +87,14 @@ typedef enum {
 
 typedef struct {
 	unsigned short op, d, a, b;
-	int c, e;
+	union {
+		struct { int c, e; };
+		double k;
+	};
 } FnRInstr;
 
-/* A frame holds at most this many doubles (variables, temporaries and
- * constants); a program that needs more runs in its stack form. */
-enum { FN_RFRAME = 512 };
+/* A frame: the variables, the temporaries, and two to spare. */
+enum { FN_RFRAME = FN_MAX_VARS + FN_MAX_STACK + 2 };
 
 typedef struct FnProg FnProg;
 /* An internal function: vars holds its parameters (x, y, z first). */
@@ -111,8 +122,6 @@ struct FnProg {
 	/* the register form (NULL: run the stack form) */
 	const FnRInstr *rcode;
 	int nrinstr;
-	int kbase, nk;             /* frame[kbase..kbase+nk-1] = kpool */
-	const double *kpool;
 };
 
 /* The component index FOP_CALLV takes for `.gray` (of a colour's r, g, b). */
