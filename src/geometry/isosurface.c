@@ -100,6 +100,53 @@ static bool find_root_r(Search *s, double ta, double fa, double tb, double fb, d
 	return false;
 }
 
+/* find_root_r without the recursion: the near halves are walked at once,
+ * the far ones wait on a stack, so the intervals are visited in the same
+ * order (and the same results found) at a fraction of the calls. A search
+ * deeper than the stack goes on recursively. */
+static bool find_root_i(Search *s, double ta, double fa, double tb, double fb, double dt, double t21,
+                        double len, double *root)
+{
+	enum { DEPTH = 64 };
+	struct { double ta, fa, tb, fb, dt, t21, len; } far[DEPTH];
+	int nfar = 0;
+	const IsoParams *q = &s->iso->prm;
+	for (;;) {
+		double g = fabs((fb - fa) * len);
+		if (g > s->found_gradient)
+			s->found_gradient = g;
+		if (q->eval && s->maxg < g * q->eval_param[1]) {
+			s->maxg = g * q->eval_param[1] * q->eval_param[1];
+			dt = s->maxg * s->vlen * t21;
+		}
+		if (t21 < q->accuracy) {
+			if (fb < 0) {
+				*root = tb;
+				return true;
+			}
+		} else if (fa + fb - dt < 0) {
+			t21 *= 0.5;
+			dt *= 0.5;
+			double tm = ta + t21, fm = along(s, tm);
+			if (nfar < DEPTH) {
+				far[nfar].ta = tm, far[nfar].fa = fm, far[nfar].tb = tb, far[nfar].fb = fb;
+				far[nfar].dt = dt, far[nfar].t21 = t21, far[nfar].len = len * 2;
+				nfar++;
+				tb = tm, fb = fm, len *= 2;
+				continue;
+			}
+			if (find_root_r(s, ta, fa, tm, fm, dt, t21, len * 2, root) ||
+			    find_root_r(s, tm, fm, tb, fb, dt, t21, len * 2, root))
+				return true;
+		}
+		if (nfar == 0)
+			return false;
+		nfar--;
+		ta = far[nfar].ta, fa = far[nfar].fa, tb = far[nfar].tb, fb = far[nfar].fb;
+		dt = far[nfar].dt, t21 = far[nfar].t21, len = far[nfar].len;
+	}
+}
+
 static bool find_root(Search *s, double t1, double t2, double *root)
 {
 	const IsoParams *q = &s->iso->prm;
@@ -114,7 +161,7 @@ static bool find_root(Search *s, double t1, double t2, double *root)
 	if (q->eval && oldmg > q->eval_param[0])
 		s->maxg = oldmg * q->eval_param[2];
 	double dt = s->maxg * s->vlen * t21;
-	return find_root_r(s, t1, f1, t2, f2, dt, t21, 1.0 / (s->vlen * t21), root);
+	return find_root_i(s, t1, f1, t2, f2, dt, t21, 1.0 / (s->vlen * t21), root);
 }
 
 /* The ray's stretch inside the container; side* = the wall crossed (-1 none). */
