@@ -470,6 +470,7 @@ FRONT_TESTS = \
 	tests/parse/splines.diag \
 	tests/parse/functions-internal-more.diag \
 	tests/parse/functions-loop-inline.diag \
+	tests/parse/functions-register.diag \
 	tests/parse/functions.diag \
 	tests/parse/args-no-commas.diag \
 	tests/parse/bad-component.diag \

@@ -246,11 +246,48 @@ static double run_reg(const FnProg *f, double *r)
 #undef NEXT
 }
 
+#ifdef FN_LOWER_CHECK
+/* The fuzzing build (tests/fuzz/run.sh) runs every evaluation that is not
+ * inside another in both forms, and stops at the first difference. */
+#include <stdio.h>
+#include <stdlib.h>
+
+static _Thread_local int checking;
+
+static double eval(const FnProg *f, double *vars)
+{
+	if (!f->rcode)
+		return run(f, vars);
+	if (checking)
+		return run_reg(f, vars);
+	double copy[FN_RFRAME];
+	memcpy(copy, vars, sizeof(double) * (size_t)f->nparams);
+	checking++;
+	bool before = loop_overrun;
+	double a = run_reg(f, vars);
+	bool over = loop_overrun;
+	loop_overrun = before;
+	double b = run(f, copy);
+	checking--;
+	if (over != loop_overrun || (memcmp(&a, &b, sizeof a) != 0 && !(isnan(a) && isnan(b)))) {
+		fprintf(stderr, "fn_lower: the register form of %s gives %.17g, the stack form %.17g\n",
+		        f->name ? f->name : "a function", a, b);
+		abort();
+	}
+	return a;
+}
+#else
+static double eval(const FnProg *f, double *vars)
+{
+	return f->rcode ? run_reg(f, vars) : run(f, vars);
+}
+#endif
+
 double fn_eval(const FnProg *f, const double *args)
 {
 	double vars[FN_RFRAME];
 	memcpy(vars, args, sizeof(double) * (size_t)f->nparams);
-	return f->rcode ? run_reg(f, vars) : run(f, vars);
+	return eval(f, vars);
 }
 
 double fn_eval3(const FnProg *f, double x, double y, double z)
@@ -259,7 +296,7 @@ double fn_eval3(const FnProg *f, double x, double y, double z)
 	vars[0] = x;
 	vars[1] = y;
 	vars[2] = z;
-	return f->rcode ? run_reg(f, vars) : run(f, vars);
+	return eval(f, vars);
 }
 
 void fn_eval_vec(const FnProg *f, const double *args, double *out)

@@ -35,7 +35,9 @@ san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fram
 # for text
 pkgcflags=$(pkg-config --cflags libpng freetype2)
 pkglibs=$(pkg-config --libs libpng freetype2)
-cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -DHAVE_CONFIG_H -I$work -I$top/src $pkgcflags -DPOV_INCLUDE_DIR_DEFAULT=\"/usr/share/povray-3.7/include\" -DSNELL_MODULE_DIR=\"$work\" $san -fsanitize=fuzzer-no-link"
+# FN_LOWER_CHECK: every function evaluation runs in both of the machine's
+# forms (register and stack, geometry/function.c) and must agree
+cflags="-DFN_LOWER_CHECK -std=c11 -D_POSIX_C_SOURCE=200809L -DHAVE_CONFIG_H -I$work -I$top/src $pkgcflags -DPOV_INCLUDE_DIR_DEFAULT=\"/usr/share/povray-3.7/include\" -DSNELL_MODULE_DIR=\"$work\" $san -fsanitize=fuzzer-no-link"
 objs=
 for src in "$top"/src/*.c "$top"/src/*/*.c; do
 	case $(basename "$src") in main.c|compare.c|alloc_inject.c) continue;; esac
