@@ -2,22 +2,26 @@
  * function.c runs (function.h's FnRInstr).
  *
  * The stack code is walked once with the stack kept symbolically: each
- * place holds the frame slot its value is in. A push of a variable or a
- * constant emits nothing (the place names that slot), an operation reads
- * its operands where they are and writes the temporary of its place, so
- * only the operations themselves become instructions. On top of that:
+ * place holds the frame slot its value is in, or a constant. A push of a
+ * variable or a constant emits nothing, an operation reads its operands
+ * where they are (a constant goes into the instruction) and writes the
+ * temporary of its place, so only the operations become instructions.
+ * On top of that:
  *  - a store of a variable or a constant into a slot (the arguments of an
  *    inlined call) emits nothing either: the slot is an alias of where the
  *    value is, until that is overwritten or control flow joins;
- *  - a store of a temporary the previous instruction wrote retargets that
- *    instruction instead of copying;
+ *  - a store of a computed value retargets the instruction that computed
+ *    it, when nothing since has read or written the slot stored to;
  *  - a multiplication followed by the addition or subtraction that takes
  *    its product becomes one multiply-add instruction (still two roundings,
- *    so every result is the same bit for bit).
+ *    so every result is the same bit for bit as the stack form's);
+ *  - a call whose arguments start with variables in consecutive slots
+ *    (x, y, z) passes them in place, the other arguments after them.
  * At a jump, a jump target or a call every place and alias is written out
  * to its own slot, so all paths into a label agree on where things are.
  * Each temporary is read once, by the operation that pops its place, which
- * is what makes the retargeting and the fusing safe.
+ * is what makes the retargeting and the fusing safe. Code not shaped as the
+ * compiler makes it, or too big for the frame, keeps its stack form.
  */
 #include "geometry/function.h"
 
@@ -43,6 +47,7 @@ typedef struct {
 	int prod[FN_MAX_STACK + 2];    /* the instruction that wrote each place's temporary (-1) */
 	int barrier;                   /* no instruction before this one is rewritten */
 	bool fail;
+	FnRInstr spare;                /* written instead when out is full */
 } Lw;
 
 static bool is_k(int r) { return r < 0; }
@@ -51,10 +56,9 @@ static bool is_temp(const Lw *w, int r) { return r >= w->tbase; }
 
 static FnRInstr *emit(Lw *w, int op, int d, int a, int b)
 {
-	static FnRInstr spare;
 	if (w->n == w->cap) {
 		w->fail = true;
-		return &spare;
+		return &w->spare;
 	}
 	FnRInstr *in = &w->out[w->n];
 	*in = (FnRInstr){.op = (unsigned short)op, .d = (unsigned short)d, .a = (unsigned short)a,
