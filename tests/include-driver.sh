@@ -9,8 +9,9 @@
 # and must print the same lines; numbers may differ by 1e-9 relative (the
 # last printed digit), anything else must be equal word for word. A line
 # that starts with "@~ " is a bounding box (min_extent, max_extent), which
-# POV-Ray computes in single precision along its own path: there numbers
-# may differ by 2e-5 (a box off by a whole float step of its size).
+# POV-Ray keeps in single precision: there numbers may differ by 1e-6 of
+# their size (a few float steps: snell's rotation matrices are exact at
+# whole multiples of 30 and 45 degrees, POV-Ray's are not).
 set -u
 if [ $# -ne 2 ]; then
 	echo "usage: $0 TOP_BUILDDIR scene.val" >&2
@@ -26,9 +27,13 @@ fi
 dir=$(mktemp -d "${TMPDIR:-/tmp}/snell-inc.XXXXXX") || exit 99
 trap 'rm -rf "$dir"' EXIT
 pattern='^(@ |@~ |N      = |Mean   = |Min    = |Max    = |StdDev = )'
-# (POV-Ray wraps its debug stream at 80 columns, breaking a line at a
-# space: a line that starts with one continues the line before it)
-awk 'NR > 1 && /^ / { line = line $0; next } NR > 1 { print line } { line = $0 }
+# (POV-Ray wraps its debug stream at 80 columns: at the last space within
+# the last 20, which then starts the next line, else after the 80th
+# character. So a line that starts with a space continues the line before
+# it, and so does one after a line of exactly 80 unless it starts a value,
+# with "@": a line of 80 may also be a whole one.)
+awk 'NR > 1 && (/^ / || (plen == 80 && !/^@/)) { line = line $0; plen = length($0); next }
+     NR > 1 { print line } { line = $0; plen = length($0) }
      END { if (NR) print line }' "$expected" | grep -E "$pattern" > "$dir/want"
 # (run on a copy in the temporary folder: a scene may write files, and
 # writes are allowed below the scene's folder)
@@ -58,7 +63,7 @@ NR == FNR { want[NR] = $0; nwant = NR; next }
 	w = want[FNR]
 	n1 = split(w, a, /[ ,<>]+/); n2 = split($0, b, /[ ,<>]+/)
 	ok = n1 == n2
-	tol = w ~ /^@~ / ? 2e-5 : 1e-9
+	tol = w ~ /^@~ / ? 1e-6 : 1e-9
 	for (i = 1; ok && i <= n1; i++) if (!same(a[i], b[i])) ok = 0
 	if (!ok) { print "povray: " w; print "snell:  " $0; bad = 1 }
 }

@@ -241,12 +241,28 @@ static bool child_box(const Object *c, Vec3 *lo, Vec3 *hi, bool single)
 	return true;
 }
 
-static bool csg_box(const Object *o, Vec3 *lo, Vec3 *hi, bool single)
+/* A box as POV-Ray stores one: the corner in float, the lengths in float,
+ * the far corner their sum in double (Make_BBox_from_min_max and back). */
+static void float_box(Vec3 *lo, Vec3 *hi)
+{
+	float c[3] = {(float)lo->x, (float)lo->y, (float)lo->z};
+	float l[3] = {(float)(hi->x - lo->x), (float)(hi->y - lo->y), (float)(hi->z - lo->z)};
+	*lo = v3(c[0], c[1], c[2]);
+	*hi = v3((double)c[0] + l[0], (double)c[1] + l[1], (double)c[2] + l[2]);
+}
+
+/* The members' world boxes combined by the CSG's kind. *empty (if given)
+ * is set when the boxes of an intersection do not overlap. */
+static bool csg_box(const Object *o, Vec3 *lo, Vec3 *hi, bool single, bool *empty)
 {
 	bool any = false;
+	if (empty)
+		*empty = false;
 	for (int j = 0; j < o->nchildren; j++) {
 		Vec3 a, b;
 		bool fin = child_box(o->children[j], &a, &b, single);
+		if (fin && single)
+			float_box(&a, &b);
 		if (o->csg == CSG_UNION || o->csg == CSG_MERGE) {
 			if (!fin)
 				return false;
@@ -276,22 +292,86 @@ static bool csg_box(const Object *o, Vec3 *lo, Vec3 *hi, bool single)
 			*hi = v3(fmin(hi->x, b.x), fmin(hi->y, b.y), fmin(hi->z, b.z));
 		}
 	}
-	if (any && (lo->x > hi->x || lo->y > hi->y || lo->z > hi->z))
+	if (any && (lo->x > hi->x || lo->y > hi->y || lo->z > hi->z)) {
 		*hi = *lo;              /* empty: a degenerate box still bounds nothing */
+		if (empty)
+			*empty = true;
+	}
 	return any;
 }
 
 static bool csg_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 {
-	return csg_box(o, lo, hi, false);
+	return csg_box(o, lo, hi, false, NULL);
 }
 
-/* The members' boxes as min_extent sees them (the CSG's own transform is
- * already in its members). */
+/* ---- the box min_extent reports ----
+ * POV-Ray keeps a CSG's bounding box as a float corner and float lengths.
+ * It makes it from its members' boxes once, when the CSG is made
+ * (CSG::Compute_BBox); from then on every transform of the CSG boxes that
+ * box, eight corners through the matrix (Recompute_BBox). So a rotated
+ * union reports the box of its turned box, which can be much larger than
+ * its turned members' boxes, and scripts that place objects by min_extent
+ * rely on it. The tracer bounds a CSG by its members, not by this box. */
+
+#define POV_CRITICAL_LENGTH 1e6  /* a longer box counts as unbounded */
+#define POV_HALF_HUGE 1e10       /* half of POV-Ray's BOUND_HUGE */
+
+static void set_pov_box(Scene *s, Object *o, Vec3 lo, Vec3 hi)
+{
+	float *b = arena_alloc(&s->arena, 6 * sizeof *b);
+	b[0] = (float)lo.x;
+	b[1] = (float)lo.y;
+	b[2] = (float)lo.z;
+	b[3] = (float)(hi.x - lo.x);
+	b[4] = (float)(hi.y - lo.y);
+	b[5] = (float)(hi.z - lo.z);
+	o->pov_box = b;
+}
+
+static void seal_pov_box(Scene *s, Object *o)
+{
+	Vec3 lo, hi;
+	bool empty;
+	if (!csg_box(o, &lo, &hi, true, &empty))
+		return;                  /* unbounded: reported as +-1e10 */
+	/* POV-Ray keeps its first, unbounded box when the members' boxes do not
+	 * meet, and makes an over-long one unbounded */
+	if (empty || hi.x - lo.x > POV_CRITICAL_LENGTH || hi.y - lo.y > POV_CRITICAL_LENGTH ||
+	    hi.z - lo.z > POV_CRITICAL_LENGTH) {
+		lo = v3(-POV_HALF_HUGE, -POV_HALF_HUGE, -POV_HALF_HUGE);
+		hi = v3(POV_HALF_HUGE, POV_HALF_HUGE, POV_HALF_HUGE);
+	}
+	set_pov_box(s, o, lo, hi);
+}
+
+void csg_transform_pov_box(Scene *s, Object *o, const Transform *t)
+{
+	if (!o->pov_box)
+		return;
+	const float *b = o->pov_box;
+	Vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
+	for (int i = 0; i < 8; i++) {
+		Vec3 c = v3(b[0] + (i & 1 ? (double)b[3] : 0.0), b[1] + (i & 2 ? (double)b[4] : 0.0),
+		            b[2] + (i & 4 ? (double)b[5] : 0.0));
+		c = mat_point(&t->fwd, c);
+		lo = v3(fmin(lo.x, c.x), fmin(lo.y, c.y), fmin(lo.z, c.z));
+		hi = v3(fmax(hi.x, c.x), fmax(hi.y, c.y), fmax(hi.z, c.z));
+	}
+	lo = v3(fmax(lo.x, -POV_HALF_HUGE), fmax(lo.y, -POV_HALF_HUGE), fmax(lo.z, -POV_HALF_HUGE));
+	hi = v3(fmin(hi.x, POV_HALF_HUGE), fmin(hi.y, POV_HALF_HUGE), fmin(hi.z, POV_HALF_HUGE));
+	set_pov_box(s, o, lo, hi);   /* a new box: a copied CSG shares the old */
+}
+
 static bool csg_extent(const Object *o, const Mat4 *xf, Vec3 *lo, Vec3 *hi)
 {
-	(void)xf;
-	return csg_box(o, lo, hi, true);
+	(void)xf;                    /* a CSG's transforms are in its members */
+	const float *b = o->pov_box;
+	if (!b)
+		return csg_box(o, lo, hi, true, NULL);
+	*lo = v3(b[0], b[1], b[2]);
+	*hi = v3((double)b[0] + b[3], (double)b[1] + b[4], (double)b[2] + b[5]);
+	return true;
 }
 
 static const ShapeOps union_ops = {
@@ -327,5 +407,6 @@ Object *csg_new(Scene *s, CsgKind kind, Object **children, int n)
 	for (int i = 0; i < n; i++)
 		deep = children[i]->depth > deep ? children[i]->depth : deep;
 	o->depth = deep + 1;
+	seal_pov_box(s, o);
 	return o;
 }

@@ -362,6 +362,7 @@ void object_transform(Scene *s, Object *o, const Transform *t)
 	if (o->csg != CSG_NONE) {
 		for (int i = 0; i < o->nchildren; i++)
 			object_transform(s, o->children[i], t);
+		csg_transform_pov_box(s, o, t);
 	} else if (!o->xf && o->ops && o->ops->absorb && o->ops->absorb(s, o, t)) {
 		/* taken into the shape's own parameters */
 	} else if (!o->xf) {

@@ -389,6 +389,10 @@ typedef struct Object {
 	struct Light *lights;          /* a CSG's light sources: moved with it, and put in */
 	int nlights;                   /* the scene when it is placed (scene_add_object) */
 	struct Object *parent;
+	/* POV-Ray's own box of a CSG as min_extent reports it: float corner
+	 * then float lengths, boxed again by each transform of the CSG
+	 * (csg.c); NULL: the members' boxes (unbounded, or not made by csg_new) */
+	float *pov_box;
 	/* clipped_by and bounded_by: world-space objects that move with this
 	 * one. clip == bound (the same array) after `clipped_by { bounded_by }`
 	 * or `bounded_by { clipped_by }`. has_box: POV-Ray's bounding box
@@ -641,6 +645,8 @@ Object *plane_new(Scene *s, Vec3 normal, double distance);
  * axes); false for any other object (plane.c). */
 bool plane_half_box(const Object *o, Vec3 *lo, Vec3 *hi);
 Object *csg_new(Scene *s, CsgKind kind, Object **children, int n);
+/* object_transform's step for a CSG's own box (see Object.pov_box). */
+void csg_transform_pov_box(Scene *s, Object *o, const Transform *t);
 
 /* Deep copy for `object { Ident ... }` (textures are shared until modified). */
 Object *object_copy(Scene *s, const Object *o);

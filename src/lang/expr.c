@@ -794,8 +794,12 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		Value *v = parse_ident_value(p, &t, VAL_OBJECT);
 		if (!v)
 			parse_expected(p, &t, "an object identifier");
-		Vec3 lo = v3(-1e10, -1e10, -1e10), hi = v3(1e10, 1e10, 1e10);
-		bvh_object_extent(v->ptr, &lo, &hi);
+		Vec3 lo, hi;
+		if (!bvh_object_extent(v->ptr, &lo, &hi)) {
+			/* (a false return may leave a member's box in lo and hi) */
+			lo = v3(-1e10, -1e10, -1e10);
+			hi = v3(1e10, 1e10, 1e10);
+		}
 		/* (each component on its own: gcc 12.2 -O3 turned the loop over the
 		 * three into packed code that left x and y of min_extent in double
 		 * precision) */
