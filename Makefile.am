@@ -296,7 +296,7 @@ ERROR_TESTS += \
 # POV-Ray 1's texture syntax (src/lang/parse_texture.c)
 ERROR_TESTS += \
 	tests/errors/texture-v1-finish.err tests/errors/texture-v1-crand.err \
-	tests/errors/texture-v1-normal-item.err tests/errors/texture-v3-loose-finish.err \
+	tests/errors/texture-v1-loose-items.err tests/errors/texture-v3-loose-finish.err tests/errors/finish-ior.err \
 	tests/errors/texture-v3-bare-float.err
 # radiosity (src/lang/parse_radiosity.c)
 ERROR_TESTS += \
@@ -314,8 +314,7 @@ ERROR_TESTS += \
 # photons (src/lang/parse_photons.c)
 ERROR_TESTS += \
 	tests/errors/photons-save-file.err tests/errors/photons-load-file.err \
-	tests/errors/dispersion-samples.err tests/errors/photons-media-steps.err tests/errors/photons-media-factor.err tests/errors/photons-gather-order.err \
-	tests/errors/finish-refraction.err
+	tests/errors/dispersion-samples.err tests/errors/photons-media-steps.err tests/errors/photons-media-factor.err tests/errors/photons-gather-order.err
 # the include libraries (tests/include)
 ERROR_TESTS += tests/errors/math-inc-histogram.err
 # arguments and names (src/lang/expr.c, src/lang/directive.c)

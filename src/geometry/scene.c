@@ -151,6 +151,45 @@ Finish *scene_new_finish(Scene *s)
 	return f;
 }
 
+/* One object of scene_promote_finish_interiors: tex and in are what it
+ * inherits (NULL: nothing above it has one). */
+static void promote_interior(Scene *s, Object *o, const TextureStack *tex, const Interior *in)
+{
+	if (o->tex.nlayers)
+		tex = &o->tex;
+	if (o->interior)
+		in = o->interior;
+	const Texture *top = tex ? tex->layers[0] : s->default_texture;
+	const Finish *f = top->finish ? top->finish : s->default_texture->finish;
+	if (!top->pattern && f) {
+		const Interior *base = in ? in : s->default_interior;
+		double refr = f->has_refraction ? f->refraction : 1;
+		bool ior = f->has_ior && (!base->ior_given || base->ior != f->ior || base->dispersion != 1);
+		bool caustics = f->has_caustics && base->caustics != f->caustics;
+		if (ior || caustics || base->old_refract != refr) {
+			Interior *n = arena_dup(&s->arena, base, sizeof *base);
+			if (f->has_ior) {
+				n->ior = f->ior;
+				n->dispersion = 1;     /* POV-Ray's Temp_Dispersion, always 1 */
+				n->ior_given = true;
+			}
+			if (f->has_caustics)
+				n->caustics = f->caustics;
+			n->old_refract = refr;
+			o->interior = n;
+			in = n;
+		}
+	}
+	for (int i = 0; i < o->nchildren; i++)
+		promote_interior(s, o->children[i], tex, in);
+}
+
+void scene_promote_finish_interiors(Scene *s)
+{
+	for (int i = 0; i < s->nobjects; i++)
+		promote_interior(s, s->objects[i], NULL, NULL);
+}
+
 Texture *scene_new_texture(Scene *s)
 {
 	Texture *t = arena_alloc(&s->arena, sizeof *t);
@@ -164,6 +203,7 @@ Interior *scene_new_interior(Scene *s)
 	Interior *in = arena_alloc(&s->arena, sizeof *in);
 	in->ior = 1;
 	in->dispersion = 1;
+	in->old_refract = 1;
 	in->disp_samples = 7;
 	return in;
 }

@@ -196,6 +196,12 @@ typedef struct Finish {
 	double irid;                   /* 0: off */
 	double irid_thickness;         /* 0 */
 	double irid_turb;              /* 0 */
+	/* The pre-3.1 interior items a finish may hold (`ior`, `caustics`,
+	 * `refraction`): POV-Ray hands them to the interior of an object whose
+	 * top texture is plain (scene_promote_finish_interiors). Caustics is
+	 * the raw value there, without the interior block's factor of 45. */
+	bool has_ior, has_caustics, has_refraction;
+	float ior, caustics, refraction;
 } Finish;
 
 struct TextureStack;
@@ -263,6 +269,10 @@ typedef struct Interior {
 	double dispersion;             /* 1 */
 	int disp_samples;              /* 7 */
 	bool ior_given;
+	/* `refraction`, the pre-3.1 item: it scales what refraction brings
+	 * through (and the photons it carries). A plain texture's finish
+	 * always sets it, to 1 unless it says otherwise. */
+	double old_refract;            /* 1 */
 	const Media **media;           /* interior media, in scene order */
 	int nmedia;
 } Interior;
@@ -597,7 +607,8 @@ typedef struct Settings {
 	double version;                /* effective language version, e.g. 3.7 (3.62 without #version) */
 	bool version_seen;
 	Colour background;             /* default black, transmit 1 */
-	int noise_generator;           /* default 2 */
+	int noise_generator;           /* default 2; 1 in a scene below #version 3.5 */
+	bool noise_generator_set;      /* given in global_settings */
 	int number_of_waves;           /* default 10 */
 	RGB irid_wavelength;           /* default <0.70, 0.52, 0.48> */
 	bool uses_uv;                  /* some uv_mapping: hits need their uv */
@@ -635,6 +646,10 @@ Pigment *scene_new_pigment(Scene *s);
 Finish *scene_new_finish(Scene *s);
 Texture *scene_new_texture(Scene *s);
 Interior *scene_new_interior(Scene *s);
+/* After the parse, as POV-Ray's Post_Process: the finish of each object's
+ * top texture, when that texture is plain, hands its ior, caustics and
+ * refraction to the object's interior (a new one where that changes it). */
+void scene_promote_finish_interiors(Scene *s);
 void scene_default_camera(Camera *c);
 void scene_default_light(Light *l);
 

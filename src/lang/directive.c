@@ -359,6 +359,8 @@ void dir_init(Parse *p, const Options *opt, Scene *scene)
 	p->max_iterations = opt->max_iterations > 0 ? opt->max_iterations : 10000000L;
 	p->lang_version = opt->version > 0 ? opt->version : 3.7;
 	p->version_seen = opt->version > 0;
+	if (p->lang_version < 3.5 - 1e-9)
+		scene->settings.noise_generator = 1;
 }
 
 void dir_free(Parse *p)
@@ -1030,6 +1032,10 @@ static void do_version(Parse *p, const Token *d)
 	}
 	p->lang_version = floor(v * 100 + 0.5) / 100;
 	p->version_seen = true;
+	/* (POV-Ray switches the noise generator with the version; the one in
+	 * force at the end of the parse is the render's, parser.c) */
+	if (!p->scene->settings.noise_generator_set)
+		p->scene->settings.noise_generator = p->lang_version < 3.5 - 1e-9 ? 1 : 2;
 }
 
 static void do_message(Parse *p, const Token *d)

@@ -108,6 +108,13 @@ void parse_image_pattern(Parse *p, Pigment *pg);
 Pigment *parse_pigment_copy(Parse *p, const Pigment *src);
 Normal *parse_normal_copy(Parse *p, const Normal *src);
 Texture *parse_texture_copy(Parse *p, const Texture *src);
+/* POV-Ray 1's texture (below #version 3.0) may hold pigment and normal
+ * items outside their blocks (parse_pattern.c): one such item (k just
+ * read) into the caller's own pg or n; false if k is none. A new normal
+ * has POV-Ray's defaults and no pattern. */
+bool parse_old_pigment_item(Parse *p, Pigment *pg, const PTok *k);
+bool parse_old_normal_item(Parse *p, Normal *n, const PTok *k);
+Normal *parse_new_normal(Parse *p);
 
 /* Object modifiers common to all shapes; true if the token was one. */
 bool parse_object_modifier(Parse *p, Object *o);

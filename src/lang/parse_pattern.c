@@ -940,6 +940,49 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 	return pg;
 }
 
+/* ---- POV-Ray 1's loose pigment items ----
+ * Below #version 3.0 POV-Ray reads a texture its old way
+ * (Parse_Vers1_Texture), in which these pigment items may stand in the
+ * texture itself: a pattern sets only the pigment's kind (marble and wood
+ * keep the pigment's wave, where a pigment block makes it a triangle
+ * wave), and a colour_map on a pattern that takes none is a warning. */
+bool parse_old_pigment_item(Parse *p, Pigment *pg, const PTok *k)
+{
+	switch (k->t.code) {
+	case KW_AGATE: case KW_BOZO: case KW_GRANITE: case KW_LEOPARD: case KW_MARBLE: case KW_MANDEL:
+	case KW_ONION: case KW_SPOTTED: case KW_WOOD: case KW_GRADIENT: case KW_CHECKER:
+	case KW_HEXAGON: case KW_SQUARE: case KW_TRIANGULAR: case KW_IMAGE_MAP: {
+		int wave = pg->wave;
+		parse_pattern_keyword(p, pg, k);
+		if (k->t.code == KW_MARBLE || k->t.code == KW_WOOD)
+			pg->wave = wave;
+		PatternKind nk = pg->kind;
+		if (!is_list(nk) && nk != PAT_GRADIENT)
+			p->uses_noise = true;
+		return true;
+	}
+	case KW_TURBULENCE: case KW_OCTAVES: case KW_OMEGA: case KW_LAMBDA:
+		p->uses_noise = true;
+		return parse_pattern_modifier(p, pg, k);
+	case KW_COLOR_MAP: case KW_COLOUR_MAP: {
+		PatternKind pk = pg->kind;
+		bool takes = !is_list(pk) && pk != PAT_SOLID && pk != PAT_IMAGE_MAP;
+		if (!takes && p->lang_version >= 1.5 - 1e-9)
+			diag_warning(k->t.loc, "cannot use a colour map with this pigment type");
+		ColourMap *m = parse_colour_map(p);
+		if (takes) {
+			pg->map = m->e;
+			pg->nmap = m->n;
+		}
+		return true;
+	}
+	case KW_QUICK_COLOR: case KW_QUICK_COLOUR:
+		expr_colour(p);
+		return true;
+	}
+	return false;
+}
+
 /* ---- normals ---------------------------------------------------------- */
 
 static Normal *new_normal(Parse *p)
@@ -1106,6 +1149,44 @@ static bool normal_pattern(Parse *p, Normal *n, const PTok *k)
 		return parse_pattern_keyword(p, pg, k);
 	}
 	parse_normal_list(p, n, count);
+	return true;
+}
+
+Normal *parse_new_normal(Parse *p)
+{
+	return new_normal(p);
+}
+
+/* POV-Ray 1's loose normal items (see parse_old_pigment_item): a bump
+ * pattern and its amount, a bump_map, and frequency and phase, which
+ * belong to the normal there (a warning from version 1.5 unless it is
+ * ripples or waves). */
+bool parse_old_normal_item(Parse *p, Normal *n, const PTok *k)
+{
+	switch (k->t.code) {
+	case KW_BUMPS: case KW_DENTS: case KW_RIPPLES: case KW_WAVES: case KW_WRINKLES:
+		parse_pattern_keyword(p, &n->pat, k);
+		n->amount = sngl(expr_float(p));
+		break;
+	case KW_BUMP_MAP:
+		normal_pattern(p, n, k);
+		break;
+	case KW_FREQUENCY:
+	case KW_PHASE: {
+		PatternKind pk = n->pat.kind;
+		if (pk != PAT_RIPPLES && pk != PAT_WAVES && p->lang_version >= 1.5 - 1e-9)
+			diag_warning(k->t.loc, "cannot use %s with this normal", kw_name(k->t.code));
+		double v = sngl(expr_float(p));
+		if (k->t.code == KW_FREQUENCY)
+			n->pat.frequency = v;
+		else
+			n->pat.phase = v;
+		break;
+	}
+	default:
+		return false;
+	}
+	p->uses_noise = true;
 	return true;
 }
 

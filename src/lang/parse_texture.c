@@ -122,7 +122,7 @@ static void parse_irid(Parse *p, Finish *f)
  *             | "brilliance" float | "phong" ["albedo"] float | "phong_size" float
  *             | "specular" ["albedo"] float | "roughness" float | "metallic" [float]
  *             | reflection | "reflection_exponent" float | "conserve_energy" [bool]
- *             | "crand" float | irid ; */
+ *             | "crand" float | irid | "ior" float | "caustics" float | "refraction" float ; */
 Finish *parse_finish(Parse *p, const Finish *base)
 {
 	PTok kw = block_kw(p);
@@ -177,9 +177,27 @@ Finish *parse_finish(Parse *p, const Finish *base)
 			break;
 		}
 		case KW_CONSERVE_ENERGY: f->conserve_energy = parse_flag_value(p); break;
+		/* the pre-3.1 interior items, which POV-Ray moves to the object's
+		 * interior after the parse (scene_promote_finish_interiors) */
+		case KW_IOR:
+			f->ior = (float)expr_float(p);
+			f->has_ior = true;
+			diag_warning(k.t.loc, "`ior` belongs in interior { }: it is moved to the object's "
+			             "interior, as POV-Ray does");
+			break;
+		case KW_CAUSTICS:
+			f->caustics = (float)expr_float(p);
+			f->has_caustics = true;
+			diag_warning(k.t.loc, "`caustics` belongs in interior { }: it is moved to the "
+			             "object's interior, as POV-Ray does, without the interior's "
+			             "factor of 45");
+			break;
 		case KW_REFRACTION:
-			/* the pre-3.1 finish item (photons blocks take the keyword) */
-			diag_error(k.t.loc, "`refraction` in a finish is not supported yet");
+			f->refraction = (float)expr_float(p);
+			f->has_refraction = true;
+			diag_warning(k.t.loc, "`refraction` is not needed to turn refraction on; to "
+			             "attenuate, use fade_distance and fade_power in interior { }");
+			break;
 		case KW_CRAND: f->crand = expr_float(p); break;
 		case KW_IRID: parse_irid(p, f); break;
 		default:
@@ -204,7 +222,8 @@ Finish *parse_finish(Parse *p, const Finish *base)
  * interior_body = "{" [ IDENT ] { interior_item } "}" ;
  * interior_item = "ior" float | "fade_distance" float | "fade_power" float
  *               | ("fade_color" | "fade_colour") colour | "caustics" float
- *               | "dispersion" float | "dispersion_samples" float | media ; */
+ *               | "dispersion" float | "dispersion_samples" float | "refraction" float
+ *               | media ; */
 Interior *parse_interior(Parse *p, const Interior *base)
 {
 	PTok kw = block_kw(p);
@@ -233,6 +252,13 @@ Interior *parse_interior(Parse *p, const Interior *base)
 		case KW_FADE_COLOR:
 		case KW_FADE_COLOUR: in->fade_colour = parse_rgb(p); break;
 		case KW_CAUSTICS: in->caustics = expr_float(p) * 45; break;
+		case KW_REFRACTION:
+			/* pre-3.1; a plain texture's finish sets it again (to 1 unless
+			 * it says otherwise), so it counts under patterned ones only */
+			in->old_refract = expr_float(p);
+			diag_warning(k.t.loc, "`refraction` is not needed to turn refraction on; to "
+			             "attenuate, use fade_distance and fade_power");
+			break;
 		case KW_MEDIA: parse_interior_add_media(p, in, parse_media(p)); break;
 		default:
 			parse_block_error(p, &kw, &k);
@@ -532,86 +558,161 @@ static Texture *parse_uv_texture(Parse *p, const PTok *kw)
 
 /* ---- POV-Ray 1's texture ----
  * Below #version 3.0 POV-Ray reads a texture its old way (Parse_Vers1_Texture):
- * finish items may stand in the texture itself, outside a finish block,
- * and a bare float there is the finish's crand. Its other loose items
- * (pigment and normal patterns and their modifiers, ior, refraction)
- * snell names as not supported yet. */
+ * finish, pigment and normal items may stand in the texture itself, outside
+ * their blocks, a bare float there is the finish's crand, and colour
+ * identifiers and colours make the pigment plain. Each item changes the
+ * layer's own copy of its pigment, normal or finish. */
 
 static bool old_texture(const Parse *p)
 {
 	return p->lang_version < 3.0 - 1e-9;
 }
 
-/* The texture's finish, to be changed: a copy, now the layer's. */
-static Finish *old_finish(Parse *p, Texture **txp, const Texture *shared)
+/* What the loose items of one texture have made their own. */
+typedef struct {
+	Texture **txp;                 /* the layer, once changed (else NULL) */
+	const Texture *shared;         /* what it was copied from */
+	Pigment *pg;                   /* the layer's pigment, once ours */
+	Normal *nm;
+} OldTex;
+
+static Texture *old_layer(Parse *p, OldTex *o)
 {
-	if (!*txp)
-		*txp = parse_texture_copy(p, shared);
-	Texture *tx = *txp;
+	if (!*o->txp)
+		*o->txp = parse_texture_copy(p, o->shared);
+	return *o->txp;
+}
+
+/* The texture's finish, to be changed: a copy, now the layer's. */
+static Finish *old_finish(Parse *p, OldTex *o)
+{
+	Texture *tx = old_layer(p, o);
 	const Finish *from = tx->finish ? tx->finish : p->scene->default_texture->finish;
 	tx->finish = arena_dup(&p->scene->arena, from, sizeof *from);
 	return tx->finish;
 }
 
+static Pigment *old_pigment(Parse *p, OldTex *o)
+{
+	Texture *tx = old_layer(p, o);
+	if (!o->pg || tx->pigment != o->pg) {
+		const Pigment *from = tx->pigment ? tx->pigment : p->scene->default_texture->pigment;
+		o->pg = tx->pigment = parse_pigment_copy(p, from);
+	}
+	return o->pg;
+}
+
+/* POV-Ray's ADD_TNORMAL: the layer's normal, else a copy of #default's,
+ * else a new one. */
+static Normal *old_normal(Parse *p, OldTex *o)
+{
+	Texture *tx = old_layer(p, o);
+	if (!o->nm || tx->normal != o->nm) {
+		const Normal *from = tx->normal ? tx->normal : p->scene->default_texture->normal;
+		o->nm = tx->normal = from ? parse_normal_copy(p, from) : parse_new_normal(p);
+	}
+	return o->nm;
+}
+
+/* POV-Ray's warning below version 1.5 for an item outside its block. */
+static void old_warn(const Parse *p, const PTok *k, const char *block)
+{
+	if (p->lang_version < 1.5 - 1e-9)
+		diag_warning(k->t.loc, "found '%s' that should be in '%s' statement", kw_name(k->t.code), block);
+}
+
 /* A bare float: the crand, with POV-Ray's warning above version 1.5. */
-static void old_crand(Parse *p, Texture **txp, const Texture *shared)
+static void old_crand(Parse *p, OldTex *o)
 {
 	SrcLoc at = tok_peek(p)->t.loc;
 	double c = expr_float(p);
-	old_finish(p, txp, shared)->crand = c;
+	old_finish(p, o)->crand = c;
 	if (p->lang_version > 1.5 + 1e-9)
 		diag_warning(at, "should use crand keyword in finish statement");
 }
 
-static bool old_loose_word(int code, const char **block)
+/* A colour (keyword or identifier): the pigment becomes that plain colour. */
+static void old_colour(Parse *p, OldTex *o)
+{
+	const PTok *t = tok_peek(p);
+	if (t->t.kind == TK_KEYWORD)
+		old_warn(p, t, "pigment");
+	Colour c = expr_colour(p);
+	Pigment *pg = old_pigment(p, o);
+	pg->kind = PAT_SOLID;
+	pg->colour = c;
+}
+
+static bool old_pigment_word(int code)
 {
 	switch (code) {
 	case KW_AGATE: case KW_BOZO: case KW_GRANITE: case KW_LEOPARD: case KW_MARBLE: case KW_MANDEL:
 	case KW_ONION: case KW_SPOTTED: case KW_WOOD: case KW_GRADIENT: case KW_CHECKER: case KW_HEXAGON:
-	case KW_SQUARE: case KW_TRIANGULAR: case KW_IMAGE_MAP: case KW_TURBULENCE: case KW_COLOR_MAP:
-	case KW_COLOUR_MAP: case KW_QUICK_COLOR: case KW_QUICK_COLOUR: case KW_OCTAVES: case KW_OMEGA:
-	case KW_LAMBDA: case KW_COLOR: case KW_COLOUR: case KW_RGB: case KW_RGBF: case KW_RGBT: case KW_RGBFT:
-		*block = "pigment";
-		return true;
-	case KW_BUMPS: case KW_DENTS: case KW_RIPPLES: case KW_WAVES: case KW_WRINKLES: case KW_BUMP_MAP:
-	case KW_FREQUENCY: case KW_PHASE:
-		*block = "normal";
-		return true;
-	case KW_IOR: case KW_REFRACTION:
-		*block = "interior";
+	case KW_SQUARE: case KW_TRIANGULAR: case KW_IMAGE_MAP: case KW_COLOR_MAP: case KW_COLOUR_MAP:
+	case KW_QUICK_COLOR: case KW_QUICK_COLOUR:
 		return true;
 	}
 	return false;
 }
 
-/* old_finish_item = "ambient" float | "brilliance" float | "diffuse" float
+/* old_texture_item = "ambient" float | "brilliance" float | "diffuse" float
  *         | "reflection" float | "phong" float | "phong_size" float | "specular" float
- *         | "roughness" float | "metallic" | "crand" float ;
+ *         | "roughness" float | "metallic" | "crand" float | "ior" float | "refraction" float
+ *         | old_pigment_item | old_normal_item ;
+ * old_pigment_item = ( "agate" | "bozo" | "granite" | "leopard" | "marble" | "onion"
+ *         | "spotted" | "wood" ) | "mandel" float | "gradient" vector
+ *         | ( "checker" | "hexagon" | "square" | "triangular" ) { colour } | image_map
+ *         | ( "turbulence" vector | "octaves" float | "omega" float | "lambda" float )
+ *         | colour_map | "quick_color" colour ;
+ * old_normal_item = ( "bumps" | "dents" | "ripples" | "waves" | "wrinkles" ) float
+ *         | bump_map | "frequency" float | "phase" float ;
  * One item of POV-Ray 1's texture (k just read): true if it was one, and
- * its value set in the layer's finish. Below version 1.5 POV-Ray warns
- * that it belongs in a finish. */
-static bool old_texture_item(Parse *p, Texture **txp, const Texture *shared, const PTok *k)
+ * its value set in the layer. Below version 1.5 POV-Ray warns that it
+ * belongs in a block. */
+static bool old_texture_item(Parse *p, OldTex *o, const PTok *k)
 {
-	const char *block;
-	if (old_loose_word(k->t.code, &block)) {
-		char what[160];
-		snprintf(what, sizeof what, "`%s` directly in a texture (POV-Ray 1's %s item, #version below 3.0)",
-		         kw_name(k->t.code), block);
-		parse_unsupported_as(p, &k->t, k->t.code, what);
+	int code = k->t.code;
+	if (old_pigment_word(code)) {
+		old_warn(p, k, "pigment");
+		return parse_old_pigment_item(p, old_pigment(p, o), k);
 	}
-	switch (k->t.code) {
+	/* (no warning for these: they were pigment modifiers there too) */
+	if (code == KW_TURBULENCE || code == KW_OCTAVES || code == KW_OMEGA || code == KW_LAMBDA)
+		return parse_old_pigment_item(p, old_pigment(p, o), k);
+	switch (code) {
+	case KW_BUMPS: case KW_DENTS: case KW_RIPPLES: case KW_WAVES: case KW_WRINKLES: case KW_BUMP_MAP:
+	case KW_FREQUENCY: case KW_PHASE:
+		old_warn(p, k, "normal");
+		return parse_old_normal_item(p, old_normal(p, o), k);
+	case KW_IOR:
+	case KW_REFRACTION: {
+		old_warn(p, k, "interior");
+		Finish *f = old_finish(p, o);
+		float v = (float)expr_float(p);
+		if (code == KW_IOR) {
+			f->ior = v;
+			f->has_ior = true;
+			diag_warning(k->t.loc, "`ior` belongs in interior { }: it is moved to the object's "
+			             "interior, as POV-Ray does");
+		} else {
+			f->refraction = v;
+			f->has_refraction = true;
+			diag_warning(k->t.loc, "`refraction` is not needed to turn refraction on; to "
+			             "attenuate, use fade_distance and fade_power in interior { }");
+		}
+		return true;
+	}
 	case KW_AMBIENT: case KW_BRILLIANCE: case KW_DIFFUSE: case KW_REFLECTION: case KW_PHONG:
 	case KW_PHONG_SIZE: case KW_SPECULAR: case KW_ROUGHNESS: case KW_METALLIC: case KW_CRAND:
 		break;
 	default:
 		return false;
 	}
-	if (p->lang_version < 1.5 - 1e-9)
-		diag_warning(k->t.loc, "found '%s' that should be in 'finish' statement", kw_name(k->t.code));
+	old_warn(p, k, "finish");
 	/* POV-Ray 1's items: plain floats, metallic without one */
-	double v = k->t.code == KW_METALLIC ? 1 : expr_float(p);
-	Finish *f = old_finish(p, txp, shared);
-	switch (k->t.code) {
+	double v = code == KW_METALLIC ? 1 : expr_float(p);
+	Finish *f = old_finish(p, o);
+	switch (code) {
 	case KW_AMBIENT: f->ambient = rgb(v, v, v); break;
 	case KW_BRILLIANCE: f->brilliance = v; break;
 	case KW_DIFFUSE: f->diffuse = v; break;
@@ -645,10 +746,14 @@ Texture *parse_texture(Parse *p, const Texture *base, TextureStack *layered)
 	return t;
 }
 
-/* texture_items = [ IDENT ] { "pigment" pigment_body | "normal" normal_body
+/* texture_items = [ IDENT ] { IDENT } { "pigment" pigment_body | "normal" normal_body
  *         | "finish" finish_body | "no_bump_scale" [bool] | transform_item
- *         | old_finish_item | float }
+ *         | old_texture_item | colour | float }
  *         | ( patterned_texture | tiles | material_map ) { transform_item } | uv_texture ;
+ * The first identifier is a texture's; those after it (or first) a
+ * pigment's, a normal's or a finish's, which replace the layer's own, as
+ * POV-Ray allows over a plain texture ("texture { PIGMENT_ID }"). The
+ * old items, colours and floats are POV-Ray 1's, below #version 3.0.
  * The parsed layer goes on top of *layered (a layered identifier pushes
  * all of its layers). */
 static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layered, const PTok *kwp)
@@ -658,13 +763,30 @@ static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layer
 	const Texture *shared = base ? base : p->scene->default_texture;
 	Texture *tx = NULL;
 	TextureStack ident_layers = {0};
-	Value *v = parse_leading_ident(p, VAL_TEXTURE, "a texture identifier or texture item");
+	ValKind ik = expr_ident_kind(p);
+	Value *v = NULL;
+	if (ik != VAL_PIGMENT && ik != VAL_NORMAL && ik != VAL_FINISH && !(old_texture(p) && ik == VAL_COLOUR))
+		v = parse_leading_ident(p, VAL_TEXTURE, "a texture identifier or texture item");
 	if (v) {
 		const TextureStack *src = v->ptr;
 		for (int i = src->nlayers - 1; i >= 1; i--)
 			push_top(p, &ident_layers, src->layers[i]);
 		shared = src->layers[0];
 	}
+	while (!shared->pattern && ((ik = expr_ident_kind(p)) == VAL_PIGMENT || ik == VAL_NORMAL ||
+	                            ik == VAL_FINISH)) {
+		PTok id = tok_next(p);
+		void *what = parse_ident_value(p, &id, ik)->ptr;
+		if (!tx)
+			tx = parse_texture_copy(p, shared);
+		if (ik == VAL_PIGMENT)
+			tx->pigment = what;
+		else if (ik == VAL_NORMAL)
+			tx->normal = what;
+		else
+			tx->finish = what;
+	}
+	OldTex loose = {&tx, shared, NULL, NULL};
 	for (;;) {
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {
@@ -679,15 +801,19 @@ static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layer
 		}
 		if (parse_at_punct(p, ']'))
 			break;
-		if (old_texture(p) && !(shared->pattern || (tx && tx->pattern)) && parse_at_float(p)) {
-			old_crand(p, &tx, shared);
+		bool old = old_texture(p) && !(shared->pattern || (tx && tx->pattern));
+		if (old && parse_at_float(p)) {
+			old_crand(p, &loose);
+			continue;
+		}
+		if (old && expr_starts_colour(p)) {
+			old_colour(p, &loose);
 			continue;
 		}
 		PTok k;
 		if (!parse_block_keyword(p, &kw, &k))
 			break;
-		if (old_texture(p) && !(shared->pattern || (tx && tx->pattern)) &&
-		    old_texture_item(p, &tx, shared, &k))
+		if (old && old_texture_item(p, &loose, &k))
 			continue;
 		if ((shared->pattern || (tx && tx->pattern)) &&
 		    (k.t.code == KW_PIGMENT || k.t.code == KW_NORMAL || k.t.code == KW_FINISH))

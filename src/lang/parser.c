@@ -590,6 +590,7 @@ static void parse_global_settings(Parse *p, const PTok *kw)
 			if (g < 1 || g > 3)
 				diag_error(at, "noise_generator must be 1, 2 or 3");
 			s->noise_generator = g;
+			s->noise_generator_set = true;
 			break;
 		}
 		case KW_NUMBER_OF_WAVES: {
@@ -1107,6 +1108,10 @@ static void apply_declares(Parse *p)
 static void finish_settings(Parse *p)
 {
 	Settings *s = &p->scene->settings;
+	/* as POV-Ray: unless global_settings chose one, the noise generator is
+	 * the original one in a scene that ends below #version 3.5 */
+	if (!s->noise_generator_set)
+		s->noise_generator = p->lang_version < 3.5 - 1e-9 ? 1 : 2;
 	s->version_seen = p->version_seen;
 	s->version = p->version_seen ? p->lang_version : 3.62;
 	SrcLoc none = {NULL, 0, 0};
@@ -1179,6 +1184,7 @@ Scene *parse_scene(const Options *opt)
 	if (scene->nobjects == 0)
 		diag_warning(p->prev.loc, "no objects in scene");
 	finish_settings(p);
+	scene_promote_finish_interiors(scene);
 	parse_radiosity_finish(p, p->prev.loc);
 	/* building the noise tables and wave sources costs ~2M instructions:
 	 * only a scene whose pigments need them pays for them */

@@ -589,7 +589,7 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	}
 	memset(t->hash, 0xff, cap * sizeof *t->hash);
 	t->hmask = cap - 1;
-	static const Interior air = {1, 0, 0, {0, 0, 0}, 0, 1, 7, false, NULL, 0};
+	static const Interior air = {.ior = 1, .dispersion = 1, .disp_samples = 7, .old_refract = 1};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
 		add_info(t, s->objects[i], NULL, NULL, def_in, s->objects[i], 0, -1, false, 0, 0, -1,
@@ -2038,10 +2038,11 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 		double w1 = maxd(fabs(fil.r), maxd(fabs(fil.g), fabs(fil.b)));
 		Colour T;
 		tir = refract_ray(sf, topf, topN, N, weight * w1, alpha_bg, &T);
-		RGB A = rgb(1, 1, 1);
 		const Interior *in = h->info->interior;
+		/* the pre-3.1 `refraction` scales it (1 unless given) */
+		RGB A = rgb(in->old_refract, in->old_refract, in->old_refract);
 		if (ins_find(ins, h->info->ikey) >= 0 && fabs(in->fade_distance) > EPSILON)
-			A = interior_fade(in, h->is.t);
+			A = rgb_mul(A, interior_fade(in, h->is.t));
 		RGB add = tir ? rgb_mul(A, rgb_of(T)) : rgb_mul(rgb_mul(A, rgb_of(T)), fil);
 		res.r += add.r;
 		res.g += add.g;
@@ -2557,6 +2558,7 @@ static void photon_lighted(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB c
 	const ObjInfo *oi = h->info;
 	const Interior *in = oi->interior;
 	col = photon_media(ph, col);
+	col = rgb_scale(col, in->old_refract);   /* pre-3.1 `refraction`, 1 unless given */
 	if (ins_find(ph->ins, oi->ikey) >= 0 && in->fade_power > 0 && fabs(in->fade_distance) > EPSILON)
 		col = rgb_mul(col, interior_fade(in, h->is.t));
 	pr->depth += h->is.t;
