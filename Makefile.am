@@ -224,7 +224,7 @@ ERROR_TESTS = \
 	tests/errors/include-depth.err \
 	tests/errors/include-folder.err \
 	tests/errors/include-too-deep.err \
-	tests/errors/input-folder.err \
+	tests/errors/input-folder.err tests/errors/input-file-name.err \
 	tests/errors/input-missing.err \
 	tests/errors/keyword-as-value.err \
 	tests/errors/long-line.err \

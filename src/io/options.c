@@ -1166,6 +1166,7 @@ void opt_init(Options *o)
 void opt_free(Options *o)
 {
 	free(o->input);
+	free(o->input_name);
 	free(o->output);
 	for (int i = 0; i < o->nlib; i++)
 		free(o->lib_paths[i]);
@@ -1282,6 +1283,11 @@ int opt_finish(Options *o, char *err, size_t errlen)
 {
 	if (!o->input)
 		return diag_errbuf(err, errlen, "no scene file given (name it as scene.pov or +Iscene.pov)");
+	{
+		const char *slash = strrchr(o->input, '/');
+		free(o->input_name);
+		o->input_name = concat(slash ? slash + 1 : o->input, "");
+	}
 	if (!file_exists(o->input) && !ends_with_ci(o->input, ".pov")) {
 		char *p = concat(o->input, ".pov");
 		if (file_exists(p)) {

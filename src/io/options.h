@@ -25,6 +25,9 @@ typedef struct {
 
 typedef struct Options {
 	char *input;                   /* scene file */
+	/* input_file_name: the scene file as named, without its folder (and
+	 * without the .pov snell may have added), as POV-Ray gives it */
+	char *input_name;
 	char *output;                  /* NULL = derive from input */
 	bool output_off;               /* -F */
 	int width, height;             /* default 160x120 like POV-Ray's built-in */

@@ -1168,7 +1168,8 @@ Scene *parse_scene(const Options *opt)
 	{
 		Sym *s = sym_define(&p->syms, p->syms.global, "input_file_name", 15);
 		s->val.kind = VAL_STRING;
-		s->val.str = arena_strdup(&p->arena, opt->input ? opt->input : "");
+		s->val.str = arena_strdup(&p->arena, opt->input_name ? opt->input_name
+		                                     : opt->input ? opt->input : "");
 	}
 	apply_declares(p);
 	if (!opt->input)
