@@ -666,5 +666,6 @@ PERF_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/perf/driver.sh
 AM_PERF_LOG_FLAGS = $(top_builddir)/src/snell
 PERF_TESTS = tests/perf/sombrero.perf tests/perf/difference200.perf \
 	tests/perf/nested.perf tests/perf/field.perf tests/perf/noise.perf \
-	tests/perf/isosurface.perf tests/perf/function_pattern.perf
+	tests/perf/isosurface.perf tests/perf/function_pattern.perf \
+	tests/perf/caustics.perf tests/perf/radiosity.perf
 TESTS += $(PERF_TESTS)

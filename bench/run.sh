@@ -6,7 +6,9 @@
 #             both at the same resolution with +A0.3 -J and the same thread
 #             count, --runs times each: median wall time, ratio, peak memory
 #             (/usr/bin/time %M) and the PSNR / pixels-off between the two
-#             pictures (linear 16-bit PNGs, compared with idiff).
+#             pictures (linear 16-bit PNGs, compared with idiff). A scene with
+#             radiosity is compared with POV-Ray's +WT1 picture (its
+#             multi-threaded ones depend on the scheduling), rendered apart.
 #   scaling   bench/scenes/spheres.pov with Declare=N=1e3..1e6: parse, build
 #             and render time and peak memory per size, for both (snell's
 #             from --stats JSON, POV-Ray's from its own statistics).
@@ -209,7 +211,15 @@ if want scenes; then
 				render scenes "$scene" "$who" "$run" "$W" "$H" "$threads" $aa
 			done
 		done
-		compare scenes "$name" "$work/scenes-$name-povray-1.png" "$work/scenes-$name-snell-1.png"
+		ref=$work/scenes-$name-povray-1.png
+		# POV-Ray's radiosity picture depends on how its threads share
+		# the work; its +WT1 picture is the comparison point (issue 23),
+		# rendered once more for the PSNR when the timed runs use more
+		if [ "$threads" != 1 ] && grep -q '^[^/]*radiosity' "$scene"; then
+			render wt1ref "$scene" povray 1 "$W" "$H" 1 $aa
+			ref=$work/wt1ref-$name-povray-1.png
+		fi
+		compare scenes "$name" "$ref" "$work/scenes-$name-snell-1.png"
 	done
 fi
 
