@@ -784,17 +784,56 @@ void rad_pretrace(RadCache *rc, int width, int height,
 	 * twice as fine each time, down to a pixel, storing what they gather.
 	 * They take the samples POV-Ray's final render would add to its cache,
 	 * in a fixed order, so that the final render, which keeps nothing,
-	 * rarely has to gather a sample of its own. They stop once a pass
-	 * gathered at fewer than 1 in 64 of its positions. */
+	 * rarely has to gather a sample of its own. After the first, a pass
+	 * traces only the positions near those where the one before gathered
+	 * (within a cell of it): elsewhere the cache already reaches (on the
+	 * bench room the one-pixel pass went from 77k queries to 6k, for 432
+	 * samples against 454). They stop once a pass gathered at fewer than
+	 * 1 in 64 of its positions. */
 	rc->fill = true;
+	unsigned char *prev = NULL;     /* the last fill pass: where it gathered */
+	int pnx = 0, pny = 0;
+	double psize = size;
 	while (size > 1) {
 		size = size / 2 < 1 ? 1 : size / 2;
 		rc->fill_queries = rc->fill_gathers = 0;
 		freeze(rc);
-		grid_pass(pass++, size, width, height, trace_pixel, ctx);
-		if ((double)rc->fill_gathers < FILL_STOP * (double)rc->fill_queries)
+		int nx = (int)ceil(width / size), ny = (int)ceil(height / size);
+		unsigned char *got = calloc((size_t)nx * (size_t)ny, 1);
+		double jit = size / 2 < 1 ? size / 2 : 1;
+		double offset = (size - 1) / 2;
+		for (int iy = 0; iy < ny; iy++)
+			for (int ix = 0; ix < nx; ix++) {
+				double x = ix * size, y = iy * size;
+				if (prev) {
+					/* refine only around where the last pass gathered */
+					int px = (int)(x / psize), py = (int)(y / psize);
+					bool near = false;
+					for (int dy = -1; dy <= 1 && !near; dy++)
+						for (int dx = -1; dx <= 1 && !near; dx++) {
+							int qx = px + dx, qy = py + dy;
+							near = qx >= 0 && qy >= 0 && qx < pnx && qy < pny &&
+							       prev[(size_t)qy * pnx + qx];
+						}
+					if (!near)
+						continue;
+				}
+				uint64_t before = rc->fill_gathers;
+				trace_pixel(ctx, x + offset + jit * jitter(pass, ix, iy, 0),
+				            y + offset + jit * jitter(pass, ix, iy, 1));
+				if (got && rc->fill_gathers != before)
+					got[(size_t)iy * nx + ix] = 1;
+			}
+		pass++;
+		free(prev);
+		prev = got;
+		pnx = nx;
+		pny = ny;
+		psize = size;
+		if (!got || (double)rc->fill_gathers < FILL_STOP * (double)rc->fill_queries)
 			break;
 	}
+	free(prev);
 	rc->fill = false;
 	rc->pretrace = false;
 	freeze(rc);
