@@ -36,7 +36,9 @@ fingerprint() {
 	echo "$cc_line | $flags"
 }
 
-out=$(valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=/dev/null \
+# (SNELL_NO_AVX2: the noise's SSE2 path whatever the host, so that the
+# count does not depend on the machine's vector unit, as CI's may lack AVX2)
+out=$(SNELL_NO_AVX2=1 valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=/dev/null \
 	"$snell" "+I$top/$scene" "+L$top/$(dirname "$scene")" -F -D +WT1 $args 2>&1 >/dev/null) ||
 	{ echo "ERROR: snell under valgrind failed:"; echo "$out" | tail -n 20; exit 99; }
 count=$(echo "$out" | sed -n 's/.*I *refs: *\([0-9,]*\).*/\1/p' | tr -d ,)
