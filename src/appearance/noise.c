@@ -289,52 +289,54 @@ double noise(Vec3 p, int generator)
  * values are the same to the bit) and z beside them. */
 typedef double Pair __attribute__((vector_size(16)));
 
-static inline void vcorner(Pair *rxy, double *rz, const VGrad *g, double s, double x, double y,
-                           double z)
+/* The gradient of one corner: its three components, x and y as a pair. */
+static inline Pair vgrad_xy(const VGrad *g, double s, double x, double y, double z, double *vz)
 {
 	Pair s2 = {s, s}, x2 = {x, x}, y2 = {y, y}, z2 = {z, z};
 	Pair c = {g->c[0], g->c[1]}, gx = {g->gx[0], g->gx[1]};
 	Pair gy = {g->gy[0], g->gy[1]}, gz = {g->gz[0], g->gz[1]};
-	*rxy += s2 * (c + gx * x2 + gy * y2 + gz * z2);
-	*rz += s * (g->c[2] + g->gx[2] * x + g->gy[2] * y + g->gz[2] * z);
+	*vz = s * (g->c[2] + g->gx[2] * x + g->gy[2] * y + g->gz[2] * z);
+	return s2 * (c + gx * x2 + gy * y2 + gz * z2);
+}
+
+/* The vector noise's eight corners, summed in POV-Ray's corner order
+ * into (rxy, rz); each corner's x component (the scalar noise's corner:
+ * the same row of the table) is kept in cx, in that order: 000 100 110
+ * 010 011 111 101 001. The first corner assigns and the rest add (0 + a
+ * would turn a -0 into +0). */
+static inline void vcorners(const Lattice *l, Pair *rxy, double *rz, double cx[8])
+{
+	int iz = l->iz, jz = l->iz + 1;
+	const VGrad *g[8] = {
+		&vgrad[hash8[l->h00 ^ iz]], &vgrad[hash8[l->h10 ^ iz]], &vgrad[hash8[l->h11 ^ iz]],
+		&vgrad[hash8[l->h01 ^ iz]], &vgrad[hash8[l->h01 ^ jz]], &vgrad[hash8[l->h11 ^ jz]],
+		&vgrad[hash8[l->h10 ^ jz]], &vgrad[hash8[l->h00 ^ jz]],
+	};
+	double s[8] = {l->txty * l->tz, l->sxty * l->tz, l->sxsy * l->tz, l->txsy * l->tz,
+	               l->txsy * l->sz, l->sxsy * l->sz, l->sxty * l->sz, l->txty * l->sz};
+	double x[8] = {l->x0, l->x1, l->x1, l->x0, l->x0, l->x1, l->x1, l->x0};
+	double y[8] = {l->y0, l->y0, l->y1, l->y1, l->y1, l->y1, l->y0, l->y0};
+	double z[8] = {l->z0, l->z0, l->z0, l->z0, l->z1, l->z1, l->z1, l->z1};
+	Pair v = vgrad_xy(g[0], s[0], x[0], y[0], z[0], rz);
+	*rxy = v;
+	cx[0] = v[0];
+	for (int i = 1; i < 8; i++) {
+		double vz;
+		v = vgrad_xy(g[i], s[i], x[i], y[i], z[i], &vz);
+		*rxy += v;
+		*rz += vz;
+		cx[i] = v[0];
+	}
 }
 
 Vec3 noise_vec(Vec3 p)
 {
 	Lattice l;
 	lattice(p, &l);
-	int iz = l.iz, jz = l.iz + 1;
-	/* the first corner assigns, the rest add in POV-Ray's order (0 + a
-	 * would turn a -0 into +0) */
-	const VGrad *g = &vgrad[hash8[l.h00 ^ iz]];
-	double s = l.txty * l.tz;
-	Pair s2 = {s, s}, x2 = {l.x0, l.x0}, y2 = {l.y0, l.y0}, z2 = {l.z0, l.z0};
-	Pair c = {g->c[0], g->c[1]}, gx = {g->gx[0], g->gx[1]};
-	Pair gy = {g->gy[0], g->gy[1]}, gz = {g->gz[0], g->gz[1]};
-	Pair rxy = s2 * (c + gx * x2 + gy * y2 + gz * z2);
-	double rz = s * (g->c[2] + g->gx[2] * l.x0 + g->gy[2] * l.y0 + g->gz[2] * l.z0);
-	vcorner(&rxy, &rz, &vgrad[hash8[l.h10 ^ iz]], l.sxty * l.tz, l.x1, l.y0, l.z0);
-	vcorner(&rxy, &rz, &vgrad[hash8[l.h11 ^ iz]], l.sxsy * l.tz, l.x1, l.y1, l.z0);
-	vcorner(&rxy, &rz, &vgrad[hash8[l.h01 ^ iz]], l.txsy * l.tz, l.x0, l.y1, l.z0);
-	vcorner(&rxy, &rz, &vgrad[hash8[l.h01 ^ jz]], l.txsy * l.sz, l.x0, l.y1, l.z1);
-	vcorner(&rxy, &rz, &vgrad[hash8[l.h11 ^ jz]], l.sxsy * l.sz, l.x1, l.y1, l.z1);
-	vcorner(&rxy, &rz, &vgrad[hash8[l.h10 ^ jz]], l.sxty * l.sz, l.x1, l.y0, l.z1);
-	vcorner(&rxy, &rz, &vgrad[hash8[l.h00 ^ jz]], l.txty * l.sz, l.x0, l.y0, l.z1);
+	Pair rxy;
+	double rz, cx[8];
+	vcorners(&l, &rxy, &rz, cx);
 	return v3(rxy[0], rxy[1], rz);
-}
-
-/* one corner of both: its three components added into (rxy, rz), its x
- * component (the scalar noise's corner: the same row of the table) kept */
-static inline double vcorner_x(Pair *rxy, double *rz, const VGrad *g, double s, double x,
-                               double y, double z)
-{
-	Pair s2 = {s, s}, x2 = {x, x}, y2 = {y, y}, z2 = {z, z};
-	Pair c = {g->c[0], g->c[1]}, gx = {g->gx[0], g->gx[1]};
-	Pair gy = {g->gy[0], g->gy[1]}, gz = {g->gz[0], g->gz[1]};
-	Pair v = s2 * (c + gx * x2 + gy * y2 + gz * z2);
-	*rxy += v;
-	*rz += s * (g->c[2] + g->gx[2] * x + g->gy[2] * y + g->gz[2] * z);
-	return v[0];
 }
 
 void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
@@ -346,24 +348,13 @@ void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
 	}
 	Lattice l;
 	lattice(p, &l);
-	int iz = l.iz, jz = l.iz + 1;
-	const VGrad *g = &vgrad[hash8[l.h00 ^ iz]];
-	double s = l.txty * l.tz;
-	Pair s2 = {s, s}, x2 = {l.x0, l.x0}, y2 = {l.y0, l.y0}, z2 = {l.z0, l.z0};
-	Pair c = {g->c[0], g->c[1]}, gx = {g->gx[0], g->gx[1]};
-	Pair gy = {g->gy[0], g->gy[1]}, gz = {g->gz[0], g->gz[1]};
-	Pair rxy = s2 * (c + gx * x2 + gy * y2 + gz * z2);
-	double rz = s * (g->c[2] + g->gx[2] * l.x0 + g->gy[2] * l.y0 + g->gz[2] * l.z0);
-	double c000 = rxy[0];
-	/* the vector noise's order; the scalar sum below takes noise()'s */
-	double c100 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h10 ^ iz]], l.sxty * l.tz, l.x1, l.y0, l.z0);
-	double c110 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h11 ^ iz]], l.sxsy * l.tz, l.x1, l.y1, l.z0);
-	double c010 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h01 ^ iz]], l.txsy * l.tz, l.x0, l.y1, l.z0);
-	double c011 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h01 ^ jz]], l.txsy * l.sz, l.x0, l.y1, l.z1);
-	double c111 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h11 ^ jz]], l.sxsy * l.sz, l.x1, l.y1, l.z1);
-	double c101 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h10 ^ jz]], l.sxty * l.sz, l.x1, l.y0, l.z1);
-	double c001 = vcorner_x(&rxy, &rz, &vgrad[hash8[l.h00 ^ jz]], l.txty * l.sz, l.x0, l.y0, l.z1);
+	Pair rxy;
+	double rz, cx[8];
+	vcorners(&l, &rxy, &rz, cx);
 	*vec = v3(rxy[0], rxy[1], rz);
+	double c000 = cx[0], c100 = cx[1], c110 = cx[2], c010 = cx[3];
+	double c011 = cx[4], c111 = cx[5], c101 = cx[6], c001 = cx[7];
+	/* the scalar sum takes noise()'s order */
 	double sum = c000 + c100 + c010 + c110 + c001 + c101 + c011 + c111;
 	if (generator == 2) {
 		sum += 1.05242;
