@@ -470,6 +470,24 @@ static void build_trees(RadCache *rc)
 	free(tmp);
 }
 
+/* Sample k's share of lookup()'s sums, if it may be reused at q: first
+ * the quick distance test on its probe, then its weight. */
+static inline void probe_add(const RadCache *rc, int k, double eb, Vec3 q, Vec3 n, bool smooth,
+                             RGB *sum, double *wsum)
+{
+	const Probe *pb = &rc->probe[k];
+	double dx = q.x - pb->x, dy = q.y - pb->y, dz = q.z - pb->z;
+	double quick = pb->hm * eb;
+	if (!(dx * dx + dy * dy + dz * dz < quick * quick))
+		return;
+	const Sample *b = &rc->smp[k];
+	double w = sample_weight(b, q, n, eb, smooth);
+	if (w > 0) {
+		*sum = rgb_add(*sum, rgb_scale(b->ill, w));
+		*wsum += w;
+	}
+}
+
 /* lookup()'s sums over the samples in a tree, in the tree's order. */
 static void tree_accumulate(const RadCache *rc, const SampleTree *t, double eb, Vec3 q, Vec3 n,
                             bool smooth, RGB *psum, double *pwsum)
@@ -495,17 +513,7 @@ static void tree_accumulate(const RadCache *rc, const SampleTree *t, double eb, 
 		}
 		for (int i = 0; i < nd->n; i++) {
 			int k = t->order[nd->first + i];
-			const Probe *pb = &rc->probe[k];
-			double dx = q.x - pb->x, dy = q.y - pb->y, dz = q.z - pb->z;
-			double quick = pb->hm * eb;
-			if (!(dx * dx + dy * dy + dz * dz < quick * quick))
-				continue;
-			const Sample *b = &rc->smp[k];
-			double w = sample_weight(b, q, n, eb, smooth);
-			if (w > 0) {
-				sum = rgb_add(sum, rgb_scale(b->ill, w));
-				wsum += w;
-			}
+			probe_add(rc, k, eb, q, n, smooth, &sum, &wsum);
 		}
 	}
 	*psum = rgb_add(*psum, sum);
@@ -571,19 +579,8 @@ static double lookup(const RadCache *rc, double eb, Vec3 q, Vec3 n, int depth, R
 			for (int64_t cy = lo[1]; cy <= hi[1]; cy++)
 				for (int64_t cx = lo[0]; cx <= hi[0]; cx++) {
 					const Cell *c = cell_find(rc, cx, cy, cz, level, depth);
-					for (int k = c->head; k >= 0; k = rc->probe[k].next) {
-						const Probe *pb = &rc->probe[k];
-						double dx = q.x - pb->x, dy = q.y - pb->y, dz = q.z - pb->z;
-						double quick = pb->hm * eb;
-						if (!(dx * dx + dy * dy + dz * dz < quick * quick))
-							continue;
-						const Sample *b = &rc->smp[k];
-						double w = sample_weight(b, q, n, eb, smooth);
-						if (w > 0) {
-							sum = rgb_add(sum, rgb_scale(b->ill, w));
-							wsum += w;
-						}
-					}
+					for (int k = c->head; k >= 0; k = rc->probe[k].next)
+						probe_add(rc, k, eb, q, n, smooth, &sum, &wsum);
 				}
 	}
 	if (wsum > 0)
