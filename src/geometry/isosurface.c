@@ -70,9 +70,10 @@ static double along(Search *s, double t)
 	return s->inv * at_t(s, t);
 }
 
-/* Halve [a, b] (f values fa, fb) while it may hold a root; *root gets it. */
-static bool find_root_r(Search *s, double ta, double fa, double tb, double fb, double dt, double t21,
-                        double len, double *root)
+/* The gradient over an interval, for the max_gradient report and for
+ * `evaluate`, which raises the gradient the search assumes: the interval's
+ * dt, changed if so. */
+static double interval_gradient(Search *s, double fa, double fb, double dt, double t21, double len)
 {
 	const IsoParams *q = &s->iso->prm;
 	double g = fabs((fb - fa) * len);
@@ -82,6 +83,15 @@ static bool find_root_r(Search *s, double ta, double fa, double tb, double fb, d
 		s->maxg = g * q->eval_param[1] * q->eval_param[1];
 		dt = s->maxg * s->vlen * t21;
 	}
+	return dt;
+}
+
+/* Halve [a, b] (f values fa, fb) while it may hold a root; *root gets it. */
+static bool find_root_r(Search *s, double ta, double fa, double tb, double fb, double dt, double t21,
+                        double len, double *root)
+{
+	const IsoParams *q = &s->iso->prm;
+	dt = interval_gradient(s, fa, fb, dt, t21, len);
 	if (t21 < q->accuracy) {
 		if (fb < 0) {
 			*root = tb;
@@ -112,13 +122,7 @@ static bool find_root_i(Search *s, double ta, double fa, double tb, double fb, d
 	int nfar = 0;
 	const IsoParams *q = &s->iso->prm;
 	for (;;) {
-		double g = fabs((fb - fa) * len);
-		if (g > s->found_gradient)
-			s->found_gradient = g;
-		if (q->eval && s->maxg < g * q->eval_param[1]) {
-			s->maxg = g * q->eval_param[1] * q->eval_param[1];
-			dt = s->maxg * s->vlen * t21;
-		}
+		dt = interval_gradient(s, fa, fb, dt, t21, len);
 		if (t21 < q->accuracy) {
 			if (fb < 0) {
 				*root = tb;
