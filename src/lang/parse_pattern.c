@@ -380,6 +380,14 @@ static bool is_list(PatternKind k)
 	       k == PAT_TRIANGULAR || k == PAT_CUBIC || k == PAT_OBJECT;
 }
 
+/* Does a pigment of this kind need the noise tables? The list patterns
+ * and gradient use none. */
+static bool kind_uses_noise(PatternKind k)
+{
+	return k != PAT_CHECKER && k != PAT_HEXAGON && k != PAT_BRICK && k != PAT_SQUARE &&
+	       k != PAT_TRIANGULAR && k != PAT_CUBIC && k != PAT_GRADIENT;
+}
+
 static bool is_fractal(PatternKind k)
 {
 	return k == PAT_MANDEL || k == PAT_JULIA || k == PAT_MAGNET1M || k == PAT_MAGNET1J ||
@@ -895,10 +903,7 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 			continue;
 		}
 		if (parse_pattern_keyword(p, OWN(), &k)) {
-			/* the list patterns and gradient use no noise table */
-			PatternKind nk = pg->kind;
-			if (nk != PAT_CHECKER && nk != PAT_HEXAGON && nk != PAT_BRICK && nk != PAT_SQUARE &&
-			    nk != PAT_TRIANGULAR && nk != PAT_CUBIC && nk != PAT_GRADIENT)
+			if (kind_uses_noise(pg->kind))
 				p->uses_noise = true;
 			continue;
 		}
@@ -956,8 +961,7 @@ bool parse_old_pigment_item(Parse *p, Pigment *pg, const PTok *k)
 		parse_pattern_keyword(p, pg, k);
 		if (k->t.code == KW_MARBLE || k->t.code == KW_WOOD)
 			pg->wave = wave;
-		PatternKind nk = pg->kind;
-		if (!is_list(nk) && nk != PAT_GRADIENT)
+		if (kind_uses_noise(pg->kind))
 			p->uses_noise = true;
 		return true;
 	}
@@ -985,7 +989,7 @@ bool parse_old_pigment_item(Parse *p, Pigment *pg, const PTok *k)
 
 /* ---- normals ---------------------------------------------------------- */
 
-static Normal *new_normal(Parse *p)
+Normal *parse_new_normal(Parse *p)
 {
 	Normal *n = arena_alloc(&p->scene->arena, sizeof *n);
 	n->pat = *scene_new_pigment(p->scene);
@@ -1152,11 +1156,6 @@ static bool normal_pattern(Parse *p, Normal *n, const PTok *k)
 	return true;
 }
 
-Normal *parse_new_normal(Parse *p)
-{
-	return new_normal(p);
-}
-
 /* POV-Ray 1's loose normal items (see parse_old_pigment_item): a bump
  * pattern and its amount, a bump_map, and frequency and phase, which
  * belong to the normal there (a warning from version 1.5 unless it is
@@ -1176,11 +1175,7 @@ bool parse_old_normal_item(Parse *p, Normal *n, const PTok *k)
 		PatternKind pk = n->pat.kind;
 		if (pk != PAT_RIPPLES && pk != PAT_WAVES && p->lang_version >= 1.5 - 1e-9)
 			diag_warning(k->t.loc, "cannot use %s with this normal", kw_name(k->t.code));
-		double v = sngl(expr_float(p));
-		if (k->t.code == KW_FREQUENCY)
-			n->pat.frequency = v;
-		else
-			n->pat.phase = v;
+		parse_pattern_modifier(p, &n->pat, k);
 		break;
 	}
 	default:
@@ -1222,7 +1217,7 @@ static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw)
 	/* shared until an item changes it; then `own` is our copy */
 	const Normal *n = base;
 	Normal *own = NULL;
-#define OWN() (own ? own : (own = n ? parse_normal_copy(p, n) : new_normal(p), n = own, own))
+#define OWN() (own ? own : (own = n ? parse_normal_copy(p, n) : parse_new_normal(p), n = own, own))
 	p->uses_noise = true;      /* the bump patterns and wave sources need the tables */
 	ValKind ik = expr_ident_kind(p);
 	if (ik == VAL_NORMAL) {
@@ -1300,7 +1295,7 @@ static const Normal *normal_items(Parse *p, const Normal *base, const PTok *kw)
 		diag_error(kw->t.loc, "an average normal needs a normal_map");
 	if (!n) {
 		/* `normal { }`: nothing given, nothing to share */
-		n = new_normal(p);
+		n = parse_new_normal(p);
 	}
 	return n;
 }

@@ -116,6 +116,34 @@ static void parse_irid(Parse *p, Finish *f)
 	parse_close_block(p, &kw);
 }
 
+/* The pre-3.1 interior items a finish may hold (k just read: "ior",
+ * "caustics" or "refraction"), with POV-Ray's warning; it moves them to
+ * the object's interior after the parse (scene_promote_finish_interiors). */
+static void finish_interior_item(Parse *p, Finish *f, const PTok *k)
+{
+	float v = (float)expr_float(p);
+	switch (k->t.code) {
+	case KW_IOR:
+		f->ior = v;
+		f->has_ior = true;
+		diag_warning(k->t.loc, "`ior` belongs in interior { }: it is moved to the object's "
+		             "interior, as POV-Ray does");
+		break;
+	case KW_CAUSTICS:
+		f->caustics = v;
+		f->has_caustics = true;
+		diag_warning(k->t.loc, "`caustics` belongs in interior { }: it is moved to the "
+		             "object's interior, as POV-Ray does, without the interior's "
+		             "factor of 45");
+		break;
+	default:
+		f->refraction = v;
+		f->has_refraction = true;
+		diag_warning(k->t.loc, "`refraction` is not needed to turn refraction on; to "
+		             "attenuate, use fade_distance and fade_power in interior { }");
+	}
+}
+
 /* finish = "finish" finish_body ;
  * finish_body = "{" [ IDENT ] { finish_item } "}" ;
  * finish_item = "ambient" colour | "emission" colour | "diffuse" ["albedo"] float ["," float]
@@ -177,27 +205,7 @@ Finish *parse_finish(Parse *p, const Finish *base)
 			break;
 		}
 		case KW_CONSERVE_ENERGY: f->conserve_energy = parse_flag_value(p); break;
-		/* the pre-3.1 interior items, which POV-Ray moves to the object's
-		 * interior after the parse (scene_promote_finish_interiors) */
-		case KW_IOR:
-			f->ior = (float)expr_float(p);
-			f->has_ior = true;
-			diag_warning(k.t.loc, "`ior` belongs in interior { }: it is moved to the object's "
-			             "interior, as POV-Ray does");
-			break;
-		case KW_CAUSTICS:
-			f->caustics = (float)expr_float(p);
-			f->has_caustics = true;
-			diag_warning(k.t.loc, "`caustics` belongs in interior { }: it is moved to the "
-			             "object's interior, as POV-Ray does, without the interior's "
-			             "factor of 45");
-			break;
-		case KW_REFRACTION:
-			f->refraction = (float)expr_float(p);
-			f->has_refraction = true;
-			diag_warning(k.t.loc, "`refraction` is not needed to turn refraction on; to "
-			             "attenuate, use fade_distance and fade_power in interior { }");
-			break;
+		case KW_IOR: case KW_CAUSTICS: case KW_REFRACTION: finish_interior_item(p, f, &k); break;
 		case KW_CRAND: f->crand = expr_float(p); break;
 		case KW_IRID: parse_irid(p, f); break;
 		default:
@@ -572,8 +580,9 @@ static bool old_texture(const Parse *p)
 typedef struct {
 	Texture **txp;                 /* the layer, once changed (else NULL) */
 	const Texture *shared;         /* what it was copied from */
-	Pigment *pg;                   /* the layer's pigment, once ours */
-	Normal *nm;
+	Finish *fin;                   /* the layer's finish, once ours */
+	Pigment *pg;                   /* its pigment */
+	Normal *nm;                    /* its normal */
 } OldTex;
 
 static Texture *old_layer(Parse *p, OldTex *o)
@@ -583,13 +592,16 @@ static Texture *old_layer(Parse *p, OldTex *o)
 	return *o->txp;
 }
 
-/* The texture's finish, to be changed: a copy, now the layer's. */
+/* The layer's finish, pigment and normal to be changed: copies, made the
+ * layer's own the first time (and again after a block replaced them). */
 static Finish *old_finish(Parse *p, OldTex *o)
 {
 	Texture *tx = old_layer(p, o);
-	const Finish *from = tx->finish ? tx->finish : p->scene->default_texture->finish;
-	tx->finish = arena_dup(&p->scene->arena, from, sizeof *from);
-	return tx->finish;
+	if (!o->fin || tx->finish != o->fin) {
+		const Finish *from = tx->finish ? tx->finish : p->scene->default_texture->finish;
+		o->fin = tx->finish = arena_dup(&p->scene->arena, from, sizeof *from);
+	}
+	return o->fin;
 }
 
 static Pigment *old_pigment(Parse *p, OldTex *o)
@@ -685,23 +697,10 @@ static bool old_texture_item(Parse *p, OldTex *o, const PTok *k)
 		old_warn(p, k, "normal");
 		return parse_old_normal_item(p, old_normal(p, o), k);
 	case KW_IOR:
-	case KW_REFRACTION: {
+	case KW_REFRACTION:
 		old_warn(p, k, "interior");
-		Finish *f = old_finish(p, o);
-		float v = (float)expr_float(p);
-		if (code == KW_IOR) {
-			f->ior = v;
-			f->has_ior = true;
-			diag_warning(k->t.loc, "`ior` belongs in interior { }: it is moved to the object's "
-			             "interior, as POV-Ray does");
-		} else {
-			f->refraction = v;
-			f->has_refraction = true;
-			diag_warning(k->t.loc, "`refraction` is not needed to turn refraction on; to "
-			             "attenuate, use fade_distance and fade_power in interior { }");
-		}
+		finish_interior_item(p, old_finish(p, o), k);
 		return true;
-	}
 	case KW_AMBIENT: case KW_BRILLIANCE: case KW_DIFFUSE: case KW_REFLECTION: case KW_PHONG:
 	case KW_PHONG_SIZE: case KW_SPECULAR: case KW_ROUGHNESS: case KW_METALLIC: case KW_CRAND:
 		break;
@@ -786,7 +785,7 @@ static Texture *texture_items(Parse *p, const Texture *base, TextureStack *layer
 		else
 			tx->finish = what;
 	}
-	OldTex loose = {&tx, shared, NULL, NULL};
+	OldTex loose = {&tx, shared, NULL, NULL, NULL};
 	for (;;) {
 		Transform xf;
 		if (parse_transform_item(p, &xf)) {
