@@ -359,8 +359,14 @@ void dir_init(Parse *p, const Options *opt, Scene *scene)
 	p->max_iterations = opt->max_iterations > 0 ? opt->max_iterations : 10000000L;
 	p->lang_version = opt->version > 0 ? opt->version : 3.7;
 	p->version_seen = opt->version > 0;
-	if (p->lang_version < 3.5 - 1e-9)
-		scene->settings.noise_generator = 1;
+	dir_version_noise(p);
+}
+
+void dir_version_noise(Parse *p)
+{
+	Settings *s = &p->scene->settings;
+	if (!s->noise_generator_set)
+		s->noise_generator = p->lang_version < 3.5 - 1e-9 ? 1 : 2;
 }
 
 void dir_free(Parse *p)
@@ -1034,8 +1040,7 @@ static void do_version(Parse *p, const Token *d)
 	p->version_seen = true;
 	/* (POV-Ray switches the noise generator with the version; the one in
 	 * force at the end of the parse is the render's, parser.c) */
-	if (!p->scene->settings.noise_generator_set)
-		p->scene->settings.noise_generator = p->lang_version < 3.5 - 1e-9 ? 1 : 2;
+	dir_version_noise(p);
 }
 
 static void do_message(Parse *p, const Token *d)

@@ -101,6 +101,9 @@ typedef struct Parse {
 } Parse;
 
 void dir_init(Parse *p, const Options *opt, Scene *scene);
+/* As POV-Ray: unless global_settings chose one, the noise generator is the
+ * original one (1) while the #version in force is below 3.5, else 2. */
+void dir_version_noise(Parse *p);
 void dir_free(Parse *p);
 /* Open the main scene file (errors are diag_fatal). */
 void dir_open_main(Parse *p, const char *path);

@@ -1108,10 +1108,8 @@ static void apply_declares(Parse *p)
 static void finish_settings(Parse *p)
 {
 	Settings *s = &p->scene->settings;
-	/* as POV-Ray: unless global_settings chose one, the noise generator is
-	 * the original one in a scene that ends below #version 3.5 */
-	if (!s->noise_generator_set)
-		s->noise_generator = p->lang_version < 3.5 - 1e-9 ? 1 : 2;
+	/* the version in force at the end decides the render's noise generator */
+	dir_version_noise(p);
 	s->version_seen = p->version_seen;
 	s->version = p->version_seen ? p->lang_version : 3.62;
 	SrcLoc none = {NULL, 0, 0};
