@@ -1283,11 +1283,8 @@ int opt_finish(Options *o, char *err, size_t errlen)
 {
 	if (!o->input)
 		return diag_errbuf(err, errlen, "no scene file given (name it as scene.pov or +Iscene.pov)");
-	{
-		const char *slash = strrchr(o->input, '/');
-		free(o->input_name);
-		o->input_name = concat(slash ? slash + 1 : o->input, "");
-	}
+	const char *slash = strrchr(o->input, '/');
+	set_string(&o->input_name, slash ? slash + 1 : o->input);
 	if (!file_exists(o->input) && !ends_with_ci(o->input, ".pov")) {
 		char *p = concat(o->input, ".pov");
 		if (file_exists(p)) {

@@ -19,8 +19,8 @@
  * loaded or not; it reuses the loaded samples where they reach, so it
  * gathers fewer. A missing or unreadable file is silently ignored there;
  * snell warns and goes on in the same way. snell's final render caches
- * nothing (radiosity.c), so its file is the loaded and pretraced samples,
- * written as soon as the pretrace is done.
+ * nothing (radiosity.c), so its file is the loaded samples and those of
+ * the pretrace and its fill passes, written as soon as they are done.
  */
 #include "trace/radiosity.h"
 #include "base/diag.h"
