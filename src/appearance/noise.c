@@ -31,6 +31,10 @@
 #include <immintrin.h>
 #define NOISE_AVX2 1
 static int have_avx2;
+/* Only "avx2" is enabled for these functions, not "fma": the compiler
+ * cannot fuse a multiply and an add, so each lane still rounds as the
+ * scalar code does. */
+#define AVX2 __attribute__((target("avx2")))
 #endif
 
 #define EPS 1e-10
@@ -43,7 +47,7 @@ unsigned short noise_hash[8192];
  * each entry followed by half of itself and reads a corner's constant and
  * gradient at 2k+1, 2k+2, 2k+4 and 2k+6: that is half of entry k and
  * entries k+1, k+2 and k+3, kept here side by side (grad[k]). The vector
- * noise reads rows k, k+4 and k+8, kept as one entry per k (vgrad[k]). */
+ * noise reads rows k, k+4 and k+8, kept as one entry per k (vgrad(k)). */
 static const double rtab_values[267] = {
 #include "appearance/noise_rtable.inc"
 };
@@ -52,15 +56,26 @@ typedef struct {
 	double c, gx, gy, gz;
 } Grad;
 
-typedef struct {
-	double c[4], gx[4], gy[4], gz[4];   /* lanes x, y, z and a spare */
-} VGrad;
+/* one vector-noise corner: c, gx, gy and gz of the rows k, k+4, k+8 (the
+ * lanes x, y, z), 12 doubles; a 4-wide load of any of the four reads the
+ * next one's first lane too, unused (the table ends with a spare) */
+typedef double VGrad;
+#define VG_C 0
+#define VG_GX 3
+#define VG_GY 6
+#define VG_GZ 9
 
 static _Alignas(32) Grad grad[264];   /* 256 + 8: the vector noise also reads rows k+4, k+8 */
-static _Alignas(64) VGrad vgrad[256];
+static _Alignas(32) double vgrad_tab[256 * 12 + 1];
+#define vgrad(k) (&vgrad_tab[12 * (k)])
 
-/* noise_hash & 0xFF: the gradient a hashed corner gets */
-static unsigned char hash8[8192];
+/* the gradient a hashed corner gets: the hash's low byte (read from
+ * noise_hash itself: a table of its own would only add to the data the
+ * noise keeps in the first-level cache) */
+static inline int hash8(int i)
+{
+	return noise_hash[i] & 0xFF;
+}
 
 /* the generator-3 lattice */
 enum { NSOLID = 2048 };
@@ -87,8 +102,6 @@ static void build_tables(void)
 	for (int i = 0; i < 4096; i++)
 		noise_hash[4096 + i] = noise_hash[i];
 
-	for (int i = 0; i < 8192; i++)
-		hash8[i] = (unsigned char)(noise_hash[i] & 0xFF);
 	for (int k = 0; k < 264; k++) {
 		const double *v = &rtab_values[k];
 		grad[k] = (Grad){v[0] * 0.5, v[1], v[2], v[3]};
@@ -96,10 +109,10 @@ static void build_tables(void)
 	for (int k = 0; k < 256; k++) {
 		const double *v = &rtab_values[k];
 		for (int j = 0; j < 3; j++) {
-			vgrad[k].c[j] = v[4 * j] * 0.5;
-			vgrad[k].gx[j] = v[4 * j + 1];
-			vgrad[k].gy[j] = v[4 * j + 2];
-			vgrad[k].gz[j] = v[4 * j + 3];
+			vgrad(k)[VG_C + j] = v[4 * j] * 0.5;
+			vgrad(k)[VG_GX + j] = v[4 * j + 1];
+			vgrad(k)[VG_GY + j] = v[4 * j + 2];
+			vgrad(k)[VG_GZ + j] = v[4 * j + 3];
 		}
 	}
 
@@ -218,7 +231,7 @@ static inline double corner(const Grad *g, double s, double x, double y, double 
 /* the gradient of corner (hash, iz) */
 static inline const Grad *grad_at(int hash, int iz)
 {
-	return &grad[hash8[hash ^ iz]];
+	return &grad[hash8(hash ^ iz)];
 }
 
 /* The set-up every lattice evaluation shares: the offsets within the cell,
@@ -293,9 +306,9 @@ typedef double Pair __attribute__((vector_size(16)));
 static inline Pair vgrad_xy(const VGrad *g, double s, double x, double y, double z, double *vz)
 {
 	Pair s2 = {s, s}, x2 = {x, x}, y2 = {y, y}, z2 = {z, z};
-	Pair c = {g->c[0], g->c[1]}, gx = {g->gx[0], g->gx[1]};
-	Pair gy = {g->gy[0], g->gy[1]}, gz = {g->gz[0], g->gz[1]};
-	*vz = s * (g->c[2] + g->gx[2] * x + g->gy[2] * y + g->gz[2] * z);
+	Pair c = {g[VG_C + 0], g[VG_C + 1]}, gx = {g[VG_GX + 0], g[VG_GX + 1]};
+	Pair gy = {g[VG_GY + 0], g[VG_GY + 1]}, gz = {g[VG_GZ + 0], g[VG_GZ + 1]};
+	*vz = s * (g[VG_C + 2] + g[VG_GX + 2] * x + g[VG_GY + 2] * y + g[VG_GZ + 2] * z);
 	return s2 * (c + gx * x2 + gy * y2 + gz * z2);
 }
 
@@ -304,39 +317,101 @@ static inline Pair vgrad_xy(const VGrad *g, double s, double x, double y, double
  * the same row of the table) is kept in cx, in that order: 000 100 110
  * 010 011 111 101 001. The first corner assigns and the rest add (0 + a
  * would turn a -0 into +0). */
-static inline void vcorners(const Lattice *l, Pair *rxy, double *rz, double cx[8])
+/* the eight corners in POV-Ray's order for the vector noise: their
+ * gradients, weights and offsets */
+static inline void vsetup(const Lattice *l, const VGrad *g[8], double s[8], double x[8],
+                          double y[8], double z[8])
 {
 	int iz = l->iz, jz = l->iz + 1;
-	const VGrad *g[8] = {
-		&vgrad[hash8[l->h00 ^ iz]], &vgrad[hash8[l->h10 ^ iz]], &vgrad[hash8[l->h11 ^ iz]],
-		&vgrad[hash8[l->h01 ^ iz]], &vgrad[hash8[l->h01 ^ jz]], &vgrad[hash8[l->h11 ^ jz]],
-		&vgrad[hash8[l->h10 ^ jz]], &vgrad[hash8[l->h00 ^ jz]],
-	};
-	double s[8] = {l->txty * l->tz, l->sxty * l->tz, l->sxsy * l->tz, l->txsy * l->tz,
-	               l->txsy * l->sz, l->sxsy * l->sz, l->sxty * l->sz, l->txty * l->sz};
-	double x[8] = {l->x0, l->x1, l->x1, l->x0, l->x0, l->x1, l->x1, l->x0};
-	double y[8] = {l->y0, l->y0, l->y1, l->y1, l->y1, l->y1, l->y0, l->y0};
-	double z[8] = {l->z0, l->z0, l->z0, l->z0, l->z1, l->z1, l->z1, l->z1};
-	Pair v = vgrad_xy(g[0], s[0], x[0], y[0], z[0], rz);
-	*rxy = v;
+	const int h[8] = {l->h00 ^ iz, l->h10 ^ iz, l->h11 ^ iz, l->h01 ^ iz,
+	                  l->h01 ^ jz, l->h11 ^ jz, l->h10 ^ jz, l->h00 ^ jz};
+	for (int i = 0; i < 8; i++)
+		g[i] = vgrad(hash8(h[i]));
+	const double sv[8] = {l->txty * l->tz, l->sxty * l->tz, l->sxsy * l->tz, l->txsy * l->tz,
+	                      l->txsy * l->sz, l->sxsy * l->sz, l->sxty * l->sz, l->txty * l->sz};
+	const double xv[8] = {l->x0, l->x1, l->x1, l->x0, l->x0, l->x1, l->x1, l->x0};
+	const double yv[8] = {l->y0, l->y0, l->y1, l->y1, l->y1, l->y1, l->y0, l->y0};
+	const double zv[8] = {l->z0, l->z0, l->z0, l->z0, l->z1, l->z1, l->z1, l->z1};
+	for (int i = 0; i < 8; i++) {
+		s[i] = sv[i];
+		x[i] = xv[i];
+		y[i] = yv[i];
+		z[i] = zv[i];
+	}
+}
+
+/* The vector noise's eight corners, summed in POV-Ray's corner order
+ * into r; each corner's x component (the scalar noise's corner: the same
+ * row of the table) is kept in cx, in that order: 000 100 110 010 011 111
+ * 101 001. The first corner assigns and the rest add (0 + a would turn a
+ * -0 into +0). */
+static inline void vcorners(const Lattice *l, double r[3], double cx[8])
+{
+	const VGrad *g[8];
+	double s[8], x[8], y[8], z[8];
+	vsetup(l, g, s, x, y, z);
+	double rz;
+	Pair v = vgrad_xy(g[0], s[0], x[0], y[0], z[0], &rz);
+	Pair rxy = v;
 	cx[0] = v[0];
 	for (int i = 1; i < 8; i++) {
 		double vz;
 		v = vgrad_xy(g[i], s[i], x[i], y[i], z[i], &vz);
-		*rxy += v;
-		*rz += vz;
+		rxy += v;
+		rz += vz;
 		cx[i] = v[0];
 	}
+	r[0] = rxy[0];
+	r[1] = rxy[1];
+	r[2] = rz;
+}
+
+#ifdef NOISE_AVX2
+/* vcorners with the three components as three lanes of one AVX2 register
+ * (the fourth reads the next row and is dropped); each lane does the
+ * scalar arithmetic in the same order. */
+AVX2 static void vcorners_avx2(const Lattice *l, double r[3], double cx[8])
+{
+	const VGrad *g[8];
+	double s[8], x[8], y[8], z[8];
+	vsetup(l, g, s, x, y, z);
+	__m256d acc = _mm256_setzero_pd();
+	for (int i = 0; i < 8; i++) {
+		__m256d c = _mm256_loadu_pd(g[i] + VG_C), gx = _mm256_loadu_pd(g[i] + VG_GX);
+		__m256d gy = _mm256_loadu_pd(g[i] + VG_GY), gz = _mm256_loadu_pd(g[i] + VG_GZ);
+		__m256d v = _mm256_add_pd(c, _mm256_mul_pd(gx, _mm256_set1_pd(x[i])));
+		v = _mm256_add_pd(v, _mm256_mul_pd(gy, _mm256_set1_pd(y[i])));
+		v = _mm256_add_pd(v, _mm256_mul_pd(gz, _mm256_set1_pd(z[i])));
+		v = _mm256_mul_pd(_mm256_set1_pd(s[i]), v);
+		acc = i == 0 ? v : _mm256_add_pd(acc, v);
+		cx[i] = _mm256_cvtsd_f64(v);
+	}
+	double out[4];
+	_mm256_storeu_pd(out, acc);
+	r[0] = out[0];
+	r[1] = out[1];
+	r[2] = out[2];
+}
+#endif
+
+static void vector_corners(const Lattice *l, double r[3], double cx[8])
+{
+#ifdef NOISE_AVX2
+	if (have_avx2) {
+		vcorners_avx2(l, r, cx);
+		return;
+	}
+#endif
+	vcorners(l, r, cx);
 }
 
 Vec3 noise_vec(Vec3 p)
 {
 	Lattice l;
 	lattice(p, &l);
-	Pair rxy;
-	double rz, cx[8];
-	vcorners(&l, &rxy, &rz, cx);
-	return v3(rxy[0], rxy[1], rz);
+	double r[3], cx[8];
+	vector_corners(&l, r, cx);
+	return v3(r[0], r[1], r[2]);
 }
 
 void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
@@ -348,10 +423,9 @@ void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
 	}
 	Lattice l;
 	lattice(p, &l);
-	Pair rxy;
-	double rz, cx[8];
-	vcorners(&l, &rxy, &rz, cx);
-	*vec = v3(rxy[0], rxy[1], rz);
+	double r[3], cx[8];
+	vector_corners(&l, r, cx);
+	*vec = v3(r[0], r[1], r[2]);
 	double c000 = cx[0], c100 = cx[1], c110 = cx[2], c010 = cx[3];
 	double c011 = cx[4], c111 = cx[5], c101 = cx[6], c001 = cx[7];
 	/* the scalar sum takes noise()'s order */
@@ -368,9 +442,9 @@ void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
 /* One corner's three gradients, added into r in POV-Ray's corner order. */
 static void dcorner(Vec3 *r, const VGrad *g, double s, double x, double y, double z)
 {
-	r->x += s * (g->c[0] + g->gx[0] * x + g->gy[0] * y + g->gz[0] * z);
-	r->y += s * (g->c[1] + g->gx[1] * x + g->gy[1] * y + g->gz[1] * z);
-	r->z += s * (g->c[2] + g->gx[2] * x + g->gy[2] * y + g->gz[2] * z);
+	r->x += s * (g[VG_C + 0] + g[VG_GX + 0] * x + g[VG_GY + 0] * y + g[VG_GZ + 0] * z);
+	r->y += s * (g[VG_C + 1] + g[VG_GX + 1] * x + g[VG_GY + 1] * y + g[VG_GZ + 1] * z);
+	r->z += s * (g[VG_C + 2] + g[VG_GX + 2] * x + g[VG_GY + 2] * y + g[VG_GZ + 2] * z);
 }
 
 Vec3 noise_vec(Vec3 p)
@@ -379,20 +453,20 @@ Vec3 noise_vec(Vec3 p)
 	lattice(p, &l);
 	int iz = l.iz, jz = l.iz + 1;
 	/* the first corner assigns, the rest add: 0 + a would turn -0 into +0 */
-	const VGrad *g = &vgrad[hash8[l.h00 ^ iz]];
+	const VGrad *g = vgrad(hash8(l.h00 ^ iz));
 	double s = l.txty * l.tz;
 	Vec3 r;
-	r.x = s * (g->c[0] + g->gx[0] * l.x0 + g->gy[0] * l.y0 + g->gz[0] * l.z0);
-	r.y = s * (g->c[1] + g->gx[1] * l.x0 + g->gy[1] * l.y0 + g->gz[1] * l.z0);
-	r.z = s * (g->c[2] + g->gx[2] * l.x0 + g->gy[2] * l.y0 + g->gz[2] * l.z0);
+	r.x = s * (g[VG_C + 0] + g[VG_GX + 0] * l.x0 + g[VG_GY + 0] * l.y0 + g[VG_GZ + 0] * l.z0);
+	r.y = s * (g[VG_C + 1] + g[VG_GX + 1] * l.x0 + g[VG_GY + 1] * l.y0 + g[VG_GZ + 1] * l.z0);
+	r.z = s * (g[VG_C + 2] + g[VG_GX + 2] * l.x0 + g[VG_GY + 2] * l.y0 + g[VG_GZ + 2] * l.z0);
 	/* POV-Ray visits the remaining corners in this order */
-	dcorner(&r, &vgrad[hash8[l.h10 ^ iz]], l.sxty * l.tz, l.x1, l.y0, l.z0);
-	dcorner(&r, &vgrad[hash8[l.h11 ^ iz]], l.sxsy * l.tz, l.x1, l.y1, l.z0);
-	dcorner(&r, &vgrad[hash8[l.h01 ^ iz]], l.txsy * l.tz, l.x0, l.y1, l.z0);
-	dcorner(&r, &vgrad[hash8[l.h01 ^ jz]], l.txsy * l.sz, l.x0, l.y1, l.z1);
-	dcorner(&r, &vgrad[hash8[l.h11 ^ jz]], l.sxsy * l.sz, l.x1, l.y1, l.z1);
-	dcorner(&r, &vgrad[hash8[l.h10 ^ jz]], l.sxty * l.sz, l.x1, l.y0, l.z1);
-	dcorner(&r, &vgrad[hash8[l.h00 ^ jz]], l.txty * l.sz, l.x0, l.y0, l.z1);
+	dcorner(&r, vgrad(hash8(l.h10 ^ iz)), l.sxty * l.tz, l.x1, l.y0, l.z0);
+	dcorner(&r, vgrad(hash8(l.h11 ^ iz)), l.sxsy * l.tz, l.x1, l.y1, l.z0);
+	dcorner(&r, vgrad(hash8(l.h01 ^ iz)), l.txsy * l.tz, l.x0, l.y1, l.z0);
+	dcorner(&r, vgrad(hash8(l.h01 ^ jz)), l.txsy * l.sz, l.x0, l.y1, l.z1);
+	dcorner(&r, vgrad(hash8(l.h11 ^ jz)), l.sxsy * l.sz, l.x1, l.y1, l.z1);
+	dcorner(&r, vgrad(hash8(l.h10 ^ jz)), l.sxty * l.sz, l.x1, l.y0, l.z1);
+	dcorner(&r, vgrad(hash8(l.h00 ^ jz)), l.txty * l.sz, l.x0, l.y0, l.z1);
 	return r;
 }
 
@@ -489,21 +563,21 @@ void noise2(Vec3 p, Vec3 q, int generator, double out[2])
 	lattice2(p, q, &l);
 	int iz[2] = {l.iz[0], l.iz[1]}, jz[2] = {l.iz[0] + 1, l.iz[1] + 1};
 	__m128d s0 = l.tz, s1 = l.sz;
-	__m128d sum = corner2(&grad[hash8[l.h00[0] ^ iz[0]]], &grad[hash8[l.h00[1] ^ iz[1]]],
+	__m128d sum = corner2(&grad[hash8(l.h00[0] ^ iz[0])], &grad[hash8(l.h00[1] ^ iz[1])],
 	                      _mm_mul_pd(l.txty, s0), l.x0, l.y0, l.z0);
-	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h10[0] ^ iz[0]]], &grad[hash8[l.h10[1] ^ iz[1]]],
+	sum = _mm_add_pd(sum, corner2(&grad[hash8(l.h10[0] ^ iz[0])], &grad[hash8(l.h10[1] ^ iz[1])],
 	                              _mm_mul_pd(l.sxty, s0), l.x1, l.y0, l.z0));
-	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h01[0] ^ iz[0]]], &grad[hash8[l.h01[1] ^ iz[1]]],
+	sum = _mm_add_pd(sum, corner2(&grad[hash8(l.h01[0] ^ iz[0])], &grad[hash8(l.h01[1] ^ iz[1])],
 	                              _mm_mul_pd(l.txsy, s0), l.x0, l.y1, l.z0));
-	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h11[0] ^ iz[0]]], &grad[hash8[l.h11[1] ^ iz[1]]],
+	sum = _mm_add_pd(sum, corner2(&grad[hash8(l.h11[0] ^ iz[0])], &grad[hash8(l.h11[1] ^ iz[1])],
 	                              _mm_mul_pd(l.sxsy, s0), l.x1, l.y1, l.z0));
-	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h00[0] ^ jz[0]]], &grad[hash8[l.h00[1] ^ jz[1]]],
+	sum = _mm_add_pd(sum, corner2(&grad[hash8(l.h00[0] ^ jz[0])], &grad[hash8(l.h00[1] ^ jz[1])],
 	                              _mm_mul_pd(l.txty, s1), l.x0, l.y0, l.z1));
-	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h10[0] ^ jz[0]]], &grad[hash8[l.h10[1] ^ jz[1]]],
+	sum = _mm_add_pd(sum, corner2(&grad[hash8(l.h10[0] ^ jz[0])], &grad[hash8(l.h10[1] ^ jz[1])],
 	                              _mm_mul_pd(l.sxty, s1), l.x1, l.y0, l.z1));
-	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h01[0] ^ jz[0]]], &grad[hash8[l.h01[1] ^ jz[1]]],
+	sum = _mm_add_pd(sum, corner2(&grad[hash8(l.h01[0] ^ jz[0])], &grad[hash8(l.h01[1] ^ jz[1])],
 	                              _mm_mul_pd(l.txsy, s1), l.x0, l.y1, l.z1));
-	sum = _mm_add_pd(sum, corner2(&grad[hash8[l.h11[0] ^ jz[0]]], &grad[hash8[l.h11[1] ^ jz[1]]],
+	sum = _mm_add_pd(sum, corner2(&grad[hash8(l.h11[0] ^ jz[0])], &grad[hash8(l.h11[1] ^ jz[1])],
 	                              _mm_mul_pd(l.sxsy, s1), l.x1, l.y1, l.z1));
 	if (generator == 2)
 		sum = _mm_mul_pd(_mm_add_pd(sum, _mm_set1_pd(1.05242)), _mm_set1_pd(0.48985582));
@@ -519,8 +593,8 @@ static inline void vcorner2(__m128d r[3], const VGrad *a, const VGrad *b, __m128
                             __m128d y, __m128d z)
 {
 	for (int j = 0; j < 3; j++) {
-		__m128d c = _mm_set_pd(b->c[j], a->c[j]), gx = _mm_set_pd(b->gx[j], a->gx[j]);
-		__m128d gy = _mm_set_pd(b->gy[j], a->gy[j]), gz = _mm_set_pd(b->gz[j], a->gz[j]);
+		__m128d c = _mm_set_pd(b[VG_C + j], a[VG_C + j]), gx = _mm_set_pd(b[VG_GX + j], a[VG_GX + j]);
+		__m128d gy = _mm_set_pd(b[VG_GY + j], a[VG_GY + j]), gz = _mm_set_pd(b[VG_GZ + j], a[VG_GZ + j]);
 		__m128d v = _mm_add_pd(c, _mm_mul_pd(gx, x));
 		v = _mm_add_pd(v, _mm_mul_pd(gy, y));
 		v = _mm_add_pd(v, _mm_mul_pd(gz, z));
@@ -534,29 +608,29 @@ void noise_vec2(Vec3 p, Vec3 q, Vec3 out[2])
 	lattice2(p, q, &l);
 	int iz[2] = {l.iz[0], l.iz[1]}, jz[2] = {l.iz[0] + 1, l.iz[1] + 1};
 	/* the first corner assigns (see noise_vec) */
-	const VGrad *a = &vgrad[hash8[l.h00[0] ^ iz[0]]], *b = &vgrad[hash8[l.h00[1] ^ iz[1]]];
+	const VGrad *a = vgrad(hash8(l.h00[0] ^ iz[0])), *b = vgrad(hash8(l.h00[1] ^ iz[1]));
 	__m128d s = _mm_mul_pd(l.txty, l.tz), r[3];
 	for (int j = 0; j < 3; j++) {
-		__m128d c = _mm_set_pd(b->c[j], a->c[j]), gx = _mm_set_pd(b->gx[j], a->gx[j]);
-		__m128d gy = _mm_set_pd(b->gy[j], a->gy[j]), gz = _mm_set_pd(b->gz[j], a->gz[j]);
+		__m128d c = _mm_set_pd(b[VG_C + j], a[VG_C + j]), gx = _mm_set_pd(b[VG_GX + j], a[VG_GX + j]);
+		__m128d gy = _mm_set_pd(b[VG_GY + j], a[VG_GY + j]), gz = _mm_set_pd(b[VG_GZ + j], a[VG_GZ + j]);
 		__m128d v = _mm_add_pd(c, _mm_mul_pd(gx, l.x0));
 		v = _mm_add_pd(v, _mm_mul_pd(gy, l.y0));
 		v = _mm_add_pd(v, _mm_mul_pd(gz, l.z0));
 		r[j] = _mm_mul_pd(s, v);
 	}
-	vcorner2(r, &vgrad[hash8[l.h10[0] ^ iz[0]]], &vgrad[hash8[l.h10[1] ^ iz[1]]],
+	vcorner2(r, vgrad(hash8(l.h10[0] ^ iz[0])), vgrad(hash8(l.h10[1] ^ iz[1])),
 	         _mm_mul_pd(l.sxty, l.tz), l.x1, l.y0, l.z0);
-	vcorner2(r, &vgrad[hash8[l.h11[0] ^ iz[0]]], &vgrad[hash8[l.h11[1] ^ iz[1]]],
+	vcorner2(r, vgrad(hash8(l.h11[0] ^ iz[0])), vgrad(hash8(l.h11[1] ^ iz[1])),
 	         _mm_mul_pd(l.sxsy, l.tz), l.x1, l.y1, l.z0);
-	vcorner2(r, &vgrad[hash8[l.h01[0] ^ iz[0]]], &vgrad[hash8[l.h01[1] ^ iz[1]]],
+	vcorner2(r, vgrad(hash8(l.h01[0] ^ iz[0])), vgrad(hash8(l.h01[1] ^ iz[1])),
 	         _mm_mul_pd(l.txsy, l.tz), l.x0, l.y1, l.z0);
-	vcorner2(r, &vgrad[hash8[l.h01[0] ^ jz[0]]], &vgrad[hash8[l.h01[1] ^ jz[1]]],
+	vcorner2(r, vgrad(hash8(l.h01[0] ^ jz[0])), vgrad(hash8(l.h01[1] ^ jz[1])),
 	         _mm_mul_pd(l.txsy, l.sz), l.x0, l.y1, l.z1);
-	vcorner2(r, &vgrad[hash8[l.h11[0] ^ jz[0]]], &vgrad[hash8[l.h11[1] ^ jz[1]]],
+	vcorner2(r, vgrad(hash8(l.h11[0] ^ jz[0])), vgrad(hash8(l.h11[1] ^ jz[1])),
 	         _mm_mul_pd(l.sxsy, l.sz), l.x1, l.y1, l.z1);
-	vcorner2(r, &vgrad[hash8[l.h10[0] ^ jz[0]]], &vgrad[hash8[l.h10[1] ^ jz[1]]],
+	vcorner2(r, vgrad(hash8(l.h10[0] ^ jz[0])), vgrad(hash8(l.h10[1] ^ jz[1])),
 	         _mm_mul_pd(l.sxty, l.sz), l.x1, l.y0, l.z1);
-	vcorner2(r, &vgrad[hash8[l.h00[0] ^ jz[0]]], &vgrad[hash8[l.h00[1] ^ jz[1]]],
+	vcorner2(r, vgrad(hash8(l.h00[0] ^ jz[0])), vgrad(hash8(l.h00[1] ^ jz[1])),
 	         _mm_mul_pd(l.txty, l.sz), l.x0, l.y0, l.z1);
 	double v[3][2];
 	for (int j = 0; j < 3; j++)
@@ -625,10 +699,7 @@ static double octave(Vec3 p, int generator)
 }
 
 #ifdef NOISE_AVX2
-/* noise2's four-lane form. Only "avx2" is enabled for it, not "fma": the
- * compiler cannot fuse a multiply and an add, so each lane still rounds
- * as the scalar code does. */
-#define AVX2 __attribute__((target("avx2")))
+/* noise2's four-lane form (AVX2 above) */
 
 AVX2 static inline __m128i cell4(__m256d x, __m256d *frac)
 {
@@ -697,8 +768,8 @@ AVX2 static inline void lattice4(const Vec3 p[4], Lattice4 *l)
 		int h[4] = {noise_hash[hx0 ^ jy[k]], noise_hash[hx1 ^ jy[k]],
 		            noise_hash[hx0 ^ (jy[k] + 1)], noise_hash[hx1 ^ (jy[k] + 1)]};
 		for (int c = 0; c < 4; c++) {
-			l->k[c][k] = hash8[h[c] ^ iz[k]];
-			l->k[c + 4][k] = hash8[h[c] ^ (iz[k] + 1)];
+			l->k[c][k] = hash8(h[c] ^ iz[k]);
+			l->k[c + 4][k] = hash8(h[c] ^ (iz[k] + 1));
 		}
 	}
 }
@@ -754,14 +825,25 @@ AVX2 static void noise_vec4(const Vec3 p[4], Vec3 out[4])
 }
 #endif
 
-/* four, two or one at a time */
+/* four, two or one at a time; three go as four (the last point twice):
+ * one four-lane call costs less than a pair and a single */
 void noise_many(const Vec3 *p, int n, int generator, double *out)
 {
 	int i = 0;
 #ifdef NOISE_AVX2
-	if (have_avx2 && generator != 3)
+	if (have_avx2 && generator != 3) {
 		for (; i + 3 < n; i += 4)
 			noise4(&p[i], generator, &out[i]);
+		if (n - i == 3) {
+			Vec3 q[4] = {p[i], p[i + 1], p[i + 2], p[i + 2]};
+			double o[4];
+			noise4(q, generator, o);
+			out[i] = o[0];
+			out[i + 1] = o[1];
+			out[i + 2] = o[2];
+			return;
+		}
+	}
 #endif
 	for (; i + 1 < n; i += 2)
 		noise2(p[i], p[i + 1], generator, &out[i]);
@@ -773,9 +855,18 @@ void noise_vec_many(const Vec3 *p, int n, Vec3 *out)
 {
 	int i = 0;
 #ifdef NOISE_AVX2
-	if (have_avx2)
+	if (have_avx2) {
 		for (; i + 3 < n; i += 4)
 			noise_vec4(&p[i], &out[i]);
+		if (n - i == 3) {
+			Vec3 q[4] = {p[i], p[i + 1], p[i + 2], p[i + 2]}, o[4];
+			noise_vec4(q, o);
+			out[i] = o[0];
+			out[i + 1] = o[1];
+			out[i + 2] = o[2];
+			return;
+		}
+	}
 #endif
 	for (; i + 1 < n; i += 2)
 		noise_vec2(p[i], p[i + 1], &out[i]);

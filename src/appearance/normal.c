@@ -41,30 +41,33 @@ static const Vec3 pyramid[4] = {
 	{0.0, 1.0, 0.0},
 };
 
-/* into pattern space: each transform warp, outermost first, as a normal */
+/* A normal through one transform: m^T n (mat_normal, inline here). */
+static inline Vec3 normal_through(const Mat4 *m, Vec3 n)
+{
+	return v3(m->m[0][0] * n.x + m->m[1][0] * n.y + m->m[2][0] * n.z,
+	          m->m[0][1] * n.x + m->m[1][1] * n.y + m->m[2][1] * n.z,
+	          m->m[0][2] * n.x + m->m[1][2] * n.y + m->m[2][2] * n.z);
+}
+
+/* into pattern space: each transform warp, outermost first, as a normal.
+ * POV-Ray normalises before and after; normalising before a linear map
+ * whose result is normalised again only rescales it, so once, at the end,
+ * gives the same direction (and 0 stays 0). */
 Vec3 normal_warp_into(const Pigment *p, Vec3 n, bool keep_scale)
 {
-	if (!keep_scale)
-		n = v3norm(n);
 	for (int i = 0; i < p->nwarps; i++)
 		if (p->warps[i].kind == WARP_TRANSFORM)
-			n = mat_normal(&p->warps[i].xf->fwd, n);
-	if (!keep_scale)
-		n = v3norm(n);
-	return n;
+			n = normal_through(&p->warps[i].xf->fwd, n);
+	return keep_scale ? n : v3norm(n);
 }
 
 /* and back, innermost first */
 Vec3 normal_warp_back(const Pigment *p, Vec3 n, bool keep_scale)
 {
-	if (!keep_scale)
-		n = v3norm(n);
 	for (int i = p->nwarps - 1; i >= 0; i--)
 		if (p->warps[i].kind == WARP_TRANSFORM)
-			n = mat_normal(&p->warps[i].xf->inv, n);
-	if (!keep_scale)
-		n = v3norm(n);
-	return n;
+			n = normal_through(&p->warps[i].xf->inv, n);
+	return keep_scale ? n : v3norm(n);
 }
 
 /* Search_Blend_Map over normal entries */
