@@ -2,6 +2,9 @@
 # pipeline (src/README.md); the groups below follow those folders.
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = $(AX_CFLAGS)
+# Only src/snell is linked with link-time optimisation (configure.ac); every
+# other program links the objects' ordinary code.
+AM_LDFLAGS = $(NO_LTO_LDFLAGS)
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_builddir) -I$(top_srcdir)/src \
 	-DSNELL_MODULE_DIR='"$(modulesdir)"'
 
@@ -90,11 +93,12 @@ src_snell_oiio_so_LDADD = $(OIIO_LIBS)
 src_snell_SOURCES = src/main.c src/trace/render.c src/trace/render.h \
 	src/io/output.c src/io/output.h src/io/tile.c src/io/tile.h
 src_snell_LDADD = src/libsnell.a -lm
+src_snell_LDFLAGS = $(LTO_LDFLAGS)
 # A test build (--enable-alloc-inject) routes every allocation snell's own
 # code makes through alloc_inject.c, which can fail the N-th one.
 if ALLOC_INJECT
 src_snell_SOURCES += src/base/alloc_inject.c
-src_snell_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=strndup,--wrap=asprintf
+src_snell_LDFLAGS += -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=strndup,--wrap=asprintf
 endif
 
 # snell-compare: a tool of its own, which uses only the image files of io/.
@@ -388,7 +392,7 @@ tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
 tests_unit_test_bvh_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 tests_unit_test_bvh_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
 # the test counts allocations to show that a traversal makes none
-tests_unit_test_bvh_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
+tests_unit_test_bvh_LDFLAGS = $(NO_LTO_LDFLAGS) -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
 endif
 
 # POV-Ray's noise pinned to the bit, and its paired forms against it (cmocka).
@@ -407,7 +411,7 @@ TESTS += tests/unit/test_shapes
 tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c
 tests_unit_test_shapes_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 tests_unit_test_shapes_LDADD = src/libsnell.a $(CMOCKA_LIBS) -lm
-tests_unit_test_shapes_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
+tests_unit_test_shapes_LDFLAGS = $(NO_LTO_LDFLAGS) -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
 endif
 
 # The tracer: shape properties over scales, and shading against closed

@@ -9,7 +9,7 @@ AM_SILENT_RULES([yes])
 dnl Default optimisation (CFLAGS given to configure replace it): -O3
 dnl renders the bench scenes 6-10% faster than the usual -O2, with
 dnl bit-identical pictures.
-AS_IF([test "x${CFLAGS+set}" != xset], [CFLAGS="-g -O3"])
+AS_IF([test "x${CFLAGS+set}" != xset], [CFLAGS="-g -O3"; default_cflags=yes], [default_cflags=no])
 AC_PROG_CC
 AC_PROG_CXX
 AM_PROG_AR
@@ -27,6 +27,35 @@ AS_IF([test "x$enable_sanitizers" = xyes], [
   SAN_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
   CFLAGS="$CFLAGS $SAN_FLAGS"; CXXFLAGS="$CXXFLAGS $SAN_FLAGS"; LDFLAGS="$LDFLAGS $SAN_FLAGS"
 ])
+dnl Link-time optimisation of the program itself (default with the default
+dnl CFLAGS and no sanitizers): the per-ray path crosses folders (the matrix
+dnl helpers of base/vec.c, shading calling patterns calling noise), and
+dnl inlining across them made the bench scenes 4-16% faster in CPU time,
+dnl with identical pictures (no FMA without -march, so nothing contracts).
+dnl The objects are fat: the tests' programs link their ordinary code, so
+dnl only src/snell pays for the whole-program link.
+AC_ARG_ENABLE([lto],
+  [AS_HELP_STRING([--enable-lto], [link src/snell with link-time optimisation (default: yes with the default CFLAGS and no sanitizers)])],
+  [], [AS_IF([test "x$default_cflags" = xyes && test "x$enable_sanitizers" != xyes], [enable_lto=yes], [enable_lto=no])])
+LTO_LDFLAGS=
+NO_LTO_LDFLAGS=
+AS_IF([test "x$enable_lto" = xyes], [
+  AC_LANG_PUSH([C])
+  lto_save_CFLAGS=$CFLAGS; lto_save_LDFLAGS=$LDFLAGS
+  CFLAGS="$CFLAGS -flto=auto -ffat-lto-objects"; LDFLAGS="$LDFLAGS -flto=auto"
+  AC_MSG_CHECKING([whether $CC links with -flto=auto])
+  AC_LINK_IFELSE([AC_LANG_PROGRAM([], [])], [AC_MSG_RESULT([yes])],
+    [AC_MSG_RESULT([no]); enable_lto=no])
+  CFLAGS=$lto_save_CFLAGS; LDFLAGS=$lto_save_LDFLAGS
+  AC_LANG_POP([C])
+])
+AS_IF([test "x$enable_lto" = xyes], [
+  CFLAGS="$CFLAGS -flto=auto -ffat-lto-objects"
+  LTO_LDFLAGS="-flto=auto"
+  NO_LTO_LDFLAGS="-fno-lto"
+])
+AC_SUBST([LTO_LDFLAGS])
+AC_SUBST([NO_LTO_LDFLAGS])
 dnl A test build: SNELL_FAIL_ALLOC=N fails snell's N-th allocation (src/base/alloc_inject.c).
 AC_ARG_ENABLE([alloc-inject],
   [AS_HELP_STRING([--enable-alloc-inject], [honour SNELL_FAIL_ALLOC=N, failing the N-th allocation (default: with --enable-sanitizers)])],
