@@ -610,6 +610,10 @@ TESTS += $(IMAGE_TESTS) tests/images/cache.test tests/images/tga-zero-size.test 
 	tests/errors/image-iff.err \
 	tests/errors/hfield-missing.err tests/errors/hfield-pot-missing.err tests/errors/hfield-iff.err \
 	tests/errors/hfield-function-size.err tests/errors/hf-gray-16.err \
+	tests/errors/map-normal-empty.err \
+	tests/errors/map-pigment-empty.err \
+	tests/errors/map-slope-too-many.err \
+	tests/errors/map-texture-too-many.err \
 	tests/errors/material-map-empty.err \
 	tests/errors/image-repeat-zero.err tests/errors/image-pattern-missing.err \
 	tests/errors/image-gif-bad.err tests/errors/image-tga-bad.err

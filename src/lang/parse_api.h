@@ -35,6 +35,10 @@ bool parse_block_keyword(Parse *p, const PTok *kw, PTok *k);
  * value, which must be of kind `want` or "expected <what>" is reported;
  * NULL if the next token is not an identifier. */
 Value *parse_leading_ident(Parse *p, ValKind want, const char *what);
+/* A map block's next entry (pigment_map, normal_map, slope_map,
+ * texture_map; parse_pattern.c): true at '[' with the entry's value in *v,
+ * false once the block is closed. */
+bool parse_map_entry(Parse *p, const PTok *kw, int n, bool value_optional, const char *what, double *v);
 /* Does a float expression start here? (for optional values like `metallic [f]`) */
 bool parse_at_float(Parse *p);
 /* An optional boolean after a flag keyword: `hollow`, `hollow on`, `hollow 0`. */

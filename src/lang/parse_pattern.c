@@ -150,6 +150,31 @@ ColourMap *parse_colour_map(Parse *p)
 	return m;
 }
 
+/* The frame every map block but colour_map shares: at '[' the next entry
+ * is opened, its value read into *v (left out, where `value_optional`
+ * allows, it is 1) and true returned, with "at most 256 entries" checked
+ * against the n entries read so far; at anything else the block is closed
+ * (parse_close_block), "needs at least one entry" if n is 0, and false
+ * returned. The caller reads the entry's body and its ']'. */
+bool parse_map_entry(Parse *p, const PTok *kw, int n, bool value_optional, const char *what, double *v)
+{
+	if (!parse_at_punct(p, '[')) {
+		parse_close_block(p, kw);
+		if (n == 0)
+			diag_error(kw->t.loc, "a %s needs at least one entry", what);
+		return false;
+	}
+	PTok open = tok_next(p);
+	if (n >= MAX_MAP)
+		diag_error(open.t.loc, "a %s has at most %d entries", what, MAX_MAP);
+	*v = 1.0;
+	if (!value_optional || parse_at_float(p)) {
+		*v = expr_float(p);
+		parse_optional_comma(p);
+	}
+	return true;
+}
+
 /* pigment_map = ( "pigment_map" | "density_map" ) "{" ( IDENT | { "[" float [","] pigment_body "]" } )
  *     "}" ;
  * (for `average` the value may be left out and is 1) */
@@ -166,21 +191,11 @@ ColourMap *parse_pigment_map(Parse *p, bool average)
 	}
 	MapEntry *e = arena_alloc(&p->scene->arena, MAX_MAP * sizeof *e);
 	int n = 0;
-	while (parse_at_punct(p, '[')) {
-		PTok open = tok_next(p);
-		if (n >= MAX_MAP)
-			diag_error(open.t.loc, "a pigment_map has at most 256 entries");
-		double v = 1.0;
-		if (!average || parse_at_float(p)) {
-			v = expr_float(p);
-			parse_optional_comma(p);
-		}
+	double v;
+	while (parse_map_entry(p, &kw, n, average, "pigment_map", &v)) {
 		e[n++] = (MapEntry){sngl(v), {0, 0, 0, 0, 0}, pigment_items(p, NULL, &kw)};
 		parse_expect_punct(p, ']', "to close a pigment_map entry");
 	}
-	parse_close_block(p, &kw);
-	if (n == 0)
-		diag_error(kw.t.loc, "a pigment_map needs at least one entry");
 	m->e = e;
 	m->n = n;
 	return m;
@@ -1022,22 +1037,12 @@ MapList *parse_normal_map_list(Parse *p, bool average)
 	}
 	NormalEntry *e = arena_alloc(&p->scene->arena, MAX_MAP * sizeof *e);
 	int cnt = 0;
-	while (parse_at_punct(p, '[')) {
-		PTok open = tok_next(p);
-		if (cnt >= MAX_MAP)
-			diag_error(open.t.loc, "a normal_map has at most 256 entries");
-		double v = 1.0;
-		if (!average || parse_at_float(p)) {
-			v = expr_float(p);
-			parse_optional_comma(p);
-		}
+	double v;
+	while (parse_map_entry(p, &kw, cnt, average, "normal_map", &v)) {
 		const Normal *sub = normal_items(p, p->scene->default_texture->normal, &kw);
 		e[cnt++] = (NormalEntry){sngl(v), sub, 0, 0};
 		parse_expect_punct(p, ']', "to close a normal_map entry");
 	}
-	parse_close_block(p, &kw);
-	if (cnt == 0)
-		diag_error(kw.t.loc, "a normal_map needs at least one entry");
 	m->e = e;
 	m->n = cnt;
 	return m;
@@ -1064,19 +1069,12 @@ MapList *parse_slope_map_list(Parse *p)
 	}
 	NormalEntry *e = arena_alloc(&p->scene->arena, MAX_MAP * sizeof *e);
 	int cnt = 0;
-	while (parse_at_punct(p, '[')) {
-		PTok open = tok_next(p);
-		if (cnt >= MAX_MAP)
-			diag_error(open.t.loc, "a slope_map has at most 256 entries");
-		double v = expr_float(p);
-		parse_optional_comma(p);
+	double v;
+	while (parse_map_entry(p, &kw, cnt, false, "slope_map", &v)) {
 		Vec3 ps = expr_vector(p);
 		e[cnt++] = (NormalEntry){sngl(v), NULL, ps.x, ps.y};
 		parse_expect_punct(p, ']', "to close a slope_map entry");
 	}
-	parse_close_block(p, &kw);
-	if (cnt == 0)
-		diag_error(kw.t.loc, "a slope_map needs at least one entry");
 	m->e = e;
 	m->n = cnt;
 	return m;

@@ -378,23 +378,13 @@ MapList *parse_texture_map_list(Parse *p, bool average)
 	}
 	TexMapEntry *e = arena_alloc(&p->scene->arena, 256 * sizeof *e);
 	int n = 0;
-	while (parse_at_punct(p, '[')) {
-		PTok open = tok_next(p);
-		if (n >= 256)
-			diag_error(open.t.loc, "a texture_map has at most 256 entries");
-		double v = 1.0;
-		if (!average || parse_at_float(p)) {
-			v = (double)(float)expr_float(p);
-			parse_optional_comma(p);
-		}
+	double v;
+	while (parse_map_entry(p, &kw, n, average, "texture_map", &v)) {
 		TextureStack *ts = arena_alloc(&p->scene->arena, sizeof *ts);
 		texture_items(p, NULL, ts, &kw);
-		e[n++] = (TexMapEntry){v, ts};
+		e[n++] = (TexMapEntry){(double)(float)v, ts};
 		parse_expect_punct(p, ']', "to close a texture_map entry");
 	}
-	parse_close_block(p, &kw);
-	if (n == 0)
-		diag_error(kw.t.loc, "a texture_map needs at least one entry");
 	m->e = e;
 	m->n = n;
 	return m;
