@@ -110,6 +110,9 @@ typedef struct {
 typedef struct {
 	double lo[3], hi[3];
 	double hm;
+	/* the bounds of its samples' reach at the tree's error bound e0:
+	 * the union of the boxes p -+ hm e0 */
+	double rlo[3], rhi[3];
 	int first, n;
 } TreeNode;
 
@@ -117,6 +120,7 @@ typedef struct {
 	TreeNode *node;
 	int *order;                    /* sample indices, leaf by leaf */
 	int nnodes;
+	double e0;                     /* the final render's error bound at this depth */
 } SampleTree;
 
 struct RadCache {
@@ -366,10 +370,15 @@ static double sample_weight(const Sample *b, Vec3 q, Vec3 n, double eb, bool smo
 /* The grid suits a cache that grows, but a query looks at some 20 cells
  * and 200 samples for the 10 it takes. Once the pretrace is over the cache
  * no longer changes, so each depth's samples go into a bounding tree
- * (median splits on the widest axis of their points, leaves of up to 4)
+ * (median splits on the widest axis of their points, leaves of up to 8)
  * in which a query visits only the nodes whose points lie within their
- * largest radius times its error bound. */
-enum { TREE_LEAF = 16 };
+ * largest radius times its error bound. A node also keeps the union of
+ * its samples' reach boxes (point -+ radius x the final render's error
+ * bound): a query at that bound or below, nearly every one, tests only
+ * that box, which leaves out the nodes one large radius would have let in
+ * (on the bench room 5% of the instructions; leaves of 16 and 4 measured
+ * slower). */
+enum { TREE_LEAF = 8 };
 
 typedef struct {
 	double key;
@@ -390,14 +399,21 @@ static void tree_fill(const RadCache *rc, SampleTree *t, int at, int *order, int
 	TreeNode *nd = &t->node[at];
 	double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
 	double hm = 0, hm_lo = INFINITY;
+	double rlo[3] = {INFINITY, INFINITY, INFINITY}, rhi[3] = {-INFINITY, -INFINITY, -INFINITY};
 	for (int i = 0; i < n; i++) {
 		const Probe *pb = &rc->probe[order[i]];
 		double v[3] = {pb->x, pb->y, pb->z};
+		/* a margin for rounding: the sample's own test decides */
+		double r = pb->hm * t->e0 * (1 + 1e-9) + 1e-12;
 		for (int a = 0; a < 3; a++) {
 			if (v[a] < lo[a])
 				lo[a] = v[a];
 			if (v[a] > hi[a])
 				hi[a] = v[a];
+			if (v[a] - r < rlo[a])
+				rlo[a] = v[a] - r;
+			if (v[a] + r > rhi[a])
+				rhi[a] = v[a] + r;
 		}
 		if (pb->hm > hm)
 			hm = pb->hm;
@@ -406,6 +422,8 @@ static void tree_fill(const RadCache *rc, SampleTree *t, int at, int *order, int
 	}
 	memcpy(nd->lo, lo, sizeof lo);
 	memcpy(nd->hi, hi, sizeof hi);
+	memcpy(nd->rlo, rlo, sizeof rlo);
+	memcpy(nd->rhi, rhi, sizeof rhi);
 	nd->hm = hm;
 	if (n <= TREE_LEAF) {
 		nd->first = (int)(order - t->order);
@@ -465,6 +483,7 @@ static void build_trees(RadCache *rc)
 			if (rc->smp[k].depth == d)
 				t->order[n++] = k;
 		t->nnodes = 1;
+		t->e0 = rc->s.error_bound * rc->rule[d].eb_factor;
 		tree_fill(rc, t, 0, t->order, n, tmp);
 	}
 	free(tmp);
@@ -497,13 +516,21 @@ static void tree_accumulate(const RadCache *rc, const SampleTree *t, double eb, 
 	int stack[64];
 	int top = 0;
 	stack[top++] = 0;
+	/* the final render's usual error bound: its samples' reach boxes */
+	bool tight = eb <= t->e0;
 	while (top > 0) {
 		const TreeNode *nd = &t->node[stack[--top]];
-		/* every sample here reaches no farther than hm eb */
-		double r = nd->hm * eb;
-		if (q.x < nd->lo[0] - r || q.x > nd->hi[0] + r || q.y < nd->lo[1] - r ||
-		    q.y > nd->hi[1] + r || q.z < nd->lo[2] - r || q.z > nd->hi[2] + r)
-			continue;
+		if (tight) {
+			if (q.x < nd->rlo[0] || q.x > nd->rhi[0] || q.y < nd->rlo[1] ||
+			    q.y > nd->rhi[1] || q.z < nd->rlo[2] || q.z > nd->rhi[2])
+				continue;
+		} else {
+			/* every sample here reaches no farther than hm eb */
+			double r = nd->hm * eb;
+			if (q.x < nd->lo[0] - r || q.x > nd->hi[0] + r || q.y < nd->lo[1] - r ||
+			    q.y > nd->hi[1] + r || q.z < nd->lo[2] - r || q.z > nd->hi[2] + r)
+				continue;
+		}
 		if (nd->n == 0) {
 			/* the first child comes off the stack first: samples in
 			 * tree order */
