@@ -70,6 +70,10 @@
 #define FILL_STOP (1.0 / 64)
 /* the fewest samples the grid holds before they go into the trees */
 #define FREEZE_MIN 256
+/* a fill pass also refines around the positions that found less weight
+ * than this share of nearest_count (their neighbours may find none; on the
+ * bench room 1/16 to 1/256 all cut the final render's gathers, 1/64 most) */
+#define FILL_WEAK (1.0 / 64)
 
 typedef struct {
 	Vec3 p, n, to_near;
@@ -134,6 +138,7 @@ struct RadCache {
 	bool pretrace;                  /* filling */
 	bool fill;                      /* filling by the final render's rules */
 	uint64_t fill_queries, fill_gathers; /* depth 0, in the current fill pass */
+	uint64_t fill_weak;             /* of those, found under FILL_WEAK x nearest_count */
 	bool pretraced;                 /* the pretrace has run */
 	Sample *smp;
 	Probe *probe;                   /* per sample, the same index */
@@ -730,8 +735,11 @@ RGB rad_ambient(RadCache *rc, RadTraceFn fn, void *ctx, RadTicket *tk, Vec3 p, V
 	st->rad_queries++;
 	RGB amb = rgb(0, 0, 0);
 	double reuse = lookup(rc, eb * r->eb_factor, p, N, d, &amb);
-	if (rc->fill && d == 0)
+	if (rc->fill && d == 0) {
 		rc->fill_queries++;
+		if (reuse < FILL_WEAK * r->reuse_count)
+			rc->fill_weak++;
+	}
 	if (reuse * 4 >= r->reuse_count || (final_rules && !rc->s.always_sample && reuse > 0)) {
 		st->rad_reused++;
 	} else {
@@ -810,17 +818,19 @@ void rad_pretrace(RadCache *rc, int width, int height,
 	 * in a fixed order, so that the final render, which keeps nothing,
 	 * rarely has to gather a sample of its own. After the first, a pass
 	 * traces only the positions near those where the one before gathered
-	 * (within a cell of it): elsewhere the cache already reaches (on the
-	 * bench room the one-pixel pass went from 77k queries to 6k, for 432
-	 * samples against 454). They stop once a pass gathered at fewer than
-	 * 1 in 64 of its positions. */
+	 * or found little weight (within a cell of it): elsewhere the cache
+	 * already reaches well (on the bench room the one-pixel pass went from
+	 * 77k queries to 6k, for 432 samples against 454; refining around the
+	 * weak positions too, 16k queries, halves the final render's gathers).
+	 * They stop once a pass gathered at fewer than 1 in 64 of its
+	 * positions. */
 	rc->fill = true;
-	unsigned char *prev = NULL;     /* the last fill pass: where it gathered */
+	unsigned char *prev = NULL;     /* the last fill pass: where it gathered or was weak */
 	int pnx = 0, pny = 0;
 	double psize = size;
 	while (size > 1) {
 		size = size / 2 < 1 ? 1 : size / 2;
-		rc->fill_queries = rc->fill_gathers = 0;
+		rc->fill_queries = rc->fill_gathers = rc->fill_weak = 0;
 		freeze(rc);
 		int nx = (int)ceil(width / size), ny = (int)ceil(height / size);
 		unsigned char *got = calloc((size_t)nx * (size_t)ny, 1);
@@ -842,10 +852,10 @@ void rad_pretrace(RadCache *rc, int width, int height,
 					if (!near)
 						continue;
 				}
-				uint64_t before = rc->fill_gathers;
+				uint64_t before = rc->fill_gathers + rc->fill_weak;
 				trace_pixel(ctx, x + offset + jit * jitter(pass, ix, iy, 0),
 				            y + offset + jit * jitter(pass, ix, iy, 1));
-				if (got && rc->fill_gathers != before)
+				if (got && rc->fill_gathers + rc->fill_weak != before)
 					got[(size_t)iy * nx + ix] = 1;
 			}
 		pass++;
