@@ -379,30 +379,44 @@ static void parse_palette_amount(Parse *p, const PTok *k, const ImgImage *im, bo
 /* image_file, as image_map, bump_map and image_pattern read it: the file
  * read (once per parse), its type, and the gamma and premultiplied
  * keywords after it. */
-static const ImgImage *image_file(Parse *p, FileType *type_out, bool *have_gamma, Curve *override,
-                                  bool *premultiplied)
+/* [ file_type ] string: the file's type (named, or told by the name's
+ * extension; with none, the output type, PNG) and its name and place.
+ * `pot` is the height field's extra type. */
+static FileType file_type_and_name(Parse *p, bool pot, const char **name, SrcLoc *name_at)
 {
 	FileType type = FT_NONE;
 	const PTok *t = tok_peek(p);
-	if (t->t.kind == TK_KEYWORD)
+	if (pot && t->t.kind == TK_KEYWORD && t->t.code == KW_POT) {
+		type = FT_POT;
+		tok_next(p);
+	} else if (t->t.kind == TK_KEYWORD)
 		for (size_t i = 0; i < sizeof file_types / sizeof file_types[0]; i++)
 			if (t->t.code == file_types[i].kw) {
 				type = file_types[i].type;
 				tok_next(p);
 				break;
 			}
-	SrcLoc name_at = tok_peek(p)->t.loc;
-	const char *name = expr_string(p);
+	*name_at = tok_peek(p)->t.loc;
+	*name = expr_string(p);
 	if (type == FT_NONE) {
-		type = type_from_name(name);
+		type = type_from_name(*name);
 		if (type == FT_NONE) {
-			const char *dot = strrchr(name, '.');
+			const char *dot = strrchr(*name, '.');
 			if (dot && !strchr(dot, '/'))
-				diag_error(name_at, "cannot tell the image file type from the extension of '%s'; "
-				           "name it (png, jpeg, tga, ...)", name);
-			type = FT_PNG;           /* no extension: the output type, PNG */
+				diag_error(*name_at, "cannot tell the image file type from the extension of '%s'; "
+				           "name it (png, jpeg, tga, ...)", *name);
+			type = FT_PNG;
 		}
 	}
+	return type;
+}
+
+static const ImgImage *image_file(Parse *p, FileType *type_out, bool *have_gamma, Curve *override,
+                                  bool *premultiplied)
+{
+	const char *name;
+	SrcLoc name_at;
+	FileType type = file_type_and_name(p, false, &name, &name_at);
 	if (type == FT_SYS)              /* as Debian's POV-Ray 3.7 says */
 		diag_error(name_at, "this platform has not defined a sys file type");
 	if (type == FT_BMP)
@@ -774,30 +788,9 @@ Object *parse_height_field(Parse *p, const PTok *kw)
 	if (parse_at_kw(p, KW_FUNCTION)) {
 		y = hf_function(p, &w, &h);
 	} else {
-		FileType type = FT_NONE;
-		const PTok *t = tok_peek(p);
-		if (t->t.kind == TK_KEYWORD && t->t.code == KW_POT) {
-			type = FT_POT;
-			tok_next(p);
-		} else if (t->t.kind == TK_KEYWORD)
-			for (size_t i = 0; i < sizeof file_types / sizeof file_types[0]; i++)
-				if (t->t.code == file_types[i].kw) {
-					type = file_types[i].type;
-					tok_next(p);
-					break;
-				}
-		SrcLoc name_at = tok_peek(p)->t.loc;
-		const char *name = expr_string(p);
-		if (type == FT_NONE) {
-			type = type_from_name(name);
-			if (type == FT_NONE) {
-				const char *dot = strrchr(name, '.');
-				if (dot && !strchr(dot, '/'))
-					diag_error(name_at, "cannot tell the image file type from the extension of "
-					           "'%s'; name it (png, jpeg, tga, ...)", name);
-				type = FT_PNG;
-			}
-		}
+		const char *name;
+		SrcLoc name_at;
+		FileType type = file_type_and_name(p, true, &name, &name_at);
 		if (type == FT_SYS)
 			diag_error(name_at, "this platform has not defined a sys file type");
 		if (type == FT_IFF)
