@@ -77,6 +77,15 @@ static double cdist(RGB a, RGB b) { return fabs(a.r - b.r) + fabs(a.g - b.g) + f
 
 /* ---- where the lights reach along the ray ---- */
 
+/* The two roots (-b +- sd) / a of a light's cone or tube quadric (sd the
+ * discriminant's square root), nearer first. */
+static void ordered_roots(double a, double b, double sd, double *t1, double *t2)
+{
+	double r1 = (-b + sd) / a, r2 = (-b - sd) / a;
+	*t1 = r1 < r2 ? r1 : r2;
+	*t2 = r1 < r2 ? r2 : r1;
+}
+
 /* The part of the ray inside a spot light's cone (ComputeSpotLightInterval). */
 static bool spot_interval(const Ray *r, const Light *l, double *d1, double *d2)
 {
@@ -93,13 +102,8 @@ static bool spot_interval(const Ray *r, const Light *l, double *d1, double *d2)
 	if (a != 0) {
 		double d = b * b - a * c;
 		if (d > EPSILON) {
-			d = sqrt(d);
-			double t1 = (-b + d) / a, t2 = (-b - d) / a;
-			if (t1 > t2) {
-				double t = t1;
-				t1 = t2;
-				t2 = t;
-			}
+			double t1, t2;
+			ordered_roots(a, b, sqrt(d), &t1, &t2);
 			double l1 = k2 + t1 * k1, l2 = k2 + t2 * k1;
 			if (l1 <= 0 && l2 <= 0)
 				return false;
@@ -158,13 +162,8 @@ static bool cylinder_interval(const Ray *r, const Light *l, double *d1, double *
 	double d = b * b - a * c;
 	if (d <= EPSILON)
 		return false;
-	d = sqrt(d);
-	double t1 = (-b + d) / a, t2 = (-b - d) / a;
-	if (t1 > t2) {
-		double t = t1;
-		t1 = t2;
-		t2 = t;
-	}
+	double t1, t2;
+	ordered_roots(a, b, sqrt(d), &t1, &t2);
 	double l1 = k2 + t1 * k1, l2 = k2 + t2 * k1;
 	if (l1 <= 0 && l2 <= 0)
 		return false;
