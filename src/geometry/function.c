@@ -16,11 +16,72 @@
 
 static _Thread_local bool loop_overrun;
 
+/* sin and cos for the machine. The library's are exact to the last bit
+ * nearly always and pay for it in time, which the isosurface solver feels
+ * (its scenes' functions are mostly sines and cosines, evaluated millions
+ * of times one after another). Here x is reduced by pi/2 in three parts
+ * (33, 33 and 53 bits, so k * part is exact for |k| < 2^20) to r in
+ * [-pi/4, pi/4], where the Taylor series to r^15 (sin) and r^16 (cos) is
+ * within a tenth of an ulp; the result is within one ulp of the library's
+ * (about one value in seven differs, by that one ulp). Large or non-finite
+ * x, and x so small that sin x rounds to x, go to the library. */
+#define TRIG_INV_PIO2 0x1.45f306dc9c883p-1
+#define TRIG_PIO2_1 0x1.921fb54400000p+0
+#define TRIG_PIO2_2 0x1.0b4611a600000p-34
+#define TRIG_PIO2_3 0x1.3198a2e037073p-69
+#define TRIG_SHIFT 0x1.8p52             /* adding it rounds to an integer */
+
+static inline double taylor_sin(double r, double z)
+{
+	const double s1 = -1.0 / 6, s2 = 1.0 / 120, s3 = -1.0 / 5040, s4 = 1.0 / 362880,
+	             s5 = -1.0 / 39916800, s6 = 1.0 / 6227020800.0, s7 = -1.0 / 1307674368000.0;
+	double z2 = z * z;
+	double p = (s2 + z * s3) + z2 * ((s4 + z * s5) + z2 * (s6 + z * s7));
+	return r + r * z * (s1 + z * p);
+}
+
+static inline double taylor_cos(double z)
+{
+	const double c2 = 1.0 / 24, c3 = -1.0 / 720, c4 = 1.0 / 40320, c5 = -1.0 / 3628800,
+	             c6 = 1.0 / 479001600, c7 = -1.0 / 87178291200.0, c8 = 1.0 / 20922789888000.0;
+	double z2 = z * z;
+	double q = (c2 + z * c3) + z2 * ((c4 + z * c5) + z2 * ((c6 + z * c7) + z2 * c8));
+	/* 1 - z/2 with the rounding error of the subtraction put back */
+	double hz = 0.5 * z, w = 1.0 - hz;
+	return w + (((1.0 - w) - hz) + z2 * q);
+}
+
+/* sin(x) for quarter = 0, cos(x) for quarter = 1 */
+static inline double trig(double x, int quarter)
+{
+	double kd = (x * TRIG_INV_PIO2 + TRIG_SHIFT) - TRIG_SHIFT;
+	int n = (int)kd + quarter;
+	double r = ((x - kd * TRIG_PIO2_1) - kd * TRIG_PIO2_2) - kd * TRIG_PIO2_3;
+	double z = r * r;
+	double v = (n & 1) ? taylor_cos(z) : taylor_sin(r, z);
+	return (n & 2) ? -v : v;
+}
+
+static double fn_sin(double x)
+{
+	double a = fabs(x);
+	if (!(a < 1e5) || a < 1e-9)
+		return a < 1e-9 ? x : sin(x);
+	return trig(x, 0);
+}
+
+static double fn_cos(double x)
+{
+	if (!(fabs(x) < 1e5))
+		return cos(x);
+	return trig(x, 1);
+}
+
 double fn_math1(int which, double a)
 {
 	switch (which) {
-	case FM_SIN: return sin(a);
-	case FM_COS: return cos(a);
+	case FM_SIN: return fn_sin(a);
+	case FM_COS: return fn_cos(a);
 	case FM_TAN: return tan(a);
 	case FM_ASIN: return asin(a);
 	case FM_ACOS: return acos(a);
@@ -95,8 +156,8 @@ static double run(const FnProg *f, double *vars)
 		case FOP_MIN: sp--; if (st[sp + 1] < st[sp]) st[sp] = st[sp + 1]; break;
 		case FOP_MAX: sp--; if (st[sp + 1] > st[sp]) st[sp] = st[sp + 1]; break;
 		case FOP_MATH1: st[sp] = fn_math1(in->a, st[sp]); break;
-		case FOP_SIN: st[sp] = sin(st[sp]); break;
-		case FOP_COS: st[sp] = cos(st[sp]); break;
+		case FOP_SIN: st[sp] = fn_sin(st[sp]); break;
+		case FOP_COS: st[sp] = fn_cos(st[sp]); break;
 		case FOP_SQRT: st[sp] = sqrt(st[sp]); break;
 		case FOP_EXP: st[sp] = exp(st[sp]); break;
 		case FOP_MATH2: sp--; st[sp] = fn_math2(in->a, st[sp], st[sp + 1]); break;
@@ -192,8 +253,8 @@ static double run_reg(const FnProg *f, double *r)
 	OP(NEG) r[ip->d] = -r[ip->a]; ip++; NEXT;
 	OP(ABS) r[ip->d] = fabs(r[ip->a]); ip++; NEXT;
 	OP(SQRT) r[ip->d] = sqrt(r[ip->a]); ip++; NEXT;
-	OP(SIN) r[ip->d] = sin(r[ip->a]); ip++; NEXT;
-	OP(COS) r[ip->d] = cos(r[ip->a]); ip++; NEXT;
+	OP(SIN) r[ip->d] = fn_sin(r[ip->a]); ip++; NEXT;
+	OP(COS) r[ip->d] = fn_cos(r[ip->a]); ip++; NEXT;
 	OP(EXP) r[ip->d] = exp(r[ip->a]); ip++; NEXT;
 	OP(MATH1) r[ip->d] = fn_math1(ip->b, r[ip->a]); ip++; NEXT;
 	OP(MATH2) r[ip->d] = fn_math2(ip->e, r[ip->a], r[ip->b]); ip++; NEXT;
