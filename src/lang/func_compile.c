@@ -39,6 +39,8 @@ typedef struct Node {
 	int nargs;
 	struct Node **arg;
 	const FnProg *fn;              /* N_CALL */
+	bool exact_div;                /* N_BIN FOP_DIV by a constant that was a loop
+	                                  counter: divide, do not multiply by 1/k */
 	SrcLoc loc;
 } Node;
 
@@ -620,7 +622,7 @@ static int callee_index(Fc *c, const FnProg *f);
 static bool inline_call(Fc *c, const Node *n)
 {
 	const FnProg *g = n->fn;
-	enum { INLINE_MAX = 96 };
+	enum { INLINE_MAX = 128 };
 	if (g->native || g->nret != 1 || g->ninstr > INLINE_MAX ||
 	    c->nparams + c->nslots + g->nvars > FN_MAX_VARS)
 		return false;
@@ -653,6 +655,117 @@ static bool inline_call(Fc *c, const Node *n)
 	return true;
 }
 
+/* ---- unrolling ---- */
+
+/* Unrolling a sum() or prod() with constant bounds: its body once per
+ * counter value, the counter a constant in each copy (folded where it
+ * meets other constants), the copies' values summed or multiplied in the
+ * loop's order. Every operation is the one the loop would do at run time,
+ * on the same values, so the results are the same to the bit; a division
+ * by the counter stays a division (a constant divisor is otherwise
+ * multiplied by its reciprocal). Only a loop whose body holds no loop is
+ * unrolled, up to UNROLL_MAX rounds and UNROLL_NODES nodes in all, so a
+ * counted round of a loop around it still bounds the work (FN_MAX_LOOP). */
+enum { UNROLL_MAX = 8, UNROLL_NODES = 400 };
+
+/* The nodes in n's tree; -1 if it holds a loop. */
+static int tree_size(const Node *n)
+{
+	if (n->kind == N_LOOP)
+		return -1;
+	int size = 1;
+	for (int i = 0; i < n->nargs; i++) {
+		int s = tree_size(n->arg[i]);
+		if (s < 0)
+			return -1;
+		size += s;
+	}
+	return size;
+}
+
+/* n with variable var read as the constant v, folded as the machine would
+ * compute it (no diagnostics: a division by zero made here is what the
+ * loop would have done at run time). */
+static Node *subst(Fc *c, const Node *n, int var, double v)
+{
+	if (n->kind == N_K)
+		return (Node *)n;
+	if (n->kind == N_VAR)
+		return n->var == var ? konst(c, v, n->loc) : (Node *)n;
+	Node *m = node(c, n->kind, n->loc);
+	*m = *n;
+	if (n->nargs) {
+		m->arg = arena_alloc(&c->p->arena, (size_t)n->nargs * sizeof *m->arg);
+		for (int i = 0; i < n->nargs; i++)
+			m->arg[i] = subst(c, n->arg[i], var, v);
+	}
+	Node *const *a = m->arg;
+	switch (n->kind) {
+	case N_BIN:
+		if (a[0]->kind == N_K && a[1]->kind == N_K)
+			return konst(c, fold_bin(n->op, a[0]->k, a[1]->k), n->loc);
+		if (n->op == FOP_DIV && a[1]->kind == N_K && n->arg[1]->kind != N_K)
+			m->exact_div = true;
+		return m;
+	case N_NEG: return a[0]->kind == N_K ? konst(c, -a[0]->k, n->loc) : m;
+	case N_ABS: return a[0]->kind == N_K ? konst(c, fabs(a[0]->k), n->loc) : m;
+	case N_SQR: return a[0]->kind == N_K ? konst(c, a[0]->k * a[0]->k, n->loc) : m;
+	case N_MATH1: return a[0]->kind == N_K ? konst(c, fn_math1(n->op, a[0]->k), n->loc) : m;
+	case N_MATH2:
+		if (a[0]->kind == N_K && a[1]->kind == N_K)
+			return konst(c, fn_math2(n->op, a[0]->k, a[1]->k), n->loc);
+		return m;
+	default:
+		return m;
+	}
+}
+
+static void gen(Fc *c, const Node *n);
+
+static bool unroll(Fc *c, const Node *n)
+{
+	const Node *from = n->arg[0], *to = n->arg[1], *body = n->arg[2];
+	if (from->kind != N_K || to->kind != N_K)
+		return false;
+	int size = tree_size(body);
+	if (size < 0)
+		return false;
+	int rounds = 0;
+	/* the counter's values, as the loop steps them */
+	for (double i = from->k; !(i > to->k); i += 1.0)
+		if (++rounds > UNROLL_MAX)
+			return false;
+	if (rounds * size > UNROLL_NODES)
+		return false;
+	double start = n->op == FOP_ADD ? 0.0 : 1.0;
+	if (rounds == 0) {
+		emit(c, FOP_K, 0, 0, start);
+		push(c, 1, n->loc);
+		return true;
+	}
+	/* the body's inlined calls take slots above the loop's three, as in
+	 * the loop */
+	int saved = c->nslots;
+	if (c->nslots < n->var - c->nparams + 3)
+		c->nslots = n->var - c->nparams + 3;
+	if (c->nslots > c->maxslots)
+		c->maxslots = c->nslots;
+	double i = from->k;
+	for (int r = 0; r < rounds; r++, i += 1.0) {
+		gen(c, subst(c, body, n->var, i));
+		if (r == 0) {
+			/* the first round's value with the start value, as the loop
+			 * does it (-0 + 0 is +0) */
+			emit(c, n->op == FOP_ADD ? FOP_ADDK : FOP_MULK, 0, 0, start);
+		} else {
+			emit(c, n->op, 0, 0, 0);
+			c->sp--;
+		}
+	}
+	c->nslots = saved;
+	return true;
+}
+
 static void gen(Fc *c, const Node *n)
 {
 	switch (n->kind) {
@@ -667,6 +780,14 @@ static void gen(Fc *c, const Node *n)
 	case N_BIN: {
 		const Node *a = n->arg[0], *b = n->arg[1];
 		int op = n->op;
+		if (b->kind == N_K && n->exact_div) {
+			gen(c, a);
+			emit(c, FOP_K, 0, 0, b->k);
+			push(c, 1, n->loc);
+			emit(c, FOP_DIV, 0, 0, 0);
+			c->sp--;
+			return;
+		}
 		if (b->kind == N_K && (op == FOP_ADD || op == FOP_SUB || op == FOP_MUL || op == FOP_DIV)) {
 			gen(c, a);
 			if (op == FOP_ADD || op == FOP_SUB)
@@ -749,6 +870,8 @@ static void gen(Fc *c, const Node *n)
 		return;
 	}
 	case N_LOOP: {
+		if (unroll(c, n))
+			return;
 		int s = n->var;
 		gen(c, n->arg[0]);
 		emit(c, FOP_STORE, s, 0, 0);
