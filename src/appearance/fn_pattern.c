@@ -124,10 +124,13 @@ static double f_ridge(const double *v, const FnProg *f)
  * later call passes, its octaves are weighed with the first call's (so
  * functions.inc's f_ridged_mf called with two parameter sets gives two
  * different surfaces than each alone). Octaves past the first call's count
- * read past POV-Ray's array; here they continue its sequence. */
+ * read past POV-Ray's array; here they continue its sequence. The first
+ * RIDGED_W weights are kept, each the pow() a call would take. */
+enum { RIDGED_W = 32 };
 typedef struct {
 	_Atomic int state;         /* 0 unset, 1 being set, 2 set */
 	double h, lacunarity;
+	double w[RIDGED_W];        /* w[i] = (lacunarity^i)^-h, the powers as a call steps them */
 } RidgedFirst;
 
 size_t fnpat_state_size(int n)
@@ -137,7 +140,9 @@ size_t fnpat_state_size(int n)
 
 /* f_ridged_mf(x, y, z, H, lacunarity, octaves, offset, gain, gen):
  * Musgrave's ridged multifractal; octave i weighs lacunarity^(-i H), with
- * the H and lacunarity of the function's first call (see RidgedFirst). */
+ * the H and lacunarity of the function's first call (see RidgedFirst).
+ * The octaves' points do not depend on each other, so their noises are
+ * taken several at a time (noise_many, the same values to the bit). */
 static double f_ridged_mf(const double *v, const FnProg *f)
 {
 	double h = P(0), lac = P(1);
@@ -148,6 +153,12 @@ static double f_ridged_mf(const double *v, const FnProg *f)
 		if (st == 0 && atomic_compare_exchange_strong(&first->state, &unset, 1)) {
 			first->h = h;
 			first->lacunarity = lac;
+			double freq = 1.0;
+			first->w[0] = 1.0;
+			for (int i = 1; i < RIDGED_W; i++) {
+				freq *= lac;
+				first->w[i] = pow(freq, -h);
+			}
 			atomic_store_explicit(&first->state, 2, memory_order_release);
 		}
 		while ((st = atomic_load_explicit(&first->state, memory_order_acquire)) != 2)
@@ -155,19 +166,40 @@ static double f_ridged_mf(const double *v, const FnProg *f)
 		h = first->h;
 		lac = first->lacunarity;
 	}
-	Vec3 q = v3(X, Y, Z);
+	enum { BATCH = 16, MAX_OCTAVES = 1000000 };
 	int gen = (int)P(5) & 3;
-	double signal = P(3) - fabs(snoise(q, gen));
-	signal *= signal;
-	double result = signal, freq = 1.0;
-	for (int i = 1; i < P(2); i++) {
-		q = v3scale(q, P(1));
-		freq *= lac;
-		double weight = signal * P(4);
-		weight = weight > 1.0 ? 1.0 : weight < 0.0 ? 0.0 : weight;
-		signal = P(3) - fabs(snoise(q, gen));
-		signal *= signal * weight;
-		result += signal * pow(freq, -h);
+	/* rounds i = 1, 2, ... while i < octaves, after the first noise */
+	double oct = P(2);
+	int rounds = oct > 1 ? (oct > MAX_OCTAVES ? MAX_OCTAVES : (int)ceil(oct) - 1) : 0;
+	Vec3 pts[BATCH];
+	double nz[BATCH];
+	Vec3 q = v3(X, Y, Z);
+	double signal = 0, result = 0, freq = 1.0;
+	for (int done = 0; done <= rounds;) {
+		int n = rounds + 1 - done < BATCH ? rounds + 1 - done : BATCH;
+		for (int k = 0; k < n; k++) {
+			if (done + k > 0)
+				q = v3scale(q, P(1));
+			pts[k] = q;
+		}
+		noise_many(pts, n, gen, nz);
+		for (int k = 0; k < n; k++) {
+			int i = done + k;
+			double sn = nz[k] * 2.0 - 1.0;
+			if (i == 0) {
+				signal = P(3) - fabs(sn);
+				signal *= signal;
+				result = signal;
+				continue;
+			}
+			freq *= lac;
+			double weight = signal * P(4);
+			weight = weight > 1.0 ? 1.0 : weight < 0.0 ? 0.0 : weight;
+			signal = P(3) - fabs(sn);
+			signal *= signal * weight;
+			result += signal * (first && i < RIDGED_W ? first->w[i] : pow(freq, -h));
+		}
+		done += n;
 	}
 	return result;
 }
