@@ -522,6 +522,74 @@ static bool scan(const FnProg *f, int *depth_at, bool *is_target)
 	return true;
 }
 
+/* The last pass: an instruction that reads the result of the one just
+ * before it, where no jump lands between them, takes it from the machine's
+ * accumulator (the FR_*_A forms); a product's or a sum's operands swap to
+ * put that result first, which changes no value (a*b and b*a are the same
+ * double). */
+static void chain(FnRInstr *out, int n)
+{
+	bool *landed = calloc((size_t)n + 1, sizeof *landed);
+	if (!landed)
+		return;
+	for (int i = 0; i < n; i++) {
+		int op = out[i].op;
+		if (op == FR_JMP || op == FR_LOOP || op == FR_SEL)
+			landed[out[i].c] = true;
+		if (op == FR_SEL)
+			landed[out[i].e] = true;
+	}
+	for (int i = 1; i < n; i++) {
+		int prev = out[i - 1].op;
+		if (landed[i] || prev == FR_JMP || prev == FR_LOOP || prev == FR_SEL || prev == FR_RET)
+			continue;
+		FnRInstr *in = &out[i];
+		unsigned short d = out[i - 1].d;
+		switch (in->op) {
+		case FR_ADD: case FR_MUL: case FR_MADD: case FR_MSUB: case FR_NMADD: case FR_MADDK:
+		case FR_NMADDK:
+			if (in->a != d && in->b == d) {
+				in->b = in->a;
+				in->a = d;
+			}
+			break;
+		}
+		if (in->op == FR_SUB && in->a != d && in->b == d) {
+			in->op = FR_SUB_B;
+			continue;
+		}
+		if (in->a != d)
+			continue;
+		switch (in->op) {
+		case FR_ADD: in->op = FR_ADD_A; break;
+		case FR_SUB: in->op = FR_SUB_A; break;
+		case FR_MUL: in->op = FR_MUL_A; break;
+		case FR_DIV: in->op = FR_DIV_A; break;
+		case FR_ADDK: in->op = FR_ADDK_A; break;
+		case FR_MULK: in->op = FR_MULK_A; break;
+		case FR_DIVK: in->op = FR_DIVK_A; break;
+		case FR_KSUB: in->op = FR_KSUB_A; break;
+		case FR_KDIV: in->op = FR_KDIV_A; break;
+		case FR_MADD: in->op = FR_MADD_A; break;
+		case FR_MSUB: in->op = FR_MSUB_A; break;
+		case FR_NMADD: in->op = FR_NMADD_A; break;
+		case FR_MADDK: in->op = FR_MADDK_A; break;
+		case FR_NMADDK: in->op = FR_NMADDK_A; break;
+		case FR_MKADD: in->op = FR_MKADD_A; break;
+		case FR_MKSUB: in->op = FR_MKSUB_A; break;
+		case FR_NMKADD: in->op = FR_NMKADD_A; break;
+		case FR_NEG: in->op = FR_NEG_A; break;
+		case FR_ABS: in->op = FR_ABS_A; break;
+		case FR_SQRT: in->op = FR_SQRT_A; break;
+		case FR_SIN: in->op = FR_SIN_A; break;
+		case FR_COS: in->op = FR_COS_A; break;
+		case FR_EXP: in->op = FR_EXP_A; break;
+		case FR_RET: in->op = FR_RET_A; break;
+		}
+	}
+	free(landed);
+}
+
 void fn_lower(FnProg *f, Arena *arena)
 {
 	int n = f->ninstr;
@@ -562,6 +630,7 @@ void fn_lower(FnProg *f, Arena *arena)
 		if (out[i].op == FR_SEL)
 			out[i].e = newpc[out[i].e];
 	}
+	chain(out, w->n);
 #ifdef FN_LOWER_DUMP
 	fprintf(stderr, "fn %s: %d stack -> %d register instructions\n", f->name ? f->name : "?", n, w->n);
 	for (int i = 0; i < w->n; i++) {

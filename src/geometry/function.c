@@ -208,6 +208,8 @@ static double run_reg(const FnProg *f, double *r)
 {
 	const FnRInstr *code = f->rcode, *ip = code;
 	long rounds = 0;
+	double acc = 0;                /* the last instruction's result */
+#define SET(v) do { double v_ = (v); r[ip->d] = v_; acc = v_; } while (0)
 #if defined(__GNUC__)
 	static const void *const lab[FR_NOPS] = {
 		[FR_MOV] = &&L_MOV, [FR_LDK] = &&L_LDK, [FR_ADD] = &&L_ADD, [FR_SUB] = &&L_SUB,
@@ -221,6 +223,14 @@ static double run_reg(const FnProg *f, double *r)
 		[FR_GE] = &&L_GE, [FR_EQ] = &&L_EQ, [FR_NE] = &&L_NE, [FR_AND] = &&L_AND, [FR_OR] = &&L_OR,
 		[FR_MIN] = &&L_MIN, [FR_MAX] = &&L_MAX, [FR_JMP] = &&L_JMP, [FR_SEL] = &&L_SEL,
 		[FR_LOOP] = &&L_LOOP, [FR_CALL] = &&L_CALL, [FR_CALLV] = &&L_CALLV, [FR_RET] = &&L_RET,
+		[FR_ADD_A] = &&L_ADD_A, [FR_SUB_A] = &&L_SUB_A, [FR_SUB_B] = &&L_SUB_B, [FR_MUL_A] = &&L_MUL_A,
+		[FR_DIV_A] = &&L_DIV_A, [FR_ADDK_A] = &&L_ADDK_A, [FR_MULK_A] = &&L_MULK_A,
+		[FR_DIVK_A] = &&L_DIVK_A, [FR_KSUB_A] = &&L_KSUB_A, [FR_KDIV_A] = &&L_KDIV_A,
+		[FR_MADD_A] = &&L_MADD_A, [FR_MSUB_A] = &&L_MSUB_A, [FR_NMADD_A] = &&L_NMADD_A,
+		[FR_MADDK_A] = &&L_MADDK_A, [FR_NMADDK_A] = &&L_NMADDK_A, [FR_MKADD_A] = &&L_MKADD_A,
+		[FR_MKSUB_A] = &&L_MKSUB_A, [FR_NMKADD_A] = &&L_NMKADD_A, [FR_NEG_A] = &&L_NEG_A,
+		[FR_ABS_A] = &&L_ABS_A, [FR_SQRT_A] = &&L_SQRT_A, [FR_SIN_A] = &&L_SIN_A, [FR_COS_A] = &&L_COS_A,
+		[FR_EXP_A] = &&L_EXP_A, [FR_RET_A] = &&L_RET_A,
 	};
 #define OP(X) L_##X:
 #define NEXT goto *lab[ip->op]
@@ -230,44 +240,44 @@ static double run_reg(const FnProg *f, double *r)
 #define NEXT continue
 	for (;;) switch (ip->op) {
 #endif
-	OP(MOV) r[ip->d] = r[ip->a]; ip++; NEXT;
-	OP(LDK) r[ip->d] = ip->k; ip++; NEXT;
-	OP(ADD) r[ip->d] = r[ip->a] + r[ip->b]; ip++; NEXT;
-	OP(SUB) r[ip->d] = r[ip->a] - r[ip->b]; ip++; NEXT;
-	OP(MUL) r[ip->d] = r[ip->a] * r[ip->b]; ip++; NEXT;
-	OP(DIV) r[ip->d] = r[ip->a] / r[ip->b]; ip++; NEXT;
-	OP(ADDK) r[ip->d] = r[ip->a] + ip->k; ip++; NEXT;
-	OP(MULK) r[ip->d] = r[ip->a] * ip->k; ip++; NEXT;
-	OP(DIVK) r[ip->d] = r[ip->a] / ip->k; ip++; NEXT;
-	OP(KSUB) r[ip->d] = ip->k - r[ip->a]; ip++; NEXT;
-	OP(KDIV) r[ip->d] = ip->k / r[ip->a]; ip++; NEXT;
+	OP(MOV) SET(r[ip->a]); ip++; NEXT;
+	OP(LDK) SET(ip->k); ip++; NEXT;
+	OP(ADD) SET(r[ip->a] + r[ip->b]); ip++; NEXT;
+	OP(SUB) SET(r[ip->a] - r[ip->b]); ip++; NEXT;
+	OP(MUL) SET(r[ip->a] * r[ip->b]); ip++; NEXT;
+	OP(DIV) SET(r[ip->a] / r[ip->b]); ip++; NEXT;
+	OP(ADDK) SET(r[ip->a] + ip->k); ip++; NEXT;
+	OP(MULK) SET(r[ip->a] * ip->k); ip++; NEXT;
+	OP(DIVK) SET(r[ip->a] / ip->k); ip++; NEXT;
+	OP(KSUB) SET(ip->k - r[ip->a]); ip++; NEXT;
+	OP(KDIV) SET(ip->k / r[ip->a]); ip++; NEXT;
 	/* each product is rounded before the sum, as in the stack form */
-	OP(MADD) { double p = r[ip->a] * r[ip->b]; r[ip->d] = p + r[ip->c]; ip++; NEXT; }
-	OP(MSUB) { double p = r[ip->a] * r[ip->b]; r[ip->d] = p - r[ip->c]; ip++; NEXT; }
-	OP(NMADD) { double p = r[ip->a] * r[ip->b]; r[ip->d] = r[ip->c] - p; ip++; NEXT; }
-	OP(MADDK) { double p = r[ip->a] * r[ip->b]; r[ip->d] = p + ip->k; ip++; NEXT; }
-	OP(NMADDK) { double p = r[ip->a] * r[ip->b]; r[ip->d] = ip->k - p; ip++; NEXT; }
-	OP(MKADD) { double p = r[ip->a] * ip->k; r[ip->d] = p + r[ip->b]; ip++; NEXT; }
-	OP(MKSUB) { double p = r[ip->a] * ip->k; r[ip->d] = p - r[ip->b]; ip++; NEXT; }
-	OP(NMKADD) { double p = r[ip->a] * ip->k; r[ip->d] = r[ip->b] - p; ip++; NEXT; }
-	OP(NEG) r[ip->d] = -r[ip->a]; ip++; NEXT;
-	OP(ABS) r[ip->d] = fabs(r[ip->a]); ip++; NEXT;
-	OP(SQRT) r[ip->d] = sqrt(r[ip->a]); ip++; NEXT;
-	OP(SIN) r[ip->d] = fn_sin(r[ip->a]); ip++; NEXT;
-	OP(COS) r[ip->d] = fn_cos(r[ip->a]); ip++; NEXT;
-	OP(EXP) r[ip->d] = exp(r[ip->a]); ip++; NEXT;
-	OP(MATH1) r[ip->d] = fn_math1(ip->b, r[ip->a]); ip++; NEXT;
-	OP(MATH2) r[ip->d] = fn_math2(ip->e, r[ip->a], r[ip->b]); ip++; NEXT;
-	OP(LT) r[ip->d] = r[ip->a] < r[ip->b]; ip++; NEXT;
-	OP(LE) r[ip->d] = r[ip->a] <= r[ip->b]; ip++; NEXT;
-	OP(GT) r[ip->d] = r[ip->a] > r[ip->b]; ip++; NEXT;
-	OP(GE) r[ip->d] = r[ip->a] >= r[ip->b]; ip++; NEXT;
-	OP(EQ) r[ip->d] = r[ip->a] == r[ip->b]; ip++; NEXT;
-	OP(NE) r[ip->d] = r[ip->a] != r[ip->b]; ip++; NEXT;
-	OP(AND) r[ip->d] = (r[ip->a] != 0) && (r[ip->b] != 0); ip++; NEXT;
-	OP(OR) r[ip->d] = (r[ip->a] != 0) || (r[ip->b] != 0); ip++; NEXT;
-	OP(MIN) { double a = r[ip->a], b = r[ip->b]; r[ip->d] = b < a ? b : a; ip++; NEXT; }
-	OP(MAX) { double a = r[ip->a], b = r[ip->b]; r[ip->d] = b > a ? b : a; ip++; NEXT; }
+	OP(MADD) { double p = r[ip->a] * r[ip->b]; SET(p + r[ip->c]); ip++; NEXT; }
+	OP(MSUB) { double p = r[ip->a] * r[ip->b]; SET(p - r[ip->c]); ip++; NEXT; }
+	OP(NMADD) { double p = r[ip->a] * r[ip->b]; SET(r[ip->c] - p); ip++; NEXT; }
+	OP(MADDK) { double p = r[ip->a] * r[ip->b]; SET(p + ip->k); ip++; NEXT; }
+	OP(NMADDK) { double p = r[ip->a] * r[ip->b]; SET(ip->k - p); ip++; NEXT; }
+	OP(MKADD) { double p = r[ip->a] * ip->k; SET(p + r[ip->b]); ip++; NEXT; }
+	OP(MKSUB) { double p = r[ip->a] * ip->k; SET(p - r[ip->b]); ip++; NEXT; }
+	OP(NMKADD) { double p = r[ip->a] * ip->k; SET(r[ip->b] - p); ip++; NEXT; }
+	OP(NEG) SET(-r[ip->a]); ip++; NEXT;
+	OP(ABS) SET(fabs(r[ip->a])); ip++; NEXT;
+	OP(SQRT) SET(sqrt(r[ip->a])); ip++; NEXT;
+	OP(SIN) SET(fn_sin(r[ip->a])); ip++; NEXT;
+	OP(COS) SET(fn_cos(r[ip->a])); ip++; NEXT;
+	OP(EXP) SET(exp(r[ip->a])); ip++; NEXT;
+	OP(MATH1) SET(fn_math1(ip->b, r[ip->a])); ip++; NEXT;
+	OP(MATH2) SET(fn_math2(ip->e, r[ip->a], r[ip->b])); ip++; NEXT;
+	OP(LT) SET(r[ip->a] < r[ip->b]); ip++; NEXT;
+	OP(LE) SET(r[ip->a] <= r[ip->b]); ip++; NEXT;
+	OP(GT) SET(r[ip->a] > r[ip->b]); ip++; NEXT;
+	OP(GE) SET(r[ip->a] >= r[ip->b]); ip++; NEXT;
+	OP(EQ) SET(r[ip->a] == r[ip->b]); ip++; NEXT;
+	OP(NE) SET(r[ip->a] != r[ip->b]); ip++; NEXT;
+	OP(AND) SET((r[ip->a] != 0) && (r[ip->b] != 0)); ip++; NEXT;
+	OP(OR) SET((r[ip->a] != 0) || (r[ip->b] != 0)); ip++; NEXT;
+	OP(MIN) { double a = r[ip->a], b = r[ip->b]; SET(b < a ? b : a); ip++; NEXT; }
+	OP(MAX) { double a = r[ip->a], b = r[ip->b]; SET(b > a ? b : a); ip++; NEXT; }
 	OP(JMP) ip = code + ip->c; NEXT;
 	OP(SEL) {
 		double c = r[ip->a];
@@ -286,7 +296,7 @@ static double run_reg(const FnProg *f, double *r)
 	OP(CALL) {
 		const FnProg *g = f->callee[ip->c];
 		double *a = r + ip->b;
-		r[ip->d] = g->native ? g->native(a, g) : fn_eval(g, a);
+		SET(g->native ? g->native(a, g) : fn_eval(g, a));
 		ip++;
 		NEXT;
 	}
@@ -295,16 +305,43 @@ static double run_reg(const FnProg *f, double *r)
 		double o[5] = {0, 0, 0, 0, 0};
 		int c = ip->e;
 		fn_eval_vec(g, r + ip->b, o);
-		r[ip->d] = c == FN_COMP_GRAY ? 0.297 * o[0] + 0.589 * o[1] + 0.114 * o[2] : o[c];
+		SET(c == FN_COMP_GRAY ? 0.297 * o[0] + 0.589 * o[1] + 0.114 * o[2] : o[c]);
 		ip++;
 		NEXT;
 	}
 	OP(RET) return r[ip->a];
+	/* operand a (SUB_B: b) is acc */
+	OP(ADD_A) SET(acc + r[ip->b]); ip++; NEXT;
+	OP(SUB_A) SET(acc - r[ip->b]); ip++; NEXT;
+	OP(SUB_B) SET(r[ip->a] - acc); ip++; NEXT;
+	OP(MUL_A) SET(acc * r[ip->b]); ip++; NEXT;
+	OP(DIV_A) SET(acc / r[ip->b]); ip++; NEXT;
+	OP(ADDK_A) SET(acc + ip->k); ip++; NEXT;
+	OP(MULK_A) SET(acc * ip->k); ip++; NEXT;
+	OP(DIVK_A) SET(acc / ip->k); ip++; NEXT;
+	OP(KSUB_A) SET(ip->k - acc); ip++; NEXT;
+	OP(KDIV_A) SET(ip->k / acc); ip++; NEXT;
+	OP(MADD_A) { double p = acc * r[ip->b]; SET(p + r[ip->c]); ip++; NEXT; }
+	OP(MSUB_A) { double p = acc * r[ip->b]; SET(p - r[ip->c]); ip++; NEXT; }
+	OP(NMADD_A) { double p = acc * r[ip->b]; SET(r[ip->c] - p); ip++; NEXT; }
+	OP(MADDK_A) { double p = acc * r[ip->b]; SET(p + ip->k); ip++; NEXT; }
+	OP(NMADDK_A) { double p = acc * r[ip->b]; SET(ip->k - p); ip++; NEXT; }
+	OP(MKADD_A) { double p = acc * ip->k; SET(p + r[ip->b]); ip++; NEXT; }
+	OP(MKSUB_A) { double p = acc * ip->k; SET(p - r[ip->b]); ip++; NEXT; }
+	OP(NMKADD_A) { double p = acc * ip->k; SET(r[ip->b] - p); ip++; NEXT; }
+	OP(NEG_A) SET(-acc); ip++; NEXT;
+	OP(ABS_A) SET(fabs(acc)); ip++; NEXT;
+	OP(SQRT_A) SET(sqrt(acc)); ip++; NEXT;
+	OP(SIN_A) SET(fn_sin(acc)); ip++; NEXT;
+	OP(COS_A) SET(fn_cos(acc)); ip++; NEXT;
+	OP(EXP_A) SET(exp(acc)); ip++; NEXT;
+	OP(RET_A) return acc;
 #if !defined(__GNUC__)
 	}
 #endif
 #undef OP
 #undef NEXT
+#undef SET
 }
 
 #ifdef FN_LOWER_CHECK

@@ -82,6 +82,15 @@ typedef enum {
 	FR_CALL,        /* d = callee[c](frame + b) */
 	FR_CALLV,       /* d = component e of callee[c](frame + b) */
 	FR_RET,         /* return a */
+	/* the same operations with operand a (FR_SUB_B: b) read from the
+	 * previous instruction's result as it left it, not from the frame:
+	 * a chain of operations, which is what most of a function is, then
+	 * waits on no store and load between each two (fn_lower.c's last
+	 * pass picks them) */
+	FR_ADD_A, FR_SUB_A, FR_SUB_B, FR_MUL_A, FR_DIV_A,
+	FR_ADDK_A, FR_MULK_A, FR_DIVK_A, FR_KSUB_A, FR_KDIV_A,
+	FR_MADD_A, FR_MSUB_A, FR_NMADD_A, FR_MADDK_A, FR_NMADDK_A, FR_MKADD_A, FR_MKSUB_A, FR_NMKADD_A,
+	FR_NEG_A, FR_ABS_A, FR_SQRT_A, FR_SIN_A, FR_COS_A, FR_EXP_A, FR_RET_A,
 	FR_NOPS
 } FnROp;
 
