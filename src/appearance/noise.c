@@ -22,6 +22,13 @@
 #include <stdint.h>
 #include <pthread.h>
 #include "appearance/noise.h"
+/* the per-hit functions are marked hot: the compiler keeps them together
+ * (.text.hot), which saves instruction-cache misses in a textured scene */
+#if defined(__GNUC__)
+#define HOT __attribute__((hot))
+#else
+#define HOT
+#endif
 #if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
 #include <emmintrin.h>
 #endif
@@ -266,7 +273,7 @@ static inline void lattice(Vec3 p, Lattice *l)
 
 static double solid_noise(Vec3 p);
 
-double noise(Vec3 p, int generator)
+HOT double noise(Vec3 p, int generator)
 {
 	if (generator == 3) {
 		double sum = 0.5 * (1.59 * solid_noise(p) + 0.985);
@@ -370,7 +377,7 @@ static inline void vcorners(const Lattice *l, double r[3], double cx[8])
 /* vcorners with the three components as three lanes of one AVX2 register
  * (the fourth reads the next row and is dropped); each lane does the
  * scalar arithmetic in the same order. */
-AVX2 static void vcorners_avx2(const Lattice *l, double r[3], double cx[8])
+HOT AVX2 static void vcorners_avx2(const Lattice *l, double r[3], double cx[8])
 {
 	const VGrad *g[8];
 	double s[8], x[8], y[8], z[8];
@@ -405,7 +412,7 @@ static void vector_corners(const Lattice *l, double r[3], double cx[8])
 	vcorners(l, r, cx);
 }
 
-Vec3 noise_vec(Vec3 p)
+HOT Vec3 noise_vec(Vec3 p)
 {
 	Lattice l;
 	lattice(p, &l);
@@ -414,7 +421,7 @@ Vec3 noise_vec(Vec3 p)
 	return v3(r[0], r[1], r[2]);
 }
 
-void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
+HOT void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
 {
 	if (generator == 3) {
 		*value = noise(p, generator);
@@ -552,7 +559,7 @@ static inline __m128d corner2(const Grad *a, const Grad *b, __m128d s, __m128d x
 	return _mm_mul_pd(s, v);
 }
 
-void noise2(Vec3 p, Vec3 q, int generator, double out[2])
+HOT void noise2(Vec3 p, Vec3 q, int generator, double out[2])
 {
 	if (generator == 3) {
 		out[0] = noise(p, 3);
@@ -602,7 +609,7 @@ static inline void vcorner2(__m128d r[3], const VGrad *a, const VGrad *b, __m128
 	}
 }
 
-void noise_vec2(Vec3 p, Vec3 q, Vec3 out[2])
+HOT void noise_vec2(Vec3 p, Vec3 q, Vec3 out[2])
 {
 	Lattice2 l;
 	lattice2(p, q, &l);
@@ -774,7 +781,7 @@ AVX2 static inline void lattice4(const Vec3 p[4], Lattice4 *l)
 	}
 }
 
-AVX2 static void noise4(const Vec3 p[4], int generator, double out[4])
+HOT AVX2 static void noise4(const Vec3 p[4], int generator, double out[4])
 {
 	Lattice4 l;
 	lattice4(p, &l);
@@ -801,7 +808,7 @@ AVX2 static void noise4(const Vec3 p[4], int generator, double out[4])
 
 /* the vector noise for four lanes: rows k, k+4 and k+8 of the same table,
  * the corners in POV-Ray's order for the vector noise, the first assigned */
-AVX2 static void noise_vec4(const Vec3 p[4], Vec3 out[4])
+HOT AVX2 static void noise_vec4(const Vec3 p[4], Vec3 out[4])
 {
 	Lattice4 l;
 	lattice4(p, &l);
@@ -827,7 +834,7 @@ AVX2 static void noise_vec4(const Vec3 p[4], Vec3 out[4])
 
 /* four, two or one at a time; three go as four (the last point twice):
  * one four-lane call costs less than a pair and a single */
-void noise_many(const Vec3 *p, int n, int generator, double *out)
+HOT void noise_many(const Vec3 *p, int n, int generator, double *out)
 {
 	int i = 0;
 #ifdef NOISE_AVX2
@@ -851,7 +858,7 @@ void noise_many(const Vec3 *p, int n, int generator, double *out)
 		out[i] = noise(p[i], generator);
 }
 
-void noise_vec_many(const Vec3 *p, int n, Vec3 *out)
+HOT void noise_vec_many(const Vec3 *p, int n, Vec3 *out)
 {
 	int i = 0;
 #ifdef NOISE_AVX2
@@ -880,7 +887,7 @@ void noise_vec_many(const Vec3 *p, int n, Vec3 *out)
  * order afterwards. */
 enum { MAX_PAIRED_OCTAVES = 16 };
 
-double noise_turb(Vec3 p, int octaves, double omega, double lambda, int generator)
+HOT double noise_turb(Vec3 p, int octaves, double omega, double lambda, int generator)
 {
 	if (octaves > MAX_PAIRED_OCTAVES || octaves < 2) {
 		double value = octave(p, generator);
@@ -916,7 +923,7 @@ double noise_turb(Vec3 p, int octaves, double omega, double lambda, int generato
 	return value;
 }
 
-Vec3 noise_turb_vec(Vec3 p, int octaves, double omega, double lambda)
+HOT Vec3 noise_turb_vec(Vec3 p, int octaves, double omega, double lambda)
 {
 	if (octaves > MAX_PAIRED_OCTAVES || octaves < 2) {
 		Vec3 r = noise_vec(p);

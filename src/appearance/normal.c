@@ -27,6 +27,13 @@
 #include <stdlib.h>
 #include <math.h>
 #include "appearance/normal.h"
+/* the per-hit functions are marked hot: the compiler keeps them together
+ * (.text.hot), which saves instruction-cache misses in a textured scene */
+#if defined(__GNUC__)
+#define HOT __attribute__((hot))
+#else
+#define HOT
+#endif
 #include "appearance/image_map.h"
 #include "appearance/noise.h"
 #include "appearance/pattern.h"
@@ -53,7 +60,7 @@ static inline Vec3 normal_through(const Mat4 *m, Vec3 n)
  * POV-Ray normalises before and after; normalising before a linear map
  * whose result is normalised again only rescales it, so once, at the end,
  * gives the same direction (and 0 stays 0). */
-Vec3 normal_warp_into(const Pigment *p, Vec3 n, bool keep_scale)
+HOT Vec3 normal_warp_into(const Pigment *p, Vec3 n, bool keep_scale)
 {
 	for (int i = 0; i < p->nwarps; i++)
 		if (p->warps[i].kind == WARP_TRANSFORM)
@@ -62,7 +69,7 @@ Vec3 normal_warp_into(const Pigment *p, Vec3 n, bool keep_scale)
 }
 
 /* and back, innermost first */
-Vec3 normal_warp_back(const Pigment *p, Vec3 n, bool keep_scale)
+HOT Vec3 normal_warp_back(const Pigment *p, Vec3 n, bool keep_scale)
 {
 	for (int i = p->nwarps - 1; i >= 0; i--)
 		if (p->warps[i].kind == WARP_TRANSFORM)
@@ -259,7 +266,7 @@ static bool own_function(PatternKind k)
 	}
 }
 
-static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
+HOT static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
 {
 	if (!n)
 		return N;
@@ -326,7 +333,7 @@ Vec3 normal_perturb(const Normal *n, Vec3 N, Vec3 wp)
 	return normal_perturb_uv(n, N, wp, NULL);
 }
 
-Vec3 normal_perturb_uv(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
+HOT Vec3 normal_perturb_uv(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
 {
 	N = perturb(n, N, wp, uv);
 	if (n && n->no_bump_scale)

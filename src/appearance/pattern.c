@@ -21,6 +21,13 @@
 #include <stdint.h>
 #include <pthread.h>
 #include "appearance/pattern.h"
+/* the per-hit functions are marked hot: the compiler keeps them together
+ * (.text.hot), which saves instruction-cache misses in a textured scene */
+#if defined(__GNUC__)
+#define HOT __attribute__((hot))
+#else
+#define HOT
+#endif
 #include "appearance/noise.h"
 #include "appearance/image_map.h"
 #include "appearance/pavement.h"
@@ -243,7 +250,7 @@ static inline Vec3 point_through(const Mat4 *m, Vec3 p)
 	          m->m[2][0] * p.x + m->m[2][1] * p.y + m->m[2][2] * p.z + m->m[2][3]);
 }
 
-Vec3 pattern_warp(const Pigment *p, Vec3 wp)
+HOT Vec3 pattern_warp(const Pigment *p, Vec3 wp)
 {
 	Vec3 q = wp;
 	for (int i = 0; i < p->nwarps; i++) {
@@ -1907,7 +1914,7 @@ static double tiling(const Pigment *p, Vec3 q)
 	}
 }
 
-static double raw(const Pigment *p, Vec3 q)
+HOT static double raw(const Pigment *p, Vec3 q)
 {
 	switch (p->kind) {
 	case PAT_MATERIAL_MAP: return image_map_material(p->image, q);
@@ -2010,7 +2017,7 @@ static double wrap_frequency(double x)
 	return fmod(x, y);
 }
 
-double pattern_eval(const Pigment *p, Vec3 q)
+HOT double pattern_eval(const Pigment *p, Vec3 q)
 {
 	double v = raw(p, q);
 	if (p->frequency != 0.0)

@@ -14,6 +14,13 @@
 #include <math.h>
 #include "appearance/image_map.h"
 #include "appearance/pigment.h"
+/* the per-hit functions are marked hot: the compiler keeps them together
+ * (.text.hot), which saves instruction-cache misses in a textured scene */
+#if defined(__GNUC__)
+#define HOT __attribute__((hot))
+#else
+#define HOT
+#endif
 #include "appearance/pattern.h"
 
 static const Colour black = {0, 0, 0, 0, 0};
@@ -85,7 +92,7 @@ static Colour entry_colour(const MapEntry *e, Vec3 tp, const Vec3 *uv)
 }
 
 /* Search_Blend_Map: the first entry at or above v and the one before it */
-static Colour lookup(const MapEntry *m, int n, double v, Vec3 tp, const Vec3 *uv)
+HOT static Colour lookup(const MapEntry *m, int n, double v, Vec3 tp, const Vec3 *uv)
 {
 	const MapEntry *prev, *cur;
 	if (v >= m[n - 1].value) {
@@ -124,7 +131,7 @@ Colour pigment_eval(const Pigment *p, Vec3 wp)
 	return pigment_eval_uv(p, wp, NULL);
 }
 
-Colour pigment_eval_uv(const Pigment *p, Vec3 wp, const Vec3 *uv)
+HOT Colour pigment_eval_uv(const Pigment *p, Vec3 wp, const Vec3 *uv)
 {
 	if (!p)
 		return black;
