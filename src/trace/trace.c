@@ -65,6 +65,7 @@
 #define MAX_LIGHT_CACHE 64      /* lights whose shadow is reused across layers */
 #define MAX_AREA_GRID 1024      /* area-light samples cached per shadow test */
 #define MAX_SHADOW_STEPS 256    /* transparent blockers crossed by one shadow ray */
+#define SHADOW_BATCH 16         /* crossings a shadow ray's one walk collects */
 #define MAX_SHADOW_CACHE 64     /* lights whose last blocker is remembered */
 #define REL_ERR 1e-12           /* relative error bound of a hit point */
 
@@ -159,6 +160,7 @@ struct Tracer {
 	PhotonSettings ps;
 	bool ph_source;                 /* a photon target, or a map loaded from a file */
 	bool uses_uv;                   /* some uv_mapping: each hit found gets its uv */
+	bool shadow_batch;              /* every shape reports all its crossings (find_all) */
 };
 
 typedef struct Ctx {
@@ -449,10 +451,17 @@ static void analyse(Tracer *t)
 	unsigned fx = 0;
 	t->all_opaque = true;
 	t->any_caster = false;
+	t->shadow_batch = true;
 	for (int i = 0; i < t->ninfo; i++) {
 		const ObjInfo *oi = &t->info[i];
 		if (oi->obj->csg != CSG_NONE)
 			continue;
+		/* shapes that report every crossing a ray makes with them (a
+		 * julia fractal, for one, reports the first only) */
+		int kind = oi->obj->ops ? oi->obj->ops->kind : -1;
+		if (kind != SHAPE_SPHERE && kind != SHAPE_PLANE && kind != SHAPE_BOX && kind != SHAPE_TRIANGLE &&
+		    kind != SHAPE_DISC)
+			t->shadow_batch = false;
 		if (!(oi->flags & F_NO_SHADOW))
 			t->any_caster = true;
 		if (!oi->shadow_stop)
@@ -701,6 +710,20 @@ static bool visit_nearest(void *vc, const Object *o, double *tmax)
 	return false;
 }
 
+/* A crossing found becomes a hit: its point p, its object's information
+ * and (in scenes that use uv_mapping) its uv. */
+static void hit_complete(const Tracer *t, Hit *h, Vec3 p, Stats *st)
+{
+	h->p = p;
+	h->info = info_of(t, h->is.obj);
+	h->has_uv = t->uses_uv;
+	if (h->has_uv) {
+		h->uv = object_uv(&h->is, h->p);
+		if (st)
+			st->uv_lookups++;
+	}
+}
+
 /* Nearest crossing in (tmin, tmax) on objects not flagged `skip`. */
 static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax,
                          unsigned skip, Hit *h, Stats *st)
@@ -712,17 +735,62 @@ static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax
 		for (int i = 0; i < t->scene->nobjects; i++)
 			visit_nearest(&c, t->scene->objects[i], &tmax);
 	}
-	if (c.found) {
-		h->p = v3madd(r->o, r->d, h->is.t);
-		h->info = info_of(t, h->is.obj);
-		h->has_uv = t->uses_uv;
-		if (h->has_uv) {
-			h->uv = object_uv(&h->is, h->p);
-			if (st)
-				st->uv_lookups++;
-		}
-	}
+	if (c.found)
+		hit_complete(t, h, v3madd(r->o, r->d, h->is.t), st);
 	return c.found;
+}
+
+/* Every crossing in (tmin, tmax) on objects not flagged `skip`, in one
+ * walk: they go into xs (at most max of them) sorted by distance. Only
+ * for scenes whose shapes report all their crossings (shadow_batch). */
+typedef struct {
+	FindCtx f;
+	Isect *xs;
+	int n, max;
+	bool full;
+} AllCtx;
+
+static bool visit_all(void *vc, const Object *o, double *tmax)
+{
+	AllCtx *c = vc;
+	if (c->f.skip && (info_of(c->f.t, o)->flags & c->f.skip))
+		return false;
+	Isect buf[ISECT_MAX];
+	int n = object_intersect(o, c->f.r, c->f.tmin, *tmax, buf, ISECT_MAX, c->f.st);
+	if (n == ISECT_MAX) {
+		c->full = true;         /* some may be missing */
+		return true;
+	}
+	for (int i = 0; i < n; i++) {
+		if (!(buf[i].t > c->f.tmin && buf[i].t < *tmax))
+			continue;
+		if (c->f.skip && (info_of(c->f.t, buf[i].obj)->flags & c->f.skip))
+			continue;
+		if (c->n == c->max) {
+			c->full = true;
+			return true;
+		}
+		int j = c->n++;
+		for (; j > 0 && c->xs[j - 1].t > buf[i].t; j--)
+			c->xs[j] = c->xs[j - 1];
+		c->xs[j] = buf[i];
+	}
+	return false;
+}
+
+/* The number of crossings find_all put into xs, or -1 when there were more
+ * than max. */
+static int find_all(const Tracer *t, const Ray *r, double tmin, double tmax, unsigned skip,
+                    Isect *xs, int max, Stats *st)
+{
+	AllCtx c = {{t, r, tmin, skip & t->flag_mask, st, NULL, false}, xs, 0, max, false};
+	if (t->bvh) {
+		bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_all, &c, NULL);
+	} else {
+		for (int i = 0; i < t->scene->nobjects && !c.full; i++)
+			visit_all(&c, t->scene->objects[i], &tmax);
+	}
+	return c.full ? -1 : c.n;
 }
 
 static bool visit_any(void *vc, const Object *o, double *tmax)
@@ -1172,13 +1240,43 @@ static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double dept
 	}
 	InteriorList ins;
 	ins_copy(&ins, in0);
+	/* All the crossings up to the light from one walk, taken in order as
+	 * if each blocker's restart had found them: one beyond the point the
+	 * last blocker's restart starts from is the next (a walk per blocker
+	 * cost nested.pov a third of its searches). More than fit: a walk per
+	 * blocker. */
+	Isect xs[SHADOW_BATCH];
+	int nx = -1, ix = 0;
+	Vec3 p0 = p;
+	double idd = 0;
+	if (depth - skip > 0 && t->shadow_batch) {
+		Ray r0 = {p, dir};
+		nx = find_all(t, &r0, tmin, (depth - skip) * (1 - 1e-9), F_NO_SHADOW, xs, SHADOW_BATCH, c->st);
+		idd = 1 / v3dot(dir, dir);
+	}
 	for (int step = 0; step < MAX_SHADOW_STEPS; step++) {
 		c->st->shadow_rays++;
 		Ray r = {p, dir};
 		Hit h;
-		if (depth - skip <= 0 ||
-		    !find_nearest(t, &r, step ? 0 : tmin, (depth - skip) * (1 - 1e-9), F_NO_SHADOW, &h, c->st))
+		if (depth - skip <= 0)
 			break;
+		if (nx >= 0) {
+			double s = 0;
+			Vec3 q = p;
+			for (; ix < nx; ix++) {
+				q = v3madd(p0, dir, xs[ix].t);
+				if ((s = v3dot(v3sub(q, p), dir) * idd) > 0)
+					break;
+			}
+			if (ix == nx)
+				break;
+			h.is = xs[ix++];
+			h.is.t = s;
+			hit_complete(t, &h, q, c->st);
+		} else if (!find_nearest(t, &r, step ? 0 : tmin, (depth - skip) * (1 - 1e-9), F_NO_SHADOW, &h,
+		                         c->st)) {
+			break;
+		}
 		c->st->shadow_hits++;
 		col = h.info->opaque || photon_blocks(c, l, h.info) ? rgb(0, 0, 0)
 		                                                   : rgb_mul(col, blocker_filter(c, &h, dir, &ins));
