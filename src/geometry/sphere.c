@@ -27,7 +27,7 @@
 
 /* ax[j]: where the transforms taken in have turned the sphere's axis j
  * (unit; uv_mapping measures its angles against the original axes) */
-typedef struct { Vec3 c; double r; Vec3 ax[3]; } Sphere;
+typedef struct { Vec3 c; double r, inv_r; Vec3 ax[3]; } Sphere;
 
 static int sphere_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                             Isect *out, int max, struct Stats *st)
@@ -48,7 +48,11 @@ static int sphere_intersect(const Object *o, const Ray *r, double tmin, double t
 		return 0;
 	double c = v3dot(f, f) - r2;
 	double q = -(b + copysign(sqrt(a * disc), b));
-	double t0 = q != 0 ? c / q : 0, t1 = q * ia;
+	/* t0 = c/q: its sign is known without the division, and a root at or
+	 * behind the origin is of no use to a caller looking ahead (the root
+	 * a secondary ray leaving the surface starts at) */
+	double t1 = q * ia;
+	double t0 = tmin >= 0 && !(c > 0 && q > 0) && !(c < 0 && q < 0) ? 0 : q != 0 ? c / q : 0;
 	if (t0 > t1) {
 		double tmp = t0;
 		t0 = t1;
@@ -70,7 +74,14 @@ static int sphere_intersect(const Object *o, const Ray *r, double tmin, double t
 static Vec3 sphere_normal(const Object *o, const Isect *h)
 {
 	const Sphere *s = o->data;
-	return v3norm(v3sub(h->p_local, s->c));
+	/* the hit is on the surface: |P - C| is the radius (POV-Ray's
+	 * formula; no square root), unless the point's rounding is large
+	 * against the radius (a tiny sphere far out) */
+	Vec3 d = v3sub(h->p_local, s->c);
+	double k2 = v3dot(d, d) * (s->inv_r * s->inv_r);
+	if (fabs(k2 - 1) < 1e-12)
+		return v3scale(d, s->inv_r);
+	return v3norm(d);
 }
 
 static bool sphere_inside(const Object *o, Vec3 p)
@@ -97,6 +108,7 @@ static bool sphere_absorb(Scene *sc, Object *o, const Transform *t)
 	Sphere *s = arena_dup(&sc->arena, o->data, sizeof *s);
 	s->c = mat_point(&t->fwd, s->c);
 	s->r *= k;
+	s->inv_r = s->r != 0 ? 1 / fabs(s->r) : 0;
 	for (int j = 0; j < 3; j++)
 		s->ax[j] = v3scale(mat_dir(&t->fwd, s->ax[j]), 1 / k);
 	o->data = s;
@@ -139,6 +151,7 @@ Object *sphere_new(Scene *sc, Vec3 centre, double radius)
 	Sphere *s = arena_alloc(&sc->arena, sizeof *s);
 	s->c = centre;
 	s->r = radius;
+	s->inv_r = radius != 0 ? 1 / fabs(radius) : 0;
 	s->ax[0] = v3(1, 0, 0);
 	s->ax[1] = v3(0, 1, 0);
 	s->ax[2] = v3(0, 0, 1);
