@@ -46,7 +46,12 @@
  * samples as the trees, and at each fill pass and the end of the pretrace,
  * the trees are rebuilt over all of them and the grid emptied (a fixed
  * point in the sample sequence, so the order of sums stays a function of
- * the scene alone). The final render reads the trees only.
+ * the scene alone). The final render reads the trees only, and through
+ * each tree's reach grid: a uniform grid whose cells list, in the tree's
+ * order, the samples that can reach into them at the final render's error
+ * bound, so that a query reads one cell where the tree walk visited some
+ * ninety nodes and eighty samples, and sums the same samples in the same
+ * order.
  */
 #include "trace/radiosity.h"
 
@@ -120,11 +125,31 @@ typedef struct {
 	int first, n;
 } TreeNode;
 
+/* A cell of a reach grid: its key (the packed cell position; 0: empty
+ * slot) and its samples, list[first .. first + n - 1]. */
+typedef struct {
+	uint64_t key;
+	int first, n;
+} ReachCell;
+
+/* The final render's lookup at e0: a uniform grid whose cells list the
+ * samples whose reach box (as in the tree) overlaps them, in the tree's
+ * order, so that a query reads one cell's list and sums as the tree walk
+ * would. */
+typedef struct {
+	ReachCell *cell;               /* NULL: no grid, walk the tree */
+	size_t cap;                    /* power of two */
+	int *list;
+	double lo[3], hi[3];           /* the reach boxes' union */
+	double inv;                    /* 1 / cell side */
+} ReachGrid;
+
 typedef struct {
 	TreeNode *node;
 	int *order;                    /* sample indices, leaf by leaf */
 	int nnodes;
 	double e0;                     /* the final render's error bound at this depth */
+	ReachGrid g;
 } SampleTree;
 
 struct RadCache {
@@ -206,6 +231,15 @@ RadCache *rad_new(const RadiositySettings *rs, Vec3 camera)
 	return rc;
 }
 
+static void tree_free(SampleTree *t)
+{
+	free(t->node);
+	free(t->order);
+	free(t->g.cell);
+	free(t->g.list);
+	*t = (SampleTree){0};
+}
+
 void rad_free(RadCache *rc)
 {
 	if (!rc)
@@ -213,10 +247,8 @@ void rad_free(RadCache *rc)
 	free(rc->dirs);
 	free(rc->smp);
 	free(rc->probe);
-	for (int d = 0; d < RAD_MAX_DEPTH; d++) {
-		free(rc->tree[d].node);
-		free(rc->tree[d].order);
-	}
+	for (int d = 0; d < RAD_MAX_DEPTH; d++)
+		tree_free(&rc->tree[d]);
 	free(rc->cells);
 	free(rc);
 }
@@ -461,6 +493,140 @@ static void tree_fill(const RadCache *rc, SampleTree *t, int at, int *order, int
 	tree_fill(rc, t, child + 1, order + m, n - m, tmp);
 }
 
+/* ---- the reach grid --------------------------------------------------------- */
+
+enum { GRID_BITS = 21 };               /* per axis of a packed cell key */
+
+static size_t reach_hash(uint64_t key, size_t cap)
+{
+	return (size_t)((key * 0x9e3779b97f4a7c15ULL) >> 20) & (cap - 1);
+}
+
+static ReachCell *reach_find(const ReachGrid *g, uint64_t key)
+{
+	for (size_t i = reach_hash(key, g->cap);; i = (i + 1) & (g->cap - 1))
+		if (g->cell[i].key == key || g->cell[i].key == 0)
+			return &g->cell[i];
+}
+
+/* The cells [c0, c1] per axis that sample k's reach box overlaps. */
+static void reach_span(const RadCache *rc, const SampleTree *t, int k, int64_t c0[3], int64_t c1[3])
+{
+	const Probe *pb = &rc->probe[k];
+	double v[3] = {pb->x, pb->y, pb->z};
+	double r = pb->hm * t->e0 * (1 + 1e-9) + 1e-12;
+	for (int a = 0; a < 3; a++) {
+		c0[a] = (int64_t)floor((v[a] - r - t->g.lo[a]) * t->g.inv);
+		c1[a] = (int64_t)floor((v[a] + r - t->g.lo[a]) * t->g.inv);
+		if (c0[a] < 0)
+			c0[a] = 0;
+	}
+}
+
+static uint64_t reach_key(int64_t x, int64_t y, int64_t z)
+{
+	/* + 1: key 0 marks an empty slot */
+	return ((uint64_t)x | (uint64_t)y << GRID_BITS | (uint64_t)z << (2 * GRID_BITS)) + 1;
+}
+
+/* Builds t's reach grid over its n samples (t->order); without memory, or
+ * when the lists would grow past 64 entries a sample, there is none. The
+ * cell side is the median reach box's side (on the bench room 0.5, 0.75,
+ * 1.4 and 2 times that measured no faster), widened where the packed keys
+ * or the 64 entries a sample call for it. */
+static void grid_build(const RadCache *rc, SampleTree *t, int n)
+{
+	ReachGrid *g = &t->g;
+	Keyed *ks = malloc((size_t)n * sizeof *ks);
+	if (!ks)
+		return;
+	for (int a = 0; a < 3; a++) {
+		g->lo[a] = INFINITY;
+		g->hi[a] = -INFINITY;
+	}
+	for (int i = 0; i < n; i++) {
+		const Probe *pb = &rc->probe[t->order[i]];
+		double v[3] = {pb->x, pb->y, pb->z};
+		double r = pb->hm * t->e0 * (1 + 1e-9) + 1e-12;
+		for (int a = 0; a < 3; a++) {
+			if (v[a] - r < g->lo[a])
+				g->lo[a] = v[a] - r;
+			if (v[a] + r > g->hi[a])
+				g->hi[a] = v[a] + r;
+		}
+		ks[i] = (Keyed){2 * r, i};
+	}
+	qsort(ks, (size_t)n, sizeof *ks, keyed_cmp);
+	double h = ks[n / 2].key;
+	free(ks);
+	double ext = 0;
+	for (int a = 0; a < 3; a++)
+		if (g->hi[a] - g->lo[a] > ext)
+			ext = g->hi[a] - g->lo[a];
+	if (!(h > 0) || !isfinite(ext))
+		return;
+	double budget = 64.0 * n + 4096, entries = 0;
+	for (int tries = 0;; tries++) {
+		if (ext / h > (double)((1 << GRID_BITS) - 2)) {
+			h = ext / ((1 << GRID_BITS) - 2);
+			continue;
+		}
+		g->inv = 1 / h;
+		entries = 0;
+		for (int i = 0; i < n; i++) {
+			int64_t c0[3], c1[3];
+			reach_span(rc, t, t->order[i], c0, c1);
+			entries += (double)(c1[0] - c0[0] + 1) * (double)(c1[1] - c0[1] + 1) *
+			           (double)(c1[2] - c0[2] + 1);
+		}
+		if (entries <= budget || tries > 60)
+			break;
+		h *= 1.25;
+	}
+	if (entries > budget || entries > INT32_MAX / 2)
+		return;
+	size_t cap = 16;
+	while ((double)cap < 2 * entries)
+		cap *= 2;
+	g->cell = calloc(cap, sizeof *g->cell);
+	g->list = malloc((size_t)entries * sizeof *g->list);
+	if (!g->cell || !g->list) {
+		free(g->cell);
+		free(g->list);
+		g->cell = NULL;
+		g->list = NULL;
+		return;
+	}
+	g->cap = cap;
+	/* count, then place: each cell's list in the tree's order */
+	for (int pass = 0; pass < 2; pass++) {
+		for (int i = 0; i < n; i++) {
+			int k = t->order[i];
+			int64_t c0[3], c1[3];
+			reach_span(rc, t, k, c0, c1);
+			for (int64_t z = c0[2]; z <= c1[2]; z++)
+				for (int64_t y = c0[1]; y <= c1[1]; y++)
+					for (int64_t x = c0[0]; x <= c1[0]; x++) {
+						ReachCell *c = reach_find(g, reach_key(x, y, z));
+						if (pass == 0) {
+							c->key = reach_key(x, y, z);
+							c->n++;
+						} else {
+							g->list[c->first + c->n++] = k;
+						}
+					}
+		}
+		if (pass == 0) {
+			int at = 0;
+			for (size_t i = 0; i < cap; i++) {
+				g->cell[i].first = at;
+				at += g->cell[i].n;
+				g->cell[i].n = 0;
+			}
+		}
+	}
+}
+
 /* The trees of every depth; a depth whose tree cannot be built (no memory)
  * keeps using the grid. */
 static void build_trees(RadCache *rc)
@@ -490,6 +656,7 @@ static void build_trees(RadCache *rc)
 		t->nnodes = 1;
 		t->e0 = rc->s.error_bound * rc->rule[d].eb_factor;
 		tree_fill(rc, t, 0, t->order, n, tmp);
+		grid_build(rc, t, n);
 	}
 	free(tmp);
 }
@@ -523,6 +690,21 @@ static void tree_accumulate(const RadCache *rc, const SampleTree *t, double eb, 
 	stack[top++] = 0;
 	/* the final render's usual error bound: its samples' reach boxes */
 	bool tight = eb <= t->e0;
+	if (tight && t->g.cell) {
+		const ReachGrid *g = &t->g;
+		if (!(q.x >= g->lo[0] && q.x <= g->hi[0] && q.y >= g->lo[1] && q.y <= g->hi[1] &&
+		      q.z >= g->lo[2] && q.z <= g->hi[2]))
+			return;
+		uint64_t key = reach_key((int64_t)((q.x - g->lo[0]) * g->inv),
+		                         (int64_t)((q.y - g->lo[1]) * g->inv),
+		                         (int64_t)((q.z - g->lo[2]) * g->inv));
+		const ReachCell *c = reach_find(g, key);
+		for (int i = 0; i < c->n; i++)
+			probe_add(rc, g->list[c->first + i], eb, q, n, smooth, &sum, &wsum);
+		*psum = rgb_add(*psum, sum);
+		*pwsum += wsum;
+		return;
+	}
 	while (top > 0) {
 		const TreeNode *nd = &t->node[stack[--top]];
 		if (tight) {
@@ -558,21 +740,15 @@ static void tree_accumulate(const RadCache *rc, const SampleTree *t, double eb, 
  * cannot be built every sample stays in the grid. */
 static void freeze(RadCache *rc)
 {
-	for (int d = 0; d < RAD_MAX_DEPTH; d++) {
-		free(rc->tree[d].node);
-		free(rc->tree[d].order);
-		rc->tree[d] = (SampleTree){0};
-	}
+	for (int d = 0; d < RAD_MAX_DEPTH; d++)
+		tree_free(&rc->tree[d]);
 	build_trees(rc);
 	bool ok = true;
 	for (int k = 0; k < rc->nsmp && ok; k++)
 		ok = rc->tree[rc->smp[k].depth].node != NULL;
 	if (!ok) {
-		for (int d = 0; d < RAD_MAX_DEPTH; d++) {
-			free(rc->tree[d].node);
-			free(rc->tree[d].order);
-			rc->tree[d] = (SampleTree){0};
-		}
+		for (int d = 0; d < RAD_MAX_DEPTH; d++)
+			tree_free(&rc->tree[d]);
 		return;
 	}
 	for (size_t i = 0; i < rc->capcells; i++)
