@@ -509,6 +509,22 @@ static ReachCell *reach_find(const ReachGrid *g, uint64_t key)
 			return &g->cell[i];
 }
 
+/* Doubles the cell table, keeping its cells. */
+static bool reach_grow(ReachGrid *g)
+{
+	ReachGrid ng = *g;
+	ng.cap = 2 * g->cap;
+	ng.cell = calloc(ng.cap, sizeof *ng.cell);
+	if (!ng.cell)
+		return false;
+	for (size_t i = 0; i < g->cap; i++)
+		if (g->cell[i].key)
+			*reach_find(&ng, g->cell[i].key) = g->cell[i];
+	free(g->cell);
+	*g = ng;
+	return true;
+}
+
 /* The cells [c0, c1] per axis that sample k's reach box overlaps. */
 static void reach_span(const RadCache *rc, const SampleTree *t, int k, int64_t c0[3], int64_t c1[3])
 {
@@ -585,9 +601,9 @@ static void grid_build(const RadCache *rc, SampleTree *t, int n)
 	}
 	if (entries > budget || entries > INT32_MAX / 2)
 		return;
-	size_t cap = 16;
-	while ((double)cap < 2 * entries)
-		cap *= 2;
+	/* the cell table grows as cells are found: a cell lists many
+	 * samples, so it is far smaller than the entries */
+	size_t cap = 1024, used = 0;
 	g->cell = calloc(cap, sizeof *g->cell);
 	g->list = malloc((size_t)entries * sizeof *g->list);
 	if (!g->cell || !g->list) {
@@ -609,7 +625,18 @@ static void grid_build(const RadCache *rc, SampleTree *t, int n)
 					for (int64_t x = c0[0]; x <= c1[0]; x++) {
 						ReachCell *c = reach_find(g, reach_key(x, y, z));
 						if (pass == 0) {
-							c->key = reach_key(x, y, z);
+							if (c->key == 0) {
+								if (2 * (used + 1) > g->cap && !reach_grow(g)) {
+									free(g->cell);
+									free(g->list);
+									g->cell = NULL;
+									g->list = NULL;
+									return;
+								}
+								c = reach_find(g, reach_key(x, y, z));
+								c->key = reach_key(x, y, z);
+								used++;
+							}
 							c->n++;
 						} else {
 							g->list[c->first + c->n++] = k;
@@ -618,7 +645,7 @@ static void grid_build(const RadCache *rc, SampleTree *t, int n)
 		}
 		if (pass == 0) {
 			int at = 0;
-			for (size_t i = 0; i < cap; i++) {
+			for (size_t i = 0; i < g->cap; i++) {
 				g->cell[i].first = at;
 				at += g->cell[i].n;
 				g->cell[i].n = 0;
@@ -656,7 +683,11 @@ static void build_trees(RadCache *rc)
 		t->nnodes = 1;
 		t->e0 = rc->s.error_bound * rc->rule[d].eb_factor;
 		tree_fill(rc, t, 0, t->order, n, tmp);
-		grid_build(rc, t, n);
+		/* the final render's, not the pretrace's: rebuilt at every
+		 * freeze its cost would outweigh what the pretrace's queries
+		 * gain */
+		if (!rc->pretrace)
+			grid_build(rc, t, n);
 	}
 	free(tmp);
 }
