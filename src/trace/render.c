@@ -51,8 +51,15 @@ typedef struct {
 	double t_start;
 } Job;
 
+/* Each worker's state, and every buffer it writes, starts on a cache line
+ * of its own and fills whole lines (line_alloc), so that no two workers
+ * ever write one line: with the buffers packed by malloc, where they
+ * happened to meet depended on the heap (even the length of a +L path
+ * moved it), and two threads cost up to 1.4 times one thread's CPU. */
+#define LINE 64
+
 typedef struct {
-	Job *job;
+	_Alignas(LINE) Job *job;
 	Stats st;
 	Px *grid;                      /* method 2: sub-sample cache of one pixel */
 	unsigned char *have;
@@ -383,6 +390,11 @@ static void *worker_main(void *arg)
 	return NULL;
 }
 
+static void *line_alloc(size_t n)
+{
+	return aligned_alloc(LINE, (n + LINE - 1) / LINE * LINE);
+}
+
 float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, Stats *st)
 {
 	tracer_pretrace(tr, cam, p->width, p->height, st);
@@ -397,7 +409,9 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 	int nt = p->threads < 1 ? 1 : p->threads;
 	if (nt > j.bx * j.by)
 		nt = j.bx * j.by;
-	Worker *ws = calloc(nt, sizeof *ws);
+	Worker *ws = line_alloc(nt * sizeof *ws);
+	if (ws)
+		memset(ws, 0, nt * sizeof *ws);
 	pthread_t *tid = calloc(nt, sizeof *tid);
 	bool fb_failed;
 	FocalBlur *fb = focal_new(cam, &fb_failed);
@@ -407,12 +421,12 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 	bool ok = j.out && ws && tid && !fb_failed;
 	for (int i = 0; ok && i < nt; i++) {
 		ws[i].job = &j;
-		ws[i].grid = malloc(gsz * sizeof(Px));
-		ws[i].have = malloc(gsz);
-		ws[i].blk = malloc(bsz * sizeof(Px));
-		ws[i].mark = malloc(bsz);
-		ws[i].egrid = malloc(gsz * sizeof(Enc));
-		ws[i].eblk = malloc(bsz * sizeof(Enc));
+		ws[i].grid = line_alloc(gsz * sizeof(Px));
+		ws[i].have = line_alloc(gsz);
+		ws[i].blk = line_alloc(bsz * sizeof(Px));
+		ws[i].mark = line_alloc(bsz);
+		ws[i].egrid = line_alloc(gsz * sizeof(Enc));
+		ws[i].eblk = line_alloc(bsz * sizeof(Enc));
 		ok = ws[i].grid && ws[i].have && ws[i].blk && ws[i].mark && ws[i].egrid && ws[i].eblk;
 	}
 	int started = 0;
