@@ -98,7 +98,7 @@ src_snell_LDFLAGS = $(LTO_LDFLAGS)
 # code makes through alloc_inject.c, which can fail the N-th one.
 if ALLOC_INJECT
 src_snell_SOURCES += src/base/alloc_inject.c
-src_snell_LDFLAGS += -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=strndup,--wrap=asprintf
+src_snell_LDFLAGS += -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=strndup,--wrap=aligned_alloc,--wrap=asprintf
 endif
 
 # snell-compare: a tool of its own, which uses only the image files of io/.

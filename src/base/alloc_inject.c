@@ -2,7 +2,7 @@
  *
  * Built into snell when configure is given --enable-alloc-inject (the
  * default with --enable-sanitizers). The link wraps malloc, calloc,
- * realloc, strdup, strndup and asprintf for snell's own objects, so every
+ * realloc, strdup, strndup, aligned_alloc and asprintf for snell's own objects, so every
  * allocation any file in src/ makes comes through here, whoever wrote the
  * call and whether or not it goes through a helper; the C library's
  * internal allocations and OpenImageIO's (in the snell-oiio.so module, which
@@ -26,11 +26,13 @@ void *__real_calloc(size_t n, size_t size);
 void *__real_realloc(void *p, size_t n);
 char *__real_strdup(const char *s);
 char *__real_strndup(const char *s, size_t n);
+void *__real_aligned_alloc(size_t align, size_t n);
 void *__wrap_malloc(size_t n);
 void *__wrap_calloc(size_t n, size_t size);
 void *__wrap_realloc(void *p, size_t n);
 char *__wrap_strdup(const char *s);
 char *__wrap_strndup(const char *s, size_t n);
+void *__wrap_aligned_alloc(size_t align, size_t n);
 int __wrap_asprintf(char **out, const char *fmt, ...);
 
 static atomic_long calls;
@@ -81,6 +83,11 @@ char *__wrap_strdup(const char *s)
 char *__wrap_strndup(const char *s, size_t n)
 {
 	return fail_now() ? NULL : __real_strndup(s, n);
+}
+
+void *__wrap_aligned_alloc(size_t align, size_t n)
+{
+	return fail_now() ? NULL : __real_aligned_alloc(align, n);
 }
 
 int __wrap_asprintf(char **out, const char *fmt, ...)
