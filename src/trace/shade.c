@@ -140,6 +140,11 @@ static RGB metallic_tint(double m, Vec3 N, Vec3 L, RGB pig, RGB light)
  * instead of pow's log and exp, within a few ulps of it), others by pow. */
 static double pow_exponent(double c, double e)
 {
+	/* c^e <= exp(-e (1 - c)) (ln c <= c - 1): past e (1 - c) = 40 the term
+	 * is below 5e-18, nothing against any colour it is added to; a glass's
+	 * roughness 0.003 skips pow for most of its hits this way */
+	if (e * (1 - c) > 40)
+		return 0;
 	if (e >= 1 && e <= 1024 && e == (double)(int)e) {
 		unsigned n = (unsigned)e;
 		double r = 1, x = c;

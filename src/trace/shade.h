@@ -4,6 +4,7 @@
 #ifndef SNELL_SHADE_H
 #define SNELL_SHADE_H
 
+#include <math.h>
 #include <stdbool.h>
 #include "geometry/scene.h"
 
@@ -12,6 +13,24 @@
  * the emitting point (area-light samples); pass <0,0,0> for the centre. */
 typedef struct { Vec3 dir; double depth; RGB colour; } LightRay;
 LightRay shade_light_ray(const Light *l, Vec3 p, Vec3 offset);
+/* The same at the light's centre, with the common case inline: a point
+ * light without spotlight, cylinder or fade is its direction, distance and
+ * colour (the same values shade_light_ray gives, without the calls and the
+ * structs through memory that a hit's every light paid). */
+static inline LightRay shade_light_ray_centre(const Light *l, Vec3 p)
+{
+	if (!l->parallel && !l->spotlight && !l->cylinder &&
+	    !(l->fade_power > 0 && fabs(l->fade_distance) > 1e-10)) {
+		LightRay r;
+		Vec3 d = v3sub(v3add(l->location, v3(0, 0, 0)), p);
+		double len = v3len(d);
+		r.dir = len > 0 ? v3scale(d, 1.0 / len) : v3(0, 1, 0);
+		r.depth = len;
+		r.colour = l->colour;
+		return r;
+	}
+	return shade_light_ray(l, p, v3(0, 0, 0));
+}
 /* The spotlight, cylinder and distance attenuation alone, for the unit
  * direction dir toward the light and the distance depth (POV-Ray's
  * Attenuate_Light: a cylinder light's depends on p only). */

@@ -1318,7 +1318,7 @@ static RGB area_shadow(Ctx *c, const Light *l, Vec3 p, Vec3 ng, double err, Vec3
 static RGB media_light(void *user, const Light *l, Vec3 p, Vec3 *to)
 {
 	MediaUser *mu = user;
-	LightRay lr = shade_light_ray(l, p, v3(0, 0, 0));
+	LightRay lr = shade_light_ray_centre(l, p);
 	*to = lr.dir;
 	if (is_dark(lr.colour))
 		return rgb(0, 0, 0);
@@ -1611,7 +1611,7 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 		/* light groups (POV-Ray's global and local lights) */
 		if (l->group ? l->group != oi->group : oi->no_global)
 			continue;
-		LightRay lr = shade_light_ray(l, sf->h->p, v3(0, 0, 0));
+		LightRay lr = shade_light_ray_centre(l, sf->h->p);
 		/* area_illumination attenuates each sample instead (radiosity
 		 * sample rays see area lights as points); POV-Ray then also skips
 		 * the test for a light behind the surface, area light or not */
@@ -2126,7 +2126,10 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 		fil = rgb_mul(fil, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
 		if (f->conserve_energy && nrx > 0) {
 			RGB R = rx[nrx - 1].r;
-			fil = rgb_mul(fil, rgb(mind(1, 1 - R.r), mind(1, 1 - R.g), mind(1, 1 - R.b)));
+			/* mind(1, x) without its branches (a NaN gives 1 either way):
+			 * the branches stored each lane apart for one vector reload */
+			double kr = 1 - R.r, kg = 1 - R.g, kb = 1 - R.b;
+			fil = rgb_mul(fil, rgb(kr < 1 ? kr : 1, kg < 1 ? kg : 1, kb < 1 ? kb : 1));
 		}
 		trans = mind(1, fabs(rgb_grey(fil)));
 	}
