@@ -1134,10 +1134,10 @@ static int *shadow_slot(const Tracer *t, const Light *l)
 static RGB segment_media(Ctx *c, const Ray *r, double depth, RGB col, const InteriorList *ins,
                          bool shadow);
 
-static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
-                           const InteriorList *in0, double tmin);
+static RGB shadow_ray_from(Ctx *c, const Light *l, const Vec3 *pp, const Vec3 *dirp, double depth,
+                           const RGB *colp, const InteriorList *in0, double tmin);
 
-static RGB shadow_ray(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
+static RGB shadow_ray(Ctx *c, const Light *l, const Vec3 *p, const Vec3 *dir, double depth, const RGB *col,
                       const InteriorList *in0)
 {
 	return shadow_ray_from(c, l, p, dir, depth, col, in0, 0);
@@ -1200,10 +1200,12 @@ static bool photon_blocks(const Ctx *c, const Light *l, const ObjInfo *b)
 
 /* tmin: blockers nearer than this to p do not count (POV-Ray's
  * SMALL_TOLERANCE, for a start point that is not offset off a surface) */
-static RGB shadow_ray_from(Ctx *c, const Light *l, Vec3 p, Vec3 dir, double depth, RGB col,
-                           const InteriorList *in0, double tmin)
+static RGB shadow_ray_from(Ctx *c, const Light *l, const Vec3 *pp, const Vec3 *dirp, double depth,
+                           const RGB *colp, const InteriorList *in0, double tmin)
 {
 	const Tracer *t = c->t;
+	Vec3 p = *pp, dir = *dirp;
+	RGB col = *colp;
 	const double shadow_tolerance = 1e-3;   /* POV-Ray's SHADOW_TOLERANCE */
 	/* a projected_through light arrives only through its object, and
 	 * only blockers before the object shadow it (POV-Ray: nearer than the
@@ -1326,7 +1328,7 @@ static RGB media_light(void *user, const Light *l, Vec3 p, Vec3 *to)
 		return lr.colour;
 	if (light_is_area(l) && mu->c->t->q_area)
 		return area_shadow(mu->c, l, p, v3(0, 0, 0), 0, lr.dir, lr.colour, mu->ins, 977, 0.001);
-	return shadow_ray_from(mu->c, l, p, lr.dir, lr.depth, lr.colour, mu->ins, 0.001);
+	return shadow_ray_from(mu->c, l, &p, &lr.dir, lr.depth, &lr.colour, mu->ins, 0.001);
 }
 
 /* The media of the interiors `ins` over [0, depth] along r. */
@@ -1411,7 +1413,7 @@ static RGB area_sample(AreaCtx *a, int u, int v)
 	double depth;
 	shade_light_geometry(l, a->p, off, &dir, &depth);
 	Vec3 o = offset_origin(a->p, a->ng, a->err, dir);
-	RGB r = shadow_ray_from(a->c, l, o, dir, depth, a->col, a->ins, a->tmin);
+	RGB r = shadow_ray_from(a->c, l, &o, &dir, depth, &a->col, a->ins, a->tmin);
 	a->grid[slot] = r;
 	a->key[slot] = cell + 1;
 	return r;
@@ -1499,12 +1501,13 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 	if ((!l->shadowless && (c->t->effects & FX_SHADOWS)) || (l->projected_through && c->t->q_shadow)) {
 		/* radiosity sample rays see area lights as points (POV-Ray drops
 		 * Q_AREA_LIGHT for them) */
-		if (light_is_area(l) && c->t->q_area && !(sf->hist & H_RAD))
+		if (light_is_area(l) && c->t->q_area && !(sf->hist & H_RAD)) {
 			col = area_shadow(c, l, sf->h->p, sf->ng, sf->err, lr->dir, col, sf->ins,
 			                  sf->level * 131 + li * 7, 0);
-		else
-			col = shadow_ray(c, l, offset_origin(sf->h->p, sf->ng, sf->err, lr->dir),
-			                 lr->dir, lr->depth, col, sf->ins);
+		} else {
+			Vec3 o = offset_origin(sf->h->p, sf->ng, sf->err, lr->dir);
+			col = shadow_ray(c, l, &o, &lr->dir, lr->depth, &col, sf->ins);
+		}
 	}
 	if (li < MAX_LIGHT_CACHE) {
 		sf->light_done[li] = true;
@@ -1731,9 +1734,9 @@ static RGB photon_light(Surface *sf, PhotonGathered *pg, const Finish *f, Vec3 L
 	return rgb_scale(sum, 1.0 / (3.14159265358979323846 * pg->r * pg->r));
 }
 
-static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
+static Colour trace_ray(Ctx *c, const Ray *ray, int level, double weight, RayKind kind,
                         unsigned hist, const InteriorList *ins, bool alpha_bg);
-static Colour trace_rad_ray(Ctx *c, Ray ray, int level, double weight, const InteriorList *ins);
+static Colour trace_rad_ray(Ctx *c, const Ray *ray, int level, double weight, const InteriorList *ins);
 
 /* D mirrored about N (ComputeReflection), unit; when a perturbed N sends
  * it below the surface of raw normal rawN, it is mirrored back above. */
@@ -1757,7 +1760,7 @@ static Colour reflect_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, doubl
 	Vec3 M = reflect_dir(sf->D, N, rawN);
 	sf->c->st->reflected_rays++;
 	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, M), M};
-	Colour col = trace_ray(sf->c, r, sf->level, weight, K_REFLECT, H_REFL | (sf->hist & (H_REFR | H_RAD)),
+	Colour col = trace_ray(sf->c, &r, sf->level, weight, K_REFLECT, H_REFL | (sf->hist & (H_REFR | H_RAD)),
 	                       sf->ins, false);
 	if (f && f->irid > 0) {
 		const Settings *g = &sf->c->t->scene->settings;
@@ -1914,7 +1917,7 @@ static bool refract_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, double 
 	if (fabs(eta - 1) < EPSILON && fabs(disp - 1) < EPSILON) {
 		c->st->transmitted_rays++;
 		Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, D), D};
-		*out = trace_ray(c, r, sf->level, weight, K_TRANSMIT, hist, &nins, alpha_bg);
+		*out = trace_ray(c, &r, sf->level, weight, K_TRANSMIT, hist, &nins, alpha_bg);
 		return false;
 	}
 	if (fabs(disp - 1) >= EPSILON && c->band == 0) {
@@ -1931,7 +1934,7 @@ static bool refract_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, double 
 				c->st->refracted_rays++;
 				Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, T), T};
 				c->band = wl;
-				bc = trace_ray(c, r, sf->level, weight, K_REFRACT, hist, &nins, alpha_bg);
+				bc = trace_ray(c, &r, sf->level, weight, K_REFRACT, hist, &nins, alpha_bg);
 				c->band = 0;
 			}
 			RGB h = band_hue(i, bands);
@@ -1950,7 +1953,7 @@ static bool refract_ray(Surface *sf, const Finish *f, Vec3 N, Vec3 rawN, double 
 	}
 	c->st->refracted_rays++;
 	Ray r = {offset_origin(sf->h->p, sf->ng, sf->err, T), T};
-	*out = trace_ray(c, r, sf->level, weight, K_REFRACT, hist, &nins, alpha_bg);
+	*out = trace_ray(c, &r, sf->level, weight, K_REFRACT, hist, &nins, alpha_bg);
 	return false;
 }
 
@@ -1979,7 +1982,7 @@ static RGB rad_trace(void *vo, Vec3 p, Vec3 d, int level, int mtl, double weight
 	InteriorList none;
 	none.n = 0;
 	Ray r = {offset_origin(o->p, o->ng, o->err, d), d};
-	Colour col = trace_rad_ray(c, r, level, weight, &none);
+	Colour col = trace_rad_ray(c, &r, level, weight, &none);
 	c->mtl = saved_mtl;
 	c->adc = saved_adc;
 	*dist = c->rad_dist;
@@ -2336,7 +2339,7 @@ static double rainbow_u(int k, void *user)
 /* TraceRay: `level` is the trace level the ray is started at; the hit is
  * shaded one level deeper unless the ray continues through an ior-1
  * surface. Cut rays return black and still count. */
-static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, RayKind kind,
+static inline Colour trace_ray_any(Ctx *c, const Ray *ray, int level, double weight, RayKind kind,
                                    unsigned hist, const InteriorList *ins, bool alpha_bg,
                                    const bool rad)
 {
@@ -2365,7 +2368,7 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 	unsigned skip = (image ? F_NO_IMAGE : 0) | ((hist & H_REFL) ? F_NO_REFLECTION : 0) |
 	                ((hist & H_RAD) ? F_NO_RADIOSITY : 0);
 	Hit h;
-	bool found = find_nearest(t, &ray, 0, kind == K_CAMERA ? t->cam_max : INFINITY, skip, &h, c->st);
+	bool found = find_nearest(t, ray, 0, kind == K_CAMERA ? t->cam_max : INFINITY, skip, &h, c->st);
 	float imp_queried = rad ? c->rt.imp_queried : -1;
 	if (rad) {
 		/* a sample ray that meets something less important than its rank
@@ -2382,16 +2385,16 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 	if (c->log) {
 		indent(c->log, level);
 		fprintf(c->log, "%s ray level %d weight %.6g o=(%.9g,%.9g,%.9g) d=(%.9g,%.9g,%.9g)",
-		        kind_names[kind], shade_level, weight, ray.o.x, ray.o.y, ray.o.z,
-		        ray.d.x, ray.d.y, ray.d.z);
+		        kind_names[kind], shade_level, weight, ray->o.x, ray->o.y, ray->o.z,
+		        ray->d.x, ray->d.y, ray->d.z);
 		if (found)
 			fprintf(c->log, " hit #%d %s t=%.9g at (%.9g,%.9g,%.9g)\n", h.info->index,
 			        stats_shape_names[h.is.obj->ops->kind], h.is.t, h.p.x, h.p.y, h.p.z);
 		else
 			fprintf(c->log, " -> background\n");
 	}
-	Colour col = found ? shade(c, &ray, &h, shade_level, weight, hist, ins, alpha_bg)
-	                   : atmo_sky(t->scene, ray.d, alpha_bg, t->legacy);
+	Colour col = found ? shade(c, ray, &h, shade_level, weight, hist, ins, alpha_bg)
+	                   : atmo_sky(t->scene, ray->d, alpha_bg, t->legacy);
 	if (rad) {
 		c->rt.imp_queried = imp_queried;
 		c->rad_dist = found ? h.is.t : INFINITY;
@@ -2400,9 +2403,9 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 	 * comes before the atmosphere's media and fog) */
 	if ((t->effects & FX_RAINBOW) && ins_hollow(ins) &&
 	    !((hist & H_RAD) && !t->scene->settings.radiosity.media)) {
-		RainbowRand rr = {c->seed ^ ray_seed(&ray), level};
+		RainbowRand rr = {c->seed ^ ray_seed(ray), level};
 		int n;
-		col = atmo_rainbow(t->scene, &ray, found ? h.is.t : ATMO_MISS_DEPTH, col, rainbow_u, &rr, &n);
+		col = atmo_rainbow(t->scene, ray, found ? h.is.t : ATMO_MISS_DEPTH, col, rainbow_u, &rr, &n);
 		if (n)
 			c->st->rainbow_rays++;
 		if (c->log && n) {
@@ -2422,10 +2425,10 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 				for (int k = 0; k < ins->e[i].in->nmedia && n < 64; k++)
 					ms[n++] = ins->e[i].in->media[k];
 			if (n)
-				col = media_over(c, ms, n, &ray, h.is.t, col, ins, h.info);
+				col = media_over(c, ms, n, ray, h.is.t, col, ins, h.info);
 		}
 		if (t->scene->nmedia)
-			col = media_over(c, t->scene->media, t->scene->nmedia, &ray,
+			col = media_over(c, t->scene->media, t->scene->nmedia, ray,
 			                 found ? h.is.t : ATMO_MISS_DEPTH, col, ins, found ? h.info : NULL);
 		if (c->log) {
 			indent(c->log, level);
@@ -2436,7 +2439,7 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 	 * radiosity sample rays see it only with radiosity's `media on` */
 	if ((t->effects & FX_FOG) && ins_hollow(ins) &&
 	    !((hist & H_RAD) && !t->scene->settings.radiosity.media)) {
-		col = atmo_fog(t->scene, &ray, found ? h.is.t : ATMO_MISS_DEPTH, col);
+		col = atmo_fog(t->scene, ray, found ? h.is.t : ATMO_MISS_DEPTH, col);
 		if (c->log) {
 			indent(c->log, level);
 			fprintf(c->log, "fog over %.9g -> (%.6g,%.6g,%.6g)\n", found ? h.is.t : ATMO_MISS_DEPTH,
@@ -2452,14 +2455,14 @@ static inline Colour trace_ray_any(Ctx *c, Ray ray, int level, double weight, Ra
 
 /* Every ray but radiosity sample rays; the two share one body, each
  * compiled with only its own tests. */
-static Colour trace_ray(Ctx *c, Ray ray, int level, double weight, RayKind kind,
+static Colour trace_ray(Ctx *c, const Ray *ray, int level, double weight, RayKind kind,
                         unsigned hist, const InteriorList *ins, bool alpha_bg)
 {
 	return trace_ray_any(c, ray, level, weight, kind, hist, ins, alpha_bg, false);
 }
 
 /* A radiosity sample ray: also records what it hit (importance, distance). */
-static Colour trace_rad_ray(Ctx *c, Ray ray, int level, double weight, const InteriorList *ins)
+static Colour trace_rad_ray(Ctx *c, const Ray *ray, int level, double weight, const InteriorList *ins)
 {
 	return trace_ray_any(c, ray, level, weight, K_RADIOSITY, H_RAD, ins, false, true);
 }
@@ -2484,7 +2487,7 @@ Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 	r.d = v3norm(r.d);
 	/* the interiors holding the camera, found once (not copied per ray) */
 	if (r.o.x == t->cam_loc.x && r.o.y == t->cam_loc.y && r.o.z == t->cam_loc.z)
-		return trace_ray(&c, r, 0, 1.0, K_CAMERA, 0, &t->cam_ins, t->opt.alpha);
+		return trace_ray(&c, &r, 0, 1.0, K_CAMERA, 0, &t->cam_ins, t->opt.alpha);
 	/* orthographic cameras start every ray somewhere else */
 	InteriorList ins;
 	ins.n = 0;
@@ -2493,7 +2496,7 @@ Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 			const ObjInfo *oi = info_of(t, t->linked[i]);
 			ins_push(&ins, oi);
 		}
-	return trace_ray(&c, r, 0, 1.0, K_CAMERA, 0, &ins, t->opt.alpha);
+	return trace_ray(&c, &r, 0, 1.0, K_CAMERA, 0, &ins, t->opt.alpha);
 }
 
 /* ---- the photon pass ----------------------------------------------------- */
