@@ -34,6 +34,87 @@ double fnpat_pattern(const double *v, const FnProg *self)
 	return r;
 }
 
+/* noise_turb at n points, out[k] at p[k], the same to the bit: all the
+ * octaves of all the points through noise_many (four points of 6 octaves
+ * are six four-lane noises, where one point alone takes a four-lane and a
+ * two-lane one), then each point's sum in noise_turb's order. The caller
+ * keeps n * octaves <= TURB_MANY and octaves >= 1. */
+enum { TURB_MANY = 64 };
+
+static void turb_many(const Vec3 *p, int n, int octaves, double omega, double lambda, int gen,
+                      double *out)
+{
+	Vec3 pts[TURB_MANY];
+	double nz[TURB_MANY];
+	for (int k = 0; k < n; k++) {
+		Vec3 *q = &pts[k * octaves];
+		q[0] = p[k];
+		double l = lambda;
+		for (int i = 1; i < octaves; i++) {
+			q[i] = v3scale(p[k], l);
+			l *= lambda;
+		}
+	}
+	noise_many(pts, n * octaves, gen, nz);
+	for (int k = 0; k < n; k++) {
+		const double *z = &nz[k * octaves];
+		double value = gen > 1 ? 2.0 * z[0] - 0.5 : z[0];
+		if (gen > 1)
+			value = value < 0 ? 0 : value > 1 ? 1 : value;
+		double o = omega;
+		for (int i = 1; i < octaves; i++) {
+			value += o * (gen > 1 ? 2.0 * z[i] - 0.5 : z[i]);
+			o *= omega;
+		}
+		out[k] = value;
+	}
+}
+
+void fnpat_eval_many(const Pigment *pg, const Vec3 *q, int n, double *out)
+{
+	switch (pg->kind) {
+	case PAT_FUNCTION:
+		fn_eval3_many(pg->fn, q, n, out);
+		for (int i = 0; i < n; i++) {
+			/* raw()'s wrap of a function's value, then the wave */
+			double v = out[i];
+			out[i] = pattern_wave(pg, v > 1.0 ? fmod(v, 1.0) : v);
+		}
+		return;
+	case PAT_MARBLE: {
+		const Warp *t = pg->nwarps ? &pg->warps[pg->nwarps - 1] : NULL;
+		if (!t || t->kind != WARP_CLASSIC_TURB || t->octaves < 1 || n * t->octaves > TURB_MANY)
+			break;
+		/* raw()'s marble: x plus the classic turbulence */
+		double turb[TURB_MANY];
+		turb_many(q, n, t->octaves, t->omega, t->lambda, pattern_noise_generator(pg), turb);
+		for (int i = 0; i < n; i++)
+			out[i] = pattern_wave(pg, q[i].x + t->turb.x * turb[i]);
+		return;
+	}
+	case PAT_BOZO: case PAT_SPOTTED: case PAT_BUMPS:
+		noise_many(q, n, pattern_noise_generator(pg), out);
+		for (int i = 0; i < n; i++)
+			out[i] = pattern_wave(pg, out[i]);
+		return;
+	default:
+		break;
+	}
+	for (int i = 0; i < n; i++)
+		out[i] = pattern_eval(pg, q[i]);
+}
+
+void fnpat_pattern4(const double (*v)[FN_LANES], const FnProg *self, double *out)
+{
+	const Pigment *pg = self->data;
+	Vec3 tp[FN_LANES];
+	for (int l = 0; l < FN_LANES; l++)
+		tp[l] = pattern_warp(pg, v3(v[0][l], v[1][l], v[2][l]));
+	PatternHit *outer = pattern_hit_enter(NULL);
+	fnpat_eval_many(pg, tp, FN_LANES, out);
+	pattern_hit_leave(outer);
+}
+
 void fnpat_pigment(const double *v, const FnProg *self, double *out)
 {
 	PatternHit *outer = pattern_hit_enter(NULL);
@@ -51,6 +132,15 @@ static double f_noise3d(const double *v, const FnProg *f)
 {
 	(void)f;
 	return noise(v3(X, Y, Z), pattern_noise_generator(NULL));
+}
+
+static void f_noise3d4(const double (*v)[FN_LANES], const FnProg *f, double *out)
+{
+	(void)f;
+	Vec3 p[FN_LANES];
+	for (int l = 0; l < FN_LANES; l++)
+		p[l] = v3(v[0][l], v[1][l], v[2][l]);
+	noise_many(p, FN_LANES, pattern_noise_generator(NULL), out);
 }
 
 /* f_noise_generator(x, y, z, gen): the generator's low two bits pick it. */
@@ -209,6 +299,11 @@ static double f_pattern_none(const double *v, const FnProg *f)
 {
 	(void)v, (void)f;
 	return 0.0;
+}
+
+FnNative4 fnpat_internal4(int n)
+{
+	return n == 76 ? f_noise3d4 : NULL;
 }
 
 FnNative fnpat_internal(int n, int *nparams)

@@ -34,6 +34,7 @@
 #else
 #define HOT
 #endif
+#include "appearance/fn_pattern.h"
 #include "appearance/image_map.h"
 #include "appearance/noise.h"
 #include "appearance/pattern.h"
@@ -319,9 +320,18 @@ HOT static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
 	} else {
 		double amount = n->amount * -5.0;
 		amount *= 0.02 / n->delta;
+		Vec3 c[4];
+		double pv[4];
+		for (int i = 0; i < 4; i++)
+			c[i] = add_scaled(tp, n->delta, pyramid[i]);
+		/* a function pattern's four samples as one batch (fn_pattern.c) */
+		if (p->kind == PAT_FUNCTION)
+			fnpat_eval_many(p, c, 4, pv);
+		else
+			for (int i = 0; i < 4; i++)
+				pv[i] = pattern_eval(p, c[i]);
 		for (int i = 0; i < 4; i++) {
-			Vec3 c = add_scaled(tp, n->delta, pyramid[i]);
-			double v = slope_value(n, pattern_eval(p, c));
+			double v = slope_value(n, pv[i]);
 			N = add_scaled(N, v * amount, pyramid[i]);
 		}
 	}

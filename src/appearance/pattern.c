@@ -2017,9 +2017,8 @@ static double wrap_frequency(double x)
 	return fmod(x, y);
 }
 
-HOT double pattern_eval(const Pigment *p, Vec3 q)
+HOT double pattern_wave(const Pigment *p, double v)
 {
-	double v = raw(p, q);
 	if (p->frequency != 0.0)
 		v = wrap_frequency(v * p->frequency + p->phase);
 	if (v < 0.0)
@@ -2033,4 +2032,9 @@ HOT double pattern_eval(const Pigment *p, Vec3 q)
 	case WAVE_POLY: v = pow(v, p->exponent); break;
 	}
 	return v;
+}
+
+HOT double pattern_eval(const Pigment *p, Vec3 q)
+{
+	return pattern_wave(p, raw(p, q));
 }

@@ -15,6 +15,9 @@ Vec3 pattern_warp(const Pigment *p, Vec3 wp);
 /* The value of p's pattern at the warped point tp: the pattern, then the
  * frequency/phase step and the wave shape (Evaluate_TPat). */
 double pattern_eval(const Pigment *p, Vec3 tp);
+/* Its second half: the frequency/phase step and the wave shape of the
+ * pattern's raw value v (for callers that take the raw values together). */
+double pattern_wave(const Pigment *p, double v);
 
 /* The surface point patterns are evaluated for (POV-Ray's Intersection
  * and Ray): slope reads its normal (the raw one facing the ray, then the

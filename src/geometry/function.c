@@ -12,6 +12,7 @@
 #include "geometry/function.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 static _Thread_local bool loop_overrun;
@@ -395,6 +396,274 @@ double fn_eval3(const FnProg *f, double x, double y, double z)
 	vars[1] = y;
 	vars[2] = z;
 	return eval(f, vars);
+}
+
+/* ---- the register form over FN_LANES points (fn_eval3_many) ----------
+ * Each frame slot holds one value per lane and each instruction does its
+ * operation on every lane, the same operation in the same order as
+ * run_reg does on one, so each lane's value is the one-point value to the
+ * bit. Most of what a function pattern costs per point besides its maths
+ * is the dispatch and the calls' set-up, paid here once for four points,
+ * and an internal function with a native4 (the noise functions) takes all
+ * four points in one SIMD call. Control flow is shared: when the lanes of
+ * a select or a loop test go different ways, run_lanes gives up and the
+ * caller runs the lanes one by one (functions are pure, so starting again
+ * is safe). The _A forms read their operand from the frame, where the
+ * instruction before also left it. */
+#if defined(__GNUC__)
+typedef double V4 __attribute__((vector_size(32)));
+typedef long long V4i __attribute__((vector_size(32)));
+/* deeper user calls than this inside a batch run lane by lane (each level
+ * puts a frame of FN_RFRAME * 32 bytes on the stack) */
+enum { LANES_MAX_LEVEL = 4 };
+
+/* a comparison's lanes as 1 and 0 */
+#define LANES_BOOL(m) ((V4)((m) & (V4i){0x3ff0000000000000LL, 0x3ff0000000000000LL, \
+                                         0x3ff0000000000000LL, 0x3ff0000000000000LL}))
+
+
+static void eval_lanes(const FnProg *f, V4 *r, V4 *out, int level);
+
+/* callee g of a batch with its arguments at args, its values into *res
+ * (vectors go through memory: the build does not assume AVX) */
+static void call_lanes(const FnProg *g, const V4 *args, int level, V4 *res)
+{
+	V4 o;
+	if (g->native4) {
+		double v[FN_MAX_PARAMS][FN_LANES], r[FN_LANES];
+		for (int i = 0; i < g->nparams; i++)
+			for (int l = 0; l < FN_LANES; l++)
+				v[i][l] = args[i][l];
+		g->native4((const double (*)[FN_LANES])v, g, r);
+		for (int l = 0; l < FN_LANES; l++)
+			o[l] = r[l];
+		*res = o;
+		return;
+	}
+	if (!g->native && g->rcode && level < LANES_MAX_LEVEL) {
+		V4 fr[FN_RFRAME];
+		memcpy(fr, args, sizeof(V4) * (size_t)g->nparams);
+		eval_lanes(g, fr, res, level + 1);
+		return;
+	}
+	for (int l = 0; l < FN_LANES; l++) {
+		double v[FN_MAX_PARAMS];
+		for (int i = 0; i < g->nparams; i++)
+			v[i] = args[i][l];
+		o[l] = g->native ? g->native(v, g) : fn_eval(g, v);
+	}
+	*res = o;
+}
+
+static void callv_lanes(const FnProg *g, const V4 *args, int c, V4 *res)
+{
+	V4 o;
+	for (int l = 0; l < FN_LANES; l++) {
+		double v[FN_MAX_PARAMS], w[5] = {0, 0, 0, 0, 0};
+		for (int i = 0; i < g->nparams; i++)
+			v[i] = args[i][l];
+		fn_eval_vec(g, v, w);
+		o[l] = c == FN_COMP_GRAY ? 0.297 * w[0] + 0.589 * w[1] + 0.114 * w[2] : w[c];
+	}
+	*res = o;
+}
+
+/* r: the frame, its parameters set. false: the lanes parted. */
+static bool run_lanes(const FnProg *f, V4 *r, V4 *out, int level)
+{
+	const FnRInstr *code = f->rcode, *ip = code;
+	long rounds = 0;
+	const V4i sign = {INT64_MIN, INT64_MIN, INT64_MIN, INT64_MIN};
+	for (;;) {
+		const FnRInstr *in = ip++;
+		V4 *d = &r[in->d];
+		switch ((FnROp)in->op) {
+		case FR_MOV: *d = r[in->a]; break;
+		case FR_LDK: *d = (V4){in->k, in->k, in->k, in->k}; break;
+		case FR_ADD: case FR_ADD_A: *d = r[in->a] + r[in->b]; break;
+		case FR_SUB: case FR_SUB_A: case FR_SUB_B: *d = r[in->a] - r[in->b]; break;
+		case FR_MUL: case FR_MUL_A: *d = r[in->a] * r[in->b]; break;
+		case FR_DIV: case FR_DIV_A: *d = r[in->a] / r[in->b]; break;
+		case FR_ADDK: case FR_ADDK_A: *d = r[in->a] + in->k; break;
+		case FR_MULK: case FR_MULK_A: *d = r[in->a] * in->k; break;
+		case FR_DIVK: case FR_DIVK_A: *d = r[in->a] / in->k; break;
+		case FR_KSUB: case FR_KSUB_A: *d = in->k - r[in->a]; break;
+		case FR_KDIV: case FR_KDIV_A: *d = in->k / r[in->a]; break;
+		/* each product rounded before the sum, as run_reg does */
+		case FR_MADD: case FR_MADD_A: { V4 p = r[in->a] * r[in->b]; *d = p + r[in->c]; break; }
+		case FR_MSUB: case FR_MSUB_A: { V4 p = r[in->a] * r[in->b]; *d = p - r[in->c]; break; }
+		case FR_NMADD: case FR_NMADD_A: { V4 p = r[in->a] * r[in->b]; *d = r[in->c] - p; break; }
+		case FR_MADDK: case FR_MADDK_A: { V4 p = r[in->a] * r[in->b]; *d = p + in->k; break; }
+		case FR_NMADDK: case FR_NMADDK_A: { V4 p = r[in->a] * r[in->b]; *d = in->k - p; break; }
+		case FR_MKADD: case FR_MKADD_A: { V4 p = r[in->a] * in->k; *d = p + r[in->b]; break; }
+		case FR_MKSUB: case FR_MKSUB_A: { V4 p = r[in->a] * in->k; *d = p - r[in->b]; break; }
+		case FR_NMKADD: case FR_NMKADD_A: { V4 p = r[in->a] * in->k; *d = r[in->b] - p; break; }
+		case FR_NEG: case FR_NEG_A: *d = -r[in->a]; break;
+		case FR_ABS: case FR_ABS_A: *d = (V4)((V4i)r[in->a] & ~sign); break;
+		case FR_SQRT: case FR_SQRT_A: {
+			V4 a = r[in->a], v;
+			for (int l = 0; l < FN_LANES; l++)
+				v[l] = sqrt(a[l]);
+			*d = v;
+			break;
+		}
+		case FR_SIN: case FR_SIN_A: {
+			V4 a = r[in->a], v;
+			for (int l = 0; l < FN_LANES; l++)
+				v[l] = fn_sin(a[l]);
+			*d = v;
+			break;
+		}
+		case FR_COS: case FR_COS_A: {
+			V4 a = r[in->a], v;
+			for (int l = 0; l < FN_LANES; l++)
+				v[l] = fn_cos(a[l]);
+			*d = v;
+			break;
+		}
+		case FR_EXP: case FR_EXP_A: {
+			V4 a = r[in->a], v;
+			for (int l = 0; l < FN_LANES; l++)
+				v[l] = exp(a[l]);
+			*d = v;
+			break;
+		}
+		case FR_MATH1: {
+			V4 a = r[in->a], v;
+			for (int l = 0; l < FN_LANES; l++)
+				v[l] = fn_math1(in->b, a[l]);
+			*d = v;
+			break;
+		}
+		case FR_MATH2: {
+			V4 a = r[in->a], b = r[in->b], v;
+			for (int l = 0; l < FN_LANES; l++)
+				v[l] = fn_math2(in->e, a[l], b[l]);
+			*d = v;
+			break;
+		}
+		case FR_LT: *d = LANES_BOOL(r[in->a] < r[in->b]); break;
+		case FR_LE: *d = LANES_BOOL(r[in->a] <= r[in->b]); break;
+		case FR_GT: *d = LANES_BOOL(r[in->a] > r[in->b]); break;
+		case FR_GE: *d = LANES_BOOL(r[in->a] >= r[in->b]); break;
+		case FR_EQ: *d = LANES_BOOL(r[in->a] == r[in->b]); break;
+		case FR_NE: *d = LANES_BOOL(r[in->a] != r[in->b]); break;
+		case FR_AND: *d = LANES_BOOL((r[in->a] != 0) & (r[in->b] != 0)); break;
+		case FR_OR: *d = LANES_BOOL((r[in->a] != 0) | (r[in->b] != 0)); break;
+		case FR_MIN: case FR_MAX: {
+			V4 a = r[in->a], b = r[in->b];
+			V4i m = in->op == FR_MIN ? b < a : b > a;
+			*d = (V4)(((V4i)b & m) | ((V4i)a & ~m));
+			break;
+		}
+		case FR_JMP: ip = code + in->c; break;
+		case FR_SEL: {
+			V4 c = r[in->a];
+			int neg = 0, pos = 0;
+			for (int l = 0; l < FN_LANES; l++) {
+				neg += c[l] < 0;
+				pos += c[l] > 0;
+			}
+			if (neg == FN_LANES)
+				ip = code + in->c;
+			else if (pos == FN_LANES)
+				ip = code + in->e;
+			else if (neg || pos)
+				return false;
+			break;
+		}
+		case FR_LOOP: {
+			V4 a = r[in->a], b = r[in->a + 1];
+			int past = 0;
+			for (int l = 0; l < FN_LANES; l++)
+				past += a[l] > b[l];
+			if (past && past != FN_LANES)
+				return false;
+			if (past || ++rounds > FN_MAX_LOOP) {
+				if (rounds > FN_MAX_LOOP)
+					loop_overrun = true;
+				ip = code + in->c;
+			}
+			break;
+		}
+		case FR_CALL: call_lanes(f->callee[in->c], r + in->b, level, d); break;
+		case FR_CALLV: callv_lanes(f->callee[in->c], r + in->b, in->e, d); break;
+		case FR_RET: case FR_RET_A: *out = r[in->a]; return true;
+		case FR_NOPS: return false;
+		}
+	}
+}
+
+/* run_lanes, and the lanes one by one where they part; r's parameters
+ * are kept for that (an inlined call's arguments may overwrite them) */
+static void eval_lanes(const FnProg *f, V4 *r, V4 *out, int level)
+{
+	V4 args[FN_MAX_PARAMS];
+	memcpy(args, r, sizeof(V4) * (size_t)f->nparams);
+	bool before = loop_overrun;
+	if (run_lanes(f, r, out, level))
+		return;
+	loop_overrun = before;
+	for (int l = 0; l < FN_LANES; l++) {
+		double v[FN_MAX_PARAMS];
+		for (int i = 0; i < f->nparams; i++)
+			v[i] = args[i][l];
+		(*out)[l] = fn_eval(f, v);
+	}
+}
+#endif
+
+void fn_eval3_many(const FnProg *f, const Vec3 *p, int n, double *out)
+{
+#if defined(__GNUC__)
+	if (f->rcode || (f->native4 && f->nparams == 3)) {
+		for (int i = 0; i < n; i += FN_LANES) {
+			int m = n - i < FN_LANES ? n - i : FN_LANES;
+			V4 r[FN_RFRAME], o;
+			/* a short batch repeats its last point */
+			for (int l = 0; l < FN_LANES; l++) {
+				const Vec3 *q = &p[i + (l < m ? l : m - 1)];
+				r[0][l] = q->x;
+				r[1][l] = q->y;
+				r[2][l] = q->z;
+			}
+#ifdef FN_LOWER_CHECK
+			checking++;
+			bool before = loop_overrun;
+#endif
+			if (f->rcode)
+				eval_lanes(f, r, &o, 0);
+			else
+				call_lanes(f, r, 0, &o);
+#ifdef FN_LOWER_CHECK
+			/* each lane against the stack form (or the native alone) */
+			bool over = loop_overrun, lanes_over = before;
+			for (int l = 0; l < m; l++) {
+				double v[FN_RFRAME] = {p[i + l].x, p[i + l].y, p[i + l].z};
+				loop_overrun = before;
+				double b = run(f, v);
+				lanes_over |= loop_overrun;
+				if (memcmp(&o[l], &b, sizeof b) != 0 && !(isnan(o[l]) && isnan(b))) {
+					fprintf(stderr, "fn_eval3_many: lane %d of %s gives %.17g, one point %.17g\n", l,
+					        f->name ? f->name : "a function", o[l], b);
+					abort();
+				}
+			}
+			if (over != lanes_over) {
+				fprintf(stderr, "fn_eval3_many: %s: the loop bound differs\n", f->name ? f->name : "a function");
+				abort();
+			}
+			loop_overrun = over;
+			checking--;
+#endif
+			for (int l = 0; l < m; l++)
+				out[i + l] = o[l];
+		}
+		return;
+	}
+#endif
+	for (int i = 0; i < n; i++)
+		out[i] = fn_eval3(f, p[i].x, p[i].y, p[i].z);
 }
 
 void fn_eval_vec(const FnProg *f, const double *args, double *out)

@@ -111,6 +111,11 @@ typedef double (*FnNative)(const double *vars, const FnProg *self);
 /* A vector function's native (pigment and spline functions): its nret
  * components into out. */
 typedef void (*FnVecNative)(const double *vars, const FnProg *self, double *out);
+/* The points a batched evaluation takes at once (fn_eval3_many). */
+enum { FN_LANES = 4 };
+/* An internal function at FN_LANES points at once: v[i][l] is parameter i
+ * of lane l, out[l] lane l's value, the same to the bit as the native's. */
+typedef void (*FnNative4)(const double (*v)[FN_LANES], const FnProg *self, double *out);
 
 struct FnProg {
 	const char *name;          /* as declared, for messages; may be NULL */
@@ -122,6 +127,7 @@ struct FnProg {
 	FnInstr *code;
 	const FnProg **callee;
 	FnNative native;
+	FnNative4 native4;         /* native at FN_LANES points (NULL: lane by lane) */
 	int nret;                  /* 1; 3 for a transform function, 5 for a pigment's,
 	                              2..5 for a spline's (a vector) */
 	const Mat4 *xform;         /* transform functions: the point's transform */
@@ -154,6 +160,12 @@ double fn_eval(const FnProg *f, const double *args);
 void fn_eval_vec(const FnProg *f, const double *args, double *out);
 /* fn_eval for the common x, y, z call. */
 double fn_eval3(const FnProg *f, double x, double y, double z);
+/* fn_eval3 at n points, out[i] at p[i], each the same to the bit as one
+ * call: the register form runs over FN_LANES points at a time (one
+ * dispatch per instruction for all of them, the internal functions that
+ * have a native4 taken for all lanes at once, as the noise functions'
+ * SIMD noise); a select or loop whose lanes part runs them one by one. */
+void fn_eval3_many(const FnProg *f, const Vec3 *p, int n, double *out);
 /* Did a sum()/prod() loop in this thread hit FN_MAX_LOOP since the last
  * call? (cleared by the call) */
 bool fn_loop_overrun(void);

@@ -962,6 +962,7 @@ static FnProg *native_prog(Fc *c, int n, const PTok *at)
 	f->nret = 1;
 	f->depth = 1;
 	f->native = fn;
+	f->native4 = fnpat_internal4(n);
 	size_t state = fnpat_state_size(n);
 	if (state)
 		f->data = arena_alloc(&c->p->scene->arena, state);
@@ -1010,6 +1011,7 @@ static FnProg *pigment_function(Parse *p, const PTok *kw)
 	} else {
 		f->nret = 1;
 		f->native = fnpat_pattern;
+		f->native4 = fnpat_pattern4;
 	}
 	return f;
 }
