@@ -643,9 +643,10 @@ void fn_eval3_many(const FnProg *f, const Vec3 *p, int n, double *out)
 				loop_overrun = before;
 				double b = run(f, v);
 				lanes_over |= loop_overrun;
-				if (memcmp(&o[l], &b, sizeof b) != 0 && !(isnan(o[l]) && isnan(b))) {
+				double a = o[l];
+				if (memcmp(&a, &b, sizeof b) != 0 && !(isnan(a) && isnan(b))) {
 					fprintf(stderr, "fn_eval3_many: lane %d of %s gives %.17g, one point %.17g\n", l,
-					        f->name ? f->name : "a function", o[l], b);
+					        f->name ? f->name : "a function", a, b);
 					abort();
 				}
 			}
