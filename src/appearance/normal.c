@@ -267,6 +267,76 @@ static bool own_function(PatternKind k)
 	}
 }
 
+/* the bumps that add a vector of their own to the normal, whatever it is
+ * (the height-field patterns too): all but facets, average and bump_map */
+static bool additive(PatternKind k)
+{
+	switch (k) {
+	case PAT_FACETS: case PAT_AVERAGE: case PAT_BUMP_MAP: case PAT_UV:
+		return false;
+	default:
+		return true;
+	}
+}
+
+/* what such a bump adds to the normal in pattern space at tp */
+static Vec3 bump_delta(const Normal *n, Vec3 tp)
+{
+	const Pigment *p = &n->pat;
+	Vec3 D = {0, 0, 0};
+	switch (p->kind) {
+	case PAT_BUMPS: return v3scale(noise_vec(tp), n->amount);
+	case PAT_DENTS: {
+		double v;
+		Vec3 d;
+		noise_and_vec(tp, pattern_noise_generator(p), &v, &d);
+		v = v * v * v * n->amount;
+		return v3scale(d, v);
+	}
+	case PAT_RIPPLES: return ripples(n, tp, D);
+	case PAT_WAVES: return waves(n, tp, D);
+	case PAT_WRINKLES: return wrinkles(n, tp, D);
+	case PAT_QUILTED: return quilted(n, tp, D);
+	default: break;
+	}
+	double amount = n->amount * -5.0;
+	amount *= 0.02 / n->delta;
+	for (int i = 0; i < 4; i++) {
+		Vec3 c = add_scaled(tp, n->delta, pyramid[i]);
+		double v = slope_value(n, pattern_eval(p, c));
+		D = add_scaled(D, v * amount, pyramid[i]);
+	}
+	return D;
+}
+
+/* A bump that adds D to the normal, without the normal's two trips: into
+ * pattern space N goes as A N / |A N| (A the transforms' product as a
+ * normal, |A N| = 1 with no_bump_scale), the bump adds D there, and back
+ * comes B (A N / |A N| + D) with B = A^-1, which is N / |A N| + B D; its
+ * direction is that of N + |A N| B D. So only the length of A N is needed
+ * (computed beside the bump, off its chain) and B D, and one
+ * normalisation at the end instead of POV-Ray's several (the same
+ * direction up to rounding). */
+static Vec3 perturb_additive(const Normal *n, Vec3 N, Vec3 wp)
+{
+	const Pigment *p = &n->pat;
+	Vec3 tp = pattern_warp(p, wp);
+	double len = 1.0;
+	if (!n->no_bump_scale) {
+		Vec3 a = N;
+		for (int i = 0; i < p->nwarps; i++)
+			if (p->warps[i].kind == WARP_TRANSFORM)
+				a = normal_through(&p->warps[i].xf->fwd, a);
+		len = sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+	}
+	Vec3 D = bump_delta(n, tp);
+	for (int i = p->nwarps - 1; i >= 0; i--)
+		if (p->warps[i].kind == WARP_TRANSFORM)
+			D = normal_through(&p->warps[i].xf->inv, D);
+	N = add_scaled(N, len, D);
+	return n->no_bump_scale ? N : v3norm(N);
+}
+
 HOT static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
 {
 	if (!n)
@@ -295,6 +365,8 @@ HOT static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
 		N = normal_warp_back(p, N, keep);
 		return v3norm(N);
 	}
+	if (additive(p->kind))
+		return perturb_additive(n, N, wp);
 	N = normal_warp_into(p, N, keep);
 	Vec3 tp = pattern_warp(p, wp);
 	if (own_function(p->kind)) {
