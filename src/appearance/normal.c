@@ -163,11 +163,12 @@ static Vec3 wrinkles(const Normal *n, Vec3 q, Vec3 N)
 		t[i] = v3scale(q, scale);
 	/* the ten vector noises are independent: several at a time */
 	noise_vec_many(t, 10, v);
-	scale = 1.0;
-	for (int i = 0; i < 10; scale *= 2.0, i++) {
-		r.x += fabs(v[i].x / scale);
-		r.y += fabs(v[i].y / scale);
-		r.z += fabs(v[i].z / scale);
+	/* / 2^i as * 2^-i: the same value, without 30 divisions */
+	double inv = 1.0;
+	for (int i = 0; i < 10; inv *= 0.5, i++) {
+		r.x += fabs(v[i].x * inv);
+		r.y += fabs(v[i].y * inv);
+		r.z += fabs(v[i].z * inv);
 	}
 	return add_scaled(N, n->amount, r);
 }

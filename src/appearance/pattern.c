@@ -507,8 +507,9 @@ static double granite(const Pigment *p, Vec3 q)
 		t2[i] = v3scale(t1, freq);
 	/* the six noises are independent: several at a time */
 	noise_many(t2, 6, g, n);
-	freq = 1.0;
-	for (int i = 0; i < 6; freq *= 2.0, i++) {
+	/* t / 2^i as t * 2^-i: the same value, without the divisions */
+	double inv = 1.0;
+	for (int i = 0; i < 6; inv *= 0.5, i++) {
 		double t;
 		if (g == 1) {
 			t = fabs(0.5 - n[i]);
@@ -517,7 +518,7 @@ static double granite(const Pigment *p, Vec3 q)
 			if (t > 0.5)
 				t = 0.5;
 		}
-		sum += t / freq;
+		sum += t * inv;
 	}
 	return sum;
 }
