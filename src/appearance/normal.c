@@ -257,17 +257,6 @@ static Vec3 average(const Normal *n, Vec3 q, Vec3 N, const Vec3 *uv)
 	return v3(sum.x * k, sum.y * k, sum.z * k);
 }
 
-static bool own_function(PatternKind k)
-{
-	switch (k) {
-	case PAT_BUMPS: case PAT_DENTS: case PAT_RIPPLES: case PAT_WAVES: case PAT_WRINKLES:
-	case PAT_QUILTED: case PAT_FACETS: case PAT_AVERAGE: case PAT_BUMP_MAP:
-		return true;
-	default:
-		return false;
-	}
-}
-
 /* the bumps that add a vector of their own to the normal, whatever it is
  * (the height-field patterns too): all but facets, average and bump_map */
 static bool additive(PatternKind k)
@@ -302,9 +291,18 @@ static Vec3 bump_delta(const Normal *n, Vec3 tp)
 	}
 	double amount = n->amount * -5.0;
 	amount *= 0.02 / n->delta;
+	Vec3 c[4];
+	double pv[4];
+	for (int i = 0; i < 4; i++)
+		c[i] = add_scaled(tp, n->delta, pyramid[i]);
+	/* a function pattern's four samples as one batch (fn_pattern.c) */
+	if (p->kind == PAT_FUNCTION)
+		fnpat_eval_many(p, c, 4, pv);
+	else
+		for (int i = 0; i < 4; i++)
+			pv[i] = pattern_eval(p, c[i]);
 	for (int i = 0; i < 4; i++) {
-		Vec3 c = add_scaled(tp, n->delta, pyramid[i]);
-		double v = slope_value(n, pattern_eval(p, c));
+		double v = slope_value(n, pv[i]);
 		D = add_scaled(D, v * amount, pyramid[i]);
 	}
 	return D;
@@ -368,45 +366,14 @@ HOT static Vec3 perturb(const Normal *n, Vec3 N, Vec3 wp, const Vec3 *uv)
 	}
 	if (additive(p->kind))
 		return perturb_additive(n, N, wp);
+	/* the bumps that read the normal: through pattern space and back */
 	N = normal_warp_into(p, N, keep);
 	Vec3 tp = pattern_warp(p, wp);
-	if (own_function(p->kind)) {
-		switch (p->kind) {
-		case PAT_BUMPS: N = add_scaled(N, n->amount, noise_vec(tp)); break;
-		case PAT_DENTS: {
-			double v;
-			Vec3 d;
-			noise_and_vec(tp, pattern_noise_generator(p), &v, &d);
-			v = v * v * v * n->amount;
-			N = add_scaled(N, v, d);
-			break;
-		}
-		case PAT_RIPPLES: N = ripples(n, tp, N); break;
-		case PAT_WAVES: N = waves(n, tp, N); break;
-		case PAT_WRINKLES: N = wrinkles(n, tp, N); break;
-		case PAT_QUILTED: N = quilted(n, tp, N); break;
-		case PAT_FACETS: N = facets(n, tp, N); break;
-		case PAT_AVERAGE: N = average(n, tp, N, uv); break;
-		case PAT_BUMP_MAP: N = image_map_bump(p->image, tp, N, n->amount); break;
-		default: break;
-		}
-	} else {
-		double amount = n->amount * -5.0;
-		amount *= 0.02 / n->delta;
-		Vec3 c[4];
-		double pv[4];
-		for (int i = 0; i < 4; i++)
-			c[i] = add_scaled(tp, n->delta, pyramid[i]);
-		/* a function pattern's four samples as one batch (fn_pattern.c) */
-		if (p->kind == PAT_FUNCTION)
-			fnpat_eval_many(p, c, 4, pv);
-		else
-			for (int i = 0; i < 4; i++)
-				pv[i] = pattern_eval(p, c[i]);
-		for (int i = 0; i < 4; i++) {
-			double v = slope_value(n, pv[i]);
-			N = add_scaled(N, v * amount, pyramid[i]);
-		}
+	switch (p->kind) {
+	case PAT_FACETS: N = facets(n, tp, N); break;
+	case PAT_AVERAGE: N = average(n, tp, N, uv); break;
+	case PAT_BUMP_MAP: N = image_map_bump(p->image, tp, N, n->amount); break;
+	default: break;
 	}
 	return normal_warp_back(p, N, keep);
 }
