@@ -432,12 +432,114 @@ static void box_build(float (*box)[6], const Photon *a, int start, int end)
 static void make_boxes(PhotonMap *m)
 {
 	free(m->box);
+	free(m->xyz);
 	m->box = NULL;
+	m->xyz = NULL;
 	if (m->n <= 0)
 		return;
 	m->box = malloc((size_t)m->n * sizeof *m->box);
 	if (m->box)
 		box_build(m->box, m->ph, 0, m->n - 1);
+	m->xyz = malloc((size_t)m->n * 3 * sizeof *m->xyz);
+	if (m->xyz)
+		for (int i = 0; i < m->n; i++)
+			memcpy(m->xyz + 3 * i, m->ph[i].loc, sizeof m->ph[i].loc);
+}
+
+/* The count grid. Four fifths of a caustics scene's gathers are at points
+ * with no photon within even the expanded radius, and each walked some 20
+ * tree nodes to learn it. The counts, summed from the grid's low corner,
+ * give the photons in any box of cells with eight reads; a gather whose
+ * search box (the point -+ the radius: the flattened distance is never
+ * less than the plain one) covers only empty cells finds nothing, exactly
+ * as the walk would. Cells are about half the gather radius, fewer if the
+ * grid would pass GRID_CELLS. A photon's cell and the query's are found by
+ * the same monotone arithmetic, so no photon in the box is missed. */
+#define GRID_CELLS (1 << 20)
+
+static int grid_cell(const PhotonMap *m, int k, double x)
+{
+	double c = (x - m->glo[k]) * m->ginv;
+	if (!(c >= 0))
+		return 0;
+	if (c >= m->gn[k])
+		return m->gn[k] - 1;
+	return (int)c;
+}
+
+/* index of the sum of cells [0, i) x [0, j) x [0, k) */
+static size_t grid_at(const PhotonMap *m, int i, int j, int k)
+{
+	return ((size_t)k * (size_t)(m->gn[1] + 1) + (size_t)j) * (size_t)(m->gn[0] + 1) + (size_t)i;
+}
+
+static void make_grid(PhotonMap *m)
+{
+	free(m->sum);
+	m->sum = NULL;
+	if (m->n <= 0 || !m->box || !(m->min_rad > 0))
+		return;
+	const float *b = m->box[(m->n - 1) >> 1];
+	double ext[3], vol = 1, side = m->min_rad * 0.5;
+	for (int k = 0; k < 3; k++) {
+		m->glo[k] = b[k];
+		ext[k] = (double)b[k + 3] - b[k];
+	}
+	for (;;) {
+		vol = 1;
+		for (int k = 0; k < 3; k++) {
+			double c = floor(ext[k] / side) + 1;
+			vol *= c;
+		}
+		if (vol <= GRID_CELLS)
+			break;
+		side *= 1.25;
+	}
+	m->ginv = 1 / side;
+	for (int k = 0; k < 3; k++)
+		m->gn[k] = (int)floor(ext[k] / side) + 1;
+	size_t cells = (size_t)(m->gn[0] + 1) * (size_t)(m->gn[1] + 1) * (size_t)(m->gn[2] + 1);
+	m->sum = calloc(cells, sizeof *m->sum);
+	if (!m->sum)
+		return;
+	for (int i = 0; i < m->n; i++) {
+		const float *l = m->ph[i].loc;
+		m->sum[grid_at(m, grid_cell(m, 0, l[0]) + 1, grid_cell(m, 1, l[1]) + 1,
+		               grid_cell(m, 2, l[2]) + 1)]++;
+	}
+	/* prefix sums along each axis in turn */
+	for (int k = 1; k <= m->gn[2]; k++)
+		for (int j = 1; j <= m->gn[1]; j++)
+			for (int i = 1; i <= m->gn[0]; i++)
+				m->sum[grid_at(m, i, j, k)] += m->sum[grid_at(m, i - 1, j, k)];
+	for (int k = 1; k <= m->gn[2]; k++)
+		for (int j = 1; j <= m->gn[1]; j++)
+			for (int i = 1; i <= m->gn[0]; i++)
+				m->sum[grid_at(m, i, j, k)] += m->sum[grid_at(m, i, j - 1, k)];
+	for (int k = 1; k <= m->gn[2]; k++)
+		for (int j = 1; j <= m->gn[1]; j++)
+			for (int i = 1; i <= m->gn[0]; i++)
+				m->sum[grid_at(m, i, j, k)] += m->sum[grid_at(m, i, j, k - 1)];
+}
+
+/* Whether the cells the box p -+ size covers hold no photon. */
+static bool grid_empty(const PhotonMap *m, const double p[3], double size)
+{
+	int lo[3], hi[3];
+	/* (widened: p -+ size rounds, and a photon just inside must count) */
+	size = size * 1.000001 + 1e-30;
+	for (int k = 0; k < 3; k++) {
+		/* a box wholly outside the grid on one side holds none */
+		if (p[k] + size < m->glo[k] || (p[k] - size - m->glo[k]) * m->ginv >= m->gn[k])
+			return true;
+		lo[k] = grid_cell(m, k, p[k] - size);
+		hi[k] = grid_cell(m, k, p[k] + size) + 1;
+	}
+	int32_t c = m->sum[grid_at(m, hi[0], hi[1], hi[2])] - m->sum[grid_at(m, lo[0], hi[1], hi[2])] -
+	            m->sum[grid_at(m, hi[0], lo[1], hi[2])] - m->sum[grid_at(m, hi[0], hi[1], lo[2])] +
+	            m->sum[grid_at(m, lo[0], lo[1], hi[2])] + m->sum[grid_at(m, lo[0], hi[1], lo[2])] +
+	            m->sum[grid_at(m, hi[0], lo[1], lo[2])] - m->sum[grid_at(m, lo[0], lo[1], lo[2])];
+	return c == 0;
 }
 
 /* ---- gathering ------------------------------------------------------------ */
@@ -449,21 +551,35 @@ typedef struct {
 	bool flatten;
 	double dmax, sqrt_dmax;
 	int target, n;
+	bool heaped;                   /* list is a heap (it filled) */
 	const Photon **list;
 	double *dist;
 } Gather;
 
-/* the bounded max-heap of POV-Ray's gather */
+/* The bounded max-heap of POV-Ray's gather. Until it is full it is only a
+ * list (most gathers never fill it); the first photon after that makes it
+ * a heap. Which photons it holds is POV-Ray's, whatever the heap's inner
+ * order: the farthest is evicted, and the first photon beyond a full heap
+ * evicts it even if that photon is farther still. */
 static void heap_insert(Gather *g, const Photon *ph, double d)
 {
-	unsigned k = (unsigned)++g->n;
-	while (k > 1) {
-		unsigned h = k / 2;
-		if (d < g->dist[h - 1])
+	g->dist[g->n] = d;
+	g->list[g->n] = ph;
+	g->n++;
+}
+
+/* entry k (from 1) moved down until neither child is farther */
+static void sift_down(Gather *g, int k)
+{
+	double d = g->dist[k - 1];
+	const Photon *ph = g->list[k - 1];
+	for (int c = 2 * k; c <= g->n; k = c, c = 2 * k) {
+		if (c < g->n && g->dist[c] > g->dist[c - 1])
+			c++;
+		if (!(g->dist[c - 1] > d))
 			break;
-		g->dist[k - 1] = g->dist[h - 1];
-		g->list[k - 1] = g->list[h - 1];
-		k = h;
+		g->dist[k - 1] = g->dist[c - 1];
+		g->list[k - 1] = g->list[c - 1];
 	}
 	g->dist[k - 1] = d;
 	g->list[k - 1] = ph;
@@ -471,6 +587,11 @@ static void heap_insert(Gather *g, const Photon *ph, double d)
 
 static void heap_replace_top(Gather *g, const Photon *ph, double d)
 {
+	if (!g->heaped) {
+		for (int k = g->n / 2; k >= 1; k--)
+			sift_down(g, k);
+		g->heaped = true;
+	}
 	int k = 1, k2 = 2;
 	for (; k2 < g->n; k = k2, k2 += k) {
 		double a = g->dist[k2 - 1], b = g->dist[k2];
@@ -505,10 +626,19 @@ typedef struct {
 	double at, split;
 } Deferred;
 
+#define LEAF 8
+
+static inline double gap(double lo, double hi)
+{
+	double e = lo > hi ? lo : hi;
+	return e > 0 ? e : 0;
+}
+
 static void gather_tree(Gather *g, int start, int end)
 {
 	const Photon *ph0 = g->m->ph;
 	const float (*box)[6] = (const float (*)[6])g->m->box;
+	const float *xyz = g->m->xyz;
 	const double px = g->pt[0], py = g->pt[1], pz = g->pt[2];
 	const double nx = g->norm.x, ny = g->norm.y, nz = g->norm.z;
 	const bool flatten = g->flatten;
@@ -527,11 +657,35 @@ static void gather_tree(Gather *g, int start, int end)
 			 * taken in the same order), so a skipped subtree holds no
 			 * photon the heap would take */
 			const float *b = box[mid];
-			double e0 = px < b[0] ? b[0] - px : px > b[3] ? px - b[3] : 0;
-			double e1 = py < b[1] ? b[1] - py : py > b[4] ? py - b[4] : 0;
-			double e2 = pz < b[2] ? b[2] - pz : pz > b[5] ? pz - b[5] : 0;
+			/* (the larger of the two sides' gaps, or 0: the same
+			 * values as choosing by the side, without branches) */
+			double e0 = gap(b[0] - px, px - b[3]);
+			double e1 = gap(b[1] - py, py - b[4]);
+			double e2 = gap(b[2] - pz, pz - b[5]);
 			if (e0 * e0 + e1 * e1 + e2 * e2 >= dmax)
 				goto next;
+			if (end - start < LEAF && xyz) {
+				/* a small subtree: its photons in array order */
+				for (int i = start; i <= end; i++) {
+					const float *l = xyz + 3 * i;
+					double v0 = l[0] - px, v1 = l[1] - py, v2 = l[2] - pz;
+					double d = v0 * v0 + v1 * v1 + v2 * v2;
+					if (flatten) {
+						double f = fabs(nx * v0 + ny * v1 + nz * v2);
+						d += f * d * 16;
+					}
+					if (d < dmax) {
+						if (g->n + 1 > g->target) {
+							heap_replace_top(g, &ph0[i], d);
+							dmax = g->dmax;
+							r = sqrt(dmax);
+						} else {
+							heap_insert(g, &ph0[i], d);
+						}
+					}
+				}
+				goto next;
+			}
 		}
 		const Photon *ph = &ph0[mid];
 		int axis = ph->axis;
@@ -562,13 +716,15 @@ static void gather_tree(Gather *g, int start, int end)
 			go = at - r < split && mid - 1 >= start;
 			ns = start;
 			ne = mid - 1;
-			if (end >= mid + 1)
+			/* (the radius only shrinks: a side out of reach now
+			 * stays so) */
+			if (end >= mid + 1 && at + r > split)
 				stack[top++] = (Deferred){mid + 1, end, true, at, split};
 		} else {
 			go = at + r > split && end >= mid + 1;
 			ns = mid + 1;
 			ne = end;
-			if (mid - 1 >= start)
+			if (mid - 1 >= start && at - r < split)
 				stack[top++] = (Deferred){start, mid - 1, false, at, split};
 		}
 		if (go) {
@@ -596,9 +752,10 @@ static void gather_tree(Gather *g, int start, int end)
 static int gather_once(Gather *g, double size, double *r)
 {
 	g->n = 0;
+	g->heaped = false;
 	g->dmax = size * size;
 	g->sqrt_dmax = size;
-	if (g->m->n > 0)
+	if (g->m->n > 0 && !(g->m->sum && grid_empty(g->m, g->pt, size)))
 		gather_tree(g, 0, g->m->n - 1);
 	*r = g->sqrt_dmax;
 	return g->n;
@@ -610,7 +767,7 @@ int photon_gather(const PhotonMap *m, const PhotonSettings *ps, Vec3 p, Vec3 N,
 	int max = ps->gather_max;
 	const Photon *spare[max];
 	double dist[max], dist2[max];
-	Gather g = {m, {p.x, p.y, p.z}, N, true, 0, 0, max, 0, out, dist};
+	Gather g = {m, {p.x, p.y, p.z}, N, true, 0, 0, max, 0, false, out, dist};
 	double size = m->min_rad, r;
 	int n = gather_once(&g, size, &r);
 	double prev = n / (r * r);
@@ -665,7 +822,7 @@ static void choose_radius(PhotonMap *m, const PhotonSettings *ps, bool media, CR
 		for (int i = 0; i < samples; i++) {
 			const Photon *ph = &m->ph[crand_next(cr) % m->n];
 			Gather g = {m, {ph->loc[0], ph->loc[1], ph->loc[2]}, v3(0, 0, 0), false, 0, 0, max, 0,
-			            list, dist};
+			            false, list, dist};
 			double r;
 			int n = gather_once(&g, 10000000.0, &r);
 			double dens = r <= 0 ? sum / i : media ? 3.0 * n / (4.0 * PH_PI * r * r * r)
@@ -679,7 +836,7 @@ static void choose_radius(PhotonMap *m, const PhotonSettings *ps, bool media, CR
 		for (int i = 0; i < samples; i++) {
 			const Photon *ph = &m->ph[crand_next(cr) % m->n];
 			Gather g = {m, {ph->loc[0], ph->loc[1], ph->loc[2]}, v3(0, 0, 0), false, 0, 0, max, 0,
-			            list, dist};
+			            false, list, dist};
 			double r;
 			int n = gather_once(&g, m->min_rad, &r);
 			if (r > 0) {
@@ -712,6 +869,7 @@ static void build_maps(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps,
 			subdivide(m->ph, 0, m->n - 1);
 		make_boxes(m);
 		choose_radius(m, ps, false, &cr, ps->radius_mult);
+		make_grid(m);
 	}
 	if (!media)
 		return;
@@ -722,6 +880,7 @@ static void build_maps(PhotonMap *m, PhotonMap *media, const PhotonSettings *ps,
 			subdivide(media->ph, 0, media->n - 1);
 		make_boxes(media);
 		choose_radius(media, ps, true, &cr, ps->media_radius_mult);
+		make_grid(media);
 	}
 }
 
@@ -831,7 +990,11 @@ void photon_map_free(PhotonMap *m)
 {
 	free(m->ph);
 	free(m->box);
+	free(m->sum);
+	free(m->xyz);
+	m->xyz = NULL;
 	m->ph = NULL;
 	m->box = NULL;
+	m->sum = NULL;
 	m->n = m->cap = 0;
 }

@@ -15,6 +15,7 @@
 #ifndef SNELL_PHOTONS_H
 #define SNELL_PHOTONS_H
 
+#include <stdint.h>
 #include "geometry/scene.h"
 #include "base/stats.h"
 
@@ -36,6 +37,13 @@ typedef struct PhotonMap {
 	double rad_step;               /* added by the one expansion step */
 	int steps;                     /* gathers at most (POV-Ray: 2) */
 	float (*box)[6];               /* per kd node: its subtree's bounds (lo, hi); NULL: none */
+	/* photon counts over a coarse grid of the map's bounds, summed from
+	 * the low corner (NULL: none): a gather whose box of cells holds no
+	 * photon answers nothing without walking the tree */
+	float *xyz;                    /* the positions again, packed, for the leaf scans */
+	int32_t *sum;
+	int gn[3];                     /* cells per axis */
+	double glo[3], ginv;           /* the grid's low corner, 1 / cell side */
 } PhotonMap;
 
 /* The shooting loop's random numbers: POV-Ray's table of 32768 uniform
