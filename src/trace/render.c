@@ -36,7 +36,7 @@
 volatile sig_atomic_t render_interrupted;
 
 typedef struct { float r, g, b, t; } Px;
-typedef struct { double v[4]; } Enc;
+typedef struct { float v[4]; } Enc;
 
 typedef struct {
 	const Tracer *tr;
@@ -151,26 +151,29 @@ static Px sample_jittered(Worker *w, double x, double y, double scale)
 	return sample(w, x, y);
 }
 
-static double enc(double v, double e)
-{
-	return v > 0 ? pow(v, e) : 0;
-}
-
 /* A sample's colour raised to the antialiasing exponent, computed once
- * when the sample is stored: a pixel is compared with up to six others,
- * and the three pow calls of each side were a tenth of a plain scene's
- * time. The transmit channel is compared as it is. */
+ * when the sample is stored: a pixel is compared with up to six others.
+ * The arithmetic is POV-Ray's (PowerLawGammaCurve::Encode and
+ * Colour_Distance_RGBT): single-precision pow of the colour clamped at
+ * zero, an exponent within 0.01 of 1 taken as none (no clamp either), the
+ * distance summed in single precision; the transmit channel is compared as
+ * it is. powf also costs less than the double pow it replaced, which was a
+ * few percent of an antialiased scene. */
 static Enc encode(const RenderParams *p, Px c)
 {
-	double e = p->aa_exponent;
-	Enc q = {{enc(c.r, e), enc(c.g, e), enc(c.b, e), c.t}};
+	float e = (float)p->aa_exponent;
+	if (fabsf(1.0f - e) <= 0.01f) {
+		Enc q = {{c.r, c.g, c.b, c.t}};
+		return q;
+	}
+	Enc q = {{powf(fmaxf(c.r, 0.0f), e), powf(fmaxf(c.g, 0.0f), e), powf(fmaxf(c.b, 0.0f), e), c.t}};
 	return q;
 }
 
 static bool differs(const RenderParams *p, const Enc *a, const Enc *b)
 {
-	double d = fabs(a->v[0] - b->v[0]) + fabs(a->v[1] - b->v[1]) + fabs(a->v[2] - b->v[2]) +
-	           fabs(a->v[3] - b->v[3]);
+	float d = fabsf(a->v[0] - b->v[0]) + fabsf(a->v[1] - b->v[1]) + fabsf(a->v[2] - b->v[2]) +
+	          fabsf(a->v[3] - b->v[3]);
 	return d >= p->threshold;
 }
 
