@@ -2,11 +2,19 @@
  *
  * The image is cut into 32x32 blocks aligned to the image's top-left
  * corner, and threads take blocks from a shared counter. Everything a block
- * computes depends only on the block and the scene: each block traces its
- * own neighbour row and column (as POV-Ray's method 1 does), jitter is a
- * hash of the sample position, and every block is rendered whole even when
- * only part of it lies in a partial-render window. So the picture is
- * bit-identical for any thread count and for any window.
+ * computes depends only on the block and the scene: a centre sample is a
+ * pure function of its pixel, jitter is a hash of the sample position, and
+ * every block is rendered whole even when only part of it lies in a
+ * partial-render window. So the picture is bit-identical for any thread
+ * count and for any window.
+ *
+ * POV-Ray's method 1 compares a block's first row and column with the row
+ * above and the column to the left, which it traces again for each block:
+ * 2-5% of the camera samples of an antialiased picture. snell traces every
+ * centre sample of the block grid first, in a pass of its own, keeping each
+ * block's last row and column aside; the antialiasing pass then reads its
+ * neighbours from there and traces only the ones outside the grid. The
+ * picture is the same, and so are the counts for any thread count.
  *
  * Antialiasing follows POV-Ray 3.7 (pov-semantics §7): method 1 compares
  * each centre sample with its left and upper neighbours and supersamples on
@@ -47,6 +55,13 @@ typedef struct {
 	atomic_int next;
 	atomic_int done;
 	float *out;
+	/* method 1: the centre samples of each block-row's last row (by rows
+	 * of gw) and of each block-column's last column (bx columns of gh),
+	 * gw x gh being the block grid's size in pixels, clipped to the image */
+	Px *edge_row, *edge_col;
+	int gw, gh;
+	int passes;                    /* 2 when the centres take a pass of their own */
+	bool centres_done;             /* method 1: out holds every centre sample */
 	pthread_mutex_t progress_lock;
 	double t_start;
 } Job;
@@ -177,10 +192,15 @@ static bool differs(const RenderParams *p, const Enc *a, const Enc *b)
 	return d >= p->threshold;
 }
 
+static bool in_window(const RenderParams *p, int x, int y)
+{
+	return x >= p->x0 && x <= p->x1 && y >= p->y0 && y <= p->y1;
+}
+
 static void store(Job *j, int x, int y, Px v)
 {
 	const RenderParams *p = j->p;
-	if (x < p->x0 || x > p->x1 || y < p->y0 || y > p->y1)
+	if (!in_window(p, x, y))
 		return;
 	float *o = j->out + ((size_t)y * p->width + x) * 4;
 	o[0] = v.r; o[1] = v.g; o[2] = v.b; o[3] = v.t;
@@ -228,21 +248,41 @@ static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
 	memset(mark, 0, (size_t)stride * (bh + 1));
 #define AT(x, y) ((size_t)((y) + 1) * stride + (x) + 1)
 #define PUT(k, c) (v[k] = (c), e[k] = encode(p, v[k]))
+	Job *j = w->job;
+	/* the block's place in the grid: neighbours inside it were traced by
+	 * the centres pass */
+	int ox = p->x0 / BLOCK * BLOCK, oy = p->y0 / BLOCK * BLOCK;
+	int r = (by0 - oy) / BLOCK, c = (bx0 - ox) / BLOCK;
+	bool have = j->centres_done;
 	for (int x = 0; x < bw; x++) {
-		w->st.pixels++;
-		PUT(AT(x, -1), sample(w, bx0 + x, by0 - 1));
+		if (have && r > 0) {
+			PUT(AT(x, -1), j->edge_row[(size_t)(r - 1) * j->gw + bx0 + x - ox]);
+		} else {
+			w->st.pixels++;
+			PUT(AT(x, -1), sample(w, bx0 + x, by0 - 1));
+		}
 		mark[AT(x, -1)] = 1;
 	}
 	for (int y = 0; y < bh; y++) {
-		w->st.pixels++;
-		PUT(AT(-1, y), sample(w, bx0 - 1, by0 + y));
+		if (have && c > 0) {
+			PUT(AT(-1, y), j->edge_col[(size_t)(c - 1) * j->gh + by0 + y - oy]);
+		} else {
+			w->st.pixels++;
+			PUT(AT(-1, y), sample(w, bx0 - 1, by0 + y));
+		}
 		mark[AT(-1, y)] = 1;
 	}
 	for (int y = 0; y < bh; y++)
 		for (int x = 0; x < bw; x++) {
-			w->st.pixels++;
 			size_t k = AT(x, y), kl = AT(x - 1, y), kt = AT(x, y - 1);
-			PUT(k, sample(w, bx0 + x, by0 + y));
+			if (have) {
+				const float *o = j->out + ((size_t)(by0 + y) * p->width + bx0 + x) * 4;
+				Px c0 = {o[0], o[1], o[2], o[3]};
+				PUT(k, c0);
+			} else {
+				w->st.pixels++;
+				PUT(k, sample(w, bx0 + x, by0 + y));
+			}
 			bool ld = differs(p, &e[kl], &e[k]);
 			bool td = differs(p, &e[kt], &e[k]);
 			if (ld && !mark[kl]) {
@@ -259,10 +299,38 @@ static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
 			}
 		}
 	for (int y = 0; y < bh; y++)
-		for (int x = 0; x < bw; x++)
-			store(w->job, bx0 + x, by0 + y, v[AT(x, y)]);
+		for (int x = 0; x < bw; x++) {
+			store(j, bx0 + x, by0 + y, v[AT(x, y)]);
+			if (have && !in_window(p, bx0 + x, by0 + y)) {
+				/* the centres pass left a sample outside the window */
+				float *o = j->out + ((size_t)(by0 + y) * p->width + bx0 + x) * 4;
+				o[0] = o[1] = o[2] = o[3] = 0;
+			}
+		}
 #undef PUT
 #undef AT
+}
+
+/* The centres pass of method 1: every centre sample of one block, kept in
+ * the image, its last row and column also aside for the blocks below and
+ * to the right. */
+static void block_centres(Worker *w, int bx0, int by0, int bx1, int by1)
+{
+	Job *j = w->job;
+	const RenderParams *p = j->p;
+	int ox = p->x0 / BLOCK * BLOCK, oy = p->y0 / BLOCK * BLOCK;
+	int r = (by0 - oy) / BLOCK, c = (bx0 - ox) / BLOCK;
+	for (int y = by0; y <= by1; y++)
+		for (int x = bx0; x <= bx1; x++) {
+			w->st.pixels++;
+			Px v = sample(w, x, y);
+			float *o = j->out + ((size_t)y * p->width + x) * 4;
+			o[0] = v.r; o[1] = v.g; o[2] = v.b; o[3] = v.t;
+			if (y == by1)
+				j->edge_row[(size_t)r * j->gw + x - ox] = v;
+			if (x == bx1)
+				j->edge_col[(size_t)c * j->gh + y - oy] = v;
+		}
 }
 
 /* ---- method 2 ----------------------------------------------------------- */
@@ -350,7 +418,7 @@ static void block_method2(Worker *w, int bx0, int by0, int bx1, int by1)
 
 static void progress(Job *j)
 {
-	int done = atomic_load(&j->done), total = j->bx * j->by;
+	int done = atomic_load(&j->done), total = j->bx * j->by * j->passes;
 	if (!j->p->progress || pthread_mutex_trylock(&j->progress_lock) != 0)
 		return;
 	double el = now_s() - j->t_start;
@@ -363,9 +431,10 @@ static void progress(Job *j)
 	pthread_mutex_unlock(&j->progress_lock);
 }
 
-static void *worker_main(void *arg)
+/* One pass over the blocks: the centres of method 1 when centres is set,
+ * else the picture. */
+static void worker_pass(Worker *w, bool centres)
 {
-	Worker *w = arg;
 	Job *j = w->job;
 	const RenderParams *p = j->p;
 	for (;;) {
@@ -380,7 +449,9 @@ static void *worker_main(void *arg)
 		int bx1 = bx0 + BLOCK - 1, by1 = by0 + BLOCK - 1;
 		if (bx1 >= p->width) bx1 = p->width - 1;
 		if (by1 >= p->height) by1 = p->height - 1;
-		if (!p->antialias)
+		if (centres)
+			block_centres(w, bx0, by0, bx1, by1);
+		else if (!p->antialias)
 			block_plain(w, bx0 > p->x0 ? bx0 : p->x0, by0 > p->y0 ? by0 : p->y0,
 			            bx1 < p->x1 ? bx1 : p->x1, by1 < p->y1 ? by1 : p->y1);
 		else if (p->method == 2)
@@ -390,7 +461,45 @@ static void *worker_main(void *arg)
 		atomic_fetch_add(&j->done, 1);
 		progress(j);
 	}
+}
+
+static void *worker_centres(void *arg)
+{
+	worker_pass(arg, true);
 	return NULL;
+}
+
+static void *worker_main(void *arg)
+{
+	worker_pass(arg, false);
+	return NULL;
+}
+
+/* Runs fn on nt threads of their own and waits for them; workers that do
+ * not start leave their blocks to the others, and when none starts this
+ * thread does them all. */
+static void run_pass(Worker *ws, int nt, void *(*fn)(void *))
+{
+	pthread_t *tid = calloc(nt, sizeof *tid);
+	int started = 0;
+	if (tid) {
+		pthread_attr_t attr;
+		bool sized = pthread_attr_init(&attr) == 0;
+		if (sized && pthread_attr_setstacksize(&attr, WORKER_STACK) != 0) {
+			pthread_attr_destroy(&attr);
+			sized = false;
+		}
+		for (started = 0; started < nt; started++)
+			if (pthread_create(&tid[started], sized ? &attr : NULL, fn, &ws[started]) != 0)
+				break;
+		if (sized)
+			pthread_attr_destroy(&attr);
+	}
+	if (started == 0)
+		fn(&ws[0]);
+	for (int i = 0; i < started; i++)
+		pthread_join(tid[i], NULL);
+	free(tid);
 }
 
 static void *line_alloc(size_t n)
@@ -415,13 +524,12 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 	Worker *ws = line_alloc(nt * sizeof *ws);
 	if (ws)
 		memset(ws, 0, nt * sizeof *ws);
-	pthread_t *tid = calloc(nt, sizeof *tid);
 	bool fb_failed;
 	FocalBlur *fb = focal_new(cam, &fb_failed);
 	j.fb = fb;
 	int n = p->antialias && p->method == 2 ? 1 << (p->depth - 1) : 1;
 	size_t gsz = (size_t)(n + 1) * (n + 1), bsz = (size_t)(BLOCK + 1) * (BLOCK + 1);
-	bool ok = j.out && ws && tid && !fb_failed;
+	bool ok = j.out && ws && !fb_failed;
 	for (int i = 0; ok && i < nt; i++) {
 		ws[i].job = &j;
 		ws[i].grid = line_alloc(gsz * sizeof(Px));
@@ -432,32 +540,33 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 		ws[i].eblk = line_alloc(bsz * sizeof(Enc));
 		ok = ws[i].grid && ws[i].have && ws[i].blk && ws[i].mark && ws[i].egrid && ws[i].eblk;
 	}
-	int started = 0;
-	if (ok) {
-		pthread_attr_t attr;
-		bool sized = pthread_attr_init(&attr) == 0;
-		if (sized && pthread_attr_setstacksize(&attr, WORKER_STACK) != 0) {
-			pthread_attr_destroy(&attr);
-			sized = false;
-		}
-		/* workers that do not start leave their blocks to the others */
-		for (started = 0; started < nt; started++)
-			if (pthread_create(&tid[started], sized ? &attr : NULL, worker_main, &ws[started]) != 0)
-				break;
-		if (sized)
-			pthread_attr_destroy(&attr);
-		if (started == 0)
-			worker_main(&ws[0]);
-		for (int i = 0; i < started; i++)
-			pthread_join(tid[i], NULL);
+	/* method 1's centres pass, when its edge rows and columns fit in
+	 * memory (without them each block traces its neighbours itself) */
+	j.passes = 1;
+	if (ok && p->antialias && p->method != 2) {
+		int ox = p->x0 / BLOCK * BLOCK, oy = p->y0 / BLOCK * BLOCK;
+		j.gw = j.bx * BLOCK < p->width - ox ? j.bx * BLOCK : p->width - ox;
+		j.gh = j.by * BLOCK < p->height - oy ? j.by * BLOCK : p->height - oy;
+		j.edge_row = malloc((size_t)j.by * j.gw * sizeof(Px));
+		j.edge_col = malloc((size_t)j.bx * j.gh * sizeof(Px));
+		if (j.edge_row && j.edge_col)
+			j.passes = 2;
 	}
+	if (ok && j.passes == 2) {
+		run_pass(ws, nt, worker_centres);
+		atomic_store(&j.next, 0);
+		j.centres_done = !render_interrupted;
+	}
+	if (ok && !render_interrupted)
+		run_pass(ws, nt, worker_main);
 	for (int i = 0; ws && i < nt; i++) {
 		stats_add(st, &ws[i].st);
 		free(ws[i].grid); free(ws[i].have); free(ws[i].blk); free(ws[i].mark);
 		free(ws[i].egrid); free(ws[i].eblk);
 	}
 	free(ws);
-	free(tid);
+	free(j.edge_row);
+	free(j.edge_col);
 	focal_free(fb);
 	pthread_mutex_destroy(&j.progress_lock);
 	if (!ok || render_interrupted) {
