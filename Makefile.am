@@ -135,7 +135,7 @@ COUNT_TESTS = \
 	tests/counts/media.cnt tests/counts/dead-media.cnt \
 	tests/counts/reflection.cnt tests/counts/refraction.cnt tests/counts/dispersion.cnt tests/counts/dispersion-no-ior.cnt \
 	tests/counts/transmission.cnt tests/counts/area-light.cnt \
-	tests/counts/antialias.cnt tests/counts/unreachable-mirror.cnt \
+	tests/counts/antialias.cnt tests/counts/antialias-centres.cnt tests/counts/unreachable-mirror.cnt \
 	tests/counts/dead-reflection.cnt tests/counts/dead-transmit.cnt \
 	tests/counts/dead-highlights.cnt tests/counts/isosurface.cnt tests/counts/poly-blob.cnt \
 	tests/counts/union-split.cnt tests/counts/union-split-all.cnt \
