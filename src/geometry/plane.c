@@ -11,19 +11,34 @@
 #include "geometry/scene.h"
 #include "base/stats.h"
 
-typedef struct { Vec3 n; double d; } Plane;
+/* axis: 0, 1 or 2 when n is +-x, +-y or +-z exactly (-1 otherwise), with
+ * sign its component: then N.V is sign * V[axis], the same value (the
+ * other terms add zeros) without the dot product's chain of operations. */
+typedef struct { Vec3 n; double d; int axis; double sign; } Plane;
+
+static inline double component(Vec3 v, int k)
+{
+	return k == 0 ? v.x : k == 1 ? v.y : v.z;
+}
 
 static int plane_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                            Isect *out, int max, struct Stats *st)
 {
 	(void)st;
 	const Plane *p = o->data;
-	double den = v3dot(p->n, r->d);
+	double den, no;
+	if (p->axis >= 0) {
+		den = p->sign * component(r->d, p->axis);
+		no = p->sign * component(r->o, p->axis);
+	} else {
+		den = v3dot(p->n, r->d);
+		no = v3dot(p->n, r->o);
+	}
 	/* |den| >= 1e-10 |D|, squared: no square root on every ray (an
 	 * unbounded plane is tested by every ray and every shadow ray) */
 	if (!(den != 0 && den * den >= 1e-20 * v3dot(r->d, r->d)) || max < 1)
 		return 0;
-	double t = (p->d - v3dot(p->n, r->o)) / den;
+	double t = (p->d - no) / den;
 	if (!(t > tmin && t < tmax))
 		return 0;
 	out[0].t = t;
@@ -98,6 +113,14 @@ Object *plane_new(Scene *sc, Vec3 normal, double distance)
 	double l = v3len(normal);
 	p->n = l > 0 ? v3scale(normal, 1.0 / l) : v3(0, 1, 0);
 	p->d = distance;
+	p->axis = -1;
+	p->sign = 1;
+	for (int k = 0; k < 3; k++)
+		if (fabs(component(p->n, k)) == 1 && component(p->n, (k + 1) % 3) == 0 &&
+		    component(p->n, (k + 2) % 3) == 0) {
+			p->axis = k;
+			p->sign = component(p->n, k);
+		}
 	o->ops = &plane_ops;
 	o->data = p;
 	return o;

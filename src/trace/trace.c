@@ -829,11 +829,26 @@ static bool find_any(const Tracer *t, const Ray *r, double tmin, double tmax,
 /* A bound on the absolute error of a hit point: relative to the largest
  * magnitude that went into it (the ray origin, the distance travelled, the
  * point itself and the object's own size). */
+/* The largest of a hit's magnitudes, with plain maxima (maxsd): a hit's
+ * point, ray and distance are never NaN (a NaN distance is no hit), and
+ * a NaN would still end as DBL_MIN. glibc's fmax, which skips NaNs, cost
+ * four compares and branches per maximum here. */
+static inline double max2(double a, double b)
+{
+	return a > b ? a : b;
+}
+
+static inline double vmaxabs2(Vec3 v)
+{
+	return max2(fabs(v.x), max2(fabs(v.y), fabs(v.z)));
+}
+
 static double hit_error(const Hit *h, const Ray *r)
 {
-	double m = maxd(maxd(vmaxabs(h->p), vmaxabs(r->o)),
-	                maxd(fabs(h->is.t) * vmaxabs(r->d), h->info->scale));
-	return maxd(REL_ERR * m, DBL_MIN);
+	double m = max2(max2(vmaxabs2(h->p), vmaxabs2(r->o)),
+	                max2(fabs(h->is.t) * vmaxabs2(r->d), h->info->scale));
+	double e = REL_ERR * m;
+	return e > DBL_MIN ? e : DBL_MIN;
 }
 
 /* Start a new ray at p, just off the surface on the side `dir` leaves to. */
