@@ -16,7 +16,7 @@ BASE_SRC = \
 	src/base/vec.c src/base/vec.h src/base/colour.h \
 	src/base/arena.c src/base/arena.h src/base/diag.c src/base/diag.h \
 	src/base/stats.c src/base/stats.h src/base/chi2.c src/base/chi2.h \
-	src/base/file.c src/base/file.h
+	src/base/file.c src/base/file.h src/base/bigmem.c src/base/bigmem.h
 
 # geometry: the scene graph, one file per shape, CSG, the BVH.
 GEOMETRY_SRC = \

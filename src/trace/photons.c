@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "base/bigmem.h"
 #include "trace/photons.h"
 #include "appearance/noise.h"
 
@@ -499,7 +500,7 @@ static void make_grid(PhotonMap *m)
 	for (int k = 0; k < 3; k++)
 		m->gn[k] = (int)floor(ext[k] / side) + 1;
 	size_t cells = (size_t)(m->gn[0] + 1) * (size_t)(m->gn[1] + 1) * (size_t)(m->gn[2] + 1);
-	m->sum = calloc(cells, sizeof *m->sum);
+	m->sum = bigmem_calloc(cells, sizeof *m->sum);   /* ~1,000 pages: huge ones */
 	if (!m->sum)
 		return;
 	for (int i = 0; i < m->n; i++) {

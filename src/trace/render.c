@@ -22,16 +22,15 @@
  * corners and subdivides recursively. Colour differences are taken on
  * values raised to working-gamma/2.5, plus the transmit difference.
  */
-#define _DEFAULT_SOURCE            /* MADV_HUGEPAGE */
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
 
+#include "base/bigmem.h"
 #include "trace/camera.h"
 #include "trace/focal.h"
 #include "trace/render.h"
@@ -509,28 +508,6 @@ static void *line_alloc(size_t n)
 	return aligned_alloc(LINE, (n + LINE - 1) / LINE * LINE);
 }
 
-/* The picture's float buffer, zeroed. A 640x480 one is 1,200 pages of
- * 4 KB, and on these virtual machines each first touch costs ~15 us:
- * 18 ms a picture, 2-4% of a bench scene's time. Asked for as 2 MB huge
- * pages where the kernel gives them on request (transparent_hugepage
- * "madvise"), the same buffer costs ~2.5 ms. Smaller pictures take calloc. */
-#define HUGE_PAGE ((size_t)2 << 20)
-static float *image_alloc(size_t n)
-{
-	size_t bytes = n * sizeof(float);
-	if (bytes < HUGE_PAGE)
-		return calloc(n, sizeof(float));
-	size_t whole = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
-	float *b = aligned_alloc(HUGE_PAGE, whole);
-	if (!b)
-		return NULL;
-#ifdef MADV_HUGEPAGE
-	madvise(b, whole, MADV_HUGEPAGE);   /* advice only: a refusal costs nothing */
-#endif
-	memset(b, 0, bytes);
-	return b;
-}
-
 float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, Stats *st)
 {
 	tracer_pretrace(tr, cam, p->width, p->height, st);
@@ -541,7 +518,7 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 	atomic_init(&j.done, 0);
 	pthread_mutex_init(&j.progress_lock, NULL);
 	j.t_start = now_s();
-	j.out = image_alloc((size_t)p->width * p->height * 4);
+	j.out = bigmem_calloc((size_t)p->width * p->height * 4, sizeof(float));  /* huge pages */
 	int nt = p->threads < 1 ? 1 : p->threads;
 	if (nt > j.bx * j.by)
 		nt = j.bx * j.by;
