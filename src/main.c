@@ -8,6 +8,7 @@
  * signal's number when SIGINT or SIGTERM stopped the render (doc/snell.1,
  * SIGNALS).
  */
+#include <malloc.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -323,6 +324,14 @@ int main(int argc, char **argv)
 {
 	Options o;
 	char err[1024];
+	/* Memory freed while rendering stays with the process for the next
+	 * allocation instead of going back to the kernel: a page given back
+	 * and touched again is a fault, ~15 us on the virtual machines we are
+	 * measured on, and the radiosity cache rebuilds its trees at every
+	 * fill pass (glibc would map and unmap each of them). The peak is
+	 * what it was. */
+	mallopt(M_MMAP_THRESHOLD, 64 << 20);
+	mallopt(M_TRIM_THRESHOLD, 256 << 20);
 	if (argc > 1 && strncmp(argv[1], "--stitch", 8) == 0 &&
 	    (argv[1][8] == '\0' || argv[1][8] == '='))
 		return stitch_main(argc, argv);
