@@ -56,18 +56,8 @@ static void turb_many(const Vec3 *p, int n, int octaves, double omega, double la
 		}
 	}
 	noise_many(pts, n * octaves, gen, nz);
-	for (int k = 0; k < n; k++) {
-		const double *z = &nz[k * octaves];
-		double value = gen > 1 ? 2.0 * z[0] - 0.5 : z[0];
-		if (gen > 1)
-			value = value < 0 ? 0 : value > 1 ? 1 : value;
-		double o = omega;
-		for (int i = 1; i < octaves; i++) {
-			value += o * (gen > 1 ? 2.0 * z[i] - 0.5 : z[i]);
-			o *= omega;
-		}
-		out[k] = value;
-	}
+	for (int k = 0; k < n; k++)
+		out[k] = noise_turb_sum(&nz[k * octaves], octaves, omega, gen);
 }
 
 void fnpat_eval_many(const Pigment *pg, const Vec3 *q, int n, double *out)

@@ -912,12 +912,20 @@ HOT double noise_turb(Vec3 p, int octaves, double omega, double lambda, int gene
 		l *= lambda;
 	}
 	noise_many(pts, octaves, generator, n);
-	double value = generator > 1 ? 2.0 * n[0] - 0.5 : n[0];
+	return noise_turb_sum(n, octaves, omega, generator);
+}
+
+/* The turbulence of one point from its octaves' noises z[0..octaves-1]
+ * (octave i at the point times lambda^i): the first clamped to [0, 1] for
+ * generators 2 and 3, the rest weighted by omega^i, in this order. */
+HOT double noise_turb_sum(const double *z, int octaves, double omega, int generator)
+{
+	double value = generator > 1 ? 2.0 * z[0] - 0.5 : z[0];
 	if (generator > 1)
 		value = value < 0 ? 0 : value > 1 ? 1 : value;
 	double o = omega;
 	for (int i = 1; i < octaves; i++) {
-		value += o * (generator > 1 ? 2.0 * n[i] - 0.5 : n[i]);
+		value += o * (generator > 1 ? 2.0 * z[i] - 0.5 : z[i]);
 		o *= omega;
 	}
 	return value;

@@ -33,6 +33,9 @@ void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec);
 /* Fractal sums of octaves (POV-Ray's Turbulence and DTurbulence): octave i
  * is taken at lambda^(i-1) p with weight omega^(i-1). */
 double noise_turb(Vec3 p, int octaves, double omega, double lambda, int generator);
+/* noise_turb's sum over one point's octave noises z[0..octaves-1], for
+ * callers that take the noises in batches. */
+double noise_turb_sum(const double *z, int octaves, double omega, int generator);
 Vec3 noise_turb_vec(Vec3 p, int octaves, double omega, double lambda);
 
 /* POV-Ray's wave helpers: sin(2 pi v) taken through a 1/50000 grid, and the

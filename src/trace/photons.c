@@ -635,6 +635,19 @@ static inline double gap(double lo, double hi)
 	return e > 0 ? e : 0;
 }
 
+/* A photon within reach: into the gather, and once it is full the reach
+ * shrinks to its farthest (heap_replace_top's rule). */
+static inline void offer(Gather *g, const Photon *ph, double d, double *dmax, double *r)
+{
+	if (g->n + 1 > g->target) {
+		heap_replace_top(g, ph, d);
+		*dmax = g->dmax;
+		*r = sqrt(*dmax);
+	} else {
+		heap_insert(g, ph, d);
+	}
+}
+
 static void gather_tree(Gather *g, int start, int end)
 {
 	const Photon *ph0 = g->m->ph;
@@ -675,15 +688,8 @@ static void gather_tree(Gather *g, int start, int end)
 						double f = fabs(nx * v0 + ny * v1 + nz * v2);
 						d += f * d * 16;
 					}
-					if (d < dmax) {
-						if (g->n + 1 > g->target) {
-							heap_replace_top(g, &ph0[i], d);
-							dmax = g->dmax;
-							r = sqrt(dmax);
-						} else {
-							heap_insert(g, &ph0[i], d);
-						}
-					}
+					if (d < dmax)
+						offer(g, &ph0[i], d, &dmax, &r);
 				}
 				goto next;
 			}
@@ -701,15 +707,8 @@ static void gather_tree(Gather *g, int start, int end)
 				double f = fabs(nx * v0 + ny * v1 + nz * v2);
 				d += f * d * 16;
 			}
-			if (d < dmax) {
-				if (g->n + 1 > g->target) {
-					heap_replace_top(g, ph, d);
-					dmax = g->dmax;
-					r = sqrt(dmax);
-				} else {
-					heap_insert(g, ph, d);
-				}
-			}
+			if (d < dmax)
+				offer(g, ph, d, &dmax, &r);
 		}
 		int ns, ne;                /* the near subtree, if searched */
 		bool go;
