@@ -508,19 +508,16 @@ static void make_grid(PhotonMap *m)
 		m->sum[grid_at(m, grid_cell(m, 0, l[0]) + 1, grid_cell(m, 1, l[1]) + 1,
 		               grid_cell(m, 2, l[2]) + 1)]++;
 	}
-	/* prefix sums along each axis in turn */
-	for (int k = 1; k <= m->gn[2]; k++)
-		for (int j = 1; j <= m->gn[1]; j++)
-			for (int i = 1; i <= m->gn[0]; i++)
-				m->sum[grid_at(m, i, j, k)] += m->sum[grid_at(m, i - 1, j, k)];
-	for (int k = 1; k <= m->gn[2]; k++)
-		for (int j = 1; j <= m->gn[1]; j++)
-			for (int i = 1; i <= m->gn[0]; i++)
-				m->sum[grid_at(m, i, j, k)] += m->sum[grid_at(m, i, j - 1, k)];
-	for (int k = 1; k <= m->gn[2]; k++)
-		for (int j = 1; j <= m->gn[1]; j++)
-			for (int i = 1; i <= m->gn[0]; i++)
-				m->sum[grid_at(m, i, j, k)] += m->sum[grid_at(m, i, j, k - 1)];
+	/* prefix sums along each axis in turn: each entry adds the one before
+	 * it along that axis (step entries back) */
+	size_t step[3] = {1, (size_t)(m->gn[0] + 1), (size_t)(m->gn[0] + 1) * (size_t)(m->gn[1] + 1)};
+	for (int a = 0; a < 3; a++)
+		for (int k = 1; k <= m->gn[2]; k++)
+			for (int j = 1; j <= m->gn[1]; j++)
+				for (int i = 1; i <= m->gn[0]; i++) {
+					size_t at = grid_at(m, i, j, k);
+					m->sum[at] += m->sum[at - step[a]];
+				}
 }
 
 /* Whether the cells the box p -+ size covers hold no photon. */
