@@ -53,6 +53,7 @@ typedef struct {
 	const FocalBlur *fb;            /* NULL: no focal blur */
 	const RenderParams *p;
 	int bx, by;                    /* blocks across and down */
+	int ox, oy;                    /* the block grid's top-left pixel */
 	atomic_int next;
 	atomic_int done;
 	float *out;
@@ -61,8 +62,8 @@ typedef struct {
 	 * gw x gh being the block grid's size in pixels, clipped to the image */
 	Px *edge_row, *edge_col;
 	int gw, gh;
-	int passes;                    /* 2 when the centres take a pass of their own */
-	bool centres_done;             /* method 1: out holds every centre sample */
+	int passes;                    /* 2: method 1's centres take a pass of their own,
+	                                * so the picture's pass finds them in out */
 	pthread_mutex_t progress_lock;
 	double t_start;
 } Job;
@@ -198,13 +199,20 @@ static bool in_window(const RenderParams *p, int x, int y)
 	return x >= p->x0 && x <= p->x1 && y >= p->y0 && y <= p->y1;
 }
 
+static float *pixel_at(const Job *j, int x, int y)
+{
+	return j->out + ((size_t)y * j->p->width + x) * 4;
+}
+
+static void put_px(float *o, Px v)
+{
+	o[0] = v.r; o[1] = v.g; o[2] = v.b; o[3] = v.t;
+}
+
 static void store(Job *j, int x, int y, Px v)
 {
-	const RenderParams *p = j->p;
-	if (!in_window(p, x, y))
-		return;
-	float *o = j->out + ((size_t)y * p->width + x) * 4;
-	o[0] = v.r; o[1] = v.g; o[2] = v.b; o[3] = v.t;
+	if (in_window(j->p, x, y))
+		put_px(pixel_at(j, x, y), v);
 }
 
 /* ---- no antialiasing ---------------------------------------------------- */
@@ -252,12 +260,11 @@ static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
 	Job *j = w->job;
 	/* the block's place in the grid: neighbours inside it were traced by
 	 * the centres pass */
-	int ox = p->x0 / BLOCK * BLOCK, oy = p->y0 / BLOCK * BLOCK;
-	int r = (by0 - oy) / BLOCK, c = (bx0 - ox) / BLOCK;
-	bool have = j->centres_done;
+	int r = (by0 - j->oy) / BLOCK, c = (bx0 - j->ox) / BLOCK;
+	bool have = j->passes == 2;
 	for (int x = 0; x < bw; x++) {
 		if (have && r > 0) {
-			PUT(AT(x, -1), j->edge_row[(size_t)(r - 1) * j->gw + bx0 + x - ox]);
+			PUT(AT(x, -1), j->edge_row[(size_t)(r - 1) * j->gw + bx0 + x - j->ox]);
 		} else {
 			w->st.pixels++;
 			PUT(AT(x, -1), sample(w, bx0 + x, by0 - 1));
@@ -266,7 +273,7 @@ static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
 	}
 	for (int y = 0; y < bh; y++) {
 		if (have && c > 0) {
-			PUT(AT(-1, y), j->edge_col[(size_t)(c - 1) * j->gh + by0 + y - oy]);
+			PUT(AT(-1, y), j->edge_col[(size_t)(c - 1) * j->gh + by0 + y - j->oy]);
 		} else {
 			w->st.pixels++;
 			PUT(AT(-1, y), sample(w, bx0 - 1, by0 + y));
@@ -277,7 +284,7 @@ static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
 		for (int x = 0; x < bw; x++) {
 			size_t k = AT(x, y), kl = AT(x - 1, y), kt = AT(x, y - 1);
 			if (have) {
-				const float *o = j->out + ((size_t)(by0 + y) * p->width + bx0 + x) * 4;
+				const float *o = pixel_at(j, bx0 + x, by0 + y);
 				Px c0 = {o[0], o[1], o[2], o[3]};
 				PUT(k, c0);
 			} else {
@@ -301,12 +308,11 @@ static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
 		}
 	for (int y = 0; y < bh; y++)
 		for (int x = 0; x < bw; x++) {
-			store(j, bx0 + x, by0 + y, v[AT(x, y)]);
-			if (have && !in_window(p, bx0 + x, by0 + y)) {
-				/* the centres pass left a sample outside the window */
-				float *o = j->out + ((size_t)(by0 + y) * p->width + bx0 + x) * 4;
-				o[0] = o[1] = o[2] = o[3] = 0;
-			}
+			Px none = {0, 0, 0, 0};
+			if (in_window(p, bx0 + x, by0 + y))
+				put_px(pixel_at(j, bx0 + x, by0 + y), v[AT(x, y)]);
+			else if (have)      /* the centres pass left a sample there */
+				put_px(pixel_at(j, bx0 + x, by0 + y), none);
 		}
 #undef PUT
 #undef AT
@@ -318,19 +324,16 @@ static void block_method1(Worker *w, int bx0, int by0, int bx1, int by1)
 static void block_centres(Worker *w, int bx0, int by0, int bx1, int by1)
 {
 	Job *j = w->job;
-	const RenderParams *p = j->p;
-	int ox = p->x0 / BLOCK * BLOCK, oy = p->y0 / BLOCK * BLOCK;
-	int r = (by0 - oy) / BLOCK, c = (bx0 - ox) / BLOCK;
+	int r = (by0 - j->oy) / BLOCK, c = (bx0 - j->ox) / BLOCK;
 	for (int y = by0; y <= by1; y++)
 		for (int x = bx0; x <= bx1; x++) {
 			w->st.pixels++;
 			Px v = sample(w, x, y);
-			float *o = j->out + ((size_t)y * p->width + x) * 4;
-			o[0] = v.r; o[1] = v.g; o[2] = v.b; o[3] = v.t;
+			put_px(pixel_at(j, x, y), v);
 			if (y == by1)
-				j->edge_row[(size_t)r * j->gw + x - ox] = v;
+				j->edge_row[(size_t)r * j->gw + x - j->ox] = v;
 			if (x == bx1)
-				j->edge_col[(size_t)c * j->gh + y - oy] = v;
+				j->edge_col[(size_t)c * j->gh + y - j->oy] = v;
 		}
 }
 
@@ -445,8 +448,7 @@ static void worker_pass(Worker *w, bool centres)
 		if (k >= j->bx * j->by)
 			break;
 		/* block grid over the window's bounding blocks, aligned to the image */
-		int gx0 = p->x0 / BLOCK, gy0 = p->y0 / BLOCK;
-		int bx0 = (gx0 + k % j->bx) * BLOCK, by0 = (gy0 + k / j->bx) * BLOCK;
+		int bx0 = j->ox + k % j->bx * BLOCK, by0 = j->oy + k / j->bx * BLOCK;
 		int bx1 = bx0 + BLOCK - 1, by1 = by0 + BLOCK - 1;
 		if (bx1 >= p->width) bx1 = p->width - 1;
 		if (by1 >= p->height) by1 = p->height - 1;
@@ -512,6 +514,8 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 {
 	tracer_pretrace(tr, cam, p->width, p->height, st);
 	Job j = {.tr = tr, .cam = cam, .p = p};
+	j.ox = p->x0 / BLOCK * BLOCK;
+	j.oy = p->y0 / BLOCK * BLOCK;
 	j.bx = p->x1 / BLOCK - p->x0 / BLOCK + 1;
 	j.by = p->y1 / BLOCK - p->y0 / BLOCK + 1;
 	atomic_init(&j.next, 0);
@@ -545,9 +549,8 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 	 * memory (without them each block traces its neighbours itself) */
 	j.passes = 1;
 	if (ok && p->antialias && p->method != 2) {
-		int ox = p->x0 / BLOCK * BLOCK, oy = p->y0 / BLOCK * BLOCK;
-		j.gw = j.bx * BLOCK < p->width - ox ? j.bx * BLOCK : p->width - ox;
-		j.gh = j.by * BLOCK < p->height - oy ? j.by * BLOCK : p->height - oy;
+		j.gw = j.bx * BLOCK < p->width - j.ox ? j.bx * BLOCK : p->width - j.ox;
+		j.gh = j.by * BLOCK < p->height - j.oy ? j.by * BLOCK : p->height - j.oy;
 		j.edge_row = malloc((size_t)j.by * j.gw * sizeof(Px));
 		j.edge_col = malloc((size_t)j.bx * j.gh * sizeof(Px));
 		if (j.edge_row && j.edge_col)
@@ -556,7 +559,6 @@ float *render_image(const Tracer *tr, const Camera *cam, const RenderParams *p, 
 	if (ok && j.passes == 2) {
 		run_pass(ws, nt, worker_centres);
 		atomic_store(&j.next, 0);
-		j.centres_done = !render_interrupted;
 	}
 	if (ok && !render_interrupted)
 		run_pass(ws, nt, worker_main);
