@@ -128,61 +128,11 @@ double shade_metallic_curve(double c)
 	return F < 0 ? 0 : F > 1 ? 1 : F;
 }
 
-static RGB metallic_tint(double m, Vec3 N, Vec3 L, RGB pig, RGB light)
+RGB shade_metallic_tint(double m, Vec3 N, Vec3 L, RGB pig, RGB light)
 {
 	double k = m * (1 - shade_metallic_curve(v3dot(N, L)));
 	return rgb(light.r * (1 + k * (pig.r - 1)), light.g * (1 + k * (pig.g - 1)),
 	           light.b * (1 + k * (pig.b - 1)));
-}
-
-/* c^e for the highlight exponents (phong_size, 1/roughness), which are
- * mostly whole numbers: those by repeated squaring (a few multiplications
- * instead of pow's log and exp, within a few ulps of it), others by pow. */
-static double pow_exponent(double c, double e)
-{
-	/* c^e <= exp(-e (1 - c)) (ln c <= c - 1): past e (1 - c) = 40 the term
-	 * is below 5e-18, nothing against any colour it is added to; a glass's
-	 * roughness 0.003 skips pow for most of its hits this way */
-	if (e * (1 - c) > 40)
-		return 0;
-	if (e >= 1 && e <= 1024 && e == (double)(int)e) {
-		unsigned n = (unsigned)e;
-		double r = 1, x = c;
-		for (;;) {
-			if (n & 1)
-				r *= x;
-			n >>= 1;
-			if (!n)
-				return r;
-			x *= x;
-		}
-	}
-	return pow(c, e);
-}
-
-RGB shade_phong(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light)
-{
-	Vec3 R = v3madd(D, N, -2 * v3dot(D, N));
-	double c = v3dot(R, L);
-	if (!(c > 0))
-		return rgb(0, 0, 0);
-	double i = (f->phong_size < 60 || c > 0.0008) ? f->phong * pow_exponent(c, f->phong_size) : 0;
-	RGB col = f->metallic > 0 ? metallic_tint(f->metallic, N, L, pig, light) : light;
-	return rgb_scale(col, i);
-}
-
-RGB shade_specular(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light)
-{
-	Vec3 H = v3scale(v3sub(L, D), 0.5);
-	double hl = v3len(H);
-	if (!(hl > 0))
-		return rgb(0, 0, 0);
-	double c = v3dot(H, N) / hl;
-	if (!(c > 0))
-		return rgb(0, 0, 0);
-	double i = f->specular * pow_exponent(c, f->roughness_exp);
-	RGB col = f->metallic > 0 ? metallic_tint(f->metallic, N, L, pig, light) : light;
-	return rgb_scale(col, i);
 }
 
 bool shade_finish_reflects(const Finish *f)

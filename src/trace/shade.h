@@ -41,8 +41,74 @@ void shade_light_geometry(const Light *l, Vec3 p, Vec3 offset, Vec3 *dir, double
 /* The terms of §3.2 for one light. N faces the viewer, D is the incoming
  * direction, L the unit direction to the light, att the layer opacity. */
 RGB shade_diffuse(const Finish *f, Vec3 N, Vec3 L, RGB pig, RGB light, double att, bool back);
-RGB shade_phong(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light);
-RGB shade_specular(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light);
+/* phong and specular are inline: out of line, their five structs went
+ * through memory at every call (shade_specular was 5% of noise.pov's time). */
+RGB shade_metallic_tint(double m, Vec3 N, Vec3 L, RGB pig, RGB light);
+
+/* c^e (c > 0) for the highlight exponents (phong_size, 1/roughness),
+ * which are mostly whole numbers: those by repeated squaring (a few
+ * multiplications instead of pow's log and exp, within a few ulps of it),
+ * others by pow. Past e (1 - c) = 40 the result is below exp(-40) (c^e <=
+ * exp(-e (1 - c)), as ln c <= c - 1) and is 0: nothing against any colour
+ * it is added to; a glass's roughness 0.003 skips pow for most of its hits
+ * so. */
+static inline double shade_pow_exponent(double c, double e)
+{
+	if (e * (1 - c) > 40)
+		return 0;
+	if (e >= 1 && e <= 1024 && e == (double)(int)e) {
+		unsigned n = (unsigned)e;
+		double r = 1, x = c;
+		for (;;) {
+			if (n & 1)
+				r *= x;
+			n >>= 1;
+			if (!n)
+				return r;
+			x *= x;
+		}
+	}
+	return pow(c, e);
+}
+
+/* The same from c2 = c^2: (c^2)^(e/2) for an even whole e, with the bound
+ * (c^e <= exp(-(e/2) (1 - c^2))) taken on c^2; any other e takes the
+ * square root and the above. */
+static inline double shade_pow_exponent_sq(double c2, double e)
+{
+	double h = 0.5 * e;
+	if (h * (1 - c2) > 40)
+		return 0;
+	if (h >= 1 && h <= 512 && h == (double)(int)h)
+		return shade_pow_exponent(c2, h);
+	return shade_pow_exponent(sqrt(c2), e);
+}
+
+/* Phong about the mirror direction R: (R.L)^phong_size, the exponent's
+ * cut-off below 0.0008 as POV-Ray's (for phong_size >= 60). */
+static inline RGB shade_phong(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light)
+{
+	Vec3 R = v3madd(D, N, -2 * v3dot(D, N));
+	double c = v3dot(R, L);
+	if (!(c > 0))
+		return rgb(0, 0, 0);
+	double i = (f->phong_size < 60 || c > 0.0008) ? f->phong * shade_pow_exponent(c, f->phong_size) : 0;
+	RGB col = f->metallic > 0 ? shade_metallic_tint(f->metallic, N, L, pig, light) : light;
+	return rgb_scale(col, i);
+}
+
+/* Blinn about the half vector H = L - D: c = H.N / |H| raised to
+ * 1/roughness, taken as c^2 = (H.N)^2 / H.H: no square root on the chain. */
+static inline RGB shade_specular(const Finish *f, Vec3 D, Vec3 N, Vec3 L, RGB pig, RGB light)
+{
+	Vec3 H = v3sub(L, D);
+	double hh = v3dot(H, H), hn = v3dot(H, N);
+	if (!(hh > 0) || !(hn > 0))
+		return rgb(0, 0, 0);
+	double i = f->specular * shade_pow_exponent_sq(hn * hn / hh, f->roughness_exp);
+	RGB col = f->metallic > 0 ? shade_metallic_tint(f->metallic, N, L, pig, light) : light;
+	return rgb_scale(col, i);
+}
 
 /* Iridescence (ComputeIridColour): the film thickness at world point p
  * (thickness, varied by irid turbulence), and the factor per channel that
