@@ -21,6 +21,8 @@ static inline double component(Vec3 v, int k)
 	return k == 0 ? v.x : k == 1 ? v.y : v.z;
 }
 
+static const ShapeOps plane_ops;
+
 static int plane_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                            Isect *out, int max, struct Stats *st)
 {
@@ -48,6 +50,31 @@ static int plane_intersect(const Object *o, const Ray *r, double tmin, double tm
 	return 1;
 }
 
+/* plane_intersect's distance without its decisions, for the tracer's
+ * nearest-hit search (which chooses without branches whether it is the
+ * nearest so far: whether a room's wall lies ahead is a coin toss for a
+ * radiosity sample ray). The same value as plane_intersect's t, NaN when
+ * the ray runs parallel by its test. */
+double plane_distance(const Object *o, const Ray *r)
+{
+	const Plane *p = o->data;
+	double den, no;
+	if (p->axis >= 0) {
+		den = p->sign * component(r->d, p->axis);
+		no = p->sign * component(r->o, p->axis);
+	} else {
+		den = v3dot(p->n, r->d);
+		no = v3dot(p->n, r->o);
+	}
+	double t = (p->d - no) / den;
+	return den != 0 && den * den >= 1e-20 * v3dot(r->d, r->d) ? t : NAN;
+}
+
+bool plane_is_bare(const Object *o)
+{
+	return o->ops == &plane_ops && !o->has_box && !o->nbound && !o->xf && !o->nclip;
+}
+
 static Vec3 plane_normal(const Object *o, const Isect *h)
 {
 	(void)h;
@@ -71,8 +98,6 @@ static bool plane_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 	(void)o; (void)lo; (void)hi;
 	return false;
 }
-
-static const ShapeOps plane_ops;
 
 /* POV-Ray's Compute_Plane_Min_Max: an untransformed plane whose normal is
  * an axis bounds an intersection holding it on that axis. */

@@ -687,6 +687,7 @@ typedef struct {
 	Stats *st;
 	Hit *best;
 	bool found;
+	const Object *plane;            /* visit_nearest: a bare plane is the nearest so far */
 } FindCtx;
 
 /* Objects are only looked up (info_of) when some object carries a flag
@@ -696,6 +697,28 @@ static bool visit_nearest(void *vc, const Object *o, double *tmax)
 	FindCtx *c = vc;
 	if (c->skip && (info_of(c->t, o)->flags & c->skip))
 		return false;
+	if (plane_is_bare(o)) {
+		/* whether a plane lies ahead and nearer is decided without a
+		 * branch (a radiosity room's six walls: half of them behind every
+		 * ray, the branches mispredicted on the division's result); the
+		 * crossing is made a hit at the end (find_nearest) */
+		double t = plane_distance(o, c->r), tm = *tmax;
+		bool hit = (t > c->tmin) & (t < tm);
+#if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+		__m128d vt = _mm_set_sd(t), vm = _mm_set_sd(tm);
+		__m128d ok = _mm_and_pd(_mm_cmpgt_sd(vt, _mm_set_sd(c->tmin)), _mm_cmplt_sd(vt, vm));
+		*tmax = _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(ok, vt), _mm_andnot_pd(ok, vm)));
+#else
+		*tmax = hit ? t : tm;
+#endif
+		c->plane = hit ? o : c->plane;
+		c->found |= hit;
+		if (c->st) {
+			c->st->isect_tests[SHAPE_PLANE]++;
+			c->st->isect_hits[SHAPE_PLANE] += hit;
+		}
+		return false;
+	}
 	Isect buf[ISECT_MAX];
 	int n = object_intersect(o, c->r, c->tmin, *tmax, buf, ISECT_MAX, c->st);
 	for (int i = 0; i < n; i++) {
@@ -706,6 +729,7 @@ static bool visit_nearest(void *vc, const Object *o, double *tmax)
 		c->best->is = buf[i];
 		*tmax = buf[i].t;
 		c->found = true;
+		c->plane = NULL;
 	}
 	return false;
 }
@@ -728,12 +752,19 @@ static void hit_complete(const Tracer *t, Hit *h, Vec3 p, Stats *st)
 static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax,
                          unsigned skip, Hit *h, Stats *st)
 {
-	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, h, false};
+	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, h, false, NULL};
 	if (t->bvh) {
 		bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_nearest, &c, NULL);
 	} else {
 		for (int i = 0; i < t->scene->nobjects; i++)
 			visit_nearest(&c, t->scene->objects[i], &tmax);
+	}
+	if (c.plane) {
+		/* plane_intersect's crossing */
+		h->is.t = tmax;
+		h->is.obj = c.plane;
+		h->is.p_local = v3madd(r->o, r->d, tmax);
+		h->is.part = 0;
 	}
 	if (c.found)
 		hit_complete(t, h, v3madd(r->o, r->d, h->is.t), st);
@@ -783,7 +814,7 @@ static bool visit_all(void *vc, const Object *o, double *tmax)
 static int find_all(const Tracer *t, const Ray *r, double tmin, double tmax, unsigned skip,
                     Isect *xs, int max, Stats *st)
 {
-	AllCtx c = {{t, r, tmin, skip & t->flag_mask, st, NULL, false}, xs, 0, max, false};
+	AllCtx c = {{t, r, tmin, skip & t->flag_mask, st, NULL, false, NULL}, xs, 0, max, false};
 	if (t->bvh) {
 		bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_all, &c, NULL);
 	} else {
@@ -816,7 +847,7 @@ static bool visit_any(void *vc, const Object *o, double *tmax)
 static bool find_any(const Tracer *t, const Ray *r, double tmin, double tmax,
                      unsigned skip, Stats *st, int *hint)
 {
-	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, NULL, false};
+	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, NULL, false, NULL};
 	if (t->bvh)
 		return bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_any, &c, hint);
 	for (int i = 0; i < t->scene->nobjects && !c.found; i++)
