@@ -19,20 +19,42 @@
 
 #define HUGE_PAGE ((size_t)2 << 20)
 
-void *bigmem_calloc(size_t n, size_t size)
+/* n * size bytes (in *bytes) on huge pages, not zeroed; NULL when out of
+ * memory or when *bytes is too small for huge pages. */
+static void *huge(size_t n, size_t size, size_t *bytes)
 {
 	if (size && n > SIZE_MAX / size)
 		return NULL;
-	size_t bytes = n * size;
+	*bytes = n * size;
+	if (*bytes < HUGE_PAGE)
+		return NULL;
+	size_t whole = (*bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
+	void *b = aligned_alloc(HUGE_PAGE, whole);
+#ifdef MADV_HUGEPAGE
+	if (b)
+		madvise(b, whole, MADV_HUGEPAGE);
+#endif
+	return b;
+}
+
+void *bigmem_calloc(size_t n, size_t size)
+{
+	size_t bytes = 0;
+	if (size && n > SIZE_MAX / size)
+		return NULL;
+	void *b = huge(n, size, &bytes);
 	if (bytes < HUGE_PAGE)
 		return calloc(n, size);
-	size_t whole = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
-	void *b = aligned_alloc(HUGE_PAGE, whole);
-	if (!b)
-		return NULL;
-#ifdef MADV_HUGEPAGE
-	madvise(b, whole, MADV_HUGEPAGE);
-#endif
-	memset(b, 0, bytes);
+	if (b)
+		memset(b, 0, bytes);
 	return b;
+}
+
+void *bigmem_alloc(size_t n, size_t size)
+{
+	size_t bytes = 0;
+	if (size && n > SIZE_MAX / size)
+		return NULL;
+	void *b = huge(n, size, &bytes);
+	return bytes < HUGE_PAGE ? malloc(bytes) : b;
 }

@@ -7,5 +7,7 @@
 
 /* n items of size bytes, zeroed, or NULL; release with free(). */
 void *bigmem_calloc(size_t n, size_t size);
+/* The same, not zeroed (malloc below 2 MB). */
+void *bigmem_alloc(size_t n, size_t size);
 
 #endif

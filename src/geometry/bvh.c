@@ -32,6 +32,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/bigmem.h"
 #include "geometry/bvh.h"
 #include "geometry/bvh_walk.h"
 
@@ -477,9 +478,13 @@ static bool make_pairs(Bvh *b, const BvhNode *nodes)
 		return false;
 	for (int i = 0; i < b->nnodes; i++)
 		pid[i] = nodes[i].count ? -1 : np++;
-	/* on a cache line each (malloc, not aligned_alloc, so that the
-	 * allocation-failure tests reach it) */
-	b->pairs_mem = np ? malloc((size_t)np * sizeof *b->pairs + 63) : NULL;
+	/* on a cache line each (aligned by hand: bigmem gives malloc's
+	 * alignment below 2 MB), on huge pages when large: the walk's
+	 * lookups into tens of megabytes then miss the TLB far less, and a
+	 * million objects' pairs fault 30 pages instead of 15,000. (The
+	 * build's scratch stays with malloc: on huge pages, freed and
+	 * reused, it raised the peak memory.) */
+	b->pairs_mem = np ? bigmem_alloc(1, (size_t)np * sizeof *b->pairs + 63) : NULL;
 	if (np && !b->pairs_mem) {
 		free(pid);
 		return false;

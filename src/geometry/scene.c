@@ -17,6 +17,7 @@
 #include "geometry/clip.h"
 #include "base/stats.h"
 #include "base/diag.h"
+#include "base/bigmem.h"
 
 Scene *scene_new(void)
 {
@@ -451,7 +452,7 @@ Object **scene_link(const Scene *s, int *n)
 	size_t total = 0;
 	for (int i = 0; i < s->nobjects; i++)
 		total += (size_t)link_count(s->objects[i]);
-	Object **out = malloc((total ? total : 1) * sizeof *out);
+	Object **out = bigmem_alloc(total ? total : 1, sizeof *out);
 	*n = 0;
 	if (!out)
 		return NULL;

@@ -26,8 +26,12 @@
 #include "base/stats.h"
 
 /* ax[j]: where the transforms taken in have turned the sphere's axis j
- * (unit; uv_mapping measures its angles against the original axes) */
-typedef struct { Vec3 c; double r, inv_r; Vec3 ax[3]; } Sphere;
+ * (unit; uv_mapping measures its angles against the original axes); an
+ * untransformed sphere shares the identity's axes, so that a million of
+ * them take 48 bytes each, not 112 */
+typedef struct { Vec3 c; double r, inv_r; const Vec3 *ax; } Sphere;
+
+static const Vec3 identity_axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 
 static int sphere_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                             Isect *out, int max, struct Stats *st)
@@ -109,8 +113,10 @@ static bool sphere_absorb(Scene *sc, Object *o, const Transform *t)
 	s->c = mat_point(&t->fwd, s->c);
 	s->r *= k;
 	s->inv_r = s->r != 0 ? 1 / fabs(s->r) : 0;
+	Vec3 *ax = arena_alloc(&sc->arena, 3 * sizeof *ax);
 	for (int j = 0; j < 3; j++)
-		s->ax[j] = v3scale(mat_dir(&t->fwd, s->ax[j]), 1 / k);
+		ax[j] = v3scale(mat_dir(&t->fwd, s->ax[j]), 1 / k);
+	s->ax = ax;
 	o->data = s;
 	return true;
 }
@@ -152,9 +158,7 @@ Object *sphere_new(Scene *sc, Vec3 centre, double radius)
 	s->c = centre;
 	s->r = radius;
 	s->inv_r = radius != 0 ? 1 / fabs(radius) : 0;
-	s->ax[0] = v3(1, 0, 0);
-	s->ax[1] = v3(0, 1, 0);
-	s->ax[2] = v3(0, 0, 1);
+	s->ax = identity_axes;
 	o->ops = &sphere_ops;
 	o->data = s;
 	return o;

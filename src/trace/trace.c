@@ -45,6 +45,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "trace/trace.h"
+#include "base/bigmem.h"
 #include "trace/media.h"
 #include "geometry/bvh.h"
 #include "geometry/bvh_walk.h"
@@ -590,8 +591,10 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	size_t cap = 16;
 	while (cap < 2 * (size_t)n + 1)
 		cap *= 2;
-	t->info = calloc((size_t)n + 1, sizeof *t->info);
-	t->hash = malloc(cap * sizeof *t->hash);
+	/* on huge pages from 2 MB on: a million objects' tables are
+	 * ~35,000 pages of first touches otherwise */
+	t->info = bigmem_calloc((size_t)n + 1, sizeof *t->info);
+	t->hash = bigmem_calloc(cap, sizeof *t->hash);
 	if (!t->info || !t->hash) {
 		tracer_free(t);
 		return NULL;
