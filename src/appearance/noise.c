@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <limits.h>
 #include <stdint.h>
+#include <string.h>
 #include <pthread.h>
 #include "appearance/noise.h"
 /* the per-hit functions are marked hot: the compiler keeps them together
@@ -42,6 +43,17 @@ static int have_avx2;
  * cannot fuse a multiply and an add, so each lane still rounds as the
  * scalar code does. */
 #define AVX2 __attribute__((target("avx2")))
+/* Eight points at once where it has AVX-512F. avx512f lets the compiler
+ * fuse a multiply and an add written as operators, so these functions
+ * write them as the rounding intrinsics (the current rounding mode: a
+ * plain vmulpd/vaddpd), which it never fuses: each lane still rounds as
+ * the scalar code does. */
+#define NOISE_AVX512 1
+static int have_avx512;
+#define AVX512 __attribute__((target("avx2,avx512f")))
+#define M8(a, b) _mm512_mul_round_pd(a, b, _MM_FROUND_CUR_DIRECTION)
+#define A8(a, b) _mm512_add_round_pd(a, b, _MM_FROUND_CUR_DIRECTION)
+#define S8(a, b) _mm512_sub_round_pd(a, b, _MM_FROUND_CUR_DIRECTION)
 #endif
 
 #define EPS 1e-10
@@ -189,6 +201,8 @@ static void build_all(void)
 #ifdef NOISE_AVX2
 	__builtin_cpu_init();
 	have_avx2 = __builtin_cpu_supports("avx2") && !getenv("SNELL_NO_AVX2");
+	/* SNELL_NO_AVX512=1 keeps the four-lane forms (the same values) */
+	have_avx512 = have_avx2 && __builtin_cpu_supports("avx512f") && !getenv("SNELL_NO_AVX512");
 #endif
 }
 
@@ -766,17 +780,23 @@ AVX2 static inline void lattice4(const Vec3 p[4], Lattice4 *l)
 	l->sxty = _mm256_mul_pd(sx, ty);
 	l->txsy = _mm256_mul_pd(tx, sy);
 	l->sxsy = _mm256_mul_pd(sx, sy);
-	int jx[4], jy[4], iz[4];
+	unsigned jx[4], jy[4], iz[4];
 	_mm_storeu_si128((__m128i *)jx, ix);
 	_mm_storeu_si128((__m128i *)jy, iy);
 	_mm_storeu_si128((__m128i *)iz, izv);
+	/* the same look-ups as lattice(), with unsigned indices (no sign
+	 * extensions) and both x hashes in one 32-bit load (entries ix and
+	 * ix + 1, little-endian): every index stays below 8192 */
 	for (int k = 0; k < 4; k++) {
-		int hx0 = noise_hash[jx[k]], hx1 = noise_hash[jx[k] + 1];
-		int h[4] = {noise_hash[hx0 ^ jy[k]], noise_hash[hx1 ^ jy[k]],
-		            noise_hash[hx0 ^ (jy[k] + 1)], noise_hash[hx1 ^ (jy[k] + 1)]};
+		unsigned y = jy[k], z = iz[k];
+		uint32_t hx;
+		memcpy(&hx, &noise_hash[jx[k]], sizeof hx);
+		unsigned hx0 = hx & 0xFFFF, hx1 = hx >> 16;
+		unsigned h[4] = {noise_hash[hx0 ^ y], noise_hash[hx1 ^ y],
+		                 noise_hash[hx0 ^ (y + 1)], noise_hash[hx1 ^ (y + 1)]};
 		for (int c = 0; c < 4; c++) {
-			l->k[c][k] = hash8(h[c] ^ iz[k]);
-			l->k[c + 4][k] = hash8(h[c] ^ (iz[k] + 1));
+			l->k[c][k] = noise_hash[h[c] ^ z] & 0xFF;
+			l->k[c + 4][k] = noise_hash[h[c] ^ (z + 1)] & 0xFF;
 		}
 	}
 }
@@ -832,11 +852,174 @@ HOT AVX2 static void noise_vec4(const Vec3 p[4], Vec3 out[4])
 }
 #endif
 
+#ifdef NOISE_AVX512
+/* noise4's eight-lane form (AVX-512F above) */
+
+AVX512 static inline __m256i cell8(__m512d x, __m512d *frac)
+{
+	__mmask8 neg = _mm512_cmp_pd_mask(x, _mm512_setzero_pd(), _CMP_LT_OQ);
+	/* x - (1 - EPS) in the negative lanes, x itself (-0 included) in the rest */
+	__m512d a = _mm512_mask_sub_round_pd(x, neg, x, _mm512_set1_pd(1 - EPS), _MM_FROUND_CUR_DIRECTION);
+	__m256i t = _mm512_cvttpd_epi32(a);
+	*frac = S8(x, _mm512_cvtepi32_pd(t));
+	return _mm256_and_si256(_mm256_sub_epi32(t, _mm256_set1_epi32(LATTICE_MIN)), _mm256_set1_epi32(0xFFF));
+}
+
+AVX512 static inline __m512d scurve8(__m512d a)
+{
+	return M8(M8(a, a), S8(_mm512_set1_pd(3.0), M8(_mm512_set1_pd(2.0), a)));
+}
+
+/* one corner for eight lanes: the eight gradients loaded whole, two to a
+ * register (lanes 0 and 2, 1 and 3, 4 and 6, 5 and 7, which the
+ * shuffles below bring into order), transposed, then
+ * s (c + gx x + gy y + gz z) */
+AVX512 static inline __m512d corner8(const int k[8], int row, __m512d s, __m512d x, __m512d y,
+                                     __m512d z)
+{
+#define G8(i) _mm256_load_pd(&grad[k[i] + row].c)
+	__m512d r0 = _mm512_insertf64x4(_mm512_castpd256_pd512(G8(0)), G8(2), 1);
+	__m512d r1 = _mm512_insertf64x4(_mm512_castpd256_pd512(G8(1)), G8(3), 1);
+	__m512d r2 = _mm512_insertf64x4(_mm512_castpd256_pd512(G8(4)), G8(6), 1);
+	__m512d r3 = _mm512_insertf64x4(_mm512_castpd256_pd512(G8(5)), G8(7), 1);
+#undef G8
+	__m512d u0 = _mm512_unpacklo_pd(r0, r1), u1 = _mm512_unpackhi_pd(r0, r1);
+	__m512d u2 = _mm512_unpacklo_pd(r2, r3), u3 = _mm512_unpackhi_pd(r2, r3);
+	__m512d c = _mm512_shuffle_f64x2(u0, u2, 0x88), gy = _mm512_shuffle_f64x2(u0, u2, 0xDD);
+	__m512d gx = _mm512_shuffle_f64x2(u1, u3, 0x88), gz = _mm512_shuffle_f64x2(u1, u3, 0xDD);
+	__m512d v = A8(c, M8(gx, x));
+	v = A8(v, M8(gy, y));
+	v = A8(v, M8(gz, z));
+	return M8(s, v);
+}
+
+typedef struct {
+	__m512d x0, y0, z0, x1, y1, z1, sz, tz, txty, sxty, txsy, sxsy;
+	_Alignas(32) int k[8][8];
+} Lattice8;
+
+/* the x, y and z of eight points (24 doubles in a row) as three registers */
+AVX512 static inline void load8(const Vec3 p[8], __m512d *x, __m512d *y, __m512d *z)
+{
+	/* element by element: the caller has just stored the points one
+	 * double at a time, and a wide load of several such stores waits
+	 * for them to reach the cache (no store forwarding) */
+	*x = _mm512_setr_pd(p[0].x, p[1].x, p[2].x, p[3].x, p[4].x, p[5].x, p[6].x, p[7].x);
+	*y = _mm512_setr_pd(p[0].y, p[1].y, p[2].y, p[3].y, p[4].y, p[5].y, p[6].y, p[7].y);
+	*z = _mm512_setr_pd(p[0].z, p[1].z, p[2].z, p[3].z, p[4].z, p[5].z, p[6].z, p[7].z);
+}
+
+AVX512 static inline void lattice8(const Vec3 p[8], Lattice8 *l)
+{
+	__m512d one = _mm512_set1_pd(1.0), px, py, pz;
+	load8(p, &px, &py, &pz);
+	__m256i ix = cell8(px, &l->x0), iy = cell8(py, &l->y0), izv = cell8(pz, &l->z0);
+	l->x1 = S8(l->x0, one);
+	l->y1 = S8(l->y0, one);
+	l->z1 = S8(l->z0, one);
+	__m512d sx = scurve8(l->x0), sy = scurve8(l->y0);
+	l->sz = scurve8(l->z0);
+	__m512d tx = S8(one, sx), ty = S8(one, sy);
+	l->tz = S8(one, l->sz);
+	l->txty = M8(tx, ty);
+	l->sxty = M8(sx, ty);
+	l->txsy = M8(tx, sy);
+	l->sxsy = M8(sx, sy);
+	_Alignas(32) unsigned jx[8], jy[8], iz[8];
+	_mm256_store_si256((__m256i *)jx, ix);
+	_mm256_store_si256((__m256i *)jy, iy);
+	_mm256_store_si256((__m256i *)iz, izv);
+	/* the same look-ups as lattice(), with unsigned indices (no sign
+	 * extensions) and both x hashes in one 32-bit load (entries ix and
+	 * ix + 1, little-endian): every index stays below 8192 */
+	for (int k = 0; k < 8; k++) {
+		unsigned y = jy[k], z = iz[k];
+		uint32_t hx;
+		memcpy(&hx, &noise_hash[jx[k]], sizeof hx);
+		unsigned hx0 = hx & 0xFFFF, hx1 = hx >> 16;
+		unsigned h[4] = {noise_hash[hx0 ^ y], noise_hash[hx1 ^ y],
+		                 noise_hash[hx0 ^ (y + 1)], noise_hash[hx1 ^ (y + 1)]};
+		for (int c = 0; c < 4; c++) {
+			l->k[c][k] = noise_hash[h[c] ^ z] & 0xFF;
+			l->k[c + 4][k] = noise_hash[h[c] ^ (z + 1)] & 0xFF;
+		}
+	}
+}
+
+HOT AVX512 static void noise8(const Vec3 p[8], int generator, double out[8])
+{
+	Lattice8 l;
+	lattice8(p, &l);
+	__m512d sum = corner8(l.k[0], 0, M8(l.txty, l.tz), l.x0, l.y0, l.z0);
+	sum = A8(sum, corner8(l.k[1], 0, M8(l.sxty, l.tz), l.x1, l.y0, l.z0));
+	sum = A8(sum, corner8(l.k[2], 0, M8(l.txsy, l.tz), l.x0, l.y1, l.z0));
+	sum = A8(sum, corner8(l.k[3], 0, M8(l.sxsy, l.tz), l.x1, l.y1, l.z0));
+	sum = A8(sum, corner8(l.k[4], 0, M8(l.txty, l.sz), l.x0, l.y0, l.z1));
+	sum = A8(sum, corner8(l.k[5], 0, M8(l.sxty, l.sz), l.x1, l.y0, l.z1));
+	sum = A8(sum, corner8(l.k[6], 0, M8(l.txsy, l.sz), l.x0, l.y1, l.z1));
+	sum = A8(sum, corner8(l.k[7], 0, M8(l.sxsy, l.sz), l.x1, l.y1, l.z1));
+	if (generator == 2)
+		sum = M8(A8(sum, _mm512_set1_pd(1.05242)), _mm512_set1_pd(0.48985582));
+	else
+		sum = A8(sum, _mm512_set1_pd(0.5));
+	/* sum < 0 ? 0 : sum > 1 ? 1 : sum, NaN and -0 kept */
+	__mmask8 lo = _mm512_cmp_pd_mask(sum, _mm512_setzero_pd(), _CMP_LT_OQ);
+	__mmask8 hi = _mm512_cmp_pd_mask(sum, _mm512_set1_pd(1.0), _CMP_GT_OQ);
+	sum = _mm512_mask_mov_pd(sum, lo, _mm512_setzero_pd());
+	sum = _mm512_mask_mov_pd(sum, hi, _mm512_set1_pd(1.0));
+	_mm512_storeu_pd(out, sum);
+}
+
+/* noise_vec4's eight-lane form */
+HOT AVX512 static void noise_vec8(const Vec3 p[8], Vec3 out[8])
+{
+	Lattice8 l;
+	lattice8(p, &l);
+	static const int order[8] = {0, 1, 3, 2, 6, 7, 5, 4};
+	__m512d r[3];
+	for (int n = 0; n < 8; n++) {
+		int c = order[n];
+		__m512d x = c & 1 ? l.x1 : l.x0, y = c & 2 ? l.y1 : l.y0, z = c & 4 ? l.z1 : l.z0;
+		__m512d sxy = (c & 3) == 0 ? l.txty : (c & 3) == 1 ? l.sxty : (c & 3) == 2 ? l.txsy : l.sxsy;
+		__m512d s = M8(sxy, c & 4 ? l.sz : l.tz);
+		for (int j = 0; j < 3; j++) {
+			__m512d v = corner8(l.k[c], 4 * j, s, x, y, z);
+			r[j] = n == 0 ? v : A8(r[j], v);
+		}
+	}
+	/* back to x, y, z per point: the inverse of load8's shuffle */
+	double *d = &out[0].x;
+	__m512i i0 = _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), i1 = _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7);
+	__m512i i2 = _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), i3 = _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7);
+	__m512i i4 = _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), i5 = _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15);
+	_mm512_storeu_pd(d, _mm512_permutex2var_pd(_mm512_permutex2var_pd(r[0], i0, r[1]), i1, r[2]));
+	_mm512_storeu_pd(d + 8, _mm512_permutex2var_pd(_mm512_permutex2var_pd(r[0], i2, r[1]), i3, r[2]));
+	_mm512_storeu_pd(d + 16, _mm512_permutex2var_pd(_mm512_permutex2var_pd(r[0], i4, r[1]), i5, r[2]));
+}
+#endif
+
 /* four, two or one at a time; three go as four (the last point twice):
  * one four-lane call costs less than a pair and a single */
 HOT void noise_many(const Vec3 *p, int n, int generator, double *out)
 {
 	int i = 0;
+#ifdef NOISE_AVX512
+	/* eights; five to seven left go as eight (the last point repeated) */
+	if (have_avx512 && generator != 3) {
+		for (; i + 7 < n; i += 8)
+			noise8(&p[i], generator, &out[i]);
+		if (n - i >= 5) {
+			Vec3 q[8];
+			double o[8];
+			for (int k = 0; k < 8; k++)
+				q[k] = p[i + (k < n - i ? k : n - i - 1)];
+			noise8(q, generator, o);
+			for (int k = 0; i < n; k++, i++)
+				out[i] = o[k];
+			return;
+		}
+	}
+#endif
 #ifdef NOISE_AVX2
 	if (have_avx2 && generator != 3) {
 		for (; i + 3 < n; i += 4)
@@ -861,6 +1044,21 @@ HOT void noise_many(const Vec3 *p, int n, int generator, double *out)
 HOT void noise_vec_many(const Vec3 *p, int n, Vec3 *out)
 {
 	int i = 0;
+#ifdef NOISE_AVX512
+	if (have_avx512) {
+		for (; i + 7 < n; i += 8)
+			noise_vec8(&p[i], &out[i]);
+		if (n - i >= 5) {
+			Vec3 q[8], o[8];
+			for (int k = 0; k < 8; k++)
+				q[k] = p[i + (k < n - i ? k : n - i - 1)];
+			noise_vec8(q, o);
+			for (int k = 0; i < n; k++, i++)
+				out[i] = o[k];
+			return;
+		}
+	}
+#endif
 #ifdef NOISE_AVX2
 	if (have_avx2) {
 		for (; i + 3 < n; i += 4)

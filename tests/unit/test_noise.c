@@ -2,8 +2,9 @@
  * of it (two points at once, noise and vector noise at once, turbulence
  * taken two octaves at a time) give exactly the one-at-a-time values.
  *
- * (Where the processor has AVX2 the four-point form runs; SNELL_NO_AVX2=1
- * in the environment makes the same run take the two-point form.)
+ * (Where the processor has AVX-512F the eight-point form runs, else with
+ * AVX2 the four-point form; SNELL_NO_AVX512=1 in the environment makes the
+ * same run take the four-point form, SNELL_NO_AVX2=1 the two-point form.)
  *
  * The pins are FNV-1a hashes of the bits of noise (generators 1, 2 and 3),
  * the vector noise and both turbulences at 200,000 pseudo-random points
@@ -138,17 +139,20 @@ static void test_paired(void **state)
 			assert_true(same3(d, noise_vec(p)));
 		}
 		if (i % 4 == 0) {
-			/* runs of 1 to 7 points: every split into fours, twos, ones */
-			Vec3 pts[7] = {p, q, point(i + 5), v3(p.z, q.x, p.y), v3(q.y, p.x, q.z),
-			               v3(-p.x, -p.y, -p.z), v3(q.x * 0.5, q.y * 2, p.z)};
-			int n = 1 + i / 4 % 7;
+			/* runs of 1 to 12 points: every split into eights, fours,
+			 * twos, ones */
+			Vec3 pts[12] = {p, q, point(i + 5), v3(p.z, q.x, p.y), v3(q.y, p.x, q.z),
+			                v3(-p.x, -p.y, -p.z), v3(q.x * 0.5, q.y * 2, p.z),
+			                v3(q.z, -p.x, q.y * 4), v3(p.y * 8, q.z, -q.x), point(i + 7),
+			                v3(-q.z, p.z * 0.25, p.x), v3(q.x * 16, -p.y, q.z * 0.5)};
+			int n = 1 + i / 4 % 12;
 			for (int g = 1; g <= 3; g++) {
-				double many[7];
+				double many[12];
 				noise_many(pts, n, g, many);
 				for (int k = 0; k < n; k++)
 					assert_true(same(many[k], noise(pts[k], g)));
 			}
-			Vec3 vmany[7];
+			Vec3 vmany[12];
 			noise_vec_many(pts, n, vmany);
 			for (int k = 0; k < n; k++)
 				assert_true(same3(vmany[k], noise_vec(pts[k])));
