@@ -873,11 +873,12 @@ AVX512 static inline __m512d scurve8(__m512d a)
 /* one corner for eight lanes: the eight gradients loaded whole, two to a
  * register (lanes 0 and 2, 1 and 3, 4 and 6, 5 and 7, which the
  * shuffles below bring into order), transposed, then
- * s (c + gx x + gy y + gz z) */
+ * s (c + gx x + gy y + gz z); k holds byte offsets, row is added in
+ * entries */
 AVX512 static inline __m512d corner8(const int k[8], int row, __m512d s, __m512d x, __m512d y,
                                      __m512d z)
 {
-#define G8(i) _mm256_load_pd(&grad[k[i] + row].c)
+#define G8(i) _mm256_load_pd((const double *)((const char *)&grad[row] + k[i]))
 	__m512d r0 = _mm512_insertf64x4(_mm512_castpd256_pd512(G8(0)), G8(2), 1);
 	__m512d r1 = _mm512_insertf64x4(_mm512_castpd256_pd512(G8(1)), G8(3), 1);
 	__m512d r2 = _mm512_insertf64x4(_mm512_castpd256_pd512(G8(4)), G8(6), 1);
@@ -893,6 +894,7 @@ AVX512 static inline __m512d corner8(const int k[8], int row, __m512d s, __m512d
 	return M8(s, v);
 }
 
+/* k[c][lane]: corner c's gradient as a byte offset into grad */
 typedef struct {
 	__m512d x0, y0, z0, x1, y1, z1, sz, tz, txty, sxty, txsy, sxsy;
 	_Alignas(32) int k[8][8];
@@ -940,8 +942,8 @@ AVX512 static inline void lattice8(const Vec3 p[8], Lattice8 *l)
 		unsigned h[4] = {noise_hash[hx0 ^ y], noise_hash[hx1 ^ y],
 		                 noise_hash[hx0 ^ (y + 1)], noise_hash[hx1 ^ (y + 1)]};
 		for (int c = 0; c < 4; c++) {
-			l->k[c][k] = noise_hash[h[c] ^ z] & 0xFF;
-			l->k[c + 4][k] = noise_hash[h[c] ^ (z + 1)] & 0xFF;
+			l->k[c][k] = (noise_hash[h[c] ^ z] & 0xFF) * (int)sizeof(Grad);
+			l->k[c + 4][k] = (noise_hash[h[c] ^ (z + 1)] & 0xFF) * (int)sizeof(Grad);
 		}
 	}
 }
