@@ -356,13 +356,17 @@ static void add_sample(RadCache *rc, const Sample *s, Stats *st)
 		freeze(rc);
 }
 
-/* POV-Ray's weight of one cached sample for a query (AverageNearBlock). */
-static double sample_weight(const Sample *b, Vec3 q, Vec3 n, double eb, bool smooth)
+/* POV-Ray's weight of one cached sample for a query (AverageNearBlock),
+ * given delta = q - b->p and its square d2, which the caller found below
+ * (hm eb)^2. The turn of the normals is tested first: alone it rejects
+ * most of the samples that get this far (a wall's query and a sample on
+ * the wall across the corner), and since the error is the distance term,
+ * never negative, plus the turn, a turn at the bound already fails the
+ * error test (the same samples, the same weights). */
+static double sample_weight(const Sample *b, Vec3 delta, double d2, Vec3 n, double eb, bool smooth)
 {
-	Vec3 delta = v3sub(q, b->p);
-	double d2 = v3dot(delta, delta);
-	double quick = b->hm * eb;
-	if (!(d2 < quick * quick))
+	double turn = 2 * sqrt(fabs(1 - v3dot(n, b->n)));
+	if (!(turn < eb))
 		return 0;
 	double dist = sqrt(d2), ri = b->hm;
 	bool apart = dist > AVG_NEAR_EPSILON;
@@ -375,7 +379,7 @@ static double sample_weight(const Sample *b, Vec3 q, Vec3 n, double eb, bool smo
 	}
 	if (!(dist < ri * eb))
 		return 0;
-	double e = dist / ri + 2 * sqrt(fabs(1 - v3dot(n, b->n)));
+	double e = dist / ri + turn;
 	if (!(e < eb))
 		return 0;
 	double in_front = 1;
@@ -497,9 +501,16 @@ static void tree_fill(const RadCache *rc, SampleTree *t, int at, int *order, int
 
 enum { GRID_BITS = 21 };               /* per axis of a packed cell key */
 
+/* The slot for a key: the top bits of a multiplicative hash, which every
+ * bit of the key reaches (the middle bits, taken before, never saw z's:
+ * cells one above another shared their slot, and the probe chains were
+ * what building the grid and reading it cost). */
 static size_t reach_hash(uint64_t key, size_t cap)
 {
-	return (size_t)((key * 0x9e3779b97f4a7c15ULL) >> 20) & (cap - 1);
+	uint64_t h = key * 0x9e3779b97f4a7c15ULL;
+	h ^= h >> 29;
+	h *= 0xbf58476d1ce4e5b9ULL;
+	return (size_t)(h >> 32) & (cap - 1);
 }
 
 static ReachCell *reach_find(const ReachGrid *g, uint64_t key)
@@ -700,10 +711,11 @@ static inline void probe_add(const RadCache *rc, int k, double eb, Vec3 q, Vec3 
 	const Probe *pb = &rc->probe[k];
 	double dx = q.x - pb->x, dy = q.y - pb->y, dz = q.z - pb->z;
 	double quick = pb->hm * eb;
-	if (!(dx * dx + dy * dy + dz * dz < quick * quick))
+	double d2 = dx * dx + dy * dy + dz * dz;
+	if (!(d2 < quick * quick))
 		return;
 	const Sample *b = &rc->smp[k];
-	double w = sample_weight(b, q, n, eb, smooth);
+	double w = sample_weight(b, v3(dx, dy, dz), d2, n, eb, smooth);
 	if (w > 0) {
 		*sum = rgb_add(*sum, rgb_scale(b->ill, w));
 		*wsum += w;
