@@ -137,8 +137,12 @@ typedef struct {
  * order, so that a query reads one cell's list and sums as the tree walk
  * would. */
 typedef struct {
-	ReachCell *cell;               /* NULL: no grid, walk the tree */
+	ReachCell *cell;               /* hashed cells; NULL with dense NULL: no grid */
 	size_t cap;                    /* power of two */
+	/* or, where the grid's box holds few enough cells, all of them:
+	 * cell (x, y, z) lists list[dense[i] .. dense[i + 1] - 1], i = (z ny + y) nx + x */
+	int *dense;
+	int64_t nx, ny, nz;
 	int *list;
 	double lo[3], hi[3];           /* the reach boxes' union */
 	double inv;                    /* 1 / cell side */
@@ -148,6 +152,8 @@ typedef struct {
 	TreeNode *node;
 	int *order;                    /* sample indices, leaf by leaf */
 	int nnodes;
+	int cap;                       /* samples order and node have room for */
+	bool built;                    /* holds this freeze's samples */
 	double e0;                     /* the final render's error bound at this depth */
 	ReachGrid g;
 } SampleTree;
@@ -236,6 +242,7 @@ static void tree_free(SampleTree *t)
 	free(t->node);
 	free(t->order);
 	free(t->g.cell);
+	free(t->g.dense);
 	free(t->g.list);
 	*t = (SampleTree){0};
 }
@@ -426,12 +433,57 @@ typedef struct {
 	int idx;
 } Keyed;
 
-static int keyed_cmp(const void *a, const void *b)
+/* The strict order of a split: by key, then by sample index, so that any
+ * sort or selection gives the same sequence. */
+static inline bool keyed_less(const Keyed *x, const Keyed *y)
 {
-	const Keyed *x = a, *y = b;
-	if (x->key != y->key)
-		return x->key < y->key ? -1 : 1;
-	return (x->idx > y->idx) - (x->idx < y->idx);
+	return x->key < y->key || (x->key == y->key && x->idx < y->idx);
+}
+
+/* Rearranges v[0 .. n-1] so that v[0 .. m-1] are the m first in keyed
+ * order and v[m] the next (Hoare partitions about a median of three; the
+ * bounds checks keep a NaN key, never expected, from running off). */
+static void keyed_select(Keyed *v, int n, int m)
+{
+	int lo = 0, hi = n - 1;
+	while (hi > lo) {
+		Keyed a = v[lo], b = v[lo + (hi - lo) / 2], c = v[hi], pv;
+		if (keyed_less(&a, &b))
+			pv = keyed_less(&b, &c) ? b : keyed_less(&a, &c) ? c : a;
+		else
+			pv = keyed_less(&a, &c) ? a : keyed_less(&b, &c) ? c : b;
+		int i = lo, j = hi;
+		while (i <= j) {
+			while (i <= hi && keyed_less(&v[i], &pv))
+				i++;
+			while (j >= lo && keyed_less(&pv, &v[j]))
+				j--;
+			if (i <= j) {
+				Keyed t = v[i];
+				v[i] = v[j];
+				v[j] = t;
+				i++;
+				j--;
+			}
+		}
+		if (m <= j)
+			hi = j;
+		else if (m >= i)
+			lo = i;
+		else
+			break;
+	}
+}
+
+static void keyed_sort_small(Keyed *v, int n)
+{
+	for (int i = 1; i < n; i++) {
+		Keyed x = v[i];
+		int j = i;
+		for (; j > 0 && keyed_less(&x, &v[j - 1]); j--)
+			v[j] = v[j - 1];
+		v[j] = x;
+	}
 }
 
 /* Fills node `at` with samples order[0 .. n-1] (n > 0); tmp holds n. */
@@ -485,14 +537,22 @@ static void tree_fill(const RadCache *rc, SampleTree *t, int at, int *order, int
 		tmp[i] = (Keyed){axis == 0 ? pb->x : axis == 1 ? pb->y : axis == 2 ? pb->z : pb->hm,
 		                 order[i]};
 	}
-	qsort(tmp, (size_t)n, sizeof *tmp, keyed_cmp);
+	/* the halves of the sorted sequence: an inner child orders its own
+	 * samples anew (its bounds and axis do not depend on their order), so
+	 * only a leaf's samples need sorting, which gives the same tree as
+	 * sorting the node's (the tree build was 3% of the room's time) */
+	int m = n / 2;
+	keyed_select(tmp, n, m);
+	if (m <= TREE_LEAF)
+		keyed_sort_small(tmp, m);
+	if (n - m <= TREE_LEAF)
+		keyed_sort_small(tmp + m, n - m);
 	for (int i = 0; i < n; i++)
 		order[i] = tmp[i].idx;
 	int child = t->nnodes;
 	t->nnodes += 2;
 	nd->first = child;
 	nd->n = 0;
-	int m = n / 2;
 	tree_fill(rc, t, child, order, m, tmp);
 	tree_fill(rc, t, child + 1, order + m, n - m, tmp);
 }
@@ -583,7 +643,7 @@ static void grid_build(const RadCache *rc, SampleTree *t, int n)
 		}
 		ks[i] = (Keyed){2 * r, i};
 	}
-	qsort(ks, (size_t)n, sizeof *ks, keyed_cmp);
+	keyed_select(ks, n, n / 2);
 	double h = ks[n / 2].key;
 	free(ks);
 	double ext = 0;
@@ -612,6 +672,62 @@ static void grid_build(const RadCache *rc, SampleTree *t, int n)
 	}
 	if (entries > budget || entries > INT32_MAX / 2)
 		return;
+	/* every cell of the box, where they are no more than a few per entry
+	 * (the bench room: 13k cells, 144k entries): a query reads its cell
+	 * directly, and the table is a quarter of the hashed one's pages
+	 * (which grew by doubling, each copy touching fresh ones) */
+	double dims[3], cells = 1;
+	for (int a = 0; a < 3; a++) {
+		dims[a] = floor((g->hi[a] - g->lo[a]) * g->inv) + 1;
+		cells *= dims[a];
+	}
+	if (cells <= 2 * entries + 65536 && cells < INT32_MAX / 2) {
+		g->nx = (int64_t)dims[0];
+		g->ny = (int64_t)dims[1];
+		g->nz = (int64_t)dims[2];
+		g->dense = calloc((size_t)cells + 1, sizeof *g->dense);
+		g->list = malloc((size_t)entries * sizeof *g->list);
+		if (!g->dense || !g->list) {
+			free(g->dense);
+			free(g->list);
+			g->dense = NULL;
+			g->list = NULL;
+			return;
+		}
+		int total = 0;
+		/* count into each cell's end, sum, then place from the last
+		 * sample back, so that each list is in the tree's order */
+		for (int pass = 0; pass < 2; pass++) {
+			for (int i = pass ? n - 1 : 0; pass ? i >= 0 : i < n; i += pass ? -1 : 1) {
+				int k = t->order[i];
+				int64_t c0[3], c1[3];
+				reach_span(rc, t, k, c0, c1);
+				for (int a = 0; a < 3; a++) {
+					int64_t top = a == 0 ? g->nx : a == 1 ? g->ny : g->nz;
+					if (c1[a] > top - 1)
+						c1[a] = top - 1;
+				}
+				for (int64_t z = c0[2]; z <= c1[2]; z++)
+					for (int64_t y = c0[1]; y <= c1[1]; y++)
+						for (int64_t x = c0[0]; x <= c1[0]; x++) {
+							int64_t ci = (z * g->ny + y) * g->nx + x;
+							if (pass == 0) {
+								g->dense[ci + 1]++;
+								total++;
+							}
+							else
+								g->list[--g->dense[ci + 1]] = k;
+						}
+			}
+			if (pass == 0)
+				for (int64_t i = 0; i < (int64_t)cells; i++)
+					g->dense[i + 1] += g->dense[i];
+		}
+		/* dense[i + 1] is now cell i's first; shift so dense[i] is */
+		memmove(g->dense, g->dense + 1, (size_t)cells * sizeof *g->dense);
+		g->dense[(int64_t)cells] = total;
+		return;
+	}
 	/* the cell table grows as cells are found: a cell lists many
 	 * samples, so it is far smaller than the entries */
 	size_t cap = 1024, used = 0;
@@ -679,13 +795,23 @@ static void build_trees(RadCache *rc)
 			n += rc->smp[k].depth == d;
 		if (n == 0)
 			continue;
-		t->order = malloc((size_t)n * sizeof *t->order);
-		t->node = malloc((size_t)(2 * n + 1) * sizeof *t->node);
-		if (!t->order || !t->node) {
-			free(t->order);
-			free(t->node);
-			*t = (SampleTree){0};
-			continue;
+		/* the arrays are kept from one freeze to the next, with room for
+		 * as many samples as the cache has (its pages are touched only
+		 * as the trees grow into them): fresh ones each time, or copies
+		 * as they grew, cost their pages' first touches again */
+		if (n > t->cap) {
+			int cap = n > rc->capsmp ? n : rc->capsmp;
+			int *o = realloc(t->order, (size_t)cap * sizeof *o);
+			if (o)
+				t->order = o;
+			TreeNode *nd = o ? realloc(t->node, (size_t)(2 * cap + 1) * sizeof *nd) : NULL;
+			if (nd)
+				t->node = nd;
+			if (!o || !nd) {
+				tree_free(t);
+				continue;
+			}
+			t->cap = cap;
 		}
 		n = 0;
 		for (int k = 0; k < rc->nsmp; k++)
@@ -694,6 +820,7 @@ static void build_trees(RadCache *rc)
 		t->nnodes = 1;
 		t->e0 = rc->s.error_bound * rc->rule[d].eb_factor;
 		tree_fill(rc, t, 0, t->order, n, tmp);
+		t->built = true;
 		/* the final render's, not the pretrace's: rebuilt at every
 		 * freeze its cost would outweigh what the pretrace's queries
 		 * gain */
@@ -733,17 +860,29 @@ static void tree_accumulate(const RadCache *rc, const SampleTree *t, double eb, 
 	stack[top++] = 0;
 	/* the final render's usual error bound: its samples' reach boxes */
 	bool tight = eb <= t->e0;
-	if (tight && t->g.cell) {
+	if (tight && (t->g.cell || t->g.dense)) {
 		const ReachGrid *g = &t->g;
 		if (!(q.x >= g->lo[0] && q.x <= g->hi[0] && q.y >= g->lo[1] && q.y <= g->hi[1] &&
 		      q.z >= g->lo[2] && q.z <= g->hi[2]))
 			return;
-		uint64_t key = reach_key((int64_t)((q.x - g->lo[0]) * g->inv),
-		                         (int64_t)((q.y - g->lo[1]) * g->inv),
-		                         (int64_t)((q.z - g->lo[2]) * g->inv));
-		const ReachCell *c = reach_find(g, key);
-		for (int i = 0; i < c->n; i++)
-			probe_add(rc, g->list[c->first + i], eb, q, n, smooth, &sum, &wsum);
+		int64_t x = (int64_t)((q.x - g->lo[0]) * g->inv),
+		        y = (int64_t)((q.y - g->lo[1]) * g->inv),
+		        z = (int64_t)((q.z - g->lo[2]) * g->inv);
+		const int *at, *end;
+		if (g->dense) {
+			x = x < g->nx ? x : g->nx - 1;
+			y = y < g->ny ? y : g->ny - 1;
+			z = z < g->nz ? z : g->nz - 1;
+			int64_t ci = (z * g->ny + y) * g->nx + x;
+			at = g->list + g->dense[ci];
+			end = g->list + g->dense[ci + 1];
+		} else {
+			const ReachCell *c = reach_find(g, reach_key(x, y, z));
+			at = g->list + c->first;
+			end = at + c->n;
+		}
+		for (; at < end; at++)
+			probe_add(rc, *at, eb, q, n, smooth, &sum, &wsum);
 		*psum = rgb_add(*psum, sum);
 		*pwsum += wsum;
 		return;
@@ -783,12 +922,18 @@ static void tree_accumulate(const RadCache *rc, const SampleTree *t, double eb, 
  * cannot be built every sample stays in the grid. */
 static void freeze(RadCache *rc)
 {
-	for (int d = 0; d < RAD_MAX_DEPTH; d++)
-		tree_free(&rc->tree[d]);
+	for (int d = 0; d < RAD_MAX_DEPTH; d++) {
+		SampleTree *t = &rc->tree[d];
+		free(t->g.cell);
+		free(t->g.dense);
+		free(t->g.list);
+		t->g = (ReachGrid){0};
+		t->built = false;
+	}
 	build_trees(rc);
 	bool ok = true;
 	for (int k = 0; k < rc->nsmp && ok; k++)
-		ok = rc->tree[rc->smp[k].depth].node != NULL;
+		ok = rc->tree[rc->smp[k].depth].built;
 	if (!ok) {
 		for (int d = 0; d < RAD_MAX_DEPTH; d++)
 			tree_free(&rc->tree[d]);
@@ -811,7 +956,7 @@ static double lookup(const RadCache *rc, double eb, Vec3 q, Vec3 n, int depth, R
 	bool smooth = (!rc->pretrace || rc->fill) && depth == 0;
 	double wsum = 0;
 	RGB sum = rgb(0, 0, 0);
-	if (rc->tree[depth].node)
+	if (rc->tree[depth].built)
 		tree_accumulate(rc, &rc->tree[depth], eb, q, n, smooth, &sum, &wsum);
 	/* a sample at a level reaches no farther than hm eb, and its hm eb_reach
 	 * eb_factor is at most half the level's cell (add_sample): so only the
