@@ -673,7 +673,7 @@ static void grid_build(const RadCache *rc, SampleTree *t, int n)
 	if (entries > budget || entries > INT32_MAX / 2)
 		return;
 	/* every cell of the box, where they are no more than a few per entry
-	 * (the bench room: 13k cells, 144k entries): a query reads its cell
+	 * (the bench room: 16k cells, 144k entries): a query reads its cell
 	 * directly, and the table is a quarter of the hashed one's pages
 	 * (which grew by doubling, each copy touching fresh ones) */
 	double dims[3], cells = 1;
