@@ -391,7 +391,8 @@ static inline void vcorners(const Lattice *l, double r[3], double cx[8])
 /* vcorners with the three components as three lanes of one AVX2 register
  * (the fourth reads the next row and is dropped); each lane does the
  * scalar arithmetic in the same order. */
-HOT AVX2 static void vcorners_avx2(const Lattice *l, double r[3], double cx[8])
+AVX2 static inline __attribute__((always_inline)) void vcorners_avx2(const Lattice *l, double r[3],
+                                                                     double cx[8])
 {
 	const VGrad *g[8];
 	double s[8], x[8], y[8], z[8];
@@ -413,25 +414,36 @@ HOT AVX2 static void vcorners_avx2(const Lattice *l, double r[3], double cx[8])
 	r[1] = out[1];
 	r[2] = out[2];
 }
+
+/* one point's whole vector noise, the lattice set-up included, as one
+ * AVX2 function (the set-up is not AVX2's own, but a call between the
+ * two would pass the lattice through memory) */
+HOT AVX2 static void vnoise_avx2(Vec3 p, double r[3], double cx[8])
+{
+	Lattice l;
+	lattice(p, &l);
+	vcorners_avx2(&l, r, cx);
+}
 #endif
 
-static void vector_corners(const Lattice *l, double r[3], double cx[8])
+/* the vector noise at p: r, and each corner's x component in cx */
+static void vector_noise(Vec3 p, double r[3], double cx[8])
 {
 #ifdef NOISE_AVX2
 	if (have_avx2) {
-		vcorners_avx2(l, r, cx);
+		vnoise_avx2(p, r, cx);
 		return;
 	}
 #endif
-	vcorners(l, r, cx);
+	Lattice l;
+	lattice(p, &l);
+	vcorners(&l, r, cx);
 }
 
 HOT Vec3 noise_vec(Vec3 p)
 {
-	Lattice l;
-	lattice(p, &l);
 	double r[3], cx[8];
-	vector_corners(&l, r, cx);
+	vector_noise(p, r, cx);
 	return v3(r[0], r[1], r[2]);
 }
 
@@ -442,10 +454,8 @@ HOT void noise_and_vec(Vec3 p, int generator, double *value, Vec3 *vec)
 		*vec = noise_vec(p);
 		return;
 	}
-	Lattice l;
-	lattice(p, &l);
 	double r[3], cx[8];
-	vector_corners(&l, r, cx);
+	vector_noise(p, r, cx);
 	*vec = v3(r[0], r[1], r[2]);
 	double c000 = cx[0], c100 = cx[1], c110 = cx[2], c010 = cx[3];
 	double c011 = cx[4], c111 = cx[5], c101 = cx[6], c001 = cx[7];
