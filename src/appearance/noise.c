@@ -921,10 +921,10 @@ AVX512 static inline void load8(const Vec3 p[8], __m512d *x, __m512d *y, __m512d
 	*z = _mm512_setr_pd(p[0].z, p[1].z, p[2].z, p[3].z, p[4].z, p[5].z, p[6].z, p[7].z);
 }
 
-AVX512 static inline void lattice8(const Vec3 p[8], Lattice8 *l)
+/* the lattice set-up of the points (px, py, pz) */
+AVX512 static inline void lattice8r(__m512d px, __m512d py, __m512d pz, Lattice8 *l)
 {
-	__m512d one = _mm512_set1_pd(1.0), px, py, pz;
-	load8(p, &px, &py, &pz);
+	__m512d one = _mm512_set1_pd(1.0);
 	__m256i ix = cell8(px, &l->x0), iy = cell8(py, &l->y0), izv = cell8(pz, &l->z0);
 	l->x1 = S8(l->x0, one);
 	l->y1 = S8(l->y0, one);
@@ -958,18 +958,25 @@ AVX512 static inline void lattice8(const Vec3 p[8], Lattice8 *l)
 	}
 }
 
-HOT AVX512 static void noise8(const Vec3 p[8], int generator, double out[8])
+AVX512 static inline void lattice8(const Vec3 p[8], Lattice8 *l)
 {
-	Lattice8 l;
-	lattice8(p, &l);
-	__m512d sum = corner8(l.k[0], 0, M8(l.txty, l.tz), l.x0, l.y0, l.z0);
-	sum = A8(sum, corner8(l.k[1], 0, M8(l.sxty, l.tz), l.x1, l.y0, l.z0));
-	sum = A8(sum, corner8(l.k[2], 0, M8(l.txsy, l.tz), l.x0, l.y1, l.z0));
-	sum = A8(sum, corner8(l.k[3], 0, M8(l.sxsy, l.tz), l.x1, l.y1, l.z0));
-	sum = A8(sum, corner8(l.k[4], 0, M8(l.txty, l.sz), l.x0, l.y0, l.z1));
-	sum = A8(sum, corner8(l.k[5], 0, M8(l.sxty, l.sz), l.x1, l.y0, l.z1));
-	sum = A8(sum, corner8(l.k[6], 0, M8(l.txsy, l.sz), l.x0, l.y1, l.z1));
-	sum = A8(sum, corner8(l.k[7], 0, M8(l.sxsy, l.sz), l.x1, l.y1, l.z1));
+	__m512d px, py, pz;
+	load8(p, &px, &py, &pz);
+	lattice8r(px, py, pz, l);
+}
+
+/* the noise of the eight points of l */
+AVX512 static inline __attribute__((always_inline)) __m512d noise8_sum(const Lattice8 *l,
+                                                                      int generator)
+{
+	__m512d sum = corner8(l->k[0], 0, M8(l->txty, l->tz), l->x0, l->y0, l->z0);
+	sum = A8(sum, corner8(l->k[1], 0, M8(l->sxty, l->tz), l->x1, l->y0, l->z0));
+	sum = A8(sum, corner8(l->k[2], 0, M8(l->txsy, l->tz), l->x0, l->y1, l->z0));
+	sum = A8(sum, corner8(l->k[3], 0, M8(l->sxsy, l->tz), l->x1, l->y1, l->z0));
+	sum = A8(sum, corner8(l->k[4], 0, M8(l->txty, l->sz), l->x0, l->y0, l->z1));
+	sum = A8(sum, corner8(l->k[5], 0, M8(l->sxty, l->sz), l->x1, l->y0, l->z1));
+	sum = A8(sum, corner8(l->k[6], 0, M8(l->txsy, l->sz), l->x0, l->y1, l->z1));
+	sum = A8(sum, corner8(l->k[7], 0, M8(l->sxsy, l->sz), l->x1, l->y1, l->z1));
 	if (generator == 2)
 		sum = M8(A8(sum, _mm512_set1_pd(1.05242)), _mm512_set1_pd(0.48985582));
 	else
@@ -978,8 +985,30 @@ HOT AVX512 static void noise8(const Vec3 p[8], int generator, double out[8])
 	__mmask8 lo = _mm512_cmp_pd_mask(sum, _mm512_setzero_pd(), _CMP_LT_OQ);
 	__mmask8 hi = _mm512_cmp_pd_mask(sum, _mm512_set1_pd(1.0), _CMP_GT_OQ);
 	sum = _mm512_mask_mov_pd(sum, lo, _mm512_setzero_pd());
-	sum = _mm512_mask_mov_pd(sum, hi, _mm512_set1_pd(1.0));
-	_mm512_storeu_pd(out, sum);
+	return _mm512_mask_mov_pd(sum, hi, _mm512_set1_pd(1.0));
+}
+
+HOT AVX512 static void noise8(const Vec3 p[8], int generator, double out[8])
+{
+	Lattice8 l;
+	lattice8(p, &l);
+	_mm512_storeu_pd(out, noise8_sum(&l, generator));
+}
+
+/* the noises of noise_turb's 5 to 8 octaves: the points p lambda^i made
+ * in registers (lambda^i by repeated products, and p times 1 is p: the
+ * same points to the bit). The sum is left to the caller: inlined here,
+ * its products and sums could be fused. */
+HOT AVX512 static void turb8(Vec3 p, int octaves, double lambda, int generator, double z[8])
+{
+	double f[8];
+	f[0] = 1.0;
+	for (int i = 1; i < 8; i++)
+		f[i] = i < octaves ? (i == 1 ? lambda : f[i - 1] * lambda) : 1.0;
+	__m512d sc = _mm512_setr_pd(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]);
+	Lattice8 l;
+	lattice8r(M8(_mm512_set1_pd(p.x), sc), M8(_mm512_set1_pd(p.y), sc), M8(_mm512_set1_pd(p.z), sc), &l);
+	_mm512_storeu_pd(z, noise8_sum(&l, generator));
 }
 
 /* noise_vec4's eight-lane form */
@@ -1113,6 +1142,13 @@ HOT double noise_turb(Vec3 p, int octaves, double omega, double lambda, int gene
 		}
 		return value;
 	}
+#ifdef NOISE_AVX512
+	if (have_avx512 && generator != 3 && octaves >= 5 && octaves <= 8) {
+		double z[8];
+		turb8(p, octaves, lambda, generator, z);
+		return noise_turb_sum(z, octaves, omega, generator);
+	}
+#endif
 	Vec3 pts[MAX_PAIRED_OCTAVES];
 	double n[MAX_PAIRED_OCTAVES];
 	pts[0] = p;
