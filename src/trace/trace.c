@@ -691,6 +691,7 @@ typedef struct {
 	Hit *best;
 	bool found;
 	const Object *plane;            /* visit_nearest: a bare plane is the nearest so far */
+	const Object *self;             /* visit_any: an object the ray cannot meet (or NULL) */
 } FindCtx;
 
 /* Objects are only looked up (info_of) when some object carries a flag
@@ -755,7 +756,7 @@ static void hit_complete(const Tracer *t, Hit *h, Vec3 p, Stats *st)
 static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax,
                          unsigned skip, Hit *h, Stats *st)
 {
-	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, h, false, NULL};
+	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, h, false, NULL, NULL};
 	if (t->bvh) {
 		bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_nearest, &c, NULL);
 	} else {
@@ -817,7 +818,7 @@ static bool visit_all(void *vc, const Object *o, double *tmax)
 static int find_all(const Tracer *t, const Ray *r, double tmin, double tmax, unsigned skip,
                     Isect *xs, int max, Stats *st)
 {
-	AllCtx c = {{t, r, tmin, skip & t->flag_mask, st, NULL, false, NULL}, xs, 0, max, false};
+	AllCtx c = {{t, r, tmin, skip & t->flag_mask, st, NULL, false, NULL, NULL}, xs, 0, max, false};
 	if (t->bvh) {
 		bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_all, &c, NULL);
 	} else {
@@ -830,8 +831,20 @@ static int find_all(const Tracer *t, const Ray *r, double tmin, double tmax, uns
 static bool visit_any(void *vc, const Object *o, double *tmax)
 {
 	FindCtx *c = vc;
-	if (c->skip && (info_of(c->t, o)->flags & c->skip))
+	if (o == c->self || (c->skip && (info_of(c->t, o)->flags & c->skip)))
 		return false;
+	if (plane_is_bare(o)) {
+		/* plane_intersect's answer without its call and its Isect */
+		double t = plane_distance(o, c->r);
+		bool hit = t > c->tmin && t < *tmax;
+		if (c->st) {
+			c->st->isect_tests[SHAPE_PLANE]++;
+			c->st->isect_hits[SHAPE_PLANE] += hit;
+		}
+		if (hit)
+			c->found = true;
+		return hit;
+	}
 	Isect buf[ISECT_MAX];
 	int n = object_intersect(o, c->r, c->tmin, *tmax, buf, ISECT_MAX, c->st);
 	for (int i = 0; i < n; i++)
@@ -845,12 +858,13 @@ static bool visit_any(void *vc, const Object *o, double *tmax)
 
 /* Is anything (not flagged `skip`) in (tmin, tmax)? Stops at the first.
  * hint (may be NULL): the BVH position of the blocker found last time,
- * tried first and updated (bvh_traverse_hint). The walk is inlined here,
- * with visit_any inlined into it (bvh_walk.h). */
+ * tried first and updated (bvh_traverse_hint). self (may be NULL): an
+ * object the ray is known not to meet, not tested. The walk is inlined
+ * here, with visit_any inlined into it (bvh_walk.h). */
 static bool find_any(const Tracer *t, const Ray *r, double tmin, double tmax,
-                     unsigned skip, Stats *st, int *hint)
+                     unsigned skip, Stats *st, int *hint, const Object *self)
 {
-	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, NULL, false, NULL};
+	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, NULL, false, NULL, self};
 	if (t->bvh)
 		return bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_any, &c, hint);
 	for (int i = 0; i < t->scene->nobjects && !c.found; i++)
@@ -1184,12 +1198,12 @@ static RGB segment_media(Ctx *c, const Ray *r, double depth, RGB col, const Inte
                          bool shadow);
 
 static RGB shadow_ray_from(Ctx *c, const Light *l, const Vec3 *pp, const Vec3 *dirp, double depth,
-                           const RGB *colp, const InteriorList *in0, double tmin);
+                           const RGB *colp, const InteriorList *in0, double tmin, const Object *self);
 
 static RGB shadow_ray(Ctx *c, const Light *l, const Vec3 *p, const Vec3 *dir, double depth, const RGB *col,
-                      const InteriorList *in0)
+                      const InteriorList *in0, const Object *self)
 {
-	return shadow_ray_from(c, l, p, dir, depth, col, in0, 0);
+	return shadow_ray_from(c, l, p, dir, depth, col, in0, 0, self);
 }
 
 /* media_attenuation: the atmosphere's media and the fog dim a light over
@@ -1248,9 +1262,11 @@ static bool photon_blocks(const Ctx *c, const Light *l, const ObjInfo *b)
 }
 
 /* tmin: blockers nearer than this to p do not count (POV-Ray's
- * SMALL_TOLERANCE, for a start point that is not offset off a surface) */
+ * SMALL_TOLERANCE, for a start point that is not offset off a surface).
+ * self (may be NULL): an object the ray cannot meet (shadow_self), left
+ * out of the all-opaque search. */
 static RGB shadow_ray_from(Ctx *c, const Light *l, const Vec3 *pp, const Vec3 *dirp, double depth,
-                           const RGB *colp, const InteriorList *in0, double tmin)
+                           const RGB *colp, const InteriorList *in0, double tmin, const Object *self)
 {
 	const Tracer *t = c->t;
 	Vec3 p = *pp, dir = *dirp;
@@ -1281,7 +1297,7 @@ static RGB shadow_ray_from(Ctx *c, const Light *l, const Vec3 *pp, const Vec3 *d
 		c->st->shadow_rays++;
 		Ray r = {p, dir};
 		if (depth - skip > 0 &&
-		    find_any(t, &r, tmin, (depth - skip) * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l))) {
+		    find_any(t, &r, tmin, (depth - skip) * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l), self)) {
 			c->st->shadow_hits++;
 			return rgb(0, 0, 0);
 		}
@@ -1377,7 +1393,7 @@ static RGB media_light(void *user, const Light *l, Vec3 p, Vec3 *to)
 		return lr.colour;
 	if (light_is_area(l) && mu->c->t->q_area)
 		return area_shadow(mu->c, l, p, v3(0, 0, 0), 0, lr.dir, lr.colour, mu->ins, 977, 0.001);
-	return shadow_ray_from(mu->c, l, &p, &lr.dir, lr.depth, &lr.colour, mu->ins, 0.001);
+	return shadow_ray_from(mu->c, l, &p, &lr.dir, lr.depth, &lr.colour, mu->ins, 0.001, NULL);
 }
 
 /* The media of the interiors `ins` over [0, depth] along r. */
@@ -1462,7 +1478,7 @@ static RGB area_sample(AreaCtx *a, int u, int v)
 	double depth;
 	shade_light_geometry(l, a->p, off, &dir, &depth);
 	Vec3 o = offset_origin(a->p, a->ng, a->err, dir);
-	RGB r = shadow_ray_from(a->c, l, &o, &dir, depth, &a->col, a->ins, a->tmin);
+	RGB r = shadow_ray_from(a->c, l, &o, &dir, depth, &a->col, a->ins, a->tmin, NULL);
 	a->grid[slot] = r;
 	a->key[slot] = cell + 1;
 	return r;
@@ -1539,6 +1555,25 @@ typedef struct {
 	int nparents;
 } Surface;
 
+/* The object a shadow ray from hit h toward dir cannot meet again, so need
+ * not test: a plane (a line crosses it once, at the start point), a
+ * sphere or box when the ray leaves it outward (it stays on the far side
+ * of the tangent plane, which the convex solid lies behind; a transform
+ * keeps that, clipping only takes surface away). ng is object_normal's
+ * (flipped for an inverse object). NULL for every other hit; only a
+ * primitive the BVH holds itself is ever skipped (visit_any compares). */
+static const Object *shadow_self(const Hit *h, Vec3 ng, Vec3 dir)
+{
+	const Object *o = h->is.obj;
+	int k = o->ops->kind;
+	if (k == SHAPE_PLANE)
+		return o;
+	if (k != SHAPE_SPHERE && k != SHAPE_BOX)
+		return NULL;
+	double d = v3dot(dir, ng);
+	return (o->inverse ? d < 0 : d > 0) ? o : NULL;
+}
+
 /* The light after shadows (TraceShadowRay), computed once per hit. */
 static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 {
@@ -1555,7 +1590,7 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 			                  sf->level * 131 + li * 7, 0);
 		} else {
 			Vec3 o = offset_origin(sf->h->p, sf->ng, sf->err, lr->dir);
-			col = shadow_ray(c, l, &o, &lr->dir, lr->depth, &col, sf->ins);
+			col = shadow_ray(c, l, &o, &lr->dir, lr->depth, &col, sf->ins, shadow_self(sf->h, sf->ng, lr->dir));
 		}
 	}
 	if (li < MAX_LIGHT_CACHE) {
