@@ -2568,7 +2568,12 @@ Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 {
 	Ctx c = {t, st, log, ray_seed(&r), t->mtl, t->adc, {0, 1, -1, 1}, INFINITY, NULL, 0};
 	st->camera_rays++;
-	r.d = v3norm(r.d);
+	/* camera.c's rays come unit length already: a second normalisation
+	 * put a square root and a division before everything else the ray
+	 * does (a third of this function's time on noise.pov) */
+	double dd = v3dot(r.d, r.d);
+	if (!(fabs(dd - 1) <= 8 * DBL_EPSILON))
+		r.d = v3norm(r.d);
 	/* the interiors holding the camera, found once (not copied per ray) */
 	if (r.o.x == t->cam_loc.x && r.o.y == t->cam_loc.y && r.o.z == t->cam_loc.z)
 		return trace_ray(&c, &r, 0, 1.0, K_CAMERA, 0, &t->cam_ins, t->opt.alpha);
