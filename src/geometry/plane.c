@@ -8,17 +8,14 @@
  */
 #include <float.h>
 #include <math.h>
-#include "geometry/scene.h"
+#include "geometry/shapes.h"
 #include "base/stats.h"
 
-/* axis: 0, 1 or 2 when n is +-x, +-y or +-z exactly (-1 otherwise), with
- * sign its component: then N.V is sign * V[axis], the same value (the
- * other terms add zeros) without the dot product's chain of operations. */
-typedef struct { Vec3 n; double d; int axis; double sign; } Plane;
-
+/* The Plane and plane_distance are in shapes.h (the tracer's nearest-hit
+ * search inlines them). */
 static inline double component(Vec3 v, int k)
 {
-	return k == 0 ? v.x : k == 1 ? v.y : v.z;
+	return plane_component(v, k);
 }
 
 static const ShapeOps plane_ops;
@@ -48,26 +45,6 @@ static int plane_intersect(const Object *o, const Ray *r, double tmin, double tm
 	out[0].p_local = v3madd(r->o, r->d, t);
 	out[0].part = 0;
 	return 1;
-}
-
-/* plane_intersect's distance without its decisions, for the tracer's
- * nearest-hit search (which chooses without branches whether it is the
- * nearest so far: whether a room's wall lies ahead is a coin toss for a
- * radiosity sample ray). The same value as plane_intersect's t, NaN when
- * the ray runs parallel by its test. */
-double plane_distance(const Object *o, const Ray *r)
-{
-	const Plane *p = o->data;
-	double den, no;
-	if (p->axis >= 0) {
-		den = p->sign * component(r->d, p->axis);
-		no = p->sign * component(r->o, p->axis);
-	} else {
-		den = v3dot(p->n, r->d);
-		no = v3dot(p->n, r->o);
-	}
-	double t = (p->d - no) / den;
-	return den != 0 && den * den >= 1e-20 * v3dot(r->d, r->d) ? t : NAN;
 }
 
 bool plane_is_bare(const Object *o)

@@ -659,10 +659,9 @@ Object *plane_new(Scene *s, Vec3 normal, double distance);
 /* An axis-aligned plane's half-space as a box (infinite on the other
  * axes); false for any other object (plane.c). */
 bool plane_half_box(const Object *o, Vec3 *lo, Vec3 *hi);
-/* A plane in world space (no transform, clip or bound), and where ray r
- * meets it (plane_intersect's t; NaN when it runs parallel). */
+/* A plane in world space (no transform, clip or bound); plane_distance
+ * (shapes.h) is where a ray meets it. */
 bool plane_is_bare(const Object *o);
-double plane_distance(const Object *o, const Ray *r);
 Object *csg_new(Scene *s, CsgKind kind, Object **children, int n);
 /* object_transform's step for a CSG's own box (see Object.pov_box). */
 void csg_transform_pov_box(Scene *s, Object *o, const Transform *t);

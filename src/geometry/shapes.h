@@ -21,6 +21,38 @@
 #include "geometry/scene.h"
 #include "base/diag.h"
 
+/* plane.c's data, here so that the tracer's nearest-hit search inlines
+ * plane_distance. axis: 0, 1 or 2 when n is +-x, +-y or +-z exactly (-1
+ * otherwise), with sign its component: then N.V is sign * V[axis], the
+ * same value (the other terms add zeros) without the dot product's chain
+ * of operations. */
+typedef struct { Vec3 n; double d; int axis; double sign; } Plane;
+
+static inline double plane_component(Vec3 v, int k)
+{
+	return k == 0 ? v.x : k == 1 ? v.y : v.z;
+}
+
+/* plane_intersect's distance without its decisions, for a plane o that
+ * plane_is_bare: the tracer chooses without branches whether it is the
+ * nearest so far (whether a room's wall lies ahead is a coin toss for a
+ * radiosity sample ray). The same value as plane_intersect's t, NaN when
+ * the ray runs parallel by its test (|N.D| < 1e-10 |D|). */
+static inline double plane_distance(const Object *o, const Ray *r)
+{
+	const Plane *p = o->data;
+	double den, no;
+	if (p->axis >= 0) {
+		den = p->sign * plane_component(r->d, p->axis);
+		no = p->sign * plane_component(r->o, p->axis);
+	} else {
+		den = v3dot(p->n, r->d);
+		no = v3dot(p->n, r->o);
+	}
+	double t = (p->d - no) / den;
+	return den != 0 && den * den >= 1e-20 * v3dot(r->d, r->d) ? t : NAN;
+}
+
 /* box { A, B }: corners are sorted per axis. */
 Object *box_new(Scene *s, Vec3 a, Vec3 b);
 
