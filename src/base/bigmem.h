@@ -5,9 +5,12 @@
 
 #include <stddef.h>
 
-/* n items of size bytes, zeroed, or NULL; release with free(). */
-void *bigmem_calloc(size_t n, size_t size);
+/* n items of size bytes, zeroed, or NULL; release with free(). Marked
+ * malloc-like: the compiler may assume the buffer aliases nothing (the
+ * photon grid's fill loop is three times longer without it once the call
+ * is not inlined). */
+__attribute__((malloc)) void *bigmem_calloc(size_t n, size_t size);
 /* The same, not zeroed (malloc below 2 MB). */
-void *bigmem_alloc(size_t n, size_t size);
+__attribute__((malloc)) void *bigmem_alloc(size_t n, size_t size);
 
 #endif
