@@ -766,6 +766,25 @@ AVX2 static inline __m256d corner4(const int k[4], int row, __m256d s, __m256d x
 	return _mm256_mul_pd(s, v);
 }
 
+/* The gradient indices of one cell's eight corners (numbered x + 2y +
+ * 4z), times scale: the same look-ups as lattice(), with unsigned indices
+ * (no sign extensions) and both x hashes in one 32-bit load (entries ix
+ * and ix + 1, little-endian); every index stays below 8192. The four- and
+ * eight-lane set-ups call it once a lane. */
+static inline __attribute__((always_inline)) void corner_hashes(unsigned x, unsigned y, unsigned z, int scale,
+                                                                int out[8])
+{
+	uint32_t hx;
+	memcpy(&hx, &noise_hash[x], sizeof hx);
+	unsigned hx0 = hx & 0xFFFF, hx1 = hx >> 16;
+	unsigned h[4] = {noise_hash[hx0 ^ y], noise_hash[hx1 ^ y],
+	                 noise_hash[hx0 ^ (y + 1)], noise_hash[hx1 ^ (y + 1)]};
+	for (int c = 0; c < 4; c++) {
+		out[c] = (noise_hash[h[c] ^ z] & 0xFF) * scale;
+		out[c + 4] = (noise_hash[h[c] ^ (z + 1)] & 0xFF) * scale;
+	}
+}
+
 /* the lattice set-up for four lanes; k[c][lane] is corner c's gradient
  * index (corners numbered x + 2y + 4z) */
 typedef struct {
@@ -794,20 +813,11 @@ AVX2 static inline void lattice4(const Vec3 p[4], Lattice4 *l)
 	_mm_storeu_si128((__m128i *)jx, ix);
 	_mm_storeu_si128((__m128i *)jy, iy);
 	_mm_storeu_si128((__m128i *)iz, izv);
-	/* the same look-ups as lattice(), with unsigned indices (no sign
-	 * extensions) and both x hashes in one 32-bit load (entries ix and
-	 * ix + 1, little-endian): every index stays below 8192 */
 	for (int k = 0; k < 4; k++) {
-		unsigned y = jy[k], z = iz[k];
-		uint32_t hx;
-		memcpy(&hx, &noise_hash[jx[k]], sizeof hx);
-		unsigned hx0 = hx & 0xFFFF, hx1 = hx >> 16;
-		unsigned h[4] = {noise_hash[hx0 ^ y], noise_hash[hx1 ^ y],
-		                 noise_hash[hx0 ^ (y + 1)], noise_hash[hx1 ^ (y + 1)]};
-		for (int c = 0; c < 4; c++) {
-			l->k[c][k] = noise_hash[h[c] ^ z] & 0xFF;
-			l->k[c + 4][k] = noise_hash[h[c] ^ (z + 1)] & 0xFF;
-		}
+		int c8[8];
+		corner_hashes(jx[k], jy[k], iz[k], 1, c8);
+		for (int c = 0; c < 8; c++)
+			l->k[c][k] = c8[c];
 	}
 }
 
@@ -941,20 +951,11 @@ AVX512 static inline void lattice8r(__m512d px, __m512d py, __m512d pz, Lattice8
 	_mm256_store_si256((__m256i *)jx, ix);
 	_mm256_store_si256((__m256i *)jy, iy);
 	_mm256_store_si256((__m256i *)iz, izv);
-	/* the same look-ups as lattice(), with unsigned indices (no sign
-	 * extensions) and both x hashes in one 32-bit load (entries ix and
-	 * ix + 1, little-endian): every index stays below 8192 */
 	for (int k = 0; k < 8; k++) {
-		unsigned y = jy[k], z = iz[k];
-		uint32_t hx;
-		memcpy(&hx, &noise_hash[jx[k]], sizeof hx);
-		unsigned hx0 = hx & 0xFFFF, hx1 = hx >> 16;
-		unsigned h[4] = {noise_hash[hx0 ^ y], noise_hash[hx1 ^ y],
-		                 noise_hash[hx0 ^ (y + 1)], noise_hash[hx1 ^ (y + 1)]};
-		for (int c = 0; c < 4; c++) {
-			l->k[c][k] = (noise_hash[h[c] ^ z] & 0xFF) * (int)sizeof(Grad);
-			l->k[c + 4][k] = (noise_hash[h[c] ^ (z + 1)] & 0xFF) * (int)sizeof(Grad);
-		}
+		int c8[8];
+		corner_hashes(jx[k], jy[k], iz[k], (int)sizeof(Grad), c8);
+		for (int c = 0; c < 8; c++)
+			l->k[c][k] = c8[c];
 	}
 }
 

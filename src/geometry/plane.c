@@ -24,21 +24,11 @@ static int plane_intersect(const Object *o, const Ray *r, double tmin, double tm
                            Isect *out, int max, struct Stats *st)
 {
 	(void)st;
-	const Plane *p = o->data;
-	double den, no;
-	if (p->axis >= 0) {
-		den = p->sign * component(r->d, p->axis);
-		no = p->sign * component(r->o, p->axis);
-	} else {
-		den = v3dot(p->n, r->d);
-		no = v3dot(p->n, r->o);
-	}
-	/* |den| >= 1e-10 |D|, squared: no square root on every ray (an
-	 * unbounded plane is tested by every ray and every shadow ray) */
-	if (!(den != 0 && den * den >= 1e-20 * v3dot(r->d, r->d)) || max < 1)
-		return 0;
-	double t = (p->d - no) / den;
-	if (!(t > tmin && t < tmax))
+	/* |den| >= 1e-10 |D| is tested squared: no square root on every ray
+	 * (an unbounded plane is tested by every ray and every shadow ray);
+	 * a parallel ray's NaN fails the range test */
+	double t = plane_distance(o, r);
+	if (max < 1 || !(t > tmin && t < tmax))
 		return 0;
 	out[0].t = t;
 	out[0].obj = o;
