@@ -10,6 +10,7 @@
  * kernel that refuses it gives ordinary pages. Smaller buffers take calloc.
  */
 #define _DEFAULT_SOURCE            /* MADV_HUGEPAGE */
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,42 +20,34 @@
 
 #define HUGE_PAGE ((size_t)2 << 20)
 
-/* n * size bytes (in *bytes) on huge pages, not zeroed; NULL when out of
- * memory or when *bytes is too small for huge pages. */
-static void *huge(size_t n, size_t size, size_t *bytes)
+/* n * size bytes, zeroed if zero: on huge pages from 2 MB on, below that
+ * from calloc or malloc; NULL when out of memory or when n * size
+ * overflows. */
+static void *big(size_t n, size_t size, bool zero)
 {
 	if (size && n > SIZE_MAX / size)
 		return NULL;
-	*bytes = n * size;
-	if (*bytes < HUGE_PAGE)
-		return NULL;
-	size_t whole = (*bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
+	size_t bytes = n * size;
+	if (bytes < HUGE_PAGE)
+		return zero ? calloc(n, size) : malloc(bytes);
+	size_t whole = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
 	void *b = aligned_alloc(HUGE_PAGE, whole);
+	if (!b)
+		return NULL;
 #ifdef MADV_HUGEPAGE
-	if (b)
-		madvise(b, whole, MADV_HUGEPAGE);
+	madvise(b, whole, MADV_HUGEPAGE);
 #endif
+	if (zero)
+		memset(b, 0, bytes);
 	return b;
 }
 
 void *bigmem_calloc(size_t n, size_t size)
 {
-	size_t bytes = 0;
-	if (size && n > SIZE_MAX / size)
-		return NULL;
-	void *b = huge(n, size, &bytes);
-	if (bytes < HUGE_PAGE)
-		return calloc(n, size);
-	if (b)
-		memset(b, 0, bytes);
-	return b;
+	return big(n, size, true);
 }
 
 void *bigmem_alloc(size_t n, size_t size)
 {
-	size_t bytes = 0;
-	if (size && n > SIZE_MAX / size)
-		return NULL;
-	void *b = huge(n, size, &bytes);
-	return bytes < HUGE_PAGE ? malloc(bytes) : b;
+	return big(n, size, false);
 }
