@@ -417,6 +417,16 @@ typedef long long V4i __attribute__((vector_size(32)));
  * puts a frame of FN_RFRAME * 32 bytes on the stack) */
 enum { LANES_MAX_LEVEL = 4 };
 
+/* f applied lane by lane (no vector form of it): inlined, with f a
+ * constant, so each lane is a direct call or instruction */
+static inline __attribute__((always_inline)) void lanewise(V4 *d, const V4 *a, double (*f)(double))
+{
+	V4 v;
+	for (int l = 0; l < FN_LANES; l++)
+		v[l] = f((*a)[l]);
+	*d = v;
+}
+
 /* a comparison's lanes as 1 and 0 */
 #define LANES_BOOL(m) ((V4)((m) & (V4i){0x3ff0000000000000LL, 0x3ff0000000000000LL, \
                                          0x3ff0000000000000LL, 0x3ff0000000000000LL}))
@@ -500,34 +510,10 @@ static bool run_lanes(const FnProg *f, V4 *r, V4 *out, int level)
 		case FR_NMKADD: case FR_NMKADD_A: { V4 p = r[in->a] * in->k; *d = r[in->b] - p; break; }
 		case FR_NEG: case FR_NEG_A: *d = -r[in->a]; break;
 		case FR_ABS: case FR_ABS_A: *d = (V4)((V4i)r[in->a] & ~sign); break;
-		case FR_SQRT: case FR_SQRT_A: {
-			V4 a = r[in->a], v;
-			for (int l = 0; l < FN_LANES; l++)
-				v[l] = sqrt(a[l]);
-			*d = v;
-			break;
-		}
-		case FR_SIN: case FR_SIN_A: {
-			V4 a = r[in->a], v;
-			for (int l = 0; l < FN_LANES; l++)
-				v[l] = fn_sin(a[l]);
-			*d = v;
-			break;
-		}
-		case FR_COS: case FR_COS_A: {
-			V4 a = r[in->a], v;
-			for (int l = 0; l < FN_LANES; l++)
-				v[l] = fn_cos(a[l]);
-			*d = v;
-			break;
-		}
-		case FR_EXP: case FR_EXP_A: {
-			V4 a = r[in->a], v;
-			for (int l = 0; l < FN_LANES; l++)
-				v[l] = exp(a[l]);
-			*d = v;
-			break;
-		}
+		case FR_SQRT: case FR_SQRT_A: lanewise(d, &r[in->a], sqrt); break;
+		case FR_SIN: case FR_SIN_A: lanewise(d, &r[in->a], fn_sin); break;
+		case FR_COS: case FR_COS_A: lanewise(d, &r[in->a], fn_cos); break;
+		case FR_EXP: case FR_EXP_A: lanewise(d, &r[in->a], exp); break;
 		case FR_MATH1: {
 			V4 a = r[in->a], v;
 			for (int l = 0; l < FN_LANES; l++)
