@@ -931,8 +931,9 @@ AVX512 static inline void load8(const Vec3 p[8], __m512d *x, __m512d *y, __m512d
 	*z = _mm512_setr_pd(p[0].z, p[1].z, p[2].z, p[3].z, p[4].z, p[5].z, p[6].z, p[7].z);
 }
 
-/* the lattice set-up of the points (px, py, pz) */
-AVX512 static inline void lattice8r(__m512d px, __m512d py, __m512d pz, Lattice8 *l)
+/* the lattice set-up of the points (px, py, pz); the lanes from `lanes`
+ * on hold lane 0's point again, and take its hashes instead of hashing */
+AVX512 static inline void lattice8r(__m512d px, __m512d py, __m512d pz, int lanes, Lattice8 *l)
 {
 	__m512d one = _mm512_set1_pd(1.0);
 	__m256i ix = cell8(px, &l->x0), iy = cell8(py, &l->y0), izv = cell8(pz, &l->z0);
@@ -951,19 +952,22 @@ AVX512 static inline void lattice8r(__m512d px, __m512d py, __m512d pz, Lattice8
 	_mm256_store_si256((__m256i *)jx, ix);
 	_mm256_store_si256((__m256i *)jy, iy);
 	_mm256_store_si256((__m256i *)iz, izv);
-	for (int k = 0; k < 8; k++) {
+	for (int k = 0; k < lanes; k++) {
 		int c8[8];
 		corner_hashes(jx[k], jy[k], iz[k], (int)sizeof(Grad), c8);
 		for (int c = 0; c < 8; c++)
 			l->k[c][k] = c8[c];
 	}
+	for (int k = lanes; k < 8; k++)
+		for (int c = 0; c < 8; c++)
+			l->k[c][k] = l->k[c][0];
 }
 
 AVX512 static inline void lattice8(const Vec3 p[8], Lattice8 *l)
 {
 	__m512d px, py, pz;
 	load8(p, &px, &py, &pz);
-	lattice8r(px, py, pz, l);
+	lattice8r(px, py, pz, 8, l);
 }
 
 /* the noise of the eight points of l */
@@ -998,8 +1002,9 @@ HOT AVX512 static void noise8(const Vec3 p[8], int generator, double out[8])
 
 /* the noises of noise_turb's 5 to 8 octaves: the points p lambda^i made
  * in registers (lambda^i by repeated products, and p times 1 is p: the
- * same points to the bit). The sum is left to the caller: inlined here,
- * its products and sums could be fused. */
+ * same points to the bit, so the spare lanes reuse lane 0's hashes). The
+ * sum is left to the caller: inlined here, its products and sums could be
+ * fused. */
 HOT AVX512 static void turb8(Vec3 p, int octaves, double lambda, int generator, double z[8])
 {
 	double f[8];
@@ -1008,7 +1013,7 @@ HOT AVX512 static void turb8(Vec3 p, int octaves, double lambda, int generator, 
 		f[i] = i < octaves ? (i == 1 ? lambda : f[i - 1] * lambda) : 1.0;
 	__m512d sc = _mm512_setr_pd(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]);
 	Lattice8 l;
-	lattice8r(M8(_mm512_set1_pd(p.x), sc), M8(_mm512_set1_pd(p.y), sc), M8(_mm512_set1_pd(p.z), sc), &l);
+	lattice8r(M8(_mm512_set1_pd(p.x), sc), M8(_mm512_set1_pd(p.y), sc), M8(_mm512_set1_pd(p.z), sc), octaves, &l);
 	_mm512_storeu_pd(z, noise8_sum(&l, generator));
 }
 
@@ -1221,8 +1226,12 @@ double noise_cycloidal(double v)
 	return 0.0 - sin(((0.0 - (v + floor(0.0 - v))) * 50000.0) / 50000.0 * (2 * PI));
 }
 
+/* off >= 0.5 ? 2 (1 - off) : 2 off, as a minimum (no branch on the noise's
+ * value): below 0.5, 1 - off rounds to at least 0.5, above off; from 0.5
+ * on, 1 - off is exact and at most off; NaN stays NaN */
 double noise_triangle(double v)
 {
 	double off = v >= 0.0 ? v - floor(v) : v + 1.0 + floor(fabs(v));
-	return off >= 0.5 ? 2.0 * (1.0 - off) : 2.0 * off;
+	double rest = 1.0 - off;
+	return 2.0 * (off < rest ? off : rest);
 }

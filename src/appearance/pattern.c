@@ -1983,14 +1983,16 @@ HOT static double raw(const Pigment *p, Vec3 q)
 /* fmod(x, 1.00001), the frequency step's wrap, without the library call
  * for |x| < 2^20 (marble's x, and most pattern values): fmod is exact, and
  * so is this. Below 2 * 1.00001 the result is x or x -+ 1.00001 (exact by
- * Sterbenz). Above, k = trunc(|x| / y) is the quotient or one more (the
- * division rounds monotonically, never below an integer the true quotient
- * reaches), and |x| - k y is computed exactly with y split into a 26-bit
+ * Sterbenz). Above, k = trunc(|x| (1/y)) is the quotient, one less or one
+ * more (the product's error is far below 1 for |x| < 2^20; a product, not
+ * a division, because this sits on the chain from the noise to the
+ * colour), and |x| - k y is computed exactly with y split into a 26-bit
  * head and its tail (each product with k < 2^21 fits in 53 bits, and each
- * difference is a representable multiple of 2^-52); one too many makes
- * it negative, and adding y back is exact too. The result takes x's sign,
- * as fmod's does. (Checked bit for bit against fmod on 2e8 values, half
- * of them at or next to multiples of y.) */
+ * difference is a representable multiple of 2^-52 below 2y); a k one off
+ * leaves the difference in (-y, 0) or [y, 2y), and adding or taking y is
+ * exact too. The result takes x's sign, as fmod's does. (Checked bit for
+ * bit against fmod on 2e8 values, half of them at or next to multiples of
+ * y.) */
 static double wrap_frequency(double x)
 {
 	const double y = 1.00001;
@@ -2009,10 +2011,12 @@ static double wrap_frequency(double x)
 	double a = fabs(x);
 	if (a < 1048576.0) {
 		const double yh = (double)(long long)(y * 33554432.0) / 33554432.0, yl = y - yh;
-		double k = (double)(long long)(a / y);
+		double k = (double)(long long)(a * (1.0 / y));
 		double r = (a - k * yh) - k * yl;
 		if (r < 0)
 			r += y;
+		else if (r >= y)
+			r -= y;
 		return copysign(r, x);
 	}
 	return fmod(x, y);
