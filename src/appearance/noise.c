@@ -963,11 +963,11 @@ AVX512 static inline void lattice8r(__m512d px, __m512d py, __m512d pz, int lane
 			l->k[c][k] = l->k[c][0];
 }
 
-AVX512 static inline void lattice8(const Vec3 p[8], Lattice8 *l)
+AVX512 static inline void lattice8(const Vec3 p[8], int lanes, Lattice8 *l)
 {
 	__m512d px, py, pz;
 	load8(p, &px, &py, &pz);
-	lattice8r(px, py, pz, 8, l);
+	lattice8r(px, py, pz, lanes, l);
 }
 
 /* the noise of the eight points of l */
@@ -993,10 +993,11 @@ AVX512 static inline __attribute__((always_inline)) __m512d noise8_sum(const Lat
 	return _mm512_mask_mov_pd(sum, hi, _mm512_set1_pd(1.0));
 }
 
-HOT AVX512 static void noise8(const Vec3 p[8], int generator, double out[8])
+/* the first `lanes` points are wanted, the rest repeat p[0] */
+HOT AVX512 static void noise8(const Vec3 p[8], int lanes, int generator, double out[8])
 {
 	Lattice8 l;
-	lattice8(p, &l);
+	lattice8(p, lanes, &l);
 	_mm512_storeu_pd(out, noise8_sum(&l, generator));
 }
 
@@ -1018,10 +1019,10 @@ HOT AVX512 static void turb8(Vec3 p, int octaves, double lambda, int generator, 
 }
 
 /* noise_vec4's eight-lane form */
-HOT AVX512 static void noise_vec8(const Vec3 p[8], Vec3 out[8])
+HOT AVX512 static void noise_vec8(const Vec3 p[8], int lanes, Vec3 out[8])
 {
 	Lattice8 l;
-	lattice8(p, &l);
+	lattice8(p, lanes, &l);
 	static const int order[8] = {0, 1, 3, 2, 6, 7, 5, 4};
 	__m512d r[3];
 	for (int n = 0; n < 8; n++) {
@@ -1051,16 +1052,17 @@ HOT void noise_many(const Vec3 *p, int n, int generator, double *out)
 {
 	int i = 0;
 #ifdef NOISE_AVX512
-	/* eights; five to seven left go as eight (the last point repeated) */
+	/* eights; five to seven left go as eight (the first of them repeated,
+	 * its hashes reused) */
 	if (have_avx512 && generator != 3) {
 		for (; i + 7 < n; i += 8)
-			noise8(&p[i], generator, &out[i]);
+			noise8(&p[i], 8, generator, &out[i]);
 		if (n - i >= 5) {
 			Vec3 q[8];
 			double o[8];
 			for (int k = 0; k < 8; k++)
-				q[k] = p[i + (k < n - i ? k : n - i - 1)];
-			noise8(q, generator, o);
+				q[k] = p[i + (k < n - i ? k : 0)];
+			noise8(q, n - i, generator, o);
 			for (int k = 0; i < n; k++, i++)
 				out[i] = o[k];
 			return;
@@ -1094,12 +1096,12 @@ HOT void noise_vec_many(const Vec3 *p, int n, Vec3 *out)
 #ifdef NOISE_AVX512
 	if (have_avx512) {
 		for (; i + 7 < n; i += 8)
-			noise_vec8(&p[i], &out[i]);
+			noise_vec8(&p[i], 8, &out[i]);
 		if (n - i >= 5) {
 			Vec3 q[8], o[8];
 			for (int k = 0; k < 8; k++)
-				q[k] = p[i + (k < n - i ? k : n - i - 1)];
-			noise_vec8(q, o);
+				q[k] = p[i + (k < n - i ? k : 0)];
+			noise_vec8(q, n - i, o);
 			for (int k = 0; i < n; k++, i++)
 				out[i] = o[k];
 			return;

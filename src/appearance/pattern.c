@@ -2022,16 +2022,32 @@ static double wrap_frequency(double x)
 	return fmod(x, y);
 }
 
+/* noise_triangle for v in [0, 2): floor(v) as a compare, not a
+ * conversion's round trip (v + 0 as v - floor(v) turns -0 into +0) */
+static double triangle_below_2(double v)
+{
+	double off = v >= 1.0 ? v - 1.0 : v + 0.0;
+	double rest = 1.0 - off;
+	return 2.0 * (off < rest ? off : rest);
+}
+
+/* The value's way to the colour is one chain from the noise on, so the
+ * wrapped value's floor, which is -2, -1, 0 or 1 for |v| < 1.00001, is
+ * chosen by compares. */
 HOT double pattern_wave(const Pigment *p, double v)
 {
-	if (p->frequency != 0.0)
+	bool wrapped = p->frequency != 0.0;
+	if (wrapped) {
 		v = wrap_frequency(v * p->frequency + p->phase);
-	if (v < 0.0)
+		if (v < 0.0)
+			v -= v < -1.0 ? -2.0 : -1.0;
+	} else if (v < 0.0) {
 		v -= floor(v);
+	}
 	switch (p->wave) {
 	case WAVE_RAMP: break;
 	case WAVE_SINE: v = (1.0 + noise_cycloidal(v)) * 0.5; break;
-	case WAVE_TRIANGLE: v = noise_triangle(v); break;
+	case WAVE_TRIANGLE: v = wrapped ? triangle_below_2(v) : noise_triangle(v); break;
 	case WAVE_SCALLOP: v = fabs(noise_cycloidal(v * 0.5)); break;
 	case WAVE_CUBIC: v = v * v * ((-2.0 * v) + 3.0); break;
 	case WAVE_POLY: v = pow(v, p->exponent); break;
