@@ -1008,11 +1008,19 @@ HOT AVX512 static void noise8(const Vec3 p[8], int lanes, int generator, double 
  * fused. */
 HOT AVX512 static void turb8(Vec3 p, int octaves, double lambda, int generator, double z[8])
 {
-	double f[8];
-	f[0] = 1.0;
-	for (int i = 1; i < 8; i++)
-		f[i] = i < octaves ? (i == 1 ? lambda : f[i - 1] * lambda) : 1.0;
-	__m512d sc = _mm512_setr_pd(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]);
+	__m512d sc;
+	if (lambda == 2.0) {
+		/* the default: the products are the powers of two, exactly, and
+		 * the chain of seven products need not delay the lattice */
+		sc = _mm512_mask_blend_pd((__mmask8)((1u << octaves) - 1), _mm512_set1_pd(1.0),
+		                          _mm512_setr_pd(1, 2, 4, 8, 16, 32, 64, 128));
+	} else {
+		double f[8];
+		f[0] = 1.0;
+		for (int i = 1; i < 8; i++)
+			f[i] = i < octaves ? (i == 1 ? lambda : f[i - 1] * lambda) : 1.0;
+		sc = _mm512_setr_pd(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]);
+	}
 	Lattice8 l;
 	lattice8r(M8(_mm512_set1_pd(p.x), sc), M8(_mm512_set1_pd(p.y), sc), M8(_mm512_set1_pd(p.z), sc), octaves, &l);
 	_mm512_storeu_pd(z, noise8_sum(&l, generator));
