@@ -167,10 +167,14 @@ static bool raw_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 	double u = (x + 0.5) / w;
 	double v = (h - 0.5 - y) / h;
 	double x0 = u - 0.5, y0 = v - 0.5;
-	double rl = v3len(c->right), ul = v3len(c->up);
+	/* the lengths of right and up only for the cameras that use them
+	 * (two square roots on every perspective camera ray otherwise) */
+	double rl = 0, ul = 0;
 	Vec3 R = c->right, U = c->up, D = c->direction;
 	if (c->type != CAM_PERSPECTIVE && c->type != CAM_ORTHOGRAPHIC && c->type != CAM_PANORAMIC &&
 	    c->type != CAM_SPHERICAL) {
+		rl = v3len(c->right);
+		ul = v3len(c->up);
 		R = v3norm(R);
 		U = v3norm(U);
 		D = v3norm(D);

@@ -183,7 +183,9 @@ static Enc encode(const RenderParams *p, Px c)
 		Enc q = {{c.r, c.g, c.b, c.t}};
 		return q;
 	}
-	Enc q = {{powf(fmaxf(c.r, 0.0f), e), powf(fmaxf(c.g, 0.0f), e), powf(fmaxf(c.b, 0.0f), e), c.t}};
+	/* fmaxf's answers (a NaN gives 0) without its three calls */
+	float r = c.r > 0 ? c.r : 0.0f, g = c.g > 0 ? c.g : 0.0f, b = c.b > 0 ? c.b : 0.0f;
+	Enc q = {{powf(r, e), powf(g, e), powf(b, e), c.t}};
 	return q;
 }
 

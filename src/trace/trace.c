@@ -175,6 +175,7 @@ typedef struct Ctx {
 	double rad_dist;                /* distance the last radiosity ray travelled */
 	const ObjInfo *lit;             /* the object a shadow ray lights (photons' shadow rule) */
 	float band;                     /* a dispersed ray's wavelength (nm; 0: all of them) */
+	const Ray *seed_ray;            /* not NULL: seed is still to be hashed from it (ctx_seed) */
 } Ctx;
 
 typedef struct Hit {
@@ -1197,6 +1198,20 @@ static int *shadow_slot(const Tracer *t, const Light *l)
 static RGB segment_media(Ctx *c, const Ray *r, double depth, RGB col, const InteriorList *ins,
                          bool shadow);
 
+static uint64_t ray_seed(const Ray *r);
+
+/* The camera ray's seed, hashed when first asked for: most scenes (no
+ * area light, media, crand or rainbow) never ask, and the hash was a
+ * chain of six multiplications on every camera ray. */
+static inline uint64_t ctx_seed(Ctx *c)
+{
+	if (c->seed_ray) {
+		c->seed = ray_seed(c->seed_ray);
+		c->seed_ray = NULL;
+	}
+	return c->seed;
+}
+
 static RGB shadow_ray_from(Ctx *c, const Light *l, const Vec3 *pp, const Vec3 *dirp, double depth,
                            const RGB *colp, const InteriorList *in0, double tmin, const Object *self);
 
@@ -1217,7 +1232,7 @@ static RGB shadow_atmosphere(Ctx *c, const Light *l, const Ray *r, double len, R
 		return col;
 	Colour cc = {col.r, col.g, col.b, 0, 0};
 	if ((t->effects & FX_MEDIA) && t->scene->nmedia) {
-		MediaEnv e = {t->scene, c->st, NULL, NULL, c->seed, 0, false, NULL, NULL, NULL};
+		MediaEnv e = {t->scene, c->st, NULL, NULL, ctx_seed(c), 0, false, NULL, NULL, NULL};
 		cc = media_apply(&e, t->scene->media, t->scene->nmedia, r, len, cc, true);
 	}
 	if (t->effects & FX_FOG) {
@@ -1261,6 +1276,21 @@ static bool photon_blocks(const Ctx *c, const Light *l, const ObjInfo *b)
 	       ((o & PH_RFR_ON) || (lf & PH_RFR_ON));
 }
 
+/* A scene whose objects are all opaque: is anything in (tmin, len) along
+ * r (a shadow ray, counted)? Out of line, the walk inlined into it: the
+ * one piece every lit hit's shadow rays share. */
+static __attribute__((noinline)) bool shadow_blocked(Ctx *c, const Light *l, const Ray *r, double len,
+                                                     double tmin, const Object *self)
+{
+	const Tracer *t = c->t;
+	c->st->shadow_rays++;
+	if (len > 0 && find_any(t, r, tmin, len * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l), self)) {
+		c->st->shadow_hits++;
+		return true;
+	}
+	return false;
+}
+
 /* tmin: blockers nearer than this to p do not count (POV-Ray's
  * SMALL_TOLERANCE, for a start point that is not offset off a surface).
  * self (may be NULL): an object the ray cannot meet (shadow_self), left
@@ -1294,13 +1324,9 @@ static RGB shadow_ray_from(Ctx *c, const Light *l, const Vec3 *pp, const Vec3 *d
 		return col;
 	}
 	if (t->all_opaque) {
-		c->st->shadow_rays++;
 		Ray r = {p, dir};
-		if (depth - skip > 0 &&
-		    find_any(t, &r, tmin, (depth - skip) * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l), self)) {
-			c->st->shadow_hits++;
+		if (shadow_blocked(c, l, &r, depth - skip, tmin, self))
 			return rgb(0, 0, 0);
-		}
 		if (l->media_attenuation && depth > shadow_tolerance)
 			col = shadow_atmosphere(c, l, &r, depth, col, in0);
 		return col;
@@ -1408,7 +1434,7 @@ static RGB segment_media(Ctx *c, const Ray *r, double depth, RGB col, const Inte
 	if (!n)
 		return col;
 	MediaUser mu = {c, ins};
-	MediaEnv e = {c->t->scene, c->st, shadow ? NULL : media_light, &mu, c->seed, 0, false, NULL, NULL, NULL};
+	MediaEnv e = {c->t->scene, c->st, shadow ? NULL : media_light, &mu, ctx_seed(c), 0, false, NULL, NULL, NULL};
 	Colour in = {col.r, col.g, col.b, 0, 0};
 	Colour out = media_apply(&e, ms, n, r, depth, in, shadow);
 	return rgb(out.r, out.g, out.b);
@@ -1419,7 +1445,7 @@ static Colour media_over(Ctx *c, const Media *const *ms, int n, const Ray *r, do
                          Colour col, const InteriorList *ins, const ObjInfo *end)
 {
 	MediaUser mu = {c, ins};
-	MediaEnv e = {c->t->scene, c->st, media_light, &mu, c->seed,
+	MediaEnv e = {c->t->scene, c->st, media_light, &mu, ctx_seed(c),
 	              end ? end->group : 0, end ? end->no_global : false,
 	              c->t->mmap, &c->t->ps, NULL};
 	return media_apply(&e, ms, n, r, depth, col, false);
@@ -1460,8 +1486,8 @@ static RGB area_sample(AreaCtx *a, int u, int v)
 		return a->grid[slot];
 	double ju = u, jv = v;
 	if (l->jitter) {
-		ju += jitter01(a->c->seed, u, v, a->salt) - 0.5;
-		jv += jitter01(a->c->seed, v, u, a->salt + 1) - 0.5;
+		ju += jitter01(ctx_seed(a->c), u, v, a->salt) - 0.5;
+		jv += jitter01(ctx_seed(a->c), v, u, a->salt + 1) - 0.5;
 	}
 	Vec3 off;
 	if (l->circular) {
@@ -1555,6 +1581,7 @@ typedef struct {
 	int nparents;
 } Surface;
 
+
 /* The object a shadow ray from hit h toward dir cannot meet again, so need
  * not test: a plane (a line crosses it once, at the start point), a
  * sphere or box when the ray leaves it outward (it stays on the far side
@@ -1590,7 +1617,18 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 			                  sf->level * 131 + li * 7, 0);
 		} else {
 			Vec3 o = offset_origin(sf->h->p, sf->ng, sf->err, lr->dir);
-			col = shadow_ray(c, l, &o, &lr->dir, lr->depth, &col, sf->ins, shadow_self(sf->h, sf->ng, lr->dir));
+			const Object *self = shadow_self(sf->h, sf->ng, lr->dir);
+			const Tracer *t = c->t;
+			if (t->all_opaque && t->any_caster && !l->projected_through) {
+				/* shadow_ray_from's all-opaque case, without its set-up */
+				Ray r = {o, lr->dir};
+				if (shadow_blocked(c, l, &r, lr->depth, 0, self))
+					col = rgb(0, 0, 0);
+				else if (l->media_attenuation && lr->depth > 1e-3)
+					col = shadow_atmosphere(c, l, &r, lr->depth, col, sf->ins);
+			} else {
+				col = shadow_ray(c, l, &o, &lr->dir, lr->depth, &col, sf->ins, self);
+			}
 		}
 	}
 	if (li < MAX_LIGHT_CACHE) {
@@ -1603,10 +1641,10 @@ static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
 /* crand's random amount for light li at this hit: POV-Ray draws it from a
  * per-thread generator, snell from the camera ray (c->seed), the hit point
  * and the light, so the picture is the same for any thread count or tile. */
-static double crand01(const Ctx *c, Vec3 p, int li, int level)
+static double crand01(Ctx *c, Vec3 p, int li, int level)
 {
 	double v[3] = {p.x, p.y, p.z};
-	uint64_t h = c->seed;
+	uint64_t h = ctx_seed(c);
 	for (int i = 0; i < 3; i++) {
 		uint64_t b;
 		memcpy(&b, &v[i], sizeof b);
@@ -1640,8 +1678,8 @@ static RGB area_illuminate(Surface *sf, const Light *l, const Finish *f, Vec3 N,
 		for (int u = 0; u < l->n1; u++) {
 			double ju = u, jv = v;
 			if (l->jitter) {
-				ju += jitter01(c->seed, u, v, salt) - 0.5;
-				jv += jitter01(c->seed, v, u, salt + 1) - 0.5;
+				ju += jitter01(ctx_seed(c), u, v, salt) - 0.5;
+				jv += jitter01(ctx_seed(c), v, u, salt + 1) - 0.5;
 			}
 			Vec3 off;
 			if (l->circular) {
@@ -2113,7 +2151,7 @@ static __attribute__((noinline)) RGB rad_layer(Surface *sf, RadHit *rh, const Fi
 
 /* What a layer leaves for the reflection pass: ray weight, reflectivity,
  * 1/exponent. */
-typedef struct { double w; RGB r; double ex; Vec3 n; const Finish *f; } LayerRefl;
+typedef struct { double w; RGB r; double ex; Vec3 n; const Finish *f; int layer; } LayerRefl;
 
 /* ComputeLightedTexture: all layers, then transmission, then reflections. */
 /* ComputeLightedTexture for one plain (possibly layered) texture whose
@@ -2137,7 +2175,8 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 	RGB fil = rgb(1, 1, 1);
 	double trans = 1;
 	LayerRefl rx[MAX_LAYERS];
-	int nrx = 0, layer = 0;
+	RGB lastR = rgb(0, 0, 0);
+	int nrx = 0, nlay = 0, layer = 0;
 	/* radiosity replaces ambient (3.7 scenes); the pretrace keeps only
 	 * what sample rays gather, so the rays of the image need no direct
 	 * light there */
@@ -2182,8 +2221,15 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 					        R.b * (1 + k * (pig.b - 1)));
 				}
 			}
-			if (nrx < MAX_LAYERS)
-				rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN, f};
+			/* only a layer that reflects is kept for the mirror rays;
+			 * conserve_energy reads the last layer's R (of the first
+			 * MAX_LAYERS) from lastR */
+			if (nlay < MAX_LAYERS) {
+				nlay++;
+				lastR = R;
+				if (!(R.r == 0 && R.g == 0 && R.b == 0))
+					rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN, f, layer};
+			}
 			double att = t->legacy ? 1 - (pc.f * rgb_max(pig) + pc.t) : 1 - pc.f - pc.t;
 			RGB amb = rgb_scale(rgb_mul(pig, rgb_mul(f->ambient, g->ambient_light)), att);
 			if (!use_ambient)
@@ -2211,8 +2257,8 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 			res.b += tmp.b;
 		}
 		fil = rgb_mul(fil, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
-		if (f->conserve_energy && nrx > 0) {
-			RGB R = rx[nrx - 1].r;
+		if (f->conserve_energy && nlay > 0) {
+			RGB R = lastR;
 			/* mind(1, x) without its branches (a NaN gives 1 either way):
 			 * the branches stored each lane apart for one vector reload */
 			double kr = 1 - R.r, kg = 1 - R.g, kb = 1 - R.b;
@@ -2256,8 +2302,6 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 			if (tir && fabs(topN.x - rx[i].n.x) <= EPSILON && fabs(topN.y - rx[i].n.y) <= EPSILON &&
 			    fabs(topN.z - rx[i].n.z) <= EPSILON)
 				continue;
-			if (R.r == 0 && R.g == 0 && R.b == 0)
-				continue;
 			Colour m = reflect_ray(sf, rx[i].f, rx[i].n, N, rx[i].w);
 			RGB add;
 			if (rx[i].ex != 1)
@@ -2270,7 +2314,7 @@ static Colour lighted(Surface *sf, const TextureStack *ts, Vec3 tp)
 			res.b += add.b;
 			if (log) {
 				indent(log, level);
-				fprintf(log, "reflection (layer %d):", i);
+				fprintf(log, "reflection (layer %d):", rx[i].layer);
 				log_rgb(log, "reflectivity", R);
 				log_rgb(log, "colour", rgb_of(m));
 				log_rgb(log, "added", add);
@@ -2487,7 +2531,7 @@ static inline Colour trace_ray_any(Ctx *c, const Ray *ray, int level, double wei
 	 * comes before the atmosphere's media and fog) */
 	if ((t->effects & FX_RAINBOW) && ins_hollow(ins) &&
 	    !((hist & H_RAD) && !t->scene->settings.radiosity.media)) {
-		RainbowRand rr = {c->seed ^ ray_seed(ray), level};
+		RainbowRand rr = {ctx_seed(c) ^ ray_seed(ray), level};
 		int n;
 		col = atmo_rainbow(t->scene, ray, found ? h.is.t : ATMO_MISS_DEPTH, col, rainbow_u, &rr, &n);
 		if (n)
@@ -2566,14 +2610,19 @@ static uint64_t ray_seed(const Ray *r)
 
 Colour trace_camera_ray(const Tracer *t, Ray r, Stats *st, FILE *log)
 {
-	Ctx c = {t, st, log, ray_seed(&r), t->mtl, t->adc, {0, 1, -1, 1}, INFINITY, NULL, 0};
+	/* the seed is the ray's as camera.c made it (r0 when it is renormalised) */
+	Ray r0;
+	Ctx c = {t, st, log, 0, t->mtl, t->adc, {0, 1, -1, 1}, INFINITY, NULL, 0, &r};
 	st->camera_rays++;
 	/* camera.c's rays come unit length already: a second normalisation
 	 * put a square root and a division before everything else the ray
 	 * does (a third of this function's time on noise.pov) */
 	double dd = v3dot(r.d, r.d);
-	if (!(fabs(dd - 1) <= 8 * DBL_EPSILON))
+	if (!(fabs(dd - 1) <= 8 * DBL_EPSILON)) {
+		r0 = r;
+		c.seed_ray = &r0;
 		r.d = v3norm(r.d);
+	}
 	/* the interiors holding the camera, found once (not copied per ray) */
 	if (r.o.x == t->cam_loc.x && r.o.y == t->cam_loc.y && r.o.z == t->cam_loc.z)
 		return trace_ray(&c, &r, 0, 1.0, K_CAMERA, 0, &t->cam_ins, t->opt.alpha);
@@ -2796,7 +2845,7 @@ static void photon_lighted(PhotonHit *ph, const TextureStack *ts, Vec3 tp, RGB c
 			}
 		}
 		if (nrx < MAX_LAYERS)
-			rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN, f};
+			rx[nrx++] = (LayerRefl){w, R, f->refl_exponent_inv, LN, f, layer};
 		fil = rgb_mul(fil, rgb(pc.r * pc.f + pc.t, pc.g * pc.f + pc.t, pc.b * pc.f + pc.t));
 		if (f->conserve_energy)
 			fil = rgb_mul(fil, rgb(mind(1, 1 - R.r), mind(1, 1 - R.g), mind(1, 1 - R.b)));
@@ -3093,7 +3142,7 @@ static void shoot_photons(const Tracer *t, Stats *st)
 		PhotonRun pr;
 		memset(&pr, 0, sizeof pr);
 		pr.c = (Ctx){t, st, NULL, 0, t->ps.max_trace_level, t->ps.adc_bailout, {0, 1, -1, 1},
-		             INFINITY, NULL, 0};
+		             INFINITY, NULL, 0, NULL};
 		PhotonRand rnd = {0};
 		PhotonSettings *ps = (PhotonSettings *)&t->ps;   /* the pass owns it until built */
 		if (ps->count > 0) {
