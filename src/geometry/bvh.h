@@ -1,7 +1,7 @@
 /* bvh.h: the bounding volume hierarchy over a scene's top-level objects.
  *
  * bvh_build() puts every object with a finite world-space box into one flat
- * tree (binned surface area heuristic, 32-byte nodes); objects without one
+ * tree (binned surface area heuristic, 64-byte node pairs); objects without one
  * (planes, inverted shapes, unbounded CSG, boxes beyond +-1e10) go into a
  * side list that every traversal visits first. The tree knows nothing of
  * shapes: bvh_traverse() only calls back with the objects whose boxes the

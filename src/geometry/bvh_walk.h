@@ -53,23 +53,22 @@ typedef struct {
 
 _Static_assert(sizeof(BvhPair) == 64, "BVH pairs are meant to be 64 bytes");
 
-/* The binary nodes (BvhNode) exist only during the build: the walk reads
- * the root and the pairs, and bvh_info's figures are taken at the build. */
+/* The tree is built as pairs (BvhNode is the root's and the flat list's
+ * form): the walk reads the root and the pairs, and bvh_info walks them
+ * for its figures. */
 struct Bvh {
 	BvhNode root;                  /* the root's box; a leaf when count > 0 */
 	int nnodes;                    /* nodes of the binary tree (0: no tree) */
-	BvhPair *pairs;                /* the interior nodes, pairs[0] the root's (no flat) */
+	BvhPair *pairs;                /* the interior nodes, pairs[0] the root's */
 	void *pairs_mem;               /* pairs' allocation (pairs is it, aligned to 64) */
 	BvhNode *flat;                    /* small trees: one box per object, in objs order */
 	int *leaf;                     /* objs[i]'s leaf: 2 * pair + lane of the pair that
-	                                * holds its box, or -1 for a root leaf (no flat) */
+	                                * holds its box, or -1 for a root leaf */
 	const Object **objs;           /* tree objects in leaf order */
 	int nobjs;
 	const Object **unbounded;
 	int nunbounded;
 	int max_depth;
-	int nleaves, max_leaf;         /* for bvh_info */
-	double sah_cost;
 };
 
 /* 1 + 2*gamma(3), gamma(n) = n*u/(1 - n*u) with u = DBL_EPSILON/2: the

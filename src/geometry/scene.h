@@ -368,10 +368,20 @@ typedef struct Object {
 	const ShapeOps *ops;
 	void *data;                    /* shape-private parameters */
 	Transform *xf;                 /* local -> world; NULL = identity */
+	/* What a ray that reaches the object reads first (object_intersect,
+	 * the tracer's visitors), kept together in its first 40 bytes: at a
+	 * million objects each one reached is a cache miss. nclip, nbound and
+	 * has_box are described with clip and bound below. */
+	int nclip, nbound;
+	bool has_box;
+	bool inverse;
+	/* the tracer's table entry for this object plus one (trace.c's
+	 * info_of, set by tracer_new; 0: none yet) */
+	int info_slot;
 	TextureStack tex;              /* nlayers 0 = inherit (then default texture) */
 	TextureStack int_tex;          /* interior_texture, seen from inside; 0 = inherit (then none) */
 	Interior *interior;            /* NULL = inherit (then default interior) */
-	bool no_shadow, no_image, no_reflection, inverse, hollow, double_illuminate;
+	bool no_shadow, no_image, no_reflection, hollow, double_illuminate;
 	bool no_radiosity;             /* invisible to radiosity sample rays */
 	/* `uv_mapping` as an object modifier: every texture of the object sees
 	 * the hit's <u, v, 0> for the point, and the object's transforms no
@@ -407,10 +417,8 @@ typedef struct Object {
 	 * one. clip == bound (the same array) after `clipped_by { bounded_by }`
 	 * or `bounded_by { clipped_by }`. has_box: POV-Ray's bounding box
 	 * narrowed to theirs (world space, object_limit_box); a ray that misses
-	 * it misses the object. */
+	 * it misses the object. (nclip, nbound and has_box are at the top.) */
 	struct Object **clip, **bound;
-	int nclip, nbound;
-	bool has_box;
 	Vec3 box_lo, box_hi;
 } Object;
 

@@ -141,8 +141,6 @@ struct Tracer {
 	bool any_caster;                /* some object casts shadows */
 	ObjInfo *info;
 	int ninfo;
-	int *hash;                      /* open addressing: Object* -> info index */
-	size_t hmask;
 	TextureStack default_stack;
 	Texture *default_layer[1];
 	Bvh *bvh;
@@ -201,24 +199,19 @@ static inline Vec3 hit_tpoint(const Hit *h)
 
 /* ---- object information ---------------------------------------------- */
 
-static size_t ptr_hash(const void *p)
+/* The object's entry, through the slot add_info wrote into it (no hash:
+ * at a million objects a table of pointers is one more cache miss per
+ * hit). NULL for an object outside the table. Tracers of one scene number
+ * its objects alike, so a slot another of them wrote is still right. */
+static inline bool slot_is_ours(const Tracer *t, const Object *o)
 {
-	uint64_t x = (uint64_t)(uintptr_t)p;
-	x ^= x >> 33;
-	x *= 0xff51afd7ed558ccdULL;
-	x ^= x >> 33;
-	return (size_t)x;
+	int k = o->info_slot - 1;
+	return k >= 0 && k < t->ninfo && t->info[k].obj == o;
 }
 
 static const ObjInfo *info_of(const Tracer *t, const Object *o)
 {
-	for (size_t i = ptr_hash(o) & t->hmask;; i = (i + 1) & t->hmask) {
-		int k = t->hash[i];
-		if (k < 0)
-			return NULL;
-		if (t->info[k].obj == o)
-			return &t->info[k];
-	}
+	return slot_is_ours(t, o) ? &t->info[o->info_slot - 1] : NULL;
 }
 
 static int count_objects(const Object *o)
@@ -347,7 +340,7 @@ static const Object *csg_root(const Object *o)
  * intersection or difference. tex NULL: no texture above o yet. */
 enum { CUT_FLAG = 1, CUT_PARENT = 2 };
 
-static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const TextureStack *itex,
+static void add_info(Tracer *t, Object *o, const TextureStack *tex, const TextureStack *itex,
                      const Interior *in, const void *ikey, unsigned flags, int stop, bool hollow,
                      float importance, int group, int lg, unsigned char ph, float ph_density, bool uv,
                      int cut)
@@ -423,10 +416,10 @@ static void add_info(Tracer *t, const Object *o, const TextureStack *tex, const 
 	oi->scale = bvh_object_bounds(o, &lo, &hi) ? maxd(vmaxabs(lo), vmaxabs(hi)) : 0;
 	if (!isfinite(oi->scale))
 		oi->scale = 0;
-	size_t i = ptr_hash(o) & t->hmask;
-	while (t->hash[i] >= 0)
-		i = (i + 1) & t->hmask;
-	t->hash[i] = t->ninfo++;
+	/* an object placed twice keeps its first entry */
+	if (!slot_is_ours(t, o))
+		o->info_slot = t->ninfo + 1;
+	t->ninfo++;
 	int ccut = (cut & CUT_FLAG) || o->cutaway ? CUT_FLAG : 0;
 	if (ccut && (o->csg == CSG_INTERSECTION || o->csg == CSG_DIFFERENCE))
 		ccut |= CUT_PARENT;
@@ -589,19 +582,14 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	int n = 0;
 	for (int i = 0; i < s->nobjects; i++)
 		n += count_objects(s->objects[i]);
-	size_t cap = 16;
-	while (cap < 2 * (size_t)n + 1)
-		cap *= 2;
-	/* on huge pages from 2 MB on: a million objects' tables are
-	 * ~35,000 pages of first touches otherwise */
-	t->info = bigmem_calloc((size_t)n + 1, sizeof *t->info);
-	t->hash = bigmem_calloc(cap, sizeof *t->hash);
-	if (!t->info || !t->hash) {
+	/* on huge pages from 2 MB on: a million objects' table is 21,000
+	 * pages of first touches otherwise; not zeroed, as add_info sets every
+	 * field of every entry */
+	t->info = bigmem_alloc((size_t)n + 1, sizeof *t->info);
+	if (!t->info) {
 		tracer_free(t);
 		return NULL;
 	}
-	memset(t->hash, 0xff, cap * sizeof *t->hash);
-	t->hmask = cap - 1;
 	static const Interior air = {.ior = 1, .dispersion = 1, .disp_samples = 7, .old_refract = 1};
 	const Interior *def_in = s->default_interior ? s->default_interior : &air;
 	for (int i = 0; i < s->nobjects; i++)
@@ -651,9 +639,10 @@ Tracer *tracer_new(const Scene *s, const TraceOptions *opt)
 	/* the linked objects, not the scene's: a split union's children carry
 	 * their own interiors, and those are what rays enter and leave */
 	for (int i = 0; i < t->nlinked && t->cam_ins.n < MAX_INTERIORS; i++) {
+		if (!object_inside(t->linked[i], t->cam_loc))
+			continue;
 		const ObjInfo *oi = info_of(t, t->linked[i]);
-		if (object_inside(t->linked[i], t->cam_loc))
-			t->cam_ins.e[t->cam_ins.n++] = (InteriorRef){oi->ikey, oi->interior, oi->hollow};
+		t->cam_ins.e[t->cam_ins.n++] = (InteriorRef){oi->ikey, oi->interior, oi->hollow};
 	}
 	return t;
 }
@@ -672,7 +661,6 @@ void tracer_free(Tracer *t)
 		photon_map_free(t->mmap);
 	free(t->mmap);
 	free(t->info);
-	free(t->hash);
 	free(t);
 }
 
