@@ -1121,8 +1121,12 @@ static void run_directive(Parse *p, const Token *d)
 	diag_error(d->loc, "unknown directive `#%.*s`", d->len, d->text);
 }
 
-/* Fill the one-token lookahead: run directives, expand macros. */
-void dir_fill(Parse *p)
+/* Fill the one-token lookahead: run directives, expand macros. The
+ * common token (a word, number, string or punctuation in the middle of
+ * its source) takes dir_fill's short path; directives, macro calls, the
+ * end of a source and `declare` without its '#' take fill_slow's loop,
+ * which handles any token. */
+static void fill_slow(Parse *p)
 {
 	while (!p->have_look) {
 		const Token *rt = raw_peek(p);
@@ -1171,6 +1175,50 @@ void dir_fill(Parse *p)
 		p->look.sym = s;
 		p->have_look = true;
 	}
+}
+
+void dir_fill(Parse *p)
+{
+	Frame *fr = &p->frames[p->nframes - 1];
+	if (fr->pos >= fr->end) {
+		fill_slow(p);
+		return;
+	}
+	const Token *t = &fr->file->toks.tok[fr->pos];
+	Sym *s = NULL;
+	switch (t->kind) {
+	case TK_NUMBER:
+	case TK_STRING:
+		break;
+	case TK_PUNCT:
+		if (t->code == '{')
+			p->braces++;
+		else if (t->code == '}')
+			p->braces--;
+		break;
+	case TK_KEYWORD:
+		if (t->code == KW_DECLARE) {
+			fill_slow(p);
+			return;
+		}
+		break;
+	case TK_IDENT:
+		s = sym_lookup(&p->syms, t->text, t->len);
+		if (s && s->val.kind == VAL_MACRO) {
+			fill_slow(p);
+			return;
+		}
+		if (s && s->val.kind == VAL_NONE)
+			s = NULL;
+		break;
+	default:                       /* a directive, the end of the file */
+		fill_slow(p);
+		return;
+	}
+	fr->pos++;
+	p->look.t = *t;
+	p->look.sym = s;
+	p->have_look = true;
 }
 
 TokMark dir_mark(Parse *p)

@@ -19,6 +19,7 @@ static unsigned hash(const char *s, int len)
 	return h;
 }
 
+/* nbucket is a power of two, so that a bucket is the hash's low bits. */
 static Scope *new_scope(SymTab *st, int nbucket)
 {
 	Scope *sc = arena_alloc(st->arena, sizeof *sc);
@@ -51,12 +52,17 @@ void sym_pop(SymTab *st)
 	}
 }
 
-Sym *sym_find_in(Scope *sc, const char *name, int len)
+static Sym *find_hashed(const Scope *sc, const char *name, int len, unsigned h)
 {
-	for (Sym *s = sc->bucket[hash(name, len) % (unsigned)sc->nbucket]; s; s = s->next)
+	for (Sym *s = sc->bucket[h & (unsigned)(sc->nbucket - 1)]; s; s = s->next)
 		if (s->len == len && memcmp(s->name, name, (size_t)len) == 0)
 			return s;
 	return NULL;
+}
+
+Sym *sym_find_in(Scope *sc, const char *name, int len)
+{
+	return find_hashed(sc, name, len, hash(name, len));
 }
 
 static Sym *follow(Sym *s)
@@ -68,8 +74,9 @@ static Sym *follow(Sym *s)
 
 Sym *sym_lookup(SymTab *st, const char *name, int len)
 {
+	unsigned h = hash(name, len);
 	for (Scope *sc = st->inner; sc; sc = sc->outer) {
-		Sym *s = sym_find_in(sc, name, len);
+		Sym *s = find_hashed(sc, name, len, h);
 		if (s)
 			return follow(s);
 	}
@@ -85,7 +92,7 @@ Sym *sym_define(SymTab *st, Scope *sc, const char *name, int len)
 	s->name = arena_alloc(st->arena, (size_t)len + 1);
 	memcpy(s->name, name, (size_t)len);
 	s->len = len;
-	unsigned b = hash(name, len) % (unsigned)sc->nbucket;
+	unsigned b = hash(name, len) & (unsigned)(sc->nbucket - 1);
 	s->next = sc->bucket[b];
 	sc->bucket[b] = s;
 	return s;
@@ -94,7 +101,7 @@ Sym *sym_define(SymTab *st, Scope *sc, const char *name, int len)
 bool sym_undef(SymTab *st, const char *name, int len)
 {
 	for (Scope *sc = st->inner; sc; sc = sc->outer) {
-		Sym **pp = &sc->bucket[hash(name, len) % (unsigned)sc->nbucket];
+		Sym **pp = &sc->bucket[hash(name, len) & (unsigned)(sc->nbucket - 1)];
 		for (; *pp; pp = &(*pp)->next) {
 			if ((*pp)->len == len && memcmp((*pp)->name, name, (size_t)len) == 0) {
 				*pp = (*pp)->next;
