@@ -135,95 +135,80 @@ static void arith(Parse *p, Value *a, Value *b, int op, SrcLoc at)
 	(void)p;
 }
 
-/* mul = unary { ( "*" | "/" ) unary } ; */
-static void mul_level(Parse *p, Value *out)
-{
-	unary(p, out);
-	for (;;) {
-		const PTok *t = tok_peek(p);
-		if (!is_punct(t, '*') && !is_punct(t, '/'))
-			return;
-		PTok op = tok_next(p);
-		Value r;
-		unary(p, &r);
-		arith(p, out, &r, op.t.code, op.t.loc);
-	}
-}
+/* The binary operators, by precedence climbing over one table (PREC_*):
+ *
+ * logical = rel { ( "&" | "|" ) rel } ;
+ * rel = add { ( "<" | "<=" | "=" | "!=" | ">=" | ">" ) add } ;
+ * add = mul { ( "+" | "-" ) mul } ;
+ * mul = unary { ( "*" | "/" ) unary } ;
+ *
+ * All four are left-associative. One function for the four rules, so that
+ * an operand passes through one call and one look at the next token, not
+ * one per level. */
+enum { PREC_LOGIC = 1, PREC_REL, PREC_ADD, PREC_MUL };
 
-/* add = mul { ( "+" | "-" ) mul } ; */
-void expr_add(Parse *p, Value *out)
-{
-	mul_level(p, out);
-	for (;;) {
-		const PTok *t = tok_peek(p);
-		if (!is_punct(t, '+') && !is_punct(t, '-'))
-			return;
-		PTok op = tok_next(p);
-		Value r;
-		mul_level(p, &r);
-		arith(p, out, &r, op.t.code, op.t.loc);
-	}
-}
-
-static int rel_op(const PTok *t)
+static int binary_prec(const PTok *t)
 {
 	if (t->t.kind != TK_PUNCT)
 		return 0;
 	switch (t->t.code) {
-	case '<': case '>': case '=': case PUNCT_LE: case PUNCT_GE: case PUNCT_NE:
-		return t->t.code;
+	case '&': case '|': return PREC_LOGIC;
+	case '<': case '>': case '=': case PUNCT_LE: case PUNCT_GE: case PUNCT_NE: return PREC_REL;
+	case '+': case '-': return PREC_ADD;
+	case '*': case '/': return PREC_MUL;
 	}
 	return 0;
 }
 
-/* rel = add { ( "<" | "<=" | "=" | "!=" | ">=" | ">" ) add } ; */
-static void rel_level(Parse *p, Value *out)
+static void compare(Value *out, const Value *r, const PTok *o)
 {
-	expr_add(p, out);
+	double a, b;
+	if (out->kind == VAL_STRING && r->kind == VAL_STRING) {
+		/* strings compare like strcmp(), against 0 */
+		a = strcmp(out->str, r->str);
+		b = 0;
+	} else {
+		a = need_float(out, o->t.loc, "a comparison");
+		b = need_float(r, o->t.loc, "a comparison");
+	}
+	bool res = false;
+	switch (o->t.code) {
+	case '<': res = a < b; break;
+	case '>': res = a > b; break;
+	case PUNCT_LE: res = a <= b; break;
+	case PUNCT_GE: res = a >= b; break;
+	case '=': res = fabs(a - b) <= 1e-10; break;
+	case PUNCT_NE: res = fabs(a - b) > 1e-10; break;
+	}
+	set_float(out, res);
+}
+
+/* Operators of precedence min and above, with their operands. */
+static void binary(Parse *p, Value *out, int min)
+{
+	unary(p, out);
 	for (;;) {
-		int op = rel_op(tok_peek(p));
-		if (!op)
+		int prec = binary_prec(tok_peek(p));
+		if (prec < min)           /* (0, not an operator, is below every level) */
 			return;
 		PTok o = tok_next(p);
 		Value r;
-		expr_add(p, &r);
-		double a, b;
-		if (out->kind == VAL_STRING && r.kind == VAL_STRING) {
-			/* strings compare like strcmp(), against 0 */
-			a = strcmp(out->str, r.str);
-			b = 0;
+		binary(p, &r, prec + 1);
+		if (prec >= PREC_ADD) {
+			arith(p, out, &r, o.t.code, o.t.loc);
+		} else if (prec == PREC_REL) {
+			compare(out, &r, &o);
 		} else {
-			a = need_float(out, o.t.loc, "a comparison");
-			b = need_float(&r, o.t.loc, "a comparison");
+			bool a = fabs(need_float(out, o.t.loc, "'&' and '|'")) > 1e-10;
+			bool b = fabs(need_float(&r, o.t.loc, "'&' and '|'")) > 1e-10;
+			set_float(out, o.t.code == '&' ? (a && b) : (a || b));
 		}
-		bool res = false;
-		switch (op) {
-		case '<': res = a < b; break;
-		case '>': res = a > b; break;
-		case PUNCT_LE: res = a <= b; break;
-		case PUNCT_GE: res = a >= b; break;
-		case '=': res = fabs(a - b) <= 1e-10; break;
-		case PUNCT_NE: res = fabs(a - b) > 1e-10; break;
-		}
-		set_float(out, res);
 	}
 }
 
-/* logical = rel { ( "&" | "|" ) rel } ; */
-static void logic_level(Parse *p, Value *out)
+void expr_add(Parse *p, Value *out)
 {
-	rel_level(p, out);
-	for (;;) {
-		const PTok *t = tok_peek(p);
-		if (!is_punct(t, '&') && !is_punct(t, '|'))
-			return;
-		PTok o = tok_next(p);
-		Value r;
-		rel_level(p, &r);
-		bool a = fabs(need_float(out, o.t.loc, "'&' and '|'")) > 1e-10;
-		bool b = fabs(need_float(&r, o.t.loc, "'&' and '|'")) > 1e-10;
-		set_float(out, o.t.code == '&' ? (a && b) : (a || b));
-	}
+	binary(p, out, PREC_ADD);
 }
 
 /* full = logical [ "?" full ":" full ] ; */
@@ -231,7 +216,7 @@ void expr_full(Parse *p, Value *out)
 {
 	SrcLoc at = tok_peek(p)->t.loc;
 	enter(p, at);
-	logic_level(p, out);
+	binary(p, out, PREC_LOGIC);
 	if (is_punct(tok_peek(p), '?')) {
 		PTok q = tok_next(p);
 		bool c = fabs(need_float(out, q.t.loc, "'?'")) > 1e-10;
