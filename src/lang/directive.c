@@ -104,6 +104,19 @@ static Frame *frame_push(Parse *p, FrameKind kind, const TokFile *f, int pos, in
 	return fr;
 }
 
+/* The tokens of f are about to be read again: remember their lookups
+ * from now on (at 16 bytes a token; a file of millions of tokens is data,
+ * read once, and goes without). */
+static void want_memo(Parse *p, const TokFile *f)
+{
+	enum { MEMO_MAX_TOKENS = 1 << 20 };
+	if (f->memo || f->toks.n > MEMO_MAX_TOKENS)
+		return;
+	for (int i = 0; i < p->nfiles; i++)
+		if (p->files[i] == f)
+			p->files[i]->memo = calloc((size_t)f->toks.n, sizeof *f->memo);   /* NULL: no memo */
+}
+
 static const char *ctl_name(CtlKind k)
 {
 	switch (k) {
@@ -152,7 +165,7 @@ Token tok_raw_next(Parse *p)
 	Token r = *t;
 	if (t->kind != TK_EOF)
 		top(p)->pos++;
-	p->prev = r;
+	p->prev = t;
 	return r;
 }
 
@@ -352,7 +365,9 @@ char *dir_find_file(Parse *p, const char *name)
 
 void dir_init(Parse *p, const Options *opt, Scene *scene)
 {
+	static const Token none = {.kind = TK_EOF};
 	memset(p, 0, sizeof *p);
+	p->prev = &none;
 	p->opt = opt;
 	p->scene = scene;
 	sym_init(&p->syms, &p->arena);
@@ -374,6 +389,7 @@ void dir_free(Parse *p)
 	fileio_close_all(p);
 	for (int i = 0; i < p->nfiles; i++) {
 		lex_free(&p->files[i]->toks);
+		free(p->files[i]->memo);
 		diag_adopt_text(p->files[i]->text);
 		free(p->files[i]->path);
 		free(p->files[i]);
@@ -656,6 +672,7 @@ static void do_end(Parse *p, const Token *d)
 		 * and control stacks: keep indices, not pointers, across it. */
 		int fi = p->nframes - 1, ci = p->nctl - 1;
 		dir_count_iteration(p, c->loc);
+		want_memo(p, fr->file);
 		int after = fr->pos;
 		fr->pos = c->loop_pos;
 		if (!truth(expr_paren_float(p))) {
@@ -666,6 +683,7 @@ static void do_end(Parse *p, const Token *d)
 	}
 	case CTL_FOR:
 		dir_count_iteration(p, c->loc);
+		want_memo(p, fr->file);
 		c->var->val.v[0] += c->step;
 		if (for_continues(c))
 			fr->pos = c->loop_pos;
@@ -821,6 +839,7 @@ static void call_macro(Parse *p, const Token *name, Macro *m)
 	if (n != m->nparams)
 		diag_error(name->loc, "macro `%s` takes %d argument%s, %d given (defined at %s:%d)", m->name,
 		           m->nparams, m->nparams == 1 ? "" : "s", n, m->loc.file, m->loc.line);
+	want_memo(p, m->file);
 	Frame *fr = frame_push(p, FR_MACRO, m->file, m->body, m->end, name->loc);
 	fr->mac = m;
 	sym_push(&p->syms);
@@ -831,6 +850,7 @@ static void call_macro(Parse *p, const Token *name, Macro *m)
 		else
 			s->val = val[i];
 	}
+	p->syms.gen++;                 /* (the references set after their definitions) */
 }
 
 /* include = "#include" string_expr ; */
@@ -931,11 +951,11 @@ Value *dir_array_element(Parse *p, Sym *s, const Token *name)
 		expect_punct(p, ']', "to close an array index");
 		int i = expr_to_int(v);
 		if (v != v || i < 0 || i >= a->dims[d])
-			diag_error(p->prev.loc, "array index %.15g out of range 0..%d for `%.*s`", v, a->dims[d] - 1,
+			diag_error(p->prev->loc, "array index %.15g out of range 0..%d for `%.*s`", v, a->dims[d] - 1,
 			           name->len, name->text);
 		idx = idx * a->dims[d] + i;
 		if (d + 1 < a->ndim && !tok_raw_is(p, '['))
-			diag_error(p->prev.loc, "array `%.*s` needs %d indices", name->len, name->text, a->ndim);
+			diag_error(p->prev->loc, "array `%.*s` needs %d indices", name->len, name->text, a->ndim);
 	}
 	return &a->elem[idx];
 }
@@ -1131,14 +1151,17 @@ static void fill_slow(Parse *p)
 	while (!p->have_look) {
 		const Token *rt = raw_peek(p);
 		Token t = *rt;
+		bool changed = false;
 		if (t.kind != TK_EOF)
 			top(p)->pos++;
 		/* `# sphere`, `#Macro()`: the '#' is dropped; before a word that
 		 * is neither a keyword nor declared it is most likely a misspelt
 		 * directive, which run_directive reports */
 		if (t.kind == TK_DIRECTIVE && !dir_is_directive_word(t.code) &&
-		    (t.code >= 0 || sym_lookup(&p->syms, t.text, t.len)))
+		    (t.code >= 0 || sym_lookup(&p->syms, t.text, t.len))) {
 			t.kind = t.code >= 0 ? TK_KEYWORD : TK_IDENT;
+			changed = true;
+		}
 		if (t.kind == TK_DIRECTIVE) {
 			/* A #declare meeting the next #declare of the same source before
 			 * its value ended: the ';' is missing. Saying so here points at
@@ -1174,6 +1197,13 @@ static void fill_slow(Parse *p)
 		p->look.t = t;
 		p->look.sym = s;
 		p->have_look = true;
+		p->look_src = rt;
+		if (changed) {
+			/* the token consumed before this one may be the other slot */
+			p->nconv ^= 1;
+			p->conv[p->nconv] = t;
+			p->look_src = &p->conv[p->nconv];
+		}
 	}
 }
 
@@ -1203,7 +1233,16 @@ void dir_fill(Parse *p)
 		}
 		break;
 	case TK_IDENT:
-		s = sym_lookup(&p->syms, t->text, t->len);
+		if (fr->file->memo) {
+			SymMemo *m = &fr->file->memo[fr->pos];
+			if (m->gen != p->syms.gen) {
+				m->sym = sym_lookup(&p->syms, t->text, t->len);
+				m->gen = p->syms.gen;
+			}
+			s = m->sym;
+		} else {
+			s = sym_lookup(&p->syms, t->text, t->len);
+		}
 		if (s && s->val.kind == VAL_MACRO) {
 			fill_slow(p);
 			return;
@@ -1219,6 +1258,7 @@ void dir_fill(Parse *p)
 	p->look.t = *t;
 	p->look.sym = s;
 	p->have_look = true;
+	p->look_src = t;
 }
 
 TokMark dir_mark(Parse *p)

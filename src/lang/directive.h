@@ -15,12 +15,20 @@
 #include "io/options.h"
 #include "geometry/scene.h"
 
+/* The symbol an identifier token named when last read, and the symbol
+ * table's gen then (see SymTab). */
+typedef struct { Sym *sym; unsigned long long gen; } SymMemo;
+
 struct TokFile {
 	const char *name;              /* as registered with diag */
 	char *path;                    /* where it was read from */
 	char *text;
 	size_t len;
 	TokArray toks;
+	/* One per token, made when a loop goes round or a macro is called in
+	 * this file (their tokens are read again and again); NULL before, and
+	 * for files too big to be worth it. */
+	SymMemo *memo;
 };
 
 typedef enum { FR_FILE, FR_MACRO } FrameKind;
@@ -68,7 +76,10 @@ typedef struct Parse {
 	int nctl, capctl;
 	PTok look;
 	bool have_look;
-	Token prev;                    /* the last token consumed, for messages */
+	const Token *look_src;         /* where look.t came from (stays valid after it is consumed) */
+	const Token *prev;             /* the last token consumed, for messages */
+	Token conv[2];                 /* tokens changed on the way (`#sphere`), alternately */
+	int nconv;
 	long iterations, max_iterations;
 	unsigned *rng;
 	int nrng;
@@ -126,7 +137,7 @@ static inline PTok tok_next(Parse *p)
 	if (!p->have_look)
 		dir_fill(p);
 	p->have_look = false;
-	p->prev = p->look.t;
+	p->prev = p->look_src;
 	return p->look;
 }
 /* Is the next raw token of the current source the punctuation c? Reads no

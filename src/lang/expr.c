@@ -936,7 +936,7 @@ static Value *index_array(Parse *p, const PTok *id)
 		expect(p, ']', "to close an array index");
 		int i = expr_to_int(v);
 		if (v != v || i < 0 || i >= a->dims[d])
-			diag_error(p->prev.loc, "array index %.15g out of range 0..%d for `%.*s`", v, a->dims[d] - 1,
+			diag_error(p->prev->loc, "array index %.15g out of range 0..%d for `%.*s`", v, a->dims[d] - 1,
 			           id->t.len, id->t.text);
 		idx = idx * a->dims[d] + i;
 	}

@@ -562,7 +562,7 @@ static int emit(Fc *c, int op, int a, int b, double k)
 	}
 	if (c->n == c->cap) {
 		if (c->cap >= MAX_CODE)
-			diag_error(c->p->prev.loc, "function too large to compile");
+			diag_error(c->p->prev->loc, "function too large to compile");
 		int cap = c->cap ? c->cap * 2 : 64;
 		FnInstr *nc = arena_alloc(&c->p->arena, (size_t)cap * sizeof *nc);
 		if (c->n)

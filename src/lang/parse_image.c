@@ -499,7 +499,7 @@ static bool map_modifier(Parse *p, ImageMap *m, const ImgImage *im, const PTok *
 
 void parse_image_map(Parse *p, Pigment *pg)
 {
-	PTok kw = {p->prev, NULL};
+	PTok kw = {*p->prev, NULL};
 	parse_open_block(p, &kw);
 	FileType type;
 	bool have_gamma, premultiplied;
@@ -583,7 +583,7 @@ static ImagePixels *raw_pixels(Parse *p, const ImgImage *im, FileType type, bool
  *     | "use_colour" | "use_index" | "use_alpha" } "}" ; */
 static ImageMap *raw_map_block(Parse *p, Normal *bump)
 {
-	PTok kw = {p->prev, NULL};
+	PTok kw = {*p->prev, NULL};
 	parse_open_block(p, &kw);
 	FileType type;
 	bool have_gamma, premultiplied;

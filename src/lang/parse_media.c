@@ -54,7 +54,7 @@ static void add_density(Parse *p, Media *m, const Pigment *d)
  *     | "density" pigment_body | "collect" [ float ] | transform_item ; */
 const Media *parse_media(Parse *p)
 {
-	PTok kw = {p->prev, NULL};
+	PTok kw = {*p->prev, NULL};
 	parse_open_block(p, &kw);
 	Media *m = arena_alloc(&p->scene->arena, sizeof *m);
 	memset(m, 0, sizeof *m);

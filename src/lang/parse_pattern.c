@@ -40,7 +40,7 @@ static const Pigment *pigment_items(Parse *p, const Pigment *base, const PTok *k
 
 static PTok block_kw(Parse *p)
 {
-	PTok kw = {p->prev, NULL};
+	PTok kw = {*p->prev, NULL};
 	return kw;
 }
 

@@ -27,7 +27,7 @@ static Texture *own_top_texture(Parse *p, Object *o)
 		return o->tex.layers[0];
 	}
 	if (o->tex.layers[0]->pattern)
-		diag_error(p->prev.loc, "cannot layer over a patterned texture");
+		diag_error(p->prev->loc, "cannot layer over a patterned texture");
 	Texture **layers = arena_dup(&s->arena, o->tex.layers, (size_t)o->tex.nlayers * sizeof *layers);
 	layers[0] = parse_texture_copy(p, layers[0]);
 	o->tex.layers = layers;

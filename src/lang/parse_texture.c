@@ -22,7 +22,7 @@
 
 static PTok block_kw(Parse *p)
 {
-	PTok kw = {p->prev, NULL};
+	PTok kw = {*p->prev, NULL};
 	return kw;
 }
 

@@ -1000,7 +1000,7 @@ static void parse_rvalue_kept(Parse *p, Value *out)
 /* default = "#default" "{" { texture | pigment | finish | normal } "}" ; */
 void parse_default(Parse *p)
 {
-	PTok kw = {p->prev, NULL};
+	PTok kw = {*p->prev, NULL};
 	parse_open_block(p, &kw);
 	Scene *s = p->scene;
 	PTok k;
@@ -1181,10 +1181,10 @@ Scene *parse_scene(const Options *opt)
 	if (p->camera_set)
 		parse_camera_finish(&p->camera, &scene->camera, p->camera_loc);
 	if (scene->nobjects == 0)
-		diag_warning(p->prev.loc, "no objects in scene");
+		diag_warning(p->prev->loc, "no objects in scene");
 	finish_settings(p);
 	scene_promote_finish_interiors(scene);
-	parse_radiosity_finish(p, p->prev.loc);
+	parse_radiosity_finish(p, p->prev->loc);
 	/* building the noise tables and wave sources costs ~2M instructions:
 	 * only a scene whose pigments need them pays for them */
 	if (p->uses_noise)

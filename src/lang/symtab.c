@@ -34,6 +34,7 @@ void sym_init(SymTab *st, Arena *a)
 	st->global = new_scope(st, 4096);
 	st->inner = st->global;
 	st->depth = 0;
+	st->gen = 1;
 }
 
 void sym_push(SymTab *st)
@@ -49,6 +50,7 @@ void sym_pop(SymTab *st)
 	if (st->inner != st->global) {
 		st->inner = st->inner->outer;
 		st->depth--;
+		st->gen++;
 	}
 }
 
@@ -95,6 +97,7 @@ Sym *sym_define(SymTab *st, Scope *sc, const char *name, int len)
 	unsigned b = hash(name, len) & (unsigned)(sc->nbucket - 1);
 	s->next = sc->bucket[b];
 	sc->bucket[b] = s;
+	st->gen++;
 	return s;
 }
 
@@ -105,6 +108,7 @@ bool sym_undef(SymTab *st, const char *name, int len)
 		for (; *pp; pp = &(*pp)->next) {
 			if ((*pp)->len == len && memcmp((*pp)->name, name, (size_t)len) == 0) {
 				*pp = (*pp)->next;
+				st->gen++;
 				return true;
 			}
 		}

@@ -104,10 +104,14 @@ typedef struct Scope {
 	struct Scope *outer;
 } Scope;
 
+/* gen changes whenever a name may come to mean another symbol (a new
+ * symbol, a scope left, an #undef), so that a lookup remembered with the
+ * gen it was made at is still the lookup while gen is the same. */
 typedef struct SymTab {
 	Arena *arena;
 	Scope *global, *inner;
 	int depth;
+	unsigned long long gen;        /* from 1 */
 } SymTab;
 
 void sym_init(SymTab *st, Arena *a);
