@@ -1207,6 +1207,32 @@ static void fill_slow(Parse *p)
 	}
 }
 
+/* dir_fill's identifier whose lookup is not remembered: look it up (and
+ * remember it if its file keeps a memo), then fill as dir_fill does. Out
+ * of line, so that dir_fill calls nothing but in tail position and needs
+ * no registers saved. */
+__attribute__((noinline)) static void fill_ident(Parse *p)
+{
+	Frame *fr = top(p);
+	const Token *t = &fr->file->toks.tok[fr->pos];
+	Sym *s = sym_lookup(&p->syms, t->text, t->len);
+	if (fr->file->memo) {
+		fr->file->memo[fr->pos].sym = s;
+		fr->file->memo[fr->pos].gen = p->syms.gen;
+	}
+	if (s && s->val.kind == VAL_MACRO) {
+		fill_slow(p);
+		return;
+	}
+	if (s && s->val.kind == VAL_NONE)
+		s = NULL;
+	fr->pos++;
+	p->look.t = *t;
+	p->look.sym = s;
+	p->have_look = true;
+	p->look_src = t;
+}
+
 void dir_fill(Parse *p)
 {
 	Frame *fr = &p->frames[p->nframes - 1];
@@ -1232,17 +1258,13 @@ void dir_fill(Parse *p)
 			return;
 		}
 		break;
-	case TK_IDENT:
-		if (fr->file->memo) {
-			SymMemo *m = &fr->file->memo[fr->pos];
-			if (m->gen != p->syms.gen) {
-				m->sym = sym_lookup(&p->syms, t->text, t->len);
-				m->gen = p->syms.gen;
-			}
-			s = m->sym;
-		} else {
-			s = sym_lookup(&p->syms, t->text, t->len);
+	case TK_IDENT: {
+		const SymMemo *m = fr->file->memo ? &fr->file->memo[fr->pos] : NULL;
+		if (!m || m->gen != p->syms.gen) {
+			fill_ident(p);
+			return;
 		}
+		s = m->sym;
 		if (s && s->val.kind == VAL_MACRO) {
 			fill_slow(p);
 			return;
@@ -1250,6 +1272,7 @@ void dir_fill(Parse *p)
 		if (s && s->val.kind == VAL_NONE)
 			s = NULL;
 		break;
+	}
 	default:                       /* a directive, the end of the file */
 		fill_slow(p);
 		return;

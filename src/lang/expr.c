@@ -35,6 +35,7 @@ enum { MAX_DEPTH = 400 };
 
 static void primary(Parse *p, Value *out);
 static void unary(Parse *p, Value *out);
+static void postfix(Parse *p, Value *out);
 
 static void set_float(Value *v, double f)
 {
@@ -183,10 +184,33 @@ static void compare(Value *out, const Value *r, const PTok *o)
 	set_float(out, res);
 }
 
+/* An operand of binary(): a unary. A number or an identifier holding a
+ * float, vector or colour (most operands) is read here, as primary()
+ * would read it, without the calls down to it. */
+static void operand(Parse *p, Value *out)
+{
+	const PTok *t = tok_peek(p);
+	if (p->depth < MAX_DEPTH) {           /* (else primary's depth error) */
+		if (t->t.kind == TK_NUMBER) {
+			set_float(out, t->t.num);
+			tok_next(p);
+			postfix(p, out);
+			return;
+		}
+		if (t->t.kind == TK_IDENT && t->sym && is_numeric(&t->sym->val)) {
+			*out = t->sym->val;
+			tok_next(p);
+			postfix(p, out);
+			return;
+		}
+	}
+	unary(p, out);
+}
+
 /* Operators of precedence min and above, with their operands. */
 static void binary(Parse *p, Value *out, int min)
 {
-	unary(p, out);
+	operand(p, out);
 	for (;;) {
 		int prec = binary_prec(tok_peek(p));
 		if (prec < min)           /* (0, not an operator, is below every level) */
@@ -998,6 +1022,18 @@ static int component(Parse *p, const Value *v, const PTok *name)
 
 static void colour_keyword(Parse *p, PTok kw, Value *out);
 
+/* A numeric primary's optional ". component". */
+static void postfix(Parse *p, Value *out)
+{
+	if (is_punct(tok_peek(p), '.')) {
+		tok_next(p);
+		PTok name = tok_next(p);
+		int idx = component(p, out, &name);
+		double c = idx == 5 ? 0.297 * out->v[0] + 0.589 * out->v[1] + 0.114 * out->v[2] : out->v[idx];
+		set_float(out, c);
+	}
+}
+
 /* primary = ( NUMBER | STRING | IDENT [ index ] | "(" full ")" | "<" add [","] add [
  *     [","] add [ [","] add [ [","] add ] ] ] [","] ">" | colour_keyword | builtin ) [ "."
  *     component ] ; */
@@ -1082,13 +1118,8 @@ static void primary_body(Parse *p, Value *out)
 	}
 	/* Strings take no postfix: not peeking after them keeps a #debug from
 	 * running the directive that follows it before it prints. */
-	if (is_numeric(out) && is_punct(tok_peek(p), '.')) {
-		tok_next(p);
-		PTok name = tok_next(p);
-		int idx = component(p, out, &name);
-		double c = idx == 5 ? 0.297 * out->v[0] + 0.589 * out->v[1] + 0.114 * out->v[2] : out->v[idx];
-		set_float(out, c);
-	}
+	if (is_numeric(out))
+		postfix(p, out);
 }
 
 /* Every nesting -- parentheses, vector components, function arguments,
