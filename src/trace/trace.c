@@ -684,8 +684,11 @@ typedef struct {
 } FindCtx;
 
 /* Objects are only looked up (info_of) when some object carries a flag
- * this ray skips; the hit's information is found once, at the end. */
-static bool visit_nearest(void *vc, const Object *o, double *tmax)
+ * this ray skips; the hit's information is found once, at the end. This
+ * and visit_any are always inlined into the walk (bvh_walk calls them
+ * from four places, and GCC kept them out of line: a call per object a
+ * ray reaches, the FindCtx through memory). */
+static inline __attribute__((always_inline)) bool visit_nearest(void *vc, const Object *o, double *tmax)
 {
 	FindCtx *c = vc;
 	if (c->skip && (info_of(c->t, o)->flags & c->skip))
@@ -817,7 +820,7 @@ static int find_all(const Tracer *t, const Ray *r, double tmin, double tmax, uns
 	return c.full ? -1 : c.n;
 }
 
-static bool visit_any(void *vc, const Object *o, double *tmax)
+static inline __attribute__((always_inline)) bool visit_any(void *vc, const Object *o, double *tmax)
 {
 	FindCtx *c = vc;
 	if (o == c->self || (c->skip && (info_of(c->t, o)->flags & c->skip)))
