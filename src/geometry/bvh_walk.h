@@ -163,20 +163,24 @@ static inline int bvh_pair_hit(const BvhPair *p, const BvhPairRay *v, double tmi
 #endif
 }
 
-/* The box the traversal tests before visiting the tree object at
- * position i: its own (flat) or its leaf's, copied into *tmp from the
- * pair that holds it. */
-static const BvhNode *bvh_box_of(const Bvh *b, int i, BvhNode *tmp)
+/* Does the ray enter the box the traversal tests before visiting the
+ * tree object at position i: its own (flat), the root's, or its leaf's,
+ * tested where it lies, in its lane of the pair that holds it (the pair
+ * test's lanes are the scalar test to the bit, so this is the answer the
+ * walk would give). The pair test's set-up goes into *pr, and *pr_set says
+ * whether it was made. */
+static inline bool bvh_box_of_hit(const Bvh *b, int i, const BvhSlabRay *r, BvhPairRay *pr,
+                                  bool *pr_set, double tmin, double tmax)
 {
+	double t, t1;
 	if (b->flat)
-		return &b->flat[i];
+		return bvh_box_hit(&b->flat[i], r, tmin, tmax, &t);
 	int l = b->leaf[i];
 	if (l < 0)
-		return &b->root;
-	const BvhPair *p = &b->pairs[l >> 1];
-	for (int f = 0; f < 6; f++)
-		(&tmp->b[0][0])[f] = p->f[f][l & 1];
-	return tmp;
+		return bvh_box_hit(&b->root, r, tmin, tmax, &t);
+	bvh_pair_ray(pr, r);
+	*pr_set = true;
+	return bvh_pair_hit(&b->pairs[l >> 1], pr, tmin, tmax, &t, &t1) >> (l & 1) & 1;
 }
 
 static inline __attribute__((always_inline)) bool
@@ -208,9 +212,10 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 		r.far[k] = 3 * (1 - neg) + k;
 	}
 	double t;
+	BvhPairRay pr;
+	bool pr_set = false;
 	first -= b->nunbounded;
-	BvhNode tmp;
-	if (first >= 0 && bvh_box_hit(bvh_box_of(b, first, &tmp), &r, tmin, *tmax, &t) &&
+	if (first >= 0 && bvh_box_of_hit(b, first, &r, &pr, &pr_set, tmin, *tmax) &&
 	    visit(ctx, b->objs[first], tmax))
 		return true;
 	/* (an object the hint tried is visited again if the tree reaches it:
@@ -233,10 +238,10 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 	double enter[BVH_STACK_SIZE];
 	int sp = 0;
 	double t0, t1;
-	BvhPairRay pr;
-	bvh_pair_ray(&pr, &r);
 	if (!bvh_box_hit(&b->root, &r, tmin, *tmax, &t0))
 		return false;
+	if (!pr_set)
+		bvh_pair_ray(&pr, &r);
 	/* the subtree at hand: pairs[cur] when count is 0, else a leaf */
 	int32_t cur = b->root.count ? b->root.index : 0;
 	unsigned count = b->root.count;

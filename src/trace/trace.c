@@ -97,32 +97,36 @@ static inline double mind(double a, double b)
 	return a < b ? a : b;
 }
 
-/* What an object inherits, resolved once. */
+/* What an object inherits, resolved once. Pointers first, then the
+ * four-byte fields, then the bytes: 80 bytes, one table entry per object
+ * (a million spheres' table is 80 MB of fresh pages). */
 typedef struct ObjInfo {
 	const Object *obj;
 	const TextureStack *tex;        /* effective stack (never empty) */
 	const TextureStack *itex;       /* interior_texture, inherited; NULL: none */
 	const Interior *interior;       /* effective interior */
 	const void *ikey;               /* identity of that interior for the ray's list */
-	unsigned flags;                 /* F_* of the object and its ancestors */
-	bool opaque;                    /* POV-Ray's OPAQUE flag: some layer lets nothing through */
-	bool shadow_stop;               /* a shadow ray blocked here ends (see add_info) */
-	double scale;                   /* magnitude of its world box, for ray offsets */
-	int index;                      /* for --trace-pixel */
-	bool hollow;                    /* it or an ancestor says `hollow`: fog still applies inside */
-	float rad_importance;           /* radiosity { importance }, inherited; 0: the default 1 */
-	int group;                      /* the innermost light_group with lights around it (0: none) */
-	bool no_global;                 /* a light_group without global_lights holds it */
-	bool uv;                        /* uv_mapping on it or inherited: its textures see the uv */
-	unsigned char ph;               /* PH_* as POV-Ray promotes them from CSG parents */
-	float ph_density;               /* a target's spacing multiplier */
 	/* cutaway_textures: an untextured member of such an intersection or
 	 * difference has no texture of its own (tex is then the default, for
 	 * the analysis only); cut_root is the outermost CSG around it that
 	 * judges crossings, whose members holding the hit lend their textures
 	 * (cut_textures) */
 	const Object *cut_root;
+	double scale;                   /* magnitude of its world box, for ray offsets */
+	int index;                      /* for --trace-pixel */
+	float rad_importance;           /* radiosity { importance }, inherited; 0: the default 1 */
+	int group;                      /* the innermost light_group with lights around it (0: none) */
+	float ph_density;               /* a target's spacing multiplier */
+	uint8_t flags;                  /* F_* of the object and its ancestors */
+	bool opaque;                    /* POV-Ray's OPAQUE flag: some layer lets nothing through */
+	bool shadow_stop;               /* a shadow ray blocked here ends (see add_info) */
+	bool hollow;                    /* it or an ancestor says `hollow`: fog still applies inside */
+	bool no_global;                 /* a light_group without global_lights holds it */
+	bool uv;                        /* uv_mapping on it or inherited: its textures see the uv */
+	unsigned char ph;               /* PH_* as POV-Ray promotes them from CSG parents */
 } ObjInfo;
+
+_Static_assert(sizeof(ObjInfo) <= 80, "the tracer's table entry is meant to stay within 80 bytes");
 
 typedef struct { const void *key; const Interior *in; bool hollow; } InteriorRef;
 typedef struct { InteriorRef e[MAX_INTERIORS]; int n; } InteriorList;
@@ -391,7 +395,7 @@ static void add_info(Tracer *t, Object *o, const TextureStack *tex, const Textur
 	oi->itex = itex;
 	oi->interior = in;
 	oi->ikey = ikey;
-	oi->flags = flags;
+	oi->flags = (uint8_t)flags;
 	oi->hollow = hollow;
 	oi->rad_importance = importance;
 	oi->group = group;
