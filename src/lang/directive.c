@@ -117,6 +117,20 @@ static void want_memo(Parse *p, const TokFile *f)
 			p->files[i]->memo = calloc((size_t)f->toks.n, sizeof *f->memo);   /* NULL: no memo */
 }
 
+/* sym_lookup of the identifier at token pos of f, through f's memo. */
+static Sym *lookup_at(Parse *p, const TokFile *f, int pos)
+{
+	const Token *t = &f->toks.tok[pos];
+	if (!f->memo)
+		return sym_lookup(&p->syms, t->text, t->len);
+	SymMemo *m = &f->memo[pos];
+	if (m->gen != p->syms.gen) {
+		m->sym = sym_lookup(&p->syms, t->text, t->len);
+		m->gen = p->syms.gen;
+	}
+	return m->sym;
+}
+
 static const char *ctl_name(CtlKind k)
 {
 	switch (k) {
@@ -905,7 +919,7 @@ static Value *declare_target(Parse *p, bool local, Token *name)
 	Sym *s = NULL;
 	/* As POV-Ray: a macro's name is no variable ("Expected 'undeclared
 	 * identifier', macro identifier found instead") */
-	const Sym *vis = sym_lookup(&p->syms, name->text, name->len);
+	Sym *vis = lookup_at(p, top(p)->file, top(p)->pos - 1);
 	if (vis && vis->val.kind == VAL_MACRO) {
 		const Macro *m = vis->val.ptr;
 		diag_error(name->loc, "`%.*s` is a macro (defined at %s:%d): #declare and #local cannot "
@@ -921,6 +935,9 @@ static Value *declare_target(Parse *p, bool local, Token *name)
 	}
 	if (local) {
 		s = sym_define(&p->syms, p->syms.inner, name->text, name->len);
+	} else if (p->syms.inner == p->syms.global) {
+		/* (the loop below, with one scope) */
+		s = vis ? vis : sym_define(&p->syms, p->syms.global, name->text, name->len);
 	} else {
 		/* As POV-Ray: #declare of a name that exists sets it where it is,
 		 * the innermost (a macro's #local too); a new name is global. */
@@ -1215,11 +1232,7 @@ __attribute__((noinline)) static void fill_ident(Parse *p)
 {
 	Frame *fr = top(p);
 	const Token *t = &fr->file->toks.tok[fr->pos];
-	Sym *s = sym_lookup(&p->syms, t->text, t->len);
-	if (fr->file->memo) {
-		fr->file->memo[fr->pos].sym = s;
-		fr->file->memo[fr->pos].gen = p->syms.gen;
-	}
+	Sym *s = lookup_at(p, fr->file, fr->pos);
 	if (s && s->val.kind == VAL_MACRO) {
 		fill_slow(p);
 		return;

@@ -136,7 +136,7 @@ static void arith(Parse *p, Value *a, Value *b, int op, SrcLoc at)
 	(void)p;
 }
 
-/* The binary operators, by precedence climbing over one table (PREC_*):
+/* The binary operators, by precedence climbing over one table (BINARY_PREC):
  *
  * logical = rel { ( "&" | "|" ) rel } ;
  * rel = add { ( "<" | "<=" | "=" | "!=" | ">=" | ">" ) add } ;
@@ -148,17 +148,19 @@ static void arith(Parse *p, Value *a, Value *b, int op, SrcLoc at)
  * one per level. */
 enum { PREC_LOGIC = 1, PREC_REL, PREC_ADD, PREC_MUL };
 
+static const unsigned char BINARY_PREC[PUNCT_NE + 1] = {
+	['&'] = PREC_LOGIC, ['|'] = PREC_LOGIC,
+	['<'] = PREC_REL, ['>'] = PREC_REL, ['='] = PREC_REL,
+	[PUNCT_LE] = PREC_REL, [PUNCT_GE] = PREC_REL, [PUNCT_NE] = PREC_REL,
+	['+'] = PREC_ADD, ['-'] = PREC_ADD,
+	['*'] = PREC_MUL, ['/'] = PREC_MUL,
+};
+
 static int binary_prec(const PTok *t)
 {
-	if (t->t.kind != TK_PUNCT)
+	if (t->t.kind != TK_PUNCT || (unsigned)t->t.code > PUNCT_NE)
 		return 0;
-	switch (t->t.code) {
-	case '&': case '|': return PREC_LOGIC;
-	case '<': case '>': case '=': case PUNCT_LE: case PUNCT_GE: case PUNCT_NE: return PREC_REL;
-	case '+': case '-': return PREC_ADD;
-	case '*': case '/': return PREC_MUL;
-	}
-	return 0;
+	return BINARY_PREC[t->t.code];
 }
 
 static void compare(Value *out, const Value *r, const PTok *o)
@@ -635,10 +637,10 @@ static void scene_trace(Parse *p, Value *out)
 }
 
 /* A built-in function or constant keyword. */
-static void builtin(Parse *p, PTok kw, Value *out)
+static void builtin(Parse *p, const PTok *kw, Value *out)
 {
-	SrcLoc at = kw.t.loc;
-	int code = kw.t.code;
+	SrcLoc at = kw->t.loc;
+	int code = kw->t.code;
 	double a, b;
 	Vec3 va, vb;
 	switch (code) {
@@ -668,8 +670,8 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		/* `sphere { 0, pigment {...} }`: not a call, but a keyword that
 		 * has no value */
 		if (!kw_supported(code))
-			parse_unsupported(p, &kw.t);
-		parse_expected(p, &kw, "a numeric expression");
+			parse_unsupported(p, &kw->t);
+		parse_expected(p, kw, "a numeric expression");
 	}
 	expect(p, '(', "after a function name");
 	switch (code) {
@@ -944,7 +946,7 @@ static void builtin(Parse *p, PTok kw, Value *out)
 		break;
 	}
 	default:
-		parse_unsupported(p, &kw.t);
+		parse_unsupported(p, &kw->t);
 	}
 	expect(p, ')', "to close the function's arguments");
 }
@@ -1111,7 +1113,7 @@ static void primary_body(Parse *p, Value *out)
 			colour_keyword(p, t, out);
 			return;
 		}
-		builtin(p, t, out);
+		builtin(p, &t, out);
 		break;
 	default:
 		parse_expected(p, &t, "a numeric expression");
