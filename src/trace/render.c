@@ -101,6 +101,14 @@ static uint64_t mix64(uint64_t z)
 	return z ^ (z >> 31);
 }
 
+/* camera_ray's ray, read again one coordinate at a time before it is
+ * passed on by value (why: colour_reread in base/colour.h). */
+static inline Ray ray_reread(const Ray *r)
+{
+	const volatile Ray *v = r;
+	return (Ray){{v->o.x, v->o.y, v->o.z}, {v->d.x, v->d.y, v->d.z}};
+}
+
 /* Jitter offsets in [-0.5, 0.5), a pure function of the unjittered sample
  * position, so a sample shared by two pixels or two blocks is the same
  * sample. POV-Ray uses a table of its own here; ours is a hash. */
@@ -132,7 +140,8 @@ static Px sample(Worker *w, double x, double y)
 			Ray r;
 			if (!camera_ray_k(j->cam, x, y, j->p->width, j->p->height, k, &r))
 				continue;
-			Colour ck = trace_camera_ray(j->tr, r, &w->st, NULL);
+			Colour ck = trace_camera_ray(j->tr, ray_reread(&r), &w->st, NULL);
+			ck = colour_reread(&ck);
 			sum.r += ck.r;
 			sum.g += ck.g;
 			sum.b += ck.b;
@@ -151,7 +160,8 @@ static Px sample(Worker *w, double x, double y)
 			Px none = {0, 0, 0, 1};
 			return none;
 		}
-		c = trace_camera_ray(j->tr, r, &w->st, NULL);
+		c = trace_camera_ray(j->tr, ray_reread(&r), &w->st, NULL);
+		c = colour_reread(&c);
 	}
 	Px px = {(float)c.r, (float)c.g, (float)c.b, (float)c.t};
 	return px;

@@ -1042,7 +1042,7 @@ static bool hit_cutaway(const Hit *h, Vec3 d)
 /* The layer's own normal: N bent by its normal block (Perturb_Normal),
  * through the patterned textures above it (their transforms move it as
  * they move the point). */
-static Vec3 layer_normal(const Ctx *c, const Normal *n, Vec3 N, Vec3 tp, const Vec3 *uv,
+static inline __attribute__((always_inline)) Vec3 layer_normal(const Ctx *c, const Normal *n, Vec3 N, Vec3 tp, const Vec3 *uv,
                          const Pigment *const *parents, int nparents)
 {
 	for (int i = 0; i < nparents; i++)
@@ -2410,7 +2410,7 @@ static Colour shade_stack(Ctx *c, const Ray *ray, const Hit *h, int level, doubl
 	Colour r = ts->nlayers && ts->layers[0]->pattern ? texture_colour(&sf, ts, hit_tpoint(h))
 	                                                  : lighted(&sf, ts, hit_tpoint(h));
 	pattern_hit_leave(outer);
-	return r;
+	return colour_reread(&r);
 }
 
 /* A blob whose components carry textures, a mesh triangle with a texture per
