@@ -482,20 +482,34 @@ static void node_bounds(const Build *bd, int start, int end, Box *bounds, Box *c
 static void build_node(Build *bd, int start, int end, int depth, const Box *bounds, const Box *cent,
                        int32_t *index, uint16_t *count);
 
-/* Child `lane` of pair p, over prims[start..end): its box into the pair,
- * its subtree built, and, if it is a leaf, its objects' leaf entries. */
+/* Child `lane` of pair p, over prims[start..end): its box (and its
+ * centres' box) into *bounds and *cent and into the pair. */
+static BvhPair *child_box(Build *bd, int p, int lane, int start, int end, Box *bounds, Box *cent)
+{
+	node_bounds(bd, start, end, bounds, cent);
+	BvhPair *pp = &bd->pairs[p];
+	for (int f = 0; f < 3; f++) {
+		pp->f[f][lane] = bounds->lo[f];
+		pp->f[3 + f][lane] = bounds->hi[f];
+	}
+	return pp;
+}
+
+/* A leaf child's objects learn where their box is (for the shadow hint). */
+static void child_leaves(Build *bd, const BvhPair *pp, int p, int lane)
+{
+	for (int k = 0; k < pp->count[lane]; k++)
+		bd->leaf[pp->index[lane] + k] = 2 * p + lane;
+}
+
+/* Child `lane` of pair p: its box, its subtree built, and, if it is a
+ * leaf, its objects' leaf entries. */
 static void build_child(Build *bd, int p, int lane, int start, int end, int depth)
 {
 	Box bounds, cent;
-	node_bounds(bd, start, end, &bounds, &cent);
-	BvhPair *pp = &bd->pairs[p];
-	for (int f = 0; f < 3; f++) {
-		pp->f[f][lane] = bounds.lo[f];
-		pp->f[3 + f][lane] = bounds.hi[f];
-	}
+	BvhPair *pp = child_box(bd, p, lane, start, end, &bounds, &cent);
 	build_node(bd, start, end, depth, &bounds, &cent, &pp->index[lane], &pp->count[lane]);
-	for (int k = 0; k < pp->count[lane]; k++)
-		bd->leaf[pp->index[lane] + k] = 2 * p + lane;
+	child_leaves(bd, pp, p, lane);
 }
 
 /* The subtree over prims[start..end), whose box and centres' box are
@@ -549,15 +563,9 @@ static void build_child_par(Build *bd, int p, int lane, int start, int end, int 
 		return;
 	}
 	Box bounds, cent;
-	node_bounds(bd, start, end, &bounds, &cent);
-	BvhPair *pp = &bd->pairs[p];
-	for (int f = 0; f < 3; f++) {
-		pp->f[f][lane] = bounds.lo[f];
-		pp->f[3 + f][lane] = bounds.hi[f];
-	}
+	BvhPair *pp = child_box(bd, p, lane, start, end, &bounds, &cent);
 	build_par(bd, start, end, depth, &bounds, &cent, &pp->index[lane], &pp->count[lane], threads);
-	for (int k = 0; k < pp->count[lane]; k++)
-		bd->leaf[pp->index[lane] + k] = 2 * p + lane;
+	child_leaves(bd, pp, p, lane);
 }
 
 static void *job_run(void *arg)

@@ -1224,6 +1224,19 @@ static void fill_slow(Parse *p)
 	}
 }
 
+/* The lookahead is token t of frame fr, meaning s (a name declared but
+ * without a value yet means nothing). */
+static inline __attribute__((always_inline)) void take_look(Parse *p, Frame *fr, const Token *t, Sym *s)
+{
+	if (s && s->val.kind == VAL_NONE)
+		s = NULL;
+	fr->pos++;
+	p->look.t = *t;
+	p->look.sym = s;
+	p->have_look = true;
+	p->look_src = t;
+}
+
 /* dir_fill's identifier whose lookup is not remembered: look it up (and
  * remember it if its file keeps a memo), then fill as dir_fill does. Out
  * of line, so that dir_fill calls nothing but in tail position and needs
@@ -1237,13 +1250,7 @@ __attribute__((noinline)) static void fill_ident(Parse *p)
 		fill_slow(p);
 		return;
 	}
-	if (s && s->val.kind == VAL_NONE)
-		s = NULL;
-	fr->pos++;
-	p->look.t = *t;
-	p->look.sym = s;
-	p->have_look = true;
-	p->look_src = t;
+	take_look(p, fr, t, s);
 }
 
 void dir_fill(Parse *p)
@@ -1282,19 +1289,13 @@ void dir_fill(Parse *p)
 			fill_slow(p);
 			return;
 		}
-		if (s && s->val.kind == VAL_NONE)
-			s = NULL;
 		break;
 	}
 	default:                       /* a directive, the end of the file */
 		fill_slow(p);
 		return;
 	}
-	fr->pos++;
-	p->look.t = *t;
-	p->look.sym = s;
-	p->have_look = true;
-	p->look_src = t;
+	take_look(p, fr, t, s);
 }
 
 TokMark dir_mark(Parse *p)
