@@ -102,11 +102,21 @@ static uint64_t mix64(uint64_t z)
 }
 
 /* camera_ray's ray, read again one coordinate at a time before it is
- * passed on by value (why: colour_reread in base/colour.h). */
+ * passed on by value (why: colour_reread in base/colour.h). Returned, not
+ * built in place: a compound literal in the call is a temporary that
+ * GCC copies with 16-byte loads again. */
 static inline Ray ray_reread(const Ray *r)
 {
 	const volatile Ray *v = r;
 	return (Ray){{v->o.x, v->o.y, v->o.z}, {v->d.x, v->d.y, v->d.z}};
+}
+
+/* The colour of camera ray r, read again one channel at a time as it
+ * comes back. */
+static inline Colour camera_colour(Worker *w, const Ray *r)
+{
+	Colour c = trace_camera_ray(w->job->tr, ray_reread(r), &w->st, NULL);
+	return colour_reread(&c);
 }
 
 /* Jitter offsets in [-0.5, 0.5), a pure function of the unjittered sample
@@ -140,8 +150,7 @@ static Px sample(Worker *w, double x, double y)
 			Ray r;
 			if (!camera_ray_k(j->cam, x, y, j->p->width, j->p->height, k, &r))
 				continue;
-			Colour ck = trace_camera_ray(j->tr, ray_reread(&r), &w->st, NULL);
-			ck = colour_reread(&ck);
+			Colour ck = camera_colour(w, &r);
 			sum.r += ck.r;
 			sum.g += ck.g;
 			sum.b += ck.b;
@@ -160,8 +169,7 @@ static Px sample(Worker *w, double x, double y)
 			Px none = {0, 0, 0, 1};
 			return none;
 		}
-		c = trace_camera_ray(j->tr, ray_reread(&r), &w->st, NULL);
-		c = colour_reread(&c);
+		c = camera_colour(w, &r);
 	}
 	Px px = {(float)c.r, (float)c.g, (float)c.b, (float)c.t};
 	return px;
