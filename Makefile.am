@@ -334,7 +334,7 @@ VAL_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/include-driver.sh
 AM_VAL_LOG_FLAGS = $(top_builddir)
 INCLUDE_TESTS = \
 	tests/include/math_inc.val tests/include/transforms_inc.val tests/include/functions_inc.val \
-	tests/include/shapes_inc.val tests/include/extents.val
+	tests/include/shapes_inc.val tests/include/extents.val tests/include/lookups.val
 TESTS += $(INCLUDE_TESTS)
 
 # Oracle scenes: each tests/oracle/*.pov is one test, run through
