@@ -36,7 +36,6 @@
 
 #define EPS 1e-10
 #define PI 3.1415926535897932384626
-#define COORD_LIMIT 1.0e17
 #define MAX_WAVES 1000
 
 static int default_noise = 2;
@@ -237,33 +236,14 @@ static Vec3 warp_turb(const Warp *w, Vec3 p)
 	return v3(p.x + t.x * w->turb.x, p.y + t.y * w->turb.y, p.z + t.z * w->turb.z);
 }
 
-static double clampc(double a)
+/* pattern_warp from warp `from` on: every warp kind (the inline part in
+ * pattern.h has done the transforms before it) */
+Vec3 pattern_warp_rest(const Pigment *p, int from, Vec3 q)
 {
-	return a > COORD_LIMIT ? COORD_LIMIT : a < -COORD_LIMIT ? -COORD_LIMIT : a;
-}
-
-/* mat_point, inline for the warp loop (a pigment and a normal per hit) */
-static inline Vec3 point_through(const Mat4 *m, Vec3 p)
-{
-	return v3(m->m[0][0] * p.x + m->m[0][1] * p.y + m->m[0][2] * p.z + m->m[0][3],
-	          m->m[1][0] * p.x + m->m[1][1] * p.y + m->m[1][2] * p.z + m->m[1][3],
-	          m->m[2][0] * p.x + m->m[2][1] * p.y + m->m[2][2] * p.z + m->m[2][3]);
-}
-
-HOT Vec3 pattern_warp(const Pigment *p, Vec3 wp)
-{
-	Vec3 q = wp;
-	for (int i = 0; i < p->nwarps; i++) {
+	for (int i = from; i < p->nwarps; i++) {
 		const Warp *w = &p->warps[i];
-		/* the common warp first: a conditional branch predicts better
-		 * than the switch's jump, whose target changes from pigment to
-		 * normal at each hit */
-		if (w->kind == WARP_TRANSFORM) {
-			q = point_through(&w->xf->inv, q);
-			continue;
-		}
 		switch (w->kind) {
-		case WARP_TRANSFORM: break;
+		case WARP_TRANSFORM: q = mat_point(&w->xf->inv, q); break;
 		case WARP_CLASSIC_TURB:
 			/* marble and wood add their turbulence to the value instead */
 			if (p->kind == PAT_MARBLE || p->kind == PAT_WOOD)
@@ -280,7 +260,7 @@ HOT Vec3 pattern_warp(const Pigment *p, Vec3 wp)
 		case WARP_CUBIC: break;
 		}
 	}
-	return v3(clampc(q.x), clampc(q.y), clampc(q.z));
+	return v3(pattern_clamp(q.x), pattern_clamp(q.y), pattern_clamp(q.z));
 }
 
 /* ---- patterns --------------------------------------------------------- */
@@ -1983,7 +1963,7 @@ HOT static double raw(const Pigment *p, Vec3 q)
 /* fmod(x, 1.00001), the frequency step's wrap, without the library call
  * for |x| < 2^20 (marble's x, and most pattern values): fmod is exact, and
  * so is this. Below 2 * 1.00001 the result is x or x -+ 1.00001 (exact by
- * Sterbenz). Above, k = trunc(|x| (1/y)) is the quotient, one less or one
+ * Sterbenz). Above, k = round(|x| (1/y)) is the quotient, one less or one
  * more (the product's error is far below 1 for |x| < 2^20; a product, not
  * a division, because this sits on the chain from the noise to the
  * colour), and |x| - k y is computed exactly with y split into a 26-bit
@@ -2011,7 +1991,10 @@ static double wrap_frequency(double x)
 	double a = fabs(x);
 	if (a < 1048576.0) {
 		const double yh = (double)(long long)(y * 33554432.0) / 33554432.0, yl = y - yh;
-		double k = (double)(long long)(a * (1.0 / y));
+		/* rounded to the nearest integer by adding and taking 2^52 (two
+		 * additions, shorter than a conversion's round trip): the
+		 * quotient or one more, which the step below corrects */
+		double k = (a * (1.0 / y) + 0x1p52) - 0x1p52;
 		double r = (a - k * yh) - k * yl;
 		if (r < 0)
 			r += y;
@@ -2038,7 +2021,13 @@ HOT double pattern_wave(const Pigment *p, double v)
 {
 	bool wrapped = p->frequency != 0.0;
 	if (wrapped) {
-		v = wrap_frequency(v * p->frequency + p->phase);
+		/* v 1 + 0 is v + 0 (-0 to +0) for every v: the default
+		 * frequency and phase need no product on the value's chain */
+		if (p->frequency == 1.0 && p->phase == 0.0)
+			v = v + 0.0;
+		else
+			v = v * p->frequency + p->phase;
+		v = wrap_frequency(v);
 		if (v < 0.0)
 			v -= v < -1.0 ? -2.0 : -1.0;
 	} else if (v < 0.0) {

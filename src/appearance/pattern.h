@@ -9,8 +9,39 @@
  * the render; noise_init() must have run. */
 void pattern_set_globals(int noise_generator, int number_of_waves);
 
-/* The point p's warps and transforms make of world point wp (Warp_EPoint). */
-Vec3 pattern_warp(const Pigment *p, Vec3 wp);
+/* The point p's warps and transforms make of world point wp (Warp_EPoint).
+ * Inline for the usual way into pattern space, transforms only (marble's
+ * and wood's classic turbulence, added to the value later, skipped): a
+ * pigment and a normal take it at every hit, and a call would pass the
+ * point both ways through memory. From the first other warp on,
+ * pattern_warp_rest does the rest. */
+Vec3 pattern_warp_rest(const Pigment *p, int from, Vec3 q);
+
+/* POV-Ray's limit on a pattern-space coordinate, without a branch: NaN
+ * passes as it is (the second operand of each comparison) */
+static inline double pattern_clamp(double a)
+{
+	const double lim = 1.0e17;
+	a = lim < a ? lim : a;
+	return -lim > a ? -lim : a;
+}
+
+static inline Vec3 pattern_warp(const Pigment *p, Vec3 wp)
+{
+	Vec3 q = wp;
+	for (int i = 0; i < p->nwarps; i++) {
+		const Warp *w = &p->warps[i];
+		if (w->kind == WARP_TRANSFORM) {
+			const Mat4 *m = &w->xf->inv;
+			q = v3(m->m[0][0] * q.x + m->m[0][1] * q.y + m->m[0][2] * q.z + m->m[0][3],
+			       m->m[1][0] * q.x + m->m[1][1] * q.y + m->m[1][2] * q.z + m->m[1][3],
+			       m->m[2][0] * q.x + m->m[2][1] * q.y + m->m[2][2] * q.z + m->m[2][3]);
+		} else if (!(w->kind == WARP_CLASSIC_TURB && (p->kind == PAT_MARBLE || p->kind == PAT_WOOD))) {
+			return pattern_warp_rest(p, i, q);
+		}
+	}
+	return v3(pattern_clamp(q.x), pattern_clamp(q.y), pattern_clamp(q.z));
+}
 
 /* The value of p's pattern at the warped point tp: the pattern, then the
  * frequency/phase step and the wave shape (Evaluate_TPat). */
