@@ -175,6 +175,16 @@ static Px sample(Worker *w, double x, double y)
 	return px;
 }
 
+/* A sample as sample() returned it (in two registers of two channels
+ * each), read again one channel at a time: GCC joined the halves through
+ * the stack and read them back with one 16-byte load, which waited for
+ * the two 8-byte stores (why: colour_reread in base/colour.h). */
+static inline Px px_reread(const Px *p)
+{
+	const volatile Px *v = p;
+	return (Px){v->r, v->g, v->b, v->t};
+}
+
 static Px sample_jittered(Worker *w, double x, double y, double scale)
 {
 	if (w->job->p->jitter && scale > 0) {
@@ -348,7 +358,8 @@ static void block_centres(Worker *w, int bx0, int by0, int bx1, int by1)
 	for (int y = by0; y <= by1; y++)
 		for (int x = bx0; x <= bx1; x++) {
 			w->st.pixels++;
-			Px v = sample(w, x, y);
+			Px s = sample(w, x, y);
+			Px v = px_reread(&s);
 			put_px(pixel_at(j, x, y), v);
 			if (y == by1)
 				j->edge_row[(size_t)r * j->gw + x - j->ox] = v;

@@ -1596,33 +1596,39 @@ static const Object *shadow_self(const Hit *h, Vec3 ng, Vec3 dir)
 	return (o->inverse ? d < 0 : d > 0) ? o : NULL;
 }
 
-/* The light after shadows (TraceShadowRay), computed once per hit. */
-static RGB lit_colour(Surface *sf, int li, const Light *l, const LightRay *lr)
+/* The light after shadows (TraceShadowRay), computed once per hit. The
+ * light ray comes as values, not by address: lights() keeps them in
+ * registers, where a LightRay in memory was written field by field and
+ * read back with 16-byte loads that waited for those stores (the noise
+ * scene: docs/performance.md, run 12b). */
+static inline __attribute__((always_inline)) RGB lit_colour(Surface *sf, int li, const Light *l, Vec3 ldir,
+                                                            double depth, RGB col)
 {
 	if (li < MAX_LIGHT_CACHE && sf->light_done[li])
 		return sf->light_col[li];
 	Ctx *c = sf->c;
-	RGB col = lr->colour;
 	c->lit = sf->h->info;
 	if ((!l->shadowless && (c->t->effects & FX_SHADOWS)) || (l->projected_through && c->t->q_shadow)) {
 		/* radiosity sample rays see area lights as points (POV-Ray drops
 		 * Q_AREA_LIGHT for them) */
 		if (light_is_area(l) && c->t->q_area && !(sf->hist & H_RAD)) {
-			col = area_shadow(c, l, sf->h->p, sf->ng, sf->err, lr->dir, col, sf->ins,
+			col = area_shadow(c, l, sf->h->p, sf->ng, sf->err, ldir, col, sf->ins,
 			                  sf->level * 131 + li * 7, 0);
 		} else {
-			Vec3 o = offset_origin(sf->h->p, sf->ng, sf->err, lr->dir);
-			const Object *self = shadow_self(sf->h, sf->ng, lr->dir);
+			Vec3 o = offset_origin(sf->h->p, sf->ng, sf->err, ldir);
+			const Object *self = shadow_self(sf->h, sf->ng, ldir);
 			const Tracer *t = c->t;
 			if (t->all_opaque && t->any_caster && !l->projected_through) {
 				/* shadow_ray_from's all-opaque case, without its set-up */
-				Ray r = {o, lr->dir};
-				if (shadow_blocked(c, l, &r, lr->depth, 0, self))
+				Ray r = {o, ldir};
+				if (shadow_blocked(c, l, &r, depth, 0, self))
 					col = rgb(0, 0, 0);
-				else if (l->media_attenuation && lr->depth > 1e-3)
-					col = shadow_atmosphere(c, l, &r, lr->depth, col, sf->ins);
+				else if (l->media_attenuation && depth > 1e-3)
+					col = shadow_atmosphere(c, l, &r, depth, col, sf->ins);
 			} else {
-				col = shadow_ray(c, l, &o, &lr->dir, lr->depth, &col, sf->ins, self);
+				Vec3 d = ldir;
+				RGB lc = col;
+				col = shadow_ray(c, l, &o, &d, depth, &lc, sf->ins, self);
 			}
 		}
 	}
@@ -1717,11 +1723,15 @@ static RGB area_illuminate(Surface *sf, const Light *l, const Finish *f, Vec3 N,
 }
 
 /* Diffuse, phong and specular from every light (ComputeDiffuseLight),
- * each light's sum tinted by iridescence (ComputeIridColour). */
-static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
+ * each light's sum tinted by iridescence (ComputeIridColour). Compiled
+ * twice, with and without the --trace-pixel log (lights() picks): without it,
+ * nothing keeps each light's terms apart for the log, and the loop's
+ * values stay in registers. */
+static inline __attribute__((always_inline)) RGB lights_any(Surface *sf, const Finish *f, Vec3 N, RGB pig,
+                                                            double att, const bool logged)
 {
 	const Scene *s = sf->c->t->scene;
-	FILE *log = sf->c->log;
+	FILE *log = logged ? sf->c->log : NULL;
 	RGB sum = rgb(0, 0, 0);
 	const ObjInfo *oi = sf->h->info;
 	bool dbl = oi->flags & F_DOUBLE_ILLUM;
@@ -1747,7 +1757,7 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 				continue;       /* behind the surface: no shadow ray either */
 			back = true;
 		}
-		RGB col = lit_colour(sf, i, l, &lr);
+		RGB col = lit_colour(sf, i, l, lr.dir, lr.depth, lr.colour);
 		if (!(fabs(col.r) > EPSILON || fabs(col.g) > EPSILON || fabs(col.b) > EPSILON))
 			continue;
 		if (full) {
@@ -1797,6 +1807,12 @@ static RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig, double att)
 		}
 	}
 	return sum;
+}
+
+static inline __attribute__((always_inline)) RGB lights(Surface *sf, const Finish *f, Vec3 N, RGB pig,
+                                                        double att)
+{
+	return sf->c->log ? lights_any(sf, f, N, pig, att, true) : lights_any(sf, f, N, pig, att, false);
 }
 
 /* The photons lighting one hit, gathered once for all its layers. */
