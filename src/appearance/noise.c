@@ -1001,12 +1001,16 @@ HOT AVX512 static void noise8(const Vec3 p[8], int lanes, int generator, double 
 	_mm512_storeu_pd(out, noise8_sum(&l, generator));
 }
 
-/* the noises of noise_turb's 5 to 8 octaves: the points p lambda^i made
- * in registers (lambda^i by repeated products, and p times 1 is p: the
- * same points to the bit, so the spare lanes reuse lane 0's hashes). The
- * sum is left to the caller: inlined here, its products and sums could be
- * fused. */
-HOT AVX512 static void turb8(Vec3 p, int octaves, double lambda, int generator, double z[8])
+/* noise_turb of 5 to 8 octaves: the points p lambda^i made in registers
+ * (lambda^i by repeated products, and p times 1 is p: the same points to
+ * the bit, so the spare lanes reuse lane 0's hashes), their noises, and
+ * noise_turb_sum's weighted sum taken from the register: the terms
+ * omega^i (2 z_i - 0.5) lane by lane, then added in order as scalars
+ * (the same operations as noise_turb_sum, each rounded alone: a sum of
+ * products written here as operators could be fused). The noises never
+ * go through memory: a scalar load of a wide store just made waits for
+ * it to reach the cache. */
+HOT AVX512 static double turb8(Vec3 p, int octaves, double omega, double lambda, int generator)
 {
 	__m512d sc;
 	if (lambda == 2.0) {
@@ -1023,7 +1027,29 @@ HOT AVX512 static void turb8(Vec3 p, int octaves, double lambda, int generator, 
 	}
 	Lattice8 l;
 	lattice8r(M8(_mm512_set1_pd(p.x), sc), M8(_mm512_set1_pd(p.y), sc), M8(_mm512_set1_pd(p.z), sc), octaves, &l);
-	_mm512_storeu_pd(z, noise8_sum(&l, generator));
+	__m512d z = noise8_sum(&l, generator);
+	if (generator > 1)
+		z = S8(M8(_mm512_set1_pd(2.0), z), _mm512_set1_pd(0.5));
+	/* omega^i by noise_turb_sum's repeated products (for the default
+	 * 0.5 the powers of two, exactly) */
+	__m512d w;
+	if (omega == 0.5) {
+		w = _mm512_setr_pd(1, 0.5, 0.25, 0.125, 0.0625, 0.03125, 0.015625, 0.0078125);
+	} else {
+		double o[8];
+		o[0] = 1.0;
+		o[1] = omega;
+		for (int i = 2; i < 8; i++)
+			o[i] = o[i - 1] * omega;
+		w = _mm512_setr_pd(o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]);
+	}
+	__m512d t = M8(w, z);
+	double value = _mm512_cvtsd_f64(z);
+	if (generator > 1)
+		value = value < 0 ? 0 : value > 1 ? 1 : value;
+	for (int i = 1; i < octaves; i++)
+		value += _mm512_cvtsd_f64(_mm512_permutexvar_pd(_mm512_set1_epi64(i), t));
+	return value;
 }
 
 /* noise_vec4's eight-lane form */
@@ -1160,9 +1186,7 @@ HOT double noise_turb(Vec3 p, int octaves, double omega, double lambda, int gene
 	}
 #ifdef NOISE_AVX512
 	if (have_avx512 && generator != 3 && octaves >= 5 && octaves <= 8) {
-		double z[8];
-		turb8(p, octaves, lambda, generator, z);
-		return noise_turb_sum(z, octaves, omega, generator);
+		return turb8(p, octaves, omega, lambda, generator);
 	}
 #endif
 	Vec3 pts[MAX_PAIRED_OCTAVES];
