@@ -1963,7 +1963,7 @@ HOT static double raw(const Pigment *p, Vec3 q)
 /* fmod(x, 1.00001), the frequency step's wrap, without the library call
  * for |x| < 2^20 (marble's x, and most pattern values): fmod is exact, and
  * so is this. Below 2 * 1.00001 the result is x or x -+ 1.00001 (exact by
- * Sterbenz). Above, k = round(|x| (1/y)) is the quotient, one less or one
+ * Sterbenz). Above, k = trunc(|x| (1/y)) is the quotient, one less or one
  * more (the product's error is far below 1 for |x| < 2^20; a product, not
  * a division, because this sits on the chain from the noise to the
  * colour), and |x| - k y is computed exactly with y split into a 26-bit
@@ -1991,10 +1991,7 @@ static double wrap_frequency(double x)
 	double a = fabs(x);
 	if (a < 1048576.0) {
 		const double yh = (double)(long long)(y * 33554432.0) / 33554432.0, yl = y - yh;
-		/* rounded to the nearest integer by adding and taking 2^52 (two
-		 * additions, shorter than a conversion's round trip): the
-		 * quotient or one more, which the step below corrects */
-		double k = (a * (1.0 / y) + 0x1p52) - 0x1p52;
+		double k = (double)(long long)(a * (1.0 / y));
 		double r = (a - k * yh) - k * yl;
 		if (r < 0)
 			r += y;
