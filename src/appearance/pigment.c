@@ -98,9 +98,16 @@ HOT static Colour lookup(const MapEntry *m, int n, double v, Vec3 tp, const Vec3
 	if (v >= m[n - 1].value) {
 		prev = cur = &m[n - 1];
 	} else {
-		prev = cur = &m[0];
-		while (v > cur->value)
-			prev = cur++;
+		/* the loop's entry as the length of the run of entries below v,
+		 * without a branch on v (which entry v falls in is a toss-up
+		 * from hit to hit) */
+		int i = 0, run = 1;
+		for (int k = 0; k < n - 1; k++) {
+			run &= v > m[k].value;
+			i += run;
+		}
+		cur = &m[i];
+		prev = i > 0 ? cur - 1 : cur;
 	}
 	if (v == cur->value)
 		prev = cur;
