@@ -75,14 +75,37 @@ struct Bvh {
  * worst relative error of (bound - org) * invdir in near and far together. */
 static const double BVH_FAR_SCALE = 1.0 + 2.0 * (3.0 * (DBL_EPSILON / 2)) / (1.0 - 3.0 * (DBL_EPSILON / 2));
 
+/* For each sign pattern of a ray's direction (bit k set: component k
+ * negative, by its sign bit: 1/-0 is -inf), which of a node's six floats
+ * (BvhNode.b flattened) are the near faces (the first three, x y z) and
+ * which the far ones: a table row per ray, where each ray worked out six
+ * indices from its signs. */
+static const int bvh_faces[8][6] = {
+	{0, 1, 2, 3, 4, 5}, {3, 1, 2, 0, 4, 5}, {0, 4, 2, 3, 1, 5}, {3, 4, 2, 0, 1, 5},
+	{0, 1, 5, 3, 4, 2}, {3, 1, 5, 0, 4, 2}, {0, 4, 5, 3, 1, 2}, {3, 4, 5, 0, 1, 2},
+};
+
 /* The ray as the slab test wants it: for each axis the origin, 1/dir,
  * 1/dir * BVH_FAR_SCALE (the far distances' bound, folded in once per ray:
  * the same four roundings as scaling each far distance), and which of a
- * node's six floats is the near and the far face. */
+ * node's six floats is the near and the far face (rows of bvh_faces). */
 typedef struct {
 	double o[3], inv[3], invf[3];
-	int near[3], far[3];
+	const int *near, *far;
 } BvhSlabRay;
+
+static inline void bvh_slab_ray(BvhSlabRay *r, Vec3 org, Vec3 dir)
+{
+	r->o[0] = org.x, r->o[1] = org.y, r->o[2] = org.z;
+	r->inv[0] = 1.0 / dir.x, r->inv[1] = 1.0 / dir.y, r->inv[2] = 1.0 / dir.z;
+	for (int k = 0; k < 3; k++)
+		r->invf[k] = r->inv[k] * BVH_FAR_SCALE;
+	/* 1/dir has dir's sign (1/-0 = -inf): taken from dir, the row's
+	 * loads need not wait for the divisions */
+	int m = (signbit(dir.x) != 0) | (signbit(dir.y) != 0) << 1 | (signbit(dir.z) != 0) << 2;
+	r->near = bvh_faces[m];
+	r->far = bvh_faces[m] + 3;
+}
 
 /* Does the ray enter nd's box within [tmin, tmax]? *entry gets where. */
 static inline bool bvh_box_hit(const BvhNode *nd, const BvhSlabRay *r, double tmin, double tmax, double *entry)
@@ -106,27 +129,28 @@ static inline bool bvh_box_hit(const BvhNode *nd, const BvhSlabRay *r, double tm
 }
 
 /* The ray as the pair test wants it: each axis's origin, 1/dir and
- * 1/dir * BVH_FAR_SCALE in both lanes, and the byte offsets of its near and
- * far faces in a BvhPair, set up once per traversal (not per node). */
+ * 1/dir * BVH_FAR_SCALE in both lanes, set up once per traversal (not per
+ * node), and the slab ray's faces (a BvhPair row, f[face], is 8 bytes:
+ * the face's number scales in the address). */
 typedef struct {
 #if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
 	__m128d o[3], inv[3], invf[3];
 #endif
-	int near[3], far[3];           /* offsets in bytes of BvhPair.f rows */
+	const int *near, *far;
 	const BvhSlabRay *r;
 } BvhPairRay;
 
 static inline void bvh_pair_ray(BvhPairRay *v, const BvhSlabRay *r)
 {
-	for (int k = 0; k < 3; k++) {
 #if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
+	for (int k = 0; k < 3; k++) {
 		v->o[k] = _mm_set1_pd(r->o[k]);
 		v->inv[k] = _mm_set1_pd(r->inv[k]);
 		v->invf[k] = _mm_set1_pd(r->invf[k]);
-#endif
-		v->near[k] = r->near[k] * (int)sizeof(float[2]);
-		v->far[k] = r->far[k] * (int)sizeof(float[2]);
 	}
+#endif
+	v->near = r->near;
+	v->far = r->far;
 	v->r = r;
 }
 
@@ -141,10 +165,9 @@ static inline int bvh_pair_hit(const BvhPair *p, const BvhPairRay *v, double tmi
 {
 #if defined(__SSE2__) && !defined(SNELL_NO_SIMD)
 	__m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
-	const char *f = (const char *)p->f;
 	for (int k = 0; k < 3; k++) {
-		__m128d n = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)(f + v->near[k]))));
-		__m128d x = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)(f + v->far[k]))));
+		__m128d n = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)p->f[v->near[k]])));
+		__m128d x = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)p->f[v->far[k]])));
 		__m128d t0 = _mm_mul_pd(_mm_sub_pd(n, v->o[k]), v->inv[k]);
 		__m128d t1 = _mm_mul_pd(_mm_sub_pd(x, v->o[k]), v->invf[k]);
 		lo = _mm_max_pd(t0, lo);
@@ -161,26 +184,6 @@ static inline int bvh_pair_hit(const BvhPair *p, const BvhPairRay *v, double tmi
 	}
 	return bvh_box_hit(&a, v->r, tmin, tmax, ea) | bvh_box_hit(&c, v->r, tmin, tmax, ec) << 1;
 #endif
-}
-
-/* Does the ray enter the box the traversal tests before visiting the
- * tree object at position i: its own (flat), the root's, or its leaf's,
- * tested where it lies, in its lane of the pair that holds it (the pair
- * test's lanes are the scalar test to the bit, so this is the answer the
- * walk would give). The pair test's set-up goes into *pr, and *pr_set says
- * whether it was made. */
-static inline bool bvh_box_of_hit(const Bvh *b, int i, const BvhSlabRay *r, BvhPairRay *pr,
-                                  bool *pr_set, double tmin, double tmax)
-{
-	double t, t1;
-	if (b->flat)
-		return bvh_box_hit(&b->flat[i], r, tmin, tmax, &t);
-	int l = b->leaf[i];
-	if (l < 0)
-		return bvh_box_hit(&b->root, r, tmin, tmax, &t);
-	bvh_pair_ray(pr, r);
-	*pr_set = true;
-	return bvh_pair_hit(&b->pairs[l >> 1], pr, tmin, tmax, &t, &t1) >> (l & 1) & 1;
 }
 
 static inline __attribute__((always_inline)) bool
@@ -203,24 +206,16 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 	if (b->nnodes == 0)
 		return false;
 
-	BvhSlabRay r = {{org.x, org.y, org.z}, {1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z}, {0}, {0}, {0}};
-	for (int k = 0; k < 3; k++) {
-		r.invf[k] = r.inv[k] * BVH_FAR_SCALE;
-		/* signbit, not inv < 0: 1/-0 is -inf, and the sign picks the near face */
-		int neg = signbit(r.inv[k]) != 0;
-		r.near[k] = 3 * neg + k;
-		r.far[k] = 3 * (1 - neg) + k;
-	}
+	BvhSlabRay r;
+	bvh_slab_ray(&r, org, dir);
 	double t;
-	BvhPairRay pr;
-	bool pr_set = false;
 	first -= b->nunbounded;
-	if (first >= 0 && bvh_box_of_hit(b, first, &r, &pr, &pr_set, tmin, *tmax) &&
-	    visit(ctx, b->objs[first], tmax))
-		return true;
-	/* (an object the hint tried is visited again if the tree reaches it:
+	/* (an object the hint tried is visited again if the walk reaches it:
 	 * a visit must not change anything when it finds nothing) */
 	if (b->flat) {
+		if (first >= 0 && bvh_box_hit(&b->flat[first], &r, tmin, *tmax, &t) &&
+		    visit(ctx, b->objs[first], tmax))
+			return true;
 		for (int i = 0; i < b->nobjs; i++)
 			if (bvh_box_hit(&b->flat[i], &r, tmin, *tmax, &t) && visit(ctx, b->objs[i], tmax)) {
 				if (hint)
@@ -238,10 +233,25 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 	double enter[BVH_STACK_SIZE];
 	int sp = 0;
 	double t0, t1;
+	/* The root's box first, the hinted object's after it: every box in
+	 * the tree lies within the root's as floats, and the slab test is
+	 * monotonic in each face (a NaN only widens an interval), so a ray
+	 * that misses the root misses them all; the shadow rays that pass by
+	 * the objects pay for neither the pair set-up nor the hint's box. */
 	if (!bvh_box_hit(&b->root, &r, tmin, *tmax, &t0))
 		return false;
-	if (!pr_set)
-		bvh_pair_ray(&pr, &r);
+	BvhPairRay pr;
+	bvh_pair_ray(&pr, &r);
+	if (first >= 0) {
+		/* its leaf's box, in its lane of the pair that holds it (the
+		 * pair test's lanes are the scalar test to the bit, so this is
+		 * the answer the walk would give); a root leaf's is the root's,
+		 * just passed with the same bounds */
+		int l = b->leaf[first];
+		if ((l < 0 || (bvh_pair_hit(&b->pairs[l >> 1], &pr, tmin, *tmax, &t, &t1) >> (l & 1) & 1)) &&
+		    visit(ctx, b->objs[first], tmax))
+			return true;
+	}
 	/* the subtree at hand: pairs[cur] when count is 0, else a leaf */
 	int32_t cur = b->root.count ? b->root.index : 0;
 	unsigned count = b->root.count;

@@ -1168,9 +1168,9 @@ static bool is_dark(RGB c)
 /* One shadow ray from p (already off the surface) toward the light, with
  * POV-Ray's restart after each transparent blocker (TracePointLightShadowRay). */
 /* The last opaque blocker of each light's shadow rays, per thread: the
- * blocker of the previous shadow ray toward the same light is tried
- * first, as POV-Ray does (neighbouring points mostly share their
- * shadows). The answer is the same with or without it. */
+ * blocker of the previous shadow ray toward the same light, when it was
+ * blocked, is tried first, as POV-Ray does (neighbouring points mostly
+ * share their shadows). The answer is the same with or without it. */
 typedef struct {
 	unsigned long tracer;           /* Tracer.id the entries belong to */
 	int last[MAX_SHADOW_CACHE];     /* BVH positions, -1 = none */
@@ -1279,10 +1279,17 @@ static __attribute__((noinline)) bool shadow_blocked(Ctx *c, const Light *l, con
 {
 	const Tracer *t = c->t;
 	c->st->shadow_rays++;
-	if (len > 0 && find_any(t, r, tmin, len * (1 - 1e-9), F_NO_SHADOW, c->st, shadow_slot(t, l), self)) {
+	int *slot = shadow_slot(t, l);
+	if (len > 0 && find_any(t, r, tmin, len * (1 - 1e-9), F_NO_SHADOW, c->st, slot, self)) {
 		c->st->shadow_hits++;
 		return true;
 	}
+	/* the last blocker is tried only while the rays toward this light
+	 * stay blocked: after a ray that got through, the next one most
+	 * likely gets through too (noise.pov: 91% of them), and its hint's
+	 * box and object were tested for nothing */
+	if (slot)
+		*slot = -1;
 	return false;
 }
 
