@@ -31,6 +31,16 @@ static inline Vec3 v3norm(Vec3 a)
 }
 /* a + b*s, the ray-point idiom */
 static inline Vec3 v3madd(Vec3 a, Vec3 b, double s) { return v3(a.x + b.x * s, a.y + b.y * s, a.z + b.z * s); }
+/* A vector just stored component by component, read again one component
+ * at a time: GCC copies a Vec3 with a 16-byte load, which cannot be
+ * forwarded from two 8-byte stores still in the store buffer and waits for
+ * them to drain (docs/performance.md, run 11e); the volatile reads stay
+ * single loads, which are forwarded. */
+static inline Vec3 v3reread(const Vec3 *p)
+{
+	const volatile Vec3 *v = p;
+	return v3(v->x, v->y, v->z);
+}
 
 typedef struct { double m[4][4]; } Mat4;
 

@@ -304,6 +304,16 @@ bool camera_ray_k(const Camera *c, double x, double y, int w, int h, int k, Ray 
 
 bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 {
+	if (c->type == CAM_PERSPECTIVE && !c->normal) {
+		/* raw_ray's perspective ray, the same operations, made here: the
+		 * call, its switch and the direction's trip through *r were a
+		 * third of a plain camera ray's set-up */
+		double u = (x + 0.5) / w;
+		double v = (h - 0.5 - y) / h;
+		r->o = c->location;
+		r->d = v3norm(comb3(1, c->direction, u - 0.5, c->right, v - 0.5, c->up));
+		return true;
+	}
 	if (!raw_ray(c, x, y, w, h, r))
 		return false;
 	if (c->normal)

@@ -754,7 +754,9 @@ static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax
 {
 	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, h, false, NULL, NULL};
 	if (t->bvh) {
-		bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_nearest, &c, NULL);
+		/* the ray one coordinate at a time: a camera ray comes from
+		 * trace_camera_ray's copy, just stored field by field */
+		bvh_walk(t->bvh, v3reread(&r->o), v3reread(&r->d), tmin, &tmax, visit_nearest, &c, NULL);
 	} else {
 		for (int i = 0; i < t->scene->nobjects; i++)
 			visit_nearest(&c, t->scene->objects[i], &tmax);
