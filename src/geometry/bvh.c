@@ -756,7 +756,7 @@ bool bvh_traverse(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax,
 bool bvh_traverse_hint(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax,
                        BvhVisit visit, void *ctx, int *hint)
 {
-	return bvh_walk(b, org, dir, tmin, tmax, visit, ctx, hint);
+	return bvh_walk(b, org, dir, tmin, tmax, visit, ctx, hint, NULL);
 }
 
 /* Adds the node with box bx and reference (index, count) and its subtree

@@ -186,9 +186,16 @@ static inline int bvh_pair_hit(const BvhPair *p, const BvhPairRay *v, double tmi
 #endif
 }
 
+/* The walk of bvh_traverse_hint (bvh.h), plus entered (may be NULL):
+ * whether the caller's previous ray got into the tree, kept by the
+ * caller and updated here. When it did, the root's box is not tested
+ * (the root pair's test turns back a ray that misses it: the same
+ * answer), so that a ray entering the tree as its neighbour did pays for
+ * one box test less and one that misses, after a neighbour that missed
+ * too, still stops at the root's box. */
 static inline __attribute__((always_inline)) bool
 bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit visit, void *ctx,
-         int *hint)
+         int *hint, bool *entered)
 {
 	/* the hinted object first, under the same box test the traversal
 	 * would give it (so an object is never seen outside its box) */
@@ -237,9 +244,17 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 	 * the tree lies within the root's as floats, and the slab test is
 	 * monotonic in each face (a NaN only widens an interval), so a ray
 	 * that misses the root misses them all; the shadow rays that pass by
-	 * the objects pay for neither the pair set-up nor the hint's box. */
-	if (!bvh_box_hit(&b->root, &r, tmin, *tmax, &t0))
+	 * the objects pay for neither the pair set-up nor the hint's box. For
+	 * the same reason the root pair's test alone turns such a ray back,
+	 * and the root's box is left out after a ray that got into the tree
+	 * (entered). */
+	if (!(entered && *entered && !b->root.count) && !bvh_box_hit(&b->root, &r, tmin, *tmax, &t0)) {
+		if (entered)
+			*entered = false;
 		return false;
+	}
+	if (entered)
+		*entered = true;
 	BvhPairRay pr;
 	bvh_pair_ray(&pr, &r);
 	if (first >= 0) {
@@ -299,8 +314,12 @@ bvh_walk(const Bvh *b, Vec3 org, Vec3 dir, double tmin, double *tmax, BvhVisit v
 			}
 		}
 		for (;;) {
-			if (sp == 0)
+			if (sp == 0) {
+				/* still at the root pair: its test turned the ray back */
+				if (entered)
+					*entered = cur != 0 || count != 0;
 				return false;
+			}
 			sp--;
 			if (enter[sp] <= *tmax)
 				break;

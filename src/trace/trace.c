@@ -748,6 +748,10 @@ static void hit_complete(const Tracer *t, Hit *h, Vec3 p, Stats *st)
 	}
 }
 
+/* Whether this thread's last find_nearest got into the tree (bvh_walk:
+ * a ray that does, as its neighbour did, skips the root's box test). */
+static _Thread_local bool nearest_entered;
+
 /* Nearest crossing in (tmin, tmax) on objects not flagged `skip`. */
 static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax,
                          unsigned skip, Hit *h, Stats *st)
@@ -756,7 +760,8 @@ static bool find_nearest(const Tracer *t, const Ray *r, double tmin, double tmax
 	if (t->bvh) {
 		/* the ray one coordinate at a time: a camera ray comes from
 		 * trace_camera_ray's copy, just stored field by field */
-		bvh_walk(t->bvh, v3reread(&r->o), v3reread(&r->d), tmin, &tmax, visit_nearest, &c, NULL);
+		bvh_walk(t->bvh, v3reread(&r->o), v3reread(&r->d), tmin, &tmax, visit_nearest, &c, NULL,
+		         &nearest_entered);
 	} else {
 		for (int i = 0; i < t->scene->nobjects; i++)
 			visit_nearest(&c, t->scene->objects[i], &tmax);
@@ -818,7 +823,7 @@ static int find_all(const Tracer *t, const Ray *r, double tmin, double tmax, uns
 {
 	AllCtx c = {{t, r, tmin, skip & t->flag_mask, st, NULL, false, NULL, NULL}, xs, 0, max, false};
 	if (t->bvh) {
-		bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_all, &c, NULL);
+		bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_all, &c, NULL, NULL);
 	} else {
 		for (int i = 0; i < t->scene->nobjects && !c.full; i++)
 			visit_all(&c, t->scene->objects[i], &tmax);
@@ -864,7 +869,7 @@ static bool find_any(const Tracer *t, const Ray *r, double tmin, double tmax,
 {
 	FindCtx c = {t, r, tmin, skip & t->flag_mask, st, NULL, false, NULL, self};
 	if (t->bvh)
-		return bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_any, &c, hint);
+		return bvh_walk(t->bvh, r->o, r->d, tmin, &tmax, visit_any, &c, hint, NULL);
 	for (int i = 0; i < t->scene->nobjects && !c.found; i++)
 		visit_any(&c, t->scene->objects[i], &tmax);
 	return c.found;
