@@ -5,6 +5,11 @@
 # kept; then the ratio, the geometric mean of the ratios and the worst
 # scene. The minimum of alternating runs is the steadiest figure a shared
 # machine gives (bench/cpu.sh runs each once); the load is printed after.
+# With one thread both programs are pinned to the same CPU (PIN_CPU, 0
+# unless set; PIN_CPU=none pins nothing): on the virtual machines this is
+# measured on, one virtual CPU ran ~40% slower than the other for hours
+# (docs/performance.md, "after run 12"), and which one a run landed on
+# decided more than the program did.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 [ $# -ge 5 ] || { echo "usage: $0 SNELL WxH THREADS ROUNDS SCENE..." >&2; exit 2; }
@@ -12,8 +17,12 @@ sn=$1; res=$2; th=$3; rounds=$4; shift 4
 W=${res%x*}; H=${res#*x}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+pin=()
+if [ "$th" = 1 ] && [ "${PIN_CPU:-0}" != none ] && command -v taskset >/dev/null; then
+	pin=(taskset -c "${PIN_CPU:-0}")
+fi
 cpu() {   # cpu PROGRAM ARGS...: user + system seconds of one run
-	/usr/bin/time -f "%U %S" -o "$tmp/t" "$@" >/dev/null 2>&1
+	/usr/bin/time -f "%U %S" -o "$tmp/t" "${pin[@]}" "$@" >/dev/null 2>&1
 	awk '{ print $1 + $2 }' "$tmp/t"
 }
 for s in "$@"; do
