@@ -7,9 +7,9 @@
 # machine gives (bench/cpu.sh runs each once); the load is printed after.
 # With one thread both programs are pinned to the same CPU (PIN_CPU, 0
 # unless set; PIN_CPU=none pins nothing): on the virtual machines this is
-# measured on, one virtual CPU ran ~40% slower than the other for hours
-# (docs/performance.md, "after run 12"), and which one a run landed on
-# decided more than the program did.
+# measured on, one virtual CPU at a time ran ~40% slower than the other,
+# in spells of minutes (docs/performance.md, "The machine"), and which one
+# a run landed on decided more than the program did.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 [ $# -ge 5 ] || { echo "usage: $0 SNELL WxH THREADS ROUNDS SCENE..." >&2; exit 2; }
