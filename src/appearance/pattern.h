@@ -31,14 +31,10 @@ static inline Vec3 pattern_warp(const Pigment *p, Vec3 wp)
 	Vec3 q = wp;
 	for (int i = 0; i < p->nwarps; i++) {
 		const Warp *w = &p->warps[i];
-		if (w->kind == WARP_TRANSFORM) {
-			const Mat4 *m = &w->xf->inv;
-			q = v3(m->m[0][0] * q.x + m->m[0][1] * q.y + m->m[0][2] * q.z + m->m[0][3],
-			       m->m[1][0] * q.x + m->m[1][1] * q.y + m->m[1][2] * q.z + m->m[1][3],
-			       m->m[2][0] * q.x + m->m[2][1] * q.y + m->m[2][2] * q.z + m->m[2][3]);
-		} else if (!(w->kind == WARP_CLASSIC_TURB && (p->kind == PAT_MARBLE || p->kind == PAT_WOOD))) {
+		if (w->kind == WARP_TRANSFORM)
+			q = mat_point(&w->xf->inv, q);
+		else if (!(w->kind == WARP_CLASSIC_TURB && (p->kind == PAT_MARBLE || p->kind == PAT_WOOD)))
 			return pattern_warp_rest(p, i, q);
-		}
 	}
 	return v3(pattern_clamp(q.x), pattern_clamp(q.y), pattern_clamp(q.z));
 }

@@ -70,13 +70,6 @@ int mat_invert(Mat4 *out, const Mat4 *m)
 	return 1;
 }
 
-Vec3 mat_point(const Mat4 *m, Vec3 p)
-{
-	return v3(m->m[0][0] * p.x + m->m[0][1] * p.y + m->m[0][2] * p.z + m->m[0][3],
-	          m->m[1][0] * p.x + m->m[1][1] * p.y + m->m[1][2] * p.z + m->m[1][3],
-	          m->m[2][0] * p.x + m->m[2][1] * p.y + m->m[2][2] * p.z + m->m[2][3]);
-}
-
 Vec3 mat_dir(const Mat4 *m, Vec3 d)
 {
 	return v3(m->m[0][0] * d.x + m->m[0][1] * d.y + m->m[0][2] * d.z,

@@ -50,7 +50,14 @@ typedef struct { Mat4 fwd, inv; } Transform;
 void mat_identity(Mat4 *m);
 void mat_mul(Mat4 *out, const Mat4 *a, const Mat4 *b);      /* out = a * b */
 int mat_invert(Mat4 *out, const Mat4 *m);                    /* 0 if singular */
-Vec3 mat_point(const Mat4 *m, Vec3 p);
+/* Inline: the per-hit paths (a pattern's warps, an object's transform)
+ * take it for every point. */
+static inline Vec3 mat_point(const Mat4 *m, Vec3 p)
+{
+	return v3(m->m[0][0] * p.x + m->m[0][1] * p.y + m->m[0][2] * p.z + m->m[0][3],
+	          m->m[1][0] * p.x + m->m[1][1] * p.y + m->m[1][2] * p.z + m->m[1][3],
+	          m->m[2][0] * p.x + m->m[2][1] * p.y + m->m[2][2] * p.z + m->m[2][3]);
+}
 Vec3 mat_dir(const Mat4 *m, Vec3 d);
 Vec3 mat_normal(const Mat4 *inv, Vec3 n);                    /* inverse transpose */
 /* The scale of m if its linear part is a rotation times a uniform scale

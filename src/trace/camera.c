@@ -159,6 +159,14 @@ static bool mesh_ray(const Camera *c, double x, double y, int w, int h, int k, R
 
 /* The ray with its direction as POV-Ray builds it, before normalising
  * (focal blur scales that length). */
+/* A perspective camera's ray direction through (x, y), not normalised. */
+static inline Vec3 perspective_dir(const Camera *c, double x, double y, int w, int h)
+{
+	double u = (x + 0.5) / w;
+	double v = (h - 0.5 - y) / h;
+	return comb3(1, c->direction, u - 0.5, c->right, v - 0.5, c->up);
+}
+
 static bool raw_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 {
 	if (c->type == CAM_MESH)
@@ -182,7 +190,7 @@ static bool raw_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 	r->o = c->location;
 	switch (c->type) {
 	case CAM_PERSPECTIVE:
-		r->d = comb3(1, D, x0, R, y0, U);
+		r->d = perspective_dir(c, x, y, w, h);
 		break;
 	case CAM_ORTHOGRAPHIC:
 		r->o = comb3(1, c->location, x0, R, y0, U);
@@ -305,13 +313,11 @@ bool camera_ray_k(const Camera *c, double x, double y, int w, int h, int k, Ray 
 bool camera_ray(const Camera *c, double x, double y, int w, int h, Ray *r)
 {
 	if (c->type == CAM_PERSPECTIVE && !c->normal) {
-		/* raw_ray's perspective ray, the same operations, made here: the
-		 * call, its switch and the direction's trip through *r were a
-		 * third of a plain camera ray's set-up */
-		double u = (x + 0.5) / w;
-		double v = (h - 0.5 - y) / h;
+		/* raw_ray's perspective ray without raw_ray: the call, its
+		 * switch and the direction's trip through *r were a third of a
+		 * plain camera ray's set-up */
 		r->o = c->location;
-		r->d = v3norm(comb3(1, c->direction, u - 0.5, c->right, v - 0.5, c->up));
+		r->d = v3norm(perspective_dir(c, x, y, w, h));
 		return true;
 	}
 	if (!raw_ray(c, x, y, w, h, r))

@@ -107,8 +107,7 @@ static uint64_t mix64(uint64_t z)
  * GCC copies with 16-byte loads again. */
 static inline Ray ray_reread(const Ray *r)
 {
-	const volatile Ray *v = r;
-	return (Ray){{v->o.x, v->o.y, v->o.z}, {v->d.x, v->d.y, v->d.z}};
+	return (Ray){v3reread(&r->o), v3reread(&r->d)};
 }
 
 /* The colour of camera ray r, read again one channel at a time as it
